@@ -1,0 +1,1 @@
+## data/local.mk - example surfaces and application data.

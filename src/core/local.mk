@@ -1,0 +1,7 @@
+## src/core/local.mk - the core layer of libtrim (a convenience library).
+
+noinst_LTLIBRARIES += src/core/libtrim-core.la
+src_core_libtrim_core_la_CPPFLAGS = $(AM_CPPFLAGS) -DTRIM_BUILDING_LIBRARY
+src_core_libtrim_core_la_CFLAGS = $(AM_CFLAGS) -fvisibility=hidden
+src_core_libtrim_core_la_SOURCES = \
+	src/core/error.c src/core/error.h

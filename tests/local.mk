@@ -1,0 +1,9 @@
+## tests/local.mk - the test suite (`make check`), TAP throughout.
+##
+## Unit tests link the library's convenience layers directly, so they can
+## reach internal functions (src/core/*.h) as well as the public API.
+
+TESTS_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/tests
+TESTS_CORE_LIBS = src/core/libtrim-core.la $(LIBM)
+
+include tests/lib/local.mk
