@@ -2,6 +2,8 @@
 
 noinst_LTLIBRARIES += src/core/libtrim-core.la
 src_core_libtrim_core_la_CPPFLAGS = $(AM_CPPFLAGS) -DTRIM_BUILDING_LIBRARY
-src_core_libtrim_core_la_CFLAGS = $(AM_CFLAGS) -fvisibility=hidden
+src_core_libtrim_core_la_CFLAGS = $(AM_CFLAGS) -fvisibility=hidden -pthread
 src_core_libtrim_core_la_SOURCES = \
-	src/core/error.c src/core/error.h
+	src/core/error.c src/core/error.h \
+	src/core/surface.c src/core/surface.h \
+	src/core/nurbs-eval.h src/core/grid.h

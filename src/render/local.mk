@@ -4,4 +4,4 @@ noinst_LTLIBRARIES += src/render/libtrim-render.la
 src_render_libtrim_render_la_CPPFLAGS = $(AM_CPPFLAGS) -DTRIM_BUILDING_LIBRARY
 src_render_libtrim_render_la_CFLAGS = $(AM_CFLAGS) -fvisibility=hidden -pthread
 src_render_libtrim_render_la_SOURCES = \
-	src/render/defaults.c
+	src/render/defaults.c src/render/render.h

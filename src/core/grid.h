@@ -1,0 +1,61 @@
+/* grid.h - tessellation grids and their certified bounds
+ * (internal; owner: core eval).
+ *
+ * Part of libtrim; see COPYING for the licence.
+ *
+ * A grid is a Grid_par_t: increasing iso-values u[1..nu], v[1..nv] in the
+ * unit square with u[1] = v[1] = 0 and u[nu] = v[nv] = 1, always
+ * containing every distinct knot value (mapped to the unit square).
+ *
+ * The certificate (Filip, Magedson, Markot 1986): over a grid cell of size
+ * h x k, |S(p) - L(p)| <= (h^2 Muu + 2 h k Muv + k^2 Mvv) / 8 for the
+ * linear interpolant L on ANY triangle contained in the cell, where Muu,
+ * Muv, Mvv bound |S_ss|, |S_st|, |S_tt| over the cell.  So a triangulation
+ * whose triangles never straddle a cell boundary inherits the cell bounds.
+ */
+#ifndef TRIM_CORE_GRID_H
+#define TRIM_CORE_GRID_H
+
+#include <trim/trim-types.h>
+
+/* Second-derivative bounds of a surface over a domain rectangle. */
+typedef struct {
+	REAL muu, muv, mvv;
+} trim_bound2;
+
+/* Allocate g->u[1..nu], g->v[1..nv] (g->nu, g->nv set).  Returns 0 or
+ * _TRIM_ERR_GENERIC (error set) when nu or nv is out of range. */
+int trim_grid_alloc(Grid_par_t *g, int nu, int nv);
+
+/* Free the arrays of g (not g itself) and zero it; Grid_par_t made by the
+ * library on the heap is freed with trim_grid_free(g); free(g). */
+void trim_grid_clear(Grid_par_t *g);
+
+/* Uniform grid: at most nu x nv iso-lines (clamped to
+ * [_TRIM_MINISO, _TRIM_MAXISO], and at least 2), containing every knot,
+ * spread as evenly as the knots allow.  Returns 0 or an error code. */
+int trim_grid_uniform(const nurbs_surface *nurbs, int nu, int nv,
+                      Grid_par_t *g);
+
+/* Adaptive certified grid: the fewest iso-lines (per knot span) such that
+ * every cell's bound is <= srt.  _TRIM_ERR_SRT (error set, naming the
+ * count needed) when a direction would need more than _TRIM_MAXISO. */
+int trim_grid_adaptive(const nurbs_surface *nurbs, REAL srt, Grid_par_t *g);
+
+/* Bounds of the second derivatives over [s0,s1] x [t0,t1] (which must lie
+ * inside one knot span in each direction, as grid cells do), and the
+ * resulting certified deviation bound of the cell. */
+void trim_grid_cell_derivs(const nurbs_surface *nurbs, REAL s0, REAL s1,
+                           REAL t0, REAL t1, trim_bound2 *b);
+REAL trim_grid_cell_bound(const nurbs_surface *nurbs, REAL s0, REAL s1,
+                          REAL t0, REAL t1);
+
+/* Largest cell bound over the whole grid. */
+REAL trim_grid_bound(const nurbs_surface *nurbs, const Grid_par_t *g);
+
+/* Insert iso-value x into the u (dir 0) or v (dir 1) list, keeping it
+ * sorted; no-op when already present.  Returns 0, or _TRIM_ERR_GRID when
+ * the list would exceed _TRIM_MAXISO. */
+int trim_grid_insert(Grid_par_t *g, int dir, REAL x);
+
+#endif /* TRIM_CORE_GRID_H */
