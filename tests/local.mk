@@ -6,4 +6,5 @@
 TESTS_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/tests
 TESTS_CORE_LIBS = src/core/libtrim-core.la $(LIBM)
 
+include tests/api/local.mk
 include tests/lib/local.mk
