@@ -6,4 +6,9 @@ src_core_libtrim_core_la_CFLAGS = $(AM_CFLAGS) -fvisibility=hidden -pthread
 src_core_libtrim_core_la_SOURCES = \
 	src/core/error.c src/core/error.h \
 	src/core/surface.c src/core/surface.h \
-	src/core/nurbs-eval.h src/core/grid.h
+	src/core/nurbs-eval.h src/core/grid.h \
+	src/core/lexer.c src/core/lexer.h \
+	src/core/nurbs-alloc.c src/core/nurbs-alloc.h \
+	src/core/validate.c src/core/validate.h \
+	src/core/read.h src/core/read-db.c src/core/read-tree.c \
+	src/core/read-mesh.c src/core/write.c src/core/bbox.c
