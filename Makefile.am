@@ -67,5 +67,5 @@ DISTCHECK_CONFIGURE_FLAGS = --enable-werror
 # `make demo`: the main job of the README.  Until the editor lands it
 # reads and validates a bundled example and prints what it holds.
 demo: all
-	@echo "demo: nothing to show yet"
+	src/tools/trim-info$(EXEEXT) $(srcdir)/data/islands.tree
 .PHONY: demo

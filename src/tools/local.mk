@@ -1,1 +1,15 @@
-## src/tools/local.mk
+## src/tools/local.mk - command-line programs.
+
+# trim-info: read, validate and describe .db, .tree and .m files.
+bin_PROGRAMS += src/tools/trim-info
+src_tools_trim_info_SOURCES = src/tools/trim-info.c
+# It needs only the core layer (no X11, no renderer), so it links that
+# layer directly and runs on a machine without X libraries.
+src_tools_trim_info_LDADD = src/core/libtrim-core.la $(LIBM) -lpthread
+dist_man_MANS += src/tools/trim-info.1
+
+# trim-mkexamples: writes the files of data/ (`make regen-examples`).
+# It uses internal constructors, so it links the core layer directly.
+noinst_PROGRAMS += src/tools/trim-mkexamples
+src_tools_trim_mkexamples_SOURCES = src/tools/trim-mkexamples.c
+src_tools_trim_mkexamples_LDADD = src/core/libtrim-core.la $(LIBM) -lpthread

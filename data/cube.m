@@ -1,0 +1,21 @@
+# cube.m - the unit cube, 8 vertices, 12 triangles (trim examples)
+Vertex 1  0 0 0
+Vertex 2  1 0 0
+Vertex 3  1 1 0
+Vertex 4  0 1 0
+Vertex 5  0 0 1
+Vertex 6  1 0 1
+Vertex 7  1 1 1
+Vertex 8  0 1 1
+Face 1  1 4 3
+Face 2  1 3 2
+Face 3  5 6 7
+Face 4  5 7 8
+Face 5  1 2 6
+Face 6  1 6 5
+Face 7  2 3 7
+Face 8  2 7 6
+Face 9  3 4 8
+Face 10  3 8 7
+Face 11  4 1 5
+Face 12  4 5 8
