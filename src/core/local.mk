@@ -7,3 +7,7 @@ src_core_libtrim_core_la_SOURCES = \
 	src/core/error.c src/core/error.h \
 	src/core/surface.c src/core/surface.h \
 	src/core/nurbs-eval.h src/core/grid.h
+
+# Evaluation, bounds, grids, mapping and output (owner: eval).
+src_core_libtrim_core_la_SOURCES += \
+	src/core/nurbs-eval.c

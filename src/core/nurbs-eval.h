@@ -7,11 +7,27 @@
  * linearly onto the knot range [ku[degu+1], ku[ncpu+1]] x [...].
  * Derivatives are with respect to s and t (so they include the factor of
  * the knot range), which is what the tessellation bounds need.
+ *
+ * Parameters outside [0, 1] (and NaN) are clamped to the square.  Degrees
+ * above TRIM_NURBS_MAX_DEGREE are refused by trim_nurbs_check(); the
+ * evaluators return NaN for such a surface instead of overflowing.
  */
 #ifndef TRIM_CORE_NURBS_EVAL_H
 #define TRIM_CORE_NURBS_EVAL_H
 
 #include <trim/trim-types.h>
+
+/* Highest degree in each direction the evaluators accept. */
+#define TRIM_NURBS_MAX_DEGREE 32
+
+/* 0 when nurbs can be evaluated (degrees in [1, TRIM_NURBS_MAX_DEGREE],
+ * counts consistent, a non-empty parameter range in both directions,
+ * knots non-decreasing, weights > 0, finite numbers); otherwise
+ * _TRIM_ERR_GENERIC with the offending value in the message. */
+int trim_nurbs_check(const nurbs_surface *nurbs);
+
+/* The same for a NURBS trimming curve. */
+int trim_curve_check(const nurbs_curve *c);
 
 /* Surface point at (s, t). */
 void trim_nurbs_point(const nurbs_surface *nurbs, REAL s, REAL t,
@@ -20,6 +36,12 @@ void trim_nurbs_point(const nurbs_surface *nurbs, REAL s, REAL t,
 /* Point and first partials S_s, S_t at (s, t); ds or dt may be NULL. */
 void trim_nurbs_deriv1(const nurbs_surface *nurbs, REAL s, REAL t,
                        point_r3 *p, point_r3 *ds, point_r3 *dt);
+
+/* Partial derivatives up to order 2: d[k][l] = d^(k+l) S / ds^k dt^l
+ * for k + l <= 2 (d[0][0] is the point; d[1][2], d[2][1], d[2][2] are
+ * left untouched). */
+void trim_nurbs_deriv2(const nurbs_surface *nurbs, REAL s, REAL t,
+                       point_r3 d[3][3]);
 
 /* Unit normal (S_s x S_t normalised) at (s, t).  At a degenerate point
  * (collapsed edge, pole, S_s parallel to S_t) it falls back to the limit
@@ -32,5 +54,52 @@ void trim_nurbs_normal(const nurbs_surface *nurbs, REAL s, REAL t,
  * parameter x in [0, 1] mapped onto [knot[deg+1], knot[ncp+1]]. */
 void trim_curve_point(const nurbs_curve *c, REAL x, point_r2 *p,
                       point_r2 *dp);
+
+/* Knot span of parameter u for 1-based knots knot[1..ncp+deg+1]: the
+ * 1-based index k, deg+1 <= k <= ncp, with knot[k] <= u < knot[k+1]
+ * (the last non-empty span for u at or past the end). */
+int trim_nurbs_find_span(const REAL *knot, int deg, int ncp, REAL u);
+
+/* ---------------------------------------------------------------------
+ * Prepared evaluator, for many points of one surface.
+ *
+ * It keeps the control points premultiplied by their weights, the knots
+ * mapped to the unit square, and the surface contracted to a curve along
+ * the last row t evaluated, so points on one iso-line t (a grid row) cost
+ * one curve evaluation each.  Any (s, t) order works; rows are fastest.
+ * One prepared evaluator per thread (it caches).  The surface must stay
+ * unchanged while it is in use.
+ * ------------------------------------------------------------------- */
+struct trim_nurbs_prepared {
+	const nurbs_surface *nurbs;
+	int p, q;       /* degrees in u and v */
+	int ncpu, ncpv; /* control points */
+	REAL *ku, *kv;  /* 0-based knots in domain units */
+	REAL *hw;       /* 0-based homogeneous control points, 4 each */
+	/* Row cache: the surface contracted along v at t = row_t. */
+	REAL row_t;
+	int row_span;             /* 0-based span index in v, or -1 */
+	REAL *rowq;               /* ncpu x 8: Q_i(t) and dQ_i/dt */
+	unsigned *rowgen;         /* rowq[i] valid when rowgen[i] == gen */
+	unsigned gen;
+	REAL nv[TRIM_NURBS_MAX_DEGREE + 1];  /* v basis at row_t */
+	REAL dnv[TRIM_NURBS_MAX_DEGREE + 1]; /* and its derivative */
+};
+
+/* Prepare pr for nurbs.  Returns 0, or an error code (error set) when the
+ * surface is invalid (trim_nurbs_check) or memory runs out; pr is then
+ * safe to pass to trim_nurbs_prepared_free(). */
+int trim_nurbs_prepare(struct trim_nurbs_prepared *pr,
+                       const nurbs_surface *nurbs);
+void trim_nurbs_prepared_free(struct trim_nurbs_prepared *pr);
+
+/* Point and first partials at (s, t); ds and dt may be NULL. */
+void trim_nurbs_prepared_eval(struct trim_nurbs_prepared *pr, REAL s,
+                              REAL t, point_r3 *p, point_r3 *ds,
+                              point_r3 *dt);
+
+/* Point and unit normal (with the fallback of trim_nurbs_normal). */
+void trim_nurbs_prepared_normal(struct trim_nurbs_prepared *pr, REAL s,
+                                REAL t, point_r3 *p, point_r3 *n);
 
 #endif /* TRIM_CORE_NURBS_EVAL_H */

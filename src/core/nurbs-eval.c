@@ -1,0 +1,774 @@
+/* nurbs-eval.c - points, derivatives and normals of NURBS surfaces and
+ * trimming curves.
+ *
+ * Part of libtrim; see COPYING for the licence.
+ *
+ * Evaluation works on the homogeneous (weight-premultiplied) control
+ * points with the B-spline basis of each direction (the triangular
+ * Cox-de Boor scheme, "The NURBS Book" ch. 2), and divides by the weight
+ * at the end; derivatives of the quotient follow from the Leibniz rule.
+ * Every temporary array is sized by TRIM_NURBS_MAX_DEGREE, and surfaces of
+ * higher degree are never evaluated, so nothing can overflow.
+ */
+#include "config.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <trim/trim-core.h>
+#include <trim/trim-eval.h>
+
+#include "core/error.h"
+#include "core/nurbs-eval.h"
+
+#define MAXD TRIM_NURBS_MAX_DEGREE
+
+/* Relative size under which a derivative or a cross product counts as
+ * rounding noise: a normal is then taken from the limit (see below). */
+#define DEGENERATE_TOL 1e-10
+
+/* =====================================================================
+ * Checks
+ * =================================================================== */
+
+static int
+check_knots(const REAL *k, int nk, int deg, int ncp, const char *what)
+{
+	int i;
+	for (i = 1; i <= nk; i++) {
+		if (!isfinite(k[i]))
+			return trim_error_set(_TRIM_ERR_GENERIC,
+			                      "%s knot %d is not finite", what, i);
+		if (i > 1 && k[i] < k[i - 1])
+			return trim_error_set(_TRIM_ERR_GENERIC,
+			                      "%s knot %d (%.17g) is less than "
+			                      "knot %d (%.17g)", what, i, k[i],
+			                      i - 1, k[i - 1]);
+	}
+	if (!(k[deg + 1] < k[ncp + 1]))
+		return trim_error_set(_TRIM_ERR_GENERIC,
+		                      "%s parameter range [%.17g, %.17g] is "
+		                      "empty", what, k[deg + 1], k[ncp + 1]);
+	return 0;
+}
+
+static int
+check_counts(int deg, int ncp, int nk, const char *what)
+{
+	if (deg < 1 || deg > MAXD)
+		return trim_error_set(_TRIM_ERR_GENERIC,
+		                      "%s degree %d outside [1, %d]", what, deg,
+		                      MAXD);
+	if (ncp <= deg || ncp > 1000000)
+		return trim_error_set(_TRIM_ERR_GENERIC,
+		                      "%s has %d control points for degree %d",
+		                      what, ncp, deg);
+	if (nk != ncp + deg + 1)
+		return trim_error_set(_TRIM_ERR_GENERIC,
+		                      "%s has %d knots, expected %d", what, nk,
+		                      ncp + deg + 1);
+	return 0;
+}
+
+int
+trim_nurbs_check(const nurbs_surface *nb)
+{
+	int i, n, st;
+	if (!nb || !nb->ku || !nb->kv || !nb->cp)
+		return trim_error_set(_TRIM_ERR_GENERIC, "no surface");
+	if ((st = check_counts(nb->degu, nb->ncpu, nb->nku, "u")) ||
+	    (st = check_counts(nb->degv, nb->ncpv, nb->nkv, "v")))
+		return st;
+	if ((st = check_knots(nb->ku, nb->nku, nb->degu, nb->ncpu, "u")) ||
+	    (st = check_knots(nb->kv, nb->nkv, nb->degv, nb->ncpv, "v")))
+		return st;
+	n = nb->ncpu * nb->ncpv;
+	for (i = 1; i <= n; i++) {
+		const point_r4 *c = &nb->cp[i];
+		if (!isfinite(c->x) || !isfinite(c->y) || !isfinite(c->z) ||
+		    !(c->w > 0.0) || !isfinite(c->w))
+			return trim_error_set(_TRIM_ERR_GENERIC,
+			                      "control point %d (%d, %d) is not "
+			                      "finite or its weight %.17g is not "
+			                      "positive", i, (i - 1) / nb->ncpv + 1,
+			                      (i - 1) % nb->ncpv + 1, c->w);
+	}
+	return 0;
+}
+
+int
+trim_curve_check(const nurbs_curve *c)
+{
+	int i, st;
+	if (!c || !c->cp || !c->knot)
+		return trim_error_set(_TRIM_ERR_GENERIC, "no trimming curve");
+	if ((st = check_counts(c->deg, c->ncp, c->nk, "trimming curve")) ||
+	    (st = check_knots(c->knot, c->nk, c->deg, c->ncp,
+	                      "trimming curve")))
+		return st;
+	for (i = 1; i <= c->ncp; i++)
+		if (!isfinite(c->cp[i].x) || !isfinite(c->cp[i].y) ||
+		    !(c->cp[i].z > 0.0) || !isfinite(c->cp[i].z))
+			return trim_error_set(_TRIM_ERR_GENERIC,
+			                      "trimming curve control point %d "
+			                      "is not finite or its weight is not "
+			                      "positive", i);
+	return 0;
+}
+
+/* =====================================================================
+ * Basis functions (0-based knot arrays U[0..n+p+1], n = ncp - 1)
+ * =================================================================== */
+
+static REAL
+clamp01(REAL x)
+{
+	if (!(x >= 0.0)) /* also NaN */
+		return 0.0;
+	return x > 1.0 ? 1.0 : x;
+}
+
+/* Span k, p <= k <= n, with U[k] <= u < U[k+1]; for u at the end of the
+ * range, the last non-empty span. */
+static int
+span0(const REAL *U, int p, int n, REAL u)
+{
+	int lo = p, hi = n + 1;
+	if (u >= U[n + 1]) {
+		lo = n;
+		while (lo > p && !(U[lo] < U[lo + 1]))
+			lo--;
+		return lo;
+	}
+	while (hi - lo > 1) { /* invariant: U[lo] <= u < U[hi] */
+		int mid = (lo + hi) / 2;
+		if (u < U[mid])
+			hi = mid;
+		else
+			lo = mid;
+	}
+	return lo;
+}
+
+int
+trim_nurbs_find_span(const REAL *knot, int deg, int ncp, REAL u)
+{
+	return span0(knot + 1, deg, ncp - 1, u) + 1;
+}
+
+/* The p + 1 basis functions N[0..p] non-zero on span k at u (function
+ * k - p + r is N[r]), and their first derivatives dN when dN != NULL.
+ * The derivatives come from the degree p - 1 values of the last step:
+ * N'_{i,p} = p (N_{i,p-1} / (U[i+p] - U[i]) - N_{i+1,p-1} / (U[i+p+1] -
+ * U[i+1])), and the quotients are the ones the last step divides by. */
+static void
+basis(const REAL *U, int p, int k, REAL u, REAL *N, REAL *dN)
+{
+	REAL left[MAXD + 1], right[MAXD + 1];
+	int j, r;
+	N[0] = 1.0;
+	for (j = 1; j <= p; j++) {
+		REAL saved = 0.0, prev = 0.0;
+		int last = (j == p && dN);
+		left[j] = u - U[k + 1 - j];
+		right[j] = U[k + j] - u;
+		for (r = 0; r < j; r++) {
+			REAL temp = N[r] / (right[r + 1] + left[j - r]);
+			if (last) {
+				dN[r] = p * (prev - temp);
+				prev = temp;
+			}
+			N[r] = saved + right[r + 1] * temp;
+			saved = left[j - r] * temp;
+		}
+		N[j] = saved;
+		if (last)
+			dN[p] = p * prev;
+	}
+}
+
+/* Basis functions and derivatives up to order 2, ders[d][r] ("The NURBS
+ * Book", algorithm A2.3, with n = 2). */
+static void
+basis_ders2(const REAL *U, int p, int k, REAL u, REAL ders[3][MAXD + 1])
+{
+	REAL ndu[MAXD + 1][MAXD + 1], left[MAXD + 1], right[MAXD + 1];
+	REAL a[2][MAXD + 1];
+	int j, r, d, n = p < 2 ? p : 2;
+	ndu[0][0] = 1.0;
+	for (j = 1; j <= p; j++) {
+		REAL saved = 0.0;
+		left[j] = u - U[k + 1 - j];
+		right[j] = U[k + j] - u;
+		for (r = 0; r < j; r++) {
+			REAL temp;
+			ndu[j][r] = right[r + 1] + left[j - r];
+			temp = ndu[r][j - 1] / ndu[j][r];
+			ndu[r][j] = saved + right[r + 1] * temp;
+			saved = left[j - r] * temp;
+		}
+		ndu[j][j] = saved;
+	}
+	for (j = 0; j <= p; j++) {
+		ders[0][j] = ndu[j][p];
+		ders[1][j] = ders[2][j] = 0.0;
+	}
+	for (r = 0; r <= p; r++) {
+		int s1 = 0, s2 = 1;
+		a[0][0] = 1.0;
+		for (d = 1; d <= n; d++) {
+			REAL dd = 0.0;
+			int rk = r - d, pk = p - d, j1, j2, tmp;
+			if (r >= d) {
+				a[s2][0] = a[s1][0] / ndu[pk + 1][rk];
+				dd = a[s2][0] * ndu[rk][pk];
+			}
+			j1 = rk >= -1 ? 1 : -rk;
+			j2 = (r - 1 <= pk) ? d - 1 : p - r;
+			for (j = j1; j <= j2; j++) {
+				a[s2][j] = (a[s1][j] - a[s1][j - 1]) /
+				           ndu[pk + 1][rk + j];
+				dd += a[s2][j] * ndu[rk + j][pk];
+			}
+			if (r <= pk) {
+				a[s2][d] = -a[s1][d - 1] / ndu[pk + 1][r];
+				dd += a[s2][d] * ndu[r][pk];
+			}
+			ders[d][r] = dd;
+			tmp = s1;
+			s1 = s2;
+			s2 = tmp;
+		}
+	}
+	for (d = 1, r = p; d <= n; d++) {
+		for (j = 0; j <= p; j++)
+			ders[d][j] *= r;
+		r *= p - d;
+	}
+}
+
+/* =====================================================================
+ * Surfaces
+ * =================================================================== */
+
+static void
+set_nan(point_r3 *p)
+{
+	if (p)
+		p->x = p->y = p->z = NAN;
+}
+
+static int
+degrees_ok(const nurbs_surface *nb)
+{
+	return nb && nb->degu >= 1 && nb->degu <= MAXD && nb->degv >= 1 &&
+	       nb->degv <= MAXD;
+}
+
+/* Where (s, t) falls: knot-range parameters, spans and range lengths. */
+struct locus {
+	REAL u, v, lu, lv;
+	int ku, kv;
+};
+
+static void
+locate(const nurbs_surface *nb, REAL s, REAL t, struct locus *l)
+{
+	const REAL *U = nb->ku + 1, *V = nb->kv + 1;
+	REAL u0 = U[nb->degu], u1 = U[nb->ncpu];
+	REAL v0 = V[nb->degv], v1 = V[nb->ncpv];
+	l->lu = u1 - u0;
+	l->lv = v1 - v0;
+	l->u = u0 + clamp01(s) * l->lu;
+	l->v = v0 + clamp01(t) * l->lv;
+	if (l->u > u1)
+		l->u = u1;
+	if (l->v > v1)
+		l->v = v1;
+	l->ku = span0(U, nb->degu, nb->ncpu - 1, l->u);
+	l->kv = span0(V, nb->degv, nb->ncpv - 1, l->v);
+}
+
+static void
+scale3(point_r3 *o, const REAL *h, const REAL *hd, const point_r3 *pt,
+       REAL f)
+{
+	o->x = (hd[0] - hd[3] * pt->x) / h[3] * f;
+	o->y = (hd[1] - hd[3] * pt->y) / h[3] * f;
+	o->z = (hd[2] - hd[3] * pt->z) / h[3] * f;
+}
+
+void
+trim_nurbs_deriv1(const nurbs_surface *nb, REAL s, REAL t, point_r3 *p,
+                  point_r3 *ds, point_r3 *dt)
+{
+	REAL nu[MAXD + 1], dnu[MAXD + 1], nv[MAXD + 1], dnv[MAXD + 1];
+	REAL a[4] = { 0 }, as[4] = { 0 }, at[4] = { 0 };
+	struct locus l;
+	point_r3 pt;
+	int i, j, c;
+	if (!degrees_ok(nb)) {
+		set_nan(p), set_nan(ds), set_nan(dt);
+		return;
+	}
+	locate(nb, s, t, &l);
+	basis(nb->ku + 1, nb->degu, l.ku, l.u, nu, dnu);
+	basis(nb->kv + 1, nb->degv, l.kv, l.v, nv, dnv);
+	for (i = 0; i <= nb->degu; i++) {
+		const point_r4 *row = nb->cp + (l.ku - nb->degu + i) * nb->ncpv +
+		                      (l.kv - nb->degv) + 1;
+		REAL r[4] = { 0 }, rt[4] = { 0 };
+		for (j = 0; j <= nb->degv; j++) {
+			REAL w = row[j].w;
+			REAL h[4] = { row[j].x * w, row[j].y * w, row[j].z * w, w };
+			for (c = 0; c < 4; c++) {
+				r[c] += nv[j] * h[c];
+				rt[c] += dnv[j] * h[c];
+			}
+		}
+		for (c = 0; c < 4; c++) {
+			a[c] += nu[i] * r[c];
+			as[c] += dnu[i] * r[c];
+			at[c] += nu[i] * rt[c];
+		}
+	}
+	pt.x = a[0] / a[3];
+	pt.y = a[1] / a[3];
+	pt.z = a[2] / a[3];
+	if (ds)
+		scale3(ds, a, as, &pt, l.lu);
+	if (dt)
+		scale3(dt, a, at, &pt, l.lv);
+	if (p)
+		*p = pt;
+}
+
+void
+trim_nurbs_point(const nurbs_surface *nb, REAL s, REAL t, point_r3 *p)
+{
+	REAL nu[MAXD + 1], nv[MAXD + 1], a[4] = { 0 };
+	struct locus l;
+	int i, j;
+	if (!degrees_ok(nb)) {
+		set_nan(p);
+		return;
+	}
+	locate(nb, s, t, &l);
+	basis(nb->ku + 1, nb->degu, l.ku, l.u, nu, NULL);
+	basis(nb->kv + 1, nb->degv, l.kv, l.v, nv, NULL);
+	for (i = 0; i <= nb->degu; i++) {
+		const point_r4 *row = nb->cp + (l.ku - nb->degu + i) * nb->ncpv +
+		                      (l.kv - nb->degv) + 1;
+		REAL r[4] = { 0 };
+		for (j = 0; j <= nb->degv; j++) {
+			REAL b = nv[j] * row[j].w;
+			r[0] += b * row[j].x;
+			r[1] += b * row[j].y;
+			r[2] += b * row[j].z;
+			r[3] += b;
+		}
+		a[0] += nu[i] * r[0];
+		a[1] += nu[i] * r[1];
+		a[2] += nu[i] * r[2];
+		a[3] += nu[i] * r[3];
+	}
+	p->x = a[0] / a[3];
+	p->y = a[1] / a[3];
+	p->z = a[2] / a[3];
+}
+
+static void
+p3_comb(point_r3 *o, const REAL *h, const point_r3 *a, REAL fa,
+        const point_r3 *b, REAL fb, const point_r3 *c, REAL fc,
+        const point_r3 *d, REAL fd, REAL w)
+{
+	o->x = (h[0] - fa * a->x - fb * b->x - fc * c->x - fd * d->x) / w;
+	o->y = (h[1] - fa * a->y - fb * b->y - fc * c->y - fd * d->y) / w;
+	o->z = (h[2] - fa * a->z - fb * b->z - fc * c->z - fd * d->z) / w;
+}
+
+void
+trim_nurbs_deriv2(const nurbs_surface *nb, REAL s, REAL t, point_r3 d[3][3])
+{
+	REAL du[3][MAXD + 1], dv[3][MAXD + 1], h[3][3][4];
+	static const point_r3 zero = { 0, 0, 0 };
+	struct locus l;
+	int i, j, k, m, c;
+	if (!degrees_ok(nb)) {
+		for (k = 0; k < 3; k++)
+			for (m = 0; k + m < 3; m++)
+				set_nan(&d[k][m]);
+		return;
+	}
+	locate(nb, s, t, &l);
+	basis_ders2(nb->ku + 1, nb->degu, l.ku, l.u, du);
+	basis_ders2(nb->kv + 1, nb->degv, l.kv, l.v, dv);
+	memset(h, 0, sizeof h);
+	for (i = 0; i <= nb->degu; i++)
+		for (j = 0; j <= nb->degv; j++) {
+			const point_r4 *q = nb->cp + (l.ku - nb->degu + i) *
+			                    nb->ncpv + (l.kv - nb->degv + j) + 1;
+			REAL hw[4] = { q->x * q->w, q->y * q->w, q->z * q->w,
+			               q->w };
+			for (k = 0; k < 3; k++)
+				for (m = 0; k + m < 3; m++)
+					for (c = 0; c < 4; c++)
+						h[k][m][c] += du[k][i] * dv[m][j] *
+						              hw[c];
+		}
+	/* Quotient rule: S = A / w, so A^(k,l) = sum of binomial terms. */
+	{
+		REAL w = h[0][0][3];
+		point_r3 *S = &d[0][0];
+		p3_comb(S, h[0][0], &zero, 0, &zero, 0, &zero, 0, &zero, 0, w);
+		p3_comb(&d[1][0], h[1][0], S, h[1][0][3], &zero, 0, &zero, 0,
+		        &zero, 0, w);
+		p3_comb(&d[0][1], h[0][1], S, h[0][1][3], &zero, 0, &zero, 0,
+		        &zero, 0, w);
+		p3_comb(&d[2][0], h[2][0], &d[1][0], 2 * h[1][0][3], S,
+		        h[2][0][3], &zero, 0, &zero, 0, w);
+		p3_comb(&d[0][2], h[0][2], &d[0][1], 2 * h[0][1][3], S,
+		        h[0][2][3], &zero, 0, &zero, 0, w);
+		p3_comb(&d[1][1], h[1][1], &d[0][1], h[1][0][3], &d[1][0],
+		        h[0][1][3], S, h[1][1][3], &zero, 0, w);
+	}
+	/* From knot-range parameters to domain parameters. */
+	for (k = 0; k < 3; k++)
+		for (m = 0; k + m < 3; m++) {
+			REAL f = pow(l.lu, k) * pow(l.lv, m);
+			d[k][m].x *= f;
+			d[k][m].y *= f;
+			d[k][m].z *= f;
+		}
+}
+
+/* =====================================================================
+ * Normals
+ * =================================================================== */
+
+static REAL
+norm3(const point_r3 *a)
+{
+	return sqrt(a->x * a->x + a->y * a->y + a->z * a->z);
+}
+
+static void
+cross3(const point_r3 *a, const point_r3 *b, point_r3 *o)
+{
+	o->x = a->y * b->z - a->z * b->y;
+	o->y = a->z * b->x - a->x * b->z;
+	o->z = a->x * b->y - a->y * b->x;
+}
+
+static void
+axpy3(point_r3 *o, REAL a, const point_r3 *x, REAL b, const point_r3 *y)
+{
+	o->x = a * x->x + b * y->x;
+	o->y = a * x->y + b * y->y;
+	o->z = a * x->z + b * y->z;
+}
+
+/* n = ds x dt normalised, when neither derivative is rounding noise
+ * (compared with the size of the point) and they are not parallel.
+ * Returns whether it could. */
+static int
+regular_normal(const point_r3 *p, const point_r3 *ds, const point_r3 *dt,
+               point_r3 *n)
+{
+	REAL ls = norm3(ds), lt = norm3(dt), mag, ln;
+	point_r3 c;
+	mag = norm3(p) + ls + lt;
+	if (!(ls > DEGENERATE_TOL * mag) || !(lt > DEGENERATE_TOL * mag))
+		return 0;
+	cross3(ds, dt, &c);
+	ln = norm3(&c);
+	if (!(ln > DEGENERATE_TOL * ls * lt) || !isfinite(ln))
+		return 0;
+	n->x = c.x / ln;
+	n->y = c.y / ln;
+	n->z = c.z / ln;
+	return 1;
+}
+
+static int
+unit_if_large(const point_r3 *c, REAL scale, point_r3 *n)
+{
+	REAL ln = norm3(c);
+	if (!(ln > DEGENERATE_TOL * scale) || !isfinite(ln))
+		return 0;
+	n->x = c->x / ln;
+	n->y = c->y / ln;
+	n->z = c->z / ln;
+	return 1;
+}
+
+/* The limit of the normal approaching (s, t) along the direction (a, b)
+ * into the domain: with S_s(h) = S_s + h (a S_ss + b S_st) and likewise
+ * S_t, the cross product is S_s x S_t + h T1 + h^2 T2 + ..., so when the
+ * first term vanishes (a pole, a collapsed edge) the normal is T1, and
+ * T2 when both partials vanish. */
+static int
+limit_normal(const nurbs_surface *nb, REAL s, REAL t, point_r3 *n)
+{
+	point_r3 d[3][3], es, et, c1, c2;
+	REAL a = 0.5 - s, b = 0.5 - t, len = hypot(a, b), mag;
+	if (len == 0.0)
+		a = b = 1.0;
+	trim_nurbs_deriv2(nb, s, t, d);
+	axpy3(&es, a, &d[2][0], b, &d[1][1]);
+	axpy3(&et, a, &d[1][1], b, &d[0][2]);
+	mag = norm3(&d[1][0]) + norm3(&d[0][1]) + norm3(&es) + norm3(&et);
+	mag *= mag;
+	cross3(&d[1][0], &et, &c1);
+	cross3(&es, &d[0][1], &c2);
+	c1.x += c2.x, c1.y += c2.y, c1.z += c2.z;
+	if (unit_if_large(&c1, mag, n))
+		return 1;
+	cross3(&es, &et, &c2);
+	return unit_if_large(&c2, mag, n);
+}
+
+/* Last resort: the normal of a point a little way towards the centre. */
+static int
+nearby_normal(const nurbs_surface *nb, REAL s, REAL t, point_r3 *n)
+{
+	static const REAL step[] = { 1e-7, 1e-5, 1e-3, 1e-2, 1e-1 };
+	size_t i;
+	s = clamp01(s);
+	t = clamp01(t);
+	for (i = 0; i < sizeof step / sizeof step[0]; i++) {
+		REAL s1 = s + step[i] * (0.5 - s), t1 = t + step[i] * (0.5 - t);
+		point_r3 p, ds, dt;
+		trim_nurbs_deriv1(nb, s1, t1, &p, &ds, &dt);
+		if (regular_normal(&p, &ds, &dt, n))
+			return 1;
+	}
+	return 0;
+}
+
+static void
+fallback_normal(const nurbs_surface *nb, REAL s, REAL t, point_r3 *n)
+{
+	if (limit_normal(nb, s, t, n) || nearby_normal(nb, s, t, n))
+		return;
+	n->x = 0.0;
+	n->y = 0.0;
+	n->z = 1.0;
+}
+
+void
+trim_nurbs_normal(const nurbs_surface *nb, REAL s, REAL t, point_r3 *n)
+{
+	point_r3 p, ds, dt;
+	if (!degrees_ok(nb)) {
+		set_nan(n);
+		return;
+	}
+	trim_nurbs_deriv1(nb, s, t, &p, &ds, &dt);
+	if (!regular_normal(&p, &ds, &dt, n))
+		fallback_normal(nb, s, t, n);
+}
+
+/* =====================================================================
+ * Trimming curves
+ * =================================================================== */
+
+void
+trim_curve_point(const nurbs_curve *c, REAL x, point_r2 *p, point_r2 *dp)
+{
+	REAL n[MAXD + 1], dn[MAXD + 1], a[3] = { 0 }, ad[3] = { 0 };
+	const REAL *U;
+	REAL u0, u1, u, px, py;
+	int k, i;
+	if (!c || c->deg < 1 || c->deg > MAXD) {
+		if (p)
+			p->x = p->y = NAN;
+		if (dp)
+			dp->x = dp->y = NAN;
+		return;
+	}
+	U = c->knot + 1;
+	u0 = U[c->deg];
+	u1 = U[c->ncp];
+	u = u0 + clamp01(x) * (u1 - u0);
+	if (u > u1)
+		u = u1;
+	k = span0(U, c->deg, c->ncp - 1, u);
+	basis(U, c->deg, k, u, n, dn);
+	for (i = 0; i <= c->deg; i++) {
+		const point_r3 *q = &c->cp[k - c->deg + i + 1];
+		REAL h[3] = { q->x * q->z, q->y * q->z, q->z };
+		a[0] += n[i] * h[0], a[1] += n[i] * h[1], a[2] += n[i] * h[2];
+		ad[0] += dn[i] * h[0], ad[1] += dn[i] * h[1];
+		ad[2] += dn[i] * h[2];
+	}
+	px = a[0] / a[2];
+	py = a[1] / a[2];
+	if (p) {
+		p->x = px;
+		p->y = py;
+	}
+	if (dp) {
+		dp->x = (ad[0] - ad[2] * px) / a[2] * (u1 - u0);
+		dp->y = (ad[1] - ad[2] * py) / a[2] * (u1 - u0);
+	}
+}
+
+/* =====================================================================
+ * Prepared evaluator
+ * =================================================================== */
+
+int
+trim_nurbs_prepare(struct trim_nurbs_prepared *pr,
+                   const nurbs_surface *nb)
+{
+	size_t ncp;
+	int i, st;
+	memset(pr, 0, sizeof *pr);
+	pr->row_span = -1;
+	if ((st = trim_nurbs_check(nb)) != 0)
+		return st;
+	ncp = (size_t)nb->ncpu * (size_t)nb->ncpv;
+	pr->ku = malloc((size_t)nb->nku * sizeof *pr->ku);
+	pr->kv = malloc((size_t)nb->nkv * sizeof *pr->kv);
+	pr->hw = malloc(ncp * 4 * sizeof *pr->hw);
+	pr->rowq = malloc((size_t)nb->ncpu * 8 * sizeof *pr->rowq);
+	pr->rowgen = calloc((size_t)nb->ncpu, sizeof *pr->rowgen);
+	if (!pr->ku || !pr->kv || !pr->hw || !pr->rowq || !pr->rowgen) {
+		trim_nurbs_prepared_free(pr);
+		return trim_error_set(_TRIM_ERR_GENERIC,
+		                      "out of memory preparing a %dx%d surface",
+		                      nb->ncpu, nb->ncpv);
+	}
+	pr->nurbs = nb;
+	pr->p = nb->degu;
+	pr->q = nb->degv;
+	pr->ncpu = nb->ncpu;
+	pr->ncpv = nb->ncpv;
+	/* Knots in domain units, so derivatives come out per unit of s. */
+	for (i = 0; i < nb->nku; i++)
+		pr->ku[i] = (nb->ku[i + 1] - nb->ku[pr->p + 1]) /
+		            (nb->ku[nb->ncpu + 1] - nb->ku[pr->p + 1]);
+	for (i = 0; i < nb->nkv; i++)
+		pr->kv[i] = (nb->kv[i + 1] - nb->kv[pr->q + 1]) /
+		            (nb->kv[nb->ncpv + 1] - nb->kv[pr->q + 1]);
+	for (i = 0; i < (int)ncp; i++) {
+		const point_r4 *c = &nb->cp[i + 1];
+		pr->hw[4 * i + 0] = c->x * c->w;
+		pr->hw[4 * i + 1] = c->y * c->w;
+		pr->hw[4 * i + 2] = c->z * c->w;
+		pr->hw[4 * i + 3] = c->w;
+	}
+	return 0;
+}
+
+void
+trim_nurbs_prepared_free(struct trim_nurbs_prepared *pr)
+{
+	if (!pr)
+		return;
+	free(pr->ku);
+	free(pr->kv);
+	free(pr->hw);
+	free(pr->rowq);
+	free(pr->rowgen);
+	memset(pr, 0, sizeof *pr);
+	pr->row_span = -1;
+}
+
+static void
+set_row(struct trim_nurbs_prepared *pr, REAL t)
+{
+	pr->row_t = t;
+	pr->row_span = span0(pr->kv, pr->q, pr->ncpv - 1, t);
+	basis(pr->kv, pr->q, pr->row_span, t, pr->nv, pr->dnv);
+	if (++pr->gen == 0) { /* wrapped: forget every column */
+		memset(pr->rowgen, 0, (size_t)pr->ncpu * sizeof *pr->rowgen);
+		pr->gen = 1;
+	}
+}
+
+/* Contract column i of the control net along v at the row. */
+static const REAL *
+row_column(struct trim_nurbs_prepared *pr, int i)
+{
+	REAL *o = pr->rowq + 8 * i;
+	const REAL *h;
+	int j, c;
+	if (pr->rowgen[i] == pr->gen)
+		return o;
+	h = pr->hw + 4 * ((size_t)i * (size_t)pr->ncpv +
+	                  (size_t)(pr->row_span - pr->q));
+	for (c = 0; c < 8; c++)
+		o[c] = 0.0;
+	for (j = 0; j <= pr->q; j++, h += 4)
+		for (c = 0; c < 4; c++) {
+			o[c] += pr->nv[j] * h[c];
+			o[4 + c] += pr->dnv[j] * h[c];
+		}
+	pr->rowgen[i] = pr->gen;
+	return o;
+}
+
+void
+trim_nurbs_prepared_eval(struct trim_nurbs_prepared *pr, REAL s, REAL t,
+                         point_r3 *p, point_r3 *ds, point_r3 *dt)
+{
+	REAL nu[MAXD + 1], dnu[MAXD + 1];
+	REAL a[4] = { 0 }, as[4] = { 0 }, at[4] = { 0 };
+	point_r3 pt;
+	int k, i, c;
+	s = clamp01(s);
+	t = clamp01(t);
+	if (pr->row_span < 0 || t != pr->row_t)
+		set_row(pr, t);
+	k = span0(pr->ku, pr->p, pr->ncpu - 1, s);
+	basis(pr->ku, pr->p, k, s, nu, dnu);
+	for (i = 0; i <= pr->p; i++) {
+		const REAL *q = row_column(pr, k - pr->p + i);
+		for (c = 0; c < 4; c++) {
+			a[c] += nu[i] * q[c];
+			as[c] += dnu[i] * q[c];
+			at[c] += nu[i] * q[4 + c];
+		}
+	}
+	pt.x = a[0] / a[3];
+	pt.y = a[1] / a[3];
+	pt.z = a[2] / a[3];
+	if (ds)
+		scale3(ds, a, as, &pt, 1.0);
+	if (dt)
+		scale3(dt, a, at, &pt, 1.0);
+	if (p)
+		*p = pt;
+}
+
+void
+trim_nurbs_prepared_normal(struct trim_nurbs_prepared *pr, REAL s, REAL t,
+                           point_r3 *p, point_r3 *n)
+{
+	point_r3 pt, ds, dt;
+	trim_nurbs_prepared_eval(pr, s, t, &pt, &ds, &dt);
+	if (!regular_normal(&pt, &ds, &dt, n))
+		fallback_normal(pr->nurbs, s, t, n);
+	if (p)
+		*p = pt;
+}
+
+/* =====================================================================
+ * Public extensions (trim-eval.h)
+ * =================================================================== */
+
+void
+Trim_nurbs_eval(const nurbs_surface *nurbs, REAL s, REAL t, point_r3 *p,
+                point_r3 *ds, point_r3 *dt)
+{
+	trim_nurbs_deriv1(nurbs, s, t, p, ds, dt);
+}
+
+void
+Trim_nurbs_normal(const nurbs_surface *nurbs, REAL s, REAL t, point_r3 *n)
+{
+	trim_nurbs_normal(nurbs, s, t, n);
+}
