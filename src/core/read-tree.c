@@ -126,7 +126,8 @@ read_nurbs_trim(struct trim_lexer *lx, Trimming_curve_t *c, int kw_line,
 			                      "%s; weights must be > 0", i,
 			                      lx->tok);
 	}
-	if (trim_read_knots(lx, "trimming curve", deg, ncp, nc->knot))
+	if (trim_read_knots(lx, "NURBS trimming curve", deg, ncp,
+	                    nc->knot))
 		return Trim_error_number();
 	if (!trim_curve_closed(nc, &gap))
 		return trim_error_set_file(_TRIM_ERR_FREAD, lx->file, kw_line,

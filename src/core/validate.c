@@ -10,6 +10,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <trim/trim-core.h>
@@ -19,9 +20,24 @@
 #include "core/nurbs-alloc.h"
 #include "core/validate.h"
 
+/* v with the fewest digits that still tell it apart (15 to 17). */
+static const char *
+num(char *buf, size_t n, REAL v)
+{
+	int prec;
+	for (prec = 15; prec < 17; prec++) {
+		snprintf(buf, n, "%.*g", prec, v);
+		if (strtod(buf, NULL) == v)
+			return buf;
+	}
+	snprintf(buf, n, "%.17g", v);
+	return buf;
+}
+
 int
 trim_knots_check(const REAL *k, int deg, int ncp, char *why, size_t n)
 {
+	char a[32], b[32];
 	int nk = ncp + deg + 1, i, run = 1;
 
 	for (i = 1; i <= nk; i++)
@@ -31,32 +47,34 @@ trim_knots_check(const REAL *k, int deg, int ncp, char *why, size_t n)
 		}
 	for (i = 2; i <= nk; i++) {
 		if (k[i] < k[i - 1]) {
-			snprintf(why, n, "knot %d (%.17g) is less than knot "
-			         "%d (%.17g): knots must not decrease", i,
-			         k[i], i - 1, k[i - 1]);
+			snprintf(why, n, "knot %d (%s) is less than knot %d "
+			         "(%s): knots must not decrease", i,
+			         num(a, sizeof a, k[i]), i - 1,
+			         num(b, sizeof b, k[i - 1]));
 			return i;
 		}
 		run = k[i] == k[i - 1] ? run + 1 : 1;
 		if (run > deg + 1) {
-			snprintf(why, n, "knot %d (%.17g) is repeated %d "
-			         "times; degree %d allows at most %d", i, k[i],
-			         run, deg, deg + 1);
+			snprintf(why, n, "knot %d (%s) is repeated %d times; "
+			         "degree %d allows at most %d", i,
+			         num(a, sizeof a, k[i]), run, deg, deg + 1);
 			return i;
 		}
 		/* A full-multiplicity knot strictly inside the range
 		 * splits the object into disconnected pieces. */
 		if (run == deg + 1 && k[i] > k[deg + 1] && k[i] < k[ncp + 1]) {
-			snprintf(why, n, "knot %d (%.17g) is repeated %d "
-			         "times inside the parameter range; at most "
-			         "%d (the degree) are allowed there", i, k[i],
-			         run, deg);
+			snprintf(why, n, "knot %d (%s) is repeated %d times "
+			         "inside the parameter range; at most %d (the "
+			         "degree) are allowed there", i,
+			         num(a, sizeof a, k[i]), run, deg);
 			return i;
 		}
 	}
 	if (!(k[ncp + 1] > k[deg + 1])) {
 		snprintf(why, n, "the parameter range [knot %d, knot %d] = "
-		         "[%.17g, %.17g] is empty", deg + 1, ncp + 1,
-		         k[deg + 1], k[ncp + 1]);
+		         "[%s, %s] is empty", deg + 1, ncp + 1,
+		         num(a, sizeof a, k[deg + 1]),
+		         num(b, sizeof b, k[ncp + 1]));
 		return ncp + 1;
 	}
 	return 0;
