@@ -28,12 +28,17 @@ typedef struct {
 int trim_grid_alloc(Grid_par_t *g, int nu, int nv);
 
 /* Free the arrays of g (not g itself) and zero it; Grid_par_t made by the
- * library on the heap is freed with trim_grid_free(g); free(g). */
+ * library on the heap is freed with trim_grid_clear(g); free(g).  The
+ * arrays always have room for _TRIM_MAXISO values, so trim_grid_insert()
+ * never moves them. */
 void trim_grid_clear(Grid_par_t *g);
 
 /* Uniform grid: at most nu x nv iso-lines (clamped to
  * [_TRIM_MINISO, _TRIM_MAXISO], and at least 2), containing every knot,
- * spread as evenly as the knots allow.  Returns 0 or an error code. */
+ * spread as evenly as the knots allow (the widest cell is as narrow as it
+ * can be).  It has exactly nu x nv lines unless the knots force more: a
+ * direction with K distinct knot values gets max(nu, K) lines, and
+ * _TRIM_ERR_GRID when K > _TRIM_MAXISO.  Returns 0 or an error code. */
 int trim_grid_uniform(const nurbs_surface *nurbs, int nu, int nv,
                       Grid_par_t *g);
 
@@ -42,16 +47,29 @@ int trim_grid_uniform(const nurbs_surface *nurbs, int nu, int nv,
  * count needed) when a direction would need more than _TRIM_MAXISO. */
 int trim_grid_adaptive(const nurbs_surface *nurbs, REAL srt, Grid_par_t *g);
 
+/* The same from a bounds table (bounds.h) the caller keeps, to plan many
+ * grids of one surface (an SRT slider) without recomputing the bounds. */
+struct trim_bounds;
+int trim_grid_adaptive_table(const struct trim_bounds *t, REAL srt,
+                             Grid_par_t *g);
+
 /* Bounds of the second derivatives over [s0,s1] x [t0,t1] (which must lie
  * inside one knot span in each direction, as grid cells do), and the
- * resulting certified deviation bound of the cell. */
+ * resulting certified deviation bound of the cell.  Computed on the
+ * cell's own Bezier sub-patch: the tightest bound offered.  A cell
+ * crossing knot lines gets the largest bound of its pieces (valid where
+ * the surface is C1 there).  HUGE_VAL (error set) for a bad surface. */
 void trim_grid_cell_derivs(const nurbs_surface *nurbs, REAL s0, REAL s1,
                            REAL t0, REAL t1, trim_bound2 *b);
 REAL trim_grid_cell_bound(const nurbs_surface *nurbs, REAL s0, REAL s1,
                           REAL t0, REAL t1);
 
-/* Largest cell bound over the whole grid. */
+/* Largest cell bound over the whole grid, each cell bounded from the
+ * table of bounds.h (4 x 4 sub-rectangles per span): certified, cheap
+ * (no patch extraction per cell), possibly a little above the largest
+ * trim_grid_cell_bound().  HUGE_VAL (error set) for an invalid surface. */
 REAL trim_grid_bound(const nurbs_surface *nurbs, const Grid_par_t *g);
+REAL trim_grid_bound_table(const struct trim_bounds *t, const Grid_par_t *g);
 
 /* Insert iso-value x into the u (dir 0) or v (dir 1) list, keeping it
  * sorted; no-op when already present.  Returns 0, or _TRIM_ERR_GRID when

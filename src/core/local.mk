@@ -10,4 +10,6 @@ src_core_libtrim_core_la_SOURCES = \
 
 # Evaluation, bounds, grids, mapping and output (owner: eval).
 src_core_libtrim_core_la_SOURCES += \
-	src/core/nurbs-eval.c
+	src/core/nurbs-eval.c \
+	src/core/bounds.c src/core/bounds.h \
+	src/core/grid.c

@@ -193,6 +193,62 @@ ts_random(int degu, int degv, int ncpu, int ncpv, int clamped, int mult)
 	return s;
 }
 
+/* Greville abscissa i (1-based) of a knot vector. */
+__attribute__((unused)) static double
+ts_greville(const REAL *k, int deg, int i)
+{
+	double g = 0.0;
+	int r;
+	for (r = 1; r <= deg; r++)
+		g += k[i + r];
+	return g / deg;
+}
+
+/* A degree (degu, degv) surface over random clamped knots whose control
+ * points sit at the Greville abscissae, lifted by z = amp f(x, y) with
+ * f a fixed smooth bump: amp = 0 gives the plane S(u, v) = (u, v, 0)
+ * exactly (linear precision). */
+__attribute__((unused)) static nurbs_surface *
+ts_graph(int degu, int degv, int ncpu, int ncpv, double amp)
+{
+	nurbs_surface *s = ts_new(degu, degv, ncpu, ncpv);
+	int i, j;
+	ts_random_knots(s->ku, degu, ncpu, 1, 1);
+	ts_random_knots(s->kv, degv, ncpv, 1, 1);
+	for (i = 1; i <= ncpu; i++)
+		for (j = 1; j <= ncpv; j++) {
+			point_r4 *c = &TS_CP(s, i, j);
+			c->x = ts_greville(s->ku, degu, i);
+			c->y = ts_greville(s->kv, degv, j);
+			c->z = amp * sin(c->x) * cos(0.7 * c->y);
+		}
+	return s;
+}
+
+/* One octant of the unit sphere: a single biquadratic rational patch,
+ * its v = 1 edge collapsed to the pole. */
+__attribute__((unused)) static nurbs_surface *
+ts_octant(void)
+{
+	static const REAL cu[3][3] = { { 1, 0, 1 }, { 1, 1, TS_SQRT1_2 },
+		                       { 0, 1, 1 } };
+	static const REAL pv[3][3] = { { 1, 0, 1 }, { 1, 1, TS_SQRT1_2 },
+		                       { 0, 1, 1 } };
+	nurbs_surface *s = ts_new(2, 2, 3, 3);
+	int i, j;
+	ts_clamped(s->ku, 2, 3, 0.0, 1.0);
+	ts_clamped(s->kv, 2, 3, 0.0, 1.0);
+	for (i = 1; i <= 3; i++)
+		for (j = 1; j <= 3; j++) {
+			point_r4 *c = &TS_CP(s, i, j);
+			c->x = pv[j - 1][0] * cu[i - 1][0];
+			c->y = pv[j - 1][0] * cu[i - 1][1];
+			c->z = pv[j - 1][1];
+			c->w = cu[i - 1][2] * pv[j - 1][2];
+		}
+	return s;
+}
+
 /* Cox-de Boor recursion, written plainly (0/0 = 0), 1-based knots: all
  * the ncp basis functions of degree p at u into out[1..ncp], built up
  * degree by degree over the whole knot vector. */

@@ -1,0 +1,780 @@
+/* bounds.c - rational Bezier pieces of a NURBS surface and certified
+ * bounds of their second derivatives (see bounds.h for the maths).
+ *
+ * Part of libtrim; see COPYING for the licence.
+ *
+ * Bezier control points come from blossoms: the piece of a degree p
+ * B-spline over the span [a, b] has control points f(a^(p-m), b^m),
+ * m = 0..p, where f is the blossom, evaluated by de Boor's algorithm with
+ * one argument per level.  A sub-patch of a Bezier patch is again given
+ * by blossoms, with de Casteljau's algorithm.  Both work on homogeneous
+ * (weight-premultiplied) points, so rational pieces come out exactly.
+ */
+#include "config.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/bounds.h"
+#include "core/error.h"
+#include "core/nurbs-eval.h"
+
+#define MAXD TRIM_NURBS_MAX_DEGREE
+#define PATCH_MAX ((MAXD + 1) * (MAXD + 1) * 4)
+
+/* Scratch space for patches (too large for the stack at degree 32). */
+struct work {
+	REAL span[PATCH_MAX]; /* the Bezier patch of the current span */
+	REAL tmp[PATCH_MAX];  /* half-converted patch */
+	REAL sub[PATCH_MAX];  /* a sub-patch */
+};
+
+REAL
+trim_bound_deviation(const trim_bound2 *m, REAL h, REAL k)
+{
+	return (h * h * m->muu + 2.0 * h * k * m->muv + k * k * m->mvv) / 8.0;
+}
+
+/* =====================================================================
+ * Blossoms
+ * =================================================================== */
+
+/* The blossom of the B-spline curve piece on span k (0-based knots U,
+ * control points d[0..p], 4 reals each, overwritten) at x[0..p-1]. */
+static void
+blossom_bspline(const REAL *U, int p, int k, REAL *d, const REAL *x,
+                REAL *out)
+{
+	int lev, r, c;
+	for (lev = 1; lev <= p; lev++)
+		for (r = p; r >= lev; r--) {
+			int i = k - p + r;
+			REAL a = (x[lev - 1] - U[i]) / (U[i + p + 1 - lev] - U[i]);
+			for (c = 0; c < 4; c++)
+				d[4 * r + c] = (1.0 - a) * d[4 * (r - 1) + c] +
+				               a * d[4 * r + c];
+		}
+	memcpy(out, d + 4 * p, 4 * sizeof *out);
+}
+
+/* The blossom of a Bezier curve (control points d[0..p], overwritten). */
+static void
+blossom_bezier(int p, REAL *d, const REAL *x, REAL *out)
+{
+	int lev, r, c;
+	for (lev = 1; lev <= p; lev++) {
+		REAL a = x[lev - 1];
+		for (r = 0; r <= p - lev; r++)
+			for (c = 0; c < 4; c++)
+				d[4 * r + c] = (1.0 - a) * d[4 * r + c] +
+				               a * d[4 * (r + 1) + c];
+	}
+	memcpy(out, d, 4 * sizeof *out);
+}
+
+/* Arguments a^(p-m) b^m. */
+static void
+blossom_args(REAL *x, int p, int m, REAL a, REAL b)
+{
+	int l;
+	for (l = 0; l < p; l++)
+		x[l] = l < p - m ? a : b;
+}
+
+/* Convert along one direction: `lines` curves of degree p whose control
+ * point r of line j is in[(r * rs + j * ls) * 4], written the same way
+ * to out.  bspline: knots U and span k, else Bezier sub-range [a, b]. */
+static void
+convert(int p, int lines, const REAL *in, REAL *out, int rs, int ls,
+        const REAL *U, int k, REAL a, REAL b)
+{
+	REAL d[(MAXD + 1) * 4], x[MAXD + 1];
+	int j, m, r;
+	for (j = 0; j < lines; j++)
+		for (m = 0; m <= p; m++) {
+			for (r = 0; r <= p; r++)
+				memcpy(d + 4 * r, in + 4 * (r * rs + j * ls),
+				       4 * sizeof *d);
+			blossom_args(x, p, m, a, b);
+			if (U)
+				blossom_bspline(U, p, k, d, x,
+				                out + 4 * (m * rs + j * ls));
+			else
+				blossom_bezier(p, d, x, out + 4 * (m * rs + j * ls));
+		}
+}
+
+/* The rational Bezier patch of span (ku, kv) (0-based span indices),
+ * homogeneous, point (i, j) at out[(i * (q + 1) + j) * 4]. */
+static void
+span_patch(const nurbs_surface *nb, int ku, int kv, REAL *out, REAL *tmp)
+{
+	const REAL *U = nb->ku + 1, *V = nb->kv + 1;
+	int p = nb->degu, q = nb->degv, i, j;
+	/* Gather the homogeneous control points of the span into out. */
+	for (i = 0; i <= p; i++)
+		for (j = 0; j <= q; j++) {
+			const point_r4 *c = &nb->cp[(ku - p + i) * nb->ncpv +
+			                            (kv - q + j) + 1];
+			REAL *o = out + 4 * (i * (q + 1) + j);
+			o[0] = c->x * c->w;
+			o[1] = c->y * c->w;
+			o[2] = c->z * c->w;
+			o[3] = c->w;
+		}
+	convert(p, q + 1, out, tmp, q + 1, 1, U, ku, U[ku], U[ku + 1]);
+	convert(q, p + 1, tmp, out, 1, q + 1, V, kv, V[kv], V[kv + 1]);
+}
+
+/* Sub-patch over local [a0,a1] x [b0,b1] of a Bezier patch. */
+static void
+sub_patch(int p, int q, const REAL *in, REAL a0, REAL a1, REAL b0,
+          REAL b1, REAL *out, REAL *tmp)
+{
+	convert(p, q + 1, in, tmp, q + 1, 1, NULL, 0, a0, a1);
+	convert(q, p + 1, tmp, out, 1, q + 1, NULL, 0, b0, b1);
+}
+
+/* =====================================================================
+ * The bound of one patch
+ * =================================================================== */
+
+struct diffs {
+	REAL a1, a2, w1, w2; /* max first/second differences, A and w */
+};
+
+static REAL
+len3(REAL x, REAL y, REAL z)
+{
+	return sqrt(x * x + y * y + z * z);
+}
+
+/* Differences along a direction with point stride st, over n steps. */
+static void
+diffs_along(const REAL *A, int p, int q, int dir, struct diffs *d)
+{
+	int n = dir ? q : p, lines = dir ? p + 1 : q + 1;
+	int st = dir ? 1 : q + 1, ls = dir ? q + 1 : 1, j, r;
+	memset(d, 0, sizeof *d);
+	for (j = 0; j < lines; j++)
+		for (r = 0; r < n; r++) {
+			const REAL *x0 = A + 4 * (j * ls + r * st);
+			const REAL *x1 = x0 + 4 * st, *x2 = x1 + 4 * st;
+			d->a1 = fmax(d->a1, len3(x1[0] - x0[0], x1[1] - x0[1],
+			                         x1[2] - x0[2]));
+			d->w1 = fmax(d->w1, fabs(x1[3] - x0[3]));
+			if (r + 1 >= n)
+				continue;
+			d->a2 = fmax(d->a2, len3(x2[0] - 2 * x1[0] + x0[0],
+			                         x2[1] - 2 * x1[1] + x0[1],
+			                         x2[2] - 2 * x1[2] + x0[2]));
+			d->w2 = fmax(d->w2, fabs(x2[3] - 2 * x1[3] + x0[3]));
+		}
+}
+
+/* Max mixed differences of A (xyz) and w. */
+static void
+diffs_mixed(const REAL *A, int p, int q, REAL *a, REAL *w)
+{
+	int i, j, c;
+	*a = *w = 0.0;
+	for (i = 0; i < p; i++)
+		for (j = 0; j < q; j++) {
+			const REAL *x00 = A + 4 * (i * (q + 1) + j);
+			const REAL *x01 = x00 + 4, *x10 = x00 + 4 * (q + 1);
+			const REAL *x11 = x10 + 4;
+			REAL m[4];
+			for (c = 0; c < 4; c++)
+				m[c] = x11[c] - x10[c] - x01[c] + x00[c];
+			*a = fmax(*a, len3(m[0], m[1], m[2]));
+			*w = fmax(*w, fabs(m[3]));
+		}
+}
+
+/* Translate the homogeneous patch h to A = w (P - c) in place, c the
+ * centre of the box of the Euclidean points; returns R and the least
+ * weight. */
+static void
+centre_patch(REAL *h, int n, REAL *radius, REAL *wmin)
+{
+	REAL lo[3] = { HUGE_VAL, HUGE_VAL, HUGE_VAL };
+	REAL hi[3] = { -HUGE_VAL, -HUGE_VAL, -HUGE_VAL }, c[3], r = 0.0;
+	int i, k;
+	*wmin = HUGE_VAL;
+	for (i = 0; i < n; i++)
+		for (k = 0; k < 3; k++) {
+			REAL x = h[4 * i + k] / h[4 * i + 3];
+			lo[k] = fmin(lo[k], x);
+			hi[k] = fmax(hi[k], x);
+		}
+	for (k = 0; k < 3; k++)
+		c[k] = 0.5 * (lo[k] + hi[k]);
+	for (i = 0; i < n; i++) {
+		REAL *x = h + 4 * i;
+		r = fmax(r, len3(x[0] / x[3] - c[0], x[1] / x[3] - c[1],
+		                 x[2] / x[3] - c[2]));
+		*wmin = fmin(*wmin, x[3]);
+		for (k = 0; k < 3; k++)
+			x[k] -= c[k] * x[3];
+	}
+	*radius = r;
+}
+
+/* Bounds of S_ss, S_st, S_tt over a Bezier patch (h, destroyed) that
+ * covers lu x lv of the domain, by the quotient-rule inequalities. */
+static void
+simple_bound(int p, int q, REAL *h, REAL lu, REAL lv, trim_bound2 *b)
+{
+	struct diffs du, dv;
+	REAL R, wmin, am, wm, au, wu, auu, wuu, av, wv, avv, wvv, su, sv;
+	/* Rounding in the extraction is far below any useful SRT; this
+	 * margin only keeps the bound from being undercut by it. */
+	const REAL safety = 1.0 + 1e-9;
+	centre_patch(h, (p + 1) * (q + 1), &R, &wmin);
+	diffs_along(h, p, q, 0, &du);
+	diffs_along(h, p, q, 1, &dv);
+	diffs_mixed(h, p, q, &am, &wm);
+	au = p / lu * du.a1, wu = p / lu * du.w1;
+	av = q / lv * dv.a1, wv = q / lv * dv.w1;
+	auu = p * (p - 1) / (lu * lu) * du.a2;
+	wuu = p * (p - 1) / (lu * lu) * du.w2;
+	avv = q * (q - 1) / (lv * lv) * dv.a2;
+	wvv = q * (q - 1) / (lv * lv) * dv.w2;
+	su = (au + wu * R) / wmin;
+	sv = (av + wv * R) / wmin;
+	b->muu = safety * (auu + 2.0 * wu * su + wuu * R) / wmin;
+	b->mvv = safety * (avv + 2.0 * wv * sv + wvv * R) / wmin;
+	b->muv = safety *
+	         (p * q / (lu * lv) * am + wu * sv + wv * su +
+	          p * q / (lu * lv) * wm * R) / wmin;
+}
+
+/* =====================================================================
+ * Rational patches: exact numerators in Bernstein form
+ *
+ * The quotient-rule inequalities lose the cancellation between the
+ * terms of S_uu = (A_uu - 2 w_u S_u - w_uu S) / w.  Written over the
+ * common denominator, S_uu = N_uu / w^3 with the polynomial
+ *   N_uu = w^2 A_uu - w w_uu A - 2 w w_u A_u + 2 w_u^2 A,
+ *   N_uv = w^2 A_uv - w w_v A_u - w w_u A_v - w w_uv A + 2 w_u w_v A,
+ * whose Bernstein coefficients bound it (convex hull), while the
+ * coefficients of w^3 bound the denominator from below.  Under
+ * subdivision both converge to the true values, so the bound converges
+ * to max |S_uu| itself.
+ * =================================================================== */
+
+/* A scalar tensor Bernstein polynomial of degree (m, n); m < 0 is the
+ * zero polynomial. */
+struct bpoly {
+	int m, n;
+	REAL *c; /* [(i * (n + 1) + j)], NULL for zero */
+};
+
+static REAL
+binom(int n, int k)
+{
+	REAL r = 1.0;
+	int i;
+	if (k < 0 || k > n)
+		return 0.0;
+	for (i = 1; i <= k; i++)
+		r = r * (n - k + i) / i;
+	return r;
+}
+
+static void
+bp_free(struct bpoly *f)
+{
+	free(f->c);
+	f->c = NULL;
+	f->m = -1;
+}
+
+static int
+bp_alloc(struct bpoly *f, int m, int n)
+{
+	f->m = m;
+	f->n = n;
+	f->c = calloc((size_t)(m + 1) * (size_t)(n + 1), sizeof *f->c);
+	return f->c ? 0 : -1;
+}
+
+/* Component k of the homogeneous patch h. */
+static int
+bp_component(struct bpoly *f, const REAL *h, int p, int q, int k)
+{
+	int i;
+	if (bp_alloc(f, p, q))
+		return -1;
+	for (i = 0; i < (p + 1) * (q + 1); i++)
+		f->c[i] = h[4 * i + k];
+	return 0;
+}
+
+/* Derivative along u (dir 0) or v (dir 1). */
+static int
+bp_deriv(struct bpoly *o, const struct bpoly *f, int dir)
+{
+	int i, j, m = f->m - !dir, n = f->n - dir;
+	o->m = -1;
+	o->c = NULL;
+	if (f->m < 0 || m < 0 || n < 0)
+		return 0; /* zero */
+	if (bp_alloc(o, m, n))
+		return -1;
+	for (i = 0; i <= m; i++)
+		for (j = 0; j <= n; j++) {
+			const REAL *a = f->c + i * (f->n + 1) + j;
+			const REAL *b = dir ? a + 1 : a + (f->n + 1);
+			o->c[i * (n + 1) + j] = (dir ? f->n : f->m) * (*b - *a);
+		}
+	return 0;
+}
+
+/* o = f g. */
+static int
+bp_mul(struct bpoly *o, const struct bpoly *f, const struct bpoly *g)
+{
+	int i, j, a, b, m, n;
+	o->m = -1;
+	o->c = NULL;
+	if (f->m < 0 || g->m < 0)
+		return 0;
+	m = f->m + g->m;
+	n = f->n + g->n;
+	if (bp_alloc(o, m, n))
+		return -1;
+	for (a = 0; a <= f->m; a++)
+		for (b = 0; b <= f->n; b++) {
+			REAL fa = f->c[a * (f->n + 1) + b] * binom(f->m, a) *
+			          binom(f->n, b);
+			for (i = 0; i <= g->m; i++)
+				for (j = 0; j <= g->n; j++)
+					o->c[(a + i) * (n + 1) + b + j] +=
+					        fa * g->c[i * (g->n + 1) + j] *
+					        binom(g->m, i) * binom(g->n, j);
+		}
+	for (i = 0; i <= m; i++)
+		for (j = 0; j <= n; j++)
+			o->c[i * (n + 1) + j] /= binom(m, i) * binom(n, j);
+	return 0;
+}
+
+/* acc += s f g h (acc zero or of the same degree as the product). */
+static int
+bp_add3(struct bpoly *acc, REAL s, const struct bpoly *f,
+        const struct bpoly *g, const struct bpoly *h)
+{
+	struct bpoly t, u;
+	int i, st;
+	if ((st = bp_mul(&t, f, g)) != 0)
+		return st;
+	st = bp_mul(&u, &t, h);
+	bp_free(&t);
+	if (st != 0 || u.m < 0)
+		return st;
+	if (acc->m < 0) {
+		*acc = u;
+		for (i = 0; i < (u.m + 1) * (u.n + 1); i++)
+			acc->c[i] *= s;
+		return 0;
+	}
+	for (i = 0; i < (u.m + 1) * (u.n + 1); i++)
+		acc->c[i] += s * u.c[i];
+	bp_free(&u);
+	return 0;
+}
+
+/* Largest norm of the vector coefficients of (x, y, z). */
+static REAL
+bp_max_norm(const struct bpoly *x)
+{
+	REAL r = 0.0;
+	int i, n;
+	if (x[0].m < 0)
+		return 0.0;
+	n = (x[0].m + 1) * (x[0].n + 1);
+	for (i = 0; i < n; i++)
+		r = fmax(r, len3(x[0].c[i], x[1].c[i], x[2].c[i]));
+	return r;
+}
+
+/* The factors of one patch: A (3), w and their first and second
+ * derivatives, indexed [d][k]: d = 0 f, 1 f_u, 2 f_v, 3 f_uu, 4 f_uv,
+ * 5 f_vv; k = 0..2 A, 3 w. */
+struct factors {
+	struct bpoly f[6][4];
+	struct bpoly w2; /* w^2 */
+};
+
+static void
+factors_free(struct factors *F)
+{
+	int d, k;
+	for (d = 0; d < 6; d++)
+		for (k = 0; k < 4; k++)
+			bp_free(&F->f[d][k]);
+	bp_free(&F->w2);
+}
+
+static int
+factors_make(struct factors *F, const REAL *h, int p, int q)
+{
+	int k, st = 0;
+	for (k = 0; k < 4 && !st; k++) {
+		st = bp_component(&F->f[0][k], h, p, q, k);
+		st = st ? st : bp_deriv(&F->f[1][k], &F->f[0][k], 0);
+		st = st ? st : bp_deriv(&F->f[2][k], &F->f[0][k], 1);
+		st = st ? st : bp_deriv(&F->f[3][k], &F->f[1][k], 0);
+		st = st ? st : bp_deriv(&F->f[4][k], &F->f[1][k], 1);
+		st = st ? st : bp_deriv(&F->f[5][k], &F->f[2][k], 1);
+	}
+	return st ? st : bp_mul(&F->w2, &F->f[0][3], &F->f[0][3]);
+}
+
+/* |N| for one second derivative: e = 3 (uu), 5 (vv) with first
+ * derivative index a = b = 1 or 2; or e = 4 (uv) with a = 1, b = 2. */
+static int
+numerator_bound(const struct factors *F, int e, int a, int b, REAL *out)
+{
+	const struct bpoly *w = &F->f[0][3];
+	struct bpoly one = { 0, 0, NULL }, n[3];
+	REAL unit = 1.0;
+	int k, st = 0;
+	one.c = &unit;
+	for (k = 0; k < 3; k++)
+		n[k].m = -1, n[k].c = NULL;
+	for (k = 0; k < 3 && !st; k++) {
+		st = bp_add3(&n[k], 1.0, &F->w2, &F->f[e][k], &one);
+		st = st ? st : bp_add3(&n[k], -1.0, w, &F->f[e][3], &F->f[0][k]);
+		st = st ? st : bp_add3(&n[k], -1.0, w, &F->f[a][3], &F->f[b][k]);
+		st = st ? st : bp_add3(&n[k], -1.0, w, &F->f[b][3], &F->f[a][k]);
+		st = st ? st : bp_add3(&n[k], 2.0, &F->f[a][3], &F->f[b][3],
+		                       &F->f[0][k]);
+	}
+	/* The terms may vanish in different ways (degree 1): all three
+	 * components share their degree unless one is identically zero. */
+	for (k = 0; k < 3 && !st; k++)
+		if (n[k].m < 0 && (n[0].m >= 0 || n[1].m >= 0 || n[2].m >= 0)) {
+			int r = n[0].m >= 0 ? 0 : (n[1].m >= 0 ? 1 : 2);
+			st = bp_alloc(&n[k], n[r].m, n[r].n);
+		}
+	*out = st ? HUGE_VAL : bp_max_norm(n);
+	for (k = 0; k < 3; k++)
+		bp_free(&n[k]);
+	return st;
+}
+
+/* Bounds of S_uu, S_uv, S_vv (per unit of local parameter) of the
+ * rational patch h; returns -1 when out of memory. */
+static int
+rational_bound(int p, int q, const REAL *h, trim_bound2 *b)
+{
+	struct factors F;
+	struct bpoly w3;
+	REAL dmin = HUGE_VAL, nuu, nuv, nvv;
+	int d, k, i, st;
+	for (d = 0; d < 6; d++)
+		for (k = 0; k < 4; k++)
+			F.f[d][k].m = -1, F.f[d][k].c = NULL;
+	F.w2.m = -1, F.w2.c = NULL;
+	w3.m = -1, w3.c = NULL;
+	st = factors_make(&F, h, p, q);
+	st = st ? st : bp_mul(&w3, &F.w2, &F.f[0][3]);
+	st = st ? st : numerator_bound(&F, 3, 1, 1, &nuu);
+	st = st ? st : numerator_bound(&F, 4, 1, 2, &nuv);
+	st = st ? st : numerator_bound(&F, 5, 2, 2, &nvv);
+	if (!st) {
+		for (i = 0; i < (w3.m + 1) * (w3.n + 1); i++)
+			dmin = fmin(dmin, w3.c[i]);
+		b->muu = nuu / dmin;
+		b->muv = nuv / dmin;
+		b->mvv = nvv / dmin;
+	}
+	bp_free(&w3);
+	factors_free(&F);
+	return st;
+}
+
+/* The tighter of the two bounds for a rational patch; the quotient-rule
+ * bound alone for equal weights (where both agree). */
+static void
+patch_bound(int p, int q, REAL *h, REAL lu, REAL lv, trim_bound2 *b)
+{
+	const REAL safety = 1.0 + 1e-9;
+	trim_bound2 r;
+	int i, rational = 0;
+	for (i = 1; i < (p + 1) * (q + 1); i++)
+		rational |= h[4 * i + 3] != h[3];
+	if (rational && rational_bound(p, q, h, &r) == 0) {
+		simple_bound(p, q, h, lu, lv, b);
+		b->muu = fmin(b->muu, safety * r.muu / (lu * lu));
+		b->muv = fmin(b->muv, safety * r.muv / (lu * lv));
+		b->mvv = fmin(b->mvv, safety * r.mvv / (lv * lv));
+		return;
+	}
+	simple_bound(p, q, h, lu, lv, b);
+}
+
+/* =====================================================================
+ * Spans
+ * =================================================================== */
+
+REAL *
+trim_bounds_breaks(const nurbs_surface *nb, int dir, int *n)
+{
+	const REAL *k = dir ? nb->kv : nb->ku;
+	int deg = dir ? nb->degv : nb->degu, ncp = dir ? nb->ncpv : nb->ncpu;
+	REAL k0 = k[deg + 1], k1 = k[ncp + 1];
+	REAL *b = malloc((size_t)(ncp - deg + 1) * sizeof *b);
+	int i, m = 0;
+	if (!b) {
+		trim_error_set(_TRIM_ERR_GENERIC, "out of memory for knots");
+		return NULL;
+	}
+	b[0] = 0.0;
+	for (i = deg + 2; i <= ncp + 1; i++)
+		if (k[i] > k[i - 1])
+			b[++m] = (k[i] - k0) / (k1 - k0);
+	b[m] = 1.0;
+	*n = m;
+	return b;
+}
+
+/* Index I of the span [b[I], b[I+1]) holding x (the last for x >= 1). */
+static int
+break_index(const REAL *b, int n, REAL x)
+{
+	int lo = 0, hi = n;
+	if (x >= b[n])
+		return n - 1;
+	while (hi - lo > 1) {
+		int mid = (lo + hi) / 2;
+		if (x < b[mid])
+			hi = mid;
+		else
+			lo = mid;
+	}
+	return lo;
+}
+
+/* 0-based knot span of the surface whose range is break interval I. */
+static int
+knot_span(const nurbs_surface *nb, int dir, const REAL *b, int I)
+{
+	const REAL *k = dir ? nb->kv : nb->ku;
+	int deg = dir ? nb->degv : nb->degu, ncp = dir ? nb->ncpv : nb->ncpu;
+	REAL x = k[deg + 1] + 0.5 * (b[I] + b[I + 1]) *
+	                          (k[ncp + 1] - k[deg + 1]);
+	return trim_nurbs_find_span(k, deg, ncp, x) - 1;
+}
+
+/* Bound of the sub-patch over local [a0,a1] x [b0,b1] of the span patch
+ * in w->span, the span measuring lu x lv of the domain. */
+static void
+local_bound(const nurbs_surface *nb, struct work *w, REAL a0, REAL a1,
+            REAL b0, REAL b1, REAL lu, REAL lv, trim_bound2 *m)
+{
+	/* A zero-width piece is bounded as a sliver around it. */
+	const REAL eps = 1e-9;
+	if (a1 - a0 < eps)
+		a0 = fmax(0.0, a0 - eps), a1 = fmin(1.0, a0 + 2 * eps);
+	if (b1 - b0 < eps)
+		b0 = fmax(0.0, b0 - eps), b1 = fmin(1.0, b0 + 2 * eps);
+	sub_patch(nb->degu, nb->degv, w->span, a0, a1, b0, b1, w->sub, w->tmp);
+	patch_bound(nb->degu, nb->degv, w->sub, (a1 - a0) * lu,
+	            (b1 - b0) * lv, m);
+}
+
+static void
+bound_max(trim_bound2 *acc, const trim_bound2 *m)
+{
+	acc->muu = fmax(acc->muu, m->muu);
+	acc->muv = fmax(acc->muv, m->muv);
+	acc->mvv = fmax(acc->mvv, m->mvv);
+}
+
+static REAL
+clamp01(REAL x)
+{
+	return x < 0.0 ? 0.0 : (x > 1.0 ? 1.0 : x);
+}
+
+/* The pieces of [s0,s1] x [t0,t1] in each span, bounded exactly. */
+static void
+rect_exact(const nurbs_surface *nb, struct work *w, const REAL *bu,
+           int nsu, const REAL *bv, int nsv, const REAL *r, trim_bound2 *b)
+{
+	int I0 = break_index(bu, nsu, r[0]), I1 = break_index(bu, nsu, r[1]);
+	int J0 = break_index(bv, nsv, r[2]), J1 = break_index(bv, nsv, r[3]);
+	int I, J;
+	/* A rectangle ending on a break does not enter the next span. */
+	if (I1 > I0 && r[1] <= bu[I1])
+		I1--;
+	if (J1 > J0 && r[3] <= bv[J1])
+		J1--;
+	memset(b, 0, sizeof *b);
+	for (I = I0; I <= I1; I++)
+		for (J = J0; J <= J1; J++) {
+			REAL lu = bu[I + 1] - bu[I], lv = bv[J + 1] - bv[J];
+			trim_bound2 m;
+			span_patch(nb, knot_span(nb, 0, bu, I),
+			           knot_span(nb, 1, bv, J), w->span, w->tmp);
+			local_bound(nb, w, clamp01((r[0] - bu[I]) / lu),
+			            clamp01((r[1] - bu[I]) / lu),
+			            clamp01((r[2] - bv[J]) / lv),
+			            clamp01((r[3] - bv[J]) / lv), lu, lv, &m);
+			bound_max(b, &m);
+		}
+}
+
+int
+trim_bounds_rect_exact(const nurbs_surface *nb, REAL s0, REAL s1, REAL t0,
+                       REAL t1, trim_bound2 *b)
+{
+	REAL *bu = NULL, *bv = NULL, r[4];
+	struct work *w = NULL;
+	int nsu, nsv, st;
+	memset(b, 0, sizeof *b);
+	if ((st = trim_nurbs_check(nb)) != 0)
+		return st;
+	bu = trim_bounds_breaks(nb, 0, &nsu);
+	bv = trim_bounds_breaks(nb, 1, &nsv);
+	w = malloc(sizeof *w);
+	if (!bu || !bv || !w) {
+		st = trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
+		goto done;
+	}
+	r[0] = clamp01(fmin(s0, s1)), r[1] = clamp01(fmax(s0, s1));
+	r[2] = clamp01(fmin(t0, t1)), r[3] = clamp01(fmax(t0, t1));
+	rect_exact(nb, w, bu, nsu, bv, nsv, r, b);
+done:
+	free(bu);
+	free(bv);
+	free(w);
+	return st;
+}
+
+/* =====================================================================
+ * The table
+ * =================================================================== */
+
+void
+trim_bounds_free(struct trim_bounds *b)
+{
+	if (!b)
+		return;
+	free(b->bu);
+	free(b->bv);
+	free(b->rect);
+	free(b->span);
+	free(b->sbu);
+	free(b->sbv);
+	free(b);
+}
+
+/* Fill the sub x sub rectangles of span (I, J) and the span's max. */
+static void
+fill_span(const nurbs_surface *nb, struct trim_bounds *t, struct work *w,
+          int I, int J)
+{
+	REAL lu = t->bu[I + 1] - t->bu[I], lv = t->bv[J + 1] - t->bv[J];
+	trim_bound2 *sp = &t->span[I * t->nsv + J];
+	int a, c, S = t->sub;
+	memset(sp, 0, sizeof *sp);
+	span_patch(nb, knot_span(nb, 0, t->bu, I), knot_span(nb, 1, t->bv, J),
+	           w->span, w->tmp);
+	for (a = 0; a < S; a++)
+		for (c = 0; c < S; c++) {
+			trim_bound2 *m = &t->rect[(size_t)(I * S + a) *
+			                          (size_t)(t->nsv * S) +
+			                          (size_t)(J * S + c)];
+			local_bound(nb, w, (REAL)a / S, (REAL)(a + 1) / S,
+			            (REAL)c / S, (REAL)(c + 1) / S, lu, lv, m);
+			bound_max(sp, m);
+		}
+}
+
+/* Breaks of the sub-rectangles: span I's [b[I], b[I+1]] cut in S. */
+static REAL *
+sub_breaks(const REAL *b, int n, int S)
+{
+	REAL *o = malloc(((size_t)n * (size_t)S + 1) * sizeof *o);
+	int I, a;
+	if (!o)
+		return NULL;
+	for (I = 0; I < n; I++)
+		for (a = 0; a < S; a++)
+			o[I * S + a] = a == 0 ? b[I] : b[I] + (b[I + 1] - b[I]) * a / S;
+	o[n * S] = 1.0;
+	return o;
+}
+
+struct trim_bounds *
+trim_bounds_new(const nurbs_surface *nb, int sub)
+{
+	struct trim_bounds *t;
+	struct work *w;
+	size_t nspan;
+	int I, J;
+	if (trim_nurbs_check(nb) != 0)
+		return NULL;
+	t = calloc(1, sizeof *t);
+	w = malloc(sizeof *w);
+	if (!t || !w)
+		goto oom;
+	t->bu = trim_bounds_breaks(nb, 0, &t->nsu);
+	t->bv = trim_bounds_breaks(nb, 1, &t->nsv);
+	if (!t->bu || !t->bv)
+		goto oom;
+	nspan = (size_t)t->nsu * (size_t)t->nsv;
+	/* Keep the table under about 2^20 rectangles. */
+	t->sub = sub > 0 ? sub : 4;
+	while (t->sub > 1 && nspan * (size_t)(t->sub * t->sub) > (1u << 20))
+		t->sub /= 2;
+	t->span = malloc(nspan * sizeof *t->span);
+	t->rect = malloc(nspan * (size_t)(t->sub * t->sub) * sizeof *t->rect);
+	t->sbu = sub_breaks(t->bu, t->nsu, t->sub);
+	t->sbv = sub_breaks(t->bv, t->nsv, t->sub);
+	if (!t->span || !t->rect || !t->sbu || !t->sbv)
+		goto oom;
+	for (I = 0; I < t->nsu; I++)
+		for (J = 0; J < t->nsv; J++)
+			fill_span(nb, t, w, I, J);
+	free(w);
+	return t;
+oom:
+	free(w);
+	trim_bounds_free(t);
+	trim_error_set(_TRIM_ERR_GENERIC,
+	               "out of memory for the bounds of a %dx%d surface",
+	               nb->ncpu, nb->ncpv);
+	return NULL;
+}
+
+/* Index range [*lo, *hi] of the intervals of breaks b[0..n] that
+ * [x0, x1] overlaps; an interval ending on a break does not enter the
+ * next one (exact comparisons: grid lines are the same doubles). */
+static void
+interval_range(const REAL *b, int n, REAL x0, REAL x1, int *lo, int *hi)
+{
+	*lo = break_index(b, n, x0);
+	*hi = break_index(b, n, x1);
+	if (*hi > *lo && x1 <= b[*hi])
+		(*hi)--;
+}
+
+void
+trim_bounds_lookup(const struct trim_bounds *t, REAL s0, REAL s1, REAL t0,
+                   REAL t1, trim_bound2 *m)
+{
+	int nu = t->nsu * t->sub, nv = t->nsv * t->sub, a0, a1, c0, c1, a, c;
+	interval_range(t->sbu, nu, s0, s1, &a0, &a1);
+	interval_range(t->sbv, nv, t0, t1, &c0, &c1);
+	memset(m, 0, sizeof *m);
+	for (a = a0; a <= a1; a++)
+		for (c = c0; c <= c1; c++)
+			bound_max(m, &t->rect[(size_t)a * (size_t)nv + (size_t)c]);
+}
+

@@ -1,0 +1,73 @@
+/* bounds.h - certified bounds of the second derivatives of a NURBS
+ * surface, per knot span, from its rational Bezier pieces
+ * (internal; owner: core eval).
+ *
+ * Part of libtrim; see COPYING for the licence.
+ *
+ * Each knot span of the surface is a rational Bezier patch (knot
+ * insertion by blossoming, "The NURBS Book" ch. 5).  Over a Bezier patch
+ * with homogeneous control points (w P, w), translated so that P is
+ * centred at c with radius R = max |P - c|, and with A = w (S - c):
+ *   |A_uu| <= p (p-1) / L_u^2 max |second differences of w (P - c)|,
+ * likewise for the first and mixed differences and for the weight w,
+ * and w >= w_min (the least weight: w is a convex combination).  The
+ * quotient rule S = A / w then gives
+ *   |S_u|  <= (|A_u| + |w_u| R) / w_min,
+ *   |S_uu| <= (|A_uu| + 2 |w_u| |S_u| + |w_uu| R) / w_min,
+ *   |S_uv| <= (|A_uv| + |w_u| |S_v| + |w_v| |S_u| + |w_uv| R) / w_min,
+ * a guarantee for rational and polynomial surfaces alike (for equal
+ * weights it is the usual second-difference bound).  Bounds get tighter
+ * on smaller patches, so a span is split into sub-rectangles and each is
+ * bounded on its own sub-patch.  All lengths are domain lengths (the unit
+ * square), so the bounds are for S_ss, S_st, S_tt.
+ */
+#ifndef TRIM_CORE_BOUNDS_H
+#define TRIM_CORE_BOUNDS_H
+
+#include <trim/trim-types.h>
+
+#include "core/grid.h"
+
+/* The FMM deviation bound (h^2 Muu + 2 h k Muv + k^2 Mvv) / 8 of an
+ * h x k cell with second-derivative bounds m. */
+REAL trim_bound_deviation(const trim_bound2 *m, REAL h, REAL k);
+
+/* Second-derivative bounds over [s0,s1] x [t0,t1], computed on the
+ * Bezier sub-patch of that very rectangle (the tightest this module
+ * offers).  A rectangle crossing knot lines gets the largest bound of
+ * its pieces, which is certified only where the surface is C1 across
+ * them (interior multiplicity < degree).  Returns 0, or an error code
+ * (error set) for an invalid surface or no memory. */
+int trim_bounds_rect_exact(const nurbs_surface *nurbs, REAL s0, REAL s1,
+                           REAL t0, REAL t1, trim_bound2 *b);
+
+/* A table of bounds: every knot span split into sub x sub rectangles,
+ * each bounded on its own sub-patch.  Build it once per surface; lookups
+ * are then cheap. */
+struct trim_bounds {
+	int nsu, nsv;  /* knot spans (distinct knot intervals) */
+	REAL *bu, *bv; /* span breaks in domain units, [0..nsu], [0..nsv] */
+	int sub;       /* sub-rectangles per span and direction */
+	REAL *sbu, *sbv;   /* their breaks, [0..nsu*sub], [0..nsv*sub] */
+	trim_bound2 *rect; /* [(I * sub + a) * (nsv * sub) + J * sub + b] */
+	trim_bound2 *span; /* [I * nsv + J], the max over its rectangles */
+};
+
+/* The distinct knot values of a direction (0: u, 1: v) mapped to the
+ * unit square, increasing, first 0 and last 1, into a new array (caller
+ * frees) of *n + 1 values (*n spans).  NULL (error set) on no memory. */
+REAL *trim_bounds_breaks(const nurbs_surface *nurbs, int dir, int *n);
+
+/* New table, or NULL (error set).  sub <= 0 picks a default (4, less for
+ * surfaces with very many spans). */
+struct trim_bounds *trim_bounds_new(const nurbs_surface *nurbs, int sub);
+void trim_bounds_free(struct trim_bounds *b);
+
+/* Bounds over [s0,s1] x [t0,t1] from the table: the largest over the
+ * sub-rectangles it overlaps, by exact comparison with their breaks (so
+ * a cell between grid lines that are breaks stays in its rectangle; see
+ * trim_bounds_rect_exact for cells crossing knots). */
+void trim_bounds_lookup(const struct trim_bounds *b, REAL s0, REAL s1,
+                        REAL t0, REAL t1, trim_bound2 *m);
+
+#endif /* TRIM_CORE_BOUNDS_H */

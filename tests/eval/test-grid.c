@@ -1,0 +1,397 @@
+/* test-grid.c - certified second-derivative bounds, uniform and adaptive
+ * grids.
+ *
+ * Part of libtrim; see COPYING for the licence.
+ */
+#include "config.h"
+
+#include <trim/trim-core.h>
+
+#include "core/bounds.h"
+#include "core/grid.h"
+#include "core/nurbs-eval.h"
+#include "eval/surfaces.h"
+#include "testlib.h"
+
+/* Largest |S(bary) - bary(S(corners))| over a lattice of n x n
+ * barycentric points of the domain triangle a b c. */
+static double
+triangle_deviation(const nurbs_surface *ns, const point_r2 *a,
+                   const point_r2 *b, const point_r2 *c, int n)
+{
+	point_r3 pa, pb, pc;
+	double worst = 0.0;
+	int i, j;
+	trim_nurbs_point(ns, a->x, a->y, &pa);
+	trim_nurbs_point(ns, b->x, b->y, &pb);
+	trim_nurbs_point(ns, c->x, c->y, &pc);
+	for (i = 0; i <= n; i++)
+		for (j = 0; i + j <= n; j++) {
+			double l1 = (double)i / n, l2 = (double)j / n;
+			double l0 = 1.0 - l1 - l2;
+			point_r3 s, q;
+			trim_nurbs_point(ns, l0 * a->x + l1 * b->x + l2 * c->x,
+			                 l0 * a->y + l1 * b->y + l2 * c->y, &s);
+			q.x = l0 * pa.x + l1 * pb.x + l2 * pc.x;
+			q.y = l0 * pa.y + l1 * pb.y + l2 * pc.y;
+			q.z = l0 * pa.z + l1 * pb.z + l2 * pc.z;
+			worst = fmax(worst, ts_dist(&s, &q));
+		}
+	return worst;
+}
+
+/* Both triangulations of the cell (either diagonal), n-point lattice. */
+static double
+cell_deviation(const nurbs_surface *ns, double s0, double s1, double t0,
+               double t1, int n)
+{
+	point_r2 a = { s0, t0 }, b = { s1, t0 }, c = { s1, t1 }, d = { s0, t1 };
+	double w = triangle_deviation(ns, &a, &b, &c, n);
+	w = fmax(w, triangle_deviation(ns, &a, &c, &d, n));
+	w = fmax(w, triangle_deviation(ns, &a, &b, &d, n));
+	return fmax(w, triangle_deviation(ns, &b, &c, &d, n));
+}
+
+static nurbs_surface *
+test_surface(int k)
+{
+	switch (k) {
+	case 0: return ts_wave(8, 0.3);
+	case 1: return ts_sphere(1.0, 0.3, 0, 0);
+	case 2: return ts_random(5, 5, 8, 7, 1, 1);
+	case 3: return ts_random(3, 2, 9, 6, 0, 2); /* unclamped, rational */
+	default: return ts_random(2, 4, 6, 8, 1, 2);
+	}
+}
+#define NSURF 5
+
+/* A random cell inside one knot span of ns. */
+static void
+random_cell(const nurbs_surface *ns, double r[4])
+{
+	int nsu, nsv, I, J;
+	REAL *bu = trim_bounds_breaks(ns, 0, &nsu);
+	REAL *bv = trim_bounds_breaks(ns, 1, &nsv);
+	double a, b;
+	I = (int)(ts_rand() * nsu);
+	J = (int)(ts_rand() * nsv);
+	a = ts_rand(), b = ts_rand();
+	r[0] = bu[I] + (bu[I + 1] - bu[I]) * fmin(a, b);
+	r[1] = bu[I] + (bu[I + 1] - bu[I]) * fmax(a, b);
+	if (ts_rand() < 0.3) /* sometimes the whole span */
+		r[0] = bu[I], r[1] = bu[I + 1];
+	a = ts_rand(), b = ts_rand();
+	r[2] = bv[J] + (bv[J + 1] - bv[J]) * fmin(a, b);
+	r[3] = bv[J] + (bv[J + 1] - bv[J]) * fmax(a, b);
+	if (ts_rand() < 0.3)
+		r[2] = bv[J], r[3] = bv[J + 1];
+	free(bu);
+	free(bv);
+}
+
+/* The bound is never below the sampled deviation, for whole cells,
+ * random sub-triangles inside them, and from the table too. */
+static void
+grid_cell_bound_is_certified(void)
+{
+	int k, c, fails = 0;
+	for (k = 0; k < NSURF; k++) {
+		nurbs_surface *ns = test_surface(k);
+		struct trim_bounds *t = trim_bounds_new(ns, 0);
+		CHECK(t != NULL);
+		for (c = 0; c < 40 && t; c++) {
+			double r[4], exact, table, dev;
+			trim_bound2 m;
+			int i;
+			random_cell(ns, r);
+			exact = trim_grid_cell_bound(ns, r[0], r[1], r[2], r[3]);
+			trim_bounds_lookup(t, r[0], r[1], r[2], r[3], &m);
+			table = trim_bound_deviation(&m, r[1] - r[0], r[3] - r[2]);
+			dev = cell_deviation(ns, r[0], r[1], r[2], r[3], 12);
+			if (!(dev <= exact && dev <= table)) {
+				fails++;
+				printf("# surface %d cell [%g %g]x[%g %g]: deviation "
+				       "%g, bound %g, table %g\n", k, r[0], r[1],
+				       r[2], r[3], dev, exact, table);
+			}
+			for (i = 0; i < 5; i++) { /* random triangles inside */
+				point_r2 p[3];
+				int v;
+				for (v = 0; v < 3; v++) {
+					p[v].x = r[0] + (r[1] - r[0]) * ts_rand();
+					p[v].y = r[2] + (r[3] - r[2]) * ts_rand();
+				}
+				dev = triangle_deviation(ns, &p[0], &p[1], &p[2], 10);
+				if (!(dev <= exact))
+					fails++;
+			}
+		}
+		trim_bounds_free(t);
+		ts_free(ns);
+	}
+	CHECK_INT(fails, 0);
+}
+
+/* The bound of a bilinear patch covers its twist exactly: on any cell
+ * its sampled deviation is within a factor 2 of the bound (and above
+ * 0, so the test can fail). */
+static void
+grid_bilinear_bound_is_tight(void)
+{
+	nurbs_surface *ns = ts_bilinear();
+	double b = trim_grid_cell_bound(ns, 0, 1, 0, 1);
+	double dev = cell_deviation(ns, 0, 1, 0, 1, 40);
+	CHECK(dev > 0.0);
+	CHECK(dev <= b);
+	CHECK_MSG(b <= 2.0 * dev, "bound %g, deviation %g", b, dev);
+	ts_free(ns);
+}
+
+static double
+bbox_diagonal(const nurbs_surface *ns)
+{
+	double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300,
+		                                              -1e300 };
+	int i;
+	for (i = 1; i <= ns->ncpu * ns->ncpv; i++) {
+		const double x[3] = { ns->cp[i].x, ns->cp[i].y, ns->cp[i].z };
+		int c;
+		for (c = 0; c < 3; c++)
+			lo[c] = fmin(lo[c], x[c]), hi[c] = fmax(hi[c], x[c]);
+	}
+	return sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) +
+	            (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+	            (hi[2] - lo[2]) * (hi[2] - lo[2]));
+}
+
+/* Every knot value (mapped to the unit square) is a grid line. */
+static int
+grid_has_knots(const nurbs_surface *ns, const Grid_par_t *g)
+{
+	int n, i, j, ok = 1;
+	for (int dir = 0; dir < 2; dir++) {
+		REAL *b = trim_bounds_breaks(ns, dir, &n);
+		const REAL *a = dir ? g->v : g->u;
+		int na = dir ? g->nv : g->nu;
+		for (i = 0; i <= n; i++) {
+			int found = 0;
+			for (j = 1; j <= na; j++)
+				found |= a[j] == b[i];
+			ok &= found;
+		}
+		free(b);
+	}
+	return ok;
+}
+
+static int
+grid_is_sorted(const Grid_par_t *g)
+{
+	int i, ok = g->u[1] == 0.0 && g->v[1] == 0.0 && g->u[g->nu] == 1.0 &&
+	            g->v[g->nv] == 1.0;
+	for (i = 1; i < g->nu; i++)
+		ok &= g->u[i] < g->u[i + 1];
+	for (i = 1; i < g->nv; i++)
+		ok &= g->v[i] < g->v[i + 1];
+	return ok;
+}
+
+/* Surfaces for SRT down to 1e-5 of the diagonal within _TRIM_MAXISO
+ * lines: a gentle bicubic wave, a sphere octant, a degree 5 graph. */
+static nurbs_surface *
+gentle_surface(int k)
+{
+	switch (k) {
+	case 0: return ts_wave(8, 0.02);
+	case 1: return ts_octant();
+	default: return ts_graph(5, 4, 9, 8, 0.3);
+	}
+}
+
+/* Max sampled deviation over the cells of g (every `stride`-th cell). */
+static double
+grid_deviation(const nurbs_surface *ns, const Grid_par_t *g, int stride)
+{
+	double worst = 0.0;
+	int i, j, c = 0;
+	for (i = 1; i < g->nu; i++)
+		for (j = 1; j < g->nv; j++)
+			if (c++ % stride == 0)
+				worst = fmax(worst,
+				             cell_deviation(ns, g->u[i], g->u[i + 1],
+				                            g->v[j], g->v[j + 1], 6));
+	return worst;
+}
+
+/* Adaptive grids keep every cell within SRT, sampled, for SRT from
+ * 1e-1 to 1e-5 of the diagonal; the reported grid bound is <= SRT.  The
+ * wavier surfaces may need more than _TRIM_MAXISO lines at the finest
+ * levels: then _TRIM_ERR_SRT is the right answer. */
+static void
+check_adaptive(const nurbs_surface *ns, const char *what, int may_fail)
+{
+	double diag = bbox_diagonal(ns);
+	int e;
+	for (e = 1; e <= 5; e++) {
+		double srt = diag * pow(10.0, -e), worst, bound;
+		Grid_par_t g;
+		int st = trim_grid_adaptive(ns, srt, &g);
+		if (st == _TRIM_ERR_SRT && may_fail && e >= 3) {
+			CHECK_CONTAINS(Trim_error_msg(), "iso-lines");
+			printf("# %s srt %.1e: %s\n", what, srt, Trim_error_msg());
+			continue;
+		}
+		CHECK_MSG(st == 0, "%s srt %g: %s", what, srt, Trim_error_msg());
+		if (st != 0)
+			continue;
+		CHECK(grid_is_sorted(&g));
+		CHECK(grid_has_knots(ns, &g));
+		bound = trim_grid_bound(ns, &g);
+		CHECK_MSG(bound <= srt, "bound %g > srt %g", bound, srt);
+		worst = grid_deviation(ns, &g, e >= 4 ? 7 : 1);
+		CHECK_MSG(worst <= srt, "%s: deviation %g > srt %g", what, worst,
+		          srt);
+		printf("# %s srt %.1e: %d x %d lines, bound/srt %.2f, "
+		       "sampled/srt %.2f\n", what, srt, g.nu, g.nv,
+		       bound / srt, worst / srt);
+		trim_grid_clear(&g);
+	}
+}
+
+static void
+grid_adaptive_meets_srt(void)
+{
+	char name[32];
+	int k;
+	for (k = 0; k < 3; k++) {
+		nurbs_surface *ns = gentle_surface(k);
+		snprintf(name, sizeof name, "gentle %d", k);
+		check_adaptive(ns, name, 0);
+		ts_free(ns);
+	}
+	for (k = 0; k < NSURF; k++) {
+		nurbs_surface *ns = test_surface(k);
+		snprintf(name, sizeof name, "surface %d", k);
+		check_adaptive(ns, name, 1);
+		ts_free(ns);
+	}
+}
+
+/* A tiny SRT is refused with the count it would need. */
+static void
+grid_adaptive_refuses_tiny_srt(void)
+{
+	nurbs_surface *ns = ts_wave(8, 0.3);
+	Grid_par_t g;
+	CHECK_INT(trim_grid_adaptive(ns, 1e-9, &g), _TRIM_ERR_SRT);
+	CHECK_INT(Trim_error_number(), _TRIM_ERR_SRT);
+	CHECK_CONTAINS(Trim_error_msg(), "iso-lines");
+	CHECK(g.u == NULL && g.v == NULL);
+	CHECK_INT(trim_grid_adaptive(ns, 0.0, &g), _TRIM_ERR_SRT);
+	CHECK_INT(trim_grid_adaptive(ns, NAN, &g), _TRIM_ERR_SRT);
+	ts_free(ns);
+}
+
+/* A linearly parametrised plane needs no lines beyond its knots. */
+static void
+grid_adaptive_flat_needs_only_knots(void)
+{
+	nurbs_surface *ns = ts_graph(3, 4, 9, 8, 0.0);
+	Grid_par_t g;
+	int nsu, nsv;
+	REAL *bu = trim_bounds_breaks(ns, 0, &nsu);
+	REAL *bv = trim_bounds_breaks(ns, 1, &nsv);
+	CHECK_INT(trim_grid_adaptive(ns, 1e-9, &g), 0);
+	CHECK_INT(g.nu, nsu + 1);
+	CHECK_INT(g.nv, nsv + 1);
+	trim_grid_clear(&g);
+	free(bu);
+	free(bv);
+	ts_free(ns);
+}
+
+/* Uniform grids: exactly as many lines as asked when the knots fit, all
+ * knots in, as even as possible; more lines only when knots force it. */
+static void
+grid_uniform_contains_knots(void)
+{
+	nurbs_surface *ns = ts_random(3, 2, 12, 5, 1, 2);
+	Grid_par_t g;
+	int nsu, nsv, i;
+	REAL *bu = trim_bounds_breaks(ns, 0, &nsu);
+	REAL *bv = trim_bounds_breaks(ns, 1, &nsv);
+	CHECK_INT(trim_grid_uniform(ns, 40, 30, &g), 0);
+	CHECK_INT(g.nu, 40);
+	CHECK_INT(g.nv, 30);
+	CHECK(grid_is_sorted(&g));
+	CHECK(grid_has_knots(ns, &g));
+	/* Evenness: no cell wider than the widest span's share. */
+	for (i = 1; i < g.nu; i++)
+		CHECK(g.u[i + 1] - g.u[i] <= 2.5 / 39);
+	trim_grid_clear(&g);
+	/* Fewer lines asked than knots: the knots win. */
+	CHECK_INT(trim_grid_uniform(ns, 3, 2, &g), 0);
+	CHECK_INT(g.nu, nsu + 1);
+	CHECK_INT(g.nv, nsv + 1 > 2 ? nsv + 1 : 2);
+	CHECK(grid_has_knots(ns, &g));
+	trim_grid_clear(&g);
+	/* Clamped to _TRIM_MAXISO. */
+	CHECK_INT(trim_grid_uniform(ns, 100000, -5, &g), 0);
+	CHECK_INT(g.nu, _TRIM_MAXISO);
+	CHECK_INT(g.nv, nsv + 1 > 2 ? nsv + 1 : 2);
+	trim_grid_clear(&g);
+	free(bu);
+	free(bv);
+	ts_free(ns);
+}
+
+static void
+grid_uniform_too_many_knots(void)
+{
+	nurbs_surface *ns = ts_random(1, 1, 400, 3, 1, 1);
+	Grid_par_t g;
+	CHECK_INT(trim_grid_uniform(ns, 10, 10, &g), _TRIM_ERR_GRID);
+	CHECK_CONTAINS(Trim_error_msg(), "400 distinct knot values");
+	CHECK(g.u == NULL);
+	ts_free(ns);
+}
+
+static void
+grid_insert_keeps_order(void)
+{
+	Grid_par_t g;
+	int i;
+	CHECK_INT(trim_grid_alloc(&g, 2, 2), 0);
+	g.u[1] = g.v[1] = 0.0;
+	g.u[2] = g.v[2] = 1.0;
+	CHECK_INT(trim_grid_insert(&g, 0, 0.5), 0);
+	CHECK_INT(trim_grid_insert(&g, 0, 0.25), 0);
+	CHECK_INT(trim_grid_insert(&g, 0, 0.5), 0); /* already there */
+	CHECK_INT(trim_grid_insert(&g, 1, 0.75), 0);
+	CHECK_INT(g.nu, 4);
+	CHECK_INT(g.nv, 3);
+	CHECK(g.u[2] == 0.25 && g.u[3] == 0.5 && g.v[2] == 0.75);
+	CHECK(grid_is_sorted(&g));
+	CHECK_INT(trim_grid_insert(&g, 0, 1.5), _TRIM_ERR_GENERIC);
+	for (i = 0; g.nu < _TRIM_MAXISO; i++)
+		CHECK_INT(trim_grid_insert(&g, 0, ts_rand()), 0);
+	CHECK(grid_is_sorted(&g));
+	CHECK_INT(trim_grid_insert(&g, 0, 0.123456789), _TRIM_ERR_GRID);
+	CHECK_INT(g.nu, _TRIM_MAXISO);
+	trim_grid_clear(&g);
+	CHECK_INT(trim_grid_alloc(&g, 1, 5), _TRIM_ERR_GENERIC);
+}
+
+int
+main(void)
+{
+	TL_RUN(grid_cell_bound_is_certified);
+	TL_RUN(grid_bilinear_bound_is_tight);
+	TL_RUN(grid_adaptive_meets_srt);
+	TL_RUN(grid_adaptive_refuses_tiny_srt);
+	TL_RUN(grid_adaptive_flat_needs_only_knots);
+	TL_RUN(grid_uniform_contains_knots);
+	TL_RUN(grid_uniform_too_many_knots);
+	TL_RUN(grid_insert_keeps_order);
+	return tl_done();
+}
