@@ -12,4 +12,8 @@ src_core_libtrim_core_la_SOURCES = \
 src_core_libtrim_core_la_SOURCES += \
 	src/core/nurbs-eval.c \
 	src/core/bounds.c src/core/bounds.h \
-	src/core/grid.c
+	src/core/grid.c \
+	src/core/params.c \
+	src/core/mapping.c \
+	src/core/obj.c \
+	src/core/surface-bbox.c

@@ -30,6 +30,27 @@ TRIM_API void Trim_nurbs_eval(const nurbs_surface *nurbs, REAL s, REAL t,
 TRIM_API void Trim_nurbs_normal(const nurbs_surface *nurbs, REAL s, REAL t,
                                 point_r3 *n);
 
+/* Flags of Trim_save_obj_ex(). */
+#define TRIM_OBJ_TEXCOORDS 1u /* "vt u v": each vertex's domain point */
+#define TRIM_OBJ_NORMALS 2u   /* "vn x y z": its exact unit normal */
+#define TRIM_OBJ_DOMAIN 4u    /* the domain tessellation, "v u v 0" */
+
+/* Save a tessellation as Wavefront OBJ text in the file path, atomically
+ * (a temporary file in the same directory, fsync, rename: on failure the
+ * old file is left as it was).  Without TRIM_OBJ_DOMAIN it writes the
+ * surface (after Trim_new_surface): "v x y z" per point, "vt" and "vn"
+ * lines as flags ask (one of each per vertex, same index), then faces
+ * "f a b c [d]" ("f a/a/a ..." with both).  TRIM_OBJ_NORMALS needs a
+ * tessellation the library made (it keeps the normals).  Numbers have
+ * `precision` significant digits (1..17; 0 for 17, which reads back to
+ * the same doubles).  Returns 0, _TRIM_ERR_FWRITE (file problems,
+ * message naming the file and the system error) or _TRIM_ERR_GENERIC
+ * (nothing to save, bad indices).  Trim_save_mbj(tsurf, fn) is
+ * Trim_save_obj_ex(tsurf, fn, 0, 17). */
+TRIM_API int Trim_save_obj_ex(const Trimmed_surface_t *tsurf,
+                              const char *path, unsigned flags,
+                              int precision);
+
 #ifdef __cplusplus
 }
 #endif

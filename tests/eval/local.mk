@@ -13,3 +13,9 @@ tests_eval_test_grid_SOURCES = tests/eval/test-grid.c
 tests_eval_test_grid_CPPFLAGS = $(TESTS_CPPFLAGS)
 tests_eval_test_grid_LDADD = $(TESTS_CORE_LIBS)
 TESTS += tests/eval/test-grid
+
+check_PROGRAMS += tests/eval/test-mapping
+tests_eval_test_mapping_SOURCES = tests/eval/test-mapping.c
+tests_eval_test_mapping_CPPFLAGS = $(TESTS_CPPFLAGS)
+tests_eval_test_mapping_LDADD = $(TESTS_CORE_LIBS)
+TESTS += tests/eval/test-mapping

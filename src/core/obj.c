@@ -1,0 +1,202 @@
+/* obj.c - Wavefront OBJ output of tessellations: Trim_save_mbj() and
+ * Trim_save_obj_ex().
+ *
+ * Part of libtrim; see COPYING for the licence.
+ *
+ * Numbers are printed with %.17g by default, which reads back (strtod)
+ * to the very same doubles.  Files are written atomically: to a
+ * temporary file in the same directory, flushed to disk, then renamed
+ * over the target, so a failed save leaves the old file as it was.
+ */
+#include "config.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <trim/trim-core.h>
+#include <trim/trim-eval.h>
+
+#include "core/error.h"
+#include "core/surface.h"
+
+/* What one save writes. */
+struct obj_job {
+	const Trimmed_surface_t *ts;
+	const point_r3 *normal; /* NULL: no vn */
+	unsigned flags;
+	int prec;
+};
+
+static int
+check_polygons(const Trimmed_surface_t *ts, const Polvert_t *pol)
+{
+	int i, k;
+	for (i = 1; i <= ts->npol; i++)
+		for (k = 0; k < 4; k++) {
+			int v = pol[i][k];
+			if ((k == 3 && v == 0))
+				continue;
+			if (v < 1 || v > ts->npt)
+				return trim_error_set(_TRIM_ERR_GENERIC,
+				                      "polygon %d refers to point %d "
+				                      "of %d", i, v, ts->npt);
+		}
+	return 0;
+}
+
+static int
+check_job(const struct obj_job *j)
+{
+	const Trimmed_surface_t *ts = j->ts;
+	int domain = (j->flags & TRIM_OBJ_DOMAIN) != 0;
+	if (!ts || ts->npt < 0 || ts->npol < 0)
+		return trim_error_set(_TRIM_ERR_GENERIC, "no tessellation");
+	if (ts->npt > 0 && (!ts->domain.pt || (!domain && !ts->surface.pt)))
+		return trim_error_set(_TRIM_ERR_GENERIC,
+		                      "no %s points to save%s",
+		                      domain ? "domain" : "surface",
+		                      domain ? "" : " (call Trim_new_surface "
+		                                    "first)");
+	if (ts->npol > 0 && !(domain ? ts->domain.pol : ts->surface.pol))
+		return trim_error_set(_TRIM_ERR_GENERIC, "no polygons to save");
+	if ((j->flags & TRIM_OBJ_NORMALS) && !domain && ts->npt > 0 &&
+	    !j->normal)
+		return trim_error_set(_TRIM_ERR_GENERIC,
+		                      "no normals: the tessellation was not "
+		                      "mapped by Trim_new_surface");
+	return check_polygons(ts, domain ? ts->domain.pol : ts->surface.pol);
+}
+
+/* One face: "f a b c", "f a/a ...", "f a//a ..." or "f a/a/a ...". */
+static void
+write_face(FILE *f, const int *v, int n, int vt, int vn)
+{
+	int k;
+	fputc('f', f);
+	for (k = 0; k < n; k++) {
+		if (vt && vn)
+			fprintf(f, " %d/%d/%d", v[k], v[k], v[k]);
+		else if (vt)
+			fprintf(f, " %d/%d", v[k], v[k]);
+		else if (vn)
+			fprintf(f, " %d//%d", v[k], v[k]);
+		else
+			fprintf(f, " %d", v[k]);
+	}
+	fputc('\n', f);
+}
+
+static void
+write_obj(FILE *f, const struct obj_job *j)
+{
+	const Trimmed_surface_t *ts = j->ts;
+	int domain = (j->flags & TRIM_OBJ_DOMAIN) != 0, p = j->prec, i;
+	int vt = !domain && (j->flags & TRIM_OBJ_TEXCOORDS);
+	int vn = !domain && (j->flags & TRIM_OBJ_NORMALS);
+	const Polvert_t *pol = domain ? ts->domain.pol : ts->surface.pol;
+	fprintf(f, "# libtrim %s tessellation: %d points, %d polygons\n",
+	        domain ? "domain" : "surface", ts->npt, ts->npol);
+	for (i = 1; i <= ts->npt; i++) {
+		if (domain)
+			fprintf(f, "v %.*g %.*g 0\n", p, ts->domain.pt[i].x, p,
+			        ts->domain.pt[i].y);
+		else
+			fprintf(f, "v %.*g %.*g %.*g\n", p, ts->surface.pt[i].x, p,
+			        ts->surface.pt[i].y, p, ts->surface.pt[i].z);
+	}
+	for (i = 1; vt && i <= ts->npt; i++)
+		fprintf(f, "vt %.*g %.*g\n", p, ts->domain.pt[i].x, p,
+		        ts->domain.pt[i].y);
+	for (i = 1; vn && i <= ts->npt; i++)
+		fprintf(f, "vn %.*g %.*g %.*g\n", p, j->normal[i].x, p,
+		        j->normal[i].y, p, j->normal[i].z);
+	for (i = 1; i <= ts->npol; i++)
+		write_face(f, pol[i], pol[i][3] ? 4 : 3, vt, vn);
+}
+
+/* A temporary file next to path; *tmp receives its (malloc'd) name. */
+static FILE *
+open_temp(const char *path, char **tmp)
+{
+	size_t n = strlen(path) + 16;
+	FILE *f;
+	int fd;
+	*tmp = malloc(n);
+	if (!*tmp)
+		return NULL;
+	snprintf(*tmp, n, "%s.tmpXXXXXX", path);
+	fd = mkstemp(*tmp);
+	if (fd < 0) {
+		free(*tmp);
+		*tmp = NULL;
+		return NULL;
+	}
+	/* mkstemp makes the file 0600; an OBJ file is for everyone to read. */
+	(void)fchmod(fd, 0644);
+	f = fdopen(fd, "w");
+	if (!f)
+		close(fd);
+	return f;
+}
+
+static int
+save_atomic(const char *path, const struct obj_job *j)
+{
+	char *tmp = NULL;
+	FILE *f = open_temp(path, &tmp);
+	int err = 0;
+	if (!f) {
+		err = errno ? errno : ENOMEM;
+		if (tmp)
+			unlink(tmp);
+		free(tmp);
+		return trim_error_set_file(_TRIM_ERR_FWRITE, path, 0, 0,
+		                           "cannot create a file next to it: %s",
+		                           strerror(err));
+	}
+	write_obj(f, j);
+	if (fflush(f) != 0 || ferror(f) || fsync(fileno(f)) != 0)
+		err = errno ? errno : EIO;
+	if (fclose(f) != 0 && !err)
+		err = errno ? errno : EIO;
+	if (!err && rename(tmp, path) != 0)
+		err = errno;
+	if (err) {
+		unlink(tmp);
+		free(tmp);
+		return trim_error_set_file(_TRIM_ERR_FWRITE, path, 0, 0,
+		                           "cannot write: %s", strerror(err));
+	}
+	free(tmp);
+	return 0;
+}
+
+int
+Trim_save_obj_ex(const Trimmed_surface_t *tsurf, const char *path,
+                 unsigned flags, int precision)
+{
+	struct obj_job j;
+	trim_surface_ext *ext = trim_surface_ext_of(tsurf);
+	int st;
+	if (!path || !*path)
+		return trim_error_set(_TRIM_ERR_FWRITE, "no file name to save to");
+	j.ts = tsurf;
+	j.normal = ext ? ext->normal : NULL;
+	j.flags = flags;
+	j.prec = precision <= 0 || precision > 17 ? 17 : precision;
+	if ((st = check_job(&j)) != 0)
+		return st;
+	errno = 0;
+	return save_atomic(path, &j);
+}
+
+void
+Trim_save_mbj(Trimmed_surface_t *tsurf, char *fn)
+{
+	(void)Trim_save_obj_ex(tsurf, fn, 0, 17);
+}

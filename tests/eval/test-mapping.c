@@ -1,0 +1,376 @@
+/* test-mapping.c - tessellation parameters, Trim_new_surface, OBJ output
+ * and bounding boxes of tessellated surfaces.
+ *
+ * Part of libtrim; see COPYING for the licence.
+ */
+#include "config.h"
+
+#include <dirent.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <trim/trim-core.h>
+#include <trim/trim-eval.h>
+
+#include "core/nurbs-eval.h"
+#include "core/surface.h"
+#include "eval/surfaces.h"
+#include "testlib.h"
+
+static void
+params_round_trip_and_clamp(void)
+{
+	Trim_par_t par;
+	Sub_type_t sub;
+	int nu, nv;
+	REAL srt, crt;
+	Trim_error_clear();
+	Trim_set_params(_TRIM_UNIFORM, 0, 1000, 0.0, 0.25, &par);
+	CHECK_INT(Trim_error_number(), 0);
+	Trim_get_params(&par, &sub, &nu, &nv, &srt, &crt);
+	CHECK_INT(sub, _TRIM_UNIFORM);
+	CHECK_INT(nu, _TRIM_MINISO);
+	CHECK_INT(nv, _TRIM_MAXISO);
+	CHECK(srt == 0.0 && crt == 0.25);
+	Trim_set_params(_TRIM_ADAPTIVE, 5, 5, 1e-3, 0.5, &par);
+	Trim_get_params(&par, &sub, &nu, &nv, &srt, &crt);
+	CHECK_INT(sub, _TRIM_ADAPTIVE);
+	CHECK(srt == 1e-3 && crt == 0.5 && nu == 0 && nv == 0);
+	Trim_get_params(&par, NULL, NULL, NULL, NULL, &crt); /* NULLs ok */
+	CHECK(crt == 0.5);
+	Trim_set_params(_TRIM_ADAPTIVE, 5, 5, -1.0, 0.5, &par);
+	CHECK_INT(Trim_error_number(), _TRIM_ERR_SRT);
+	Trim_set_params(_TRIM_UNIFORM, 5, 5, 0.0, 0.0, &par);
+	CHECK_INT(Trim_error_number(), _TRIM_ERR_CRT);
+	CHECK_INT(par.sub_par.niso.nu, 5); /* still filled */
+	Trim_error_clear();
+	Trim_set_params(_TRIM_UNIFORM, 5, 5, 0.0, 1.0, NULL);
+	CHECK_INT(Trim_error_number(), _TRIM_ERR_GENERIC);
+}
+
+/* A library-made tessellation of the whole square: an n x n grid of
+ * points split into triangles (and a quad in the corner), with the
+ * boundary as segments. */
+static Trimmed_surface_t *
+grid_tessellation(int n, int library)
+{
+	Trimmed_surface_t *ts = library ? trim_surface_new() :
+	                                  calloc(1, sizeof *ts);
+	int i, j, k = 0;
+	ts->npt = n * n;
+	ts->domain.pt = calloc((size_t)ts->npt + 1, sizeof *ts->domain.pt);
+	for (i = 0; i < n; i++)
+		for (j = 0; j < n; j++) {
+			ts->domain.pt[i * n + j + 1].x = (double)i / (n - 1);
+			ts->domain.pt[i * n + j + 1].y = (double)j / (n - 1);
+		}
+	ts->npol = 2 * (n - 1) * (n - 1) - 1;
+	ts->domain.pol = calloc((size_t)ts->npol + 1, sizeof *ts->domain.pol);
+	for (i = 0; i < n - 1; i++)
+		for (j = 0; j < n - 1; j++) {
+			int a = i * n + j + 1, b = a + n, c = b + 1, d = a + 1;
+			if (i == 0 && j == 0) {
+				Polvert_t q = { a, b, c, d };
+				memcpy(ts->domain.pol[++k], q, sizeof q);
+				continue;
+			}
+			Polvert_t t1 = { a, b, c, 0 }, t2 = { a, c, d, 0 };
+			memcpy(ts->domain.pol[++k], t1, sizeof t1);
+			memcpy(ts->domain.pol[++k], t2, sizeof t2);
+		}
+	ts->nseg = n - 1;
+	ts->domain.seg = calloc((size_t)ts->nseg + 1, sizeof *ts->domain.seg);
+	for (i = 1; i <= ts->nseg; i++)
+		ts->domain.seg[i][0] = i, ts->domain.seg[i][1] = i + 1;
+	return ts;
+}
+
+static void
+mapping_evaluates_points_and_normals(void)
+{
+	nurbs_surface *ns = ts_sphere(1.5, 0, 0, 0);
+	Trimmed_surface_t *ts = grid_tessellation(17, 1);
+	trim_surface_ext *ext = trim_surface_ext_of(ts);
+	int i, round;
+	CHECK(ext != NULL);
+	Trim_error_clear();
+	for (round = 0; round < 2; round++) { /* again: recomputes, no leak */
+		double worst = 0.0;
+		Trim_new_surface(ns, ts);
+		CHECK_INT(Trim_error_number(), 0);
+		CHECK(ts->surface.pt && ts->surface.pol && ts->surface.seg);
+		CHECK(ext->normal != NULL);
+		for (i = 1; i <= ts->npt && ext->normal; i++) {
+			point_r3 p, n;
+			trim_nurbs_point(ns, ts->domain.pt[i].x, ts->domain.pt[i].y,
+			                 &p);
+			trim_nurbs_normal(ns, ts->domain.pt[i].x, ts->domain.pt[i].y,
+			                  &n);
+			worst = fmax(worst, ts_dist(&p, &ts->surface.pt[i]));
+			worst = fmax(worst, ts_dist(&n, &ext->normal[i]) * 1e-3);
+			CHECK_NEAR(ts_len(&ts->surface.pt[i]), 1.5, 1e-12);
+		}
+		CHECK_MSG(worst < 1e-12, "mapping differs by %g", worst);
+		CHECK(memcmp(ts->surface.pol + 1, ts->domain.pol + 1,
+		             (size_t)ts->npol * sizeof *ts->domain.pol) == 0);
+		CHECK(memcmp(ts->surface.seg + 1, ts->domain.seg + 1,
+		             (size_t)ts->nseg * sizeof *ts->domain.seg) == 0);
+	}
+	Trim_delete_surface(ts);
+	ts_free(ns);
+}
+
+/* A Trimmed_surface_t the program made itself gets points but no
+ * normals (the library keeps those only for its own). */
+static void
+mapping_program_made_surface(void)
+{
+	nurbs_surface *ns = ts_wave(6, 0.2);
+	Trimmed_surface_t *ts = grid_tessellation(5, 0);
+	Trim_new_surface(ns, ts);
+	CHECK(ts->surface.pt != NULL);
+	CHECK(trim_surface_ext_of(ts) == NULL);
+	Trim_delete_surface(ts); /* frees the arrays, not ts */
+	free(ts);
+	Trim_new_surface(ns, NULL);
+	CHECK_INT(Trim_error_number(), _TRIM_ERR_GENERIC);
+	ts_free(ns);
+}
+
+/* Parse an OBJ file back: counts and every number compared exactly. */
+static int
+obj_matches(const char *path, const Trimmed_surface_t *ts,
+            const point_r3 *normal, int domain)
+{
+	FILE *f = fopen(path, "r");
+	char line[512];
+	int nv = 0, nvt = 0, nvn = 0, nf = 0, ok = f != NULL;
+	while (ok && fgets(line, sizeof line, f)) {
+		double a, b, c;
+		if (sscanf(line, "v %lf %lf %lf", &a, &b, &c) == 3) {
+			nv++;
+			if (domain)
+				ok &= a == ts->domain.pt[nv].x &&
+				      b == ts->domain.pt[nv].y && c == 0.0;
+			else
+				ok &= a == ts->surface.pt[nv].x &&
+				      b == ts->surface.pt[nv].y &&
+				      c == ts->surface.pt[nv].z;
+		} else if (sscanf(line, "vt %lf %lf", &a, &b) == 2) {
+			nvt++;
+			ok &= a == ts->domain.pt[nvt].x && b == ts->domain.pt[nvt].y;
+		} else if (sscanf(line, "vn %lf %lf %lf", &a, &b, &c) == 3) {
+			nvn++;
+			ok &= a == normal[nvn].x && b == normal[nvn].y &&
+			      c == normal[nvn].z;
+		} else if (line[0] == 'f') {
+			const int *p = ts->domain.pol[++nf];
+			int v[4] = { 0, 0, 0, 0 }, t[4], n[4], k;
+			int got = sscanf(line, "f %d/%d/%d %d/%d/%d %d/%d/%d "
+			                       "%d/%d/%d", &v[0], &t[0], &n[0],
+			                 &v[1], &t[1], &n[1], &v[2], &t[2], &n[2],
+			                 &v[3], &t[3], &n[3]);
+			if (got < 9)
+				got = 3 * sscanf(line, "f %d %d %d %d", &v[0], &v[1],
+				                 &v[2], &v[3]);
+			for (k = 0; k < 4; k++)
+				ok &= v[k] == p[k];
+			ok &= got == (p[3] ? 12 : 9);
+		}
+	}
+	if (f)
+		fclose(f);
+	return ok && nv == ts->npt && nf == ts->npol &&
+	       nvt == (domain || !normal ? 0 : ts->npt) &&
+	       nvn == (domain || !normal ? 0 : ts->npt);
+}
+
+static char tmpdir[256];
+
+static const char *
+tmp_path(const char *name)
+{
+	static char buf[4][512];
+	static int k;
+	char *o = buf[k++ % 4];
+	snprintf(o, sizeof buf[0], "%s/%s", tmpdir, name);
+	return o;
+}
+
+/* Files of tmpdir whose names contain ".tmp" (left-over temporaries). */
+static int
+temporaries_left(void)
+{
+	DIR *d = opendir(tmpdir);
+	struct dirent *e;
+	int n = 0;
+	while (d && (e = readdir(d)))
+		n += strstr(e->d_name, ".tmp") != NULL;
+	if (d)
+		closedir(d);
+	return n;
+}
+
+static void
+obj_reads_back_exactly(void)
+{
+	nurbs_surface *ns = ts_random(3, 3, 6, 6, 1, 1);
+	Trimmed_surface_t *ts = grid_tessellation(9, 1);
+	trim_surface_ext *ext = trim_surface_ext_of(ts);
+	const char *p = tmp_path("out.obj");
+	struct stat st6, st17;
+	Trim_error_clear();
+	Trim_new_surface(ns, ts);
+	CHECK_INT(Trim_save_obj_ex(ts, p, TRIM_OBJ_TEXCOORDS | TRIM_OBJ_NORMALS,
+	                           0), 0);
+	CHECK(obj_matches(p, ts, ext->normal, 0));
+	CHECK_INT(stat(p, &st17), 0);
+	Trim_save_mbj(ts, (char *)tmp_path("out.mbj"));
+	CHECK_INT(Trim_error_number(), 0);
+	CHECK(obj_matches(tmp_path("out.mbj"), ts, NULL, 0));
+	CHECK_INT(Trim_save_obj_ex(ts, tmp_path("dom.obj"), TRIM_OBJ_DOMAIN,
+	                           0), 0);
+	CHECK(obj_matches(tmp_path("dom.obj"), ts, NULL, 1));
+	/* A shorter precision makes a smaller file that no longer matches. */
+	CHECK_INT(Trim_save_obj_ex(ts, p, TRIM_OBJ_TEXCOORDS | TRIM_OBJ_NORMALS,
+	                           6), 0);
+	CHECK_INT(stat(p, &st6), 0);
+	CHECK(st6.st_size < st17.st_size);
+	CHECK(!obj_matches(p, ts, ext->normal, 0));
+	CHECK_INT(temporaries_left(), 0);
+	Trim_delete_surface(ts);
+	ts_free(ns);
+}
+
+static int
+file_is(const char *path, const char *text)
+{
+	char buf[256] = "";
+	FILE *f = fopen(path, "r");
+	size_t n = f ? fread(buf, 1, sizeof buf - 1, f) : 0;
+	if (f)
+		fclose(f);
+	buf[n] = '\0';
+	return strcmp(buf, text) == 0;
+}
+
+static void
+write_text(const char *path, const char *text)
+{
+	FILE *f = fopen(path, "w");
+	if (f) {
+		fputs(text, f);
+		fclose(f);
+	}
+}
+
+/* A failed save (bad tessellation, missing directory, the disk filling
+ * up half-way) leaves the old file as it was and no temporary behind. */
+static void
+obj_save_is_atomic(void)
+{
+	nurbs_surface *ns = ts_wave(8, 0.3);
+	Trimmed_surface_t *ts = grid_tessellation(60, 1);
+	const char *p = tmp_path("keep.mbj");
+	struct rlimit old, small;
+	Trim_new_surface(ns, ts);
+	write_text(p, "old contents\n");
+	/* Nothing mapped yet in a fresh tessellation: refused. */
+	{
+		Trimmed_surface_t *empty = grid_tessellation(3, 1);
+		Trim_save_mbj(empty, (char *)p);
+		CHECK_INT(Trim_error_number(), _TRIM_ERR_GENERIC);
+		CHECK_CONTAINS(Trim_error_msg(), "Trim_new_surface");
+		Trim_delete_surface(empty);
+	}
+	CHECK(file_is(p, "old contents\n"));
+	Trim_save_mbj(ts, (char *)tmp_path("no/such/dir/x.mbj"));
+	CHECK_INT(Trim_error_number(), _TRIM_ERR_FWRITE);
+	CHECK_CONTAINS(Trim_error_msg(), "no/such/dir/x.mbj");
+	/* The file system refuses to grow the file beyond 4 kB. */
+	CHECK_INT(getrlimit(RLIMIT_FSIZE, &old), 0);
+	small = old;
+	small.rlim_cur = 4096;
+	signal(SIGXFSZ, SIG_IGN);
+	CHECK_INT(setrlimit(RLIMIT_FSIZE, &small), 0);
+	Trim_save_mbj(ts, (char *)p);
+	CHECK_INT(setrlimit(RLIMIT_FSIZE, &old), 0);
+	CHECK_INT(Trim_error_number(), _TRIM_ERR_FWRITE);
+	CHECK(file_is(p, "old contents\n"));
+	CHECK_INT(temporaries_left(), 0);
+	/* And a good save replaces it. */
+	Trim_error_clear();
+	Trim_save_mbj(ts, (char *)p);
+	CHECK_INT(Trim_error_number(), 0);
+	CHECK(obj_matches(p, ts, NULL, 0));
+	Trim_delete_surface(ts);
+	ts_free(ns);
+}
+
+static void
+bbox_of_tessellations(void)
+{
+	nurbs_surface *a = ts_sphere(1.0, 0, 0, 0), *b = ts_wave(6, 0.5);
+	Trimmed_surface_t *ta = grid_tessellation(9, 1);
+	Trimmed_surface_t *tb = grid_tessellation(9, 1);
+	Trimmed_surface_t *list[3];
+	Bbox_t bb;
+	Trim_new_surface(a, ta);
+	Trim_new_surface(b, tb);
+	Trim_surface_bbox(ta, &bb);
+	/* The 9 x 9 grid hits both poles and the equator at x = +-1. */
+	CHECK_NEAR(bb.zmin, -1.0, 1e-15);
+	CHECK_NEAR(bb.zmax, 1.0, 1e-15);
+	CHECK_NEAR(bb.xmin, -1.0, 1e-15);
+	CHECK_NEAR(bb.xmax, 1.0, 1e-15);
+	list[0] = ta, list[1] = NULL, list[2] = tb;
+	Trim_surface_list_bbox(list, 3, &bb);
+	CHECK_NEAR(bb.xmin, -1.0, 1e-15);
+	CHECK_NEAR(bb.zmax, 1.0, 1e-15);
+	{
+		Bbox_t wb;
+		int i;
+		double zmax = -1e9;
+		Trim_surface_bbox(tb, &wb);
+		for (i = 1; i <= tb->npt; i++)
+			zmax = fmax(zmax, tb->surface.pt[i].z);
+		CHECK(wb.zmax == zmax);
+		CHECK(bb.ymax == fmax(1.0, wb.ymax));
+	}
+	Trim_error_clear();
+	Trim_surface_list_bbox(list + 1, 1, &bb);
+	CHECK_INT(Trim_error_number(), _TRIM_ERR_GENERIC);
+	Trim_delete_surface(ta);
+	Trim_delete_surface(tb);
+	ts_free(a);
+	ts_free(b);
+}
+
+int
+main(void)
+{
+	const char *base = getenv("TMPDIR");
+	snprintf(tmpdir, sizeof tmpdir, "%s/trim-eval-XXXXXX",
+	         base && *base ? base : "/tmp");
+	if (!mkdtemp(tmpdir)) {
+		printf("Bail out! cannot make a temporary directory\n");
+		return 1;
+	}
+	TL_RUN(params_round_trip_and_clamp);
+	TL_RUN(mapping_evaluates_points_and_normals);
+	TL_RUN(mapping_program_made_surface);
+	TL_RUN(obj_reads_back_exactly);
+	TL_RUN(obj_save_is_atomic);
+	TL_RUN(bbox_of_tessellations);
+	{
+		const char *names[] = { "out.obj", "out.mbj", "dom.obj",
+			                "keep.mbj" };
+		size_t i;
+		for (i = 0; i < 4; i++)
+			unlink(tmp_path(names[i]));
+		rmdir(tmpdir);
+	}
+	return tl_done();
+}
