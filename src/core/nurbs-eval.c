@@ -165,27 +165,94 @@ trim_nurbs_find_span(const REAL *knot, int deg, int ncp, REAL u)
 static void
 basis(const REAL *U, int p, int k, REAL u, REAL *N, REAL *dN)
 {
-	REAL left[MAXD + 1], right[MAXD + 1];
-	int j, r;
+	REAL left[MAXD + 1], right[MAXD + 1], saved, prev;
+	int j, r, last = dN ? p - 1 : p;
 	N[0] = 1.0;
-	for (j = 1; j <= p; j++) {
-		REAL saved = 0.0, prev = 0.0;
-		int last = (j == p && dN);
+	for (j = 1; j <= last; j++) {
+		saved = 0.0;
 		left[j] = u - U[k + 1 - j];
 		right[j] = U[k + j] - u;
 		for (r = 0; r < j; r++) {
 			REAL temp = N[r] / (right[r + 1] + left[j - r]);
-			if (last) {
-				dN[r] = p * (prev - temp);
-				prev = temp;
-			}
 			N[r] = saved + right[r + 1] * temp;
 			saved = left[j - r] * temp;
 		}
 		N[j] = saved;
-		if (last)
-			dN[p] = p * prev;
 	}
+	if (!dN)
+		return;
+	saved = prev = 0.0;
+	left[p] = u - U[k + 1 - p];
+	right[p] = U[k + p] - u;
+	for (r = 0; r < p; r++) {
+		REAL temp = N[r] / (right[r + 1] + left[p - r]);
+		dN[r] = p * (prev - temp);
+		prev = temp;
+		N[r] = saved + right[r + 1] * temp;
+		saved = left[p - r] * temp;
+	}
+	N[p] = saved;
+	dN[p] = p * prev;
+}
+
+/* The same with the denominators' reciprocals inv[j(j-1)/2 + r] of
+ * span k (see inv_table), which saves the divisions. */
+static void
+basis_inv(const REAL *U, int p, int k, REAL u, const REAL *inv, REAL *N,
+          REAL *dN)
+{
+	REAL left[MAXD + 1], right[MAXD + 1];
+	int j, r;
+	N[0] = 1.0;
+	for (j = 1; j < p; j++) {
+		const REAL *iv = inv + j * (j - 1) / 2;
+		REAL saved = 0.0;
+		left[j] = u - U[k + 1 - j];
+		right[j] = U[k + j] - u;
+		for (r = 0; r < j; r++) {
+			REAL temp = N[r] * iv[r];
+			N[r] = saved + right[r + 1] * temp;
+			saved = left[j - r] * temp;
+		}
+		N[j] = saved;
+	}
+	{ /* the last step, with the derivatives */
+		const REAL *iv = inv + p * (p - 1) / 2;
+		REAL saved = 0.0, prev = 0.0;
+		left[p] = u - U[k + 1 - p];
+		right[p] = U[k + p] - u;
+		for (r = 0; r < p; r++) {
+			REAL temp = N[r] * iv[r];
+			dN[r] = p * (prev - temp);
+			prev = temp;
+			N[r] = saved + right[r + 1] * temp;
+			saved = left[p - r] * temp;
+		}
+		N[p] = saved;
+		dN[p] = p * prev;
+	}
+}
+
+/* Reciprocal denominators of every non-empty span k of U (n = ncp - 1):
+ * 1 / (U[k+r+1] - U[k+1-j+r]), j = 1..p, r < j, at
+ * [k * p(p+1)/2 + j(j-1)/2 + r].  NULL when out of memory. */
+static REAL *
+inv_table(const REAL *U, int p, int n)
+{
+	size_t tri = (size_t)p * (size_t)(p + 1) / 2;
+	REAL *t = calloc((size_t)(n + 1) * tri, sizeof *t);
+	int k, j, r;
+	if (!t)
+		return NULL;
+	for (k = p; k <= n; k++) {
+		if (!(U[k] < U[k + 1]))
+			continue;
+		for (j = 1; j <= p; j++)
+			for (r = 0; r < j; r++)
+				t[(size_t)k * tri + (size_t)(j * (j - 1) / 2 + r)] =
+				        1.0 / (U[k + r + 1] - U[k + 1 - j + r]);
+	}
+	return t;
 }
 
 /* Basis functions and derivatives up to order 2, ders[d][r] ("The NURBS
@@ -320,12 +387,11 @@ trim_nurbs_deriv1(const nurbs_surface *nb, REAL s, REAL t, point_r3 *p,
 		                      (l.kv - nb->degv) + 1;
 		REAL r[4] = { 0 }, rt[4] = { 0 };
 		for (j = 0; j <= nb->degv; j++) {
-			REAL w = row[j].w;
-			REAL h[4] = { row[j].x * w, row[j].y * w, row[j].z * w, w };
-			for (c = 0; c < 4; c++) {
-				r[c] += nv[j] * h[c];
-				rt[c] += dnv[j] * h[c];
-			}
+			REAL b = nv[j] * row[j].w, db = dnv[j] * row[j].w;
+			r[0] += b * row[j].x, rt[0] += db * row[j].x;
+			r[1] += b * row[j].y, rt[1] += db * row[j].y;
+			r[2] += b * row[j].z, rt[2] += db * row[j].z;
+			r[3] += b, rt[3] += db;
 		}
 		for (c = 0; c < 4; c++) {
 			a[c] += nu[i] * r[c];
@@ -453,6 +519,12 @@ norm3(const point_r3 *a)
 	return sqrt(a->x * a->x + a->y * a->y + a->z * a->z);
 }
 
+static REAL
+dot3(const point_r3 *a, const point_r3 *b)
+{
+	return a->x * b->x + a->y * b->y + a->z * b->z;
+}
+
 static void
 cross3(const point_r3 *a, const point_r3 *b, point_r3 *o)
 {
@@ -476,18 +548,21 @@ static int
 regular_normal(const point_r3 *p, const point_r3 *ds, const point_r3 *dt,
                point_r3 *n)
 {
-	REAL ls = norm3(ds), lt = norm3(dt), mag, ln;
+	const REAL tol2 = DEGENERATE_TOL * DEGENERATE_TOL;
+	REAL ls = dot3(ds, ds), lt = dot3(dt, dt), mag, ln, f;
 	point_r3 c;
-	mag = norm3(p) + ls + lt;
-	if (!(ls > DEGENERATE_TOL * mag) || !(lt > DEGENERATE_TOL * mag))
+	/* Squared lengths: one square root for the whole test. */
+	mag = dot3(p, p) + ls + lt;
+	if (!(ls > tol2 * mag) || !(lt > tol2 * mag))
 		return 0;
 	cross3(ds, dt, &c);
-	ln = norm3(&c);
-	if (!(ln > DEGENERATE_TOL * ls * lt) || !isfinite(ln))
+	ln = dot3(&c, &c);
+	if (!(ln > tol2 * ls * lt) || !isfinite(ln))
 		return 0;
-	n->x = c.x / ln;
-	n->y = c.y / ln;
-	n->z = c.z / ln;
+	f = 1.0 / sqrt(ln);
+	n->x = c.x * f;
+	n->y = c.y * f;
+	n->z = c.z * f;
 	return 1;
 }
 
@@ -619,6 +694,15 @@ trim_curve_point(const nurbs_curve *c, REAL x, point_r2 *p, point_r2 *dp)
  * Prepared evaluator
  * =================================================================== */
 
+static int
+prepare_oom(struct trim_nurbs_prepared *pr, const nurbs_surface *nb)
+{
+	trim_nurbs_prepared_free(pr);
+	return trim_error_set(_TRIM_ERR_GENERIC,
+	                      "out of memory preparing a %dx%d surface",
+	                      nb->ncpu, nb->ncpv);
+}
+
 int
 trim_nurbs_prepare(struct trim_nurbs_prepared *pr,
                    const nurbs_surface *nb)
@@ -635,12 +719,8 @@ trim_nurbs_prepare(struct trim_nurbs_prepared *pr,
 	pr->hw = malloc(ncp * 4 * sizeof *pr->hw);
 	pr->rowq = malloc((size_t)nb->ncpu * 8 * sizeof *pr->rowq);
 	pr->rowgen = calloc((size_t)nb->ncpu, sizeof *pr->rowgen);
-	if (!pr->ku || !pr->kv || !pr->hw || !pr->rowq || !pr->rowgen) {
-		trim_nurbs_prepared_free(pr);
-		return trim_error_set(_TRIM_ERR_GENERIC,
-		                      "out of memory preparing a %dx%d surface",
-		                      nb->ncpu, nb->ncpv);
-	}
+	if (!pr->ku || !pr->kv || !pr->hw || !pr->rowq || !pr->rowgen)
+		return prepare_oom(pr, nb);
 	pr->nurbs = nb;
 	pr->p = nb->degu;
 	pr->q = nb->degv;
@@ -653,6 +733,11 @@ trim_nurbs_prepare(struct trim_nurbs_prepared *pr,
 	for (i = 0; i < nb->nkv; i++)
 		pr->kv[i] = (nb->kv[i + 1] - nb->kv[pr->q + 1]) /
 		            (nb->kv[nb->ncpv + 1] - nb->kv[pr->q + 1]);
+	pr->uinv = inv_table(pr->ku, pr->p, pr->ncpu - 1);
+	pr->vinv = inv_table(pr->kv, pr->q, pr->ncpv - 1);
+	pr->last_span = pr->p;
+	if (!pr->uinv || !pr->vinv)
+		return prepare_oom(pr, nb);
 	for (i = 0; i < (int)ncp; i++) {
 		const point_r4 *c = &nb->cp[i + 1];
 		pr->hw[4 * i + 0] = c->x * c->w;
@@ -673,6 +758,8 @@ trim_nurbs_prepared_free(struct trim_nurbs_prepared *pr)
 	free(pr->hw);
 	free(pr->rowq);
 	free(pr->rowgen);
+	free(pr->uinv);
+	free(pr->vinv);
 	memset(pr, 0, sizeof *pr);
 	pr->row_span = -1;
 }
@@ -682,7 +769,10 @@ set_row(struct trim_nurbs_prepared *pr, REAL t)
 {
 	pr->row_t = t;
 	pr->row_span = span0(pr->kv, pr->q, pr->ncpv - 1, t);
-	basis(pr->kv, pr->q, pr->row_span, t, pr->nv, pr->dnv);
+	basis_inv(pr->kv, pr->q, pr->row_span, t,
+	          pr->vinv + (size_t)pr->row_span * (size_t)(pr->q * (pr->q + 1) /
+	                                                      2),
+	          pr->nv, pr->dnv);
 	if (++pr->gen == 0) { /* wrapped: forget every column */
 		memset(pr->rowgen, 0, (size_t)pr->ncpu * sizeof *pr->rowgen);
 		pr->gen = 1;
@@ -716,15 +806,20 @@ trim_nurbs_prepared_eval(struct trim_nurbs_prepared *pr, REAL s, REAL t,
                          point_r3 *p, point_r3 *ds, point_r3 *dt)
 {
 	REAL nu[MAXD + 1], dnu[MAXD + 1];
-	REAL a[4] = { 0 }, as[4] = { 0 }, at[4] = { 0 };
+	REAL a[4] = { 0 }, as[4] = { 0 }, at[4] = { 0 }, iw;
+	const REAL *U = pr->ku;
 	point_r3 pt;
-	int k, i, c;
+	int k = pr->last_span, i, c;
 	s = clamp01(s);
 	t = clamp01(t);
 	if (pr->row_span < 0 || t != pr->row_t)
 		set_row(pr, t);
-	k = span0(pr->ku, pr->p, pr->ncpu - 1, s);
-	basis(pr->ku, pr->p, k, s, nu, dnu);
+	/* Points come in rows: the span of the last s usually holds s. */
+	if (!(U[k] <= s && s < U[k + 1]))
+		pr->last_span = k = span0(U, pr->p, pr->ncpu - 1, s);
+	basis_inv(U, pr->p, k, s,
+	          pr->uinv + (size_t)k * (size_t)(pr->p * (pr->p + 1) / 2),
+	          nu, dnu);
 	for (i = 0; i <= pr->p; i++) {
 		const REAL *q = row_column(pr, k - pr->p + i);
 		for (c = 0; c < 4; c++) {
@@ -733,13 +828,20 @@ trim_nurbs_prepared_eval(struct trim_nurbs_prepared *pr, REAL s, REAL t,
 			at[c] += nu[i] * q[4 + c];
 		}
 	}
-	pt.x = a[0] / a[3];
-	pt.y = a[1] / a[3];
-	pt.z = a[2] / a[3];
-	if (ds)
-		scale3(ds, a, as, &pt, 1.0);
-	if (dt)
-		scale3(dt, a, at, &pt, 1.0);
+	iw = 1.0 / a[3];
+	pt.x = a[0] * iw;
+	pt.y = a[1] * iw;
+	pt.z = a[2] * iw;
+	if (ds) {
+		ds->x = (as[0] - as[3] * pt.x) * iw;
+		ds->y = (as[1] - as[3] * pt.y) * iw;
+		ds->z = (as[2] - as[3] * pt.z) * iw;
+	}
+	if (dt) {
+		dt->x = (at[0] - at[3] * pt.x) * iw;
+		dt->y = (at[1] - at[3] * pt.y) * iw;
+		dt->z = (at[2] - at[3] * pt.z) * iw;
+	}
 	if (p)
 		*p = pt;
 }

@@ -76,6 +76,10 @@ struct trim_nurbs_prepared {
 	int ncpu, ncpv; /* control points */
 	REAL *ku, *kv;  /* 0-based knots in domain units */
 	REAL *hw;       /* 0-based homogeneous control points, 4 each */
+	/* 1 / (knot differences) of the basis recursion, per span: the
+	 * denominators do not depend on the parameter. */
+	REAL *uinv, *vinv;
+	int last_span;  /* span of the last s, tried first */
 	/* Row cache: the surface contracted along v at t = row_t. */
 	REAL row_t;
 	int row_span;             /* 0-based span index in v, or -1 */
