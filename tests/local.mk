@@ -10,3 +10,4 @@ include tests/api/local.mk
 include tests/lib/local.mk
 include tests/eval/local.mk
 include tests/io/local.mk
+include tests/bench/local.mk
