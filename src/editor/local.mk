@@ -1,1 +1,2 @@
+include src/editor/model/local.mk
 ## src/editor/local.mk

@@ -1,0 +1,14 @@
+## src/editor/model/local.mk - the editor's document model: plain C with
+## GLib, no GTK, so it can be tested without a display.  The editor links
+## the convenience library; included from src/editor/local.mk.
+
+noinst_LTLIBRARIES += src/editor/model/libdedit-model.la
+src_editor_model_libdedit_model_la_CPPFLAGS = $(AM_CPPFLAGS) $(GLIB_CFLAGS)
+src_editor_model_libdedit_model_la_LIBADD = $(GLIB_LIBS) -lm
+src_editor_model_libdedit_model_la_SOURCES = \
+	src/editor/model/dedit-error.h \
+	src/editor/model/dedit-geom.c src/editor/model/dedit-geom.h \
+	src/editor/model/dedit-loop.c src/editor/model/dedit-loop.h \
+	src/editor/model/dedit-tree.c src/editor/model/dedit-tree.h \
+	src/editor/model/dedit-history.c src/editor/model/dedit-history.h \
+	src/editor/model/dedit-model.c src/editor/model/dedit-model.h
