@@ -12,3 +12,6 @@ src_editor_model_libdedit_model_la_SOURCES = \
 	src/editor/model/dedit-tree.c src/editor/model/dedit-tree.h \
 	src/editor/model/dedit-history.c src/editor/model/dedit-history.h \
 	src/editor/model/dedit-model.c src/editor/model/dedit-model.h
+src_editor_model_libdedit_model_la_SOURCES += \
+	src/editor/model/dedit-validate.c src/editor/model/dedit-validate.h \
+	src/editor/model/dedit-snap.c src/editor/model/dedit-snap.h
