@@ -787,6 +787,13 @@ dedit_model_mark_saved(DeditModel *model)
 	model->saved_serial = model->serial;
 }
 
+void
+dedit_model_mark_modified(DeditModel *model)
+{
+	/* Serials count up from 0; this one is never reached. */
+	model->saved_serial = G_MAXUINT64;
+}
+
 /* ==== Picking ======================================================= */
 
 gboolean

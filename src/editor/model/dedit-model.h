@@ -200,6 +200,8 @@ gboolean dedit_model_redo(DeditModel *model);
 gboolean dedit_model_is_modified(const DeditModel *model);
 /* Record the current state as the saved one (after a successful save). */
 void dedit_model_mark_saved(DeditModel *model);
+/* Mark the document as differing from every file (a recovered one). */
+void dedit_model_mark_modified(DeditModel *model);
 
 /* ==== Picking ======================================================= */
 

@@ -15,3 +15,5 @@ src_editor_model_libdedit_model_la_SOURCES = \
 src_editor_model_libdedit_model_la_SOURCES += \
 	src/editor/model/dedit-validate.c src/editor/model/dedit-validate.h \
 	src/editor/model/dedit-snap.c src/editor/model/dedit-snap.h
+src_editor_model_libdedit_model_la_SOURCES += \
+	src/editor/model/dedit-file.c src/editor/model/dedit-file.h
