@@ -7,3 +7,6 @@ TESTS_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/tests
 TESTS_CORE_LIBS = src/core/libtrim-core.la $(LIBM)
 
 include tests/lib/local.mk
+if BUILD_EDITOR
+include tests/editor-model/local.mk
+endif

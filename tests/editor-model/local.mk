@@ -1,0 +1,13 @@
+## tests/editor-model/local.mk - tests of the editor's document model
+## (no display needed).  Included from tests/local.mk when the editor is
+## built.
+
+EDITOR_MODEL_TESTS_CPPFLAGS = $(TESTS_CPPFLAGS) $(GLIB_CFLAGS)
+EDITOR_MODEL_TESTS_LIBS = src/editor/model/libdedit-model.la \
+	$(TESTS_CORE_LIBS) $(GLIB_LIBS) -lm
+noinst_HEADERS += tests/editor-model/fixtures.h
+
+check_PROGRAMS += tests/editor-model/test-model
+tests_editor_model_test_model_CPPFLAGS = $(EDITOR_MODEL_TESTS_CPPFLAGS)
+tests_editor_model_test_model_LDADD = $(EDITOR_MODEL_TESTS_LIBS)
+TESTS += tests/editor-model/test-model
