@@ -11,3 +11,13 @@ check_PROGRAMS += tests/editor-model/test-model
 tests_editor_model_test_model_CPPFLAGS = $(EDITOR_MODEL_TESTS_CPPFLAGS)
 tests_editor_model_test_model_LDADD = $(EDITOR_MODEL_TESTS_LIBS)
 TESTS += tests/editor-model/test-model
+
+check_PROGRAMS += tests/editor-model/test-geom
+tests_editor_model_test_geom_CPPFLAGS = $(EDITOR_MODEL_TESTS_CPPFLAGS)
+tests_editor_model_test_geom_LDADD = $(EDITOR_MODEL_TESTS_LIBS)
+TESTS += tests/editor-model/test-geom
+
+check_PROGRAMS += tests/editor-model/test-validate
+tests_editor_model_test_validate_CPPFLAGS = $(EDITOR_MODEL_TESTS_CPPFLAGS)
+tests_editor_model_test_validate_LDADD = $(EDITOR_MODEL_TESTS_LIBS)
+TESTS += tests/editor-model/test-validate

@@ -116,10 +116,23 @@ check_points(GPtrArray *out, const Poly *poly)
 			outside++;
 		}
 	}
+	/* The library also wants a NURBS curve's control points inside
+	 * (the curve then is too, by the convex hull property). */
+	int cp_first = -1;
+	for (int i = 0; l->kind == DEDIT_LOOP_NURBS && i < l->npts; i++) {
+		point_r2 q = l->pts[i];
+		if (q.x < 0.0 || q.x > 1.0 || q.y < 0.0 || q.y > 1.0) {
+			if (cp_first < 0)
+				cp_first = i;
+			outside++;
+		}
+	}
 	if (outside > 0) {
-		DeditProblem *p = add_problem(out, DEDIT_PROBLEM_OUTSIDE_SQUARE,
-		                              l->id, poly->src[first],
-		                              poly->p[first]);
+		gboolean on_curve = first >= 0;
+		DeditProblem *p = add_problem(
+			out, DEDIT_PROBLEM_OUTSIDE_SQUARE, l->id,
+			on_curve ? poly->src[first] : cp_first,
+			on_curve ? poly->p[first] : l->pts[cp_first]);
 		p->message = g_strdup_printf(
 			ngettext("Curve %u leaves the unit square (%d point "
 			         "outside).",
@@ -137,6 +150,24 @@ folds_back(point_r2 a, point_r2 b, point_r2 c)
 {
 	return dedit_geom_orient(a, b, c) == 0 &&
 	       (c.x - b.x) * (a.x - b.x) + (c.y - b.y) * (a.y - b.y) > 0.0;
+}
+
+/* A curve passing through a vertex of another meets both segments at
+ * that vertex: is this meeting of loops a and b such a repeat? */
+static gboolean
+already_reported(const Report *r, guint a, guint b, point_r2 at)
+{
+	for (guint i = r->out->len; i-- > 0;) {
+		const DeditProblem *p = g_ptr_array_index(r->out, i);
+		if (p->kind < DEDIT_PROBLEM_SELF_INTERSECTION)
+			break; /* the point checks come first */
+		guint other = p->other ? p->other : p->loop;
+		if (p->loop == a && other == b &&
+		    fabs(p->where.x - at.x) <= 1e-12 &&
+		    fabs(p->where.y - at.y) <= 1e-12)
+			return TRUE;
+	}
+	return FALSE;
 }
 
 /* Test one pair of segments and report a meeting. */
@@ -163,11 +194,13 @@ test_pair(Report *r, const Seg *s, const Seg *t)
 	int count = GPOINTER_TO_INT(g_hash_table_lookup(r->pair_count, key));
 	if (count >= DEDIT_VALIDATE_MAX_PER_PAIR)
 		return;
+	const Poly *pl = &r->polys[lo->poly], *ph = &r->polys[hi->poly];
+	point_r2 at = dedit_geom_meeting_point(a, b, c, d);
+	if (already_reported(r, pl->loop->id, ph->loop->id, at))
+		return;
 	g_hash_table_insert(r->pair_count, key, GINT_TO_POINTER(count + 1));
 	r->crossings++;
 
-	const Poly *pl = &r->polys[lo->poly], *ph = &r->polys[hi->poly];
-	point_r2 at = dedit_geom_meeting_point(a, b, c, d);
 	DeditProblemKind kind = lo->poly == hi->poly
 	                                ? DEDIT_PROBLEM_SELF_INTERSECTION
 	                                : DEDIT_PROBLEM_LOOPS_CROSS;
