@@ -21,3 +21,8 @@ check_PROGRAMS += tests/editor-model/test-validate
 tests_editor_model_test_validate_CPPFLAGS = $(EDITOR_MODEL_TESTS_CPPFLAGS)
 tests_editor_model_test_validate_LDADD = $(EDITOR_MODEL_TESTS_LIBS)
 TESTS += tests/editor-model/test-validate
+
+check_PROGRAMS += tests/editor-model/test-snap
+tests_editor_model_test_snap_CPPFLAGS = $(EDITOR_MODEL_TESTS_CPPFLAGS)
+tests_editor_model_test_snap_LDADD = $(EDITOR_MODEL_TESTS_LIBS)
+TESTS += tests/editor-model/test-snap

@@ -230,7 +230,7 @@ outside_and_too_few(void)
 	g_ptr_array_unref(p);
 	dedit_model_free(m);
 
-	/* Control points outside while the curve stays inside: reported,
+	/* A control point far outside (with a small weight): reported,
 	 * since the library would refuse to save it. */
 	m = fx_model();
 	point_r2 bulge[4] = { { 0.5, 0.9 }, { 1.2, 0.95 }, { 0.5, 0.5 },
