@@ -26,3 +26,8 @@ check_PROGRAMS += tests/editor-model/test-snap
 tests_editor_model_test_snap_CPPFLAGS = $(EDITOR_MODEL_TESTS_CPPFLAGS)
 tests_editor_model_test_snap_LDADD = $(EDITOR_MODEL_TESTS_LIBS)
 TESTS += tests/editor-model/test-snap
+
+check_PROGRAMS += tests/editor-model/test-file
+tests_editor_model_test_file_CPPFLAGS = $(EDITOR_MODEL_TESTS_CPPFLAGS)
+tests_editor_model_test_file_LDADD = $(EDITOR_MODEL_TESTS_LIBS)
+TESTS += tests/editor-model/test-file
