@@ -183,8 +183,9 @@ fx_state_is(DeditModel *m, const FxState *s)
 	FxState now = fx_state(m);
 	int eq = fx_tree_equal(&now.t->tree, &s->t->tree) &&
 	         now.ids->len == s->ids->len &&
-	         memcmp(now.ids->data, s->ids->data,
-	                now.ids->len * sizeof(guint)) == 0;
+	         (now.ids->len == 0 ||
+	          memcmp(now.ids->data, s->ids->data,
+	                 now.ids->len * sizeof(guint)) == 0);
 	dedit_model_free_trimmed_nurbs(now.t);
 	g_array_unref(now.ids);
 	return eq;
