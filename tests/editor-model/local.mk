@@ -31,3 +31,9 @@ check_PROGRAMS += tests/editor-model/test-file
 tests_editor_model_test_file_CPPFLAGS = $(EDITOR_MODEL_TESTS_CPPFLAGS)
 tests_editor_model_test_file_LDADD = $(EDITOR_MODEL_TESTS_LIBS)
 TESTS += tests/editor-model/test-file
+
+# `make bench`: one drag update against testing all pairs of segments.
+bench_programs += tests/editor-model/bench-validate
+EXTRA_PROGRAMS += tests/editor-model/bench-validate
+tests_editor_model_bench_validate_CPPFLAGS = $(EDITOR_MODEL_TESTS_CPPFLAGS)
+tests_editor_model_bench_validate_LDADD = $(EDITOR_MODEL_TESTS_LIBS)

@@ -47,31 +47,35 @@ dedit_tree_loop_inside(const DeditLoop *a, const DeditLoop *b)
 	return FALSE;
 }
 
-static DeditLoop *const *sort_loops; /* for by_area(); single-threaded */
+typedef struct {
+	double area;
+	int index;
+} ByArea;
 
 /* Larger area first; equal areas in list order, so the result does not
  * depend on the sort's stability. */
 static int
 by_area(const void *pa, const void *pb)
 {
-	int ia = *(const int *)pa, ib = *(const int *)pb;
-	double a = sort_loops[ia]->area, b = sort_loops[ib]->area;
+	const ByArea *a = pa, *b = pb;
 
-	if (a != b)
-		return a > b ? -1 : 1;
-	return (ia > ib) - (ia < ib);
+	if (a->area != b->area)
+		return a->area > b->area ? -1 : 1;
+	return (a->index > b->index) - (a->index < b->index);
 }
 
 void
 dedit_tree_build(DeditLoop *const *loops, int n, int *parent, int *depth)
 {
+	ByArea *sorted = g_new(ByArea, MAX(n, 1));
 	int *order = g_new(int, MAX(n, 1));
 
 	for (int i = 0; i < n; i++)
-		order[i] = i;
-	sort_loops = loops;
-	qsort(order, (size_t)n, sizeof *order, by_area);
-	sort_loops = NULL;
+		sorted[i] = (ByArea){ loops[i]->area, i };
+	qsort(sorted, (size_t)n, sizeof *sorted, by_area);
+	for (int i = 0; i < n; i++)
+		order[i] = sorted[i].index;
+	g_free(sorted);
 	for (int pos = 0; pos < n; pos++) {
 		int b = order[pos];
 		parent[b] = -1;
