@@ -82,7 +82,7 @@ make_poly(Poly *poly, const DeditLoop *l)
 		poly->m--;
 }
 
-/* Too few points, an open NURBS curve, points outside the square. */
+/* Too few points, an open NURBS curve. */
 static void
 check_points(GPtrArray *out, const Poly *poly)
 {
@@ -107,7 +107,16 @@ check_points(GPtrArray *out, const Poly *poly)
 				  "where it starts."), l->id);
 		}
 	}
+}
+
+/* Points outside the unit square: of the curve, and for a NURBS loop of
+ * its control polygon too. */
+static void
+check_outside(GPtrArray *out, const Poly *poly)
+{
+	const DeditLoop *l = poly->loop;
 	int outside = 0, first = -1;
+
 	for (int i = 0; i < poly->m; i++) {
 		point_r2 q = poly->p[i];
 		if (q.x < 0.0 || q.x > 1.0 || q.y < 0.0 || q.y > 1.0) {
@@ -170,6 +179,36 @@ already_reported(const Report *r, guint a, guint b, point_r2 at)
 	return FALSE;
 }
 
+/* Report that segment lo meets segment hi at `at` (lo's polygon comes
+ * first), unless the pair has had its share or this is a repeat. */
+static void
+report_meeting(Report *r, const Seg *lo, const Seg *hi, point_r2 at)
+{
+	gpointer key = GSIZE_TO_POINTER((gsize)lo->poly * r->npolys +
+	                                 (gsize)hi->poly);
+	int count = GPOINTER_TO_INT(g_hash_table_lookup(r->pair_count, key));
+	const Poly *pl = &r->polys[lo->poly], *ph = &r->polys[hi->poly];
+
+	if (count >= DEDIT_VALIDATE_MAX_PER_PAIR ||
+	    already_reported(r, pl->loop->id, ph->loop->id, at))
+		return;
+	g_hash_table_insert(r->pair_count, key, GINT_TO_POINTER(count + 1));
+	r->crossings++;
+	DeditProblemKind kind = lo->poly == hi->poly
+	                                ? DEDIT_PROBLEM_SELF_INTERSECTION
+	                                : DEDIT_PROBLEM_LOOPS_CROSS;
+	DeditProblem *p = add_problem(r->out, kind, pl->loop->id,
+	                              pl->src[lo->k], at);
+	p->other_index = ph->src[hi->k];
+	if (kind == DEDIT_PROBLEM_LOOPS_CROSS) {
+		p->other = ph->loop->id;
+		p->message = g_strdup_printf(_("Curves %u and %u cross or touch."),
+		                             pl->loop->id, ph->loop->id);
+	} else
+		p->message = g_strdup_printf(_("Curve %u crosses or touches "
+		                               "itself."), pl->loop->id);
+}
+
 /* Test one pair of segments and report a meeting. */
 static void
 test_pair(Report *r, const Seg *s, const Seg *t)
@@ -189,33 +228,7 @@ test_pair(Report *r, const Seg *s, const Seg *t)
 		return;
 
 	const Seg *lo = s->poly <= t->poly ? s : t, *hi = lo == s ? t : s;
-	gpointer key = GSIZE_TO_POINTER((gsize)lo->poly * r->npolys +
-	                                 (gsize)hi->poly);
-	int count = GPOINTER_TO_INT(g_hash_table_lookup(r->pair_count, key));
-	if (count >= DEDIT_VALIDATE_MAX_PER_PAIR)
-		return;
-	const Poly *pl = &r->polys[lo->poly], *ph = &r->polys[hi->poly];
-	point_r2 at = dedit_geom_meeting_point(a, b, c, d);
-	if (already_reported(r, pl->loop->id, ph->loop->id, at))
-		return;
-	g_hash_table_insert(r->pair_count, key, GINT_TO_POINTER(count + 1));
-	r->crossings++;
-
-	DeditProblemKind kind = lo->poly == hi->poly
-	                                ? DEDIT_PROBLEM_SELF_INTERSECTION
-	                                : DEDIT_PROBLEM_LOOPS_CROSS;
-	DeditProblem *p = add_problem(r->out, kind, pl->loop->id,
-	                              pl->src[lo->k], at);
-	if (kind == DEDIT_PROBLEM_LOOPS_CROSS) {
-		p->other = ph->loop->id;
-		p->other_index = ph->src[hi->k];
-		p->message = g_strdup_printf(_("Curves %u and %u cross or touch."),
-		                             pl->loop->id, ph->loop->id);
-	} else {
-		p->other_index = ph->src[hi->k];
-		p->message = g_strdup_printf(_("Curve %u crosses or touches "
-		                               "itself."), pl->loop->id);
-	}
+	report_meeting(r, lo, hi, dedit_geom_meeting_point(a, b, c, d));
 }
 
 /* The grid: cells x cells over the box (x0, y0) + size. */
@@ -349,6 +362,7 @@ dedit_model_validate(const DeditModel *model)
 	for (int i = 0; i < n; i++) {
 		make_poly(&polys[i], dedit_model_loop_nth(model, i));
 		check_points(r.out, &polys[i]);
+		check_outside(r.out, &polys[i]);
 	}
 	Seg *segs = collect_segments(polys, n, &nsegs);
 	r.polys = polys;
