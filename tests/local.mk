@@ -7,6 +7,7 @@ TESTS_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/tests
 TESTS_CORE_LIBS = src/core/libtrim-core.la $(LIBM)
 
 include tests/lib/local.mk
+include tests/io/local.mk
 if BUILD_EDITOR
 include tests/editor-model/local.mk
 endif
