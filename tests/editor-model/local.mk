@@ -37,3 +37,8 @@ bench_programs += tests/editor-model/bench-validate
 EXTRA_PROGRAMS += tests/editor-model/bench-validate
 tests_editor_model_bench_validate_CPPFLAGS = $(EDITOR_MODEL_TESTS_CPPFLAGS)
 tests_editor_model_bench_validate_LDADD = $(EDITOR_MODEL_TESTS_LIBS)
+
+check_PROGRAMS += tests/editor-model/test-examples
+tests_editor_model_test_examples_CPPFLAGS = $(EDITOR_MODEL_TESTS_CPPFLAGS)
+tests_editor_model_test_examples_LDADD = $(EDITOR_MODEL_TESTS_LIBS)
+TESTS += tests/editor-model/test-examples
