@@ -316,6 +316,93 @@ every_edit_undo_redo(void)
 	dedit_model_free(m);
 }
 
+/* A random script of edits and drags (some failing, some cancelled):
+ * after every step the state is recorded; undoing walks back through
+ * exactly those states and redoing forward again. */
+static void
+random_script_undo_redo(void)
+{
+	GRand *r = g_rand_new_with_seed(1234);
+	DeditModel *m = fx_model();
+	GArray *states = g_array_new(FALSE, FALSE, sizeof(FxState));
+	FxState s0 = fx_state(m);
+	g_array_append_val(states, s0);
+
+	for (int step = 0; step < 300; step++) {
+		int n = dedit_model_n_loops(m);
+		const DeditLoop *l = n ? dedit_model_loop_nth(m, g_rand_int_range(r, 0, n))
+		                       : NULL;
+		guint id = l ? l->id : 0;
+		int npts = l ? l->npts : 1;
+		int idx = g_rand_int_range(r, 0, npts + 1); /* sometimes bad */
+		point_r2 p = { g_rand_double(r), g_rand_double(r) };
+		guint64 rev = dedit_model_revision(m);
+		switch (g_rand_int_range(r, 0, 9)) {
+		case 0:
+			fx_add_square(m, p.x * 0.5, p.y * 0.5, p.x * 0.5 + 0.2,
+			              p.y * 0.5 + 0.1);
+			break;
+		case 1:
+			fx_add_circle(m, 0.3 + 0.4 * p.x, 0.3 + 0.4 * p.y, 0.1);
+			break;
+		case 2:
+			dedit_model_move_point(m, id, idx, p, NULL);
+			break;
+		case 3:
+			dedit_model_insert_point(m, id, idx, g_rand_double(r), NULL, NULL);
+			break;
+		case 4:
+			dedit_model_delete_points(m, id, &idx, 1, NULL);
+			break;
+		case 5:
+			if (g_rand_int_range(r, 0, 4) == 0)
+				dedit_model_delete_loop(m, id, NULL);
+			break;
+		case 6:
+			dedit_model_set_weight(m, id, idx, 0.5 + p.x, NULL);
+			break;
+		case 7: {
+			gboolean cancel = g_rand_boolean(r);
+			dedit_model_begin_drag(m, "Drag");
+			for (int k = 1; k <= 5; k++)
+				dedit_model_transform_loop(m, id, 0.01 * k, 0, 1,
+				                           0.1 * k, NULL);
+			if (cancel)
+				dedit_model_cancel_drag(m);
+			else
+				dedit_model_end_drag(m);
+			break;
+		}
+		default:
+			dedit_model_set_outside_active(m, g_rand_boolean(r));
+			break;
+		}
+		/* Record only steps that changed the document. */
+		FxState last = g_array_index(states, FxState, states->len - 1);
+		if (dedit_model_revision(m) != rev && !fx_state_is(m, &last)) {
+			FxState s = fx_state(m);
+			g_array_append_val(states, s);
+		}
+	}
+	CHECK(states->len > 100);
+	int bad = 0;
+	for (int i = (int)states->len - 2; i >= 0; i--) {
+		CHECK(dedit_model_undo(m));
+		bad += !fx_state_is(m, &g_array_index(states, FxState, i));
+	}
+	CHECK(!dedit_model_can_undo(m));
+	for (guint i = 1; i < states->len; i++) {
+		CHECK(dedit_model_redo(m));
+		bad += !fx_state_is(m, &g_array_index(states, FxState, i));
+	}
+	CHECK_INT(bad, 0);
+	for (guint i = 0; i < states->len; i++)
+		fx_state_free(&g_array_index(states, FxState, i));
+	g_array_unref(states);
+	dedit_model_free(m);
+	g_rand_free(r);
+}
+
 /* New loops after an undo get fresh ids?  No: ids come back with the
  * state, so redo and the same edit again agree. */
 static void
@@ -697,6 +784,7 @@ main(void)
 	TL_RUN(import_round_trip);
 	TL_RUN(closing_point_dropped);
 	TL_RUN(every_edit_undo_redo);
+	TL_RUN(random_script_undo_redo);
 	TL_RUN(ids_are_stable);
 	TL_RUN(failed_edits_change_nothing);
 	TL_RUN(insert_point_geometry);

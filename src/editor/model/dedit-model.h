@@ -106,8 +106,12 @@ gboolean dedit_model_point_active(DeditModel *model, point_r2 p);
 
 /* A new Trimmed_nurbs_t (1-based arrays, as the library's readers make
  * them) with a copy of the surface and the tree rebuilt from the loops:
- * for tessellation and saving.  Free it with
- * dedit_model_free_trimmed_nurbs(). */
+ * for tessellation and saving.  It shares nothing with the model, so it
+ * may be handed to a worker thread.  Free it with
+ * dedit_model_free_trimmed_nurbs() (every array is its own malloc()
+ * block, so Trim_free_trimmed_nurbs() frees it as well).
+ *
+ * The model itself is not thread-safe: use it from one thread. */
 Trimmed_nurbs_t *dedit_model_to_trimmed_nurbs(DeditModel *model);
 void dedit_model_free_trimmed_nurbs(Trimmed_nurbs_t *tnurbs);
 
