@@ -11,9 +11,11 @@
 #include "config.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <glib/gi18n-lib.h>
 #include <glib/gstdio.h>
@@ -172,6 +174,40 @@ surface_text(const nurbs_surface *s, GString *out, GError **error)
 	return rc == 0;
 }
 
+/* A temporary file in the same directory, written, fsync()ed and
+ * renamed over path: there is never half a recovery file.  (Its name
+ * does not end in .tree, so a left-over one is never listed.) */
+static gboolean
+write_atomically(const char *path, const char *data, gsize len,
+                 GError **error)
+{
+	char *tmp = g_strconcat(path, ".XXXXXX", NULL);
+	int fd = g_mkstemp_full(tmp, O_WRONLY, 0600), err = 0;
+
+	if (fd < 0)
+		err = errno;
+	for (gsize done = 0; fd >= 0 && !err && done < len;) {
+		ssize_t w = write(fd, data + done, len - done);
+		if (w < 0 && errno != EINTR)
+			err = errno;
+		else if (w > 0)
+			done += (gsize)w;
+	}
+	if (fd >= 0 && !err && fsync(fd) != 0)
+		err = errno;
+	if (fd >= 0 && close(fd) != 0 && !err)
+		err = errno;
+	if (!err && g_rename(tmp, path) != 0)
+		err = errno;
+	if (err) {
+		g_unlink(tmp);
+		g_set_error(error, DEDIT_MODEL_ERROR, DEDIT_MODEL_ERROR_IO,
+		            _("Cannot write %s: %s"), path, g_strerror(err));
+	}
+	g_free(tmp);
+	return err == 0;
+}
+
 gboolean
 dedit_recovery_save(DeditModel *model, const char *doc_path, GError **error)
 {
@@ -194,11 +230,7 @@ dedit_recovery_save(DeditModel *model, const char *doc_path, GError **error)
 	Trimmed_nurbs_t *t = dedit_model_to_trimmed_nurbs(model);
 	write_level(out, &t->tree);
 	dedit_model_free_trimmed_nurbs(t);
-	/* A temporary file, fsync, rename: never half a recovery file. */
-	ok = g_file_set_contents_full(path, out->str, (gssize)out->len,
-	                              G_FILE_SET_CONTENTS_CONSISTENT |
-	                                      G_FILE_SET_CONTENTS_DURABLE,
-	                              0600, error);
+	ok = write_atomically(path, out->str, out->len, error);
 done:
 	g_string_free(out, TRUE);
 	g_free(dir);

@@ -79,7 +79,10 @@ shift(GPtrArray *from, GPtrArray *to, DeditSnapshot *current)
 		dedit_snapshot_free(current);
 		return NULL;
 	}
-	DeditSnapshot *top = g_ptr_array_steal_index(from, from->len - 1);
+	DeditSnapshot *top = g_ptr_array_index(from, from->len - 1);
+	/* Take it out without freeing it (the free function accepts NULL). */
+	g_ptr_array_index(from, from->len - 1) = NULL;
+	g_ptr_array_remove_index(from, from->len - 1);
 	g_free(current->label);
 	current->label = g_strdup(top->label);
 	g_ptr_array_add(to, current);

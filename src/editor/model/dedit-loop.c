@@ -13,6 +13,7 @@
 #include "dedit-error.h"
 #include "dedit-geom.h"
 #include "dedit-loop.h"
+#include "dedit-private.h"
 
 G_DEFINE_QUARK(dedit-model-error-quark, dedit_model_error)
 
@@ -21,6 +22,16 @@ G_DEFINE_QUARK(dedit-model-error-quark, dedit_model_error)
  * a person sees, few enough for live validation. */
 #define SAMPLES_PER_SPAN 16
 #define MAX_SAMPLES 4096
+
+gpointer
+dedit_memdup(gconstpointer p, gsize n)
+{
+	gpointer c = g_malloc(MAX(n, 1));
+
+	if (n > 0)
+		memcpy(c, p, n);
+	return c;
+}
 
 static DeditLoop *
 loop_alloc(guint id, DeditLoopKind kind, int n)
@@ -81,10 +92,10 @@ dedit_loop_new_nurbs(guint id, int deg, int n, const point_r2 *pts,
 	}
 	DeditLoop *loop = loop_alloc(id, DEDIT_LOOP_NURBS, n);
 	memcpy(loop->pts, pts, (size_t)n * sizeof *pts);
-	loop->w = g_memdup2(w, (gsize)n * sizeof *w);
+	loop->w = dedit_memdup(w, (gsize)n * sizeof *w);
 	loop->deg = deg;
 	loop->nknots = nknots;
-	loop->knots = g_memdup2(knots, (gsize)nknots * sizeof *knots);
+	loop->knots = dedit_memdup(knots, (gsize)nknots * sizeof *knots);
 	dedit_loop_update(loop);
 	return loop;
 }
@@ -116,15 +127,15 @@ dedit_loop_copy(const DeditLoop *loop)
 
 	*c = *loop;
 	c->ref = 1;
-	c->pts = g_memdup2(loop->pts, (gsize)MAX(loop->npts, 1) * sizeof *c->pts);
+	c->pts = dedit_memdup(loop->pts, (gsize)MAX(loop->npts, 1) * sizeof *c->pts);
 	if (loop->w)
-		c->w = g_memdup2(loop->w, (gsize)loop->npts * sizeof *c->w);
+		c->w = dedit_memdup(loop->w, (gsize)loop->npts * sizeof *c->w);
 	if (loop->knots)
-		c->knots = g_memdup2(loop->knots,
+		c->knots = dedit_memdup(loop->knots,
 		                     (gsize)loop->nknots * sizeof *c->knots);
-	c->samp = g_memdup2(loop->samp,
+	c->samp = dedit_memdup(loop->samp,
 	                    (gsize)MAX(loop->nsamp, 1) * sizeof *c->samp);
-	c->samp_src = g_memdup2(loop->samp_src,
+	c->samp_src = dedit_memdup(loop->samp_src,
 	                        (gsize)MAX(loop->nsamp, 1) * sizeof *c->samp_src);
 	return c;
 }

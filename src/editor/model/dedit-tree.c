@@ -17,6 +17,7 @@
 
 #include "dedit-error.h"
 #include "dedit-geom.h"
+#include "dedit-private.h"
 #include "dedit-tree.h"
 
 /* ==== Containment =================================================== */
@@ -131,9 +132,9 @@ dedit_surface_copy(const nurbs_surface *s)
 
 	*c = *s;
 	c->name = g_strdup(s->name ? s->name : "");
-	c->ku = g_memdup2(s->ku, (gsize)(s->nku + 1) * sizeof *s->ku);
-	c->kv = g_memdup2(s->kv, (gsize)(s->nkv + 1) * sizeof *s->kv);
-	c->cp = g_memdup2(s->cp, (gsize)(ncp + 1) * sizeof *s->cp);
+	c->ku = dedit_memdup(s->ku, (gsize)(s->nku + 1) * sizeof *s->ku);
+	c->kv = dedit_memdup(s->kv, (gsize)(s->nkv + 1) * sizeof *s->kv);
+	c->cp = dedit_memdup(s->cp, (gsize)(ncp + 1) * sizeof *s->cp);
 	return c;
 }
 

@@ -3,10 +3,13 @@
 ## the convenience library; included from src/editor/local.mk.
 
 noinst_LTLIBRARIES += src/editor/model/libdedit-model.la
-src_editor_model_libdedit_model_la_CPPFLAGS = $(AM_CPPFLAGS) $(GLIB_CFLAGS)
+# GLib 2.56 is what configure asks for: newer API is an error here.
+src_editor_model_libdedit_model_la_CPPFLAGS = $(AM_CPPFLAGS) $(GLIB_CFLAGS) \
+	-DGLIB_VERSION_MIN_REQUIRED=GLIB_VERSION_2_56 \
+	-DGLIB_VERSION_MAX_ALLOWED=GLIB_VERSION_2_56
 src_editor_model_libdedit_model_la_LIBADD = $(GLIB_LIBS) -lm
 src_editor_model_libdedit_model_la_SOURCES = \
-	src/editor/model/dedit-error.h \
+	src/editor/model/dedit-error.h src/editor/model/dedit-private.h \
 	src/editor/model/dedit-geom.c src/editor/model/dedit-geom.h \
 	src/editor/model/dedit-loop.c src/editor/model/dedit-loop.h \
 	src/editor/model/dedit-tree.c src/editor/model/dedit-tree.h \
