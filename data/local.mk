@@ -15,3 +15,6 @@ dist_examples_DATA = \
 regen-examples: src/tools/trim-mkexamples$(EXEEXT)
 	src/tools/trim-mkexamples$(EXEEXT) $(srcdir)/data
 .PHONY: regen-examples
+
+# The formats as the readers implement them (limits, decisions).
+EXTRA_DIST += doc/formats.md
