@@ -20,12 +20,14 @@ Trim_nurbs_bbox(nurbs_surface *nurbs, Bbox_t *bb)
 {
 	int i, n;
 	if (!bb) {
-		trim_error_set(_TRIM_ERR_GENERIC, "Trim_nurbs_bbox: bb is NULL");
+		trim_error_set(_TRIM_ERR_GENERIC,
+		               "Trim_nurbs_bbox: bb is NULL");
 		return;
 	}
 	memset(bb, 0, sizeof *bb);
 	if (!nurbs || !nurbs->cp || nurbs->ncpu < 1 || nurbs->ncpv < 1) {
-		trim_error_set(_TRIM_ERR_GENERIC, "Trim_nurbs_bbox: no surface");
+		trim_error_set(_TRIM_ERR_GENERIC,
+		               "Trim_nurbs_bbox: no surface");
 		return;
 	}
 	n = nurbs->ncpu * nurbs->ncpv;

@@ -115,9 +115,9 @@ read_nk(struct trim_lexer *lx, const char *dir, int deg, int ncp, int *nk)
 	if (trim_lex_int(lx, 1, TRIM_MAX_CP + TRIM_MAX_DEGREE + 1, what, nk))
 		return _TRIM_ERR_FREAD;
 	if (*nk != ncp + deg + 1)
-		return trim_lex_error(lx, "%d knots in %s: %d control points of "
-		                      "degree %d need %d", *nk, dir, ncp, deg,
-		                      ncp + deg + 1);
+		return trim_lex_error(lx, "%d knots in %s: %d control points "
+		                      "of degree %d need %d", *nk, dir, ncp,
+		                      deg, ncp + deg + 1);
 	return 0;
 }
 

@@ -157,8 +157,8 @@ room(struct mesh *m, void **p, int *cap, int n, size_t elem,
 	if (n <= *cap)
 		return 0;
 	if (n > TRIM_MAX_POINTS)
-		return trim_lex_error(&m->lx, "more than %d %s", TRIM_MAX_POINTS,
-		                      what);
+		return trim_lex_error(&m->lx, "more than %d %s",
+		                      TRIM_MAX_POINTS, what);
 	c = *cap ? *cap : 64;
 	while (c < n)
 		c = c > TRIM_MAX_POINTS / 2 ? TRIM_MAX_POINTS : 2 * c;
@@ -264,10 +264,11 @@ read_attributes(struct trim_lexer *lx, point_r3 *nrm, int *got_normal)
 			key[len++] = (char)trim_lex_getc(lx);
 		key[len] = '\0';
 		if (len == 0)
-			return trim_lex_error(lx, "expected an attribute name or "
-			                      "'}', found %s", c == EOF || c == '\n'
-			                      ? "the end of the line"
-			                      : "another character");
+			return trim_lex_error(lx, "expected an attribute "
+			                      "name or '}', found %s",
+			                      c == EOF || c == '\n'
+			                              ? "the end of the line"
+			                              : "another character");
 		val[0] = '\0';
 		if (trim_lex_peek(lx) == '=') {
 			trim_lex_getc(lx);
@@ -447,8 +448,8 @@ read_corner_or_edge(struct mesh *m, int corner)
 	point_r3 nrm;
 	r = read_vertex_ref(m, &a, "a vertex id");
 	if (r == 1)
-		return trim_lex_error_here(lx, "expected a vertex id, found the "
-		                           "end of the record");
+		return trim_lex_error_here(lx, "expected a vertex id, found "
+		                           "the end of the record");
 	if (r < 0)
 		return _TRIM_ERR_FREAD;
 	if (corner) {
@@ -461,8 +462,8 @@ read_corner_or_edge(struct mesh *m, int corner)
 		r = read_vertex_ref(m, &b, "a vertex id");
 		if (r == 1)
 			return trim_lex_error_here(lx, "expected a second "
-			                           "vertex id, found the end of "
-			                           "the record");
+			                           "vertex id, found the end "
+			                           "of the record");
 		if (r < 0)
 			return _TRIM_ERR_FREAD;
 	}
@@ -552,8 +553,8 @@ read_mesh(FILE *f, const char *name, Trimmed_surface_t **tsurf)
 	struct mesh m;
 	int r, err = 0;
 	if (!tsurf)
-		return trim_error_set(_TRIM_ERR_GENERIC, "no place for the mesh "
-		                      "(tsurf is NULL)");
+		return trim_error_set(_TRIM_ERR_GENERIC, "no place for the "
+		                      "mesh (tsurf is NULL)");
 	*tsurf = NULL;
 	if (!f)
 		return trim_error_set(_TRIM_ERR_FREAD, "no file to read");

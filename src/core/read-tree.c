@@ -131,9 +131,9 @@ read_nurbs_trim(struct trim_lexer *lx, Trimming_curve_t *c, int kw_line,
 		return Trim_error_number();
 	if (!trim_curve_closed(nc, &gap))
 		return trim_error_set_file(_TRIM_ERR_FREAD, lx->file, kw_line,
-		                           kw_col, "the NURBS trimming curve is "
-		                           "not closed: its ends are %g apart",
-		                           gap);
+		                           kw_col, "the NURBS trimming curve "
+		                           "is not closed: its ends are %g "
+		                           "apart", gap);
 	return trim_curve_set_polygon(c);
 }
 
@@ -171,9 +171,9 @@ read_tree(struct trim_lexer *lx, Trimming_tree_t *t, int parent, int depth)
 	if (trim_lex_int(lx, 0, 1, "the holes flag (0 or 1)", &holes))
 		return _TRIM_ERR_FREAD;
 	if (parent >= 0 && holes == parent)
-		return trim_lex_error(lx, "HOLES %d inside a loop of a HOLES %d "
-		                      "level: levels must alternate, so this "
-		                      "must be HOLES %d", holes, parent,
+		return trim_lex_error(lx, "HOLES %d inside a loop of a HOLES "
+		                      "%d level: levels must alternate, so "
+		                      "this must be HOLES %d", holes, parent,
 		                      !parent);
 	if (trim_lex_keyword(lx, "CURVES")
 	    || trim_lex_int(lx, 0, TRIM_MAX_CURVES, "the number of curves",

@@ -257,7 +257,8 @@ sync_dir(const char *path)
 	const char *slash = strrchr(path, '/');
 	int fd;
 	if (slash)
-		snprintf(dir, sizeof dir, "%.*s", (int)(slash - path + 1), path);
+		snprintf(dir, sizeof dir, "%.*s", (int)(slash - path + 1),
+		         path);
 	else
 		snprintf(dir, sizeof dir, ".");
 	fd = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);

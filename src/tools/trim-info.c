@@ -30,8 +30,8 @@ usage(FILE *out)
 {
 	fprintf(out,
 	        "Usage: trim-info [OPTION]... FILE...\n"
-	        "Read NURBS surfaces (.db), trimmed NURBS surfaces (.tree) and\n"
-	        "meshes (.m), check them and print what they hold.\n"
+	        "Read NURBS surfaces (.db), trimmed NURBS surfaces (.tree)\n"
+	        "and meshes (.m), check them and print what they hold.\n"
 	        "\n"
 	        "  -v, --verbose  print every control point, knot and loop\n"
 	        "  -q, --quiet    print nothing but errors\n"
@@ -295,10 +295,12 @@ info(const char *path)
 		return 1;
 	}
 	if (!quiet) {
-		printf("%s: %s\n", path, k == KIND_MESH ? "mesh (.m)"
-		                         : k == KIND_TREE
-		                                 ? "trimmed NURBS surface (.tree)"
-		                                 : "NURBS surface (.db)");
+		static const char *const what[] = {
+			[KIND_DB] = "NURBS surface (.db)",
+			[KIND_TREE] = "trimmed NURBS surface (.tree)",
+			[KIND_MESH] = "mesh (.m)",
+		};
+		printf("%s: %s\n", path, what[k]);
 		if (s)
 			print_nurbs(s);
 		if (t) {
@@ -326,7 +328,8 @@ main(int argc, char **argv)
 			} else if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
 				usage(stdout);
 				return 0;
-			} else if (!strcmp(a, "-V") || !strcmp(a, "--version")) {
+			} else if (!strcmp(a, "-V")
+			           || !strcmp(a, "--version")) {
 				printf("trim-info (%s) %s\n", PACKAGE_NAME,
 				       PACKAGE_VERSION);
 				return 0;

@@ -72,7 +72,8 @@ read_plane_as_formats_md_shows(void)
 static void
 read_accepts_any_white_space_and_remark_text(void)
 {
-	nurbs_surface *a = read_text(plane_text), *b = read_text(plane_squeezed);
+	nurbs_surface *a = read_text(plane_text);
+	nurbs_surface *b = read_text(plane_squeezed);
 	CHECK(a && b);
 	if (a && b)
 		CHECK(io_nurbs_equal(a, b));

@@ -20,8 +20,8 @@ knot_rules(void)
 {
 	static const REAL ok[] = { -99, 0, 0, 0, 0, 0.5, 0.5, 0.5, 1, 1, 1, 1 };
 	static const REAL unclamped[] = { -99, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9 };
-	static const REAL inner_full[] = { -99, 0, 0, 0, 0, .5, .5, .5, .5, 1, 1,
-	                                   1, 1 };
+	static const REAL inner_full[] = { -99, 0, 0, 0, 0, .5, .5, .5, .5,
+	                                   1, 1, 1, 1 };
 	static const REAL too_many[] = { -99, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1 };
 	static const REAL empty[] = { -99, 0, 0, 1, 1, 2, 2 };
 	static const REAL down[] = { -99, 0, 0, 0, 0, 1, 0.5, 1, 1, 1, 1 };

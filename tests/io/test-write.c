@@ -174,7 +174,8 @@ writer_refuses_invalid_objects(void)
 	CHECK_INT(Trim_write_nurbs(f, a), _TRIM_ERR_GENERIC);
 	CHECK_CONTAINS(Trim_error_msg(), "control point 2 has weight 0");
 	CHECK_INT(ftell(f), 0);
-	CHECK_INT(Trim_save_nurbs_file(scratch("bad.db"), a), _TRIM_ERR_GENERIC);
+	CHECK_INT(Trim_save_nurbs_file(scratch("bad.db"), a),
+	          _TRIM_ERR_GENERIC);
 	CHECK(access(scratch("bad.db"), F_OK) != 0);
 	a->cp[2].w = 1.0;
 	a->kv[3] = -1.0;
@@ -272,8 +273,8 @@ failed_save_keeps_the_old_file(void)
 	const char *path = scratch("old.tree");
 	struct rlimit old, small;
 	char *before, *after;
-	CHECK_INT(Trim_read_trimmed_nurbs_file(tl_srcpath("data/nurbs-trim.tree"),
-	                                       &t), 0);
+	CHECK_INT(Trim_read_trimmed_nurbs_file(
+		          tl_srcpath("data/nurbs-trim.tree"), &t), 0);
 	if (!t)
 		return;
 	CHECK_INT(Trim_save_trimmed_nurbs_file(path, t), 0);
