@@ -11,3 +11,6 @@ include tests/lib/local.mk
 include tests/eval/local.mk
 include tests/io/local.mk
 include tests/bench/local.mk
+if BUILD_EDITOR
+include tests/editor-model/local.mk
+endif
