@@ -12,6 +12,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <limits.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -273,7 +274,7 @@ typedef int (*write_fn)(FILE *f, const void *obj);
 static int
 save_atomic(const char *path, write_fn fn, const void *obj)
 {
-	char tmp[4096 + 32];
+	char tmp[PATH_MAX + 32], real[PATH_MAX];
 	struct stat st;
 	FILE *f;
 	int fd, r;
@@ -281,6 +282,11 @@ save_atomic(const char *path, write_fn fn, const void *obj)
 	if (!path || !*path)
 		return trim_error_set(_TRIM_ERR_FWRITE, "no file name to save "
 		                      "to");
+	/* Saving through a symbolic link replaces the file it points to,
+	 * not the link (as editors do); a dangling link is replaced. */
+	if (lstat(path, &st) == 0 && S_ISLNK(st.st_mode)
+	    && realpath(path, real))
+		path = real;
 	fd = create_temp(path, tmp, sizeof tmp);
 	if (fd < 0)
 		return _TRIM_ERR_FWRITE;

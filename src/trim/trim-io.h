@@ -94,7 +94,8 @@ TRIM_API int Trim_write_trimmed_nurbs(FILE *f, const Trimmed_nurbs_t *tnurbs);
  * the same directory, which is flushed, fsync()ed and renamed over path.
  * On any failure the temporary file is removed and a previous file at
  * path is left untouched.  A new file gets mode 0666 & ~umask; an
- * existing file keeps its mode. */
+ * existing file keeps its mode.  When path is a symbolic link, the file
+ * it points to is replaced and the link kept. */
 TRIM_API int Trim_save_nurbs_file(const char *path,
                                   const nurbs_surface *nurbs);
 TRIM_API int Trim_save_trimmed_nurbs_file(const char *path,

@@ -264,6 +264,31 @@ save_over_a_directory_keeps_it(void)
 	Trim_free_nurbs(a);
 }
 
+/* Saving through a symbolic link updates its target; the link stays. */
+static void
+save_through_a_symlink(void)
+{
+	nurbs_surface *a = NULL, *b = NULL;
+	char target[4300];
+	const char *link = scratch("link.db");
+	struct stat st;
+	snprintf(target, sizeof target, "%s", scratch("target.db"));
+	CHECK_INT(Trim_read_nurbs_file(tl_srcpath("data/wave.db"), &a), 0);
+	fclose(fopen(target, "w"));
+	CHECK(symlink("target.db", link) == 0);
+	if (!a)
+		return;
+	CHECK_INT(Trim_save_nurbs_file(link, a), 0);
+	CHECK(lstat(link, &st) == 0 && S_ISLNK(st.st_mode));
+	CHECK_INT(Trim_read_nurbs_file(target, &b), 0);
+	CHECK(b && io_nurbs_equal(a, b));
+	CHECK_INT(scratch_count(), 2);
+	unlink(link);
+	unlink(target);
+	Trim_free_nurbs(a);
+	Trim_free_nurbs(b);
+}
+
 /* A write that fails midway (file size limit: EFBIG) leaves the
  * previous file byte for byte. */
 static void
@@ -348,6 +373,7 @@ main(void)
 	TL_RUN(save_replaces_and_keeps_mode);
 	TL_RUN(save_into_missing_directory_fails_cleanly);
 	TL_RUN(save_over_a_directory_keeps_it);
+	TL_RUN(save_through_a_symlink);
 	TL_RUN(failed_save_keeps_the_old_file);
 	TL_RUN(copy_and_new_from);
 	rmdir(scratch_dir());
