@@ -34,25 +34,13 @@ num(char *buf, size_t n, REAL v)
 	return buf;
 }
 
-int
-trim_knots_check(const REAL *k, int deg, int ncp, char *why, size_t n)
+/* The multiplicity rules: 0, or the offending index with why filled. */
+static int
+check_runs(const REAL *k, int deg, int ncp, char *why, size_t n)
 {
-	char a[32], b[32];
+	char a[32];
 	int nk = ncp + deg + 1, i, run = 1;
-
-	for (i = 1; i <= nk; i++)
-		if (!isfinite(k[i])) {
-			snprintf(why, n, "knot %d is not finite", i);
-			return i;
-		}
 	for (i = 2; i <= nk; i++) {
-		if (k[i] < k[i - 1]) {
-			snprintf(why, n, "knot %d (%s) is less than knot %d "
-			         "(%s): knots must not decrease", i,
-			         num(a, sizeof a, k[i]), i - 1,
-			         num(b, sizeof b, k[i - 1]));
-			return i;
-		}
 		run = k[i] == k[i - 1] ? run + 1 : 1;
 		if (run > deg + 1) {
 			snprintf(why, n, "knot %d (%s) is repeated %d times; "
@@ -70,6 +58,30 @@ trim_knots_check(const REAL *k, int deg, int ncp, char *why, size_t n)
 			return i;
 		}
 	}
+	return 0;
+}
+
+int
+trim_knots_check(const REAL *k, int deg, int ncp, char *why, size_t n)
+{
+	char a[32], b[32];
+	int nk = ncp + deg + 1, i, bad;
+
+	for (i = 1; i <= nk; i++)
+		if (!isfinite(k[i])) {
+			snprintf(why, n, "knot %d is not finite", i);
+			return i;
+		}
+	for (i = 2; i <= nk; i++)
+		if (k[i] < k[i - 1]) {
+			snprintf(why, n, "knot %d (%s) is less than knot %d "
+			         "(%s): knots must not decrease", i,
+			         num(a, sizeof a, k[i]), i - 1,
+			         num(b, sizeof b, k[i - 1]));
+			return i;
+		}
+	if ((bad = check_runs(k, deg, ncp, why, n)) != 0)
+		return bad;
 	if (!(k[ncp + 1] > k[deg + 1])) {
 		snprintf(why, n, "the parameter range [knot %d, knot %d] = "
 		         "[%s, %s] is empty", deg + 1, ncp + 1,
