@@ -271,16 +271,32 @@ struct bpoly {
 	REAL *c; /* [(i * (n + 1) + j)], NULL for zero */
 };
 
-static REAL
-binom(int n, int k)
+/* Rational patches up to this degree get the exact-numerator bound; the
+ * products reach degree 3 RATIONAL_MAXD, and their cost grows like the
+ * fourth power of the degree. */
+#define RATIONAL_MAXD 4
+#define BINOM_N (3 * RATIONAL_MAXD + 1)
+
+/* Binomial coefficients C(n, k), n < BINOM_N, exact in doubles. */
+static const REAL *
+binom_row(int n)
 {
-	REAL r = 1.0;
-	int i;
-	if (k < 0 || k > n)
-		return 0.0;
-	for (i = 1; i <= k; i++)
-		r = r * (n - k + i) / i;
-	return r;
+	static const REAL rows[BINOM_N][BINOM_N] = {
+		{ 1 },
+		{ 1, 1 },
+		{ 1, 2, 1 },
+		{ 1, 3, 3, 1 },
+		{ 1, 4, 6, 4, 1 },
+		{ 1, 5, 10, 10, 5, 1 },
+		{ 1, 6, 15, 20, 15, 6, 1 },
+		{ 1, 7, 21, 35, 35, 21, 7, 1 },
+		{ 1, 8, 28, 56, 70, 56, 28, 8, 1 },
+		{ 1, 9, 36, 84, 126, 126, 84, 36, 9, 1 },
+		{ 1, 10, 45, 120, 210, 252, 210, 120, 45, 10, 1 },
+		{ 1, 11, 55, 165, 330, 462, 462, 330, 165, 55, 11, 1 },
+		{ 1, 12, 66, 220, 495, 792, 924, 792, 495, 220, 66, 12, 1 },
+	};
+	return rows[n];
 }
 
 static void
@@ -332,10 +348,13 @@ bp_deriv(struct bpoly *o, const struct bpoly *f, int dir)
 	return 0;
 }
 
-/* o = f g. */
+/* o = f g: in the scaled basis C(m,i) C(n,j) u^i (1-u)^(m-i) ... the
+ * product is a plain convolution. */
 static int
 bp_mul(struct bpoly *o, const struct bpoly *f, const struct bpoly *g)
 {
+	REAL gs[BINOM_N * BINOM_N];
+	const REAL *fm, *fn, *gm, *gn, *om, *on;
 	int i, j, a, b, m, n;
 	o->m = -1;
 	o->c = NULL;
@@ -345,33 +364,34 @@ bp_mul(struct bpoly *o, const struct bpoly *f, const struct bpoly *g)
 	n = f->n + g->n;
 	if (bp_alloc(o, m, n))
 		return -1;
+	fm = binom_row(f->m), fn = binom_row(f->n);
+	gm = binom_row(g->m), gn = binom_row(g->n);
+	om = binom_row(m), on = binom_row(n);
+	for (i = 0; i <= g->m; i++)
+		for (j = 0; j <= g->n; j++)
+			gs[i * (g->n + 1) + j] = g->c[i * (g->n + 1) + j] * gm[i] *
+			                         gn[j];
 	for (a = 0; a <= f->m; a++)
 		for (b = 0; b <= f->n; b++) {
-			REAL fa = f->c[a * (f->n + 1) + b] * binom(f->m, a) *
-			          binom(f->n, b);
+			REAL fa = f->c[a * (f->n + 1) + b] * fm[a] * fn[b];
+			REAL *oc = o->c + a * (n + 1) + b;
 			for (i = 0; i <= g->m; i++)
 				for (j = 0; j <= g->n; j++)
-					o->c[(a + i) * (n + 1) + b + j] +=
-					        fa * g->c[i * (g->n + 1) + j] *
-					        binom(g->m, i) * binom(g->n, j);
+					oc[i * (n + 1) + j] += fa * gs[i * (g->n + 1) + j];
 		}
 	for (i = 0; i <= m; i++)
 		for (j = 0; j <= n; j++)
-			o->c[i * (n + 1) + j] /= binom(m, i) * binom(n, j);
+			o->c[i * (n + 1) + j] /= om[i] * on[j];
 	return 0;
 }
 
-/* acc += s f g h (acc zero or of the same degree as the product). */
+/* acc += s f g (acc zero or of the same degree as the product). */
 static int
-bp_add3(struct bpoly *acc, REAL s, const struct bpoly *f,
-        const struct bpoly *g, const struct bpoly *h)
+bp_acc(struct bpoly *acc, REAL s, const struct bpoly *f,
+       const struct bpoly *g)
 {
-	struct bpoly t, u;
-	int i, st;
-	if ((st = bp_mul(&t, f, g)) != 0)
-		return st;
-	st = bp_mul(&u, &t, h);
-	bp_free(&t);
+	struct bpoly u;
+	int i, st = bp_mul(&u, f, g);
 	if (st != 0 || u.m < 0)
 		return st;
 	if (acc->m < 0) {
@@ -433,26 +453,42 @@ factors_make(struct factors *F, const REAL *h, int p, int q)
 	return st ? st : bp_mul(&F->w2, &F->f[0][3], &F->f[0][3]);
 }
 
+/* n[k] += s (f g) h[k] for the three components, f g formed once. */
+static int
+add_term(struct bpoly *n, REAL s, const struct bpoly *f,
+         const struct bpoly *g, const struct bpoly *h)
+{
+	struct bpoly fg;
+	int k, st = bp_mul(&fg, f, g);
+	for (k = 0; k < 3 && !st; k++)
+		st = bp_acc(&n[k], s, &fg, &h[k]);
+	bp_free(&fg);
+	return st;
+}
+
 /* |N| for one second derivative: e = 3 (uu), 5 (vv) with first
- * derivative index a = b = 1 or 2; or e = 4 (uv) with a = 1, b = 2. */
+ * derivative index a = b = 1 or 2; or e = 4 (uv) with a = 1, b = 2.
+ * The components A of F->f[d][0..2] are contiguous, so &F->f[d][0] is
+ * the vector (x, y, z). */
 static int
 numerator_bound(const struct factors *F, int e, int a, int b, REAL *out)
 {
 	const struct bpoly *w = &F->f[0][3];
-	struct bpoly one = { 0, 0, NULL }, n[3];
-	REAL unit = 1.0;
-	int k, st = 0;
-	one.c = &unit;
+	struct bpoly n[3];
+	int k, st;
 	for (k = 0; k < 3; k++)
 		n[k].m = -1, n[k].c = NULL;
-	for (k = 0; k < 3 && !st; k++) {
-		st = bp_add3(&n[k], 1.0, &F->w2, &F->f[e][k], &one);
-		st = st ? st : bp_add3(&n[k], -1.0, w, &F->f[e][3], &F->f[0][k]);
-		st = st ? st : bp_add3(&n[k], -1.0, w, &F->f[a][3], &F->f[b][k]);
-		st = st ? st : bp_add3(&n[k], -1.0, w, &F->f[b][3], &F->f[a][k]);
-		st = st ? st : bp_add3(&n[k], 2.0, &F->f[a][3], &F->f[b][3],
-		                       &F->f[0][k]);
+	st = 0;
+	for (k = 0; k < 3 && !st; k++)
+		st = bp_acc(&n[k], 1.0, &F->w2, &F->f[e][k]);
+	st = st ? st : add_term(n, -1.0, w, &F->f[e][3], F->f[0]);
+	if (a == b) {
+		st = st ? st : add_term(n, -2.0, w, &F->f[a][3], F->f[a]);
+	} else {
+		st = st ? st : add_term(n, -1.0, w, &F->f[a][3], F->f[b]);
+		st = st ? st : add_term(n, -1.0, w, &F->f[b][3], F->f[a]);
 	}
+	st = st ? st : add_term(n, 2.0, &F->f[a][3], &F->f[b][3], F->f[0]);
 	/* The terms may vanish in different ways (degree 1): all three
 	 * components share their degree unless one is identically zero. */
 	for (k = 0; k < 3 && !st; k++)
@@ -507,7 +543,8 @@ patch_bound(int p, int q, REAL *h, REAL lu, REAL lv, trim_bound2 *b)
 	int i, rational = 0;
 	for (i = 1; i < (p + 1) * (q + 1); i++)
 		rational |= h[4 * i + 3] != h[3];
-	if (rational && rational_bound(p, q, h, &r) == 0) {
+	if (rational && p <= RATIONAL_MAXD && q <= RATIONAL_MAXD &&
+	    rational_bound(p, q, h, &r) == 0) {
 		simple_bound(p, q, h, lu, lv, b);
 		b->muu = fmin(b->muu, safety * r.muu / (lu * lu));
 		b->muv = fmin(b->muv, safety * r.muv / (lu * lv));
@@ -729,8 +766,13 @@ trim_bounds_new(const nurbs_surface *nb, int sub)
 	if (!t->bu || !t->bv)
 		goto oom;
 	nspan = (size_t)t->nsu * (size_t)t->nsv;
-	/* Keep the table under about 2^20 rectangles. */
-	t->sub = sub > 0 ? sub : 4;
+	/* By default up to 8 x 8 rectangles per span, fewer when there are
+	 * many spans (at most about 48 intervals a direction: small spans
+	 * gain little from splitting); and the table under 2^20 rectangles. */
+	t->sub = sub > 0 ? sub : 8;
+	while (sub <= 0 && t->sub > 1 &&
+	       (t->nsu > t->nsv ? t->nsu : t->nsv) * t->sub > 48)
+		t->sub--;
 	while (t->sub > 1 && nspan * (size_t)(t->sub * t->sub) > (1u << 20))
 		t->sub /= 2;
 	t->span = malloc(nspan * sizeof *t->span);

@@ -65,7 +65,7 @@ REAL trim_grid_cell_bound(const nurbs_surface *nurbs, REAL s0, REAL s1,
                           REAL t0, REAL t1);
 
 /* Largest cell bound over the whole grid, each cell bounded from the
- * table of bounds.h (4 x 4 sub-rectangles per span): certified, cheap
+ * table of bounds.h (up to 8 x 8 sub-rectangles per span): certified, cheap
  * (no patch extraction per cell), possibly a little above the largest
  * trim_grid_cell_bound().  HUGE_VAL (error set) for an invalid surface. */
 REAL trim_grid_bound(const nurbs_surface *nurbs, const Grid_par_t *g);
