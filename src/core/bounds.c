@@ -21,14 +21,38 @@
 #include "core/nurbs-eval.h"
 
 #define MAXD TRIM_NURBS_MAX_DEGREE
-#define PATCH_MAX ((MAXD + 1) * (MAXD + 1) * 4)
-
-/* Scratch space for patches (too large for the stack at degree 32). */
+/* Scratch space for patches (too large for the stack at high degree),
+ * sized for one surface's degrees. */
 struct work {
-	REAL span[PATCH_MAX]; /* the Bezier patch of the current span */
-	REAL tmp[PATCH_MAX];  /* half-converted patch */
-	REAL sub[PATCH_MAX];  /* a sub-patch */
+	REAL *span; /* the Bezier patch of the current span */
+	REAL *tmp;  /* half-converted patch */
+	REAL *sub;  /* a sub-patch */
 };
+
+static void
+work_free(struct work *w)
+{
+	if (w)
+		free(w->span);
+	free(w);
+}
+
+static struct work *
+work_new(const nurbs_surface *nb)
+{
+	size_t n = (size_t)(nb->degu + 1) * (size_t)(nb->degv + 1) * 4;
+	struct work *w = malloc(sizeof *w);
+	if (!w)
+		return NULL;
+	w->span = malloc(3 * n * sizeof *w->span);
+	if (!w->span) {
+		free(w);
+		return NULL;
+	}
+	w->tmp = w->span + n;
+	w->sub = w->tmp + n;
+	return w;
+}
 
 REAL
 trim_bound_deviation(const trim_bound2 *m, REAL h, REAL k)
@@ -678,7 +702,7 @@ trim_bounds_rect_exact(const nurbs_surface *nb, REAL s0, REAL s1, REAL t0,
 		return st;
 	bu = trim_bounds_breaks(nb, 0, &nsu);
 	bv = trim_bounds_breaks(nb, 1, &nsv);
-	w = malloc(sizeof *w);
+	w = work_new(nb);
 	if (!bu || !bv || !w) {
 		st = trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
 		goto done;
@@ -689,7 +713,7 @@ trim_bounds_rect_exact(const nurbs_surface *nb, REAL s0, REAL s1, REAL t0,
 done:
 	free(bu);
 	free(bv);
-	free(w);
+	work_free(w);
 	return st;
 }
 
@@ -758,7 +782,7 @@ trim_bounds_new(const nurbs_surface *nb, int sub)
 	if (trim_nurbs_check(nb) != 0)
 		return NULL;
 	t = calloc(1, sizeof *t);
-	w = malloc(sizeof *w);
+	w = work_new(nb);
 	if (!t || !w)
 		goto oom;
 	t->bu = trim_bounds_breaks(nb, 0, &t->nsu);
@@ -784,10 +808,10 @@ trim_bounds_new(const nurbs_surface *nb, int sub)
 	for (I = 0; I < t->nsu; I++)
 		for (J = 0; J < t->nsv; J++)
 			fill_span(nb, t, w, I, J);
-	free(w);
+	work_free(w);
 	return t;
 oom:
-	free(w);
+	work_free(w);
 	trim_bounds_free(t);
 	trim_error_set(_TRIM_ERR_GENERIC,
 	               "out of memory for the bounds of a %dx%d surface",

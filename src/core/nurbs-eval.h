@@ -18,7 +18,7 @@
 #include <trim/trim-types.h>
 
 /* Highest degree in each direction the evaluators accept. */
-#define TRIM_NURBS_MAX_DEGREE 32
+#define TRIM_NURBS_MAX_DEGREE 64
 
 /* 0 when nurbs can be evaluated (degrees in [1, TRIM_NURBS_MAX_DEGREE],
  * counts consistent, a non-empty parameter range in both directions,

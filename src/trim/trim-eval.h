@@ -17,9 +17,9 @@ extern "C" {
  * surface at the DOMAIN point (s, t) of the unit square (mapped linearly
  * onto the knot range [ku[degu+1], ku[ncpu+1]] x [kv[degv+1],
  * kv[ncpv+1]]; values outside [0, 1] are clamped).  Any of p, ds, dt may
- * be NULL.  Rational surfaces of degree 1 to 32 in each direction,
+ * be NULL.  Rational surfaces of degree 1 to 64 in each direction,
  * clamped or unclamped knots.  The surface is assumed valid (as the
- * readers return it); a degree outside [1, 32] gives NaN. */
+ * readers return it); a degree outside [1, 64] gives NaN. */
 TRIM_API void Trim_nurbs_eval(const nurbs_surface *nurbs, REAL s, REAL t,
                               point_r3 *p, point_r3 *ds, point_r3 *dt);
 

@@ -19,3 +19,9 @@ tests_eval_test_mapping_SOURCES = tests/eval/test-mapping.c
 tests_eval_test_mapping_CPPFLAGS = $(TESTS_CPPFLAGS)
 tests_eval_test_mapping_LDADD = $(TESTS_CORE_LIBS)
 TESTS += tests/eval/test-mapping
+
+check_PROGRAMS += tests/eval/test-data
+tests_eval_test_data_SOURCES = tests/eval/test-data.c
+tests_eval_test_data_CPPFLAGS = $(TESTS_CPPFLAGS)
+tests_eval_test_data_LDADD = $(TESTS_CORE_LIBS)
+TESTS += tests/eval/test-data

@@ -155,8 +155,9 @@ eval_high_degree_and_unclamped_match_reference(void)
 	}
 }
 
-/* Degree 30 evaluates (the limit is documented as 32); degree 33 is
- * refused by the check and evaluates to NaN without touching memory. */
+/* Degree 30 evaluates (the limit is TRIM_NURBS_MAX_DEGREE, 64, as the
+ * readers'); degree 65 is refused by the check and evaluates to NaN
+ * without touching memory. */
 static void
 eval_degree_limits(void)
 {
@@ -167,9 +168,10 @@ eval_degree_limits(void)
 	ts_reference(n, 0.37, 0.61, &q);
 	CHECK(ts_dist(&p, &q) < 1e-10);
 	ts_free(n);
-	n = ts_random(33, 2, 34, 3, 1, 1);
+	n = ts_random(TRIM_NURBS_MAX_DEGREE + 1, 2, TRIM_NURBS_MAX_DEGREE + 2,
+	              3, 1, 1);
 	CHECK_INT(trim_nurbs_check(n), _TRIM_ERR_GENERIC);
-	CHECK_CONTAINS(Trim_error_msg(), "33");
+	CHECK_CONTAINS(Trim_error_msg(), "65");
 	trim_nurbs_point(n, 0.5, 0.5, &p);
 	CHECK(isnan(p.x));
 	ts_free(n);
