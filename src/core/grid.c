@@ -29,6 +29,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <trim/trim-core.h>
+
 #include "core/bounds.h"
 #include "core/error.h"
 #include "core/grid.h"
@@ -200,6 +202,7 @@ struct field {
 struct plan {
 	const struct field *f;
 	REAL srt;
+	long limit; /* most lines a direction may have */
 	int *m, *n; /* cells per interval in u and in v */
 };
 
@@ -339,7 +342,7 @@ plan_best(const struct plan *pl, struct choice *ch)
 	ch->need[0] = ch->need[1] = 0;
 	for (i = 0; i < sizeof share / sizeof share[0]; i++) {
 		plan_run(pl, share[i], &lu, &lv);
-		if (lu <= _TRIM_MAXISO && lv <= _TRIM_MAXISO &&
+		if (lu <= pl->limit && lv <= pl->limit &&
 		    (ch->cells < 0 || (lu - 1) * (lv - 1) < ch->cells)) {
 			ch->cells = (lu - 1) * (lv - 1);
 			memcpy(ch->bm, pl->m, (size_t)f->nu * sizeof *ch->bm);
@@ -365,6 +368,7 @@ plan_field(const struct field *f, REAL srt, long *best, long need[2],
 		return trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
 	pl.f = f;
 	pl.srt = srt;
+	pl.limit = _TRIM_MAXISO;
 	pl.m = buf;
 	pl.n = buf + f->nu;
 	ch.bm = buf + f->nu + f->nv;
@@ -489,5 +493,99 @@ trim_grid_bound(const nurbs_surface *nb, const Grid_par_t *g)
 		return HUGE_VAL;
 	worst = trim_grid_bound_table(t, g);
 	trim_bounds_free(t);
+	return worst;
+}
+
+/* =====================================================================
+ * Refined grids: beyond _TRIM_MAXISO lines
+ * =================================================================== */
+
+/* Smallest factor f such that cutting span I into ceil(c[I] / f) cells
+ * gives at most _TRIM_MAXISO lines; the reduced counts go to c. */
+static int
+reduce_counts(int *c, int n, int *f)
+{
+	int k, I;
+	long lines;
+	for (k = 1; k <= TRIM_GRID_MAX_REFINE; k++) {
+		for (lines = 1, I = 0; I < n; I++)
+			lines += (c[I] + k - 1) / k;
+		if (lines <= _TRIM_MAXISO)
+			break;
+	}
+	if (k > TRIM_GRID_MAX_REFINE)
+		return -1;
+	for (I = 0; I < n; I++)
+		c[I] = (c[I] + k - 1) / k;
+	*f = k;
+	return 0;
+}
+
+/* The span-level plan with no line limit, reduced by factors. */
+static int
+refine_plan(const struct trim_bounds *t, REAL srt, Grid_par_t *g, int *fu,
+            int *fv)
+{
+	struct field fs = { t->nsu, t->nsv, t->bu, t->bv, t->span };
+	struct plan pl;
+	struct choice ch;
+	int *buf = malloc(2 * (size_t)(t->nsu + t->nsv) * sizeof *buf), st = 0;
+	if (!buf)
+		return trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
+	pl.f = &fs;
+	pl.srt = srt;
+	pl.limit = COUNT_CAP;
+	pl.m = buf;
+	pl.n = buf + t->nsu;
+	ch.bm = buf + t->nsu + t->nsv;
+	ch.bn = ch.bm + t->nsu;
+	plan_best(&pl, &ch);
+	if (ch.cells < 0 || reduce_counts(ch.bm, t->nsu, fu) != 0 ||
+	    reduce_counts(ch.bn, t->nsv, fv) != 0)
+		st = trim_error_set(_TRIM_ERR_SRT,
+		                    "SRT %g needs more than %d x %d sub-cells "
+		                    "a direction", srt, _TRIM_MAXISO,
+		                    TRIM_GRID_MAX_REFINE);
+	else if ((st = trim_grid_alloc(g, (int)total(ch.bm, t->nsu) + 1,
+	                               (int)total(ch.bn, t->nsv) + 1)) == 0) {
+		place(t->bu, t->nsu, ch.bm, g->u);
+		place(t->bv, t->nsv, ch.bn, g->v);
+	}
+	free(buf);
+	return st;
+}
+
+int
+trim_grid_adaptive_refined(const struct trim_bounds *t, REAL srt,
+                           Grid_par_t *g, int *fu, int *fv)
+{
+	int st = trim_grid_adaptive_table(t, srt, g);
+	*fu = *fv = 1;
+	if (st != _TRIM_ERR_SRT || !(srt > 0.0) || !isfinite(srt))
+		return st;
+	Trim_error_clear();
+	st = refine_plan(t, srt, g, fu, fv);
+	if (st)
+		*fu = *fv = 1;
+	return st;
+}
+
+REAL
+trim_grid_bound_refined(const struct trim_bounds *t, const Grid_par_t *g,
+                        int fu, int fv)
+{
+	REAL worst = 0.0;
+	int i, j;
+	for (i = 1; i < g->nu; i++)
+		for (j = 1; j < g->nv; j++) {
+			trim_bound2 m;
+			REAL d;
+			trim_bounds_lookup(t, g->u[i], g->u[i + 1], g->v[j],
+			                   g->v[j + 1], &m);
+			d = trim_bound_deviation(&m, (g->u[i + 1] - g->u[i]) / fu,
+			                         (g->v[j + 1] - g->v[j]) / fv);
+			if (d > worst)
+				worst = d;
+		}
 	return worst;
 }

@@ -53,6 +53,22 @@ struct trim_bounds;
 int trim_grid_adaptive_table(const struct trim_bounds *t, REAL srt,
                              Grid_par_t *g);
 
+/* When SRT needs more than _TRIM_MAXISO lines (a full cylinder at 1e-5
+ * of its diagonal needs about 380 around), a tessellator may cut each
+ * grid cell into fu x fv equal sub-cells (triangles inside cells, no new
+ * iso-lines).  This gives the grid g (at most _TRIM_MAXISO lines, every
+ * knot) and the factors: the sub-cells' bounds are all <= srt.  It is
+ * trim_grid_adaptive_table() with fu = fv = 1 whenever that succeeds;
+ * _TRIM_ERR_SRT only when even TRIM_GRID_MAX_REFINE sub-cells per cell
+ * would not do. */
+#define TRIM_GRID_MAX_REFINE 64
+int trim_grid_adaptive_refined(const struct trim_bounds *t, REAL srt,
+                               Grid_par_t *g, int *fu, int *fv);
+
+/* The largest bound over the sub-cells of such a refined grid. */
+REAL trim_grid_bound_refined(const struct trim_bounds *t,
+                             const Grid_par_t *g, int fu, int fv);
+
 /* Bounds of the second derivatives over [s0,s1] x [t0,t1] (which must lie
  * inside one knot span in each direction, as grid cells do), and the
  * resulting certified deviation bound of the cell.  Computed on the

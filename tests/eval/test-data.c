@@ -8,6 +8,7 @@
 #include <trim/trim-core.h>
 #include <trim/trim-io.h>
 
+#include "core/bounds.h"
 #include "core/grid.h"
 #include "core/nurbs-eval.h"
 #include "eval/surfaces.h"
@@ -139,6 +140,56 @@ data_adaptive_grids_meet_srt(void)
 	}
 }
 
+/* Where SRT = 1e-5 of the diagonal needs more than _TRIM_MAXISO lines,
+ * the refined grid (cells cut into fu x fv sub-cells) is certified and
+ * its sampled sub-cells are within SRT. */
+static void
+data_refined_grids_meet_srt(void)
+{
+	size_t f;
+	for (f = 0; f < NFILES; f++) {
+		Trimmed_nurbs_t *tn;
+		nurbs_surface *ns = load(files[f], &tn);
+		struct trim_bounds *t = ns ? trim_bounds_new(ns, 0) : NULL;
+		double srt, worst = 0.0, bound;
+		Grid_par_t g;
+		int fu, fv, i, j, c = 0, st;
+		CHECK(t != NULL);
+		if (!t) {
+			unload(ns, tn);
+			continue;
+		}
+		srt = diagonal(ns) * 1e-5;
+		st = trim_grid_adaptive_refined(t, srt, &g, &fu, &fv);
+		CHECK_MSG(st == 0, "%s: %s", files[f], Trim_error_msg());
+		if (st == 0) {
+			bound = trim_grid_bound_refined(t, &g, fu, fv);
+			for (i = 1; i < g.nu; i++)
+				for (j = 1; j < g.nv; j++) {
+					double hs = (g.u[i + 1] - g.u[i]) / fu;
+					double ht = (g.v[j + 1] - g.v[j]) / fv;
+					int a = (int)(ts_rand() * fu), b = (int)(ts_rand() * fv);
+					if (c++ % 13 != 0)
+						continue;
+					worst = fmax(worst, cell_deviation(ns, g.u[i] + a * hs,
+					                                   g.u[i] + (a + 1) * hs,
+					                                   g.v[j] + b * ht,
+					                                   g.v[j] + (b + 1) * ht,
+					                                   4));
+				}
+			CHECK_MSG(bound <= srt && worst <= srt,
+			          "%s: bound %g sampled %g srt %g", files[f], bound,
+			          worst, srt);
+			printf("# %s srt %.1e: %d x %d cells of %d x %d, bound/srt "
+			       "%.2f, sampled/srt %.2f\n", files[f], srt, g.nu, g.nv,
+			       fu, fv, bound / srt, worst / srt);
+			trim_grid_clear(&g);
+		}
+		trim_bounds_free(t);
+		unload(ns, tn);
+	}
+}
+
 /* The exact shapes: the sphere octant and the cylinder. */
 static void
 data_exact_shapes(void)
@@ -171,6 +222,7 @@ int
 main(void)
 {
 	TL_RUN(data_adaptive_grids_meet_srt);
+	TL_RUN(data_refined_grids_meet_srt);
 	TL_RUN(data_exact_shapes);
 	return tl_done();
 }
