@@ -25,8 +25,8 @@
  * sized for one surface's degrees. */
 struct work {
 	REAL *span; /* the Bezier patch of the current span */
-	REAL *tmp;  /* half-converted patch */
-	REAL *sub;  /* a sub-patch */
+	REAL *tmp; /* half-converted patch */
+	REAL *sub; /* a sub-patch */
 };
 
 static void
@@ -67,17 +67,17 @@ trim_bound_deviation(const trim_bound2 *m, REAL h, REAL k)
 /* The blossom of the B-spline curve piece on span k (0-based knots U,
  * control points d[0..p], 4 reals each, overwritten) at x[0..p-1]. */
 static void
-blossom_bspline(const REAL *U, int p, int k, REAL *d, const REAL *x,
-                REAL *out)
+blossom_bspline(const REAL *U, int p, int k, REAL *d, const REAL *x, REAL *out)
 {
 	int lev, r, c;
 	for (lev = 1; lev <= p; lev++)
 		for (r = p; r >= lev; r--) {
 			int i = k - p + r;
-			REAL a = (x[lev - 1] - U[i]) / (U[i + p + 1 - lev] - U[i]);
+			REAL a
+			    = (x[lev - 1] - U[i]) / (U[i + p + 1 - lev] - U[i]);
 			for (c = 0; c < 4; c++)
-				d[4 * r + c] = (1.0 - a) * d[4 * (r - 1) + c] +
-				               a * d[4 * r + c];
+				d[4 * r + c] = (1.0 - a) * d[4 * (r - 1) + c]
+				    + a * d[4 * r + c];
 		}
 	memcpy(out, d + 4 * p, 4 * sizeof *out);
 }
@@ -91,8 +91,8 @@ blossom_bezier(int p, REAL *d, const REAL *x, REAL *out)
 		REAL a = x[lev - 1];
 		for (r = 0; r <= p - lev; r++)
 			for (c = 0; c < 4; c++)
-				d[4 * r + c] = (1.0 - a) * d[4 * r + c] +
-				               a * d[4 * (r + 1) + c];
+				d[4 * r + c] = (1.0 - a) * d[4 * r + c]
+				    + a * d[4 * (r + 1) + c];
 	}
 	memcpy(out, d, 4 * sizeof *out);
 }
@@ -111,7 +111,7 @@ blossom_args(REAL *x, int p, int m, REAL a, REAL b)
  * to out.  bspline: knots U and span k, else Bezier sub-range [a, b]. */
 static void
 convert(int p, int lines, const REAL *in, REAL *out, int rs, int ls,
-        const REAL *U, int k, REAL a, REAL b)
+    const REAL *U, int k, REAL a, REAL b)
 {
 	REAL d[(MAXD + 1) * 4], x[MAXD + 1];
 	int j, m, r;
@@ -119,13 +119,14 @@ convert(int p, int lines, const REAL *in, REAL *out, int rs, int ls,
 		for (m = 0; m <= p; m++) {
 			for (r = 0; r <= p; r++)
 				memcpy(d + 4 * r, in + 4 * (r * rs + j * ls),
-				       4 * sizeof *d);
+				    4 * sizeof *d);
 			blossom_args(x, p, m, a, b);
 			if (U)
-				blossom_bspline(U, p, k, d, x,
-				                out + 4 * (m * rs + j * ls));
+				blossom_bspline(
+				    U, p, k, d, x, out + 4 * (m * rs + j * ls));
 			else
-				blossom_bezier(p, d, x, out + 4 * (m * rs + j * ls));
+				blossom_bezier(
+				    p, d, x, out + 4 * (m * rs + j * ls));
 		}
 }
 
@@ -139,8 +140,8 @@ span_patch(const nurbs_surface *nb, int ku, int kv, REAL *out, REAL *tmp)
 	/* Gather the homogeneous control points of the span into out. */
 	for (i = 0; i <= p; i++)
 		for (j = 0; j <= q; j++) {
-			const point_r4 *c = &nb->cp[(ku - p + i) * nb->ncpv +
-			                            (kv - q + j) + 1];
+			const point_r4 *c = &nb->cp[(ku - p + i) * nb->ncpv
+			    + (kv - q + j) + 1];
 			REAL *o = out + 4 * (i * (q + 1) + j);
 			o[0] = c->x * c->w;
 			o[1] = c->y * c->w;
@@ -153,8 +154,8 @@ span_patch(const nurbs_surface *nb, int ku, int kv, REAL *out, REAL *tmp)
 
 /* Sub-patch over local [a0,a1] x [b0,b1] of a Bezier patch. */
 static void
-sub_patch(int p, int q, const REAL *in, REAL a0, REAL a1, REAL b0,
-          REAL b1, REAL *out, REAL *tmp)
+sub_patch(int p, int q, const REAL *in, REAL a0, REAL a1, REAL b0, REAL b1,
+    REAL *out, REAL *tmp)
 {
 	convert(p, q + 1, in, tmp, q + 1, 1, NULL, 0, a0, a1);
 	convert(q, p + 1, tmp, out, 1, q + 1, NULL, 0, b0, b1);
@@ -185,14 +186,15 @@ diffs_along(const REAL *A, int p, int q, int dir, struct diffs *d)
 		for (r = 0; r < n; r++) {
 			const REAL *x0 = A + 4 * (j * ls + r * st);
 			const REAL *x1 = x0 + 4 * st, *x2 = x1 + 4 * st;
-			d->a1 = fmax(d->a1, len3(x1[0] - x0[0], x1[1] - x0[1],
-			                         x1[2] - x0[2]));
+			d->a1 = fmax(d->a1,
+			    len3(x1[0] - x0[0], x1[1] - x0[1], x1[2] - x0[2]));
 			d->w1 = fmax(d->w1, fabs(x1[3] - x0[3]));
 			if (r + 1 >= n)
 				continue;
-			d->a2 = fmax(d->a2, len3(x2[0] - 2 * x1[0] + x0[0],
-			                         x2[1] - 2 * x1[1] + x0[1],
-			                         x2[2] - 2 * x1[2] + x0[2]));
+			d->a2 = fmax(d->a2,
+			    len3(x2[0] - 2 * x1[0] + x0[0],
+			        x2[1] - 2 * x1[1] + x0[1],
+			        x2[2] - 2 * x1[2] + x0[2]));
 			d->w2 = fmax(d->w2, fabs(x2[3] - 2 * x1[3] + x0[3]));
 		}
 }
@@ -236,8 +238,9 @@ centre_patch(REAL *h, int n, REAL *radius, REAL *wmin)
 		c[k] = 0.5 * (lo[k] + hi[k]);
 	for (i = 0; i < n; i++) {
 		REAL *x = h + 4 * i;
-		r = fmax(r, len3(x[0] / x[3] - c[0], x[1] / x[3] - c[1],
-		                 x[2] / x[3] - c[2]));
+		r = fmax(r,
+		    len3(x[0] / x[3] - c[0], x[1] / x[3] - c[1],
+		        x[2] / x[3] - c[2]));
 		*wmin = fmin(*wmin, x[3]);
 		for (k = 0; k < 3; k++)
 			x[k] -= c[k] * x[3];
@@ -269,9 +272,10 @@ simple_bound(int p, int q, REAL *h, REAL lu, REAL lv, trim_bound2 *b)
 	sv = (av + wv * R) / wmin;
 	b->muu = safety * (auu + 2.0 * wu * su + wuu * R) / wmin;
 	b->mvv = safety * (avv + 2.0 * wv * sv + wvv * R) / wmin;
-	b->muv = safety *
-	         (p * q / (lu * lv) * am + wu * sv + wv * su +
-	          p * q / (lu * lv) * wm * R) / wmin;
+	b->muv = safety
+	    * (p * q / (lu * lv) * am + wu * sv + wv * su
+	        + p * q / (lu * lv) * wm * R)
+	    / wmin;
 }
 
 /* =====================================================================
@@ -393,15 +397,16 @@ bp_mul(struct bpoly *o, const struct bpoly *f, const struct bpoly *g)
 	om = binom_row(m), on = binom_row(n);
 	for (i = 0; i <= g->m; i++)
 		for (j = 0; j <= g->n; j++)
-			gs[i * (g->n + 1) + j] = g->c[i * (g->n + 1) + j] * gm[i] *
-			                         gn[j];
+			gs[i * (g->n + 1) + j]
+			    = g->c[i * (g->n + 1) + j] * gm[i] * gn[j];
 	for (a = 0; a <= f->m; a++)
 		for (b = 0; b <= f->n; b++) {
 			REAL fa = f->c[a * (f->n + 1) + b] * fm[a] * fn[b];
 			REAL *oc = o->c + a * (n + 1) + b;
 			for (i = 0; i <= g->m; i++)
 				for (j = 0; j <= g->n; j++)
-					oc[i * (n + 1) + j] += fa * gs[i * (g->n + 1) + j];
+					oc[i * (n + 1) + j]
+					    += fa * gs[i * (g->n + 1) + j];
 		}
 	for (i = 0; i <= m; i++)
 		for (j = 0; j <= n; j++)
@@ -411,8 +416,7 @@ bp_mul(struct bpoly *o, const struct bpoly *f, const struct bpoly *g)
 
 /* acc += s f g (acc zero or of the same degree as the product). */
 static int
-bp_acc(struct bpoly *acc, REAL s, const struct bpoly *f,
-       const struct bpoly *g)
+bp_acc(struct bpoly *acc, REAL s, const struct bpoly *f, const struct bpoly *g)
 {
 	struct bpoly u;
 	int i, st = bp_mul(&u, f, g);
@@ -479,8 +483,8 @@ factors_make(struct factors *F, const REAL *h, int p, int q)
 
 /* n[k] += s (f g) h[k] for the three components, f g formed once. */
 static int
-add_term(struct bpoly *n, REAL s, const struct bpoly *f,
-         const struct bpoly *g, const struct bpoly *h)
+add_term(struct bpoly *n, REAL s, const struct bpoly *f, const struct bpoly *g,
+    const struct bpoly *h)
 {
 	struct bpoly fg;
 	int k, st = bp_mul(&fg, f, g);
@@ -567,8 +571,8 @@ patch_bound(int p, int q, REAL *h, REAL lu, REAL lv, trim_bound2 *b)
 	int i, rational = 0;
 	for (i = 1; i < (p + 1) * (q + 1); i++)
 		rational |= h[4 * i + 3] != h[3];
-	if (rational && p <= RATIONAL_MAXD && q <= RATIONAL_MAXD &&
-	    rational_bound(p, q, h, &r) == 0) {
+	if (rational && p <= RATIONAL_MAXD && q <= RATIONAL_MAXD
+	    && rational_bound(p, q, h, &r) == 0) {
 		simple_bound(p, q, h, lu, lv, b);
 		b->muu = fmin(b->muu, safety * r.muu / (lu * lu));
 		b->muv = fmin(b->muv, safety * r.muv / (lu * lv));
@@ -626,16 +630,16 @@ knot_span(const nurbs_surface *nb, int dir, const REAL *b, int I)
 {
 	const REAL *k = dir ? nb->kv : nb->ku;
 	int deg = dir ? nb->degv : nb->degu, ncp = dir ? nb->ncpv : nb->ncpu;
-	REAL x = k[deg + 1] + 0.5 * (b[I] + b[I + 1]) *
-	                          (k[ncp + 1] - k[deg + 1]);
+	REAL x
+	    = k[deg + 1] + 0.5 * (b[I] + b[I + 1]) * (k[ncp + 1] - k[deg + 1]);
 	return trim_nurbs_find_span(k, deg, ncp, x) - 1;
 }
 
 /* Bound of the sub-patch over local [a0,a1] x [b0,b1] of the span patch
  * in w->span, the span measuring lu x lv of the domain. */
 static void
-local_bound(const nurbs_surface *nb, struct work *w, REAL a0, REAL a1,
-            REAL b0, REAL b1, REAL lu, REAL lv, trim_bound2 *m)
+local_bound(const nurbs_surface *nb, struct work *w, REAL a0, REAL a1, REAL b0,
+    REAL b1, REAL lu, REAL lv, trim_bound2 *m)
 {
 	/* A zero-width piece is bounded as a sliver around it. */
 	const REAL eps = 1e-9;
@@ -644,8 +648,8 @@ local_bound(const nurbs_surface *nb, struct work *w, REAL a0, REAL a1,
 	if (b1 - b0 < eps)
 		b0 = fmax(0.0, b0 - eps), b1 = fmin(1.0, b0 + 2 * eps);
 	sub_patch(nb->degu, nb->degv, w->span, a0, a1, b0, b1, w->sub, w->tmp);
-	patch_bound(nb->degu, nb->degv, w->sub, (a1 - a0) * lu,
-	            (b1 - b0) * lv, m);
+	patch_bound(
+	    nb->degu, nb->degv, w->sub, (a1 - a0) * lu, (b1 - b0) * lv, m);
 }
 
 static void
@@ -664,8 +668,8 @@ clamp01(REAL x)
 
 /* The pieces of [s0,s1] x [t0,t1] in each span, bounded exactly. */
 static void
-rect_exact(const nurbs_surface *nb, struct work *w, const REAL *bu,
-           int nsu, const REAL *bv, int nsv, const REAL *r, trim_bound2 *b)
+rect_exact(const nurbs_surface *nb, struct work *w, const REAL *bu, int nsu,
+    const REAL *bv, int nsv, const REAL *r, trim_bound2 *b)
 {
 	int I0 = break_index(bu, nsu, r[0]), I1 = break_index(bu, nsu, r[1]);
 	int J0 = break_index(bv, nsv, r[2]), J1 = break_index(bv, nsv, r[3]);
@@ -681,18 +685,18 @@ rect_exact(const nurbs_surface *nb, struct work *w, const REAL *bu,
 			REAL lu = bu[I + 1] - bu[I], lv = bv[J + 1] - bv[J];
 			trim_bound2 m;
 			span_patch(nb, knot_span(nb, 0, bu, I),
-			           knot_span(nb, 1, bv, J), w->span, w->tmp);
+			    knot_span(nb, 1, bv, J), w->span, w->tmp);
 			local_bound(nb, w, clamp01((r[0] - bu[I]) / lu),
-			            clamp01((r[1] - bu[I]) / lu),
-			            clamp01((r[2] - bv[J]) / lv),
-			            clamp01((r[3] - bv[J]) / lv), lu, lv, &m);
+			    clamp01((r[1] - bu[I]) / lu),
+			    clamp01((r[2] - bv[J]) / lv),
+			    clamp01((r[3] - bv[J]) / lv), lu, lv, &m);
 			bound_max(b, &m);
 		}
 }
 
 int
-trim_bounds_rect_exact(const nurbs_surface *nb, REAL s0, REAL s1, REAL t0,
-                       REAL t1, trim_bound2 *b)
+trim_bounds_rect_exact(
+    const nurbs_surface *nb, REAL s0, REAL s1, REAL t0, REAL t1, trim_bound2 *b)
 {
 	REAL *bu = NULL, *bv = NULL, r[4];
 	struct work *w = NULL;
@@ -737,22 +741,22 @@ trim_bounds_free(struct trim_bounds *b)
 
 /* Fill the sub x sub rectangles of span (I, J) and the span's max. */
 static void
-fill_span(const nurbs_surface *nb, struct trim_bounds *t, struct work *w,
-          int I, int J)
+fill_span(const nurbs_surface *nb, struct trim_bounds *t, struct work *w, int I,
+    int J)
 {
 	REAL lu = t->bu[I + 1] - t->bu[I], lv = t->bv[J + 1] - t->bv[J];
 	trim_bound2 *sp = &t->span[I * t->nsv + J];
 	int a, c, S = t->sub;
 	memset(sp, 0, sizeof *sp);
 	span_patch(nb, knot_span(nb, 0, t->bu, I), knot_span(nb, 1, t->bv, J),
-	           w->span, w->tmp);
+	    w->span, w->tmp);
 	for (a = 0; a < S; a++)
 		for (c = 0; c < S; c++) {
-			trim_bound2 *m = &t->rect[(size_t)(I * S + a) *
-			                          (size_t)(t->nsv * S) +
-			                          (size_t)(J * S + c)];
+			trim_bound2 *m = &t->rect[(size_t)(I * S + a)
+			        * (size_t)(t->nsv * S)
+			    + (size_t)(J * S + c)];
 			local_bound(nb, w, (REAL)a / S, (REAL)(a + 1) / S,
-			            (REAL)c / S, (REAL)(c + 1) / S, lu, lv, m);
+			    (REAL)c / S, (REAL)(c + 1) / S, lu, lv, m);
 			bound_max(sp, m);
 		}
 }
@@ -767,7 +771,8 @@ sub_breaks(const REAL *b, int n, int S)
 		return NULL;
 	for (I = 0; I < n; I++)
 		for (a = 0; a < S; a++)
-			o[I * S + a] = a == 0 ? b[I] : b[I] + (b[I + 1] - b[I]) * a / S;
+			o[I * S + a]
+			    = a == 0 ? b[I] : b[I] + (b[I + 1] - b[I]) * a / S;
 	o[n * S] = 1.0;
 	return o;
 }
@@ -794,8 +799,8 @@ trim_bounds_new(const nurbs_surface *nb, int sub)
 	 * many spans (at most about 48 intervals a direction: small spans
 	 * gain little from splitting); and the table under 2^20 rectangles. */
 	t->sub = sub > 0 ? sub : 8;
-	while (sub <= 0 && t->sub > 1 &&
-	       (t->nsu > t->nsv ? t->nsu : t->nsv) * t->sub > 48)
+	while (sub <= 0 && t->sub > 1
+	    && (t->nsu > t->nsv ? t->nsu : t->nsv) * t->sub > 48)
 		t->sub--;
 	while (t->sub > 1 && nspan * (size_t)(t->sub * t->sub) > (1u << 20))
 		t->sub /= 2;
@@ -814,8 +819,8 @@ oom:
 	work_free(w);
 	trim_bounds_free(t);
 	trim_error_set(_TRIM_ERR_GENERIC,
-	               "out of memory for the bounds of a %dx%d surface",
-	               nb->ncpu, nb->ncpv);
+	    "out of memory for the bounds of a %dx%d surface", nb->ncpu,
+	    nb->ncpv);
 	return NULL;
 }
 
@@ -833,7 +838,7 @@ interval_range(const REAL *b, int n, REAL x0, REAL x1, int *lo, int *hi)
 
 void
 trim_bounds_lookup(const struct trim_bounds *t, REAL s0, REAL s1, REAL t0,
-                   REAL t1, trim_bound2 *m)
+    REAL t1, trim_bound2 *m)
 {
 	int nu = t->nsu * t->sub, nv = t->nsv * t->sub, a0, a1, c0, c1, a, c;
 	interval_range(t->sbu, nu, s0, s1, &a0, &a1);
@@ -841,6 +846,6 @@ trim_bounds_lookup(const struct trim_bounds *t, REAL s0, REAL s1, REAL t0,
 	memset(m, 0, sizeof *m);
 	for (a = a0; a <= a1; a++)
 		for (c = c0; c <= c1; c++)
-			bound_max(m, &t->rect[(size_t)a * (size_t)nv + (size_t)c]);
+			bound_max(
+			    m, &t->rect[(size_t)a * (size_t)nv + (size_t)c]);
 }
-

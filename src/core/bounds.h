@@ -39,16 +39,16 @@ REAL trim_bound_deviation(const trim_bound2 *m, REAL h, REAL k);
  * them (interior multiplicity < degree).  Returns 0, or an error code
  * (error set) for an invalid surface or no memory. */
 int trim_bounds_rect_exact(const nurbs_surface *nurbs, REAL s0, REAL s1,
-                           REAL t0, REAL t1, trim_bound2 *b);
+    REAL t0, REAL t1, trim_bound2 *b);
 
 /* A table of bounds: every knot span split into sub x sub rectangles,
  * each bounded on its own sub-patch.  Build it once per surface; lookups
  * are then cheap. */
 struct trim_bounds {
-	int nsu, nsv;  /* knot spans (distinct knot intervals) */
+	int nsu, nsv; /* knot spans (distinct knot intervals) */
 	REAL *bu, *bv; /* span breaks in domain units, [0..nsu], [0..nsv] */
-	int sub;       /* sub-rectangles per span and direction */
-	REAL *sbu, *sbv;   /* their breaks, [0..nsu*sub], [0..nsv*sub] */
+	int sub; /* sub-rectangles per span and direction */
+	REAL *sbu, *sbv; /* their breaks, [0..nsu*sub], [0..nsv*sub] */
 	trim_bound2 *rect; /* [(I * sub + a) * (nsv * sub) + J * sub + b] */
 	trim_bound2 *span; /* [I * nsv + J], the max over its rectangles */
 };
@@ -67,7 +67,7 @@ void trim_bounds_free(struct trim_bounds *b);
  * sub-rectangles it overlaps, by exact comparison with their breaks (so
  * a cell between grid lines that are breaks stays in its rectangle; see
  * trim_bounds_rect_exact for cells crossing knots). */
-void trim_bounds_lookup(const struct trim_bounds *b, REAL s0, REAL s1,
-                        REAL t0, REAL t1, trim_bound2 *m);
+void trim_bounds_lookup(const struct trim_bounds *b, REAL s0, REAL s1, REAL t0,
+    REAL t1, trim_bound2 *m);
 
 #endif /* TRIM_CORE_BOUNDS_H */

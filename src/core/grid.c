@@ -49,15 +49,16 @@ trim_grid_alloc(Grid_par_t *g, int nu, int nv)
 	memset(g, 0, sizeof *g);
 	if (nu < 2 || nu > _TRIM_MAXISO || nv < 2 || nv > _TRIM_MAXISO)
 		return trim_error_set(_TRIM_ERR_GENERIC,
-		                      "grid of %d x %d iso-lines: each must be "
-		                      "in [2, %d]", nu, nv, _TRIM_MAXISO);
+		    "grid of %d x %d iso-lines: each must be "
+		    "in [2, %d]",
+		    nu, nv, _TRIM_MAXISO);
 	/* Room for _TRIM_MAXISO lines, so that insertions never move. */
 	g->u = malloc((_TRIM_MAXISO + 1) * sizeof *g->u);
 	g->v = malloc((_TRIM_MAXISO + 1) * sizeof *g->v);
 	if (!g->u || !g->v) {
 		trim_grid_clear(g);
-		return trim_error_set(_TRIM_ERR_GENERIC,
-		                      "out of memory for a grid");
+		return trim_error_set(
+		    _TRIM_ERR_GENERIC, "out of memory for a grid");
 	}
 	g->nu = nu;
 	g->nv = nv;
@@ -80,8 +81,8 @@ trim_grid_insert(Grid_par_t *g, int dir, REAL x)
 	REAL *a = dir ? g->v : g->u;
 	int *n = dir ? &g->nv : &g->nu, lo = 1, hi = *n, i;
 	if (!(x >= 0.0 && x <= 1.0))
-		return trim_error_set(_TRIM_ERR_GENERIC,
-		                      "iso-value %.17g outside [0, 1]", x);
+		return trim_error_set(
+		    _TRIM_ERR_GENERIC, "iso-value %.17g outside [0, 1]", x);
 	while (hi - lo > 1) { /* a[lo] <= x <= a[hi] */
 		int mid = (lo + hi) / 2;
 		if (x < a[mid])
@@ -93,9 +94,9 @@ trim_grid_insert(Grid_par_t *g, int dir, REAL x)
 		return 0;
 	if (*n >= _TRIM_MAXISO)
 		return trim_error_set(_TRIM_ERR_GRID,
-		                      "cannot insert %s = %.17g: the grid "
-		                      "already has %d iso-lines (the maximum)",
-		                      dir ? "v" : "u", x, _TRIM_MAXISO);
+		    "cannot insert %s = %.17g: the grid "
+		    "already has %d iso-lines (the maximum)",
+		    dir ? "v" : "u", x, _TRIM_MAXISO);
 	for (i = *n; i >= hi; i--)
 		a[i + 1] = a[i];
 	a[hi] = x;
@@ -118,15 +119,16 @@ spread(const REAL *b, int ns, int cells, int *m, REAL *out)
 	for (; left > 0; left--) {
 		int best = 0;
 		for (I = 1; I < ns; I++)
-			if ((b[I + 1] - b[I]) * m[best] >
-			    (b[best + 1] - b[best]) * m[I])
+			if ((b[I + 1] - b[I]) * m[best]
+			    > (b[best + 1] - b[best]) * m[I])
 				best = I;
 		m[best]++;
 	}
 	for (I = 0; I < ns; I++)
 		for (k = 0; k < m[I]; k++)
-			out[pos++] = k == 0 ? b[I] :
-			             b[I] + (b[I + 1] - b[I]) * k / m[I];
+			out[pos++] = k == 0
+			    ? b[I]
+			    : b[I] + (b[I + 1] - b[I]) * k / m[I];
 	out[pos] = 1.0;
 }
 
@@ -144,10 +146,10 @@ static int
 too_many_knots(int dir, int ns)
 {
 	return trim_error_set(_TRIM_ERR_GRID,
-	                      "the surface has %d distinct knot values in "
-	                      "%s: a grid through all of them needs more "
-	                      "than %d iso-lines", ns + 1, dir ? "v" : "u",
-	                      _TRIM_MAXISO);
+	    "the surface has %d distinct knot values in "
+	    "%s: a grid through all of them needs more "
+	    "than %d iso-lines",
+	    ns + 1, dir ? "v" : "u", _TRIM_MAXISO);
 }
 
 int
@@ -172,8 +174,8 @@ trim_grid_uniform(const nurbs_surface *nb, int nu, int nv, Grid_par_t *g)
 	if (nv < nsv + 1)
 		nv = nsv + 1;
 	if (nu > _TRIM_MAXISO || nv > _TRIM_MAXISO) {
-		st = too_many_knots(nu > _TRIM_MAXISO ? 0 : 1,
-		                    nu > _TRIM_MAXISO ? nsu : nsv);
+		st = too_many_knots(
+		    nu > _TRIM_MAXISO ? 0 : 1, nu > _TRIM_MAXISO ? nsu : nsv);
 		goto done;
 	}
 	if ((st = trim_grid_alloc(g, nu, nv)) != 0)
@@ -195,8 +197,8 @@ done:
  * sub-rectangles) and a bound for each pair. */
 struct field {
 	int nu, nv;
-	const REAL *bu, *bv;   /* breaks [0..nu], [0..nv] */
-	const trim_bound2 *M;  /* [I * nv + J] */
+	const REAL *bu, *bv; /* breaks [0..nu], [0..nv] */
+	const trim_bound2 *M; /* [I * nv + J] */
 };
 
 struct plan {
@@ -243,16 +245,16 @@ fewest(const struct plan *pl, int dir, int I)
 	const REAL *b = dir ? f->bv : f->bu, *o = dir ? f->bu : f->bv;
 	REAL len = b[I + 1] - b[I];
 	for (J = 0; J < nother; J++) {
-		const trim_bound2 *M = dir ? &f->M[J * f->nv + I] :
-		                             &f->M[I * f->nv + J];
+		const trim_bound2 *M
+		    = dir ? &f->M[J * f->nv + I] : &f->M[I * f->nv + J];
 		int cnt = dir ? pl->m[J] : pl->n[J], c;
 		REAL k = (o[J + 1] - o[J]) / cnt;
 		/* For v, the same problem with the roles swapped. */
 		trim_bound2 sw = { M->mvv, M->muv, M->muu };
 		const trim_bound2 *A = dir ? &sw : M;
 		c = cells_for(len, widest(A->muu, A->muv, A->mvv, k, pl->srt));
-		while (c < COUNT_CAP &&
-		       trim_bound_deviation(A, len / c, k) > pl->srt)
+		while (c < COUNT_CAP
+		    && trim_bound_deviation(A, len / c, k) > pl->srt)
 			c++;
 		if (c > best)
 			best = c;
@@ -273,9 +275,10 @@ start(const struct plan *pl, REAL theta)
 	for (I = 0; I < f->nu; I++)
 		for (J = 0; J < f->nv; J++) {
 			const trim_bound2 *M = &f->M[I * f->nv + J];
-			REAL hu = sqrt(8.0 * pl->srt * theta / (M->muu + M->muv));
-			REAL hv = sqrt(8.0 * pl->srt * (1 - theta) /
-			               (M->mvv + M->muv));
+			REAL hu
+			    = sqrt(8.0 * pl->srt * theta / (M->muu + M->muv));
+			REAL hv = sqrt(
+			    8.0 * pl->srt * (1 - theta) / (M->mvv + M->muv));
 			int cu = cells_for(f->bu[I + 1] - f->bu[I], hu);
 			int cv = cells_for(f->bv[J + 1] - f->bv[J], hv);
 			if (cu > pl->m[I])
@@ -318,8 +321,9 @@ place(const REAL *b, int ns, const int *c, REAL *out)
 	int I, k, pos = 1;
 	for (I = 0; I < ns; I++)
 		for (k = 0; k < c[I]; k++)
-			out[pos++] = k == 0 ? b[I] :
-			             b[I] + (b[I + 1] - b[I]) * k / c[I];
+			out[pos++] = k == 0
+			    ? b[I]
+			    : b[I] + (b[I + 1] - b[I]) * k / c[I];
 	out[pos] = 1.0;
 }
 
@@ -333,8 +337,8 @@ struct choice {
 static void
 plan_best(const struct plan *pl, struct choice *ch)
 {
-	static const REAL share[] = { 0.5, 0.05, 0.1, 0.2, 0.3, 0.4,
-		                      0.6, 0.7, 0.8, 0.9, 0.95 };
+	static const REAL share[]
+	    = { 0.5, 0.05, 0.1, 0.2, 0.3, 0.4, 0.6, 0.7, 0.8, 0.9, 0.95 };
 	const struct field *f = pl->f;
 	long lu, lv;
 	size_t i;
@@ -342,15 +346,16 @@ plan_best(const struct plan *pl, struct choice *ch)
 	ch->need[0] = ch->need[1] = 0;
 	for (i = 0; i < sizeof share / sizeof share[0]; i++) {
 		plan_run(pl, share[i], &lu, &lv);
-		if (lu <= pl->limit && lv <= pl->limit &&
-		    (ch->cells < 0 || (lu - 1) * (lv - 1) < ch->cells)) {
+		if (lu <= pl->limit && lv <= pl->limit
+		    && (ch->cells < 0 || (lu - 1) * (lv - 1) < ch->cells)) {
 			ch->cells = (lu - 1) * (lv - 1);
 			memcpy(ch->bm, pl->m, (size_t)f->nu * sizeof *ch->bm);
 			memcpy(ch->bn, pl->n, (size_t)f->nv * sizeof *ch->bn);
 		}
-		if (i == 0 || (lu > lv ? lu : lv) <
-		                      (ch->need[0] > ch->need[1] ? ch->need[0] :
-		                                                   ch->need[1]))
+		if (i == 0
+		    || (lu > lv ? lu : lv) < (ch->need[0] > ch->need[1]
+		               ? ch->need[0]
+		               : ch->need[1]))
 			ch->need[0] = lu, ch->need[1] = lv;
 	}
 }
@@ -358,8 +363,8 @@ plan_best(const struct plan *pl, struct choice *ch)
 /* Plan on one field; the grid is written when this plan has fewer cells
  * than *best (then updated). */
 static int
-plan_field(const struct field *f, REAL srt, long *best, long need[2],
-           Grid_par_t *g)
+plan_field(
+    const struct field *f, REAL srt, long *best, long need[2], Grid_par_t *g)
 {
 	struct plan pl;
 	struct choice ch;
@@ -380,7 +385,8 @@ plan_field(const struct field *f, REAL srt, long *best, long need[2],
 		*best = ch.cells;
 		trim_grid_clear(g);
 		if (trim_grid_alloc(g, (int)total(ch.bm, f->nu) + 1,
-		                    (int)total(ch.bn, f->nv) + 1) != 0) {
+		        (int)total(ch.bn, f->nv) + 1)
+		    != 0) {
 			free(buf);
 			return Trim_error_state()->number;
 		}
@@ -396,22 +402,20 @@ plan_field(const struct field *f, REAL srt, long *best, long need[2],
  * within a span, but with the sub-rectangle breaks as lines).  The one
  * with fewer cells wins. */
 int
-trim_grid_adaptive_table(const struct trim_bounds *t, REAL srt,
-                         Grid_par_t *g)
+trim_grid_adaptive_table(const struct trim_bounds *t, REAL srt, Grid_par_t *g)
 {
 	struct field fs = { t->nsu, t->nsv, t->bu, t->bv, t->span };
-	struct field fr = { t->nsu * t->sub, t->nsv * t->sub, t->sbu, t->sbv,
-		            t->rect };
+	struct field fr
+	    = { t->nsu * t->sub, t->nsv * t->sub, t->sbu, t->sbv, t->rect };
 	long best = -1, need[2] = { 0, 0 };
 	int st;
 	memset(g, 0, sizeof *g);
 	if (!(srt > 0.0) || !isfinite(srt))
-		return trim_error_set(_TRIM_ERR_SRT,
-		                      "SRT %g is not a positive number", srt);
+		return trim_error_set(
+		    _TRIM_ERR_SRT, "SRT %g is not a positive number", srt);
 	if (t->nsu + 1 > _TRIM_MAXISO || t->nsv + 1 > _TRIM_MAXISO)
 		return too_many_knots(t->nsu + 1 > _TRIM_MAXISO ? 0 : 1,
-		                      t->nsu + 1 > _TRIM_MAXISO ? t->nsu :
-		                                                  t->nsv);
+		    t->nsu + 1 > _TRIM_MAXISO ? t->nsu : t->nsv);
 	st = plan_field(&fs, srt, &best, need, g);
 	if (!st && t->sub > 1 && fr.nu < _TRIM_MAXISO && fr.nv < _TRIM_MAXISO)
 		st = plan_field(&fr, srt, &best, need, g);
@@ -421,9 +425,9 @@ trim_grid_adaptive_table(const struct trim_bounds *t, REAL srt,
 	}
 	if (best < 0)
 		return trim_error_set(_TRIM_ERR_SRT,
-		                      "SRT %g needs %ld x %ld iso-lines, more "
-		                      "than %d in a direction", srt, need[0],
-		                      need[1], _TRIM_MAXISO);
+		    "SRT %g needs %ld x %ld iso-lines, more "
+		    "than %d in a direction",
+		    srt, need[0], need[1], _TRIM_MAXISO);
 	return 0;
 }
 
@@ -434,8 +438,8 @@ trim_grid_adaptive(const nurbs_surface *nb, REAL srt, Grid_par_t *g)
 	int st;
 	memset(g, 0, sizeof *g);
 	if (!(srt > 0.0) || !isfinite(srt))
-		return trim_error_set(_TRIM_ERR_SRT,
-		                      "SRT %g is not a positive number", srt);
+		return trim_error_set(
+		    _TRIM_ERR_SRT, "SRT %g is not a positive number", srt);
 	t = trim_bounds_new(nb, 0);
 	if (!t)
 		return Trim_error_state()->number;
@@ -449,16 +453,16 @@ trim_grid_adaptive(const nurbs_surface *nb, REAL srt, Grid_par_t *g)
  * =================================================================== */
 
 void
-trim_grid_cell_derivs(const nurbs_surface *nb, REAL s0, REAL s1, REAL t0,
-                      REAL t1, trim_bound2 *b)
+trim_grid_cell_derivs(
+    const nurbs_surface *nb, REAL s0, REAL s1, REAL t0, REAL t1, trim_bound2 *b)
 {
 	if (trim_bounds_rect_exact(nb, s0, s1, t0, t1, b) != 0)
 		b->muu = b->muv = b->mvv = HUGE_VAL;
 }
 
 REAL
-trim_grid_cell_bound(const nurbs_surface *nb, REAL s0, REAL s1, REAL t0,
-                     REAL t1)
+trim_grid_cell_bound(
+    const nurbs_surface *nb, REAL s0, REAL s1, REAL t0, REAL t1)
 {
 	trim_bound2 b;
 	trim_grid_cell_derivs(nb, s0, s1, t0, t1, &b);
@@ -474,10 +478,10 @@ trim_grid_bound_table(const struct trim_bounds *t, const Grid_par_t *g)
 		for (j = 1; j < g->nv; j++) {
 			trim_bound2 m;
 			REAL d;
-			trim_bounds_lookup(t, g->u[i], g->u[i + 1], g->v[j],
-			                   g->v[j + 1], &m);
-			d = trim_bound_deviation(&m, g->u[i + 1] - g->u[i],
-			                         g->v[j + 1] - g->v[j]);
+			trim_bounds_lookup(
+			    t, g->u[i], g->u[i + 1], g->v[j], g->v[j + 1], &m);
+			d = trim_bound_deviation(
+			    &m, g->u[i + 1] - g->u[i], g->v[j + 1] - g->v[j]);
 			if (d > worst)
 				worst = d;
 		}
@@ -523,8 +527,8 @@ reduce_counts(int *c, int n, int *f)
 
 /* The span-level plan with no line limit, reduced by factors. */
 static int
-refine_plan(const struct trim_bounds *t, REAL srt, Grid_par_t *g, int *fu,
-            int *fv)
+refine_plan(
+    const struct trim_bounds *t, REAL srt, Grid_par_t *g, int *fu, int *fv)
 {
 	struct field fs = { t->nsu, t->nsv, t->bu, t->bv, t->span };
 	struct plan pl;
@@ -540,14 +544,15 @@ refine_plan(const struct trim_bounds *t, REAL srt, Grid_par_t *g, int *fu,
 	ch.bm = buf + t->nsu + t->nsv;
 	ch.bn = ch.bm + t->nsu;
 	plan_best(&pl, &ch);
-	if (ch.cells < 0 || reduce_counts(ch.bm, t->nsu, fu) != 0 ||
-	    reduce_counts(ch.bn, t->nsv, fv) != 0)
+	if (ch.cells < 0 || reduce_counts(ch.bm, t->nsu, fu) != 0
+	    || reduce_counts(ch.bn, t->nsv, fv) != 0)
 		st = trim_error_set(_TRIM_ERR_SRT,
-		                    "SRT %g needs more than %d x %d sub-cells "
-		                    "a direction", srt, _TRIM_MAXISO,
-		                    TRIM_GRID_MAX_REFINE);
+		    "SRT %g needs more than %d x %d sub-cells "
+		    "a direction",
+		    srt, _TRIM_MAXISO, TRIM_GRID_MAX_REFINE);
 	else if ((st = trim_grid_alloc(g, (int)total(ch.bm, t->nsu) + 1,
-	                               (int)total(ch.bn, t->nsv) + 1)) == 0) {
+	              (int)total(ch.bn, t->nsv) + 1))
+	    == 0) {
 		place(t->bu, t->nsu, ch.bm, g->u);
 		place(t->bv, t->nsv, ch.bn, g->v);
 	}
@@ -556,8 +561,8 @@ refine_plan(const struct trim_bounds *t, REAL srt, Grid_par_t *g, int *fu,
 }
 
 int
-trim_grid_adaptive_refined(const struct trim_bounds *t, REAL srt,
-                           Grid_par_t *g, int *fu, int *fv)
+trim_grid_adaptive_refined(
+    const struct trim_bounds *t, REAL srt, Grid_par_t *g, int *fu, int *fv)
 {
 	int st = trim_grid_adaptive_table(t, srt, g);
 	*fu = *fv = 1;
@@ -571,8 +576,8 @@ trim_grid_adaptive_refined(const struct trim_bounds *t, REAL srt,
 }
 
 REAL
-trim_grid_bound_refined(const struct trim_bounds *t, const Grid_par_t *g,
-                        int fu, int fv)
+trim_grid_bound_refined(
+    const struct trim_bounds *t, const Grid_par_t *g, int fu, int fv)
 {
 	REAL worst = 0.0;
 	int i, j;
@@ -580,10 +585,11 @@ trim_grid_bound_refined(const struct trim_bounds *t, const Grid_par_t *g,
 		for (j = 1; j < g->nv; j++) {
 			trim_bound2 m;
 			REAL d;
-			trim_bounds_lookup(t, g->u[i], g->u[i + 1], g->v[j],
-			                   g->v[j + 1], &m);
-			d = trim_bound_deviation(&m, (g->u[i + 1] - g->u[i]) / fu,
-			                         (g->v[j + 1] - g->v[j]) / fv);
+			trim_bounds_lookup(
+			    t, g->u[i], g->u[i + 1], g->v[j], g->v[j + 1], &m);
+			d = trim_bound_deviation(&m,
+			    (g->u[i + 1] - g->u[i]) / fu,
+			    (g->v[j + 1] - g->v[j]) / fv);
 			if (d > worst)
 				worst = d;
 		}

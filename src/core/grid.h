@@ -39,8 +39,8 @@ void trim_grid_clear(Grid_par_t *g);
  * can be).  It has exactly nu x nv lines unless the knots force more: a
  * direction with K distinct knot values gets max(nu, K) lines, and
  * _TRIM_ERR_GRID when K > _TRIM_MAXISO.  Returns 0 or an error code. */
-int trim_grid_uniform(const nurbs_surface *nurbs, int nu, int nv,
-                      Grid_par_t *g);
+int trim_grid_uniform(
+    const nurbs_surface *nurbs, int nu, int nv, Grid_par_t *g);
 
 /* Adaptive certified grid: the fewest iso-lines (per knot span) such that
  * every cell's bound is <= srt.  _TRIM_ERR_SRT (error set, naming the
@@ -50,8 +50,8 @@ int trim_grid_adaptive(const nurbs_surface *nurbs, REAL srt, Grid_par_t *g);
 /* The same from a bounds table (bounds.h) the caller keeps, to plan many
  * grids of one surface (an SRT slider) without recomputing the bounds. */
 struct trim_bounds;
-int trim_grid_adaptive_table(const struct trim_bounds *t, REAL srt,
-                             Grid_par_t *g);
+int trim_grid_adaptive_table(
+    const struct trim_bounds *t, REAL srt, Grid_par_t *g);
 
 /* When SRT needs more than _TRIM_MAXISO lines (a full cylinder at 1e-5
  * of its diagonal needs about 380 around), a tessellator may cut each
@@ -62,12 +62,12 @@ int trim_grid_adaptive_table(const struct trim_bounds *t, REAL srt,
  * _TRIM_ERR_SRT only when even TRIM_GRID_MAX_REFINE sub-cells per cell
  * would not do. */
 #define TRIM_GRID_MAX_REFINE 64
-int trim_grid_adaptive_refined(const struct trim_bounds *t, REAL srt,
-                               Grid_par_t *g, int *fu, int *fv);
+int trim_grid_adaptive_refined(
+    const struct trim_bounds *t, REAL srt, Grid_par_t *g, int *fu, int *fv);
 
 /* The largest bound over the sub-cells of such a refined grid. */
-REAL trim_grid_bound_refined(const struct trim_bounds *t,
-                             const Grid_par_t *g, int fu, int fv);
+REAL trim_grid_bound_refined(
+    const struct trim_bounds *t, const Grid_par_t *g, int fu, int fv);
 
 /* Bounds of the second derivatives over [s0,s1] x [t0,t1] (which must lie
  * inside one knot span in each direction, as grid cells do), and the
@@ -76,9 +76,9 @@ REAL trim_grid_bound_refined(const struct trim_bounds *t,
  * crossing knot lines gets the largest bound of its pieces (valid where
  * the surface is C1 there).  HUGE_VAL (error set) for a bad surface. */
 void trim_grid_cell_derivs(const nurbs_surface *nurbs, REAL s0, REAL s1,
-                           REAL t0, REAL t1, trim_bound2 *b);
-REAL trim_grid_cell_bound(const nurbs_surface *nurbs, REAL s0, REAL s1,
-                          REAL t0, REAL t1);
+    REAL t0, REAL t1, trim_bound2 *b);
+REAL trim_grid_cell_bound(
+    const nurbs_surface *nurbs, REAL s0, REAL s1, REAL t0, REAL t1);
 
 /* Largest cell bound over the whole grid, each cell bounded from the
  * table of bounds.h (up to 8 x 8 sub-rectangles per span): certified, cheap

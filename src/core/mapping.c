@@ -57,35 +57,35 @@ check_input(const nurbs_surface *nb, const Trimmed_surface_t *ts)
 {
 	int st;
 	if (!ts)
-		return trim_error_set(_TRIM_ERR_GENERIC,
-		                      "Trim_new_surface: no tessellation");
+		return trim_error_set(
+		    _TRIM_ERR_GENERIC, "Trim_new_surface: no tessellation");
 	if ((st = trim_nurbs_check(nb)) != 0)
 		return st;
-	if (ts->npt < 0 || ts->nseg < 0 || ts->npol < 0 ||
-	    (ts->npt > 0 && !ts->domain.pt) ||
-	    (ts->nseg > 0 && !ts->domain.seg) ||
-	    (ts->npol > 0 && !ts->domain.pol))
+	if (ts->npt < 0 || ts->nseg < 0 || ts->npol < 0
+	    || (ts->npt > 0 && !ts->domain.pt)
+	    || (ts->nseg > 0 && !ts->domain.seg)
+	    || (ts->npol > 0 && !ts->domain.pol))
 		return trim_error_set(_TRIM_ERR_GENERIC,
-		                      "Trim_new_surface: inconsistent domain "
-		                      "tessellation (%d points, %d segments, "
-		                      "%d polygons)", ts->npt, ts->nseg,
-		                      ts->npol);
+		    "Trim_new_surface: inconsistent domain "
+		    "tessellation (%d points, %d segments, "
+		    "%d polygons)",
+		    ts->npt, ts->nseg, ts->npol);
 	return 0;
 }
 
 static void
-map_points(struct trim_nurbs_prepared *pr, Trimmed_surface_t *ts,
-           point_r3 *normal)
+map_points(
+    struct trim_nurbs_prepared *pr, Trimmed_surface_t *ts, point_r3 *normal)
 {
 	int i;
 	for (i = 1; i <= ts->npt; i++) {
 		const point_r2 *d = &ts->domain.pt[i];
 		if (normal)
-			trim_nurbs_prepared_normal(pr, d->x, d->y,
-			                           &ts->surface.pt[i], &normal[i]);
+			trim_nurbs_prepared_normal(
+			    pr, d->x, d->y, &ts->surface.pt[i], &normal[i]);
 		else
-			trim_nurbs_prepared_eval(pr, d->x, d->y,
-			                         &ts->surface.pt[i], NULL, NULL);
+			trim_nurbs_prepared_eval(
+			    pr, d->x, d->y, &ts->surface.pt[i], NULL, NULL);
 	}
 }
 
@@ -101,21 +101,21 @@ Trim_new_surface(nurbs_surface *nurbs, Trimmed_surface_t *tsurf)
 	drop_surface(tsurf, ext);
 	if (trim_nurbs_prepare(&pr, nurbs) != 0)
 		return;
-	tsurf->surface.pt = malloc(((size_t)tsurf->npt + 1) *
-	                           sizeof *tsurf->surface.pt);
+	tsurf->surface.pt
+	    = malloc(((size_t)tsurf->npt + 1) * sizeof *tsurf->surface.pt);
 	if (ext && tsurf->npt > 0)
-		ext->normal = malloc(((size_t)tsurf->npt + 1) *
-		                     sizeof *ext->normal);
-	tsurf->surface.seg = copy_array(tsurf->domain.seg, tsurf->nseg,
-	                                sizeof *tsurf->surface.seg, &fail);
-	tsurf->surface.pol = copy_array(tsurf->domain.pol, tsurf->npol,
-	                                sizeof *tsurf->surface.pol, &fail);
-	if (fail || !tsurf->surface.pt ||
-	    (ext && tsurf->npt > 0 && !ext->normal)) {
+		ext->normal
+		    = malloc(((size_t)tsurf->npt + 1) * sizeof *ext->normal);
+	tsurf->surface.seg = copy_array(
+	    tsurf->domain.seg, tsurf->nseg, sizeof *tsurf->surface.seg, &fail);
+	tsurf->surface.pol = copy_array(
+	    tsurf->domain.pol, tsurf->npol, sizeof *tsurf->surface.pol, &fail);
+	if (fail || !tsurf->surface.pt
+	    || (ext && tsurf->npt > 0 && !ext->normal)) {
 		drop_surface(tsurf, ext);
 		trim_nurbs_prepared_free(&pr);
 		trim_error_set(_TRIM_ERR_GENERIC,
-		               "out of memory mapping %d points", tsurf->npt);
+		    "out of memory mapping %d points", tsurf->npt);
 		return;
 	}
 	map_points(&pr, tsurf, ext ? ext->normal : NULL);

@@ -39,17 +39,18 @@ check_knots(const REAL *k, int nk, int deg, int ncp, const char *what)
 	for (i = 1; i <= nk; i++) {
 		if (!isfinite(k[i]))
 			return trim_error_set(_TRIM_ERR_GENERIC,
-			                      "%s knot %d is not finite", what, i);
+			    "%s knot %d is not finite", what, i);
 		if (i > 1 && k[i] < k[i - 1])
 			return trim_error_set(_TRIM_ERR_GENERIC,
-			                      "%s knot %d (%.17g) is less than "
-			                      "knot %d (%.17g)", what, i, k[i],
-			                      i - 1, k[i - 1]);
+			    "%s knot %d (%.17g) is less than "
+			    "knot %d (%.17g)",
+			    what, i, k[i], i - 1, k[i - 1]);
 	}
 	if (!(k[deg + 1] < k[ncp + 1]))
 		return trim_error_set(_TRIM_ERR_GENERIC,
-		                      "%s parameter range [%.17g, %.17g] is "
-		                      "empty", what, k[deg + 1], k[ncp + 1]);
+		    "%s parameter range [%.17g, %.17g] is "
+		    "empty",
+		    what, k[deg + 1], k[ncp + 1]);
 	return 0;
 }
 
@@ -58,16 +59,13 @@ check_counts(int deg, int ncp, int nk, const char *what)
 {
 	if (deg < 1 || deg > MAXD)
 		return trim_error_set(_TRIM_ERR_GENERIC,
-		                      "%s degree %d outside [1, %d]", what, deg,
-		                      MAXD);
+		    "%s degree %d outside [1, %d]", what, deg, MAXD);
 	if (ncp <= deg || ncp > 1000000)
 		return trim_error_set(_TRIM_ERR_GENERIC,
-		                      "%s has %d control points for degree %d",
-		                      what, ncp, deg);
+		    "%s has %d control points for degree %d", what, ncp, deg);
 	if (nk != ncp + deg + 1)
 		return trim_error_set(_TRIM_ERR_GENERIC,
-		                      "%s has %d knots, expected %d", what, nk,
-		                      ncp + deg + 1);
+		    "%s has %d knots, expected %d", what, nk, ncp + deg + 1);
 	return 0;
 }
 
@@ -77,22 +75,23 @@ trim_nurbs_check(const nurbs_surface *nb)
 	int i, n, st;
 	if (!nb || !nb->ku || !nb->kv || !nb->cp)
 		return trim_error_set(_TRIM_ERR_GENERIC, "no surface");
-	if ((st = check_counts(nb->degu, nb->ncpu, nb->nku, "u")) ||
-	    (st = check_counts(nb->degv, nb->ncpv, nb->nkv, "v")))
+	if ((st = check_counts(nb->degu, nb->ncpu, nb->nku, "u"))
+	    || (st = check_counts(nb->degv, nb->ncpv, nb->nkv, "v")))
 		return st;
-	if ((st = check_knots(nb->ku, nb->nku, nb->degu, nb->ncpu, "u")) ||
-	    (st = check_knots(nb->kv, nb->nkv, nb->degv, nb->ncpv, "v")))
+	if ((st = check_knots(nb->ku, nb->nku, nb->degu, nb->ncpu, "u"))
+	    || (st = check_knots(nb->kv, nb->nkv, nb->degv, nb->ncpv, "v")))
 		return st;
 	n = nb->ncpu * nb->ncpv;
 	for (i = 1; i <= n; i++) {
 		const point_r4 *c = &nb->cp[i];
-		if (!isfinite(c->x) || !isfinite(c->y) || !isfinite(c->z) ||
-		    !(c->w > 0.0) || !isfinite(c->w))
+		if (!isfinite(c->x) || !isfinite(c->y) || !isfinite(c->z)
+		    || !(c->w > 0.0) || !isfinite(c->w))
 			return trim_error_set(_TRIM_ERR_GENERIC,
-			                      "control point %d (%d, %d) is not "
-			                      "finite or its weight %.17g is not "
-			                      "positive", i, (i - 1) / nb->ncpv + 1,
-			                      (i - 1) % nb->ncpv + 1, c->w);
+			    "control point %d (%d, %d) is not "
+			    "finite or its weight %.17g is not "
+			    "positive",
+			    i, (i - 1) / nb->ncpv + 1, (i - 1) % nb->ncpv + 1,
+			    c->w);
 	}
 	return 0;
 }
@@ -103,17 +102,18 @@ trim_curve_check(const nurbs_curve *c)
 	int i, st;
 	if (!c || !c->cp || !c->knot)
 		return trim_error_set(_TRIM_ERR_GENERIC, "no trimming curve");
-	if ((st = check_counts(c->deg, c->ncp, c->nk, "trimming curve")) ||
-	    (st = check_knots(c->knot, c->nk, c->deg, c->ncp,
-	                      "trimming curve")))
+	if ((st = check_counts(c->deg, c->ncp, c->nk, "trimming curve"))
+	    || (st = check_knots(
+	            c->knot, c->nk, c->deg, c->ncp, "trimming curve")))
 		return st;
 	for (i = 1; i <= c->ncp; i++)
-		if (!isfinite(c->cp[i].x) || !isfinite(c->cp[i].y) ||
-		    !(c->cp[i].z > 0.0) || !isfinite(c->cp[i].z))
+		if (!isfinite(c->cp[i].x) || !isfinite(c->cp[i].y)
+		    || !(c->cp[i].z > 0.0) || !isfinite(c->cp[i].z))
 			return trim_error_set(_TRIM_ERR_GENERIC,
-			                      "trimming curve control point %d "
-			                      "is not finite or its weight is not "
-			                      "positive", i);
+			    "trimming curve control point %d "
+			    "is not finite or its weight is not "
+			    "positive",
+			    i);
 	return 0;
 }
 
@@ -198,8 +198,8 @@ basis(const REAL *U, int p, int k, REAL u, REAL *N, REAL *dN)
 /* The same with the denominators' reciprocals inv[j(j-1)/2 + r] of
  * span k (see inv_table), which saves the divisions. */
 static void
-basis_inv(const REAL *U, int p, int k, REAL u, const REAL *inv, REAL *N,
-          REAL *dN)
+basis_inv(
+    const REAL *U, int p, int k, REAL u, const REAL *inv, REAL *N, REAL *dN)
 {
 	REAL left[MAXD + 1], right[MAXD + 1];
 	int j, r;
@@ -249,8 +249,9 @@ inv_table(const REAL *U, int p, int n)
 			continue;
 		for (j = 1; j <= p; j++)
 			for (r = 0; r < j; r++)
-				t[(size_t)k * tri + (size_t)(j * (j - 1) / 2 + r)] =
-				        1.0 / (U[k + r + 1] - U[k + 1 - j + r]);
+				t[(size_t)k * tri
+				    + (size_t)(j * (j - 1) / 2 + r)]
+				    = 1.0 / (U[k + r + 1] - U[k + 1 - j + r]);
 	}
 	return t;
 }
@@ -294,8 +295,8 @@ basis_ders2(const REAL *U, int p, int k, REAL u, REAL ders[3][MAXD + 1])
 			j1 = rk >= -1 ? 1 : -rk;
 			j2 = (r - 1 <= pk) ? d - 1 : p - r;
 			for (j = j1; j <= j2; j++) {
-				a[s2][j] = (a[s1][j] - a[s1][j - 1]) /
-				           ndu[pk + 1][rk + j];
+				a[s2][j] = (a[s1][j] - a[s1][j - 1])
+				    / ndu[pk + 1][rk + j];
 				dd += a[s2][j] * ndu[rk + j][pk];
 			}
 			if (r <= pk) {
@@ -329,8 +330,8 @@ set_nan(point_r3 *p)
 static int
 degrees_ok(const nurbs_surface *nb)
 {
-	return nb && nb->degu >= 1 && nb->degu <= MAXD && nb->degv >= 1 &&
-	       nb->degv <= MAXD;
+	return nb && nb->degu >= 1 && nb->degu <= MAXD && nb->degv >= 1
+	    && nb->degv <= MAXD;
 }
 
 /* Where (s, t) falls: knot-range parameters, spans and range lengths. */
@@ -358,8 +359,7 @@ locate(const nurbs_surface *nb, REAL s, REAL t, struct locus *l)
 }
 
 static void
-scale3(point_r3 *o, const REAL *h, const REAL *hd, const point_r3 *pt,
-       REAL f)
+scale3(point_r3 *o, const REAL *h, const REAL *hd, const point_r3 *pt, REAL f)
 {
 	o->x = (hd[0] - hd[3] * pt->x) / h[3] * f;
 	o->y = (hd[1] - hd[3] * pt->y) / h[3] * f;
@@ -368,7 +368,7 @@ scale3(point_r3 *o, const REAL *h, const REAL *hd, const point_r3 *pt,
 
 void
 trim_nurbs_deriv1(const nurbs_surface *nb, REAL s, REAL t, point_r3 *p,
-                  point_r3 *ds, point_r3 *dt)
+    point_r3 *ds, point_r3 *dt)
 {
 	REAL nu[MAXD + 1], dnu[MAXD + 1], nv[MAXD + 1], dnv[MAXD + 1];
 	REAL a[4] = { 0 }, as[4] = { 0 }, at[4] = { 0 };
@@ -383,8 +383,8 @@ trim_nurbs_deriv1(const nurbs_surface *nb, REAL s, REAL t, point_r3 *p,
 	basis(nb->ku + 1, nb->degu, l.ku, l.u, nu, dnu);
 	basis(nb->kv + 1, nb->degv, l.kv, l.v, nv, dnv);
 	for (i = 0; i <= nb->degu; i++) {
-		const point_r4 *row = nb->cp + (l.ku - nb->degu + i) * nb->ncpv +
-		                      (l.kv - nb->degv) + 1;
+		const point_r4 *row = nb->cp + (l.ku - nb->degu + i) * nb->ncpv
+		    + (l.kv - nb->degv) + 1;
 		REAL r[4] = { 0 }, rt[4] = { 0 };
 		for (j = 0; j <= nb->degv; j++) {
 			REAL b = nv[j] * row[j].w, db = dnv[j] * row[j].w;
@@ -424,8 +424,8 @@ trim_nurbs_point(const nurbs_surface *nb, REAL s, REAL t, point_r3 *p)
 	basis(nb->ku + 1, nb->degu, l.ku, l.u, nu, NULL);
 	basis(nb->kv + 1, nb->degv, l.kv, l.v, nv, NULL);
 	for (i = 0; i <= nb->degu; i++) {
-		const point_r4 *row = nb->cp + (l.ku - nb->degu + i) * nb->ncpv +
-		                      (l.kv - nb->degv) + 1;
+		const point_r4 *row = nb->cp + (l.ku - nb->degu + i) * nb->ncpv
+		    + (l.kv - nb->degv) + 1;
 		REAL r[4] = { 0 };
 		for (j = 0; j <= nb->degv; j++) {
 			REAL b = nv[j] * row[j].w;
@@ -446,8 +446,8 @@ trim_nurbs_point(const nurbs_surface *nb, REAL s, REAL t, point_r3 *p)
 
 static void
 p3_comb(point_r3 *o, const REAL *h, const point_r3 *a, REAL fa,
-        const point_r3 *b, REAL fb, const point_r3 *c, REAL fc,
-        const point_r3 *d, REAL fd, REAL w)
+    const point_r3 *b, REAL fb, const point_r3 *c, REAL fc, const point_r3 *d,
+    REAL fd, REAL w)
 {
 	o->x = (h[0] - fa * a->x - fb * b->x - fc * c->x - fd * d->x) / w;
 	o->y = (h[1] - fa * a->y - fb * b->y - fc * c->y - fd * d->y) / w;
@@ -473,15 +473,16 @@ trim_nurbs_deriv2(const nurbs_surface *nb, REAL s, REAL t, point_r3 d[3][3])
 	memset(h, 0, sizeof h);
 	for (i = 0; i <= nb->degu; i++)
 		for (j = 0; j <= nb->degv; j++) {
-			const point_r4 *q = nb->cp + (l.ku - nb->degu + i) *
-			                    nb->ncpv + (l.kv - nb->degv + j) + 1;
-			REAL hw[4] = { q->x * q->w, q->y * q->w, q->z * q->w,
-			               q->w };
+			const point_r4 *q = nb->cp
+			    + (l.ku - nb->degu + i) * nb->ncpv
+			    + (l.kv - nb->degv + j) + 1;
+			REAL hw[4]
+			    = { q->x * q->w, q->y * q->w, q->z * q->w, q->w };
 			for (k = 0; k < 3; k++)
 				for (m = 0; k + m < 3; m++)
 					for (c = 0; c < 4; c++)
-						h[k][m][c] += du[k][i] * dv[m][j] *
-						              hw[c];
+						h[k][m][c] += du[k][i]
+						    * dv[m][j] * hw[c];
 		}
 	/* Quotient rule: S = A / w, so A^(k,l) = sum of binomial terms. */
 	{
@@ -489,15 +490,15 @@ trim_nurbs_deriv2(const nurbs_surface *nb, REAL s, REAL t, point_r3 d[3][3])
 		point_r3 *S = &d[0][0];
 		p3_comb(S, h[0][0], &zero, 0, &zero, 0, &zero, 0, &zero, 0, w);
 		p3_comb(&d[1][0], h[1][0], S, h[1][0][3], &zero, 0, &zero, 0,
-		        &zero, 0, w);
+		    &zero, 0, w);
 		p3_comb(&d[0][1], h[0][1], S, h[0][1][3], &zero, 0, &zero, 0,
-		        &zero, 0, w);
+		    &zero, 0, w);
 		p3_comb(&d[2][0], h[2][0], &d[1][0], 2 * h[1][0][3], S,
-		        h[2][0][3], &zero, 0, &zero, 0, w);
+		    h[2][0][3], &zero, 0, &zero, 0, w);
 		p3_comb(&d[0][2], h[0][2], &d[0][1], 2 * h[0][1][3], S,
-		        h[0][2][3], &zero, 0, &zero, 0, w);
+		    h[0][2][3], &zero, 0, &zero, 0, w);
 		p3_comb(&d[1][1], h[1][1], &d[0][1], h[1][0][3], &d[1][0],
-		        h[0][1][3], S, h[1][1][3], &zero, 0, w);
+		    h[0][1][3], S, h[1][1][3], &zero, 0, w);
 	}
 	/* From knot-range parameters to domain parameters. */
 	for (k = 0; k < 3; k++)
@@ -545,8 +546,8 @@ axpy3(point_r3 *o, REAL a, const point_r3 *x, REAL b, const point_r3 *y)
  * (compared with the size of the point) and they are not parallel.
  * Returns whether it could. */
 static int
-regular_normal(const point_r3 *p, const point_r3 *ds, const point_r3 *dt,
-               point_r3 *n)
+regular_normal(
+    const point_r3 *p, const point_r3 *ds, const point_r3 *dt, point_r3 *n)
 {
 	const REAL tol2 = DEGENERATE_TOL * DEGENERATE_TOL;
 	REAL ls = dot3(ds, ds), lt = dot3(dt, dt), mag, ln, f;
@@ -699,13 +700,11 @@ prepare_oom(struct trim_nurbs_prepared *pr, const nurbs_surface *nb)
 {
 	trim_nurbs_prepared_free(pr);
 	return trim_error_set(_TRIM_ERR_GENERIC,
-	                      "out of memory preparing a %dx%d surface",
-	                      nb->ncpu, nb->ncpv);
+	    "out of memory preparing a %dx%d surface", nb->ncpu, nb->ncpv);
 }
 
 int
-trim_nurbs_prepare(struct trim_nurbs_prepared *pr,
-                   const nurbs_surface *nb)
+trim_nurbs_prepare(struct trim_nurbs_prepared *pr, const nurbs_surface *nb)
 {
 	size_t ncp;
 	int i, st;
@@ -728,11 +727,11 @@ trim_nurbs_prepare(struct trim_nurbs_prepared *pr,
 	pr->ncpv = nb->ncpv;
 	/* Knots in domain units, so derivatives come out per unit of s. */
 	for (i = 0; i < nb->nku; i++)
-		pr->ku[i] = (nb->ku[i + 1] - nb->ku[pr->p + 1]) /
-		            (nb->ku[nb->ncpu + 1] - nb->ku[pr->p + 1]);
+		pr->ku[i] = (nb->ku[i + 1] - nb->ku[pr->p + 1])
+		    / (nb->ku[nb->ncpu + 1] - nb->ku[pr->p + 1]);
 	for (i = 0; i < nb->nkv; i++)
-		pr->kv[i] = (nb->kv[i + 1] - nb->kv[pr->q + 1]) /
-		            (nb->kv[nb->ncpv + 1] - nb->kv[pr->q + 1]);
+		pr->kv[i] = (nb->kv[i + 1] - nb->kv[pr->q + 1])
+		    / (nb->kv[nb->ncpv + 1] - nb->kv[pr->q + 1]);
 	pr->uinv = inv_table(pr->ku, pr->p, pr->ncpu - 1);
 	pr->vinv = inv_table(pr->kv, pr->q, pr->ncpv - 1);
 	pr->last_span = pr->p;
@@ -770,9 +769,8 @@ set_row(struct trim_nurbs_prepared *pr, REAL t)
 	pr->row_t = t;
 	pr->row_span = span0(pr->kv, pr->q, pr->ncpv - 1, t);
 	basis_inv(pr->kv, pr->q, pr->row_span, t,
-	          pr->vinv + (size_t)pr->row_span * (size_t)(pr->q * (pr->q + 1) /
-	                                                      2),
-	          pr->nv, pr->dnv);
+	    pr->vinv + (size_t)pr->row_span * (size_t)(pr->q * (pr->q + 1) / 2),
+	    pr->nv, pr->dnv);
 	if (++pr->gen == 0) { /* wrapped: forget every column */
 		memset(pr->rowgen, 0, (size_t)pr->ncpu * sizeof *pr->rowgen);
 		pr->gen = 1;
@@ -788,8 +786,10 @@ row_column(struct trim_nurbs_prepared *pr, int i)
 	int j, c;
 	if (pr->rowgen[i] == pr->gen)
 		return o;
-	h = pr->hw + 4 * ((size_t)i * (size_t)pr->ncpv +
-	                  (size_t)(pr->row_span - pr->q));
+	h = pr->hw
+	    + 4
+	        * ((size_t)i * (size_t)pr->ncpv
+	            + (size_t)(pr->row_span - pr->q));
 	for (c = 0; c < 8; c++)
 		o[c] = 0.0;
 	for (j = 0; j <= pr->q; j++, h += 4)
@@ -803,7 +803,7 @@ row_column(struct trim_nurbs_prepared *pr, int i)
 
 void
 trim_nurbs_prepared_eval(struct trim_nurbs_prepared *pr, REAL s, REAL t,
-                         point_r3 *p, point_r3 *ds, point_r3 *dt)
+    point_r3 *p, point_r3 *ds, point_r3 *dt)
 {
 	REAL nu[MAXD + 1], dnu[MAXD + 1];
 	REAL a[4] = { 0 }, as[4] = { 0 }, at[4] = { 0 }, iw;
@@ -818,8 +818,7 @@ trim_nurbs_prepared_eval(struct trim_nurbs_prepared *pr, REAL s, REAL t,
 	if (!(U[k] <= s && s < U[k + 1]))
 		pr->last_span = k = span0(U, pr->p, pr->ncpu - 1, s);
 	basis_inv(U, pr->p, k, s,
-	          pr->uinv + (size_t)k * (size_t)(pr->p * (pr->p + 1) / 2),
-	          nu, dnu);
+	    pr->uinv + (size_t)k * (size_t)(pr->p * (pr->p + 1) / 2), nu, dnu);
 	for (i = 0; i <= pr->p; i++) {
 		const REAL *q = row_column(pr, k - pr->p + i);
 		for (c = 0; c < 4; c++) {
@@ -847,8 +846,8 @@ trim_nurbs_prepared_eval(struct trim_nurbs_prepared *pr, REAL s, REAL t,
 }
 
 void
-trim_nurbs_prepared_normal(struct trim_nurbs_prepared *pr, REAL s, REAL t,
-                           point_r3 *p, point_r3 *n)
+trim_nurbs_prepared_normal(
+    struct trim_nurbs_prepared *pr, REAL s, REAL t, point_r3 *p, point_r3 *n)
 {
 	point_r3 pt, ds, dt;
 	trim_nurbs_prepared_eval(pr, s, t, &pt, &ds, &dt);
@@ -864,7 +863,7 @@ trim_nurbs_prepared_normal(struct trim_nurbs_prepared *pr, REAL s, REAL t,
 
 void
 Trim_nurbs_eval(const nurbs_surface *nurbs, REAL s, REAL t, point_r3 *p,
-                point_r3 *ds, point_r3 *dt)
+    point_r3 *ds, point_r3 *dt)
 {
 	trim_nurbs_deriv1(nurbs, s, t, p, ds, dt);
 }

@@ -30,30 +30,27 @@ int trim_nurbs_check(const nurbs_surface *nurbs);
 int trim_curve_check(const nurbs_curve *c);
 
 /* Surface point at (s, t). */
-void trim_nurbs_point(const nurbs_surface *nurbs, REAL s, REAL t,
-                      point_r3 *p);
+void trim_nurbs_point(const nurbs_surface *nurbs, REAL s, REAL t, point_r3 *p);
 
 /* Point and first partials S_s, S_t at (s, t); ds or dt may be NULL. */
-void trim_nurbs_deriv1(const nurbs_surface *nurbs, REAL s, REAL t,
-                       point_r3 *p, point_r3 *ds, point_r3 *dt);
+void trim_nurbs_deriv1(const nurbs_surface *nurbs, REAL s, REAL t, point_r3 *p,
+    point_r3 *ds, point_r3 *dt);
 
 /* Partial derivatives up to order 2: d[k][l] = d^(k+l) S / ds^k dt^l
  * for k + l <= 2 (d[0][0] is the point; d[1][2], d[2][1], d[2][2] are
  * left untouched). */
-void trim_nurbs_deriv2(const nurbs_surface *nurbs, REAL s, REAL t,
-                       point_r3 d[3][3]);
+void trim_nurbs_deriv2(
+    const nurbs_surface *nurbs, REAL s, REAL t, point_r3 d[3][3]);
 
 /* Unit normal (S_s x S_t normalised) at (s, t).  At a degenerate point
  * (collapsed edge, pole, S_s parallel to S_t) it falls back to the limit
  * normal from nearby points, and to (0, 0, 1) only for a surface that
  * degenerates everywhere around (s, t). */
-void trim_nurbs_normal(const nurbs_surface *nurbs, REAL s, REAL t,
-                       point_r3 *n);
+void trim_nurbs_normal(const nurbs_surface *nurbs, REAL s, REAL t, point_r3 *n);
 
 /* Point (and derivative, may be NULL) of a NURBS trimming curve at its
  * parameter x in [0, 1] mapped onto [knot[deg+1], knot[ncp+1]]. */
-void trim_curve_point(const nurbs_curve *c, REAL x, point_r2 *p,
-                      point_r2 *dp);
+void trim_curve_point(const nurbs_curve *c, REAL x, point_r2 *p, point_r2 *dp);
 
 /* Knot span of parameter u for 1-based knots knot[1..ncp+deg+1]: the
  * 1-based index k, deg+1 <= k <= ncp, with knot[k] <= u < knot[k+1]
@@ -72,38 +69,37 @@ int trim_nurbs_find_span(const REAL *knot, int deg, int ncp, REAL u);
  * ------------------------------------------------------------------- */
 struct trim_nurbs_prepared {
 	const nurbs_surface *nurbs;
-	int p, q;       /* degrees in u and v */
+	int p, q; /* degrees in u and v */
 	int ncpu, ncpv; /* control points */
-	REAL *ku, *kv;  /* 0-based knots in domain units */
-	REAL *hw;       /* 0-based homogeneous control points, 4 each */
+	REAL *ku, *kv; /* 0-based knots in domain units */
+	REAL *hw; /* 0-based homogeneous control points, 4 each */
 	/* 1 / (knot differences) of the basis recursion, per span: the
 	 * denominators do not depend on the parameter. */
 	REAL *uinv, *vinv;
-	int last_span;  /* span of the last s, tried first */
+	int last_span; /* span of the last s, tried first */
 	/* Row cache: the surface contracted along v at t = row_t. */
 	REAL row_t;
-	int row_span;             /* 0-based span index in v, or -1 */
-	REAL *rowq;               /* ncpu x 8: Q_i(t) and dQ_i/dt */
-	unsigned *rowgen;         /* rowq[i] valid when rowgen[i] == gen */
+	int row_span; /* 0-based span index in v, or -1 */
+	REAL *rowq; /* ncpu x 8: Q_i(t) and dQ_i/dt */
+	unsigned *rowgen; /* rowq[i] valid when rowgen[i] == gen */
 	unsigned gen;
-	REAL nv[TRIM_NURBS_MAX_DEGREE + 1];  /* v basis at row_t */
+	REAL nv[TRIM_NURBS_MAX_DEGREE + 1]; /* v basis at row_t */
 	REAL dnv[TRIM_NURBS_MAX_DEGREE + 1]; /* and its derivative */
 };
 
 /* Prepare pr for nurbs.  Returns 0, or an error code (error set) when the
  * surface is invalid (trim_nurbs_check) or memory runs out; pr is then
  * safe to pass to trim_nurbs_prepared_free(). */
-int trim_nurbs_prepare(struct trim_nurbs_prepared *pr,
-                       const nurbs_surface *nurbs);
+int trim_nurbs_prepare(
+    struct trim_nurbs_prepared *pr, const nurbs_surface *nurbs);
 void trim_nurbs_prepared_free(struct trim_nurbs_prepared *pr);
 
 /* Point and first partials at (s, t); ds and dt may be NULL. */
-void trim_nurbs_prepared_eval(struct trim_nurbs_prepared *pr, REAL s,
-                              REAL t, point_r3 *p, point_r3 *ds,
-                              point_r3 *dt);
+void trim_nurbs_prepared_eval(struct trim_nurbs_prepared *pr, REAL s, REAL t,
+    point_r3 *p, point_r3 *ds, point_r3 *dt);
 
 /* Point and unit normal (with the fallback of trim_nurbs_normal). */
-void trim_nurbs_prepared_normal(struct trim_nurbs_prepared *pr, REAL s,
-                                REAL t, point_r3 *p, point_r3 *n);
+void trim_nurbs_prepared_normal(
+    struct trim_nurbs_prepared *pr, REAL s, REAL t, point_r3 *p, point_r3 *n);
 
 #endif /* TRIM_CORE_NURBS_EVAL_H */

@@ -43,8 +43,9 @@ check_polygons(const Trimmed_surface_t *ts, const Polvert_t *pol)
 				continue;
 			if (v < 1 || v > ts->npt)
 				return trim_error_set(_TRIM_ERR_GENERIC,
-				                      "polygon %d refers to point %d "
-				                      "of %d", i, v, ts->npt);
+				    "polygon %d refers to point %d "
+				    "of %d",
+				    i, v, ts->npt);
 		}
 	return 0;
 }
@@ -58,17 +59,17 @@ check_job(const struct obj_job *j)
 		return trim_error_set(_TRIM_ERR_GENERIC, "no tessellation");
 	if (ts->npt > 0 && (!ts->domain.pt || (!domain && !ts->surface.pt)))
 		return trim_error_set(_TRIM_ERR_GENERIC,
-		                      "no %s points to save%s",
-		                      domain ? "domain" : "surface",
-		                      domain ? "" : " (call Trim_new_surface "
-		                                    "first)");
+		    "no %s points to save%s", domain ? "domain" : "surface",
+		    domain ? ""
+		           : " (call Trim_new_surface "
+		             "first)");
 	if (ts->npol > 0 && !(domain ? ts->domain.pol : ts->surface.pol))
 		return trim_error_set(_TRIM_ERR_GENERIC, "no polygons to save");
-	if ((j->flags & TRIM_OBJ_NORMALS) && !domain && ts->npt > 0 &&
-	    !j->normal)
+	if ((j->flags & TRIM_OBJ_NORMALS) && !domain && ts->npt > 0
+	    && !j->normal)
 		return trim_error_set(_TRIM_ERR_GENERIC,
-		                      "no normals: the tessellation was not "
-		                      "mapped by Trim_new_surface");
+		    "no normals: the tessellation was not "
+		    "mapped by Trim_new_surface");
 	return check_polygons(ts, domain ? ts->domain.pol : ts->surface.pol);
 }
 
@@ -100,21 +101,21 @@ write_obj(FILE *f, const struct obj_job *j)
 	int vn = !domain && (j->flags & TRIM_OBJ_NORMALS);
 	const Polvert_t *pol = domain ? ts->domain.pol : ts->surface.pol;
 	fprintf(f, "# libtrim %s tessellation: %d points, %d polygons\n",
-	        domain ? "domain" : "surface", ts->npt, ts->npol);
+	    domain ? "domain" : "surface", ts->npt, ts->npol);
 	for (i = 1; i <= ts->npt; i++) {
 		if (domain)
 			fprintf(f, "v %.*g %.*g 0\n", p, ts->domain.pt[i].x, p,
-			        ts->domain.pt[i].y);
+			    ts->domain.pt[i].y);
 		else
-			fprintf(f, "v %.*g %.*g %.*g\n", p, ts->surface.pt[i].x, p,
-			        ts->surface.pt[i].y, p, ts->surface.pt[i].z);
+			fprintf(f, "v %.*g %.*g %.*g\n", p, ts->surface.pt[i].x,
+			    p, ts->surface.pt[i].y, p, ts->surface.pt[i].z);
 	}
 	for (i = 1; vt && i <= ts->npt; i++)
 		fprintf(f, "vt %.*g %.*g\n", p, ts->domain.pt[i].x, p,
-		        ts->domain.pt[i].y);
+		    ts->domain.pt[i].y);
 	for (i = 1; vn && i <= ts->npt; i++)
 		fprintf(f, "vn %.*g %.*g %.*g\n", p, j->normal[i].x, p,
-		        j->normal[i].y, p, j->normal[i].z);
+		    j->normal[i].y, p, j->normal[i].z);
 	for (i = 1; i <= ts->npol; i++)
 		write_face(f, pol[i], pol[i][3] ? 4 : 3, vt, vn);
 }
@@ -156,8 +157,7 @@ save_atomic(const char *path, const struct obj_job *j)
 			unlink(tmp);
 		free(tmp);
 		return trim_error_set_file(_TRIM_ERR_FWRITE, path, 0, 0,
-		                           "cannot create a file next to it: %s",
-		                           strerror(err));
+		    "cannot create a file next to it: %s", strerror(err));
 	}
 	write_obj(f, j);
 	if (fflush(f) != 0 || ferror(f) || fsync(fileno(f)) != 0)
@@ -170,7 +170,7 @@ save_atomic(const char *path, const struct obj_job *j)
 		unlink(tmp);
 		free(tmp);
 		return trim_error_set_file(_TRIM_ERR_FWRITE, path, 0, 0,
-		                           "cannot write: %s", strerror(err));
+		    "cannot write: %s", strerror(err));
 	}
 	free(tmp);
 	return 0;
@@ -178,13 +178,14 @@ save_atomic(const char *path, const struct obj_job *j)
 
 int
 Trim_save_obj_ex(const Trimmed_surface_t *tsurf, const char *path,
-                 unsigned flags, int precision)
+    unsigned flags, int precision)
 {
 	struct obj_job j;
 	trim_surface_ext *ext = trim_surface_ext_of(tsurf);
 	int st;
 	if (!path || !*path)
-		return trim_error_set(_TRIM_ERR_FWRITE, "no file name to save to");
+		return trim_error_set(
+		    _TRIM_ERR_FWRITE, "no file name to save to");
 	j.ts = tsurf;
 	j.normal = ext ? ext->normal : NULL;
 	j.flags = flags;

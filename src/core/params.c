@@ -29,16 +29,17 @@ clamp_iso(int n)
 }
 
 void
-Trim_set_params(Sub_type_t sub, int nu, int nv, REAL srt, REAL crt,
-                Trim_par_t *par)
+Trim_set_params(
+    Sub_type_t sub, int nu, int nv, REAL srt, REAL crt, Trim_par_t *par)
 {
 	if (!par) {
-		trim_error_set(_TRIM_ERR_GENERIC, "Trim_set_params: par is NULL");
+		trim_error_set(
+		    _TRIM_ERR_GENERIC, "Trim_set_params: par is NULL");
 		return;
 	}
 	if (sub != _TRIM_UNIFORM && sub != _TRIM_ADAPTIVE) {
 		trim_error_set(_TRIM_ERR_GENERIC,
-		               "Trim_set_params: unknown grid type %d", (int)sub);
+		    "Trim_set_params: unknown grid type %d", (int)sub);
 		sub = _TRIM_UNIFORM;
 	}
 	par->sub_type = sub;
@@ -49,23 +50,24 @@ Trim_set_params(Sub_type_t sub, int nu, int nv, REAL srt, REAL crt,
 		par->sub_par.srt = srt;
 		if (!(srt > 0.0) || !isfinite(srt))
 			trim_error_set(_TRIM_ERR_SRT,
-			               "SRT %g is not a positive number", srt);
+			    "SRT %g is not a positive number", srt);
 	}
 	par->crt = crt;
 	if (!(crt > 0.0) || !isfinite(crt))
-		trim_error_set(_TRIM_ERR_CRT, "CRT %g is not a positive number",
-		               crt);
+		trim_error_set(
+		    _TRIM_ERR_CRT, "CRT %g is not a positive number", crt);
 }
 
 /* The union of Trim_par_t holds either the iso-line counts or the SRT:
  * the other is returned as 0. */
 void
-Trim_get_params(Trim_par_t *par, Sub_type_t *sub, int *nu, int *nv,
-                REAL *srt, REAL *crt)
+Trim_get_params(
+    Trim_par_t *par, Sub_type_t *sub, int *nu, int *nv, REAL *srt, REAL *crt)
 {
 	int uniform;
 	if (!par) {
-		trim_error_set(_TRIM_ERR_GENERIC, "Trim_get_params: par is NULL");
+		trim_error_set(
+		    _TRIM_ERR_GENERIC, "Trim_get_params: par is NULL");
 		return;
 	}
 	uniform = par->sub_type != _TRIM_ADAPTIVE;

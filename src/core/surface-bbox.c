@@ -26,9 +26,12 @@ box_add(Bbox_t *bb, const Trimmed_surface_t *ts)
 		return 0;
 	for (i = 1; i <= ts->npt; i++) {
 		const point_r3 *p = &ts->surface.pt[i];
-		bb->xmin = fmin(bb->xmin, p->x), bb->xmax = fmax(bb->xmax, p->x);
-		bb->ymin = fmin(bb->ymin, p->y), bb->ymax = fmax(bb->ymax, p->y);
-		bb->zmin = fmin(bb->zmin, p->z), bb->zmax = fmax(bb->zmax, p->z);
+		bb->xmin = fmin(bb->xmin, p->x),
+		bb->xmax = fmax(bb->xmax, p->x);
+		bb->ymin = fmin(bb->ymin, p->y),
+		bb->ymax = fmax(bb->ymax, p->y);
+		bb->zmin = fmin(bb->zmin, p->z),
+		bb->zmax = fmax(bb->zmax, p->z);
 	}
 	return ts->npt;
 }
@@ -40,15 +43,15 @@ box_zero_if_empty(Bbox_t *bb, int n, const char *what)
 		return;
 	bb->xmin = bb->xmax = bb->ymin = bb->ymax = bb->zmin = bb->zmax = 0.0;
 	trim_error_set(_TRIM_ERR_GENERIC,
-	               "%s: no surface points (call Trim_new_surface first)",
-	               what);
+	    "%s: no surface points (call Trim_new_surface first)", what);
 }
 
 void
 Trim_surface_bbox(Trimmed_surface_t *tsurf, Bbox_t *bb)
 {
 	if (!bb) {
-		trim_error_set(_TRIM_ERR_GENERIC, "Trim_surface_bbox: bb is NULL");
+		trim_error_set(
+		    _TRIM_ERR_GENERIC, "Trim_surface_bbox: bb is NULL");
 		return;
 	}
 	box_empty(bb);
@@ -62,8 +65,8 @@ Trim_surface_list_bbox(Trimmed_surface_t **vtsurf, int nsurf, Bbox_t *bb)
 {
 	int i, n = 0;
 	if (!bb) {
-		trim_error_set(_TRIM_ERR_GENERIC,
-		               "Trim_surface_list_bbox: bb is NULL");
+		trim_error_set(
+		    _TRIM_ERR_GENERIC, "Trim_surface_list_bbox: bb is NULL");
 		return;
 	}
 	box_empty(bb);

@@ -21,19 +21,19 @@ extern "C" {
  * clamped or unclamped knots.  The surface is assumed valid (as the
  * readers return it); a degree outside [1, 64] gives NaN. */
 TRIM_API void Trim_nurbs_eval(const nurbs_surface *nurbs, REAL s, REAL t,
-                              point_r3 *p, point_r3 *ds, point_r3 *dt);
+    point_r3 *p, point_r3 *ds, point_r3 *dt);
 
 /* Unit normal dS/ds x dS/dt at the domain point (s, t).  At a degenerate
  * point (a pole, a collapsed edge) it is the limit of the normal
  * approaching (s, t) from inside the domain; (0, 0, 1) only where the
  * surface degenerates all around. */
-TRIM_API void Trim_nurbs_normal(const nurbs_surface *nurbs, REAL s, REAL t,
-                                point_r3 *n);
+TRIM_API void Trim_nurbs_normal(
+    const nurbs_surface *nurbs, REAL s, REAL t, point_r3 *n);
 
 /* Flags of Trim_save_obj_ex(). */
 #define TRIM_OBJ_TEXCOORDS 1u /* "vt u v": each vertex's domain point */
-#define TRIM_OBJ_NORMALS 2u   /* "vn x y z": its exact unit normal */
-#define TRIM_OBJ_DOMAIN 4u    /* the domain tessellation, "v u v 0" */
+#define TRIM_OBJ_NORMALS 2u /* "vn x y z": its exact unit normal */
+#define TRIM_OBJ_DOMAIN 4u /* the domain tessellation, "v u v 0" */
 
 /* Save a tessellation as Wavefront OBJ text in the file path, atomically
  * (a temporary file in the same directory, fsync, rename: on failure the
@@ -47,9 +47,8 @@ TRIM_API void Trim_nurbs_normal(const nurbs_surface *nurbs, REAL s, REAL t,
  * message naming the file and the system error) or _TRIM_ERR_GENERIC
  * (nothing to save, bad indices).  Trim_save_mbj(tsurf, fn) is
  * Trim_save_obj_ex(tsurf, fn, 0, 17). */
-TRIM_API int Trim_save_obj_ex(const Trimmed_surface_t *tsurf,
-                              const char *path, unsigned flags,
-                              int precision);
+TRIM_API int Trim_save_obj_ex(const Trimmed_surface_t *tsurf, const char *path,
+    unsigned flags, int precision);
 
 #ifdef __cplusplus
 }

@@ -31,38 +31,47 @@ now(void)
 /* Keeps the compiler from dropping the evaluations. */
 static volatile double sink;
 
-enum mode { PLAIN_POINT, PLAIN_DERIV, PLAIN_NORMAL, PREP_ROWS,
-	    PREP_RANDOM, PREP_NORMAL_ROWS };
-
-static const char *const mode_name[] = {
-	"trim_nurbs_point (baseline)", "trim_nurbs_deriv1",
-	"trim_nurbs_normal", "prepared, row order",
-	"prepared, random order", "prepared normal, row order"
+enum mode {
+	PLAIN_POINT,
+	PLAIN_DERIV,
+	PLAIN_NORMAL,
+	PREP_ROWS,
+	PREP_RANDOM,
+	PREP_NORMAL_ROWS
 };
+
+static const char *const mode_name[] = { "trim_nurbs_point (baseline)",
+	"trim_nurbs_deriv1", "trim_nurbs_normal", "prepared, row order",
+	"prepared, random order", "prepared normal, row order" };
 
 /* One pass over GRID x GRID points; returns the points evaluated. */
 static long
-pass(const nurbs_surface *ns, struct trim_nurbs_prepared *pr,
-     enum mode m, const double *rs, const double *rt)
+pass(const nurbs_surface *ns, struct trim_nurbs_prepared *pr, enum mode m,
+    const double *rs, const double *rt)
 {
 	double acc = 0.0;
 	int i, j;
 	for (j = 0; j < GRID; j++)
 		for (i = 0; i < GRID; i++) {
-			double s = (double)i / (GRID - 1), t = (double)j / (GRID - 1);
+			double s = (double)i / (GRID - 1),
+			       t = (double)j / (GRID - 1);
 			point_r3 p, a, b;
 			switch (m) {
-			case PLAIN_POINT: trim_nurbs_point(ns, s, t, &p); break;
+			case PLAIN_POINT:
+				trim_nurbs_point(ns, s, t, &p);
+				break;
 			case PLAIN_DERIV:
 				trim_nurbs_deriv1(ns, s, t, &p, &a, &b);
 				break;
-			case PLAIN_NORMAL: trim_nurbs_normal(ns, s, t, &p); break;
+			case PLAIN_NORMAL:
+				trim_nurbs_normal(ns, s, t, &p);
+				break;
 			case PREP_ROWS:
 				trim_nurbs_prepared_eval(pr, s, t, &p, &a, &b);
 				break;
 			case PREP_RANDOM:
 				trim_nurbs_prepared_eval(pr, rs[j * GRID + i],
-				                         rt[j * GRID + i], &p, &a, &b);
+				    rt[j * GRID + i], &p, &a, &b);
 				break;
 			case PREP_NORMAL_ROWS:
 				trim_nurbs_prepared_normal(pr, s, t, &a, &p);
@@ -77,7 +86,7 @@ pass(const nurbs_surface *ns, struct trim_nurbs_prepared *pr,
 /* Points per second of mode m, measured over at least 0.2 s. */
 static double
 rate(const nurbs_surface *ns, struct trim_nurbs_prepared *pr, enum mode m,
-     const double *rs, const double *rt)
+    const double *rs, const double *rt)
 {
 	double t0 = now(), t;
 	long n = 0;
@@ -89,7 +98,7 @@ rate(const nurbs_surface *ns, struct trim_nurbs_prepared *pr, enum mode m,
 
 static void
 bench_surface(const char *name, const nurbs_surface *ns, const double *rs,
-              const double *rt)
+    const double *rt)
 {
 	struct trim_nurbs_prepared pr;
 	double base = 0.0;
@@ -98,14 +107,14 @@ bench_surface(const char *name, const nurbs_surface *ns, const double *rs,
 		printf("%s: %s\n", name, Trim_error_msg());
 		return;
 	}
-	printf("%s (degree %d x %d, %d x %d control points)\n", name,
-	       ns->degu, ns->degv, ns->ncpu, ns->ncpv);
+	printf("%s (degree %d x %d, %d x %d control points)\n", name, ns->degu,
+	    ns->degv, ns->ncpu, ns->ncpv);
 	for (m = PLAIN_POINT; m <= PREP_NORMAL_ROWS; m++) {
 		double r = rate(ns, &pr, (enum mode)m, rs, rt);
 		if (m == PLAIN_POINT)
 			base = r;
 		printf("  %-30s %8.2f Mpoints/s %7.1f ns/point  x%.2f\n",
-		       mode_name[m], r * 1e-6, 1e9 / r, r / base);
+		    mode_name[m], r * 1e-6, 1e9 / r, r / base);
 	}
 	trim_nurbs_prepared_free(&pr);
 }

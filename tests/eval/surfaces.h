@@ -62,7 +62,7 @@ ts_free(nurbs_surface *s)
 }
 
 /* Control point (i, j), 1-based. */
-#define TS_CP(s, i, j) ((s)->cp[((i) - 1) * (s)->ncpv + (j)])
+#define TS_CP(s, i, j) ((s)->cp[((i)-1) * (s)->ncpv + (j)])
 
 /* Clamped uniform knots on [a, b] with `inner` interior knots. */
 __attribute__((unused)) static void
@@ -84,9 +84,8 @@ ts_clamped(REAL *k, int deg, int ncp, REAL a, REAL b)
 __attribute__((unused)) static nurbs_surface *
 ts_bilinear(void)
 {
-	static const REAL c[4][3] = {
-		{ 0, 0, 0 }, { 0, 2, 1 }, { 3, 0, 0.5 }, { 3.5, 2.5, -1 }
-	};
+	static const REAL c[4][3]
+	    = { { 0, 0, 0 }, { 0, 2, 1 }, { 3, 0, 0.5 }, { 3.5, 2.5, -1 } };
 	nurbs_surface *s = ts_new(1, 1, 2, 2);
 	int i;
 	ts_clamped(s->ku, 1, 2, 2.0, 5.0);
@@ -110,10 +109,12 @@ ts_wave(int n, REAL amp)
 	ts_clamped(s->kv, 3, n, 0.0, 1.0);
 	for (i = 1; i <= n; i++)
 		for (j = 1; j <= n; j++) {
-			REAL x = (REAL)(i - 1) / (n - 1), y = (REAL)(j - 1) / (n - 1);
+			REAL x = (REAL)(i - 1) / (n - 1),
+			     y = (REAL)(j - 1) / (n - 1);
 			TS_CP(s, i, j).x = x;
 			TS_CP(s, i, j).y = y;
-			TS_CP(s, i, j).z = amp * sin(2 * M_PI * x) * cos(M_PI * y);
+			TS_CP(s, i, j).z
+			    = amp * sin(2 * M_PI * x) * cos(M_PI * y);
 		}
 	return s;
 }
@@ -134,8 +135,8 @@ ts_sphere(REAL r, REAL cx, REAL cy, REAL cz)
 		{ 0, -1, 1 }, { 1, -1, TS_SQRT1_2 }, { 1, 0, 1 },
 		{ 1, 1, TS_SQRT1_2 }, { 0, 1, 1 }
 	};
-	static const REAL knu[] = { 0, 0, 0, 0, .25, .25, .5, .5, .75, .75,
-		                    1, 1, 1 };
+	static const REAL knu[]
+	    = { 0, 0, 0, 0, .25, .25, .5, .5, .75, .75, 1, 1, 1 };
 	static const REAL knv[] = { 0, 0, 0, 0, .5, .5, 1, 1, 1 };
 	nurbs_surface *s = ts_new(2, 2, 9, 5);
 	int i, j;
@@ -230,10 +231,10 @@ ts_graph(int degu, int degv, int ncpu, int ncpv, double amp)
 __attribute__((unused)) static nurbs_surface *
 ts_octant(void)
 {
-	static const REAL cu[3][3] = { { 1, 0, 1 }, { 1, 1, TS_SQRT1_2 },
-		                       { 0, 1, 1 } };
-	static const REAL pv[3][3] = { { 1, 0, 1 }, { 1, 1, TS_SQRT1_2 },
-		                       { 0, 1, 1 } };
+	static const REAL cu[3][3]
+	    = { { 1, 0, 1 }, { 1, 1, TS_SQRT1_2 }, { 0, 1, 1 } };
+	static const REAL pv[3][3]
+	    = { { 1, 0, 1 }, { 1, 1, TS_SQRT1_2 }, { 0, 1, 1 } };
 	nurbs_surface *s = ts_new(2, 2, 3, 3);
 	int i, j;
 	ts_clamped(s->ku, 2, 3, 0.0, 1.0);
@@ -265,8 +266,8 @@ ts_basis_all(const REAL *k, int nk, int p, double u, double *out)
 			if (k[i + d] > k[i])
 				a = (u - k[i]) / (k[i + d] - k[i]) * n[i];
 			if (k[i + d + 1] > k[i + 1])
-				b = (k[i + d + 1] - u) / (k[i + d + 1] - k[i + 1]) *
-				    n[i + 1];
+				b = (k[i + d + 1] - u)
+				    / (k[i + d + 1] - k[i + 1]) * n[i + 1];
 			n[i] = a + b;
 		}
 	for (i = 1; i <= nk - p - 1; i++)
@@ -279,10 +280,10 @@ ts_basis_all(const REAL *k, int nk, int p, double u, double *out)
 __attribute__((unused)) static void
 ts_reference(const nurbs_surface *n, double s, double t, point_r3 *p)
 {
-	double u = n->ku[n->degu + 1] +
-	           s * (n->ku[n->ncpu + 1] - n->ku[n->degu + 1]);
-	double v = n->kv[n->degv + 1] +
-	           t * (n->kv[n->ncpv + 1] - n->kv[n->degv + 1]);
+	double u = n->ku[n->degu + 1]
+	    + s * (n->ku[n->ncpu + 1] - n->ku[n->degu + 1]);
+	double v = n->kv[n->degv + 1]
+	    + t * (n->kv[n->ncpv + 1] - n->kv[n->degv + 1]);
 	double a[4] = { 0, 0, 0, 0 };
 	double *bv = malloc(((size_t)n->nkv + 1) * sizeof *bv);
 	double *bu = malloc(((size_t)n->nku + 1) * sizeof *bu);
@@ -311,9 +312,8 @@ ts_reference(const nurbs_surface *n, double s, double t, point_r3 *p)
 __attribute__((unused)) static double
 ts_dist(const point_r3 *a, const point_r3 *b)
 {
-	return sqrt((a->x - b->x) * (a->x - b->x) +
-	            (a->y - b->y) * (a->y - b->y) +
-	            (a->z - b->z) * (a->z - b->z));
+	return sqrt((a->x - b->x) * (a->x - b->x)
+	    + (a->y - b->y) * (a->y - b->y) + (a->z - b->z) * (a->z - b->z));
 }
 
 __attribute__((unused)) static double

@@ -15,8 +15,13 @@
 #include "testlib.h"
 
 static const char *const files[] = {
-	"data/plane.db", "data/wave.db", "data/sphere.db", "data/cylinder.db",
-	"data/vase.db", "data/baseline.db", "data/wave-holes.tree",
+	"data/plane.db",
+	"data/wave.db",
+	"data/sphere.db",
+	"data/cylinder.db",
+	"data/vase.db",
+	"data/baseline.db",
+	"data/wave-holes.tree",
 	"data/nurbs-trim.tree",
 };
 #define NFILES (sizeof files / sizeof files[0])
@@ -51,20 +56,21 @@ diagonal(nurbs_surface *ns)
 {
 	Bbox_t bb;
 	Trim_nurbs_bbox(ns, &bb);
-	return sqrt((bb.xmax - bb.xmin) * (bb.xmax - bb.xmin) +
-	            (bb.ymax - bb.ymin) * (bb.ymax - bb.ymin) +
-	            (bb.zmax - bb.zmin) * (bb.zmax - bb.zmin));
+	return sqrt((bb.xmax - bb.xmin) * (bb.xmax - bb.xmin)
+	    + (bb.ymax - bb.ymin) * (bb.ymax - bb.ymin)
+	    + (bb.zmax - bb.zmin) * (bb.zmax - bb.zmin));
 }
 
 /* Largest |S(bary) - bary(S(corners))| on both diagonal splits of the
  * cell, over a lattice of n x n barycentric points per triangle. */
 static double
-cell_deviation(const nurbs_surface *ns, double s0, double s1, double t0,
-               double t1, int n)
+cell_deviation(
+    const nurbs_surface *ns, double s0, double s1, double t0, double t1, int n)
 {
-	const double cs[4][2] = { { s0, t0 }, { s1, t0 }, { s1, t1 }, { s0, t1 } };
-	static const int tri[4][3] = { { 0, 1, 2 }, { 0, 2, 3 }, { 0, 1, 3 },
-		                       { 1, 2, 3 } };
+	const double cs[4][2]
+	    = { { s0, t0 }, { s1, t0 }, { s1, t1 }, { s0, t1 } };
+	static const int tri[4][3]
+	    = { { 0, 1, 2 }, { 0, 2, 3 }, { 0, 1, 3 }, { 1, 2, 3 } };
 	point_r3 c[4];
 	double worst = 0.0;
 	int k, i, j;
@@ -77,13 +83,18 @@ cell_deviation(const nurbs_surface *ns, double s0, double s1, double t0,
 				double l0 = 1 - l1 - l2;
 				const int *v = tri[k];
 				point_r3 p, q;
-				trim_nurbs_point(ns, l0 * cs[v[0]][0] + l1 * cs[v[1]][0] +
-				                     l2 * cs[v[2]][0],
-				                 l0 * cs[v[0]][1] + l1 * cs[v[1]][1] +
-				                     l2 * cs[v[2]][1], &p);
-				q.x = l0 * c[v[0]].x + l1 * c[v[1]].x + l2 * c[v[2]].x;
-				q.y = l0 * c[v[0]].y + l1 * c[v[1]].y + l2 * c[v[2]].y;
-				q.z = l0 * c[v[0]].z + l1 * c[v[1]].z + l2 * c[v[2]].z;
+				trim_nurbs_point(ns,
+				    l0 * cs[v[0]][0] + l1 * cs[v[1]][0]
+				        + l2 * cs[v[2]][0],
+				    l0 * cs[v[0]][1] + l1 * cs[v[1]][1]
+				        + l2 * cs[v[2]][1],
+				    &p);
+				q.x = l0 * c[v[0]].x + l1 * c[v[1]].x
+				    + l2 * c[v[2]].x;
+				q.y = l0 * c[v[0]].y + l1 * c[v[1]].y
+				    + l2 * c[v[2]].y;
+				q.z = l0 * c[v[0]].z + l1 * c[v[1]].z
+				    + l2 * c[v[2]].z;
 				worst = fmax(worst, ts_dist(&p, &q));
 			}
 	return worst;
@@ -113,7 +124,7 @@ data_adaptive_grids_meet_srt(void)
 			int i, j, c = 0, st = trim_grid_adaptive(ns, srt, &g);
 			if (st == _TRIM_ERR_SRT) {
 				printf("# %s srt %.1e: %s\n", files[f], srt,
-				       Trim_error_msg());
+				    Trim_error_msg());
 				CHECK(e >= 4); /* coarse levels always fit */
 				continue;
 			}
@@ -125,15 +136,16 @@ data_adaptive_grids_meet_srt(void)
 				for (j = 1; j < g.nv; j++)
 					if (e < 4 || c++ % 13 == 0)
 						worst = fmax(worst,
-						             cell_deviation(ns, g.u[i],
-						                            g.u[i + 1], g.v[j],
-						                            g.v[j + 1], 5));
+						    cell_deviation(ns, g.u[i],
+						        g.u[i + 1], g.v[j],
+						        g.v[j + 1], 5));
 			CHECK_MSG(bound <= srt && worst <= srt,
-			          "%s srt %g: bound %g sampled %g", files[f], srt,
-			          bound, worst);
+			    "%s srt %g: bound %g sampled %g", files[f], srt,
+			    bound, worst);
 			printf("# %s srt %.1e: %d x %d, bound/srt %.2f, "
-			       "sampled/srt %.2f\n", files[f], srt, g.nu, g.nv,
-			       bound / srt, worst / srt);
+			       "sampled/srt %.2f\n",
+			    files[f], srt, g.nu, g.nv, bound / srt,
+			    worst / srt);
 			trim_grid_clear(&g);
 		}
 		unload(ns, tn);
@@ -168,21 +180,24 @@ data_refined_grids_meet_srt(void)
 				for (j = 1; j < g.nv; j++) {
 					double hs = (g.u[i + 1] - g.u[i]) / fu;
 					double ht = (g.v[j + 1] - g.v[j]) / fv;
-					int a = (int)(ts_rand() * fu), b = (int)(ts_rand() * fv);
+					int a = (int)(ts_rand() * fu),
+					    b = (int)(ts_rand() * fv);
 					if (c++ % 13 != 0)
 						continue;
-					worst = fmax(worst, cell_deviation(ns, g.u[i] + a * hs,
-					                                   g.u[i] + (a + 1) * hs,
-					                                   g.v[j] + b * ht,
-					                                   g.v[j] + (b + 1) * ht,
-					                                   4));
+					worst = fmax(worst,
+					    cell_deviation(ns, g.u[i] + a * hs,
+					        g.u[i] + (a + 1) * hs,
+					        g.v[j] + b * ht,
+					        g.v[j] + (b + 1) * ht, 4));
 				}
 			CHECK_MSG(bound <= srt && worst <= srt,
-			          "%s: bound %g sampled %g srt %g", files[f], bound,
-			          worst, srt);
-			printf("# %s srt %.1e: %d x %d cells of %d x %d, bound/srt "
-			       "%.2f, sampled/srt %.2f\n", files[f], srt, g.nu, g.nv,
-			       fu, fv, bound / srt, worst / srt);
+			    "%s: bound %g sampled %g srt %g", files[f], bound,
+			    worst, srt);
+			printf("# %s srt %.1e: %d x %d cells of %d x %d, "
+			       "bound/srt "
+			       "%.2f, sampled/srt %.2f\n",
+			    files[f], srt, g.nu, g.nv, fu, fv, bound / srt,
+			    worst / srt);
 			trim_grid_clear(&g);
 		}
 		trim_bounds_free(t);
@@ -208,7 +223,8 @@ data_exact_shapes(void)
 			trim_nurbs_normal(s, i / 40.0, j / 40.0, &n);
 			CHECK_NEAR(ts_len(&n), 1.0, 1e-13);
 			/* The normal is radial (either orientation). */
-			CHECK(fabs(fabs(p.x * n.x + p.y * n.y + p.z * n.z) - 1) < 1e-9);
+			CHECK(fabs(fabs(p.x * n.x + p.y * n.y + p.z * n.z) - 1)
+			    < 1e-9);
 			trim_nurbs_point(c, i / 40.0, j / 40.0, &p);
 			wc = fmax(wc, fabs(hypot(p.x, p.y) - 1.0));
 		}

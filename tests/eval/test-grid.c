@@ -17,7 +17,7 @@
  * barycentric points of the domain triangle a b c. */
 static double
 triangle_deviation(const nurbs_surface *ns, const point_r2 *a,
-                   const point_r2 *b, const point_r2 *c, int n)
+    const point_r2 *b, const point_r2 *c, int n)
 {
 	point_r3 pa, pb, pc;
 	double worst = 0.0;
@@ -31,7 +31,7 @@ triangle_deviation(const nurbs_surface *ns, const point_r2 *a,
 			double l0 = 1.0 - l1 - l2;
 			point_r3 s, q;
 			trim_nurbs_point(ns, l0 * a->x + l1 * b->x + l2 * c->x,
-			                 l0 * a->y + l1 * b->y + l2 * c->y, &s);
+			    l0 * a->y + l1 * b->y + l2 * c->y, &s);
 			q.x = l0 * pa.x + l1 * pb.x + l2 * pc.x;
 			q.y = l0 * pa.y + l1 * pb.y + l2 * pc.y;
 			q.z = l0 * pa.z + l1 * pb.z + l2 * pc.z;
@@ -42,8 +42,8 @@ triangle_deviation(const nurbs_surface *ns, const point_r2 *a,
 
 /* Both triangulations of the cell (either diagonal), n-point lattice. */
 static double
-cell_deviation(const nurbs_surface *ns, double s0, double s1, double t0,
-               double t1, int n)
+cell_deviation(
+    const nurbs_surface *ns, double s0, double s1, double t0, double t1, int n)
 {
 	point_r2 a = { s0, t0 }, b = { s1, t0 }, c = { s1, t1 }, d = { s0, t1 };
 	double w = triangle_deviation(ns, &a, &b, &c, n);
@@ -56,11 +56,16 @@ static nurbs_surface *
 test_surface(int k)
 {
 	switch (k) {
-	case 0: return ts_wave(8, 0.3);
-	case 1: return ts_sphere(1.0, 0.3, 0, 0);
-	case 2: return ts_random(5, 5, 8, 7, 1, 1);
-	case 3: return ts_random(3, 2, 9, 6, 0, 2); /* unclamped, rational */
-	default: return ts_random(2, 4, 6, 8, 1, 2);
+	case 0:
+		return ts_wave(8, 0.3);
+	case 1:
+		return ts_sphere(1.0, 0.3, 0, 0);
+	case 2:
+		return ts_random(5, 5, 8, 7, 1, 1);
+	case 3:
+		return ts_random(3, 2, 9, 6, 0, 2); /* unclamped, rational */
+	default:
+		return ts_random(2, 4, 6, 8, 1, 2);
 	}
 }
 #define NSURF 5
@@ -104,24 +109,31 @@ grid_cell_bound_is_certified(void)
 			trim_bound2 m;
 			int i;
 			random_cell(ns, r);
-			exact = trim_grid_cell_bound(ns, r[0], r[1], r[2], r[3]);
+			exact
+			    = trim_grid_cell_bound(ns, r[0], r[1], r[2], r[3]);
 			trim_bounds_lookup(t, r[0], r[1], r[2], r[3], &m);
-			table = trim_bound_deviation(&m, r[1] - r[0], r[3] - r[2]);
+			table = trim_bound_deviation(
+			    &m, r[1] - r[0], r[3] - r[2]);
 			dev = cell_deviation(ns, r[0], r[1], r[2], r[3], 12);
 			if (!(dev <= exact && dev <= table)) {
 				fails++;
-				printf("# surface %d cell [%g %g]x[%g %g]: deviation "
-				       "%g, bound %g, table %g\n", k, r[0], r[1],
-				       r[2], r[3], dev, exact, table);
+				printf("# surface %d cell [%g %g]x[%g %g]: "
+				       "deviation "
+				       "%g, bound %g, table %g\n",
+				    k, r[0], r[1], r[2], r[3], dev, exact,
+				    table);
 			}
 			for (i = 0; i < 5; i++) { /* random triangles inside */
 				point_r2 p[3];
 				int v;
 				for (v = 0; v < 3; v++) {
-					p[v].x = r[0] + (r[1] - r[0]) * ts_rand();
-					p[v].y = r[2] + (r[3] - r[2]) * ts_rand();
+					p[v].x
+					    = r[0] + (r[1] - r[0]) * ts_rand();
+					p[v].y
+					    = r[2] + (r[3] - r[2]) * ts_rand();
 				}
-				dev = triangle_deviation(ns, &p[0], &p[1], &p[2], 10);
+				dev = triangle_deviation(
+				    ns, &p[0], &p[1], &p[2], 10);
 				if (!(dev <= exact))
 					fails++;
 			}
@@ -150,8 +162,8 @@ grid_bilinear_bound_is_tight(void)
 static double
 bbox_diagonal(const nurbs_surface *ns)
 {
-	double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300,
-		                                              -1e300 };
+	double lo[3] = { 1e300, 1e300, 1e300 },
+	       hi[3] = { -1e300, -1e300, -1e300 };
 	int i;
 	for (i = 1; i <= ns->ncpu * ns->ncpv; i++) {
 		const double x[3] = { ns->cp[i].x, ns->cp[i].y, ns->cp[i].z };
@@ -159,9 +171,9 @@ bbox_diagonal(const nurbs_surface *ns)
 		for (c = 0; c < 3; c++)
 			lo[c] = fmin(lo[c], x[c]), hi[c] = fmax(hi[c], x[c]);
 	}
-	return sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) +
-	            (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-	            (hi[2] - lo[2]) * (hi[2] - lo[2]));
+	return sqrt((hi[0] - lo[0]) * (hi[0] - lo[0])
+	    + (hi[1] - lo[1]) * (hi[1] - lo[1])
+	    + (hi[2] - lo[2]) * (hi[2] - lo[2]));
 }
 
 /* Every knot value (mapped to the unit square) is a grid line. */
@@ -187,8 +199,9 @@ grid_has_knots(const nurbs_surface *ns, const Grid_par_t *g)
 static int
 grid_is_sorted(const Grid_par_t *g)
 {
-	int i, ok = g->u[1] == 0.0 && g->v[1] == 0.0 && g->u[g->nu] == 1.0 &&
-	            g->v[g->nv] == 1.0;
+	int i,
+	    ok = g->u[1] == 0.0 && g->v[1] == 0.0 && g->u[g->nu] == 1.0
+	    && g->v[g->nv] == 1.0;
 	for (i = 1; i < g->nu; i++)
 		ok &= g->u[i] < g->u[i + 1];
 	for (i = 1; i < g->nv; i++)
@@ -202,9 +215,12 @@ static nurbs_surface *
 gentle_surface(int k)
 {
 	switch (k) {
-	case 0: return ts_wave(8, 0.02);
-	case 1: return ts_octant();
-	default: return ts_graph(5, 4, 9, 8, 0.3);
+	case 0:
+		return ts_wave(8, 0.02);
+	case 1:
+		return ts_octant();
+	default:
+		return ts_graph(5, 4, 9, 8, 0.3);
 	}
 }
 
@@ -218,8 +234,8 @@ grid_deviation(const nurbs_surface *ns, const Grid_par_t *g, int stride)
 		for (j = 1; j < g->nv; j++)
 			if (c++ % stride == 0)
 				worst = fmax(worst,
-				             cell_deviation(ns, g->u[i], g->u[i + 1],
-				                            g->v[j], g->v[j + 1], 6));
+				    cell_deviation(ns, g->u[i], g->u[i + 1],
+				        g->v[j], g->v[j + 1], 6));
 	return worst;
 }
 
@@ -238,10 +254,12 @@ check_adaptive(const nurbs_surface *ns, const char *what, int may_fail)
 		int st = trim_grid_adaptive(ns, srt, &g);
 		if (st == _TRIM_ERR_SRT && may_fail && e >= 3) {
 			CHECK_CONTAINS(Trim_error_msg(), "iso-lines");
-			printf("# %s srt %.1e: %s\n", what, srt, Trim_error_msg());
+			printf(
+			    "# %s srt %.1e: %s\n", what, srt, Trim_error_msg());
 			continue;
 		}
-		CHECK_MSG(st == 0, "%s srt %g: %s", what, srt, Trim_error_msg());
+		CHECK_MSG(
+		    st == 0, "%s srt %g: %s", what, srt, Trim_error_msg());
 		if (st != 0)
 			continue;
 		CHECK(grid_is_sorted(&g));
@@ -249,11 +267,11 @@ check_adaptive(const nurbs_surface *ns, const char *what, int may_fail)
 		bound = trim_grid_bound(ns, &g);
 		CHECK_MSG(bound <= srt, "bound %g > srt %g", bound, srt);
 		worst = grid_deviation(ns, &g, e >= 4 ? 7 : 1);
-		CHECK_MSG(worst <= srt, "%s: deviation %g > srt %g", what, worst,
-		          srt);
+		CHECK_MSG(worst <= srt, "%s: deviation %g > srt %g", what,
+		    worst, srt);
 		printf("# %s srt %.1e: %d x %d lines, bound/srt %.2f, "
-		       "sampled/srt %.2f\n", what, srt, g.nu, g.nv,
-		       bound / srt, worst / srt);
+		       "sampled/srt %.2f\n",
+		    what, srt, g.nu, g.nv, bound / srt, worst / srt);
 		trim_grid_clear(&g);
 	}
 }

@@ -56,8 +56,8 @@ params_round_trip_and_clamp(void)
 static Trimmed_surface_t *
 grid_tessellation(int n, int library)
 {
-	Trimmed_surface_t *ts = library ? trim_surface_new() :
-	                                  calloc(1, sizeof *ts);
+	Trimmed_surface_t *ts
+	    = library ? trim_surface_new() : calloc(1, sizeof *ts);
 	int i, j, k = 0;
 	ts->npt = n * n;
 	ts->domain.pt = calloc((size_t)ts->npt + 1, sizeof *ts->domain.pt);
@@ -104,19 +104,22 @@ mapping_evaluates_points_and_normals(void)
 		CHECK(ext->normal != NULL);
 		for (i = 1; i <= ts->npt && ext->normal; i++) {
 			point_r3 p, n;
-			trim_nurbs_point(ns, ts->domain.pt[i].x, ts->domain.pt[i].y,
-			                 &p);
-			trim_nurbs_normal(ns, ts->domain.pt[i].x, ts->domain.pt[i].y,
-			                  &n);
+			trim_nurbs_point(
+			    ns, ts->domain.pt[i].x, ts->domain.pt[i].y, &p);
+			trim_nurbs_normal(
+			    ns, ts->domain.pt[i].x, ts->domain.pt[i].y, &n);
 			worst = fmax(worst, ts_dist(&p, &ts->surface.pt[i]));
-			worst = fmax(worst, ts_dist(&n, &ext->normal[i]) * 1e-3);
+			worst
+			    = fmax(worst, ts_dist(&n, &ext->normal[i]) * 1e-3);
 			CHECK_NEAR(ts_len(&ts->surface.pt[i]), 1.5, 1e-12);
 		}
 		CHECK_MSG(worst < 1e-12, "mapping differs by %g", worst);
 		CHECK(memcmp(ts->surface.pol + 1, ts->domain.pol + 1,
-		             (size_t)ts->npol * sizeof *ts->domain.pol) == 0);
+		          (size_t)ts->npol * sizeof *ts->domain.pol)
+		    == 0);
 		CHECK(memcmp(ts->surface.seg + 1, ts->domain.seg + 1,
-		             (size_t)ts->nseg * sizeof *ts->domain.seg) == 0);
+		          (size_t)ts->nseg * sizeof *ts->domain.seg)
+		    == 0);
 	}
 	Trim_delete_surface(ts);
 	ts_free(ns);
@@ -142,7 +145,7 @@ mapping_program_made_surface(void)
 /* Parse an OBJ file back: counts and every number compared exactly. */
 static int
 obj_matches(const char *path, const Trimmed_surface_t *ts,
-            const point_r3 *normal, int domain)
+    const point_r3 *normal, int domain)
 {
 	FILE *f = fopen(path, "r");
 	char line[512];
@@ -152,29 +155,32 @@ obj_matches(const char *path, const Trimmed_surface_t *ts,
 		if (sscanf(line, "v %lf %lf %lf", &a, &b, &c) == 3) {
 			nv++;
 			if (domain)
-				ok &= a == ts->domain.pt[nv].x &&
-				      b == ts->domain.pt[nv].y && c == 0.0;
+				ok &= a == ts->domain.pt[nv].x
+				    && b == ts->domain.pt[nv].y && c == 0.0;
 			else
-				ok &= a == ts->surface.pt[nv].x &&
-				      b == ts->surface.pt[nv].y &&
-				      c == ts->surface.pt[nv].z;
+				ok &= a == ts->surface.pt[nv].x
+				    && b == ts->surface.pt[nv].y
+				    && c == ts->surface.pt[nv].z;
 		} else if (sscanf(line, "vt %lf %lf", &a, &b) == 2) {
 			nvt++;
-			ok &= a == ts->domain.pt[nvt].x && b == ts->domain.pt[nvt].y;
+			ok &= a == ts->domain.pt[nvt].x
+			    && b == ts->domain.pt[nvt].y;
 		} else if (sscanf(line, "vn %lf %lf %lf", &a, &b, &c) == 3) {
 			nvn++;
-			ok &= a == normal[nvn].x && b == normal[nvn].y &&
-			      c == normal[nvn].z;
+			ok &= a == normal[nvn].x && b == normal[nvn].y
+			    && c == normal[nvn].z;
 		} else if (line[0] == 'f') {
 			const int *p = ts->domain.pol[++nf];
 			int v[4] = { 0, 0, 0, 0 }, t[4], n[4], k;
-			int got = sscanf(line, "f %d/%d/%d %d/%d/%d %d/%d/%d "
-			                       "%d/%d/%d", &v[0], &t[0], &n[0],
-			                 &v[1], &t[1], &n[1], &v[2], &t[2], &n[2],
-			                 &v[3], &t[3], &n[3]);
+			int got = sscanf(line,
+			    "f %d/%d/%d %d/%d/%d %d/%d/%d "
+			    "%d/%d/%d",
+			    &v[0], &t[0], &n[0], &v[1], &t[1], &n[1], &v[2],
+			    &t[2], &n[2], &v[3], &t[3], &n[3]);
 			if (got < 9)
-				got = 3 * sscanf(line, "f %d %d %d %d", &v[0], &v[1],
-				                 &v[2], &v[3]);
+				got = 3
+				    * sscanf(line, "f %d %d %d %d", &v[0],
+				        &v[1], &v[2], &v[3]);
 			for (k = 0; k < 4; k++)
 				ok &= v[k] == p[k];
 			ok &= got == (p[3] ? 12 : 9);
@@ -182,9 +188,9 @@ obj_matches(const char *path, const Trimmed_surface_t *ts,
 	}
 	if (f)
 		fclose(f);
-	return ok && nv == ts->npt && nf == ts->npol &&
-	       nvt == (domain || !normal ? 0 : ts->npt) &&
-	       nvn == (domain || !normal ? 0 : ts->npt);
+	return ok && nv == ts->npt && nf == ts->npol
+	    && nvt == (domain || !normal ? 0 : ts->npt)
+	    && nvn == (domain || !normal ? 0 : ts->npt);
 }
 
 static char tmpdir[256];
@@ -223,19 +229,21 @@ obj_reads_back_exactly(void)
 	struct stat st6, st17;
 	Trim_error_clear();
 	Trim_new_surface(ns, ts);
-	CHECK_INT(Trim_save_obj_ex(ts, p, TRIM_OBJ_TEXCOORDS | TRIM_OBJ_NORMALS,
-	                           0), 0);
+	CHECK_INT(
+	    Trim_save_obj_ex(ts, p, TRIM_OBJ_TEXCOORDS | TRIM_OBJ_NORMALS, 0),
+	    0);
 	CHECK(obj_matches(p, ts, ext->normal, 0));
 	CHECK_INT(stat(p, &st17), 0);
 	Trim_save_mbj(ts, (char *)tmp_path("out.mbj"));
 	CHECK_INT(Trim_error_number(), 0);
 	CHECK(obj_matches(tmp_path("out.mbj"), ts, NULL, 0));
-	CHECK_INT(Trim_save_obj_ex(ts, tmp_path("dom.obj"), TRIM_OBJ_DOMAIN,
-	                           0), 0);
+	CHECK_INT(
+	    Trim_save_obj_ex(ts, tmp_path("dom.obj"), TRIM_OBJ_DOMAIN, 0), 0);
 	CHECK(obj_matches(tmp_path("dom.obj"), ts, NULL, 1));
 	/* A shorter precision makes a smaller file that no longer matches. */
-	CHECK_INT(Trim_save_obj_ex(ts, p, TRIM_OBJ_TEXCOORDS | TRIM_OBJ_NORMALS,
-	                           6), 0);
+	CHECK_INT(
+	    Trim_save_obj_ex(ts, p, TRIM_OBJ_TEXCOORDS | TRIM_OBJ_NORMALS, 6),
+	    0);
 	CHECK_INT(stat(p, &st6), 0);
 	CHECK(st6.st_size < st17.st_size);
 	CHECK(!obj_matches(p, ts, ext->normal, 0));
@@ -353,7 +361,7 @@ main(void)
 {
 	const char *base = getenv("TMPDIR");
 	snprintf(tmpdir, sizeof tmpdir, "%s/trim-eval-XXXXXX",
-	         base && *base ? base : "/tmp");
+	    base && *base ? base : "/tmp");
 	if (!mkdtemp(tmpdir)) {
 		printf("Bail out! cannot make a temporary directory\n");
 		return 1;
@@ -365,8 +373,8 @@ main(void)
 	TL_RUN(obj_save_is_atomic);
 	TL_RUN(bbox_of_tessellations);
 	{
-		const char *names[] = { "out.obj", "out.mbj", "dom.obj",
-			                "keep.mbj" };
+		const char *names[]
+		    = { "out.obj", "out.mbj", "dom.obj", "keep.mbj" };
 		size_t i;
 		for (i = 0; i < 4; i++)
 			unlink(tmp_path(names[i]));

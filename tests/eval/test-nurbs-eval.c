@@ -22,19 +22,21 @@ eval_bilinear_is_exact(void)
 		for (b = 0; b <= 10; b++) {
 			double s = a / 10.0, t = b / 10.0;
 			point_r3 p, ds, dt, q;
-			q.x = (1 - s) * (1 - t) * c[1].x + (1 - s) * t * c[2].x +
-			      s * (1 - t) * c[3].x + s * t * c[4].x;
-			q.y = (1 - s) * (1 - t) * c[1].y + (1 - s) * t * c[2].y +
-			      s * (1 - t) * c[3].y + s * t * c[4].y;
-			q.z = (1 - s) * (1 - t) * c[1].z + (1 - s) * t * c[2].z +
-			      s * (1 - t) * c[3].z + s * t * c[4].z;
+			q.x = (1 - s) * (1 - t) * c[1].x + (1 - s) * t * c[2].x
+			    + s * (1 - t) * c[3].x + s * t * c[4].x;
+			q.y = (1 - s) * (1 - t) * c[1].y + (1 - s) * t * c[2].y
+			    + s * (1 - t) * c[3].y + s * t * c[4].y;
+			q.z = (1 - s) * (1 - t) * c[1].z + (1 - s) * t * c[2].z
+			    + s * (1 - t) * c[3].z + s * t * c[4].z;
 			Trim_nurbs_eval(n, s, t, &p, &ds, &dt);
 			CHECK(ts_dist(&p, &q) < 1e-14);
 			/* dS/ds = (1-t)(P10 - P00) + t (P11 - P01). */
-			CHECK_NEAR(ds.x, (1 - t) * (c[3].x - c[1].x) +
-			                         t * (c[4].x - c[2].x), 1e-13);
-			CHECK_NEAR(dt.y, (1 - s) * (c[2].y - c[1].y) +
-			                         s * (c[4].y - c[3].y), 1e-13);
+			CHECK_NEAR(ds.x,
+			    (1 - t) * (c[3].x - c[1].x) + t * (c[4].x - c[2].x),
+			    1e-13);
+			CHECK_NEAR(dt.y,
+			    (1 - s) * (c[2].y - c[1].y) + s * (c[4].y - c[3].y),
+			    1e-13);
 			trim_nurbs_point(n, s, t, &q);
 			CHECK(ts_dist(&p, &q) < 1e-15);
 		}
@@ -56,8 +58,10 @@ eval_sphere_points_on_radius(void)
 			p.x -= 1.0, p.y += 2.0, p.z -= 0.5;
 			worst = fmax(worst, fabs(ts_len(&p) - 2.5));
 			/* Tangents are orthogonal to the radius. */
-			CHECK(fabs(p.x * ds.x + p.y * ds.y + p.z * ds.z) < 1e-11);
-			CHECK(fabs(p.x * dt.x + p.y * dt.y + p.z * dt.z) < 1e-11);
+			CHECK(
+			    fabs(p.x * ds.x + p.y * ds.y + p.z * ds.z) < 1e-11);
+			CHECK(
+			    fabs(p.x * dt.x + p.y * dt.y + p.z * dt.z) < 1e-11);
 		}
 	CHECK_MSG(worst <= 1e-12, "radius error %g", worst);
 	ts_free(n);
@@ -131,8 +135,8 @@ check_against_reference(const nurbs_surface *n, int samples)
 		worst = fmax(worst, ts_dist(&p, &q));
 		size = fmax(size, ts_len(&q));
 	}
-	CHECK_MSG(worst <= 1e-12 * (1 + size), "deg %d x %d: error %g",
-	          n->degu, n->degv, worst);
+	CHECK_MSG(worst <= 1e-12 * (1 + size), "deg %d x %d: error %g", n->degu,
+	    n->degv, worst);
 }
 
 static void
@@ -140,14 +144,18 @@ eval_high_degree_and_unclamped_match_reference(void)
 {
 	static const int cases[][6] = {
 		/* degu degv ncpu ncpv clamped multiplicity */
-		{ 12, 12, 16, 15, 1, 1 }, { 12, 3, 14, 9, 0, 1 },
-		{ 4, 5, 12, 12, 1, 4 },   { 3, 3, 10, 10, 0, 3 },
-		{ 1, 2, 5, 6, 0, 1 },     { 20, 2, 22, 4, 1, 1 },
+		{ 12, 12, 16, 15, 1, 1 },
+		{ 12, 3, 14, 9, 0, 1 },
+		{ 4, 5, 12, 12, 1, 4 },
+		{ 3, 3, 10, 10, 0, 3 },
+		{ 1, 2, 5, 6, 0, 1 },
+		{ 20, 2, 22, 4, 1, 1 },
 	};
 	size_t i;
 	for (i = 0; i < sizeof cases / sizeof cases[0]; i++) {
 		const int *c = cases[i];
-		nurbs_surface *n = ts_random(c[0], c[1], c[2], c[3], c[4], c[5]);
+		nurbs_surface *n
+		    = ts_random(c[0], c[1], c[2], c[3], c[4], c[5]);
 		CHECK_INT(trim_nurbs_check(n), 0);
 		check_against_reference(n, c[0] > 10 ? 30 : 200);
 		check_derivs_fd(n, 10);
@@ -168,8 +176,8 @@ eval_degree_limits(void)
 	ts_reference(n, 0.37, 0.61, &q);
 	CHECK(ts_dist(&p, &q) < 1e-10);
 	ts_free(n);
-	n = ts_random(TRIM_NURBS_MAX_DEGREE + 1, 2, TRIM_NURBS_MAX_DEGREE + 2,
-	              3, 1, 1);
+	n = ts_random(
+	    TRIM_NURBS_MAX_DEGREE + 1, 2, TRIM_NURBS_MAX_DEGREE + 2, 3, 1, 1);
 	CHECK_INT(trim_nurbs_check(n), _TRIM_ERR_GENERIC);
 	CHECK_CONTAINS(Trim_error_msg(), "65");
 	trim_nurbs_point(n, 0.5, 0.5, &p);
@@ -215,8 +223,8 @@ eval_clamps_parameters(void)
 	trim_nurbs_point(n, 0.0, 0.0, &q);
 	CHECK(ts_dist(&p, &q) == 0.0);
 	/* The corners of a clamped surface are its corner control points. */
-	CHECK(ts_dist(&q, &(point_r3){ n->cp[1].x, n->cp[1].y,
-	                                n->cp[1].z }) < 1e-15);
+	CHECK(ts_dist(&q, &(point_r3) { n->cp[1].x, n->cp[1].y, n->cp[1].z })
+	    < 1e-15);
 	trim_nurbs_point(n, 1.0, 1.0, &q);
 	CHECK(fabs(q.x - 1.0) < 1e-15 && fabs(q.y - 1.0) < 1e-15);
 	ts_free(n);
@@ -237,13 +245,16 @@ eval_prepared_matches_plain(void)
 		double worst = 0.0;
 		CHECK_INT(trim_nurbs_prepare(&pr, n[i]), 0);
 		for (k = 0; k < 600; k++) {
-			double s = ts_rand(), t = k < 300 ? (k / 30) / 9.0 : ts_rand();
+			double s = ts_rand(),
+			       t = k < 300 ? (k / 30) / 9.0 : ts_rand();
 			point_r3 p, ds, dt, q, qs, qt, nn, nq;
 			trim_nurbs_prepared_eval(&pr, s, t, &p, &ds, &dt);
 			trim_nurbs_deriv1(n[i], s, t, &q, &qs, &qt);
 			worst = fmax(worst, ts_dist(&p, &q));
-			worst = fmax(worst, ts_dist(&ds, &qs) / (1 + ts_len(&qs)));
-			worst = fmax(worst, ts_dist(&dt, &qt) / (1 + ts_len(&qt)));
+			worst = fmax(
+			    worst, ts_dist(&ds, &qs) / (1 + ts_len(&qs)));
+			worst = fmax(
+			    worst, ts_dist(&dt, &qt) / (1 + ts_len(&qt)));
 			trim_nurbs_prepared_normal(&pr, s, t, &p, &nn);
 			trim_nurbs_normal(n[i], s, t, &nq);
 			worst = fmax(worst, ts_dist(&nn, &nq) * 1e-3);
@@ -270,7 +281,8 @@ eval_normals_at_poles_and_seams(void)
 			double s = a / 32.0, t = b / 32.0, sign;
 			trim_nurbs_point(n, s, t, &p);
 			Trim_nurbs_normal(n, s, t, &nn);
-			CHECK(isfinite(nn.x) && isfinite(nn.y) && isfinite(nn.z));
+			CHECK(
+			    isfinite(nn.x) && isfinite(nn.y) && isfinite(nn.z));
 			CHECK_NEAR(ts_len(&nn), 1.0, 1e-14);
 			/* Along the radius, poles included. */
 			sign = (p.x * nn.x + p.y * nn.y + p.z * nn.z) / 2.0;
@@ -297,9 +309,10 @@ eval_normal_at_collapsed_edge(void)
 	ts_clamped(n->kv, 1, 2, 0, 1);
 	for (i = 1; i <= 3; i++) {
 		/* v = 0: the apex (0, 0, 1); v = 1: a quarter circle. */
-		TS_CP(n, i, 1) = (point_r4){ 0, 0, 1, i == 2 ? TS_SQRT1_2 : 1 };
-		TS_CP(n, i, 2) = (point_r4){ i < 3 ? 1 : 0, i > 1 ? 1 : 0, 0,
-		                             i == 2 ? TS_SQRT1_2 : 1 };
+		TS_CP(n, i, 1)
+		    = (point_r4) { 0, 0, 1, i == 2 ? TS_SQRT1_2 : 1 };
+		TS_CP(n, i, 2) = (point_r4) { i < 3 ? 1 : 0, i > 1 ? 1 : 0, 0,
+			i == 2 ? TS_SQRT1_2 : 1 };
 	}
 	for (i = 0; i <= 8; i++) {
 		double s = i / 8.0;
@@ -308,7 +321,7 @@ eval_normal_at_collapsed_edge(void)
 		CHECK_NEAR(ts_len(&nn), 1.0, 1e-14);
 		Trim_nurbs_normal(n, s, 1e-3, &near);
 		CHECK_MSG(ts_dist(&nn, &near) < 1e-6, "s = %g: %g", s,
-		          ts_dist(&nn, &near));
+		    ts_dist(&nn, &near));
 	}
 	ts_free(n);
 }
@@ -317,13 +330,12 @@ eval_normal_at_collapsed_edge(void)
 static void
 eval_trimming_curve_circle(void)
 {
-	static const REAL k[] = { 0, 0, 0, 0, .25, .25, .5, .5, .75, .75,
-		                  1, 1, 1 };
-	static const REAL c[9][3] = {
-		{ 1, 0, 1 }, { 1, 1, TS_SQRT1_2 }, { 0, 1, 1 },
-		{ -1, 1, TS_SQRT1_2 }, { -1, 0, 1 }, { -1, -1, TS_SQRT1_2 },
-		{ 0, -1, 1 }, { 1, -1, TS_SQRT1_2 }, { 1, 0, 1 }
-	};
+	static const REAL k[]
+	    = { 0, 0, 0, 0, .25, .25, .5, .5, .75, .75, 1, 1, 1 };
+	static const REAL c[9][3] = { { 1, 0, 1 }, { 1, 1, TS_SQRT1_2 },
+		{ 0, 1, 1 }, { -1, 1, TS_SQRT1_2 }, { -1, 0, 1 },
+		{ -1, -1, TS_SQRT1_2 }, { 0, -1, 1 }, { 1, -1, TS_SQRT1_2 },
+		{ 1, 0, 1 } };
 	nurbs_curve cv;
 	point_r3 cp[10];
 	REAL knot[13];
@@ -331,8 +343,8 @@ eval_trimming_curve_circle(void)
 	cv.deg = 2, cv.ncp = 9, cv.nk = 12, cv.cp = cp, cv.knot = knot;
 	memcpy(knot, k, sizeof k);
 	for (i = 0; i < 9; i++)
-		cp[i + 1] = (point_r3){ 0.5 + 0.3 * c[i][0], 0.5 + 0.3 * c[i][1],
-		                        c[i][2] };
+		cp[i + 1] = (point_r3) { 0.5 + 0.3 * c[i][0],
+			0.5 + 0.3 * c[i][1], c[i][2] };
 	CHECK_INT(trim_curve_check(&cv), 0);
 	for (i = 0; i <= 100; i++) {
 		point_r2 p, dp, a, b;
