@@ -794,6 +794,16 @@ trim_bounds_new(const nurbs_surface *nb, int sub)
 	t->bv = trim_bounds_breaks(nb, 1, &t->nsv);
 	if (!t->bu || !t->bv)
 		goto oom;
+	/* Only grids use the table, and no grid holds more knots. */
+	if (t->nsu + 1 > _TRIM_MAXISO || t->nsv + 1 > _TRIM_MAXISO) {
+		trim_error_set(_TRIM_ERR_GRID,
+		    "the surface has %d x %d distinct knot values: a grid "
+		    "through all of them needs more than %d iso-lines",
+		    t->nsu + 1, t->nsv + 1, _TRIM_MAXISO);
+		work_free(w);
+		trim_bounds_free(t);
+		return NULL;
+	}
 	nspan = (size_t)t->nsu * (size_t)t->nsv;
 	/* By default up to 8 x 8 rectangles per span, fewer when there are
 	 * many spans (at most about 48 intervals a direction: small spans

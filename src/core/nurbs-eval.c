@@ -78,6 +78,11 @@ trim_nurbs_check(const nurbs_surface *nb)
 	if ((st = check_counts(nb->degu, nb->ncpu, nb->nku, "u"))
 	    || (st = check_counts(nb->degv, nb->ncpv, nb->nkv, "v")))
 		return st;
+	/* The product must fit an int (and a sane allocation). */
+	if ((long long)nb->ncpu * nb->ncpv > TRIM_NURBS_MAX_POINTS)
+		return trim_error_set(_TRIM_ERR_GENERIC,
+		    "%d x %d control points: more than %d", nb->ncpu,
+		    nb->ncpv, TRIM_NURBS_MAX_POINTS);
 	if ((st = check_knots(nb->ku, nb->nku, nb->degu, nb->ncpu, "u"))
 	    || (st = check_knots(nb->kv, nb->nkv, nb->degv, nb->ncpv, "v")))
 		return st;
@@ -454,11 +459,31 @@ p3_comb(point_r3 *o, const REAL *h, const point_r3 *a, REAL fa,
 	o->z = (h[2] - fa * a->z - fb * b->z - fc * c->z - fd * d->z) / w;
 }
 
+/* Derivatives of S = A / w from those of the homogeneous A (h[k][l],
+ * xyz and w): A^(k,l) = sum of binomial products of w and S terms. */
+static void
+quotient2(REAL h[3][3][4], point_r3 d[3][3])
+{
+	static const point_r3 zero = { 0, 0, 0 };
+	REAL w = h[0][0][3];
+	point_r3 *S = &d[0][0];
+	p3_comb(S, h[0][0], &zero, 0, &zero, 0, &zero, 0, &zero, 0, w);
+	p3_comb(&d[1][0], h[1][0], S, h[1][0][3], &zero, 0, &zero, 0, &zero,
+	    0, w);
+	p3_comb(&d[0][1], h[0][1], S, h[0][1][3], &zero, 0, &zero, 0, &zero,
+	    0, w);
+	p3_comb(&d[2][0], h[2][0], &d[1][0], 2 * h[1][0][3], S, h[2][0][3],
+	    &zero, 0, &zero, 0, w);
+	p3_comb(&d[0][2], h[0][2], &d[0][1], 2 * h[0][1][3], S, h[0][2][3],
+	    &zero, 0, &zero, 0, w);
+	p3_comb(&d[1][1], h[1][1], &d[0][1], h[1][0][3], &d[1][0],
+	    h[0][1][3], S, h[1][1][3], &zero, 0, w);
+}
+
 void
 trim_nurbs_deriv2(const nurbs_surface *nb, REAL s, REAL t, point_r3 d[3][3])
 {
 	REAL du[3][MAXD + 1], dv[3][MAXD + 1], h[3][3][4];
-	static const point_r3 zero = { 0, 0, 0 };
 	struct locus l;
 	int i, j, k, m, c;
 	if (!degrees_ok(nb)) {
@@ -484,22 +509,7 @@ trim_nurbs_deriv2(const nurbs_surface *nb, REAL s, REAL t, point_r3 d[3][3])
 						h[k][m][c] += du[k][i]
 						    * dv[m][j] * hw[c];
 		}
-	/* Quotient rule: S = A / w, so A^(k,l) = sum of binomial terms. */
-	{
-		REAL w = h[0][0][3];
-		point_r3 *S = &d[0][0];
-		p3_comb(S, h[0][0], &zero, 0, &zero, 0, &zero, 0, &zero, 0, w);
-		p3_comb(&d[1][0], h[1][0], S, h[1][0][3], &zero, 0, &zero, 0,
-		    &zero, 0, w);
-		p3_comb(&d[0][1], h[0][1], S, h[0][1][3], &zero, 0, &zero, 0,
-		    &zero, 0, w);
-		p3_comb(&d[2][0], h[2][0], &d[1][0], 2 * h[1][0][3], S,
-		    h[2][0][3], &zero, 0, &zero, 0, w);
-		p3_comb(&d[0][2], h[0][2], &d[0][1], 2 * h[0][1][3], S,
-		    h[0][2][3], &zero, 0, &zero, 0, w);
-		p3_comb(&d[1][1], h[1][1], &d[0][1], h[1][0][3], &d[1][0],
-		    h[0][1][3], S, h[1][1][3], &zero, 0, w);
-	}
+	quotient2(h, d);
 	/* From knot-range parameters to domain parameters. */
 	for (k = 0; k < 3; k++)
 		for (m = 0; k + m < 3; m++) {

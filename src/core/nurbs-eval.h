@@ -20,6 +20,9 @@
 /* Highest degree in each direction the evaluators accept. */
 #define TRIM_NURBS_MAX_DEGREE 64
 
+/* Most control points (ncpu x ncpv) of a surface the evaluators take. */
+#define TRIM_NURBS_MAX_POINTS (1 << 26)
+
 /* 0 when nurbs can be evaluated (degrees in [1, TRIM_NURBS_MAX_DEGREE],
  * counts consistent, a non-empty parameter range in both directions,
  * knots non-decreasing, weights > 0, finite numbers); otherwise

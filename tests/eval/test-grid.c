@@ -371,6 +371,10 @@ grid_uniform_too_many_knots(void)
 	CHECK_INT(trim_grid_uniform(ns, 10, 10, &g), _TRIM_ERR_GRID);
 	CHECK_CONTAINS(Trim_error_msg(), "400 distinct knot values");
 	CHECK(g.u == NULL);
+	CHECK_INT(trim_grid_adaptive(ns, 0.1, &g), _TRIM_ERR_GRID);
+	CHECK_CONTAINS(Trim_error_msg(), "400 x 3 distinct knot values");
+	CHECK(g.u == NULL);
+	CHECK(trim_grid_bound(ns, &g) == HUGE_VAL);
 	ts_free(ns);
 }
 

@@ -206,6 +206,13 @@ eval_check_rejects_bad_surfaces(void)
 	n->kv[6] = 0.0;
 	CHECK_INT(trim_nurbs_check(n), _TRIM_ERR_GENERIC);
 	CHECK_CONTAINS(Trim_error_msg(), "empty");
+	/* Huge counts are refused before any array is read. */
+	n->ncpu = n->ncpv = 100000;
+	n->nku = n->nkv = 100004;
+	CHECK_INT(trim_nurbs_check(n), _TRIM_ERR_GENERIC);
+	CHECK_CONTAINS(Trim_error_msg(), "100000 x 100000");
+	n->ncpu = n->ncpv = 5;
+	n->nku = n->nkv = 9;
 	ts_free(n);
 }
 
