@@ -12,6 +12,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -54,7 +55,7 @@ static int
 check_job(const struct obj_job *j)
 {
 	const Trimmed_surface_t *ts = j->ts;
-	int domain = (j->flags & TRIM_OBJ_DOMAIN) != 0;
+	int domain = (j->flags & TRIM_OBJ_DOMAIN) != 0, st;
 	if (!ts || ts->npt < 0 || ts->npol < 0)
 		return trim_error_set(_TRIM_ERR_GENERIC, "no tessellation");
 	if (ts->npt > 0 && (!ts->domain.pt || (!domain && !ts->surface.pt)))
@@ -65,12 +66,59 @@ check_job(const struct obj_job *j)
 		             "first)");
 	if (ts->npol > 0 && !(domain ? ts->domain.pol : ts->surface.pol))
 		return trim_error_set(_TRIM_ERR_GENERIC, "no polygons to save");
+	if ((st = check_polygons(ts, domain ? ts->domain.pol : ts->surface.pol))
+	    != 0)
+		return st;
 	if ((j->flags & TRIM_OBJ_NORMALS) && !domain && ts->npt > 0
 	    && !j->normal)
-		return trim_error_set(_TRIM_ERR_GENERIC,
-		    "no normals: the tessellation was not "
-		    "mapped by Trim_new_surface");
-	return check_polygons(ts, domain ? ts->domain.pol : ts->surface.pol);
+		return trim_error_set(
+		    _TRIM_ERR_GENERIC, "out of memory for the normals");
+	return 0;
+}
+
+/* Area-weighted vertex normals of the surface mesh (each polygon as a
+ * fan of triangles): what a tessellation the program made itself gets,
+ * since the library keeps exact normals only for its own.  NULL when
+ * the mesh is unusable (check_job then says why) or memory runs out. */
+static point_r3 *
+mesh_normals(const Trimmed_surface_t *ts)
+{
+	point_r3 *n;
+	int i, k;
+	if (!ts || ts->npt <= 0 || !ts->surface.pt || ts->npol < 0
+	    || (ts->npol > 0 && !ts->surface.pol)
+	    || check_polygons(ts, ts->surface.pol) != 0)
+		return NULL;
+	n = calloc((size_t)ts->npt + 1, sizeof *n);
+	for (i = 1; n && i <= ts->npol; i++) {
+		const int *v = ts->surface.pol[i];
+		const point_r3 *a = &ts->surface.pt[v[0]];
+		for (k = 1; k + 1 < (v[3] ? 4 : 3); k++) {
+			const point_r3 *b = &ts->surface.pt[v[k]];
+			const point_r3 *c = &ts->surface.pt[v[k + 1]];
+			REAL ux = b->x - a->x, uy = b->y - a->y,
+			     uz = b->z - a->z;
+			REAL wx = c->x - a->x, wy = c->y - a->y,
+			     wz = c->z - a->z;
+			point_r3 f = { uy * wz - uz * wy, uz * wx - ux * wz,
+				ux * wy - uy * wx };
+			int m;
+			for (m = 0; m < (v[3] ? 4 : 3); m++) {
+				n[v[m]].x += f.x;
+				n[v[m]].y += f.y;
+				n[v[m]].z += f.z;
+			}
+		}
+	}
+	for (i = 1; n && i <= ts->npt; i++) {
+		REAL l
+		    = sqrt(n[i].x * n[i].x + n[i].y * n[i].y + n[i].z * n[i].z);
+		if (l > 0.0)
+			n[i].x /= l, n[i].y /= l, n[i].z /= l;
+		else
+			n[i].x = 0.0, n[i].y = 0.0, n[i].z = 1.0;
+	}
+	return n;
 }
 
 /* One face: "f a b c", "f a/a ...", "f a//a ..." or "f a/a/a ...". */
@@ -182,6 +230,7 @@ Trim_save_obj_ex(const Trimmed_surface_t *tsurf, const char *path,
 {
 	struct obj_job j;
 	trim_surface_ext *ext = trim_surface_ext_of(tsurf);
+	point_r3 *own = NULL;
 	int st;
 	if (!path || !*path)
 		return trim_error_set(
@@ -190,10 +239,15 @@ Trim_save_obj_ex(const Trimmed_surface_t *tsurf, const char *path,
 	j.normal = ext ? ext->normal : NULL;
 	j.flags = flags;
 	j.prec = precision <= 0 || precision > 17 ? 17 : precision;
-	if ((st = check_job(&j)) != 0)
-		return st;
-	errno = 0;
-	return save_atomic(path, &j);
+	if ((flags & TRIM_OBJ_NORMALS) && !(flags & TRIM_OBJ_DOMAIN)
+	    && !j.normal)
+		j.normal = own = mesh_normals(tsurf);
+	if ((st = check_job(&j)) == 0) {
+		errno = 0;
+		st = save_atomic(path, &j);
+	}
+	free(own);
+	return st;
 }
 
 void

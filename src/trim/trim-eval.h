@@ -40,8 +40,9 @@ TRIM_API void Trim_nurbs_normal(
  * old file is left as it was).  Without TRIM_OBJ_DOMAIN it writes the
  * surface (after Trim_new_surface): "v x y z" per point, "vt" and "vn"
  * lines as flags ask (one of each per vertex, same index), then faces
- * "f a b c [d]" ("f a/a/a ..." with both).  TRIM_OBJ_NORMALS needs a
- * tessellation the library made (it keeps the normals).  Numbers have
+ * "f a b c [d]" ("f a/a/a ..." with both).  TRIM_OBJ_NORMALS writes the
+ * exact surface normals of a tessellation the library made, and
+ * area-weighted mesh normals for one the program made itself.  Numbers have
  * `precision` significant digits (1..17; 0 for 17, which reads back to
  * the same doubles).  Returns 0, _TRIM_ERR_FWRITE (file problems,
  * message naming the file and the system error) or _TRIM_ERR_GENERIC

@@ -19,6 +19,18 @@
 #include "eval/surfaces.h"
 #include "testlib.h"
 
+static char tmpdir[256];
+
+static const char *
+tmp_path(const char *name)
+{
+	static char buf[4][512];
+	static int k;
+	char *o = buf[k++ % 4];
+	snprintf(o, sizeof buf[0], "%s/%s", tmpdir, name);
+	return o;
+}
+
 static void
 params_round_trip_and_clamp(void)
 {
@@ -131,10 +143,34 @@ static void
 mapping_program_made_surface(void)
 {
 	nurbs_surface *ns = ts_wave(6, 0.2);
-	Trimmed_surface_t *ts = grid_tessellation(5, 0);
+	Trimmed_surface_t *ts = grid_tessellation(17, 0);
 	Trim_new_surface(ns, ts);
 	CHECK(ts->surface.pt != NULL);
 	CHECK(trim_surface_ext_of(ts) == NULL);
+	/* Its OBJ normals are the mesh's: unit, close to the exact ones. */
+	CHECK_INT(
+	    Trim_save_obj_ex(ts, tmp_path("prog.obj"), TRIM_OBJ_NORMALS, 0), 0);
+	{
+		FILE *f = fopen(tmp_path("prog.obj"), "r");
+		char line[256];
+		int nvn = 0;
+		while (f && fgets(line, sizeof line, f)) {
+			point_r3 n, e;
+			if (sscanf(line, "vn %lf %lf %lf", &n.x, &n.y, &n.z)
+			    != 3)
+				continue;
+			nvn++;
+			CHECK_NEAR(ts_len(&n), 1.0, 1e-12);
+			trim_nurbs_normal(
+			    ns, ts->domain.pt[nvn].x, ts->domain.pt[nvn].y, &e);
+			CHECK_MSG(ts_dist(&n, &e) < 0.3,
+			    "vn %g %g %g, exact %g %g %g", n.x, n.y, n.z, e.x,
+			    e.y, e.z);
+		}
+		if (f)
+			fclose(f);
+		CHECK_INT(nvn, ts->npt);
+	}
 	Trim_delete_surface(ts); /* frees the arrays, not ts */
 	free(ts);
 	Trim_new_surface(ns, NULL);
@@ -191,18 +227,6 @@ obj_matches(const char *path, const Trimmed_surface_t *ts,
 	return ok && nv == ts->npt && nf == ts->npol
 	    && nvt == (domain || !normal ? 0 : ts->npt)
 	    && nvn == (domain || !normal ? 0 : ts->npt);
-}
-
-static char tmpdir[256];
-
-static const char *
-tmp_path(const char *name)
-{
-	static char buf[4][512];
-	static int k;
-	char *o = buf[k++ % 4];
-	snprintf(o, sizeof buf[0], "%s/%s", tmpdir, name);
-	return o;
 }
 
 /* Files of tmpdir whose names contain ".tmp" (left-over temporaries). */
@@ -373,10 +397,10 @@ main(void)
 	TL_RUN(obj_save_is_atomic);
 	TL_RUN(bbox_of_tessellations);
 	{
-		const char *names[]
-		    = { "out.obj", "out.mbj", "dom.obj", "keep.mbj" };
+		const char *names[] = { "out.obj", "out.mbj", "dom.obj",
+			"keep.mbj", "prog.obj" };
 		size_t i;
-		for (i = 0; i < 4; i++)
+		for (i = 0; i < sizeof names / sizeof names[0]; i++)
 			unlink(tmp_path(names[i]));
 		rmdir(tmpdir);
 	}
