@@ -746,19 +746,25 @@ fill_span(const nurbs_surface *nb, struct trim_bounds *t, struct work *w, int I,
 {
 	REAL lu = t->bu[I + 1] - t->bu[I], lv = t->bv[J + 1] - t->bv[J];
 	trim_bound2 *sp = &t->span[I * t->nsv + J];
-	int a, c, S = t->sub;
+	int a, c, S = t->sub, p = nb->degu, q = nb->degv;
 	memset(sp, 0, sizeof *sp);
 	span_patch(nb, knot_span(nb, 0, t->bu, I), knot_span(nb, 1, t->bv, J),
 	    w->span, w->tmp);
-	for (a = 0; a < S; a++)
+	/* The strip [a/S, (a+1)/S] in u is converted once for all its
+	 * rectangles. */
+	for (a = 0; a < S; a++) {
+		convert(p, q + 1, w->span, w->tmp, q + 1, 1, NULL, 0,
+		    (REAL)a / S, (REAL)(a + 1) / S);
 		for (c = 0; c < S; c++) {
 			trim_bound2 *m = &t->rect[(size_t)(I * S + a)
 			        * (size_t)(t->nsv * S)
 			    + (size_t)(J * S + c)];
-			local_bound(nb, w, (REAL)a / S, (REAL)(a + 1) / S,
-			    (REAL)c / S, (REAL)(c + 1) / S, lu, lv, m);
+			convert(q, p + 1, w->tmp, w->sub, 1, q + 1, NULL, 0,
+			    (REAL)c / S, (REAL)(c + 1) / S);
+			patch_bound(p, q, w->sub, lu / S, lv / S, m);
 			bound_max(sp, m);
 		}
+	}
 }
 
 /* Breaks of the sub-rectangles: span I's [b[I], b[I+1]] cut in S. */
@@ -775,6 +781,29 @@ sub_breaks(const REAL *b, int n, int S)
 			    = a == 0 ? b[I] : b[I] + (b[I + 1] - b[I]) * a / S;
 	o[n * S] = 1.0;
 	return o;
+}
+
+/* Rectangles per span and direction: up to 8, fewer when there are many
+ * spans (at most about 48 intervals a direction: small spans gain little
+ * from splitting), and a budget of rectangles that is smaller for
+ * rational surfaces of low degree, whose exact-numerator bound costs
+ * more. */
+static int
+default_sub(const nurbs_surface *nb, int nsu, int nsv)
+{
+	int i, n = nb->ncpu * nb->ncpv, rational = 0, sub = 8;
+	long budget;
+	for (i = 2; i <= n && !rational; i++)
+		rational = nb->cp[i].w != nb->cp[1].w;
+	budget
+	    = rational && nb->degu <= RATIONAL_MAXD && nb->degv <= RATIONAL_MAXD
+	    ? 256
+	    : 2304;
+	while (sub > 1
+	    && ((nsu > nsv ? nsu : nsv) * sub > 48
+	        || (long)nsu * nsv * sub * sub > budget))
+		sub--;
+	return sub;
 }
 
 struct trim_bounds *
@@ -805,13 +834,7 @@ trim_bounds_new(const nurbs_surface *nb, int sub)
 		return NULL;
 	}
 	nspan = (size_t)t->nsu * (size_t)t->nsv;
-	/* By default up to 8 x 8 rectangles per span, fewer when there are
-	 * many spans (at most about 48 intervals a direction: small spans
-	 * gain little from splitting); and the table under 2^20 rectangles. */
-	t->sub = sub > 0 ? sub : 8;
-	while (sub <= 0 && t->sub > 1
-	    && (t->nsu > t->nsv ? t->nsu : t->nsv) * t->sub > 48)
-		t->sub--;
+	t->sub = sub > 0 ? sub : default_sub(nb, t->nsu, t->nsv);
 	while (t->sub > 1 && nspan * (size_t)(t->sub * t->sub) > (1u << 20))
 		t->sub /= 2;
 	t->span = malloc(nspan * sizeof *t->span);

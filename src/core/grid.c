@@ -304,7 +304,7 @@ plan_run(const struct plan *pl, REAL theta, long *lu, long *lv)
 {
 	int round, I;
 	start(pl, theta);
-	for (round = 0; round < 3; round++) {
+	for (round = 0; round < 2; round++) {
 		for (I = 0; I < pl->f->nu; I++)
 			pl->m[I] = fewest(pl, 0, I);
 		for (I = 0; I < pl->f->nv; I++)
@@ -337,8 +337,7 @@ struct choice {
 static void
 plan_best(const struct plan *pl, struct choice *ch)
 {
-	static const REAL share[]
-	    = { 0.5, 0.05, 0.1, 0.2, 0.3, 0.4, 0.6, 0.7, 0.8, 0.9, 0.95 };
+	static const REAL share[] = { 0.5, 0.1, 0.25, 0.4, 0.6, 0.75, 0.9 };
 	const struct field *f = pl->f;
 	long lu, lv;
 	size_t i;
