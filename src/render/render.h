@@ -22,7 +22,9 @@ typedef struct trim_pixbuf {
 	int width, height;
 	int stride;       /* bytes per row, a multiple of 4 */
 	uint32_t *pixels; /* owned */
-	float *depth;     /* z-buffer, width * height, owned */
+	float *depth;     /* z-buffer, width * height, owned: 1/depth of
+	                     the nearest surface drawn, 0 = nothing */
+	uint32_t background; /* rgb of the last trim_pixbuf_clear() */
 } trim_pixbuf;
 
 /* New buffer (stride as cairo_format_stride_for_width would choose: 4 *

@@ -1,0 +1,158 @@
+/* meshes.h - small meshes built in memory for the renderer's tests and
+ * benchmark (header only).
+ *
+ * Part of libtrim; see COPYING for the licence.
+ *
+ * They are made as the guide's xmview makes its surfaces: a malloc'ed
+ * Trimmed_surface_t with only npt, nseg, npol and surface.* filled, so
+ * the renderer must average its normals from the faces.
+ */
+#ifndef TRIM_TESTS_RENDER_MESHES_H
+#define TRIM_TESTS_RENDER_MESHES_H
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <trim/trim-core.h>
+
+__attribute__((unused)) static void
+mesh_free(Trimmed_surface_t *ts)
+{
+	if (!ts)
+		return;
+	free(ts->surface.pt);
+	free(ts->surface.seg);
+	free(ts->surface.pol);
+	free(ts);
+}
+
+/* Allocate a surface for npt points and npol polygons, 1-based. */
+static Trimmed_surface_t *
+mesh_alloc(int npt, int npol)
+{
+	Trimmed_surface_t *ts = calloc(1, sizeof *ts);
+	if (!ts)
+		return NULL;
+	ts->surface.pt = calloc((size_t)npt + 1, sizeof *ts->surface.pt);
+	ts->surface.pol = calloc((size_t)npol + 1, sizeof *ts->surface.pol);
+	if (!ts->surface.pt || !ts->surface.pol) {
+		mesh_free(ts);
+		return NULL;
+	}
+	ts->npt = npt;
+	ts->npol = npol;
+	return ts;
+}
+
+/* A wave z = amp sin(2 pi f x) cos(2 pi f y) over [-1, 1]^2 sampled on
+ * n x n cells, each split into two triangles (quads when quads != 0). */
+__attribute__((unused)) static Trimmed_surface_t *
+mesh_wave(int n, double amp, double f, int quads)
+{
+	int i, j, p = 0;
+	Trimmed_surface_t *ts =
+		mesh_alloc((n + 1) * (n + 1), quads ? n * n : 2 * n * n);
+	if (!ts)
+		return NULL;
+	for (j = 0; j <= n; j++)
+		for (i = 0; i <= n; i++) {
+			point_r3 *pt = &ts->surface.pt[j * (n + 1) + i + 1];
+			pt->x = -1.0 + 2.0 * i / n;
+			pt->y = -1.0 + 2.0 * j / n;
+			pt->z = amp * sin(2 * M_PI * f * pt->x) *
+			        cos(2 * M_PI * f * pt->y);
+		}
+	for (j = 0; j < n; j++)
+		for (i = 0; i < n; i++) {
+			int a = j * (n + 1) + i + 1, b = a + 1, c = a + n + 2,
+			    d = a + n + 1;
+			if (quads) {
+				int *q = ts->surface.pol[++p];
+				q[0] = a, q[1] = b, q[2] = c, q[3] = d;
+			} else {
+				int *t = ts->surface.pol[++p];
+				t[0] = a, t[1] = b, t[2] = c, t[3] = 0;
+				t = ts->surface.pol[++p];
+				t[0] = a, t[1] = c, t[2] = d, t[3] = 0;
+			}
+		}
+	return ts;
+}
+
+/* Vertex (j, i) of a UV sphere with nlat x nlon cells: one vertex per
+ * pole, the seam shared, so averaged normals are smooth everywhere. */
+static int
+sphere_index(int j, int i, int nlat, int nlon)
+{
+	if (j == 0)
+		return 1;
+	if (j == nlat)
+		return 2 + (nlat - 1) * nlon;
+	return 2 + (j - 1) * nlon + i % nlon;
+}
+
+/* A UV sphere of radius r with nlat x nlon cells, triangles wound
+ * counter-clockwise seen from outside. */
+__attribute__((unused)) static Trimmed_surface_t *
+mesh_sphere(int nlat, int nlon, double r)
+{
+	int i, j, p = 0, npt = 2 + (nlat - 1) * nlon;
+	Trimmed_surface_t *ts = mesh_alloc(npt, 2 * nlat * nlon);
+	if (!ts)
+		return NULL;
+	for (j = 0; j <= nlat; j++)
+		for (i = 0; i < nlon; i++) {
+			double th = M_PI * j / nlat, ph = 2 * M_PI * i / nlon;
+			point_r3 *pt = &ts->surface.pt[sphere_index(j, i, nlat, nlon)];
+			pt->x = r * sin(th) * cos(ph);
+			pt->y = r * sin(th) * sin(ph);
+			pt->z = r * cos(th);
+		}
+	for (j = 0; j < nlat; j++)
+		for (i = 0; i < nlon; i++) {
+			int a = sphere_index(j, i, nlat, nlon);
+			int b = sphere_index(j, i + 1, nlat, nlon);
+			int c = sphere_index(j + 1, i + 1, nlat, nlon);
+			int d = sphere_index(j + 1, i, nlat, nlon);
+			int *t = ts->surface.pol[++p];
+			t[0] = a, t[1] = d, t[2] = c, t[3] = 0;
+			t = ts->surface.pol[++p];
+			t[0] = a, t[1] = c, t[2] = b, t[3] = 0;
+		}
+	return ts;
+}
+
+/* The guide's view of a surface list (xtreeview's visual_do): scene
+ * centre at the bounding box centre, cop at +2r in x and +r in z, da =
+ * r/2. */
+__attribute__((unused)) static void
+mesh_guide_view(Trimmed_surface_t **vt, int n, View_par_t *view)
+{
+	Bbox_t bb;
+	double cr;
+	int s, i;
+	bb.xmin = bb.ymin = bb.zmin = INFINITY;
+	bb.xmax = bb.ymax = bb.zmax = -INFINITY;
+	for (s = 0; s < n; s++)
+		for (i = 1; i <= vt[s]->npt; i++) {
+			const point_r3 *p = &vt[s]->surface.pt[i];
+			bb.xmin = fmin(bb.xmin, p->x), bb.xmax = fmax(bb.xmax, p->x);
+			bb.ymin = fmin(bb.ymin, p->y), bb.ymax = fmax(bb.ymax, p->y);
+			bb.zmin = fmin(bb.zmin, p->z), bb.zmax = fmax(bb.zmax, p->z);
+		}
+	cr = 0.5 * sqrt((bb.xmax - bb.xmin) * (bb.xmax - bb.xmin) +
+	                (bb.ymax - bb.ymin) * (bb.ymax - bb.ymin) +
+	                (bb.zmax - bb.zmin) * (bb.zmax - bb.zmin));
+	memset(view, 0, sizeof *view);
+	view->cs.x = (bb.xmax + bb.xmin) / 2.0;
+	view->cs.y = (bb.ymax + bb.ymin) / 2.0;
+	view->cs.z = (bb.zmax + bb.zmin) / 2.0;
+	view->cop.x = view->cs.x + 2 * cr;
+	view->cop.y = view->cs.y;
+	view->cop.z = view->cs.z + cr;
+	view->r = cr;
+	view->da = cr / 2.0;
+}
+
+#endif /* TRIM_TESTS_RENDER_MESHES_H */
