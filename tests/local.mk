@@ -7,3 +7,5 @@ TESTS_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/tests
 TESTS_CORE_LIBS = src/core/libtrim-core.la $(LIBM)
 
 include tests/lib/local.mk
+include tests/render/local.mk
+include tests/bench/local.mk

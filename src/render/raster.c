@@ -32,15 +32,15 @@ struct tri {
 
 /* A plane through three values at the snapped vertices, as its value at
  * the centre of pixel (px, py): c + dx * px + dy * py. */
-static void
-plane(const double x[3], const double y[3], const double v[3], double det,
+static inline void
+plane(const double x[3], const double y[3], const double v[3], double inv_det,
       double *c, double *dx, double *dy)
 {
 	double dx1 = x[1] - x[0], dy1 = y[1] - y[0];
 	double dx2 = x[2] - x[0], dy2 = y[2] - y[0];
 	double dv1 = v[1] - v[0], dv2 = v[2] - v[0];
-	*dx = (dv1 * dy2 - dv2 * dy1) / det;
-	*dy = (dv2 * dx1 - dv1 * dx2) / det;
+	*dx = (dv1 * dy2 - dv2 * dy1) * inv_det;
+	*dy = (dv2 * dx1 - dv1 * dx2) * inv_det;
 	*c = v[0] + *dx * (0.5 - x[0]) + *dy * (0.5 - y[0]);
 }
 
@@ -110,7 +110,7 @@ row_span(const struct tri *t, int py, int *lo, int *hi)
 		int64_t E = t->B[i] * Py + t->C[i] + t->A[i] * (SUB / 2);
 		/* Need A8 * px + E >= 0. */
 		if (A8 > 0) {
-			int64_t p = (int64_t)ceil((double)-E / (double)A8);
+			int64_t p = (int64_t)((double)-E / (double)A8);
 			while (A8 * p + E < 0)
 				p++;
 			while (A8 * (p - 1) + E >= 0)
@@ -118,7 +118,7 @@ row_span(const struct tri *t, int py, int *lo, int *hi)
 			if (p > l)
 				l = p;
 		} else if (A8 < 0) {
-			int64_t p = (int64_t)floor((double)E / (double)-A8);
+			int64_t p = (int64_t)((double)E / (double)-A8);
 			while (A8 * p + E < 0)
 				p--;
 			while (A8 * (p + 1) + E >= 0)
@@ -133,6 +133,34 @@ row_span(const struct tri *t, int py, int *lo, int *hi)
 	}
 	*lo = (int)l;
 	*hi = (int)h;
+}
+
+/* The same span for a narrow triangle, by testing each pixel of the
+ * bounding box row: cheaper than the divisions when it is a few pixels
+ * wide.  The inside of a row is one run, as the triangle is convex. */
+static inline void
+row_span_small(const struct tri *t, int py, int *lo, int *hi)
+{
+	int64_t Py = (int64_t)py * SUB + SUB / 2, E[3], S[3];
+	int i, px, l = t->xmax + 1, h = t->xmin - 1;
+	for (i = 0; i < 3; i++) {
+		S[i] = t->A[i] * SUB;
+		E[i] = t->B[i] * Py + t->C[i] + t->A[i] * (SUB / 2) +
+		       S[i] * t->xmin;
+	}
+	for (px = t->xmin; px <= t->xmax; px++) {
+		if ((E[0] | E[1] | E[2]) >= 0) {
+			l = px < l ? px : l;
+			h = px;
+		} else if (h >= l) {
+			break;
+		}
+		E[0] += S[0];
+		E[1] += S[1];
+		E[2] += S[2];
+	}
+	*lo = l;
+	*hi = h;
 }
 
 static inline uint32_t
@@ -223,7 +251,10 @@ fill(const struct trim_raster *rs, const struct tri *t,
 			py |= (1 << TRIM_RASTER_BAND_SHIFT) - 1;
 			continue;
 		}
-		row_span(t, py, &lo, &hi);
+		if (t->xmax - t->xmin < 12)
+			row_span_small(t, py, &lo, &hi);
+		else
+			row_span(t, py, &lo, &hi);
 		if (lo <= hi)
 			shade_span(rs, t, kind, py, lo, hi);
 	}
@@ -235,24 +266,30 @@ setup_planes(const struct trim_raster *rs, struct tri *t,
              enum trim_raster_kind kind, const struct trim_rvert *const v[3],
              const int64_t X[3], const int64_t Y[3])
 {
-	double x[3], y[3], q[3], val[3], det, qmin, qmax;
+	double x[3], y[3], q[3], val[3], det, qmin, qmax; /* det: 1/det */
 	int i, k;
 	for (i = 0; i < 3; i++) {
 		x[i] = (double)X[i] / SUB;
 		y[i] = (double)Y[i] / SUB;
 		q[i] = v[i]->q;
 	}
-	det = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
+	det = 1.0 / ((x[1] - x[0]) * (y[2] - y[0]) -
+	             (x[2] - x[0]) * (y[1] - y[0]));
 	plane(x, y, q, det, &t->qc, &t->qdx, &t->qdy);
-	qmin = fmin(q[0], fmin(q[1], q[2]));
-	qmax = fmax(q[0], fmax(q[1], q[2]));
+	qmin = q[0] < q[1] ? q[0] : q[1];
+	qmin = qmin < q[2] ? qmin : q[2];
+	qmax = q[0] > q[1] ? q[0] : q[1];
+	qmax = qmax > q[2] ? qmax : q[2];
 	/* Affine interpolation is off by at most about a quarter of the
 	 * relative depth spread: below 1% that is under a grey level. */
 	t->persp = rs->sh->persp_correct && qmax > qmin * 1.01;
 	if (kind == TRIM_RK_DEPTH) {
 		/* Push the face back by 1.5 pixels of its depth slope plus
 		 * a little, so its own edges pass the depth test. */
-		t->qc -= 1.5 * fmax(fabs(t->qdx), fabs(t->qdy)) + 1e-5 * qmax;
+		{
+			double sx = fabs(t->qdx), sy = fabs(t->qdy);
+			t->qc -= 1.5 * (sx > sy ? sx : sy) + 1e-5 * qmax;
+		}
 	} else if (kind == TRIM_RK_GOURAUD) {
 		int ai = t->back ? 1 : 0;
 		for (i = 0; i < 3; i++)
@@ -303,6 +340,21 @@ trim_raster_triangle(const struct trim_raster *rs, enum trim_raster_kind kind,
 
 /* ------------------------------------------------------------------ */
 /* Lines */
+
+/* floor and ceil of floats in int range, without a libm call. */
+static inline int
+ifloor(float v)
+{
+	int i = (int)v;
+	return i - (v < (float)i);
+}
+
+static inline int
+iceil(float v)
+{
+	int i = (int)v;
+	return i + (v > (float)i);
+}
 
 /* Liang-Barsky: clip p + t d, t in [t0, t1], to lo <= p + t d <= hi. */
 static int
@@ -368,13 +420,13 @@ trim_raster_line(const struct trim_raster *rs, enum trim_line_kind kind,
 		len = dx;
 		if (len == 0.0f)
 			return;
-		lo = (int)ceilf(x0 - 0.5f);
-		hi = (int)floorf(x1 - 0.5f);
+		lo = iceil(x0 - 0.5f);
+		hi = ifloor(x1 - 0.5f);
 		lo = lo < rs->x0 ? rs->x0 : lo;
 		hi = hi >= rs->x1 ? rs->x1 - 1 : hi;
 		for (i = lo; i <= hi; i++) {
 			float t = ((float)i + 0.5f - ax) / len;
-			int py = (int)floorf(ay + t * dy);
+			int py = ifloor(ay + t * dy);
 			if (py < rs->y0 || py >= rs->y1 || !trim_raster_owns(rs, py))
 				continue;
 			line_pixel(rs, kind, i, py, aq + t * dq);
@@ -382,8 +434,8 @@ trim_raster_line(const struct trim_raster *rs, enum trim_line_kind kind,
 	} else {
 		float y0 = dy >= 0 ? ay : ay + dy, y1 = dy >= 0 ? ay + dy : ay;
 		len = dy;
-		lo = (int)ceilf(y0 - 0.5f);
-		hi = (int)floorf(y1 - 0.5f);
+		lo = iceil(y0 - 0.5f);
+		hi = ifloor(y1 - 0.5f);
 		lo = lo < rs->y0 ? rs->y0 : lo;
 		hi = hi >= rs->y1 ? rs->y1 - 1 : hi;
 		for (i = lo; i <= hi; i++) {
@@ -392,7 +444,7 @@ trim_raster_line(const struct trim_raster *rs, enum trim_line_kind kind,
 			if (!trim_raster_owns(rs, i))
 				continue;
 			t = ((float)i + 0.5f - ay) / len;
-			px = (int)floorf(ax + t * dx);
+			px = ifloor(ax + t * dx);
 			if (px < rs->x0 || px >= rs->x1)
 				continue;
 			line_pixel(rs, kind, px, i, aq + t * dq);

@@ -422,7 +422,9 @@ triangle_clipped(const struct frame *fr, const struct trim_raster *rs,
 static inline int
 may_touch(const struct trim_raster *rs, float y0, float y1, float y2)
 {
-	float lo = fminf(y0, fminf(y1, y2)), hi = fmaxf(y0, fmaxf(y1, y2));
+	float lo = y0 < y1 ? y0 : y1, hi = y0 > y1 ? y0 : y1;
+	lo = lo < y2 ? lo : y2;
+	hi = hi > y2 ? hi : y2;
 	int b0 = (int)lo >> TRIM_RASTER_BAND_SHIFT;
 	int b1 = (int)hi >> TRIM_RASTER_BAND_SHIFT;
 	if (lo < 0.0f || b1 - b0 >= rs->nthreads)

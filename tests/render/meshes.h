@@ -45,6 +45,30 @@ mesh_alloc(int npt, int npol)
 	return ts;
 }
 
+/* The segments of the wave grid, as xmview lists them: every side of
+ * every cell once, and the diagonals of split cells. */
+static void
+mesh_wave_segments(Trimmed_surface_t *ts, int n, int quads)
+{
+	int i, j, m = 0, max = 2 * n * (n + 1) + (quads ? 0 : n * n);
+	ts->surface.seg = calloc((size_t)max + 1, sizeof *ts->surface.seg);
+	if (!ts->surface.seg)
+		return;
+	for (j = 0; j <= n; j++)
+		for (i = 0; i <= n; i++) {
+			int a = j * (n + 1) + i + 1;
+			if (i < n)
+				ts->surface.seg[++m][0] = a, ts->surface.seg[m][1] = a + 1;
+			if (j < n)
+				ts->surface.seg[++m][0] = a,
+				ts->surface.seg[m][1] = a + n + 1;
+			if (i < n && j < n && !quads)
+				ts->surface.seg[++m][0] = a,
+				ts->surface.seg[m][1] = a + n + 2;
+		}
+	ts->nseg = m;
+}
+
 /* A wave z = amp sin(2 pi f x) cos(2 pi f y) over [-1, 1]^2 sampled on
  * n x n cells, each split into two triangles (quads when quads != 0). */
 __attribute__((unused)) static Trimmed_surface_t *
@@ -63,6 +87,7 @@ mesh_wave(int n, double amp, double f, int quads)
 			pt->z = amp * sin(2 * M_PI * f * pt->x) *
 			        cos(2 * M_PI * f * pt->y);
 		}
+	mesh_wave_segments(ts, n, quads);
 	for (j = 0; j < n; j++)
 		for (i = 0; i < n; i++) {
 			int a = j * (n + 1) + i + 1, b = a + 1, c = a + n + 2,

@@ -1,0 +1,15 @@
+## tests/bench/local.mk - the side-by-side benchmarks (`make bench`).
+
+# bench-render: the renderer against Mesa's llvmpipe (OSMesa).
+bench_programs += tests/bench/bench-render
+EXTRA_PROGRAMS += tests/bench/bench-render
+tests_bench_bench_render_SOURCES = tests/bench/bench-render.c \
+	tests/render/meshes.h
+tests_bench_bench_render_CPPFLAGS = $(TESTS_CPPFLAGS) -I$(top_srcdir)/tests
+tests_bench_bench_render_CFLAGS = $(AM_CFLAGS) -O2
+tests_bench_bench_render_LDADD = src/render/libtrim-render.la \
+	$(TESTS_CORE_LIBS) -lpthread
+if HAVE_OSMESA
+tests_bench_bench_render_CPPFLAGS += -DHAVE_OSMESA_BENCH $(OSMESA_CFLAGS)
+tests_bench_bench_render_LDADD += $(OSMESA_LIBS)
+endif

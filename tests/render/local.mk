@@ -1,0 +1,1 @@
+## tests/render/local.mk - the renderer's tests.
