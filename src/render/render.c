@@ -92,12 +92,22 @@ run_parts(struct frame *fr, part_fn fn, int n)
 	}
 }
 
+static int forced_threads;
+
+void
+trim_render_set_threads(int n)
+{
+	forced_threads = n < 0 ? 0 : n > MAX_THREADS ? MAX_THREADS : n;
+}
+
 /* Threads to use: TRIM_RENDER_THREADS if set, else the online cores. */
 static int
 thread_count(void)
 {
 	static int cached;
 	int n = cached;
+	if (forced_threads > 0)
+		return forced_threads;
 	if (n == 0) {
 		const char *env = getenv("TRIM_RENDER_THREADS");
 		long c = env ? strtol(env, NULL, 10) : sysconf(_SC_NPROCESSORS_ONLN);

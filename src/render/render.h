@@ -53,4 +53,9 @@ void trim_scene_free(trim_scene *scene);
 int trim_scene_render(trim_scene *scene, View_par_t *view, trim_pixbuf *pb,
                       int vxmin, int vymin, int width, int height);
 
+/* The number of threads a frame may use (1..16); 0 restores the default
+ * (TRIM_RENDER_THREADS, else the online cores).  For tests and
+ * benchmarks: the image is the same for any number. */
+void trim_render_set_threads(int n);
+
 #endif /* TRIM_RENDER_RENDER_H */

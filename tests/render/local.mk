@@ -1,1 +1,10 @@
 ## tests/render/local.mk - the renderer's tests.
+
+noinst_HEADERS += tests/render/meshes.h tests/render/image.h
+
+TESTS_RENDER_LIBS = src/render/libtrim-render.la $(TESTS_CORE_LIBS) -lpthread
+
+check_PROGRAMS += tests/render/test-render
+tests_render_test_render_CPPFLAGS = $(TESTS_CPPFLAGS)
+tests_render_test_render_LDADD = $(TESTS_RENDER_LIBS)
+TESTS += tests/render/test-render
