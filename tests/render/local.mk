@@ -8,3 +8,9 @@ check_PROGRAMS += tests/render/test-render
 tests_render_test_render_CPPFLAGS = $(TESTS_CPPFLAGS)
 tests_render_test_render_LDADD = $(TESTS_RENDER_LIBS)
 TESTS += tests/render/test-render
+
+check_PROGRAMS += tests/render/test-golden
+tests_render_test_golden_CPPFLAGS = $(TESTS_CPPFLAGS) $(PNG_CFLAGS)
+tests_render_test_golden_LDADD = $(TESTS_RENDER_LIBS) $(PNG_LIBS)
+TESTS += tests/render/test-golden
+EXTRA_DIST += $(wildcard $(srcdir)/tests/golden/*.png)
