@@ -126,8 +126,11 @@ Trim_persp3_par(View_par_t *view, int vxmin, int vymin, unsigned int width,
 		return;
 	}
 	trim_persp_frame(view, &state.f);
+	/* Automatic di = r: the guide's programs put the viewer at sqrt(5) r
+	 * from the centre with da = r / 2, and with di = r that window holds
+	 * exactly the circumscribed sphere. */
 	if (view->di == 0.0)
-		view->di = state.f.dist;
+		view->di = view->r;
 	if (view->da == 0.0)
 		view->da = auto_da(view->di, state.f.dist, view->r);
 	state.di = view->di;

@@ -5,7 +5,8 @@
  *
  * The view (table 2.4) looks from the centre of projection cop towards the
  * scene centre cs.  Viewer coordinates: xe to the right, ye up, ze along
- * the line of sight (ze > 0 in front of the viewer).  World +z is "up"
+ * the line of sight (ze > 0 in front of the viewer).  Automatic values:
+ * di = r, da = the half window that just holds the sphere of radius r.  World +z is "up"
  * unless the line of sight is nearly vertical, then world +y is.  A point
  * projects onto the plane at distance di, whose square window of half
  * edge da centred on (ox, oy) fills the shorter side of the viewport.

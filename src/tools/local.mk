@@ -13,3 +13,14 @@ dist_man_MANS += src/tools/trim-info.1
 noinst_PROGRAMS += src/tools/trim-mkexamples
 src_tools_trim_mkexamples_SOURCES = src/tools/trim-mkexamples.c
 src_tools_trim_mkexamples_LDADD = src/core/libtrim-core.la $(LIBM) -lpthread
+
+# trim-render: render a .db, .tree or .m file to PNG with no X display.
+# It links the core and render layers directly (no X libraries needed).
+# TRIM_RENDER_HAVE_TESS: 1 once the tessellator is in the tree.
+bin_PROGRAMS += src/tools/trim-render
+src_tools_trim_render_SOURCES = src/tools/trim-render.c
+src_tools_trim_render_CPPFLAGS = $(AM_CPPFLAGS) $(PNG_CFLAGS) \
+	-DTRIM_RENDER_HAVE_TESS=0
+src_tools_trim_render_LDADD = src/render/libtrim-render.la \
+	src/core/libtrim-core.la $(PNG_LIBS) $(LIBM) -lpthread
+dist_man_MANS += src/tools/trim-render.1

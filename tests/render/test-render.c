@@ -176,6 +176,7 @@ shared_edges_draw_each_pixel_once(void)
 	 * vertex on a pixel centre, so many centres lie exactly on edges
 	 * and only the fill rule decides them. */
 	top_view(&view, 1.5);
+	view.di = 4.5; /* the plane's own depth */
 	view.da = 1.0;
 	view.ox = -0.5 / 60.0;
 	view.oy = 0.5 / 60.0;
@@ -310,8 +311,8 @@ persp3_projects(void)
 	view.cop = (point_r3){ 4.0, 0.0, 0.0 };
 	view.r = 1.0;
 	Trim_persp3_par(&view, 10, 20, 200, 100);
-	CHECK_NEAR(view.di, 4.0, 1e-12);
-	CHECK(view.da > 0.0);
+	CHECK_NEAR(view.di, 1.0, 1e-12); /* r */
+	CHECK_NEAR(view.da, 1.0 / sqrt(15.0), 1e-12); /* holds the sphere */
 	p = (point_r3){ 0, 0, 0 };
 	Trim_persp3(&p, &vx, &vy, &z1);
 	CHECK_INT(vx, 110);
@@ -329,6 +330,15 @@ persp3_projects(void)
 	p = (point_r3){ 0, 0, 0 };
 	Trim_persp3(&p, &vx, &vy, NULL);
 	CHECK_INT(vx, 100 - 25); /* 50 pixels per unit */
+	/* The guide's view: da = r / 2 holds the sphere, touching the
+	 * window's top and bottom. */
+	memset(&view, 0, sizeof view);
+	view.cop = (point_r3){ 2.0, 0.0, 1.0 };
+	view.r = 1.0;
+	view.da = 0.5;
+	Trim_persp3_par(&view, 0, 0, 100, 100);
+	CHECK_NEAR(trim_persp_current()->scale * view.di * 0.5 / 1.0, 50.0,
+	           1e-9);
 }
 
 /* ------------------------------------------------------------------ */
@@ -474,6 +484,7 @@ viewport_is_respected(void)
 	memset(&view, 0, sizeof view);
 	view.cop.x = 2.5;
 	view.r = 1.0;
+	view.di = 2.5;
 	view.da = 0.6; /* zoomed: the sphere overflows the viewport */
 	CHECK_INT(trim_scene_new(&vis, &attr, &s, 1, &sc), 0);
 	trim_pixbuf_clear(pb, 0);

@@ -1,0 +1,417 @@
+/* trim-render.c - render a .db, .tree or .m file to PNG without any X
+ * display.
+ *
+ * Part of libtrim; see COPYING for the licence.
+ *
+ * Usage: trim-render [--mode=M] [--size=WxH] [--srt=S] [--crt=C]
+ * [-o OUT.png] INPUT.  The view is the one of the guide's example
+ * programs: scene centre at the centre of the bounding box, centre of
+ * projection at +2r in x and +r in z from it, half window r/2 (r: half
+ * the bounding box diagonal), light at teta 0.  Exit status 0 when the
+ * picture was written, 1 when something failed, 2 for a usage error.
+ */
+#include "config.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <limits.h>
+#include <math.h>
+#include <png.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <trim/trim-core.h>
+#include <trim/trim-ext.h>
+
+static const char *mode_names[] = { "wireframe", "depthcueing", "hiddenline",
+	                            "flat", "gouraud", "phong" };
+
+struct options {
+	int mode;
+	int width, height;
+	double srt, crt; /* 0: from the size of the surface */
+	const char *out;
+	const char *in;
+};
+
+static void
+usage(FILE *out)
+{
+	fprintf(out,
+	        "Usage: trim-render [OPTION]... INPUT\n"
+	        "Render a NURBS surface (.db), a trimmed NURBS surface (.tree)\n"
+	        "or a mesh (.m) to a PNG picture, without an X display.\n"
+	        "\n"
+	        "  --mode=MODE   wireframe, depthcueing (the default),\n"
+	        "                hiddenline, flat, gouraud or phong\n"
+	        "  --size=WxH    picture size in pixels (default 800x600)\n"
+	        "  --srt=S       surface tolerance of the adaptive grid\n"
+	        "                (default: 1/500 of the bounding box diagonal)\n"
+	        "  --crt=C       trimming curve tolerance (default as --srt)\n"
+	        "  -o FILE       output PNG (default: INPUT with .png, in the\n"
+	        "                current directory)\n"
+	        "  -h, --help    show this help and exit\n"
+	        "  -V, --version show the version and exit\n"
+	        "\n"
+	        "Exit status: 0 if the picture was written, 1 on an error,\n"
+	        "2 for a usage error.\n");
+}
+
+/* ---------------------------------------------------------------------
+ * Options
+ * ------------------------------------------------------------------- */
+
+static int
+parse_mode(const char *s, int *mode)
+{
+	int i;
+	for (i = 0; i < 6; i++)
+		if (strcasecmp(s, mode_names[i]) == 0) {
+			*mode = i;
+			return 0;
+		}
+	fprintf(stderr, "trim-render: unknown mode '%s' (wireframe, "
+	                "depthcueing, hiddenline, flat, gouraud, phong)\n", s);
+	return -1;
+}
+
+static int
+parse_size(const char *s, int *w, int *h)
+{
+	char *end;
+	long a, b;
+	errno = 0;
+	a = strtol(s, &end, 10);
+	if (end == s || (*end != 'x' && *end != 'X'))
+		goto bad;
+	s = end + 1;
+	b = strtol(s, &end, 10);
+	if (end == s || *end != '\0' || errno || a < 1 || b < 1 || a > 16384 ||
+	    b > 16384)
+		goto bad;
+	*w = (int)a;
+	*h = (int)b;
+	return 0;
+bad:
+	fprintf(stderr, "trim-render: bad size '%s' (WxH, 1 to 16384 each)\n",
+	        s);
+	return -1;
+}
+
+static int
+parse_tolerance(const char *name, const char *s, double *v)
+{
+	char *end;
+	errno = 0;
+	*v = strtod(s, &end);
+	if (end == s || *end != '\0' || errno || !(*v > 0.0) || !isfinite(*v)) {
+		fprintf(stderr, "trim-render: bad %s '%s' (a number > 0)\n",
+		        name, s);
+		return -1;
+	}
+	return 0;
+}
+
+/* 0 to go on, 1 to exit with success (--help), 2 on a usage error. */
+static int
+parse_options(int argc, char **argv, struct options *o)
+{
+	int i;
+	for (i = 1; i < argc; i++) {
+		const char *a = argv[i];
+		int err = 0;
+		if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
+			usage(stdout);
+			return 1;
+		} else if (!strcmp(a, "-V") || !strcmp(a, "--version")) {
+			printf("trim-render (trim) %s\n", PACKAGE_VERSION);
+			return 1;
+		} else if (!strncmp(a, "--mode=", 7)) {
+			err = parse_mode(a + 7, &o->mode);
+		} else if (!strncmp(a, "--size=", 7)) {
+			err = parse_size(a + 7, &o->width, &o->height);
+		} else if (!strncmp(a, "--srt=", 6)) {
+			err = parse_tolerance("--srt", a + 6, &o->srt);
+		} else if (!strncmp(a, "--crt=", 6)) {
+			err = parse_tolerance("--crt", a + 6, &o->crt);
+		} else if (!strcmp(a, "-o")) {
+			if (++i == argc) {
+				fprintf(stderr, "trim-render: -o needs a file\n");
+				return 2;
+			}
+			o->out = argv[i];
+		} else if (!strcmp(a, "--")) {
+			if (i + 1 < argc && !o->in)
+				o->in = argv[++i];
+			if (i + 1 < argc) {
+				fprintf(stderr, "trim-render: one input only\n");
+				return 2;
+			}
+		} else if (a[0] == '-' && a[1] != '\0') {
+			fprintf(stderr, "trim-render: unknown option '%s'\n", a);
+			usage(stderr);
+			return 2;
+		} else if (o->in) {
+			fprintf(stderr, "trim-render: one input only ('%s' and "
+			                "'%s')\n", o->in, a);
+			return 2;
+		} else {
+			o->in = a;
+		}
+		if (err)
+			return 2;
+	}
+	if (!o->in) {
+		fprintf(stderr, "trim-render: no input file given\n");
+		usage(stderr);
+		return 2;
+	}
+	return 0;
+}
+
+/* ---------------------------------------------------------------------
+ * Input
+ * ------------------------------------------------------------------- */
+
+static int
+has_ext(const char *path, const char *ext)
+{
+	size_t n = strlen(path), e = strlen(ext);
+	return n > e && strcasecmp(path + n - e, ext) == 0;
+}
+
+static void
+points_bbox(const Trimmed_surface_t *ts, Bbox_t *bb)
+{
+	int i;
+	bb->xmin = bb->ymin = bb->zmin = INFINITY;
+	bb->xmax = bb->ymax = bb->zmax = -INFINITY;
+	for (i = 1; i <= ts->npt; i++) {
+		const point_r3 *p = &ts->surface.pt[i];
+		bb->xmin = fmin(bb->xmin, p->x);
+		bb->xmax = fmax(bb->xmax, p->x);
+		bb->ymin = fmin(bb->ymin, p->y);
+		bb->ymax = fmax(bb->ymax, p->y);
+		bb->zmin = fmin(bb->zmin, p->z);
+		bb->zmax = fmax(bb->zmax, p->z);
+	}
+}
+
+#if TRIM_RENDER_HAVE_TESS
+/* Tessellate a NURBS surface (tnurbs NULL) or a trimmed one with an
+ * adaptive grid; tolerances default to a fraction of its size. */
+static int
+tessellate(nurbs_surface *nurbs, Trimmed_nurbs_t *tnurbs,
+           const struct options *o, Trimmed_surface_t **ts)
+{
+	Trim_par_t par;
+	Bbox_t bb;
+	double diag, srt, crt;
+	int err;
+	Trim_nurbs_bbox(nurbs, &bb);
+	diag = sqrt((bb.xmax - bb.xmin) * (bb.xmax - bb.xmin) +
+	            (bb.ymax - bb.ymin) * (bb.ymax - bb.ymin) +
+	            (bb.zmax - bb.zmin) * (bb.zmax - bb.zmin));
+	srt = o->srt > 0 ? o->srt : (diag > 0 ? diag / 500.0 : 1e-3);
+	crt = o->crt > 0 ? o->crt : srt;
+	Trim_set_params(_TRIM_ADAPTIVE, 0, 0, srt, crt, &par);
+	err = tnurbs ? Trim_triangulation(tnurbs, &par, ts)
+	             : Trim_nurbs_triangulation(nurbs, &par, ts);
+	if (err)
+		return err;
+	Trim_new_surface(nurbs, *ts);
+	if (Trim_error_number() != _TRIM_ERR_NONE) {
+		Trim_delete_surface(*ts);
+		*ts = NULL;
+		return Trim_error_number();
+	}
+	return 0;
+}
+
+static int
+read_input(const struct options *o, Trimmed_surface_t **ts)
+{
+	nurbs_surface *nurbs = NULL;
+	Trimmed_nurbs_t *tnurbs = NULL;
+	int err;
+	if (has_ext(o->in, ".m"))
+		return Trim_read_mesh_file(o->in, ts);
+	if (has_ext(o->in, ".tree")) {
+		if ((err = Trim_read_trimmed_nurbs_file(o->in, &tnurbs)) != 0)
+			return err;
+		err = tessellate(tnurbs->nurbs, tnurbs, o, ts);
+		Trim_free_trimmed_nurbs(tnurbs);
+		return err;
+	}
+	if ((err = Trim_read_nurbs_file(o->in, &nurbs)) != 0)
+		return err;
+	err = tessellate(nurbs, NULL, o, ts);
+	Trim_free_nurbs(nurbs);
+	return err;
+}
+#else
+/* This build has no tessellator yet: meshes only. */
+static int
+read_input(const struct options *o, Trimmed_surface_t **ts)
+{
+	if (has_ext(o->in, ".m"))
+		return Trim_read_mesh_file(o->in, ts);
+	fprintf(stderr, "trim-render: %s: this build can render .m meshes "
+	                "only (no tessellator)\n", o->in);
+	*ts = NULL;
+	return _TRIM_ERR_GENERIC;
+}
+#endif
+
+/* ---------------------------------------------------------------------
+ * Output
+ * ------------------------------------------------------------------- */
+
+/* INPUT's base name with its extension replaced by .png. */
+static char *
+default_output(const char *in)
+{
+	const char *base = strrchr(in, '/'), *dot;
+	char *out;
+	size_t n;
+	base = base ? base + 1 : in;
+	dot = strrchr(base, '.');
+	n = dot && dot != base ? (size_t)(dot - base) : strlen(base);
+	out = malloc(n + 5);
+	if (out) {
+		memcpy(out, base, n);
+		memcpy(out + n, ".png", 5);
+	}
+	return out;
+}
+
+/* Write rgba (opaque) as an RGB PNG, atomically: a temporary file in the
+ * same directory, flushed to disk, renamed over path. */
+static int
+write_png(const char *path, const unsigned char *rgba, int w, int h)
+{
+	png_image img;
+	char tmp[PATH_MAX];
+	FILE *f;
+	int fd, ok;
+	if (snprintf(tmp, sizeof tmp, "%s.XXXXXX", path) >= (int)sizeof tmp) {
+		fprintf(stderr, "trim-render: %s: name too long\n", path);
+		return -1;
+	}
+	fd = mkstemp(tmp);
+	if (fd < 0 || !(f = fdopen(fd, "wb"))) {
+		fprintf(stderr, "trim-render: %s: %s\n", path, strerror(errno));
+		if (fd >= 0)
+			close(fd);
+		return -1;
+	}
+	memset(&img, 0, sizeof img);
+	img.version = PNG_IMAGE_VERSION;
+	img.width = (png_uint_32)w;
+	img.height = (png_uint_32)h;
+	img.format = PNG_FORMAT_RGBA;
+	ok = png_image_write_to_stdio(&img, f, 0, rgba, 0, NULL) &&
+	     fflush(f) == 0 && fsync(fileno(f)) == 0;
+	if (!ok)
+		fprintf(stderr, "trim-render: %s: cannot write: %s\n", path,
+		        img.message[0] ? img.message : strerror(errno));
+	if (fclose(f) != 0)
+		ok = 0;
+	if (ok) {
+		/* mkstemp makes the file 0600; give it the usual mode. */
+		mode_t mask = umask(0);
+		umask(mask);
+		(void)chmod(tmp, 0666 & ~mask);
+	}
+	if (ok && rename(tmp, path) != 0) {
+		fprintf(stderr, "trim-render: %s: %s\n", path, strerror(errno));
+		ok = 0;
+	}
+	if (!ok)
+		unlink(tmp);
+	return ok ? 0 : -1;
+}
+
+/* ---------------------------------------------------------------------
+ * Rendering
+ * ------------------------------------------------------------------- */
+
+/* The view of the guide's xtreeview/xmview (visual_do). */
+static void
+guide_view(const Trimmed_surface_t *ts, View_par_t *view)
+{
+	Bbox_t bb;
+	double cr;
+	points_bbox(ts, &bb);
+	cr = 0.5 * sqrt((bb.xmax - bb.xmin) * (bb.xmax - bb.xmin) +
+	                (bb.ymax - bb.ymin) * (bb.ymax - bb.ymin) +
+	                (bb.zmax - bb.zmin) * (bb.zmax - bb.zmin));
+	memset(view, 0, sizeof *view);
+	view->cs.x = (bb.xmax + bb.xmin) / 2.0;
+	view->cs.y = (bb.ymax + bb.ymin) / 2.0;
+	view->cs.z = (bb.zmax + bb.zmin) / 2.0;
+	view->cop.x = view->cs.x + 2 * cr;
+	view->cop.y = view->cs.y;
+	view->cop.z = view->cs.z + cr;
+	view->r = cr;
+	view->di = 0.0;
+	view->da = cr / 2.0;
+}
+
+static int
+render(const struct options *o, Trimmed_surface_t *ts)
+{
+	static const BYTE black[3] = { 0, 0, 0 };
+	Visual_par_t vis;
+	View_par_t view;
+	unsigned char *rgba;
+	char *out = NULL;
+	int err;
+	if (ts->npt == 0 || ts->npol == 0) {
+		fprintf(stderr, "trim-render: %s: nothing to draw\n", o->in);
+		return -1;
+	}
+	guide_view(ts, &view);
+	Trim_default_visual(&vis);
+	vis.mode = (Drawing_mode_t)o->mode;
+	vis.pos.teta = 0.0;
+	rgba = malloc((size_t)o->width * (size_t)o->height * 4);
+	if (!rgba) {
+		fprintf(stderr, "trim-render: out of memory\n");
+		return -1;
+	}
+	err = Trim_render_to_rgba(&vis, NULL, &ts, 1, &view, o->width,
+	                          o->height, black, rgba);
+	if (err) {
+		fprintf(stderr, "trim-render: %s: %s\n", o->in, Trim_error_msg());
+	} else {
+		const char *path = o->out ? o->out : (out = default_output(o->in));
+		err = !path || write_png(path, rgba, o->width, o->height) != 0;
+	}
+	free(out);
+	free(rgba);
+	return err ? -1 : 0;
+}
+
+int
+main(int argc, char **argv)
+{
+	struct options o = { _TRIM_DEPTHCUEING, 800, 600, 0.0, 0.0, NULL,
+		             NULL };
+	Trimmed_surface_t *ts = NULL;
+	int r = parse_options(argc, argv, &o);
+	if (r)
+		return r == 1 ? 0 : 2;
+	if (read_input(&o, &ts) != 0) {
+		if (Trim_error_number() != _TRIM_ERR_NONE)
+			fprintf(stderr, "trim-render: %s\n", Trim_error_msg());
+		return 1;
+	}
+	r = render(&o, ts);
+	Trim_delete_surface(ts);
+	return r ? 1 : 0;
+}
