@@ -14,3 +14,6 @@ tests_render_test_golden_CPPFLAGS = $(TESTS_CPPFLAGS) $(PNG_CFLAGS)
 tests_render_test_golden_LDADD = $(TESTS_RENDER_LIBS) $(PNG_LIBS)
 TESTS += tests/render/test-golden
 EXTRA_DIST += $(wildcard $(srcdir)/tests/golden/*.png)
+
+TESTS += tests/render/test-trim-render.sh
+dist_noinst_SCRIPTS += tests/render/test-trim-render.sh

@@ -1,0 +1,78 @@
+#!/bin/sh
+# test-trim-render.sh - trim-render on the bundled meshes and on bad
+# input: exit status, the PNG it writes, its messages (TAP).
+#
+# Part of libtrim; see COPYING for the licence.
+src=${TRIM_SRCDIR:-$(cd "$(dirname "$0")/../.." && pwd)}
+bin=${TRIM_BUILDDIR:-.}/src/tools/trim-render
+dir=${TMPDIR:-/tmp}/trim-render-test.$$
+n=0
+failed=0
+mkdir -p "$dir" || exit 1
+trap 'rm -rf "$dir"' EXIT
+
+check() { # check DESCRIPTION COMMAND...: the command must succeed.
+	n=$((n + 1))
+	desc=$1
+	shift
+	if "$@"; then
+		echo "ok $n - $desc"
+	else
+		echo "not ok $n - $desc"
+		failed=$((failed + 1))
+	fi
+}
+
+run() { # run EXPECTED-STATUS ARGS...
+	want=$1
+	shift
+	"$bin" "$@" >"$dir/out" 2>"$dir/err"
+	test $? -eq "$want"
+}
+
+# png_size FILE: "W H" from the IHDR chunk; fails unless FILE is a PNG.
+png_size() {
+	magic=$(od -An -tx1 -N8 "$1" | tr -d ' \n')
+	test "$magic" = 89504e470d0a1a0a || return 1
+	set -- $(od -An -tu1 -j16 -N8 "$1")
+	echo $(($1 * 16777216 + $2 * 65536 + $3 * 256 + $4)) \
+		$(($5 * 16777216 + $6 * 65536 + $7 * 256 + $8))
+}
+
+size_is() { test "$(png_size "$1")" = "$2"; }
+
+# A 160x120 picture of one flat colour compresses to about 100 bytes;
+# one with the cube in it, even in wire frame, to several hundred.
+not_blank() { test "$(wc -c <"$1")" -gt 500; }
+
+check "help exits 0" run 0 --help
+check "  and shows the modes" grep -q "hiddenline" "$dir/out"
+check "version exits 0" run 0 --version
+for mode in wireframe depthcueing hiddenline flat gouraud phong; do
+	check "cube.m in $mode" run 0 --mode=$mode --size=160x120 \
+		-o "$dir/cube-$mode.png" "$src/data/cube.m"
+	check "  is a 160x120 PNG" size_is "$dir/cube-$mode.png" "160 120"
+	check "  with a picture in it" not_blank "$dir/cube-$mode.png"
+done
+check "quads mesh, default size" run 0 -o "$dir/q.png" "$src/data/cube-quads.m"
+check "  is 800x600" size_is "$dir/q.png" "800 600"
+check "default output name" sh -c "cd '$dir' && '$(cd "$(dirname "$bin")" && pwd)/trim-render' --size=32x24 '$src/data/tetra.m'"
+check "  is tetra.png here" size_is "$dir/tetra.png" "32 24"
+check "no temporary file left" sh -c "! ls '$dir' | grep -q XXXX\\|png\\."
+check "unknown mode is a usage error" run 2 --mode=shiny "$src/data/cube.m"
+check "  named in the message" grep -q "shiny" "$dir/err"
+check "bad size is a usage error" run 2 --size=0x10 "$src/data/cube.m"
+check "bad tolerance is a usage error" run 2 --srt=-1 "$src/data/cube.m"
+check "unknown option is a usage error" run 2 --frobnicate "$src/data/cube.m"
+check "no input is a usage error" run 2
+check "two inputs are a usage error" run 2 a.m b.m
+check "missing file fails" run 1 -o "$dir/x.png" "$dir/none.m"
+check "  and says so" grep -q "none.m" "$dir/err"
+check "  and writes nothing" test ! -e "$dir/x.png"
+printf 'Vertex 1 0 0 0\nFace 1 1 2 3\n' >"$dir/bad.m"
+check "bad mesh fails" run 1 -o "$dir/x.png" "$dir/bad.m"
+check "  with file:line" grep -q "bad.m:2" "$dir/err"
+check "unwritable output fails" run 1 -o "$dir/no/such/dir/x.png" "$src/data/cube.m"
+
+echo "1..$n"
+test "$failed" -eq 0
