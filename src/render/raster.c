@@ -44,39 +44,38 @@ plane(const double x[3], const double y[3], const double v[3], double inv_det,
 	*c = v[0] + *dx * (0.5 - x[0]) + *dy * (0.5 - y[0]);
 }
 
-static int
-clampi(int64_t v, int lo, int hi)
-{
-	return v < lo ? lo : v > hi ? hi : (int)v;
-}
-
 /* Snap, orient and bound the triangle; 0 when it draws nothing here. */
 static int
 setup_edges(const struct trim_raster *rs, const struct trim_rvert *const v[3],
             struct tri *t, int64_t X[3], int64_t Y[3])
 {
-	int64_t area, xlo, xhi, ylo, yhi;
+	int64_t area, xlo, xhi, ylo, yhi, lo, hi;
 	int i;
 	for (i = 0; i < 3; i++) {
 		X[i] = llrintf(v[i]->x * SUB);
 		Y[i] = llrintf(v[i]->y * SUB);
 	}
+	ylo = Y[0] < Y[1] ? (Y[0] < Y[2] ? Y[0] : Y[2]) : (Y[1] < Y[2] ? Y[1] : Y[2]);
+	yhi = Y[0] > Y[1] ? (Y[0] > Y[2] ? Y[0] : Y[2]) : (Y[1] > Y[2] ? Y[1] : Y[2]);
+	xlo = X[0] < X[1] ? (X[0] < X[2] ? X[0] : X[2]) : (X[1] < X[2] ? X[1] : X[2]);
+	xhi = X[0] > X[1] ? (X[0] > X[2] ? X[0] : X[2]) : (X[1] > X[2] ? X[1] : X[2]);
+	/* Rows and columns whose pixel centres (256 p + 128) lie within the
+	 * bounds; most tiny triangles of a dense mesh stop here. */
+	lo = (ylo - SUB / 2 + SUB - 1) >> 8;
+	hi = (yhi - SUB / 2) >> 8;
+	t->ymin = lo > rs->y0 ? (int)lo : rs->y0;
+	t->ymax = hi < rs->y1 - 1 ? (int)hi : rs->y1 - 1;
+	lo = (xlo - SUB / 2 + SUB - 1) >> 8;
+	hi = (xhi - SUB / 2) >> 8;
+	t->xmin = lo > rs->x0 ? (int)lo : rs->x0;
+	t->xmax = hi < rs->x1 - 1 ? (int)hi : rs->x1 - 1;
+	if (t->ymin > t->ymax || t->xmin > t->xmax)
+		return 0;
 	area = (X[1] - X[0]) * (Y[2] - Y[0]) - (Y[1] - Y[0]) * (X[2] - X[0]);
 	if (area == 0)
 		return 0;
 	/* Counter-clockwise as the viewer sees it (y down): area < 0. */
 	t->back = area > 0;
-	ylo = Y[0] < Y[1] ? (Y[0] < Y[2] ? Y[0] : Y[2]) : (Y[1] < Y[2] ? Y[1] : Y[2]);
-	yhi = Y[0] > Y[1] ? (Y[0] > Y[2] ? Y[0] : Y[2]) : (Y[1] > Y[2] ? Y[1] : Y[2]);
-	xlo = X[0] < X[1] ? (X[0] < X[2] ? X[0] : X[2]) : (X[1] < X[2] ? X[1] : X[2]);
-	xhi = X[0] > X[1] ? (X[0] > X[2] ? X[0] : X[2]) : (X[1] > X[2] ? X[1] : X[2]);
-	/* Pixel centres (256 p + 128) inside [lo, hi]. */
-	t->ymin = clampi((ylo - SUB / 2 + SUB - 1) >> 8, rs->y0, rs->y1 - 1);
-	t->ymax = clampi((yhi - SUB / 2) >> 8, rs->y0 - 1, rs->y1 - 1);
-	t->xmin = clampi((xlo - SUB / 2 + SUB - 1) >> 8, rs->x0, rs->x1 - 1);
-	t->xmax = clampi((xhi - SUB / 2) >> 8, rs->x0 - 1, rs->x1 - 1);
-	if (t->ymin > t->ymax || t->xmin > t->xmax)
-		return 0;
 	return 1;
 }
 

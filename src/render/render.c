@@ -34,7 +34,10 @@
 #define M_PI 3.14159265358979323846
 #endif
 
-#define MAX_THREADS 16
+#define MAX_THREADS TRIM_RENDER_MAX_THREADS
+/* No libm calls (and no NaN rules) in the per-primitive loops. */
+#define MINF(a, b) ((a) < (b) ? (a) : (b))
+#define MAXF(a, b) ((a) > (b) ? (a) : (b))
 /* Below this much work a second thread costs more than it saves. */
 #define PARALLEL_MIN_ITEMS 4096
 
@@ -48,6 +51,8 @@ struct frame {
 	float light[3];              /* world, towards the light */
 	float lut_scale;
 	int nthreads;
+	int binned;                  /* the raster stage reads the bins */
+	int bin_failed[MAX_THREADS]; /* a producer ran out of memory */
 };
 
 /* ------------------------------------------------------------------ */
@@ -263,6 +268,7 @@ vertex_part(struct frame *fr, int part, int nparts)
 				v->flags = TRIM_PV_GUARD;
 		}
 		light_vertex(fr, fr->sc->nrm + 3 * i, v);
+		fr->sc->hot[i] = (struct trim_vhot){ v->r.x, v->r.y, v->flags };
 	}
 }
 
@@ -295,6 +301,7 @@ vertex_custom(struct frame *fr, double *zmin, double *zmax)
 			*zmax = pz > *zmax ? pz : *zmax;
 		}
 		light_vertex(fr, fr->sc->nrm + 3 * i, v);
+		fr->sc->hot[i] = (struct trim_vhot){ v->r.x, v->r.y, v->flags };
 	}
 }
 
@@ -428,47 +435,47 @@ triangle_clipped(const struct frame *fr, const struct trim_raster *rs,
 		trim_raster_triangle(rs, kind, &p[0], &p[i], &p[i + 1], flat);
 }
 
-/* Whether the triangle's rows may meet a band of this thread. */
 static inline int
-may_touch(const struct trim_raster *rs, float y0, float y1, float y2)
+floor_i(float v)
 {
-	float lo = y0 < y1 ? y0 : y1, hi = y0 > y1 ? y0 : y1;
-	lo = lo < y2 ? lo : y2;
-	hi = hi > y2 ? hi : y2;
-	int b0 = (int)lo >> TRIM_RASTER_BAND_SHIFT;
-	int b1 = (int)hi >> TRIM_RASTER_BAND_SHIFT;
-	if (lo < 0.0f || b1 - b0 >= rs->nthreads)
+	int i = (int)v;
+	return i - (v < (float)i);
+}
+
+/* Whether a primitive spanning [lo, hi] may touch a pixel centre of the
+ * rows or columns [c0, c1), and for rows, of this thread's bands.
+ * Conservative by more than the 1/512 pixel the rasteriser's snapping
+ * can move a vertex. */
+static inline int
+span_may_touch(float lo, float hi, int c0, int c1)
+{
+	int a = -floor_i(0.5f + 1.0f / 128 - lo), b = floor_i(hi - 0.5f + 1.0f / 128);
+	return a <= b && a < c1 && b >= c0;
+}
+
+static inline __attribute__((always_inline)) int
+may_touch(const struct trim_raster *rs, const float *x, const float *y)
+{
+	float xlo = x[0] < x[1] ? x[0] : x[1], xhi = x[0] > x[1] ? x[0] : x[1];
+	float ylo = y[0] < y[1] ? y[0] : y[1], yhi = y[0] > y[1] ? y[0] : y[1];
+	int b0, b1;
+	xlo = xlo < x[2] ? xlo : x[2];
+	xhi = xhi > x[2] ? xhi : x[2];
+	ylo = ylo < y[2] ? ylo : y[2];
+	yhi = yhi > y[2] ? yhi : y[2];
+	if (!span_may_touch(xlo, xhi, rs->x0, rs->x1) ||
+	    !span_may_touch(ylo, yhi, rs->y0, rs->y1))
+		return 0;
+	if (rs->nthreads == 1)
+		return 1;
+	b0 = (ylo < 0.0f ? 0 : (int)ylo) >> TRIM_RASTER_BAND_SHIFT;
+	b1 = (yhi < 0.0f ? 0 : (int)yhi + 1) >> TRIM_RASTER_BAND_SHIFT;
+	if (b1 - b0 >= rs->nthreads)
 		return 1;
 	for (; b0 <= b1; b0++)
 		if (b0 % rs->nthreads == rs->thread)
 			return 1;
 	return 0;
-}
-
-static void
-draw_triangles(const struct frame *fr, const struct trim_raster *rs,
-               enum trim_raster_kind kind)
-{
-	const struct trim_scene *sc = fr->sc;
-	const struct trim_pvert *vs = sc->verts;
-	uint32_t flat[2] = { 0, 0 };
-	long t;
-	for (t = 0; t < sc->ntri; t++) {
-		const uint32_t *tr = sc->tri + 3 * t;
-		const struct trim_pvert *v[3] = { vs + tr[0], vs + tr[1], vs + tr[2] };
-		if (!(v[0]->flags | v[1]->flags | v[2]->flags)) {
-			if (!may_touch(rs, v[0]->r.y, v[1]->r.y, v[2]->r.y))
-				continue;
-			if (kind == TRIM_RK_FLAT)
-				flat_colors(fr, t, flat);
-			trim_raster_triangle(rs, kind, &v[0]->r, &v[1]->r, &v[2]->r,
-			                     flat);
-		} else {
-			if (kind == TRIM_RK_FLAT)
-				flat_colors(fr, t, flat);
-			triangle_clipped(fr, rs, kind, v, flat);
-		}
-	}
 }
 
 static void
@@ -501,22 +508,216 @@ line_clipped(const struct frame *fr, const struct trim_raster *rs,
 	trim_raster_line(rs, kind, &c[0].r, &c[1].r);
 }
 
+/* Draw triangle t (already culled) on this thread's rows. */
+static inline void
+draw_triangle(const struct frame *fr, const struct trim_raster *rs,
+              enum trim_raster_kind kind, uint32_t t, int clip)
+{
+	const struct trim_scene *sc = fr->sc;
+	const uint32_t *tr = sc->tri + 3 * (size_t)t;
+	const struct trim_pvert *v[3] = { sc->verts + tr[0], sc->verts + tr[1],
+		                          sc->verts + tr[2] };
+	uint32_t flat[2] = { 0, 0 };
+	if (kind == TRIM_RK_FLAT)
+		flat_colors(fr, t, flat);
+	if (clip)
+		triangle_clipped(fr, rs, kind, v, flat);
+	else
+		trim_raster_triangle(rs, kind, &v[0]->r, &v[1]->r, &v[2]->r, flat);
+}
+
+static inline void
+draw_edge(const struct frame *fr, const struct trim_raster *rs,
+          enum trim_line_kind kind, uint32_t e, int clip)
+{
+	const struct trim_scene *sc = fr->sc;
+	const struct trim_pvert *a = sc->verts + sc->edge[2 * (size_t)e];
+	const struct trim_pvert *b = sc->verts + sc->edge[2 * (size_t)e + 1];
+	if (clip)
+		line_clipped(fr, rs, kind, a, b);
+	else
+		trim_raster_line(rs, kind, &a->r, &b->r);
+}
+
+/* Cull triangle t: 0 when it draws nothing, 1 when it may, with the
+ * rows [*y0, *y1] it may touch, 2 when it must be clipped first. */
+static inline int
+cull_triangle(const struct trim_scene *sc, const struct trim_raster *rs,
+              uint32_t t, float *y0, float *y1)
+{
+	const uint32_t *tr = sc->tri + 3 * (size_t)t;
+	const struct trim_vhot *h0 = sc->hot + tr[0], *h1 = sc->hot + tr[1],
+	                       *h2 = sc->hot + tr[2];
+	float x[3] = { h0->x, h1->x, h2->x }, y[3] = { h0->y, h1->y, h2->y };
+	if (h0->flags | h1->flags | h2->flags)
+		return 2;
+	*y0 = MINF(y[0], MINF(y[1], y[2]));
+	*y1 = MAXF(y[0], MAXF(y[1], y[2]));
+	return may_touch(rs, x, y);
+}
+
+static inline int
+cull_edge(const struct trim_scene *sc, const struct trim_raster *rs,
+          uint32_t e, float *y0, float *y1)
+{
+	const struct trim_vhot *ha = sc->hot + sc->edge[2 * (size_t)e];
+	const struct trim_vhot *hb = sc->hot + sc->edge[2 * (size_t)e + 1];
+	/* A line also draws the rows and columns it passes through between
+	 * pixel centres: widen its bounds. */
+	float x[3] = { MINF(ha->x, hb->x) - 1, MAXF(ha->x, hb->x) + 1, ha->x };
+	float y[3] = { MINF(ha->y, hb->y) - 1, MAXF(ha->y, hb->y) + 1, ha->y };
+	if ((ha->flags | hb->flags) & (TRIM_PV_NEAR | TRIM_PV_INVALID))
+		return 2;
+	*y0 = y[0];
+	*y1 = y[1];
+	return may_touch(rs, x, y);
+}
+
+/* Without bins: walk every primitive, keep what meets this thread. */
+static void
+scan_triangles(const struct frame *fr, const struct trim_raster *rs,
+               enum trim_raster_kind kind)
+{
+	float y0, y1;
+	uint32_t t;
+	for (t = 0; t < (uint32_t)fr->sc->ntri; t++) {
+		int c = cull_triangle(fr->sc, rs, t, &y0, &y1);
+		if (c)
+			draw_triangle(fr, rs, kind, t, c == 2);
+	}
+}
+
+static void
+scan_edges(const struct frame *fr, const struct trim_raster *rs,
+           enum trim_line_kind kind)
+{
+	float y0, y1;
+	uint32_t e;
+	for (e = 0; e < (uint32_t)fr->sc->nedge; e++) {
+		int c = cull_edge(fr->sc, rs, e, &y0, &y1);
+		if (c)
+			draw_edge(fr, rs, kind, e, c == 2);
+	}
+}
+
+static int
+bin_push(struct trim_bin *b, uint32_t id)
+{
+	if (b->n == b->cap) {
+		size_t cap = b->cap ? 2 * b->cap : 4096;
+		uint32_t *p = realloc(b->id, cap * sizeof *p);
+		if (!p)
+			return -1;
+		b->id = p;
+		b->cap = cap;
+	}
+	b->id[b->n++] = id;
+	return 0;
+}
+
+/* Give primitive id to the threads owning rows [y0, y1] (all of them
+ * when it must be clipped). */
+static int
+bin_item(struct trim_bin *row, int n, uint32_t id, int c, float y0, float y1)
+{
+	int b0, b1, err = 0, k;
+	if (c == 2) {
+		for (k = 0; k < n; k++)
+			err |= bin_push(&row[k], id | TRIM_BIN_CLIP);
+		return err;
+	}
+	b0 = (y0 < 0.0f ? 0 : (int)y0) >> TRIM_RASTER_BAND_SHIFT;
+	b1 = (y1 < 0.0f ? 0 : (int)y1 + 1) >> TRIM_RASTER_BAND_SHIFT;
+	if (b1 - b0 + 1 >= n) {
+		for (k = 0; k < n; k++)
+			err |= bin_push(&row[k], id);
+		return err;
+	}
+	for (; b0 <= b1; b0++)
+		err |= bin_push(&row[b0 % n], id);
+	return err;
+}
+
+/* The binning stage: part k culls its share of the primitives once and
+ * sorts the survivors out to the threads whose rows they touch, in
+ * order, so that the raster stage keeps the primitives' order. */
+static void
+bin_part(struct frame *fr, int part, int nparts)
+{
+	struct trim_scene *sc = fr->sc;
+	struct trim_raster rs = fr->rs;
+	int lines = sc->vis.mode <= _TRIM_HIDDENLINE;
+	int tris = sc->vis.mode >= _TRIM_HIDDENLINE;
+	uint32_t i, lo, hi;
+	float y0 = 0, y1 = 0;
+	int k, err = 0;
+	rs.thread = 0;
+	rs.nthreads = 1; /* cull against the whole target */
+	for (k = 0; k < nparts; k++)
+		sc->tbin[part][k].n = sc->ebin[part][k].n = 0;
+	lo = (uint32_t)((long)sc->ntri * part / nparts);
+	hi = (uint32_t)((long)sc->ntri * (part + 1) / nparts);
+	for (i = lo; tris && i < hi && !err; i++) {
+		int c = cull_triangle(sc, &rs, i, &y0, &y1);
+		if (c)
+			err = bin_item(sc->tbin[part], nparts, i, c, y0, y1);
+	}
+	lo = (uint32_t)((long)sc->nedge * part / nparts);
+	hi = (uint32_t)((long)sc->nedge * (part + 1) / nparts);
+	for (i = lo; lines && i < hi && !err; i++) {
+		int c = cull_edge(sc, &rs, i, &y0, &y1);
+		if (c)
+			err = bin_item(sc->ebin[part], nparts, i, c, y0, y1);
+	}
+	fr->bin_failed[part] = err != 0;
+}
+
+static void
+binned_triangles(const struct frame *fr, const struct trim_raster *rs,
+                 enum trim_raster_kind kind)
+{
+	int k;
+	size_t j;
+	for (k = 0; k < rs->nthreads; k++) {
+		const struct trim_bin *b = &fr->sc->tbin[k][rs->thread];
+		for (j = 0; j < b->n; j++)
+			draw_triangle(fr, rs, kind, b->id[j] & ~TRIM_BIN_CLIP,
+			              (b->id[j] & TRIM_BIN_CLIP) != 0);
+	}
+}
+
+static void
+binned_edges(const struct frame *fr, const struct trim_raster *rs,
+             enum trim_line_kind kind)
+{
+	int k;
+	size_t j;
+	for (k = 0; k < rs->nthreads; k++) {
+		const struct trim_bin *b = &fr->sc->ebin[k][rs->thread];
+		for (j = 0; j < b->n; j++)
+			draw_edge(fr, rs, kind, b->id[j] & ~TRIM_BIN_CLIP,
+			          (b->id[j] & TRIM_BIN_CLIP) != 0);
+	}
+}
+
+static void
+draw_triangles(const struct frame *fr, const struct trim_raster *rs,
+               enum trim_raster_kind kind)
+{
+	if (fr->binned)
+		binned_triangles(fr, rs, kind);
+	else
+		scan_triangles(fr, rs, kind);
+}
+
 static void
 draw_lines(const struct frame *fr, const struct trim_raster *rs,
            enum trim_line_kind kind)
 {
-	const struct trim_scene *sc = fr->sc;
-	long e;
-	for (e = 0; e < sc->nedge; e++) {
-		const struct trim_pvert *a = sc->verts + sc->edge[2 * e];
-		const struct trim_pvert *b = sc->verts + sc->edge[2 * e + 1];
-		if (!((a->flags | b->flags) & (TRIM_PV_NEAR | TRIM_PV_INVALID))) {
-			if (may_touch(rs, a->r.y, b->r.y, b->r.y))
-				trim_raster_line(rs, kind, &a->r, &b->r);
-		} else {
-			line_clipped(fr, rs, kind, a, b);
-		}
-	}
+	if (fr->binned)
+		binned_edges(fr, rs, kind);
+	else
+		scan_edges(fr, rs, kind);
 }
 
 static void
@@ -621,6 +822,13 @@ trim_scene_render(trim_scene *sc, View_par_t *view, trim_pixbuf *pb,
 	nthreads = work < PARALLEL_MIN_ITEMS ? 1 : thread_count();
 	pthread_mutex_lock(&sc->lock);
 	project_vertices(&fr, view, nthreads);
+	if (nthreads > 1) {
+		int k, failed = 0;
+		run_parts(&fr, bin_part, nthreads);
+		for (k = 0; k < nthreads; k++)
+			failed |= fr.bin_failed[k];
+		fr.binned = !failed; /* out of memory: scan instead */
+	}
 	run_parts(&fr, raster_part, nthreads);
 	pthread_mutex_unlock(&sc->lock);
 	return 0;

@@ -302,9 +302,10 @@ alloc_arrays(struct trim_scene *sc, long npt, long ntri)
 	sc->pos = malloc(p * 3 * sizeof *sc->pos);
 	sc->nrm = calloc(p * 3, sizeof *sc->nrm);
 	sc->verts = malloc(p * sizeof *sc->verts);
+	sc->hot = malloc(p * sizeof *sc->hot);
 	sc->tri = malloc(t * 3 * sizeof *sc->tri);
 	sc->fnrm = malloc(t * 3 * sizeof *sc->fnrm);
-	if (!sc->pos || !sc->nrm || !sc->verts || !sc->tri || !sc->fnrm)
+	if (!sc->pos || !sc->nrm || !sc->verts || !sc->hot || !sc->tri || !sc->fnrm)
 		return trim_error_set(_TRIM_ERR_GENERIC,
 		                      "out of memory for %ld points, %ld "
 		                      "triangles",
@@ -369,6 +370,7 @@ trim_scene_new(const Visual_par_t *vis, const Obj_attrib_t *attr,
 void
 trim_scene_free(trim_scene *sc)
 {
+	int i, j;
 	if (!sc)
 		return;
 	pthread_mutex_destroy(&sc->lock);
@@ -378,5 +380,11 @@ trim_scene_free(trim_scene *sc)
 	free(sc->fnrm);
 	free(sc->edge);
 	free(sc->verts);
+	free(sc->hot);
+	for (i = 0; i < TRIM_RENDER_MAX_THREADS; i++)
+		for (j = 0; j < TRIM_RENDER_MAX_THREADS; j++) {
+			free(sc->tbin[i][j].id);
+			free(sc->ebin[i][j].id);
+		}
 	free(sc);
 }

@@ -24,9 +24,27 @@ struct trim_pvert {
 	float xe, ye, ze; /* viewer coordinates (built-in perspective) */
 };
 
+/* What the culling tests read, apart from the rest so that rejecting
+ * the many sub-pixel triangles of a dense mesh touches little memory. */
+struct trim_vhot {
+	float x, y;
+	uint32_t flags;
+};
+
 #define TRIM_PV_NEAR 1u    /* in front of the near plane: clip */
 #define TRIM_PV_GUARD 2u   /* projects outside the guard band: clip */
 #define TRIM_PV_INVALID 4u /* a custom projection gave no depth > 0 */
+
+#define TRIM_RENDER_MAX_THREADS 16
+
+/* Primitives one thread found for another (ids; TRIM_BIN_CLIP marks one
+ * that needs clipping). */
+struct trim_bin {
+	uint32_t *id;
+	size_t n, cap;
+};
+
+#define TRIM_BIN_CLIP 0x80000000u
 
 struct trim_scene {
 	Visual_par_t vis;
@@ -39,6 +57,11 @@ struct trim_scene {
 	uint32_t *edge; /* [2 nedge] */
 	pthread_mutex_t lock;     /* guards verts: one frame at a time */
 	struct trim_pvert *verts; /* [npt] scratch of the frame */
+	struct trim_vhot *hot;    /* [npt] the same, culling part */
+	/* [producer][consumer]: triangles and edges binned by the threads
+	 * of the frame for the threads owning their rows. */
+	struct trim_bin tbin[TRIM_RENDER_MAX_THREADS][TRIM_RENDER_MAX_THREADS];
+	struct trim_bin ebin[TRIM_RENDER_MAX_THREADS][TRIM_RENDER_MAX_THREADS];
 };
 
 /* 0 or _TRIM_ERR_VIS / _TRIM_ERR_ATTR with the error set. */
