@@ -402,10 +402,14 @@ trim_raster_line(const struct trim_raster *rs, enum trim_line_kind kind,
                  const struct trim_rvert *a, const struct trim_rvert *b)
 {
 	float dx = b->x - a->x, dy = b->y - a->y, dq = b->q - a->q;
-	float t0 = 0.0f, t1 = 1.0f, ax, ay, aq, len;
+	float t0 = 0.0f, t1 = 1.0f, ax, ay, aq, len, inv;
 	int i, lo, hi;
-	if (!clip_axis(a->x, dx, (float)rs->x0, (float)rs->x1, &t0, &t1) ||
-	    !clip_axis(a->y, dy, (float)rs->y0, (float)rs->y1, &t0, &t1))
+	/* Most lines lie inside: clip only those that do not. */
+	if (!(a->x >= rs->x0 && a->x <= rs->x1 && b->x >= rs->x0 &&
+	      b->x <= rs->x1 && a->y >= rs->y0 && a->y <= rs->y1 &&
+	      b->y >= rs->y0 && b->y <= rs->y1) &&
+	    (!clip_axis(a->x, dx, (float)rs->x0, (float)rs->x1, &t0, &t1) ||
+	     !clip_axis(a->y, dy, (float)rs->y0, (float)rs->y1, &t0, &t1)))
 		return;
 	ax = a->x + t0 * dx;
 	ay = a->y + t0 * dy;
@@ -423,8 +427,9 @@ trim_raster_line(const struct trim_raster *rs, enum trim_line_kind kind,
 		hi = ifloor(x1 - 0.5f);
 		lo = lo < rs->x0 ? rs->x0 : lo;
 		hi = hi >= rs->x1 ? rs->x1 - 1 : hi;
+		inv = 1.0f / len;
 		for (i = lo; i <= hi; i++) {
-			float t = ((float)i + 0.5f - ax) / len;
+			float t = ((float)i + 0.5f - ax) * inv;
 			int py = ifloor(ay + t * dy);
 			if (py < rs->y0 || py >= rs->y1 || !trim_raster_owns(rs, py))
 				continue;
@@ -437,12 +442,13 @@ trim_raster_line(const struct trim_raster *rs, enum trim_line_kind kind,
 		hi = ifloor(y1 - 0.5f);
 		lo = lo < rs->y0 ? rs->y0 : lo;
 		hi = hi >= rs->y1 ? rs->y1 - 1 : hi;
+		inv = 1.0f / len;
 		for (i = lo; i <= hi; i++) {
 			float t;
 			int px;
 			if (!trim_raster_owns(rs, i))
 				continue;
-			t = ((float)i + 0.5f - ay) / len;
+			t = ((float)i + 0.5f - ay) * inv;
 			px = ifloor(ax + t * dx);
 			if (px < rs->x0 || px >= rs->x1)
 				continue;

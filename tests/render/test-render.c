@@ -441,6 +441,59 @@ library_normals_are_used(void)
 	trim_pixbuf_free(pb);
 }
 
+/* Gouraud on a ground plane running away from the viewer: the intensity
+ * along the screen's centre column must follow the world position (it is
+ * linear in x there), not the screen position. */
+static void
+gouraud_is_perspective_correct(void)
+{
+	static const point_r3 pts[5] = { { 0, 0, 0 }, { 1.2, -5, 0 }, { 20, -5, 0 },
+		                         { 20, 5, 0 }, { 1.2, 5, 0 } };
+	Trimmed_surface_t *ts = trim_surface_new();
+	trim_surface_ext *ext = trim_surface_ext_of(ts);
+	trim_pixbuf *pb = trim_pixbuf_new(W, H);
+	Visual_par_t vis;
+	Obj_attrib_t attr;
+	View_par_t view;
+	int i, py, checked = 0, worst = 0;
+	ts->npt = 4;
+	ts->npol = 2;
+	ts->surface.pt = malloc(5 * sizeof *ts->surface.pt);
+	ts->surface.pol = calloc(3, sizeof *ts->surface.pol);
+	ext->normal = malloc(5 * sizeof *ext->normal);
+	for (i = 1; i <= 4; i++) {
+		ts->surface.pt[i] = pts[i];
+		/* Near edge faces the light, far edge is edge-on to it. */
+		ext->normal[i] = pts[i].x < 2 ? (point_r3){ 0, 0, 1 }
+		                              : (point_r3){ 1, 0, 0 };
+	}
+	ts->surface.pol[1][0] = 1, ts->surface.pol[1][1] = 2,
+	ts->surface.pol[1][2] = 3;
+	ts->surface.pol[2][0] = 1, ts->surface.pol[2][1] = 3,
+	ts->surface.pol[2][2] = 4;
+	defaults(&vis, &attr, _TRIM_GOURAUD);
+	vis.pos.fi = -90.0;
+	memset(&view, 0, sizeof view);
+	view.cop = (point_r3){ 0, 0, 1 };
+	view.cs = (point_r3){ 1, 0, 1 };
+	view.r = 1.0; /* di = 1, da = 1: 60 pixels per unit */
+	CHECK_INT(render(&ts, 1, &vis, &attr, &view, pb), 0);
+	for (py = 64; py < 110; py++) {
+		double ze = 60.0 / (py + 0.5 - 60.0), I, want;
+		int g = (pb->pixels[py * W + W / 2] >> 8) & 0xff;
+		if (ze < 1.25 || ze > 19.5)
+			continue;
+		I = 0.8 + (0.3 - 0.8) * (ze - 1.2) / (20 - 1.2);
+		want = 239 * I;
+		worst = fabs(g - want) > worst ? (int)fabs(g - want) : worst;
+		checked++;
+	}
+	CHECK(checked > 30);
+	CHECK_MSG(worst <= 2, "off by %d grey levels", worst);
+	trim_surface_free(ts);
+	trim_pixbuf_free(pb);
+}
+
 /* The image does not depend on the number of threads. */
 static void
 threads_draw_the_same_image(void)
@@ -646,6 +699,7 @@ main(void)
 	TL_RUN(persp3_projects);
 	TL_RUN(back_faces_are_lit);
 	TL_RUN(library_normals_are_used);
+	TL_RUN(gouraud_is_perspective_correct);
 	TL_RUN(threads_draw_the_same_image);
 	TL_RUN(viewport_is_respected);
 	TL_RUN(bad_views_are_refused);
