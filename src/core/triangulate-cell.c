@@ -1,0 +1,468 @@
+/* triangulate-cell.c - clipping one grid cell to the trims, and ear
+ * clipping.
+ *
+ * Part of libtrim; see COPYING for the licence.
+ *
+ * A cut cell holds chains: pieces of trim loops that run from a point of
+ * the cell's boundary to another (or the same) one, with the active
+ * region on their left.  The cell's active part is traced like a face of
+ * a planar map: leave a chain at its end point, and take as the next
+ * boundary piece the first one clockwise from the chain we came along,
+ * among the chains that start there and the cell's own boundary (walked
+ * counter-clockwise).  Every angle is compared with exact orientation
+ * tests, so touching, tangent and collinear trims are decided right.
+ */
+#include "config.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/predicates.h"
+#include "core/triangulate-cut.h"
+
+/* A boundary point of a cell: its vertex and the direction of the cell
+ * side that leaves it counter-clockwise (0 east, 1 north, 2 west, 3
+ * south); the cell lies on the left of that direction. */
+struct bpoint {
+	int vid;
+	int dir;
+};
+
+/* Scratch arrays of one cell, on the stack when small. */
+#define SMALL 64
+
+struct cell_work {
+	struct bpoint *bp;
+	int m;
+	int side_first[4];
+	int *head, *traversed;    /* [m] */
+	int nch;
+	int *ch;                  /* chain indices */
+	int *sbp, *ebp, *nxt, *used; /* [nch] */
+	int *poly;
+	int npoly, cappoly;
+};
+
+int
+trim_tri_push(struct trim_tri_out *out, int a, int b, int c)
+{
+	if (out->ntri == out->cap) {
+		int cap = out->cap ? 2 * out->cap : 1024;
+		int(*t)[3] = realloc(out->tri, (size_t)cap * sizeof *t);
+		if (!t) {
+			out->failed = 1;
+			return -1;
+		}
+		out->tri = t;
+		out->cap = cap;
+	}
+	out->tri[out->ntri][0] = a;
+	out->tri[out->ntri][1] = b;
+	out->tri[out->ntri][2] = c;
+	out->ntri++;
+	return 0;
+}
+
+/* ------------------------------------------------------------------
+ * Ear clipping with exact predicates.
+ * ---------------------------------------------------------------- */
+
+static int
+same_pos(const point_r2 *a, const point_r2 *b)
+{
+	return a->x == b->x && a->y == b->y;
+}
+
+/* Whether vertex i of the linked polygon is an ear.  Other vertices at
+ * the apex's position (the polygon touching itself there) are checked by
+ * their edges: one pointing into the ear's angle means the diagonal
+ * would cross it. */
+static int
+is_ear(const point_r2 *P, const int *prv, const int *nxt, int i)
+{
+	int a = prv[i], c = nxt[i], j;
+	if (trim_orient2d_pt(&P[a], &P[i], &P[c]) <= 0)
+		return 0;
+	for (j = nxt[c]; j != a; j = nxt[j]) {
+		const point_r2 *p = &P[j];
+		if (same_pos(p, &P[i])) {
+			int k, q[2] = { prv[j], nxt[j] };
+			for (k = 0; k < 2; k++)
+				if (trim_orient2d_pt(&P[a], &P[i], &P[q[k]]) >
+				        0 &&
+				    trim_orient2d_pt(&P[i], &P[c], &P[q[k]]) >
+				        0)
+					return 0;
+			continue;
+		}
+		if (same_pos(p, &P[a]) || same_pos(p, &P[c]))
+			continue;
+		if (trim_orient2d_pt(&P[a], &P[i], p) >= 0 &&
+		    trim_orient2d_pt(&P[i], &P[c], p) >= 0 &&
+		    trim_orient2d_pt(&P[c], &P[a], p) >= 0)
+			return 0;
+	}
+	return 1;
+}
+
+static int
+clip_linked(const point_r2 *P, const int *poly, int *prv, int *nxt, int n,
+            struct trim_tri_out *out)
+{
+	int remaining = n, i = 0, stall = 0;
+	while (remaining > 3) {
+		if (is_ear(P, prv, nxt, i)) {
+			int a = prv[i], c = nxt[i];
+			if (trim_tri_push(out, poly[a], poly[i], poly[c]))
+				return -1;
+			nxt[a] = c;
+			prv[c] = a;
+			remaining--;
+			stall = 0;
+			i = a;
+			continue;
+		}
+		i = nxt[i];
+		if (++stall > remaining) {
+			/* No ear: fine only if what is left has no area. */
+			REAL area = 0.0;
+			int k = i;
+			do {
+				int k2 = nxt[k];
+				area += (P[k].x - P[i].x) * (P[k2].y - P[i].y) -
+				        (P[k2].x - P[i].x) * (P[k].y - P[i].y);
+				k = k2;
+			} while (k != i);
+			return area == 0.0 ? 0 : -1;
+		}
+	}
+	if (trim_orient2d_pt(&P[prv[i]], &P[i], &P[nxt[i]]) > 0)
+		return trim_tri_push(out, poly[prv[i]], poly[i], poly[nxt[i]]);
+	return 0;
+}
+
+int
+trim_ear_clip(const point_r2 *pos, const int *poly_in, int n,
+              struct trim_tri_out *out)
+{
+	int sbuf[4 * SMALL], *buf = sbuf, *poly, *prv, *nxt, i, m = 0, rc;
+	point_r2 pbuf[SMALL], *P = pbuf;
+	if (n < 3)
+		return 0;
+	if (n > SMALL) {
+		buf = malloc((size_t)n * 3 * sizeof *buf);
+		P = malloc((size_t)n * sizeof *P);
+		if (!buf || !P) {
+			free(buf);
+			free(P);
+			out->failed = 1;
+			return -1;
+		}
+	}
+	poly = buf;
+	prv = buf + n;
+	nxt = buf + 2 * n;
+	/* Drop consecutive repeats (cyclic). */
+	for (i = 0; i < n; i++)
+		if (m == 0 || poly[m - 1] != poly_in[i])
+			poly[m++] = poly_in[i];
+	while (m > 1 && poly[m - 1] == poly[0])
+		m--;
+	for (i = 0; i < m; i++) {
+		P[i] = pos[poly[i]];
+		prv[i] = i ? i - 1 : m - 1;
+		nxt[i] = i + 1 < m ? i + 1 : 0;
+	}
+	rc = m >= 3 ? clip_linked(P, poly, prv, nxt, m, out) : 0;
+	if (buf != sbuf) {
+		free(buf);
+		free(P);
+	}
+	if (rc)
+		out->failed = 1;
+	return rc;
+}
+
+/* ------------------------------------------------------------------
+ * Boundary points of a cell.
+ * ---------------------------------------------------------------- */
+
+static int
+grow(void **p, int *cap, int need, size_t size)
+{
+	void *q;
+	int c = *cap;
+	if (need <= c)
+		return 0;
+	while (c < need)
+		c = c ? 2 * c : 16;
+	q = realloc(*p, (size_t)c * size);
+	if (!q)
+		return -1;
+	*p = q;
+	*cap = c;
+	return 0;
+}
+
+static int
+push_bp(struct cell_work *w, int *cap, int vid, int dir)
+{
+	if (grow((void **)&w->bp, cap, w->m + 1, sizeof *w->bp))
+		return -1;
+	w->bp[w->m].vid = vid;
+	w->bp[w->m].dir = dir;
+	w->m++;
+	return 0;
+}
+
+/* Append the points of edge e in increasing (rev = 0) or decreasing
+ * coordinate. */
+static int
+push_edge(const struct trim_cut *cut, struct cell_work *w, int *cap, int e,
+          int dir, int rev)
+{
+	int a = cut->edge_vstart[e], b = cut->edge_vstart[e + 1], k;
+	for (k = 0; k < b - a; k++)
+		if (push_bp(w, cap, rev ? b - 1 - k : a + k, dir))
+			return -1;
+	return 0;
+}
+
+/* The boundary of cell (i, j), counter-clockwise from its lower-left
+ * corner; grid vertex (i, j) has id i * nv + j. */
+static int
+build_boundary(const struct trim_cut *cut, int i, int j, struct cell_work *w)
+{
+	int cap = 0, nv = cut->nv, nu = cut->nu;
+	int bottom = cut->nve + j * (nu - 1) + i;
+	int top = cut->nve + (j + 1) * (nu - 1) + i;
+	int right = (i + 1) * (nv - 1) + j, left = i * (nv - 1) + j;
+	w->bp = NULL;
+	w->m = 0;
+	w->side_first[0] = w->m;
+	if (push_bp(w, &cap, i * nv + j, 0) ||
+	    push_edge(cut, w, &cap, bottom, 0, 0))
+		return -1;
+	w->side_first[1] = w->m;
+	if (push_bp(w, &cap, (i + 1) * nv + j, 1) ||
+	    push_edge(cut, w, &cap, right, 1, 0))
+		return -1;
+	w->side_first[2] = w->m;
+	if (push_bp(w, &cap, (i + 1) * nv + j + 1, 2) ||
+	    push_edge(cut, w, &cap, top, 2, 1))
+		return -1;
+	w->side_first[3] = w->m;
+	if (push_bp(w, &cap, i * nv + j + 1, 3) ||
+	    push_edge(cut, w, &cap, left, 3, 1))
+		return -1;
+	return 0;
+}
+
+/* ------------------------------------------------------------------
+ * Tracing the active polygons.
+ * ---------------------------------------------------------------- */
+
+/* Refined point k (0 .. nseg) of a chain. */
+static int
+chain_rp(const struct trim_cut *cut, const struct trim_chain *c, int k)
+{
+	int f = cut->loop_first[c->loop], n = cut->loop_n[c->loop];
+	return f + (c->first - f + k) % n;
+}
+
+/* Whether A lies on the ray from X in direction dir. */
+static int
+on_ray(const point_r2 *X, int dir, const point_r2 *A)
+{
+	switch (dir) {
+	case 0: return A->y == X->y && A->x > X->x;
+	case 1: return A->x == X->x && A->y > X->y;
+	case 2: return A->y == X->y && A->x < X->x;
+	default: return A->x == X->x && A->y < X->y;
+	}
+}
+
+/* Compare the angles of directions X->A and X->B, measured
+ * counter-clockwise from dir; both lie in the closed half-plane left of
+ * dir.  Negative when A's angle is smaller. */
+static int
+angle_cmp(const point_r2 *X, int dir, const point_r2 *A, const point_r2 *B)
+{
+	int o = trim_orient2d_pt(X, A, B), a0, b0;
+	if (o)
+		return -o;
+	a0 = on_ray(X, dir, A);
+	b0 = on_ray(X, dir, B);
+	return b0 - a0;
+}
+
+static int
+poly_push(struct cell_work *w, int vid)
+{
+	if (grow((void **)&w->poly, &w->cappoly, w->npoly + 1,
+	         sizeof *w->poly))
+		return -1;
+	w->poly[w->npoly++] = vid;
+	return 0;
+}
+
+static int
+find_bp(const struct cell_work *w, int vid)
+{
+	int k;
+	for (k = 0; k < w->m; k++)
+		if (w->bp[k].vid == vid)
+			return k;
+	return -1;
+}
+
+/* At boundary point k, arrived from the point ref: the chain to take
+ * next (local index), or -1 for the cell boundary. */
+static int
+choose_next(const struct trim_cut *cut, const struct cell_work *w, int k,
+            const point_r2 *ref, int q0)
+{
+	const point_r2 *X = &cut->pos[w->bp[k].vid];
+	const point_r2 *best = &cut->pos[w->bp[(k + 1) % w->m].vid];
+	int dir = w->bp[k].dir, e, choice = -1;
+	for (e = w->head[k]; e >= 0; e = w->nxt[e]) {
+		const struct trim_chain *c = &cut->chain[w->ch[e]];
+		const point_r2 *A;
+		if (w->used[e] && e != q0)
+			continue;
+		A = &cut->pos[cut->rp_vid[chain_rp(cut, c, 1)]];
+		/* Largest angle below the one we came from; on a tie a
+		 * chain wins over the cell boundary it runs along. */
+		if (angle_cmp(X, dir, A, ref) < 0 &&
+		    angle_cmp(X, dir, A, best) >= 0) {
+			choice = e;
+			best = A;
+		}
+	}
+	return choice;
+}
+
+/* Trace the polygon that starts with chain q0. */
+static int
+trace(const struct trim_cut *cut, struct cell_work *w, int q0)
+{
+	int q = q0, steps = 0, limit = 4 * (w->m + w->nch) + 16, k, s;
+	w->npoly = 0;
+	for (;;) {
+		const struct trim_chain *c = &cut->chain[w->ch[q]];
+		const point_r2 *ref;
+		w->used[q] = 1;
+		for (s = 0; s < c->nseg; s++)
+			if (poly_push(w, cut->rp_vid[chain_rp(cut, c, s)]))
+				return -1;
+		k = w->ebp[q];
+		ref = &cut->pos[cut->rp_vid[chain_rp(cut, c, c->nseg - 1)]];
+		for (;;) {
+			int next;
+			if (++steps > limit)
+				return -1;
+			next = choose_next(cut, w, k, ref, q0);
+			if (next == q0)
+				return 0;
+			if (next >= 0) {
+				q = next;
+				break;
+			}
+			if (poly_push(w, w->bp[k].vid))
+				return -1;
+			w->traversed[k] = 1;
+			ref = &cut->pos[w->bp[k].vid];
+			k = (k + 1) % w->m;
+		}
+	}
+}
+
+static void
+work_free(struct cell_work *w)
+{
+	free(w->bp);
+	free(w->head);
+	free(w->sbp);
+	free(w->poly);
+}
+
+static int
+setup_chains(const struct trim_cut *cut, int cell, struct cell_work *w)
+{
+	int a = cut->cell_chain_start[cell], b = cut->cell_chain_start[cell + 1];
+	int q;
+	w->nch = b - a;
+	w->head = malloc((size_t)(2 * w->m + 1) * sizeof *w->head);
+	w->sbp = malloc((size_t)(5 * w->nch + 1) * sizeof *w->sbp);
+	if (!w->head || !w->sbp)
+		return -1;
+	w->traversed = w->head + w->m;
+	w->ebp = w->sbp + w->nch;
+	w->nxt = w->sbp + 2 * w->nch;
+	w->used = w->sbp + 3 * w->nch;
+	w->ch = w->sbp + 4 * w->nch;
+	for (q = 0; q < w->m; q++)
+		w->head[q] = -1, w->traversed[q] = 0;
+	for (q = 0; q < w->nch; q++) {
+		const struct trim_chain *c;
+		w->ch[q] = cut->chain_order[a + q];
+		c = &cut->chain[w->ch[q]];
+		w->sbp[q] = find_bp(w, cut->rp_vid[chain_rp(cut, c, 0)]);
+		w->ebp[q] = find_bp(w, cut->rp_vid[chain_rp(cut, c, c->nseg)]);
+		if (w->sbp[q] < 0 || w->ebp[q] < 0)
+			return -1;
+		w->used[q] = 0;
+		w->nxt[q] = w->head[w->sbp[q]];
+		w->head[w->sbp[q]] = q;
+	}
+	return 0;
+}
+
+int
+trim_cut_cell(const struct trim_cut *cut, int cell, struct trim_tri_out *out,
+              int side_status[4])
+{
+	struct cell_work w;
+	int i = cell % cut->ncol, j = cell / cut->ncol, q, s, rc = 0;
+	memset(&w, 0, sizeof w);
+	if (build_boundary(cut, i, j, &w) || setup_chains(cut, cell, &w)) {
+		rc = -1;
+		goto done;
+	}
+	for (q = 0; q < w.nch; q++) {
+		if (w.used[q])
+			continue;
+		if (trace(cut, &w, q) ||
+		    trim_ear_clip(cut->pos, w.poly, w.npoly, out)) {
+			rc = -1;
+			goto done;
+		}
+	}
+	for (s = 0; s < 4; s++)
+		side_status[s] = w.traversed[w.side_first[s]] ? 1 : 2;
+done:
+	work_free(&w);
+	if (rc)
+		out->failed = 1;
+	return rc;
+}
+
+int
+trim_cut_full_cell(const struct trim_cut *cut, int cell,
+                   struct trim_tri_out *out)
+{
+	struct cell_work w;
+	int i = cell % cut->ncol, j = cell / cut->ncol, k, rc = -1;
+	memset(&w, 0, sizeof w);
+	if (build_boundary(cut, i, j, &w) == 0) {
+		for (k = 0; k < w.m; k++)
+			if (poly_push(&w, w.bp[k].vid))
+				break;
+		if (k == w.m)
+			rc = trim_ear_clip(cut->pos, w.poly, w.npoly, out);
+	}
+	work_free(&w);
+	if (rc)
+		out->failed = 1;
+	return rc;
+}

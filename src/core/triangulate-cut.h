@@ -1,0 +1,77 @@
+/* triangulate-cut.h - shared state of the triangulation's two halves
+ * (internal to triangulate.c and triangulate-cell.c).
+ *
+ * Part of libtrim; see COPYING for the licence.
+ */
+#ifndef TRIM_CORE_TRIANGULATE_CUT_H
+#define TRIM_CORE_TRIANGULATE_CUT_H
+
+#include <trim/trim-types.h>
+
+#include "core/triangulate.h"
+
+/* A point of a loop after cutting it at the grid lines. */
+struct trim_rpt {
+	REAL x, y;
+	int ku; /* index (0-based) of the u iso-line it lies on, or -1 */
+	int kv; /* the same for v */
+};
+
+/* A piece of a loop inside one cell, from a point on the cell boundary
+ * to the next one. */
+struct trim_chain {
+	int cell;  /* j * (nu - 1) + i */
+	int first; /* index of its first point in rp[] (absolute) */
+	int nseg;  /* its segments; points first .. first + nseg (cyclic
+	              within the loop) */
+	int loop;  /* the loop it belongs to */
+	int next;  /* next chain starting at the same boundary point, -1 */
+};
+
+/* Growable triangle output. */
+struct trim_tri_out {
+	int (*tri)[3];
+	int ntri, cap;
+	int failed; /* out of memory or a cell the clipper could not do */
+};
+
+/* What the cell clipper needs. */
+struct trim_cut {
+	const REAL *U, *V; /* iso-values, 0-based */
+	int nu, nv;
+	int ncol, nrow;    /* cells: nu - 1, nv - 1 */
+	const point_r2 *pos;    /* vertex positions by id */
+	const int *edge_vstart; /* edge e holds vertex ids
+	                           edge_vstart[e] .. edge_vstart[e+1]-1,
+	                           in increasing coordinate */
+	int nve;                /* vertical edges: nu * (nv - 1) */
+	const struct trim_rpt *rp;
+	const int *rp_vid;      /* vertex id of each refined point */
+	const int *loop_first, *loop_n; /* refined loops */
+	struct trim_chain *chain;
+	const int *cell_chain_start; /* chains of cell c: chain_order[
+	                                cell_chain_start[c] .. [c+1]-1] */
+	const int *chain_order;
+};
+
+/* Clip cell `cell` (which has chains) to its active polygons and
+ * triangulate them into out.  side_status[0..3] (bottom, right, top,
+ * left) receives 1 where the region just across that side is active
+ * and 2 where it is removed, for cells next to it that hold no trim.
+ * Returns 0 or -1 (out->failed set) when the cell is inconsistent. */
+int trim_cut_cell(const struct trim_cut *cut, int cell,
+                  struct trim_tri_out *out, int side_status[4]);
+
+/* Triangulate a whole active cell whose sides carry extra points. */
+int trim_cut_full_cell(const struct trim_cut *cut, int cell,
+                       struct trim_tri_out *out);
+
+/* Ear-clip the simple (or weakly simple: touching itself at vertices)
+ * counter-clockwise polygon of vertex ids poly[0..n-1].  Returns 0 or -1
+ * when no ear could be found in a polygon of positive area. */
+int trim_ear_clip(const point_r2 *pos, const int *poly, int n,
+                  struct trim_tri_out *out);
+
+int trim_tri_push(struct trim_tri_out *out, int a, int b, int c);
+
+#endif /* TRIM_CORE_TRIANGULATE_CUT_H */

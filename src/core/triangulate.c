@@ -1,0 +1,987 @@
+/* triangulate.c - cutting the trims at the grid, refining the grid, and
+ * assembling the domain mesh.
+ *
+ * Part of libtrim; see COPYING for the licence.
+ *
+ * Stages:
+ *  1. cut: every trim segment is walked through the grid cells.  Which
+ *     side of a grid vertex the segment passes is an exact orientation
+ *     test, so the crossings come in the true order; each crossing gets
+ *     the grid line's coordinate exactly and the other one rounded but
+ *     clamped into the open grid edge it crosses (or is the grid vertex
+ *     itself when the segment passes through it).  Consecutive points
+ *     are then always in one closed cell.
+ *  2. check: a grid edge met by the trims at more than one place, or a
+ *     loop that meets no grid line, gets iso-lines inserted between the
+ *     contacts (the guide's _TRIM_ERR_GRID rule, fixed locally instead of
+ *     failing); repeat from 1.
+ *  3. mesh: points on grid edges are shared by the two cells of the edge;
+ *     cells with chains are clipped (triangulate-cell.c), cells without
+ *     inherit active/removed from a neighbour, by flood fill.
+ * Every stage is linear in grid cells plus trim points (sorting is by
+ * buckets), so the whole is.
+ */
+#include "config.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/error.h"
+#include "core/grid.h"
+#include "core/predicates.h"
+#include "core/triangulate-cut.h"
+
+#define MAX_ROUNDS 40 /* grid refinement rounds before giving up */
+
+struct tri_ctx {
+	const struct trim_loops *loops;
+	Grid_par_t *g;
+	const REAL *U, *V; /* 0-based views of g->u, g->v */
+	int nu, nv;
+	struct trim_rpt *rp;
+	int nrp, caprp;
+	int *loop_first, *loop_n; /* refined loops */
+	int *rp_edge;             /* edge of each refined point, or -1 */
+};
+
+/* ------------------------------------------------------------------
+ * Grid lookups.
+ * ---------------------------------------------------------------- */
+
+/* Largest k with X[k] <= x (0 when x < X[0]). */
+static int
+index_below(const REAL *X, int n, REAL x)
+{
+	int lo = 0, hi = n - 1;
+	if (x >= X[n - 1])
+		return n - 1;
+	while (hi - lo > 1) {
+		int mid = (lo + hi) / 2;
+		if (X[mid] <= x)
+			lo = mid;
+		else
+			hi = mid;
+	}
+	return lo;
+}
+
+static int
+index_exact(const REAL *X, int n, REAL x)
+{
+	int k = index_below(X, n, x);
+	return X[k] == x ? k : -1;
+}
+
+static void
+ctx_grid(struct tri_ctx *c)
+{
+	c->U = c->g->u + 1;
+	c->V = c->g->v + 1;
+	c->nu = c->g->nu;
+	c->nv = c->g->nv;
+}
+
+/* ------------------------------------------------------------------
+ * Stage 1: cutting the loops at the grid lines.
+ * ---------------------------------------------------------------- */
+
+static int
+push_rp(struct tri_ctx *c, REAL x, REAL y, int ku, int kv)
+{
+	if (c->nrp == c->caprp) {
+		int cap = c->caprp ? 2 * c->caprp : 4096;
+		struct trim_rpt *p = realloc(c->rp, (size_t)cap * sizeof *p);
+		if (!p)
+			return trim_error_set(_TRIM_ERR_GENERIC,
+			                      "out of memory cutting trims");
+		c->rp = p;
+		c->caprp = cap;
+	}
+	c->rp[c->nrp].x = x;
+	c->rp[c->nrp].y = y;
+	c->rp[c->nrp].ku = ku;
+	c->rp[c->nrp].kv = kv;
+	c->nrp++;
+	return 0;
+}
+
+/* Clamp x into the open interval (lo, hi), which holds the exact value. */
+static REAL
+clamp_open(REAL x, REAL lo, REAL hi)
+{
+	REAL l = nextafter(lo, hi), h = nextafter(hi, lo);
+	return x < l ? l : (x > h ? h : x);
+}
+
+/* The next iso-line index from coordinate x moving in direction s. */
+static int
+next_line(const REAL *X, int n, REAL x, int on, int s)
+{
+	if (on >= 0)
+		return on + s;
+	return s > 0 ? index_below(X, n, x) + 1 : index_below(X, n, x);
+}
+
+/* Emit the crossings of segment P->Q with the grid, in order. */
+static int
+cut_segment(struct tri_ctx *c, const struct trim_rpt *P,
+            const struct trim_rpt *Q)
+{
+	const REAL *U = c->U, *V = c->V;
+	int sx = (Q->x > P->x) - (Q->x < P->x), sy = (Q->y > P->y) - (Q->y < P->y);
+	int iu = sx ? next_line(U, c->nu, P->x, P->ku, sx) : 0;
+	int iv = sy ? next_line(V, c->nv, P->y, P->kv, sy) : 0;
+	for (;;) {
+		int uok = sx > 0 ? iu < c->nu && U[iu] < Q->x
+		                 : sx < 0 && iu >= 0 && U[iu] > Q->x;
+		int vok = sy > 0 ? iv < c->nv && V[iv] < Q->y
+		                 : sy < 0 && iv >= 0 && V[iv] > Q->y;
+		int kind, rc; /* 1: u-line first, 2: v-line first, 3: both */
+		if (!uok && !vok)
+			return 0;
+		kind = uok ? 1 : 2;
+		if (uok && vok) {
+			int o = trim_orient2d(P->x, P->y, Q->x, Q->y, U[iu],
+			                      V[iv]) * sx * sy;
+			kind = o > 0 ? 1 : (o < 0 ? 2 : 3);
+		}
+		if (kind == 3) {
+			rc = push_rp(c, U[iu], V[iv], iu, iv);
+			iu += sx;
+			iv += sy;
+		} else if (kind == 1) {
+			REAL y = P->y;
+			int kv = P->kv;
+			if (sy) {
+				y = P->y + (U[iu] - P->x) *
+				               ((Q->y - P->y) / (Q->x - P->x));
+				y = sy > 0 ? clamp_open(y, V[iv - 1], V[iv])
+				           : clamp_open(y, V[iv], V[iv + 1]);
+				kv = -1;
+			}
+			rc = push_rp(c, U[iu], y, iu, kv);
+			iu += sx;
+		} else {
+			REAL x = P->x;
+			int ku = P->ku;
+			if (sx) {
+				x = P->x + (V[iv] - P->y) *
+				               ((Q->x - P->x) / (Q->y - P->y));
+				x = sx > 0 ? clamp_open(x, U[iu - 1], U[iu])
+				           : clamp_open(x, U[iu], U[iu + 1]);
+				ku = -1;
+			}
+			rc = push_rp(c, x, V[iv], ku, iv);
+			iv += sy;
+		}
+		if (rc)
+			return rc;
+	}
+}
+
+static void
+classify(const struct tri_ctx *c, const point_r2 *p, struct trim_rpt *r)
+{
+	r->x = p->x;
+	r->y = p->y;
+	r->ku = index_exact(c->U, c->nu, p->x);
+	r->kv = index_exact(c->V, c->nv, p->y);
+}
+
+static int
+cut_loops(struct tri_ctx *c)
+{
+	const struct trim_loops *L = c->loops;
+	int k, i;
+	c->nrp = 0;
+	for (k = 0; k < L->nloops; k++) {
+		const struct trim_loop *l = &L->loop[k];
+		struct trim_rpt first, P, Q;
+		c->loop_first[k] = c->nrp;
+		c->loop_n[k] = 0;
+		if (l->n < 3)
+			continue;
+		classify(c, &L->pt[l->first], &first);
+		P = first;
+		for (i = 0; i < l->n; i++) {
+			if (push_rp(c, P.x, P.y, P.ku, P.kv))
+				return _TRIM_ERR_GENERIC;
+			if (i + 1 < l->n)
+				classify(c, &L->pt[l->first + i + 1], &Q);
+			else
+				Q = first;
+			if (cut_segment(c, &P, &Q))
+				return _TRIM_ERR_GENERIC;
+			P = Q;
+		}
+		c->loop_n[k] = c->nrp - c->loop_first[k];
+	}
+	return 0;
+}
+
+/* ------------------------------------------------------------------
+ * Stage 2: the one-contact-per-edge rule, fixed by local refinement.
+ * ---------------------------------------------------------------- */
+
+/* Vertical edges (on u-line ku, between v-lines row, row+1) come first,
+ * then horizontal ones. */
+static int
+point_edge(const struct tri_ctx *c, const struct trim_rpt *r)
+{
+	if (r->ku >= 0 && r->kv < 0)
+		return r->ku * (c->nv - 1) + index_below(c->V, c->nv, r->y);
+	if (r->kv >= 0 && r->ku < 0)
+		return c->nu * (c->nv - 1) + r->kv * (c->nu - 1) +
+		       index_below(c->U, c->nu, r->x);
+	return -1;
+}
+
+struct contact {
+	int edge;
+	int id;
+	REAL coord;
+};
+
+static int
+contact_cmp(const void *a, const void *b)
+{
+	const struct contact *p = a, *q = b;
+	if (p->edge != q->edge)
+		return p->edge < q->edge ? -1 : 1;
+	return p->coord < q->coord ? -1 : (p->coord > q->coord ? 1 : 0);
+}
+
+/* Domain segment of grid edge e. */
+static void
+edge_segment(const struct tri_ctx *c, int e, point_r2 seg[2])
+{
+	int nve = c->nu * (c->nv - 1);
+	if (e < nve) {
+		int ku = e / (c->nv - 1), row = e % (c->nv - 1);
+		seg[0].x = seg[1].x = c->U[ku];
+		seg[0].y = c->V[row];
+		seg[1].y = c->V[row + 1];
+	} else {
+		int kv = (e - nve) / (c->nu - 1), col = (e - nve) % (c->nu - 1);
+		seg[0].y = seg[1].y = c->V[kv];
+		seg[0].x = c->U[col];
+		seg[1].x = c->U[col + 1];
+	}
+}
+
+struct insertion {
+	int dir;
+	REAL x;
+};
+
+struct check_state {
+	int *count;             /* contacts per edge */
+	struct contact *ct;     /* contacts on bad edges */
+	int nct;
+	struct insertion *ins;
+	int nins, capins;
+	int nbad;
+	point_r2 (*bad_seg)[2]; /* the bad edges, as domain segments */
+};
+
+static int
+add_insertion(struct check_state *s, int dir, REAL x)
+{
+	if (s->nins == s->capins) {
+		int cap = s->capins ? 2 * s->capins : 64;
+		struct insertion *p = realloc(s->ins, (size_t)cap * sizeof *p);
+		if (!p)
+			return -1;
+		s->ins = p;
+		s->capins = cap;
+	}
+	s->ins[s->nins].dir = dir;
+	s->ins[s->nins].x = x;
+	s->nins++;
+	return 0;
+}
+
+/* Count the contacts of every edge: a run of consecutive points on the
+ * same edge (a trim running along it) is one contact. */
+static void
+count_contacts(struct tri_ctx *c, struct check_state *s)
+{
+	int k, i;
+	for (i = 0; i < c->nrp; i++)
+		c->rp_edge[i] = point_edge(c, &c->rp[i]);
+	for (k = 0; k < c->loops->nloops; k++) {
+		int f = c->loop_first[k], n = c->loop_n[k];
+		for (i = 0; i < n; i++) {
+			int e = c->rp_edge[f + i];
+			int pe = c->rp_edge[f + (i + n - 1) % n];
+			if (e >= 0 && e != pe)
+				s->count[e]++;
+		}
+	}
+}
+
+/* Contacts on bad edges, numbered, for placing the new iso-lines. */
+static int
+collect_bad(struct tri_ctx *c, struct check_state *s)
+{
+	int k, i, id = 0, nct = 0;
+	for (i = 0; i < c->nrp; i++)
+		if (c->rp_edge[i] >= 0 && s->count[c->rp_edge[i]] > 1)
+			nct++;
+	s->ct = malloc((size_t)(nct + 1) * sizeof *s->ct);
+	if (!s->ct)
+		return -1;
+	for (k = 0; k < c->loops->nloops; k++) {
+		int f = c->loop_first[k], n = c->loop_n[k];
+		for (i = 0; i < n; i++) {
+			int e = c->rp_edge[f + i];
+			int pe = c->rp_edge[f + (i + n - 1) % n];
+			const struct trim_rpt *r = &c->rp[f + i];
+			if (e < 0 || s->count[e] <= 1)
+				continue;
+			if (e != pe)
+				id++;
+			s->ct[s->nct].edge = e;
+			s->ct[s->nct].id = id;
+			s->ct[s->nct].coord = r->ku >= 0 ? r->y : r->x;
+			s->nct++;
+		}
+	}
+	qsort(s->ct, (size_t)s->nct, sizeof *s->ct, contact_cmp);
+	return 0;
+}
+
+/* New iso-lines between consecutive contacts of each bad edge. */
+static int
+plan_insertions(struct tri_ctx *c, struct check_state *s)
+{
+	int nve = c->nu * (c->nv - 1), i;
+	for (i = 0; i + 1 < s->nct; i++) {
+		const struct contact *a = &s->ct[i], *b = &s->ct[i + 1];
+		if (a->edge != b->edge || a->id == b->id || !(a->coord < b->coord))
+			continue;
+		/* A vertical edge is split by a v-line and vice versa. */
+		if (add_insertion(s, a->edge < nve ? 1 : 0,
+		                  0.5 * (a->coord + b->coord)))
+			return -1;
+	}
+	return 0;
+}
+
+/* Loops that meet no grid line lie inside one cell: cut them by a
+ * u-line through their middle. */
+static int
+plan_loop_splits(struct tri_ctx *c, struct check_state *s)
+{
+	int k, i;
+	for (k = 0; k < c->loops->nloops; k++) {
+		int f = c->loop_first[k], n = c->loop_n[k], meets = 0;
+		REAL lo = 2.0, hi = -1.0;
+		for (i = 0; i < n && !meets; i++) {
+			const struct trim_rpt *r = &c->rp[f + i];
+			meets = r->ku >= 0 || r->kv >= 0;
+			lo = r->x < lo ? r->x : lo;
+			hi = r->x > hi ? r->x : hi;
+		}
+		if (n > 0 && !meets && lo < hi &&
+		    add_insertion(s, 0, 0.5 * (lo + hi)))
+			return -1;
+	}
+	return 0;
+}
+
+static int
+record_bad(struct tri_ctx *c, struct check_state *s, int nedges)
+{
+	int e, n = 0;
+	s->nbad = 0;
+	for (e = 0; e < nedges; e++)
+		n += s->count[e] > 1;
+	free(s->bad_seg);
+	s->bad_seg = malloc((size_t)(n + 1) * sizeof *s->bad_seg);
+	if (!s->bad_seg)
+		return -1;
+	for (e = 0; e < nedges; e++)
+		if (s->count[e] > 1)
+			edge_segment(c, e, s->bad_seg[s->nbad++]);
+	return 0;
+}
+
+/* One round of stage 2: returns 0 when the grid is valid, 1 when
+ * iso-lines were inserted, or an error code. */
+static int
+check_round(struct tri_ctx *c, struct check_state *s)
+{
+	int nedges = c->nu * (c->nv - 1) + c->nv * (c->nu - 1), i, rc = 0;
+	s->count = calloc((size_t)nedges + 1, sizeof *s->count);
+	s->ct = NULL;
+	s->nct = 0;
+	s->nins = 0;
+	if (!s->count)
+		return trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
+	count_contacts(c, s);
+	if (record_bad(c, s, nedges) || collect_bad(c, s) ||
+	    plan_insertions(c, s) || plan_loop_splits(c, s)) {
+		rc = trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
+		goto done;
+	}
+	if (s->nins == 0) {
+		rc = s->nbad ? _TRIM_ERR_GRID : 0;
+		goto done;
+	}
+	for (i = 0; i < s->nins; i++)
+		if (trim_grid_insert(c->g, s->ins[i].dir, s->ins[i].x)) {
+			rc = _TRIM_ERR_GRID;
+			goto done;
+		}
+	ctx_grid(c);
+	rc = 1;
+done:
+	free(s->count);
+	free(s->ct);
+	s->count = NULL;
+	s->ct = NULL;
+	return rc;
+}
+
+/* Hand the bad edges (recorded in the coordinates of the grid they were
+ * found in) to the caller. */
+static int
+fail_grid(struct check_state *s, struct trim_tri_result *res, int rounds)
+{
+	res->bad = s->bad_seg;
+	res->nbad = s->nbad;
+	s->bad_seg = NULL;
+	return trim_error_set(_TRIM_ERR_GRID,
+	                      "no valid grid: %d grid edge%s still meet%s the "
+	                      "trimming curves more than once after %d "
+	                      "refinement round%s (at most %d iso-lines)",
+	                      s->nbad, s->nbad == 1 ? "" : "s",
+	                      s->nbad == 1 ? "s" : "", rounds,
+	                      rounds == 1 ? "" : "s", _TRIM_MAXISO);
+}
+
+/* ------------------------------------------------------------------
+ * Stage 3: the mesh.
+ * ---------------------------------------------------------------- */
+
+struct mesh_state {
+	struct trim_cut cut;
+	int ng, nedges, nvert;
+	point_r2 *pos;
+	int *edge_vstart;
+	int *rp_vid;
+	unsigned char *gv_trim; /* grid vertices that are trim points */
+	struct trim_chain *chain;
+	int nchain;
+	int *cell_chain_start, *chain_order;
+	unsigned char *status; /* 0 unknown, 1 active, 2 removed, 3 cut */
+	int *queue;
+};
+
+/* Cell of the refined segment A->B (both in one closed cell), or -1 when
+ * it runs along the domain border with the active side outside.  A
+ * segment along a grid line belongs to the cell on its left, the active
+ * side. */
+static int
+seg_cell(const struct tri_ctx *c, const struct trim_rpt *A,
+         const struct trim_rpt *B)
+{
+	int col, row;
+	if (A->ku >= 0 && A->ku == B->ku)
+		col = B->y > A->y ? A->ku - 1 : A->ku;
+	else if (A->ku >= 0 && B->ku >= 0)
+		col = A->ku < B->ku ? A->ku : B->ku;
+	else if (A->ku >= 0)
+		col = B->x > A->x ? A->ku : A->ku - 1;
+	else if (B->ku >= 0)
+		col = A->x > B->x ? B->ku : B->ku - 1;
+	else
+		col = index_below(c->U, c->nu, A->x);
+	if (A->kv >= 0 && A->kv == B->kv)
+		row = B->x > A->x ? A->kv : A->kv - 1;
+	else if (A->kv >= 0 && B->kv >= 0)
+		row = A->kv < B->kv ? A->kv : B->kv;
+	else if (A->kv >= 0)
+		row = B->y > A->y ? A->kv : A->kv - 1;
+	else if (B->kv >= 0)
+		row = A->y > B->y ? B->kv : B->kv - 1;
+	else
+		row = index_below(c->V, c->nv, A->y);
+	if (col < 0 || col >= c->nu - 1 || row < 0 || row >= c->nv - 1)
+		return -1;
+	return row * (c->nu - 1) + col;
+}
+
+struct coord_rp {
+	REAL coord;
+	int rp;
+};
+
+static int
+coord_cmp(const void *a, const void *b)
+{
+	const struct coord_rp *p = a, *q = b;
+	return p->coord < q->coord ? -1 : (p->coord > q->coord ? 1 : 0);
+}
+
+/* Vertex ids: grid vertices, then the points on grid edges (shared by
+ * both cells of the edge, deduplicated, in increasing coordinate per
+ * edge), then the trim points inside cells. */
+static int
+number_vertices(struct tri_ctx *c, struct mesh_state *m)
+{
+	int nedges = m->nedges, i, e, nep = 0, nin = 0, id;
+	int *estart = calloc((size_t)nedges + 2, sizeof *estart);
+	struct coord_rp *ep;
+	if (!estart)
+		return -1;
+	for (i = 0; i < c->nrp; i++) {
+		c->rp_edge[i] = point_edge(c, &c->rp[i]);
+		if (c->rp_edge[i] >= 0)
+			estart[c->rp_edge[i] + 1]++, nep++;
+		else if (c->rp[i].ku < 0 && c->rp[i].kv < 0)
+			nin++;
+	}
+	for (e = 0; e < nedges; e++)
+		estart[e + 1] += estart[e];
+	ep = malloc((size_t)(nep + 1) * sizeof *ep);
+	m->edge_vstart = malloc((size_t)(nedges + 1) * sizeof *m->edge_vstart);
+	m->rp_vid = malloc((size_t)(c->nrp + 1) * sizeof *m->rp_vid);
+	m->pos = malloc((size_t)(m->ng + nep + nin + 1) * sizeof *m->pos);
+	m->gv_trim = calloc((size_t)m->ng, 1);
+	if (!ep || !m->edge_vstart || !m->rp_vid || !m->pos || !m->gv_trim) {
+		free(estart);
+		free(ep);
+		return -1;
+	}
+	for (i = 0; i < c->nrp; i++) {
+		e = c->rp_edge[i];
+		if (e >= 0) {
+			struct coord_rp *q = &ep[estart[e]++];
+			q->coord = c->rp[i].ku >= 0 ? c->rp[i].y : c->rp[i].x;
+			q->rp = i;
+		}
+	}
+	/* estart[e] now ends bucket e; it starts at estart[e - 1]. */
+	id = m->ng;
+	for (e = 0; e < nedges; e++) {
+		int a = e ? estart[e - 1] : 0, b = estart[e], k;
+		if (b - a > 1)
+			qsort(ep + a, (size_t)(b - a), sizeof *ep, coord_cmp);
+		m->edge_vstart[e] = id;
+		for (k = a; k < b; k++) {
+			if (k == a || ep[k].coord != ep[k - 1].coord) {
+				m->pos[id].x = c->rp[ep[k].rp].x;
+				m->pos[id].y = c->rp[ep[k].rp].y;
+				id++;
+			}
+			m->rp_vid[ep[k].rp] = id - 1;
+		}
+	}
+	m->edge_vstart[nedges] = id;
+	free(estart);
+	free(ep);
+	for (i = 0; i < c->nu; i++) {
+		int j;
+		for (j = 0; j < c->nv; j++) {
+			m->pos[i * c->nv + j].x = c->U[i];
+			m->pos[i * c->nv + j].y = c->V[j];
+		}
+	}
+	for (i = 0; i < c->nrp; i++) {
+		const struct trim_rpt *r = &c->rp[i];
+		if (r->ku >= 0 && r->kv >= 0) {
+			m->rp_vid[i] = r->ku * c->nv + r->kv;
+			m->gv_trim[m->rp_vid[i]] = 1;
+		} else if (r->ku < 0 && r->kv < 0) {
+			m->pos[id].x = r->x;
+			m->pos[id].y = r->y;
+			m->rp_vid[i] = id++;
+		}
+	}
+	m->nvert = id;
+	return 0;
+}
+
+/* Split the refined loops at their points on grid lines into chains and
+ * bucket the chains by cell. */
+static int
+build_chains(struct tri_ctx *c, struct mesh_state *m)
+{
+	int ncells = (c->nu - 1) * (c->nv - 1), k, i, n = 0, q;
+	for (i = 0; i < c->nrp; i++)
+		n += c->rp[i].ku >= 0 || c->rp[i].kv >= 0;
+	m->chain = malloc((size_t)(n + 1) * sizeof *m->chain);
+	m->cell_chain_start = calloc((size_t)ncells + 2,
+	                             sizeof *m->cell_chain_start);
+	m->chain_order = malloc((size_t)(n + 1) * sizeof *m->chain_order);
+	if (!m->chain || !m->cell_chain_start || !m->chain_order)
+		return -1;
+	m->nchain = 0;
+	for (k = 0; k < c->loops->nloops; k++) {
+		int f = c->loop_first[k], len = c->loop_n[k], s0 = -1, a;
+		for (i = 0; i < len && s0 < 0; i++)
+			if (c->rp[f + i].ku >= 0 || c->rp[f + i].kv >= 0)
+				s0 = i;
+		if (s0 < 0)
+			continue; /* cannot happen after stage 2 */
+		a = s0;
+		do {
+			int b = a, cell;
+			do
+				b = (b + 1) % len;
+			while (c->rp[f + b].ku < 0 && c->rp[f + b].kv < 0);
+			cell = seg_cell(c, &c->rp[f + a],
+			                &c->rp[f + (a + 1) % len]);
+			if (cell >= 0) {
+				struct trim_chain *ch = &m->chain[m->nchain++];
+				ch->cell = cell;
+				ch->first = f + a;
+				ch->nseg = (b - a + len) % len;
+				if (ch->nseg == 0)
+					ch->nseg = len;
+				ch->loop = k;
+				ch->next = -1;
+				m->cell_chain_start[cell + 1]++;
+			}
+			a = b;
+		} while (a != s0);
+	}
+	for (i = 0; i < ncells; i++)
+		m->cell_chain_start[i + 1] += m->cell_chain_start[i];
+	for (q = 0; q < m->nchain; q++)
+		m->chain_order[m->cell_chain_start[m->chain[q].cell]++] = q;
+	/* Shift the ends back to starts. */
+	for (i = ncells; i > 0; i--)
+		m->cell_chain_start[i] = m->cell_chain_start[i - 1];
+	m->cell_chain_start[0] = 0;
+	return 0;
+}
+
+static int
+cell_neighbour(const struct tri_ctx *c, int cell, int side)
+{
+	int ncol = c->nu - 1, nrow = c->nv - 1;
+	int i = cell % ncol, j = cell / ncol;
+	switch (side) {
+	case 0: return j > 0 ? cell - ncol : -1;
+	case 1: return i + 1 < ncol ? cell + 1 : -1;
+	case 2: return j + 1 < nrow ? cell + ncol : -1;
+	default: return i > 0 ? cell - 1 : -1;
+	}
+}
+
+/* Spread statuses from the queued cells to their trim-free neighbours:
+ * no trim lies between two such cells, so they agree. */
+static void
+flood(const struct tri_ctx *c, struct mesh_state *m, int qhead, int qtail)
+{
+	while (qhead < qtail) {
+		int cell = m->queue[qhead++], s;
+		for (s = 0; s < 4; s++) {
+			int nb = cell_neighbour(c, cell, s);
+			if (nb >= 0 && m->status[nb] == 0) {
+				m->status[nb] = m->status[cell];
+				m->queue[qtail++] = nb;
+			}
+		}
+	}
+}
+
+static int
+cell_has_edge_points(const struct tri_ctx *c, const struct mesh_state *m,
+                     int cell)
+{
+	int ncol = c->nu - 1, i = cell % ncol, j = cell / ncol, nv = c->nv;
+	int nve = c->nu * (nv - 1);
+	int e[4] = { nve + j * ncol + i, nve + (j + 1) * ncol + i,
+	             i * (nv - 1) + j, (i + 1) * (nv - 1) + j };
+	int k;
+	for (k = 0; k < 4; k++)
+		if (m->edge_vstart[e[k] + 1] > m->edge_vstart[e[k]])
+			return 1;
+	return 0;
+}
+
+static int
+emit_cells(struct tri_ctx *c, struct mesh_state *m, struct trim_tri_out *out,
+           unsigned char *cell_used)
+{
+	int ncol = c->nu - 1, ncells = ncol * (c->nv - 1), cell, qtail = 0;
+	int nv = c->nv;
+	for (cell = 0; cell < ncells; cell++)
+		if (m->cell_chain_start[cell + 1] > m->cell_chain_start[cell])
+			m->status[cell] = 3;
+	for (cell = 0; cell < ncells; cell++) {
+		int side[4], s, before = out->ntri;
+		if (m->status[cell] != 3)
+			continue;
+		if (trim_cut_cell(&m->cut, cell, out, side))
+			return -1;
+		cell_used[cell] = out->ntri > before;
+		for (s = 0; s < 4; s++) {
+			int nb = cell_neighbour(c, cell, s);
+			if (nb >= 0 && m->status[nb] == 0) {
+				m->status[nb] = (unsigned char)side[s];
+				m->queue[qtail++] = nb;
+			}
+		}
+	}
+	flood(c, m, 0, qtail);
+	for (cell = 0; cell < ncells; cell++) {
+		int i = cell % ncol, j = cell / ncol, before = out->ntri;
+		if (m->status[cell] == 0) {
+			/* No trim anywhere near: ask the tree. */
+			point_r2 p;
+			p.x = 0.5 * (c->U[i] + c->U[i + 1]);
+			p.y = 0.5 * (c->V[j] + c->V[j + 1]);
+			m->status[cell] =
+				trim_tree_point_active(c->loops, &p) == 1 ? 1 : 2;
+			m->queue[0] = cell;
+			flood(c, m, 0, 1);
+		}
+		if (m->status[cell] != 1)
+			continue;
+		if (cell_has_edge_points(c, m, cell)) {
+			if (trim_cut_full_cell(&m->cut, cell, out))
+				return -1;
+		} else {
+			int v00 = i * nv + j, v10 = (i + 1) * nv + j;
+			if (trim_tri_push(out, v00, v10, v10 + 1) ||
+			    trim_tri_push(out, v00, v10 + 1, v00 + 1))
+				return -1;
+		}
+		cell_used[cell] = out->ntri > before;
+	}
+	return 0;
+}
+
+/* Unique edges of the triangles, through the out-edges of each vertex:
+ * an edge a-b is listed once, by the triangle that has it as a->b with
+ * a < b, or by the only triangle that has it when no twin exists. */
+static int
+unique_edges(struct trim_tri_result *res)
+{
+	int n = res->npt, t, k, *start = calloc((size_t)n + 2, sizeof *start);
+	int *to = malloc((size_t)(3 * res->ntri + 1) * sizeof *to), nseg = 0;
+	if (!start || !to)
+		goto fail;
+	for (t = 0; t < res->ntri; t++)
+		for (k = 0; k < 3; k++)
+			start[res->tri[t][k] + 1]++;
+	for (k = 0; k < n; k++)
+		start[k + 1] += start[k];
+	for (t = 0; t < res->ntri; t++)
+		for (k = 0; k < 3; k++)
+			to[start[res->tri[t][k]]++] = res->tri[t][(k + 1) % 3];
+	for (k = n; k > 0; k--)
+		start[k] = start[k - 1];
+	start[0] = 0;
+	res->seg = malloc((size_t)(3 * res->ntri + 1) * sizeof *res->seg);
+	if (!res->seg)
+		goto fail;
+	for (k = 0; k < n; k++) {
+		int e;
+		for (e = start[k]; e < start[k + 1]; e++) {
+			int b = to[e], f, twin = 0;
+			if (k < b) {
+				res->seg[nseg][0] = k;
+				res->seg[nseg++][1] = b;
+				continue;
+			}
+			for (f = start[b]; f < start[b + 1] && !twin; f++)
+				twin = to[f] == k;
+			if (!twin) {
+				res->seg[nseg][0] = b;
+				res->seg[nseg++][1] = k;
+			}
+		}
+	}
+	res->nseg = nseg;
+	free(start);
+	free(to);
+	return 0;
+fail:
+	free(start);
+	free(to);
+	return -1;
+}
+
+/* Keep only the vertices the triangles use, renumbered in id order. */
+static int
+compact(struct mesh_state *m, struct trim_tri_out *out,
+        struct trim_tri_result *res)
+{
+	int *map = malloc((size_t)(m->nvert + 1) * sizeof *map), v, t, k;
+	if (!map)
+		return -1;
+	for (v = 0; v < m->nvert; v++)
+		map[v] = -1;
+	for (t = 0; t < out->ntri; t++)
+		for (k = 0; k < 3; k++)
+			map[out->tri[t][k]] = 0;
+	res->npt = 0;
+	res->ntrim_points = 0;
+	for (v = 0; v < m->nvert; v++)
+		if (map[v] == 0) {
+			map[v] = res->npt++;
+			if (v >= m->ng || m->gv_trim[v])
+				res->ntrim_points++;
+		}
+	res->pt = malloc((size_t)(res->npt + 1) * sizeof *res->pt);
+	if (!res->pt) {
+		free(map);
+		return -1;
+	}
+	for (v = 0; v < m->nvert; v++)
+		if (map[v] >= 0)
+			res->pt[map[v]] = m->pos[v];
+	for (t = 0; t < out->ntri; t++)
+		for (k = 0; k < 3; k++)
+			out->tri[t][k] = map[out->tri[t][k]];
+	res->tri = out->tri;
+	res->ntri = out->ntri;
+	out->tri = NULL;
+	free(map);
+	return unique_edges(res);
+}
+
+static void
+mesh_free(struct mesh_state *m)
+{
+	free(m->pos);
+	free(m->edge_vstart);
+	free(m->rp_vid);
+	free(m->gv_trim);
+	free(m->chain);
+	free(m->cell_chain_start);
+	free(m->chain_order);
+	free(m->status);
+	free(m->queue);
+}
+
+static int
+build_mesh(struct tri_ctx *c, struct trim_tri_result *res)
+{
+	struct mesh_state m;
+	struct trim_tri_out out;
+	int ncells = (c->nu - 1) * (c->nv - 1), rc = -1;
+	memset(&m, 0, sizeof m);
+	memset(&out, 0, sizeof out);
+	m.ng = c->nu * c->nv;
+	m.nedges = c->nu * (c->nv - 1) + c->nv * (c->nu - 1);
+	m.status = calloc((size_t)ncells + 1, 1);
+	m.queue = malloc((size_t)(ncells + 1) * sizeof *m.queue);
+	res->cell_used = calloc((size_t)ncells + 1, 1);
+	if (!m.status || !m.queue || !res->cell_used ||
+	    number_vertices(c, &m) || build_chains(c, &m))
+		goto done;
+	m.cut.U = c->U;
+	m.cut.V = c->V;
+	m.cut.nu = c->nu;
+	m.cut.nv = c->nv;
+	m.cut.ncol = c->nu - 1;
+	m.cut.nrow = c->nv - 1;
+	m.cut.pos = m.pos;
+	m.cut.edge_vstart = m.edge_vstart;
+	m.cut.nve = c->nu * (c->nv - 1);
+	m.cut.rp = c->rp;
+	m.cut.rp_vid = m.rp_vid;
+	m.cut.loop_first = c->loop_first;
+	m.cut.loop_n = c->loop_n;
+	m.cut.chain = m.chain;
+	m.cut.cell_chain_start = m.cell_chain_start;
+	m.cut.chain_order = m.chain_order;
+	if (emit_cells(c, &m, &out, res->cell_used) || out.failed) {
+		rc = 1;
+		goto done;
+	}
+	rc = compact(&m, &out, res);
+done:
+	free(out.tri);
+	mesh_free(&m);
+	if (rc == 1)
+		return trim_error_set(_TRIM_ERR_GRID,
+		                      "no valid grid: a cut grid cell could not "
+		                      "be triangulated (self-intersecting or "
+		                      "overlapping trims?)");
+	if (rc)
+		return trim_error_set(_TRIM_ERR_GENERIC,
+		                      "out of memory triangulating the domain");
+	return 0;
+}
+
+/* ------------------------------------------------------------------
+ * Entry point.
+ * ---------------------------------------------------------------- */
+
+int
+trim_triangulate(const struct trim_loops *loops, Grid_par_t *g,
+                 struct trim_tri_result *res)
+{
+	struct tri_ctx c;
+	struct check_state s;
+	int round, rc = 0;
+	memset(res, 0, sizeof *res);
+	memset(&c, 0, sizeof c);
+	memset(&s, 0, sizeof s);
+	if (!g || g->nu < 2 || g->nv < 2 || !g->u || !g->v)
+		return trim_error_set(_TRIM_ERR_GENERIC, "invalid grid");
+	c.loops = loops;
+	c.g = g;
+	ctx_grid(&c);
+	c.loop_first = malloc((size_t)(loops->nloops + 1) * sizeof(int));
+	c.loop_n = malloc((size_t)(loops->nloops + 1) * sizeof(int));
+	if (!c.loop_first || !c.loop_n) {
+		rc = trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
+		goto done;
+	}
+	for (round = 0;; round++) {
+		if (cut_loops(&c)) {
+			rc = _TRIM_ERR_GENERIC;
+			goto done;
+		}
+		free(c.rp_edge);
+		c.rp_edge = malloc((size_t)(c.nrp + 1) * sizeof *c.rp_edge);
+		if (!c.rp_edge) {
+			rc = trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
+			goto done;
+		}
+		if (round == MAX_ROUNDS) {
+			rc = fail_grid(&s, res, round);
+			goto done;
+		}
+		rc = check_round(&c, &s);
+		if (rc == 0)
+			break;
+		if (rc == _TRIM_ERR_GRID) {
+			rc = fail_grid(&s, res, round + 1);
+			goto done;
+		}
+		if (rc != 1)
+			goto done;
+	}
+	res->rounds = round;
+	rc = build_mesh(&c, res);
+done:
+	free(c.rp);
+	free(c.loop_first);
+	free(c.loop_n);
+	free(c.rp_edge);
+	free(s.ins);
+	free(s.bad_seg);
+	return rc;
+}
+
+void
+trim_tri_result_clear(struct trim_tri_result *res)
+{
+	free(res->pt);
+	free(res->tri);
+	free(res->seg);
+	free(res->cell_used);
+	free(res->bad);
+	memset(res, 0, sizeof *res);
+}

@@ -1,0 +1,371 @@
+/* trim-sample.c - CRT sampling of polyline and NURBS trimming loops.
+ *
+ * Part of libtrim; see COPYING for the licence.
+ *
+ * Distances are measured on the surface: consecutive samples p, q must
+ * satisfy |S(p) - S(q)| <= CRT.  A segment is first cut into as many
+ * equal pieces as its surface length (estimated from a few chords)
+ * divided by CRT, then each piece is bisected until its chord fits, so a
+ * piece whose ends map to nearby points while its middle wanders off
+ * (a loop around a pole, say) is still caught by the length estimate.
+ */
+#include "config.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/error.h"
+#include "core/nurbs-eval.h"
+#include "core/trim-sample.h"
+
+#define LENGTH_PROBES 8   /* chords used to estimate a piece's length */
+#define MAX_BISECT 40     /* bisection depth limit */
+
+struct sampler {
+	const nurbs_surface *nurbs;
+	REAL crt;
+	point_r2 *pt; /* growing array of samples */
+	int npts, cap;
+	struct trim_loop *loop;
+	int nloops;
+	int failed; /* error code already set */
+};
+
+static REAL
+dist3(const point_r3 *a, const point_r3 *b)
+{
+	REAL dx = a->x - b->x, dy = a->y - b->y, dz = a->z - b->z;
+	return sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+static int
+over_budget(struct sampler *s, double more)
+{
+	if ((double)s->npts + more <= (double)TRIM_SAMPLE_MAX_POINTS)
+		return 0;
+	s->failed = trim_error_set(_TRIM_ERR_CRT,
+	                           "CRT %g too small: the trimming curves "
+	                           "would need more than %d points",
+	                           s->crt, TRIM_SAMPLE_MAX_POINTS);
+	return 1;
+}
+
+static int
+push_point(struct sampler *s, REAL x, REAL y)
+{
+	if (s->npts == s->cap) {
+		int cap = s->cap ? 2 * s->cap : 1024;
+		point_r2 *p;
+		if (over_budget(s, 1.0))
+			return -1;
+		if (cap > TRIM_SAMPLE_MAX_POINTS + 1)
+			cap = TRIM_SAMPLE_MAX_POINTS + 1;
+		p = realloc(s->pt, (size_t)cap * sizeof *p);
+		if (!p) {
+			s->failed = trim_error_set(_TRIM_ERR_GENERIC,
+			                           "out of memory sampling "
+			                           "trims");
+			return -1;
+		}
+		s->pt = p;
+		s->cap = cap;
+	}
+	/* Trims live in the unit square; clamp stray rounding. */
+	x = x < 0.0 ? 0.0 : (x > 1.0 ? 1.0 : x);
+	y = y < 0.0 ? 0.0 : (y > 1.0 ? 1.0 : y);
+	if (s->npts > 0 && s->pt[s->npts - 1].x == x &&
+	    s->pt[s->npts - 1].y == y)
+		return 0; /* consecutive duplicates carry nothing */
+	s->pt[s->npts].x = x;
+	s->pt[s->npts].y = y;
+	s->npts++;
+	return 0;
+}
+
+/* ------------------------------------------------------------------
+ * Polylines: straight domain segments.
+ * ---------------------------------------------------------------- */
+
+static void
+lerp2(const point_r2 *a, const point_r2 *b, REAL t, REAL *x, REAL *y)
+{
+	*x = a->x + (b->x - a->x) * t;
+	*y = a->y + (b->y - a->y) * t;
+}
+
+/* Emit the points of (t0, t1] of segment ab, bisecting until the
+ * surface chord is within CRT.  The point at t0 is already out. */
+static int
+bisect_segment(struct sampler *s, const point_r2 *a, const point_r2 *b,
+               REAL t0, const point_r3 *p0, REAL t1, const point_r3 *p1,
+               int depth)
+{
+	REAL tm = 0.5 * (t0 + t1), x, y;
+	point_r3 pm;
+	if (depth >= MAX_BISECT || dist3(p0, p1) <= s->crt) {
+		lerp2(a, b, t1, &x, &y);
+		return push_point(s, x, y);
+	}
+	lerp2(a, b, tm, &x, &y);
+	trim_nurbs_point(s->nurbs, x, y, &pm);
+	if (bisect_segment(s, a, b, t0, p0, tm, &pm, depth + 1))
+		return -1;
+	return bisect_segment(s, a, b, tm, &pm, t1, p1, depth + 1);
+}
+
+/* Emit segment ab's points after a (b included). */
+static int
+sample_segment(struct sampler *s, const point_r2 *a, const point_r2 *b)
+{
+	point_r3 prev, cur;
+	REAL len = 0.0, x, y;
+	double pieces;
+	int i, n;
+	trim_nurbs_point(s->nurbs, a->x, a->y, &prev);
+	for (i = 1; i <= LENGTH_PROBES; i++) {
+		lerp2(a, b, (REAL)i / LENGTH_PROBES, &x, &y);
+		trim_nurbs_point(s->nurbs, x, y, &cur);
+		len += dist3(&prev, &cur);
+		prev = cur;
+	}
+	pieces = ceil(len / s->crt);
+	if (!(pieces >= 1.0))
+		pieces = 1.0;
+	if (over_budget(s, pieces))
+		return -1;
+	n = (int)pieces;
+	trim_nurbs_point(s->nurbs, a->x, a->y, &prev);
+	for (i = 1; i <= n; i++) {
+		REAL t0 = (REAL)(i - 1) / n, t1 = (REAL)i / n;
+		lerp2(a, b, t1, &x, &y);
+		if (i == n) {
+			x = b->x;
+			y = b->y;
+		}
+		trim_nurbs_point(s->nurbs, x, y, &cur);
+		if (bisect_segment(s, a, b, t0, &prev, t1, &cur, 0))
+			return -1;
+		prev = cur;
+	}
+	return 0;
+}
+
+static int
+sample_polyline(struct sampler *s, const Trimming_curve_t *c)
+{
+	int n = c->num_vertices, i, first = s->npts;
+	const point_r2 *v = c->vertices;
+	if (n < 1 || !v)
+		return 0;
+	/* A loop is closed whether or not it repeats its first point. */
+	while (n > 1 && v[n].x == v[1].x && v[n].y == v[1].y)
+		n--;
+	if (push_point(s, v[1].x, v[1].y))
+		return -1;
+	for (i = 1; i <= n; i++) {
+		const point_r2 *a = &v[i], *b = &v[i < n ? i + 1 : 1];
+		if (a->x == b->x && a->y == b->y)
+			continue;
+		if (sample_segment(s, a, b))
+			return -1;
+	}
+	/* The last point repeats the first. */
+	if (s->npts - first > 1 && s->pt[s->npts - 1].x == s->pt[first].x &&
+	    s->pt[s->npts - 1].y == s->pt[first].y)
+		s->npts--;
+	return 0;
+}
+
+/* ------------------------------------------------------------------
+ * NURBS trims: curves in the domain.
+ * ---------------------------------------------------------------- */
+
+static int
+bisect_curve(struct sampler *s, const nurbs_curve *c, REAL x0,
+             const point_r2 *q0, const point_r3 *p0, REAL x1,
+             const point_r2 *q1, const point_r3 *p1, int depth)
+{
+	REAL xm = 0.5 * (x0 + x1);
+	point_r2 qm;
+	point_r3 pm, pchord;
+	int split;
+	trim_curve_point(c, xm, &qm, NULL);
+	trim_nurbs_point(s->nurbs, qm.x, qm.y, &pm);
+	/* Chord length, and how far the polyline's midpoint maps from
+	 * the curve's on the surface. */
+	trim_nurbs_point(s->nurbs, 0.5 * (q0->x + q1->x),
+	                 0.5 * (q0->y + q1->y), &pchord);
+	split = dist3(p0, p1) > s->crt || dist3(&pm, &pchord) > s->crt;
+	if (depth >= MAX_BISECT || !split)
+		return push_point(s, q1->x, q1->y);
+	if (bisect_curve(s, c, x0, q0, p0, xm, &qm, &pm, depth + 1))
+		return -1;
+	return bisect_curve(s, c, xm, &qm, &pm, x1, q1, p1, depth + 1);
+}
+
+/* Sample [x0, x1] of curve c, one knot span: cut it into pieces from
+ * its estimated surface length (at least 4 when curved), then bisect. */
+static int
+sample_span(struct sampler *s, const nurbs_curve *c, REAL x0, REAL x1)
+{
+	point_r2 q, qprev;
+	point_r3 p, pprev;
+	REAL len = 0.0;
+	double pieces;
+	int i, n;
+	trim_curve_point(c, x0, &qprev, NULL);
+	trim_nurbs_point(s->nurbs, qprev.x, qprev.y, &pprev);
+	for (i = 1; i <= 2 * LENGTH_PROBES; i++) {
+		trim_curve_point(c, x0 + (x1 - x0) * i / (2 * LENGTH_PROBES),
+		                 &q, NULL);
+		trim_nurbs_point(s->nurbs, q.x, q.y, &p);
+		len += dist3(&pprev, &p);
+		pprev = p;
+	}
+	pieces = ceil(len / s->crt);
+	if (!(pieces >= (c->deg > 1 ? 4.0 : 1.0)))
+		pieces = c->deg > 1 ? 4.0 : 1.0;
+	if (over_budget(s, pieces))
+		return -1;
+	n = (int)pieces;
+	trim_curve_point(c, x0, &qprev, NULL);
+	trim_nurbs_point(s->nurbs, qprev.x, qprev.y, &pprev);
+	for (i = 1; i <= n; i++) {
+		REAL xa = x0 + (x1 - x0) * (i - 1) / n;
+		REAL xb = i == n ? x1 : x0 + (x1 - x0) * i / n;
+		trim_curve_point(c, xb, &q, NULL);
+		trim_nurbs_point(s->nurbs, q.x, q.y, &p);
+		if (bisect_curve(s, c, xa, &qprev, &pprev, xb, &q, &p, 0))
+			return -1;
+		qprev = q;
+		pprev = p;
+	}
+	return 0;
+}
+
+static int
+sample_nurbs(struct sampler *s, const nurbs_curve *c)
+{
+	REAL k0, k1, prev;
+	int i, first = s->npts;
+	point_r2 q;
+	if (c->deg < 1 || c->ncp <= c->deg || c->nk != c->ncp + c->deg + 1 ||
+	    !c->cp || !c->knot)
+		return s->failed = trim_error_set(_TRIM_ERR_GENERIC,
+		                                  "malformed NURBS trim "
+		                                  "(degree %d, %d points, "
+		                                  "%d knots)",
+		                                  c->deg, c->ncp, c->nk);
+	k0 = c->knot[c->deg + 1];
+	k1 = c->knot[c->ncp + 1];
+	if (!(k1 > k0))
+		return s->failed = trim_error_set(_TRIM_ERR_GENERIC,
+		                                  "NURBS trim with an empty "
+		                                  "knot range");
+	trim_curve_point(c, 0.0, &q, NULL);
+	if (push_point(s, q.x, q.y))
+		return -1;
+	prev = 0.0;
+	for (i = c->deg + 2; i <= c->ncp + 1; i++) {
+		REAL x = (c->knot[i] - k0) / (k1 - k0);
+		if (i == c->ncp + 1)
+			x = 1.0;
+		if (!(x > prev))
+			continue;
+		if (sample_span(s, c, prev, x))
+			return -1;
+		prev = x;
+	}
+	if (s->npts - first > 1 && s->pt[s->npts - 1].x == s->pt[first].x &&
+	    s->pt[s->npts - 1].y == s->pt[first].y)
+		s->npts--;
+	return 0;
+}
+
+/* ------------------------------------------------------------------
+ * The tree.
+ * ---------------------------------------------------------------- */
+
+static void
+reverse_points(point_r2 *p, int n)
+{
+	int i;
+	for (i = 0; i < n / 2; i++) {
+		point_r2 t = p[i];
+		p[i] = p[n - 1 - i];
+		p[n - 1 - i] = t;
+	}
+}
+
+static int
+visit_curve(const Trimming_curve_t *c, int index, int depth, int parent,
+            int active_inside, void *data)
+{
+	struct sampler *s = data;
+	struct trim_loop *l = &s->loop[index];
+	REAL area;
+	l->curve = c;
+	l->depth = depth;
+	l->parent = parent;
+	l->active_inside = active_inside;
+	l->first = s->npts;
+	if ((c->nurbs ? sample_nurbs(s, c->nurbs) : sample_polyline(s, c)))
+		return s->failed ? s->failed : _TRIM_ERR_GENERIC;
+	l->n = s->npts - l->first;
+	area = l->n >= 3 ? trim_polygon_area(s->pt + l->first, l->n) : 0.0;
+	if (area == 0.0) {
+		/* Encloses nothing: drop its points. */
+		s->npts = l->first;
+		l->n = 0;
+		return 0;
+	}
+	/* Active region on the left: active loops CCW, holes CW. */
+	if ((area > 0.0) != (active_inside != 0))
+		reverse_points(s->pt + l->first, l->n);
+	s->nloops = index + 1;
+	return 0;
+}
+
+int
+trim_sample_tree(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
+                 REAL crt, struct trim_loops *out)
+{
+	struct sampler s;
+	int n, rc;
+	memset(out, 0, sizeof *out);
+	if (!(crt > 0.0) || !isfinite(crt))
+		return trim_error_set(_TRIM_ERR_CRT,
+		                      "CRT must be a positive number, not %g",
+		                      crt);
+	n = trim_tree_count(tree);
+	if (n < 0)
+		return _TRIM_ERR_GENERIC;
+	memset(&s, 0, sizeof s);
+	s.nurbs = nurbs;
+	s.crt = crt;
+	s.loop = calloc((size_t)(n > 0 ? n : 1), sizeof *s.loop);
+	if (!s.loop)
+		return trim_error_set(_TRIM_ERR_GENERIC,
+		                      "out of memory for %d trims", n);
+	rc = trim_tree_walk(tree, visit_curve, &s);
+	if (rc) {
+		free(s.loop);
+		free(s.pt);
+		return rc;
+	}
+	out->nloops = n;
+	out->loop = s.loop;
+	out->npts = s.npts;
+	out->pt = s.pt;
+	out->root_holes = tree->holes ? TRUE : FALSE;
+	return 0;
+}
+
+void
+trim_loops_clear(struct trim_loops *loops)
+{
+	free(loops->loop);
+	free(loops->pt);
+	memset(loops, 0, sizeof *loops);
+}

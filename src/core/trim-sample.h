@@ -1,0 +1,37 @@
+/* trim-sample.h - sampling the trimming curves against CRT (internal;
+ * owner: tessellation).
+ *
+ * Part of libtrim; see COPYING for the licence.
+ *
+ * Every loop of the tree becomes a closed polygon whose consecutive
+ * points, mapped onto the surface, are at most CRT apart.  Polylines keep
+ * their points and get extra points on each segment; NURBS trims are
+ * sampled adaptively so that both the chord between consecutive samples
+ * and the deviation of the polyline from the curve at each piece's
+ * midpoint (both measured on the surface) stay within CRT.
+ */
+#ifndef TRIM_CORE_TRIM_SAMPLE_H
+#define TRIM_CORE_TRIM_SAMPLE_H
+
+#include <trim/trim-types.h>
+
+#include "core/tree.h"
+
+/* The point budget: sampling that would need more points than this over
+ * all loops fails with _TRIM_ERR_CRT instead of exhausting memory.  Two
+ * million points (32 MB of domain points) is far beyond what an
+ * interactive editor or any example needs. */
+#define TRIM_SAMPLE_MAX_POINTS 2000000
+
+/* Sample every loop of tree on surface nurbs with tolerance crt > 0 and
+ * orient the loops (active region on the left).  Loops with fewer than
+ * three distinct points or zero area are kept with n = 0.  Returns 0, or
+ * _TRIM_ERR_CRT (crt <= 0 or over the budget), _TRIM_ERR_GENERIC (bad
+ * tree, out of memory), error set; out is then empty. */
+int trim_sample_tree(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
+                     REAL crt, struct trim_loops *out);
+
+/* Free the arrays of loops and zero it. */
+void trim_loops_clear(struct trim_loops *loops);
+
+#endif /* TRIM_CORE_TRIM_SAMPLE_H */
