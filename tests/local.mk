@@ -8,3 +8,4 @@ TESTS_CORE_LIBS = src/core/libtrim-core.la $(LIBM)
 
 include tests/lib/local.mk
 include tests/eval/local.mk
+include tests/tess/local.mk

@@ -11,3 +11,14 @@ src_core_libtrim_core_la_SOURCES = \
 # Evaluation, bounds, grids, mapping and output (owner: eval).
 src_core_libtrim_core_la_SOURCES += \
 	src/core/nurbs-eval.c
+
+# Trim sampling, the trimmed-domain triangulation and its checker
+# (owner: tessellation).
+src_core_libtrim_core_la_SOURCES += \
+	src/core/predicates.c src/core/predicates.h \
+	src/core/tree.c src/core/tree.h \
+	src/core/trim-sample.c src/core/trim-sample.h \
+	src/core/triangulate.c src/core/triangulate.h \
+	src/core/triangulate-cell.c src/core/triangulate-cut.h \
+	src/core/tess.c \
+	src/core/mesh-check.c src/core/mesh-check.h

@@ -105,39 +105,145 @@ is_ear(const point_r2 *P, const int *prv, const int *nxt, int i)
 	return 1;
 }
 
+/* Shape of ear i for choosing among ears: area over the sum of the
+ * squared sides (largest for equilateral), 0 when it is no ear.  Slivers
+ * made of three nearly collinear trim points are avoided this way. */
+static double
+ear_quality(const point_r2 *P, const int *prv, const int *nxt, int i)
+{
+	const point_r2 *a = &P[prv[i]], *b = &P[i], *c = &P[nxt[i]];
+	double area, l;
+	if (!is_ear(P, prv, nxt, i))
+		return 0.0;
+	area = (b->x - a->x) * (c->y - a->y) - (c->x - a->x) * (b->y - a->y);
+	l = (b->x - a->x) * (b->x - a->x) + (b->y - a->y) * (b->y - a->y) +
+	    (c->x - b->x) * (c->x - b->x) + (c->y - b->y) * (c->y - b->y) +
+	    (a->x - c->x) * (a->x - c->x) + (a->y - c->y) * (a->y - c->y);
+	/* is_ear() proved the area positive; keep it positive here. */
+	return area > 0.0 && l > 0.0 ? area / l : 1e-300;
+}
+
+static REAL
+linked_area(const point_r2 *P, const int *nxt, int i)
+{
+	REAL area = 0.0;
+	int k = i;
+	do {
+		int k2 = nxt[k];
+		area += (P[k].x - P[i].x) * (P[k2].y - P[i].y) -
+		        (P[k2].x - P[i].x) * (P[k].y - P[i].y);
+		k = k2;
+	} while (k != i);
+	return area;
+}
+
+/* Clip the best-shaped ear until a triangle is left.  Ear qualities are
+ * cached and recomputed for the two neighbours of a clipped ear (the
+ * only vertices whose ear test can change for the worse), with a full
+ * recomputation before giving up. */
 static int
 clip_linked(const point_r2 *P, const int *poly, int *prv, int *nxt, int n,
-            struct trim_tri_out *out)
+            double *q, struct trim_tri_out *out)
 {
-	int remaining = n, i = 0, stall = 0;
+	int remaining = n, i = 0, k, fresh = 0;
+	for (k = 0; k < n; k++)
+		q[k] = ear_quality(P, prv, nxt, k);
 	while (remaining > 3) {
-		if (is_ear(P, prv, nxt, i)) {
-			int a = prv[i], c = nxt[i];
-			if (trim_tri_push(out, poly[a], poly[i], poly[c]))
-				return -1;
-			nxt[a] = c;
-			prv[c] = a;
-			remaining--;
-			stall = 0;
-			i = a;
+		int best = -1, a, c;
+		k = i;
+		do {
+			if (q[k] > 0.0 && (best < 0 || q[k] > q[best]))
+				best = k;
+			k = nxt[k];
+		} while (k != i);
+		if (best < 0) {
+			if (fresh)
+				return linked_area(P, nxt, i) == 0.0 ? 0 : -1;
+			k = i;
+			do {
+				q[k] = ear_quality(P, prv, nxt, k);
+				k = nxt[k];
+			} while (k != i);
+			fresh = 1;
 			continue;
 		}
-		i = nxt[i];
-		if (++stall > remaining) {
-			/* No ear: fine only if what is left has no area. */
-			REAL area = 0.0;
-			int k = i;
-			do {
-				int k2 = nxt[k];
-				area += (P[k].x - P[i].x) * (P[k2].y - P[i].y) -
-				        (P[k2].x - P[i].x) * (P[k].y - P[i].y);
-				k = k2;
-			} while (k != i);
-			return area == 0.0 ? 0 : -1;
-		}
+		a = prv[best];
+		c = nxt[best];
+		if (trim_tri_push(out, poly[a], poly[best], poly[c]))
+			return -1;
+		nxt[a] = c;
+		prv[c] = a;
+		remaining--;
+		fresh = 0;
+		i = a;
+		q[a] = ear_quality(P, prv, nxt, a);
+		q[c] = ear_quality(P, prv, nxt, c);
 	}
 	if (trim_orient2d_pt(&P[prv[i]], &P[i], &P[nxt[i]]) > 0)
 		return trim_tri_push(out, poly[prv[i]], poly[i], poly[nxt[i]]);
+	return 0;
+}
+
+/* Fans: a polygon that is strictly star-shaped from one of its vertices
+ * v (every edge not at v turns counter-clockwise around v) is the union
+ * of the triangles from v to its edges.  Cut cells are nearly always of
+ * this kind (a cell corner sees the whole trim chain), and a fan from a
+ * well-placed vertex avoids the slivers that ear clipping leaves between
+ * nearly collinear trim points. */
+#define FAN_MAX 32
+
+static double
+tri_quality(const point_r2 *a, const point_r2 *b, const point_r2 *c)
+{
+	double area = (b->x - a->x) * (c->y - a->y) -
+	              (c->x - a->x) * (b->y - a->y);
+	double l = (b->x - a->x) * (b->x - a->x) +
+	           (b->y - a->y) * (b->y - a->y) +
+	           (c->x - b->x) * (c->x - b->x) +
+	           (c->y - b->y) * (c->y - b->y) +
+	           (a->x - c->x) * (a->x - c->x) +
+	           (a->y - c->y) * (a->y - c->y);
+	return l > 0.0 ? area / l : 0.0;
+}
+
+/* Smallest triangle quality of the fan from v, or -1 if there is no fan
+ * from v. */
+static double
+fan_quality(const point_r2 *P, int m, int v)
+{
+	double worst = 1.0;
+	int k;
+	for (k = 1; k + 1 < m; k++) {
+		const point_r2 *a = &P[(v + k) % m], *b = &P[(v + k + 1) % m];
+		double q;
+		if (trim_orient2d_pt(&P[v], a, b) <= 0)
+			return -1.0;
+		q = tri_quality(&P[v], a, b);
+		worst = q < worst ? q : worst;
+	}
+	return worst;
+}
+
+static int
+try_fan(const point_r2 *P, const int *poly, int m, struct trim_tri_out *out)
+{
+	int v, best = -1, k;
+	double bq = 0.0;
+	if (m > FAN_MAX)
+		return 1;
+	for (v = 0; v < m; v++) {
+		double q = fan_quality(P, m, v);
+		if (q > bq) {
+			bq = q;
+			best = v;
+		}
+	}
+	if (best < 0)
+		return 1;
+	for (k = 1; k + 1 < m; k++)
+		if (trim_tri_push(out, poly[best], poly[(best + k) % m],
+		                  poly[(best + k + 1) % m]))
+			return -1;
 	return 0;
 }
 
@@ -147,14 +253,17 @@ trim_ear_clip(const point_r2 *pos, const int *poly_in, int n,
 {
 	int sbuf[4 * SMALL], *buf = sbuf, *poly, *prv, *nxt, i, m = 0, rc;
 	point_r2 pbuf[SMALL], *P = pbuf;
+	double qbuf[SMALL], *q = qbuf;
 	if (n < 3)
 		return 0;
 	if (n > SMALL) {
 		buf = malloc((size_t)n * 3 * sizeof *buf);
 		P = malloc((size_t)n * sizeof *P);
-		if (!buf || !P) {
+		q = malloc((size_t)n * sizeof *q);
+		if (!buf || !P || !q) {
 			free(buf);
 			free(P);
+			free(q);
 			out->failed = 1;
 			return -1;
 		}
@@ -173,10 +282,13 @@ trim_ear_clip(const point_r2 *pos, const int *poly_in, int n,
 		prv[i] = i ? i - 1 : m - 1;
 		nxt[i] = i + 1 < m ? i + 1 : 0;
 	}
-	rc = m >= 3 ? clip_linked(P, poly, prv, nxt, m, out) : 0;
+	rc = m >= 3 ? try_fan(P, poly, m, out) : 0;
+	if (rc == 1)
+		rc = clip_linked(P, poly, prv, nxt, m, q, out);
 	if (buf != sbuf) {
 		free(buf);
 		free(P);
+		free(q);
 	}
 	if (rc)
 		out->failed = 1;

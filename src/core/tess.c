@@ -1,0 +1,293 @@
+/* tess.c - Trim_triangulation, Trim_nurbs_triangulation and their
+ * reporting extensions.
+ *
+ * Part of libtrim; see COPYING for the licence.
+ *
+ * The pipeline: a grid (uniform through the knots, or the adaptive
+ * certified grid), the trims sampled against CRT, the triangulation of
+ * triangulate.c, and the result copied into a library-made
+ * Trimmed_surface_t (1-based, as the guide wants) with its certified
+ * bound: the largest bound of the grid cells that hold triangles.
+ */
+#include "config.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include <trim/trim-core.h>
+#include <trim/trim-tess.h>
+
+#include "core/error.h"
+#include "core/grid.h"
+#include "core/mesh-check.h"
+#include "core/nurbs-eval.h"
+#include "core/surface.h"
+#include "core/trim-sample.h"
+#include "core/triangulate.h"
+
+static double
+now_ms(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec * 1e-6;
+}
+
+/* Largest certified bound over the cells that hold triangles. */
+static REAL
+used_bound(const nurbs_surface *nurbs, const Grid_par_t *g,
+           const unsigned char *cell_used)
+{
+	int ncol = g->nu - 1, i, j;
+	REAL b = 0.0;
+	for (j = 0; j < g->nv - 1; j++)
+		for (i = 0; i < ncol; i++) {
+			REAL c;
+			if (!cell_used[j * ncol + i])
+				continue;
+			c = trim_grid_cell_bound(nurbs, g->u[i + 1], g->u[i + 2],
+			                         g->v[j + 1], g->v[j + 2]);
+			if (!(c <= b))
+				b = c; /* NaN propagates: never certify it */
+		}
+	return b;
+}
+
+static int
+make_grid(const nurbs_surface *nurbs, const Trim_par_t *par, Grid_par_t *g)
+{
+	if (par->sub_type == _TRIM_UNIFORM)
+		return trim_grid_uniform(nurbs, par->sub_par.niso.nu,
+		                         par->sub_par.niso.nv, g);
+	if (par->sub_type == _TRIM_ADAPTIVE) {
+		if (!(par->sub_par.srt > 0.0) || !isfinite(par->sub_par.srt))
+			return trim_error_set(_TRIM_ERR_SRT,
+			                      "SRT must be a positive number, "
+			                      "not %g",
+			                      par->sub_par.srt);
+		return trim_grid_adaptive(nurbs, par->sub_par.srt, g);
+	}
+	return trim_error_set(_TRIM_ERR_GENERIC, "unknown grid type %d",
+	                      (int)par->sub_type);
+}
+
+/* Copy the 0-based result into the guide's 1-based arrays. */
+static int
+fill_surface(Trimmed_surface_t *ts, const struct trim_tri_result *res)
+{
+	int k;
+	ts->domain.pt = malloc((size_t)(res->npt + 1) * sizeof *ts->domain.pt);
+	ts->domain.seg = malloc((size_t)(res->nseg + 1) *
+	                        sizeof *ts->domain.seg);
+	ts->domain.pol = malloc((size_t)(res->ntri + 1) *
+	                        sizeof *ts->domain.pol);
+	if (!ts->domain.pt || !ts->domain.seg || !ts->domain.pol)
+		return trim_error_set(_TRIM_ERR_GENERIC,
+		                      "out of memory for a tessellation of %d "
+		                      "triangles", res->ntri);
+	memset(&ts->domain.pt[0], 0, sizeof ts->domain.pt[0]);
+	memset(&ts->domain.seg[0], 0, sizeof ts->domain.seg[0]);
+	memset(&ts->domain.pol[0], 0, sizeof ts->domain.pol[0]);
+	memcpy(ts->domain.pt + 1, res->pt, (size_t)res->npt * sizeof *res->pt);
+	for (k = 0; k < res->nseg; k++) {
+		ts->domain.seg[k + 1][0] = res->seg[k][0] + 1;
+		ts->domain.seg[k + 1][1] = res->seg[k][1] + 1;
+	}
+	for (k = 0; k < res->ntri; k++) {
+		ts->domain.pol[k + 1][0] = res->tri[k][0] + 1;
+		ts->domain.pol[k + 1][1] = res->tri[k][1] + 1;
+		ts->domain.pol[k + 1][2] = res->tri[k][2] + 1;
+		ts->domain.pol[k + 1][3] = 0;
+	}
+	ts->npt = res->npt;
+	ts->nseg = res->nseg;
+	ts->npol = res->ntri;
+	return 0;
+}
+
+static void
+report_failure(Trim_tess_report *rep, struct trim_tri_result *res)
+{
+	if (!rep)
+		return;
+	rep->bound = -1.0;
+	rep->nbad = res->nbad;
+	rep->bad = res->bad;
+	res->bad = NULL;
+	res->nbad = 0;
+}
+
+static int
+finish(const nurbs_surface *nurbs, const Trim_par_t *par, Grid_par_t *g,
+       struct trim_tri_result *res, Trimmed_surface_t **tsurf,
+       Trim_tess_report *rep)
+{
+	Trimmed_surface_t *ts = trim_surface_new();
+	trim_surface_ext *ext;
+	if (!ts)
+		return _TRIM_ERR_GENERIC;
+	ext = trim_surface_ext_of(ts);
+	if (fill_surface(ts, res) || !(ts->grid = malloc(sizeof *ts->grid))) {
+		trim_surface_free(ts);
+		return trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
+	}
+	*ts->grid = *g; /* the grid's arrays move into the surface */
+	memset(g, 0, sizeof *g);
+	ts->par = *par;
+	if (par->sub_type == _TRIM_UNIFORM) {
+		ts->par.sub_par.niso.nu = ts->grid->nu;
+		ts->par.sub_par.niso.nv = ts->grid->nv;
+	}
+	ext->bound = used_bound(nurbs, ts->grid, res->cell_used);
+	ext->ntrim_points = res->ntrim_points;
+	if (rep) {
+		rep->bound = ext->bound;
+		rep->iso_u = ts->grid->nu;
+		rep->iso_v = ts->grid->nv;
+		rep->ntrim_points = res->ntrim_points;
+		rep->npt = ts->npt;
+		rep->nseg = ts->nseg;
+		rep->npol = ts->npol;
+	}
+	*tsurf = ts;
+	return 0;
+}
+
+static int
+tessellate(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
+           const Trim_par_t *par, Trimmed_surface_t **tsurf,
+           Trim_tess_report *rep)
+{
+	double t0 = now_ms();
+	Grid_par_t g;
+	struct trim_loops loops;
+	struct trim_tri_result res;
+	int rc, nu0 = 0, nv0 = 0;
+	memset(&g, 0, sizeof g);
+	memset(&loops, 0, sizeof loops);
+	memset(&res, 0, sizeof res);
+	if (rep)
+		memset(rep, 0, sizeof *rep), rep->bound = -1.0;
+	if (!tsurf)
+		return trim_error_set(_TRIM_ERR_GENERIC, "tsurf is NULL");
+	*tsurf = NULL;
+	if (!nurbs || !par)
+		return trim_error_set(_TRIM_ERR_GENERIC,
+		                      "no surface or no parameters");
+	if ((rc = trim_nurbs_check(nurbs)) != 0)
+		return rc;
+	if ((rc = make_grid(nurbs, par, &g)) != 0)
+		goto done;
+	nu0 = g.nu;
+	nv0 = g.nv;
+	if (tree)
+		rc = trim_sample_tree(nurbs, tree, par->crt, &loops);
+	else
+		loops.root_holes = TRUE; /* untrimmed: the whole square */
+	if (rc)
+		goto done;
+	rc = trim_triangulate(&loops, &g, &res);
+	if (rep) {
+		rep->trim_samples = loops.npts;
+		rep->iso_u = g.nu;
+		rep->iso_v = g.nv;
+		rep->iso_added = g.nu - nu0 + g.nv - nv0;
+	}
+	if (rc) {
+		report_failure(rep, &res);
+		goto done;
+	}
+	rc = finish(nurbs, par, &g, &res, tsurf, rep);
+#ifdef TRIM_ENABLE_CHECKS
+	/* Debug builds verify every tessellation they hand out. */
+	if (rc == 0 && trim_tess_check(*tsurf, &loops) != 0) {
+		fprintf(stderr, "libtrim: invalid tessellation: %s\n",
+		        Trim_error_msg());
+		trim_surface_free(*tsurf);
+		*tsurf = NULL;
+		rc = _TRIM_ERR_GENERIC;
+	}
+#endif
+done:
+	if (rep)
+		rep->ms = now_ms() - t0;
+	trim_tri_result_clear(&res);
+	trim_loops_clear(&loops);
+	trim_grid_clear(&g);
+	return rc;
+}
+
+int
+Trim_triangulation_ex(Trimmed_nurbs_t *tnurbs, Trim_par_t *par,
+                      Trimmed_surface_t **tsurf, Trim_tess_report *report)
+{
+	if (!tnurbs) {
+		if (tsurf)
+			*tsurf = NULL;
+		if (report)
+			memset(report, 0, sizeof *report), report->bound = -1;
+		return trim_error_set(_TRIM_ERR_GENERIC, "tnurbs is NULL");
+	}
+	return tessellate(tnurbs->nurbs, &tnurbs->tree, par, tsurf, report);
+}
+
+int
+Trim_nurbs_triangulation_ex(nurbs_surface *nurbs, Trim_par_t *par,
+                            Trimmed_surface_t **tsurf,
+                            Trim_tess_report *report)
+{
+	return tessellate(nurbs, NULL, par, tsurf, report);
+}
+
+int
+Trim_triangulation(Trimmed_nurbs_t *tnurbs, Trim_par_t *par,
+                   Trimmed_surface_t **tsurf)
+{
+	return Trim_triangulation_ex(tnurbs, par, tsurf, NULL);
+}
+
+int
+Trim_nurbs_triangulation(nurbs_surface *nurbs, Trim_par_t *par,
+                         Trimmed_surface_t **tsurf)
+{
+	return tessellate(nurbs, NULL, par, tsurf, NULL);
+}
+
+void
+Trim_tess_report_free(Trim_tess_report *report)
+{
+	if (!report)
+		return;
+	free(report->bad);
+	memset(report, 0, sizeof *report);
+}
+
+REAL
+Trim_surface_bound(const Trimmed_surface_t *tsurf)
+{
+	const trim_surface_ext *ext = trim_surface_ext_of(tsurf);
+	return ext ? ext->bound : -1.0;
+}
+
+int
+Trim_tess_check(const Trimmed_surface_t *tsurf, const Trimmed_nurbs_t *tnurbs)
+{
+	struct trim_loops loops;
+	int rc;
+	memset(&loops, 0, sizeof loops);
+	if (!tsurf)
+		return trim_error_set(_TRIM_ERR_GENERIC, "tsurf is NULL");
+	if (tnurbs) {
+		rc = trim_sample_tree(tnurbs->nurbs, &tnurbs->tree,
+		                      tsurf->par.crt, &loops);
+		if (rc)
+			return rc;
+	} else
+		loops.root_holes = TRUE;
+	rc = trim_tess_check(tsurf, &loops);
+	trim_loops_clear(&loops);
+	return rc;
+}
