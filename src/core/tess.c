@@ -20,6 +20,7 @@
 #include <trim/trim-core.h>
 #include <trim/trim-tess.h>
 
+#include "core/bounds.h"
 #include "core/error.h"
 #include "core/grid.h"
 #include "core/mesh-check.h"
@@ -36,20 +37,23 @@ now_ms(void)
 	return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec * 1e-6;
 }
 
-/* Largest certified bound over the cells that hold triangles. */
+/* Largest certified bound over the cells that hold triangles, from the
+ * bounds table (a lookup per cell, no patch extraction). */
 static REAL
-used_bound(const nurbs_surface *nurbs, const Grid_par_t *g,
+used_bound(const struct trim_bounds *t, const Grid_par_t *g,
            const unsigned char *cell_used)
 {
 	int ncol = g->nu - 1, i, j;
 	REAL b = 0.0;
 	for (j = 0; j < g->nv - 1; j++)
 		for (i = 0; i < ncol; i++) {
-			REAL c;
+			REAL s0 = g->u[i + 1], s1 = g->u[i + 2];
+			REAL t0 = g->v[j + 1], t1 = g->v[j + 2], c;
+			trim_bound2 m;
 			if (!cell_used[j * ncol + i])
 				continue;
-			c = trim_grid_cell_bound(nurbs, g->u[i + 1], g->u[i + 2],
-			                         g->v[j + 1], g->v[j + 2]);
+			trim_bounds_lookup(t, s0, s1, t0, t1, &m);
+			c = trim_bound_deviation(&m, s1 - s0, t1 - t0);
 			if (!(c <= b))
 				b = c; /* NaN propagates: never certify it */
 		}
@@ -57,7 +61,8 @@ used_bound(const nurbs_surface *nurbs, const Grid_par_t *g,
 }
 
 static int
-make_grid(const nurbs_surface *nurbs, const Trim_par_t *par, Grid_par_t *g)
+make_grid(const nurbs_surface *nurbs, const struct trim_bounds *t,
+          const Trim_par_t *par, Grid_par_t *g)
 {
 	if (par->sub_type == _TRIM_UNIFORM)
 		return trim_grid_uniform(nurbs, par->sub_par.niso.nu,
@@ -68,7 +73,7 @@ make_grid(const nurbs_surface *nurbs, const Trim_par_t *par, Grid_par_t *g)
 			                      "SRT must be a positive number, "
 			                      "not %g",
 			                      par->sub_par.srt);
-		return trim_grid_adaptive(nurbs, par->sub_par.srt, g);
+		return trim_grid_adaptive_table(t, par->sub_par.srt, g);
 	}
 	return trim_error_set(_TRIM_ERR_GENERIC, "unknown grid type %d",
 	                      (int)par->sub_type);
@@ -121,7 +126,7 @@ report_failure(Trim_tess_report *rep, struct trim_tri_result *res)
 }
 
 static int
-finish(const nurbs_surface *nurbs, const Trim_par_t *par, Grid_par_t *g,
+finish(const struct trim_bounds *bt, const Trim_par_t *par, Grid_par_t *g,
        struct trim_tri_result *res, Trimmed_surface_t **tsurf,
        Trim_tess_report *rep)
 {
@@ -141,7 +146,7 @@ finish(const nurbs_surface *nurbs, const Trim_par_t *par, Grid_par_t *g,
 		ts->par.sub_par.niso.nu = ts->grid->nu;
 		ts->par.sub_par.niso.nv = ts->grid->nv;
 	}
-	ext->bound = used_bound(nurbs, ts->grid, res->cell_used);
+	ext->bound = used_bound(bt, ts->grid, res->cell_used);
 	ext->ntrim_points = res->ntrim_points;
 	if (rep) {
 		rep->bound = ext->bound;
@@ -165,6 +170,7 @@ tessellate(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
 	Grid_par_t g;
 	struct trim_loops loops;
 	struct trim_tri_result res;
+	struct trim_bounds *bt = NULL;
 	int rc, nu0 = 0, nv0 = 0;
 	memset(&g, 0, sizeof g);
 	memset(&loops, 0, sizeof loops);
@@ -179,7 +185,11 @@ tessellate(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
 		                      "no surface or no parameters");
 	if ((rc = trim_nurbs_check(nurbs)) != 0)
 		return rc;
-	if ((rc = make_grid(nurbs, par, &g)) != 0)
+	if (!(bt = trim_bounds_new(nurbs, 0))) {
+		rc = _TRIM_ERR_GENERIC;
+		goto done;
+	}
+	if ((rc = make_grid(nurbs, bt, par, &g)) != 0)
 		goto done;
 	nu0 = g.nu;
 	nv0 = g.nv;
@@ -200,7 +210,7 @@ tessellate(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
 		report_failure(rep, &res);
 		goto done;
 	}
-	rc = finish(nurbs, par, &g, &res, tsurf, rep);
+	rc = finish(bt, par, &g, &res, tsurf, rep);
 #ifdef TRIM_ENABLE_CHECKS
 	/* Debug builds verify every tessellation they hand out. */
 	if (rc == 0 && trim_tess_check(*tsurf, &loops) != 0) {
@@ -217,6 +227,7 @@ done:
 	trim_tri_result_clear(&res);
 	trim_loops_clear(&loops);
 	trim_grid_clear(&g);
+	trim_bounds_free(bt);
 	return rc;
 }
 
