@@ -8,12 +8,6 @@ src_core_libtrim_core_la_SOURCES = \
 	src/core/surface.c src/core/surface.h \
 	src/core/nurbs-eval.h src/core/grid.h
 
-# Evaluation, bounds, grids, mapping and output (owner: eval).
-src_core_libtrim_core_la_SOURCES += \
-	src/core/nurbs-eval.c \
-	src/core/bounds.c src/core/bounds.h \
-	src/core/grid.c
-
 # Trim sampling, the trimmed-domain triangulation and its checker
 # (owner: tessellation).
 src_core_libtrim_core_la_SOURCES += \
@@ -24,3 +18,13 @@ src_core_libtrim_core_la_SOURCES += \
 	src/core/triangulate-cell.c src/core/triangulate-cut.h \
 	src/core/tess.c \
 	src/core/mesh-check.c src/core/mesh-check.h
+
+# Evaluation, bounds, grids, mapping and output (owner: eval).
+src_core_libtrim_core_la_SOURCES += \
+	src/core/nurbs-eval.c \
+	src/core/bounds.c src/core/bounds.h \
+	src/core/grid.c \
+	src/core/params.c \
+	src/core/mapping.c \
+	src/core/obj.c \
+	src/core/surface-bbox.c
