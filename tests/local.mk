@@ -8,4 +8,5 @@ TESTS_CORE_LIBS = src/core/libtrim-core.la $(LIBM)
 
 include tests/lib/local.mk
 include tests/eval/local.mk
+include tests/io/local.mk
 include tests/tess/local.mk
