@@ -195,6 +195,21 @@ on_trims(const struct trims *T, const struct buckets *B, const point_r2 *p,
 	return 0;
 }
 
+/* Whether p lies within TRIM_CHECK_ON_TRIM_TOL of a trim. */
+static int
+near_trims(const struct trims *T, const struct buckets *B, const point_r2 *p)
+{
+	int g = B->g, b = bucket_of(g, p->y) * g + bucket_of(g, p->x), k;
+	for (k = B->start[b]; k < B->start[b + 1]; k++) {
+		int s = B->item[k];
+		if (seg_dist(&T->loops->pt[T->seg[s][0]],
+		             &T->loops->pt[T->seg[s][1]], p) <=
+		    TRIM_CHECK_ON_TRIM_TOL)
+			return 1;
+	}
+	return 0;
+}
+
 static int
 on_square(const point_r2 *p, const point_r2 *q)
 {
@@ -269,7 +284,10 @@ check_triangles(struct check *C)
 		               (c->x - a->x) * (b->y - a->y));
 		m.x = (a->x + b->x + c->x) / 3.0;
 		m.y = (a->y + b->y + c->y) / 3.0;
-		if (active_winding(&C->T, &C->rows, &m) <= 0)
+		/* A sliver along a trim may have its rounded centroid a hair
+		 * outside; anything farther is a real error. */
+		if (active_winding(&C->T, &C->rows, &m) <= 0 &&
+		    !near_trims(&C->T, &C->near, &m))
 			return trim_error_set(_TRIM_ERR_GENERIC,
 			                      "triangle %d (centroid %.17g %.17g) "
 			                      "lies outside the active region",

@@ -13,7 +13,9 @@
 
 /* Tolerances of the checks that cannot be exact. */
 #define TRIM_CHECK_AREA_TOL 1e-9   /* total area vs the trims' area */
-#define TRIM_CHECK_ON_TRIM_TOL 1e-12 /* boundary edge end to a trim */
+#define TRIM_CHECK_ON_TRIM_TOL 1e-11 /* boundary edge end to a trim:
+                                        the triangulation snaps points
+                                        within 1e-12 onto grid lines */
 
 /* Check that the domain triangulation of ts covers exactly the active
  * region of the sampled loops: indices valid, every triangle

@@ -34,6 +34,16 @@
 
 #define MAX_ROUNDS 40 /* grid refinement rounds before giving up */
 
+/* Points closer than this to a grid line are moved onto it (trim points
+ * and crossings alike), and a segment passing closer than this to a grid
+ * vertex passes through it.  Exact predicates alone would keep the
+ * topology right, but leave triangles of width 1e-17 where real data
+ * puts a trim at 0.3 and a grid line at 0.30000000000000004.  The unit
+ * square's grid lines are at least 1/_TRIM_MAXISO apart, so moving by
+ * 1e-12 changes no decision that matters and the trims by far less than
+ * any tolerance. */
+#define SNAP 1e-12
+
 struct tri_ctx {
 	const struct trim_loops *loops;
 	Grid_par_t *g;
@@ -64,13 +74,6 @@ index_below(const REAL *X, int n, REAL x)
 			hi = mid;
 	}
 	return lo;
-}
-
-static int
-index_exact(const REAL *X, int n, REAL x)
-{
-	int k = index_below(X, n, x);
-	return X[k] == x ? k : -1;
 }
 
 static void
@@ -123,6 +126,23 @@ next_line(const REAL *X, int n, REAL x, int on, int s)
 	return s > 0 ? index_below(X, n, x) + 1 : index_below(X, n, x);
 }
 
+/* Which line segment P->Q meets first when both the u-line x = ux and
+ * the v-line y = vy lie ahead (sxy: product of its direction signs):
+ * 1 the u-line, 2 the v-line, 3 both at once (through the grid vertex,
+ * or within SNAP of it). */
+static int
+first_line(const struct trim_rpt *P, const struct trim_rpt *Q, REAL ux,
+           REAL vy, int sxy)
+{
+	REAL dx = Q->x - P->x, dy = Q->y - P->y;
+	REAL det = dx * (vy - P->y) - dy * (ux - P->x);
+	int o;
+	if (fabs(det) <= SNAP * sqrt(dx * dx + dy * dy))
+		return 3;
+	o = trim_orient2d(P->x, P->y, Q->x, Q->y, ux, vy) * sxy;
+	return o > 0 ? 1 : (o < 0 ? 2 : 3);
+}
+
 /* Emit the crossings of segment P->Q with the grid, in order. */
 static int
 cut_segment(struct tri_ctx *c, const struct trim_rpt *P,
@@ -141,11 +161,8 @@ cut_segment(struct tri_ctx *c, const struct trim_rpt *P,
 		if (!uok && !vok)
 			return 0;
 		kind = uok ? 1 : 2;
-		if (uok && vok) {
-			int o = trim_orient2d(P->x, P->y, Q->x, Q->y, U[iu],
-			                      V[iv]) * sx * sy;
-			kind = o > 0 ? 1 : (o < 0 ? 2 : 3);
-		}
+		if (uok && vok)
+			kind = first_line(P, Q, U[iu], V[iv], sx * sy);
 		if (kind == 3) {
 			rc = push_rp(c, U[iu], V[iv], iu, iv);
 			iu += sx;
@@ -156,9 +173,18 @@ cut_segment(struct tri_ctx *c, const struct trim_rpt *P,
 			if (sy) {
 				y = P->y + (U[iu] - P->x) *
 				               ((Q->y - P->y) / (Q->x - P->x));
-				y = sy > 0 ? clamp_open(y, V[iv - 1], V[iv])
-				           : clamp_open(y, V[iv], V[iv + 1]);
-				kv = -1;
+				kv = sy > 0 ? iv - 1 : iv + 1; /* behind */
+				if (fabs(y - V[kv]) <= SNAP) {
+					y = V[kv];
+				} else if (fabs(y - V[iv]) <= SNAP) {
+					y = V[iv]; /* at the vertex ahead */
+					kv = iv;
+					iv += sy;
+				} else {
+					y = sy > 0 ? clamp_open(y, V[iv - 1], V[iv])
+					           : clamp_open(y, V[iv], V[iv + 1]);
+					kv = -1;
+				}
 			}
 			rc = push_rp(c, U[iu], y, iu, kv);
 			iu += sx;
@@ -168,9 +194,18 @@ cut_segment(struct tri_ctx *c, const struct trim_rpt *P,
 			if (sx) {
 				x = P->x + (V[iv] - P->y) *
 				               ((Q->x - P->x) / (Q->y - P->y));
-				x = sx > 0 ? clamp_open(x, U[iu - 1], U[iu])
-				           : clamp_open(x, U[iu], U[iu + 1]);
-				ku = -1;
+				ku = sx > 0 ? iu - 1 : iu + 1; /* behind */
+				if (fabs(x - U[ku]) <= SNAP) {
+					x = U[ku];
+				} else if (fabs(x - U[iu]) <= SNAP) {
+					x = U[iu]; /* at the vertex ahead */
+					ku = iu;
+					iu += sx;
+				} else {
+					x = sx > 0 ? clamp_open(x, U[iu - 1], U[iu])
+					           : clamp_open(x, U[iu], U[iu + 1]);
+					ku = -1;
+				}
 			}
 			rc = push_rp(c, x, V[iv], ku, iv);
 			iv += sy;
@@ -180,13 +215,25 @@ cut_segment(struct tri_ctx *c, const struct trim_rpt *P,
 	}
 }
 
+/* The grid line within SNAP of x, or -1. */
+static int
+snap_line(const REAL *X, int n, REAL x)
+{
+	int k = index_below(X, n, x);
+	if (x - X[k] <= SNAP)
+		return k;
+	if (k + 1 < n && X[k + 1] - x <= SNAP)
+		return k + 1;
+	return -1;
+}
+
 static void
 classify(const struct tri_ctx *c, const point_r2 *p, struct trim_rpt *r)
 {
-	r->x = p->x;
-	r->y = p->y;
-	r->ku = index_exact(c->U, c->nu, p->x);
-	r->kv = index_exact(c->V, c->nv, p->y);
+	r->ku = snap_line(c->U, c->nu, p->x);
+	r->kv = snap_line(c->V, c->nv, p->y);
+	r->x = r->ku >= 0 ? c->U[r->ku] : p->x;
+	r->y = r->kv >= 0 ? c->V[r->kv] : p->y;
 }
 
 static int

@@ -95,23 +95,23 @@ lerp2(const point_r2 *a, const point_r2 *b, REAL t, REAL *x, REAL *y)
 }
 
 /* Emit the points of (t0, t1] of segment ab, bisecting until the
- * surface chord is within CRT.  The point at t0 is already out. */
+ * surface chord is within CRT; q1 is the point at t1 (exactly b at the
+ * end, which a lerp to t = 1 need not give).  The point at t0 is out. */
 static int
 bisect_segment(struct sampler *s, const point_r2 *a, const point_r2 *b,
-               REAL t0, const point_r3 *p0, REAL t1, const point_r3 *p1,
-               int depth)
+               REAL t0, const point_r3 *p0, REAL t1, const point_r2 *q1,
+               const point_r3 *p1, int depth)
 {
-	REAL tm = 0.5 * (t0 + t1), x, y;
+	REAL tm = 0.5 * (t0 + t1);
+	point_r2 qm;
 	point_r3 pm;
-	if (depth >= MAX_BISECT || dist3(p0, p1) <= s->crt) {
-		lerp2(a, b, t1, &x, &y);
-		return push_point(s, x, y);
-	}
-	lerp2(a, b, tm, &x, &y);
-	trim_nurbs_point(s->nurbs, x, y, &pm);
-	if (bisect_segment(s, a, b, t0, p0, tm, &pm, depth + 1))
+	if (depth >= MAX_BISECT || dist3(p0, p1) <= s->crt)
+		return push_point(s, q1->x, q1->y);
+	lerp2(a, b, tm, &qm.x, &qm.y);
+	trim_nurbs_point(s->nurbs, qm.x, qm.y, &pm);
+	if (bisect_segment(s, a, b, t0, p0, tm, &qm, &pm, depth + 1))
 		return -1;
-	return bisect_segment(s, a, b, tm, &pm, t1, p1, depth + 1);
+	return bisect_segment(s, a, b, tm, &pm, t1, q1, p1, depth + 1);
 }
 
 /* Emit segment ab's points after a (b included). */
@@ -119,13 +119,14 @@ static int
 sample_segment(struct sampler *s, const point_r2 *a, const point_r2 *b)
 {
 	point_r3 prev, cur;
-	REAL len = 0.0, x, y;
+	point_r2 q;
+	REAL len = 0.0;
 	double pieces;
 	int i, n;
 	trim_nurbs_point(s->nurbs, a->x, a->y, &prev);
 	for (i = 1; i <= LENGTH_PROBES; i++) {
-		lerp2(a, b, (REAL)i / LENGTH_PROBES, &x, &y);
-		trim_nurbs_point(s->nurbs, x, y, &cur);
+		lerp2(a, b, (REAL)i / LENGTH_PROBES, &q.x, &q.y);
+		trim_nurbs_point(s->nurbs, q.x, q.y, &cur);
 		len += dist3(&prev, &cur);
 		prev = cur;
 	}
@@ -138,13 +139,12 @@ sample_segment(struct sampler *s, const point_r2 *a, const point_r2 *b)
 	trim_nurbs_point(s->nurbs, a->x, a->y, &prev);
 	for (i = 1; i <= n; i++) {
 		REAL t0 = (REAL)(i - 1) / n, t1 = (REAL)i / n;
-		lerp2(a, b, t1, &x, &y);
-		if (i == n) {
-			x = b->x;
-			y = b->y;
-		}
-		trim_nurbs_point(s->nurbs, x, y, &cur);
-		if (bisect_segment(s, a, b, t0, &prev, t1, &cur, 0))
+		if (i == n)
+			q = *b;
+		else
+			lerp2(a, b, t1, &q.x, &q.y);
+		trim_nurbs_point(s->nurbs, q.x, q.y, &cur);
+		if (bisect_segment(s, a, b, t0, &prev, t1, &q, &cur, 0))
 			return -1;
 		prev = cur;
 	}

@@ -13,3 +13,10 @@ dist_man_MANS += src/tools/trim-info.1
 noinst_PROGRAMS += src/tools/trim-mkexamples
 src_tools_trim_mkexamples_SOURCES = src/tools/trim-mkexamples.c
 src_tools_trim_mkexamples_LDADD = src/core/libtrim-core.la $(LIBM) -lpthread
+
+# trim-tess: tessellate a .db or .tree file, write OBJ, print statistics
+# (owner: tessellation).  Core layer only, like trim-info.
+bin_PROGRAMS += src/tools/trim-tess
+src_tools_trim_tess_SOURCES = src/tools/trim-tess.c
+src_tools_trim_tess_LDADD = src/core/libtrim-core.la $(LIBM) -lpthread
+dist_man_MANS += src/tools/trim-tess.1
