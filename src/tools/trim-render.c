@@ -201,7 +201,6 @@ points_bbox(const Trimmed_surface_t *ts, Bbox_t *bb)
 	}
 }
 
-#if TRIM_RENDER_HAVE_TESS
 /* Tessellate a NURBS surface (tnurbs NULL) or a trimmed one with an
  * adaptive grid; tolerances default to a fraction of its size. */
 static int
@@ -253,19 +252,6 @@ read_input(const struct options *o, Trimmed_surface_t **ts)
 	Trim_free_nurbs(nurbs);
 	return err;
 }
-#else
-/* This build has no tessellator yet: meshes only. */
-static int
-read_input(const struct options *o, Trimmed_surface_t **ts)
-{
-	if (has_ext(o->in, ".m"))
-		return Trim_read_mesh_file(o->in, ts);
-	fprintf(stderr, "trim-render: %s: this build can render .m meshes "
-	                "only (no tessellator)\n", o->in);
-	*ts = NULL;
-	return _TRIM_ERR_GENERIC;
-}
-#endif
 
 /* ---------------------------------------------------------------------
  * Output
