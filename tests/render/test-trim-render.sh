@@ -59,6 +59,21 @@ check "  is 800x600" size_is "$dir/q.png" "800 600"
 check "default output name" sh -c "cd '$dir' && '$(cd "$(dirname "$bin")" && pwd)/trim-render' --size=32x24 '$src/data/tetra.m'"
 check "  is tetra.png here" size_is "$dir/tetra.png" "32 24"
 check "no temporary file left" sh -c "! ls '$dir' | grep -q XXXX\\|png\\."
+for f in wave.db sphere.db wave-holes.tree islands.tree nurbs-trim.tree; do
+	check "$f in phong" run 0 --mode=phong --size=160x120 \
+		-o "$dir/$f.png" "$src/data/$f"
+	check "  is a 160x120 PNG" size_is "$dir/$f.png" "160 120"
+	check "  with a picture in it" not_blank "$dir/$f.png"
+done
+check "hidden line of a trimmed surface" run 0 --mode=hiddenline \
+	--size=160x120 --srt=0.01 --crt=0.01 -o "$dir/h.png" \
+	"$src/data/wave-holes.tree"
+check "too fine a grid fails" run 1 --srt=1e-9 -o "$dir/x.png" "$src/data/wave.db"
+check "  naming SRT" grep -q "SRT" "$dir/err"
+check "bad .db fails" run 1 -o "$dir/x.png" "$src/tests/data/bad/bad-number.db"
+check "  with file:line:column" grep -q "bad-number.db:[0-9]*:[0-9]*:" "$dir/err"
+check "bad .tree fails" run 1 -o "$dir/x.png" "$src/tests/data/bad/bad-flag.tree"
+check "  and writes nothing" test ! -e "$dir/x.png"
 check "unknown mode is a usage error" run 2 --mode=shiny "$src/data/cube.m"
 check "  named in the message" grep -q "shiny" "$dir/err"
 check "bad size is a usage error" run 2 --size=0x10 "$src/data/cube.m"
