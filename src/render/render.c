@@ -231,6 +231,9 @@ light_vertex(const struct frame *fr, const float *n, struct trim_pvert *v)
 		v->r.a[0] = n[0];
 		v->r.a[1] = n[1];
 		v->r.a[2] = n[2];
+	} else {
+		/* Unused, but clipping interpolates them. */
+		v->r.a[0] = v->r.a[1] = v->r.a[2] = 0.0f;
 	}
 }
 
@@ -254,7 +257,10 @@ vertex_part(struct frame *fr, int part, int nparts)
 		v->ye = (float)ye;
 		v->ze = (float)ze;
 		v->flags = 0;
-		if (ze < st->znear) {
+		v->r.x = v->r.y = v->r.q = 0.0f;
+		if (!isfinite(xe) || !isfinite(ye) || !isfinite(ze)) {
+			v->flags = TRIM_PV_INVALID; /* NaN or infinite input */
+		} else if (ze < st->znear) {
 			v->flags = TRIM_PV_NEAR;
 		} else {
 			double k = st->scale * st->di / ze;
@@ -288,6 +294,7 @@ vertex_custom(struct frame *fr, double *zmin, double *zmax)
 		REAL pz = 0.0;
 		fr->sc->vis.persp_pro(&pt, &vx, &vy, &pz);
 		v->flags = 0;
+		v->r.x = v->r.y = v->r.q = 0.0f;
 		if (!(pz > 0.0) || !isfinite(pz)) {
 			v->flags = TRIM_PV_INVALID;
 		} else {
@@ -412,9 +419,9 @@ triangle_clipped(const struct frame *fr, const struct trim_raster *rs,
 	struct cvert c[3], cn[CLIP_MAX];
 	struct trim_rvert p[CLIP_MAX];
 	int i, n = 3;
+	if ((v[0]->flags | v[1]->flags | v[2]->flags) & TRIM_PV_INVALID)
+		return;
 	if (!fr->st) {
-		if ((v[0]->flags | v[1]->flags | v[2]->flags) & TRIM_PV_INVALID)
-			return;
 		for (i = 0; i < 3; i++)
 			p[i] = v[i]->r;
 	} else {
@@ -485,9 +492,10 @@ line_clipped(const struct frame *fr, const struct trim_raster *rs,
 {
 	struct cvert c[2];
 	double zn;
+	if ((a->flags | b->flags) & TRIM_PV_INVALID)
+		return;
 	if (!fr->st) {
-		if (!((a->flags | b->flags) & TRIM_PV_INVALID))
-			trim_raster_line(rs, kind, &a->r, &b->r);
+		trim_raster_line(rs, kind, &a->r, &b->r);
 		return;
 	}
 	zn = fr->st->znear;
@@ -566,7 +574,7 @@ cull_edge(const struct trim_scene *sc, const struct trim_raster *rs,
 	 * pixel centres: widen its bounds. */
 	float x[3] = { MINF(ha->x, hb->x) - 1, MAXF(ha->x, hb->x) + 1, ha->x };
 	float y[3] = { MINF(ha->y, hb->y) - 1, MAXF(ha->y, hb->y) + 1, ha->y };
-	if ((ha->flags | hb->flags) & (TRIM_PV_NEAR | TRIM_PV_INVALID))
+	if (ha->flags | hb->flags)
 		return 2;
 	*y0 = y[0];
 	*y1 = y[1];

@@ -149,8 +149,10 @@ unit(float *v)
 {
 	double x = v[0], y = v[1], z = v[2];
 	double l = sqrt(x * x + y * y + z * z);
-	if (!(l > 1e-30) || !isfinite(l))
+	if (!(l > 1e-30) || !isfinite(l)) {
+		v[0] = v[1] = v[2] = 0.0f; /* unlit rather than NaN */
 		return 0;
+	}
 	v[0] = (float)(x / l);
 	v[1] = (float)(y / l);
 	v[2] = (float)(z / l);

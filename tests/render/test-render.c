@@ -494,6 +494,30 @@ gouraud_is_perspective_correct(void)
 	trim_pixbuf_free(pb);
 }
 
+/* A user-made surface with a NaN or infinite point: the primitives on
+ * it are dropped, the rest is drawn, nothing crashes. */
+static void
+bad_points_are_dropped(void)
+{
+	Trimmed_surface_t *s = mesh_wave(8, 0.2, 1.0, 0);
+	trim_pixbuf *pb = trim_pixbuf_new(W, H);
+	Visual_par_t vis;
+	Obj_attrib_t attr;
+	View_par_t view, v;
+	int mode;
+	mesh_guide_view(&s, 1, &view);
+	s->surface.pt[20].z = NAN;
+	s->surface.pt[30].x = INFINITY;
+	for (mode = _TRIM_WIREFRAME; mode <= _TRIM_PHONG; mode++) {
+		defaults(&vis, &attr, mode);
+		v = view;
+		CHECK_INT(render(&s, 1, &vis, &attr, &v, pb), 0);
+		CHECK_MSG(covered(pb) > 100, "mode %d: %ld", mode, covered(pb));
+	}
+	mesh_free(s);
+	trim_pixbuf_free(pb);
+}
+
 /* The image does not depend on the number of threads. */
 static void
 threads_draw_the_same_image(void)
@@ -700,6 +724,7 @@ main(void)
 	TL_RUN(back_faces_are_lit);
 	TL_RUN(library_normals_are_used);
 	TL_RUN(gouraud_is_perspective_correct);
+	TL_RUN(bad_points_are_dropped);
 	TL_RUN(threads_draw_the_same_image);
 	TL_RUN(viewport_is_respected);
 	TL_RUN(bad_views_are_refused);
