@@ -40,6 +40,10 @@
 #define MAXF(a, b) ((a) > (b) ? (a) : (b))
 /* Below this much work a second thread costs more than it saves. */
 #define PARALLEL_MIN_ITEMS 4096
+/* Parts of each parallel stage, and groups of row bands (band b belongs
+ * to group b % NGROUPS): more than the threads, so a thread that runs
+ * late or slow leaves its share to the others. */
+#define NGROUPS 8
 
 /* Everything the threads of one frame share. */
 struct frame {
@@ -60,41 +64,100 @@ struct frame {
 
 typedef void (*part_fn)(struct frame *fr, int part, int nparts);
 
-struct part {
-	struct frame *fr;
+/* One parallel stage: nitems parts, claimed one at a time by whichever
+ * thread is free.  The calling thread claims too and waits only for the
+ * parts others have claimed, so a worker the scheduler starts late (a
+ * busy machine) never holds the frame up: it finds nothing left and
+ * exits.  The job lives on the heap until its last thread lets go of it;
+ * a late worker touches nothing else. */
+struct job {
+	pthread_mutex_t lock;
+	pthread_cond_t cond;
+	int refs, next, done, nitems;
 	part_fn fn;
-	int part, nparts;
+	struct frame *fr;
 };
 
-static void *
-part_main(void *arg)
+static int
+job_claim(struct job *j)
 {
-	struct part *p = arg;
-	p->fn(p->fr, p->part, p->nparts);
+	int i = -1;
+	pthread_mutex_lock(&j->lock);
+	if (j->next < j->nitems)
+		i = j->next++;
+	pthread_mutex_unlock(&j->lock);
+	return i;
+}
+
+static void
+job_work(struct job *j)
+{
+	int i;
+	while ((i = job_claim(j)) >= 0) {
+		j->fn(j->fr, i, j->nitems);
+		pthread_mutex_lock(&j->lock);
+		if (++j->done == j->nitems)
+			pthread_cond_broadcast(&j->cond);
+		pthread_mutex_unlock(&j->lock);
+	}
+}
+
+static void
+job_release(struct job *j)
+{
+	int last;
+	pthread_mutex_lock(&j->lock);
+	last = --j->refs == 0;
+	pthread_mutex_unlock(&j->lock);
+	if (last) {
+		pthread_cond_destroy(&j->cond);
+		pthread_mutex_destroy(&j->lock);
+		free(j);
+	}
+}
+
+static void *
+job_main(void *arg)
+{
+	job_work(arg);
+	job_release(arg);
 	return NULL;
 }
 
-/* Run fn for parts 0..n-1, part 0 on the calling thread.  A part whose
- * thread cannot start runs here afterwards, so the frame is complete
- * either way. */
+/* Run fn for parts 0..nitems-1 on up to nthreads threads (this one
+ * included).  Without memory or threads it all runs here. */
 static void
-run_parts(struct frame *fr, part_fn fn, int n)
+run_parts(struct frame *fr, part_fn fn, int nitems, int nthreads)
 {
-	pthread_t th[MAX_THREADS];
-	struct part parts[MAX_THREADS];
-	int started[MAX_THREADS] = { 0 };
+	struct job *j = nthreads > 1 ? calloc(1, sizeof *j) : NULL;
 	int i;
-	for (i = 1; i < n; i++) {
-		parts[i] = (struct part){ fr, fn, i, n };
-		started[i] = pthread_create(&th[i], NULL, part_main, &parts[i]) == 0;
+	if (!j) {
+		for (i = 0; i < nitems; i++)
+			fn(fr, i, nitems);
+		return;
 	}
-	fn(fr, 0, n);
-	for (i = 1; i < n; i++) {
-		if (started[i])
-			pthread_join(th[i], NULL);
+	pthread_mutex_init(&j->lock, NULL);
+	pthread_cond_init(&j->cond, NULL);
+	j->refs = 1;
+	j->nitems = nitems;
+	j->fn = fn;
+	j->fr = fr;
+	for (i = 1; i < nthreads; i++) {
+		pthread_t th;
+		pthread_mutex_lock(&j->lock);
+		j->refs++;
+		pthread_mutex_unlock(&j->lock);
+		if (pthread_create(&th, NULL, job_main, j) == 0)
+			pthread_detach(th);
 		else
-			fn(fr, i, n);
+			job_release(j); /* cannot be the last reference */
 	}
+	job_work(j);
+	pthread_mutex_lock(&j->lock);
+	while (j->done < j->nitems)
+		pthread_cond_wait(&j->cond, &j->lock);
+	pthread_mutex_unlock(&j->lock);
+	job_release(j);
 }
 
 static int forced_threads;
@@ -789,7 +852,7 @@ project_vertices(struct frame *fr, const View_par_t *view, int nthreads)
 		     (view->cs.z - f.cop[2]) * f.fwd[2];
 		zmin = zc - view->r > fr->st->znear ? zc - view->r : fr->st->znear;
 		zmax = zc + view->r;
-		run_parts(fr, vertex_part, nthreads);
+		run_parts(fr, vertex_part, nthreads > 1 ? NGROUPS : 1, nthreads);
 	} else {
 		vertex_custom(fr, &zmin, &zmax);
 		if (!(zmin <= zmax))
@@ -804,7 +867,7 @@ trim_scene_render(trim_scene *sc, View_par_t *view, trim_pixbuf *pb,
                   int vxmin, int vymin, int width, int height)
 {
 	struct frame fr;
-	int nthreads, work;
+	int nthreads, ngroups, work;
 	if (!sc || !pb)
 		return trim_error_set(_TRIM_ERR_GENERIC, "no scene or buffer");
 	if (trim_persp_check_view(view) != 0)
@@ -830,14 +893,15 @@ trim_scene_render(trim_scene *sc, View_par_t *view, trim_pixbuf *pb,
 	nthreads = work < PARALLEL_MIN_ITEMS ? 1 : thread_count();
 	pthread_mutex_lock(&sc->lock);
 	project_vertices(&fr, view, nthreads);
-	if (nthreads > 1) {
+	ngroups = nthreads > 1 ? NGROUPS : 1;
+	if (ngroups > 1) {
 		int k, failed = 0;
-		run_parts(&fr, bin_part, nthreads);
-		for (k = 0; k < nthreads; k++)
+		run_parts(&fr, bin_part, ngroups, nthreads);
+		for (k = 0; k < ngroups; k++)
 			failed |= fr.bin_failed[k];
 		fr.binned = !failed; /* out of memory: scan instead */
 	}
-	run_parts(&fr, raster_part, nthreads);
+	run_parts(&fr, raster_part, ngroups, nthreads);
 	pthread_mutex_unlock(&sc->lock);
 	return 0;
 }

@@ -19,6 +19,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 #include <trim/trim-core.h>
 
@@ -35,8 +36,11 @@
 
 #define W 800
 #define H 600
-#define MIN_SECONDS 0.4
-#define MIN_FRAMES 3
+#define MIN_SECONDS 0.2
+#define MIN_FRAMES 2
+/* Each side is timed in ROUNDS alternating rounds and keeps its best:
+ * a load spike on a shared machine then hurts neither side's figure. */
+#define ROUNDS 3
 
 static const char *mode_names[] = { "wireframe", "depthcueing", "hiddenline",
 	                            "flat", "gouraud", "phong" };
@@ -49,35 +53,41 @@ now(void)
 	return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
 }
 
-static double
-ours_fps(Trimmed_surface_t *ts, int mode, const View_par_t *view0,
-         trim_pixbuf *pb)
+struct ours {
+	trim_scene *sc;
+};
+
+static void
+ours_prepare(struct ours *o, Trimmed_surface_t *ts, int mode)
 {
 	Visual_par_t vis;
 	Obj_attrib_t attr;
-	trim_scene *sc;
-	double t0, t;
-	int frames = 0;
 	Trim_default_visual(&vis);
 	Trim_default_attrib(&attr);
 	vis.mode = (Drawing_mode_t)mode;
 	vis.pos.teta = 0.0;
-	if (trim_scene_new(&vis, &attr, &ts, 1, &sc) != 0) {
+	if (trim_scene_new(&vis, &attr, &ts, 1, &o->sc) != 0) {
 		fprintf(stderr, "bench-render: %s\n", Trim_error_msg());
 		exit(1);
 	}
-	t0 = now();
+}
+
+/* Frames per second of one round. */
+static double
+ours_fps(const struct ours *o, const View_par_t *view0, trim_pixbuf *pb)
+{
+	double t0 = now(), t;
+	int frames = 0;
 	do {
 		View_par_t view = *view0;
 		trim_pixbuf_clear(pb, 0);
-		if (trim_scene_render(sc, &view, pb, 0, 0, W, H) != 0) {
+		if (trim_scene_render(o->sc, &view, pb, 0, 0, W, H) != 0) {
 			fprintf(stderr, "bench-render: %s\n", Trim_error_msg());
 			exit(1);
 		}
 		frames++;
 		t = now() - t0;
 	} while (t < MIN_SECONDS || frames < MIN_FRAMES);
-	trim_scene_free(sc);
 	return frames / t;
 }
 
@@ -311,9 +321,8 @@ gl_phong_uniforms(const struct gl_mesh *m, const View_par_t *view)
 static double
 gl_fps(const struct gl_mesh *m, int mode)
 {
-	double t0 = now(), t;
+	double t0, t;
 	int frames = 0;
-	gl_frame(m, mode); /* warm up: shader compilation, buffer upload */
 	t0 = now();
 	do {
 		gl_frame(m, mode);
@@ -330,6 +339,7 @@ main(void)
 	static const int sizes[] = { 71, 224, 707 }; /* 2 n^2 triangles */
 	trim_pixbuf *pb = trim_pixbuf_new(W, H);
 	int s, mode, pass = 1;
+	double phong100k = 0.0;
 #ifdef HAVE_OSMESA_BENCH
 	void *buf = malloc((size_t)W * H * 4);
 	OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
@@ -363,18 +373,33 @@ main(void)
 #endif
 		mesh_guide_view(&ts, 1, &view);
 		for (mode = 0; mode < 6; mode++) {
-			double ours = ours_fps(ts, mode, &view, pb), base = 0.0;
+			double ours = 0.0, base = 0.0, f;
+			struct ours o;
+			int r;
 #ifdef HAVE_OSMESA_BENCH
 			View_par_t v = view;
 			gl_view(&v);
 			gl_phong_uniforms(&m, &v);
-			base = gl_fps(&m, mode);
+			gl_frame(&m, mode); /* warm up: shaders, buffers */
 #endif
+			ours_prepare(&o, ts, mode);
+			for (r = 0; r < ROUNDS; r++) {
+				f = ours_fps(&o, &view, pb);
+				ours = f > ours ? f : ours;
+#ifdef HAVE_OSMESA_BENCH
+				f = gl_fps(&m, mode);
+				base = f > base ? f : base;
+#endif
+			}
+			trim_scene_free(o.sc);
 			printf("%-9d %-12s %10.1f %10.1f %8.2f\n", ts->npol,
 			       mode_names[mode], ours, base,
 			       base > 0 ? ours / base : 0.0);
+			fflush(stdout);
 			if (base > 0 && ours < 1.5 * base)
 				pass = 0;
+			if (s == 1 && mode == _TRIM_PHONG)
+				phong100k = ours;
 		}
 #ifdef HAVE_OSMESA_BENCH
 		glDeleteBuffers(4, m.vbo);
@@ -384,6 +409,10 @@ main(void)
 	}
 	printf("goal (>= 1.5x llvmpipe in every row): %s\n",
 	       pass ? "met" : "NOT met");
+	if (phong100k > 0)
+		printf("goal (100k-triangle Phong >= 60 fps): %s (%.1f fps, %d "
+		       "threads)\n", phong100k >= 60 ? "met" : "NOT met",
+		       phong100k, (int)sysconf(_SC_NPROCESSORS_ONLN));
 #ifdef HAVE_OSMESA_BENCH
 	OSMesaDestroyContext(ctx);
 	free(buf);
