@@ -14,6 +14,9 @@
 #include <stdio.h>
 
 #include <trim/trim-core.h>
+#include <trim/trim-io.h>
+
+#include "core/surface.h"
 
 #include "render/render.h"
 #include "render/image.h"
@@ -53,10 +56,23 @@ make_sphere(void)
 	return mesh_sphere(12, 20, 1.0);
 }
 
+/* The bundled example mesh, through the .m reader (the library's
+ * surface: normals come from it, here averaged as none are in the
+ * file).  NULL if it cannot be read. */
+static Trimmed_surface_t *
+make_cube_file(void)
+{
+	Trimmed_surface_t *ts = NULL;
+	if (Trim_read_mesh_file(tl_srcpath("data/cube.m"), &ts) != 0)
+		return NULL;
+	return ts;
+}
+
 static const struct scene_case cases[] = {
 	{ "wave", make_wave, 1, _TRIM_OBJSYS },
 	{ "quads", make_quads, 1, _TRIM_COPSYS },
 	{ "sphere", make_sphere, 0, _TRIM_OBJSYS },
+	{ "cube-file", make_cube_file, 1, _TRIM_OBJSYS },
 };
 
 static void
@@ -91,12 +107,16 @@ static void
 golden_case(const struct scene_case *c)
 {
 	Trimmed_surface_t *ts = c->make();
-	trim_pixbuf *pb = trim_pixbuf_new(W, H);
+	trim_pixbuf *pb;
 	Visual_par_t vis;
 	Obj_attrib_t attr;
 	View_par_t view;
 	int mode;
 	char name[256];
+	CHECK_MSG(ts != NULL, "%s: %s", c->name, Trim_error_msg());
+	if (!ts)
+		return;
+	pb = trim_pixbuf_new(W, H);
 	mesh_guide_view(&ts, 1, &view);
 	if (!c->guide_view)
 		view.da = 0.0;
@@ -121,7 +141,10 @@ golden_case(const struct scene_case *c)
 		compare_or_update(name, pb);
 	}
 	trim_pixbuf_free(pb);
-	mesh_free(ts);
+	if (trim_surface_ext_of(ts))
+		Trim_delete_surface(ts);
+	else
+		mesh_free(ts);
 }
 
 static void
@@ -140,6 +163,12 @@ static void
 golden_sphere_auto_window(void)
 {
 	golden_case(&cases[2]);
+}
+
+static void
+golden_cube_from_file(void)
+{
+	golden_case(&cases[3]);
 }
 
 /* The comparison itself notices a changed picture. */
@@ -176,6 +205,7 @@ main(void)
 	TL_RUN(golden_wave);
 	TL_RUN(golden_quads_light_on_viewer);
 	TL_RUN(golden_sphere_auto_window);
+	TL_RUN(golden_cube_from_file);
 	TL_RUN(golden_comparison_detects_a_change);
 	return tl_done();
 }
