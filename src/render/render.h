@@ -48,8 +48,17 @@ int trim_scene_new(const Visual_par_t *vis, const Obj_attrib_t *attr,
 void trim_scene_free(trim_scene *scene);
 
 /* Render with view into the viewport (vxmin, vymin, width, height) of pb,
- * through the scene's projection functions (vis->persp_par/persp_pro).
- * Returns 0 or _TRIM_ERR_VIEW. */
+ * through the scene's projection functions: vis->persp_par is always
+ * called (Trim_persp3_par fills view->di and view->da when they are 0.0);
+ * with the built-in pair the renderer projects internally in floating
+ * point and clips against the near plane, with any other persp_pro it
+ * calls it once per point from this thread.  Draws over what pb holds,
+ * depth-tested against pb->depth (clear it first for a new picture); only
+ * pixels inside both the viewport and pb are touched.  Uses up to
+ * TRIM_RENDER_THREADS (default: the online cores) threads; the picture is
+ * the same for any number.  Concurrent renders of one scene serialise.
+ * Returns 0 or _TRIM_ERR_VIEW (degenerate view: NaN, r <= 0, cop == cs,
+ * di or da < 0, empty viewport) with the error set. */
 int trim_scene_render(trim_scene *scene, View_par_t *view, trim_pixbuf *pb,
                       int vxmin, int vymin, int width, int height);
 
