@@ -7,3 +7,4 @@ TESTS_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/tests
 TESTS_CORE_LIBS = src/core/libtrim-core.la $(LIBM)
 
 include tests/lib/local.mk
+include tests/x11/local.mk

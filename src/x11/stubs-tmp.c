@@ -151,3 +151,7 @@ Trim_surface_bbox(Trimmed_surface_t *ts, Bbox_t *bb)
 		bb->zmax = p->z > bb->zmax ? p->z : bb->zmax;
 	}
 }
+
+/* Tells the tests that need a real renderer to skip. */
+extern const int trim_x11_stub_renderer;
+const int trim_x11_stub_renderer = 1;

@@ -111,6 +111,31 @@ check_surface(const Trimmed_surface_t *s, int k)
 	return 0;
 }
 
+/* The ranges of tables 2.2 and 2.3. */
+static int
+check_vis_attr(const Visual_par_t *vis, const Obj_attrib_t *attr)
+{
+	if (vis->mode < _TRIM_WIREFRAME || vis->mode > _TRIM_PHONG ||
+	    (vis->sys != _TRIM_OBJSYS && vis->sys != _TRIM_COPSYS) ||
+	    !(vis->pos.teta >= -360.0 && vis->pos.teta <= 360.0) ||
+	    !(vis->pos.fi >= -180.0 && vis->pos.fi <= 180.0))
+		return trim_error_set(_TRIM_ERR_VIS,
+		                      "Trim_visual_create: mode %d, light "
+		                      "system %d or position (%g, %g) not valid",
+		                      (int)vis->mode, (int)vis->sys,
+		                      vis->pos.teta, vis->pos.fi);
+	if (!(attr->Ambient_rfl >= 0.0 && attr->Ambient_rfl <= 1.0) ||
+	    !(attr->Diffuse_rfl >= 0.0 && attr->Diffuse_rfl <= 1.0) ||
+	    !(attr->Specular_rfl >= 0.0 && attr->Specular_rfl <= 1.0) ||
+	    !(attr->Gloss >= 0.0))
+		return trim_error_set(_TRIM_ERR_ATTR,
+		                      "Trim_visual_create: reflections (%g, %g, "
+		                      "%g) or exponent %g not valid",
+		                      attr->Ambient_rfl, attr->Diffuse_rfl,
+		                      attr->Specular_rfl, attr->Gloss);
+	return 0;
+}
+
 static int
 check_args(TWin_t *win, Visual_par_t *vis, Obj_attrib_t *attr,
            Trimmed_surface_t **vtsurf, int nsurf, int *id)
@@ -129,6 +154,8 @@ check_args(TWin_t *win, Visual_par_t *vis, Obj_attrib_t *attr,
 	if (!attr)
 		return trim_error_set(_TRIM_ERR_ATTR,
 		                      "Trim_visual_create: no object attributes");
+	if ((rc = check_vis_attr(vis, attr)))
+		return rc;
 	if (!vtsurf || nsurf < 1)
 		return trim_error_set(_TRIM_ERR_VIS,
 		                      "Trim_visual_create: %d surfaces", nsurf);
