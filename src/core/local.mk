@@ -7,3 +7,15 @@ src_core_libtrim_core_la_SOURCES = \
 	src/core/error.c src/core/error.h \
 	src/core/surface.c src/core/surface.h \
 	src/core/nurbs-eval.h src/core/grid.h
+
+# File formats, validation, allocation, bbox (owner: io).
+src_core_libtrim_core_la_SOURCES += \
+	src/core/lexer.c src/core/lexer.h \
+	src/core/nurbs-alloc.c src/core/nurbs-alloc.h \
+	src/core/validate.c src/core/validate.h \
+	src/core/read.h src/core/read-db.c src/core/read-tree.c \
+	src/core/read-mesh.c src/core/write.c src/core/bbox.c
+
+# Evaluation, bounds, grids, mapping and output (owner: eval).
+src_core_libtrim_core_la_SOURCES += \
+	src/core/nurbs-eval.c
