@@ -199,8 +199,6 @@ t_palette_full(void)
 	unsigned long cells[256], planes[1];
 	int n = 0, i;
 
-	if (C->klass != PseudoColor)
-		TL_SKIP("only for PseudoColor");
 	Trim_close();
 	while (n < 256 && XAllocColorCells(D, map, False, planes, 0,
 	                                   cells + n, 1))
@@ -781,7 +779,8 @@ run_config(const struct config *cfg)
 	G = XCreateGC(D, W.pixid, 0, NULL);
 	run("uninitialized use, then Trim_init", t_uninitialized);
 	run("grey ramp", t_grey_ramp);
-	run("nearly full colormap", t_palette_full);
+	if (cfg->klass == PseudoColor)
+		run("nearly full colormap", t_palette_full);
 	run("presenting a buffer", t_present);
 	run("viewport", t_viewport);
 	run("visualization errors", t_vis_errors);
