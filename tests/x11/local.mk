@@ -12,3 +12,9 @@ tests_x11_test_x11_CPPFLAGS = $(TESTS_CPPFLAGS)
 tests_x11_test_x11_CFLAGS = $(AM_CFLAGS) $(X11_CFLAGS)
 tests_x11_test_x11_LDADD = $(TESTS_X11_LIBS)
 TESTS += tests/x11/test-x11
+
+# The guide's programs, driven with xdotool; keeps its captures as
+# tests/x11/xmview.png and tests/x11/xtreeview.png in the build tree.
+TESTS += tests/x11/test-examples.sh
+EXTRA_DIST += tests/x11/test-examples.sh
+CLEANFILES += tests/x11/xmview.png tests/x11/xtreeview.png
