@@ -184,11 +184,11 @@ Trim_init(Display *disp, Colormap map)
 	x->depth = DefaultDepth(disp, x->screen);
 	x->bpp = pixmap_bpp(disp, x->depth);
 	x->next_id = 1;
+	if (!check_visual(x) && x->bpp == 0)
+		trim_error_set(_TRIM_ERR_DISP,
+		               "Trim_init: no pixmap format of depth %d",
+		               x->depth);
 	if (check_visual(x) || x->bpp == 0 || trim_x11_colors_init(x)) {
-		if (x->bpp == 0)
-			trim_error_set(_TRIM_ERR_DISP,
-			               "Trim_init: no pixmap format of depth %d",
-			               x->depth);
 		trim_x11_colors_free(x);
 		memset(x, 0, sizeof *x);
 		return;

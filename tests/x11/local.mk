@@ -16,5 +16,6 @@ TESTS += tests/x11/test-x11
 # The guide's programs, driven with xdotool; keeps its captures as
 # tests/x11/xmview.png and tests/x11/xtreeview.png in the build tree.
 TESTS += tests/x11/test-examples.sh
-EXTRA_DIST += tests/x11/test-examples.sh
-CLEANFILES += tests/x11/xmview.png tests/x11/xtreeview.png
+EXTRA_DIST += tests/x11/test-examples.sh tests/x11/data/gaps.m
+CLEANFILES += tests/x11/xmview.png tests/x11/xmview-gaps.png \
+	tests/x11/xtreeview.png

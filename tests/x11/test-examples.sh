@@ -113,6 +113,11 @@ run_example() {
 
 run_example "$builddir/src/examples/xmview" xmview "$srcdir/data/cube.m" \
 	xmview
+run_example "$builddir/src/examples/xmview" xmview \
+	"$srcdir/tests/x11/data/gaps.m" xmview-gaps
+grep -q "Verteces: 10; Edges: 12; Faces: 8" "$tmp/xmview-gaps.out"
+check "xmview reads a .m file with gaps, comments and attributes" \
+	test $? -eq 0
 # xtreeview needs the tessellator (branch tess) to get past its start.
 "$builddir/src/examples/xtreeview" "$srcdir/data/islands.tree" \
 	>"$tmp/probe.out" 2>&1 </dev/null &

@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "testlib.h"
+#include "core/nurbs-eval.h"
 #include "x11/x11.h"
 #include "x11/xvfb.h"
 
@@ -712,6 +713,74 @@ t_domain_grid_tess(void)
 	Trim_error_clear();
 }
 
+/* A NURBS trim is drawn as its curve, not as its control polygon. */
+static void
+t_domain_nurbs(void)
+{
+	point_r3 cp[7] = { { 0, 0, 0 },       { 0.5, 0.2, 1 }, { 0.8, 0.2, 1 },
+		           { 0.8, 0.8, 1 },   { 0.2, 0.8, 1 }, { 0.2, 0.2, 1 },
+		           { 0.5, 0.2, 1 } };
+	REAL knot[10] = { 0, 0, 0, 0, 0.25, 0.5, 0.75, 1, 1, 1 };
+	nurbs_curve nc = { 2, 6, 9, cp, knot };
+	Trimming_curve_t c;
+	point_r2 p;
+	int x, y, dx, dy, hit = 0;
+
+	memset(&c, 0, sizeof c);
+	c.nurbs = &nc;
+	c.num_vertices = 0;
+	fill_pixmap(TRIM_X11_BACKGROUND);
+	Trim_error_clear();
+	Trim_draw_curve(&W, &c, TRUE, FALSE);
+	CHECK_INT(Trim_error_number(), 0);
+	take_shot(W.pixid);
+	trim_curve_point(&nc, 0.375, &p, NULL);
+	trim_x11_domain_point(&W, p.x, p.y, &x, &y);
+	for (dy = -1; dy <= 1; dy++)
+		for (dx = -1; dx <= 1; dx++)
+			hit |= !is_bg(rgb_at(x + dx, y + dy));
+	CHECK_MSG(hit, "curve point (%g, %g) not drawn", p.x, p.y);
+	/* The control polygon's corner is cut off by the curve. */
+	CHECK(is_bg(domain_rgb(0.8, 0.8)));
+	CHECK(is_bg(domain_rgb(0.79, 0.79)));
+}
+
+static void
+t_trimmed_domain(void)
+{
+	Trimming_curve_t outer[2];
+	Trimmed_nurbs_t tn;
+	point_r2 pt[4] = { { 0, 0 }, { 0.3, 0.3 }, { 0.7, 0.3 }, { 0.5, 0.7 } };
+	Polvert_t pol[2] = { { 0, 0, 0, 0 }, { 1, 2, 3, 0 } };
+	Trimmed_surface_t ts;
+
+	memset(outer, 0, sizeof outer);
+	memset(&tn, 0, sizeof tn);
+	memset(&ts, 0, sizeof ts);
+	outer[1].num_vertices = 4;
+	outer[1].vertices = sq_loop;
+	outer[1].sub.holes = TRUE;
+	tn.tree.ncurves = 1;
+	tn.tree.curves = outer;
+	ts.npt = 3;
+	ts.npol = 1;
+	ts.domain.pt = pt;
+	ts.domain.pol = pol;
+	fill_pixmap(TRIM_X11_BACKGROUND);
+	Trim_error_clear();
+	Trim_draw_trimmed_domain(&W, &tn, &ts);
+	CHECK_INT(Trim_error_number(), 0);
+	take_shot(W.pixid);
+	/* Triangle edge, active fill, and the trimmed-away outside differ. */
+	CHECK(!is_bg(domain_rgb(0.5, 0.3)));
+	CHECK(!is_bg(domain_rgb(0.3, 0.65)));
+	CHECK(domain_rgb(0.5, 0.3) != domain_rgb(0.3, 0.65));
+	CHECK(is_bg(domain_rgb(0.1, 0.1)));
+	Trim_draw_trimmed_domain(&W, &tn, NULL);
+	CHECK_INT(Trim_error_number(), _TRIM_ERR_GENERIC);
+	Trim_error_clear();
+}
+
 static void
 t_axes(void)
 {
@@ -791,6 +860,8 @@ run_config(const struct config *cfg)
 	run("domain curve", t_domain_curve);
 	run("domain tree", t_domain_tree);
 	run("grid and triangulation", t_domain_grid_tess);
+	run("NURBS trim", t_domain_nurbs);
+	run("trimmed domain", t_trimmed_domain);
 	run("axes", t_axes);
 	Trim_close();
 	if (shot)
