@@ -9,4 +9,6 @@ TESTS_CORE_LIBS = src/core/libtrim-core.la $(LIBM)
 include tests/api/local.mk
 include tests/lib/local.mk
 include tests/eval/local.mk
+include tests/io/local.mk
+include tests/tess/local.mk
 include tests/x11/local.mk
