@@ -49,5 +49,5 @@ if [ -n "${XTREEVIEW_INPUT:-}" ] || [ -f "$srcdir/data/islands.tree" ]; then
 	# shellcheck disable=SC2086
 	shoot src/examples/xtreeview xtview \
 		"${XTREEVIEW_INPUT:-$srcdir/data/islands.tree}" xtreeview \
-		$zoom g Left
+		KP_Subtract KP_Subtract KP_Subtract KP_Subtract Up Up Up Up g
 fi

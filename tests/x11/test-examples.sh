@@ -118,21 +118,8 @@ run_example "$builddir/src/examples/xmview" xmview \
 grep -q "Verteces: 10; Edges: 12; Faces: 8" "$tmp/xmview-gaps.out"
 check "xmview reads a .m file with gaps, comments and attributes" \
 	test $? -eq 0
-# xtreeview needs the tessellator (branch tess) to get past its start.
-"$builddir/src/examples/xtreeview" "$srcdir/data/islands.tree" \
-	>"$tmp/probe.out" 2>&1 </dev/null &
-probe=$!
-sleep 1
-if grep -q "not merged yet" "$tmp/probe.out"; then
-	wait "$probe" 2>/dev/null
-	n=$((n + 1))
-	echo "not ok $n - xtreeview # TODO the tessellator is not merged yet"
-else
-	kill "$probe" 2>/dev/null
-	wait "$probe" 2>/dev/null
-	run_example "$builddir/src/examples/xtreeview" xtview \
-		"$srcdir/data/islands.tree" xtreeview
-fi
+run_example "$builddir/src/examples/xtreeview" xtview \
+	"$srcdir/data/islands.tree" xtreeview
 
 echo "1..$n"
 exit $failed
