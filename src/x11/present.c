@@ -174,6 +174,36 @@ trim_x11_target_begin(struct trim_x11_target *t)
 	trim_pixbuf_clear(t->pb, TRIM_X11_BACKGROUND);
 }
 
+/* TrueColor rows of 32 or 16 bits: the channel tables inline. */
+static BOOL
+convert_true_row(XImage *img, const uint32_t *src, char *row, int x0, int n)
+{
+	const struct trim_x11 *x = &trim_x11_state;
+	int i;
+
+	if (img->bits_per_pixel == 32) {
+		uint32_t *d = (uint32_t *)(void *)row + x0;
+		for (i = 0; i < n; i++) {
+			uint32_t c = src[i];
+			d[i] = (uint32_t)(x->red[(c >> 16) & 0xff] |
+			                  x->green[(c >> 8) & 0xff] |
+			                  x->blue[c & 0xff] | x->opaque);
+		}
+		return TRUE;
+	}
+	if (img->bits_per_pixel == 16) {
+		uint16_t *d = (uint16_t *)(void *)row + x0;
+		for (i = 0; i < n; i++) {
+			uint32_t c = src[i];
+			d[i] = (uint16_t)(x->red[(c >> 16) & 0xff] |
+			                  x->green[(c >> 8) & 0xff] |
+			                  x->blue[c & 0xff] | x->opaque);
+		}
+		return TRUE;
+	}
+	return FALSE;
+}
+
 /* Convert one row of n pixels into the image's format. */
 static void
 convert_row(XImage *img, const uint32_t *src, int x0, int y, int n,
@@ -182,6 +212,9 @@ convert_row(XImage *img, const uint32_t *src, int x0, int y, int n,
 	char *row = img->data + (size_t)y * (size_t)img->bytes_per_line;
 	int i;
 
+	if (native && !trim_x11_state.palette &&
+	    convert_true_row(img, src, row, x0, n))
+		return;
 	if (native && img->bits_per_pixel == 32) {
 		uint32_t *d = (uint32_t *)(void *)row + x0;
 		for (i = 0; i < n; i++)

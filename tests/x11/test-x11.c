@@ -1,5 +1,5 @@
 /* test-x11.c - the X11 layer under private Xvfb servers: 8-bit
- * PseudoColor, 8-bit TrueColor, 16 and 24 bits, and 24 bits without
+ * PseudoColor, 8-bit TrueColor, 16, 24 and 30 bits, and 24 bits without
  * MIT-SHM.  Pixels are read back with XGetImage.
  *
  * Part of libtrim; see COPYING for the licence.
@@ -36,6 +36,7 @@ static const struct config configs[] = {
 	  TRUE },
 	{ "16-bit TrueColor", "320x240x16", { NULL }, TrueColor, 5, 5, TRUE },
 	{ "24-bit TrueColor", "320x240x24", { NULL }, TrueColor, 1, 1, TRUE },
+	{ "30-bit TrueColor", "320x240x30", { NULL }, TrueColor, 1, 1, TRUE },
 	{ "24-bit TrueColor without MIT-SHM", "320x240x24",
 	  { "-extension", "MIT-SHM", NULL }, TrueColor, 1, 1, FALSE },
 };
@@ -116,6 +117,12 @@ chan_diff(uint32_t a, uint32_t b)
 		d = e > d ? e : d;
 	}
 	return d;
+}
+
+static BOOL
+is_bg_color(uint32_t c)
+{
+	return chan_diff(c, TRIM_X11_BACKGROUND) <= C->tol_grey;
 }
 
 static int
@@ -522,6 +529,46 @@ t_render_flat(void)
 	          "surface pixel %06x", in);
 }
 
+/* Two visualizations alive at once, in two pixmaps and two modes, each
+ * drawn again after the other. */
+static void
+t_two_alive(void)
+{
+	Visual_par_t vis;
+	Obj_attrib_t attr;
+	View_par_t view;
+	TWin_t w2 = W;
+	int a = 0, b = 0, x1, y1, x3, y3, cx, cy;
+	uint32_t ca, cb;
+
+	Trim_default_visual(&vis);
+	Trim_default_attrib(&attr);
+	square_view(&view);
+	w2.pixid = XCreatePixmap(D, DefaultRootWindow(D), PW, PH,
+	                         (unsigned)DefaultDepth(D, DefaultScreen(D)));
+	w2.id = w2.pixid;
+	vis.mode = _TRIM_FLAT;
+	CHECK_INT(Trim_visual_create(&W, &vis, &attr, &square, 1, &a), 0);
+	vis.mode = _TRIM_WIREFRAME;
+	CHECK_INT(Trim_visual_create(&w2, &vis, &attr, &square, 1, &b), 0);
+	CHECK_INT(Trim_visual_do(a, &view), 0);
+	CHECK_INT(Trim_visual_do(b, &view), 0);
+	CHECK_INT(Trim_visual_do(a, &view), 0);
+	project(&vis, &sq_pt[1], &x1, &y1);
+	project(&vis, &sq_pt[3], &x3, &y3);
+	cx = (x1 + 3 * x3) / 4;
+	cy = (y1 + y3) / 2 + 3;
+	take_shot(W.pixid);
+	ca = rgb_at(cx, cy);
+	take_shot(w2.pixid);
+	cb = rgb_at(cx, cy);
+	CHECK_MSG(!is_bg_color(ca), "flat: %06x", ca);
+	CHECK_MSG(is_bg_color(cb), "wireframe inside: %06x", cb);
+	Trim_visual_destroy(a);
+	Trim_visual_destroy(b);
+	XFreePixmap(D, w2.pixid);
+}
+
 static void
 t_render_light(void)
 {
@@ -595,12 +642,6 @@ domain_rgb(REAL s, REAL t)
 	return rgb_at(x, y);
 }
 
-static BOOL
-is_bg(uint32_t c)
-{
-	return chan_diff(c, TRIM_X11_BACKGROUND) <= C->tol_grey;
-}
-
 static point_r2 sq_loop[5] = { { 0, 0 }, { 0.25, 0.25 }, { 0.75, 0.25 },
 	                       { 0.75, 0.75 }, { 0.25, 0.75 } };
 static point_r2 hole_loop[4] = { { 0, 0 }, { 0.4, 0.4 }, { 0.6, 0.4 },
@@ -619,14 +660,14 @@ t_domain_curve(void)
 	Trim_draw_curve(&W, &c, FALSE, FALSE);
 	CHECK_INT(Trim_error_number(), 0);
 	take_shot(W.pixid);
-	CHECK(!is_bg(domain_rgb(0.25, 0.5)));  /* on the left edge */
-	CHECK(!is_bg(domain_rgb(0.5, 0.75)));  /* on the top edge */
-	CHECK(is_bg(domain_rgb(0.5, 0.5)));    /* not filled */
-	CHECK(is_bg(domain_rgb(0.1, 0.1)));
+	CHECK(!is_bg_color(domain_rgb(0.25, 0.5)));  /* on the left edge */
+	CHECK(!is_bg_color(domain_rgb(0.5, 0.75)));  /* on the top edge */
+	CHECK(is_bg_color(domain_rgb(0.5, 0.5)));    /* not filled */
+	CHECK(is_bg_color(domain_rgb(0.1, 0.1)));
 	Trim_draw_curve(&W, &c, FALSE, TRUE);
 	take_shot(W.pixid);
-	CHECK(!is_bg(domain_rgb(0.5, 0.5)));   /* filled */
-	CHECK(is_bg(domain_rgb(0.1, 0.5)));
+	CHECK(!is_bg_color(domain_rgb(0.5, 0.5)));   /* filled */
+	CHECK(is_bg_color(domain_rgb(0.1, 0.5)));
 	/* y is up: a point high in the domain is high in the window. */
 	{
 		int x, ylo, yhi;
@@ -661,9 +702,9 @@ t_domain_tree(void)
 	Trim_draw_tree(&W, &tn, TRUE);
 	CHECK_INT(Trim_error_number(), 0);
 	take_shot(W.pixid);
-	CHECK(!is_bg(domain_rgb(0.3, 0.6)));  /* active region */
-	CHECK(is_bg(domain_rgb(0.5, 0.47)));  /* inside the hole */
-	CHECK(is_bg(domain_rgb(0.1, 0.5)));   /* outside: trimmed away */
+	CHECK(!is_bg_color(domain_rgb(0.3, 0.6)));  /* active region */
+	CHECK(is_bg_color(domain_rgb(0.5, 0.47)));  /* inside the hole */
+	CHECK(is_bg_color(domain_rgb(0.1, 0.5)));   /* outside: trimmed away */
 	/* Levels in different colours. */
 	CHECK(domain_rgb(0.25, 0.5) != domain_rgb(0.45, 0.4));
 	/* The hole-level tree: the whole domain is active around it. */
@@ -672,8 +713,8 @@ t_domain_tree(void)
 	fill_pixmap(TRIM_X11_BACKGROUND);
 	Trim_draw_tree(&W, &tn, TRUE);
 	take_shot(W.pixid);
-	CHECK(!is_bg(domain_rgb(0.1, 0.5)));
-	CHECK(is_bg(domain_rgb(0.5, 0.5)));
+	CHECK(!is_bg_color(domain_rgb(0.1, 0.5)));
+	CHECK(is_bg_color(domain_rgb(0.5, 0.5)));
 }
 
 static void
@@ -690,9 +731,9 @@ t_domain_grid_tess(void)
 	Trim_draw_grid(&W, &g);
 	CHECK_INT(Trim_error_number(), 0);
 	take_shot(W.pixid);
-	CHECK(!is_bg(domain_rgb(0.5, 0.6)));
-	CHECK(!is_bg(domain_rgb(0.2, 0.3)));
-	CHECK(is_bg(domain_rgb(0.65, 0.6)));
+	CHECK(!is_bg_color(domain_rgb(0.5, 0.6)));
+	CHECK(!is_bg_color(domain_rgb(0.2, 0.3)));
+	CHECK(is_bg_color(domain_rgb(0.65, 0.6)));
 	memset(&ts, 0, sizeof ts);
 	ts.npt = 3;
 	ts.npol = 1;
@@ -702,11 +743,11 @@ t_domain_grid_tess(void)
 	Trim_draw_triangulation(&W, &ts);
 	CHECK_INT(Trim_error_number(), 0);
 	take_shot(W.pixid);
-	CHECK(!is_bg(domain_rgb(0.5, 0.2)));
-	CHECK(is_bg(domain_rgb(0.5, 0.4)));
+	CHECK(!is_bg_color(domain_rgb(0.5, 0.2)));
+	CHECK(is_bg_color(domain_rgb(0.5, 0.4)));
 	Trim_draw_domain(&W, TRUE);
 	take_shot(W.pixid);
-	CHECK(!is_bg(domain_rgb(0.9, 0.9)));
+	CHECK(!is_bg_color(domain_rgb(0.9, 0.9)));
 	pol[1][2] = 7;
 	Trim_draw_triangulation(&W, &ts);
 	CHECK_INT(Trim_error_number(), _TRIM_ERR_GENERIC);
@@ -738,11 +779,11 @@ t_domain_nurbs(void)
 	trim_x11_domain_point(&W, p.x, p.y, &x, &y);
 	for (dy = -1; dy <= 1; dy++)
 		for (dx = -1; dx <= 1; dx++)
-			hit |= !is_bg(rgb_at(x + dx, y + dy));
+			hit |= !is_bg_color(rgb_at(x + dx, y + dy));
 	CHECK_MSG(hit, "curve point (%g, %g) not drawn", p.x, p.y);
 	/* The control polygon's corner is cut off by the curve. */
-	CHECK(is_bg(domain_rgb(0.8, 0.8)));
-	CHECK(is_bg(domain_rgb(0.79, 0.79)));
+	CHECK(is_bg_color(domain_rgb(0.8, 0.8)));
+	CHECK(is_bg_color(domain_rgb(0.79, 0.79)));
 }
 
 static void
@@ -772,10 +813,10 @@ t_trimmed_domain(void)
 	CHECK_INT(Trim_error_number(), 0);
 	take_shot(W.pixid);
 	/* Triangle edge, active fill, and the trimmed-away outside differ. */
-	CHECK(!is_bg(domain_rgb(0.5, 0.3)));
-	CHECK(!is_bg(domain_rgb(0.3, 0.65)));
+	CHECK(!is_bg_color(domain_rgb(0.5, 0.3)));
+	CHECK(!is_bg_color(domain_rgb(0.3, 0.65)));
 	CHECK(domain_rgb(0.5, 0.3) != domain_rgb(0.3, 0.65));
-	CHECK(is_bg(domain_rgb(0.1, 0.1)));
+	CHECK(is_bg_color(domain_rgb(0.1, 0.1)));
 	Trim_draw_trimmed_domain(&W, &tn, NULL);
 	CHECK_INT(Trim_error_number(), _TRIM_ERR_GENERIC);
 	Trim_error_clear();
@@ -800,7 +841,7 @@ t_axes(void)
 	take_shot(W.pixid);
 	for (y = 0; y < PH; y++)
 		for (x = 0; x < PW; x++)
-			n += !is_bg(rgb_at(x, y));
+			n += !is_bg_color(rgb_at(x, y));
 	CHECK_MSG(n > 20, "%d axis pixels", n);
 	Trim_draw_axes(&W, &vis, NULL);
 	CHECK_INT(Trim_error_number(), _TRIM_ERR_VIEW);
@@ -856,6 +897,7 @@ run_config(const struct config *cfg)
 	run("several ids, replacing an id", t_ids);
 	run("flat rendering", t_render_flat);
 	run("light", t_render_light);
+	run("two visualizations alive", t_two_alive);
 	run("wireframe rendering", t_render_wire);
 	run("domain curve", t_domain_curve);
 	run("domain tree", t_domain_tree);
