@@ -416,6 +416,11 @@ t_vis_errors(void)
 	          _TRIM_ERR_VIS);
 	CHECK_INT(id, 0);
 	CHECK_INT(trim_x11_nviews(), 0);
+	/* A drawable of another depth cannot take our images. */
+	bad.id = XCreatePixmap(D, DefaultRootWindow(D), 8, 8, 1);
+	CHECK_INT(Trim_visual_create(&bad, &vis, &attr, &square, 1, &id),
+	          _TRIM_ERR_DISP);
+	XFreePixmap(D, bad.id);
 	CHECK_INT(Trim_visual_do(12345, &view), _TRIM_ERR_VIS);
 	CHECK_INT(Trim_visual_create(&W, &vis, &attr, &square, 1, &id), 0);
 	CHECK_INT(Trim_visual_do(id, NULL), _TRIM_ERR_VIEW);
@@ -916,6 +921,70 @@ run_config(const struct config *cfg)
 	xvfb_stop(&x);
 }
 
+/* Brightness of pixel p in d's default colormap (0..765). */
+static int
+pixel_level(Display *d, unsigned long p)
+{
+	XColor c;
+
+	c.pixel = p;
+	XQueryColor(d, DefaultColormap(d, DefaultScreen(d)), &c);
+	return (c.red >> 8) + (c.green >> 8) + (c.blue >> 8);
+}
+
+/* The other palette classes at 8 bits (-cc 0 StaticGray, 1 GrayScale,
+ * 2 StaticColor) work; DirectColor (-cc 5) is refused with
+ * _TRIM_ERR_DISP.  (Xvfb has no 1- or 4-bit screens.) */
+static void
+t_odd_visuals(void)
+{
+	static const char *const cc[4][3] = {
+		{ "-cc", "0", NULL }, { "-cc", "1", NULL }, { "-cc", "2", NULL },
+		{ "-cc", "5", NULL } };
+	static const char *const screen[4] = { "64x64x8", "64x64x8", "64x64x8",
+		                               "64x64x24" };
+	struct xvfb x;
+	Display *d;
+	TWin_t w;
+	Visual_par_t vis;
+	Obj_attrib_t attr;
+	int id = 0, k, i, mono;
+
+	for (k = 0; k < 4; k++) {
+		CHECK_INT(xvfb_start(&x, screen[k], cc[k]), 0);
+		if (!(d = XOpenDisplay(x.display))) {
+			CHECK(d != NULL);
+			xvfb_stop(&x);
+			continue;
+		}
+		CHECK_INT(DefaultVisual(d, DefaultScreen(d))->class,
+		          k < 3 ? k : DirectColor);
+		Trim_error_clear();
+		Trim_init(d, DefaultColormap(d, DefaultScreen(d)));
+		if (k < 3) {
+			CHECK_INT(Trim_error_number(), _TRIM_ERR_NONE);
+			for (i = 1, mono = 1; i < _TRIM_NGREY; i++)
+				mono &= pixel_level(d, _trim_grey[i]) >=
+				        pixel_level(d, _trim_grey[i - 1]);
+			CHECK_MSG(mono, "class %d: ramp not monotonic", k);
+			CHECK(pixel_level(d, _trim_grey[100]) > 700);
+			CHECK(pixel_level(d, _trim_grey[0]) < 60);
+		} else {
+			CHECK_INT(Trim_error_number(), _TRIM_ERR_DISP);
+			CHECK_CONTAINS(Trim_error_msg(), "DirectColor");
+			memset(&w, 0, sizeof w);
+			Trim_default_visual(&vis);
+			Trim_default_attrib(&attr);
+			CHECK_INT(Trim_visual_create(&w, &vis, &attr, &square, 1,
+			                             &id),
+			          _TRIM_ERR_INIT);
+		}
+		Trim_close();
+		XCloseDisplay(d);
+		xvfb_stop(&x);
+	}
+}
+
 static void
 no_xvfb(void)
 {
@@ -935,6 +1004,7 @@ main(void)
 	square = make_square();
 	for (i = 0; i < sizeof configs / sizeof configs[0]; i++)
 		run_config(&configs[i]);
+	TL_RUN(t_odd_visuals);
 	free(square);
 	return tl_done();
 }
