@@ -11,4 +11,8 @@ include tests/lib/local.mk
 include tests/eval/local.mk
 include tests/io/local.mk
 include tests/tess/local.mk
+include tests/bench/local.mk
+if BUILD_EDITOR
+include tests/editor-model/local.mk
+endif
 include tests/x11/local.mk
