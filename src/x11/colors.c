@@ -61,16 +61,17 @@ truecolor_init(struct trim_x11 *x)
 	channel_table(x->visual->green_mask, x->green);
 	channel_table(x->visual->blue_mask, x->blue);
 	all = x->depth >= (int)(sizeof(long) * CHAR_BIT)
-	              ? ~0ul
-	              : (1ul << x->depth) - 1;
+	    ? ~0ul
+	    : (1ul << x->depth) - 1;
 	/* Bits of no channel (the alpha byte of a depth-32 visual) are set,
 	 * so such pixels are opaque. */
-	x->opaque = all & ~(x->visual->red_mask | x->visual->green_mask |
-	                    x->visual->blue_mask);
+	x->opaque = all
+	    & ~(x->visual->red_mask | x->visual->green_mask
+	        | x->visual->blue_mask);
 	for (i = 0; i < NGREY; i++) {
 		int v = (i * 255 + 50) / 100;
-		_trim_grey[i] = x->red[v] | x->green[v] | x->blue[v] |
-		                x->opaque;
+		_trim_grey[i]
+		    = x->red[v] | x->green[v] | x->blue[v] | x->opaque;
 	}
 }
 
@@ -189,9 +190,9 @@ fill_missing(struct trim_x11 *x, struct entry *pal, int n)
 			continue;
 		if (!cells && !(cells = query_map(x, &ncells)))
 			return trim_error_set(_TRIM_ERR_DISP,
-			                      "Trim_init: cannot read the "
-			                      "colormap (%d entries)",
-			                      x->visual->map_entries);
+			    "Trim_init: cannot read the "
+			    "colormap (%d entries)",
+			    x->visual->map_entries);
 		wanted(i, &r, &g, &b);
 		k = nearest(cells, ncells, r, g, b);
 		pal[i] = cells[k];
@@ -231,8 +232,8 @@ palette_init(struct trim_x11 *x)
 	x->lut = calloc(TRIM_X11_LUT_SIZE, sizeof *x->lut);
 	if (!pal || !x->owned || !x->lut) {
 		free(pal);
-		return trim_error_set(_TRIM_ERR_GENERIC,
-		                      "Trim_init: out of memory");
+		return trim_error_set(
+		    _TRIM_ERR_GENERIC, "Trim_init: out of memory");
 	}
 	alloc_palette(x, pal, n);
 	rc = fill_missing(x, pal, n);
@@ -289,6 +290,6 @@ trim_x11_pixel(uint32_t rgb)
 	hi = r > g ? (r > b ? r : b) : (g > b ? g : b);
 	if (hi - lo <= 3)
 		return _trim_grey[((r + g + b) * 100 + 382) / 765];
-	return x->lut[(level(r) << (2 * TRIM_X11_LUT_BITS)) |
-	              (level(g) << TRIM_X11_LUT_BITS) | level(b)];
+	return x->lut[(level(r) << (2 * TRIM_X11_LUT_BITS))
+	    | (level(g) << TRIM_X11_LUT_BITS) | level(b)];
 }

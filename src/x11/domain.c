@@ -29,7 +29,12 @@
 #define LOOP_RGB 0x50dc50u
 
 static const uint32_t level_rgb[] = {
-	0xffc800u, 0xff5050u, 0x50dc50u, 0x50c8ffu, 0xff78ffu, 0xffffffu,
+	0xffc800u,
+	0xff5050u,
+	0x50dc50u,
+	0x50c8ffu,
+	0xff78ffu,
+	0xffffffu,
 };
 #define NLEVELS ((int)(sizeof level_rgb / sizeof level_rgb[0]))
 
@@ -90,8 +95,8 @@ to_window(const TWin_t *win, REAL s, REAL t)
 static void
 set_color(uint32_t rgb)
 {
-	XSetForeground(trim_x11_state.disp, trim_x11_state.gc,
-	               trim_x11_pixel(rgb));
+	XSetForeground(
+	    trim_x11_state.disp, trim_x11_state.gc, trim_x11_pixel(rgb));
 }
 
 /* Initialized, a drawable of the right depth: 0 or the error set. */
@@ -104,7 +109,7 @@ begin(const TWin_t *win, const char *fn)
 		rc = trim_x11_check_drawable(win, fn);
 	if (!rc)
 		XSetLineAttributes(trim_x11_state.disp, trim_x11_state.gc, 0,
-		                   LineSolid, CapButt, JoinMiter);
+		    LineSolid, CapButt, JoinMiter);
 	return rc;
 }
 
@@ -114,8 +119,8 @@ begin(const TWin_t *win, const char *fn)
 static BOOL
 nurbs_ok(const nurbs_curve *c)
 {
-	return c->deg >= 1 && c->ncp > c->deg && c->nk == c->ncp + c->deg + 1 &&
-	       c->cp && c->knot;
+	return c->deg >= 1 && c->ncp > c->deg && c->nk == c->ncp + c->deg + 1
+	    && c->cp && c->knot;
 }
 
 /* The closed window polyline of curve (last point = first); NULL when it
@@ -173,8 +178,8 @@ stroke(const TWin_t *win, XPoint *p, int n)
 	/* Chunks overlap by one point, so the line stays joined. */
 	for (i = 0; i < n - 1; i += chunk - 1) {
 		int k = n - i < chunk ? n - i : chunk;
-		XDrawLines(d, win->id, trim_x11_state.gc, p + i, k,
-		           CoordModeOrigin);
+		XDrawLines(
+		    d, win->id, trim_x11_state.gc, p + i, k, CoordModeOrigin);
 	}
 }
 
@@ -190,12 +195,12 @@ fill(const TWin_t *win, XPoint *p, int n)
 	for (i = 0; i < n; i += step)
 		p[m++] = p[i];
 	XFillPolygon(trim_x11_state.disp, win->id, trim_x11_state.gc, p, m,
-	             Complex, CoordModeOrigin);
+	    Complex, CoordModeOrigin);
 }
 
 static void
 draw_loop(const TWin_t *win, const Trimming_curve_t *c, uint32_t line,
-          BOOL filled, uint32_t area)
+    BOOL filled, uint32_t area)
 {
 	int n = 0;
 	XPoint *p = curve_points(win, c, &n);
@@ -231,11 +236,11 @@ frame(const TWin_t *win, BOOL filled)
 	if (filled) {
 		set_color(ACTIVE_RGB);
 		XFillPolygon(trim_x11_state.disp, win->id, trim_x11_state.gc, p,
-		             4, Convex, CoordModeOrigin);
+		    4, Convex, CoordModeOrigin);
 	}
 	set_color(FRAME_RGB);
 	XDrawLines(trim_x11_state.disp, win->id, trim_x11_state.gc, p, 5,
-	           CoordModeOrigin);
+	    CoordModeOrigin);
 }
 
 void
@@ -247,8 +252,7 @@ Trim_draw_domain(TWin_t *win, BOOL fill_it)
 }
 
 void
-Trim_draw_curve(TWin_t *win, Trimming_curve_t *curve, BOOL hole,
-                BOOL fill_it)
+Trim_draw_curve(TWin_t *win, Trimming_curve_t *curve, BOOL hole, BOOL fill_it)
 {
 	if (begin(win, "Trim_draw_curve"))
 		return;
@@ -257,7 +261,7 @@ Trim_draw_curve(TWin_t *win, Trimming_curve_t *curve, BOOL hole,
 		return;
 	}
 	draw_loop(win, curve, hole ? HOLE_RGB : LOOP_RGB, fill_it,
-	          hole ? TRIM_X11_BACKGROUND : ACTIVE_RGB);
+	    hole ? TRIM_X11_BACKGROUND : ACTIVE_RGB);
 }
 
 /* Paint the regions of tree, outer levels first. */
@@ -274,8 +278,8 @@ fill_tree(const TWin_t *win, const Trimming_tree_t *tree, int depth)
 		XPoint *p = curve_points(win, c, &n);
 
 		if (p) {
-			set_color(tree->holes ? TRIM_X11_BACKGROUND
-			                      : ACTIVE_RGB);
+			set_color(
+			    tree->holes ? TRIM_X11_BACKGROUND : ACTIVE_RGB);
 			fill(win, p, n);
 			free(p);
 		}
@@ -317,8 +321,8 @@ check_tnurbs(const Trimmed_nurbs_t *tn, const char *fn)
 void
 Trim_draw_tree(TWin_t *win, Trimmed_nurbs_t *tnurbs, BOOL fill_it)
 {
-	if (begin(win, "Trim_draw_tree") ||
-	    check_tnurbs(tnurbs, "Trim_draw_tree"))
+	if (begin(win, "Trim_draw_tree")
+	    || check_tnurbs(tnurbs, "Trim_draw_tree"))
 		return;
 	frame(win, fill_it && outside_active(&tnurbs->tree));
 	if (fill_it)
@@ -336,8 +340,8 @@ Trim_draw_grid(TWin_t *win, Grid_par_t *grid)
 
 	if (begin(win, "Trim_draw_grid"))
 		return;
-	if (!grid || grid->nu < 0 || grid->nv < 0 ||
-	    (grid->nu > 0 && !grid->u) || (grid->nv > 0 && !grid->v)) {
+	if (!grid || grid->nu < 0 || grid->nv < 0 || (grid->nu > 0 && !grid->u)
+	    || (grid->nv > 0 && !grid->v)) {
 		trim_error_set(_TRIM_ERR_GRID, "Trim_draw_grid: no grid");
 		return;
 	}
@@ -346,13 +350,13 @@ Trim_draw_grid(TWin_t *win, Grid_par_t *grid)
 		XPoint a = to_window(win, grid->u[i], 0.0);
 		XPoint b = to_window(win, grid->u[i], 1.0);
 		XDrawLine(trim_x11_state.disp, win->id, trim_x11_state.gc, a.x,
-		          a.y, b.x, b.y);
+		    a.y, b.x, b.y);
 	}
 	for (i = 1; i <= grid->nv; i++) {
 		XPoint a = to_window(win, 0.0, grid->v[i]);
 		XPoint b = to_window(win, 1.0, grid->v[i]);
 		XDrawLine(trim_x11_state.disp, win->id, trim_x11_state.gc, a.x,
-		          a.y, b.x, b.y);
+		    a.y, b.x, b.y);
 	}
 }
 
@@ -369,7 +373,7 @@ flush_segs(struct segs *b)
 {
 	if (b->n)
 		XDrawSegments(trim_x11_state.disp, b->win->id,
-		              trim_x11_state.gc, b->s, b->n);
+		    trim_x11_state.gc, b->s, b->n);
 	b->n = 0;
 }
 
@@ -399,7 +403,8 @@ polygon_edges(struct segs *b, const Trimmed_surface_t *ts, int i)
 		if (v[k] < 1 || v[k] > ts->npt)
 			return FALSE;
 	for (k = 0; k < n; k++)
-		add_seg(b, &ts->domain.pt[v[k]], &ts->domain.pt[v[(k + 1) % n]]);
+		add_seg(
+		    b, &ts->domain.pt[v[k]], &ts->domain.pt[v[(k + 1) % n]]);
 	return TRUE;
 }
 
@@ -439,8 +444,9 @@ triangulation(const TWin_t *win, const Trimmed_surface_t *ts)
 	free(b);
 	if (!ok)
 		trim_error_set(_TRIM_ERR_GENERIC,
-		               "Trim_draw_triangulation: polygon or segment %d "
-		               "names a point outside 1..%d", i - 1, ts->npt);
+		    "Trim_draw_triangulation: polygon or segment %d "
+		    "names a point outside 1..%d",
+		    i - 1, ts->npt);
 }
 
 static int
@@ -448,27 +454,27 @@ check_tsurf(const Trimmed_surface_t *ts, const char *fn)
 {
 	if (ts && ts->npt >= 0 && (ts->npt == 0 || ts->domain.pt))
 		return 0;
-	return trim_error_set(_TRIM_ERR_GENERIC,
-	                      "%s: no domain tessellation", fn);
+	return trim_error_set(
+	    _TRIM_ERR_GENERIC, "%s: no domain tessellation", fn);
 }
 
 void
 Trim_draw_triangulation(TWin_t *win, Trimmed_surface_t *tsurf)
 {
-	if (begin(win, "Trim_draw_triangulation") ||
-	    check_tsurf(tsurf, "Trim_draw_triangulation"))
+	if (begin(win, "Trim_draw_triangulation")
+	    || check_tsurf(tsurf, "Trim_draw_triangulation"))
 		return;
 	triangulation(win, tsurf);
 }
 
 void
-Trim_draw_trimmed_domain(TWin_t *win, Trimmed_nurbs_t *tnurbs,
-                         Trimmed_surface_t *tsurf)
+Trim_draw_trimmed_domain(
+    TWin_t *win, Trimmed_nurbs_t *tnurbs, Trimmed_surface_t *tsurf)
 {
 	const char *fn = "Trim_draw_trimmed_domain";
 
-	if (begin(win, fn) || check_tnurbs(tnurbs, fn) ||
-	    check_tsurf(tsurf, fn))
+	if (begin(win, fn) || check_tnurbs(tnurbs, fn)
+	    || check_tsurf(tsurf, fn))
 		return;
 	frame(win, outside_active(&tnurbs->tree));
 	fill_tree(win, &tnurbs->tree, 0);
@@ -513,9 +519,9 @@ Trim_draw_axes(TWin_t *win, Visual_par_t *vis, View_par_t *view)
 		vis->persp_pro(&e, &ex, &ey, &z);
 		set_color(rgb[k]);
 		XDrawLine(trim_x11_state.disp, win->id, trim_x11_state.gc,
-		          clamp_coord(ox), clamp_coord(oy), clamp_coord(ex),
-		          clamp_coord(ey));
+		    clamp_coord(ox), clamp_coord(oy), clamp_coord(ex),
+		    clamp_coord(ey));
 		XDrawString(trim_x11_state.disp, win->id, trim_x11_state.gc,
-		            clamp_coord(ex + 4), clamp_coord(ey - 4), name[k], 1);
+		    clamp_coord(ex + 4), clamp_coord(ey - 4), name[k], 1);
 	}
 }

@@ -25,8 +25,7 @@ trim_x11_check_init(const char *fn)
 	if (trim_x11_state.disp)
 		return 0;
 	return trim_error_set(_TRIM_ERR_INIT,
-	                      "%s: Trim_init() has not been called (or failed)",
-	                      fn);
+	    "%s: Trim_init() has not been called (or failed)", fn);
 }
 
 /* ---------------------------------------------------------------------
@@ -69,23 +68,24 @@ trim_x11_check_drawable(const TWin_t *win, const char *fn)
 	int gx, gy, failed;
 	unsigned gw, gh, border, depth = 0;
 
-	if (!win || win->id == _TRIM_NO_ID || win->width < 1 ||
-	    win->height < 1 || win->vxmin < 0 || win->vymin < 0 ||
-	    win->width > 16384 || win->height > 16384)
-		return trim_error_set(_TRIM_ERR_VIS,
-		                      "%s: no window, or a bad viewport", fn);
+	if (!win || win->id == _TRIM_NO_ID || win->width < 1 || win->height < 1
+	    || win->vxmin < 0 || win->vymin < 0 || win->width > 16384
+	    || win->height > 16384)
+		return trim_error_set(
+		    _TRIM_ERR_VIS, "%s: no window, or a bad viewport", fn);
 	trim_x11_trap_push(x->disp);
-	XGetGeometry(x->disp, win->id, &root, &gx, &gy, &gw, &gh, &border,
-	             &depth);
+	XGetGeometry(
+	    x->disp, win->id, &root, &gx, &gy, &gw, &gh, &border, &depth);
 	failed = trim_x11_trap_pop(x->disp);
 	if (failed)
 		return trim_error_set(_TRIM_ERR_VIS,
-		                      "%s: drawable 0x%lx does not exist", fn,
-		                      (unsigned long)win->id);
+		    "%s: drawable 0x%lx does not exist", fn,
+		    (unsigned long)win->id);
 	if ((int)depth != x->depth)
 		return trim_error_set(_TRIM_ERR_DISP,
-		                      "%s: drawable of depth %u, the display's "
-		                      "is %d", fn, depth, x->depth);
+		    "%s: drawable of depth %u, the display's "
+		    "is %d",
+		    fn, depth, x->depth);
 	return 0;
 }
 
@@ -122,11 +122,10 @@ host_byte_order(void)
 static BOOL
 can_wrap(const struct trim_x11 *x)
 {
-	return x->klass == TrueColor && x->depth == 24 && x->bpp == 32 &&
-	       x->visual->red_mask == 0xff0000 &&
-	       x->visual->green_mask == 0xff00 &&
-	       x->visual->blue_mask == 0xff &&
-	       ImageByteOrder(x->disp) == host_byte_order();
+	return x->klass == TrueColor && x->depth == 24 && x->bpp == 32
+	    && x->visual->red_mask == 0xff0000
+	    && x->visual->green_mask == 0xff00 && x->visual->blue_mask == 0xff
+	    && ImageByteOrder(x->disp) == host_byte_order();
 }
 
 static BOOL
@@ -137,8 +136,7 @@ shm_usable(Display *disp)
 
 	if (!XShmQueryExtension(disp))
 		return FALSE;
-	return XShmQueryVersion(disp, &major, &minor, &pixmaps) ? TRUE
-	                                                         : FALSE;
+	return XShmQueryVersion(disp, &major, &minor, &pixmaps) ? TRUE : FALSE;
 }
 
 static int
@@ -158,10 +156,8 @@ check_visual(const struct trim_x11 *x)
 		break;
 	}
 	return trim_error_set(_TRIM_ERR_DISP,
-	                      "Trim_init: %d-bit %s visual not supported",
-	                      x->depth,
-	                      x->klass == DirectColor ? "DirectColor"
-	                                              : "palette");
+	    "Trim_init: %d-bit %s visual not supported", x->depth,
+	    x->klass == DirectColor ? "DirectColor" : "palette");
 }
 
 void
@@ -186,8 +182,7 @@ Trim_init(Display *disp, Colormap map)
 	x->next_id = 1;
 	if (!check_visual(x) && x->bpp == 0)
 		trim_error_set(_TRIM_ERR_DISP,
-		               "Trim_init: no pixmap format of depth %d",
-		               x->depth);
+		    "Trim_init: no pixmap format of depth %d", x->depth);
 	if (check_visual(x) || x->bpp == 0 || trim_x11_colors_init(x)) {
 		trim_x11_colors_free(x);
 		memset(x, 0, sizeof *x);

@@ -49,7 +49,8 @@ trim_x11_target_free(struct trim_x11_target *t)
 	}
 	if (t->img) {
 		/* A wrapped buffer belongs to pb; shared memory is gone. */
-		if (t->use_shm || (t->pb && t->img->data == (char *)t->pb->pixels))
+		if (t->use_shm
+		    || (t->pb && t->img->data == (char *)t->pb->pixels))
 			t->img->data = NULL;
 		XDestroyImage(t->img);
 	}
@@ -64,15 +65,13 @@ shm_image(struct trim_x11_target *t, int w, int h)
 {
 	struct trim_x11 *x = &trim_x11_state;
 	XImage *img = XShmCreateImage(x->disp, x->visual, (unsigned)x->depth,
-	                              ZPixmap, NULL, &t->seg, (unsigned)w,
-	                              (unsigned)h);
+	    ZPixmap, NULL, &t->seg, (unsigned)w, (unsigned)h);
 	int failed;
 
 	if (!img)
 		return NULL;
 	t->seg.shmid = shmget(IPC_PRIVATE,
-	                      (size_t)img->bytes_per_line * (size_t)h,
-	                      IPC_CREAT | 0600);
+	    (size_t)img->bytes_per_line * (size_t)h, IPC_CREAT | 0600);
 	if (t->seg.shmid < 0)
 		goto fail;
 	t->seg.shmaddr = img->data = shmat(t->seg.shmid, NULL, 0);
@@ -105,10 +104,10 @@ plain_image(struct trim_x11_target *t, int w, int h)
 
 	if (x->wrap)
 		return XCreateImage(x->disp, x->visual, (unsigned)x->depth,
-		                    ZPixmap, 0, (char *)t->pb->pixels,
-		                    (unsigned)w, (unsigned)h, 32, t->pb->stride);
+		    ZPixmap, 0, (char *)t->pb->pixels, (unsigned)w, (unsigned)h,
+		    32, t->pb->stride);
 	img = XCreateImage(x->disp, x->visual, (unsigned)x->depth, ZPixmap, 0,
-	                   NULL, (unsigned)w, (unsigned)h, 32, 0);
+	    NULL, (unsigned)w, (unsigned)h, 32, 0);
 	if (!img)
 		return NULL;
 	img->data = malloc((size_t)img->bytes_per_line * (size_t)h);
@@ -143,16 +142,16 @@ trim_x11_target_size(struct trim_x11_target *t, int w, int h)
 		return 0;
 	trim_x11_target_free(t);
 	if (w < 1 || h < 1 || w > 16384 || h > 16384)
-		return trim_error_set(_TRIM_ERR_VIS,
-		                      "window of %d x %d pixels not valid", w,
-		                      h);
+		return trim_error_set(
+		    _TRIM_ERR_VIS, "window of %d x %d pixels not valid", w, h);
 	if (x->shm && (t->img = shm_image(t, w, h)) != NULL) {
 		t->use_shm = TRUE;
-		if (x->wrap ? wrap_shm(t, w, h) : !(t->pb = trim_pixbuf_new(w, h)))
+		if (x->wrap ? wrap_shm(t, w, h)
+		            : !(t->pb = trim_pixbuf_new(w, h)))
 			goto nomem;
 	} else {
-		if (!(t->pb = trim_pixbuf_new(w, h)) ||
-		    !(t->img = plain_image(t, w, h)))
+		if (!(t->pb = trim_pixbuf_new(w, h))
+		    || !(t->img = plain_image(t, w, h)))
 			goto nomem;
 	}
 	t->width = w;
@@ -160,8 +159,8 @@ trim_x11_target_size(struct trim_x11_target *t, int w, int h)
 	return 0;
 nomem:
 	trim_x11_target_free(t);
-	return trim_error_set(_TRIM_ERR_GENERIC,
-	                      "out of memory for a %d x %d image", w, h);
+	return trim_error_set(
+	    _TRIM_ERR_GENERIC, "out of memory for a %d x %d image", w, h);
 }
 
 void
@@ -185,9 +184,9 @@ convert_true_row(XImage *img, const uint32_t *src, char *row, int x0, int n)
 		uint32_t *d = (uint32_t *)(void *)row + x0;
 		for (i = 0; i < n; i++) {
 			uint32_t c = src[i];
-			d[i] = (uint32_t)(x->red[(c >> 16) & 0xff] |
-			                  x->green[(c >> 8) & 0xff] |
-			                  x->blue[c & 0xff] | x->opaque);
+			d[i] = (uint32_t)(x->red[(c >> 16) & 0xff]
+			    | x->green[(c >> 8) & 0xff] | x->blue[c & 0xff]
+			    | x->opaque);
 		}
 		return TRUE;
 	}
@@ -195,9 +194,9 @@ convert_true_row(XImage *img, const uint32_t *src, char *row, int x0, int n)
 		uint16_t *d = (uint16_t *)(void *)row + x0;
 		for (i = 0; i < n; i++) {
 			uint32_t c = src[i];
-			d[i] = (uint16_t)(x->red[(c >> 16) & 0xff] |
-			                  x->green[(c >> 8) & 0xff] |
-			                  x->blue[c & 0xff] | x->opaque);
+			d[i] = (uint16_t)(x->red[(c >> 16) & 0xff]
+			    | x->green[(c >> 8) & 0xff] | x->blue[c & 0xff]
+			    | x->opaque);
 		}
 		return TRUE;
 	}
@@ -206,14 +205,13 @@ convert_true_row(XImage *img, const uint32_t *src, char *row, int x0, int n)
 
 /* Convert one row of n pixels into the image's format. */
 static void
-convert_row(XImage *img, const uint32_t *src, int x0, int y, int n,
-            BOOL native)
+convert_row(XImage *img, const uint32_t *src, int x0, int y, int n, BOOL native)
 {
 	char *row = img->data + (size_t)y * (size_t)img->bytes_per_line;
 	int i;
 
-	if (native && !trim_x11_state.palette &&
-	    convert_true_row(img, src, row, x0, n))
+	if (native && !trim_x11_state.palette
+	    && convert_true_row(img, src, row, x0, n))
 		return;
 	if (native && img->bits_per_pixel == 32) {
 		uint32_t *d = (uint32_t *)(void *)row + x0;
@@ -245,31 +243,31 @@ convert(struct trim_x11_target *t, int x0, int y0, int w, int h)
 	native = t->img->byte_order == (first ? LSBFirst : MSBFirst);
 	for (y = y0; y < y0 + h; y++)
 		convert_row(t->img,
-		            t->pb->pixels + (size_t)y * (size_t)(t->pb->stride / 4) +
-		                    x0,
-		            x0, y, w, native);
+		    t->pb->pixels + (size_t)y * (size_t)(t->pb->stride / 4)
+		        + x0,
+		    x0, y, w, native);
 }
 
 int
 trim_x11_target_show(struct trim_x11_target *t, Drawable d, int vxmin,
-                     int vymin, int width, int height)
+    int vymin, int width, int height)
 {
 	struct trim_x11 *x = &trim_x11_state;
 
-	if (vxmin < 0 || vymin < 0 || vxmin + width > t->width ||
-	    vymin + height > t->height)
+	if (vxmin < 0 || vymin < 0 || vxmin + width > t->width
+	    || vymin + height > t->height)
 		return trim_error_set(_TRIM_ERR_VIS,
-		                      "viewport %d,%d %dx%d outside the image",
-		                      vxmin, vymin, width, height);
+		    "viewport %d,%d %dx%d outside the image", vxmin, vymin,
+		    width, height);
 	if (!x->wrap)
 		convert(t, vxmin, vymin, width, height);
 	if (t->use_shm) {
 		XShmPutImage(x->disp, d, x->gc, t->img, vxmin, vymin, vxmin,
-		             vymin, (unsigned)width, (unsigned)height, False);
+		    vymin, (unsigned)width, (unsigned)height, False);
 		t->pending = TRUE;
 	} else {
 		XPutImage(x->disp, d, x->gc, t->img, vxmin, vymin, vxmin, vymin,
-		          (unsigned)width, (unsigned)height);
+		    (unsigned)width, (unsigned)height);
 	}
 	return 0;
 }
@@ -292,10 +290,10 @@ trim_x11_present_pixbuf(const TWin_t *win, const trim_pixbuf *pb)
 	trim_x11_target_begin(&t);
 	for (y = 0; y < yend; y++)
 		memcpy(t.pb->pixels + (size_t)y * (size_t)(t.pb->stride / 4),
-		       pb->pixels + (size_t)y * (size_t)(pb->stride / 4),
-		       (size_t)xend * 4);
+		    pb->pixels + (size_t)y * (size_t)(pb->stride / 4),
+		    (size_t)xend * 4);
 	rc = trim_x11_target_show(&t, win->id, win->vxmin, win->vymin,
-	                          (int)win->width, (int)win->height);
+	    (int)win->width, (int)win->height);
 	trim_x11_target_free(&t);
 	return rc;
 }

@@ -24,8 +24,8 @@
 
 struct trim_x11_view {
 	int id;
-	TWin_t *win;          /* borrowed: followed on every Trim_visual_do */
-	Visual_par_t vis;     /* the projection functions */
+	TWin_t *win; /* borrowed: followed on every Trim_visual_do */
+	Visual_par_t vis; /* the projection functions */
 	trim_scene *scene;
 	struct trim_x11_target target;
 };
@@ -83,30 +83,29 @@ check_surface(const Trimmed_surface_t *s, int k)
 {
 	int i, j;
 
-	if (!s || s->npt < 0 || s->nseg < 0 || s->npol < 0 ||
-	    (s->npt > 0 && !s->surface.pt) ||
-	    (s->nseg > 0 && !s->surface.seg) ||
-	    (s->npol > 0 && !s->surface.pol))
+	if (!s || s->npt < 0 || s->nseg < 0 || s->npol < 0
+	    || (s->npt > 0 && !s->surface.pt)
+	    || (s->nseg > 0 && !s->surface.seg)
+	    || (s->npol > 0 && !s->surface.pol))
 		return trim_error_set(_TRIM_ERR_VIS,
-		                      "Trim_visual_create: surface %d has no "
-		                      "or bad tessellation data", k);
+		    "Trim_visual_create: surface %d has no "
+		    "or bad tessellation data",
+		    k);
 	for (i = 1; i <= s->nseg; i++)
 		for (j = 0; j < 2; j++)
 			if (!check_index(s->surface.seg[i][j], s->npt))
-				return trim_error_set(
-				        _TRIM_ERR_VIS,
-				        "Trim_visual_create: surface %d: segment "
-				        "%d names point %d of %d", k, i,
-				        s->surface.seg[i][j], s->npt);
+				return trim_error_set(_TRIM_ERR_VIS,
+				    "Trim_visual_create: surface %d: segment "
+				    "%d names point %d of %d",
+				    k, i, s->surface.seg[i][j], s->npt);
 	for (i = 1; i <= s->npol; i++)
 		for (j = 0; j < 4; j++) {
 			int p = s->surface.pol[i][j];
 			if ((j < 3 || p != 0) && !check_index(p, s->npt))
-				return trim_error_set(
-				        _TRIM_ERR_VIS,
-				        "Trim_visual_create: surface %d: polygon "
-				        "%d names point %d of %d", k, i, p,
-				        s->npt);
+				return trim_error_set(_TRIM_ERR_VIS,
+				    "Trim_visual_create: surface %d: polygon "
+				    "%d names point %d of %d",
+				    k, i, p, s->npt);
 		}
 	return 0;
 }
@@ -115,50 +114,49 @@ check_surface(const Trimmed_surface_t *s, int k)
 static int
 check_vis_attr(const Visual_par_t *vis, const Obj_attrib_t *attr)
 {
-	if (vis->mode < _TRIM_WIREFRAME || vis->mode > _TRIM_PHONG ||
-	    (vis->sys != _TRIM_OBJSYS && vis->sys != _TRIM_COPSYS) ||
-	    !(vis->pos.teta >= -360.0 && vis->pos.teta <= 360.0) ||
-	    !(vis->pos.fi >= -180.0 && vis->pos.fi <= 180.0))
+	if (vis->mode < _TRIM_WIREFRAME || vis->mode > _TRIM_PHONG
+	    || (vis->sys != _TRIM_OBJSYS && vis->sys != _TRIM_COPSYS)
+	    || !(vis->pos.teta >= -360.0 && vis->pos.teta <= 360.0)
+	    || !(vis->pos.fi >= -180.0 && vis->pos.fi <= 180.0))
 		return trim_error_set(_TRIM_ERR_VIS,
-		                      "Trim_visual_create: mode %d, light "
-		                      "system %d or position (%g, %g) not valid",
-		                      (int)vis->mode, (int)vis->sys,
-		                      vis->pos.teta, vis->pos.fi);
-	if (!(attr->Ambient_rfl >= 0.0 && attr->Ambient_rfl <= 1.0) ||
-	    !(attr->Diffuse_rfl >= 0.0 && attr->Diffuse_rfl <= 1.0) ||
-	    !(attr->Specular_rfl >= 0.0 && attr->Specular_rfl <= 1.0) ||
-	    !(attr->Gloss >= 0.0))
+		    "Trim_visual_create: mode %d, light "
+		    "system %d or position (%g, %g) not valid",
+		    (int)vis->mode, (int)vis->sys, vis->pos.teta, vis->pos.fi);
+	if (!(attr->Ambient_rfl >= 0.0 && attr->Ambient_rfl <= 1.0)
+	    || !(attr->Diffuse_rfl >= 0.0 && attr->Diffuse_rfl <= 1.0)
+	    || !(attr->Specular_rfl >= 0.0 && attr->Specular_rfl <= 1.0)
+	    || !(attr->Gloss >= 0.0))
 		return trim_error_set(_TRIM_ERR_ATTR,
-		                      "Trim_visual_create: reflections (%g, %g, "
-		                      "%g) or exponent %g not valid",
-		                      attr->Ambient_rfl, attr->Diffuse_rfl,
-		                      attr->Specular_rfl, attr->Gloss);
+		    "Trim_visual_create: reflections (%g, %g, "
+		    "%g) or exponent %g not valid",
+		    attr->Ambient_rfl, attr->Diffuse_rfl, attr->Specular_rfl,
+		    attr->Gloss);
 	return 0;
 }
 
 static int
 check_args(TWin_t *win, Visual_par_t *vis, Obj_attrib_t *attr,
-           Trimmed_surface_t **vtsurf, int nsurf, int *id)
+    Trimmed_surface_t **vtsurf, int nsurf, int *id)
 {
 	int i, rc;
 
 	if ((rc = trim_x11_check_init("Trim_visual_create")))
 		return rc;
 	if (!id)
-		return trim_error_set(_TRIM_ERR_GENERIC,
-		                      "Trim_visual_create: id is NULL");
+		return trim_error_set(
+		    _TRIM_ERR_GENERIC, "Trim_visual_create: id is NULL");
 	if (!vis || !vis->persp_par || !vis->persp_pro)
 		return trim_error_set(_TRIM_ERR_VIS,
-		                      "Trim_visual_create: no visualization "
-		                      "parameters or projection functions");
+		    "Trim_visual_create: no visualization "
+		    "parameters or projection functions");
 	if (!attr)
-		return trim_error_set(_TRIM_ERR_ATTR,
-		                      "Trim_visual_create: no object attributes");
+		return trim_error_set(
+		    _TRIM_ERR_ATTR, "Trim_visual_create: no object attributes");
 	if ((rc = check_vis_attr(vis, attr)))
 		return rc;
 	if (!vtsurf || nsurf < 1)
-		return trim_error_set(_TRIM_ERR_VIS,
-		                      "Trim_visual_create: %d surfaces", nsurf);
+		return trim_error_set(
+		    _TRIM_ERR_VIS, "Trim_visual_create: %d surfaces", nsurf);
 	for (i = 0; i < nsurf; i++)
 		if ((rc = check_surface(vtsurf[i], i)))
 			return rc;
@@ -193,7 +191,7 @@ add_view(TWin_t *win)
 
 int
 Trim_visual_create(TWin_t *win, Visual_par_t *vis, Obj_attrib_t *attr,
-                   Trimmed_surface_t **vtsurf, int nsurf, int *id)
+    Trimmed_surface_t **vtsurf, int nsurf, int *id)
 {
 	struct trim_x11_view *v;
 	trim_scene *scene;
@@ -208,7 +206,7 @@ Trim_visual_create(TWin_t *win, Visual_par_t *vis, Obj_attrib_t *attr,
 		if (!(v = add_view(win))) {
 			trim_scene_free(scene);
 			return trim_error_set(_TRIM_ERR_GENERIC,
-			                      "Trim_visual_create: out of memory");
+			    "Trim_visual_create: out of memory");
 		}
 	}
 	trim_scene_free(v->scene);
@@ -228,26 +226,26 @@ Trim_visual_do(int id, View_par_t *view)
 	if ((rc = trim_x11_check_init("Trim_visual_do")))
 		return rc;
 	if (!(v = find_view(id)))
-		return trim_error_set(_TRIM_ERR_VIS,
-		                      "Trim_visual_do: no visualization %d", id);
+		return trim_error_set(
+		    _TRIM_ERR_VIS, "Trim_visual_do: no visualization %d", id);
 	if (!view)
-		return trim_error_set(_TRIM_ERR_VIEW,
-		                      "Trim_visual_do: no view parameters");
+		return trim_error_set(
+		    _TRIM_ERR_VIEW, "Trim_visual_do: no view parameters");
 	w = v->win;
 	if (w->width < 1 || w->height < 1 || w->vxmin < 0 || w->vymin < 0)
-		return trim_error_set(_TRIM_ERR_VIS,
-		                      "Trim_visual_do: empty viewport");
-	rc = trim_x11_target_size(&v->target, w->vxmin + (int)w->width,
-	                          w->vymin + (int)w->height);
+		return trim_error_set(
+		    _TRIM_ERR_VIS, "Trim_visual_do: empty viewport");
+	rc = trim_x11_target_size(
+	    &v->target, w->vxmin + (int)w->width, w->vymin + (int)w->height);
 	if (rc)
 		return rc;
 	trim_x11_target_begin(&v->target);
-	rc = trim_scene_render(v->scene, view, v->target.pb, w->vxmin,
-	                       w->vymin, (int)w->width, (int)w->height);
+	rc = trim_scene_render(v->scene, view, v->target.pb, w->vxmin, w->vymin,
+	    (int)w->width, (int)w->height);
 	if (rc)
 		return rc;
 	return trim_x11_target_show(&v->target, w->id, w->vxmin, w->vymin,
-	                            (int)w->width, (int)w->height);
+	    (int)w->width, (int)w->height);
 }
 
 void

@@ -34,16 +34,16 @@
 struct trim_x11_view; /* one visualization (visual.c) */
 
 struct trim_x11 {
-	Display *disp;      /* NULL until Trim_init() succeeds */
+	Display *disp; /* NULL until Trim_init() succeeds */
 	Colormap map;
 	int screen;
 	Visual *visual;
-	int klass;          /* TrueColor, PseudoColor, ... */
+	int klass; /* TrueColor, PseudoColor, ... */
 	int depth;
-	int bpp;            /* bits per pixel of ZPixmap images */
-	BOOL wrap;          /* images can wrap 0xAARRGGBB buffers */
-	BOOL shm;           /* MIT-SHM usable (cleared when attach fails) */
-	GC gc;              /* for images and domain drawing */
+	int bpp; /* bits per pixel of ZPixmap images */
+	BOOL wrap; /* images can wrap 0xAARRGGBB buffers */
+	BOOL shm; /* MIT-SHM usable (cleared when attach fails) */
+	GC gc; /* for images and domain drawing */
 
 	/* TrueColor: pixel = red[r] | green[g] | blue[b] | opaque. */
 	unsigned long red[256], green[256], blue[256];
@@ -51,8 +51,8 @@ struct trim_x11 {
 
 	/* Palette visuals. */
 	BOOL palette;
-	unsigned long *lut;     /* TRIM_X11_LUT_SIZE pixels */
-	unsigned long *owned;   /* pixels Trim_init() allocated, to free */
+	unsigned long *lut; /* TRIM_X11_LUT_SIZE pixels */
+	unsigned long *owned; /* pixels Trim_init() allocated, to free */
 	int nowned;
 
 	/* Live visualizations. */
@@ -89,13 +89,13 @@ void trim_x11_colors_free(struct trim_x11 *x);
 /* Presenting (present.c).  A target holds the render buffer of one
  * visualization and the XImage that shows it. */
 struct trim_x11_target {
-	int width, height;   /* of the buffer: vxmin + w, vymin + h */
-	trim_pixbuf *pb;     /* what the renderer draws into */
-	trim_pixbuf shm_pb;  /* pb when its pixels live in shared memory */
-	XImage *img;         /* wraps pb, or the converted pixels */
+	int width, height; /* of the buffer: vxmin + w, vymin + h */
+	trim_pixbuf *pb; /* what the renderer draws into */
+	trim_pixbuf shm_pb; /* pb when its pixels live in shared memory */
+	XImage *img; /* wraps pb, or the converted pixels */
 	XShmSegmentInfo seg; /* shmid < 0: no segment */
 	BOOL use_shm;
-	BOOL pending;        /* an XShmPutImage may still read the memory */
+	BOOL pending; /* an XShmPutImage may still read the memory */
 };
 
 void trim_x11_target_init(struct trim_x11_target *t);
@@ -105,7 +105,7 @@ int trim_x11_target_size(struct trim_x11_target *t, int xend, int yend);
 void trim_x11_target_begin(struct trim_x11_target *t);
 /* Show the viewport of t->pb in d.  0 or an error code. */
 int trim_x11_target_show(struct trim_x11_target *t, Drawable d, int vxmin,
-                         int vymin, int width, int height);
+    int vymin, int width, int height);
 void trim_x11_target_free(struct trim_x11_target *t);
 
 /* For tests: show pb's viewport (vxmin, vymin, width, height of win) in

@@ -26,19 +26,20 @@ struct config {
 	const char *extra[3];
 	int klass;
 	int tol_color; /* largest channel error allowed for colours */
-	int tol_grey;  /* ... and for greys */
-	BOOL shm;      /* MIT-SHM expected */
+	int tol_grey; /* ... and for greys */
+	BOOL shm; /* MIT-SHM expected */
 };
 
 static const struct config configs[] = {
-	{ "8-bit PseudoColor", "320x240x8", { NULL }, PseudoColor, 64, 4, TRUE },
-	{ "8-bit TrueColor", "320x240x8", { "-cc", "4", NULL }, TrueColor, 43, 43,
-	  TRUE },
+	{ "8-bit PseudoColor", "320x240x8", { NULL }, PseudoColor, 64, 4,
+	    TRUE },
+	{ "8-bit TrueColor", "320x240x8", { "-cc", "4", NULL }, TrueColor, 43,
+	    43, TRUE },
 	{ "16-bit TrueColor", "320x240x16", { NULL }, TrueColor, 5, 5, TRUE },
 	{ "24-bit TrueColor", "320x240x24", { NULL }, TrueColor, 1, 1, TRUE },
 	{ "30-bit TrueColor", "320x240x30", { NULL }, TrueColor, 1, 1, TRUE },
 	{ "24-bit TrueColor without MIT-SHM", "320x240x24",
-	  { "-extension", "MIT-SHM", NULL }, TrueColor, 1, 1, FALSE },
+	    { "-extension", "MIT-SHM", NULL }, TrueColor, 1, 1, FALSE },
 };
 
 #define PW 128
@@ -46,7 +47,7 @@ static const struct config configs[] = {
 
 static Display *D;
 static const struct config *C;
-static TWin_t W;   /* a PW x PH pixmap */
+static TWin_t W; /* a PW x PH pixmap */
 static GC G;
 static XColor cmap_colors[4096];
 
@@ -67,8 +68,8 @@ take_shot(Drawable d)
 	if (C->klass != TrueColor && n <= 4096) {
 		for (i = 0; i < n; i++)
 			cmap_colors[i].pixel = (unsigned long)i;
-		XQueryColors(D, DefaultColormap(D, DefaultScreen(D)), cmap_colors,
-		             n);
+		XQueryColors(
+		    D, DefaultColormap(D, DefaultScreen(D)), cmap_colors, n);
 	}
 }
 
@@ -92,11 +93,11 @@ pixel_rgb(unsigned long p)
 	Visual *v = DefaultVisual(D, DefaultScreen(D));
 
 	if (C->klass == TrueColor)
-		return channel(p, v->red_mask) << 16 |
-		       channel(p, v->green_mask) << 8 | channel(p, v->blue_mask);
-	return (uint32_t)(cmap_colors[p].red >> 8) << 16 |
-	       (uint32_t)(cmap_colors[p].green >> 8) << 8 |
-	       (uint32_t)(cmap_colors[p].blue >> 8);
+		return channel(p, v->red_mask) << 16
+		    | channel(p, v->green_mask) << 8 | channel(p, v->blue_mask);
+	return (uint32_t)(cmap_colors[p].red >> 8) << 16
+	    | (uint32_t)(cmap_colors[p].green >> 8) << 8
+	    | (uint32_t)(cmap_colors[p].blue >> 8);
 }
 
 static uint32_t
@@ -128,8 +129,8 @@ is_bg_color(uint32_t c)
 static int
 brightness(uint32_t c)
 {
-	return (int)((c >> 16) & 0xff) + (int)((c >> 8) & 0xff) +
-	       (int)(c & 0xff);
+	return (int)((c >> 16) & 0xff) + (int)((c >> 8) & 0xff)
+	    + (int)(c & 0xff);
 }
 
 static void
@@ -155,8 +156,8 @@ t_uninitialized(void)
 	Trim_default_visual(&vis);
 	Trim_default_attrib(&attr);
 	memset(&view, 0, sizeof view);
-	CHECK_INT(Trim_visual_create(&W, &vis, &attr, &ts, 1, &id),
-	          _TRIM_ERR_INIT);
+	CHECK_INT(
+	    Trim_visual_create(&W, &vis, &attr, &ts, 1, &id), _TRIM_ERR_INIT);
 	CHECK_INT(Trim_visual_do(1, &view), _TRIM_ERR_INIT);
 	Trim_error_clear();
 	Trim_draw_domain(&W, TRUE);
@@ -186,8 +187,8 @@ check_ramp(void)
 	}
 	CHECK_MSG(mono, "grey ramp not monotonic");
 	CHECK((xc[0].red | xc[0].green | xc[0].blue) >> 8 <= 20);
-	CHECK(xc[100].red >> 8 >= 235 && xc[100].green >> 8 >= 235 &&
-	      xc[100].blue >> 8 >= 235);
+	CHECK(xc[100].red >> 8 >= 235 && xc[100].green >> 8 >= 235
+	    && xc[100].blue >> 8 >= 235);
 	/* Mid grey really is a grey, near 50 %. */
 	CHECK(abs((xc[50].red >> 8) - 128) <= C->tol_grey + 1);
 }
@@ -208,8 +209,8 @@ t_palette_full(void)
 	int n = 0, i;
 
 	Trim_close();
-	while (n < 256 && XAllocColorCells(D, map, False, planes, 0,
-	                                   cells + n, 1))
+	while (
+	    n < 256 && XAllocColorCells(D, map, False, planes, 0, cells + n, 1))
 		n++;
 	/* Leave 12 cells free; the taken ones hold a coarse grey ramp. */
 	for (i = 0; i < 12 && n > 0; i++)
@@ -217,7 +218,8 @@ t_palette_full(void)
 	for (i = 0; i < n; i++) {
 		XColor c;
 		c.pixel = cells[i];
-		c.red = c.green = c.blue = (unsigned short)(i * 65535 / (n - 1));
+		c.red = c.green = c.blue
+		    = (unsigned short)(i * 65535 / (n - 1));
 		c.flags = DoRed | DoGreen | DoBlue;
 		XStoreColor(D, map, &c);
 	}
@@ -237,7 +239,12 @@ t_palette_full(void)
  * Presenting a buffer
  * ------------------------------------------------------------------- */
 static const uint32_t patch[] = {
-	0xff0000, 0x00ff00, 0x0000ff, 0xffffff, 0x808080, 0xc87828,
+	0xff0000,
+	0x00ff00,
+	0x0000ff,
+	0xffffff,
+	0x808080,
+	0xc87828,
 };
 #define NPATCH ((int)(sizeof patch / sizeof patch[0]))
 
@@ -254,8 +261,8 @@ patch_buffer(void)
 	 * rows below PH / 2 and the first band stay background. */
 	for (y = 0; y < PH / 2; y++)
 		for (x = 16; x < 16 + 16 * NPATCH; x++)
-			pb->pixels[y * (pb->stride / 4) + x] =
-			        0xff000000u | patch[(x - 16) / 16];
+			pb->pixels[y * (pb->stride / 4) + x]
+			    = 0xff000000u | patch[(x - 16) / 16];
 	return pb;
 }
 
@@ -267,14 +274,15 @@ check_patches(int vx, int vy)
 	for (k = 0; k < NPATCH; k++) {
 		uint32_t got = rgb_at(16 + 16 * k + 8, PH / 4);
 		int tol = (patch[k] == 0x808080 || patch[k] == 0xffffff)
-		                  ? C->tol_grey
-		                  : C->tol_color;
+		    ? C->tol_grey
+		    : C->tol_color;
 		CHECK_MSG(chan_diff(got, patch[k]) <= tol,
-		          "patch %d: want %06x got %06x", k, patch[k], got);
+		    "patch %d: want %06x got %06x", k, patch[k], got);
 	}
 	/* Undrawn pixels of the viewport show the background. */
 	CHECK(chan_diff(rgb_at(8, PH / 4), TRIM_X11_BACKGROUND) <= C->tol_grey);
-	CHECK(chan_diff(rgb_at(60, PH - 8), TRIM_X11_BACKGROUND) <= C->tol_grey);
+	CHECK(
+	    chan_diff(rgb_at(60, PH - 8), TRIM_X11_BACKGROUND) <= C->tol_grey);
 	(void)vx;
 	(void)vy;
 }
@@ -342,11 +350,10 @@ t_viewport(void)
 
 /* A square in the plane x = 0, |y|, |z| <= 1, as the guide's xmview
  * builds a surface: only npt, nseg, npol and surface.* are set. */
-static point_r3 sq_pt[5] = {
-	{ 0, 0, 0 }, { 0, -1, -1 }, { 0, 1, -1 }, { 0, 1, 1 }, { 0, -1, 1 }
-};
-static Poledge_t sq_seg[6] = { { 0, 0 }, { 1, 2 }, { 2, 3 }, { 3, 4 },
-	                       { 4, 1 }, { 1, 3 } };
+static point_r3 sq_pt[5]
+    = { { 0, 0, 0 }, { 0, -1, -1 }, { 0, 1, -1 }, { 0, 1, 1 }, { 0, -1, 1 } };
+static Poledge_t sq_seg[6]
+    = { { 0, 0 }, { 1, 2 }, { 2, 3 }, { 3, 4 }, { 4, 1 }, { 1, 3 } };
 static Polvert_t sq_pol[3] = { { 0, 0, 0, 0 }, { 1, 2, 3, 0 }, { 1, 3, 4, 0 } };
 static Trimmed_surface_t *square;
 
@@ -392,34 +399,34 @@ t_vis_errors(void)
 	Trim_default_attrib(&attr);
 	square_view(&view);
 	CHECK_INT(Trim_visual_create(&W, NULL, &attr, &square, 1, &id),
-	          _TRIM_ERR_VIS);
+	    _TRIM_ERR_VIS);
 	CHECK_INT(Trim_visual_create(&W, &vis, NULL, &square, 1, &id),
-	          _TRIM_ERR_ATTR);
+	    _TRIM_ERR_ATTR);
 	vis.mode = (Drawing_mode_t)42;
 	CHECK_INT(Trim_visual_create(&W, &vis, &attr, &square, 1, &id),
-	          _TRIM_ERR_VIS);
+	    _TRIM_ERR_VIS);
 	Trim_default_visual(&vis);
 	attr.Diffuse_rfl = 2.0;
 	CHECK_INT(Trim_visual_create(&W, &vis, &attr, &square, 1, &id),
-	          _TRIM_ERR_ATTR);
+	    _TRIM_ERR_ATTR);
 	Trim_default_attrib(&attr);
 	CHECK_INT(Trim_visual_create(&W, &vis, &attr, &square, 0, &id),
-	          _TRIM_ERR_VIS);
+	    _TRIM_ERR_VIS);
 	s2 = *square;
 	s2.surface.pol = badpol;
 	s2.npol = 1;
-	CHECK_INT(Trim_visual_create(&W, &vis, &attr, &p2, 1, &id),
-	          _TRIM_ERR_VIS);
+	CHECK_INT(
+	    Trim_visual_create(&W, &vis, &attr, &p2, 1, &id), _TRIM_ERR_VIS);
 	CHECK_CONTAINS(Trim_error_msg(), "point 9");
 	bad.id = 0x7ffffff0; /* no such drawable */
 	CHECK_INT(Trim_visual_create(&bad, &vis, &attr, &square, 1, &id),
-	          _TRIM_ERR_VIS);
+	    _TRIM_ERR_VIS);
 	CHECK_INT(id, 0);
 	CHECK_INT(trim_x11_nviews(), 0);
 	/* A drawable of another depth cannot take our images. */
 	bad.id = XCreatePixmap(D, DefaultRootWindow(D), 8, 8, 1);
 	CHECK_INT(Trim_visual_create(&bad, &vis, &attr, &square, 1, &id),
-	          _TRIM_ERR_DISP);
+	    _TRIM_ERR_DISP);
 	XFreePixmap(D, bad.id);
 	CHECK_INT(Trim_visual_do(12345, &view), _TRIM_ERR_VIS);
 	CHECK_INT(Trim_visual_create(&W, &vis, &attr, &square, 1, &id), 0);
@@ -450,8 +457,8 @@ t_ids(void)
 	CHECK_INT(a, a0);
 	CHECK_INT(trim_x11_nviews(), 3);
 	/* A failed replacement keeps the old visualization. */
-	CHECK_INT(Trim_visual_create(&W, &vis, NULL, &square, 1, &a),
-	          _TRIM_ERR_ATTR);
+	CHECK_INT(
+	    Trim_visual_create(&W, &vis, NULL, &square, 1, &a), _TRIM_ERR_ATTR);
 	CHECK_INT(a, a0);
 	CHECK_INT(trim_x11_nviews(), 3);
 	/* An id alive on another window is not taken over. */
@@ -523,15 +530,15 @@ t_render_flat(void)
 	cx = (x1 + x3) / 2;
 	cy = (y1 + y3) / 2;
 	CHECK_MSG(abs(x3 - x1) > 10 && abs(x3 - x1) < PW - 4,
-	          "square spans %d..%d", x1, x3);
+	    "square spans %d..%d", x1, x3);
 	in = rgb_at(cx, cy);
 	out = rgb_at(1, 1);
 	CHECK_MSG(chan_diff(out, TRIM_X11_BACKGROUND) <= C->tol_grey,
-	          "background %06x", out);
+	    "background %06x", out);
 	/* The surface shows its (red) colour. */
-	CHECK_MSG(((in >> 16) & 0xff) > ((in >> 8) & 0xff) + 40 &&
-	                  ((in >> 16) & 0xff) > (in & 0xff) + 40,
-	          "surface pixel %06x", in);
+	CHECK_MSG(((in >> 16) & 0xff) > ((in >> 8) & 0xff) + 40
+	        && ((in >> 16) & 0xff) > (in & 0xff) + 40,
+	    "surface pixel %06x", in);
 }
 
 /* Two visualizations alive at once, in two pixmaps and two modes, each
@@ -550,7 +557,7 @@ t_two_alive(void)
 	Trim_default_attrib(&attr);
 	square_view(&view);
 	w2.pixid = XCreatePixmap(D, DefaultRootWindow(D), PW, PH,
-	                         (unsigned)DefaultDepth(D, DefaultScreen(D)));
+	    (unsigned)DefaultDepth(D, DefaultScreen(D)));
 	w2.id = w2.pixid;
 	vis.mode = _TRIM_FLAT;
 	CHECK_INT(Trim_visual_create(&W, &vis, &attr, &square, 1, &a), 0);
@@ -601,7 +608,7 @@ t_render_light(void)
 	/* A grey surface stays grey, and is darker in grazing light. */
 	CHECK(chan_diff(front, (front & 0xff) * 0x010101u) <= C->tol_color);
 	CHECK_MSG(brightness(front) > brightness(side),
-	          "head-on %06x, grazing %06x", front, side);
+	    "head-on %06x, grazing %06x", front, side);
 	CHECK(brightness(side) > brightness(TRIM_X11_BACKGROUND));
 }
 
@@ -629,10 +636,11 @@ t_render_wire(void)
 			hit |= brightness(rgb_at(mx + dx, my + dy)) > 60;
 	CHECK_MSG(hit, "no line near (%d, %d)", mx, my);
 	/* ... while the inside of a triangle (off the diagonal) is not. */
-	CHECK_MSG(chan_diff(rgb_at((x1 + 2 * x2 + x4) / 4,
-	                           (y1 + 2 * y2 + y4) / 4),
-	                    TRIM_X11_BACKGROUND) <= C->tol_grey,
-	          "triangle inside drawn");
+	CHECK_MSG(
+	    chan_diff(rgb_at((x1 + 2 * x2 + x4) / 4, (y1 + 2 * y2 + y4) / 4),
+	        TRIM_X11_BACKGROUND)
+	        <= C->tol_grey,
+	    "triangle inside drawn");
 }
 
 /* ---------------------------------------------------------------------
@@ -648,9 +656,9 @@ domain_rgb(REAL s, REAL t)
 }
 
 static point_r2 sq_loop[5] = { { 0, 0 }, { 0.25, 0.25 }, { 0.75, 0.25 },
-	                       { 0.75, 0.75 }, { 0.25, 0.75 } };
-static point_r2 hole_loop[4] = { { 0, 0 }, { 0.4, 0.4 }, { 0.6, 0.4 },
-	                         { 0.5, 0.6 } };
+	{ 0.75, 0.75 }, { 0.25, 0.75 } };
+static point_r2 hole_loop[4]
+    = { { 0, 0 }, { 0.4, 0.4 }, { 0.6, 0.4 }, { 0.5, 0.6 } };
 
 static void
 t_domain_curve(void)
@@ -665,13 +673,13 @@ t_domain_curve(void)
 	Trim_draw_curve(&W, &c, FALSE, FALSE);
 	CHECK_INT(Trim_error_number(), 0);
 	take_shot(W.pixid);
-	CHECK(!is_bg_color(domain_rgb(0.25, 0.5)));  /* on the left edge */
-	CHECK(!is_bg_color(domain_rgb(0.5, 0.75)));  /* on the top edge */
-	CHECK(is_bg_color(domain_rgb(0.5, 0.5)));    /* not filled */
+	CHECK(!is_bg_color(domain_rgb(0.25, 0.5))); /* on the left edge */
+	CHECK(!is_bg_color(domain_rgb(0.5, 0.75))); /* on the top edge */
+	CHECK(is_bg_color(domain_rgb(0.5, 0.5))); /* not filled */
 	CHECK(is_bg_color(domain_rgb(0.1, 0.1)));
 	Trim_draw_curve(&W, &c, FALSE, TRUE);
 	take_shot(W.pixid);
-	CHECK(!is_bg_color(domain_rgb(0.5, 0.5)));   /* filled */
+	CHECK(!is_bg_color(domain_rgb(0.5, 0.5))); /* filled */
 	CHECK(is_bg_color(domain_rgb(0.1, 0.5)));
 	/* y is up: a point high in the domain is high in the window. */
 	{
@@ -707,9 +715,9 @@ t_domain_tree(void)
 	Trim_draw_tree(&W, &tn, TRUE);
 	CHECK_INT(Trim_error_number(), 0);
 	take_shot(W.pixid);
-	CHECK(!is_bg_color(domain_rgb(0.3, 0.6)));  /* active region */
-	CHECK(is_bg_color(domain_rgb(0.5, 0.47)));  /* inside the hole */
-	CHECK(is_bg_color(domain_rgb(0.1, 0.5)));   /* outside: trimmed away */
+	CHECK(!is_bg_color(domain_rgb(0.3, 0.6))); /* active region */
+	CHECK(is_bg_color(domain_rgb(0.5, 0.47))); /* inside the hole */
+	CHECK(is_bg_color(domain_rgb(0.1, 0.5))); /* outside: trimmed away */
 	/* Levels in different colours. */
 	CHECK(domain_rgb(0.25, 0.5) != domain_rgb(0.45, 0.4));
 	/* The hole-level tree: the whole domain is active around it. */
@@ -763,9 +771,9 @@ t_domain_grid_tess(void)
 static void
 t_domain_nurbs(void)
 {
-	point_r3 cp[7] = { { 0, 0, 0 },       { 0.5, 0.2, 1 }, { 0.8, 0.2, 1 },
-		           { 0.8, 0.8, 1 },   { 0.2, 0.8, 1 }, { 0.2, 0.2, 1 },
-		           { 0.5, 0.2, 1 } };
+	point_r3 cp[7]
+	    = { { 0, 0, 0 }, { 0.5, 0.2, 1 }, { 0.8, 0.2, 1 }, { 0.8, 0.8, 1 },
+		      { 0.2, 0.8, 1 }, { 0.2, 0.2, 1 }, { 0.5, 0.2, 1 } };
 	REAL knot[10] = { 0, 0, 0, 0, 0.25, 0.5, 0.75, 1, 1, 1 };
 	nurbs_curve nc = { 2, 6, 9, cp, knot };
 	Trimming_curve_t c;
@@ -877,14 +885,14 @@ run_config(const struct config *cfg)
 	struct xvfb x;
 
 	C = cfg;
-	if (xvfb_start(&x, cfg->screen, cfg->extra) != 0 ||
-	    !(D = XOpenDisplay(x.display))) {
+	if (xvfb_start(&x, cfg->screen, cfg->extra) != 0
+	    || !(D = XOpenDisplay(x.display))) {
 		run("server", no_server);
 		xvfb_stop(&x);
 		return;
 	}
 	W.pixid = XCreatePixmap(D, DefaultRootWindow(D), PW, PH,
-	                        (unsigned)DefaultDepth(D, DefaultScreen(D)));
+	    (unsigned)DefaultDepth(D, DefaultScreen(D)));
 	W.winid = _TRIM_NO_ID;
 	W.id = W.pixid;
 	W.flag = _TRIM_DEFPIX;
@@ -938,11 +946,11 @@ pixel_level(Display *d, unsigned long p)
 static void
 t_odd_visuals(void)
 {
-	static const char *const cc[4][3] = {
-		{ "-cc", "0", NULL }, { "-cc", "1", NULL }, { "-cc", "2", NULL },
-		{ "-cc", "5", NULL } };
-	static const char *const screen[4] = { "64x64x8", "64x64x8", "64x64x8",
-		                               "64x64x24" };
+	static const char *const cc[4][3]
+	    = { { "-cc", "0", NULL }, { "-cc", "1", NULL },
+		      { "-cc", "2", NULL }, { "-cc", "5", NULL } };
+	static const char *const screen[4]
+	    = { "64x64x8", "64x64x8", "64x64x8", "64x64x24" };
 	struct xvfb x;
 	Display *d;
 	TWin_t w;
@@ -958,14 +966,14 @@ t_odd_visuals(void)
 			continue;
 		}
 		CHECK_INT(DefaultVisual(d, DefaultScreen(d))->class,
-		          k < 3 ? k : DirectColor);
+		    k < 3 ? k : DirectColor);
 		Trim_error_clear();
 		Trim_init(d, DefaultColormap(d, DefaultScreen(d)));
 		if (k < 3) {
 			CHECK_INT(Trim_error_number(), _TRIM_ERR_NONE);
 			for (i = 1, mono = 1; i < _TRIM_NGREY; i++)
-				mono &= pixel_level(d, _trim_grey[i]) >=
-				        pixel_level(d, _trim_grey[i - 1]);
+				mono &= pixel_level(d, _trim_grey[i])
+				    >= pixel_level(d, _trim_grey[i - 1]);
 			CHECK_MSG(mono, "class %d: ramp not monotonic", k);
 			CHECK(pixel_level(d, _trim_grey[100]) > 700);
 			CHECK(pixel_level(d, _trim_grey[0]) < 60);
@@ -975,9 +983,9 @@ t_odd_visuals(void)
 			memset(&w, 0, sizeof w);
 			Trim_default_visual(&vis);
 			Trim_default_attrib(&attr);
-			CHECK_INT(Trim_visual_create(&w, &vis, &attr, &square, 1,
-			                             &id),
-			          _TRIM_ERR_INIT);
+			CHECK_INT(Trim_visual_create(
+			              &w, &vis, &attr, &square, 1, &id),
+			    _TRIM_ERR_INIT);
 		}
 		Trim_close();
 		XCloseDisplay(d);

@@ -56,20 +56,20 @@
 #define MAXSEG (3 * MAXFACE)
 
 /* End the program with a message when cond holds. */
-#define MEMORY_FAULT(cond)                                                \
-	do {                                                              \
-		if (cond) {                                               \
-			fprintf(stderr, "xmview: out of memory\n");       \
-			exit(1);                                          \
-		}                                                         \
+#define MEMORY_FAULT(cond)                                                     \
+	do {                                                                   \
+		if (cond) {                                                    \
+			fprintf(stderr, "xmview: out of memory\n");            \
+			exit(1);                                               \
+		}                                                              \
 	} while (0)
 
-#define GENERIC_FAULT(cond, msg)                                          \
-	do {                                                              \
-		if (cond) {                                               \
-			fprintf(stderr, "%s\n", (msg));                   \
-			exit(1);                                          \
-		}                                                         \
+#define GENERIC_FAULT(cond, msg)                                               \
+	do {                                                                   \
+		if (cond) {                                                    \
+			fprintf(stderr, "%s\n", (msg));                        \
+			exit(1);                                               \
+		}                                                              \
 	} while (0)
 
 /* Skip the rest of the current line. */
@@ -100,32 +100,32 @@ xmview_remark(FILE *f)
 
 #define REMARK(f) xmview_remark(f)
 
-#define GET_VERTNO(f, n)                                                  \
-	GENERIC_FAULT(fscanf((f), " Vertex %d", &(n)) != 1 || (n) < 1,    \
-	              "xmview: bad Vertex record")
+#define GET_VERTNO(f, n)                                                       \
+	GENERIC_FAULT(fscanf((f), " Vertex %d", &(n)) != 1 || (n) < 1,         \
+	    "xmview: bad Vertex record")
 
-#define GET_FACENO(f, n)                                                  \
-	GENERIC_FAULT(fscanf((f), " Face %d", &(n)) != 1,                  \
-	              "xmview: bad Face record")
+#define GET_FACENO(f, n)                                                       \
+	GENERIC_FAULT(                                                         \
+	    fscanf((f), " Face %d", &(n)) != 1, "xmview: bad Face record")
 
-#define GET_VERTEX(f, vx, vy, vz)                                         \
-	do {                                                              \
-		int xmview_k_;                                            \
-		GENERIC_FAULT(fscanf((f), "%lf %lf %lf", &(vx), &(vy),    \
-		                     &(vz)) != 3,                         \
-		              "xmview: bad vertex coordinates");          \
-		for (xmview_k_ = npt + 1; xmview_k_ < n; xmview_k_++)     \
-			pt[xmview_k_] = pt[n];                            \
-		xmview_skip_line(f);                                      \
-		REMARK(f);                                                \
+#define GET_VERTEX(f, vx, vy, vz)                                              \
+	do {                                                                   \
+		int xmview_k_;                                                 \
+		GENERIC_FAULT(                                                 \
+		    fscanf((f), "%lf %lf %lf", &(vx), &(vy), &(vz)) != 3,      \
+		    "xmview: bad vertex coordinates");                         \
+		for (xmview_k_ = npt + 1; xmview_k_ < n; xmview_k_++)          \
+			pt[xmview_k_] = pt[n];                                 \
+		xmview_skip_line(f);                                           \
+		REMARK(f);                                                     \
 	} while (0)
 
-#define GET_FACE(f, a, b, c)                                              \
-	do {                                                              \
-		GENERIC_FAULT(fscanf((f), "%d %d %d", &(a), &(b), &(c)) != 3, \
-		              "xmview: bad face");                        \
-		xmview_skip_line(f);                                      \
-		REMARK(f);                                                \
+#define GET_FACE(f, a, b, c)                                                   \
+	do {                                                                   \
+		GENERIC_FAULT(fscanf((f), "%d %d %d", &(a), &(b), &(c)) != 3,  \
+		    "xmview: bad face");                                       \
+		xmview_skip_line(f);                                           \
+		REMARK(f);                                                     \
 	} while (0)
 
 static void init_X(Display **disp, Colormap *map);
@@ -133,7 +133,7 @@ static void new_window(Display *disp, TWin_t *win, GC *gc, Colormap cmap);
 static Bool new(int v1, int v2, Poledge_t *seg, int nseg);
 static BOOL read_surface_data(FILE *f, Trimmed_surface_t **data);
 static BOOL new_cop(point_r3 *cop, point_r3 *cs, int dir);
-static void visual_do(Display *disp, TWin_t *win, GC gc,
-                      Trimmed_surface_t **data);
+static void visual_do(
+    Display *disp, TWin_t *win, GC gc, Trimmed_surface_t **data);
 
 #endif /* TRIM_TEST_XMVIEW_H */

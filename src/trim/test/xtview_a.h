@@ -30,7 +30,7 @@
 static void init_X(Display **disp, Colormap *map);
 static void new_window(Display *disp, TWin_t *win, GC *gc, Colormap cmap);
 static BOOL new_cop(point_r3 *cop, point_r3 *cs, int dir);
-static void visual_do(Display *disp, TWin_t *win, GC gc,
-                      Trimmed_surface_t **data);
+static void visual_do(
+    Display *disp, TWin_t *win, GC gc, Trimmed_surface_t **data);
 
 #endif /* TRIM_TEST_XTVIEW_A_H */
