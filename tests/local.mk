@@ -10,9 +10,11 @@ include tests/api/local.mk
 include tests/lib/local.mk
 include tests/eval/local.mk
 include tests/io/local.mk
+include tests/tess/local.mk
 include tests/bench/local.mk
 if BUILD_EDITOR
 include tests/editor-model/local.mk
 endif
 include tests/tess/local.mk
 include tests/render/local.mk
+include tests/x11/local.mk
