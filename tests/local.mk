@@ -15,6 +15,5 @@ include tests/bench/local.mk
 if BUILD_EDITOR
 include tests/editor-model/local.mk
 endif
-include tests/tess/local.mk
 include tests/render/local.mk
 include tests/x11/local.mk

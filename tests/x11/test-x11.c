@@ -380,7 +380,7 @@ square_view(View_par_t *view)
 	view->r = sqrt(2.0);
 	view->cop.x = 4.0 * view->r;
 	view->di = 0.0;
-	view->da = 2.0 * view->r;
+	view->da = 0.5 * view->r; /* the guide's framing: the square fills half */
 }
 
 static void
