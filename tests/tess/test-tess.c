@@ -1,113 +1,673 @@
-/* test-tess.c - the trimmed-domain triangulation on generated stress
- * cases: validity (the checker), coverage, certified accuracy, errors.
+/* test-tess.c - the trimmed-domain triangulation on the example files and
+ * on generated stress cases: validity (the checker), certified accuracy,
+ * CRT, the error codes, the local grid refinement, linear growth.
  *
  * Part of libtrim; see COPYING for the licence.
  */
 #include "config.h"
 
-#include <trim/trim-core.h>
-#include <trim/trim-tess.h>
+#include <dirent.h>
 
-#include "core/mesh-check.h"
+#include <trim/trim-core.h>
+#include <trim/trim-ext.h>
+
 #include "core/nurbs-eval.h"
-#include "core/surface.h"
 #include "core/trim-sample.h"
 #include "eval/surfaces.h"
 #include "testlib.h"
 #include "tess/trees.h"
 
-/* Tessellate and check; returns the surface (caller frees) or NULL. */
-static Trimmed_surface_t *
-run(nurbs_surface *s, Trimming_tree_t *tree, Trim_par_t *par,
-    const char *what)
+/* SRT levels, relative to the bounding-box diagonal. */
+static const REAL srt_levels[] = { 1e-1, 1e-2, 1e-3, 1e-4 };
+#define NLEVELS (int)(sizeof srt_levels / sizeof srt_levels[0])
+
+/* Triangles sampled for accuracy at most (every k-th beyond). */
+#define ACCURACY_SAMPLES 30000
+
+static REAL
+diagonal(nurbs_surface *s)
+{
+	Bbox_t b;
+	Trim_nurbs_bbox(s, &b);
+	return sqrt((b.xmax - b.xmin) * (b.xmax - b.xmin) +
+	            (b.ymax - b.ymin) * (b.ymax - b.ymin) +
+	            (b.zmax - b.zmin) * (b.zmax - b.zmin));
+}
+
+static REAL
+dist3(const point_r3 *a, const point_r3 *b)
+{
+	return sqrt((a->x - b->x) * (a->x - b->x) +
+	            (a->y - b->y) * (a->y - b->y) +
+	            (a->z - b->z) * (a->z - b->z));
+}
+
+/* Largest |S(bary(uv)) - bary(S(corners))| over edge midpoints, the
+ * centroid and three inner points of (a sample of) the triangles. */
+static REAL
+max_deviation(const nurbs_surface *s, const Trimmed_surface_t *ts)
+{
+	static const REAL w[7][3] = {
+		{ .5, .5, 0 }, { 0, .5, .5 }, { .5, 0, .5 },
+		{ 1. / 3, 1. / 3, 1. / 3 }, { 2. / 3, 1. / 6, 1. / 6 },
+		{ 1. / 6, 2. / 3, 1. / 6 }, { 1. / 6, 1. / 6, 2. / 3 }
+	};
+	int stride = ts->npol / ACCURACY_SAMPLES + 1, t, k, j;
+	REAL worst = 0.0;
+	for (t = 1; t <= ts->npol; t += stride) {
+		point_r3 S[3];
+		const point_r2 *uv[3];
+		for (j = 0; j < 3; j++) {
+			uv[j] = &ts->domain.pt[ts->domain.pol[t][j]];
+			trim_nurbs_point(s, uv[j]->x, uv[j]->y, &S[j]);
+		}
+		for (k = 0; k < 7; k++) {
+			point_r3 p, l;
+			REAL u = 0, v = 0;
+			l.x = l.y = l.z = 0;
+			for (j = 0; j < 3; j++) {
+				u += w[k][j] * uv[j]->x;
+				v += w[k][j] * uv[j]->y;
+				l.x += w[k][j] * S[j].x;
+				l.y += w[k][j] * S[j].y;
+				l.z += w[k][j] * S[j].z;
+			}
+			trim_nurbs_point(s, u, v, &p);
+			if (dist3(&p, &l) > worst)
+				worst = dist3(&p, &l);
+		}
+	}
+	return worst;
+}
+
+/* Consecutive CRT samples within CRT of each other on the surface. */
+static int
+crt_respected(const nurbs_surface *s, const Trimming_tree_t *tree, REAL crt)
+{
+	struct trim_loops L;
+	int k, i, ok = 1;
+	if (trim_sample_tree(s, tree, crt, &L))
+		return 0;
+	for (k = 0; k < L.nloops; k++) {
+		const struct trim_loop *l = &L.loop[k];
+		for (i = 0; i < l->n; i++) {
+			const point_r2 *a = &L.pt[l->first + i];
+			const point_r2 *b = &L.pt[l->first + (i + 1) % l->n];
+			point_r3 pa, pb;
+			trim_nurbs_point(s, a->x, a->y, &pa);
+			trim_nurbs_point(s, b->x, b->y, &pb);
+			if (dist3(&pa, &pb) > crt * (1 + 1e-9))
+				ok = 0;
+		}
+	}
+	trim_loops_clear(&L);
+	return ok;
+}
+
+/* Tessellate at one parameter set, check validity and accuracy.  Returns
+ * the triangle count, -1 on failure (reported). */
+static int
+check_case(nurbs_surface *s, const Trimming_tree_t *tree, Trim_par_t *par,
+           REAL srt, const char *what)
 {
 	Trimmed_nurbs_t tn;
 	Trimmed_surface_t *ts = NULL;
 	Trim_tess_report rep;
-	int rc;
+	REAL dev;
+	int rc, n;
 	tn.nurbs = s;
-	tn.tree = *tree;
-	rc = Trim_triangulation_ex(&tn, par, &ts, &rep);
-	CHECK_MSG(rc == 0, "%s: tessellation failed: %s", what,
-	          Trim_error_msg());
-	if (rc) {
-		Trim_tess_report_free(&rep);
-		return NULL;
-	}
-	rc = Trim_tess_check(ts, &tn);
-	CHECK_MSG(rc == 0, "%s: invalid mesh: %s", what, Trim_error_msg());
-	CHECK(ts->npol > 0);
-	CHECK(rep.bound >= 0.0);
+	if (tree)
+		tn.tree = *tree;
+	rc = tree ? Trim_triangulation_ex(&tn, par, &ts, &rep)
+	          : Trim_nurbs_triangulation_ex(s, par, &ts, &rep);
+	CHECK_MSG(rc == 0, "%s (srt %g): %s", what, srt, Trim_error_msg());
 	Trim_tess_report_free(&rep);
-	return ts;
+	if (rc)
+		return -1;
+	rc = Trim_tess_check(ts, tree ? &tn : NULL);
+	CHECK_MSG(rc == 0, "%s (srt %g): invalid mesh: %s", what, srt,
+	          Trim_error_msg());
+	dev = max_deviation(s, ts);
+	CHECK_MSG(Trim_surface_bound(ts) >= 0.0, "%s: no bound", what);
+	CHECK_MSG(dev <= Trim_surface_bound(ts) * (1 + 1e-9) + 1e-13,
+	          "%s (srt %g): deviation %g above the certified bound %g",
+	          what, srt, dev, Trim_surface_bound(ts));
+	if (par->sub_type == _TRIM_ADAPTIVE)
+		CHECK_MSG(dev <= srt * (1 + 1e-9) &&
+		          Trim_surface_bound(ts) <= srt * (1 + 1e-9),
+		          "%s: deviation %g / bound %g above SRT %g", what,
+		          dev, Trim_surface_bound(ts), srt);
+	if (tree)
+		CHECK_MSG(crt_respected(s, tree, par->crt),
+		          "%s: CRT %g not respected", what, par->crt);
+	n = ts->npol;
+	Trim_delete_surface(ts);
+	return rc ? -1 : n;
 }
 
+/* All SRT levels (adaptive grid) and one uniform grid. */
 static void
-uniform(Trim_par_t *par, int nu, int nv)
+check_all_levels(nurbs_surface *s, const Trimming_tree_t *tree,
+                 const char *what)
 {
-	memset(par, 0, sizeof *par);
-	par->sub_type = _TRIM_UNIFORM;
-	par->sub_par.niso.nu = nu;
-	par->sub_par.niso.nv = nv;
-	par->crt = 0.05;
+	REAL d = diagonal(s);
+	Trim_par_t par;
+	int k;
+	for (k = 0; k < NLEVELS; k++) {
+		Trim_set_params(_TRIM_ADAPTIVE, 0, 0, srt_levels[k] * d,
+		                srt_levels[k] * d * 3, &par);
+		check_case(s, tree, &par, srt_levels[k] * d, what);
+	}
+	Trim_set_params(_TRIM_UNIFORM, 9, 9, 0.0, d / 30, &par);
+	check_case(s, tree, &par, -1.0, what);
+}
+
+/* ------------------------------------------------------------------
+ * Surfaces.
+ * ---------------------------------------------------------------- */
+
+/* A height field z = amp sin(2 pi x) cos(pi y) of degree deg on an n x n
+ * net over the unit square. */
+static nurbs_surface *
+height(int deg, int n, REAL amp)
+{
+	nurbs_surface *s = ts_new(deg, deg, n, n);
+	int i, j;
+	ts_clamped(s->ku, deg, n, 0.0, 1.0);
+	ts_clamped(s->kv, deg, n, 0.0, 1.0);
+	for (i = 1; i <= n; i++)
+		for (j = 1; j <= n; j++) {
+			REAL x = (REAL)(i - 1) / (n - 1), y = (REAL)(j - 1) / (n - 1);
+			TS_CP(s, i, j).x = x;
+			TS_CP(s, i, j).y = y;
+			TS_CP(s, i, j).z = amp * sin(2 * M_PI * x) * cos(M_PI * y);
+		}
+	return s;
+}
+
+/* The iso-values of the uniform grid the library makes for s. */
+static Grid_par_t *
+uniform_grid(nurbs_surface *s, int nu, int nv)
+{
+	Trim_par_t par;
+	Trimmed_surface_t *ts = NULL;
+	Grid_par_t *g = calloc(1, sizeof *g);
+	Trim_set_params(_TRIM_UNIFORM, nu, nv, 0.0, 1.0, &par);
+	if (Trim_nurbs_triangulation(s, &par, &ts) == 0) {
+		*g = *ts->grid;
+		g->u = malloc((size_t)(g->nu + 1) * sizeof *g->u);
+		g->v = malloc((size_t)(g->nv + 1) * sizeof *g->v);
+		memcpy(g->u, ts->grid->u, (size_t)(g->nu + 1) * sizeof *g->u);
+		memcpy(g->v, ts->grid->v, (size_t)(g->nv + 1) * sizeof *g->v);
+	}
+	Trim_delete_surface(ts);
+	return g;
 }
 
 static void
-tess_untrimmed_plane(void)
+grid_free(Grid_par_t *g)
+{
+	free(g->u);
+	free(g->v);
+	free(g);
+}
+
+/* ------------------------------------------------------------------
+ * Stress cases.
+ * ---------------------------------------------------------------- */
+
+static void
+tess_untrimmed_counts(void)
 {
 	nurbs_surface *s = ts_bilinear();
 	Trim_par_t par;
 	Trimmed_surface_t *ts = NULL;
-	uniform(&par, 5, 5);
+	Trim_set_params(_TRIM_UNIFORM, 5, 5, 0.0, 0.1, &par);
 	CHECK_INT(Trim_nurbs_triangulation(s, &par, &ts), 0);
 	if (ts) {
 		CHECK_INT(ts->npol, 32);
 		CHECK_INT(ts->npt, 25);
 		CHECK_INT(ts->nseg, 56);
+		CHECK_INT(ts->grid->nu, 5);
 		CHECK_INT(Trim_tess_check(ts, NULL), 0);
 	}
 	Trim_delete_surface(ts);
+	check_all_levels(s, NULL, "untrimmed bilinear");
 	ts_free(s);
 }
 
 static void
-tess_square_with_triangle_hole(void)
+tess_formats_example(void)
 {
-	nurbs_surface *s = ts_bilinear();
+	nurbs_surface *s = height(3, 8, 0.2);
 	Trimming_tree_t t = { FALSE, 0, NULL }, *sub;
 	static const REAL tri[6] = { 0.4, 0.4, 0.6, 0.4, 0.5, 0.6 };
-	Trim_par_t par;
-	Trimmed_surface_t *ts;
 	sub = tt_rect(&t, 0.1, 0.1, 0.9, 0.9);
 	tt_poly(sub, tri, 3);
-	uniform(&par, 7, 7);
-	ts = run(s, &t, &par, "square with triangle hole");
+	check_all_levels(s, &t, "square with triangle hole");
+	tt_free_level(&t);
+	ts_free(s);
+}
+
+static void
+tess_through_grid_vertices(void)
+{
+	nurbs_surface *s = height(3, 6, 0.1);
+	Grid_par_t *g = uniform_grid(s, 11, 11);
+	Trimming_tree_t t = { FALSE, 0, NULL }, *sub;
+	Trim_par_t par;
+	CHECK(g->nu == 11 && g->nv == 11);
+	if (g->nu == 11 && g->nv == 11) {
+		const REAL *u = g->u, *v = g->v;
+		REAL dia[8] = { u[2], v[6], u[6], v[2], u[10], v[6], u[6], v[10] };
+		sub = tt_poly(&t, dia, 4);
+		tt_rect(sub, u[5], v[5], u[7], v[7]); /* along grid lines */
+		Trim_set_params(_TRIM_UNIFORM, 11, 11, 0.0, 0.05, &par);
+		check_case(s, &t, &par, -1.0, "diamond through grid vertices");
+		check_all_levels(s, &t, "diamond through grid vertices");
+	}
+	grid_free(g);
+	tt_free_level(&t);
+	ts_free(s);
+}
+
+static void
+tess_along_knot_lines(void)
+{
+	nurbs_surface *s = height(3, 8, 0.2); /* knots at k / 5 */
+	Trimming_tree_t t = { TRUE, 0, NULL };
+	static const REAL ell[12] = { 0.2, 0.2, 0.8, 0.2, 0.8, 0.4,
+		                      0.4, 0.4, 0.4, 0.8, 0.2, 0.8 };
+	tt_poly(&t, ell, 6);
+	check_all_levels(s, &t, "L-shaped hole along knot lines");
+	tt_free_level(&t);
+	t.holes = FALSE;
+	tt_rect(&t, 0.2, 0.2, 0.6, 0.8);
+	check_all_levels(s, &t, "active rectangle on knot lines");
+	tt_free_level(&t);
+	ts_free(s);
+}
+
+static void
+tess_tangent_to_iso_lines(void)
+{
+	nurbs_surface *s = height(3, 6, 0.1);
+	Trimming_tree_t t = { TRUE, 0, NULL };
+	Trim_par_t par;
+	Trimming_curve_t *c;
+	/* NURBS circle touching u = 0.25, 0.75 and v = 0.25, 0.75. */
+	tt_circle(&t, 0.5, 0.5, 0.25);
+	Trim_set_params(_TRIM_UNIFORM, 5, 5, 0.0, 0.01, &par);
+	check_case(s, &t, &par, -1.0, "circle tangent to four iso-lines");
+	tt_free_level(&t);
+	/* A 48-gon whose top vertex lies on v = 0.625 (9 x 9 grid). */
+	tt_ngon(&t, 0.5, 0.425, 0.2, 48, 0.0);
+	c = &t.curves[1];
+	c->vertices[13].x = 0.5;
+	c->vertices[13].y = 0.625;
+	Trim_set_params(_TRIM_UNIFORM, 9, 9, 0.0, 0.05, &par);
+	check_case(s, &t, &par, -1.0, "polygon touching an iso-line");
+	check_all_levels(s, &t, "polygon touching an iso-line");
+	tt_free_level(&t);
+	ts_free(s);
+}
+
+static void
+tess_touching_the_border(void)
+{
+	nurbs_surface *s = height(3, 6, 0.1);
+	Trimming_tree_t t = { FALSE, 0, NULL }, *sub;
+	static const REAL left[6] = { 0, 0.3, 0.2, 0.5, 0, 0.7 };
+	static const REAL corner[6] = { 0.8, 0, 1, 0, 1, 0.2 };
+	static const REAL outer[12] = { 0, 0.2, 0.5, 0, 1, 0.3, 1, 0.9,
+		                        0.3, 1, 0, 0.8 };
+	/* An active loop touching the border at points and along sides,
+	 * and the whole square with holes. */
+	sub = tt_poly(&t, outer, 6);
+	tt_circle(sub, 0.5, 0.5, 0.2);
+	check_all_levels(s, &t, "active loop touching the border");
+	tt_free_level(&t);
+	sub = tt_rect(&t, 0, 0, 1, 1);
+	tt_ngon(sub, 0.5, 0.5, 0.3, 5, 0.0);
+	check_all_levels(s, &t, "active loop on the border");
+	tt_free_level(&t);
+	t.holes = TRUE;
+	tt_poly(&t, corner, 3);
+	check_all_levels(s, &t, "hole in a corner");
+	tt_free_level(&t);
+	t.holes = TRUE;
+	tt_poly(&t, left, 3);
+	tt_rect(&t, 0.4, 0.8, 0.6, 1.0);
+	check_all_levels(s, &t, "root holes on the border");
+	tt_free_level(&t);
+	ts_free(s);
+}
+
+static void
+tess_tiny_holes(void)
+{
+	nurbs_surface *s = height(3, 6, 0.1);
+	Trimming_tree_t t = { TRUE, 0, NULL };
+	Trim_tess_report rep;
+	Trimmed_nurbs_t tn;
+	Trimmed_surface_t *ts = NULL;
+	Trim_par_t par;
+	tt_circle(&t, 0.31, 0.43, 1e-4);
+	tt_rect(&t, 0.7, 0.7, 0.7 + 1e-6, 0.7 + 1e-6);
+	tt_ngon(&t, 0.123, 0.876, 3e-5, 7, 0.3);
+	check_all_levels(s, &t, "tiny holes");
+	/* A hole inside one cell is cut by inserted iso-lines. */
+	tn.nurbs = s;
+	tn.tree = t;
+	Trim_set_params(_TRIM_UNIFORM, 3, 3, 0.0, 0.05, &par);
+	CHECK_INT(Trim_triangulation_ex(&tn, &par, &ts, &rep), 0);
+	CHECK(rep.iso_added > 0);
+	Trim_tess_report_free(&rep);
 	Trim_delete_surface(ts);
 	tt_free_level(&t);
 	ts_free(s);
 }
 
 static void
-tess_circle_hole(void)
+tess_many_holes(void)
 {
-	nurbs_surface *s = ts_wave(8, 0.3);
-	Trimming_tree_t t = { TRUE, 0, NULL };
-	Trim_par_t par;
-	Trimmed_surface_t *ts;
-	tt_circle(&t, 0.5, 0.5, 0.2);
-	uniform(&par, 10, 10);
-	par.crt = 0.01;
-	ts = run(s, &t, &par, "circle hole");
-	Trim_delete_surface(ts);
+	nurbs_surface *s = height(3, 8, 0.2);
+	Trimming_tree_t t = { FALSE, 0, NULL }, *sub;
+	int i, j;
+	sub = tt_rect(&t, 0.02, 0.02, 0.98, 0.98);
+	for (i = 0; i < 10; i++)
+		for (j = 0; j < 10; j++) {
+			REAL cx = 0.05 + 0.1 * i, cy = 0.05 + 0.1 * j;
+			if ((i + j) % 2)
+				tt_ngon(sub, cx, cy, 0.025, 12, 0.1 * i);
+			else
+				tt_circle(sub, cx, cy, 0.025);
+		}
+	check_all_levels(s, &t, "10 x 10 holes");
 	tt_free_level(&t);
+	ts_free(s);
+}
+
+static void
+tess_thin_slivers(void)
+{
+	nurbs_surface *s = height(3, 6, 0.1);
+	Trimming_tree_t t = { FALSE, 0, NULL }, *sub;
+	static const REAL sliver[8] = { 0.1, 0.3, 0.9, 0.3001, 0.9, 0.30012,
+		                        0.1, 0.30001 };
+	static const REAL needle[6] = { 0.15, 0.6, 0.85, 0.6000001, 0.15,
+		                        0.6000003 };
+	tt_poly(&t, sliver, 4);
+	check_all_levels(s, &t, "thin active sliver");
+	tt_free_level(&t);
+	sub = tt_rect(&t, 0.05, 0.05, 0.95, 0.95);
+	tt_poly(sub, needle, 3);
+	check_all_levels(s, &t, "needle hole");
+	tt_free_level(&t);
+	ts_free(s);
+}
+
+static void
+tess_nested_islands(void)
+{
+	nurbs_surface *s = height(3, 8, 0.2);
+	Trimming_tree_t t = { FALSE, 0, NULL }, *l1, *l2, *l3, *l4;
+	l1 = tt_rect(&t, 0.05, 0.05, 0.95, 0.95);  /* active */
+	l2 = tt_circle(l1, 0.5, 0.5, 0.4);         /* hole */
+	l3 = tt_rect(l2, 0.25, 0.25, 0.75, 0.75);  /* island */
+	l4 = tt_ngon(l3, 0.5, 0.5, 0.2, 16, 0.05); /* hole */
+	tt_circle(l4, 0.5, 0.5, 0.1);              /* island */
+	check_all_levels(s, &t, "islands five levels deep");
+	tt_free_level(&t);
+	ts_free(s);
+}
+
+static void
+tess_collapsed_edges(void)
+{
+	nurbs_surface *s = ts_sphere(1.0, 0, 0, 0);
+	Trimming_tree_t t = { TRUE, 0, NULL };
+	tt_circle(&t, 0.5, 0.5, 0.1);
+	tt_rect(&t, 0.2, 0.0, 0.4, 0.3); /* touches the pole v = 0 */
+	check_all_levels(s, &t, "sphere with poles");
+	tt_free_level(&t);
+	ts_free(s);
+}
+
+static void
+tess_degree_5_and_1(void)
+{
+	nurbs_surface *s5 = height(5, 9, 0.15), *s1 = height(1, 7, 0.1);
+	Trimming_tree_t t = { TRUE, 0, NULL };
+	tt_circle(&t, 0.45, 0.55, 0.2);
+	tt_ngon(&t, 0.8, 0.2, 0.1, 9, 0.2);
+	check_all_levels(s5, &t, "degree 5");
+	check_all_levels(s1, &t, "degree 1");
+	tt_free_level(&t);
+	ts_free(s5);
+	ts_free(s1);
+}
+
+/* ------------------------------------------------------------------
+ * Example files.
+ * ---------------------------------------------------------------- */
+
+static int
+has_suffix(const char *s, const char *suf)
+{
+	size_t n = strlen(s), m = strlen(suf);
+	return n > m && strcmp(s + n - m, suf) == 0;
+}
+
+static void
+tess_example_files(void)
+{
+	const char *dir = tl_srcpath("data");
+	DIR *d = opendir(dir);
+	struct dirent *e;
+	int files = 0;
+	CHECK(d != NULL);
+	if (!d)
+		return;
+	while ((e = readdir(d)) != NULL) {
+		char path[4096];
+		snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+		if (has_suffix(e->d_name, ".tree")) {
+			Trimmed_nurbs_t *tn = NULL;
+			CHECK_MSG(Trim_read_trimmed_nurbs_file(path, &tn) == 0,
+			          "%s: %s", path, Trim_error_msg());
+			if (tn)
+				check_all_levels(tn->nurbs, &tn->tree, path);
+			Trim_free_trimmed_nurbs(tn);
+			files++;
+		} else if (has_suffix(e->d_name, ".db")) {
+			nurbs_surface *s = NULL;
+			CHECK_MSG(Trim_read_nurbs_file(path, &s) == 0, "%s: %s",
+			          path, Trim_error_msg());
+			if (s)
+				check_all_levels(s, NULL, path);
+			Trim_free_nurbs(s);
+			files++;
+		}
+	}
+	closedir(d);
+	CHECK(files >= 2);
+}
+
+/* ------------------------------------------------------------------
+ * Errors and refinement.
+ * ---------------------------------------------------------------- */
+
+static int
+tess_rc(nurbs_surface *s, Trimming_tree_t *t, Trim_par_t *par,
+        Trim_tess_report *rep)
+{
+	Trimmed_nurbs_t tn;
+	Trimmed_surface_t *ts = NULL;
+	int rc;
+	tn.nurbs = s;
+	tn.tree = *t;
+	rc = Trim_triangulation_ex(&tn, par, &ts, rep);
+	if (rc == 0)
+		CHECK_INT(Trim_tess_check(ts, &tn), 0);
+	else
+		CHECK(ts == NULL);
+	Trim_delete_surface(ts);
+	return rc;
+}
+
+static void
+tess_crt_and_srt_errors(void)
+{
+	nurbs_surface *s = height(3, 6, 0.1);
+	Trimming_tree_t t = { TRUE, 0, NULL };
+	Trim_tess_report rep;
+	Trim_par_t par;
+	tt_circle(&t, 0.5, 0.5, 0.3);
+	Trim_set_params(_TRIM_ADAPTIVE, 0, 0, 1e-2, 1e-9, &par);
+	CHECK_INT(tess_rc(s, &t, &par, &rep), _TRIM_ERR_CRT);
+	CHECK_CONTAINS(Trim_error_msg(), "2000000");
+	Trim_tess_report_free(&rep);
+	Trim_set_params(_TRIM_ADAPTIVE, 0, 0, 1e-2, 0.0, &par);
+	CHECK_INT(tess_rc(s, &t, &par, &rep), _TRIM_ERR_CRT);
+	Trim_tess_report_free(&rep);
+	Trim_set_params(_TRIM_ADAPTIVE, 0, 0, 1e-13, 1e-2, &par);
+	CHECK_INT(tess_rc(s, &t, &par, &rep), _TRIM_ERR_SRT);
+	CHECK(rep.bound < 0);
+	Trim_tess_report_free(&rep);
+	tt_free_level(&t);
+	ts_free(s);
+}
+
+/* A comb: n teeth crossing the line v = 0.5 twice each. */
+static void
+comb(Trimming_tree_t *t, int n)
+{
+	REAL *xy = malloc((size_t)(4 * n + 3) * 2 * sizeof *xy);
+	int i, k = 0;
+	for (i = 0; i < n; i++) {
+		REAL x0 = 0.1 + 0.8 * i / n, x1 = 0.1 + 0.8 * (i + 0.5) / n;
+		xy[k++] = x0, xy[k++] = 0.3;
+		xy[k++] = x0, xy[k++] = 0.7;
+		xy[k++] = x1, xy[k++] = 0.7;
+		xy[k++] = x1, xy[k++] = 0.3;
+	}
+	xy[k++] = 0.9, xy[k++] = 0.3;
+	xy[k++] = 0.9, xy[k++] = 0.2;
+	xy[k++] = 0.1, xy[k++] = 0.2;
+	tt_poly(t, xy, k / 2);
+	free(xy);
+}
+
+static void
+tess_grid_refinement_and_error(void)
+{
+	nurbs_surface *s = height(3, 4, 0.1);
+	Trimming_tree_t t = { FALSE, 0, NULL };
+	Trim_tess_report rep;
+	Trim_par_t par;
+	int k, on_lines = 1;
+	/* 12 teeth on a 3 x 3 grid: fixed by inserting iso-lines. */
+	comb(&t, 12);
+	Trim_set_params(_TRIM_UNIFORM, 3, 3, 0.0, 0.05, &par);
+	CHECK_INT(tess_rc(s, &t, &par, &rep), 0);
+	CHECK(rep.iso_added >= 12);
+	Trim_tess_report_free(&rep);
+	tt_free_level(&t);
+	/* 400 teeth need more than _TRIM_MAXISO lines: _TRIM_ERR_GRID with
+	 * the offending edges reported on grid lines. */
+	comb(&t, 400);
+	Trim_set_params(_TRIM_UNIFORM, 3, 3, 0.0, 0.05, &par);
+	CHECK_INT(tess_rc(s, &t, &par, &rep), _TRIM_ERR_GRID);
+	CHECK(rep.nbad > 0 && rep.bad != NULL);
+	for (k = 0; k < rep.nbad; k++)
+		on_lines &= rep.bad[k][0].x == rep.bad[k][1].x ||
+		            rep.bad[k][0].y == rep.bad[k][1].y;
+	CHECK(on_lines);
+	CHECK_CONTAINS(Trim_error_msg(), "more than once");
+	Trim_tess_report_free(&rep);
+	tt_free_level(&t);
+	ts_free(s);
+}
+
+/* Linear growth, by counts: as the grid is refined the triangles stay
+ * within 2 per cell plus 3 per trim point, the trim points within the
+ * samples plus the crossings with the grid lines, and the memory of the
+ * result under 200 bytes per triangle. */
+static void
+tess_linear_growth(void)
+{
+	nurbs_surface *s = height(3, 8, 0.2);
+	Trimming_tree_t t = { TRUE, 0, NULL };
+	Trimmed_nurbs_t tn;
+	int n, i, j;
+	for (i = 0; i < 4; i++)
+		for (j = 0; j < 4; j++)
+			tt_circle(&t, 0.125 + 0.25 * i, 0.125 + 0.25 * j, 0.08);
+	tn.nurbs = s;
+	tn.tree = t;
+	for (n = 0; n < 4; n++) {
+		int iso = 25 << n;
+		Trim_par_t par;
+		Trimmed_surface_t *ts = NULL;
+		Trim_tess_report rep;
+		double cells;
+		Trim_set_params(_TRIM_UNIFORM, iso, iso, 0.0, 0.01, &par);
+		CHECK_INT(Trim_triangulation_ex(&tn, &par, &ts, &rep), 0);
+		if (!ts)
+			continue;
+		cells = (double)(ts->grid->nu - 1) * (ts->grid->nv - 1);
+		CHECK(ts->npol <= 2 * cells + 3.0 * rep.ntrim_points);
+		/* each of 16 circles crosses each line at most twice */
+		CHECK(rep.ntrim_points <=
+		      rep.trim_samples + 2 * 16 * (rep.iso_u + rep.iso_v));
+		CHECK(ts->npol >= 2 * cells * 0.5);
+		Trim_tess_report_free(&rep);
+		Trim_new_surface(s, ts);
+		/* domain + surface points and normals, segments and
+		 * polygons of both. */
+		CHECK((ts->npt * (16.0 + 24 + 24) + 2.0 * ts->nseg * 8 +
+		       2.0 * ts->npol * 16) / ts->npol < 200);
+		Trim_delete_surface(ts);
+	}
+	tt_free_level(&t);
+	ts_free(s);
+}
+
+static void
+tess_bad_arguments(void)
+{
+	nurbs_surface *s = height(3, 4, 0.1);
+	Trimmed_surface_t *ts = (Trimmed_surface_t *)1;
+	Trim_par_t par;
+	Trim_set_params(_TRIM_ADAPTIVE, 0, 0, 0.01, 0.01, &par);
+	CHECK_INT(Trim_triangulation(NULL, &par, &ts), _TRIM_ERR_GENERIC);
+	CHECK(ts == NULL);
+	CHECK_INT(Trim_nurbs_triangulation(s, NULL, &ts), _TRIM_ERR_GENERIC);
+	CHECK(Trim_surface_bound(NULL) < 0);
+	Trim_tess_report_free(NULL);
 	ts_free(s);
 }
 
 int
 main(void)
 {
-	TL_RUN(tess_untrimmed_plane);
-	TL_RUN(tess_square_with_triangle_hole);
-	TL_RUN(tess_circle_hole);
+	TL_RUN(tess_untrimmed_counts);
+	TL_RUN(tess_formats_example);
+	TL_RUN(tess_through_grid_vertices);
+	TL_RUN(tess_along_knot_lines);
+	TL_RUN(tess_tangent_to_iso_lines);
+	TL_RUN(tess_touching_the_border);
+	TL_RUN(tess_tiny_holes);
+	TL_RUN(tess_many_holes);
+	TL_RUN(tess_thin_slivers);
+	TL_RUN(tess_nested_islands);
+	TL_RUN(tess_collapsed_edges);
+	TL_RUN(tess_degree_5_and_1);
+	TL_RUN(tess_example_files);
+	TL_RUN(tess_crt_and_srt_errors);
+	TL_RUN(tess_grid_refinement_and_error);
+	TL_RUN(tess_linear_growth);
+	TL_RUN(tess_bad_arguments);
 	return tl_done();
 }
