@@ -79,38 +79,19 @@ make_grid(const nurbs_surface *nurbs, const struct trim_bounds *t,
 	                      (int)par->sub_type);
 }
 
-/* Copy the 0-based result into the guide's 1-based arrays. */
-static int
-fill_surface(Trimmed_surface_t *ts, const struct trim_tri_result *res)
+/* Move the result's 1-based arrays into the surface. */
+static void
+fill_surface(Trimmed_surface_t *ts, struct trim_tri_result *res)
 {
-	int k;
-	ts->domain.pt = malloc((size_t)(res->npt + 1) * sizeof *ts->domain.pt);
-	ts->domain.seg = malloc((size_t)(res->nseg + 1) *
-	                        sizeof *ts->domain.seg);
-	ts->domain.pol = malloc((size_t)(res->ntri + 1) *
-	                        sizeof *ts->domain.pol);
-	if (!ts->domain.pt || !ts->domain.seg || !ts->domain.pol)
-		return trim_error_set(_TRIM_ERR_GENERIC,
-		                      "out of memory for a tessellation of %d "
-		                      "triangles", res->ntri);
-	memset(&ts->domain.pt[0], 0, sizeof ts->domain.pt[0]);
-	memset(&ts->domain.seg[0], 0, sizeof ts->domain.seg[0]);
-	memset(&ts->domain.pol[0], 0, sizeof ts->domain.pol[0]);
-	memcpy(ts->domain.pt + 1, res->pt, (size_t)res->npt * sizeof *res->pt);
-	for (k = 0; k < res->nseg; k++) {
-		ts->domain.seg[k + 1][0] = res->seg[k][0] + 1;
-		ts->domain.seg[k + 1][1] = res->seg[k][1] + 1;
-	}
-	for (k = 0; k < res->ntri; k++) {
-		ts->domain.pol[k + 1][0] = res->tri[k][0] + 1;
-		ts->domain.pol[k + 1][1] = res->tri[k][1] + 1;
-		ts->domain.pol[k + 1][2] = res->tri[k][2] + 1;
-		ts->domain.pol[k + 1][3] = 0;
-	}
+	ts->domain.pt = res->pt;
+	ts->domain.seg = res->seg;
+	ts->domain.pol = res->tri;
 	ts->npt = res->npt;
 	ts->nseg = res->nseg;
 	ts->npol = res->ntri;
-	return 0;
+	res->pt = NULL;
+	res->seg = NULL;
+	res->tri = NULL;
 }
 
 static void
@@ -135,7 +116,8 @@ finish(const struct trim_bounds *bt, const Trim_par_t *par, Grid_par_t *g,
 	if (!ts)
 		return _TRIM_ERR_GENERIC;
 	ext = trim_surface_ext_of(ts);
-	if (fill_surface(ts, res) || !(ts->grid = malloc(sizeof *ts->grid))) {
+	fill_surface(ts, res);
+	if (!(ts->grid = malloc(sizeof *ts->grid))) {
 		trim_surface_free(ts);
 		return trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
 	}

@@ -46,9 +46,9 @@ struct cell_work {
 int
 trim_tri_push(struct trim_tri_out *out, int a, int b, int c)
 {
-	if (out->ntri == out->cap) {
+	if (out->ntri + 1 >= out->cap) {
 		int cap = out->cap ? 2 * out->cap : 1024;
-		int(*t)[3] = realloc(out->tri, (size_t)cap * sizeof *t);
+		Polvert_t *t = realloc(out->tri, (size_t)cap * sizeof *t);
 		if (!t) {
 			out->failed = 1;
 			return -1;
@@ -56,10 +56,11 @@ trim_tri_push(struct trim_tri_out *out, int a, int b, int c)
 		out->tri = t;
 		out->cap = cap;
 	}
+	out->ntri++;
 	out->tri[out->ntri][0] = a;
 	out->tri[out->ntri][1] = b;
 	out->tri[out->ntri][2] = c;
-	out->ntri++;
+	out->tri[out->ntri][3] = 0;
 	return 0;
 }
 

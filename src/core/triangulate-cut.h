@@ -28,9 +28,10 @@ struct trim_chain {
 	int next;  /* next chain starting at the same boundary point, -1 */
 };
 
-/* Growable triangle output. */
+/* Growable triangle output, 1-based as the guide's arrays: triangle k
+ * (1 <= k <= ntri) is tri[k] = { a, b, c, 0 }; cap counts element 0. */
 struct trim_tri_out {
-	int (*tri)[3];
+	Polvert_t *tri;
 	int ntri, cap;
 	int failed; /* out of memory or a cell the clipper could not do */
 };

@@ -815,35 +815,33 @@ unique_edges(struct trim_tri_result *res)
 	int *to = malloc((size_t)(3 * res->ntri + 1) * sizeof *to), nseg = 0;
 	if (!start || !to)
 		goto fail;
-	for (t = 0; t < res->ntri; t++)
+	for (t = 1; t <= res->ntri; t++)
 		for (k = 0; k < 3; k++)
-			start[res->tri[t][k] + 1]++;
-	for (k = 0; k < n; k++)
-		start[k + 1] += start[k];
-	for (t = 0; t < res->ntri; t++)
+			start[res->tri[t][k]]++;
+	for (k = 1; k <= n + 1; k++)
+		start[k] += start[k - 1];
+	/* start[v] ends v's list; filling backwards leaves it at its
+	 * start. */
+	for (t = 1; t <= res->ntri; t++)
 		for (k = 0; k < 3; k++)
-			to[start[res->tri[t][k]]++] = res->tri[t][(k + 1) % 3];
-	for (k = n; k > 0; k--)
-		start[k] = start[k - 1];
-	start[0] = 0;
-	res->seg = malloc((size_t)(3 * res->ntri + 1) * sizeof *res->seg);
+			to[--start[res->tri[t][k]]] = res->tri[t][(k + 1) % 3];
+	res->seg = malloc((size_t)(3 * res->ntri / 2 + n + 2) *
+	                  sizeof *res->seg);
 	if (!res->seg)
 		goto fail;
-	for (k = 0; k < n; k++) {
+	for (k = 1; k <= n; k++) {
 		int e;
 		for (e = start[k]; e < start[k + 1]; e++) {
 			int b = to[e], f, twin = 0;
-			if (k < b) {
-				res->seg[nseg][0] = k;
-				res->seg[nseg++][1] = b;
-				continue;
+			if (k > b) {
+				for (f = start[b]; f < start[b + 1] && !twin; f++)
+					twin = to[f] == k;
+				if (twin)
+					continue;
 			}
-			for (f = start[b]; f < start[b + 1] && !twin; f++)
-				twin = to[f] == k;
-			if (!twin) {
-				res->seg[nseg][0] = b;
-				res->seg[nseg++][1] = k;
-			}
+			nseg++;
+			res->seg[nseg][0] = k < b ? k : b;
+			res->seg[nseg][1] = k < b ? b : k;
 		}
 	}
 	res->nseg = nseg;
@@ -856,7 +854,8 @@ fail:
 	return -1;
 }
 
-/* Keep only the vertices the triangles use, renumbered in id order. */
+/* Keep only the vertices the triangles use, renumbered from 1 in id
+ * order. */
 static int
 compact(struct mesh_state *m, struct trim_tri_out *out,
         struct trim_tri_result *res)
@@ -865,15 +864,15 @@ compact(struct mesh_state *m, struct trim_tri_out *out,
 	if (!map)
 		return -1;
 	for (v = 0; v < m->nvert; v++)
-		map[v] = -1;
-	for (t = 0; t < out->ntri; t++)
+		map[v] = 0;
+	for (t = 1; t <= out->ntri; t++)
 		for (k = 0; k < 3; k++)
-			map[out->tri[t][k]] = 0;
+			map[out->tri[t][k]] = 1;
 	res->npt = 0;
 	res->ntrim_points = 0;
 	for (v = 0; v < m->nvert; v++)
-		if (map[v] == 0) {
-			map[v] = res->npt++;
+		if (map[v]) {
+			map[v] = ++res->npt;
 			if (v >= m->ng || m->gv_trim[v])
 				res->ntrim_points++;
 		}
@@ -882,12 +881,18 @@ compact(struct mesh_state *m, struct trim_tri_out *out,
 		free(map);
 		return -1;
 	}
+	res->pt[0].x = res->pt[0].y = 0.0;
 	for (v = 0; v < m->nvert; v++)
-		if (map[v] >= 0)
+		if (map[v])
 			res->pt[map[v]] = m->pos[v];
-	for (t = 0; t < out->ntri; t++)
+	for (t = 1; t <= out->ntri; t++)
 		for (k = 0; k < 3; k++)
 			out->tri[t][k] = map[out->tri[t][k]];
+	if (!out->tri && !(out->tri = calloc(1, sizeof *out->tri))) {
+		free(map);
+		return -1;
+	}
+	memset(out->tri[0], 0, sizeof out->tri[0]);
 	res->tri = out->tri;
 	res->ntri = out->ntri;
 	out->tri = NULL;
@@ -941,6 +946,11 @@ build_mesh(struct tri_ctx *c, struct trim_tri_result *res)
 	m.cut.chain = m.chain;
 	m.cut.cell_chain_start = m.cell_chain_start;
 	m.cut.chain_order = m.chain_order;
+	/* Room for the usual count, so the full cells never reallocate. */
+	out.cap = 2 * ncells + 4 * c->nrp + 16;
+	out.tri = malloc((size_t)out.cap * sizeof *out.tri);
+	if (!out.tri)
+		goto done;
 	if (emit_cells(c, &m, &out, res->cell_used) || out.failed) {
 		rc = 1;
 		goto done;

@@ -21,14 +21,15 @@
 
 #include "core/tree.h"
 
-/* The result, 0-based. */
+/* The result, in the guide's 1-based arrays (element 0 unused), ready
+ * to move into a Trimmed_surface_t. */
 struct trim_tri_result {
 	int npt;
-	point_r2 *pt;       /* [0..npt-1] */
+	point_r2 *pt;       /* [1..npt] */
 	int ntri;
-	int (*tri)[3];      /* [0..ntri-1], counter-clockwise */
+	Polvert_t *tri;     /* [1..ntri], counter-clockwise, [3] = 0 */
 	int nseg;
-	int (*seg)[2];      /* the unique edges, [0..nseg-1] */
+	Poledge_t *seg;     /* the unique edges, [1..nseg] */
 	unsigned char *cell_used; /* [(nu-1)*(nv-1)] of the final grid,
 	                             cell (i, j) at j * (nu - 1) + i */
 	int ntrim_points;   /* points that lie on the trims */
