@@ -31,6 +31,11 @@ struct bpoint {
 /* Scratch arrays of one cell, on the stack when small. */
 #define SMALL 64
 
+/* Polygons up to this size get the best fan or the best-shaped ears;
+ * bigger ones the fan from an extreme vertex or the first ears, so that
+ * no step is worse than linear per clipped ear. */
+#define FAN_MAX 32
+
 struct cell_work {
 	struct bpoint *bp;
 	int m;
@@ -152,11 +157,13 @@ clip_linked(const point_r2 *P, const int *poly, int *prv, int *nxt, int n,
 	while (remaining > 3) {
 		int best = -1, a, c;
 		k = i;
+		/* Big polygons take the first ear found (linear steps),
+		 * small ones the best-shaped. */
 		do {
 			if (q[k] > 0.0 && (best < 0 || q[k] > q[best]))
 				best = k;
 			k = nxt[k];
-		} while (k != i);
+		} while (k != i && !(remaining > FAN_MAX && best >= 0));
 		if (best < 0) {
 			if (fresh)
 				return linked_area(P, nxt, i) == 0.0 ? 0 : -1;
@@ -191,8 +198,6 @@ clip_linked(const point_r2 *P, const int *poly, int *prv, int *nxt, int n,
  * this kind (a cell corner sees the whole trim chain), and a fan from a
  * well-placed vertex avoids the slivers that ear clipping leaves between
  * nearly collinear trim points. */
-#define FAN_MAX 32
-
 static double
 tri_quality(const point_r2 *a, const point_r2 *b, const point_r2 *c)
 {
@@ -225,15 +230,51 @@ fan_quality(const point_r2 *P, int m, int v)
 	return worst;
 }
 
+/* Candidate fan centres of a big polygon: the vertices extreme in x, y,
+ * x + y and x - y (cell corners are among them when present).  Small
+ * polygons try every vertex. */
+static int
+fan_candidates(const point_r2 *P, int m, int cand[8])
+{
+	int k, j, n = 0;
+	for (k = 0; k < 8; k++)
+		cand[k] = 0;
+	for (k = 1; k < m; k++) {
+		REAL key[4] = { P[k].x, P[k].y, P[k].x + P[k].y,
+			        P[k].x - P[k].y };
+		for (j = 0; j < 4; j++) {
+			const point_r2 *lo = &P[cand[2 * j]];
+			const point_r2 *hi = &P[cand[2 * j + 1]];
+			REAL klo = j == 0 ? lo->x : j == 1 ? lo->y
+			         : j == 2 ? lo->x + lo->y : lo->x - lo->y;
+			REAL khi = j == 0 ? hi->x : j == 1 ? hi->y
+			         : j == 2 ? hi->x + hi->y : hi->x - hi->y;
+			if (key[j] < klo)
+				cand[2 * j] = k;
+			if (key[j] > khi)
+				cand[2 * j + 1] = k;
+		}
+	}
+	for (k = 0; k < 8; k++) {
+		for (j = 0; j < n && cand[j] != cand[k]; j++)
+			;
+		if (j == n)
+			cand[n++] = cand[k];
+	}
+	return n;
+}
+
 static int
 try_fan(const point_r2 *P, const int *poly, int m, struct trim_tri_out *out)
 {
-	int v, best = -1, k;
+	int v, best = -1, k, cand[8], ncand = m, i;
 	double bq = 0.0;
 	if (m > FAN_MAX)
-		return 1;
-	for (v = 0; v < m; v++) {
-		double q = fan_quality(P, m, v);
+		ncand = fan_candidates(P, m, cand);
+	for (i = 0; i < ncand; i++) {
+		double q;
+		v = m > FAN_MAX ? cand[i] : i;
+		q = fan_quality(P, m, v);
 		if (q > bq) {
 			bq = q;
 			best = v;

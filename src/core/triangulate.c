@@ -455,10 +455,50 @@ record_bad(struct tri_ctx *c, struct check_state *s, int nedges)
 	return 0;
 }
 
+/* Cells holding more trim points than this are cut by iso-lines through
+ * their middle (while _TRIM_MAXISO allows), which keeps the polygons of
+ * cut cells small and their triangulation linear overall. */
+#define DENSE_CELL 200
+
+/* Optional refinement of dense cells: returns 1 when lines went in. */
+static int
+refine_dense(struct tri_ctx *c, struct check_state *s)
+{
+	int ncol = c->nu - 1, ncells = ncol * (c->nv - 1), i, added = 0;
+	int *count = calloc((size_t)ncells + 1, sizeof *count);
+	if (!count)
+		return 0;
+	for (i = 0; i < c->nrp; i++) {
+		const struct trim_rpt *r = &c->rp[i];
+		if (r->ku < 0 && r->kv < 0)
+			count[index_below(c->V, c->nv, r->y) * ncol +
+			      index_below(c->U, c->nu, r->x)]++;
+	}
+	s->nins = 0;
+	for (i = 0; i < ncells; i++) {
+		int cu = i % ncol, cv = i / ncol;
+		if (count[i] <= DENSE_CELL)
+			continue;
+		if (add_insertion(s, 0, 0.5 * (c->U[cu] + c->U[cu + 1])) ||
+		    add_insertion(s, 1, 0.5 * (c->V[cv] + c->V[cv + 1])))
+			break;
+	}
+	free(count);
+	for (i = 0; i < s->nins; i++) {
+		int n = s->ins[i].dir ? c->g->nv : c->g->nu;
+		if (n < _TRIM_MAXISO &&
+		    trim_grid_insert(c->g, s->ins[i].dir, s->ins[i].x) == 0 &&
+		    n < (s->ins[i].dir ? c->g->nv : c->g->nu))
+			added = 1;
+	}
+	ctx_grid(c); /* the arrays may have moved */
+	return added;
+}
+
 /* One round of stage 2: returns 0 when the grid is valid, 1 when
  * iso-lines were inserted, or an error code. */
 static int
-check_round(struct tri_ctx *c, struct check_state *s)
+check_round(struct tri_ctx *c, struct check_state *s, int dense)
 {
 	int nedges = c->nu * (c->nv - 1) + c->nv * (c->nu - 1), i, rc = 0;
 	s->count = calloc((size_t)nedges + 1, sizeof *s->count);
@@ -475,6 +515,8 @@ check_round(struct tri_ctx *c, struct check_state *s)
 	}
 	if (s->nins == 0) {
 		rc = s->nbad ? _TRIM_ERR_GRID : 0;
+		if (rc == 0 && dense && refine_dense(c, s))
+			rc = 1;
 		goto done;
 	}
 	for (i = 0; i < s->nins; i++)
@@ -1010,7 +1052,7 @@ trim_triangulate(const struct trim_loops *loops, Grid_par_t *g,
 			rc = fail_grid(&s, res, round);
 			goto done;
 		}
-		rc = check_round(&c, &s);
+		rc = check_round(&c, &s, round < 4);
 		if (rc == 0)
 			break;
 		if (rc == _TRIM_ERR_GRID) {

@@ -6,3 +6,13 @@ EXTRA_PROGRAMS += tests/bench/bench-eval
 tests_bench_bench_eval_SOURCES = tests/bench/bench-eval.c
 tests_bench_bench_eval_CPPFLAGS = $(TESTS_CPPFLAGS)
 tests_bench_bench_eval_LDADD = $(TESTS_CORE_LIBS)
+
+# Trimmed tessellation vs GLU's NURBS tessellator, headless (owner:
+# tessellation).  GLU is a benchmark dependency only.
+if HAVE_GLU
+bench_programs += tests/bench/bench-tess
+EXTRA_PROGRAMS += tests/bench/bench-tess
+tests_bench_bench_tess_SOURCES = tests/bench/bench-tess.c
+tests_bench_bench_tess_CPPFLAGS = $(TESTS_CPPFLAGS) $(GLU_CFLAGS)
+tests_bench_bench_tess_LDADD = $(TESTS_CORE_LIBS) $(GLU_LIBS)
+endif
