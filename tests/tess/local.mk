@@ -7,3 +7,13 @@ tests_tess_test_tess_SOURCES = tests/tess/test-tess.c
 tests_tess_test_tess_CPPFLAGS = $(TESTS_CPPFLAGS)
 tests_tess_test_tess_LDADD = $(TESTS_CORE_LIBS)
 TESTS += tests/tess/test-tess
+
+check_SCRIPTS += tests/tess/test-trim-tess.sh
+TESTS += tests/tess/test-trim-tess.sh
+EXTRA_DIST += tests/tess/test-trim-tess.sh
+
+check_PROGRAMS += tests/tess/test-predicates
+tests_tess_test_predicates_SOURCES = tests/tess/test-predicates.c
+tests_tess_test_predicates_CPPFLAGS = $(TESTS_CPPFLAGS)
+tests_tess_test_predicates_LDADD = $(TESTS_CORE_LIBS)
+TESTS += tests/tess/test-predicates

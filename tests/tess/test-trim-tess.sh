@@ -1,0 +1,76 @@
+#!/bin/sh
+# test-trim-tess.sh - the trim-tess tool: options, outputs, errors (TAP).
+#
+# Part of libtrim; see COPYING for the licence.
+top=${TRIM_SRCDIR:-..}
+bin=${TRIM_BUILDDIR:-.}/src/tools/trim-tess
+tmp=$(mktemp -d) || exit 1
+trap 'rm -rf "$tmp"' EXIT
+n=0
+failed=0
+ok() {
+	n=$((n + 1))
+	if [ "$1" -eq 0 ]; then echo "ok $n - $2"; else
+		echo "not ok $n - $2"; failed=1; fi
+}
+
+"$bin" --help >"$tmp/help" 2>&1
+ok $? "--help exits 0"
+grep -q -- "--uniform=NU,NV" "$tmp/help"
+ok $? "--help shows the options"
+
+"$bin" --stats "$top/data/baseline.tree" >"$tmp/stats"
+ok $? "default run succeeds"
+for k in points segments polygons iso_u iso_v ms bound; do
+	grep -q "\(^\| \)$k=[0-9.e+-]*" "$tmp/stats"
+	ok $? "--stats prints $k"
+done
+[ "$(wc -l <"$tmp/stats")" -eq 1 ]
+ok $? "--stats prints one line"
+
+"$bin" --srt=0.001 --crt=0.01 -o "$tmp/s.obj" --domain="$tmp/d.obj" \
+	"$top/data/islands.tree"
+ok $? "-o and --domain succeed"
+nv=$(grep -c '^v ' "$tmp/s.obj")
+nt=$(grep -c '^vt ' "$tmp/s.obj")
+nn=$(grep -c '^vn ' "$tmp/s.obj")
+[ "$nv" -gt 0 ] && [ "$nv" -eq "$nt" ] && [ "$nv" -eq "$nn" ]
+ok $? "one vt and one vn per vertex ($nv $nt $nn)"
+awk '$1 == "v" && $4 != 0 { bad = 1 } END { exit bad }' "$tmp/d.obj"
+ok $? "--domain writes v u v 0"
+awk '$1 == "v" { if (length($2) > 12) long = 1 } END { exit !long }' \
+	"$tmp/d.obj"
+ok $? "17 digits by default"
+"$bin" --uniform=10,10 --precision=4 --domain="$tmp/p.obj" \
+	"$top/data/wave.db"
+ok $? "--uniform and --precision on a .db"
+awk '$1 == "v" { if (length($2) > 8) long = 1 } END { exit long }' \
+	"$tmp/p.obj"
+ok $? "--precision=4 shortens the numbers"
+[ "$(grep -c '^f ' "$tmp/p.obj")" -eq 162 ]
+ok $? "10 x 10 iso-lines give 162 triangles"
+
+"$bin" --bogus "$top/data/wave.db" 2>/dev/null
+[ $? -eq 2 ]
+ok $? "unknown option: exit 2"
+"$bin" --uniform=3,3 --srt=0.1 "$top/data/wave.db" 2>/dev/null
+[ $? -eq 2 ]
+ok $? "--uniform with --srt: exit 2"
+"$bin" --srt=-1 "$top/data/wave.db" 2>/dev/null
+[ $? -eq 2 ]
+ok $? "negative SRT: exit 2"
+"$bin" "$tmp/missing.tree" 2>"$tmp/err"
+[ $? -eq 1 ] && [ -s "$tmp/err" ]
+ok $? "missing file: exit 1 with a message"
+"$bin" --crt=1e-12 "$top/data/baseline.tree" 2>"$tmp/err"
+[ $? -eq 1 ] && grep -q "CRT" "$tmp/err"
+ok $? "CRT too small: exit 1, says CRT"
+"$bin" --srt=1e-14 "$top/data/baseline.tree" 2>"$tmp/err"
+[ $? -eq 1 ] && grep -q "SRT" "$tmp/err"
+ok $? "SRT too small: exit 1, says SRT"
+"$bin" -o /nonexistent-dir/x.obj "$top/data/wave.db" 2>/dev/null
+[ $? -eq 1 ]
+ok $? "unwritable output: exit 1"
+
+echo "1..$n"
+exit $failed
