@@ -60,6 +60,38 @@ used_bound(const struct trim_bounds *t, const Grid_par_t *g,
 	return b;
 }
 
+/* Cut every cell of g into fu x fv equal sub-cells: the grid then has
+ * more than _TRIM_MAXISO lines, which only the adaptive path makes, when
+ * SRT needs it (grid.h, trim_grid_adaptive_refined).  Every triangle
+ * lies in one sub-cell, so the certificate holds per sub-cell. */
+static int
+split_lines(REAL **x, int *n, int f)
+{
+	int m = (*n - 1) * f + 1, i, k;
+	REAL *y = malloc((size_t)(m + 1) * sizeof *y);
+	if (!y)
+		return trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
+	y[0] = 0.0;
+	for (i = 1; i < *n; i++)
+		for (k = 0; k < f; k++)
+			y[(i - 1) * f + k + 1] =
+				(*x)[i] + ((*x)[i + 1] - (*x)[i]) * k / f;
+	y[m] = (*x)[*n];
+	free(*x);
+	*x = y;
+	*n = m;
+	return 0;
+}
+
+static int
+subdivide_grid(Grid_par_t *g, int fu, int fv)
+{
+	int rc = fu > 1 ? split_lines(&g->u, &g->nu, fu) : 0;
+	if (rc == 0 && fv > 1)
+		rc = split_lines(&g->v, &g->nv, fv);
+	return rc;
+}
+
 static int
 make_grid(const nurbs_surface *nurbs, const struct trim_bounds *t,
           const Trim_par_t *par, Grid_par_t *g)
@@ -68,12 +100,17 @@ make_grid(const nurbs_surface *nurbs, const struct trim_bounds *t,
 		return trim_grid_uniform(nurbs, par->sub_par.niso.nu,
 		                         par->sub_par.niso.nv, g);
 	if (par->sub_type == _TRIM_ADAPTIVE) {
+		int fu, fv, rc;
 		if (!(par->sub_par.srt > 0.0) || !isfinite(par->sub_par.srt))
 			return trim_error_set(_TRIM_ERR_SRT,
 			                      "SRT must be a positive number, "
 			                      "not %g",
 			                      par->sub_par.srt);
-		return trim_grid_adaptive_table(t, par->sub_par.srt, g);
+		rc = trim_grid_adaptive_refined(t, par->sub_par.srt, g, &fu,
+		                                &fv);
+		if (rc == 0 && (fu > 1 || fv > 1))
+			rc = subdivide_grid(g, fu, fv);
+		return rc;
 	}
 	return trim_error_set(_TRIM_ERR_GENERIC, "unknown grid type %d",
 	                      (int)par->sub_type);

@@ -47,6 +47,7 @@
 struct tri_ctx {
 	const struct trim_loops *loops;
 	Grid_par_t *g;
+	int maxiso; /* line limit per direction for the refinement */
 	const REAL *U, *V; /* 0-based views of g->u, g->v */
 	int nu, nv;
 	struct trim_rpt *rp;
@@ -83,6 +84,31 @@ ctx_grid(struct tri_ctx *c)
 	c->V = c->g->v + 1;
 	c->nu = c->g->nu;
 	c->nv = c->g->nv;
+}
+
+/* Insert iso-value x into direction dir of the grid, keeping it sorted
+ * (no-op when present).  _TRIM_ERR_GRID beyond c->maxiso lines: the
+ * guide's _TRIM_MAXISO, or for a grid already cut into sub-cells beyond
+ * that, its own count plus _TRIM_MAXISO. */
+static int
+grid_insert(struct tri_ctx *c, int dir, REAL x)
+{
+	REAL **a = dir ? &c->g->v : &c->g->u, *p;
+	int *n = dir ? &c->g->nv : &c->g->nu, k, j;
+	k = index_below(*a + 1, *n, x);
+	if ((*a)[k + 1] == x)
+		return 0;
+	if (*n >= c->maxiso || !(x > 0.0 && x < 1.0))
+		return _TRIM_ERR_GRID;
+	p = realloc(*a, (size_t)(*n + 2) * sizeof *p);
+	if (!p)
+		return _TRIM_ERR_GRID;
+	*a = p;
+	for (j = *n; j > k + 1; j--)
+		p[j + 1] = p[j];
+	p[k + 2] = x;
+	(*n)++;
+	return 0;
 }
 
 /* ------------------------------------------------------------------
@@ -486,8 +512,8 @@ refine_dense(struct tri_ctx *c, struct check_state *s)
 	free(count);
 	for (i = 0; i < s->nins; i++) {
 		int n = s->ins[i].dir ? c->g->nv : c->g->nu;
-		if (n < _TRIM_MAXISO &&
-		    trim_grid_insert(c->g, s->ins[i].dir, s->ins[i].x) == 0 &&
+		if (n < c->maxiso &&
+		    grid_insert(c, s->ins[i].dir, s->ins[i].x) == 0 &&
 		    n < (s->ins[i].dir ? c->g->nv : c->g->nu))
 			added = 1;
 	}
@@ -520,7 +546,7 @@ check_round(struct tri_ctx *c, struct check_state *s, int dense)
 		goto done;
 	}
 	for (i = 0; i < s->nins; i++)
-		if (trim_grid_insert(c->g, s->ins[i].dir, s->ins[i].x)) {
+		if (grid_insert(c, s->ins[i].dir, s->ins[i].x)) {
 			rc = _TRIM_ERR_GRID;
 			goto done;
 		}
@@ -1030,6 +1056,9 @@ trim_triangulate(const struct trim_loops *loops, Grid_par_t *g,
 		return trim_error_set(_TRIM_ERR_GENERIC, "invalid grid");
 	c.loops = loops;
 	c.g = g;
+	c.maxiso = _TRIM_MAXISO;
+	if (g->nu > _TRIM_MAXISO || g->nv > _TRIM_MAXISO)
+		c.maxiso = (g->nu > g->nv ? g->nu : g->nv) + _TRIM_MAXISO;
 	ctx_grid(&c);
 	c.loop_first = malloc((size_t)(loops->nloops + 1) * sizeof(int));
 	c.loop_n = malloc((size_t)(loops->nloops + 1) * sizeof(int));

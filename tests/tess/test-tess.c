@@ -162,6 +162,17 @@ check_all_levels(nurbs_surface *s, const Trimming_tree_t *tree,
 	check_case(s, tree, &par, -1.0, what);
 }
 
+/* SRT 1e-5 of the diagonal: grids beyond _TRIM_MAXISO lines, made of
+ * sub-cells (grid.h), still certified and valid. */
+static void
+check_finest(nurbs_surface *s, const Trimming_tree_t *tree, const char *what)
+{
+	REAL d = diagonal(s);
+	Trim_par_t par;
+	Trim_set_params(_TRIM_ADAPTIVE, 0, 0, 1e-5 * d, 1e-3 * d, &par);
+	check_case(s, tree, &par, 1e-5 * d, what);
+}
+
 /* ------------------------------------------------------------------
  * Surfaces.
  * ---------------------------------------------------------------- */
@@ -476,16 +487,20 @@ tess_example_files(void)
 			Trimmed_nurbs_t *tn = NULL;
 			CHECK_MSG(Trim_read_trimmed_nurbs_file(path, &tn) == 0,
 			          "%s: %s", path, Trim_error_msg());
-			if (tn)
+			if (tn) {
 				check_all_levels(tn->nurbs, &tn->tree, path);
+				check_finest(tn->nurbs, &tn->tree, path);
+			}
 			Trim_free_trimmed_nurbs(tn);
 			files++;
 		} else if (has_suffix(e->d_name, ".db")) {
 			nurbs_surface *s = NULL;
 			CHECK_MSG(Trim_read_nurbs_file(path, &s) == 0, "%s: %s",
 			          path, Trim_error_msg());
-			if (s)
+			if (s) {
 				check_all_levels(s, NULL, path);
+				check_finest(s, NULL, path);
+			}
 			Trim_free_nurbs(s);
 			files++;
 		}
