@@ -85,9 +85,14 @@ trim_orient2d(REAL ax, REAL ay, REAL bx, REAL by, REAL cx, REAL cy)
 	/* (3 + 16 eps) eps, eps = 2^-53: Shewchuk's bound for this form. */
 	static const double errbound = (3.0 + 16.0 * (DBL_EPSILON / 2)) *
 	                               (DBL_EPSILON / 2);
-	double l = (ax - cx) * (by - cy);
-	double r = (ay - cy) * (bx - cx);
-	double det = l - r, sum;
+	double l, r, det, sum;
+	/* Points on one grid line (the common degenerate case of cut
+	 * cells) are collinear without arithmetic. */
+	if ((ax == bx && bx == cx) || (ay == by && by == cy))
+		return 0;
+	l = (ax - cx) * (by - cy);
+	r = (ay - cy) * (bx - cx);
+	det = l - r;
 	if (l > 0.0) {
 		if (r <= 0.0)
 			return det > 0.0 ? 1 : (det < 0.0 ? -1 : 0);

@@ -22,7 +22,9 @@ typedef struct Trim_tess_report {
 	REAL bound;       /* certified bound of |S(uv) - mesh(uv)| over every
 	                     triangle: the largest bound of the grid cells
 	                     that hold triangles; -1 on failure */
-	int iso_u, iso_v; /* iso-lines of the grid used (after refinement) */
+	int iso_u, iso_v; /* iso-lines of the grid used (after refinement;
+	                     above _TRIM_MAXISO only when an adaptive SRT
+	                     needs grid cells cut into sub-cells) */
 	int iso_added;    /* iso-lines the local refinement inserted */
 	int trim_samples; /* points the CRT sampling produced */
 	int ntrim_points; /* mesh points that lie on the trims */
