@@ -380,8 +380,10 @@ tjunction(const struct check *C, int a, int b)
 {
 	const point_r2 *P = C->ts->domain.pt, *pa = &P[a], *pb = &P[b];
 	int g = C->verts.g, i, j;
-	int i0 = bucket_of(g, fmin(pa->x, pb->x)), i1 = bucket_of(g, fmax(pa->x, pb->x));
-	int j0 = bucket_of(g, fmin(pa->y, pb->y)), j1 = bucket_of(g, fmax(pa->y, pb->y));
+	int i0 = bucket_of(g, fmin(pa->x, pb->x));
+	int i1 = bucket_of(g, fmax(pa->x, pb->x));
+	int j0 = bucket_of(g, fmin(pa->y, pb->y));
+	int j1 = bucket_of(g, fmax(pa->y, pb->y));
 	for (j = j0; j <= j1; j++)
 		for (i = i0; i <= i1; i++) {
 			int k, bk = j * g + i;
