@@ -180,6 +180,36 @@ finish(const struct trim_bounds *bt, const Trim_par_t *par, Grid_par_t *g,
 	return 0;
 }
 
+/* Area of the domain triangles. */
+static REAL
+mesh_area(const struct trim_tri_result *res)
+{
+	REAL a = 0.0;
+	int t;
+	for (t = 1; t <= res->ntri; t++) {
+		const point_r2 *p = &res->pt[res->tri[t][0]];
+		const point_r2 *q = &res->pt[res->tri[t][1]];
+		const point_r2 *r = &res->pt[res->tri[t][2]];
+		a += (q->x - p->x) * (r->y - p->y) - (r->x - p->x) * (q->y - p->y);
+	}
+	return a / 2.0;
+}
+
+/* Every build checks the cheapest invariant: the triangles' area is the
+ * area the trims bound.  Input whose loops touch or cross each other can
+ * break it; better an error than a mesh with an overlap or a gap. */
+static int
+check_area(const struct trim_loops *loops, const struct trim_tri_result *res)
+{
+	REAL a = mesh_area(res), want = trim_tree_active_area(loops);
+	if (fabs(a - want) <= TRIM_CHECK_AREA_TOL)
+		return 0;
+	return trim_error_set(_TRIM_ERR_GRID,
+	                      "no valid grid: the triangles cover %.12g, the "
+	                      "trims bound %.12g (do trimming loops touch or "
+	                      "cross each other?)", a, want);
+}
+
 static int
 tessellate(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
            const Trim_par_t *par, Trimmed_surface_t **tsurf,
@@ -225,6 +255,8 @@ tessellate(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
 		rep->iso_v = g.nv;
 		rep->iso_added = g.nu - nu0 + g.nv - nv0;
 	}
+	if (rc == 0)
+		rc = check_area(&loops, &res);
 	if (rc) {
 		report_failure(rep, &res);
 		goto done;

@@ -399,6 +399,37 @@ tess_many_holes(void)
 	ts_free(s);
 }
 
+static int tess_rc(nurbs_surface *s, Trimming_tree_t *t, Trim_par_t *par,
+                   Trim_tess_report *rep);
+
+/* Loops touching each other (holes tangent to the outer loop): either a
+ * valid mesh or _TRIM_ERR_GRID, never an invalid mesh. */
+static void
+tess_touching_loops(void)
+{
+	nurbs_surface *s = height(3, 8, 0.2);
+	Trimming_tree_t t = { FALSE, 0, NULL }, *sub;
+	Trim_tess_report rep;
+	Trim_par_t par;
+	int i, k, rc;
+	sub = tt_rect(&t, 0.02, 0.02, 0.98, 0.98);
+	for (i = 0; i < 10; i++) {
+		tt_circle(sub, 0.05 + 0.1 * i, 0.05, 0.03);
+		tt_ngon(sub, 0.05 + 0.1 * i, 0.95, 0.03, 12, 0.0);
+	}
+	for (k = 0; k < NLEVELS; k++) {
+		REAL d = diagonal(s);
+		Trim_set_params(_TRIM_ADAPTIVE, 0, 0, srt_levels[k] * d,
+		                srt_levels[k] * d * 3, &par);
+		rc = tess_rc(s, &t, &par, &rep);
+		CHECK_MSG(rc == 0 || rc == _TRIM_ERR_GRID, "rc %d: %s", rc,
+		          Trim_error_msg());
+		Trim_tess_report_free(&rep);
+	}
+	tt_free_level(&t);
+	ts_free(s);
+}
+
 static void
 tess_thin_slivers(void)
 {
@@ -675,6 +706,7 @@ main(void)
 	TL_RUN(tess_touching_the_border);
 	TL_RUN(tess_tiny_holes);
 	TL_RUN(tess_many_holes);
+	TL_RUN(tess_touching_loops);
 	TL_RUN(tess_thin_slivers);
 	TL_RUN(tess_nested_islands);
 	TL_RUN(tess_collapsed_edges);
