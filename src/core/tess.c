@@ -60,6 +60,38 @@ used_bound(const struct trim_bounds *t, const Grid_par_t *g,
 	return b;
 }
 
+/* Cut every cell of g into fu x fv equal sub-cells: the grid then has
+ * more than _TRIM_MAXISO lines, which only the adaptive path makes, when
+ * SRT needs it (grid.h, trim_grid_adaptive_refined).  Every triangle
+ * lies in one sub-cell, so the certificate holds per sub-cell. */
+static int
+split_lines(REAL **x, int *n, int f)
+{
+	int m = (*n - 1) * f + 1, i, k;
+	REAL *y = malloc((size_t)(m + 1) * sizeof *y);
+	if (!y)
+		return trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
+	y[0] = 0.0;
+	for (i = 1; i < *n; i++)
+		for (k = 0; k < f; k++)
+			y[(i - 1) * f + k + 1] =
+				(*x)[i] + ((*x)[i + 1] - (*x)[i]) * k / f;
+	y[m] = (*x)[*n];
+	free(*x);
+	*x = y;
+	*n = m;
+	return 0;
+}
+
+static int
+subdivide_grid(Grid_par_t *g, int fu, int fv)
+{
+	int rc = fu > 1 ? split_lines(&g->u, &g->nu, fu) : 0;
+	if (rc == 0 && fv > 1)
+		rc = split_lines(&g->v, &g->nv, fv);
+	return rc;
+}
+
 static int
 make_grid(const nurbs_surface *nurbs, const struct trim_bounds *t,
           const Trim_par_t *par, Grid_par_t *g)
@@ -68,49 +100,35 @@ make_grid(const nurbs_surface *nurbs, const struct trim_bounds *t,
 		return trim_grid_uniform(nurbs, par->sub_par.niso.nu,
 		                         par->sub_par.niso.nv, g);
 	if (par->sub_type == _TRIM_ADAPTIVE) {
+		int fu, fv, rc;
 		if (!(par->sub_par.srt > 0.0) || !isfinite(par->sub_par.srt))
 			return trim_error_set(_TRIM_ERR_SRT,
 			                      "SRT must be a positive number, "
 			                      "not %g",
 			                      par->sub_par.srt);
-		return trim_grid_adaptive_table(t, par->sub_par.srt, g);
+		rc = trim_grid_adaptive_refined(t, par->sub_par.srt, g, &fu,
+		                                &fv);
+		if (rc == 0 && (fu > 1 || fv > 1))
+			rc = subdivide_grid(g, fu, fv);
+		return rc;
 	}
 	return trim_error_set(_TRIM_ERR_GENERIC, "unknown grid type %d",
 	                      (int)par->sub_type);
 }
 
-/* Copy the 0-based result into the guide's 1-based arrays. */
-static int
-fill_surface(Trimmed_surface_t *ts, const struct trim_tri_result *res)
+/* Move the result's 1-based arrays into the surface. */
+static void
+fill_surface(Trimmed_surface_t *ts, struct trim_tri_result *res)
 {
-	int k;
-	ts->domain.pt = malloc((size_t)(res->npt + 1) * sizeof *ts->domain.pt);
-	ts->domain.seg = malloc((size_t)(res->nseg + 1) *
-	                        sizeof *ts->domain.seg);
-	ts->domain.pol = malloc((size_t)(res->ntri + 1) *
-	                        sizeof *ts->domain.pol);
-	if (!ts->domain.pt || !ts->domain.seg || !ts->domain.pol)
-		return trim_error_set(_TRIM_ERR_GENERIC,
-		                      "out of memory for a tessellation of %d "
-		                      "triangles", res->ntri);
-	memset(&ts->domain.pt[0], 0, sizeof ts->domain.pt[0]);
-	memset(&ts->domain.seg[0], 0, sizeof ts->domain.seg[0]);
-	memset(&ts->domain.pol[0], 0, sizeof ts->domain.pol[0]);
-	memcpy(ts->domain.pt + 1, res->pt, (size_t)res->npt * sizeof *res->pt);
-	for (k = 0; k < res->nseg; k++) {
-		ts->domain.seg[k + 1][0] = res->seg[k][0] + 1;
-		ts->domain.seg[k + 1][1] = res->seg[k][1] + 1;
-	}
-	for (k = 0; k < res->ntri; k++) {
-		ts->domain.pol[k + 1][0] = res->tri[k][0] + 1;
-		ts->domain.pol[k + 1][1] = res->tri[k][1] + 1;
-		ts->domain.pol[k + 1][2] = res->tri[k][2] + 1;
-		ts->domain.pol[k + 1][3] = 0;
-	}
+	ts->domain.pt = res->pt;
+	ts->domain.seg = res->seg;
+	ts->domain.pol = res->tri;
 	ts->npt = res->npt;
 	ts->nseg = res->nseg;
 	ts->npol = res->ntri;
-	return 0;
+	res->pt = NULL;
+	res->seg = NULL;
+	res->tri = NULL;
 }
 
 static void
@@ -135,7 +153,8 @@ finish(const struct trim_bounds *bt, const Trim_par_t *par, Grid_par_t *g,
 	if (!ts)
 		return _TRIM_ERR_GENERIC;
 	ext = trim_surface_ext_of(ts);
-	if (fill_surface(ts, res) || !(ts->grid = malloc(sizeof *ts->grid))) {
+	fill_surface(ts, res);
+	if (!(ts->grid = malloc(sizeof *ts->grid))) {
 		trim_surface_free(ts);
 		return trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
 	}
@@ -159,6 +178,36 @@ finish(const struct trim_bounds *bt, const Trim_par_t *par, Grid_par_t *g,
 	}
 	*tsurf = ts;
 	return 0;
+}
+
+/* Area of the domain triangles. */
+static REAL
+mesh_area(const struct trim_tri_result *res)
+{
+	REAL a = 0.0;
+	int t;
+	for (t = 1; t <= res->ntri; t++) {
+		const point_r2 *p = &res->pt[res->tri[t][0]];
+		const point_r2 *q = &res->pt[res->tri[t][1]];
+		const point_r2 *r = &res->pt[res->tri[t][2]];
+		a += (q->x - p->x) * (r->y - p->y) - (r->x - p->x) * (q->y - p->y);
+	}
+	return a / 2.0;
+}
+
+/* Every build checks the cheapest invariant: the triangles' area is the
+ * area the trims bound.  Input whose loops touch or cross each other can
+ * break it; better an error than a mesh with an overlap or a gap. */
+static int
+check_area(const struct trim_loops *loops, const struct trim_tri_result *res)
+{
+	REAL a = mesh_area(res), want = trim_tree_active_area(loops);
+	if (fabs(a - want) <= TRIM_CHECK_AREA_TOL)
+		return 0;
+	return trim_error_set(_TRIM_ERR_GRID,
+	                      "no valid grid: the triangles cover %.12g, the "
+	                      "trims bound %.12g (do trimming loops touch or "
+	                      "cross each other?)", a, want);
 }
 
 static int
@@ -206,6 +255,8 @@ tessellate(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
 		rep->iso_v = g.nv;
 		rep->iso_added = g.nu - nu0 + g.nv - nv0;
 	}
+	if (rc == 0)
+		rc = check_area(&loops, &res);
 	if (rc) {
 		report_failure(rep, &res);
 		goto done;

@@ -47,6 +47,7 @@
 struct tri_ctx {
 	const struct trim_loops *loops;
 	Grid_par_t *g;
+	int maxiso; /* line limit per direction for the refinement */
 	const REAL *U, *V; /* 0-based views of g->u, g->v */
 	int nu, nv;
 	struct trim_rpt *rp;
@@ -83,6 +84,31 @@ ctx_grid(struct tri_ctx *c)
 	c->V = c->g->v + 1;
 	c->nu = c->g->nu;
 	c->nv = c->g->nv;
+}
+
+/* Insert iso-value x into direction dir of the grid, keeping it sorted
+ * (no-op when present).  _TRIM_ERR_GRID beyond c->maxiso lines: the
+ * guide's _TRIM_MAXISO, or for a grid already cut into sub-cells beyond
+ * that, its own count plus _TRIM_MAXISO. */
+static int
+grid_insert(struct tri_ctx *c, int dir, REAL x)
+{
+	REAL **a = dir ? &c->g->v : &c->g->u, *p;
+	int *n = dir ? &c->g->nv : &c->g->nu, k, j;
+	k = index_below(*a + 1, *n, x);
+	if ((*a)[k + 1] == x)
+		return 0;
+	if (*n >= c->maxiso || !(x > 0.0 && x < 1.0))
+		return _TRIM_ERR_GRID;
+	p = realloc(*a, (size_t)(*n + 2) * sizeof *p);
+	if (!p)
+		return _TRIM_ERR_GRID;
+	*a = p;
+	for (j = *n; j > k + 1; j--)
+		p[j + 1] = p[j];
+	p[k + 2] = x;
+	(*n)++;
+	return 0;
 }
 
 /* ------------------------------------------------------------------
@@ -455,10 +481,50 @@ record_bad(struct tri_ctx *c, struct check_state *s, int nedges)
 	return 0;
 }
 
+/* Cells holding more trim points than this are cut by iso-lines through
+ * their middle (while _TRIM_MAXISO allows), which keeps the polygons of
+ * cut cells small and their triangulation linear overall. */
+#define DENSE_CELL 200
+
+/* Optional refinement of dense cells: returns 1 when lines went in. */
+static int
+refine_dense(struct tri_ctx *c, struct check_state *s)
+{
+	int ncol = c->nu - 1, ncells = ncol * (c->nv - 1), i, added = 0;
+	int *count = calloc((size_t)ncells + 1, sizeof *count);
+	if (!count)
+		return 0;
+	for (i = 0; i < c->nrp; i++) {
+		const struct trim_rpt *r = &c->rp[i];
+		if (r->ku < 0 && r->kv < 0)
+			count[index_below(c->V, c->nv, r->y) * ncol +
+			      index_below(c->U, c->nu, r->x)]++;
+	}
+	s->nins = 0;
+	for (i = 0; i < ncells; i++) {
+		int cu = i % ncol, cv = i / ncol;
+		if (count[i] <= DENSE_CELL)
+			continue;
+		if (add_insertion(s, 0, 0.5 * (c->U[cu] + c->U[cu + 1])) ||
+		    add_insertion(s, 1, 0.5 * (c->V[cv] + c->V[cv + 1])))
+			break;
+	}
+	free(count);
+	for (i = 0; i < s->nins; i++) {
+		int n = s->ins[i].dir ? c->g->nv : c->g->nu;
+		if (n < c->maxiso &&
+		    grid_insert(c, s->ins[i].dir, s->ins[i].x) == 0 &&
+		    n < (s->ins[i].dir ? c->g->nv : c->g->nu))
+			added = 1;
+	}
+	ctx_grid(c); /* the arrays may have moved */
+	return added;
+}
+
 /* One round of stage 2: returns 0 when the grid is valid, 1 when
  * iso-lines were inserted, or an error code. */
 static int
-check_round(struct tri_ctx *c, struct check_state *s)
+check_round(struct tri_ctx *c, struct check_state *s, int dense)
 {
 	int nedges = c->nu * (c->nv - 1) + c->nv * (c->nu - 1), i, rc = 0;
 	s->count = calloc((size_t)nedges + 1, sizeof *s->count);
@@ -475,10 +541,12 @@ check_round(struct tri_ctx *c, struct check_state *s)
 	}
 	if (s->nins == 0) {
 		rc = s->nbad ? _TRIM_ERR_GRID : 0;
+		if (rc == 0 && dense && refine_dense(c, s))
+			rc = 1;
 		goto done;
 	}
 	for (i = 0; i < s->nins; i++)
-		if (trim_grid_insert(c->g, s->ins[i].dir, s->ins[i].x)) {
+		if (grid_insert(c, s->ins[i].dir, s->ins[i].x)) {
 			rc = _TRIM_ERR_GRID;
 			goto done;
 		}
@@ -815,35 +883,33 @@ unique_edges(struct trim_tri_result *res)
 	int *to = malloc((size_t)(3 * res->ntri + 1) * sizeof *to), nseg = 0;
 	if (!start || !to)
 		goto fail;
-	for (t = 0; t < res->ntri; t++)
+	for (t = 1; t <= res->ntri; t++)
 		for (k = 0; k < 3; k++)
-			start[res->tri[t][k] + 1]++;
-	for (k = 0; k < n; k++)
-		start[k + 1] += start[k];
-	for (t = 0; t < res->ntri; t++)
+			start[res->tri[t][k]]++;
+	for (k = 1; k <= n + 1; k++)
+		start[k] += start[k - 1];
+	/* start[v] ends v's list; filling backwards leaves it at its
+	 * start. */
+	for (t = 1; t <= res->ntri; t++)
 		for (k = 0; k < 3; k++)
-			to[start[res->tri[t][k]]++] = res->tri[t][(k + 1) % 3];
-	for (k = n; k > 0; k--)
-		start[k] = start[k - 1];
-	start[0] = 0;
-	res->seg = malloc((size_t)(3 * res->ntri + 1) * sizeof *res->seg);
+			to[--start[res->tri[t][k]]] = res->tri[t][(k + 1) % 3];
+	res->seg = malloc((size_t)(3 * res->ntri / 2 + n + 2) *
+	                  sizeof *res->seg);
 	if (!res->seg)
 		goto fail;
-	for (k = 0; k < n; k++) {
+	for (k = 1; k <= n; k++) {
 		int e;
 		for (e = start[k]; e < start[k + 1]; e++) {
 			int b = to[e], f, twin = 0;
-			if (k < b) {
-				res->seg[nseg][0] = k;
-				res->seg[nseg++][1] = b;
-				continue;
+			if (k > b) {
+				for (f = start[b]; f < start[b + 1] && !twin; f++)
+					twin = to[f] == k;
+				if (twin)
+					continue;
 			}
-			for (f = start[b]; f < start[b + 1] && !twin; f++)
-				twin = to[f] == k;
-			if (!twin) {
-				res->seg[nseg][0] = b;
-				res->seg[nseg++][1] = k;
-			}
+			nseg++;
+			res->seg[nseg][0] = k < b ? k : b;
+			res->seg[nseg][1] = k < b ? b : k;
 		}
 	}
 	res->nseg = nseg;
@@ -856,7 +922,8 @@ fail:
 	return -1;
 }
 
-/* Keep only the vertices the triangles use, renumbered in id order. */
+/* Keep only the vertices the triangles use, renumbered from 1 in id
+ * order. */
 static int
 compact(struct mesh_state *m, struct trim_tri_out *out,
         struct trim_tri_result *res)
@@ -865,15 +932,15 @@ compact(struct mesh_state *m, struct trim_tri_out *out,
 	if (!map)
 		return -1;
 	for (v = 0; v < m->nvert; v++)
-		map[v] = -1;
-	for (t = 0; t < out->ntri; t++)
+		map[v] = 0;
+	for (t = 1; t <= out->ntri; t++)
 		for (k = 0; k < 3; k++)
-			map[out->tri[t][k]] = 0;
+			map[out->tri[t][k]] = 1;
 	res->npt = 0;
 	res->ntrim_points = 0;
 	for (v = 0; v < m->nvert; v++)
-		if (map[v] == 0) {
-			map[v] = res->npt++;
+		if (map[v]) {
+			map[v] = ++res->npt;
 			if (v >= m->ng || m->gv_trim[v])
 				res->ntrim_points++;
 		}
@@ -882,12 +949,18 @@ compact(struct mesh_state *m, struct trim_tri_out *out,
 		free(map);
 		return -1;
 	}
+	res->pt[0].x = res->pt[0].y = 0.0;
 	for (v = 0; v < m->nvert; v++)
-		if (map[v] >= 0)
+		if (map[v])
 			res->pt[map[v]] = m->pos[v];
-	for (t = 0; t < out->ntri; t++)
+	for (t = 1; t <= out->ntri; t++)
 		for (k = 0; k < 3; k++)
 			out->tri[t][k] = map[out->tri[t][k]];
+	if (!out->tri && !(out->tri = calloc(1, sizeof *out->tri))) {
+		free(map);
+		return -1;
+	}
+	memset(out->tri[0], 0, sizeof out->tri[0]);
 	res->tri = out->tri;
 	res->ntri = out->ntri;
 	out->tri = NULL;
@@ -941,6 +1014,11 @@ build_mesh(struct tri_ctx *c, struct trim_tri_result *res)
 	m.cut.chain = m.chain;
 	m.cut.cell_chain_start = m.cell_chain_start;
 	m.cut.chain_order = m.chain_order;
+	/* Room for the usual count, so the full cells never reallocate. */
+	out.cap = 2 * ncells + 4 * c->nrp + 16;
+	out.tri = malloc((size_t)out.cap * sizeof *out.tri);
+	if (!out.tri)
+		goto done;
 	if (emit_cells(c, &m, &out, res->cell_used) || out.failed) {
 		rc = 1;
 		goto done;
@@ -978,6 +1056,9 @@ trim_triangulate(const struct trim_loops *loops, Grid_par_t *g,
 		return trim_error_set(_TRIM_ERR_GENERIC, "invalid grid");
 	c.loops = loops;
 	c.g = g;
+	c.maxiso = _TRIM_MAXISO;
+	if (g->nu > _TRIM_MAXISO || g->nv > _TRIM_MAXISO)
+		c.maxiso = (g->nu > g->nv ? g->nu : g->nv) + _TRIM_MAXISO;
 	ctx_grid(&c);
 	c.loop_first = malloc((size_t)(loops->nloops + 1) * sizeof(int));
 	c.loop_n = malloc((size_t)(loops->nloops + 1) * sizeof(int));
@@ -1000,7 +1081,7 @@ trim_triangulate(const struct trim_loops *loops, Grid_par_t *g,
 			rc = fail_grid(&s, res, round);
 			goto done;
 		}
-		rc = check_round(&c, &s);
+		rc = check_round(&c, &s, round < 4);
 		if (rc == 0)
 			break;
 		if (rc == _TRIM_ERR_GRID) {

@@ -20,3 +20,13 @@ if HAVE_OSMESA
 tests_bench_bench_render_CPPFLAGS += -DHAVE_OSMESA_BENCH $(OSMESA_CFLAGS)
 tests_bench_bench_render_LDADD += $(OSMESA_LIBS)
 endif
+
+# Trimmed tessellation vs GLU's NURBS tessellator, headless (owner:
+# tessellation).  GLU is a benchmark dependency only.
+if HAVE_GLU
+bench_programs += tests/bench/bench-tess
+EXTRA_PROGRAMS += tests/bench/bench-tess
+tests_bench_bench_tess_SOURCES = tests/bench/bench-tess.c
+tests_bench_bench_tess_CPPFLAGS = $(TESTS_CPPFLAGS) $(GLU_CFLAGS)
+tests_bench_bench_tess_LDADD = $(TESTS_CORE_LIBS) $(GLU_LIBS)
+endif
