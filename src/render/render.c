@@ -40,6 +40,7 @@
 #define MAXF(a, b) ((a) > (b) ? (a) : (b))
 /* Below this much work a second thread costs more than it saves. */
 #define PARALLEL_MIN_ITEMS 4096
+#define PARALLEL_MIN_VERTICES 32768
 /* Parts of each parallel stage, and groups of row bands (band b belongs
  * to group b % NGROUPS): more than the threads, so a thread that runs
  * late or slow leaves its share to the others. */
@@ -852,6 +853,10 @@ project_vertices(struct frame *fr, const View_par_t *view, int nthreads)
 		     (view->cs.z - f.cop[2]) * f.fwd[2];
 		zmin = zc - view->r > fr->st->znear ? zc - view->r : fr->st->znear;
 		zmax = zc + view->r;
+		/* A small vertex list is done before a thread could start:
+		 * each parallel stage is a point where a frame can wait. */
+		if (fr->sc->npt < PARALLEL_MIN_VERTICES)
+			nthreads = 1;
 		run_parts(fr, vertex_part, nthreads > 1 ? NGROUPS : 1, nthreads);
 	} else {
 		vertex_custom(fr, &zmin, &zmax);
