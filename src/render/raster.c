@@ -21,6 +21,7 @@
 
 struct tri {
 	int64_t A[3], B[3], C[3]; /* E(Px, Py) = A Px + B Py + C (+ bias) */
+	double inv[3];            /* 1 / (SUB A), for the span estimates */
 	int ymin, ymax, xmin, xmax;
 	double qc, qdx, qdy;      /* q at pixel (px, py) = qc + qdx px + qdy py */
 	double ac, adx, ady;      /* one attribute (Gouraud) */
@@ -93,6 +94,7 @@ setup_functions(struct tri *t, const int64_t X[3], const int64_t Y[3],
 		int include = dy < 0 || (dy == 0 && dx > 0);
 		t->A[i] = -dy;
 		t->B[i] = dx;
+		t->inv[i] = dy ? 1.0 / (double)(-dy * SUB) : 0.0;
 		t->C[i] = dy * X[a] - dx * Y[a] - (include ? 0 : 1);
 	}
 }
@@ -107,9 +109,10 @@ row_span(const struct tri *t, int py, int *lo, int *hi)
 	for (i = 0; i < 3; i++) {
 		int64_t A8 = t->A[i] * SUB;
 		int64_t E = t->B[i] * Py + t->C[i] + t->A[i] * (SUB / 2);
-		/* Need A8 * px + E >= 0. */
+		/* Need A8 * px + E >= 0: estimate the bound in floating
+		 * point, then settle it exactly in integers. */
 		if (A8 > 0) {
-			int64_t p = (int64_t)((double)-E / (double)A8);
+			int64_t p = (int64_t)((double)-E * t->inv[i]);
 			while (A8 * p + E < 0)
 				p++;
 			while (A8 * (p - 1) + E >= 0)
@@ -117,7 +120,7 @@ row_span(const struct tri *t, int py, int *lo, int *hi)
 			if (p > l)
 				l = p;
 		} else if (A8 < 0) {
-			int64_t p = (int64_t)((double)E / (double)-A8);
+			int64_t p = (int64_t)((double)-E * t->inv[i]);
 			while (A8 * p + E < 0)
 				p--;
 			while (A8 * (p + 1) + E >= 0)
@@ -250,7 +253,7 @@ fill(const struct trim_raster *rs, const struct tri *t,
 			py |= (1 << TRIM_RASTER_BAND_SHIFT) - 1;
 			continue;
 		}
-		if (t->xmax - t->xmin < 12)
+		if (t->xmax - t->xmin < 3)
 			row_span_small(t, py, &lo, &hi);
 		else
 			row_span(t, py, &lo, &hi);
