@@ -5,6 +5,7 @@
 #include "config.h"
 
 #include <stdlib.h>
+#include <string.h>
 
 #include "core/error.h"
 #include "render/render.h"
@@ -62,9 +63,13 @@ trim_pixbuf_clear(trim_pixbuf *pb, uint32_t rgb)
 		return;
 	rgb &= 0xffffffu;
 	n = (size_t)pb->width * (size_t)pb->height;
-	for (i = 0; i < n; i++) {
-		pb->pixels[i] = rgb;
-		pb->depth[i] = 0.0f;
+	/* 0.0f is all zero bits (IEEE 754), so memset clears the depths. */
+	memset(pb->depth, 0, n * sizeof *pb->depth);
+	if (rgb == 0) {
+		memset(pb->pixels, 0, n * sizeof *pb->pixels);
+	} else {
+		for (i = 0; i < n; i++)
+			pb->pixels[i] = rgb;
 	}
 	pb->background = rgb;
 }
