@@ -21,14 +21,38 @@
 #include "core/nurbs-eval.h"
 
 #define MAXD TRIM_NURBS_MAX_DEGREE
-#define PATCH_MAX ((MAXD + 1) * (MAXD + 1) * 4)
-
-/* Scratch space for patches (too large for the stack at degree 32). */
+/* Scratch space for patches (too large for the stack at high degree),
+ * sized for one surface's degrees. */
 struct work {
-	REAL span[PATCH_MAX]; /* the Bezier patch of the current span */
-	REAL tmp[PATCH_MAX];  /* half-converted patch */
-	REAL sub[PATCH_MAX];  /* a sub-patch */
+	REAL *span; /* the Bezier patch of the current span */
+	REAL *tmp; /* half-converted patch */
+	REAL *sub; /* a sub-patch */
 };
+
+static void
+work_free(struct work *w)
+{
+	if (w)
+		free(w->span);
+	free(w);
+}
+
+static struct work *
+work_new(const nurbs_surface *nb)
+{
+	size_t n = (size_t)(nb->degu + 1) * (size_t)(nb->degv + 1) * 4;
+	struct work *w = malloc(sizeof *w);
+	if (!w)
+		return NULL;
+	w->span = malloc(3 * n * sizeof *w->span);
+	if (!w->span) {
+		free(w);
+		return NULL;
+	}
+	w->tmp = w->span + n;
+	w->sub = w->tmp + n;
+	return w;
+}
 
 REAL
 trim_bound_deviation(const trim_bound2 *m, REAL h, REAL k)
@@ -43,17 +67,17 @@ trim_bound_deviation(const trim_bound2 *m, REAL h, REAL k)
 /* The blossom of the B-spline curve piece on span k (0-based knots U,
  * control points d[0..p], 4 reals each, overwritten) at x[0..p-1]. */
 static void
-blossom_bspline(const REAL *U, int p, int k, REAL *d, const REAL *x,
-                REAL *out)
+blossom_bspline(const REAL *U, int p, int k, REAL *d, const REAL *x, REAL *out)
 {
 	int lev, r, c;
 	for (lev = 1; lev <= p; lev++)
 		for (r = p; r >= lev; r--) {
 			int i = k - p + r;
-			REAL a = (x[lev - 1] - U[i]) / (U[i + p + 1 - lev] - U[i]);
+			REAL a
+			    = (x[lev - 1] - U[i]) / (U[i + p + 1 - lev] - U[i]);
 			for (c = 0; c < 4; c++)
-				d[4 * r + c] = (1.0 - a) * d[4 * (r - 1) + c] +
-				               a * d[4 * r + c];
+				d[4 * r + c] = (1.0 - a) * d[4 * (r - 1) + c]
+				    + a * d[4 * r + c];
 		}
 	memcpy(out, d + 4 * p, 4 * sizeof *out);
 }
@@ -67,8 +91,8 @@ blossom_bezier(int p, REAL *d, const REAL *x, REAL *out)
 		REAL a = x[lev - 1];
 		for (r = 0; r <= p - lev; r++)
 			for (c = 0; c < 4; c++)
-				d[4 * r + c] = (1.0 - a) * d[4 * r + c] +
-				               a * d[4 * (r + 1) + c];
+				d[4 * r + c] = (1.0 - a) * d[4 * r + c]
+				    + a * d[4 * (r + 1) + c];
 	}
 	memcpy(out, d, 4 * sizeof *out);
 }
@@ -87,7 +111,7 @@ blossom_args(REAL *x, int p, int m, REAL a, REAL b)
  * to out.  bspline: knots U and span k, else Bezier sub-range [a, b]. */
 static void
 convert(int p, int lines, const REAL *in, REAL *out, int rs, int ls,
-        const REAL *U, int k, REAL a, REAL b)
+    const REAL *U, int k, REAL a, REAL b)
 {
 	REAL d[(MAXD + 1) * 4], x[MAXD + 1];
 	int j, m, r;
@@ -95,13 +119,14 @@ convert(int p, int lines, const REAL *in, REAL *out, int rs, int ls,
 		for (m = 0; m <= p; m++) {
 			for (r = 0; r <= p; r++)
 				memcpy(d + 4 * r, in + 4 * (r * rs + j * ls),
-				       4 * sizeof *d);
+				    4 * sizeof *d);
 			blossom_args(x, p, m, a, b);
 			if (U)
-				blossom_bspline(U, p, k, d, x,
-				                out + 4 * (m * rs + j * ls));
+				blossom_bspline(
+				    U, p, k, d, x, out + 4 * (m * rs + j * ls));
 			else
-				blossom_bezier(p, d, x, out + 4 * (m * rs + j * ls));
+				blossom_bezier(
+				    p, d, x, out + 4 * (m * rs + j * ls));
 		}
 }
 
@@ -115,8 +140,8 @@ span_patch(const nurbs_surface *nb, int ku, int kv, REAL *out, REAL *tmp)
 	/* Gather the homogeneous control points of the span into out. */
 	for (i = 0; i <= p; i++)
 		for (j = 0; j <= q; j++) {
-			const point_r4 *c = &nb->cp[(ku - p + i) * nb->ncpv +
-			                            (kv - q + j) + 1];
+			const point_r4 *c = &nb->cp[(ku - p + i) * nb->ncpv
+			    + (kv - q + j) + 1];
 			REAL *o = out + 4 * (i * (q + 1) + j);
 			o[0] = c->x * c->w;
 			o[1] = c->y * c->w;
@@ -129,8 +154,8 @@ span_patch(const nurbs_surface *nb, int ku, int kv, REAL *out, REAL *tmp)
 
 /* Sub-patch over local [a0,a1] x [b0,b1] of a Bezier patch. */
 static void
-sub_patch(int p, int q, const REAL *in, REAL a0, REAL a1, REAL b0,
-          REAL b1, REAL *out, REAL *tmp)
+sub_patch(int p, int q, const REAL *in, REAL a0, REAL a1, REAL b0, REAL b1,
+    REAL *out, REAL *tmp)
 {
 	convert(p, q + 1, in, tmp, q + 1, 1, NULL, 0, a0, a1);
 	convert(q, p + 1, tmp, out, 1, q + 1, NULL, 0, b0, b1);
@@ -161,14 +186,15 @@ diffs_along(const REAL *A, int p, int q, int dir, struct diffs *d)
 		for (r = 0; r < n; r++) {
 			const REAL *x0 = A + 4 * (j * ls + r * st);
 			const REAL *x1 = x0 + 4 * st, *x2 = x1 + 4 * st;
-			d->a1 = fmax(d->a1, len3(x1[0] - x0[0], x1[1] - x0[1],
-			                         x1[2] - x0[2]));
+			d->a1 = fmax(d->a1,
+			    len3(x1[0] - x0[0], x1[1] - x0[1], x1[2] - x0[2]));
 			d->w1 = fmax(d->w1, fabs(x1[3] - x0[3]));
 			if (r + 1 >= n)
 				continue;
-			d->a2 = fmax(d->a2, len3(x2[0] - 2 * x1[0] + x0[0],
-			                         x2[1] - 2 * x1[1] + x0[1],
-			                         x2[2] - 2 * x1[2] + x0[2]));
+			d->a2 = fmax(d->a2,
+			    len3(x2[0] - 2 * x1[0] + x0[0],
+			        x2[1] - 2 * x1[1] + x0[1],
+			        x2[2] - 2 * x1[2] + x0[2]));
 			d->w2 = fmax(d->w2, fabs(x2[3] - 2 * x1[3] + x0[3]));
 		}
 }
@@ -212,8 +238,9 @@ centre_patch(REAL *h, int n, REAL *radius, REAL *wmin)
 		c[k] = 0.5 * (lo[k] + hi[k]);
 	for (i = 0; i < n; i++) {
 		REAL *x = h + 4 * i;
-		r = fmax(r, len3(x[0] / x[3] - c[0], x[1] / x[3] - c[1],
-		                 x[2] / x[3] - c[2]));
+		r = fmax(r,
+		    len3(x[0] / x[3] - c[0], x[1] / x[3] - c[1],
+		        x[2] / x[3] - c[2]));
 		*wmin = fmin(*wmin, x[3]);
 		for (k = 0; k < 3; k++)
 			x[k] -= c[k] * x[3];
@@ -245,9 +272,10 @@ simple_bound(int p, int q, REAL *h, REAL lu, REAL lv, trim_bound2 *b)
 	sv = (av + wv * R) / wmin;
 	b->muu = safety * (auu + 2.0 * wu * su + wuu * R) / wmin;
 	b->mvv = safety * (avv + 2.0 * wv * sv + wvv * R) / wmin;
-	b->muv = safety *
-	         (p * q / (lu * lv) * am + wu * sv + wv * su +
-	          p * q / (lu * lv) * wm * R) / wmin;
+	b->muv = safety
+	    * (p * q / (lu * lv) * am + wu * sv + wv * su
+	        + p * q / (lu * lv) * wm * R)
+	    / wmin;
 }
 
 /* =====================================================================
@@ -271,16 +299,32 @@ struct bpoly {
 	REAL *c; /* [(i * (n + 1) + j)], NULL for zero */
 };
 
-static REAL
-binom(int n, int k)
+/* Rational patches up to this degree get the exact-numerator bound; the
+ * products reach degree 3 RATIONAL_MAXD, and their cost grows like the
+ * fourth power of the degree. */
+#define RATIONAL_MAXD 4
+#define BINOM_N (3 * RATIONAL_MAXD + 1)
+
+/* Binomial coefficients C(n, k), n < BINOM_N, exact in doubles. */
+static const REAL *
+binom_row(int n)
 {
-	REAL r = 1.0;
-	int i;
-	if (k < 0 || k > n)
-		return 0.0;
-	for (i = 1; i <= k; i++)
-		r = r * (n - k + i) / i;
-	return r;
+	static const REAL rows[BINOM_N][BINOM_N] = {
+		{ 1 },
+		{ 1, 1 },
+		{ 1, 2, 1 },
+		{ 1, 3, 3, 1 },
+		{ 1, 4, 6, 4, 1 },
+		{ 1, 5, 10, 10, 5, 1 },
+		{ 1, 6, 15, 20, 15, 6, 1 },
+		{ 1, 7, 21, 35, 35, 21, 7, 1 },
+		{ 1, 8, 28, 56, 70, 56, 28, 8, 1 },
+		{ 1, 9, 36, 84, 126, 126, 84, 36, 9, 1 },
+		{ 1, 10, 45, 120, 210, 252, 210, 120, 45, 10, 1 },
+		{ 1, 11, 55, 165, 330, 462, 462, 330, 165, 55, 11, 1 },
+		{ 1, 12, 66, 220, 495, 792, 924, 792, 495, 220, 66, 12, 1 },
+	};
+	return rows[n];
 }
 
 static void
@@ -332,10 +376,13 @@ bp_deriv(struct bpoly *o, const struct bpoly *f, int dir)
 	return 0;
 }
 
-/* o = f g. */
+/* o = f g: in the scaled basis C(m,i) C(n,j) u^i (1-u)^(m-i) ... the
+ * product is a plain convolution. */
 static int
 bp_mul(struct bpoly *o, const struct bpoly *f, const struct bpoly *g)
 {
+	REAL gs[BINOM_N * BINOM_N];
+	const REAL *fm, *fn, *gm, *gn, *om, *on;
 	int i, j, a, b, m, n;
 	o->m = -1;
 	o->c = NULL;
@@ -345,33 +392,34 @@ bp_mul(struct bpoly *o, const struct bpoly *f, const struct bpoly *g)
 	n = f->n + g->n;
 	if (bp_alloc(o, m, n))
 		return -1;
+	fm = binom_row(f->m), fn = binom_row(f->n);
+	gm = binom_row(g->m), gn = binom_row(g->n);
+	om = binom_row(m), on = binom_row(n);
+	for (i = 0; i <= g->m; i++)
+		for (j = 0; j <= g->n; j++)
+			gs[i * (g->n + 1) + j]
+			    = g->c[i * (g->n + 1) + j] * gm[i] * gn[j];
 	for (a = 0; a <= f->m; a++)
 		for (b = 0; b <= f->n; b++) {
-			REAL fa = f->c[a * (f->n + 1) + b] * binom(f->m, a) *
-			          binom(f->n, b);
+			REAL fa = f->c[a * (f->n + 1) + b] * fm[a] * fn[b];
+			REAL *oc = o->c + a * (n + 1) + b;
 			for (i = 0; i <= g->m; i++)
 				for (j = 0; j <= g->n; j++)
-					o->c[(a + i) * (n + 1) + b + j] +=
-					        fa * g->c[i * (g->n + 1) + j] *
-					        binom(g->m, i) * binom(g->n, j);
+					oc[i * (n + 1) + j]
+					    += fa * gs[i * (g->n + 1) + j];
 		}
 	for (i = 0; i <= m; i++)
 		for (j = 0; j <= n; j++)
-			o->c[i * (n + 1) + j] /= binom(m, i) * binom(n, j);
+			o->c[i * (n + 1) + j] /= om[i] * on[j];
 	return 0;
 }
 
-/* acc += s f g h (acc zero or of the same degree as the product). */
+/* acc += s f g (acc zero or of the same degree as the product). */
 static int
-bp_add3(struct bpoly *acc, REAL s, const struct bpoly *f,
-        const struct bpoly *g, const struct bpoly *h)
+bp_acc(struct bpoly *acc, REAL s, const struct bpoly *f, const struct bpoly *g)
 {
-	struct bpoly t, u;
-	int i, st;
-	if ((st = bp_mul(&t, f, g)) != 0)
-		return st;
-	st = bp_mul(&u, &t, h);
-	bp_free(&t);
+	struct bpoly u;
+	int i, st = bp_mul(&u, f, g);
 	if (st != 0 || u.m < 0)
 		return st;
 	if (acc->m < 0) {
@@ -433,26 +481,42 @@ factors_make(struct factors *F, const REAL *h, int p, int q)
 	return st ? st : bp_mul(&F->w2, &F->f[0][3], &F->f[0][3]);
 }
 
+/* n[k] += s (f g) h[k] for the three components, f g formed once. */
+static int
+add_term(struct bpoly *n, REAL s, const struct bpoly *f, const struct bpoly *g,
+    const struct bpoly *h)
+{
+	struct bpoly fg;
+	int k, st = bp_mul(&fg, f, g);
+	for (k = 0; k < 3 && !st; k++)
+		st = bp_acc(&n[k], s, &fg, &h[k]);
+	bp_free(&fg);
+	return st;
+}
+
 /* |N| for one second derivative: e = 3 (uu), 5 (vv) with first
- * derivative index a = b = 1 or 2; or e = 4 (uv) with a = 1, b = 2. */
+ * derivative index a = b = 1 or 2; or e = 4 (uv) with a = 1, b = 2.
+ * The components A of F->f[d][0..2] are contiguous, so &F->f[d][0] is
+ * the vector (x, y, z). */
 static int
 numerator_bound(const struct factors *F, int e, int a, int b, REAL *out)
 {
 	const struct bpoly *w = &F->f[0][3];
-	struct bpoly one = { 0, 0, NULL }, n[3];
-	REAL unit = 1.0;
-	int k, st = 0;
-	one.c = &unit;
+	struct bpoly n[3];
+	int k, st;
 	for (k = 0; k < 3; k++)
 		n[k].m = -1, n[k].c = NULL;
-	for (k = 0; k < 3 && !st; k++) {
-		st = bp_add3(&n[k], 1.0, &F->w2, &F->f[e][k], &one);
-		st = st ? st : bp_add3(&n[k], -1.0, w, &F->f[e][3], &F->f[0][k]);
-		st = st ? st : bp_add3(&n[k], -1.0, w, &F->f[a][3], &F->f[b][k]);
-		st = st ? st : bp_add3(&n[k], -1.0, w, &F->f[b][3], &F->f[a][k]);
-		st = st ? st : bp_add3(&n[k], 2.0, &F->f[a][3], &F->f[b][3],
-		                       &F->f[0][k]);
+	st = 0;
+	for (k = 0; k < 3 && !st; k++)
+		st = bp_acc(&n[k], 1.0, &F->w2, &F->f[e][k]);
+	st = st ? st : add_term(n, -1.0, w, &F->f[e][3], F->f[0]);
+	if (a == b) {
+		st = st ? st : add_term(n, -2.0, w, &F->f[a][3], F->f[a]);
+	} else {
+		st = st ? st : add_term(n, -1.0, w, &F->f[a][3], F->f[b]);
+		st = st ? st : add_term(n, -1.0, w, &F->f[b][3], F->f[a]);
 	}
+	st = st ? st : add_term(n, 2.0, &F->f[a][3], &F->f[b][3], F->f[0]);
 	/* The terms may vanish in different ways (degree 1): all three
 	 * components share their degree unless one is identically zero. */
 	for (k = 0; k < 3 && !st; k++)
@@ -507,7 +571,8 @@ patch_bound(int p, int q, REAL *h, REAL lu, REAL lv, trim_bound2 *b)
 	int i, rational = 0;
 	for (i = 1; i < (p + 1) * (q + 1); i++)
 		rational |= h[4 * i + 3] != h[3];
-	if (rational && rational_bound(p, q, h, &r) == 0) {
+	if (rational && p <= RATIONAL_MAXD && q <= RATIONAL_MAXD
+	    && rational_bound(p, q, h, &r) == 0) {
 		simple_bound(p, q, h, lu, lv, b);
 		b->muu = fmin(b->muu, safety * r.muu / (lu * lu));
 		b->muv = fmin(b->muv, safety * r.muv / (lu * lv));
@@ -565,16 +630,16 @@ knot_span(const nurbs_surface *nb, int dir, const REAL *b, int I)
 {
 	const REAL *k = dir ? nb->kv : nb->ku;
 	int deg = dir ? nb->degv : nb->degu, ncp = dir ? nb->ncpv : nb->ncpu;
-	REAL x = k[deg + 1] + 0.5 * (b[I] + b[I + 1]) *
-	                          (k[ncp + 1] - k[deg + 1]);
+	REAL x
+	    = k[deg + 1] + 0.5 * (b[I] + b[I + 1]) * (k[ncp + 1] - k[deg + 1]);
 	return trim_nurbs_find_span(k, deg, ncp, x) - 1;
 }
 
 /* Bound of the sub-patch over local [a0,a1] x [b0,b1] of the span patch
  * in w->span, the span measuring lu x lv of the domain. */
 static void
-local_bound(const nurbs_surface *nb, struct work *w, REAL a0, REAL a1,
-            REAL b0, REAL b1, REAL lu, REAL lv, trim_bound2 *m)
+local_bound(const nurbs_surface *nb, struct work *w, REAL a0, REAL a1, REAL b0,
+    REAL b1, REAL lu, REAL lv, trim_bound2 *m)
 {
 	/* A zero-width piece is bounded as a sliver around it. */
 	const REAL eps = 1e-9;
@@ -583,8 +648,8 @@ local_bound(const nurbs_surface *nb, struct work *w, REAL a0, REAL a1,
 	if (b1 - b0 < eps)
 		b0 = fmax(0.0, b0 - eps), b1 = fmin(1.0, b0 + 2 * eps);
 	sub_patch(nb->degu, nb->degv, w->span, a0, a1, b0, b1, w->sub, w->tmp);
-	patch_bound(nb->degu, nb->degv, w->sub, (a1 - a0) * lu,
-	            (b1 - b0) * lv, m);
+	patch_bound(
+	    nb->degu, nb->degv, w->sub, (a1 - a0) * lu, (b1 - b0) * lv, m);
 }
 
 static void
@@ -603,8 +668,8 @@ clamp01(REAL x)
 
 /* The pieces of [s0,s1] x [t0,t1] in each span, bounded exactly. */
 static void
-rect_exact(const nurbs_surface *nb, struct work *w, const REAL *bu,
-           int nsu, const REAL *bv, int nsv, const REAL *r, trim_bound2 *b)
+rect_exact(const nurbs_surface *nb, struct work *w, const REAL *bu, int nsu,
+    const REAL *bv, int nsv, const REAL *r, trim_bound2 *b)
 {
 	int I0 = break_index(bu, nsu, r[0]), I1 = break_index(bu, nsu, r[1]);
 	int J0 = break_index(bv, nsv, r[2]), J1 = break_index(bv, nsv, r[3]);
@@ -620,18 +685,18 @@ rect_exact(const nurbs_surface *nb, struct work *w, const REAL *bu,
 			REAL lu = bu[I + 1] - bu[I], lv = bv[J + 1] - bv[J];
 			trim_bound2 m;
 			span_patch(nb, knot_span(nb, 0, bu, I),
-			           knot_span(nb, 1, bv, J), w->span, w->tmp);
+			    knot_span(nb, 1, bv, J), w->span, w->tmp);
 			local_bound(nb, w, clamp01((r[0] - bu[I]) / lu),
-			            clamp01((r[1] - bu[I]) / lu),
-			            clamp01((r[2] - bv[J]) / lv),
-			            clamp01((r[3] - bv[J]) / lv), lu, lv, &m);
+			    clamp01((r[1] - bu[I]) / lu),
+			    clamp01((r[2] - bv[J]) / lv),
+			    clamp01((r[3] - bv[J]) / lv), lu, lv, &m);
 			bound_max(b, &m);
 		}
 }
 
 int
-trim_bounds_rect_exact(const nurbs_surface *nb, REAL s0, REAL s1, REAL t0,
-                       REAL t1, trim_bound2 *b)
+trim_bounds_rect_exact(
+    const nurbs_surface *nb, REAL s0, REAL s1, REAL t0, REAL t1, trim_bound2 *b)
 {
 	REAL *bu = NULL, *bv = NULL, r[4];
 	struct work *w = NULL;
@@ -641,7 +706,7 @@ trim_bounds_rect_exact(const nurbs_surface *nb, REAL s0, REAL s1, REAL t0,
 		return st;
 	bu = trim_bounds_breaks(nb, 0, &nsu);
 	bv = trim_bounds_breaks(nb, 1, &nsv);
-	w = malloc(sizeof *w);
+	w = work_new(nb);
 	if (!bu || !bv || !w) {
 		st = trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
 		goto done;
@@ -652,7 +717,7 @@ trim_bounds_rect_exact(const nurbs_surface *nb, REAL s0, REAL s1, REAL t0,
 done:
 	free(bu);
 	free(bv);
-	free(w);
+	work_free(w);
 	return st;
 }
 
@@ -676,24 +741,30 @@ trim_bounds_free(struct trim_bounds *b)
 
 /* Fill the sub x sub rectangles of span (I, J) and the span's max. */
 static void
-fill_span(const nurbs_surface *nb, struct trim_bounds *t, struct work *w,
-          int I, int J)
+fill_span(const nurbs_surface *nb, struct trim_bounds *t, struct work *w, int I,
+    int J)
 {
 	REAL lu = t->bu[I + 1] - t->bu[I], lv = t->bv[J + 1] - t->bv[J];
 	trim_bound2 *sp = &t->span[I * t->nsv + J];
-	int a, c, S = t->sub;
+	int a, c, S = t->sub, p = nb->degu, q = nb->degv;
 	memset(sp, 0, sizeof *sp);
 	span_patch(nb, knot_span(nb, 0, t->bu, I), knot_span(nb, 1, t->bv, J),
-	           w->span, w->tmp);
-	for (a = 0; a < S; a++)
+	    w->span, w->tmp);
+	/* The strip [a/S, (a+1)/S] in u is converted once for all its
+	 * rectangles. */
+	for (a = 0; a < S; a++) {
+		convert(p, q + 1, w->span, w->tmp, q + 1, 1, NULL, 0,
+		    (REAL)a / S, (REAL)(a + 1) / S);
 		for (c = 0; c < S; c++) {
-			trim_bound2 *m = &t->rect[(size_t)(I * S + a) *
-			                          (size_t)(t->nsv * S) +
-			                          (size_t)(J * S + c)];
-			local_bound(nb, w, (REAL)a / S, (REAL)(a + 1) / S,
-			            (REAL)c / S, (REAL)(c + 1) / S, lu, lv, m);
+			trim_bound2 *m = &t->rect[(size_t)(I * S + a)
+			        * (size_t)(t->nsv * S)
+			    + (size_t)(J * S + c)];
+			convert(q, p + 1, w->tmp, w->sub, 1, q + 1, NULL, 0,
+			    (REAL)c / S, (REAL)(c + 1) / S);
+			patch_bound(p, q, w->sub, lu / S, lv / S, m);
 			bound_max(sp, m);
 		}
+	}
 }
 
 /* Breaks of the sub-rectangles: span I's [b[I], b[I+1]] cut in S. */
@@ -706,9 +777,33 @@ sub_breaks(const REAL *b, int n, int S)
 		return NULL;
 	for (I = 0; I < n; I++)
 		for (a = 0; a < S; a++)
-			o[I * S + a] = a == 0 ? b[I] : b[I] + (b[I + 1] - b[I]) * a / S;
+			o[I * S + a]
+			    = a == 0 ? b[I] : b[I] + (b[I + 1] - b[I]) * a / S;
 	o[n * S] = 1.0;
 	return o;
+}
+
+/* Rectangles per span and direction: up to 8, fewer when there are many
+ * spans (at most about 48 intervals a direction: small spans gain little
+ * from splitting), and a budget of rectangles that is smaller for
+ * rational surfaces of low degree, whose exact-numerator bound costs
+ * more. */
+static int
+default_sub(const nurbs_surface *nb, int nsu, int nsv)
+{
+	int i, n = nb->ncpu * nb->ncpv, rational = 0, sub = 8;
+	long budget;
+	for (i = 2; i <= n && !rational; i++)
+		rational = nb->cp[i].w != nb->cp[1].w;
+	budget
+	    = rational && nb->degu <= RATIONAL_MAXD && nb->degv <= RATIONAL_MAXD
+	    ? 256
+	    : 2304;
+	while (sub > 1
+	    && ((nsu > nsv ? nsu : nsv) * sub > 48
+	        || (long)nsu * nsv * sub * sub > budget))
+		sub--;
+	return sub;
 }
 
 struct trim_bounds *
@@ -721,16 +816,25 @@ trim_bounds_new(const nurbs_surface *nb, int sub)
 	if (trim_nurbs_check(nb) != 0)
 		return NULL;
 	t = calloc(1, sizeof *t);
-	w = malloc(sizeof *w);
+	w = work_new(nb);
 	if (!t || !w)
 		goto oom;
 	t->bu = trim_bounds_breaks(nb, 0, &t->nsu);
 	t->bv = trim_bounds_breaks(nb, 1, &t->nsv);
 	if (!t->bu || !t->bv)
 		goto oom;
+	/* Only grids use the table, and no grid holds more knots. */
+	if (t->nsu + 1 > _TRIM_MAXISO || t->nsv + 1 > _TRIM_MAXISO) {
+		trim_error_set(_TRIM_ERR_GRID,
+		    "the surface has %d x %d distinct knot values: a grid "
+		    "through all of them needs more than %d iso-lines",
+		    t->nsu + 1, t->nsv + 1, _TRIM_MAXISO);
+		work_free(w);
+		trim_bounds_free(t);
+		return NULL;
+	}
 	nspan = (size_t)t->nsu * (size_t)t->nsv;
-	/* Keep the table under about 2^20 rectangles. */
-	t->sub = sub > 0 ? sub : 4;
+	t->sub = sub > 0 ? sub : default_sub(nb, t->nsu, t->nsv);
 	while (t->sub > 1 && nspan * (size_t)(t->sub * t->sub) > (1u << 20))
 		t->sub /= 2;
 	t->span = malloc(nspan * sizeof *t->span);
@@ -742,14 +846,14 @@ trim_bounds_new(const nurbs_surface *nb, int sub)
 	for (I = 0; I < t->nsu; I++)
 		for (J = 0; J < t->nsv; J++)
 			fill_span(nb, t, w, I, J);
-	free(w);
+	work_free(w);
 	return t;
 oom:
-	free(w);
+	work_free(w);
 	trim_bounds_free(t);
 	trim_error_set(_TRIM_ERR_GENERIC,
-	               "out of memory for the bounds of a %dx%d surface",
-	               nb->ncpu, nb->ncpv);
+	    "out of memory for the bounds of a %dx%d surface", nb->ncpu,
+	    nb->ncpv);
 	return NULL;
 }
 
@@ -767,7 +871,7 @@ interval_range(const REAL *b, int n, REAL x0, REAL x1, int *lo, int *hi)
 
 void
 trim_bounds_lookup(const struct trim_bounds *t, REAL s0, REAL s1, REAL t0,
-                   REAL t1, trim_bound2 *m)
+    REAL t1, trim_bound2 *m)
 {
 	int nu = t->nsu * t->sub, nv = t->nsv * t->sub, a0, a1, c0, c1, a, c;
 	interval_range(t->sbu, nu, s0, s1, &a0, &a1);
@@ -775,6 +879,6 @@ trim_bounds_lookup(const struct trim_bounds *t, REAL s0, REAL s1, REAL t0,
 	memset(m, 0, sizeof *m);
 	for (a = a0; a <= a1; a++)
 		for (c = c0; c <= c1; c++)
-			bound_max(m, &t->rect[(size_t)a * (size_t)nv + (size_t)c]);
+			bound_max(
+			    m, &t->rect[(size_t)a * (size_t)nv + (size_t)c]);
 }
-
