@@ -42,7 +42,10 @@ TRIM_API void Trim_offscreen_clear(Trim_offscreen_t *off, BYTE r, BYTE g,
  * projection of vis, the attributes attr (NULL: the defaults) and the
  * view (table 2.4; di and da of 0.0 are filled in as Trim_persp3_par()
  * does).  What is drawn covers the background; call
- * Trim_offscreen_clear() first for a fresh picture.  Returns 0, or
+ * Trim_offscreen_clear() first for a fresh picture.  Each call prepares
+ * the surfaces anew (normals, edges: linear in their size), so a program
+ * drawing many frames of one scene should prefer Trim_visual_create() /
+ * Trim_visual_do().  Uses every core; returns 0, or
  * _TRIM_ERR_VIS, _TRIM_ERR_ATTR, _TRIM_ERR_VIEW or _TRIM_ERR_GENERIC
  * with the error set. */
 TRIM_API int Trim_offscreen_render(Trim_offscreen_t *off, Visual_par_t *vis,
