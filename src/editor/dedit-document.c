@@ -1,0 +1,621 @@
+/* dedit-document.c - the editor's document: geometry, parameters, and
+ * tessellation in a worker thread.
+ *
+ * Part of libtrim; see COPYING for the licence.
+ *
+ * Why a worker and a one-slot queue: a slider emits value-changed far
+ * faster than a big surface tessellates.  Queueing every value would make
+ * the panes lag ever further behind; dropping all but the newest keeps
+ * them at most one tessellation behind the pointer, and the main loop
+ * never waits.
+ */
+#include "config.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <glib/gi18n.h>
+#include <trim/trim-ext.h>
+
+#include "dedit-document.h"
+
+struct _DeditDocument {
+	GObject parent_instance;
+
+	char *path;
+	DeditGeometry *geom;
+	DeditParams params;
+
+	guint requested;     /* generation of the newest request */
+	guint shown;         /* generation of the tessellation delivered */
+	gboolean busy;       /* a worker runs */
+	gboolean pending;    /* a request waits for it */
+	gint64 pending_at;   /* when that request was made */
+	DeditTess *tess;     /* the newest result delivered */
+
+	char err_file[TRIM_ERROR_FILE_MAX];
+	int err_line, err_column;
+};
+
+enum { SIGNAL_CHANGED, SIGNAL_GEOMETRY_CHANGED, N_SIGNALS };
+static guint signals[N_SIGNALS];
+
+G_DEFINE_TYPE(DeditDocument, dedit_document, G_TYPE_OBJECT)
+
+G_DEFINE_QUARK(dedit-error-quark, dedit_error)
+
+/* ------------------------------------------------------------------
+ * Geometry: deep copies in our own allocation, so that every tree the
+ * document holds is freed the same way, whoever read it.
+ * ---------------------------------------------------------------- */
+
+static void tree_free(Trimming_tree_t *tree);
+
+static void
+curve_free(Trimming_curve_t *c)
+{
+	free(c->vertices);
+	if (c->nurbs) {
+		free(c->nurbs->cp);
+		free(c->nurbs->knot);
+		free(c->nurbs);
+	}
+	tree_free(&c->sub);
+}
+
+static void
+tree_free(Trimming_tree_t *tree)
+{
+	for (int i = 1; i <= tree->ncurves; i++)
+		curve_free(&tree->curves[i]);
+	free(tree->curves);
+	tree->curves = NULL;
+	tree->ncurves = 0;
+}
+
+static void
+nurbs_free(nurbs_surface *n)
+{
+	if (!n)
+		return;
+	free(n->name);
+	free(n->ku);
+	free(n->kv);
+	free(n->cp);
+	free(n);
+}
+
+static void
+tnurbs_free(Trimmed_nurbs_t *tn)
+{
+	if (!tn)
+		return;
+	nurbs_free(tn->nurbs);
+	tree_free(&tn->tree);
+	free(tn);
+}
+
+/* Copy n + 1 elements of a 1-based array (element 0 unused). */
+static void *
+dup1(const void *src, int n, size_t size)
+{
+	void *dst;
+
+	if (!src || n < 0)
+		return NULL;
+	dst = calloc((size_t)n + 1, size);
+	if (dst)
+		memcpy((char *)dst + size, (const char *)src + size,
+		       (size_t)n * size);
+	return dst;
+}
+
+static nurbs_surface *
+nurbs_copy(const nurbs_surface *s)
+{
+	nurbs_surface *d = calloc(1, sizeof(*d));
+
+	*d = *s;
+	d->name = strdup(s->name ? s->name : "");
+	d->ku = dup1(s->ku, s->nku, sizeof(REAL));
+	d->kv = dup1(s->kv, s->nkv, sizeof(REAL));
+	d->cp = dup1(s->cp, s->ncpu * s->ncpv, sizeof(point_r4));
+	return d;
+}
+
+static void tree_copy(Trimming_tree_t *dst, const Trimming_tree_t *src);
+
+static void
+curve_copy(Trimming_curve_t *d, const Trimming_curve_t *s)
+{
+	d->num_vertices = s->num_vertices;
+	d->vertices = dup1(s->vertices, s->num_vertices, sizeof(point_r2));
+	d->nurbs = NULL;
+	if (s->nurbs) {
+		d->nurbs = calloc(1, sizeof(*d->nurbs));
+		*d->nurbs = *s->nurbs;
+		d->nurbs->cp = dup1(s->nurbs->cp, s->nurbs->ncp,
+		                    sizeof(point_r3));
+		d->nurbs->knot = dup1(s->nurbs->knot, s->nurbs->nk,
+		                      sizeof(REAL));
+	}
+	tree_copy(&d->sub, &s->sub);
+}
+
+static void
+tree_copy(Trimming_tree_t *dst, const Trimming_tree_t *src)
+{
+	dst->holes = src->holes;
+	dst->ncurves = src->ncurves;
+	dst->curves = calloc((size_t)src->ncurves + 1, sizeof(*dst->curves));
+	for (int i = 1; i <= src->ncurves; i++)
+		curve_copy(&dst->curves[i], &src->curves[i]);
+}
+
+Trimmed_nurbs_t *
+dedit_tnurbs_copy(const Trimmed_nurbs_t *src)
+{
+	Trimmed_nurbs_t *d = calloc(1, sizeof(*d));
+
+	d->nurbs = nurbs_copy(src->nurbs);
+	tree_copy(&d->tree, &src->tree);
+	return d;
+}
+
+static double
+bbox_diag(const Bbox_t *b)
+{
+	double dx = b->xmax - b->xmin, dy = b->ymax - b->ymin;
+	double dz = b->zmax - b->zmin;
+	double d = sqrt(dx * dx + dy * dy + dz * dz);
+
+	return d > 0.0 ? d : 1.0;
+}
+
+DeditGeometry *
+dedit_geometry_new_tnurbs(Trimmed_nurbs_t *take)
+{
+	DeditGeometry *g = g_new0(DeditGeometry, 1);
+
+	g->ref = 1;
+	g->tnurbs = take;
+	Trim_nurbs_bbox(take->nurbs, &g->bbox);
+	g->diag = bbox_diag(&g->bbox);
+	return g;
+}
+
+DeditGeometry *
+dedit_geometry_new_mesh(Trimmed_surface_t *take)
+{
+	DeditGeometry *g = g_new0(DeditGeometry, 1);
+
+	g->ref = 1;
+	g->mesh = take;
+	Trim_surface_bbox(take, &g->bbox);
+	g->diag = bbox_diag(&g->bbox);
+	return g;
+}
+
+DeditGeometry *
+dedit_geometry_ref(DeditGeometry *geom)
+{
+	g_atomic_int_inc(&geom->ref);
+	return geom;
+}
+
+void
+dedit_geometry_unref(DeditGeometry *geom)
+{
+	if (!geom || !g_atomic_int_dec_and_test(&geom->ref))
+		return;
+	tnurbs_free(geom->tnurbs);
+	Trim_delete_surface(geom->mesh);
+	g_free(geom);
+}
+
+/* ------------------------------------------------------------------
+ * Tessellation results
+ * ---------------------------------------------------------------- */
+
+static void
+tess_free(DeditTess *t)
+{
+	if (!t)
+		return;
+	if (!t->borrowed)
+		Trim_delete_surface(t->tsurf);
+	dedit_geometry_unref(t->geom);
+	g_free(t->message);
+	g_free(t->bad);
+	g_free(t);
+}
+
+static int
+count_triangles(const Trimmed_surface_t *ts)
+{
+	int n = 0;
+
+	for (int i = 1; i <= ts->npol; i++)
+		n += ts->domain.pol[i][3] == 0 ? 1 : 2;
+	return n;
+}
+
+/* What a worker is given: its own references, nothing shared mutable. */
+typedef struct {
+	DeditGeometry *geom;
+	DeditParams params;
+	guint generation;
+	gint64 requested_at;
+} TessJob;
+
+static void
+job_free(gpointer data)
+{
+	TessJob *job = data;
+
+	dedit_geometry_unref(job->geom);
+	g_free(job);
+}
+
+static void
+tess_fill_report(DeditTess *t)
+{
+	const Trimmed_surface_t *ts = t->tsurf;
+
+	t->bound = -1.0;
+	if (!ts)
+		return;
+	t->ntriangles = count_triangles(ts);
+	if (ts->grid) {
+		t->iso_u = ts->grid->nu;
+		t->iso_v = ts->grid->nv;
+	}
+}
+
+static DeditTess *
+tess_run(const TessJob *job)
+{
+	DeditTess *t = g_new0(DeditTess, 1);
+	Trim_par_t par;
+	gint64 t0 = g_get_monotonic_time();
+	Trimmed_nurbs_t *tn = job->geom->tnurbs;
+	const DeditParams *p = &job->params;
+
+	t->generation = job->generation;
+	t->geom = dedit_geometry_ref(job->geom);
+	t->requested_at = job->requested_at;
+	Trim_error_clear();
+	Trim_set_params(p->sub, p->nu, p->nv, p->srt, p->crt, &par);
+	t->error = Trim_triangulation(tn, &par, &t->tsurf);
+	if (t->error == 0 && t->tsurf)
+		Trim_new_surface(tn->nurbs, t->tsurf);
+	if (t->error)
+		t->message = g_strdup(Trim_error_msg());
+	t->tess_ms = (double)(g_get_monotonic_time() - t0) / 1000.0;
+	tess_fill_report(t);
+	return t;
+}
+
+static void
+tess_thread(GTask *task, gpointer source, gpointer data,
+            GCancellable *cancellable)
+{
+	g_task_return_pointer(task, tess_run(data),
+	                      (GDestroyNotify)tess_free);
+}
+
+static void start_worker(DeditDocument *doc, gint64 requested_at);
+
+static void
+install(DeditDocument *doc, DeditTess *t)
+{
+	DeditTess *old = doc->tess;
+
+	/* The views borrow the tessellation: they switch to the new one in
+	 * their "changed" handlers, only then is the old one freed. */
+	doc->tess = t;
+	doc->shown = t->generation;
+	g_signal_emit(doc, signals[SIGNAL_CHANGED], 0);
+	tess_free(old);
+}
+
+static void
+tess_done(GObject *source, GAsyncResult *res, gpointer data)
+{
+	DeditDocument *doc = DEDIT_DOCUMENT(source);
+	DeditTess *t = g_task_propagate_pointer(G_TASK(res), NULL);
+
+	doc->busy = FALSE;
+	if (t && t->generation > doc->shown)
+		install(doc, t);
+	else
+		tess_free(t);
+	if (doc->pending) {
+		doc->pending = FALSE;
+		start_worker(doc, doc->pending_at);
+	}
+}
+
+static void
+start_worker(DeditDocument *doc, gint64 requested_at)
+{
+	TessJob *job;
+	GTask *task;
+
+	if (!doc->geom)
+		return;
+	job = g_new0(TessJob, 1);
+	job->geom = dedit_geometry_ref(doc->geom);
+	job->params = doc->params;
+	job->generation = doc->requested;
+	job->requested_at = requested_at;
+	doc->busy = TRUE;
+	task = g_task_new(doc, NULL, tess_done, NULL);
+	g_task_set_task_data(task, job, job_free);
+	g_task_run_in_thread(task, tess_thread);
+	g_object_unref(task);
+}
+
+/* A mesh needs no tessellation: deliver it at once, borrowed. */
+static void
+install_mesh(DeditDocument *doc, gint64 requested_at)
+{
+	DeditTess *t = g_new0(DeditTess, 1);
+	const Trimmed_surface_t *m = doc->geom->mesh;
+
+	t->generation = doc->requested;
+	t->geom = dedit_geometry_ref(doc->geom);
+	t->tsurf = (Trimmed_surface_t *)m;
+	t->borrowed = TRUE;
+	t->requested_at = requested_at;
+	t->bound = -1.0;
+	t->ntriangles = count_triangles(m);
+	install(doc, t);
+}
+
+static void
+request(DeditDocument *doc)
+{
+	gint64 now = g_get_monotonic_time();
+
+	doc->requested++;
+	if (doc->geom && doc->geom->mesh) {
+		install_mesh(doc, now);
+		return;
+	}
+	if (doc->busy) {
+		doc->pending = TRUE;
+		doc->pending_at = now;
+		return;
+	}
+	start_worker(doc, now);
+}
+
+/* ------------------------------------------------------------------
+ * Loading
+ * ---------------------------------------------------------------- */
+
+static gboolean
+has_suffix_ci(const char *path, const char *suffix)
+{
+	size_t n = strlen(path), m = strlen(suffix);
+
+	return n >= m && g_ascii_strcasecmp(path + n - m, suffix) == 0;
+}
+
+static void
+remember_error(DeditDocument *doc, const char *path)
+{
+	const Trim_error_t *e = &_trim_error;
+
+	g_strlcpy(doc->err_file, e->file[0] ? e->file : path,
+	          sizeof(doc->err_file));
+	doc->err_line = e->line;
+	doc->err_column = e->column;
+}
+
+/* An untrimmed surface: the whole square active, no loops. */
+static Trimmed_nurbs_t *
+wrap_untrimmed(const nurbs_surface *n)
+{
+	Trimmed_nurbs_t *tn = calloc(1, sizeof(*tn));
+
+	tn->nurbs = nurbs_copy(n);
+	tn->tree.holes = TRUE;
+	tn->tree.ncurves = 0;
+	tn->tree.curves = calloc(1, sizeof(*tn->tree.curves));
+	return tn;
+}
+
+static DeditGeometry *
+read_geometry(const char *path, FILE *f, int *rc)
+{
+	if (has_suffix_ci(path, ".db")) {
+		nurbs_surface *n = NULL;
+
+		*rc = Trim_read_nurbs(f, &n);
+		if (*rc)
+			return NULL;
+		DeditGeometry *g = dedit_geometry_new_tnurbs(wrap_untrimmed(n));
+		Trim_free_nurbs(n);
+		return g;
+	} else {
+		Trimmed_nurbs_t *tn = NULL;
+
+		*rc = Trim_read_trimmed_nurbs(f, &tn);
+		if (*rc)
+			return NULL;
+		DeditGeometry *g =
+			dedit_geometry_new_tnurbs(dedit_tnurbs_copy(tn));
+		Trim_free_trimmed_nurbs(tn);
+		return g;
+	}
+}
+
+gboolean
+dedit_document_load(DeditDocument *doc, const char *path, GError **error)
+{
+	DeditGeometry *g;
+	FILE *f;
+	int rc = 0;
+
+	g_return_val_if_fail(DEDIT_IS_DOCUMENT(doc), FALSE);
+	Trim_error_clear();
+	f = fopen(path, "r");
+	if (!f) {
+		g_strlcpy(doc->err_file, path, sizeof(doc->err_file));
+		doc->err_line = doc->err_column = 0;
+		g_set_error(error, DEDIT_ERROR, _TRIM_ERR_FREAD,
+		            _("Cannot open “%s”: %s"), path, g_strerror(errno));
+		return FALSE;
+	}
+	g = read_geometry(path, f, &rc);
+	fclose(f);
+	if (!g) {
+		remember_error(doc, path);
+		g_set_error(error, DEDIT_ERROR, rc ? rc : _TRIM_ERR_FREAD,
+		            "%s", Trim_error_msg());
+		return FALSE;
+	}
+	g_free(doc->path);
+	doc->path = g_strdup(path);
+	dedit_geometry_unref(doc->geom);
+	doc->geom = g;
+	dedit_document_default_params(doc, &doc->params);
+	g_signal_emit(doc, signals[SIGNAL_GEOMETRY_CHANGED], 0);
+	request(doc);
+	return TRUE;
+}
+
+void
+dedit_document_last_error_position(DeditDocument *doc, const char **file,
+                                   int *line, int *column)
+{
+	*file = doc->err_file;
+	*line = doc->err_line;
+	*column = doc->err_column;
+}
+
+/* ------------------------------------------------------------------
+ * Accessors
+ * ---------------------------------------------------------------- */
+
+const char *
+dedit_document_get_path(DeditDocument *doc)
+{
+	return doc->path;
+}
+
+DeditGeometry *
+dedit_document_get_geometry(DeditDocument *doc)
+{
+	return doc->geom;
+}
+
+void
+dedit_document_set_geometry(DeditDocument *doc, DeditGeometry *take)
+{
+	dedit_geometry_unref(doc->geom);
+	doc->geom = take;
+	g_signal_emit(doc, signals[SIGNAL_GEOMETRY_CHANGED], 0);
+	request(doc);
+}
+
+const DeditParams *
+dedit_document_get_params(DeditDocument *doc)
+{
+	return &doc->params;
+}
+
+void
+dedit_document_set_params(DeditDocument *doc, const DeditParams *par)
+{
+	if (memcmp(par, &doc->params, sizeof(*par)) == 0 && doc->requested)
+		return;
+	doc->params = *par;
+	request(doc);
+}
+
+void
+dedit_document_default_params(DeditDocument *doc, DeditParams *par)
+{
+	double diag = doc->geom ? doc->geom->diag : 1.0;
+
+	par->sub = _TRIM_ADAPTIVE;
+	par->nu = par->nv = 20;
+	par->srt = 0.5 * diag / 200.0;
+	par->crt = diag / 30.0;
+}
+
+const DeditTess *
+dedit_document_get_tess(DeditDocument *doc)
+{
+	return doc->tess;
+}
+
+gboolean
+dedit_document_is_busy(DeditDocument *doc)
+{
+	return doc->busy || doc->pending;
+}
+
+guint
+dedit_document_get_requested(DeditDocument *doc)
+{
+	return doc->requested;
+}
+
+void
+dedit_document_wait(DeditDocument *doc)
+{
+	while (dedit_document_is_busy(doc))
+		g_main_context_iteration(NULL, TRUE);
+}
+
+/* ------------------------------------------------------------------
+ * GObject
+ * ---------------------------------------------------------------- */
+
+static void
+dedit_document_finalize(GObject *object)
+{
+	DeditDocument *doc = DEDIT_DOCUMENT(object);
+
+	g_free(doc->path);
+	dedit_geometry_unref(doc->geom);
+	tess_free(doc->tess);
+	G_OBJECT_CLASS(dedit_document_parent_class)->finalize(object);
+}
+
+static void
+dedit_document_class_init(DeditDocumentClass *klass)
+{
+	GObjectClass *oc = G_OBJECT_CLASS(klass);
+
+	oc->finalize = dedit_document_finalize;
+	/* A new tessellation is available (dedit_document_get_tess()). */
+	signals[SIGNAL_CHANGED] = g_signal_new(
+		"changed", G_TYPE_FROM_CLASS(klass), G_SIGNAL_RUN_LAST, 0,
+		NULL, NULL, NULL, G_TYPE_NONE, 0);
+	/* The geometry or the file changed (load, edit, undo). */
+	signals[SIGNAL_GEOMETRY_CHANGED] = g_signal_new(
+		"geometry-changed", G_TYPE_FROM_CLASS(klass),
+		G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL, G_TYPE_NONE, 0);
+}
+
+static void
+dedit_document_init(DeditDocument *doc)
+{
+	doc->params.sub = _TRIM_ADAPTIVE;
+	doc->params.nu = doc->params.nv = 20;
+	doc->params.srt = 0.01;
+	doc->params.crt = 0.03;
+}
+
+DeditDocument *
+dedit_document_new(void)
+{
+	return g_object_new(DEDIT_TYPE_DOCUMENT, NULL);
+}

@@ -1,0 +1,106 @@
+/* dedit-document.h - the document of the Trim domain editor.
+ *
+ * Part of libtrim; see COPYING for the licence.
+ *
+ * A DeditDocument holds what the user opened (a trimmed NURBS surface, an
+ * untrimmed one, or a plain mesh), the tessellation parameters, and the
+ * newest tessellation.  Tessellating runs in a worker thread: each request
+ * gets a generation number, at most one worker runs and at most one
+ * request waits (a newer one replaces it), and every result newer than the
+ * one shown is delivered on the main loop with the "changed" signal.
+ *
+ * The geometry is immutable once handed to the document (a reference
+ * counted DeditGeometry), so a worker can tessellate it while the user
+ * edits: an edit makes a new geometry and calls
+ * dedit_document_set_geometry(), which is also what undo and redo do.
+ */
+#ifndef DEDIT_DOCUMENT_H
+#define DEDIT_DOCUMENT_H
+
+#include <gio/gio.h>
+#include <trim/trim-core.h>
+
+G_BEGIN_DECLS
+
+/* Immutable, shared geometry: exactly one of tnurbs and mesh is set. */
+typedef struct {
+	gint ref;
+	Trimmed_nurbs_t *tnurbs;  /* owned; a .db gets an empty holes tree */
+	Trimmed_surface_t *mesh;  /* owned; a .m mesh, already tessellated */
+	Bbox_t bbox;              /* of the surface or mesh */
+	double diag;              /* its diagonal, > 0 */
+} DeditGeometry;
+
+DeditGeometry *dedit_geometry_new_tnurbs(Trimmed_nurbs_t *take);
+DeditGeometry *dedit_geometry_new_mesh(Trimmed_surface_t *take);
+DeditGeometry *dedit_geometry_ref(DeditGeometry *geom);
+void dedit_geometry_unref(DeditGeometry *geom);
+/* A deep copy of a trimmed surface (for edits: copy, change, hand over). */
+Trimmed_nurbs_t *dedit_tnurbs_copy(const Trimmed_nurbs_t *src);
+
+/* Tessellation parameters; srt and crt are in surface units. */
+typedef struct {
+	Sub_type_t sub;
+	int nu, nv;
+	double srt, crt;
+} DeditParams;
+
+/* One finished tessellation, owned by the document. */
+typedef struct {
+	guint generation;
+	DeditGeometry *geom;      /* what was tessellated (a reference) */
+	Trimmed_surface_t *tsurf; /* NULL when the tessellation failed */
+	gboolean borrowed;        /* tsurf is geom->mesh, not ours */
+	int error;                /* _TRIM_ERR_*, 0 on success */
+	char *message;            /* the library's message, or NULL */
+	double tess_ms;           /* triangulation + mapping, in the worker */
+	gint64 requested_at;      /* g_get_monotonic_time() of the request */
+	int ntriangles;           /* quads count as two */
+	int iso_u, iso_v;         /* grid lines actually used, 0 for a mesh */
+	double bound;             /* certified deviation bound, < 0: unknown */
+	int nbad;                 /* offending grid edges (_TRIM_ERR_GRID) */
+	double *bad;              /* [4 * nbad]: u0 v0 u1 v1 per edge */
+} DeditTess;
+
+#define DEDIT_TYPE_DOCUMENT (dedit_document_get_type())
+G_DECLARE_FINAL_TYPE(DeditDocument, dedit_document, DEDIT, DOCUMENT, GObject)
+
+DeditDocument *dedit_document_new(void);
+
+/* Read path (.tree, .db or .m).  On failure the document is unchanged and
+ * error holds the library's message; dedit_document_load_error_position()
+ * then gives the file, line and column the reader reported. */
+gboolean dedit_document_load(DeditDocument *doc, const char *path,
+                             GError **error);
+void dedit_document_last_error_position(DeditDocument *doc,
+                                        const char **file, int *line,
+                                        int *column);
+
+const char *dedit_document_get_path(DeditDocument *doc);
+DeditGeometry *dedit_document_get_geometry(DeditDocument *doc);
+/* Replace the geometry (edits, undo, redo) and retessellate. */
+void dedit_document_set_geometry(DeditDocument *doc, DeditGeometry *take);
+
+const DeditParams *dedit_document_get_params(DeditDocument *doc);
+/* Change the parameters and ask for a new tessellation. */
+void dedit_document_set_params(DeditDocument *doc, const DeditParams *par);
+/* The guide's estimates for the current geometry: SRT = r / 200,
+ * CRT = diagonal / 30. */
+void dedit_document_default_params(DeditDocument *doc, DeditParams *par);
+
+/* The newest tessellation delivered, or NULL before the first one. */
+const DeditTess *dedit_document_get_tess(DeditDocument *doc);
+/* TRUE while a worker runs or a request waits. */
+gboolean dedit_document_is_busy(DeditDocument *doc);
+/* Run the main context until no work is left (tests, exports). */
+void dedit_document_wait(DeditDocument *doc);
+/* Generation of the newest request made. */
+guint dedit_document_get_requested(DeditDocument *doc);
+
+/* Errors of the dedit domain: the code is a _TRIM_ERR_* value. */
+#define DEDIT_ERROR (dedit_error_quark())
+GQuark dedit_error_quark(void);
+
+G_END_DECLS
+
+#endif /* DEDIT_DOCUMENT_H */

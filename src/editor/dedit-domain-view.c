@@ -1,0 +1,742 @@
+/* dedit-domain-view.c - the parametric domain drawn with cairo.
+ *
+ * Part of libtrim; see COPYING for the licence.
+ *
+ * Layers, bottom to top: the unit square and the active region, grid
+ * iso-lines with the knot lines marked, the triangulation, the trimming
+ * loops coloured by tree level, the sampled trim points, the grid edges
+ * that broke the one-crossing rule, the hover cross, and the legend.
+ * The same painter serves the screen and the PNG/SVG/PDF exports.
+ */
+#include "config.h"
+
+#include <math.h>
+
+#include <glib/gi18n.h>
+
+#include "dedit-domain-view.h"
+
+struct _DeditDomainView {
+	GtkDrawingArea parent_instance;
+
+	DeditDocument *doc;
+	gulong changed_id;
+	double zoom;          /* 1: the square fits the pane */
+	double pan_x, pan_y;  /* pixels */
+	gboolean dragging;
+	double drag_x, drag_y;
+	gboolean hover;
+	double hover_u, hover_v;
+};
+
+enum { SIGNAL_HOVER, SIGNAL_DRAWN, N_SIGNALS };
+static guint signals[N_SIGNALS];
+
+G_DEFINE_TYPE(DeditDomainView, dedit_domain_view, GTK_TYPE_DRAWING_AREA)
+
+/* How a painter maps the unit square onto the target. */
+typedef struct {
+	double ox, oy; /* device position of (0, 0) */
+	double s;      /* device units per domain unit; v grows upwards */
+	double px;     /* one device pixel in domain units */
+} Xform;
+
+#define N_LEVEL_COLOURS 6
+static const double level_rgb[N_LEVEL_COLOURS][3] = {
+	{ 0.10, 0.35, 0.80 }, /* level 1 */
+	{ 0.85, 0.15, 0.15 }, /* level 2 */
+	{ 0.10, 0.60, 0.20 }, /* level 3 */
+	{ 0.80, 0.45, 0.00 }, /* level 4 */
+	{ 0.55, 0.20, 0.70 }, /* level 5 */
+	{ 0.00, 0.55, 0.60 }, /* level 6 and deeper */
+};
+
+/* ------------------------------------------------------------------
+ * Geometry helpers
+ * ---------------------------------------------------------------- */
+
+/* A point of a rational B-spline curve, by de Boor in homogeneous form. */
+static void
+curve_point(const nurbs_curve *c, double t, double *x, double *y)
+{
+	int p = c->deg, k = p + 1;
+	double hx[16], hy[16], hw[16];
+
+	if (p > 15)
+		p = 15;
+	while (k < c->ncp && t >= c->knot[k + 1])
+		k++;
+	for (int j = 0; j <= p; j++) {
+		const point_r3 *q = &c->cp[k - p + j];
+		hx[j] = q->x * q->z;
+		hy[j] = q->y * q->z;
+		hw[j] = q->z;
+	}
+	for (int r = 1; r <= p; r++)
+		for (int j = p; j >= r; j--) {
+			int i = k - p + j;
+			double den = c->knot[i + p - r + 1] - c->knot[i];
+			double a = den > 0.0 ? (t - c->knot[i]) / den : 0.0;
+			hx[j] = (1 - a) * hx[j - 1] + a * hx[j];
+			hy[j] = (1 - a) * hy[j - 1] + a * hy[j];
+			hw[j] = (1 - a) * hw[j - 1] + a * hw[j];
+		}
+	*x = hw[p] != 0.0 ? hx[p] / hw[p] : hx[p];
+	*y = hw[p] != 0.0 ? hy[p] / hw[p] : hy[p];
+}
+
+double *
+dedit_loop_polyline(const Trimming_curve_t *c, int *n)
+{
+	double *xy;
+
+	if (!c->nurbs) {
+		*n = c->num_vertices;
+		xy = g_new(double, 2 * (size_t)(*n > 0 ? *n : 1));
+		for (int i = 0; i < *n; i++) {
+			xy[2 * i] = c->vertices[i + 1].x;
+			xy[2 * i + 1] = c->vertices[i + 1].y;
+		}
+		return xy;
+	}
+	const nurbs_curve *nc = c->nurbs;
+	double t0 = nc->knot[nc->deg + 1], t1 = nc->knot[nc->ncp + 1];
+	*n = 32 * nc->ncp;
+	xy = g_new(double, 2 * (size_t)*n);
+	for (int i = 0; i < *n; i++)
+		curve_point(nc, t0 + (t1 - t0) * i / *n, &xy[2 * i],
+		            &xy[2 * i + 1]);
+	return xy;
+}
+
+static gboolean
+loop_contains(const Trimming_curve_t *c, double u, double v)
+{
+	int n;
+	double *xy = dedit_loop_polyline(c, &n);
+	gboolean in = FALSE;
+
+	for (int i = 0, j = n - 1; i < n; j = i++) {
+		double xi = xy[2 * i], yi = xy[2 * i + 1];
+		double xj = xy[2 * j], yj = xy[2 * j + 1];
+		if ((yi > v) != (yj > v) &&
+		    u < (xj - xi) * (v - yi) / (yj - yi) + xi)
+			in = !in;
+	}
+	g_free(xy);
+	return in;
+}
+
+gboolean
+dedit_region_classify(const Trimmed_nurbs_t *tn, double u, double v,
+                      int *depth)
+{
+	const Trimming_tree_t *level = &tn->tree;
+	gboolean active = tn->tree.holes;
+
+	*depth = 0;
+	if (u < 0 || u > 1 || v < 0 || v > 1)
+		return FALSE;
+	for (;;) {
+		const Trimming_curve_t *inside = NULL;
+		for (int i = 1; i <= level->ncurves && !inside; i++)
+			if (loop_contains(&level->curves[i], u, v))
+				inside = &level->curves[i];
+		if (!inside)
+			return active;
+		active = !active;
+		(*depth)++;
+		level = &inside->sub;
+	}
+}
+
+/* TRUE if the loops at depth d (1 = the root's) enclose active area. */
+static gboolean
+level_encloses_active(const Trimmed_nurbs_t *tn, int d)
+{
+	gboolean holes = tn->tree.holes;
+
+	if ((d - 1) % 2)
+		holes = !holes;
+	return !holes;
+}
+
+static const char *
+loop_kind(const Trimmed_nurbs_t *tn, int d)
+{
+	if (!level_encloses_active(tn, d))
+		return _("hole");
+	return d == 1 ? _("outer boundary") : _("island");
+}
+
+const char *
+dedit_region_name(const Trimmed_nurbs_t *tn, gboolean active, int depth)
+{
+	if (depth == 0)
+		return active ? _("active (no trim around)")
+		              : _("removed (outside every boundary)");
+	if (!active)
+		return _("removed (inside a hole)");
+	return depth == 1 ? _("active (inside an outer boundary)")
+	                  : _("active (on an island)");
+}
+
+/* ------------------------------------------------------------------
+ * Painting
+ * ---------------------------------------------------------------- */
+
+static void
+to_dev(const Xform *x, double u, double v, double *dx, double *dy)
+{
+	*dx = x->ox + u * x->s;
+	*dy = x->oy - v * x->s;
+}
+
+static void
+loop_path(cairo_t *cr, const Xform *x, const Trimming_curve_t *c)
+{
+	int n;
+	double *xy = dedit_loop_polyline(c, &n), dx, dy;
+
+	for (int i = 0; i < n; i++) {
+		to_dev(x, xy[2 * i], xy[2 * i + 1], &dx, &dy);
+		if (i == 0)
+			cairo_move_to(cr, dx, dy);
+		else
+			cairo_line_to(cr, dx, dy);
+	}
+	if (n > 0)
+		cairo_close_path(cr);
+	g_free(xy);
+}
+
+static void
+tree_path(cairo_t *cr, const Xform *x, const Trimming_tree_t *t)
+{
+	for (int i = 1; i <= t->ncurves; i++) {
+		loop_path(cr, x, &t->curves[i]);
+		tree_path(cr, x, &t->curves[i].sub);
+	}
+}
+
+static void
+paint_square(cairo_t *cr, const Xform *x, const Trimmed_nurbs_t *tn)
+{
+	cairo_save(cr);
+	cairo_rectangle(cr, x->ox, x->oy - x->s, x->s, x->s);
+	cairo_set_source_rgb(cr, 0.97, 0.97, 0.97);
+	cairo_fill(cr);
+	/* Even-odd over every loop is exactly the alternating tree. */
+	if (tn) {
+		if (tn->tree.holes)
+			cairo_rectangle(cr, x->ox, x->oy - x->s, x->s, x->s);
+		tree_path(cr, x, &tn->tree);
+		cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
+		cairo_set_source_rgb(cr, 0.80, 0.88, 0.98);
+		cairo_fill(cr);
+	}
+	cairo_rectangle(cr, x->ox, x->oy - x->s, x->s, x->s);
+	cairo_set_line_width(cr, 1.5 * x->px);
+	cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
+	cairo_stroke(cr);
+	cairo_restore(cr);
+}
+
+/* Distinct interior knots of one direction, normalised to [0, 1]. */
+static int
+knot_lines(const REAL *k, int deg, int ncp, double *out, int max)
+{
+	double a = k[deg + 1], b = k[ncp + 1];
+	int n = 0;
+
+	for (int i = deg + 2; i <= ncp && n < max && b > a; i++)
+		if (k[i] > k[i - 1] && k[i] < b)
+			out[n++] = (k[i] - a) / (b - a);
+	return n;
+}
+
+static void
+paint_knots(cairo_t *cr, const Xform *x, const nurbs_surface *s)
+{
+	double ku[512], kv[512], d0, d1, e0, e1;
+	int nu = knot_lines(s->ku, s->degu, s->ncpu, ku, 512);
+	int nv = knot_lines(s->kv, s->degv, s->ncpv, kv, 512);
+	double dash[2] = { 6 * x->px, 3 * x->px };
+
+	cairo_save(cr);
+	cairo_set_source_rgb(cr, 0.85, 0.50, 0.05);
+	cairo_set_line_width(cr, 1.5 * x->px);
+	cairo_set_dash(cr, dash, 2, 0);
+	for (int i = 0; i < nu; i++) {
+		to_dev(x, ku[i], 0, &d0, &e0);
+		to_dev(x, ku[i], 1, &d1, &e1);
+		cairo_move_to(cr, d0, e0);
+		cairo_line_to(cr, d1, e1);
+	}
+	for (int i = 0; i < nv; i++) {
+		to_dev(x, 0, kv[i], &d0, &e0);
+		to_dev(x, 1, kv[i], &d1, &e1);
+		cairo_move_to(cr, d0, e0);
+		cairo_line_to(cr, d1, e1);
+	}
+	cairo_stroke(cr);
+	cairo_restore(cr);
+}
+
+static void
+paint_grid(cairo_t *cr, const Xform *x, const Grid_par_t *g)
+{
+	double d0, d1, e0, e1;
+
+	cairo_save(cr);
+	cairo_set_source_rgba(cr, 0.35, 0.35, 0.35, 0.55);
+	cairo_set_line_width(cr, 0.7 * x->px);
+	for (int i = 1; i <= g->nu; i++) {
+		to_dev(x, g->u[i], 0, &d0, &e0);
+		to_dev(x, g->u[i], 1, &d1, &e1);
+		cairo_move_to(cr, d0, e0);
+		cairo_line_to(cr, d1, e1);
+	}
+	for (int i = 1; i <= g->nv; i++) {
+		to_dev(x, 0, g->v[i], &d0, &e0);
+		to_dev(x, 1, g->v[i], &d1, &e1);
+		cairo_move_to(cr, d0, e0);
+		cairo_line_to(cr, d1, e1);
+	}
+	cairo_stroke(cr);
+	cairo_restore(cr);
+}
+
+static void
+paint_triangulation(cairo_t *cr, const Xform *x, const Trimmed_surface_t *t)
+{
+	double dx, dy;
+
+	cairo_save(cr);
+	cairo_set_source_rgba(cr, 0.05, 0.15, 0.35, 0.6);
+	cairo_set_line_width(cr, 0.5 * x->px);
+	for (int i = 1; i <= t->npol; i++) {
+		const int *p = t->domain.pol[i];
+		int n = p[3] ? 4 : 3;
+		for (int k = 0; k < n; k++) {
+			const point_r2 *q = &t->domain.pt[p[k]];
+			to_dev(x, q->x, q->y, &dx, &dy);
+			if (k == 0)
+				cairo_move_to(cr, dx, dy);
+			else
+				cairo_line_to(cr, dx, dy);
+		}
+		cairo_close_path(cr);
+	}
+	cairo_stroke(cr);
+	cairo_restore(cr);
+}
+
+static void
+paint_tree(cairo_t *cr, const Xform *x, const Trimmed_nurbs_t *tn,
+           const Trimming_tree_t *t, int depth)
+{
+	const double *rgb = level_rgb[MIN(depth, N_LEVEL_COLOURS) - 1];
+	double dash[2] = { 5 * x->px, 3 * x->px };
+
+	for (int i = 1; i <= t->ncurves; i++) {
+		cairo_save(cr);
+		loop_path(cr, x, &t->curves[i]);
+		cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
+		cairo_set_line_width(cr, 2.0 * x->px);
+		if (!level_encloses_active(tn, depth))
+			cairo_set_dash(cr, dash, 2, 0);
+		cairo_stroke(cr);
+		cairo_restore(cr);
+		paint_tree(cr, x, tn, &t->curves[i].sub, depth + 1);
+	}
+}
+
+/* The trim points of the tessellation: the ends of its segments. */
+static void
+paint_trim_points(cairo_t *cr, const Xform *x, const Trimmed_surface_t *t)
+{
+	double dx, dy, r = 1.8 * x->px;
+
+	cairo_save(cr);
+	cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
+	for (int i = 1; i <= t->nseg; i++)
+		for (int k = 0; k < 2; k++) {
+			const point_r2 *q = &t->domain.pt[t->domain.seg[i][k]];
+			to_dev(x, q->x, q->y, &dx, &dy);
+			cairo_rectangle(cr, dx - r, dy - r, 2 * r, 2 * r);
+		}
+	cairo_fill(cr);
+	cairo_restore(cr);
+}
+
+static void
+paint_bad_edges(cairo_t *cr, const Xform *x, const DeditTess *t)
+{
+	double d0, e0, d1, e1;
+
+	cairo_save(cr);
+	cairo_set_source_rgb(cr, 0.95, 0.0, 0.75);
+	cairo_set_line_width(cr, 4.0 * x->px);
+	cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+	for (int i = 0; i < t->nbad; i++) {
+		to_dev(x, t->bad[4 * i], t->bad[4 * i + 1], &d0, &e0);
+		to_dev(x, t->bad[4 * i + 2], t->bad[4 * i + 3], &d1, &e1);
+		cairo_move_to(cr, d0, e0);
+		cairo_line_to(cr, d1, e1);
+	}
+	cairo_stroke(cr);
+	cairo_restore(cr);
+}
+
+static int
+tree_depth(const Trimming_tree_t *t)
+{
+	int d = 0;
+
+	for (int i = 1; i <= t->ncurves; i++)
+		d = MAX(d, 1 + tree_depth(&t->curves[i].sub));
+	return d;
+}
+
+/* The legend, in device units at the top left. */
+static void
+paint_legend(cairo_t *cr, const Trimmed_nurbs_t *tn, double scale)
+{
+	int depth = MIN(tree_depth(&tn->tree), N_LEVEL_COLOURS);
+	double y = 8 * scale, lh = 16 * scale;
+
+	if (depth == 0)
+		return;
+	cairo_save(cr);
+	cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
+	cairo_rectangle(cr, 4 * scale, 4 * scale, 190 * scale,
+	                (depth * 16 + 8) * scale);
+	cairo_fill(cr);
+	cairo_select_font_face(cr, "Sans", CAIRO_FONT_SLANT_NORMAL,
+	                       CAIRO_FONT_WEIGHT_NORMAL);
+	cairo_set_font_size(cr, 11 * scale);
+	for (int d = 1; d <= depth; d++, y += lh) {
+		const double *rgb = level_rgb[d - 1];
+		char *text = g_strdup_printf(_("Level %d: %s"), d,
+		                             loop_kind(tn, d));
+		cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
+		cairo_set_line_width(cr, 2 * scale);
+		if (!level_encloses_active(tn, d)) {
+			double dash[2] = { 4 * scale, 2 * scale };
+			cairo_set_dash(cr, dash, 2, 0);
+		}
+		cairo_move_to(cr, 10 * scale, y + 6 * scale);
+		cairo_line_to(cr, 34 * scale, y + 6 * scale);
+		cairo_stroke(cr);
+		cairo_set_dash(cr, NULL, 0, 0);
+		cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+		cairo_move_to(cr, 40 * scale, y + 10 * scale);
+		cairo_show_text(cr, text);
+		g_free(text);
+	}
+	cairo_restore(cr);
+}
+
+static void
+paint_hover(cairo_t *cr, const Xform *x, double u, double v)
+{
+	double dx, dy, r = 7 * x->px;
+
+	to_dev(x, u, v, &dx, &dy);
+	cairo_save(cr);
+	cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
+	cairo_set_line_width(cr, 1.2 * x->px);
+	cairo_move_to(cr, dx - r, dy);
+	cairo_line_to(cr, dx + r, dy);
+	cairo_move_to(cr, dx, dy - r);
+	cairo_line_to(cr, dx, dy + r);
+	cairo_stroke(cr);
+	cairo_restore(cr);
+}
+
+static void
+paint_all(DeditDomainView *view, cairo_t *cr, const Xform *x, double scale,
+          gboolean hover)
+{
+	const DeditTess *t = view->doc ? dedit_document_get_tess(view->doc)
+	                               : NULL;
+	DeditGeometry *g = t ? t->geom
+	                     : view->doc ? dedit_document_get_geometry(view->doc)
+	                                 : NULL;
+	const Trimmed_nurbs_t *tn = g ? g->tnurbs : NULL;
+
+	paint_square(cr, x, tn);
+	if (t && t->tsurf && t->tsurf->grid)
+		paint_grid(cr, x, t->tsurf->grid);
+	if (tn)
+		paint_knots(cr, x, tn->nurbs);
+	if (t && t->tsurf && tn)
+		paint_triangulation(cr, x, t->tsurf);
+	if (tn)
+		paint_tree(cr, x, tn, &tn->tree, 1);
+	if (t && t->tsurf && tn)
+		paint_trim_points(cr, x, t->tsurf);
+	if (t && t->nbad)
+		paint_bad_edges(cr, x, t);
+	if (hover)
+		paint_hover(cr, x, view->hover_u, view->hover_v);
+	if (tn)
+		paint_legend(cr, tn, scale);
+}
+
+static void
+view_xform(DeditDomainView *view, int w, int h, Xform *x)
+{
+	double base = 0.92 * MIN(w, h);
+
+	x->s = base * view->zoom;
+	x->ox = 0.5 * w - 0.5 * x->s + view->pan_x;
+	x->oy = 0.5 * h + 0.5 * x->s + view->pan_y;
+	x->px = 1.0;
+}
+
+static gboolean
+dedit_domain_view_draw(GtkWidget *widget, cairo_t *cr)
+{
+	DeditDomainView *view = DEDIT_DOMAIN_VIEW(widget);
+	int w = gtk_widget_get_allocated_width(widget);
+	int h = gtk_widget_get_allocated_height(widget);
+	const DeditTess *t;
+	Xform x;
+
+	cairo_set_source_rgb(cr, 0.78, 0.79, 0.80);
+	cairo_paint(cr);
+	view_xform(view, w, h, &x);
+	paint_all(view, cr, &x, 1.0, view->hover);
+	t = view->doc ? dedit_document_get_tess(view->doc) : NULL;
+	if (t)
+		g_signal_emit(view, signals[SIGNAL_DRAWN], 0, t->generation);
+	return TRUE;
+}
+
+void
+dedit_domain_view_paint_export(DeditDomainView *view, cairo_t *cr, int width,
+                               int height)
+{
+	Xform x;
+	double base = 0.92 * MIN(width, height);
+
+	x.s = base;
+	x.ox = 0.5 * width - 0.5 * base;
+	x.oy = 0.5 * height + 0.5 * base;
+	x.px = MIN(width, height) / 600.0;
+	cairo_set_source_rgb(cr, 1, 1, 1);
+	cairo_paint(cr);
+	paint_all(view, cr, &x, x.px, FALSE);
+}
+
+/* ------------------------------------------------------------------
+ * Interaction: wheel zooms about the pointer, a drag pans, keys too.
+ * ---------------------------------------------------------------- */
+
+static void
+zoom_about(DeditDomainView *view, double factor, double px, double py)
+{
+	int w = gtk_widget_get_allocated_width(GTK_WIDGET(view));
+	int h = gtk_widget_get_allocated_height(GTK_WIDGET(view));
+	double nz = CLAMP(view->zoom * factor, 0.2, 200.0);
+	double cx = 0.5 * w + view->pan_x, cy = 0.5 * h + view->pan_y;
+
+	factor = nz / view->zoom;
+	/* Keep the domain point under (px, py) where it is. */
+	view->pan_x += (px - cx) * (1 - factor);
+	view->pan_y += (py - cy) * (1 - factor);
+	view->zoom = nz;
+	gtk_widget_queue_draw(GTK_WIDGET(view));
+}
+
+void
+dedit_domain_view_reset_zoom(DeditDomainView *view)
+{
+	view->zoom = 1.0;
+	view->pan_x = view->pan_y = 0.0;
+	gtk_widget_queue_draw(GTK_WIDGET(view));
+}
+
+static gboolean
+dedit_domain_view_scroll(GtkWidget *widget, GdkEventScroll *ev)
+{
+	DeditDomainView *view = DEDIT_DOMAIN_VIEW(widget);
+	double dx = 0, dy = 0;
+
+	if (ev->direction == GDK_SCROLL_UP)
+		dy = -1;
+	else if (ev->direction == GDK_SCROLL_DOWN)
+		dy = 1;
+	else if (ev->direction == GDK_SCROLL_SMOOTH)
+		gdk_event_get_scroll_deltas((GdkEvent *)ev, &dx, &dy);
+	if (dy != 0)
+		zoom_about(view, pow(1.15, -dy), ev->x, ev->y);
+	return TRUE;
+}
+
+static gboolean
+dedit_domain_view_button_press(GtkWidget *widget, GdkEventButton *ev)
+{
+	DeditDomainView *view = DEDIT_DOMAIN_VIEW(widget);
+
+	gtk_widget_grab_focus(widget);
+	if (ev->type == GDK_2BUTTON_PRESS) {
+		dedit_domain_view_reset_zoom(view);
+		return TRUE;
+	}
+	view->dragging = TRUE;
+	view->drag_x = ev->x;
+	view->drag_y = ev->y;
+	return TRUE;
+}
+
+static gboolean
+dedit_domain_view_button_release(GtkWidget *widget, GdkEventButton *ev)
+{
+	DEDIT_DOMAIN_VIEW(widget)->dragging = FALSE;
+	return TRUE;
+}
+
+static gboolean
+dedit_domain_view_motion(GtkWidget *widget, GdkEventMotion *ev)
+{
+	DeditDomainView *view = DEDIT_DOMAIN_VIEW(widget);
+	Xform x;
+	gboolean inside;
+
+	if (view->dragging) {
+		view->pan_x += ev->x - view->drag_x;
+		view->pan_y += ev->y - view->drag_y;
+		view->drag_x = ev->x;
+		view->drag_y = ev->y;
+	}
+	view_xform(view, gtk_widget_get_allocated_width(widget),
+	           gtk_widget_get_allocated_height(widget), &x);
+	view->hover_u = (ev->x - x.ox) / x.s;
+	view->hover_v = (x.oy - ev->y) / x.s;
+	inside = view->hover_u >= 0 && view->hover_u <= 1 &&
+	         view->hover_v >= 0 && view->hover_v <= 1;
+	view->hover = inside;
+	g_signal_emit(view, signals[SIGNAL_HOVER], 0, inside, view->hover_u,
+	              view->hover_v);
+	gtk_widget_queue_draw(widget);
+	return TRUE;
+}
+
+static gboolean
+dedit_domain_view_leave(GtkWidget *widget, GdkEventCrossing *ev)
+{
+	DeditDomainView *view = DEDIT_DOMAIN_VIEW(widget);
+
+	view->hover = FALSE;
+	g_signal_emit(view, signals[SIGNAL_HOVER], 0, FALSE, 0.0, 0.0);
+	gtk_widget_queue_draw(widget);
+	return FALSE;
+}
+
+static gboolean
+dedit_domain_view_key_press(GtkWidget *widget, GdkEventKey *ev)
+{
+	DeditDomainView *view = DEDIT_DOMAIN_VIEW(widget);
+	double cx = 0.5 * gtk_widget_get_allocated_width(widget);
+	double cy = 0.5 * gtk_widget_get_allocated_height(widget);
+
+	switch (ev->keyval) {
+	case GDK_KEY_plus: case GDK_KEY_KP_Add: case GDK_KEY_equal:
+		zoom_about(view, 1.25, cx, cy);
+		return TRUE;
+	case GDK_KEY_minus: case GDK_KEY_KP_Subtract:
+		zoom_about(view, 0.8, cx, cy);
+		return TRUE;
+	case GDK_KEY_0: case GDK_KEY_KP_0: case GDK_KEY_Home:
+		dedit_domain_view_reset_zoom(view);
+		return TRUE;
+	case GDK_KEY_Left: view->pan_x += 30; break;
+	case GDK_KEY_Right: view->pan_x -= 30; break;
+	case GDK_KEY_Up: view->pan_y += 30; break;
+	case GDK_KEY_Down: view->pan_y -= 30; break;
+	default:
+		return GTK_WIDGET_CLASS(dedit_domain_view_parent_class)
+			->key_press_event(widget, ev);
+	}
+	gtk_widget_queue_draw(widget);
+	return TRUE;
+}
+
+/* ------------------------------------------------------------------
+ * GObject
+ * ---------------------------------------------------------------- */
+
+static void
+doc_changed_cb(DeditDocument *doc, DeditDomainView *view)
+{
+	gtk_widget_queue_draw(GTK_WIDGET(view));
+}
+
+void
+dedit_domain_view_set_document(DeditDomainView *view, DeditDocument *doc)
+{
+	if (view->doc) {
+		g_signal_handler_disconnect(view->doc, view->changed_id);
+		g_clear_object(&view->doc);
+	}
+	if (doc) {
+		view->doc = g_object_ref(doc);
+		view->changed_id = g_signal_connect(
+			doc, "changed", G_CALLBACK(doc_changed_cb), view);
+	}
+	gtk_widget_queue_draw(GTK_WIDGET(view));
+}
+
+static void
+dedit_domain_view_dispose(GObject *object)
+{
+	dedit_domain_view_set_document(DEDIT_DOMAIN_VIEW(object), NULL);
+	G_OBJECT_CLASS(dedit_domain_view_parent_class)->dispose(object);
+}
+
+static void
+dedit_domain_view_class_init(DeditDomainViewClass *klass)
+{
+	GObjectClass *oc = G_OBJECT_CLASS(klass);
+	GtkWidgetClass *wc = GTK_WIDGET_CLASS(klass);
+
+	oc->dispose = dedit_domain_view_dispose;
+	wc->draw = dedit_domain_view_draw;
+	wc->scroll_event = dedit_domain_view_scroll;
+	wc->button_press_event = dedit_domain_view_button_press;
+	wc->button_release_event = dedit_domain_view_button_release;
+	wc->motion_notify_event = dedit_domain_view_motion;
+	wc->leave_notify_event = dedit_domain_view_leave;
+	wc->key_press_event = dedit_domain_view_key_press;
+	/* hover (inside, u, v): the pointer is over domain point (u, v). */
+	signals[SIGNAL_HOVER] = g_signal_new(
+		"hover", G_TYPE_FROM_CLASS(klass), G_SIGNAL_RUN_LAST, 0, NULL,
+		NULL, NULL, G_TYPE_NONE, 3, G_TYPE_BOOLEAN, G_TYPE_DOUBLE,
+		G_TYPE_DOUBLE);
+	/* drawn (generation): a tessellation reached the screen. */
+	signals[SIGNAL_DRAWN] = g_signal_new(
+		"drawn", G_TYPE_FROM_CLASS(klass), G_SIGNAL_RUN_LAST, 0, NULL,
+		NULL, NULL, G_TYPE_NONE, 1, G_TYPE_UINT);
+}
+
+static void
+dedit_domain_view_init(DeditDomainView *view)
+{
+	view->zoom = 1.0;
+	gtk_widget_set_can_focus(GTK_WIDGET(view), TRUE);
+	gtk_widget_add_events(GTK_WIDGET(view),
+	                      GDK_SCROLL_MASK | GDK_SMOOTH_SCROLL_MASK |
+	                      GDK_BUTTON_PRESS_MASK | GDK_BUTTON_RELEASE_MASK |
+	                      GDK_POINTER_MOTION_MASK | GDK_LEAVE_NOTIFY_MASK |
+	                      GDK_KEY_PRESS_MASK);
+	gtk_widget_set_size_request(GTK_WIDGET(view), 300, 300);
+}
+
+GtkWidget *
+dedit_domain_view_new(void)
+{
+	return g_object_new(DEDIT_TYPE_DOMAIN_VIEW, NULL);
+}

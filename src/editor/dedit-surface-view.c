@@ -1,0 +1,769 @@
+/* dedit-surface-view.c - the shaded surface, drawn by libtrim into the
+ * pane's own X window.
+ *
+ * Part of libtrim; see COPYING for the licence.
+ *
+ * The pane is a GtkDrawingArea with a native GdkWindow; its XID and a
+ * pixmap of the same size make the TWin_t that Trim_visual_create() draws
+ * into, exactly as the guide's examples do with windows of their own.  The
+ * draw handler renders into the pixmap and copies it to the window: GTK
+ * only asks for a redraw on exposes, resizes and our own queue_draw.
+ * Where Xlib cannot serve (no X11 display, 8-bit PseudoColor, which GTK 3
+ * draws wrongly) the pane paints the frame libtrim renders into memory.
+ */
+#include "config.h"
+
+#include <math.h>
+
+#include <gdk/gdkx.h>
+#include <glib/gi18n.h>
+#include <trim/trim.h>
+
+#include "dedit-surface-view.h"
+
+struct _DeditSurfaceView {
+	GtkDrawingArea parent_instance;
+
+	DeditDocument *doc;
+	gulong changed_id, geom_id;
+	const Trimmed_surface_t *shown; /* the tessellation visualized */
+	guint generation;
+
+	Visual_par_t vis;
+	Obj_attrib_t attr;
+	View_par_t view;
+	gboolean view_set;
+
+	/* X path */
+	gboolean x_ok;
+	const char *fallback;
+	Display *dpy;
+	TWin_t win;
+	Pixmap pixmap;
+	GC gc;
+	int visid;           /* -1: none */
+	gboolean visual_dirty;
+
+	/* fallback: the last frame in memory */
+	cairo_surface_t *frame;
+
+	gboolean mark;
+	double mark_u, mark_v;
+	double render_ms;
+
+	int drag_button;
+	double drag_x, drag_y;
+};
+
+enum { PROP_0, PROP_MODE, N_PROPS };
+static GParamSpec *props[N_PROPS];
+enum { SIGNAL_DRAWN, N_SIGNALS };
+static guint signals[N_SIGNALS];
+
+G_DEFINE_TYPE(DeditSurfaceView, dedit_surface_view, GTK_TYPE_DRAWING_AREA)
+
+static int trim_users; /* Trim_init() once per process, for every pane */
+
+/* ------------------------------------------------------------------
+ * The view of the guide: scene centre at the box centre, the centre of
+ * projection at +2r in x and +r in z.
+ * ---------------------------------------------------------------- */
+
+static void
+view_from_bbox(View_par_t *v, const Bbox_t *bb)
+{
+	double dx = bb->xmax - bb->xmin, dy = bb->ymax - bb->ymin;
+	double dz = bb->zmax - bb->zmin;
+	double r = 0.5 * sqrt(dx * dx + dy * dy + dz * dz);
+
+	if (!(r > 0))
+		r = 1.0;
+	v->cs.x = 0.5 * (bb->xmax + bb->xmin);
+	v->cs.y = 0.5 * (bb->ymax + bb->ymin);
+	v->cs.z = 0.5 * (bb->zmax + bb->zmin);
+	v->cop.x = v->cs.x + 2 * r;
+	v->cop.y = v->cs.y;
+	v->cop.z = v->cs.z + r;
+	v->r = r;
+	v->di = 0.0;
+	v->da = r / 2.0;
+	v->ox = v->oy = 0.0;
+}
+
+void
+dedit_surface_view_reset_view(DeditSurfaceView *view)
+{
+	DeditGeometry *g = view->doc ? dedit_document_get_geometry(view->doc)
+	                             : NULL;
+
+	if (!g)
+		return;
+	view_from_bbox(&view->view, &g->bbox);
+	view->view_set = TRUE;
+	gtk_widget_queue_draw(GTK_WIDGET(view));
+}
+
+/* Turn the centre of projection about the scene centre. */
+static void
+orbit(DeditSurfaceView *view, double dteta, double dfi)
+{
+	View_par_t *v = &view->view;
+	double x = v->cop.x - v->cs.x, y = v->cop.y - v->cs.y;
+	double z = v->cop.z - v->cs.z;
+	double ro = sqrt(x * x + y * y + z * z);
+	double teta, fi;
+
+	if (!(ro > 0))
+		return;
+	teta = atan2(y, x) + dteta;
+	fi = CLAMP(acos(z / ro) + dfi, 0.05, G_PI - 0.05);
+	v->cop.x = v->cs.x + ro * sin(fi) * cos(teta);
+	v->cop.y = v->cs.y + ro * sin(fi) * sin(teta);
+	v->cop.z = v->cs.z + ro * cos(fi);
+	gtk_widget_queue_draw(GTK_WIDGET(view));
+}
+
+static void
+zoom(DeditSurfaceView *view, double factor)
+{
+	view->view.da = CLAMP(view->view.da * factor, view->view.r * 1e-3,
+	                      view->view.r * 20);
+	gtk_widget_queue_draw(GTK_WIDGET(view));
+}
+
+static void
+pan(DeditSurfaceView *view, double dx, double dy)
+{
+	view->view.ox += dx;
+	view->view.oy += dy;
+	gtk_widget_queue_draw(GTK_WIDGET(view));
+}
+
+/* ------------------------------------------------------------------
+ * The hover mark: the surface point over (u, v), interpolated in the
+ * domain triangle holding it (within SRT of the surface).
+ * ---------------------------------------------------------------- */
+
+static gboolean
+bary(const point_r2 *a, const point_r2 *b, const point_r2 *c, double u,
+     double v, double w[3])
+{
+	double d = (b->y - c->y) * (a->x - c->x) + (c->x - b->x) * (a->y - c->y);
+
+	if (fabs(d) < 1e-300)
+		return FALSE;
+	w[0] = ((b->y - c->y) * (u - c->x) + (c->x - b->x) * (v - c->y)) / d;
+	w[1] = ((c->y - a->y) * (u - c->x) + (a->x - c->x) * (v - c->y)) / d;
+	w[2] = 1 - w[0] - w[1];
+	return w[0] >= -1e-9 && w[1] >= -1e-9 && w[2] >= -1e-9;
+}
+
+static gboolean
+surface_point(const Trimmed_surface_t *t, double u, double v, point_r3 *p)
+{
+	if (!t->domain.pt || !t->surface.pt)
+		return FALSE;
+	for (int i = 1; i <= t->npol; i++) {
+		const int *q = t->domain.pol[i];
+		int ntri = q[3] ? 2 : 1;
+		for (int k = 0; k < ntri; k++) {
+			int a = q[0], b = q[k + 1], c = q[k + 2];
+			double w[3];
+			if (!bary(&t->domain.pt[a], &t->domain.pt[b],
+			          &t->domain.pt[c], u, v, w))
+				continue;
+			const point_r3 *A = &t->surface.pt[a];
+			const point_r3 *B = &t->surface.pt[b];
+			const point_r3 *C = &t->surface.pt[c];
+			p->x = w[0] * A->x + w[1] * B->x + w[2] * C->x;
+			p->y = w[0] * A->y + w[1] * B->y + w[2] * C->y;
+			p->z = w[0] * A->z + w[1] * B->z + w[2] * C->z;
+			return TRUE;
+		}
+	}
+	return FALSE;
+}
+
+static gboolean
+mark_position(DeditSurfaceView *view, int w, int h, int *x, int *y)
+{
+	point_r3 p;
+	View_par_t v = view->view;
+	REAL pz;
+
+	if (!view->mark || !view->shown ||
+	    !surface_point(view->shown, view->mark_u, view->mark_v, &p))
+		return FALSE;
+	Trim_persp3_par(&v, 0, 0, (unsigned)w, (unsigned)h);
+	Trim_persp3(&p, x, y, &pz);
+	return TRUE;
+}
+
+/* ------------------------------------------------------------------
+ * The X path
+ * ---------------------------------------------------------------- */
+
+static void
+free_pixmap(DeditSurfaceView *view)
+{
+	if (view->pixmap) {
+		XFreePixmap(view->dpy, view->pixmap);
+		view->pixmap = 0;
+	}
+}
+
+static void
+destroy_visual(DeditSurfaceView *view)
+{
+	if (view->visid >= 0)
+		Trim_visual_destroy(view->visid);
+	view->visid = -1;
+}
+
+/* Make the pixmap match the pane; TRUE if the TWin_t changed. */
+static gboolean
+ensure_pixmap(DeditSurfaceView *view, int w, int h)
+{
+	GdkWindow *gw = gtk_widget_get_window(GTK_WIDGET(view));
+	int depth = gdk_visual_get_depth(gdk_window_get_visual(gw));
+
+	if (view->pixmap && view->win.width == (unsigned)w &&
+	    view->win.height == (unsigned)h)
+		return FALSE;
+	free_pixmap(view);
+	view->pixmap = XCreatePixmap(view->dpy, view->win.winid, (unsigned)w,
+	                             (unsigned)h, (unsigned)depth);
+	view->win.xpos = view->win.ypos = 0;
+	view->win.vxmin = view->win.vymin = 0;
+	view->win.width = (unsigned)w;
+	view->win.height = (unsigned)h;
+	view->win.pixid = view->pixmap;
+	view->win.flag = _TRIM_DEFPIX;
+	view->win.id = view->pixmap;
+	return TRUE;
+}
+
+static void
+ensure_visual(DeditSurfaceView *view)
+{
+	Trimmed_surface_t *vt[1];
+
+	if (!view->visual_dirty && view->visid >= 0)
+		return;
+	view->visual_dirty = FALSE;
+	destroy_visual(view);
+	if (!view->shown)
+		return;
+	vt[0] = (Trimmed_surface_t *)view->shown;
+	if (Trim_visual_create(&view->win, &view->vis, &view->attr, vt, 1,
+	                       &view->visid) != 0) {
+		g_warning("Trim_visual_create: %s", Trim_error_msg());
+		view->visid = -1;
+	}
+}
+
+static void
+draw_mark_x(DeditSurfaceView *view, int w, int h)
+{
+	int x, y;
+
+	if (!mark_position(view, w, h, &x, &y))
+		return;
+	XSetLineAttributes(view->dpy, view->gc, 3, LineSolid, CapRound,
+	                   JoinRound);
+	XSetForeground(view->dpy, view->gc, _trim_grey[_TRIM_NGREY - 1]);
+	XDrawArc(view->dpy, view->pixmap, view->gc, x - 6, y - 6, 12, 12, 0,
+	         360 * 64);
+	XSetLineAttributes(view->dpy, view->gc, 1, LineSolid, CapRound,
+	                   JoinRound);
+	XSetForeground(view->dpy, view->gc, _trim_grey[0]);
+	XDrawArc(view->dpy, view->pixmap, view->gc, x - 6, y - 6, 12, 12, 0,
+	         360 * 64);
+	XFillArc(view->dpy, view->pixmap, view->gc, x - 2, y - 2, 4, 4, 0,
+	         360 * 64);
+}
+
+static void
+render_x(DeditSurfaceView *view, cairo_t *cr, int w, int h)
+{
+	if (ensure_pixmap(view, w, h))
+		view->visual_dirty = TRUE;
+	ensure_visual(view);
+	XSetForeground(view->dpy, view->gc, _trim_grey[0]);
+	XFillRectangle(view->dpy, view->pixmap, view->gc, 0, 0, (unsigned)w,
+	               (unsigned)h);
+	if (view->visid >= 0 && view->view_set &&
+	    Trim_visual_do(view->visid, &view->view) != 0)
+		g_warning("Trim_visual_do: %s", Trim_error_msg());
+	draw_mark_x(view, w, h);
+	/* GDK does not flush cairo to a native child by itself; flush what
+	 * it may hold before Xlib writes the window. */
+	cairo_surface_flush(cairo_get_target(cr));
+	XCopyArea(view->dpy, view->pixmap, view->win.winid, view->gc, 0, 0,
+	          (unsigned)w, (unsigned)h, 0, 0);
+	XFlush(view->dpy);
+}
+
+/* ------------------------------------------------------------------
+ * The fallback: draw the frame through cairo
+ * ---------------------------------------------------------------- */
+
+static void
+render_fallback(DeditSurfaceView *view, cairo_t *cr, int w, int h)
+{
+	cairo_set_source_rgb(cr, 0, 0, 0);
+	cairo_paint(cr);
+	if (view->frame) {
+		cairo_set_source_surface(cr, view->frame, 0, 0);
+		cairo_paint(cr);
+	}
+}
+
+static gboolean
+dedit_surface_view_draw(GtkWidget *widget, cairo_t *cr)
+{
+	DeditSurfaceView *view = DEDIT_SURFACE_VIEW(widget);
+	int w = gtk_widget_get_allocated_width(widget);
+	int h = gtk_widget_get_allocated_height(widget);
+	gint64 t0 = g_get_monotonic_time();
+
+	if (w < 2 || h < 2)
+		return TRUE;
+	if (view->x_ok)
+		render_x(view, cr, w, h);
+	else
+		render_fallback(view, cr, w, h);
+	view->render_ms = (double)(g_get_monotonic_time() - t0) / 1000.0;
+	if (view->shown)
+		g_signal_emit(view, signals[SIGNAL_DRAWN], 0,
+		              view->generation);
+	return TRUE;
+}
+
+/* ------------------------------------------------------------------
+ * Realize: decide between Xlib and the fallback.
+ * ---------------------------------------------------------------- */
+
+static const char *
+x_unusable(GtkWidget *widget)
+{
+	GdkDisplay *gd = gtk_widget_get_display(widget);
+	GdkVisual *gv;
+
+	if (!GDK_IS_X11_DISPLAY(gd))
+		return _("not an X11 display");
+	gv = gdk_window_get_visual(gtk_widget_get_window(widget));
+	if (gdk_visual_get_visual_type(gv) != GDK_VISUAL_TRUE_COLOR &&
+	    gdk_visual_get_visual_type(gv) != GDK_VISUAL_DIRECT_COLOR)
+		return _("the screen is not TrueColor");
+	if (g_getenv("DEDIT_FORCE_FALLBACK"))
+		return _("fallback forced by DEDIT_FORCE_FALLBACK");
+	return NULL;
+}
+
+static void
+realize_after_cb(GtkWidget *widget, gpointer data)
+{
+	DeditSurfaceView *view = DEDIT_SURFACE_VIEW(widget);
+	GdkWindow *gw = gtk_widget_get_window(widget);
+	GdkDisplay *gd = gtk_widget_get_display(widget);
+
+	view->fallback = x_unusable(widget);
+	view->x_ok = view->fallback == NULL;
+	if (!view->x_ok)
+		return;
+	gdk_window_ensure_native(gw);
+	view->dpy = gdk_x11_display_get_xdisplay(gd);
+	view->win.winid = gdk_x11_window_get_xid(gw);
+	view->gc = XCreateGC(view->dpy, view->win.winid, 0, NULL);
+	if (trim_users++ == 0) {
+		int scr = DefaultScreen(view->dpy);
+		Trim_init(view->dpy, DefaultColormap(view->dpy, scr));
+	}
+	view->visual_dirty = TRUE;
+}
+
+static void
+dedit_surface_view_unrealize(GtkWidget *widget)
+{
+	DeditSurfaceView *view = DEDIT_SURFACE_VIEW(widget);
+
+	if (view->x_ok) {
+		destroy_visual(view);
+		free_pixmap(view);
+		XFreeGC(view->dpy, view->gc);
+		if (--trim_users == 0)
+			Trim_close();
+		view->x_ok = FALSE;
+	}
+	GTK_WIDGET_CLASS(dedit_surface_view_parent_class)->unrealize(widget);
+}
+
+/* ------------------------------------------------------------------
+ * Mouse and keys: drag orbits (button 1) or pans (2, 3), the wheel
+ * zooms; the keys of the guide's xtreeview.
+ * ---------------------------------------------------------------- */
+
+static gboolean
+dedit_surface_view_button_press(GtkWidget *widget, GdkEventButton *ev)
+{
+	DeditSurfaceView *view = DEDIT_SURFACE_VIEW(widget);
+
+	gtk_widget_grab_focus(widget);
+	view->drag_button = (int)ev->button;
+	view->drag_x = ev->x;
+	view->drag_y = ev->y;
+	return TRUE;
+}
+
+static gboolean
+dedit_surface_view_button_release(GtkWidget *widget, GdkEventButton *ev)
+{
+	DEDIT_SURFACE_VIEW(widget)->drag_button = 0;
+	return TRUE;
+}
+
+static gboolean
+dedit_surface_view_motion(GtkWidget *widget, GdkEventMotion *ev)
+{
+	DeditSurfaceView *view = DEDIT_SURFACE_VIEW(widget);
+	double dx = ev->x - view->drag_x, dy = ev->y - view->drag_y;
+	int h = MAX(gtk_widget_get_allocated_height(widget), 1);
+
+	if (!view->drag_button)
+		return FALSE;
+	view->drag_x = ev->x;
+	view->drag_y = ev->y;
+	if (view->drag_button == 1)
+		orbit(view, -dx * 0.01, -dy * 0.01);
+	else
+		pan(view, -dx * 2 * view->view.da / h,
+		    dy * 2 * view->view.da / h);
+	return TRUE;
+}
+
+static gboolean
+dedit_surface_view_scroll(GtkWidget *widget, GdkEventScroll *ev)
+{
+	DeditSurfaceView *view = DEDIT_SURFACE_VIEW(widget);
+	double dx = 0, dy = 0;
+
+	if (ev->direction == GDK_SCROLL_UP)
+		dy = -1;
+	else if (ev->direction == GDK_SCROLL_DOWN)
+		dy = 1;
+	else if (ev->direction == GDK_SCROLL_SMOOTH)
+		gdk_event_get_scroll_deltas((GdkEvent *)ev, &dx, &dy);
+	if (dy != 0)
+		zoom(view, pow(1.15, dy));
+	return TRUE;
+}
+
+static int
+mode_for_key(guint key)
+{
+	switch (key) {
+	case GDK_KEY_w: return _TRIM_WIREFRAME;
+	case GDK_KEY_d: return _TRIM_DEPTHCUEING;
+	case GDK_KEY_h: return _TRIM_HIDDENLINE;
+	case GDK_KEY_f: return _TRIM_FLAT;
+	case GDK_KEY_g: return _TRIM_GOURAUD;
+	case GDK_KEY_p: return _TRIM_PHONG;
+	default: return -1;
+	}
+}
+
+static gboolean
+dedit_surface_view_key_press(GtkWidget *widget, GdkEventKey *ev)
+{
+	DeditSurfaceView *view = DEDIT_SURFACE_VIEW(widget);
+	double step = view->view.r / 20.0, rot = G_PI / 36;
+	int mode = mode_for_key(ev->keyval);
+
+	if (mode >= 0 && !(ev->state & GDK_CONTROL_MASK)) {
+		dedit_surface_view_set_mode(view, mode);
+		return TRUE;
+	}
+	switch (ev->keyval) {
+	case GDK_KEY_Left: orbit(view, -rot, 0); return TRUE;
+	case GDK_KEY_Right: orbit(view, rot, 0); return TRUE;
+	case GDK_KEY_Up: orbit(view, 0, -rot); return TRUE;
+	case GDK_KEY_Down: orbit(view, 0, rot); return TRUE;
+	case GDK_KEY_KP_Add: case GDK_KEY_plus: zoom(view, 1 / 1.1); return TRUE;
+	case GDK_KEY_KP_Subtract: case GDK_KEY_minus: zoom(view, 1.1); return TRUE;
+	case GDK_KEY_KP_4: case GDK_KEY_KP_Left: pan(view, -step, 0); return TRUE;
+	case GDK_KEY_KP_6: case GDK_KEY_KP_Right: pan(view, step, 0); return TRUE;
+	case GDK_KEY_KP_8: case GDK_KEY_KP_Up: pan(view, 0, step); return TRUE;
+	case GDK_KEY_KP_2: case GDK_KEY_KP_Down: pan(view, 0, -step); return TRUE;
+	case GDK_KEY_0: case GDK_KEY_Home:
+		dedit_surface_view_reset_view(view);
+		return TRUE;
+	default:
+		return GTK_WIDGET_CLASS(dedit_surface_view_parent_class)
+			->key_press_event(widget, ev);
+	}
+}
+
+/* ------------------------------------------------------------------
+ * State
+ * ---------------------------------------------------------------- */
+
+static void
+restyle(DeditSurfaceView *view)
+{
+	view->visual_dirty = TRUE;
+	gtk_widget_queue_draw(GTK_WIDGET(view));
+}
+
+void
+dedit_surface_view_set_mode(DeditSurfaceView *view, int mode)
+{
+	if (mode < _TRIM_WIREFRAME || mode > _TRIM_PHONG ||
+	    (int)view->vis.mode == mode)
+		return;
+	view->vis.mode = (Drawing_mode_t)mode;
+	restyle(view);
+	g_object_notify_by_pspec(G_OBJECT(view), props[PROP_MODE]);
+}
+
+int
+dedit_surface_view_get_mode(DeditSurfaceView *view)
+{
+	return (int)view->vis.mode;
+}
+
+void
+dedit_surface_view_set_light(DeditSurfaceView *view, double teta, double fi)
+{
+	view->vis.pos.teta = teta;
+	view->vis.pos.fi = fi;
+	restyle(view);
+}
+
+void
+dedit_surface_view_set_colour(DeditSurfaceView *view, double r, double g,
+                              double b)
+{
+	view->attr.color.c[0] = (BYTE)lround(CLAMP(r, 0, 1) * 255);
+	view->attr.color.c[1] = (BYTE)lround(CLAMP(g, 0, 1) * 255);
+	view->attr.color.c[2] = (BYTE)lround(CLAMP(b, 0, 1) * 255);
+	restyle(view);
+}
+
+void
+dedit_surface_view_set_mark(DeditSurfaceView *view, gboolean on, double u,
+                            double v)
+{
+	if (!on && !view->mark)
+		return;
+	view->mark = on;
+	view->mark_u = u;
+	view->mark_v = v;
+	gtk_widget_queue_draw(GTK_WIDGET(view));
+}
+
+const char *
+dedit_surface_view_get_fallback_reason(DeditSurfaceView *view)
+{
+	return view->fallback;
+}
+
+double
+dedit_surface_view_get_render_ms(DeditSurfaceView *view)
+{
+	return view->render_ms;
+}
+
+unsigned long
+dedit_surface_view_get_xid(DeditSurfaceView *view)
+{
+	return view->x_ok ? view->win.winid : 0;
+}
+
+/* One pixel of an XImage as RGB, for any TrueColor masks. */
+static guint32
+pixel_rgb(XImage *im, int x, int y)
+{
+	unsigned long p = XGetPixel(im, x, y);
+	unsigned long m[3] = { im->red_mask, im->green_mask, im->blue_mask };
+	guint32 out = 0;
+
+	for (int c = 0; c < 3; c++) {
+		unsigned long mask = m[c];
+		int shift = 0;
+		if (!mask)
+			continue;
+		while (!(mask & 1)) {
+			mask >>= 1;
+			shift++;
+		}
+		unsigned long v = (p >> shift) & mask;
+		out = (out << 8) | (guint32)(v * 255 / mask);
+	}
+	return out;
+}
+
+cairo_surface_t *
+dedit_surface_view_snapshot(DeditSurfaceView *view)
+{
+	cairo_surface_t *s;
+	XImage *im;
+	int w, h, stride;
+	unsigned char *data;
+
+	if (!view->x_ok)
+		return view->frame ? cairo_surface_reference(view->frame)
+		                   : NULL;
+	if (!view->pixmap)
+		return NULL;
+	w = (int)view->win.width;
+	h = (int)view->win.height;
+	im = XGetImage(view->dpy, view->pixmap, 0, 0, (unsigned)w, (unsigned)h,
+	               AllPlanes, ZPixmap);
+	if (!im)
+		return NULL;
+	s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+	data = cairo_image_surface_get_data(s);
+	stride = cairo_image_surface_get_stride(s);
+	for (int y = 0; y < h; y++)
+		for (int x = 0; x < w; x++)
+			((guint32 *)(data + y * stride))[x] = pixel_rgb(im, x, y);
+	cairo_surface_mark_dirty(s);
+	XDestroyImage(im);
+	return s;
+}
+
+static void
+doc_changed_cb(DeditDocument *doc, DeditSurfaceView *view)
+{
+	const DeditTess *t = dedit_document_get_tess(doc);
+
+	/* Switch to the new tessellation now: the old one is freed as
+	 * soon as this handler returns. */
+	view->shown = t ? t->tsurf : NULL;
+	view->generation = t ? t->generation : 0;
+	destroy_visual(view);
+	view->visual_dirty = TRUE;
+	if (!view->view_set && t && t->tsurf)
+		dedit_surface_view_reset_view(view);
+	gtk_widget_queue_draw(GTK_WIDGET(view));
+}
+
+static void
+doc_geometry_cb(DeditDocument *doc, DeditSurfaceView *view)
+{
+	/* A new file: a new view.  (Edits will want to keep it.) */
+	view->view_set = FALSE;
+	dedit_surface_view_reset_view(view);
+}
+
+void
+dedit_surface_view_set_document(DeditSurfaceView *view, DeditDocument *doc)
+{
+	if (view->doc) {
+		g_signal_handler_disconnect(view->doc, view->changed_id);
+		g_signal_handler_disconnect(view->doc, view->geom_id);
+		g_clear_object(&view->doc);
+	}
+	destroy_visual(view);
+	view->shown = NULL;
+	if (doc) {
+		view->doc = g_object_ref(doc);
+		view->changed_id = g_signal_connect(
+			doc, "changed", G_CALLBACK(doc_changed_cb), view);
+		view->geom_id = g_signal_connect(
+			doc, "geometry-changed", G_CALLBACK(doc_geometry_cb),
+			view);
+		if (dedit_document_get_tess(doc))
+			doc_changed_cb(doc, view);
+	}
+}
+
+static void
+dedit_surface_view_get_property(GObject *object, guint id, GValue *value,
+                                GParamSpec *pspec)
+{
+	DeditSurfaceView *view = DEDIT_SURFACE_VIEW(object);
+
+	if (id == PROP_MODE)
+		g_value_set_int(value, (int)view->vis.mode);
+	else
+		G_OBJECT_WARN_INVALID_PROPERTY_ID(object, id, pspec);
+}
+
+static void
+dedit_surface_view_set_property(GObject *object, guint id,
+                                const GValue *value, GParamSpec *pspec)
+{
+	DeditSurfaceView *view = DEDIT_SURFACE_VIEW(object);
+
+	if (id == PROP_MODE)
+		dedit_surface_view_set_mode(view, g_value_get_int(value));
+	else
+		G_OBJECT_WARN_INVALID_PROPERTY_ID(object, id, pspec);
+}
+
+static void
+dedit_surface_view_dispose(GObject *object)
+{
+	DeditSurfaceView *view = DEDIT_SURFACE_VIEW(object);
+
+	dedit_surface_view_set_document(view, NULL);
+	g_clear_pointer(&view->frame, cairo_surface_destroy);
+	G_OBJECT_CLASS(dedit_surface_view_parent_class)->dispose(object);
+}
+
+static void
+dedit_surface_view_class_init(DeditSurfaceViewClass *klass)
+{
+	GObjectClass *oc = G_OBJECT_CLASS(klass);
+	GtkWidgetClass *wc = GTK_WIDGET_CLASS(klass);
+
+	oc->dispose = dedit_surface_view_dispose;
+	oc->get_property = dedit_surface_view_get_property;
+	oc->set_property = dedit_surface_view_set_property;
+	wc->draw = dedit_surface_view_draw;
+	wc->unrealize = dedit_surface_view_unrealize;
+	wc->button_press_event = dedit_surface_view_button_press;
+	wc->button_release_event = dedit_surface_view_button_release;
+	wc->motion_notify_event = dedit_surface_view_motion;
+	wc->scroll_event = dedit_surface_view_scroll;
+	wc->key_press_event = dedit_surface_view_key_press;
+	props[PROP_MODE] = g_param_spec_int(
+		"mode", "Mode", "Drawing mode (Drawing_mode_t)",
+		_TRIM_WIREFRAME, _TRIM_PHONG, _TRIM_DEF_MODE,
+		G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY |
+		G_PARAM_STATIC_STRINGS);
+	g_object_class_install_properties(oc, N_PROPS, props);
+	/* drawn (generation): a frame of that tessellation was shown. */
+	signals[SIGNAL_DRAWN] = g_signal_new(
+		"drawn", G_TYPE_FROM_CLASS(klass), G_SIGNAL_RUN_LAST, 0, NULL,
+		NULL, NULL, G_TYPE_NONE, 1, G_TYPE_UINT);
+}
+
+static void
+dedit_surface_view_init(DeditSurfaceView *view)
+{
+	GtkWidget *w = GTK_WIDGET(view);
+
+	view->visid = -1;
+	Trim_default_visual(&view->vis);
+	Trim_default_attrib(&view->attr);
+	gtk_widget_set_can_focus(w, TRUE);
+	gtk_widget_set_app_paintable(w, TRUE);
+	G_GNUC_BEGIN_IGNORE_DEPRECATIONS
+	gtk_widget_set_double_buffered(w, FALSE);
+	G_GNUC_END_IGNORE_DEPRECATIONS
+	gtk_widget_add_events(w, GDK_SCROLL_MASK | GDK_SMOOTH_SCROLL_MASK |
+	                      GDK_BUTTON_PRESS_MASK | GDK_BUTTON_RELEASE_MASK |
+	                      GDK_POINTER_MOTION_MASK | GDK_KEY_PRESS_MASK);
+	gtk_widget_set_size_request(w, 300, 300);
+	g_signal_connect_after(w, "realize", G_CALLBACK(realize_after_cb),
+	                       NULL);
+}
+
+GtkWidget *
+dedit_surface_view_new(void)
+{
+	return g_object_new(DEDIT_TYPE_SURFACE_VIEW, NULL);
+}

@@ -1,0 +1,41 @@
+/* dedit-window.h - the main window of the Trim domain editor.
+ *
+ * Part of libtrim; see COPYING for the licence.
+ */
+#ifndef DEDIT_WINDOW_H
+#define DEDIT_WINDOW_H
+
+#include <gtk/gtk.h>
+
+#include "dedit-application.h"
+#include "dedit-document.h"
+#include "dedit-domain-view.h"
+#include "dedit-export.h"
+#include "dedit-surface-view.h"
+
+G_BEGIN_DECLS
+
+#define DEDIT_TYPE_WINDOW (dedit_window_get_type())
+G_DECLARE_FINAL_TYPE(DeditWindow, dedit_window, DEDIT, WINDOW,
+                     GtkApplicationWindow)
+
+DeditWindow *dedit_window_new(DeditApplication *app);
+/* Open file; on failure show the error dialog and keep the document. */
+gboolean dedit_window_open(DeditWindow *win, GFile *file);
+/* Export without asking for a name (the dialogs end up here). */
+gboolean dedit_window_export(DeditWindow *win, DeditExportKind kind,
+                             const char *path, GError **error);
+
+DeditDocument *dedit_window_get_document(DeditWindow *win);
+DeditDomainView *dedit_window_get_domain_view(DeditWindow *win);
+DeditSurfaceView *dedit_window_get_surface_view(DeditWindow *win);
+GtkAdjustment *dedit_window_get_srt_adjustment(DeditWindow *win);
+GtkWidget *dedit_window_get_error_dialog(DeditWindow *win);
+const char *dedit_window_get_status_text(DeditWindow *win);
+const char *dedit_window_get_message_text(DeditWindow *win);
+/* Slider change to both panes redrawn, ms, of the last change; < 0 none. */
+double dedit_window_get_latency_ms(DeditWindow *win);
+
+G_END_DECLS
+
+#endif /* DEDIT_WINDOW_H */
