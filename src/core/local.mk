@@ -12,3 +12,7 @@ src_core_libtrim_core_la_SOURCES = \
 	src/core/validate.c src/core/validate.h \
 	src/core/read.h src/core/read-db.c src/core/read-tree.c \
 	src/core/read-mesh.c src/core/write.c src/core/bbox.c
+
+# Evaluation, bounds, grids, mapping and output (owner: eval).
+src_core_libtrim_core_la_SOURCES += \
+	src/core/nurbs-eval.c
