@@ -47,121 +47,13 @@ G_DEFINE_TYPE(DeditDocument, dedit_document, G_TYPE_OBJECT)
 G_DEFINE_QUARK(dedit-error-quark, dedit_error)
 
 /* ------------------------------------------------------------------
- * Geometry: deep copies in our own allocation, so that every tree the
- * document holds is freed the same way, whoever read it.
+ * Geometry
  * ---------------------------------------------------------------- */
-
-static void tree_free(Trimming_tree_t *tree);
-
-static void
-curve_free(Trimming_curve_t *c)
-{
-	free(c->vertices);
-	if (c->nurbs) {
-		free(c->nurbs->cp);
-		free(c->nurbs->knot);
-		free(c->nurbs);
-	}
-	tree_free(&c->sub);
-}
-
-static void
-tree_free(Trimming_tree_t *tree)
-{
-	for (int i = 1; i <= tree->ncurves; i++)
-		curve_free(&tree->curves[i]);
-	free(tree->curves);
-	tree->curves = NULL;
-	tree->ncurves = 0;
-}
-
-static void
-nurbs_free(nurbs_surface *n)
-{
-	if (!n)
-		return;
-	free(n->name);
-	free(n->ku);
-	free(n->kv);
-	free(n->cp);
-	free(n);
-}
-
-static void
-tnurbs_free(Trimmed_nurbs_t *tn)
-{
-	if (!tn)
-		return;
-	nurbs_free(tn->nurbs);
-	tree_free(&tn->tree);
-	free(tn);
-}
-
-/* Copy n + 1 elements of a 1-based array (element 0 unused). */
-static void *
-dup1(const void *src, int n, size_t size)
-{
-	void *dst;
-
-	if (!src || n < 0)
-		return NULL;
-	dst = calloc((size_t)n + 1, size);
-	if (dst)
-		memcpy((char *)dst + size, (const char *)src + size,
-		       (size_t)n * size);
-	return dst;
-}
-
-static nurbs_surface *
-nurbs_copy(const nurbs_surface *s)
-{
-	nurbs_surface *d = calloc(1, sizeof(*d));
-
-	*d = *s;
-	d->name = strdup(s->name ? s->name : "");
-	d->ku = dup1(s->ku, s->nku, sizeof(REAL));
-	d->kv = dup1(s->kv, s->nkv, sizeof(REAL));
-	d->cp = dup1(s->cp, s->ncpu * s->ncpv, sizeof(point_r4));
-	return d;
-}
-
-static void tree_copy(Trimming_tree_t *dst, const Trimming_tree_t *src);
-
-static void
-curve_copy(Trimming_curve_t *d, const Trimming_curve_t *s)
-{
-	d->num_vertices = s->num_vertices;
-	d->vertices = dup1(s->vertices, s->num_vertices, sizeof(point_r2));
-	d->nurbs = NULL;
-	if (s->nurbs) {
-		d->nurbs = calloc(1, sizeof(*d->nurbs));
-		*d->nurbs = *s->nurbs;
-		d->nurbs->cp = dup1(s->nurbs->cp, s->nurbs->ncp,
-		                    sizeof(point_r3));
-		d->nurbs->knot = dup1(s->nurbs->knot, s->nurbs->nk,
-		                      sizeof(REAL));
-	}
-	tree_copy(&d->sub, &s->sub);
-}
-
-static void
-tree_copy(Trimming_tree_t *dst, const Trimming_tree_t *src)
-{
-	dst->holes = src->holes;
-	dst->ncurves = src->ncurves;
-	dst->curves = calloc((size_t)src->ncurves + 1, sizeof(*dst->curves));
-	for (int i = 1; i <= src->ncurves; i++)
-		curve_copy(&dst->curves[i], &src->curves[i]);
-}
 
 Trimmed_nurbs_t *
 dedit_tnurbs_copy(const Trimmed_nurbs_t *src)
 {
-	Trimmed_nurbs_t *d = calloc(1, sizeof(*d));
-
-	d->nurbs = nurbs_copy(src->nurbs);
-	tree_copy(&d->tree, &src->tree);
-	return d;
+	return Trim_copy_trimmed_nurbs(src);
 }
 
 static double
@@ -210,7 +102,7 @@ dedit_geometry_unref(DeditGeometry *geom)
 {
 	if (!geom || !g_atomic_int_dec_and_test(&geom->ref))
 		return;
-	tnurbs_free(geom->tnurbs);
+	Trim_free_trimmed_nurbs(geom->tnurbs);
 	Trim_delete_surface(geom->mesh);
 	g_free(geom);
 }
@@ -416,41 +308,30 @@ remember_error(DeditDocument *doc, const char *path)
 	doc->err_column = e->column;
 }
 
-/* An untrimmed surface: the whole square active, no loops. */
-static Trimmed_nurbs_t *
-wrap_untrimmed(const nurbs_surface *n)
-{
-	Trimmed_nurbs_t *tn = calloc(1, sizeof(*tn));
-
-	tn->nurbs = nurbs_copy(n);
-	tn->tree.holes = TRUE;
-	tn->tree.ncurves = 0;
-	tn->tree.curves = calloc(1, sizeof(*tn->tree.curves));
-	return tn;
-}
-
 static DeditGeometry *
-read_geometry(const char *path, FILE *f, int *rc)
+read_geometry(const char *path, int *rc)
 {
 	if (has_suffix_ci(path, ".db")) {
 		nurbs_surface *n = NULL;
+		Trimmed_nurbs_t *tn;
 
-		*rc = Trim_read_nurbs(f, &n);
+		*rc = Trim_read_nurbs_file(path, &n);
 		if (*rc)
 			return NULL;
-		DeditGeometry *g = dedit_geometry_new_tnurbs(wrap_untrimmed(n));
+		/* An untrimmed surface: the whole square active. */
+		tn = Trim_new_trimmed_nurbs_from(n);
 		Trim_free_nurbs(n);
-		return g;
+		return tn ? dedit_geometry_new_tnurbs(tn) : NULL;
+	} else if (has_suffix_ci(path, ".m")) {
+		Trimmed_surface_t *m = NULL;
+
+		*rc = Trim_read_mesh_file(path, &m);
+		return *rc ? NULL : dedit_geometry_new_mesh(m);
 	} else {
 		Trimmed_nurbs_t *tn = NULL;
 
-		*rc = Trim_read_trimmed_nurbs(f, &tn);
-		if (*rc)
-			return NULL;
-		DeditGeometry *g =
-			dedit_geometry_new_tnurbs(dedit_tnurbs_copy(tn));
-		Trim_free_trimmed_nurbs(tn);
-		return g;
+		*rc = Trim_read_trimmed_nurbs_file(path, &tn);
+		return *rc ? NULL : dedit_geometry_new_tnurbs(tn);
 	}
 }
 
@@ -458,21 +339,11 @@ gboolean
 dedit_document_load(DeditDocument *doc, const char *path, GError **error)
 {
 	DeditGeometry *g;
-	FILE *f;
 	int rc = 0;
 
 	g_return_val_if_fail(DEDIT_IS_DOCUMENT(doc), FALSE);
 	Trim_error_clear();
-	f = fopen(path, "r");
-	if (!f) {
-		g_strlcpy(doc->err_file, path, sizeof(doc->err_file));
-		doc->err_line = doc->err_column = 0;
-		g_set_error(error, DEDIT_ERROR, _TRIM_ERR_FREAD,
-		            _("Cannot open “%s”: %s"), path, g_strerror(errno));
-		return FALSE;
-	}
-	g = read_geometry(path, f, &rc);
-	fclose(f);
+	g = read_geometry(path, &rc);
 	if (!g) {
 		remember_error(doc, path);
 		g_set_error(error, DEDIT_ERROR, rc ? rc : _TRIM_ERR_FREAD,
