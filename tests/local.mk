@@ -8,3 +8,6 @@ TESTS_CORE_LIBS = src/core/libtrim-core.la $(LIBM)
 
 include tests/lib/local.mk
 include tests/eval/local.mk
+if BUILD_EDITOR
+include tests/editor/local.mk
+endif

@@ -1,0 +1,25 @@
+## tests/editor/local.mk - tests of the Trim domain editor: the document
+## model without widgets, the window under a private Xvfb, and the
+## application files against their validators.
+
+EDITOR_TEST_CPPFLAGS = $(DEDIT_CPPFLAGS) -I$(top_srcdir)/src/editor \
+	-I$(top_srcdir)/tests -DXVFB=\"$(XVFB)\"
+
+check_PROGRAMS += tests/editor/test-document
+tests_editor_test_document_SOURCES = tests/editor/test-document.c
+tests_editor_test_document_CPPFLAGS = $(EDITOR_TEST_CPPFLAGS)
+tests_editor_test_document_LDADD = $(DEDIT_LIBS)
+TESTS += tests/editor/test-document
+
+if HAVE_XVFB
+check_PROGRAMS += tests/editor/test-gui
+tests_editor_test_gui_SOURCES = tests/editor/test-gui.c tests/editor/xvfb.h
+tests_editor_test_gui_CPPFLAGS = $(EDITOR_TEST_CPPFLAGS)
+tests_editor_test_gui_LDADD = $(DEDIT_LIBS)
+TESTS += tests/editor/test-gui
+endif
+
+TESTS += tests/editor/test-data-files.sh
+EXTRA_DIST += tests/editor/test-data-files.sh \
+	tests/editor/data/wave-islands.tree tests/editor/data/wave.db \
+	tests/editor/data/malformed.tree

@@ -1,0 +1,59 @@
+#!/bin/sh
+# test-data-files.sh - the editor's application files pass their
+# validators: desktop file, AppStream metainfo, GSettings schema, the
+# Italian translation, and the icon sizes.  TAP output.
+#
+# Part of libtrim; see COPYING for the licence.
+src=${TRIM_SRCDIR:-.}
+build=${TRIM_BUILDDIR:-.}
+id=io.github.trim.Editor
+n=0
+fail=0
+
+ok() {
+	n=$((n + 1))
+	if [ "$1" -eq 0 ]; then
+		echo "ok $n - $2"
+	else
+		echo "not ok $n - $2"
+		fail=1
+	fi
+}
+
+echo "1..7"
+out=$(desktop-file-validate "$build/src/editor/$id.desktop" 2>&1)
+rc=$?
+[ -n "$out" ] && { echo "$out" | sed 's/^/# /'; rc=1; }
+ok $rc "desktop-file-validate $id.desktop"
+
+appstream-util validate-relax --nonet "$build/src/editor/$id.metainfo.xml" \
+	2>&1 | sed 's/^/# /'
+ok $? "appstream-util validate-relax $id.metainfo.xml"
+
+glib-compile-schemas --strict --dry-run "$src/data" 2>&1 | sed 's/^/# /'
+ok $? "glib-compile-schemas --strict $id.gschema.xml"
+
+msgfmt -c -o /dev/null "$src/po/it.po" 2>&1 | sed 's/^/# /'
+ok $? "msgfmt -c po/it.po"
+
+# Every message of it.po is translated (no empty msgstr, no fuzzy).
+stats=$(LC_ALL=C msgfmt --statistics -o /dev/null "$src/po/it.po" 2>&1)
+echo "# $stats"
+case $stats in
+*untranslated* | *fuzzy*) rc=1 ;;
+*) rc=0 ;;
+esac
+ok $rc "po/it.po translates every message"
+
+# The translated desktop file carries the Italian name.
+grep -q '^Name\[it\]=' "$build/src/editor/$id.desktop"
+ok $? "desktop file has Name[it]"
+
+rc=0
+for s in 16 24 32 48 64 128 256; do
+	f="$src/icons/hicolor/${s}x${s}/apps/$id.png"
+	got=$(file -b "$f" 2>/dev/null | sed -n 's/.*, \([0-9]*\) x \([0-9]*\),.*/\1x\2/p')
+	[ "$got" = "${s}x${s}" ] || { echo "# $f: '$got'"; rc=1; }
+done
+ok $rc "icon PNG sizes 16..256"
+exit $fail

@@ -1,0 +1,336 @@
+/* test-gui.c - the editor window under its own Xvfb: open an example,
+ * move the SRT slider, switch every mode and read the 3D pane's pixels
+ * back from its X window, export every format, open a malformed file.
+ * GTest, TAP output.
+ *
+ * Part of libtrim; see COPYING for the licence.
+ */
+#include "config.h"
+
+#include <locale.h>
+#include <string.h>
+
+#include <X11/Xlib.h>
+#include <X11/Xutil.h>
+#include <gdk/gdkx.h>
+#include <glib/gstdio.h>
+
+#include "dedit-application.h"
+#include "dedit-settings.h"
+#include "dedit-window.h"
+#include "xvfb.h"
+
+static DeditApplication *app;
+static DeditWindow *win;
+static char *tmpdir;
+static guint surface_frames;
+
+static char *
+fixture(const char *name)
+{
+	const char *src = g_getenv("TRIM_SRCDIR");
+
+	return g_build_filename(src ? src : TRIM_SRCDIR, "tests", "editor",
+	                        "data", name, NULL);
+}
+
+static void
+surface_drawn_cb(DeditSurfaceView *v, guint gen, gpointer data)
+{
+	surface_frames++;
+}
+
+/* Let the worker finish and both panes draw what it made. */
+static void
+settle(void)
+{
+	DeditDocument *doc = dedit_window_get_document(win);
+	guint frames;
+
+	dedit_document_wait(doc);
+	frames = surface_frames;
+	gtk_widget_queue_draw(GTK_WIDGET(win));
+	for (int i = 0; i < 2000 && surface_frames == frames; i++)
+		g_main_context_iteration(NULL, FALSE), g_usleep(1000);
+	while (g_main_context_iteration(NULL, FALSE))
+		;
+}
+
+static int
+status_triangles(void)
+{
+	const char *s = strstr(dedit_window_get_status_text(win), "Triangles:");
+
+	return s ? atoi(s + strlen("Triangles:")) : -1;
+}
+
+static void
+test_open_example(void)
+{
+	char *path = fixture("wave-islands.tree");
+	GFile *f = g_file_new_for_path(path);
+	const DeditTess *t;
+
+	g_assert_true(dedit_window_open(win, f));
+	settle();
+	t = dedit_document_get_tess(dedit_window_get_document(win));
+	g_assert_nonnull(t);
+	g_assert_cmpint(t->error, ==, 0);
+	g_assert_cmpint(t->ntriangles, >, 0);
+	g_assert_cmpint(status_triangles(), ==, t->ntriangles);
+	g_object_unref(f);
+	g_free(path);
+}
+
+static void
+test_srt_slider(void)
+{
+	GtkAdjustment *adj = dedit_window_get_srt_adjustment(win);
+	int before = status_triangles(), after;
+
+	gtk_adjustment_set_value(adj, gtk_adjustment_get_value(adj) - 0.8);
+	settle();
+	after = status_triangles();
+	g_assert_cmpint(before, >, 0);
+	g_assert_cmpint(after, >, before);
+	gtk_adjustment_set_value(adj, gtk_adjustment_get_value(adj) + 0.8);
+	settle();
+	g_assert_cmpint(status_triangles(), ==, before);
+}
+
+/* Pixels of the 3D pane, read from its X window: how many are not the
+ * background, and a checksum to tell modes apart. */
+static void
+read_pane(guint64 *sum, int *lit)
+{
+	DeditSurfaceView *sv = dedit_window_get_surface_view(win);
+	GdkDisplay *gd = gtk_widget_get_display(GTK_WIDGET(sv));
+	Display *dpy = gdk_x11_display_get_xdisplay(gd);
+	Window xid = dedit_surface_view_get_xid(sv);
+	int w = gtk_widget_get_allocated_width(GTK_WIDGET(sv));
+	int h = gtk_widget_get_allocated_height(GTK_WIDGET(sv));
+	XImage *im;
+
+	g_assert_cmpuint(xid, !=, 0);
+	XSync(dpy, False);
+	im = XGetImage(dpy, xid, 0, 0, (unsigned)w, (unsigned)h, AllPlanes,
+	               ZPixmap);
+	g_assert_nonnull(im);
+	*sum = 0;
+	*lit = 0;
+	for (int y = 0; y < h; y++)
+		for (int x = 0; x < w; x++) {
+			unsigned long p = XGetPixel(im, x, y) & 0xffffff;
+			*sum = *sum * 1099511628211ull + p;
+			*lit += p != 0;
+		}
+	XDestroyImage(im);
+}
+
+static void
+test_modes(void)
+{
+	static const char *const modes[] = { "wireframe", "depth-cueing",
+		"hidden-line", "flat", "gouraud", "phong" };
+	GSettings *s = g_settings_new(DEDIT_SCHEMA_ID);
+	DeditSurfaceView *sv = dedit_window_get_surface_view(win);
+	guint64 sums[6];
+	int lit[6], distinct = 0;
+
+	g_assert_null(dedit_surface_view_get_fallback_reason(sv));
+	for (int m = 0; m < 6; m++) {
+		g_settings_set_string(s, DEDIT_KEY_MODE, modes[m]);
+		settle();
+		g_assert_cmpint(dedit_surface_view_get_mode(sv), ==, m);
+		read_pane(&sums[m], &lit[m]);
+		g_test_message("mode %s: %d lit pixels", modes[m], lit[m]);
+		g_assert_cmpint(lit[m], >, 500);
+	}
+	for (int m = 0; m < 6; m++) {
+		gboolean seen = FALSE;
+		for (int k = 0; k < m; k++)
+			seen |= sums[k] == sums[m];
+		distinct += !seen;
+	}
+	/* Line modes and shaded modes cannot all look the same. */
+	g_assert_cmpint(distinct, >=, 4);
+	g_settings_set_string(s, DEDIT_KEY_MODE, "gouraud");
+	settle();
+	g_object_unref(s);
+}
+
+static char *
+slurp(const char *path, gsize *len)
+{
+	char *data = NULL;
+
+	g_assert_true(g_file_get_contents(path, &data, len, NULL));
+	return data;
+}
+
+static void
+check_png(const char *path, int min_w)
+{
+	gsize len;
+	char *d = slurp(path, &len);
+	const unsigned char *u = (const unsigned char *)d;
+
+	g_assert_cmpuint(len, >, 33);
+	g_assert_true(memcmp(d, "\x89PNG\r\n\x1a\n", 8) == 0);
+	/* IHDR width, big-endian, at offset 16 */
+	g_assert_cmpint((u[16] << 24) | (u[17] << 16) | (u[18] << 8) | u[19],
+	                >=, min_w);
+	g_free(d);
+}
+
+static void
+check_obj(const char *path)
+{
+	gsize len;
+	char *d = slurp(path, &len);
+	char **lines = g_strsplit(d, "\n", -1);
+	int nv = 0, nf = 0, bad = 0;
+
+	for (char **l = lines; *l; l++)
+		if (g_str_has_prefix(*l, "v "))
+			nv++;
+	for (char **l = lines; *l; l++) {
+		if (!g_str_has_prefix(*l, "f "))
+			continue;
+		char **idx = g_strsplit_set(*l + 2, " \t", -1);
+		int k = 0;
+		for (char **i = idx; *i; i++) {
+			if (!**i)
+				continue;
+			long v = strtol(*i, NULL, 10);
+			bad += v < 1 || v > nv;
+			k++;
+		}
+		bad += k < 3;
+		nf++;
+		g_strfreev(idx);
+	}
+	g_assert_cmpint(nv, >, 3);
+	g_assert_cmpint(nf, ==,
+	                dedit_document_get_tess(dedit_window_get_document(win))
+	                        ->tsurf->npol);
+	g_assert_cmpint(bad, ==, 0);
+	g_strfreev(lines);
+	g_free(d);
+}
+
+static void
+test_exports(void)
+{
+	char *obj = g_build_filename(tmpdir, "mesh.obj", NULL);
+	char *png = g_build_filename(tmpdir, "domain.png", NULL);
+	char *svg = g_build_filename(tmpdir, "domain.svg", NULL);
+	char *pdf = g_build_filename(tmpdir, "domain.pdf", NULL);
+	char *view = g_build_filename(tmpdir, "view.png", NULL);
+	GError *e = NULL;
+	gsize len;
+	char *d;
+
+	g_assert_true(dedit_window_export(win, DEDIT_EXPORT_OBJ, obj, &e));
+	g_assert_no_error(e);
+	check_obj(obj);
+	g_assert_true(dedit_window_export(win, DEDIT_EXPORT_DOMAIN_PNG, png, &e));
+	check_png(png, 600);
+	g_assert_true(dedit_window_export(win, DEDIT_EXPORT_DOMAIN_SVG, svg, &e));
+	d = slurp(svg, &len);
+	g_assert_true(g_str_has_prefix(d, "<?xml"));
+	g_assert_true(strstr(d, "<svg") != NULL);
+	g_assert_cmpuint(len, >, 1000);
+	g_free(d);
+	g_assert_true(dedit_window_export(win, DEDIT_EXPORT_DOMAIN_PDF, pdf, &e));
+	d = slurp(pdf, &len);
+	g_assert_true(g_str_has_prefix(d, "%PDF-"));
+	g_assert_cmpuint(len, >, 1000);
+	g_free(d);
+	g_assert_true(dedit_window_export(win, DEDIT_EXPORT_VIEW_PNG, view, &e));
+	check_png(view, 100);
+	g_assert_no_error(e);
+	for (char *p, **l = (char *[]){ obj, png, svg, pdf, view, NULL };
+	     (p = *l); l++) {
+		g_unlink(p);
+		g_free(p);
+	}
+}
+
+static void
+test_malformed(void)
+{
+	DeditDocument *doc = dedit_window_get_document(win);
+	char *before = g_strdup(dedit_document_get_path(doc));
+	int tri = status_triangles();
+	char *bad = fixture("malformed.tree"), *text = NULL;
+	GFile *f = g_file_new_for_path(bad);
+	GtkWidget *dialog;
+
+	g_assert_false(dedit_window_open(win, f));
+	dialog = dedit_window_get_error_dialog(win);
+	g_assert_nonnull(dialog);
+	g_assert_true(GTK_IS_MESSAGE_DIALOG(dialog));
+	g_object_get(dialog, "secondary-text", &text, NULL);
+	g_test_message("dialog: %s", text);
+	g_assert_true(strstr(text, "malformed.tree") != NULL);
+	g_assert_true(strstr(text, "Line: 12") != NULL);
+	g_assert_true(strstr(text, "column:") != NULL);
+	settle();
+	g_assert_cmpstr(dedit_document_get_path(doc), ==, before);
+	g_assert_cmpint(status_triangles(), ==, tri);
+	gtk_dialog_response(GTK_DIALOG(dialog), GTK_RESPONSE_CLOSE);
+	g_assert_null(dedit_window_get_error_dialog(win));
+	g_free(text);
+	g_free(bad);
+	g_free(before);
+	g_object_unref(f);
+}
+
+static void
+setup_environment(void)
+{
+	const char *build = g_getenv("TRIM_BUILDDIR");
+	char *schemas = g_build_filename(build ? build : TRIM_BUILDDIR, "src",
+	                                 "editor", NULL);
+
+	g_setenv("GDK_BACKEND", "x11", TRUE);
+	g_setenv("NO_AT_BRIDGE", "1", TRUE);
+	g_setenv("GSETTINGS_BACKEND", "memory", TRUE);
+	g_setenv("GSETTINGS_SCHEMA_DIR", schemas, TRUE);
+	g_free(schemas);
+}
+
+int
+main(int argc, char **argv)
+{
+	int rc;
+
+	setup_environment();
+	if (xvfb_start(XVFB, "1280x800x24") != 0) {
+		printf("Bail out! cannot start %s\n", XVFB);
+		return 1;
+	}
+	gdk_set_allowed_backends("x11");
+	gtk_test_init(&argc, &argv, NULL);
+	setlocale(LC_ALL, "C.UTF-8");
+	tmpdir = g_dir_make_tmp("dedit-gui-XXXXXX", NULL);
+	app = dedit_application_new();
+	g_assert_true(g_application_register(G_APPLICATION(app), NULL, NULL));
+	win = dedit_window_new(app);
+	gtk_window_set_default_size(GTK_WINDOW(win), 1100, 650);
+	gtk_widget_show(GTK_WIDGET(win));
+	g_signal_connect(dedit_window_get_surface_view(win), "drawn",
+	                 G_CALLBACK(surface_drawn_cb), NULL);
+	g_test_add_func("/gui/open-example", test_open_example);
+	g_test_add_func("/gui/srt-slider", test_srt_slider);
+	g_test_add_func("/gui/modes", test_modes);
+	g_test_add_func("/gui/exports", test_exports);
+	g_test_add_func("/gui/malformed", test_malformed);
+	rc = g_test_run();
+	gtk_widget_destroy(GTK_WIDGET(win));
+	g_object_unref(app);
+	g_rmdir(tmpdir);
+	g_free(tmpdir);
+	return rc;
+}
