@@ -8,6 +8,8 @@ TESTS_CORE_LIBS = src/core/libtrim-core.la $(LIBM)
 
 include tests/lib/local.mk
 include tests/eval/local.mk
+include tests/render/local.mk
+include tests/bench/local.mk
 if BUILD_EDITOR
 include tests/editor/local.mk
 endif
