@@ -456,14 +456,12 @@ paint_hover(cairo_t *cr, const Xform *x, double u, double v)
 }
 
 static void
-paint_all(DeditDomainView *view, cairo_t *cr, const Xform *x, double scale,
-          gboolean hover)
+paint_all(DeditDocument *doc, cairo_t *cr, const Xform *x, double scale,
+          const double *hover)
 {
-	const DeditTess *t = view->doc ? dedit_document_get_tess(view->doc)
-	                               : NULL;
+	const DeditTess *t = doc ? dedit_document_get_tess(doc) : NULL;
 	DeditGeometry *g = t ? t->geom
-	                     : view->doc ? dedit_document_get_geometry(view->doc)
-	                                 : NULL;
+	                     : doc ? dedit_document_get_geometry(doc) : NULL;
 	const Trimmed_nurbs_t *tn = g ? g->tnurbs : NULL;
 
 	paint_square(cr, x, tn);
@@ -480,7 +478,7 @@ paint_all(DeditDomainView *view, cairo_t *cr, const Xform *x, double scale,
 	if (t && t->nbad)
 		paint_bad_edges(cr, x, t);
 	if (hover)
-		paint_hover(cr, x, view->hover_u, view->hover_v);
+		paint_hover(cr, x, hover[0], hover[1]);
 	if (tn)
 		paint_legend(cr, tn, scale);
 }
@@ -508,7 +506,9 @@ dedit_domain_view_draw(GtkWidget *widget, cairo_t *cr)
 	cairo_set_source_rgb(cr, 0.78, 0.79, 0.80);
 	cairo_paint(cr);
 	view_xform(view, w, h, &x);
-	paint_all(view, cr, &x, 1.0, view->hover);
+	double hover[2] = { view->hover_u, view->hover_v };
+
+	paint_all(view->doc, cr, &x, 1.0, view->hover ? hover : NULL);
 	t = view->doc ? dedit_document_get_tess(view->doc) : NULL;
 	if (t)
 		g_signal_emit(view, signals[SIGNAL_DRAWN], 0, t->generation);
@@ -516,8 +516,7 @@ dedit_domain_view_draw(GtkWidget *widget, cairo_t *cr)
 }
 
 void
-dedit_domain_view_paint_export(DeditDomainView *view, cairo_t *cr, int width,
-                               int height)
+dedit_domain_paint(DeditDocument *doc, cairo_t *cr, int width, int height)
 {
 	Xform x;
 	double base = 0.92 * MIN(width, height);
@@ -526,9 +525,20 @@ dedit_domain_view_paint_export(DeditDomainView *view, cairo_t *cr, int width,
 	x.ox = 0.5 * width - 0.5 * base;
 	x.oy = 0.5 * height + 0.5 * base;
 	x.px = MIN(width, height) / 600.0;
+	cairo_save(cr);
+	cairo_rectangle(cr, 0, 0, width, height);
+	cairo_clip(cr);
 	cairo_set_source_rgb(cr, 1, 1, 1);
 	cairo_paint(cr);
-	paint_all(view, cr, &x, x.px, FALSE);
+	paint_all(doc, cr, &x, x.px, NULL);
+	cairo_restore(cr);
+}
+
+void
+dedit_domain_view_paint_export(DeditDomainView *view, cairo_t *cr, int width,
+                               int height)
+{
+	dedit_domain_paint(view->doc, cr, width, height);
 }
 
 /* ------------------------------------------------------------------

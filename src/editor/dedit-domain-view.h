@@ -22,6 +22,9 @@ void dedit_domain_view_set_document(DeditDomainView *view,
  * exports use this with PNG, SVG and PDF surfaces. */
 void dedit_domain_view_paint_export(DeditDomainView *view, cairo_t *cr,
                                     int width, int height);
+/* The same for a document, without a widget (headless output). */
+void dedit_domain_paint(DeditDocument *doc, cairo_t *cr, int width,
+                        int height);
 /* Forget zoom and pan. */
 void dedit_domain_view_reset_zoom(DeditDomainView *view);
 

@@ -14,6 +14,7 @@
 #include "config.h"
 
 #include <math.h>
+#include <string.h>
 
 #include <gdk/gdkx.h>
 #include <glib/gi18n.h>
@@ -44,7 +45,9 @@ struct _DeditSurfaceView {
 	int visid;           /* -1: none */
 	gboolean visual_dirty;
 
-	/* fallback: the last frame in memory */
+	/* fallback: libtrim renders in memory, cairo paints the frame */
+	Trim_offscreen_t *off;
+	int off_w, off_h;
 	cairo_surface_t *frame;
 
 	gboolean mark;
@@ -308,9 +311,58 @@ render_x(DeditSurfaceView *view, cairo_t *cr, int w, int h)
  * The fallback: draw the frame through cairo
  * ---------------------------------------------------------------- */
 
+/* The frame libtrim rendered in memory, with the mark, as a cairo image
+ * that is also what the 3D export saves. */
+static void
+render_offscreen(DeditSurfaceView *view, int w, int h)
+{
+	Trimmed_surface_t *vt[1];
+	const unsigned int *px;
+	int stride, x, y;
+
+	if (!view->off || view->off_w != w || view->off_h != h) {
+		Trim_offscreen_free(view->off);
+		view->off = Trim_offscreen_new(w, h);
+		view->off_w = w;
+		view->off_h = h;
+	}
+	g_clear_pointer(&view->frame, cairo_surface_destroy);
+	if (!view->off)
+		return;
+	Trim_offscreen_clear(view->off, 0, 0, 0);
+	if (view->shown && view->view_set) {
+		View_par_t v = view->view;
+		vt[0] = (Trimmed_surface_t *)view->shown;
+		if (Trim_offscreen_render(view->off, &view->vis, &view->attr,
+		                          vt, 1, &v) != 0)
+			g_warning("Trim_offscreen_render: %s", Trim_error_msg());
+	}
+	px = Trim_offscreen_pixels(view->off, NULL, NULL, &stride);
+	view->frame = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+	unsigned char *dst = cairo_image_surface_get_data(view->frame);
+	int dstride = cairo_image_surface_get_stride(view->frame);
+	for (y = 0; y < h; y++)
+		memcpy(dst + (size_t)y * (size_t)dstride,
+		       (const unsigned char *)px + (size_t)y * (size_t)stride,
+		       (size_t)w * 4);
+	cairo_surface_mark_dirty(view->frame);
+	if (mark_position(view, w, h, &x, &y)) {
+		cairo_t *cr = cairo_create(view->frame);
+		cairo_arc(cr, x, y, 6, 0, 2 * G_PI);
+		cairo_set_source_rgb(cr, 1, 1, 1);
+		cairo_set_line_width(cr, 3);
+		cairo_stroke_preserve(cr);
+		cairo_set_source_rgb(cr, 0, 0, 0);
+		cairo_set_line_width(cr, 1);
+		cairo_stroke(cr);
+		cairo_destroy(cr);
+	}
+}
+
 static void
 render_fallback(DeditSurfaceView *view, cairo_t *cr, int w, int h)
 {
+	render_offscreen(view, w, h);
 	cairo_set_source_rgb(cr, 0, 0, 0);
 	cairo_paint(cr);
 	if (view->frame) {
@@ -710,6 +762,7 @@ dedit_surface_view_dispose(GObject *object)
 
 	dedit_surface_view_set_document(view, NULL);
 	g_clear_pointer(&view->frame, cairo_surface_destroy);
+	g_clear_pointer(&view->off, Trim_offscreen_free);
 	G_OBJECT_CLASS(dedit_surface_view_parent_class)->dispose(object);
 }
 

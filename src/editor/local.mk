@@ -11,6 +11,7 @@ src_editor_libdedit_la_SOURCES = \
 	src/editor/dedit-document.c src/editor/dedit-document.h \
 	src/editor/dedit-domain-view.c src/editor/dedit-domain-view.h \
 	src/editor/dedit-export.c src/editor/dedit-export.h \
+	src/editor/dedit-headless.c src/editor/dedit-headless.h \
 	src/editor/dedit-settings.h \
 	src/editor/dedit-surface-view.c src/editor/dedit-surface-view.h \
 	src/editor/dedit-window.c src/editor/dedit-window.h
