@@ -23,3 +23,10 @@ TESTS += tests/editor/test-data-files.sh
 EXTRA_DIST += tests/editor/test-data-files.sh \
 	tests/editor/data/wave-islands.tree tests/editor/data/wave.db \
 	tests/editor/data/malformed.tree
+
+# bench-editor: slider change to both panes drawn, against the library.
+bench_programs += tests/editor/bench-editor
+EXTRA_PROGRAMS += tests/editor/bench-editor
+tests_editor_bench_editor_SOURCES = tests/editor/bench-editor.c
+tests_editor_bench_editor_CPPFLAGS = $(EDITOR_TEST_CPPFLAGS)
+tests_editor_bench_editor_LDADD = $(DEDIT_LIBS)
