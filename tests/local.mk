@@ -6,10 +6,12 @@
 TESTS_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/tests
 TESTS_CORE_LIBS = src/core/libtrim-core.la $(LIBM)
 
+include tests/api/local.mk
 include tests/lib/local.mk
 include tests/eval/local.mk
 include tests/render/local.mk
 include tests/bench/local.mk
+include tests/x11/local.mk
 if BUILD_EDITOR
 include tests/editor/local.mk
 endif
