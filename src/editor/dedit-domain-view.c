@@ -288,8 +288,11 @@ paint_grid(cairo_t *cr, const Xform *x, const Grid_par_t *g)
 {
 	double d0, d1, e0, e1;
 
+	double spacing = x->s / MAX(MAX(g->nu, g->nv), 1);
+
 	cairo_save(cr);
-	cairo_set_source_rgba(cr, 0.35, 0.35, 0.35, 0.55);
+	cairo_set_source_rgba(cr, 0.35, 0.35, 0.35,
+	                      CLAMP(spacing / 12.0, 0.15, 0.55));
 	cairo_set_line_width(cr, 0.7 * x->px);
 	for (int i = 1; i <= g->nu; i++) {
 		to_dev(x, g->u[i], 0, &d0, &e0);
@@ -312,8 +315,13 @@ paint_triangulation(cairo_t *cr, const Xform *x, const Trimmed_surface_t *t)
 {
 	double dx, dy;
 
+	/* Dense meshes would paint the square solid: fade their edges by the
+	 * number of triangles per square pixel of the domain. */
+	double density = t->npol / MAX(x->s * x->s, 1.0);
+	double alpha = CLAMP(0.02 / MAX(density, 1e-9), 0.12, 0.6);
+
 	cairo_save(cr);
-	cairo_set_source_rgba(cr, 0.05, 0.15, 0.35, 0.6);
+	cairo_set_source_rgba(cr, 0.05, 0.15, 0.35, alpha);
 	cairo_set_line_width(cr, 0.5 * x->px);
 	for (int i = 1; i <= t->npol; i++) {
 		const int *p = t->domain.pol[i];

@@ -31,7 +31,10 @@ guide_view(const Bbox_t *bb, View_par_t *v)
 	v->cop.x = v->cs.x + 2 * v->r;
 	v->cop.y = v->cs.y;
 	v->cop.z = v->cs.z + v->r;
-	v->da = v->r / 2.0;
+	/* The window that just holds the bounding sphere (the guide's r / 2
+	 * shows only its middle) is sqrt(5) r / 2 at distance sqrt(5) r; a
+	 * little less, since a surface rarely fills its sphere. */
+	v->da = 0.42 * sqrt(5.0) * v->r;
 }
 
 /* The shaded surface as a cairo image of w x h, or NULL. */
