@@ -17,9 +17,9 @@ extern "C" {
  * surface at the DOMAIN point (s, t) of the unit square (mapped linearly
  * onto the knot range [ku[degu+1], ku[ncpu+1]] x [kv[degv+1],
  * kv[ncpv+1]]; values outside [0, 1] are clamped).  Any of p, ds, dt may
- * be NULL.  Rational surfaces of degree 1 to 32 in each direction,
+ * be NULL.  Rational surfaces of degree 1 to 64 in each direction,
  * clamped or unclamped knots.  The surface is assumed valid (as the
- * readers return it); a degree outside [1, 32] gives NaN. */
+ * readers return it); a degree outside [1, 64] gives NaN. */
 TRIM_API void Trim_nurbs_eval(const nurbs_surface *nurbs, REAL s, REAL t,
                               point_r3 *p, point_r3 *ds, point_r3 *dt);
 
@@ -29,6 +29,27 @@ TRIM_API void Trim_nurbs_eval(const nurbs_surface *nurbs, REAL s, REAL t,
  * surface degenerates all around. */
 TRIM_API void Trim_nurbs_normal(const nurbs_surface *nurbs, REAL s, REAL t,
                                 point_r3 *n);
+
+/* Flags of Trim_save_obj_ex(). */
+#define TRIM_OBJ_TEXCOORDS 1u /* "vt u v": each vertex's domain point */
+#define TRIM_OBJ_NORMALS 2u   /* "vn x y z": its exact unit normal */
+#define TRIM_OBJ_DOMAIN 4u    /* the domain tessellation, "v u v 0" */
+
+/* Save a tessellation as Wavefront OBJ text in the file path, atomically
+ * (a temporary file in the same directory, fsync, rename: on failure the
+ * old file is left as it was).  Without TRIM_OBJ_DOMAIN it writes the
+ * surface (after Trim_new_surface): "v x y z" per point, "vt" and "vn"
+ * lines as flags ask (one of each per vertex, same index), then faces
+ * "f a b c [d]" ("f a/a/a ..." with both).  TRIM_OBJ_NORMALS needs a
+ * tessellation the library made (it keeps the normals).  Numbers have
+ * `precision` significant digits (1..17; 0 for 17, which reads back to
+ * the same doubles).  Returns 0, _TRIM_ERR_FWRITE (file problems,
+ * message naming the file and the system error) or _TRIM_ERR_GENERIC
+ * (nothing to save, bad indices).  Trim_save_mbj(tsurf, fn) is
+ * Trim_save_obj_ex(tsurf, fn, 0, 17). */
+TRIM_API int Trim_save_obj_ex(const Trimmed_surface_t *tsurf,
+                              const char *path, unsigned flags,
+                              int precision);
 
 #ifdef __cplusplus
 }
