@@ -12,6 +12,7 @@ include tests/eval/local.mk
 include tests/render/local.mk
 include tests/bench/local.mk
 include tests/io/local.mk
+include tests/tess/local.mk
 include tests/x11/local.mk
 if BUILD_EDITOR
 include tests/editor/local.mk
