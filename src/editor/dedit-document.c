@@ -151,18 +151,31 @@ job_free(gpointer data)
 	g_free(job);
 }
 
+/* Copy what the library reported into the result the views read. */
 static void
-tess_fill_report(DeditTess *t)
+tess_fill_report(DeditTess *t, const Trim_tess_report *r)
 {
 	const Trimmed_surface_t *ts = t->tsurf;
 
-	t->bound = -1.0;
-	if (!ts)
-		return;
-	t->ntriangles = count_triangles(ts);
-	if (ts->grid) {
-		t->iso_u = ts->grid->nu;
-		t->iso_v = ts->grid->nv;
+	t->bound = r->bound;
+	t->iso_u = r->iso_u;
+	t->iso_v = r->iso_v;
+	if (ts) {
+		t->ntriangles = count_triangles(ts);
+		if (ts->grid) {
+			t->iso_u = ts->grid->nu;
+			t->iso_v = ts->grid->nv;
+		}
+	}
+	if (r->nbad > 0 && r->bad) {
+		t->nbad = r->nbad;
+		t->bad = g_new(double, 4 * (size_t)r->nbad);
+		for (int k = 0; k < r->nbad; k++) {
+			t->bad[4 * k] = r->bad[k][0].x;
+			t->bad[4 * k + 1] = r->bad[k][0].y;
+			t->bad[4 * k + 2] = r->bad[k][1].x;
+			t->bad[4 * k + 3] = r->bad[k][1].y;
+		}
 	}
 }
 
@@ -170,23 +183,26 @@ static DeditTess *
 tess_run(const TessJob *job)
 {
 	DeditTess *t = g_new0(DeditTess, 1);
+	Trim_tess_report report;
 	Trim_par_t par;
 	gint64 t0 = g_get_monotonic_time();
 	Trimmed_nurbs_t *tn = job->geom->tnurbs;
 	const DeditParams *p = &job->params;
 
+	memset(&report, 0, sizeof(report));
 	t->generation = job->generation;
 	t->geom = dedit_geometry_ref(job->geom);
 	t->requested_at = job->requested_at;
 	Trim_error_clear();
 	Trim_set_params(p->sub, p->nu, p->nv, p->srt, p->crt, &par);
-	t->error = Trim_triangulation(tn, &par, &t->tsurf);
+	t->error = Trim_triangulation_ex(tn, &par, &t->tsurf, &report);
 	if (t->error == 0 && t->tsurf)
 		Trim_new_surface(tn->nurbs, t->tsurf);
 	if (t->error)
 		t->message = g_strdup(Trim_error_msg());
 	t->tess_ms = (double)(g_get_monotonic_time() - t0) / 1000.0;
-	tess_fill_report(t);
+	tess_fill_report(t, &report);
+	Trim_tess_report_free(&report);
 	return t;
 }
 

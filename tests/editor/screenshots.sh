@@ -1,0 +1,70 @@
+#!/bin/bash
+# screenshots.sh - a typical session of the editor under a private Xvfb,
+# driven by xdotool, with a screenshot at each stage (a maintainer's tool:
+# the pictures are looked at by a person; the best go to
+# data/screenshots/).  Usage: screenshots.sh BUILDDIR OUTDIR [FILE]
+#
+# Part of libtrim; see COPYING for the licence.
+set -eu
+build=$(cd "$1" && pwd)
+out=$2
+src=$(cd "$(dirname "$0")/../.." && pwd)
+file=${3:-$src/data/islands.tree}
+mkdir -p "$out"
+
+exec 3> >(:)
+dpyfile=$(mktemp)
+Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp 3>"$dpyfile" \
+	>/dev/null 2>&1 &
+xpid=$!
+trap 'kill $epid $xpid 2>/dev/null; rm -f "$dpyfile"' EXIT
+for _ in $(seq 100); do [ -s "$dpyfile" ] && break; sleep 0.1; done
+export DISPLAY=:$(head -1 "$dpyfile")
+export GDK_BACKEND=x11 NO_AT_BRIDGE=1 GSETTINGS_BACKEND=memory
+export GSETTINGS_SCHEMA_DIR=$build/src/editor
+
+"$build/src/editor/trim-editor" "$file" >/dev/null 2>&1 &
+epid=$!
+sleep 4
+wid=$(xdotool search --onlyvisible --name "Trim Domain Editor" | head -1)
+xdotool windowmove "$wid" 0 0
+sleep 1
+
+shot() {
+	sleep "${2:-1.5}"
+	xwd -root -silent | /usr/bin/convert xwd:- -crop 1210x780+0+0 "$out/$1.png"
+	echo "$out/$1.png"
+}
+
+shot 1-opened
+# Hover the domain: (u, v), region, and the mark on the surface.
+xdotool mousemove 560 300
+shot 2-hover
+# The 3D pane: Phong, then turn the object with the arrow keys.
+xdotool mousemove 950 400 click 1
+xdotool key p
+shot 3-phong
+xdotool key Left Left Left Up
+shot 4-orbit
+xdotool key w
+shot 5-wireframe
+xdotool key g
+# Drag the SRT slider to the left: a finer mesh, redrawn live.
+xdotool mousemove 118 258 mousedown 1 mousemove 60 258 mouseup 1
+shot 6-fine-srt 3
+# Zoom the domain about a point.
+xdotool mousemove 420 420 click 4 click 4 click 4 click 4
+shot 7-domain-zoom
+# Open a malformed file: the dialog, and the old document stays.
+cat > /tmp/dedit-malformed.tree <<'TREE'
+FILENAME : malformed.tree
+DEGREE_U_V
+1 1
+N.C.P._U_V
+2 oops
+TREE
+xdotool key ctrl+o
+sleep 2
+xdotool type --delay 40 /tmp/dedit-malformed.tree
+xdotool key Return
+shot 8-bad-file 3
