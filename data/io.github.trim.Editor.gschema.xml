@@ -31,7 +31,7 @@
       <description>Angle of the light from the XY plane, in degrees.</description>
     </key>
     <key name="surface-colour" type="s">
-      <default>'#c8a86e'</default>
+      <default>'#f0d9a8'</default>
       <summary>Surface colour</summary>
       <description>Colour of the shaded surface, as #rrggbb.</description>
     </key>

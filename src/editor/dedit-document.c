@@ -121,6 +121,7 @@ tess_free(DeditTess *t)
 	dedit_geometry_unref(t->geom);
 	g_free(t->message);
 	g_free(t->bad);
+	g_free(t->trim);
 	g_free(t);
 }
 
@@ -149,6 +150,58 @@ job_free(gpointer data)
 
 	dedit_geometry_unref(job->geom);
 	g_free(job);
+}
+
+/* The trim points of a tessellation: the ends of its boundary edges
+ * (edges of one polygon only), found with an open-addressing table of
+ * the edges, linear in the mesh size.  Points on the square's border are
+ * left out when the whole square is active: they are not trim samples. */
+static void
+find_trim_points(DeditTess *t, gboolean skip_border)
+{
+	const Trimmed_surface_t *ts = t->tsurf;
+	size_t cap = 16, nedge = 0;
+	guint64 *key;
+	guint8 *count, *on;
+
+	for (int i = 1; i <= ts->npol; i++)
+		nedge += ts->domain.pol[i][3] ? 4 : 3;
+	while (cap < 2 * nedge)
+		cap <<= 1;
+	key = g_new(guint64, cap);
+	count = g_new0(guint8, cap);
+	on = g_new0(guint8, (size_t)ts->npt + 1);
+	for (int i = 1; i <= ts->npol; i++) {
+		const int *p = ts->domain.pol[i];
+		int n = p[3] ? 4 : 3;
+		for (int k = 0; k < n; k++) {
+			guint64 a = (guint64)p[k], b = (guint64)p[(k + 1) % n];
+			guint64 e = a < b ? a << 32 | b : b << 32 | a;
+			size_t h = (size_t)((e * 0x9E3779B97F4A7C15ull) >> 20) &
+			           (cap - 1);
+			while (count[h] && key[h] != e)
+				h = (h + 1) & (cap - 1);
+			key[h] = e;
+			if (count[h] < 2)
+				count[h]++;
+		}
+	}
+	for (size_t h = 0; h < cap; h++)
+		if (count[h] == 1)
+			on[key[h] >> 32] = on[key[h] & 0xffffffffu] = 1;
+	t->trim = g_new(double, 2 * (size_t)ts->npt + 2);
+	for (int i = 1; i <= ts->npt; i++) {
+		const point_r2 *q = &ts->domain.pt[i];
+		if (!on[i] || (skip_border && (q->x <= 0 || q->x >= 1 ||
+		                               q->y <= 0 || q->y >= 1)))
+			continue;
+		t->trim[2 * t->ntrim] = q->x;
+		t->trim[2 * t->ntrim + 1] = q->y;
+		t->ntrim++;
+	}
+	g_free(key);
+	g_free(count);
+	g_free(on);
 }
 
 /* Copy what the library reported into the result the views read. */
@@ -203,6 +256,8 @@ tess_run(const TessJob *job)
 	t->tess_ms = (double)(g_get_monotonic_time() - t0) / 1000.0;
 	tess_fill_report(t, &report);
 	Trim_tess_report_free(&report);
+	if (t->tsurf)
+		find_trim_points(t, tn->tree.holes);
 	return t;
 }
 

@@ -60,6 +60,8 @@ typedef struct {
 	double bound;             /* certified deviation bound, < 0: unknown */
 	int nbad;                 /* offending grid edges (_TRIM_ERR_GRID) */
 	double *bad;              /* [4 * nbad]: u0 v0 u1 v1 per edge */
+	int ntrim;                /* mesh points on the trimming loops */
+	double *trim;             /* [2 * ntrim]: u v per point */
 } DeditTess;
 
 #define DEDIT_TYPE_DOCUMENT (dedit_document_get_type())

@@ -261,11 +261,12 @@ paint_knots(cairo_t *cr, const Xform *x, const nurbs_surface *s)
 	double ku[512], kv[512], d0, d1, e0, e1;
 	int nu = knot_lines(s->ku, s->degu, s->ncpu, ku, 512);
 	int nv = knot_lines(s->kv, s->degv, s->ncpv, kv, 512);
-	double dash[2] = { 6 * x->px, 3 * x->px };
+	double dash[2] = { 0.1 * x->px, 4 * x->px };
 
 	cairo_save(cr);
-	cairo_set_source_rgb(cr, 0.85, 0.50, 0.05);
+	cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
 	cairo_set_line_width(cr, 1.5 * x->px);
+	cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
 	cairo_set_dash(cr, dash, 2, 0);
 	for (int i = 0; i < nu; i++) {
 		to_dev(x, ku[i], 0, &d0, &e0);
@@ -360,20 +361,18 @@ paint_tree(cairo_t *cr, const Xform *x, const Trimmed_nurbs_t *tn,
 	}
 }
 
-/* The trim points of the tessellation: the ends of its segments. */
+/* The trim points of the tessellation (found by the document). */
 static void
-paint_trim_points(cairo_t *cr, const Xform *x, const Trimmed_surface_t *t)
+paint_trim_points(cairo_t *cr, const Xform *x, const DeditTess *t)
 {
-	double dx, dy, r = 1.8 * x->px;
+	double dx, dy, r = 1.6 * x->px;
 
 	cairo_save(cr);
 	cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
-	for (int i = 1; i <= t->nseg; i++)
-		for (int k = 0; k < 2; k++) {
-			const point_r2 *q = &t->domain.pt[t->domain.seg[i][k]];
-			to_dev(x, q->x, q->y, &dx, &dy);
-			cairo_rectangle(cr, dx - r, dy - r, 2 * r, 2 * r);
-		}
+	for (int i = 0; i < t->ntrim; i++) {
+		to_dev(x, t->trim[2 * i], t->trim[2 * i + 1], &dx, &dy);
+		cairo_rectangle(cr, dx - r, dy - r, 2 * r, 2 * r);
+	}
 	cairo_fill(cr);
 	cairo_restore(cr);
 }
@@ -407,42 +406,66 @@ tree_depth(const Trimming_tree_t *t)
 	return d;
 }
 
+/* One line of the legend: a stroke sample and its text. */
+static void
+legend_entry(cairo_t *cr, double y, double scale, const double *rgb,
+             const double *dash, double width, const char *text)
+{
+	cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
+	cairo_set_line_width(cr, width * scale);
+	cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+	if (dash) {
+		double d[2] = { dash[0] * scale, dash[1] * scale };
+		cairo_set_dash(cr, d, 2, 0);
+	}
+	cairo_move_to(cr, 10 * scale, y + 6 * scale);
+	cairo_line_to(cr, 34 * scale, y + 6 * scale);
+	cairo_stroke(cr);
+	cairo_set_dash(cr, NULL, 0, 0);
+	cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+	cairo_move_to(cr, 40 * scale, y + 10 * scale);
+	cairo_show_text(cr, text);
+}
+
+static int
+legend_lines(const Trimmed_nurbs_t *tn, const DeditTess *t)
+{
+	return MIN(tree_depth(&tn->tree), N_LEVEL_COLOURS) + 1 +
+	       (t && t->nbad ? 1 : 0);
+}
+
 /* The legend, in device units at the top left. */
 static void
-paint_legend(cairo_t *cr, const Trimmed_nurbs_t *tn, double scale)
+paint_legend(cairo_t *cr, const Trimmed_nurbs_t *tn, const DeditTess *t,
+             double scale)
 {
+	static const double hole_dash[2] = { 4, 2 }, knot_dash[2] = { 0.1, 3 };
+	static const double knot_rgb[3] = { 0.25, 0.25, 0.25 };
+	static const double bad_rgb[3] = { 0.95, 0.0, 0.75 };
 	int depth = MIN(tree_depth(&tn->tree), N_LEVEL_COLOURS);
 	double y = 8 * scale, lh = 16 * scale;
 
-	if (depth == 0)
-		return;
 	cairo_save(cr);
 	cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
-	cairo_rectangle(cr, 4 * scale, 4 * scale, 190 * scale,
-	                (depth * 16 + 8) * scale);
+	cairo_rectangle(cr, 4 * scale, 4 * scale, 200 * scale,
+	                (legend_lines(tn, t) * 16 + 8) * scale);
 	cairo_fill(cr);
 	cairo_select_font_face(cr, "Sans", CAIRO_FONT_SLANT_NORMAL,
 	                       CAIRO_FONT_WEIGHT_NORMAL);
 	cairo_set_font_size(cr, 11 * scale);
 	for (int d = 1; d <= depth; d++, y += lh) {
-		const double *rgb = level_rgb[d - 1];
 		char *text = g_strdup_printf(_("Level %d: %s"), d,
 		                             loop_kind(tn, d));
-		cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
-		cairo_set_line_width(cr, 2 * scale);
-		if (!level_encloses_active(tn, d)) {
-			double dash[2] = { 4 * scale, 2 * scale };
-			cairo_set_dash(cr, dash, 2, 0);
-		}
-		cairo_move_to(cr, 10 * scale, y + 6 * scale);
-		cairo_line_to(cr, 34 * scale, y + 6 * scale);
-		cairo_stroke(cr);
-		cairo_set_dash(cr, NULL, 0, 0);
-		cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-		cairo_move_to(cr, 40 * scale, y + 10 * scale);
-		cairo_show_text(cr, text);
+		legend_entry(cr, y, scale, level_rgb[d - 1],
+		             level_encloses_active(tn, d) ? NULL : hole_dash,
+		             2, text);
 		g_free(text);
 	}
+	legend_entry(cr, y, scale, knot_rgb, knot_dash, 1.5, _("knot line"));
+	y += lh;
+	if (t && t->nbad)
+		legend_entry(cr, y, scale, bad_rgb, NULL, 4,
+		             _("grid edge crossing a trim twice"));
 	cairo_restore(cr);
 }
 
@@ -481,14 +504,14 @@ paint_all(DeditDocument *doc, cairo_t *cr, const Xform *x, double scale,
 		paint_triangulation(cr, x, t->tsurf);
 	if (tn)
 		paint_tree(cr, x, tn, &tn->tree, 1);
-	if (t && t->tsurf && tn)
-		paint_trim_points(cr, x, t->tsurf);
+	if (t && t->ntrim)
+		paint_trim_points(cr, x, t);
 	if (t && t->nbad)
 		paint_bad_edges(cr, x, t);
 	if (hover)
 		paint_hover(cr, x, hover[0], hover[1]);
 	if (tn)
-		paint_legend(cr, tn, scale);
+		paint_legend(cr, tn, t, scale);
 }
 
 static void
@@ -526,13 +549,21 @@ dedit_domain_view_draw(GtkWidget *widget, cairo_t *cr)
 void
 dedit_domain_paint(DeditDocument *doc, cairo_t *cr, int width, int height)
 {
+	const DeditTess *t = doc ? dedit_document_get_tess(doc) : NULL;
+	DeditGeometry *g = t ? t->geom
+	                     : doc ? dedit_document_get_geometry(doc) : NULL;
+	double px = MIN(width, height) / 600.0;
+	/* A figure keeps the legend clear of the square: room above it. */
+	double top = g && g->tnurbs
+	                     ? (legend_lines(g->tnurbs, t) * 16 + 16) * px
+	                     : 0.0;
+	double base = 0.94 * MIN(width, height - top);
 	Xform x;
-	double base = 0.92 * MIN(width, height);
 
 	x.s = base;
+	x.px = px;
 	x.ox = 0.5 * width - 0.5 * base;
-	x.oy = 0.5 * height + 0.5 * base;
-	x.px = MIN(width, height) / 600.0;
+	x.oy = top + 0.5 * (height - top) + 0.5 * base;
 	cairo_save(cr);
 	cairo_rectangle(cr, 0, 0, width, height);
 	cairo_clip(cr);

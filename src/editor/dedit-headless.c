@@ -32,9 +32,8 @@ guide_view(const Bbox_t *bb, View_par_t *v)
 	v->cop.y = v->cs.y;
 	v->cop.z = v->cs.z + v->r;
 	/* The window that just holds the bounding sphere (the guide's r / 2
-	 * shows only its middle) is sqrt(5) r / 2 at distance sqrt(5) r; a
-	 * little less, since a surface rarely fills its sphere. */
-	v->da = 0.42 * sqrt(5.0) * v->r;
+	 * shows only its middle): sqrt(5) r / 2 at distance sqrt(5) r. */
+	v->da = 0.5 * sqrt(5.0) * v->r;
 }
 
 /* The shaded surface as a cairo image of w x h, or NULL. */
@@ -56,7 +55,7 @@ render_surface(DeditDocument *doc, int mode, int w, int h)
 	Trim_default_visual(&vis);
 	Trim_default_attrib(&attr);
 	vis.mode = (Drawing_mode_t)mode;
-	attr.color.c[0] = 200, attr.color.c[1] = 168, attr.color.c[2] = 110;
+	attr.color.c[0] = 240, attr.color.c[1] = 217, attr.color.c[2] = 168;
 	guide_view(&t->geom->bbox, &view);
 	vt[0] = t->tsurf;
 	Trim_offscreen_clear(off, 0, 0, 0);

@@ -90,9 +90,8 @@ view_from_bbox(View_par_t *v, const Bbox_t *bb)
 	v->r = r;
 	v->di = 0.0;
 	/* The window that just holds the bounding sphere (the guide's r / 2
-	 * shows only its middle) is sqrt(5) r / 2 at distance sqrt(5) r; a
-	 * little less, since a surface rarely fills its sphere. */
-	v->da = 0.42 * sqrt(5.0) * r;
+	 * shows only its middle): sqrt(5) r / 2 at distance sqrt(5) r. */
+	v->da = 0.5 * sqrt(5.0) * r;
 	v->ox = v->oy = 0.0;
 }
 
