@@ -311,11 +311,104 @@ paint_grid(cairo_t *cr, const Xform *x, const Grid_par_t *g)
 	cairo_restore(cr);
 }
 
+/* Clip segment (x0, y0)-(x1, y1) to [0, w] x [0, h] (Liang-Barsky);
+ * FALSE when nothing is left. */
+static gboolean
+clip_segment(double w, double h, double *x0, double *y0, double *x1,
+             double *y1)
+{
+	double dx = *x1 - *x0, dy = *y1 - *y0, t0 = 0, t1 = 1;
+	double p[4] = { -dx, dx, -dy, dy };
+	double q[4] = { *x0, w - *x0, *y0, h - *y0 };
+
+	for (int i = 0; i < 4; i++) {
+		if (p[i] == 0) {
+			if (q[i] < 0)
+				return FALSE;
+			continue;
+		}
+		double r = q[i] / p[i];
+		if (p[i] < 0)
+			t0 = MAX(t0, r);
+		else
+			t1 = MIN(t1, r);
+	}
+	if (t0 > t1)
+		return FALSE;
+	*x1 = *x0 + t1 * dx;
+	*y1 = *y0 + t1 * dy;
+	*x0 += t0 * dx;
+	*y0 += t0 * dy;
+	return TRUE;
+}
+
+/* A one-pixel line into an A8 mask. */
+static void
+mask_line(guint8 *m, int stride, int w, int h, double x0, double y0,
+          double x1, double y1)
+{
+	int n;
+
+	if (!clip_segment(w - 1, h - 1, &x0, &y0, &x1, &y1))
+		return;
+	n = (int)ceil(MAX(fabs(x1 - x0), fabs(y1 - y0)));
+	for (int i = 0; i <= n; i++) {
+		double t = n ? (double)i / n : 0;
+		int x = (int)(x0 + t * (x1 - x0) + 0.5);
+		int y = (int)(y0 + t * (y1 - y0) + 0.5);
+		m[(size_t)y * (size_t)stride + (size_t)x] = 255;
+	}
+}
+
+/* Raster targets get the mesh edges drawn by hand into a mask: cairo's
+ * stroker takes a third of a second for 50k triangles, this a few ms. */
+static gboolean
+paint_triangulation_fast(cairo_t *cr, const Xform *x,
+                         const Trimmed_surface_t *t)
+{
+	cairo_surface_t *target = cairo_get_target(cr), *mask;
+	double x0, y0, x1, y1, w, h;
+	cairo_surface_type_t type = cairo_surface_get_type(target);
+	cairo_matrix_t mat;
+	guint8 *m;
+	int stride;
+
+	cairo_get_matrix(cr, &mat);
+	if (type == CAIRO_SURFACE_TYPE_PDF || type == CAIRO_SURFACE_TYPE_SVG ||
+	    type == CAIRO_SURFACE_TYPE_PS || mat.xx != 1 || mat.yy != 1 ||
+	    mat.xy != 0 || mat.yx != 0)
+		return FALSE;
+	cairo_clip_extents(cr, &x0, &y0, &x1, &y1);
+	w = ceil(x1) - floor(x0);
+	h = ceil(y1) - floor(y0);
+	if (w < 1 || h < 1 || w > 16384 || h > 16384)
+		return FALSE;
+	mask = cairo_image_surface_create(CAIRO_FORMAT_A8, (int)w, (int)h);
+	m = cairo_image_surface_get_data(mask);
+	stride = cairo_image_surface_get_stride(mask);
+	for (int i = 1; i <= t->npol; i++) {
+		const int *p = t->domain.pol[i];
+		int n = p[3] ? 4 : 3;
+		for (int k = 0; k < n; k++) {
+			const point_r2 *a = &t->domain.pt[p[k]];
+			const point_r2 *b = &t->domain.pt[p[(k + 1) % n]];
+			double ax, ay, bx, by;
+			to_dev(x, a->x, a->y, &ax, &ay);
+			to_dev(x, b->x, b->y, &bx, &by);
+			mask_line(m, stride, (int)w, (int)h, ax - floor(x0),
+			          ay - floor(y0), bx - floor(x0), by - floor(y0));
+		}
+	}
+	cairo_surface_mark_dirty(mask);
+	cairo_mask_surface(cr, mask, floor(x0), floor(y0));
+	cairo_surface_destroy(mask);
+	return TRUE;
+}
+
 static void
 paint_triangulation(cairo_t *cr, const Xform *x, const Trimmed_surface_t *t)
 {
 	double dx, dy;
-
 	/* Dense meshes would paint the square solid: fade their edges by the
 	 * number of triangles per square pixel of the domain. */
 	double density = t->npol / MAX(x->s * x->s, 1.0);
@@ -323,6 +416,10 @@ paint_triangulation(cairo_t *cr, const Xform *x, const Trimmed_surface_t *t)
 
 	cairo_save(cr);
 	cairo_set_source_rgba(cr, 0.05, 0.15, 0.35, alpha);
+	if (paint_triangulation_fast(cr, x, t)) {
+		cairo_restore(cr);
+		return;
+	}
 	cairo_set_line_width(cr, 0.5 * x->px);
 	for (int i = 1; i <= t->npol; i++) {
 		const int *p = t->domain.pol[i];

@@ -69,9 +69,19 @@ find_srt(DeditDocument *doc)
 	return pow(10, lo);
 }
 
-static void
-draw_panes(DeditDocument *doc, cairo_surface_t *img, Trim_offscreen_t *off)
+static double dom_ms[RUNS], ren_ms[RUNS], tes_ms[RUNS];
+
+static double
+ms_since(gint64 t0)
 {
+	return (double)(g_get_monotonic_time() - t0) / 1000.0;
+}
+
+static void
+draw_panes(DeditDocument *doc, cairo_surface_t *img, Trim_offscreen_t *off,
+           int run)
+{
+	gint64 t0 = g_get_monotonic_time();
 	const DeditTess *t = dedit_document_get_tess(doc);
 	cairo_t *cr = cairo_create(img);
 	Trimmed_surface_t *vt[1] = { t->tsurf };
@@ -83,6 +93,8 @@ draw_panes(DeditDocument *doc, cairo_surface_t *img, Trim_offscreen_t *off)
 	dedit_domain_paint(doc, cr, PANE, PANE);
 	cairo_destroy(cr);
 	cairo_surface_flush(img);
+	dom_ms[run] = ms_since(t0);
+	t0 = g_get_monotonic_time();
 	Trim_default_visual(&vis);
 	Trim_default_attrib(&attr);
 	vis.mode = _TRIM_GOURAUD;
@@ -96,6 +108,7 @@ draw_panes(DeditDocument *doc, cairo_surface_t *img, Trim_offscreen_t *off)
 	view.da = view.r / 2;
 	Trim_offscreen_clear(off, 0, 0, 0);
 	Trim_offscreen_render(off, &vis, &attr, vt, 1, &view);
+	ren_ms[run] = ms_since(t0);
 }
 
 int
@@ -138,7 +151,8 @@ main(int argc, char **argv)
 		t0 = g_get_monotonic_time();
 		dedit_document_set_params(doc, &p);
 		dedit_document_wait(doc);
-		draw_panes(doc, img, off);
+		tes_ms[i] = ms_since(t0);
+		draw_panes(doc, img, off, i);
 		ed[i] = (double)(g_get_monotonic_time() - t0) / 1000.0;
 	}
 	double ml = median(lib, RUNS), me = median(ed, RUNS);
@@ -146,6 +160,9 @@ main(int argc, char **argv)
 	       "editor/lib  editor/16ms\n");
 	printf("%-24s %10d %7.2f %10.2f %11.2f %12.2f\n", "slider-to-panes",
 	       ntri, ml, me, me / ml, me / 16.0);
+	printf("  of which: worker and delivery %.2f ms, domain pane %.2f ms, "
+	       "3D pane %.2f ms\n", median(tes_ms, RUNS),
+	       median(dom_ms, RUNS), median(ren_ms, RUNS));
 	Trim_offscreen_free(off);
 	cairo_surface_destroy(img);
 	g_object_unref(doc);
