@@ -64,8 +64,24 @@ EXTRA_DIST += autogen.sh README.md COPYING .ci/run .ci/setup .clang-format \
 	tests/run-all.sh
 DISTCHECK_CONFIGURE_FLAGS = --enable-werror
 
-# `make demo`: the main job of the README.  Until the editor lands it
-# reads and validates a bundled example and prints what it holds.
+# `make demo`: the main job of the README.  It starts the Trim domain
+# editor on a bundled example; with no display the editor renders what it
+# would show into a PNG and prints where it is.
+DEMO_EXAMPLE = $(srcdir)/data/islands.tree
+if BUILD_EDITOR
 demo: all
-	src/tools/trim-info$(EXEEXT) $(srcdir)/data/islands.tree
+	src/tools/trim-info$(EXEEXT) $(DEMO_EXAMPLE)
+	@if test -n "$$DISPLAY$$WAYLAND_DISPLAY"; then \
+		echo "demo: starting the editor (trim-editor $(DEMO_EXAMPLE))"; \
+		src/editor/trim-editor$(EXEEXT) $(DEMO_EXAMPLE); \
+	else \
+		src/editor/trim-editor$(EXEEXT) \
+			--render-png=$(abs_top_builddir)/trim-editor-demo.png \
+			$(DEMO_EXAMPLE); \
+	fi
+else
+demo: all
+	src/tools/trim-info$(EXEEXT) $(DEMO_EXAMPLE)
+endif
 .PHONY: demo
+CLEANFILES += trim-editor-demo.png
