@@ -462,7 +462,7 @@ paint_tree(cairo_t *cr, const Xform *x, const Trimmed_nurbs_t *tn,
 static void
 paint_trim_points(cairo_t *cr, const Xform *x, const DeditTess *t)
 {
-	double dx, dy, r = 1.6 * x->px;
+	double dx, dy, r = 1.3 * x->px;
 
 	cairo_save(cr);
 	cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
@@ -599,10 +599,10 @@ paint_all(DeditDocument *doc, cairo_t *cr, const Xform *x, double scale,
 		paint_knots(cr, x, tn->nurbs);
 	if (t && t->tsurf && tn)
 		paint_triangulation(cr, x, t->tsurf);
-	if (tn)
-		paint_tree(cr, x, tn, &tn->tree, 1);
 	if (t && t->ntrim)
 		paint_trim_points(cr, x, t);
+	if (tn)
+		paint_tree(cr, x, tn, &tn->tree, 1);
 	if (t && t->nbad)
 		paint_bad_edges(cr, x, t);
 	if (hover)

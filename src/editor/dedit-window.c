@@ -317,7 +317,7 @@ show_open_error(DeditWindow *win, const char *path, const GError *error)
 	const char *file;
 	int line, column;
 	GtkWidget *d;
-	char *pos;
+	char *pos, *base = g_path_get_basename(path);
 
 	dedit_document_last_error_position(win->doc, &file, &line, &column);
 	if (line > 0)
@@ -330,13 +330,14 @@ show_open_error(DeditWindow *win, const char *path, const GError *error)
 	d = gtk_message_dialog_new(GTK_WINDOW(win),
 	                           GTK_DIALOG_DESTROY_WITH_PARENT,
 	                           GTK_MESSAGE_ERROR, GTK_BUTTONS_CLOSE,
-	                           _("Could not open “%s”"), path);
+	                           _("Could not open “%s”"), base);
 	gtk_message_dialog_format_secondary_text(
 		GTK_MESSAGE_DIALOG(d), _("%s\n\n%s\n\nThe current document stays "
 		                         "open."), pos, error->message);
 	g_signal_connect(d, "response", G_CALLBACK(error_response_cb), win);
 	win->error_dialog = d;
 	gtk_widget_show(d);
+	g_free(base);
 	g_free(pos);
 }
 

@@ -79,7 +79,9 @@ src/editor/$(APP_ID).metainfo.xml: \
 	$(AM_V_GEN)$(MKDIR_P) src/editor && \
 	$(MSGFMT) --xml --template $< -d $(top_srcdir)/po -o $@
 EXTRA_DIST += data/$(APP_ID).desktop.in data/$(APP_ID).metainfo.xml.in \
-	data/screenshots/editor-main.png data/screenshots/editor-error.png
+	data/screenshots/editor-main.png data/screenshots/editor-error.png \
+	data/screenshots/editor-fine-srt.png data/screenshots/editor-phong.png \
+	tests/editor/screenshots.sh
 CLEANFILES += $(desktop_DATA) $(metainfo_DATA)
 
 # ---- Icons ---------------------------------------------------------

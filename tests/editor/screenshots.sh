@@ -30,9 +30,20 @@ wid=$(xdotool search --onlyvisible --name "Trim Domain Editor" | head -1)
 xdotool windowmove "$wid" 0 0
 sleep 1
 
+# A root capture shows dialogs black without a compositor: paste each
+# other visible window of the editor over it from its own capture.
 shot() {
 	sleep "${2:-1.5}"
-	xwd -root -silent | /usr/bin/convert xwd:- -crop 1210x780+0+0 "$out/$1.png"
+	xwd -root -silent | /usr/bin/convert xwd:- "$out/$1.png"
+	for w in $(xdotool search --onlyvisible --class trim-editor); do
+		[ "$w" = "$wid" ] && continue
+		eval "$(xdotool getwindowgeometry --shell "$w")"
+		[ "$WIDTH" -gt 50 ] || continue
+		import -window "$w" /tmp/dedit-win.png
+		/usr/bin/convert "$out/$1.png" /tmp/dedit-win.png \
+			-geometry "+$X+$Y" -composite "$out/$1.png"
+	done
+	/usr/bin/convert "$out/$1.png" -crop 1210x780+0+0 +repage "$out/$1.png"
 	echo "$out/$1.png"
 }
 
@@ -56,7 +67,8 @@ shot 6-fine-srt 3
 xdotool mousemove 420 420 click 4 click 4 click 4 click 4
 shot 7-domain-zoom
 # Open a malformed file: the dialog, and the old document stays.
-cat > /tmp/dedit-malformed.tree <<'TREE'
+baddir=$(mktemp -d /tmp/zq-dedit.XXXXXX)
+cat > "$baddir/malformed.tree" <<'TREE'
 FILENAME : malformed.tree
 DEGREE_U_V
 1 1
@@ -65,6 +77,7 @@ N.C.P._U_V
 TREE
 xdotool key ctrl+o
 sleep 2
-xdotool type --delay 40 /tmp/dedit-malformed.tree
+xdotool type --delay 250 "$baddir/malformed.tree"
 xdotool key Return
 shot 8-bad-file 3
+rm -rf "$baddir"
