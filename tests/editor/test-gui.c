@@ -20,6 +20,15 @@
 #include "dedit-window.h"
 #include "xvfb.h"
 
+/* LeakSanitizer (the --enable-sanitizers build): fontconfig keeps its
+ * caches until exit by design; everything of ours is still checked. */
+const char *__lsan_default_suppressions(void);
+const char *
+__lsan_default_suppressions(void)
+{
+	return "leak:libfontconfig.so\n";
+}
+
 static DeditApplication *app;
 static DeditWindow *win;
 static char *tmpdir;
