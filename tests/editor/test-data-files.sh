@@ -52,7 +52,10 @@ ok $? "desktop file has Name[it]"
 rc=0
 for s in 16 24 32 48 64 128 256; do
 	f="$src/icons/hicolor/${s}x${s}/apps/$id.png"
-	got=$(file -b "$f" 2>/dev/null | sed -n 's/.*, \([0-9]*\) x \([0-9]*\),.*/\1x\2/p')
+	# width and height: big-endian words at bytes 16 and 20 of the PNG
+	got=$(od -An -tu1 -j16 -N8 "$f" 2>/dev/null |
+		awk '{ printf "%dx%d", $1*16777216 + $2*65536 + $3*256 + $4,
+		       $5*16777216 + $6*65536 + $7*256 + $8 }')
 	[ "$got" = "${s}x${s}" ] || { echo "# $f: '$got'"; rc=1; }
 done
 ok $rc "icon PNG sizes 16..256"

@@ -107,6 +107,56 @@ test_srt_slider(void)
 	g_assert_cmpint(status_triangles(), ==, before);
 }
 
+/* The built-in timing, shown on demand: a change is measured until both
+ * panes have drawn it (the value is printed, never compared). */
+static void
+test_timing(void)
+{
+	GtkAdjustment *adj = dedit_window_get_srt_adjustment(win);
+	GSettings *s = g_settings_new(DEDIT_SCHEMA_ID);
+
+	g_assert_null(strstr(dedit_window_get_status_text(win),
+	                     "Change to both panes"));
+	g_settings_set_boolean(s, DEDIT_KEY_SHOW_TIMING, TRUE);
+	gtk_adjustment_set_value(adj, gtk_adjustment_get_value(adj) - 0.1);
+	settle();
+	g_test_message("change to both panes: %.2f ms",
+	               dedit_window_get_latency_ms(win));
+	g_assert_cmpfloat(dedit_window_get_latency_ms(win), >, 0);
+	g_assert_nonnull(strstr(dedit_window_get_status_text(win),
+	                        "Change to both panes"));
+	g_settings_set_boolean(s, DEDIT_KEY_SHOW_TIMING, FALSE);
+	gtk_adjustment_set_value(adj, gtk_adjustment_get_value(adj) + 0.1);
+	settle();
+	g_object_unref(s);
+}
+
+/* Hovering the domain names the region under the pointer. */
+static void
+test_hover(void)
+{
+	DeditDomainView *dv = dedit_window_get_domain_view(win);
+	GtkWidget *w = GTK_WIDGET(dv);
+	int cw = gtk_widget_get_allocated_width(w);
+	int ch = gtk_widget_get_allocated_height(w);
+	GdkEvent *ev = gdk_event_new(GDK_MOTION_NOTIFY);
+	GtkLabel *label;
+
+	/* The pane's centre is domain point (0.5, 0.5) before any zoom. */
+	ev->motion.window = g_object_ref(gtk_widget_get_window(w));
+	ev->motion.x = cw / 2.0;
+	ev->motion.y = ch / 2.0;
+	gtk_widget_event(w, ev);
+	gdk_event_free(ev);
+	label = GTK_LABEL(gtk_test_find_label(GTK_WIDGET(win), "u = *"));
+	g_assert_nonnull(label);
+	g_test_message("hover: %s", gtk_label_get_text(label));
+	g_assert_nonnull(strstr(gtk_label_get_text(label), "u = 0.5000"));
+	g_assert_nonnull(strstr(gtk_label_get_text(label), "v = 0.5000"));
+	/* (0.5, 0.5) lies in the round hole of wave-islands.tree. */
+	g_assert_nonnull(strstr(gtk_label_get_text(label), "inside a hole"));
+}
+
 /* Pixels of the 3D pane, read from its X window: how many are not the
  * background, and a checksum to tell modes apart. */
 static void
@@ -333,6 +383,8 @@ main(int argc, char **argv)
 	                 G_CALLBACK(surface_drawn_cb), NULL);
 	g_test_add_func("/gui/open-example", test_open_example);
 	g_test_add_func("/gui/srt-slider", test_srt_slider);
+	g_test_add_func("/gui/timing", test_timing);
+	g_test_add_func("/gui/hover", test_hover);
 	g_test_add_func("/gui/modes", test_modes);
 	g_test_add_func("/gui/exports", test_exports);
 	g_test_add_func("/gui/malformed", test_malformed);
