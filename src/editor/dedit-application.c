@@ -40,9 +40,12 @@ running_uninstalled(void)
 void
 dedit_application_setup_uninstalled(void)
 {
-	if (running_uninstalled() && !g_getenv("GSETTINGS_SCHEMA_DIR"))
+	if (!running_uninstalled())
+		return;
+	if (!g_getenv("GSETTINGS_SCHEMA_DIR"))
 		g_setenv("GSETTINGS_SCHEMA_DIR", TRIM_BUILDDIR "/src/editor",
 		         TRUE);
+	bindtextdomain(GETTEXT_PACKAGE, TRIM_BUILDDIR "/src/editor/locale");
 }
 
 char *

@@ -81,6 +81,7 @@ src/editor/$(APP_ID).metainfo.xml: \
 EXTRA_DIST += data/$(APP_ID).desktop.in data/$(APP_ID).metainfo.xml.in \
 	data/screenshots/editor-main.png data/screenshots/editor-error.png \
 	data/screenshots/editor-fine-srt.png data/screenshots/editor-phong.png \
+	data/screenshots/editor-it.png \
 	tests/editor/screenshots.sh
 CLEANFILES += $(desktop_DATA) $(metainfo_DATA)
 
@@ -111,3 +112,11 @@ editor-icons:
 
 # ---- Man page -------------------------------------------------------
 dist_man_MANS += src/editor/trim-editor.1
+
+# ---- Translations for uninstalled runs: main.c binds the text domain
+# here when the program runs from the build tree.
+src/editor/locale/it/LC_MESSAGES/$(GETTEXT_PACKAGE).mo: $(top_srcdir)/po/it.po
+	$(AM_V_GEN)$(MKDIR_P) src/editor/locale/it/LC_MESSAGES && \
+	$(MSGFMT) -c -o $@ $(top_srcdir)/po/it.po
+noinst_DATA += src/editor/locale/it/LC_MESSAGES/$(GETTEXT_PACKAGE).mo
+CLEANFILES += src/editor/locale/it/LC_MESSAGES/$(GETTEXT_PACKAGE).mo

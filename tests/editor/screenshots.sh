@@ -26,7 +26,7 @@ export GSETTINGS_SCHEMA_DIR=$build/src/editor
 "$build/src/editor/trim-editor" "$file" >/dev/null 2>&1 &
 epid=$!
 sleep 4
-wid=$(xdotool search --onlyvisible --name "Trim Domain Editor" | head -1)
+wid=$(xdotool search --onlyvisible --name "Trim" | head -1)
 xdotool windowmove "$wid" 0 0
 sleep 1
 
