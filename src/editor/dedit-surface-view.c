@@ -29,6 +29,7 @@ struct _DeditSurfaceView {
 	gulong changed_id, geom_id;
 	const Trimmed_surface_t *shown; /* the tessellation visualized */
 	guint generation;
+	guint drawn_generation;         /* of the last frame drawn */
 
 	Visual_par_t vis;
 	Obj_attrib_t attr;
@@ -388,6 +389,7 @@ dedit_surface_view_draw(GtkWidget *widget, cairo_t *cr)
 	else
 		render_fallback(view, cr, w, h);
 	view->render_ms = (double)(g_get_monotonic_time() - t0) / 1000.0;
+	view->drawn_generation = view->generation;
 	if (view->shown)
 		g_signal_emit(view, signals[SIGNAL_DRAWN], 0,
 		              view->generation);
@@ -620,6 +622,12 @@ const char *
 dedit_surface_view_get_fallback_reason(DeditSurfaceView *view)
 {
 	return view->fallback;
+}
+
+gboolean
+dedit_surface_view_snapshot_ready(DeditSurfaceView *view)
+{
+	return view->shown && view->drawn_generation == view->generation;
 }
 
 double

@@ -34,6 +34,8 @@ void dedit_surface_view_reset_view(DeditSurfaceView *view);
 const char *dedit_surface_view_get_fallback_reason(DeditSurfaceView *view);
 /* The last frame as an image (a new reference), or NULL. */
 cairo_surface_t *dedit_surface_view_snapshot(DeditSurfaceView *view);
+/* TRUE once a frame of the current tessellation has been drawn. */
+gboolean dedit_surface_view_snapshot_ready(DeditSurfaceView *view);
 /* Time of the last frame, in milliseconds. */
 double dedit_surface_view_get_render_ms(DeditSurfaceView *view);
 /* The X window drawn into (0 in the fallback). */

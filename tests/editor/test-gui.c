@@ -346,6 +346,45 @@ test_malformed(void)
 	g_object_unref(f);
 }
 
+/* Where Xlib cannot serve, the pane paints libtrim's in-memory frame
+ * through cairo and the status bar says so. */
+static void
+test_fallback(void)
+{
+	DeditWindow *w2;
+	char *path = fixture("wave-islands.tree");
+	GFile *f = g_file_new_for_path(path);
+	DeditSurfaceView *sv;
+	cairo_surface_t *shot;
+	int lit = 0;
+
+	g_setenv("DEDIT_FORCE_FALLBACK", "1", TRUE);
+	w2 = dedit_window_new(app);
+	gtk_widget_show(GTK_WIDGET(w2));
+	g_assert_true(dedit_window_open(w2, f));
+	dedit_document_wait(dedit_window_get_document(w2));
+	sv = dedit_window_get_surface_view(w2);
+	for (int i = 0; i < 3000 && !dedit_surface_view_snapshot_ready(sv); i++)
+		g_main_context_iteration(NULL, FALSE), g_usleep(1000);
+	g_assert_nonnull(dedit_surface_view_get_fallback_reason(sv));
+	g_assert_cmpuint(dedit_surface_view_get_xid(sv), ==, 0);
+	g_assert_nonnull(strstr(dedit_window_get_message_text(w2), "cairo"));
+	shot = dedit_surface_view_snapshot(sv);
+	g_assert_nonnull(shot);
+	unsigned char *d = cairo_image_surface_get_data(shot);
+	int stride = cairo_image_surface_get_stride(shot);
+	for (int y = 0; y < cairo_image_surface_get_height(shot); y++)
+		for (int x = 0; x < cairo_image_surface_get_width(shot); x++)
+			lit += (((guint32 *)(d + y * stride))[x] & 0xffffff) != 0;
+	g_test_message("fallback frame: %d lit pixels", lit);
+	g_assert_cmpint(lit, >, 500);
+	cairo_surface_destroy(shot);
+	gtk_widget_destroy(GTK_WIDGET(w2));
+	g_unsetenv("DEDIT_FORCE_FALLBACK");
+	g_object_unref(f);
+	g_free(path);
+}
+
 static void
 setup_environment(void)
 {
@@ -388,6 +427,7 @@ main(int argc, char **argv)
 	g_test_add_func("/gui/modes", test_modes);
 	g_test_add_func("/gui/exports", test_exports);
 	g_test_add_func("/gui/malformed", test_malformed);
+	g_test_add_func("/gui/fallback", test_fallback);
 	rc = g_test_run();
 	gtk_widget_destroy(GTK_WIDGET(win));
 	g_object_unref(app);
