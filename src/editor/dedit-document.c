@@ -152,45 +152,49 @@ job_free(gpointer data)
 	g_free(job);
 }
 
-/* The trim points of a tessellation: the ends of its boundary edges
- * (edges of one polygon only), found with an open-addressing table of
- * the edges, linear in the mesh size.  Points on the square's border are
- * left out when the whole square is active: they are not trim samples. */
+/* The trim points of a tessellation: the ends of its boundary edges.
+ * The polygons are consistently oriented, so a directed edge a->b lies on
+ * the boundary when no polygon has b->a.  Out-edges are grouped per
+ * vertex (a counting sort): the points come in spatial order, so the
+ * look-ups stay in cache, unlike a hash table of edges.  Points on the
+ * square's border are left out when the whole square is active: they are
+ * not trim samples. */
 static void
 find_trim_points(DeditTess *t, gboolean skip_border)
 {
 	const Trimmed_surface_t *ts = t->tsurf;
-	size_t cap = 16, nedge = 0;
-	guint64 *key;
-	guint8 *count, *on;
+	int n = ts->npt, *start = g_new0(int, (size_t)n + 2), *to, nedge = 0;
+	guint8 *on = g_new0(guint8, (size_t)n + 1);
 
-	for (int i = 1; i <= ts->npol; i++)
-		nedge += ts->domain.pol[i][3] ? 4 : 3;
-	while (cap < 2 * nedge)
-		cap <<= 1;
-	key = g_new(guint64, cap);
-	count = g_new0(guint8, cap);
-	on = g_new0(guint8, (size_t)ts->npt + 1);
 	for (int i = 1; i <= ts->npol; i++) {
 		const int *p = ts->domain.pol[i];
-		int n = p[3] ? 4 : 3;
-		for (int k = 0; k < n; k++) {
-			guint64 a = (guint64)p[k], b = (guint64)p[(k + 1) % n];
-			guint64 e = a < b ? a << 32 | b : b << 32 | a;
-			size_t h = (size_t)((e * 0x9E3779B97F4A7C15ull) >> 20) &
-			           (cap - 1);
-			while (count[h] && key[h] != e)
-				h = (h + 1) & (cap - 1);
-			key[h] = e;
-			if (count[h] < 2)
-				count[h]++;
-		}
+		int m = p[3] ? 4 : 3;
+		for (int k = 0; k < m; k++)
+			start[p[k] + 1]++;
+		nedge += m;
 	}
-	for (size_t h = 0; h < cap; h++)
-		if (count[h] == 1)
-			on[key[h] >> 32] = on[key[h] & 0xffffffffu] = 1;
-	t->trim = g_new(double, 2 * (size_t)ts->npt + 2);
-	for (int i = 1; i <= ts->npt; i++) {
+	for (int v = 1; v <= n + 1; v++)
+		start[v] += start[v - 1];
+	to = g_new(int, (size_t)nedge + 1);
+	for (int i = 1; i <= ts->npol; i++) {
+		const int *p = ts->domain.pol[i];
+		int m = p[3] ? 4 : 3;
+		for (int k = 0; k < m; k++)
+			to[start[p[k]]++] = p[(k + 1) % m];
+	}
+	for (int v = n + 1; v > 0; v--)
+		start[v] = start[v - 1];
+	start[0] = 0;
+	for (int a = 1; a <= n; a++)
+		for (int e = start[a]; e < start[a + 1]; e++) {
+			int b = to[e], twin = 0;
+			for (int f = start[b]; f < start[b + 1] && !twin; f++)
+				twin = to[f] == a;
+			if (!twin)
+				on[a] = on[b] = 1;
+		}
+	t->trim = g_new(double, 2 * (size_t)n + 2);
+	for (int i = 1; i <= n; i++) {
 		const point_r2 *q = &ts->domain.pt[i];
 		if (!on[i] || (skip_border && (q->x <= 0 || q->x >= 1 ||
 		                               q->y <= 0 || q->y >= 1)))
@@ -199,8 +203,8 @@ find_trim_points(DeditTess *t, gboolean skip_border)
 		t->trim[2 * t->ntrim + 1] = q->y;
 		t->ntrim++;
 	}
-	g_free(key);
-	g_free(count);
+	g_free(start);
+	g_free(to);
 	g_free(on);
 }
 
