@@ -128,10 +128,12 @@ tess_free(DeditTess *t)
 static int
 count_triangles(const Trimmed_surface_t *ts)
 {
+	/* A mesh read from a .m file has polygons but no domain. */
+	Polvert_t *pol = ts->domain.pol ? ts->domain.pol : ts->surface.pol;
 	int n = 0;
 
-	for (int i = 1; i <= ts->npol; i++)
-		n += ts->domain.pol[i][3] == 0 ? 1 : 2;
+	for (int i = 1; pol && i <= ts->npol; i++)
+		n += pol[i][3] == 0 ? 1 : 2;
 	return n;
 }
 

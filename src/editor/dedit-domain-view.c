@@ -583,6 +583,24 @@ paint_hover(cairo_t *cr, const Xform *x, double u, double v)
 	cairo_restore(cr);
 }
 
+/* A line of text in the middle of the square. */
+static void
+paint_note(cairo_t *cr, const Xform *x, const char *text)
+{
+	cairo_text_extents_t ext;
+
+	cairo_save(cr);
+	cairo_select_font_face(cr, "Sans", CAIRO_FONT_SLANT_ITALIC,
+	                       CAIRO_FONT_WEIGHT_NORMAL);
+	cairo_set_font_size(cr, 14 * x->px);
+	cairo_text_extents(cr, text, &ext);
+	cairo_move_to(cr, x->ox + 0.5 * x->s - 0.5 * ext.width,
+	              x->oy - 0.5 * x->s);
+	cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
+	cairo_show_text(cr, text);
+	cairo_restore(cr);
+}
+
 static void
 paint_all(DeditDocument *doc, cairo_t *cr, const Xform *x, double scale,
           const double *hover)
@@ -609,6 +627,8 @@ paint_all(DeditDocument *doc, cairo_t *cr, const Xform *x, double scale,
 		paint_hover(cr, x, hover[0], hover[1]);
 	if (tn)
 		paint_legend(cr, tn, t, scale);
+	if (g && g->mesh)
+		paint_note(cr, x, _("A mesh has no parametric domain."));
 }
 
 static void

@@ -79,6 +79,29 @@ test_load_db_untrimmed(void)
 	g_object_unref(doc);
 }
 
+/* A .m mesh needs no tessellation: it is shown as it is. */
+static void
+test_load_mesh(void)
+{
+	const char *src = g_getenv("TRIM_SRCDIR");
+	char *path = g_build_filename(src ? src : TRIM_SRCDIR, "data",
+	                              "cube.m", NULL);
+	DeditDocument *doc = dedit_document_new();
+	GError *error = NULL;
+	const DeditTess *t;
+
+	g_assert_true(dedit_document_load(doc, path, &error));
+	g_assert_no_error(error);
+	dedit_document_wait(doc);
+	t = dedit_document_get_tess(doc);
+	g_assert_nonnull(t);
+	g_assert_null(t->geom->tnurbs);
+	g_assert_true(t->tsurf == t->geom->mesh);
+	g_assert_cmpint(t->ntriangles, >=, 12);
+	g_object_unref(doc);
+	g_free(path);
+}
+
 /* A bad file names its line and column and leaves the document alone. */
 static void
 test_bad_file_keeps_document(void)
@@ -222,6 +245,7 @@ main(int argc, char **argv)
 	g_test_init(&argc, &argv, NULL);
 	g_test_add_func("/document/load-tree", test_load_tree);
 	g_test_add_func("/document/load-db", test_load_db_untrimmed);
+	g_test_add_func("/document/load-mesh", test_load_mesh);
 	g_test_add_func("/document/bad-file", test_bad_file_keeps_document);
 	g_test_add_func("/document/supersede", test_supersede);
 	g_test_add_func("/document/params", test_params_change_mesh);
