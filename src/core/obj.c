@@ -12,6 +12,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -43,8 +44,9 @@ check_polygons(const Trimmed_surface_t *ts, const Polvert_t *pol)
 				continue;
 			if (v < 1 || v > ts->npt)
 				return trim_error_set(_TRIM_ERR_GENERIC,
-				                      "polygon %d refers to point %d "
-				                      "of %d", i, v, ts->npt);
+				    "polygon %d refers to point %d "
+				    "of %d",
+				    i, v, ts->npt);
 		}
 	return 0;
 }
@@ -53,23 +55,70 @@ static int
 check_job(const struct obj_job *j)
 {
 	const Trimmed_surface_t *ts = j->ts;
-	int domain = (j->flags & TRIM_OBJ_DOMAIN) != 0;
+	int domain = (j->flags & TRIM_OBJ_DOMAIN) != 0, st;
 	if (!ts || ts->npt < 0 || ts->npol < 0)
 		return trim_error_set(_TRIM_ERR_GENERIC, "no tessellation");
 	if (ts->npt > 0 && (!ts->domain.pt || (!domain && !ts->surface.pt)))
 		return trim_error_set(_TRIM_ERR_GENERIC,
-		                      "no %s points to save%s",
-		                      domain ? "domain" : "surface",
-		                      domain ? "" : " (call Trim_new_surface "
-		                                    "first)");
+		    "no %s points to save%s", domain ? "domain" : "surface",
+		    domain ? ""
+		           : " (call Trim_new_surface "
+		             "first)");
 	if (ts->npol > 0 && !(domain ? ts->domain.pol : ts->surface.pol))
 		return trim_error_set(_TRIM_ERR_GENERIC, "no polygons to save");
-	if ((j->flags & TRIM_OBJ_NORMALS) && !domain && ts->npt > 0 &&
-	    !j->normal)
-		return trim_error_set(_TRIM_ERR_GENERIC,
-		                      "no normals: the tessellation was not "
-		                      "mapped by Trim_new_surface");
-	return check_polygons(ts, domain ? ts->domain.pol : ts->surface.pol);
+	if ((st = check_polygons(ts, domain ? ts->domain.pol : ts->surface.pol))
+	    != 0)
+		return st;
+	if ((j->flags & TRIM_OBJ_NORMALS) && !domain && ts->npt > 0
+	    && !j->normal)
+		return trim_error_set(
+		    _TRIM_ERR_GENERIC, "out of memory for the normals");
+	return 0;
+}
+
+/* Area-weighted vertex normals of the surface mesh (each polygon as a
+ * fan of triangles): what a tessellation the program made itself gets,
+ * since the library keeps exact normals only for its own.  NULL when
+ * the mesh is unusable (check_job then says why) or memory runs out. */
+static point_r3 *
+mesh_normals(const Trimmed_surface_t *ts)
+{
+	point_r3 *n;
+	int i, k;
+	if (!ts || ts->npt <= 0 || !ts->surface.pt || ts->npol < 0
+	    || (ts->npol > 0 && !ts->surface.pol)
+	    || check_polygons(ts, ts->surface.pol) != 0)
+		return NULL;
+	n = calloc((size_t)ts->npt + 1, sizeof *n);
+	for (i = 1; n && i <= ts->npol; i++) {
+		const int *v = ts->surface.pol[i];
+		const point_r3 *a = &ts->surface.pt[v[0]];
+		for (k = 1; k + 1 < (v[3] ? 4 : 3); k++) {
+			const point_r3 *b = &ts->surface.pt[v[k]];
+			const point_r3 *c = &ts->surface.pt[v[k + 1]];
+			REAL ux = b->x - a->x, uy = b->y - a->y,
+			     uz = b->z - a->z;
+			REAL wx = c->x - a->x, wy = c->y - a->y,
+			     wz = c->z - a->z;
+			point_r3 f = { uy * wz - uz * wy, uz * wx - ux * wz,
+				ux * wy - uy * wx };
+			int m;
+			for (m = 0; m < (v[3] ? 4 : 3); m++) {
+				n[v[m]].x += f.x;
+				n[v[m]].y += f.y;
+				n[v[m]].z += f.z;
+			}
+		}
+	}
+	for (i = 1; n && i <= ts->npt; i++) {
+		REAL l
+		    = sqrt(n[i].x * n[i].x + n[i].y * n[i].y + n[i].z * n[i].z);
+		if (l > 0.0)
+			n[i].x /= l, n[i].y /= l, n[i].z /= l;
+		else
+			n[i].x = 0.0, n[i].y = 0.0, n[i].z = 1.0;
+	}
+	return n;
 }
 
 /* One face: "f a b c", "f a/a ...", "f a//a ..." or "f a/a/a ...". */
@@ -100,21 +149,21 @@ write_obj(FILE *f, const struct obj_job *j)
 	int vn = !domain && (j->flags & TRIM_OBJ_NORMALS);
 	const Polvert_t *pol = domain ? ts->domain.pol : ts->surface.pol;
 	fprintf(f, "# libtrim %s tessellation: %d points, %d polygons\n",
-	        domain ? "domain" : "surface", ts->npt, ts->npol);
+	    domain ? "domain" : "surface", ts->npt, ts->npol);
 	for (i = 1; i <= ts->npt; i++) {
 		if (domain)
 			fprintf(f, "v %.*g %.*g 0\n", p, ts->domain.pt[i].x, p,
-			        ts->domain.pt[i].y);
+			    ts->domain.pt[i].y);
 		else
-			fprintf(f, "v %.*g %.*g %.*g\n", p, ts->surface.pt[i].x, p,
-			        ts->surface.pt[i].y, p, ts->surface.pt[i].z);
+			fprintf(f, "v %.*g %.*g %.*g\n", p, ts->surface.pt[i].x,
+			    p, ts->surface.pt[i].y, p, ts->surface.pt[i].z);
 	}
 	for (i = 1; vt && i <= ts->npt; i++)
 		fprintf(f, "vt %.*g %.*g\n", p, ts->domain.pt[i].x, p,
-		        ts->domain.pt[i].y);
+		    ts->domain.pt[i].y);
 	for (i = 1; vn && i <= ts->npt; i++)
 		fprintf(f, "vn %.*g %.*g %.*g\n", p, j->normal[i].x, p,
-		        j->normal[i].y, p, j->normal[i].z);
+		    j->normal[i].y, p, j->normal[i].z);
 	for (i = 1; i <= ts->npol; i++)
 		write_face(f, pol[i], pol[i][3] ? 4 : 3, vt, vn);
 }
@@ -156,8 +205,7 @@ save_atomic(const char *path, const struct obj_job *j)
 			unlink(tmp);
 		free(tmp);
 		return trim_error_set_file(_TRIM_ERR_FWRITE, path, 0, 0,
-		                           "cannot create a file next to it: %s",
-		                           strerror(err));
+		    "cannot create a file next to it: %s", strerror(err));
 	}
 	write_obj(f, j);
 	if (fflush(f) != 0 || ferror(f) || fsync(fileno(f)) != 0)
@@ -170,7 +218,7 @@ save_atomic(const char *path, const struct obj_job *j)
 		unlink(tmp);
 		free(tmp);
 		return trim_error_set_file(_TRIM_ERR_FWRITE, path, 0, 0,
-		                           "cannot write: %s", strerror(err));
+		    "cannot write: %s", strerror(err));
 	}
 	free(tmp);
 	return 0;
@@ -178,21 +226,28 @@ save_atomic(const char *path, const struct obj_job *j)
 
 int
 Trim_save_obj_ex(const Trimmed_surface_t *tsurf, const char *path,
-                 unsigned flags, int precision)
+    unsigned flags, int precision)
 {
 	struct obj_job j;
 	trim_surface_ext *ext = trim_surface_ext_of(tsurf);
+	point_r3 *own = NULL;
 	int st;
 	if (!path || !*path)
-		return trim_error_set(_TRIM_ERR_FWRITE, "no file name to save to");
+		return trim_error_set(
+		    _TRIM_ERR_FWRITE, "no file name to save to");
 	j.ts = tsurf;
 	j.normal = ext ? ext->normal : NULL;
 	j.flags = flags;
 	j.prec = precision <= 0 || precision > 17 ? 17 : precision;
-	if ((st = check_job(&j)) != 0)
-		return st;
-	errno = 0;
-	return save_atomic(path, &j);
+	if ((flags & TRIM_OBJ_NORMALS) && !(flags & TRIM_OBJ_DOMAIN)
+	    && !j.normal)
+		j.normal = own = mesh_normals(tsurf);
+	if ((st = check_job(&j)) == 0) {
+		errno = 0;
+		st = save_atomic(path, &j);
+	}
+	free(own);
+	return st;
 }
 
 void

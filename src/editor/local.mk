@@ -1,3 +1,4 @@
+include src/editor/model/local.mk
 ## src/editor/local.mk - the Trim domain editor (GTK 3): trim-editor,
 ## its resources, settings schema, desktop file, metainfo, icons and man
 ## page.  Everything but main.c goes into libdedit.la so the tests can

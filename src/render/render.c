@@ -34,9 +34,16 @@
 #define M_PI 3.14159265358979323846
 #endif
 
-#define MAX_THREADS 16
+#define MAX_THREADS TRIM_RENDER_MAX_THREADS
+/* No libm calls (and no NaN rules) in the per-primitive loops. */
+#define MINF(a, b) ((a) < (b) ? (a) : (b))
+#define MAXF(a, b) ((a) > (b) ? (a) : (b))
 /* Below this much work a second thread costs more than it saves. */
 #define PARALLEL_MIN_ITEMS 4096
+/* Parts of each parallel stage, and groups of row bands (band b belongs
+ * to group b % NGROUPS): more than the threads, so a thread that runs
+ * late or slow leaves its share to the others. */
+#define NGROUPS 8
 
 /* Everything the threads of one frame share. */
 struct frame {
@@ -48,6 +55,8 @@ struct frame {
 	float light[3];              /* world, towards the light */
 	float lut_scale;
 	int nthreads;
+	int binned;                  /* the raster stage reads the bins */
+	int bin_failed[MAX_THREADS]; /* a producer ran out of memory */
 };
 
 /* ------------------------------------------------------------------ */
@@ -55,41 +64,108 @@ struct frame {
 
 typedef void (*part_fn)(struct frame *fr, int part, int nparts);
 
-struct part {
-	struct frame *fr;
+/* One parallel stage: nitems parts, claimed one at a time by whichever
+ * thread is free.  The calling thread claims too and waits only for the
+ * parts others have claimed, so a worker the scheduler starts late (a
+ * busy machine) never holds the frame up: it finds nothing left and
+ * exits.  The job lives on the heap until its last thread lets go of it;
+ * a late worker touches nothing else. */
+struct job {
+	pthread_mutex_t lock;
+	pthread_cond_t cond;
+	int refs, next, done, nitems;
 	part_fn fn;
-	int part, nparts;
+	struct frame *fr;
 };
 
-static void *
-part_main(void *arg)
+static int
+job_claim(struct job *j)
 {
-	struct part *p = arg;
-	p->fn(p->fr, p->part, p->nparts);
+	int i = -1;
+	pthread_mutex_lock(&j->lock);
+	if (j->next < j->nitems)
+		i = j->next++;
+	pthread_mutex_unlock(&j->lock);
+	return i;
+}
+
+static void
+job_work(struct job *j)
+{
+	int i;
+	while ((i = job_claim(j)) >= 0) {
+		j->fn(j->fr, i, j->nitems);
+		pthread_mutex_lock(&j->lock);
+		if (++j->done == j->nitems)
+			pthread_cond_broadcast(&j->cond);
+		pthread_mutex_unlock(&j->lock);
+	}
+}
+
+static void
+job_release(struct job *j)
+{
+	int last;
+	pthread_mutex_lock(&j->lock);
+	last = --j->refs == 0;
+	pthread_mutex_unlock(&j->lock);
+	if (last) {
+		pthread_cond_destroy(&j->cond);
+		pthread_mutex_destroy(&j->lock);
+		free(j);
+	}
+}
+
+static void *
+job_main(void *arg)
+{
+	job_work(arg);
+	job_release(arg);
 	return NULL;
 }
 
-/* Run fn for parts 0..n-1, part 0 on the calling thread.  A part whose
- * thread cannot start runs here afterwards, so the frame is complete
- * either way. */
+/* Run fn for parts 0..nitems-1 on up to nthreads threads (this one
+ * included).  Without memory or threads it all runs here. */
 static void
-run_parts(struct frame *fr, part_fn fn, int n)
+run_parts(struct frame *fr, part_fn fn, int nitems, int nthreads)
 {
-	pthread_t th[MAX_THREADS];
-	struct part parts[MAX_THREADS];
-	int started[MAX_THREADS] = { 0 };
+	struct job *j = nthreads > 1 ? calloc(1, sizeof *j) : NULL;
 	int i;
-	for (i = 1; i < n; i++) {
-		parts[i] = (struct part){ fr, fn, i, n };
-		started[i] = pthread_create(&th[i], NULL, part_main, &parts[i]) == 0;
+	if (!j) {
+		for (i = 0; i < nitems; i++)
+			fn(fr, i, nitems);
+		return;
 	}
-	fn(fr, 0, n);
-	for (i = 1; i < n; i++) {
-		if (started[i])
-			pthread_join(th[i], NULL);
+	pthread_mutex_init(&j->lock, NULL);
+	pthread_cond_init(&j->cond, NULL);
+	j->refs = 1;
+	j->nitems = nitems;
+	j->fn = fn;
+	j->fr = fr;
+	for (i = 1; i < nthreads; i++) {
+		pthread_t th;
+		pthread_mutex_lock(&j->lock);
+		j->refs++;
+		pthread_mutex_unlock(&j->lock);
+		if (pthread_create(&th, NULL, job_main, j) == 0)
+			pthread_detach(th);
 		else
-			fn(fr, i, n);
+			job_release(j); /* cannot be the last reference */
 	}
+	job_work(j);
+	pthread_mutex_lock(&j->lock);
+	while (j->done < j->nitems)
+		pthread_cond_wait(&j->cond, &j->lock);
+	pthread_mutex_unlock(&j->lock);
+	job_release(j);
+}
+
+static int forced_threads;
+
+void
+trim_render_set_threads(int n)
+{
+	forced_threads = n < 0 ? 0 : n > MAX_THREADS ? MAX_THREADS : n;
 }
 
 /* Threads to use: TRIM_RENDER_THREADS if set, else the online cores. */
@@ -98,6 +174,8 @@ thread_count(void)
 {
 	static int cached;
 	int n = cached;
+	if (forced_threads > 0)
+		return forced_threads;
 	if (n == 0) {
 		const char *env = getenv("TRIM_RENDER_THREADS");
 		long c = env ? strtol(env, NULL, 10) : sysconf(_SC_NPROCESSORS_ONLN);
@@ -216,6 +294,9 @@ light_vertex(const struct frame *fr, const float *n, struct trim_pvert *v)
 		v->r.a[0] = n[0];
 		v->r.a[1] = n[1];
 		v->r.a[2] = n[2];
+	} else {
+		/* Unused, but clipping interpolates them. */
+		v->r.a[0] = v->r.a[1] = v->r.a[2] = 0.0f;
 	}
 }
 
@@ -239,7 +320,10 @@ vertex_part(struct frame *fr, int part, int nparts)
 		v->ye = (float)ye;
 		v->ze = (float)ze;
 		v->flags = 0;
-		if (ze < st->znear) {
+		v->r.x = v->r.y = v->r.q = 0.0f;
+		if (!isfinite(xe) || !isfinite(ye) || !isfinite(ze)) {
+			v->flags = TRIM_PV_INVALID; /* NaN or infinite input */
+		} else if (ze < st->znear) {
 			v->flags = TRIM_PV_NEAR;
 		} else {
 			double k = st->scale * st->di / ze;
@@ -253,6 +337,7 @@ vertex_part(struct frame *fr, int part, int nparts)
 				v->flags = TRIM_PV_GUARD;
 		}
 		light_vertex(fr, fr->sc->nrm + 3 * i, v);
+		fr->sc->hot[i] = (struct trim_vhot){ v->r.x, v->r.y, v->flags };
 	}
 }
 
@@ -272,6 +357,7 @@ vertex_custom(struct frame *fr, double *zmin, double *zmax)
 		REAL pz = 0.0;
 		fr->sc->vis.persp_pro(&pt, &vx, &vy, &pz);
 		v->flags = 0;
+		v->r.x = v->r.y = v->r.q = 0.0f;
 		if (!(pz > 0.0) || !isfinite(pz)) {
 			v->flags = TRIM_PV_INVALID;
 		} else {
@@ -285,6 +371,7 @@ vertex_custom(struct frame *fr, double *zmin, double *zmax)
 			*zmax = pz > *zmax ? pz : *zmax;
 		}
 		light_vertex(fr, fr->sc->nrm + 3 * i, v);
+		fr->sc->hot[i] = (struct trim_vhot){ v->r.x, v->r.y, v->flags };
 	}
 }
 
@@ -395,9 +482,9 @@ triangle_clipped(const struct frame *fr, const struct trim_raster *rs,
 	struct cvert c[3], cn[CLIP_MAX];
 	struct trim_rvert p[CLIP_MAX];
 	int i, n = 3;
+	if ((v[0]->flags | v[1]->flags | v[2]->flags) & TRIM_PV_INVALID)
+		return;
 	if (!fr->st) {
-		if ((v[0]->flags | v[1]->flags | v[2]->flags) & TRIM_PV_INVALID)
-			return;
 		for (i = 0; i < 3; i++)
 			p[i] = v[i]->r;
 	} else {
@@ -418,47 +505,47 @@ triangle_clipped(const struct frame *fr, const struct trim_raster *rs,
 		trim_raster_triangle(rs, kind, &p[0], &p[i], &p[i + 1], flat);
 }
 
-/* Whether the triangle's rows may meet a band of this thread. */
 static inline int
-may_touch(const struct trim_raster *rs, float y0, float y1, float y2)
+floor_i(float v)
 {
-	float lo = y0 < y1 ? y0 : y1, hi = y0 > y1 ? y0 : y1;
-	lo = lo < y2 ? lo : y2;
-	hi = hi > y2 ? hi : y2;
-	int b0 = (int)lo >> TRIM_RASTER_BAND_SHIFT;
-	int b1 = (int)hi >> TRIM_RASTER_BAND_SHIFT;
-	if (lo < 0.0f || b1 - b0 >= rs->nthreads)
+	int i = (int)v;
+	return i - (v < (float)i);
+}
+
+/* Whether a primitive spanning [lo, hi] may touch a pixel centre of the
+ * rows or columns [c0, c1), and for rows, of this thread's bands.
+ * Conservative by more than the 1/512 pixel the rasteriser's snapping
+ * can move a vertex. */
+static inline int
+span_may_touch(float lo, float hi, int c0, int c1)
+{
+	int a = -floor_i(0.5f + 1.0f / 128 - lo), b = floor_i(hi - 0.5f + 1.0f / 128);
+	return a <= b && a < c1 && b >= c0;
+}
+
+static inline __attribute__((always_inline)) int
+may_touch(const struct trim_raster *rs, const float *x, const float *y)
+{
+	float xlo = x[0] < x[1] ? x[0] : x[1], xhi = x[0] > x[1] ? x[0] : x[1];
+	float ylo = y[0] < y[1] ? y[0] : y[1], yhi = y[0] > y[1] ? y[0] : y[1];
+	int b0, b1;
+	xlo = xlo < x[2] ? xlo : x[2];
+	xhi = xhi > x[2] ? xhi : x[2];
+	ylo = ylo < y[2] ? ylo : y[2];
+	yhi = yhi > y[2] ? yhi : y[2];
+	if (!span_may_touch(xlo, xhi, rs->x0, rs->x1) ||
+	    !span_may_touch(ylo, yhi, rs->y0, rs->y1))
+		return 0;
+	if (rs->nthreads == 1)
+		return 1;
+	b0 = (ylo < 0.0f ? 0 : (int)ylo) >> TRIM_RASTER_BAND_SHIFT;
+	b1 = (yhi < 0.0f ? 0 : (int)yhi + 1) >> TRIM_RASTER_BAND_SHIFT;
+	if (b1 - b0 >= rs->nthreads)
 		return 1;
 	for (; b0 <= b1; b0++)
 		if (b0 % rs->nthreads == rs->thread)
 			return 1;
 	return 0;
-}
-
-static void
-draw_triangles(const struct frame *fr, const struct trim_raster *rs,
-               enum trim_raster_kind kind)
-{
-	const struct trim_scene *sc = fr->sc;
-	const struct trim_pvert *vs = sc->verts;
-	uint32_t flat[2] = { 0, 0 };
-	long t;
-	for (t = 0; t < sc->ntri; t++) {
-		const uint32_t *tr = sc->tri + 3 * t;
-		const struct trim_pvert *v[3] = { vs + tr[0], vs + tr[1], vs + tr[2] };
-		if (!(v[0]->flags | v[1]->flags | v[2]->flags)) {
-			if (!may_touch(rs, v[0]->r.y, v[1]->r.y, v[2]->r.y))
-				continue;
-			if (kind == TRIM_RK_FLAT)
-				flat_colors(fr, t, flat);
-			trim_raster_triangle(rs, kind, &v[0]->r, &v[1]->r, &v[2]->r,
-			                     flat);
-		} else {
-			if (kind == TRIM_RK_FLAT)
-				flat_colors(fr, t, flat);
-			triangle_clipped(fr, rs, kind, v, flat);
-		}
-	}
 }
 
 static void
@@ -468,9 +555,10 @@ line_clipped(const struct frame *fr, const struct trim_raster *rs,
 {
 	struct cvert c[2];
 	double zn;
+	if ((a->flags | b->flags) & TRIM_PV_INVALID)
+		return;
 	if (!fr->st) {
-		if (!((a->flags | b->flags) & TRIM_PV_INVALID))
-			trim_raster_line(rs, kind, &a->r, &b->r);
+		trim_raster_line(rs, kind, &a->r, &b->r);
 		return;
 	}
 	zn = fr->st->znear;
@@ -491,22 +579,216 @@ line_clipped(const struct frame *fr, const struct trim_raster *rs,
 	trim_raster_line(rs, kind, &c[0].r, &c[1].r);
 }
 
+/* Draw triangle t (already culled) on this thread's rows. */
+static inline void
+draw_triangle(const struct frame *fr, const struct trim_raster *rs,
+              enum trim_raster_kind kind, uint32_t t, int clip)
+{
+	const struct trim_scene *sc = fr->sc;
+	const uint32_t *tr = sc->tri + 3 * (size_t)t;
+	const struct trim_pvert *v[3] = { sc->verts + tr[0], sc->verts + tr[1],
+		                          sc->verts + tr[2] };
+	uint32_t flat[2] = { 0, 0 };
+	if (kind == TRIM_RK_FLAT)
+		flat_colors(fr, t, flat);
+	if (clip)
+		triangle_clipped(fr, rs, kind, v, flat);
+	else
+		trim_raster_triangle(rs, kind, &v[0]->r, &v[1]->r, &v[2]->r, flat);
+}
+
+static inline void
+draw_edge(const struct frame *fr, const struct trim_raster *rs,
+          enum trim_line_kind kind, uint32_t e, int clip)
+{
+	const struct trim_scene *sc = fr->sc;
+	const struct trim_pvert *a = sc->verts + sc->edge[2 * (size_t)e];
+	const struct trim_pvert *b = sc->verts + sc->edge[2 * (size_t)e + 1];
+	if (clip)
+		line_clipped(fr, rs, kind, a, b);
+	else
+		trim_raster_line(rs, kind, &a->r, &b->r);
+}
+
+/* Cull triangle t: 0 when it draws nothing, 1 when it may, with the
+ * rows [*y0, *y1] it may touch, 2 when it must be clipped first. */
+static inline int
+cull_triangle(const struct trim_scene *sc, const struct trim_raster *rs,
+              uint32_t t, float *y0, float *y1)
+{
+	const uint32_t *tr = sc->tri + 3 * (size_t)t;
+	const struct trim_vhot *h0 = sc->hot + tr[0], *h1 = sc->hot + tr[1],
+	                       *h2 = sc->hot + tr[2];
+	float x[3] = { h0->x, h1->x, h2->x }, y[3] = { h0->y, h1->y, h2->y };
+	if (h0->flags | h1->flags | h2->flags)
+		return 2;
+	*y0 = MINF(y[0], MINF(y[1], y[2]));
+	*y1 = MAXF(y[0], MAXF(y[1], y[2]));
+	return may_touch(rs, x, y);
+}
+
+static inline int
+cull_edge(const struct trim_scene *sc, const struct trim_raster *rs,
+          uint32_t e, float *y0, float *y1)
+{
+	const struct trim_vhot *ha = sc->hot + sc->edge[2 * (size_t)e];
+	const struct trim_vhot *hb = sc->hot + sc->edge[2 * (size_t)e + 1];
+	/* A line also draws the rows and columns it passes through between
+	 * pixel centres: widen its bounds. */
+	float x[3] = { MINF(ha->x, hb->x) - 1, MAXF(ha->x, hb->x) + 1, ha->x };
+	float y[3] = { MINF(ha->y, hb->y) - 1, MAXF(ha->y, hb->y) + 1, ha->y };
+	if (ha->flags | hb->flags)
+		return 2;
+	*y0 = y[0];
+	*y1 = y[1];
+	return may_touch(rs, x, y);
+}
+
+/* Without bins: walk every primitive, keep what meets this thread. */
+static void
+scan_triangles(const struct frame *fr, const struct trim_raster *rs,
+               enum trim_raster_kind kind)
+{
+	float y0, y1;
+	uint32_t t;
+	for (t = 0; t < (uint32_t)fr->sc->ntri; t++) {
+		int c = cull_triangle(fr->sc, rs, t, &y0, &y1);
+		if (c)
+			draw_triangle(fr, rs, kind, t, c == 2);
+	}
+}
+
+static void
+scan_edges(const struct frame *fr, const struct trim_raster *rs,
+           enum trim_line_kind kind)
+{
+	float y0, y1;
+	uint32_t e;
+	for (e = 0; e < (uint32_t)fr->sc->nedge; e++) {
+		int c = cull_edge(fr->sc, rs, e, &y0, &y1);
+		if (c)
+			draw_edge(fr, rs, kind, e, c == 2);
+	}
+}
+
+static int
+bin_push(struct trim_bin *b, uint32_t id)
+{
+	if (b->n == b->cap) {
+		size_t cap = b->cap ? 2 * b->cap : 4096;
+		uint32_t *p = realloc(b->id, cap * sizeof *p);
+		if (!p)
+			return -1;
+		b->id = p;
+		b->cap = cap;
+	}
+	b->id[b->n++] = id;
+	return 0;
+}
+
+/* Give primitive id to the threads owning rows [y0, y1] (all of them
+ * when it must be clipped). */
+static int
+bin_item(struct trim_bin *row, int n, uint32_t id, int c, float y0, float y1)
+{
+	int b0, b1, err = 0, k;
+	if (c == 2) {
+		for (k = 0; k < n; k++)
+			err |= bin_push(&row[k], id | TRIM_BIN_CLIP);
+		return err;
+	}
+	b0 = (y0 < 0.0f ? 0 : (int)y0) >> TRIM_RASTER_BAND_SHIFT;
+	b1 = (y1 < 0.0f ? 0 : (int)y1 + 1) >> TRIM_RASTER_BAND_SHIFT;
+	if (b1 - b0 + 1 >= n) {
+		for (k = 0; k < n; k++)
+			err |= bin_push(&row[k], id);
+		return err;
+	}
+	for (; b0 <= b1; b0++)
+		err |= bin_push(&row[b0 % n], id);
+	return err;
+}
+
+/* The binning stage: part k culls its share of the primitives once and
+ * sorts the survivors out to the threads whose rows they touch, in
+ * order, so that the raster stage keeps the primitives' order. */
+static void
+bin_part(struct frame *fr, int part, int nparts)
+{
+	struct trim_scene *sc = fr->sc;
+	struct trim_raster rs = fr->rs;
+	int lines = sc->vis.mode <= _TRIM_HIDDENLINE;
+	int tris = sc->vis.mode >= _TRIM_HIDDENLINE;
+	uint32_t i, lo, hi;
+	float y0 = 0, y1 = 0;
+	int k, err = 0;
+	rs.thread = 0;
+	rs.nthreads = 1; /* cull against the whole target */
+	for (k = 0; k < nparts; k++)
+		sc->tbin[part][k].n = sc->ebin[part][k].n = 0;
+	lo = (uint32_t)((long)sc->ntri * part / nparts);
+	hi = (uint32_t)((long)sc->ntri * (part + 1) / nparts);
+	for (i = lo; tris && i < hi && !err; i++) {
+		int c = cull_triangle(sc, &rs, i, &y0, &y1);
+		if (c)
+			err = bin_item(sc->tbin[part], nparts, i, c, y0, y1);
+	}
+	lo = (uint32_t)((long)sc->nedge * part / nparts);
+	hi = (uint32_t)((long)sc->nedge * (part + 1) / nparts);
+	for (i = lo; lines && i < hi && !err; i++) {
+		int c = cull_edge(sc, &rs, i, &y0, &y1);
+		if (c)
+			err = bin_item(sc->ebin[part], nparts, i, c, y0, y1);
+	}
+	fr->bin_failed[part] = err != 0;
+}
+
+static void
+binned_triangles(const struct frame *fr, const struct trim_raster *rs,
+                 enum trim_raster_kind kind)
+{
+	int k;
+	size_t j;
+	for (k = 0; k < rs->nthreads; k++) {
+		const struct trim_bin *b = &fr->sc->tbin[k][rs->thread];
+		for (j = 0; j < b->n; j++)
+			draw_triangle(fr, rs, kind, b->id[j] & ~TRIM_BIN_CLIP,
+			              (b->id[j] & TRIM_BIN_CLIP) != 0);
+	}
+}
+
+static void
+binned_edges(const struct frame *fr, const struct trim_raster *rs,
+             enum trim_line_kind kind)
+{
+	int k;
+	size_t j;
+	for (k = 0; k < rs->nthreads; k++) {
+		const struct trim_bin *b = &fr->sc->ebin[k][rs->thread];
+		for (j = 0; j < b->n; j++)
+			draw_edge(fr, rs, kind, b->id[j] & ~TRIM_BIN_CLIP,
+			          (b->id[j] & TRIM_BIN_CLIP) != 0);
+	}
+}
+
+static void
+draw_triangles(const struct frame *fr, const struct trim_raster *rs,
+               enum trim_raster_kind kind)
+{
+	if (fr->binned)
+		binned_triangles(fr, rs, kind);
+	else
+		scan_triangles(fr, rs, kind);
+}
+
 static void
 draw_lines(const struct frame *fr, const struct trim_raster *rs,
            enum trim_line_kind kind)
 {
-	const struct trim_scene *sc = fr->sc;
-	long e;
-	for (e = 0; e < sc->nedge; e++) {
-		const struct trim_pvert *a = sc->verts + sc->edge[2 * e];
-		const struct trim_pvert *b = sc->verts + sc->edge[2 * e + 1];
-		if (!((a->flags | b->flags) & (TRIM_PV_NEAR | TRIM_PV_INVALID))) {
-			if (may_touch(rs, a->r.y, b->r.y, b->r.y))
-				trim_raster_line(rs, kind, &a->r, &b->r);
-		} else {
-			line_clipped(fr, rs, kind, a, b);
-		}
-	}
+	if (fr->binned)
+		binned_edges(fr, rs, kind);
+	else
+		scan_edges(fr, rs, kind);
 }
 
 static void
@@ -570,7 +852,7 @@ project_vertices(struct frame *fr, const View_par_t *view, int nthreads)
 		     (view->cs.z - f.cop[2]) * f.fwd[2];
 		zmin = zc - view->r > fr->st->znear ? zc - view->r : fr->st->znear;
 		zmax = zc + view->r;
-		run_parts(fr, vertex_part, nthreads);
+		run_parts(fr, vertex_part, nthreads > 1 ? NGROUPS : 1, nthreads);
 	} else {
 		vertex_custom(fr, &zmin, &zmax);
 		if (!(zmin <= zmax))
@@ -585,7 +867,7 @@ trim_scene_render(trim_scene *sc, View_par_t *view, trim_pixbuf *pb,
                   int vxmin, int vymin, int width, int height)
 {
 	struct frame fr;
-	int nthreads, work;
+	int nthreads, ngroups, work;
 	if (!sc || !pb)
 		return trim_error_set(_TRIM_ERR_GENERIC, "no scene or buffer");
 	if (trim_persp_check_view(view) != 0)
@@ -611,7 +893,15 @@ trim_scene_render(trim_scene *sc, View_par_t *view, trim_pixbuf *pb,
 	nthreads = work < PARALLEL_MIN_ITEMS ? 1 : thread_count();
 	pthread_mutex_lock(&sc->lock);
 	project_vertices(&fr, view, nthreads);
-	run_parts(&fr, raster_part, nthreads);
+	ngroups = nthreads > 1 ? NGROUPS : 1;
+	if (ngroups > 1) {
+		int k, failed = 0;
+		run_parts(&fr, bin_part, ngroups, nthreads);
+		for (k = 0; k < ngroups; k++)
+			failed |= fr.bin_failed[k];
+		fr.binned = !failed; /* out of memory: scan instead */
+	}
+	run_parts(&fr, raster_part, ngroups, nthreads);
 	pthread_mutex_unlock(&sc->lock);
 	return 0;
 }

@@ -20,3 +20,12 @@ bin_PROGRAMS += src/tools/trim-tess
 src_tools_trim_tess_SOURCES = src/tools/trim-tess.c
 src_tools_trim_tess_LDADD = src/core/libtrim-core.la $(LIBM) -lpthread
 dist_man_MANS += src/tools/trim-tess.1
+
+# trim-render: render a .db, .tree or .m file to PNG with no X display.
+# It links the core and render layers directly (no X libraries needed).
+bin_PROGRAMS += src/tools/trim-render
+src_tools_trim_render_SOURCES = src/tools/trim-render.c
+src_tools_trim_render_CPPFLAGS = $(AM_CPPFLAGS) $(PNG_CFLAGS)
+src_tools_trim_render_LDADD = src/render/libtrim-render.la \
+	src/core/libtrim-core.la $(PNG_LIBS) $(LIBM) -lpthread
+dist_man_MANS += src/tools/trim-render.1

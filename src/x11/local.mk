@@ -10,5 +10,4 @@ src_x11_libtrim_x11_la_SOURCES = \
 	src/x11/colors.c \
 	src/x11/present.c \
 	src/x11/visual.c \
-	src/x11/domain.c \
-	src/x11/stubs-tmp.c
+	src/x11/domain.c
