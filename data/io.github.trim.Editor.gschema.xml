@@ -30,6 +30,11 @@
       <summary>Light angle φ</summary>
       <description>Angle of the light from the XY plane, in degrees.</description>
     </key>
+    <key name="light-viewer" type="b">
+      <default>false</default>
+      <summary>Light fixed to the viewer</summary>
+      <description>Give the light position in the viewer's frame instead of the object's.</description>
+    </key>
     <key name="surface-colour" type="s">
       <default>'#f0d9a8'</default>
       <summary>Surface colour</summary>

@@ -10,6 +10,7 @@
 #define DEDIT_KEY_MODE "mode"
 #define DEDIT_KEY_LIGHT_TETA "light-teta"
 #define DEDIT_KEY_LIGHT_FI "light-fi"
+#define DEDIT_KEY_LIGHT_VIEWER "light-viewer"
 #define DEDIT_KEY_COLOUR "surface-colour"
 #define DEDIT_KEY_SUBDIVISION "subdivision"
 #define DEDIT_KEY_NU "nu"

@@ -597,6 +597,13 @@ dedit_surface_view_set_light(DeditSurfaceView *view, double teta, double fi)
 }
 
 void
+dedit_surface_view_set_light_viewer(DeditSurfaceView *view, gboolean viewer)
+{
+	view->vis.sys = viewer ? _TRIM_COPSYS : _TRIM_OBJSYS;
+	restyle(view);
+}
+
+void
 dedit_surface_view_set_colour(DeditSurfaceView *view, double r, double g,
                               double b)
 {

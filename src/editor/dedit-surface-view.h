@@ -23,6 +23,9 @@ void dedit_surface_view_set_mode(DeditSurfaceView *view, int mode);
 int dedit_surface_view_get_mode(DeditSurfaceView *view);
 void dedit_surface_view_set_light(DeditSurfaceView *view, double teta,
                                   double fi);
+/* Light fixed to the viewer (_TRIM_COPSYS) or to the object. */
+void dedit_surface_view_set_light_viewer(DeditSurfaceView *view,
+                                         gboolean viewer);
 void dedit_surface_view_set_colour(DeditSurfaceView *view, double r,
                                    double g, double b);
 /* Mark the surface point over domain point (u, v), or none. */

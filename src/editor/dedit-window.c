@@ -27,6 +27,7 @@ struct _DeditWindow {
 	GtkAdjustment *nu_adj, *nv_adj, *srt_adj, *crt_adj, *teta_adj, *fi_adj;
 	GtkEntry *srt_entry, *crt_entry;
 	GtkColorButton *colour_button;
+	GtkCheckButton *viewer_check;
 	GtkLabel *hover_label, *stats_label, *message_label;
 	DeditDomainView *domain_view;
 	DeditSurfaceView *surface_view;
@@ -112,6 +113,9 @@ settings_changed_cb(GSettings *settings, const char *key, DeditWindow *win)
 			win->surface_view,
 			g_settings_get_double(settings, DEDIT_KEY_LIGHT_TETA),
 			g_settings_get_double(settings, DEDIT_KEY_LIGHT_FI));
+	else if (g_str_equal(key, DEDIT_KEY_LIGHT_VIEWER))
+		dedit_surface_view_set_light_viewer(
+			win->surface_view, g_settings_get_boolean(settings, key));
 	else if (g_str_equal(key, DEDIT_KEY_COLOUR))
 		apply_colour(win);
 	else if (g_str_equal(key, DEDIT_KEY_SHOW_TIMING))
@@ -645,6 +649,8 @@ bind_settings(DeditWindow *win)
 	                G_SETTINGS_BIND_DEFAULT);
 	g_settings_bind(s, DEDIT_KEY_LIGHT_FI, win->fi_adj, "value",
 	                G_SETTINGS_BIND_DEFAULT);
+	g_settings_bind(s, DEDIT_KEY_LIGHT_VIEWER, win->viewer_check, "active",
+	                G_SETTINGS_BIND_DEFAULT);
 	g_settings_bind(s, DEDIT_KEY_NU, win->nu_adj, "value",
 	                G_SETTINGS_BIND_DEFAULT);
 	g_settings_bind(s, DEDIT_KEY_NV, win->nv_adj, "value",
@@ -676,6 +682,9 @@ apply_all_settings(DeditWindow *win)
 	dedit_surface_view_set_light(
 		win->surface_view, g_settings_get_double(s, DEDIT_KEY_LIGHT_TETA),
 		g_settings_get_double(s, DEDIT_KEY_LIGHT_FI));
+	dedit_surface_view_set_light_viewer(
+		win->surface_view, g_settings_get_boolean(s,
+		                                          DEDIT_KEY_LIGHT_VIEWER));
 	apply_colour(win);
 }
 
@@ -767,6 +776,7 @@ dedit_window_class_init(DeditWindowClass *klass)
 	BIND(uniform_radio); BIND(nu_spin); BIND(nv_spin); BIND(nu_adj);
 	BIND(nv_adj); BIND(srt_adj); BIND(crt_adj); BIND(teta_adj);
 	BIND(fi_adj); BIND(srt_entry); BIND(crt_entry); BIND(colour_button);
+	BIND(viewer_check);
 	BIND(hover_label); BIND(stats_label); BIND(message_label);
 	BIND(domain_view); BIND(surface_view);
 }
