@@ -33,6 +33,9 @@ guide_view(const Bbox_t *bb, View_par_t *v)
 	v->cop.z = v->cs.z + v->r;
 	/* The window that just holds the bounding sphere (the guide's r / 2
 	 * shows only its middle): sqrt(5) r / 2 at distance sqrt(5) r. */
+	/* The projection plane through the scene centre, whatever the
+	 * renderer's automatic distance is. */
+	v->di = sqrt(5.0) * v->r;
 	v->da = 0.5 * sqrt(5.0) * v->r;
 }
 

@@ -89,9 +89,11 @@ view_from_bbox(View_par_t *v, const Bbox_t *bb)
 	v->cop.y = v->cs.y;
 	v->cop.z = v->cs.z + r;
 	v->r = r;
-	v->di = 0.0;
 	/* The window that just holds the bounding sphere (the guide's r / 2
 	 * shows only its middle): sqrt(5) r / 2 at distance sqrt(5) r. */
+	/* The projection plane through the scene centre, whatever the
+	 * renderer's automatic distance is. */
+	v->di = sqrt(5.0) * r;
 	v->da = 0.5 * sqrt(5.0) * r;
 	v->ox = v->oy = 0.0;
 }

@@ -105,7 +105,8 @@ draw_panes(DeditDocument *doc, cairo_surface_t *img, Trim_offscreen_t *off,
 	view.cop = view.cs;
 	view.cop.x += 2 * view.r;
 	view.cop.z += view.r;
-	view.da = view.r / 2;
+	view.di = sqrt(5.0) * view.r;
+	view.da = 0.5 * view.di;
 	Trim_offscreen_clear(off, 0, 0, 0);
 	Trim_offscreen_render(off, &vis, &attr, vt, 1, &view);
 	ren_ms[run] = ms_since(t0);
