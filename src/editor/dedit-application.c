@@ -23,7 +23,10 @@ G_DEFINE_TYPE(DeditApplication, dedit_application, GTK_TYPE_APPLICATION)
 
 /* The examples the editor opens first, best first. */
 static const char *const example_names[] = {
-	"islands.tree", "holes.tree", "wave.tree", "nurbs-trim.tree",
+	"islands.tree",
+	"holes.tree",
+	"wave.tree",
+	"nurbs-trim.tree",
 };
 
 /* TRUE when the running binary lives in the build tree. */
@@ -43,8 +46,8 @@ dedit_application_setup_uninstalled(void)
 	if (!running_uninstalled())
 		return;
 	if (!g_getenv("GSETTINGS_SCHEMA_DIR"))
-		g_setenv("GSETTINGS_SCHEMA_DIR", TRIM_BUILDDIR "/src/editor",
-		         TRUE);
+		g_setenv(
+		    "GSETTINGS_SCHEMA_DIR", TRIM_BUILDDIR "/src/editor", TRUE);
 	bindtextdomain(GETTEXT_PACKAGE, TRIM_BUILDDIR "/src/editor/locale");
 }
 
@@ -61,8 +64,8 @@ dedit_application_find_example(void)
 	dirs[n++] = PKGDATADIR "/examples";
 	for (int d = 0; d < n; d++)
 		for (size_t i = 0; i < G_N_ELEMENTS(example_names); i++) {
-			char *p = g_build_filename(dirs[d], example_names[i],
-			                           NULL);
+			char *p
+			    = g_build_filename(dirs[d], example_names[i], NULL);
 			if (g_file_test(p, G_FILE_TEST_IS_REGULAR))
 				return p;
 			g_free(p);
@@ -95,16 +98,13 @@ dedit_application_cmd_about(GSimpleAction *a, GVariant *p, gpointer app)
 	static const char *authors[] = { "The trim authors", NULL };
 
 	gtk_show_about_dialog(
-		gtk_application_get_active_window(GTK_APPLICATION(app)),
-		"program-name", _("Trim Domain Editor"),
-		"logo-icon-name", DEDIT_APP_ID,
-		"version", PACKAGE_VERSION,
-		"comments", _("Inspect and tune the tessellation of trimmed "
-		              "NURBS surfaces"),
-		"authors", authors,
-		"license-type", GTK_LICENSE_CUSTOM,
-		"license", _("See the file COPYING of the trim sources."),
-		NULL);
+	    gtk_application_get_active_window(GTK_APPLICATION(app)),
+	    "program-name", _("Trim Domain Editor"), "logo-icon-name",
+	    DEDIT_APP_ID, "version", PACKAGE_VERSION, "comments",
+	    _("Inspect and tune the tessellation of trimmed "
+	      "NURBS surfaces"),
+	    "authors", authors, "license-type", GTK_LICENSE_CUSTOM, "license",
+	    _("See the file COPYING of the trim sources."), NULL);
 }
 
 static const GActionEntry app_entries[] = {
@@ -129,8 +129,8 @@ set_accels(GtkApplication *app)
 	};
 
 	for (size_t i = 0; i < G_N_ELEMENTS(accels); i++)
-		gtk_application_set_accels_for_action(app, accels[i].action,
-		                                      accels[i].accels);
+		gtk_application_set_accels_for_action(
+		    app, accels[i].action, accels[i].accels);
 }
 
 static void
@@ -139,15 +139,14 @@ dedit_application_startup(GApplication *gapp)
 	GtkCssProvider *css;
 
 	G_APPLICATION_CLASS(dedit_application_parent_class)->startup(gapp);
-	g_action_map_add_action_entries(G_ACTION_MAP(gapp), app_entries,
-	                                G_N_ELEMENTS(app_entries), gapp);
+	g_action_map_add_action_entries(
+	    G_ACTION_MAP(gapp), app_entries, G_N_ELEMENTS(app_entries), gapp);
 	set_accels(GTK_APPLICATION(gapp));
 	css = gtk_css_provider_new();
 	gtk_css_provider_load_from_resource(
-		css, "/io/github/trim/Editor/dedit.css");
-	gtk_style_context_add_provider_for_screen(
-		gdk_screen_get_default(), GTK_STYLE_PROVIDER(css),
-		GTK_STYLE_PROVIDER_PRIORITY_APPLICATION);
+	    css, "/io/github/trim/Editor/dedit.css");
+	gtk_style_context_add_provider_for_screen(gdk_screen_get_default(),
+	    GTK_STYLE_PROVIDER(css), GTK_STYLE_PROVIDER_PRIORITY_APPLICATION);
 	g_object_unref(css);
 	gtk_window_set_default_icon_name(DEDIT_APP_ID);
 }
@@ -168,8 +167,8 @@ dedit_application_activate(GApplication *gapp)
 }
 
 static void
-dedit_application_open(GApplication *gapp, GFile **files, int nfiles,
-                       const char *hint)
+dedit_application_open(
+    GApplication *gapp, GFile **files, int nfiles, const char *hint)
 {
 	for (int i = 0; i < nfiles; i++) {
 		DeditWindow *win = dedit_window_new(DEDIT_APPLICATION(gapp));
@@ -200,9 +199,7 @@ DeditApplication *
 dedit_application_new(void)
 {
 	return g_object_new(DEDIT_TYPE_APPLICATION, "application-id",
-	                    DEDIT_APP_ID, "flags",
-	                    G_APPLICATION_HANDLES_OPEN |
-	                    G_APPLICATION_NON_UNIQUE,
-	                    "resource-base-path", "/io/github/trim/Editor",
-	                    NULL);
+	    DEDIT_APP_ID, "flags",
+	    G_APPLICATION_HANDLES_OPEN | G_APPLICATION_NON_UNIQUE,
+	    "resource-base-path", "/io/github/trim/Editor", NULL);
 }

@@ -10,8 +10,8 @@
 G_BEGIN_DECLS
 
 #define DEDIT_TYPE_APPLICATION (dedit_application_get_type())
-G_DECLARE_FINAL_TYPE(DeditApplication, dedit_application, DEDIT,
-                     APPLICATION, GtkApplication)
+G_DECLARE_FINAL_TYPE(
+    DeditApplication, dedit_application, DEDIT, APPLICATION, GtkApplication)
 
 DeditApplication *dedit_application_new(void);
 GSettings *dedit_application_get_settings(DeditApplication *app);

@@ -28,12 +28,12 @@ struct _DeditDocument {
 	DeditGeometry *geom;
 	DeditParams params;
 
-	guint requested;     /* generation of the newest request */
-	guint shown;         /* generation of the tessellation delivered */
-	gboolean busy;       /* a worker runs */
-	gboolean pending;    /* a request waits for it */
-	gint64 pending_at;   /* when that request was made */
-	DeditTess *tess;     /* the newest result delivered */
+	guint requested; /* generation of the newest request */
+	guint shown; /* generation of the tessellation delivered */
+	gboolean busy; /* a worker runs */
+	gboolean pending; /* a request waits for it */
+	gint64 pending_at; /* when that request was made */
+	DeditTess *tess; /* the newest result delivered */
 
 	char err_file[TRIM_ERROR_FILE_MAX];
 	int err_line, err_column;
@@ -44,7 +44,7 @@ static guint signals[N_SIGNALS];
 
 G_DEFINE_TYPE(DeditDocument, dedit_document, G_TYPE_OBJECT)
 
-G_DEFINE_QUARK(dedit-error-quark, dedit_error)
+G_DEFINE_QUARK(dedit - error - quark, dedit_error)
 
 /* ------------------------------------------------------------------
  * Geometry
@@ -198,8 +198,9 @@ find_trim_points(DeditTess *t, gboolean skip_border)
 	t->trim = g_new(double, 2 * (size_t)n + 2);
 	for (int i = 1; i <= n; i++) {
 		const point_r2 *q = &ts->domain.pt[i];
-		if (!on[i] || (skip_border && (q->x <= 0 || q->x >= 1 ||
-		                               q->y <= 0 || q->y >= 1)))
+		if (!on[i]
+		    || (skip_border
+		        && (q->x <= 0 || q->x >= 1 || q->y <= 0 || q->y >= 1)))
 			continue;
 		t->trim[2 * t->ntrim] = q->x;
 		t->trim[2 * t->ntrim + 1] = q->y;
@@ -268,11 +269,10 @@ tess_run(const TessJob *job)
 }
 
 static void
-tess_thread(GTask *task, gpointer source, gpointer data,
-            GCancellable *cancellable)
+tess_thread(
+    GTask *task, gpointer source, gpointer data, GCancellable *cancellable)
 {
-	g_task_return_pointer(task, tess_run(data),
-	                      (GDestroyNotify)tess_free);
+	g_task_return_pointer(task, tess_run(data), (GDestroyNotify)tess_free);
 }
 
 static void start_worker(DeditDocument *doc, gint64 requested_at);
@@ -379,8 +379,8 @@ remember_error(DeditDocument *doc, const char *path)
 {
 	const Trim_error_t *e = &_trim_error;
 
-	g_strlcpy(doc->err_file, e->file[0] ? e->file : path,
-	          sizeof(doc->err_file));
+	g_strlcpy(
+	    doc->err_file, e->file[0] ? e->file : path, sizeof(doc->err_file));
 	doc->err_line = e->line;
 	doc->err_column = e->column;
 }
@@ -423,8 +423,8 @@ dedit_document_load(DeditDocument *doc, const char *path, GError **error)
 	g = read_geometry(path, &rc);
 	if (!g) {
 		remember_error(doc, path);
-		g_set_error(error, DEDIT_ERROR, rc ? rc : _TRIM_ERR_FREAD,
-		            "%s", Trim_error_msg());
+		g_set_error(error, DEDIT_ERROR, rc ? rc : _TRIM_ERR_FREAD, "%s",
+		    Trim_error_msg());
 		return FALSE;
 	}
 	g_free(doc->path);
@@ -438,8 +438,8 @@ dedit_document_load(DeditDocument *doc, const char *path, GError **error)
 }
 
 void
-dedit_document_last_error_position(DeditDocument *doc, const char **file,
-                                   int *line, int *column)
+dedit_document_last_error_position(
+    DeditDocument *doc, const char **file, int *line, int *column)
 {
 	*file = doc->err_file;
 	*line = doc->err_line;
@@ -544,13 +544,13 @@ dedit_document_class_init(DeditDocumentClass *klass)
 
 	oc->finalize = dedit_document_finalize;
 	/* A new tessellation is available (dedit_document_get_tess()). */
-	signals[SIGNAL_CHANGED] = g_signal_new(
-		"changed", G_TYPE_FROM_CLASS(klass), G_SIGNAL_RUN_LAST, 0,
-		NULL, NULL, NULL, G_TYPE_NONE, 0);
+	signals[SIGNAL_CHANGED]
+	    = g_signal_new("changed", G_TYPE_FROM_CLASS(klass),
+	        G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL, G_TYPE_NONE, 0);
 	/* The geometry or the file changed (load, edit, undo). */
-	signals[SIGNAL_GEOMETRY_CHANGED] = g_signal_new(
-		"geometry-changed", G_TYPE_FROM_CLASS(klass),
-		G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL, G_TYPE_NONE, 0);
+	signals[SIGNAL_GEOMETRY_CHANGED]
+	    = g_signal_new("geometry-changed", G_TYPE_FROM_CLASS(klass),
+	        G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL, G_TYPE_NONE, 0);
 }
 
 static void

@@ -25,10 +25,10 @@ G_BEGIN_DECLS
 /* Immutable, shared geometry: exactly one of tnurbs and mesh is set. */
 typedef struct {
 	gint ref;
-	Trimmed_nurbs_t *tnurbs;  /* owned; a .db gets an empty holes tree */
-	Trimmed_surface_t *mesh;  /* owned; a .m mesh, already tessellated */
-	Bbox_t bbox;              /* of the surface or mesh */
-	double diag;              /* its diagonal, > 0 */
+	Trimmed_nurbs_t *tnurbs; /* owned; a .db gets an empty holes tree */
+	Trimmed_surface_t *mesh; /* owned; a .m mesh, already tessellated */
+	Bbox_t bbox; /* of the surface or mesh */
+	double diag; /* its diagonal, > 0 */
 } DeditGeometry;
 
 DeditGeometry *dedit_geometry_new_tnurbs(Trimmed_nurbs_t *take);
@@ -48,20 +48,20 @@ typedef struct {
 /* One finished tessellation, owned by the document. */
 typedef struct {
 	guint generation;
-	DeditGeometry *geom;      /* what was tessellated (a reference) */
+	DeditGeometry *geom; /* what was tessellated (a reference) */
 	Trimmed_surface_t *tsurf; /* NULL when the tessellation failed */
-	gboolean borrowed;        /* tsurf is geom->mesh, not ours */
-	int error;                /* _TRIM_ERR_*, 0 on success */
-	char *message;            /* the library's message, or NULL */
-	double tess_ms;           /* triangulation + mapping, in the worker */
-	gint64 requested_at;      /* g_get_monotonic_time() of the request */
-	int ntriangles;           /* quads count as two */
-	int iso_u, iso_v;         /* grid lines actually used, 0 for a mesh */
-	double bound;             /* certified deviation bound, < 0: unknown */
-	int nbad;                 /* offending grid edges (_TRIM_ERR_GRID) */
-	double *bad;              /* [4 * nbad]: u0 v0 u1 v1 per edge */
-	int ntrim;                /* mesh points on the trimming loops */
-	double *trim;             /* [2 * ntrim]: u v per point */
+	gboolean borrowed; /* tsurf is geom->mesh, not ours */
+	int error; /* _TRIM_ERR_*, 0 on success */
+	char *message; /* the library's message, or NULL */
+	double tess_ms; /* triangulation + mapping, in the worker */
+	gint64 requested_at; /* g_get_monotonic_time() of the request */
+	int ntriangles; /* quads count as two */
+	int iso_u, iso_v; /* grid lines actually used, 0 for a mesh */
+	double bound; /* certified deviation bound, < 0: unknown */
+	int nbad; /* offending grid edges (_TRIM_ERR_GRID) */
+	double *bad; /* [4 * nbad]: u0 v0 u1 v1 per edge */
+	int ntrim; /* mesh points on the trimming loops */
+	double *trim; /* [2 * ntrim]: u v per point */
 } DeditTess;
 
 #define DEDIT_TYPE_DOCUMENT (dedit_document_get_type())
@@ -72,11 +72,10 @@ DeditDocument *dedit_document_new(void);
 /* Read path (.tree, .db or .m).  On failure the document is unchanged and
  * error holds the library's message; dedit_document_load_error_position()
  * then gives the file, line and column the reader reported. */
-gboolean dedit_document_load(DeditDocument *doc, const char *path,
-                             GError **error);
-void dedit_document_last_error_position(DeditDocument *doc,
-                                        const char **file, int *line,
-                                        int *column);
+gboolean dedit_document_load(
+    DeditDocument *doc, const char *path, GError **error);
+void dedit_document_last_error_position(
+    DeditDocument *doc, const char **file, int *line, int *column);
 
 const char *dedit_document_get_path(DeditDocument *doc);
 DeditGeometry *dedit_document_get_geometry(DeditDocument *doc);

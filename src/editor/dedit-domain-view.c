@@ -21,8 +21,8 @@ struct _DeditDomainView {
 
 	DeditDocument *doc;
 	gulong changed_id;
-	double zoom;          /* 1: the square fits the pane */
-	double pan_x, pan_y;  /* pixels */
+	double zoom; /* 1: the square fits the pane */
+	double pan_x, pan_y; /* pixels */
 	gboolean dragging;
 	double drag_x, drag_y;
 	gboolean hover;
@@ -37,8 +37,8 @@ G_DEFINE_TYPE(DeditDomainView, dedit_domain_view, GTK_TYPE_DRAWING_AREA)
 /* How a painter maps the unit square onto the target. */
 typedef struct {
 	double ox, oy; /* device position of (0, 0) */
-	double s;      /* device units per domain unit; v grows upwards */
-	double px;     /* one device pixel in domain units */
+	double s; /* device units per domain unit; v grows upwards */
+	double px; /* one device pixel in domain units */
 } Xform;
 
 #define N_LEVEL_COLOURS 6
@@ -104,8 +104,8 @@ dedit_loop_polyline(const Trimming_curve_t *c, int *n)
 	*n = 32 * nc->ncp;
 	xy = g_new(double, 2 * (size_t)*n);
 	for (int i = 0; i < *n; i++)
-		curve_point(nc, t0 + (t1 - t0) * i / *n, &xy[2 * i],
-		            &xy[2 * i + 1]);
+		curve_point(
+		    nc, t0 + (t1 - t0) * i / *n, &xy[2 * i], &xy[2 * i + 1]);
 	return xy;
 }
 
@@ -119,8 +119,8 @@ loop_contains(const Trimming_curve_t *c, double u, double v)
 	for (int i = 0, j = n - 1; i < n; j = i++) {
 		double xi = xy[2 * i], yi = xy[2 * i + 1];
 		double xj = xy[2 * j], yj = xy[2 * j + 1];
-		if ((yi > v) != (yj > v) &&
-		    u < (xj - xi) * (v - yi) / (yj - yi) + xi)
+		if ((yi > v) != (yj > v)
+		    && u < (xj - xi) * (v - yi) / (yj - yi) + xi)
 			in = !in;
 	}
 	g_free(xy);
@@ -128,8 +128,7 @@ loop_contains(const Trimming_curve_t *c, double u, double v)
 }
 
 gboolean
-dedit_region_classify(const Trimmed_nurbs_t *tn, double u, double v,
-                      int *depth)
+dedit_region_classify(const Trimmed_nurbs_t *tn, double u, double v, int *depth)
 {
 	const Trimming_tree_t *level = &tn->tree;
 	gboolean active = tn->tree.holes;
@@ -292,8 +291,8 @@ paint_grid(cairo_t *cr, const Xform *x, const Grid_par_t *g)
 	double spacing = x->s / MAX(MAX(g->nu, g->nv), 1);
 
 	cairo_save(cr);
-	cairo_set_source_rgba(cr, 0.35, 0.35, 0.35,
-	                      CLAMP(spacing / 12.0, 0.15, 0.55));
+	cairo_set_source_rgba(
+	    cr, 0.35, 0.35, 0.35, CLAMP(spacing / 12.0, 0.15, 0.55));
 	cairo_set_line_width(cr, 0.7 * x->px);
 	for (int i = 1; i <= g->nu; i++) {
 		to_dev(x, g->u[i], 0, &d0, &e0);
@@ -314,8 +313,7 @@ paint_grid(cairo_t *cr, const Xform *x, const Grid_par_t *g)
 /* Clip segment (x0, y0)-(x1, y1) to [0, w] x [0, h] (Liang-Barsky);
  * FALSE when nothing is left. */
 static gboolean
-clip_segment(double w, double h, double *x0, double *y0, double *x1,
-             double *y1)
+clip_segment(double w, double h, double *x0, double *y0, double *x1, double *y1)
 {
 	double dx = *x1 - *x0, dy = *y1 - *y0, t0 = 0, t1 = 1;
 	double p[4] = { -dx, dx, -dy, dy };
@@ -344,8 +342,8 @@ clip_segment(double w, double h, double *x0, double *y0, double *x1,
 
 /* A one-pixel line into an A8 mask. */
 static void
-mask_line(guint8 *m, int stride, int w, int h, double x0, double y0,
-          double x1, double y1)
+mask_line(guint8 *m, int stride, int w, int h, double x0, double y0, double x1,
+    double y1)
 {
 	int n;
 
@@ -363,8 +361,8 @@ mask_line(guint8 *m, int stride, int w, int h, double x0, double y0,
 /* Raster targets get the mesh edges drawn by hand into a mask: cairo's
  * stroker takes a third of a second for 50k triangles, this a few ms. */
 static gboolean
-paint_triangulation_fast(cairo_t *cr, const Xform *x,
-                         const Trimmed_surface_t *t)
+paint_triangulation_fast(
+    cairo_t *cr, const Xform *x, const Trimmed_surface_t *t)
 {
 	cairo_surface_t *target = cairo_get_target(cr), *mask;
 	double x0, y0, x1, y1, w, h;
@@ -374,9 +372,9 @@ paint_triangulation_fast(cairo_t *cr, const Xform *x,
 	int stride;
 
 	cairo_get_matrix(cr, &mat);
-	if (type == CAIRO_SURFACE_TYPE_PDF || type == CAIRO_SURFACE_TYPE_SVG ||
-	    type == CAIRO_SURFACE_TYPE_PS || mat.xx != 1 || mat.yy != 1 ||
-	    mat.xy != 0 || mat.yx != 0)
+	if (type == CAIRO_SURFACE_TYPE_PDF || type == CAIRO_SURFACE_TYPE_SVG
+	    || type == CAIRO_SURFACE_TYPE_PS || mat.xx != 1 || mat.yy != 1
+	    || mat.xy != 0 || mat.yx != 0)
 		return FALSE;
 	cairo_clip_extents(cr, &x0, &y0, &x1, &y1);
 	w = ceil(x1) - floor(x0);
@@ -396,7 +394,7 @@ paint_triangulation_fast(cairo_t *cr, const Xform *x,
 			to_dev(x, a->x, a->y, &ax, &ay);
 			to_dev(x, b->x, b->y, &bx, &by);
 			mask_line(m, stride, (int)w, (int)h, ax - floor(x0),
-			          ay - floor(y0), bx - floor(x0), by - floor(y0));
+			    ay - floor(y0), bx - floor(x0), by - floor(y0));
 		}
 	}
 	cairo_surface_mark_dirty(mask);
@@ -440,7 +438,7 @@ paint_triangulation(cairo_t *cr, const Xform *x, const Trimmed_surface_t *t)
 
 static void
 paint_tree(cairo_t *cr, const Xform *x, const Trimmed_nurbs_t *tn,
-           const Trimming_tree_t *t, int depth)
+    const Trimming_tree_t *t, int depth)
 {
 	const double *rgb = level_rgb[MIN(depth, N_LEVEL_COLOURS) - 1];
 	double dash[2] = { 5 * x->px, 3 * x->px };
@@ -506,7 +504,7 @@ tree_depth(const Trimming_tree_t *t)
 /* One line of the legend: a stroke sample and its text. */
 static void
 legend_entry(cairo_t *cr, double y, double scale, const double *rgb,
-             const double *dash, double width, const char *text)
+    const double *dash, double width, const char *text)
 {
 	cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
 	cairo_set_line_width(cr, width * scale);
@@ -527,14 +525,14 @@ legend_entry(cairo_t *cr, double y, double scale, const double *rgb,
 static int
 legend_lines(const Trimmed_nurbs_t *tn, const DeditTess *t)
 {
-	return MIN(tree_depth(&tn->tree), N_LEVEL_COLOURS) + 1 +
-	       (t && t->nbad ? 1 : 0);
+	return MIN(tree_depth(&tn->tree), N_LEVEL_COLOURS) + 1
+	    + (t && t->nbad ? 1 : 0);
 }
 
 /* The legend, in device units at the top left. */
 static void
-paint_legend(cairo_t *cr, const Trimmed_nurbs_t *tn, const DeditTess *t,
-             double scale)
+paint_legend(
+    cairo_t *cr, const Trimmed_nurbs_t *tn, const DeditTess *t, double scale)
 {
 	static const double hole_dash[2] = { 4, 2 }, knot_dash[2] = { 0.1, 3 };
 	static const double knot_rgb[3] = { 0.25, 0.25, 0.25 };
@@ -545,24 +543,23 @@ paint_legend(cairo_t *cr, const Trimmed_nurbs_t *tn, const DeditTess *t,
 	cairo_save(cr);
 	cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
 	cairo_rectangle(cr, 4 * scale, 4 * scale, 200 * scale,
-	                (legend_lines(tn, t) * 16 + 8) * scale);
+	    (legend_lines(tn, t) * 16 + 8) * scale);
 	cairo_fill(cr);
-	cairo_select_font_face(cr, "Sans", CAIRO_FONT_SLANT_NORMAL,
-	                       CAIRO_FONT_WEIGHT_NORMAL);
+	cairo_select_font_face(
+	    cr, "Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
 	cairo_set_font_size(cr, 11 * scale);
 	for (int d = 1; d <= depth; d++, y += lh) {
-		char *text = g_strdup_printf(_("Level %d: %s"), d,
-		                             loop_kind(tn, d));
+		char *text
+		    = g_strdup_printf(_("Level %d: %s"), d, loop_kind(tn, d));
 		legend_entry(cr, y, scale, level_rgb[d - 1],
-		             level_encloses_active(tn, d) ? NULL : hole_dash,
-		             2, text);
+		    level_encloses_active(tn, d) ? NULL : hole_dash, 2, text);
 		g_free(text);
 	}
 	legend_entry(cr, y, scale, knot_rgb, knot_dash, 1.5, _("knot line"));
 	y += lh;
 	if (t && t->nbad)
 		legend_entry(cr, y, scale, bad_rgb, NULL, 4,
-		             _("grid edge crossing a trim twice"));
+		    _("grid edge crossing a trim twice"));
 	cairo_restore(cr);
 }
 
@@ -590,12 +587,12 @@ paint_note(cairo_t *cr, const Xform *x, const char *text)
 	cairo_text_extents_t ext;
 
 	cairo_save(cr);
-	cairo_select_font_face(cr, "Sans", CAIRO_FONT_SLANT_ITALIC,
-	                       CAIRO_FONT_WEIGHT_NORMAL);
+	cairo_select_font_face(
+	    cr, "Sans", CAIRO_FONT_SLANT_ITALIC, CAIRO_FONT_WEIGHT_NORMAL);
 	cairo_set_font_size(cr, 14 * x->px);
 	cairo_text_extents(cr, text, &ext);
-	cairo_move_to(cr, x->ox + 0.5 * x->s - 0.5 * ext.width,
-	              x->oy - 0.5 * x->s);
+	cairo_move_to(
+	    cr, x->ox + 0.5 * x->s - 0.5 * ext.width, x->oy - 0.5 * x->s);
 	cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
 	cairo_show_text(cr, text);
 	cairo_restore(cr);
@@ -603,11 +600,12 @@ paint_note(cairo_t *cr, const Xform *x, const char *text)
 
 static void
 paint_all(DeditDocument *doc, cairo_t *cr, const Xform *x, double scale,
-          const double *hover)
+    const double *hover)
 {
 	const DeditTess *t = doc ? dedit_document_get_tess(doc) : NULL;
 	DeditGeometry *g = t ? t->geom
-	                     : doc ? dedit_document_get_geometry(doc) : NULL;
+	    : doc            ? dedit_document_get_geometry(doc)
+	                     : NULL;
 	const Trimmed_nurbs_t *tn = g ? g->tnurbs : NULL;
 
 	paint_square(cr, x, tn);
@@ -668,12 +666,13 @@ dedit_domain_paint(DeditDocument *doc, cairo_t *cr, int width, int height)
 {
 	const DeditTess *t = doc ? dedit_document_get_tess(doc) : NULL;
 	DeditGeometry *g = t ? t->geom
-	                     : doc ? dedit_document_get_geometry(doc) : NULL;
+	    : doc            ? dedit_document_get_geometry(doc)
+	                     : NULL;
 	double px = MIN(width, height) / 600.0;
 	/* A figure keeps the legend clear of the square: room above it. */
 	double top = g && g->tnurbs
-	                     ? (legend_lines(g->tnurbs, t) * 16 + 16) * px
-	                     : 0.0;
+	    ? (legend_lines(g->tnurbs, t) * 16 + 16) * px
+	    : 0.0;
 	double base = 0.94 * MIN(width, height - top);
 	Xform x;
 
@@ -691,8 +690,8 @@ dedit_domain_paint(DeditDocument *doc, cairo_t *cr, int width, int height)
 }
 
 void
-dedit_domain_view_paint_export(DeditDomainView *view, cairo_t *cr, int width,
-                               int height)
+dedit_domain_view_paint_export(
+    DeditDomainView *view, cairo_t *cr, int width, int height)
 {
 	dedit_domain_paint(view->doc, cr, width, height);
 }
@@ -779,14 +778,14 @@ dedit_domain_view_motion(GtkWidget *widget, GdkEventMotion *ev)
 		view->drag_y = ev->y;
 	}
 	view_xform(view, gtk_widget_get_allocated_width(widget),
-	           gtk_widget_get_allocated_height(widget), &x);
+	    gtk_widget_get_allocated_height(widget), &x);
 	view->hover_u = (ev->x - x.ox) / x.s;
 	view->hover_v = (x.oy - ev->y) / x.s;
-	inside = view->hover_u >= 0 && view->hover_u <= 1 &&
-	         view->hover_v >= 0 && view->hover_v <= 1;
+	inside = view->hover_u >= 0 && view->hover_u <= 1 && view->hover_v >= 0
+	    && view->hover_v <= 1;
 	view->hover = inside;
 	g_signal_emit(view, signals[SIGNAL_HOVER], 0, inside, view->hover_u,
-	              view->hover_v);
+	    view->hover_v);
 	gtk_widget_queue_draw(widget);
 	return TRUE;
 }
@@ -810,22 +809,35 @@ dedit_domain_view_key_press(GtkWidget *widget, GdkEventKey *ev)
 	double cy = 0.5 * gtk_widget_get_allocated_height(widget);
 
 	switch (ev->keyval) {
-	case GDK_KEY_plus: case GDK_KEY_KP_Add: case GDK_KEY_equal:
+	case GDK_KEY_plus:
+	case GDK_KEY_KP_Add:
+	case GDK_KEY_equal:
 		zoom_about(view, 1.25, cx, cy);
 		return TRUE;
-	case GDK_KEY_minus: case GDK_KEY_KP_Subtract:
+	case GDK_KEY_minus:
+	case GDK_KEY_KP_Subtract:
 		zoom_about(view, 0.8, cx, cy);
 		return TRUE;
-	case GDK_KEY_0: case GDK_KEY_KP_0: case GDK_KEY_Home:
+	case GDK_KEY_0:
+	case GDK_KEY_KP_0:
+	case GDK_KEY_Home:
 		dedit_domain_view_reset_zoom(view);
 		return TRUE;
-	case GDK_KEY_Left: view->pan_x += 30; break;
-	case GDK_KEY_Right: view->pan_x -= 30; break;
-	case GDK_KEY_Up: view->pan_y += 30; break;
-	case GDK_KEY_Down: view->pan_y -= 30; break;
+	case GDK_KEY_Left:
+		view->pan_x += 30;
+		break;
+	case GDK_KEY_Right:
+		view->pan_x -= 30;
+		break;
+	case GDK_KEY_Up:
+		view->pan_y += 30;
+		break;
+	case GDK_KEY_Down:
+		view->pan_y -= 30;
+		break;
 	default:
 		return GTK_WIDGET_CLASS(dedit_domain_view_parent_class)
-			->key_press_event(widget, ev);
+		    ->key_press_event(widget, ev);
 	}
 	gtk_widget_queue_draw(widget);
 	return TRUE;
@@ -851,7 +863,7 @@ dedit_domain_view_set_document(DeditDomainView *view, DeditDocument *doc)
 	if (doc) {
 		view->doc = g_object_ref(doc);
 		view->changed_id = g_signal_connect(
-			doc, "changed", G_CALLBACK(doc_changed_cb), view);
+		    doc, "changed", G_CALLBACK(doc_changed_cb), view);
 	}
 	gtk_widget_queue_draw(GTK_WIDGET(view));
 }
@@ -878,14 +890,13 @@ dedit_domain_view_class_init(DeditDomainViewClass *klass)
 	wc->leave_notify_event = dedit_domain_view_leave;
 	wc->key_press_event = dedit_domain_view_key_press;
 	/* hover (inside, u, v): the pointer is over domain point (u, v). */
-	signals[SIGNAL_HOVER] = g_signal_new(
-		"hover", G_TYPE_FROM_CLASS(klass), G_SIGNAL_RUN_LAST, 0, NULL,
-		NULL, NULL, G_TYPE_NONE, 3, G_TYPE_BOOLEAN, G_TYPE_DOUBLE,
-		G_TYPE_DOUBLE);
+	signals[SIGNAL_HOVER] = g_signal_new("hover", G_TYPE_FROM_CLASS(klass),
+	    G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL, G_TYPE_NONE, 3,
+	    G_TYPE_BOOLEAN, G_TYPE_DOUBLE, G_TYPE_DOUBLE);
 	/* drawn (generation): a tessellation reached the screen. */
-	signals[SIGNAL_DRAWN] = g_signal_new(
-		"drawn", G_TYPE_FROM_CLASS(klass), G_SIGNAL_RUN_LAST, 0, NULL,
-		NULL, NULL, G_TYPE_NONE, 1, G_TYPE_UINT);
+	signals[SIGNAL_DRAWN]
+	    = g_signal_new("drawn", G_TYPE_FROM_CLASS(klass), G_SIGNAL_RUN_LAST,
+	        0, NULL, NULL, NULL, G_TYPE_NONE, 1, G_TYPE_UINT);
 }
 
 static void
@@ -894,10 +905,9 @@ dedit_domain_view_init(DeditDomainView *view)
 	view->zoom = 1.0;
 	gtk_widget_set_can_focus(GTK_WIDGET(view), TRUE);
 	gtk_widget_add_events(GTK_WIDGET(view),
-	                      GDK_SCROLL_MASK | GDK_SMOOTH_SCROLL_MASK |
-	                      GDK_BUTTON_PRESS_MASK | GDK_BUTTON_RELEASE_MASK |
-	                      GDK_POINTER_MOTION_MASK | GDK_LEAVE_NOTIFY_MASK |
-	                      GDK_KEY_PRESS_MASK);
+	    GDK_SCROLL_MASK | GDK_SMOOTH_SCROLL_MASK | GDK_BUTTON_PRESS_MASK
+	        | GDK_BUTTON_RELEASE_MASK | GDK_POINTER_MOTION_MASK
+	        | GDK_LEAVE_NOTIFY_MASK | GDK_KEY_PRESS_MASK);
 	gtk_widget_set_size_request(GTK_WIDGET(view), 300, 300);
 }
 

@@ -22,10 +22,14 @@ const char *
 dedit_export_suffix(DeditExportKind kind)
 {
 	switch (kind) {
-	case DEDIT_EXPORT_OBJ: return ".obj";
-	case DEDIT_EXPORT_DOMAIN_SVG: return ".svg";
-	case DEDIT_EXPORT_DOMAIN_PDF: return ".pdf";
-	default: return ".png";
+	case DEDIT_EXPORT_OBJ:
+		return ".obj";
+	case DEDIT_EXPORT_DOMAIN_SVG:
+		return ".svg";
+	case DEDIT_EXPORT_DOMAIN_PDF:
+		return ".pdf";
+	default:
+		return ".png";
 	}
 }
 
@@ -36,15 +40,15 @@ dedit_export_obj(DeditDocument *doc, const char *path, GError **error)
 
 	if (!t || !t->tsurf || !t->tsurf->surface.pt) {
 		g_set_error(error, DEDIT_ERROR, _TRIM_ERR_GENERIC,
-		            _("There is no mesh to export: the tessellation "
-		              "failed or has not finished."));
+		    _("There is no mesh to export: the tessellation "
+		      "failed or has not finished."));
 		return FALSE;
 	}
 	Trim_error_clear();
 	Trim_save_mbj(t->tsurf, (char *)path);
 	if (Trim_error_number()) {
 		g_set_error(error, DEDIT_ERROR, Trim_error_number(), "%s",
-		            Trim_error_msg());
+		    Trim_error_msg());
 		return FALSE;
 	}
 	return TRUE;
@@ -56,8 +60,7 @@ cairo_ok(cairo_status_t st, const char *path, GError **error)
 	if (st == CAIRO_STATUS_SUCCESS)
 		return TRUE;
 	g_set_error(error, DEDIT_ERROR, _TRIM_ERR_FWRITE,
-	            _("Cannot write “%s”: %s"), path,
-	            cairo_status_to_string(st));
+	    _("Cannot write “%s”: %s"), path, cairo_status_to_string(st));
 	return FALSE;
 }
 
@@ -74,8 +77,7 @@ finish(const char *tmp, const char *path, gboolean ok, GError **error)
 {
 	if (ok && g_rename(tmp, path) != 0) {
 		g_set_error(error, DEDIT_ERROR, _TRIM_ERR_FWRITE,
-		            _("Cannot write “%s”: %s"), path,
-		            g_strerror(errno));
+		    _("Cannot write “%s”: %s"), path, g_strerror(errno));
 		ok = FALSE;
 	}
 	if (!ok)
@@ -85,7 +87,7 @@ finish(const char *tmp, const char *path, gboolean ok, GError **error)
 
 gboolean
 dedit_export_domain(DeditDomainView *view, DeditExportKind kind,
-                    const char *path, GError **error)
+    const char *path, GError **error)
 {
 	char *tmp = temp_name(path);
 	cairo_surface_t *s;
@@ -116,8 +118,7 @@ dedit_export_domain(DeditDomainView *view, DeditExportKind kind,
 }
 
 gboolean
-dedit_export_view_png(DeditSurfaceView *view, const char *path,
-                      GError **error)
+dedit_export_view_png(DeditSurfaceView *view, const char *path, GError **error)
 {
 	cairo_surface_t *s = dedit_surface_view_snapshot(view);
 	char *tmp;
@@ -125,7 +126,7 @@ dedit_export_view_png(DeditSurfaceView *view, const char *path,
 
 	if (!s) {
 		g_set_error(error, DEDIT_ERROR, _TRIM_ERR_GENERIC,
-		            _("The 3D view has not been drawn yet."));
+		    _("The 3D view has not been drawn yet."));
 		return FALSE;
 	}
 	tmp = temp_name(path);

@@ -23,12 +23,11 @@ typedef enum {
 /* The usual file name suffix of an export, e.g. ".svg". */
 const char *dedit_export_suffix(DeditExportKind kind);
 
-gboolean dedit_export_obj(DeditDocument *doc, const char *path,
-                          GError **error);
+gboolean dedit_export_obj(DeditDocument *doc, const char *path, GError **error);
 gboolean dedit_export_domain(DeditDomainView *view, DeditExportKind kind,
-                             const char *path, GError **error);
-gboolean dedit_export_view_png(DeditSurfaceView *view, const char *path,
-                               GError **error);
+    const char *path, GError **error);
+gboolean dedit_export_view_png(
+    DeditSurfaceView *view, const char *path, GError **error);
 
 G_END_DECLS
 

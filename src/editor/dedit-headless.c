@@ -66,10 +66,10 @@ render_surface(DeditDocument *doc, int mode, int w, int h)
 	px = Trim_offscreen_pixels(off, NULL, NULL, &stride);
 	s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
 	for (int y = 0; y < h; y++)
-		memcpy(cairo_image_surface_get_data(s) +
-		               (size_t)y * (size_t)cairo_image_surface_get_stride(s),
-		       (const unsigned char *)px + (size_t)y * (size_t)stride,
-		       (size_t)w * 4);
+		memcpy(cairo_image_surface_get_data(s)
+		        + (size_t)y * (size_t)cairo_image_surface_get_stride(s),
+		    (const unsigned char *)px + (size_t)y * (size_t)stride,
+		    (size_t)w * 4);
 	cairo_surface_mark_dirty(s);
 	Trim_offscreen_free(off);
 	return s;
@@ -77,10 +77,10 @@ render_surface(DeditDocument *doc, int mode, int w, int h)
 
 gboolean
 dedit_headless_render(DeditDocument *doc, int mode, int width, int height,
-                      const char *out, GError **error)
+    const char *out, GError **error)
 {
-	cairo_surface_t *img = cairo_image_surface_create(CAIRO_FORMAT_RGB24,
-	                                                  width, height);
+	cairo_surface_t *img
+	    = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height);
 	cairo_surface_t *surf;
 	cairo_t *cr = cairo_create(img);
 	cairo_status_t st;
@@ -99,8 +99,8 @@ dedit_headless_render(DeditDocument *doc, int mode, int width, int height,
 	cairo_surface_destroy(img);
 	if (st != CAIRO_STATUS_SUCCESS) {
 		g_set_error(error, DEDIT_ERROR, _TRIM_ERR_FWRITE,
-		            _("Cannot write “%s”: %s"), out,
-		            cairo_status_to_string(st));
+		    _("Cannot write “%s”: %s"), out,
+		    cairo_status_to_string(st));
 		return FALSE;
 	}
 	return TRUE;

@@ -13,7 +13,7 @@ G_BEGIN_DECLS
  * side into a PNG of width x height pixels at out.  Needs no GTK and no X:
  * libtrim's offscreen renderer and cairo. */
 gboolean dedit_headless_render(DeditDocument *doc, int mode, int width,
-                               int height, const char *out, GError **error);
+    int height, const char *out, GError **error);
 
 G_END_DECLS
 

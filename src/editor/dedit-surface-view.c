@@ -29,7 +29,7 @@ struct _DeditSurfaceView {
 	gulong changed_id, geom_id;
 	const Trimmed_surface_t *shown; /* the tessellation visualized */
 	guint generation;
-	guint drawn_generation;         /* of the last frame drawn */
+	guint drawn_generation; /* of the last frame drawn */
 
 	Visual_par_t vis;
 	Obj_attrib_t attr;
@@ -43,7 +43,7 @@ struct _DeditSurfaceView {
 	TWin_t win;
 	Pixmap pixmap;
 	GC gc;
-	int visid;           /* -1: none */
+	int visid; /* -1: none */
 	gboolean visual_dirty;
 
 	/* fallback: libtrim renders in memory, cairo paints the frame */
@@ -101,8 +101,8 @@ view_from_bbox(View_par_t *v, const Bbox_t *bb)
 void
 dedit_surface_view_reset_view(DeditSurfaceView *view)
 {
-	DeditGeometry *g = view->doc ? dedit_document_get_geometry(view->doc)
-	                             : NULL;
+	DeditGeometry *g
+	    = view->doc ? dedit_document_get_geometry(view->doc) : NULL;
 
 	if (!g)
 		return;
@@ -134,8 +134,8 @@ orbit(DeditSurfaceView *view, double dteta, double dfi)
 static void
 zoom(DeditSurfaceView *view, double factor)
 {
-	view->view.da = CLAMP(view->view.da * factor, view->view.r * 1e-3,
-	                      view->view.r * 20);
+	view->view.da = CLAMP(
+	    view->view.da * factor, view->view.r * 1e-3, view->view.r * 20);
 	gtk_widget_queue_draw(GTK_WIDGET(view));
 }
 
@@ -154,9 +154,10 @@ pan(DeditSurfaceView *view, double dx, double dy)
 
 static gboolean
 bary(const point_r2 *a, const point_r2 *b, const point_r2 *c, double u,
-     double v, double w[3])
+    double v, double w[3])
 {
-	double d = (b->y - c->y) * (a->x - c->x) + (c->x - b->x) * (a->y - c->y);
+	double d
+	    = (b->y - c->y) * (a->x - c->x) + (c->x - b->x) * (a->y - c->y);
 
 	if (fabs(d) < 1e-300)
 		return FALSE;
@@ -178,7 +179,7 @@ surface_point(const Trimmed_surface_t *t, double u, double v, point_r3 *p)
 			int a = q[0], b = q[k + 1], c = q[k + 2];
 			double w[3];
 			if (!bary(&t->domain.pt[a], &t->domain.pt[b],
-			          &t->domain.pt[c], u, v, w))
+			        &t->domain.pt[c], u, v, w))
 				continue;
 			const point_r3 *A = &t->surface.pt[a];
 			const point_r3 *B = &t->surface.pt[b];
@@ -199,8 +200,8 @@ mark_position(DeditSurfaceView *view, int w, int h, int *x, int *y)
 	View_par_t v = view->view;
 	REAL pz;
 
-	if (!view->mark || !view->shown ||
-	    !surface_point(view->shown, view->mark_u, view->mark_v, &p))
+	if (!view->mark || !view->shown
+	    || !surface_point(view->shown, view->mark_u, view->mark_v, &p))
 		return FALSE;
 	Trim_persp3_par(&v, 0, 0, (unsigned)w, (unsigned)h);
 	Trim_persp3(&p, x, y, &pz);
@@ -235,12 +236,12 @@ ensure_pixmap(DeditSurfaceView *view, int w, int h)
 	GdkWindow *gw = gtk_widget_get_window(GTK_WIDGET(view));
 	int depth = gdk_visual_get_depth(gdk_window_get_visual(gw));
 
-	if (view->pixmap && view->win.width == (unsigned)w &&
-	    view->win.height == (unsigned)h)
+	if (view->pixmap && view->win.width == (unsigned)w
+	    && view->win.height == (unsigned)h)
 		return FALSE;
 	free_pixmap(view);
 	view->pixmap = XCreatePixmap(view->dpy, view->win.winid, (unsigned)w,
-	                             (unsigned)h, (unsigned)depth);
+	    (unsigned)h, (unsigned)depth);
 	view->win.xpos = view->win.ypos = 0;
 	view->win.vxmin = view->win.vymin = 0;
 	view->win.width = (unsigned)w;
@@ -263,8 +264,9 @@ ensure_visual(DeditSurfaceView *view)
 	if (!view->shown)
 		return;
 	vt[0] = (Trimmed_surface_t *)view->shown;
-	if (Trim_visual_create(&view->win, &view->vis, &view->attr, vt, 1,
-	                       &view->visid) != 0) {
+	if (Trim_visual_create(
+	        &view->win, &view->vis, &view->attr, vt, 1, &view->visid)
+	    != 0) {
 		g_warning("Trim_visual_create: %s", Trim_error_msg());
 		view->visid = -1;
 	}
@@ -277,18 +279,18 @@ draw_mark_x(DeditSurfaceView *view, int w, int h)
 
 	if (!mark_position(view, w, h, &x, &y))
 		return;
-	XSetLineAttributes(view->dpy, view->gc, 3, LineSolid, CapRound,
-	                   JoinRound);
+	XSetLineAttributes(
+	    view->dpy, view->gc, 3, LineSolid, CapRound, JoinRound);
 	XSetForeground(view->dpy, view->gc, _trim_grey[_TRIM_NGREY - 1]);
 	XDrawArc(view->dpy, view->pixmap, view->gc, x - 6, y - 6, 12, 12, 0,
-	         360 * 64);
-	XSetLineAttributes(view->dpy, view->gc, 1, LineSolid, CapRound,
-	                   JoinRound);
+	    360 * 64);
+	XSetLineAttributes(
+	    view->dpy, view->gc, 1, LineSolid, CapRound, JoinRound);
 	XSetForeground(view->dpy, view->gc, _trim_grey[0]);
 	XDrawArc(view->dpy, view->pixmap, view->gc, x - 6, y - 6, 12, 12, 0,
-	         360 * 64);
-	XFillArc(view->dpy, view->pixmap, view->gc, x - 2, y - 2, 4, 4, 0,
-	         360 * 64);
+	    360 * 64);
+	XFillArc(
+	    view->dpy, view->pixmap, view->gc, x - 2, y - 2, 4, 4, 0, 360 * 64);
 }
 
 static void
@@ -298,17 +300,17 @@ render_x(DeditSurfaceView *view, cairo_t *cr, int w, int h)
 		view->visual_dirty = TRUE;
 	ensure_visual(view);
 	XSetForeground(view->dpy, view->gc, _trim_grey[0]);
-	XFillRectangle(view->dpy, view->pixmap, view->gc, 0, 0, (unsigned)w,
-	               (unsigned)h);
-	if (view->visid >= 0 && view->view_set &&
-	    Trim_visual_do(view->visid, &view->view) != 0)
+	XFillRectangle(
+	    view->dpy, view->pixmap, view->gc, 0, 0, (unsigned)w, (unsigned)h);
+	if (view->visid >= 0 && view->view_set
+	    && Trim_visual_do(view->visid, &view->view) != 0)
 		g_warning("Trim_visual_do: %s", Trim_error_msg());
 	draw_mark_x(view, w, h);
 	/* GDK does not flush cairo to a native child by itself; flush what
 	 * it may hold before Xlib writes the window. */
 	cairo_surface_flush(cairo_get_target(cr));
 	XCopyArea(view->dpy, view->pixmap, view->win.winid, view->gc, 0, 0,
-	          (unsigned)w, (unsigned)h, 0, 0);
+	    (unsigned)w, (unsigned)h, 0, 0);
 	XFlush(view->dpy);
 }
 
@@ -338,9 +340,11 @@ render_offscreen(DeditSurfaceView *view, int w, int h)
 	if (view->shown && view->view_set) {
 		View_par_t v = view->view;
 		vt[0] = (Trimmed_surface_t *)view->shown;
-		if (Trim_offscreen_render(view->off, &view->vis, &view->attr,
-		                          vt, 1, &v) != 0)
-			g_warning("Trim_offscreen_render: %s", Trim_error_msg());
+		if (Trim_offscreen_render(
+		        view->off, &view->vis, &view->attr, vt, 1, &v)
+		    != 0)
+			g_warning(
+			    "Trim_offscreen_render: %s", Trim_error_msg());
 	}
 	px = Trim_offscreen_pixels(view->off, NULL, NULL, &stride);
 	view->frame = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
@@ -348,8 +352,8 @@ render_offscreen(DeditSurfaceView *view, int w, int h)
 	int dstride = cairo_image_surface_get_stride(view->frame);
 	for (y = 0; y < h; y++)
 		memcpy(dst + (size_t)y * (size_t)dstride,
-		       (const unsigned char *)px + (size_t)y * (size_t)stride,
-		       (size_t)w * 4);
+		    (const unsigned char *)px + (size_t)y * (size_t)stride,
+		    (size_t)w * 4);
 	cairo_surface_mark_dirty(view->frame);
 	if (mark_position(view, w, h, &x, &y)) {
 		cairo_t *cr = cairo_create(view->frame);
@@ -393,8 +397,7 @@ dedit_surface_view_draw(GtkWidget *widget, cairo_t *cr)
 	view->render_ms = (double)(g_get_monotonic_time() - t0) / 1000.0;
 	view->drawn_generation = view->generation;
 	if (view->shown)
-		g_signal_emit(view, signals[SIGNAL_DRAWN], 0,
-		              view->generation);
+		g_signal_emit(view, signals[SIGNAL_DRAWN], 0, view->generation);
 	return TRUE;
 }
 
@@ -411,8 +414,8 @@ x_unusable(GtkWidget *widget)
 	if (!GDK_IS_X11_DISPLAY(gd))
 		return _("not an X11 display");
 	gv = gdk_window_get_visual(gtk_widget_get_window(widget));
-	if (gdk_visual_get_visual_type(gv) != GDK_VISUAL_TRUE_COLOR &&
-	    gdk_visual_get_visual_type(gv) != GDK_VISUAL_DIRECT_COLOR)
+	if (gdk_visual_get_visual_type(gv) != GDK_VISUAL_TRUE_COLOR
+	    && gdk_visual_get_visual_type(gv) != GDK_VISUAL_DIRECT_COLOR)
 		return _("the screen is not TrueColor");
 	if (g_getenv("DEDIT_FORCE_FALLBACK"))
 		return _("fallback forced by DEDIT_FORCE_FALLBACK");
@@ -521,13 +524,20 @@ static int
 mode_for_key(guint key)
 {
 	switch (key) {
-	case GDK_KEY_w: return _TRIM_WIREFRAME;
-	case GDK_KEY_d: return _TRIM_DEPTHCUEING;
-	case GDK_KEY_h: return _TRIM_HIDDENLINE;
-	case GDK_KEY_f: return _TRIM_FLAT;
-	case GDK_KEY_g: return _TRIM_GOURAUD;
-	case GDK_KEY_p: return _TRIM_PHONG;
-	default: return -1;
+	case GDK_KEY_w:
+		return _TRIM_WIREFRAME;
+	case GDK_KEY_d:
+		return _TRIM_DEPTHCUEING;
+	case GDK_KEY_h:
+		return _TRIM_HIDDENLINE;
+	case GDK_KEY_f:
+		return _TRIM_FLAT;
+	case GDK_KEY_g:
+		return _TRIM_GOURAUD;
+	case GDK_KEY_p:
+		return _TRIM_PHONG;
+	default:
+		return -1;
 	}
 }
 
@@ -543,22 +553,49 @@ dedit_surface_view_key_press(GtkWidget *widget, GdkEventKey *ev)
 		return TRUE;
 	}
 	switch (ev->keyval) {
-	case GDK_KEY_Left: orbit(view, -rot, 0); return TRUE;
-	case GDK_KEY_Right: orbit(view, rot, 0); return TRUE;
-	case GDK_KEY_Up: orbit(view, 0, -rot); return TRUE;
-	case GDK_KEY_Down: orbit(view, 0, rot); return TRUE;
-	case GDK_KEY_KP_Add: case GDK_KEY_plus: zoom(view, 1 / 1.1); return TRUE;
-	case GDK_KEY_KP_Subtract: case GDK_KEY_minus: zoom(view, 1.1); return TRUE;
-	case GDK_KEY_KP_4: case GDK_KEY_KP_Left: pan(view, -step, 0); return TRUE;
-	case GDK_KEY_KP_6: case GDK_KEY_KP_Right: pan(view, step, 0); return TRUE;
-	case GDK_KEY_KP_8: case GDK_KEY_KP_Up: pan(view, 0, step); return TRUE;
-	case GDK_KEY_KP_2: case GDK_KEY_KP_Down: pan(view, 0, -step); return TRUE;
-	case GDK_KEY_0: case GDK_KEY_Home:
+	case GDK_KEY_Left:
+		orbit(view, -rot, 0);
+		return TRUE;
+	case GDK_KEY_Right:
+		orbit(view, rot, 0);
+		return TRUE;
+	case GDK_KEY_Up:
+		orbit(view, 0, -rot);
+		return TRUE;
+	case GDK_KEY_Down:
+		orbit(view, 0, rot);
+		return TRUE;
+	case GDK_KEY_KP_Add:
+	case GDK_KEY_plus:
+		zoom(view, 1 / 1.1);
+		return TRUE;
+	case GDK_KEY_KP_Subtract:
+	case GDK_KEY_minus:
+		zoom(view, 1.1);
+		return TRUE;
+	case GDK_KEY_KP_4:
+	case GDK_KEY_KP_Left:
+		pan(view, -step, 0);
+		return TRUE;
+	case GDK_KEY_KP_6:
+	case GDK_KEY_KP_Right:
+		pan(view, step, 0);
+		return TRUE;
+	case GDK_KEY_KP_8:
+	case GDK_KEY_KP_Up:
+		pan(view, 0, step);
+		return TRUE;
+	case GDK_KEY_KP_2:
+	case GDK_KEY_KP_Down:
+		pan(view, 0, -step);
+		return TRUE;
+	case GDK_KEY_0:
+	case GDK_KEY_Home:
 		dedit_surface_view_reset_view(view);
 		return TRUE;
 	default:
 		return GTK_WIDGET_CLASS(dedit_surface_view_parent_class)
-			->key_press_event(widget, ev);
+		    ->key_press_event(widget, ev);
 	}
 }
 
@@ -576,8 +613,8 @@ restyle(DeditSurfaceView *view)
 void
 dedit_surface_view_set_mode(DeditSurfaceView *view, int mode)
 {
-	if (mode < _TRIM_WIREFRAME || mode > _TRIM_PHONG ||
-	    (int)view->vis.mode == mode)
+	if (mode < _TRIM_WIREFRAME || mode > _TRIM_PHONG
+	    || (int)view->vis.mode == mode)
 		return;
 	view->vis.mode = (Drawing_mode_t)mode;
 	restyle(view);
@@ -606,8 +643,8 @@ dedit_surface_view_set_light_viewer(DeditSurfaceView *view, gboolean viewer)
 }
 
 void
-dedit_surface_view_set_colour(DeditSurfaceView *view, double r, double g,
-                              double b)
+dedit_surface_view_set_colour(
+    DeditSurfaceView *view, double r, double g, double b)
 {
 	view->attr.color.c[0] = (BYTE)lround(CLAMP(r, 0, 1) * 255);
 	view->attr.color.c[1] = (BYTE)lround(CLAMP(g, 0, 1) * 255);
@@ -616,8 +653,8 @@ dedit_surface_view_set_colour(DeditSurfaceView *view, double r, double g,
 }
 
 void
-dedit_surface_view_set_mark(DeditSurfaceView *view, gboolean on, double u,
-                            double v)
+dedit_surface_view_set_mark(
+    DeditSurfaceView *view, gboolean on, double u, double v)
 {
 	if (!on && !view->mark)
 		return;
@@ -690,7 +727,7 @@ dedit_surface_view_snapshot(DeditSurfaceView *view)
 	w = (int)view->win.width;
 	h = (int)view->win.height;
 	im = XGetImage(view->dpy, view->pixmap, 0, 0, (unsigned)w, (unsigned)h,
-	               AllPlanes, ZPixmap);
+	    AllPlanes, ZPixmap);
 	if (!im)
 		return NULL;
 	s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
@@ -698,7 +735,8 @@ dedit_surface_view_snapshot(DeditSurfaceView *view)
 	stride = cairo_image_surface_get_stride(s);
 	for (int y = 0; y < h; y++)
 		for (int x = 0; x < w; x++)
-			((guint32 *)(data + y * stride))[x] = pixel_rgb(im, x, y);
+			((guint32 *)(data + y * stride))[x]
+			    = pixel_rgb(im, x, y);
 	cairo_surface_mark_dirty(s);
 	XDestroyImage(im);
 	return s;
@@ -741,18 +779,17 @@ dedit_surface_view_set_document(DeditSurfaceView *view, DeditDocument *doc)
 	if (doc) {
 		view->doc = g_object_ref(doc);
 		view->changed_id = g_signal_connect(
-			doc, "changed", G_CALLBACK(doc_changed_cb), view);
+		    doc, "changed", G_CALLBACK(doc_changed_cb), view);
 		view->geom_id = g_signal_connect(
-			doc, "geometry-changed", G_CALLBACK(doc_geometry_cb),
-			view);
+		    doc, "geometry-changed", G_CALLBACK(doc_geometry_cb), view);
 		if (dedit_document_get_tess(doc))
 			doc_changed_cb(doc, view);
 	}
 }
 
 static void
-dedit_surface_view_get_property(GObject *object, guint id, GValue *value,
-                                GParamSpec *pspec)
+dedit_surface_view_get_property(
+    GObject *object, guint id, GValue *value, GParamSpec *pspec)
 {
 	DeditSurfaceView *view = DEDIT_SURFACE_VIEW(object);
 
@@ -763,8 +800,8 @@ dedit_surface_view_get_property(GObject *object, guint id, GValue *value,
 }
 
 static void
-dedit_surface_view_set_property(GObject *object, guint id,
-                                const GValue *value, GParamSpec *pspec)
+dedit_surface_view_set_property(
+    GObject *object, guint id, const GValue *value, GParamSpec *pspec)
 {
 	DeditSurfaceView *view = DEDIT_SURFACE_VIEW(object);
 
@@ -801,16 +838,16 @@ dedit_surface_view_class_init(DeditSurfaceViewClass *klass)
 	wc->motion_notify_event = dedit_surface_view_motion;
 	wc->scroll_event = dedit_surface_view_scroll;
 	wc->key_press_event = dedit_surface_view_key_press;
-	props[PROP_MODE] = g_param_spec_int(
-		"mode", "Mode", "Drawing mode (Drawing_mode_t)",
-		_TRIM_WIREFRAME, _TRIM_PHONG, _TRIM_DEF_MODE,
-		G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY |
-		G_PARAM_STATIC_STRINGS);
+	props[PROP_MODE]
+	    = g_param_spec_int("mode", "Mode", "Drawing mode (Drawing_mode_t)",
+	        _TRIM_WIREFRAME, _TRIM_PHONG, _TRIM_DEF_MODE,
+	        G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY
+	            | G_PARAM_STATIC_STRINGS);
 	g_object_class_install_properties(oc, N_PROPS, props);
 	/* drawn (generation): a frame of that tessellation was shown. */
-	signals[SIGNAL_DRAWN] = g_signal_new(
-		"drawn", G_TYPE_FROM_CLASS(klass), G_SIGNAL_RUN_LAST, 0, NULL,
-		NULL, NULL, G_TYPE_NONE, 1, G_TYPE_UINT);
+	signals[SIGNAL_DRAWN]
+	    = g_signal_new("drawn", G_TYPE_FROM_CLASS(klass), G_SIGNAL_RUN_LAST,
+	        0, NULL, NULL, NULL, G_TYPE_NONE, 1, G_TYPE_UINT);
 }
 
 static void
@@ -826,12 +863,13 @@ dedit_surface_view_init(DeditSurfaceView *view)
 	G_GNUC_BEGIN_IGNORE_DEPRECATIONS
 	gtk_widget_set_double_buffered(w, FALSE);
 	G_GNUC_END_IGNORE_DEPRECATIONS
-	gtk_widget_add_events(w, GDK_SCROLL_MASK | GDK_SMOOTH_SCROLL_MASK |
-	                      GDK_BUTTON_PRESS_MASK | GDK_BUTTON_RELEASE_MASK |
-	                      GDK_POINTER_MOTION_MASK | GDK_KEY_PRESS_MASK);
+	gtk_widget_add_events(w,
+	    GDK_SCROLL_MASK | GDK_SMOOTH_SCROLL_MASK | GDK_BUTTON_PRESS_MASK
+	        | GDK_BUTTON_RELEASE_MASK | GDK_POINTER_MOTION_MASK
+	        | GDK_KEY_PRESS_MASK);
 	gtk_widget_set_size_request(w, 300, 300);
-	g_signal_connect_after(w, "realize", G_CALLBACK(realize_after_cb),
-	                       NULL);
+	g_signal_connect_after(
+	    w, "realize", G_CALLBACK(realize_after_cb), NULL);
 }
 
 GtkWidget *

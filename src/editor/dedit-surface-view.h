@@ -12,25 +12,25 @@
 G_BEGIN_DECLS
 
 #define DEDIT_TYPE_SURFACE_VIEW (dedit_surface_view_get_type())
-G_DECLARE_FINAL_TYPE(DeditSurfaceView, dedit_surface_view, DEDIT,
-                     SURFACE_VIEW, GtkDrawingArea)
+G_DECLARE_FINAL_TYPE(
+    DeditSurfaceView, dedit_surface_view, DEDIT, SURFACE_VIEW, GtkDrawingArea)
 
 GtkWidget *dedit_surface_view_new(void);
-void dedit_surface_view_set_document(DeditSurfaceView *view,
-                                     DeditDocument *doc);
+void dedit_surface_view_set_document(
+    DeditSurfaceView *view, DeditDocument *doc);
 /* Drawing mode (Drawing_mode_t), light position in degrees, colour. */
 void dedit_surface_view_set_mode(DeditSurfaceView *view, int mode);
 int dedit_surface_view_get_mode(DeditSurfaceView *view);
-void dedit_surface_view_set_light(DeditSurfaceView *view, double teta,
-                                  double fi);
+void dedit_surface_view_set_light(
+    DeditSurfaceView *view, double teta, double fi);
 /* Light fixed to the viewer (_TRIM_COPSYS) or to the object. */
-void dedit_surface_view_set_light_viewer(DeditSurfaceView *view,
-                                         gboolean viewer);
-void dedit_surface_view_set_colour(DeditSurfaceView *view, double r,
-                                   double g, double b);
+void dedit_surface_view_set_light_viewer(
+    DeditSurfaceView *view, gboolean viewer);
+void dedit_surface_view_set_colour(
+    DeditSurfaceView *view, double r, double g, double b);
 /* Mark the surface point over domain point (u, v), or none. */
-void dedit_surface_view_set_mark(DeditSurfaceView *view, gboolean on,
-                                 double u, double v);
+void dedit_surface_view_set_mark(
+    DeditSurfaceView *view, gboolean on, double u, double v);
 /* Back to the guide's view of the whole surface. */
 void dedit_surface_view_reset_view(DeditSurfaceView *view);
 /* Why the X path is not used, or NULL when it is. */

@@ -60,10 +60,10 @@ show_tolerances(DeditWindow *win, const DeditParams *p)
 {
 	char buf[G_ASCII_DTOSTR_BUF_SIZE];
 
-	gtk_entry_set_text(win->srt_entry,
-	                   g_ascii_formatd(buf, sizeof(buf), "%.4g", p->srt));
-	gtk_entry_set_text(win->crt_entry,
-	                   g_ascii_formatd(buf, sizeof(buf), "%.4g", p->crt));
+	gtk_entry_set_text(
+	    win->srt_entry, g_ascii_formatd(buf, sizeof(buf), "%.4g", p->srt));
+	gtk_entry_set_text(
+	    win->crt_entry, g_ascii_formatd(buf, sizeof(buf), "%.4g", p->crt));
 }
 
 static void
@@ -73,15 +73,15 @@ apply_params(DeditWindow *win)
 	double d = diag_of(win);
 	gboolean uniform;
 
-	uniform = g_settings_get_enum(win->settings, DEDIT_KEY_SUBDIVISION) ==
-	          _TRIM_UNIFORM;
+	uniform = g_settings_get_enum(win->settings, DEDIT_KEY_SUBDIVISION)
+	    == _TRIM_UNIFORM;
 	p.sub = uniform ? _TRIM_UNIFORM : _TRIM_ADAPTIVE;
 	p.nu = g_settings_get_int(win->settings, DEDIT_KEY_NU);
 	p.nv = g_settings_get_int(win->settings, DEDIT_KEY_NV);
-	p.srt = d * pow(10, g_settings_get_double(win->settings,
-	                                          DEDIT_KEY_SRT_LOG));
-	p.crt = d * pow(10, g_settings_get_double(win->settings,
-	                                          DEDIT_KEY_CRT_LOG));
+	p.srt = d
+	    * pow(10, g_settings_get_double(win->settings, DEDIT_KEY_SRT_LOG));
+	p.crt = d
+	    * pow(10, g_settings_get_double(win->settings, DEDIT_KEY_CRT_LOG));
 	gtk_widget_set_sensitive(GTK_WIDGET(win->nu_spin), uniform);
 	gtk_widget_set_sensitive(GTK_WIDGET(win->nv_spin), uniform);
 	show_tolerances(win, &p);
@@ -96,8 +96,8 @@ apply_colour(DeditWindow *win)
 	GdkRGBA c;
 
 	if (gdk_rgba_parse(&c, s))
-		dedit_surface_view_set_colour(win->surface_view, c.red,
-		                              c.green, c.blue);
+		dedit_surface_view_set_colour(
+		    win->surface_view, c.red, c.green, c.blue);
 	g_free(s);
 }
 
@@ -105,17 +105,16 @@ static void
 settings_changed_cb(GSettings *settings, const char *key, DeditWindow *win)
 {
 	if (g_str_equal(key, DEDIT_KEY_MODE))
-		dedit_surface_view_set_mode(win->surface_view,
-		                            g_settings_get_enum(settings, key));
-	else if (g_str_equal(key, DEDIT_KEY_LIGHT_TETA) ||
-	         g_str_equal(key, DEDIT_KEY_LIGHT_FI))
-		dedit_surface_view_set_light(
-			win->surface_view,
-			g_settings_get_double(settings, DEDIT_KEY_LIGHT_TETA),
-			g_settings_get_double(settings, DEDIT_KEY_LIGHT_FI));
+		dedit_surface_view_set_mode(
+		    win->surface_view, g_settings_get_enum(settings, key));
+	else if (g_str_equal(key, DEDIT_KEY_LIGHT_TETA)
+	    || g_str_equal(key, DEDIT_KEY_LIGHT_FI))
+		dedit_surface_view_set_light(win->surface_view,
+		    g_settings_get_double(settings, DEDIT_KEY_LIGHT_TETA),
+		    g_settings_get_double(settings, DEDIT_KEY_LIGHT_FI));
 	else if (g_str_equal(key, DEDIT_KEY_LIGHT_VIEWER))
 		dedit_surface_view_set_light_viewer(
-			win->surface_view, g_settings_get_boolean(settings, key));
+		    win->surface_view, g_settings_get_boolean(settings, key));
 	else if (g_str_equal(key, DEDIT_KEY_COLOUR))
 		apply_colour(win);
 	else if (g_str_equal(key, DEDIT_KEY_SHOW_TIMING))
@@ -128,7 +127,7 @@ static void
 mode_notify_cb(GObject *view, GParamSpec *pspec, DeditWindow *win)
 {
 	g_settings_set_enum(win->settings, DEDIT_KEY_MODE,
-	                    dedit_surface_view_get_mode(win->surface_view));
+	    dedit_surface_view_get_mode(win->surface_view));
 }
 
 /* A tolerance typed in surface units becomes a slider position. */
@@ -145,9 +144,9 @@ tolerance_activate_cb(GtkEntry *entry, DeditWindow *win)
 		apply_params(win);
 		return;
 	}
-	gtk_adjustment_set_value(adj, CLAMP(log10(v / diag_of(win)),
-	                                    gtk_adjustment_get_lower(adj),
-	                                    gtk_adjustment_get_upper(adj)));
+	gtk_adjustment_set_value(adj,
+	    CLAMP(log10(v / diag_of(win)), gtk_adjustment_get_lower(adj),
+	        gtk_adjustment_get_upper(adj)));
 	apply_params(win);
 }
 
@@ -178,8 +177,8 @@ advice_for(int error)
 static void
 set_message(DeditWindow *win, const char *text, const char *style)
 {
-	GtkStyleContext *sc = gtk_widget_get_style_context(
-		GTK_WIDGET(win->message_label));
+	GtkStyleContext *sc
+	    = gtk_widget_get_style_context(GTK_WIDGET(win->message_label));
 
 	gtk_style_context_remove_class(sc, "dedit-error");
 	gtk_style_context_remove_class(sc, "dedit-note");
@@ -191,19 +190,19 @@ set_message(DeditWindow *win, const char *text, const char *style)
 static void
 update_message(DeditWindow *win, const DeditTess *t)
 {
-	const char *reason =
-		dedit_surface_view_get_fallback_reason(win->surface_view);
+	const char *reason
+	    = dedit_surface_view_get_fallback_reason(win->surface_view);
 
 	if (t && t->error) {
 		const char *advice = advice_for(t->error);
 		char *s = advice ? g_strdup(advice)
 		                 : g_strdup_printf(_("Tessellation failed: %s"),
-		                                   t->message ? t->message : "");
+		                     t->message ? t->message : "");
 		set_message(win, s, "dedit-error");
 		g_free(s);
 	} else if (reason) {
 		char *s = g_strdup_printf(
-			_("3D view painted through cairo (%s)."), reason);
+		    _("3D view painted through cairo (%s)."), reason);
 		set_message(win, s, "dedit-note");
 		g_free(s);
 	} else {
@@ -218,23 +217,21 @@ update_status(DeditWindow *win)
 	GString *s = g_string_new(NULL);
 
 	if (t && t->tsurf) {
-		g_string_append_printf(s, _("Points: %d   Triangles: %d   "
-		                            "Iso-lines: u %d, v %d   "),
-		                       t->tsurf->npt, t->ntriangles, t->iso_u,
-		                       t->iso_v);
-		g_string_append_printf(
-			s, _("Tessellation: %.1f ms   Render: %.1f ms"),
-			t->tess_ms,
-			dedit_surface_view_get_render_ms(win->surface_view));
+		g_string_append_printf(s,
+		    _("Points: %d   Triangles: %d   "
+		      "Iso-lines: u %d, v %d   "),
+		    t->tsurf->npt, t->ntriangles, t->iso_u, t->iso_v);
+		g_string_append_printf(s,
+		    _("Tessellation: %.1f ms   Render: %.1f ms"), t->tess_ms,
+		    dedit_surface_view_get_render_ms(win->surface_view));
 		if (t->bound >= 0)
-			g_string_append_printf(s, _("   Bound: %.3g"),
-			                       t->bound);
-		if (g_settings_get_boolean(win->settings,
-		                           DEDIT_KEY_SHOW_TIMING) &&
-		    win->latency_ms >= 0)
 			g_string_append_printf(
-				s, _("   Change to both panes: %.1f ms"),
-				win->latency_ms);
+			    s, _("   Bound: %.3g"), t->bound);
+		if (g_settings_get_boolean(win->settings, DEDIT_KEY_SHOW_TIMING)
+		    && win->latency_ms >= 0)
+			g_string_append_printf(s,
+			    _("   Change to both panes: %.1f ms"),
+			    win->latency_ms);
 	}
 	gtk_label_set_text(win->stats_label, s->str);
 	g_string_free(s, TRUE);
@@ -253,13 +250,13 @@ pane_drawn(DeditWindow *win)
 {
 	const DeditTess *t = dedit_document_get_tess(win->doc);
 
-	if (!t || win->drawn_domain != t->generation ||
-	    win->drawn_surface != t->generation)
+	if (!t || win->drawn_domain != t->generation
+	    || win->drawn_surface != t->generation)
 		return;
 	if (t->requested_at) {
-		win->latency_ms =
-			(double)(g_get_monotonic_time() - t->requested_at) /
-			1000.0;
+		win->latency_ms
+		    = (double)(g_get_monotonic_time() - t->requested_at)
+		    / 1000.0;
 		update_status(win);
 	}
 }
@@ -285,8 +282,8 @@ surface_drawn_cb(DeditSurfaceView *v, guint gen, DeditWindow *win)
 }
 
 static void
-hover_cb(DeditDomainView *v, gboolean inside, double u, double w,
-         DeditWindow *win)
+hover_cb(
+    DeditDomainView *v, gboolean inside, double u, double w, DeditWindow *win)
 {
 	DeditGeometry *g = dedit_document_get_geometry(win->doc);
 	int depth;
@@ -298,7 +295,7 @@ hover_cb(DeditDomainView *v, gboolean inside, double u, double w,
 	}
 	gboolean active = dedit_region_classify(g->tnurbs, u, w, &depth);
 	char *s = g_strdup_printf(_("u = %.4f, v = %.4f\n%s"), u, w,
-	                          dedit_region_name(g->tnurbs, active, depth));
+	    dedit_region_name(g->tnurbs, active, depth));
 	gtk_label_set_text(win->hover_label, s);
 	g_free(s);
 }
@@ -325,19 +322,19 @@ show_open_error(DeditWindow *win, const char *path, const GError *error)
 
 	dedit_document_last_error_position(win->doc, &file, &line, &column);
 	if (line > 0)
-		pos = g_strdup_printf(_("File: %s\nLine: %d, column: %d"),
-		                      file, line, column);
+		pos = g_strdup_printf(
+		    _("File: %s\nLine: %d, column: %d"), file, line, column);
 	else
 		pos = g_strdup_printf(_("File: %s"), file);
 	if (win->error_dialog)
 		gtk_widget_destroy(win->error_dialog);
 	d = gtk_message_dialog_new(GTK_WINDOW(win),
-	                           GTK_DIALOG_DESTROY_WITH_PARENT,
-	                           GTK_MESSAGE_ERROR, GTK_BUTTONS_CLOSE,
-	                           _("Could not open “%s”"), base);
-	gtk_message_dialog_format_secondary_text(
-		GTK_MESSAGE_DIALOG(d), _("%s\n\n%s\n\nThe current document stays "
-		                         "open."), pos, error->message);
+	    GTK_DIALOG_DESTROY_WITH_PARENT, GTK_MESSAGE_ERROR,
+	    GTK_BUTTONS_CLOSE, _("Could not open “%s”"), base);
+	gtk_message_dialog_format_secondary_text(GTK_MESSAGE_DIALOG(d),
+	    _("%s\n\n%s\n\nThe current document stays "
+	      "open."),
+	    pos, error->message);
 	g_signal_connect(d, "response", G_CALLBACK(error_response_cb), win);
 	win->error_dialog = d;
 	gtk_widget_show(d);
@@ -364,11 +361,11 @@ dedit_window_open(DeditWindow *win, GFile *file)
 	if (!path) {
 		path = g_file_get_uri(file);
 		g_set_error(&error, DEDIT_ERROR, _TRIM_ERR_FREAD,
-		            _("Only local files can be opened."));
+		    _("Only local files can be opened."));
 	} else if (dedit_document_load(win->doc, path, &error)) {
 		char *uri = g_file_get_uri(file);
-		gtk_recent_manager_add_item(gtk_recent_manager_get_default(),
-		                            uri);
+		gtk_recent_manager_add_item(
+		    gtk_recent_manager_get_default(), uri);
 		g_free(uri);
 		update_title(win);
 		apply_params(win);
@@ -412,9 +409,9 @@ dedit_window_cmd_open(GSimpleAction *a, GVariant *p, gpointer data)
 	static const char *const tree[] = { "*.tree", NULL };
 	static const char *const db[] = { "*.db", NULL };
 	static const char *const mesh[] = { "*.m", NULL };
-	GtkFileChooserNative *fc = gtk_file_chooser_native_new(
-		_("Open a Surface"), GTK_WINDOW(win),
-		GTK_FILE_CHOOSER_ACTION_OPEN, _("_Open"), _("_Cancel"));
+	GtkFileChooserNative *fc
+	    = gtk_file_chooser_native_new(_("Open a Surface"), GTK_WINDOW(win),
+	        GTK_FILE_CHOOSER_ACTION_OPEN, _("_Open"), _("_Cancel"));
 
 	add_filter(GTK_FILE_CHOOSER(fc), _("All surfaces"), all);
 	add_filter(GTK_FILE_CHOOSER(fc), _("Trimmed NURBS (.tree)"), tree);
@@ -450,15 +447,14 @@ setup_recent(DeditWindow *win)
 	gtk_recent_chooser_add_filter(GTK_RECENT_CHOOSER(menu), f);
 	gtk_recent_chooser_set_show_not_found(GTK_RECENT_CHOOSER(menu), FALSE);
 	gtk_recent_chooser_set_limit(GTK_RECENT_CHOOSER(menu), 12);
-	g_signal_connect(menu, "item-activated",
-	                 G_CALLBACK(recent_activated_cb), win);
+	g_signal_connect(
+	    menu, "item-activated", G_CALLBACK(recent_activated_cb), win);
 	gtk_menu_button_set_popup(win->recent_button, menu);
 }
 
 static void
 drag_data_received_cb(GtkWidget *w, GdkDragContext *ctx, int x, int y,
-                      GtkSelectionData *data, guint info, guint time,
-                      DeditWindow *win)
+    GtkSelectionData *data, guint info, guint time, DeditWindow *win)
 {
 	char **uris = gtk_selection_data_get_uris(data);
 	gboolean ok = FALSE;
@@ -477,8 +473,8 @@ drag_data_received_cb(GtkWidget *w, GdkDragContext *ctx, int x, int y,
  * ---------------------------------------------------------------- */
 
 gboolean
-dedit_window_export(DeditWindow *win, DeditExportKind kind, const char *path,
-                    GError **error)
+dedit_window_export(
+    DeditWindow *win, DeditExportKind kind, const char *path, GError **error)
 {
 	dedit_document_wait(win->doc);
 	switch (kind) {
@@ -495,12 +491,12 @@ static void
 export_response_cb(GtkNativeDialog *dialog, int response, DeditWindow *win)
 {
 	DeditExportKind kind = GPOINTER_TO_INT(
-		g_object_get_data(G_OBJECT(dialog), "dedit-kind"));
+	    g_object_get_data(G_OBJECT(dialog), "dedit-kind"));
 	GError *error = NULL;
 
 	if (response == GTK_RESPONSE_ACCEPT) {
-		char *path = gtk_file_chooser_get_filename(
-			GTK_FILE_CHOOSER(dialog));
+		char *path
+		    = gtk_file_chooser_get_filename(GTK_FILE_CHOOSER(dialog));
 		if (!dedit_window_export(win, kind, path, &error)) {
 			set_message(win, error->message, "dedit-error");
 			g_error_free(error);
@@ -521,17 +517,17 @@ export_ask(DeditWindow *win, DeditExportKind kind)
 	char *base = g_path_get_basename(path ? path : "surface");
 	char *dot = strrchr(base, '.');
 	char *name;
-	GtkFileChooserNative *fc = gtk_file_chooser_native_new(
-		_("Export"), GTK_WINDOW(win), GTK_FILE_CHOOSER_ACTION_SAVE,
-		_("_Save"), _("_Cancel"));
+	GtkFileChooserNative *fc
+	    = gtk_file_chooser_native_new(_("Export"), GTK_WINDOW(win),
+	        GTK_FILE_CHOOSER_ACTION_SAVE, _("_Save"), _("_Cancel"));
 
 	if (dot)
 		*dot = '\0';
 	name = g_strconcat(base, kind == DEDIT_EXPORT_VIEW_PNG ? "-3d" : "",
-	                   dedit_export_suffix(kind), NULL);
+	    dedit_export_suffix(kind), NULL);
 	gtk_file_chooser_set_current_name(GTK_FILE_CHOOSER(fc), name);
-	gtk_file_chooser_set_do_overwrite_confirmation(GTK_FILE_CHOOSER(fc),
-	                                               TRUE);
+	gtk_file_chooser_set_do_overwrite_confirmation(
+	    GTK_FILE_CHOOSER(fc), TRUE);
 	g_object_set_data(G_OBJECT(fc), "dedit-kind", GINT_TO_POINTER(kind));
 	g_signal_connect(fc, "response", G_CALLBACK(export_response_cb), win);
 	gtk_native_dialog_show(GTK_NATIVE_DIALOG(fc));
@@ -546,22 +542,19 @@ dedit_window_cmd_export_obj(GSimpleAction *a, GVariant *p, gpointer win)
 }
 
 static void
-dedit_window_cmd_export_domain_png(GSimpleAction *a, GVariant *p,
-                                   gpointer win)
+dedit_window_cmd_export_domain_png(GSimpleAction *a, GVariant *p, gpointer win)
 {
 	export_ask(win, DEDIT_EXPORT_DOMAIN_PNG);
 }
 
 static void
-dedit_window_cmd_export_domain_svg(GSimpleAction *a, GVariant *p,
-                                   gpointer win)
+dedit_window_cmd_export_domain_svg(GSimpleAction *a, GVariant *p, gpointer win)
 {
 	export_ask(win, DEDIT_EXPORT_DOMAIN_SVG);
 }
 
 static void
-dedit_window_cmd_export_domain_pdf(GSimpleAction *a, GVariant *p,
-                                   gpointer win)
+dedit_window_cmd_export_domain_pdf(GSimpleAction *a, GVariant *p, gpointer win)
 {
 	export_ask(win, DEDIT_EXPORT_DOMAIN_PDF);
 }
@@ -585,14 +578,15 @@ static const GActionEntry win_entries[] = {
 	{ "open", dedit_window_cmd_open, NULL, NULL, NULL, { 0 } },
 	{ "export-obj", dedit_window_cmd_export_obj, NULL, NULL, NULL, { 0 } },
 	{ "export-domain-png", dedit_window_cmd_export_domain_png, NULL, NULL,
-	  NULL, { 0 } },
+	    NULL, { 0 } },
 	{ "export-domain-svg", dedit_window_cmd_export_domain_svg, NULL, NULL,
-	  NULL, { 0 } },
+	    NULL, { 0 } },
 	{ "export-domain-pdf", dedit_window_cmd_export_domain_pdf, NULL, NULL,
-	  NULL, { 0 } },
-	{ "export-view-png", dedit_window_cmd_export_view_png, NULL, NULL,
-	  NULL, { 0 } },
-	{ "reset-views", dedit_window_cmd_reset_views, NULL, NULL, NULL, { 0 } },
+	    NULL, { 0 } },
+	{ "export-view-png", dedit_window_cmd_export_view_png, NULL, NULL, NULL,
+	    { 0 } },
+	{ "reset-views", dedit_window_cmd_reset_views, NULL, NULL, NULL,
+	    { 0 } },
 };
 
 /* ------------------------------------------------------------------
@@ -602,17 +596,16 @@ static const GActionEntry win_entries[] = {
 static gboolean
 uniform_get(GValue *value, GVariant *variant, gpointer data)
 {
-	g_value_set_boolean(value, g_str_equal(g_variant_get_string(variant,
-	                                                            NULL),
-	                                       "uniform"));
+	g_value_set_boolean(
+	    value, g_str_equal(g_variant_get_string(variant, NULL), "uniform"));
 	return TRUE;
 }
 
 static GVariant *
 uniform_set(const GValue *value, const GVariantType *type, gpointer data)
 {
-	return g_variant_new_string(g_value_get_boolean(value) ? "uniform"
-	                                                       : "adaptive");
+	return g_variant_new_string(
+	    g_value_get_boolean(value) ? "uniform" : "adaptive");
 }
 
 static gboolean
@@ -632,9 +625,8 @@ colour_set(const GValue *value, const GVariantType *type, gpointer data)
 	const GdkRGBA *c = g_value_get_boxed(value);
 	char buf[16];
 
-	g_snprintf(buf, sizeof(buf), "#%02x%02x%02x",
-	           (int)lround(c->red * 255), (int)lround(c->green * 255),
-	           (int)lround(c->blue * 255));
+	g_snprintf(buf, sizeof(buf), "#%02x%02x%02x", (int)lround(c->red * 255),
+	    (int)lround(c->green * 255), (int)lround(c->blue * 255));
 	return g_variant_new_string(buf);
 }
 
@@ -644,32 +636,30 @@ bind_settings(DeditWindow *win)
 	GSettings *s = win->settings;
 
 	g_settings_bind(s, DEDIT_KEY_MODE, win->mode_combo, "active-id",
-	                G_SETTINGS_BIND_DEFAULT);
+	    G_SETTINGS_BIND_DEFAULT);
 	g_settings_bind(s, DEDIT_KEY_LIGHT_TETA, win->teta_adj, "value",
-	                G_SETTINGS_BIND_DEFAULT);
+	    G_SETTINGS_BIND_DEFAULT);
 	g_settings_bind(s, DEDIT_KEY_LIGHT_FI, win->fi_adj, "value",
-	                G_SETTINGS_BIND_DEFAULT);
+	    G_SETTINGS_BIND_DEFAULT);
 	g_settings_bind(s, DEDIT_KEY_LIGHT_VIEWER, win->viewer_check, "active",
-	                G_SETTINGS_BIND_DEFAULT);
-	g_settings_bind(s, DEDIT_KEY_NU, win->nu_adj, "value",
-	                G_SETTINGS_BIND_DEFAULT);
-	g_settings_bind(s, DEDIT_KEY_NV, win->nv_adj, "value",
-	                G_SETTINGS_BIND_DEFAULT);
+	    G_SETTINGS_BIND_DEFAULT);
+	g_settings_bind(
+	    s, DEDIT_KEY_NU, win->nu_adj, "value", G_SETTINGS_BIND_DEFAULT);
+	g_settings_bind(
+	    s, DEDIT_KEY_NV, win->nv_adj, "value", G_SETTINGS_BIND_DEFAULT);
 	g_settings_bind(s, DEDIT_KEY_SRT_LOG, win->srt_adj, "value",
-	                G_SETTINGS_BIND_DEFAULT);
+	    G_SETTINGS_BIND_DEFAULT);
 	g_settings_bind(s, DEDIT_KEY_CRT_LOG, win->crt_adj, "value",
-	                G_SETTINGS_BIND_DEFAULT);
+	    G_SETTINGS_BIND_DEFAULT);
 	g_settings_bind_with_mapping(s, DEDIT_KEY_SUBDIVISION,
-	                             win->uniform_radio, "active",
-	                             G_SETTINGS_BIND_DEFAULT, uniform_get,
-	                             uniform_set, NULL, NULL);
+	    win->uniform_radio, "active", G_SETTINGS_BIND_DEFAULT, uniform_get,
+	    uniform_set, NULL, NULL);
 	g_settings_bind_with_mapping(s, DEDIT_KEY_COLOUR, win->colour_button,
-	                             "rgba", G_SETTINGS_BIND_DEFAULT,
-	                             colour_get, colour_set, NULL, NULL);
+	    "rgba", G_SETTINGS_BIND_DEFAULT, colour_get, colour_set, NULL,
+	    NULL);
 	/* The radio group: setting "uniform" FALSE must select adaptive. */
-	gtk_toggle_button_set_active(
-		win->adaptive_radio,
-		!gtk_toggle_button_get_active(win->uniform_radio));
+	gtk_toggle_button_set_active(win->adaptive_radio,
+	    !gtk_toggle_button_get_active(win->uniform_radio));
 }
 
 static void
@@ -677,14 +667,13 @@ apply_all_settings(DeditWindow *win)
 {
 	GSettings *s = win->settings;
 
-	dedit_surface_view_set_mode(win->surface_view,
-	                            g_settings_get_enum(s, DEDIT_KEY_MODE));
-	dedit_surface_view_set_light(
-		win->surface_view, g_settings_get_double(s, DEDIT_KEY_LIGHT_TETA),
-		g_settings_get_double(s, DEDIT_KEY_LIGHT_FI));
-	dedit_surface_view_set_light_viewer(
-		win->surface_view, g_settings_get_boolean(s,
-		                                          DEDIT_KEY_LIGHT_VIEWER));
+	dedit_surface_view_set_mode(
+	    win->surface_view, g_settings_get_enum(s, DEDIT_KEY_MODE));
+	dedit_surface_view_set_light(win->surface_view,
+	    g_settings_get_double(s, DEDIT_KEY_LIGHT_TETA),
+	    g_settings_get_double(s, DEDIT_KEY_LIGHT_FI));
+	dedit_surface_view_set_light_viewer(win->surface_view,
+	    g_settings_get_boolean(s, DEDIT_KEY_LIGHT_VIEWER));
 	apply_colour(win);
 }
 
@@ -758,8 +747,7 @@ dedit_window_dispose(GObject *object)
 	G_OBJECT_CLASS(dedit_window_parent_class)->dispose(object);
 }
 
-#define BIND(name) \
-	gtk_widget_class_bind_template_child(wc, DeditWindow, name)
+#define BIND(name) gtk_widget_class_bind_template_child(wc, DeditWindow, name)
 
 static void
 dedit_window_class_init(DeditWindowClass *klass)
@@ -770,39 +758,55 @@ dedit_window_class_init(DeditWindowClass *klass)
 	g_type_ensure(DEDIT_TYPE_DOMAIN_VIEW);
 	g_type_ensure(DEDIT_TYPE_SURFACE_VIEW);
 	gtk_widget_class_set_template_from_resource(
-		wc, "/io/github/trim/Editor/dedit-window.ui");
-	BIND(header_bar); BIND(recent_button); BIND(menu_button);
-	BIND(export_button); BIND(mode_combo); BIND(adaptive_radio);
-	BIND(uniform_radio); BIND(nu_spin); BIND(nv_spin); BIND(nu_adj);
-	BIND(nv_adj); BIND(srt_adj); BIND(crt_adj); BIND(teta_adj);
-	BIND(fi_adj); BIND(srt_entry); BIND(crt_entry); BIND(colour_button);
+	    wc, "/io/github/trim/Editor/dedit-window.ui");
+	BIND(header_bar);
+	BIND(recent_button);
+	BIND(menu_button);
+	BIND(export_button);
+	BIND(mode_combo);
+	BIND(adaptive_radio);
+	BIND(uniform_radio);
+	BIND(nu_spin);
+	BIND(nv_spin);
+	BIND(nu_adj);
+	BIND(nv_adj);
+	BIND(srt_adj);
+	BIND(crt_adj);
+	BIND(teta_adj);
+	BIND(fi_adj);
+	BIND(srt_entry);
+	BIND(crt_entry);
+	BIND(colour_button);
 	BIND(viewer_check);
-	BIND(hover_label); BIND(stats_label); BIND(message_label);
-	BIND(domain_view); BIND(surface_view);
+	BIND(hover_label);
+	BIND(stats_label);
+	BIND(message_label);
+	BIND(domain_view);
+	BIND(surface_view);
 }
 
 static void
 connect_signals(DeditWindow *win)
 {
 	g_signal_connect(win->doc, "changed", G_CALLBACK(doc_changed_cb), win);
-	g_signal_connect(win->settings, "changed",
-	                 G_CALLBACK(settings_changed_cb), win);
-	g_signal_connect(win->surface_view, "notify::mode",
-	                 G_CALLBACK(mode_notify_cb), win);
-	g_signal_connect(win->srt_entry, "activate",
-	                 G_CALLBACK(tolerance_activate_cb), win);
-	g_signal_connect(win->crt_entry, "activate",
-	                 G_CALLBACK(tolerance_activate_cb), win);
+	g_signal_connect(
+	    win->settings, "changed", G_CALLBACK(settings_changed_cb), win);
+	g_signal_connect(
+	    win->surface_view, "notify::mode", G_CALLBACK(mode_notify_cb), win);
+	g_signal_connect(
+	    win->srt_entry, "activate", G_CALLBACK(tolerance_activate_cb), win);
+	g_signal_connect(
+	    win->crt_entry, "activate", G_CALLBACK(tolerance_activate_cb), win);
 	g_signal_connect(win->domain_view, "hover", G_CALLBACK(hover_cb), win);
-	g_signal_connect(win->domain_view, "drawn",
-	                 G_CALLBACK(domain_drawn_cb), win);
-	g_signal_connect(win->surface_view, "drawn",
-	                 G_CALLBACK(surface_drawn_cb), win);
-	gtk_drag_dest_set(GTK_WIDGET(win), GTK_DEST_DEFAULT_ALL, NULL, 0,
-	                  GDK_ACTION_COPY);
+	g_signal_connect(
+	    win->domain_view, "drawn", G_CALLBACK(domain_drawn_cb), win);
+	g_signal_connect(
+	    win->surface_view, "drawn", G_CALLBACK(surface_drawn_cb), win);
+	gtk_drag_dest_set(
+	    GTK_WIDGET(win), GTK_DEST_DEFAULT_ALL, NULL, 0, GDK_ACTION_COPY);
 	gtk_drag_dest_add_uri_targets(GTK_WIDGET(win));
-	g_signal_connect(win, "drag-data-received",
-	                 G_CALLBACK(drag_data_received_cb), win);
+	g_signal_connect(
+	    win, "drag-data-received", G_CALLBACK(drag_data_received_cb), win);
 }
 
 static void
@@ -816,10 +820,9 @@ dedit_window_init(DeditWindow *win)
 	win->settings = g_settings_new(DEDIT_SCHEMA_ID);
 	dedit_domain_view_set_document(win->domain_view, win->doc);
 	dedit_surface_view_set_document(win->surface_view, win->doc);
-	g_action_map_add_action_entries(G_ACTION_MAP(win), win_entries,
-	                                G_N_ELEMENTS(win_entries), win);
-	timing = g_settings_create_action(win->settings,
-	                                  DEDIT_KEY_SHOW_TIMING);
+	g_action_map_add_action_entries(
+	    G_ACTION_MAP(win), win_entries, G_N_ELEMENTS(win_entries), win);
+	timing = g_settings_create_action(win->settings, DEDIT_KEY_SHOW_TIMING);
 	g_action_map_add_action(G_ACTION_MAP(win), timing);
 	g_object_unref(timing);
 	bind_settings(win);
@@ -831,15 +834,13 @@ dedit_window_init(DeditWindow *win)
 DeditWindow *
 dedit_window_new(DeditApplication *app)
 {
-	DeditWindow *win = g_object_new(DEDIT_TYPE_WINDOW, "application", app,
-	                                NULL);
+	DeditWindow *win
+	    = g_object_new(DEDIT_TYPE_WINDOW, "application", app, NULL);
 	GtkApplication *ga = GTK_APPLICATION(app);
 
-	gtk_menu_button_set_menu_model(
-		win->menu_button, G_MENU_MODEL(gtk_application_get_menu_by_id(
-		                  ga, "primary_menu")));
-	gtk_menu_button_set_menu_model(
-		win->export_button, G_MENU_MODEL(gtk_application_get_menu_by_id(
-		                  ga, "export_menu")));
+	gtk_menu_button_set_menu_model(win->menu_button,
+	    G_MENU_MODEL(gtk_application_get_menu_by_id(ga, "primary_menu")));
+	gtk_menu_button_set_menu_model(win->export_button,
+	    G_MENU_MODEL(gtk_application_get_menu_by_id(ga, "export_menu")));
 	return win;
 }

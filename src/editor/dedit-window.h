@@ -16,15 +16,15 @@
 G_BEGIN_DECLS
 
 #define DEDIT_TYPE_WINDOW (dedit_window_get_type())
-G_DECLARE_FINAL_TYPE(DeditWindow, dedit_window, DEDIT, WINDOW,
-                     GtkApplicationWindow)
+G_DECLARE_FINAL_TYPE(
+    DeditWindow, dedit_window, DEDIT, WINDOW, GtkApplicationWindow)
 
 DeditWindow *dedit_window_new(DeditApplication *app);
 /* Open file; on failure show the error dialog and keep the document. */
 gboolean dedit_window_open(DeditWindow *win, GFile *file);
 /* Export without asking for a name (the dialogs end up here). */
-gboolean dedit_window_export(DeditWindow *win, DeditExportKind kind,
-                             const char *path, GError **error);
+gboolean dedit_window_export(
+    DeditWindow *win, DeditExportKind kind, const char *path, GError **error);
 
 DeditDocument *dedit_window_get_document(DeditWindow *win);
 DeditDomainView *dedit_window_get_domain_view(DeditWindow *win);

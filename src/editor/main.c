@@ -31,9 +31,9 @@ run_headless(const char *file, const char *out)
 	if (!file) {
 		g_printerr(_("trim-editor: no example found; give a file\n"));
 		rc = 1;
-	} else if (!dedit_document_load(doc, file, &error) ||
-	           !dedit_headless_render(doc, _TRIM_GOURAUD, 1600, 800, out,
-	                                  &error)) {
+	} else if (!dedit_document_load(doc, file, &error)
+	    || !dedit_headless_render(
+	        doc, _TRIM_GOURAUD, 1600, 800, out, &error)) {
 		g_printerr("trim-editor: %s\n", error->message);
 		g_error_free(error);
 		rc = 1;
@@ -42,7 +42,7 @@ run_headless(const char *file, const char *out)
 		if (t && t->error)
 			g_printerr("trim-editor: %s\n", t->message);
 		g_print(_("trim-editor: no display; rendered %s to %s\n"), file,
-		        out);
+		    out);
 	}
 	g_object_unref(doc);
 	g_free(example);
@@ -82,7 +82,7 @@ main(int argc, char **argv)
 	out = take_render_option(&argc, argv);
 	if (out || (!g_getenv("DISPLAY") && !g_getenv("WAYLAND_DISPLAY"))) {
 		status = run_headless(argc > 1 ? argv[1] : NULL,
-		                      out ? out : "trim-editor-demo.png");
+		    out ? out : "trim-editor-demo.png");
 		g_free(out);
 		return status;
 	}

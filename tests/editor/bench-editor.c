@@ -78,8 +78,8 @@ ms_since(gint64 t0)
 }
 
 static void
-draw_panes(DeditDocument *doc, cairo_surface_t *img, Trim_offscreen_t *off,
-           int run)
+draw_panes(
+    DeditDocument *doc, cairo_surface_t *img, Trim_offscreen_t *off, int run)
 {
 	gint64 t0 = g_get_monotonic_time();
 	const DeditTess *t = dedit_document_get_tess(doc);
@@ -116,12 +116,16 @@ int
 main(int argc, char **argv)
 {
 	const char *src = getenv("TRIM_SRCDIR");
-	char *path = g_build_filename(argc > 1 ? argv[1] : src ? src : TRIM_SRCDIR,
-	                              argc > 1 ? NULL : "tests/editor/data/"
-	                              "wave-islands.tree", NULL);
+	char *path = g_build_filename(argc > 1 ? argv[1]
+	        : src                          ? src
+	                                       : TRIM_SRCDIR,
+	    argc > 1 ? NULL
+	             : "tests/editor/data/"
+	               "wave-islands.tree",
+	    NULL);
 	DeditDocument *doc = dedit_document_new();
-	cairo_surface_t *img = cairo_image_surface_create(CAIRO_FORMAT_RGB24,
-	                                                  PANE, PANE);
+	cairo_surface_t *img
+	    = cairo_image_surface_create(CAIRO_FORMAT_RGB24, PANE, PANE);
 	Trim_offscreen_t *off = Trim_offscreen_new(PANE, PANE);
 	double lib[RUNS], ed[RUNS], srt, srt2;
 	GError *error = NULL;
@@ -141,7 +145,7 @@ main(int argc, char **argv)
 		Trim_par_t par;
 		gint64 t0 = g_get_monotonic_time();
 		Trim_set_params(_TRIM_ADAPTIVE, 0, 0, i % 2 ? srt2 : srt,
-		                dedit_document_get_params(doc)->crt, &par);
+		    dedit_document_get_params(doc)->crt, &par);
 		if (Trim_triangulation(g->tnurbs, &par, &ts) == 0)
 			Trim_new_surface(g->tnurbs->nurbs, ts);
 		lib[i] = (double)(g_get_monotonic_time() - t0) / 1000.0;
@@ -160,10 +164,10 @@ main(int argc, char **argv)
 	printf("case                      triangles  lib_ms  editor_ms  "
 	       "editor/lib  editor/16ms\n");
 	printf("%-24s %10d %7.2f %10.2f %11.2f %12.2f\n", "slider-to-panes",
-	       ntri, ml, me, me / ml, me / 16.0);
+	    ntri, ml, me, me / ml, me / 16.0);
 	printf("  of which: worker and delivery %.2f ms, domain pane %.2f ms, "
-	       "3D pane %.2f ms\n", median(tes_ms, RUNS),
-	       median(dom_ms, RUNS), median(ren_ms, RUNS));
+	       "3D pane %.2f ms\n",
+	    median(tes_ms, RUNS), median(dom_ms, RUNS), median(ren_ms, RUNS));
 	Trim_offscreen_free(off);
 	cairo_surface_destroy(img);
 	g_object_unref(doc);

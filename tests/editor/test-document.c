@@ -16,8 +16,8 @@ fixture(const char *name)
 {
 	const char *src = g_getenv("TRIM_SRCDIR");
 
-	return g_build_filename(src ? src : TRIM_SRCDIR, "tests", "editor",
-	                        "data", name, NULL);
+	return g_build_filename(
+	    src ? src : TRIM_SRCDIR, "tests", "editor", "data", name, NULL);
 }
 
 static int changed_count;
@@ -59,8 +59,8 @@ test_load_tree(void)
 	g_assert_cmpint(t->ntriangles, >, 10);
 	g_assert_nonnull(t->tsurf->surface.pt);
 	g_assert_true(t->geom == g);
-	g_assert_true(g_str_has_suffix(dedit_document_get_path(doc),
-	                               "wave-islands.tree"));
+	g_assert_true(g_str_has_suffix(
+	    dedit_document_get_path(doc), "wave-islands.tree"));
 	g_object_unref(doc);
 }
 
@@ -84,8 +84,8 @@ static void
 test_load_mesh(void)
 {
 	const char *src = g_getenv("TRIM_SRCDIR");
-	char *path = g_build_filename(src ? src : TRIM_SRCDIR, "data",
-	                              "cube.m", NULL);
+	char *path
+	    = g_build_filename(src ? src : TRIM_SRCDIR, "data", "cube.m", NULL);
 	DeditDocument *doc = dedit_document_new();
 	GError *error = NULL;
 	const DeditTess *t;
@@ -122,8 +122,8 @@ test_bad_file_keeps_document(void)
 	g_assert_true(strstr(error->message, "12") != NULL);
 	g_clear_error(&error);
 	g_assert_true(dedit_document_get_geometry(doc) == before);
-	g_assert_true(g_str_has_suffix(dedit_document_get_path(doc),
-	                               "wave-islands.tree"));
+	g_assert_true(g_str_has_suffix(
+	    dedit_document_get_path(doc), "wave-islands.tree"));
 	g_assert_false(dedit_document_load(doc, missing, &error));
 	g_assert_nonnull(error);
 	g_clear_error(&error);
@@ -156,8 +156,8 @@ test_supersede(void)
 	g_assert_cmpint(changed_count, >=, 1);
 	g_assert_cmpint(changed_count, <, n);
 	/* What is shown was made with the last parameters. */
-	g_assert_cmpfloat_with_epsilon(t->tsurf->par.sub_par.srt, p.srt,
-	                               p.srt * 1e-9);
+	g_assert_cmpfloat_with_epsilon(
+	    t->tsurf->par.sub_par.srt, p.srt, p.srt * 1e-9);
 	g_object_unref(doc);
 }
 
@@ -189,7 +189,8 @@ static void
 test_set_geometry(void)
 {
 	DeditDocument *doc = load_fixture("wave-islands.tree");
-	DeditGeometry *old = dedit_geometry_ref(dedit_document_get_geometry(doc));
+	DeditGeometry *old
+	    = dedit_geometry_ref(dedit_document_get_geometry(doc));
 	Trimmed_nurbs_t *tn = dedit_tnurbs_copy(old->tnurbs);
 	Trimming_curve_t *tri = &tn->tree.curves[1].sub.curves[2];
 	const DeditTess *t;
@@ -203,11 +204,10 @@ test_set_geometry(void)
 	t = dedit_document_get_tess(doc);
 	g_assert_true(t->geom == dedit_document_get_geometry(doc));
 	g_assert_cmpfloat_with_epsilon(
-		t->geom->tnurbs->tree.curves[1].sub.curves[2].vertices[1].x,
-		u0 - 0.05, 1e-12);
+	    t->geom->tnurbs->tree.curves[1].sub.curves[2].vertices[1].x,
+	    u0 - 0.05, 1e-12);
 	g_assert_cmpfloat_with_epsilon(
-		old->tnurbs->tree.curves[1].sub.curves[2].vertices[1].x, u0,
-		1e-12);
+	    old->tnurbs->tree.curves[1].sub.curves[2].vertices[1].x, u0, 1e-12);
 	dedit_geometry_unref(old);
 	g_object_unref(doc);
 }

@@ -39,8 +39,8 @@ fixture(const char *name)
 {
 	const char *src = g_getenv("TRIM_SRCDIR");
 
-	return g_build_filename(src ? src : TRIM_SRCDIR, "tests", "editor",
-	                        "data", name, NULL);
+	return g_build_filename(
+	    src ? src : TRIM_SRCDIR, "tests", "editor", "data", name, NULL);
 }
 
 static void
@@ -115,16 +115,16 @@ test_timing(void)
 	GtkAdjustment *adj = dedit_window_get_srt_adjustment(win);
 	GSettings *s = g_settings_new(DEDIT_SCHEMA_ID);
 
-	g_assert_null(strstr(dedit_window_get_status_text(win),
-	                     "Change to both panes"));
+	g_assert_null(
+	    strstr(dedit_window_get_status_text(win), "Change to both panes"));
 	g_settings_set_boolean(s, DEDIT_KEY_SHOW_TIMING, TRUE);
 	gtk_adjustment_set_value(adj, gtk_adjustment_get_value(adj) - 0.1);
 	settle();
-	g_test_message("change to both panes: %.2f ms",
-	               dedit_window_get_latency_ms(win));
+	g_test_message(
+	    "change to both panes: %.2f ms", dedit_window_get_latency_ms(win));
 	g_assert_cmpfloat(dedit_window_get_latency_ms(win), >, 0);
-	g_assert_nonnull(strstr(dedit_window_get_status_text(win),
-	                        "Change to both panes"));
+	g_assert_nonnull(
+	    strstr(dedit_window_get_status_text(win), "Change to both panes"));
 	g_settings_set_boolean(s, DEDIT_KEY_SHOW_TIMING, FALSE);
 	gtk_adjustment_set_value(adj, gtk_adjustment_get_value(adj) + 0.1);
 	settle();
@@ -172,8 +172,8 @@ read_pane(guint64 *sum, int *lit)
 
 	g_assert_cmpuint(xid, !=, 0);
 	XSync(dpy, False);
-	im = XGetImage(dpy, xid, 0, 0, (unsigned)w, (unsigned)h, AllPlanes,
-	               ZPixmap);
+	im = XGetImage(
+	    dpy, xid, 0, 0, (unsigned)w, (unsigned)h, AllPlanes, ZPixmap);
 	g_assert_nonnull(im);
 	*sum = 0;
 	*lit = 0;
@@ -237,8 +237,8 @@ check_png(const char *path, int min_w)
 	g_assert_cmpuint(len, >, 33);
 	g_assert_true(memcmp(d, "\x89PNG\r\n\x1a\n", 8) == 0);
 	/* IHDR width, big-endian, at offset 16 */
-	g_assert_cmpint((u[16] << 24) | (u[17] << 16) | (u[18] << 8) | u[19],
-	                >=, min_w);
+	g_assert_cmpint(
+	    (u[16] << 24) | (u[17] << 16) | (u[18] << 8) | u[19], >=, min_w);
 	g_free(d);
 }
 
@@ -271,8 +271,8 @@ check_obj(const char *path)
 	}
 	g_assert_cmpint(nv, >, 3);
 	g_assert_cmpint(nf, ==,
-	                dedit_document_get_tess(dedit_window_get_document(win))
-	                        ->tsurf->npol);
+	    dedit_document_get_tess(dedit_window_get_document(win))
+	        ->tsurf->npol);
 	g_assert_cmpint(bad, ==, 0);
 	g_strfreev(lines);
 	g_free(d);
@@ -293,23 +293,27 @@ test_exports(void)
 	g_assert_true(dedit_window_export(win, DEDIT_EXPORT_OBJ, obj, &e));
 	g_assert_no_error(e);
 	check_obj(obj);
-	g_assert_true(dedit_window_export(win, DEDIT_EXPORT_DOMAIN_PNG, png, &e));
+	g_assert_true(
+	    dedit_window_export(win, DEDIT_EXPORT_DOMAIN_PNG, png, &e));
 	check_png(png, 600);
-	g_assert_true(dedit_window_export(win, DEDIT_EXPORT_DOMAIN_SVG, svg, &e));
+	g_assert_true(
+	    dedit_window_export(win, DEDIT_EXPORT_DOMAIN_SVG, svg, &e));
 	d = slurp(svg, &len);
 	g_assert_true(g_str_has_prefix(d, "<?xml"));
 	g_assert_true(strstr(d, "<svg") != NULL);
 	g_assert_cmpuint(len, >, 1000);
 	g_free(d);
-	g_assert_true(dedit_window_export(win, DEDIT_EXPORT_DOMAIN_PDF, pdf, &e));
+	g_assert_true(
+	    dedit_window_export(win, DEDIT_EXPORT_DOMAIN_PDF, pdf, &e));
 	d = slurp(pdf, &len);
 	g_assert_true(g_str_has_prefix(d, "%PDF-"));
 	g_assert_cmpuint(len, >, 1000);
 	g_free(d);
-	g_assert_true(dedit_window_export(win, DEDIT_EXPORT_VIEW_PNG, view, &e));
+	g_assert_true(
+	    dedit_window_export(win, DEDIT_EXPORT_VIEW_PNG, view, &e));
 	check_png(view, 100);
 	g_assert_no_error(e);
-	for (char *p, **l = (char *[]){ obj, png, svg, pdf, view, NULL };
+	for (char *p, **l = (char *[]) { obj, png, svg, pdf, view, NULL };
 	     (p = *l); l++) {
 		g_unlink(p);
 		g_free(p);
@@ -375,7 +379,8 @@ test_fallback(void)
 	int stride = cairo_image_surface_get_stride(shot);
 	for (int y = 0; y < cairo_image_surface_get_height(shot); y++)
 		for (int x = 0; x < cairo_image_surface_get_width(shot); x++)
-			lit += (((guint32 *)(d + y * stride))[x] & 0xffffff) != 0;
+			lit += (((guint32 *)(d + y * stride))[x] & 0xffffff)
+			    != 0;
 	g_test_message("fallback frame: %d lit pixels", lit);
 	g_assert_cmpint(lit, >, 500);
 	cairo_surface_destroy(shot);
@@ -389,8 +394,8 @@ static void
 setup_environment(void)
 {
 	const char *build = g_getenv("TRIM_BUILDDIR");
-	char *schemas = g_build_filename(build ? build : TRIM_BUILDDIR, "src",
-	                                 "editor", NULL);
+	char *schemas = g_build_filename(
+	    build ? build : TRIM_BUILDDIR, "src", "editor", NULL);
 
 	g_setenv("GDK_BACKEND", "x11", TRUE);
 	g_setenv("NO_AT_BRIDGE", "1", TRUE);
@@ -419,7 +424,7 @@ main(int argc, char **argv)
 	gtk_window_set_default_size(GTK_WINDOW(win), 1100, 650);
 	gtk_widget_show(GTK_WIDGET(win));
 	g_signal_connect(dedit_window_get_surface_view(win), "drawn",
-	                 G_CALLBACK(surface_drawn_cb), NULL);
+	    G_CALLBACK(surface_drawn_cb), NULL);
 	g_test_add_func("/gui/open-example", test_open_example);
 	g_test_add_func("/gui/srt-slider", test_srt_slider);
 	g_test_add_func("/gui/timing", test_timing);

@@ -46,12 +46,13 @@ xvfb_start(const char *xvfb, const char *screen)
 		if (!freopen("/dev/null", "w", stderr))
 			_exit(126);
 		execlp(xvfb, xvfb, "-displayfd", fdarg, "-screen", "0", screen,
-		       "-nolisten", "tcp", "-noreset", (char *)NULL);
+		    "-nolisten", "tcp", "-noreset", (char *)NULL);
 		_exit(127);
 	}
 	close(fds[1]);
-	while (got < (ssize_t)sizeof(buf) - 1 &&
-	       (n = read(fds[0], buf + got, sizeof(buf) - 1 - (size_t)got)) > 0) {
+	while (got < (ssize_t)sizeof(buf) - 1
+	    && (n = read(fds[0], buf + got, sizeof(buf) - 1 - (size_t)got))
+	        > 0) {
 		got += n;
 		if (memchr(buf, '\n', (size_t)got))
 			break;
