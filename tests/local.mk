@@ -14,6 +14,7 @@ include tests/tess/local.mk
 include tests/bench/local.mk
 if BUILD_EDITOR
 include tests/editor-model/local.mk
+include tests/editor/local.mk
 endif
 include tests/render/local.mk
 include tests/x11/local.mk
