@@ -17,3 +17,4 @@ include tests/editor-model/local.mk
 endif
 include tests/render/local.mk
 include tests/x11/local.mk
+include tests/valgrind/local.mk
