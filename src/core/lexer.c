@@ -19,6 +19,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "core/c-locale.h"
 #include "core/error.h"
 #include "core/lexer.h"
 
@@ -286,7 +287,7 @@ trim_lex_real(struct trim_lexer *lx, const char *what, REAL *out)
 		return trim_lex_error(lx, "expected %s (a number), found %s",
 		                      what, found_text(lx, r, buf, sizeof buf));
 	errno = 0;
-	v = strtod(lx->tok, &end);
+	v = trim_c_strtod(lx->tok, &end);
 	if (end == lx->tok || *end != '\0')
 		return trim_lex_error(lx, "expected %s (a number), found %s",
 		                      what, found_text(lx, r, buf, sizeof buf));

@@ -11,6 +11,7 @@ src_core_libtrim_core_la_SOURCES = \
 # File formats, validation, allocation, bbox (owner: io).
 src_core_libtrim_core_la_SOURCES += \
 	src/core/lexer.c src/core/lexer.h \
+	src/core/c-locale.c src/core/c-locale.h \
 	src/core/nurbs-alloc.c src/core/nurbs-alloc.h \
 	src/core/validate.c src/core/validate.h \
 	src/core/read.h src/core/read-db.c src/core/read-tree.c \

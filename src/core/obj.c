@@ -22,6 +22,7 @@
 #include <trim/trim-core.h>
 #include <trim/trim-eval.h>
 
+#include "core/c-locale.h"
 #include "core/error.h"
 #include "core/surface.h"
 
@@ -148,6 +149,7 @@ write_obj(FILE *f, const struct obj_job *j)
 	int vt = !domain && (j->flags & TRIM_OBJ_TEXCOORDS);
 	int vn = !domain && (j->flags & TRIM_OBJ_NORMALS);
 	const Polvert_t *pol = domain ? ts->domain.pol : ts->surface.pol;
+	locale_t old = trim_c_locale_push(); /* a decimal point, always */
 	fprintf(f, "# libtrim %s tessellation: %d points, %d polygons\n",
 	    domain ? "domain" : "surface", ts->npt, ts->npol);
 	for (i = 1; i <= ts->npt; i++) {
@@ -166,6 +168,7 @@ write_obj(FILE *f, const struct obj_job *j)
 		    j->normal[i].y, p, j->normal[i].z);
 	for (i = 1; i <= ts->npol; i++)
 		write_face(f, pol[i], pol[i][3] ? 4 : 3, vt, vn);
+	trim_c_locale_pop(old);
 }
 
 /* A temporary file next to path; *tmp receives its (malloc'd) name. */

@@ -18,6 +18,7 @@
 #include <trim/trim-core.h>
 #include <trim/trim-io.h>
 
+#include "core/c-locale.h"
 #include "core/error.h"
 #include "core/nurbs-alloc.h"
 #include "core/read.h"
@@ -29,7 +30,7 @@ starts_with_number(const char *s, char *tok, size_t n)
 {
 	char *end;
 	size_t len = 0;
-	strtod(s, &end);
+	trim_c_strtod(s, &end);
 	if (end == s || (*end != '\0' && !isspace((unsigned char)*end)))
 		return 0;
 	while (s[len] && !isspace((unsigned char)s[len]) && len + 1 < n) {

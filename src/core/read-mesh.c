@@ -22,6 +22,7 @@
 #include <trim/trim-core.h>
 #include <trim/trim-io.h>
 
+#include "core/c-locale.h"
 #include "core/error.h"
 #include "core/nurbs-alloc.h"
 #include "core/read.h"
@@ -226,7 +227,7 @@ parse_normal(struct trim_lexer *lx, const char *s, point_r3 *nrm)
 	char *end;
 	int i;
 	for (i = 0; i < 3; i++) {
-		v[i] = strtod(s, &end);
+		v[i] = trim_c_strtod(s, &end);
 		if (end == s || !isfinite(v[i]))
 			return trim_lex_error(lx, "expected three finite "
 			                      "numbers in normal=(...), found "

@@ -16,23 +16,10 @@
 #include <trim/trim-core.h>
 #include <trim/trim-io.h>
 
+#include "core/c-locale.h"
 #include "core/error.h"
 #include "core/nurbs-alloc.h"
 #include "core/validate.h"
-
-/* v with the fewest digits that still tell it apart (15 to 17). */
-static const char *
-num(char *buf, size_t n, REAL v)
-{
-	int prec;
-	for (prec = 15; prec < 17; prec++) {
-		snprintf(buf, n, "%.*g", prec, v);
-		if (strtod(buf, NULL) == v)
-			return buf;
-	}
-	snprintf(buf, n, "%.17g", v);
-	return buf;
-}
 
 /* The multiplicity rules: 0, or the offending index with why filled. */
 static int
@@ -45,7 +32,8 @@ check_runs(const REAL *k, int deg, int ncp, char *why, size_t n)
 		if (run > deg + 1) {
 			snprintf(why, n, "knot %d (%s) is repeated %d times; "
 			         "degree %d allows at most %d", i,
-			         num(a, sizeof a, k[i]), run, deg, deg + 1);
+			         trim_c_fmt_real(a, sizeof a, k[i]), run, deg,
+			         deg + 1);
 			return i;
 		}
 		/* A full-multiplicity knot strictly inside the range
@@ -54,7 +42,7 @@ check_runs(const REAL *k, int deg, int ncp, char *why, size_t n)
 			snprintf(why, n, "knot %d (%s) is repeated %d times "
 			         "inside the parameter range; at most %d (the "
 			         "degree) are allowed there", i,
-			         num(a, sizeof a, k[i]), run, deg);
+			         trim_c_fmt_real(a, sizeof a, k[i]), run, deg);
 			return i;
 		}
 	}
@@ -76,8 +64,8 @@ trim_knots_check(const REAL *k, int deg, int ncp, char *why, size_t n)
 		if (k[i] < k[i - 1]) {
 			snprintf(why, n, "knot %d (%s) is less than knot %d "
 			         "(%s): knots must not decrease", i,
-			         num(a, sizeof a, k[i]), i - 1,
-			         num(b, sizeof b, k[i - 1]));
+			         trim_c_fmt_real(a, sizeof a, k[i]), i - 1,
+			         trim_c_fmt_real(b, sizeof b, k[i - 1]));
 			return i;
 		}
 	if ((bad = check_runs(k, deg, ncp, why, n)) != 0)
@@ -85,8 +73,8 @@ trim_knots_check(const REAL *k, int deg, int ncp, char *why, size_t n)
 	if (!(k[ncp + 1] > k[deg + 1])) {
 		snprintf(why, n, "the parameter range [knot %d, knot %d] = "
 		         "[%s, %s] is empty", deg + 1, ncp + 1,
-		         num(a, sizeof a, k[deg + 1]),
-		         num(b, sizeof b, k[ncp + 1]));
+		         trim_c_fmt_real(a, sizeof a, k[deg + 1]),
+		         trim_c_fmt_real(b, sizeof b, k[ncp + 1]));
 		return ncp + 1;
 	}
 	return 0;

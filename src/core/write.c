@@ -23,24 +23,11 @@
 #include <trim/trim-core.h>
 #include <trim/trim-io.h>
 
+#include "core/c-locale.h"
 #include "core/error.h"
 #include "core/lexer.h"
 #include "core/nurbs-alloc.h"
 #include "core/validate.h"
-
-/* Shortest of %.15g, %.16g, %.17g that reads back exactly. */
-static const char *
-fmt_real(char *buf, size_t n, REAL v)
-{
-	int prec;
-	for (prec = 15; prec < 17; prec++) {
-		snprintf(buf, n, "%.*g", prec, v);
-		if (strtod(buf, NULL) == v)
-			return buf;
-	}
-	snprintf(buf, n, "%.17g", v);
-	return buf;
-}
 
 static int
 write_error(FILE *f)
@@ -61,7 +48,7 @@ write_reals(FILE *f, const char *indent, const REAL *v, int n)
 	if (fputs(indent, f) < 0)
 		return -1;
 	for (i = 0; i < n; i++)
-		if (fprintf(f, "%s%s", i ? " " : "", fmt_real(buf, sizeof buf,
+		if (fprintf(f, "%s%s", i ? " " : "", trim_c_fmt_real(buf, sizeof buf,
 		                                              v[i])) < 0)
 			return -1;
 	return fputc('\n', f) < 0 ? -1 : 0;

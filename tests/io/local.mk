@@ -9,7 +9,8 @@ io_tests = \
 	tests/io/test-validate \
 	tests/io/test-bad-files \
 	tests/io/test-alloc-fail \
-	tests/io/test-mutations
+	tests/io/test-mutations \
+	tests/io/test-locale
 check_PROGRAMS += $(io_tests)
 TESTS += $(io_tests) tests/io/test-trim-info.sh
 dist_noinst_SCRIPTS += tests/io/test-trim-info.sh
@@ -28,6 +29,8 @@ tests_io_test_alloc_fail_CPPFLAGS = $(TESTS_CPPFLAGS)
 tests_io_test_alloc_fail_LDADD = $(TESTS_CORE_LIBS) -lpthread
 tests_io_test_mutations_CPPFLAGS = $(TESTS_CPPFLAGS)
 tests_io_test_mutations_LDADD = $(TESTS_CORE_LIBS) -lpthread
+tests_io_test_locale_CPPFLAGS = $(TESTS_CPPFLAGS)
+tests_io_test_locale_LDADD = $(TESTS_CORE_LIBS) -lpthread
 
 # The malformed corpus (each file's expected error is in test-bad-files.c).
 EXTRA_DIST += tests/data/bad
