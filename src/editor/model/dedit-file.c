@@ -123,6 +123,16 @@ dedit_recovery_path_for(const char *doc_path)
 
 /* ==== Recovery: writing ============================================= */
 
+/* A number as the readers want it: with a decimal point whatever the
+ * user's locale (g_string_append_printf would follow LC_NUMERIC). */
+static void
+append_real(GString *out, double v, char end)
+{
+	char buf[G_ASCII_DTOSTR_BUF_SIZE];
+	g_string_append(out, g_ascii_formatd(buf, sizeof buf, "%.17g", v));
+	g_string_append_c(out, end);
+}
+
 static void
 write_level(GString *out, const Trimming_tree_t *tree)
 {
@@ -133,19 +143,20 @@ write_level(GString *out, const Trimming_tree_t *tree)
 		const nurbs_curve *nc = c->nurbs;
 		if (!nc) {
 			g_string_append_printf(out, "POLYLINE %d\n", c->num_vertices);
-			for (int j = 1; j <= c->num_vertices; j++)
-				g_string_append_printf(out, "%.17g %.17g\n",
-				                       c->vertices[j].x,
-				                       c->vertices[j].y);
+			for (int j = 1; j <= c->num_vertices; j++) {
+				append_real(out, c->vertices[j].x, ' ');
+				append_real(out, c->vertices[j].y, '\n');
+			}
 		} else {
 			g_string_append_printf(out, "NURBS %d %d %d\n", nc->deg,
 			                       nc->ncp, nc->nk);
-			for (int j = 1; j <= nc->ncp; j++)
-				g_string_append_printf(out, "%.17g %.17g %.17g\n",
-				                       nc->cp[j].x, nc->cp[j].y,
-				                       nc->cp[j].z);
+			for (int j = 1; j <= nc->ncp; j++) {
+				append_real(out, nc->cp[j].x, ' ');
+				append_real(out, nc->cp[j].y, ' ');
+				append_real(out, nc->cp[j].z, '\n');
+			}
 			for (int j = 1; j <= nc->nk; j++)
-				g_string_append_printf(out, "%.17g\n", nc->knot[j]);
+				append_real(out, nc->knot[j], '\n');
 		}
 		write_level(out, &c->sub);
 	}
