@@ -5,6 +5,7 @@
  */
 #include "config.h"
 
+#include <locale.h>
 #include <sys/stat.h>
 
 #include <glib/gstdio.h>
@@ -249,6 +250,49 @@ recovery_round_trip(void)
 	g_free(cache);
 }
 
+/* The editor runs under the user's locale: with a decimal comma, saved
+ * documents and recovery files must still read back exactly. */
+static void
+comma_locale_round_trip(void)
+{
+	if (!setlocale(LC_ALL, "it_IT.UTF-8")
+	    || strcmp(localeconv()->decimal_point, ",") != 0) {
+		setlocale(LC_ALL, "C");
+		TL_SKIP("no it_IT.UTF-8 locale (.ci/setup generates it)");
+	}
+	char *cache = g_build_filename(tmpdir, "cache-it", NULL);
+	g_setenv("XDG_CACHE_HOME", cache, TRUE);
+	DeditModel *m = sample_document();
+	char *path = g_build_filename(tmpdir, "comma.tree", NULL);
+	CHECK(dedit_model_save(m, path, NULL));
+	DeditModel *back = dedit_model_load_tree(path, NULL, NULL);
+	CHECK(back != NULL && dedit_model_equal(m, back));
+	dedit_model_free(back);
+
+	CHECK(dedit_recovery_save(m, path, NULL));
+	char *rpath = dedit_recovery_path_for(path);
+	char *text = read_all(rpath);
+	CHECK(text != NULL && strstr(text, "0,3") == NULL);
+	back = dedit_recovery_load(rpath, NULL, NULL);
+	CHECK(back != NULL && dedit_model_equal(m, back));
+	CHECK(dedit_recovery_discard(rpath, NULL));
+	setlocale(LC_ALL, "C");
+
+	char *dir = dedit_recovery_dir(), *trimdir = g_path_get_dirname(dir);
+	g_rmdir(dir);
+	g_rmdir(trimdir);
+	g_rmdir(cache);
+	g_remove(path);
+	g_free(trimdir);
+	g_free(dir);
+	g_free(text);
+	g_free(rpath);
+	dedit_model_free(back);
+	dedit_model_free(m);
+	g_free(path);
+	g_free(cache);
+}
+
 int
 main(void)
 {
@@ -261,6 +305,7 @@ main(void)
 	TL_RUN(failed_save_keeps_file);
 	TL_RUN(load_errors_and_surfaces);
 	TL_RUN(recovery_round_trip);
+	TL_RUN(comma_locale_round_trip);
 	g_rmdir(tmpdir);
 	g_free(tmpdir);
 	return tl_done();
