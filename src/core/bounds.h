@@ -59,8 +59,9 @@ struct trim_bounds {
 REAL *trim_bounds_breaks(const nurbs_surface *nurbs, int dir, int *n);
 
 /* New table, or NULL (error set: _TRIM_ERR_GRID when a direction has
- * more than _TRIM_MAXISO distinct knots, as no grid could hold them).  sub <= 0 picks a default (8, less for
- * surfaces with many spans: about 48 rectangles a direction at most). */
+ * more than _TRIM_MAXISO distinct knots, as no grid could hold them).
+ * sub <= 0 picks a default (8, less for surfaces with many spans: about
+ * 48 rectangles a direction at most). */
 struct trim_bounds *trim_bounds_new(const nurbs_surface *nurbs, int sub);
 void trim_bounds_free(struct trim_bounds *b);
 

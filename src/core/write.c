@@ -48,8 +48,8 @@ write_reals(FILE *f, const char *indent, const REAL *v, int n)
 	if (fputs(indent, f) < 0)
 		return -1;
 	for (i = 0; i < n; i++)
-		if (fprintf(f, "%s%s", i ? " " : "", trim_c_fmt_real(buf, sizeof buf,
-		                                              v[i])) < 0)
+		if (fprintf(f, "%s%s", i ? " " : "",
+		            trim_c_fmt_real(buf, sizeof buf, v[i])) < 0)
 			return -1;
 	return fputc('\n', f) < 0 ? -1 : 0;
 }
