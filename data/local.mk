@@ -18,3 +18,6 @@ regen-examples: src/tools/trim-mkexamples$(EXEEXT)
 
 # The formats as the readers implement them (limits, decisions).
 EXTRA_DIST += doc/formats.md
+
+# Screenshots of xtreeview and xmview (tests/x11/screenshots.sh makes them).
+EXTRA_DIST += data/screenshots/xmview.png data/screenshots/xtreeview.png

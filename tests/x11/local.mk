@@ -17,5 +17,7 @@ TESTS += tests/x11/test-x11
 # tests/x11/xmview.png and tests/x11/xtreeview.png in the build tree.
 TESTS += tests/x11/test-examples.sh
 EXTRA_DIST += tests/x11/test-examples.sh tests/x11/data/gaps.m
+# Captures the screenshots of data/screenshots (not a test).
+dist_noinst_SCRIPTS += tests/x11/screenshots.sh
 CLEANFILES += tests/x11/xmview.png tests/x11/xmview-gaps.png \
 	tests/x11/xtreeview.png
