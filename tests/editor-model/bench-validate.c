@@ -16,7 +16,7 @@
 #include "editor/model/dedit-geom.h"
 #include "editor/model/dedit-validate.h"
 
-#define LOOPS_SIDE 8   /* 8 x 8 loops ... */
+#define LOOPS_SIDE 8 /* 8 x 8 loops ... */
 #define LOOP_POINTS 64 /* ... of 64 points: 4096 points */
 
 /* Every pair of segments of the document: the baseline. */
@@ -30,12 +30,16 @@ all_pairs(const DeditModel *m)
 		for (int j = i; j < n; j++) {
 			const DeditLoop *b = dedit_model_loop_nth(m, j);
 			for (int s = 0; s < a->nsamp; s++)
-				for (int t = i == j ? s + 2 : 0; t < b->nsamp; t++) {
-					if (i == j && s == 0 && t == a->nsamp - 1)
+				for (int t = i == j ? s + 2 : 0; t < b->nsamp;
+				     t++) {
+					if (i == j && s == 0
+					    && t == a->nsamp - 1)
 						continue;
 					hits += dedit_geom_segments_meet(
-						a->samp[s], a->samp[(s + 1) % a->nsamp],
-						b->samp[t], b->samp[(t + 1) % b->nsamp]);
+					    a->samp[s],
+					    a->samp[(s + 1) % a->nsamp],
+					    b->samp[t],
+					    b->samp[(t + 1) % b->nsamp]);
 				}
 		}
 	}
@@ -50,11 +54,14 @@ main(void)
 
 	for (int i = 0; i < LOOPS_SIDE; i++)
 		for (int j = 0; j < LOOPS_SIDE; j++) {
-			double cx = (i + 0.5) / LOOPS_SIDE, cy = (j + 0.5) / LOOPS_SIDE;
+			double cx = (i + 0.5) / LOOPS_SIDE,
+			       cy = (j + 0.5) / LOOPS_SIDE;
 			for (int k = 0; k < LOOP_POINTS; k++) {
 				double a = 2 * G_PI * k / LOOP_POINTS;
-				double r = 0.4 / LOOPS_SIDE * (1 + 0.1 * sin(5 * a));
-				p[k] = (point_r2){ cx + r * cos(a), cy + r * sin(a) };
+				double r
+				    = 0.4 / LOOPS_SIDE * (1 + 0.1 * sin(5 * a));
+				p[k] = (point_r2) { cx + r * cos(a),
+					cy + r * sin(a) };
 			}
 			dedit_model_add_polyline(m, p, LOOP_POINTS, NULL, NULL);
 		}
@@ -84,13 +91,15 @@ main(void)
 	dedit_model_end_drag(m);
 
 	printf("document: %d loops, %d points\n", LOOPS_SIDE * LOOPS_SIDE,
-	       LOOPS_SIDE * LOOPS_SIDE * LOOP_POINTS);
-	printf("baseline, all pairs of segments:        %8.3f ms (%d meetings)\n",
-	       base_ms, base_hits);
-	printf("drag update (move+validate+export):     %8.3f ms (%d problems)\n",
-	       drag_ms, problems);
+	    LOOPS_SIDE * LOOPS_SIDE * LOOP_POINTS);
+	printf(
+	    "baseline, all pairs of segments:        %8.3f ms (%d meetings)\n",
+	    base_ms, base_hits);
+	printf(
+	    "drag update (move+validate+export):     %8.3f ms (%d problems)\n",
+	    drag_ms, problems);
 	printf("ratio baseline / drag update:           %8.1f x\n",
-	       drag_ms > 0 ? base_ms / drag_ms : 0.0);
+	    drag_ms > 0 ? base_ms / drag_ms : 0.0);
 	dedit_model_free(m);
 	return 0;
 }

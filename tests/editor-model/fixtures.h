@@ -67,10 +67,10 @@ fx_model(void)
 __attribute__((unused)) static void
 fx_square(point_r2 out[4], double x0, double y0, double x1, double y1)
 {
-	out[0] = (point_r2){ x0, y0 };
-	out[1] = (point_r2){ x1, y0 };
-	out[2] = (point_r2){ x1, y1 };
-	out[3] = (point_r2){ x0, y1 };
+	out[0] = (point_r2) { x0, y0 };
+	out[1] = (point_r2) { x1, y0 };
+	out[2] = (point_r2) { x1, y1 };
+	out[3] = (point_r2) { x0, y1 };
 }
 
 __attribute__((unused)) static guint
@@ -92,13 +92,13 @@ fx_add_circle(DeditModel *m, double cx, double cy, double r)
 {
 	static const double ux[9] = { 1, 1, 0, -1, -1, -1, 0, 1, 1 };
 	static const double uy[9] = { 0, 1, 1, 1, 0, -1, -1, -1, 0 };
-	static const double kn[12] = { 0, 0, 0, 0.25, 0.25, 0.5, 0.5,
-	                               0.75, 0.75, 1, 1, 1 };
+	static const double kn[12]
+	    = { 0, 0, 0, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1, 1, 1 };
 	point_r2 p[9];
 	double w[9];
 	guint id = 0;
 	for (int i = 0; i < 9; i++) {
-		p[i] = (point_r2){ cx + r * ux[i], cy + r * uy[i] };
+		p[i] = (point_r2) { cx + r * ux[i], cy + r * uy[i] };
 		w[i] = i % 2 ? sqrt(0.5) : 1.0;
 	}
 	if (!dedit_model_add_nurbs(m, 2, 9, p, w, 12, kn, &id, NULL))
@@ -135,20 +135,22 @@ fx_tree_equal(const Trimming_tree_t *a, const Trimming_tree_t *b)
 		return 0;
 	for (int i = 1; i <= a->ncurves; i++) {
 		const Trimming_curve_t *x = &a->curves[i], *y = &b->curves[i];
-		if (x->num_vertices != y->num_vertices || !x->nurbs != !y->nurbs)
+		if (x->num_vertices != y->num_vertices
+		    || !x->nurbs != !y->nurbs)
 			return 0;
 		for (int j = 1; j <= x->num_vertices; j++)
-			if (x->vertices[j].x != y->vertices[j].x ||
-			    x->vertices[j].y != y->vertices[j].y)
+			if (x->vertices[j].x != y->vertices[j].x
+			    || x->vertices[j].y != y->vertices[j].y)
 				return 0;
 		if (x->nurbs) {
 			const nurbs_curve *p = x->nurbs, *q = y->nurbs;
-			if (p->deg != q->deg || p->ncp != q->ncp || p->nk != q->nk)
+			if (p->deg != q->deg || p->ncp != q->ncp
+			    || p->nk != q->nk)
 				return 0;
 			for (int j = 1; j <= p->ncp; j++)
-				if (p->cp[j].x != q->cp[j].x ||
-				    p->cp[j].y != q->cp[j].y ||
-				    p->cp[j].z != q->cp[j].z)
+				if (p->cp[j].x != q->cp[j].x
+				    || p->cp[j].y != q->cp[j].y
+				    || p->cp[j].z != q->cp[j].z)
 					return 0;
 			for (int j = 1; j <= p->nk; j++)
 				if (p->knot[j] != q->knot[j])
@@ -171,7 +173,7 @@ __attribute__((unused)) static FxState
 fx_state(DeditModel *m)
 {
 	FxState s = { dedit_model_to_trimmed_nurbs(m),
-	              g_array_new(FALSE, FALSE, sizeof(guint)) };
+		g_array_new(FALSE, FALSE, sizeof(guint)) };
 	for (int i = 0; i < dedit_model_n_loops(m); i++)
 		g_array_append_val(s.ids, dedit_model_loop_nth(m, i)->id);
 	return s;
@@ -181,11 +183,12 @@ __attribute__((unused)) static int
 fx_state_is(DeditModel *m, const FxState *s)
 {
 	FxState now = fx_state(m);
-	int eq = fx_tree_equal(&now.t->tree, &s->t->tree) &&
-	         now.ids->len == s->ids->len &&
-	         (now.ids->len == 0 ||
-	          memcmp(now.ids->data, s->ids->data,
-	                 now.ids->len * sizeof(guint)) == 0);
+	int eq = fx_tree_equal(&now.t->tree, &s->t->tree)
+	    && now.ids->len == s->ids->len
+	    && (now.ids->len == 0
+	        || memcmp(now.ids->data, s->ids->data,
+	               now.ids->len * sizeof(guint))
+	            == 0);
 	dedit_model_free_trimmed_nurbs(now.t);
 	g_array_unref(now.ids);
 	return eq;

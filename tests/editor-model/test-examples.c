@@ -14,9 +14,9 @@
 #include "editor/model/dedit-validate.h"
 
 static const char *trees[] = { "data/baseline.tree", "data/islands.tree",
-                               "data/nurbs-trim.tree", "data/wave-holes.tree" };
-static const char *surfaces[] = { "data/plane.db", "data/wave.db",
-                                  "data/sphere.db", "data/cylinder.db" };
+	"data/nurbs-trim.tree", "data/wave-holes.tree" };
+static const char *surfaces[]
+    = { "data/plane.db", "data/wave.db", "data/sphere.db", "data/cylinder.db" };
 
 /* The library's own text of a file, read and written back. */
 static char *
@@ -45,22 +45,24 @@ examples_read_valid_and_unchanged(void)
 		GError *err = NULL;
 		gboolean differs = TRUE;
 		DeditModel *m = dedit_model_load_tree(path, &differs, &err);
-		CHECK_MSG(m != NULL, "%s: %s", trees[i], err ? err->message : "");
+		CHECK_MSG(
+		    m != NULL, "%s: %s", trees[i], err ? err->message : "");
 		g_clear_error(&err);
 		if (!m)
 			continue;
-		CHECK_MSG(!differs, "%s: tree differs from the geometry", trees[i]);
+		CHECK_MSG(
+		    !differs, "%s: tree differs from the geometry", trees[i]);
 		CHECK(dedit_model_n_loops(m) > 0);
 		GPtrArray *p = dedit_model_validate(m);
 		for (guint k = 0; k < p->len; k++)
 			printf("# %s: %s\n", trees[i],
-			       ((DeditProblem *)g_ptr_array_index(p, k))->message);
+			    ((DeditProblem *)g_ptr_array_index(p, k))->message);
 		CHECK_INT(p->len, 0);
 		g_ptr_array_unref(p);
 		char *mine = fx_tree_text(m), *lib = library_text(path);
 		CHECK(mine != NULL && lib != NULL);
 		CHECK_MSG(mine && lib && strcmp(mine, lib) == 0,
-		          "%s: the model changes the file", trees[i]);
+		    "%s: the model changes the file", trees[i]);
 		g_free(mine);
 		g_free(lib);
 		dedit_model_free(m);
@@ -72,13 +74,15 @@ example_surfaces_open(void)
 {
 	for (size_t i = 0; i < G_N_ELEMENTS(surfaces); i++) {
 		GError *err = NULL;
-		DeditModel *m = dedit_model_load_surface(tl_srcpath(surfaces[i]),
-		                                         &err);
-		CHECK_MSG(m != NULL, "%s: %s", surfaces[i], err ? err->message : "");
+		DeditModel *m
+		    = dedit_model_load_surface(tl_srcpath(surfaces[i]), &err);
+		CHECK_MSG(
+		    m != NULL, "%s: %s", surfaces[i], err ? err->message : "");
 		g_clear_error(&err);
 		if (m) {
 			CHECK_INT(dedit_model_n_loops(m), 0);
-			CHECK(dedit_model_point_active(m, (point_r2){ 0.3, 0.7 }));
+			CHECK(dedit_model_point_active(
+			    m, (point_r2) { 0.3, 0.7 }));
 		}
 		dedit_model_free(m);
 	}

@@ -66,8 +66,8 @@ save_and_reload_equal(void)
 		g_free(b);
 		g_free(file);
 		/* Edited, saved, read again: still equal. */
-		CHECK(dedit_model_move_point(back, 2, 1,
-		                             (point_r2){ 0.55, 0.15 }, NULL));
+		CHECK(dedit_model_move_point(
+		    back, 2, 1, (point_r2) { 0.55, 0.15 }, NULL));
 		CHECK(dedit_model_insert_point(back, 4, 2, 0.5, NULL, NULL));
 		CHECK(dedit_model_save(back, path, NULL));
 		DeditModel *again = dedit_model_load_tree(path, NULL, NULL);
@@ -91,7 +91,7 @@ failed_save_keeps_file(void)
 
 	CHECK(dedit_model_save(m, path, NULL));
 	char *before = read_all(path);
-	CHECK(dedit_model_move_point(m, 1, 0, (point_r2){ -0.5, 0.1 }, NULL));
+	CHECK(dedit_model_move_point(m, 1, 0, (point_r2) { -0.5, 0.1 }, NULL));
 	CHECK(!dedit_model_save(m, path, &err));
 	CHECK(err && err->code == DEDIT_MODEL_ERROR_IO && err->message[0]);
 	g_clear_error(&err);
@@ -126,7 +126,8 @@ load_errors_and_surfaces(void)
 	char *db = g_build_filename(tmpdir, "plane.db", NULL);
 	GError *err = NULL;
 
-	CHECK(g_file_set_contents(bad, "FILENAME : x\nDEGREE_U_V\n1 q\n", -1, NULL));
+	CHECK(g_file_set_contents(
+	    bad, "FILENAME : x\nDEGREE_U_V\n1 q\n", -1, NULL));
 	CHECK(dedit_model_load_tree(bad, NULL, &err) == NULL);
 	CHECK(err && err->code == DEDIT_MODEL_ERROR_IO);
 	CHECK_CONTAINS(err ? err->message : NULL, "bad.tree:");
@@ -166,7 +167,7 @@ recovery_round_trip(void)
 	/* Invalid geometry is kept too: two crossing loops, one outside. */
 	DeditModel *m = sample_document();
 	CHECK(dedit_model_transform_loop(m, 4, -0.25, -0.25, 1.0, 0.0, NULL));
-	CHECK(dedit_model_move_point(m, 1, 0, (point_r2){ -0.2, 0.1 }, NULL));
+	CHECK(dedit_model_move_point(m, 1, 0, (point_r2) { -0.2, 0.1 }, NULL));
 	CHECK(!dedit_model_is_valid(m));
 	const char *doc = "/home/someone/my doc \xc3\xbc.tree";
 	GError *err = NULL;

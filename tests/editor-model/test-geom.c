@@ -22,7 +22,7 @@ typedef struct {
 static point_r2
 to_real(ipt p)
 {
-	return (point_r2){ p.x / SCALE, p.y / SCALE };
+	return (point_r2) { p.x / SCALE, p.y / SCALE };
 }
 
 static int
@@ -39,7 +39,7 @@ orient_simple(void)
 	point_r2 a = { 0, 0 }, b = { 1, 0 }, c = { 0.5, 0.5 }, d = { 0.5, -1 };
 	CHECK_INT(dedit_geom_orient(a, b, c), 1);
 	CHECK_INT(dedit_geom_orient(a, b, d), -1);
-	CHECK_INT(dedit_geom_orient(a, b, (point_r2){ 3, 0 }), 0);
+	CHECK_INT(dedit_geom_orient(a, b, (point_r2) { 3, 0 }), 0);
 	CHECK_INT(dedit_geom_orient(a, a, c), 0);
 }
 
@@ -55,21 +55,21 @@ orient_exact_near_collinear(void)
 		/* a, b and c on one line through a with direction d, then c
 		 * nudged by at most one unit. */
 		ipt d = { g_rand_int_range(r, -(1 << 18), 1 << 18),
-		          g_rand_int_range(r, -(1 << 18), 1 << 18) };
+			g_rand_int_range(r, -(1 << 18), 1 << 18) };
 		long long m = g_rand_int_range(r, -(1 << 18), 1 << 18);
 		long long n = g_rand_int_range(r, -(1 << 18), 1 << 18);
 		ipt a = { (1LL << 39) + g_rand_int_range(r, 0, 1 << 30),
-		          (1LL << 39) + g_rand_int_range(r, 0, 1 << 30) };
+			(1LL << 39) + g_rand_int_range(r, 0, 1 << 30) };
 		ipt b = { a.x + n * d.x, a.y + n * d.y };
 		ipt c = { a.x + m * d.x + g_rand_int_range(r, -1, 2),
-		          a.y + m * d.y + g_rand_int_range(r, -1, 2) };
+			a.y + m * d.y + g_rand_int_range(r, -1, 2) };
 		c.x = CLAMP(c.x, 0, lim - 1);
 		c.y = CLAMP(c.y, 0, lim - 1);
 		point_r2 pa = to_real(a), pb = to_real(b), pc = to_real(c);
 		int want = orient_int(a, b, c);
 		int got = dedit_geom_orient(pa, pb, pc);
-		double naive = (pb.x - pa.x) * (pc.y - pa.y) -
-		               (pb.y - pa.y) * (pc.x - pa.x);
+		double naive = (pb.x - pa.x) * (pc.y - pa.y)
+		    - (pb.y - pa.y) * (pc.x - pa.x);
 		wrong += got != want;
 		zero += want == 0;
 		naive_wrong += ((naive > 0) - (naive < 0)) != want;
@@ -90,9 +90,9 @@ segments(void)
 	point_r2 far = { 0.5, 0.9 };
 
 	CHECK_INT(dedit_geom_orient(a, b, on), 0);
-	CHECK(dedit_geom_segments_meet(a, b, on, far));    /* a touch */
-	CHECK(!dedit_geom_segments_meet(a, b, off, far));  /* one ulp off */
-	CHECK(dedit_geom_segments_meet(a, b, (point_r2){ 0.5, 0.0 }, far));
+	CHECK(dedit_geom_segments_meet(a, b, on, far)); /* a touch */
+	CHECK(!dedit_geom_segments_meet(a, b, off, far)); /* one ulp off */
+	CHECK(dedit_geom_segments_meet(a, b, (point_r2) { 0.5, 0.0 }, far));
 	/* Collinear: overlapping and disjoint. */
 	point_r2 m1 = { 0.5, 0.375 }, m2 = { 1.25, 0.875 };
 	CHECK(dedit_geom_segments_meet(a, b, m1, m2));
@@ -101,8 +101,8 @@ segments(void)
 	point_r2 q1 = { 1.0, 0.70833333333333337 }, q2 = { 1.25, 0.875 };
 	CHECK(!dedit_geom_segments_meet(a, b, q1, q2));
 	/* Crossing point. */
-	p = dedit_geom_meeting_point((point_r2){ 0, 0 }, (point_r2){ 1, 1 },
-	                             (point_r2){ 0, 1 }, (point_r2){ 1, 0 });
+	p = dedit_geom_meeting_point((point_r2) { 0, 0 }, (point_r2) { 1, 1 },
+	    (point_r2) { 0, 1 }, (point_r2) { 1, 0 });
 	CHECK_NEAR(p.x, 0.5, 1e-15);
 	CHECK_NEAR(p.y, 0.5, 1e-15);
 }
@@ -111,24 +111,38 @@ static void
 point_in_polygon(void)
 {
 	point_r2 sq[4] = { { 0.25, 0.25 }, { 0.75, 0.25 }, { 0.75, 0.75 },
-	                   { 0.25, 0.75 } };
-	CHECK_INT(dedit_geom_point_in_polygon((point_r2){ 0.5, 0.5 }, sq, 4), 1);
-	CHECK_INT(dedit_geom_point_in_polygon((point_r2){ 0.1, 0.5 }, sq, 4), -1);
-	CHECK_INT(dedit_geom_point_in_polygon((point_r2){ 0.25, 0.5 }, sq, 4), 0);
-	CHECK_INT(dedit_geom_point_in_polygon((point_r2){ 0.75, 0.75 }, sq, 4), 0);
+		{ 0.25, 0.75 } };
+	CHECK_INT(
+	    dedit_geom_point_in_polygon((point_r2) { 0.5, 0.5 }, sq, 4), 1);
+	CHECK_INT(
+	    dedit_geom_point_in_polygon((point_r2) { 0.1, 0.5 }, sq, 4), -1);
+	CHECK_INT(
+	    dedit_geom_point_in_polygon((point_r2) { 0.25, 0.5 }, sq, 4), 0);
+	CHECK_INT(
+	    dedit_geom_point_in_polygon((point_r2) { 0.75, 0.75 }, sq, 4), 0);
 	/* On the horizontal through a vertex, outside and inside. */
-	CHECK_INT(dedit_geom_point_in_polygon((point_r2){ 0.1, 0.25 }, sq, 4), -1);
-	point_r2 diamond[4] = { { 0.5, 0.1 }, { 0.9, 0.5 }, { 0.5, 0.9 },
-	                        { 0.1, 0.5 } };
-	CHECK_INT(dedit_geom_point_in_polygon((point_r2){ 0.5, 0.5 }, diamond, 4), 1);
-	CHECK_INT(dedit_geom_point_in_polygon((point_r2){ 0.05, 0.5 }, diamond, 4), -1);
-	CHECK_INT(dedit_geom_point_in_polygon((point_r2){ 0.95, 0.5 }, diamond, 4), -1);
-	CHECK_INT(dedit_geom_point_in_polygon((point_r2){ 0.5, 0.05 }, diamond, 4), -1);
+	CHECK_INT(
+	    dedit_geom_point_in_polygon((point_r2) { 0.1, 0.25 }, sq, 4), -1);
+	point_r2 diamond[4]
+	    = { { 0.5, 0.1 }, { 0.9, 0.5 }, { 0.5, 0.9 }, { 0.1, 0.5 } };
+	CHECK_INT(
+	    dedit_geom_point_in_polygon((point_r2) { 0.5, 0.5 }, diamond, 4),
+	    1);
+	CHECK_INT(
+	    dedit_geom_point_in_polygon((point_r2) { 0.05, 0.5 }, diamond, 4),
+	    -1);
+	CHECK_INT(
+	    dedit_geom_point_in_polygon((point_r2) { 0.95, 0.5 }, diamond, 4),
+	    -1);
+	CHECK_INT(
+	    dedit_geom_point_in_polygon((point_r2) { 0.5, 0.05 }, diamond, 4),
+	    -1);
 	CHECK_NEAR(dedit_geom_area2(sq, 4), 0.5, 1e-15);
 	CHECK_NEAR(dedit_geom_area2(diamond, 4), 0.64, 1e-15);
 	double t;
-	CHECK_NEAR(dedit_geom_dist2_segment((point_r2){ 0.5, 0.0 }, sq[0], sq[1],
-	                                    &t), 0.0625, 1e-15);
+	CHECK_NEAR(
+	    dedit_geom_dist2_segment((point_r2) { 0.5, 0.0 }, sq[0], sq[1], &t),
+	    0.0625, 1e-15);
 	CHECK_NEAR(t, 0.5, 1e-15);
 }
 

@@ -18,7 +18,7 @@ new_document_is_whole_square(void)
 	CHECK(m != NULL);
 	CHECK_INT(dedit_model_n_loops(m), 0);
 	CHECK(dedit_model_get_outside_active(m));
-	CHECK(dedit_model_point_active(m, (point_r2){ 0.5, 0.5 }));
+	CHECK(dedit_model_point_active(m, (point_r2) { 0.5, 0.5 }));
 	CHECK(!dedit_model_is_modified(m));
 	CHECK(!dedit_model_can_undo(m));
 	Trimmed_nurbs_t *t = dedit_model_to_trimmed_nurbs(m);
@@ -66,11 +66,11 @@ tree_four_levels(void)
 	CHECK(!dedit_model_loop_is_hole(m, b));
 	CHECK(dedit_model_loop_is_hole(m, c));
 	CHECK(!dedit_model_loop_is_hole(m, d));
-	CHECK(dedit_model_point_active(m, (point_r2){ 0.05, 0.5 }));
-	CHECK(!dedit_model_point_active(m, (point_r2){ 0.15, 0.5 }));
-	CHECK(dedit_model_point_active(m, (point_r2){ 0.25, 0.5 }));
-	CHECK(!dedit_model_point_active(m, (point_r2){ 0.35, 0.5 }));
-	CHECK(dedit_model_point_active(m, (point_r2){ 0.5, 0.5 }));
+	CHECK(dedit_model_point_active(m, (point_r2) { 0.05, 0.5 }));
+	CHECK(!dedit_model_point_active(m, (point_r2) { 0.15, 0.5 }));
+	CHECK(dedit_model_point_active(m, (point_r2) { 0.25, 0.5 }));
+	CHECK(!dedit_model_point_active(m, (point_r2) { 0.35, 0.5 }));
+	CHECK(dedit_model_point_active(m, (point_r2) { 0.5, 0.5 }));
 
 	Trimmed_nurbs_t *t = dedit_model_to_trimmed_nurbs(m);
 	const Trimming_tree_t *lv = &t->tree;
@@ -93,8 +93,8 @@ tree_four_levels(void)
 	dedit_model_set_outside_active(m, FALSE);
 	CHECK(!dedit_model_loop_is_hole(m, a));
 	CHECK(dedit_model_loop_is_hole(m, b));
-	CHECK(!dedit_model_point_active(m, (point_r2){ 0.05, 0.5 }));
-	CHECK(dedit_model_point_active(m, (point_r2){ 0.15, 0.5 }));
+	CHECK(!dedit_model_point_active(m, (point_r2) { 0.05, 0.5 }));
+	CHECK(dedit_model_point_active(m, (point_r2) { 0.15, 0.5 }));
 	t = dedit_model_to_trimmed_nurbs(m);
 	CHECK_INT(t->tree.holes, 0);
 	CHECK_INT(t->tree.curves[1].sub.holes, 1);
@@ -182,7 +182,8 @@ import_round_trip(void)
 
 	gboolean differs = TRUE;
 	GError *err = NULL;
-	DeditModel *back = dedit_model_new_from_trimmed_nurbs(t, &differs, &err);
+	DeditModel *back
+	    = dedit_model_new_from_trimmed_nurbs(t, &differs, &err);
 	CHECK(back != NULL && err == NULL);
 	CHECK(!differs);
 	CHECK_INT(dedit_model_n_loops(back), 4);
@@ -258,7 +259,7 @@ every_edit_undo_redo(void)
 	st[n++] = fx_state(m);
 	circ = fx_add_circle(m, 0.65, 0.65, 0.15);
 	st[n++] = fx_state(m);
-	CHECK(dedit_model_move_point(m, a, 2, (point_r2){ 0.95, 0.92 }, NULL));
+	CHECK(dedit_model_move_point(m, a, 2, (point_r2) { 0.95, 0.92 }, NULL));
 	st[n++] = fx_state(m);
 	CHECK(dedit_model_insert_point(m, b, 1, 0.5, &k, NULL));
 	CHECK_INT(k, 2);
@@ -269,7 +270,8 @@ every_edit_undo_redo(void)
 	st[n++] = fx_state(m);
 	CHECK(dedit_model_set_weight(m, circ, 4, 2.0, NULL));
 	st[n++] = fx_state(m);
-	CHECK(dedit_model_move_point(m, circ, 0, (point_r2){ 0.82, 0.66 }, NULL));
+	CHECK(dedit_model_move_point(
+	    m, circ, 0, (point_r2) { 0.82, 0.66 }, NULL));
 	st[n++] = fx_state(m);
 	CHECK(dedit_model_transform_loop(m, circ, -0.02, 0.01, 0.9, 0.3, NULL));
 	st[n++] = fx_state(m);
@@ -286,9 +288,9 @@ every_edit_undo_redo(void)
 
 	/* Each edit made a change. */
 	for (int i = 1; i < n; i++)
-		CHECK_MSG(!fx_tree_equal(&st[i].t->tree, &st[i - 1].t->tree) ||
-		          st[i].ids->len != st[i - 1].ids->len,
-		          "edit %d changed nothing", i);
+		CHECK_MSG(!fx_tree_equal(&st[i].t->tree, &st[i - 1].t->tree)
+		        || st[i].ids->len != st[i - 1].ids->len,
+		    "edit %d changed nothing", i);
 	for (int i = n - 2; i >= 0; i--) {
 		CHECK(dedit_model_undo(m));
 		CHECK_MSG(fx_state_is(m, &st[i]), "undo to state %d", i);
@@ -304,7 +306,8 @@ every_edit_undo_redo(void)
 	for (int i = n - 1; i > 5; i--)
 		dedit_model_undo(m);
 	char *now = fx_tree_text(m);
-	DeditModel *ref = dedit_model_new_from_trimmed_nurbs(st[5].t, NULL, NULL);
+	DeditModel *ref
+	    = dedit_model_new_from_trimmed_nurbs(st[5].t, NULL, NULL);
 	char *then = fx_tree_text(ref);
 	CHECK(now != NULL && then != NULL);
 	CHECK_STR(now, then);
@@ -330,8 +333,9 @@ random_script_undo_redo(void)
 
 	for (int step = 0; step < 300; step++) {
 		int n = dedit_model_n_loops(m);
-		const DeditLoop *l = n ? dedit_model_loop_nth(m, g_rand_int_range(r, 0, n))
-		                       : NULL;
+		const DeditLoop *l = n
+		    ? dedit_model_loop_nth(m, g_rand_int_range(r, 0, n))
+		    : NULL;
 		guint id = l ? l->id : 0;
 		int npts = l ? l->npts : 1;
 		int idx = g_rand_int_range(r, 0, npts + 1); /* sometimes bad */
@@ -340,7 +344,7 @@ random_script_undo_redo(void)
 		switch (g_rand_int_range(r, 0, 9)) {
 		case 0:
 			fx_add_square(m, p.x * 0.5, p.y * 0.5, p.x * 0.5 + 0.2,
-			              p.y * 0.5 + 0.1);
+			    p.y * 0.5 + 0.1);
 			break;
 		case 1:
 			fx_add_circle(m, 0.3 + 0.4 * p.x, 0.3 + 0.4 * p.y, 0.1);
@@ -349,7 +353,8 @@ random_script_undo_redo(void)
 			dedit_model_move_point(m, id, idx, p, NULL);
 			break;
 		case 3:
-			dedit_model_insert_point(m, id, idx, g_rand_double(r), NULL, NULL);
+			dedit_model_insert_point(
+			    m, id, idx, g_rand_double(r), NULL, NULL);
 			break;
 		case 4:
 			dedit_model_delete_points(m, id, &idx, 1, NULL);
@@ -365,8 +370,8 @@ random_script_undo_redo(void)
 			gboolean cancel = g_rand_boolean(r);
 			dedit_model_begin_drag(m, "Drag");
 			for (int k = 1; k <= 5; k++)
-				dedit_model_transform_loop(m, id, 0.01 * k, 0, 1,
-				                           0.1 * k, NULL);
+				dedit_model_transform_loop(
+				    m, id, 0.01 * k, 0, 1, 0.1 * k, NULL);
 			if (cancel)
 				dedit_model_cancel_drag(m);
 			else
@@ -412,7 +417,7 @@ ids_are_stable(void)
 	guint a = fx_add_square(m, 0.1, 0.1, 0.2, 0.2);
 	guint b = fx_add_square(m, 0.3, 0.3, 0.4, 0.4);
 	CHECK(a != b && a != 0 && b != 0);
-	CHECK(dedit_model_move_point(m, a, 0, (point_r2){ 0.05, 0.05 }, NULL));
+	CHECK(dedit_model_move_point(m, a, 0, (point_r2) { 0.05, 0.05 }, NULL));
 	CHECK_INT(dedit_model_loop_by_id(m, a)->id, a);
 	CHECK_INT(dedit_model_loop_index(m, b), 1);
 	CHECK(dedit_model_undo(m));
@@ -437,13 +442,13 @@ failed_edits_change_nothing(void)
 	int ends[1] = { 8 };
 	int bad[1] = { 4 };
 
-	CHECK(!dedit_model_move_point(m, 999, 0, (point_r2){ 0, 0 }, &err));
+	CHECK(!dedit_model_move_point(m, 999, 0, (point_r2) { 0, 0 }, &err));
 	CHECK(err && err->code == DEDIT_MODEL_ERROR_NOT_FOUND);
 	g_clear_error(&err);
-	CHECK(!dedit_model_move_point(m, a, 4, (point_r2){ 0, 0 }, &err));
+	CHECK(!dedit_model_move_point(m, a, 4, (point_r2) { 0, 0 }, &err));
 	CHECK(err && err->code == DEDIT_MODEL_ERROR_INVALID);
 	g_clear_error(&err);
-	CHECK(!dedit_model_move_point(m, a, 0, (point_r2){ NAN, 0 }, &err));
+	CHECK(!dedit_model_move_point(m, a, 0, (point_r2) { NAN, 0 }, &err));
 	g_clear_error(&err);
 	CHECK(!dedit_model_insert_point(m, a, 4, 0.5, NULL, &err));
 	g_clear_error(&err);
@@ -471,7 +476,7 @@ failed_edits_change_nothing(void)
 	CHECK(!dedit_model_add_nurbs(m, 1, 3, p3, w, 4, kn, NULL, &err));
 	g_clear_error(&err);
 	/* A move to where the point already is adds no step. */
-	CHECK(dedit_model_move_point(m, a, 0, (point_r2){ 0.1, 0.1 }, NULL));
+	CHECK(dedit_model_move_point(m, a, 0, (point_r2) { 0.1, 0.1 }, NULL));
 	CHECK(fx_state_is(m, &before));
 	CHECK_INT(dedit_model_revision(m), rev);
 	CHECK_STR(dedit_model_undo_label(m), "Add curve");
@@ -507,14 +512,16 @@ insert_point_geometry(void)
 		double worst = 0.0;
 		for (int i = 0; i < 50; i++) {
 			point_r2 q = dedit_loop_nurbs_point(after, i / 49.0);
-			worst = fmax(worst, hypot(q.x - ref[i].x, q.y - ref[i].y));
+			worst = fmax(
+			    worst, hypot(q.x - ref[i].x, q.y - ref[i].y));
 		}
 		CHECK_NEAR(worst, 0.0, 1e-12);
 		CHECK(k >= 0 && k < after->npts);
 	}
 	CHECK_INT(dedit_model_loop_by_id(m, circ)->npts, 12);
 	/* A point on the circle really is at radius 0.2. */
-	point_r2 q = dedit_loop_nurbs_point(dedit_model_loop_by_id(m, circ), 0.3);
+	point_r2 q
+	    = dedit_loop_nurbs_point(dedit_model_loop_by_id(m, circ), 0.3);
 	CHECK_NEAR(hypot(q.x - 0.6, q.y - 0.6), 0.2, 1e-12);
 	dedit_model_free(m);
 }
@@ -561,7 +568,8 @@ nurbs_ends_tied(void)
 	DeditModel *m = fx_model();
 	guint circ = fx_add_circle(m, 0.5, 0.5, 0.2);
 
-	CHECK(dedit_model_move_point(m, circ, 8, (point_r2){ 0.75, 0.5 }, NULL));
+	CHECK(
+	    dedit_model_move_point(m, circ, 8, (point_r2) { 0.75, 0.5 }, NULL));
 	const DeditLoop *l = dedit_model_loop_by_id(m, circ);
 	CHECK_NEAR(l->pts[0].x, 0.75, 0.0);
 	CHECK_NEAR(l->pts[8].x, 0.75, 0.0);
@@ -590,7 +598,8 @@ transform_about_centre(void)
 	const DeditLoop *l = dedit_model_loop_by_id(m, a);
 	CHECK_NEAR(l->pts[0].x, 0.1, 1e-15);
 	CHECK_NEAR(l->pts[2].y, 0.5, 1e-15);
-	CHECK(dedit_model_transform_loop(m, a, 0.1, -0.05, 1.0, G_PI / 2, NULL));
+	CHECK(
+	    dedit_model_transform_loop(m, a, 0.1, -0.05, 1.0, G_PI / 2, NULL));
 	l = dedit_model_loop_by_id(m, a);
 	/* (0.1,0.1) about (0.3,0.3) by 90 degrees: (0.5,0.1), then moved. */
 	CHECK_NEAR(l->pts[0].x, 0.6, 1e-15);
@@ -624,9 +633,8 @@ drag_is_one_step(void)
 	dedit_model_begin_drag(m, "Move point");
 	CHECK(dedit_model_in_drag(m));
 	for (int i = 1; i <= 60; i++)
-		CHECK(dedit_model_move_point(m, a, 1,
-		                             (point_r2){ 0.4 + i * 0.001, 0.2 },
-		                             NULL));
+		CHECK(dedit_model_move_point(
+		    m, a, 1, (point_r2) { 0.4 + i * 0.001, 0.2 }, NULL));
 	CHECK_INT(notified, 60);
 	CHECK(dedit_model_can_undo(m));
 	CHECK_STR(dedit_model_undo_label(m), "Move point");
@@ -647,7 +655,7 @@ drag_is_one_step(void)
 	/* Cancel puts everything back. */
 	FxState mid = fx_state(m);
 	dedit_model_begin_drag(m, "Move point");
-	dedit_model_move_point(m, a, 0, (point_r2){ 0.0, 0.0 }, NULL);
+	dedit_model_move_point(m, a, 0, (point_r2) { 0.0, 0.0 }, NULL);
 	dedit_model_cancel_drag(m);
 	CHECK(fx_state_is(m, &mid));
 	CHECK_STR(dedit_model_undo_label(m), "Move point");
@@ -668,8 +676,8 @@ drag_transform_from_start(void)
 
 	dedit_model_begin_drag(m1, "Rotate curve");
 	for (int i = 1; i <= 10; i++)
-		CHECK(dedit_model_transform_loop(m1, a1, 0.01 * i, 0.0,
-		                                 1.0 + 0.01 * i, 0.05 * i, NULL));
+		CHECK(dedit_model_transform_loop(
+		    m1, a1, 0.01 * i, 0.0, 1.0 + 0.01 * i, 0.05 * i, NULL));
 	dedit_model_end_drag(m1);
 	CHECK(dedit_model_transform_loop(m2, a2, 0.1, 0.0, 1.1, 0.5, NULL));
 	CHECK(dedit_model_equal(m1, m2));
@@ -690,7 +698,7 @@ undo_during_drag(void)
 	FxState before = fx_state(m);
 
 	dedit_model_begin_drag(m, "Move point");
-	dedit_model_move_point(m, a, 0, (point_r2){ 0.1, 0.1 }, NULL);
+	dedit_model_move_point(m, a, 0, (point_r2) { 0.1, 0.1 }, NULL);
 	CHECK(dedit_model_undo(m));
 	CHECK(!dedit_model_in_drag(m));
 	CHECK(fx_state_is(m, &before));
@@ -711,7 +719,7 @@ modified_through_undo_redo(void)
 	CHECK(dedit_model_is_modified(m));
 	dedit_model_mark_saved(m);
 	CHECK(!dedit_model_is_modified(m));
-	dedit_model_move_point(m, a, 0, (point_r2){ 0.1, 0.1 }, NULL);
+	dedit_model_move_point(m, a, 0, (point_r2) { 0.1, 0.1 }, NULL);
 	CHECK(dedit_model_is_modified(m));
 	CHECK(dedit_model_undo(m)); /* back at the save */
 	CHECK(!dedit_model_is_modified(m));
@@ -734,8 +742,8 @@ modified_through_undo_redo(void)
 	CHECK(dedit_model_redo(m));
 	dedit_model_mark_saved(m);
 	dedit_model_begin_drag(m, "Move curve");
-	dedit_model_transform_loop(m, dedit_model_loop_nth(m, 0)->id, 0.01, 0,
-	                           1, 0, NULL);
+	dedit_model_transform_loop(
+	    m, dedit_model_loop_nth(m, 0)->id, 0.01, 0, 1, 0, NULL);
 	CHECK(dedit_model_is_modified(m));
 	dedit_model_end_drag(m);
 	CHECK(dedit_model_undo(m));
@@ -757,19 +765,23 @@ picking(void)
 	int idx = -1, seg = -1;
 	double f = -1;
 
-	CHECK(dedit_model_pick_point(m, (point_r2){ 0.61, 0.59 }, 0.02, &id, &idx));
+	CHECK(dedit_model_pick_point(
+	    m, (point_r2) { 0.61, 0.59 }, 0.02, &id, &idx));
 	CHECK_INT(id, small);
 	CHECK_INT(idx, 2);
-	CHECK(!dedit_model_pick_point(m, (point_r2){ 0.5, 0.5 }, 0.02, &id, &idx));
-	CHECK(dedit_model_pick_segment(m, (point_r2){ 0.3, 0.905 }, 0.01, &id,
-	                               &seg, &f));
+	CHECK(!dedit_model_pick_point(
+	    m, (point_r2) { 0.5, 0.5 }, 0.02, &id, &idx));
+	CHECK(dedit_model_pick_segment(
+	    m, (point_r2) { 0.3, 0.905 }, 0.01, &id, &seg, &f));
 	CHECK_INT(id, big);
 	CHECK_INT(seg, 2);
 	CHECK_NEAR(f, 0.75, 1e-12);
-	CHECK_INT(dedit_model_pick_loop(m, (point_r2){ 0.5, 0.5 }, 0.01), small);
-	CHECK_INT(dedit_model_pick_loop(m, (point_r2){ 0.2, 0.5 }, 0.01), big);
-	CHECK_INT(dedit_model_pick_loop(m, (point_r2){ 0.399, 0.5 }, 0.01), small);
-	CHECK_INT(dedit_model_pick_loop(m, (point_r2){ 0.05, 0.5 }, 0.01), 0);
+	CHECK_INT(
+	    dedit_model_pick_loop(m, (point_r2) { 0.5, 0.5 }, 0.01), small);
+	CHECK_INT(dedit_model_pick_loop(m, (point_r2) { 0.2, 0.5 }, 0.01), big);
+	CHECK_INT(
+	    dedit_model_pick_loop(m, (point_r2) { 0.399, 0.5 }, 0.01), small);
+	CHECK_INT(dedit_model_pick_loop(m, (point_r2) { 0.05, 0.5 }, 0.01), 0);
 	dedit_model_free(m);
 }
 

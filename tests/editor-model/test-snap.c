@@ -36,34 +36,34 @@ combined(void)
 {
 	double ku[3] = { 0.0, 0.3, 1.0 }, kv[2] = { 0.0, 1.0 };
 	DeditSnap s = { DEDIT_SNAP_GRID | DEDIT_SNAP_KNOTS | DEDIT_SNAP_BORDER,
-	                0.02, 0.125, NULL, ku, 3, kv, 2 };
+		0.02, 0.125, NULL, ku, 3, kv, 2 };
 	DeditSnapResult r;
 
 	/* x near the knot 0.3 (and not a grid line), y near grid 0.625. */
-	point_r2 q = dedit_snap_point(&s, (point_r2){ 0.31, 0.63 }, &r);
+	point_r2 q = dedit_snap_point(&s, (point_r2) { 0.31, 0.63 }, &r);
 	CHECK_NEAR(q.x, 0.3, 0.0);
 	CHECK_NEAR(q.y, 0.625, 0.0);
 	CHECK_INT(r.x, DEDIT_SNAP_KNOTS);
 	CHECK_INT(r.y, DEDIT_SNAP_GRID);
 	/* Nearer line wins: 0.24 is 0.01 from grid 0.25, 0.06 from 0.3. */
-	q = dedit_snap_point(&s, (point_r2){ 0.24, 0.99 }, &r);
+	q = dedit_snap_point(&s, (point_r2) { 0.24, 0.99 }, &r);
 	CHECK_NEAR(q.x, 0.25, 0.0);
 	CHECK_NEAR(q.y, 1.0, 0.0);
 	CHECK_INT(r.y, DEDIT_SNAP_BORDER);
 	/* Nothing near: unchanged. */
-	q = dedit_snap_point(&s, (point_r2){ 0.2, 0.56 }, &r);
+	q = dedit_snap_point(&s, (point_r2) { 0.2, 0.56 }, &r);
 	CHECK_NEAR(q.x, 0.2, 0.0);
 	CHECK_NEAR(q.y, 0.56, 0.0);
 	CHECK_INT(r.x, DEDIT_SNAP_NONE);
 	CHECK_INT(r.y, DEDIT_SNAP_NONE);
 	/* Only the border enabled: grid lines are ignored. */
 	s.flags = DEDIT_SNAP_BORDER;
-	q = dedit_snap_point(&s, (point_r2){ 0.251, 0.015 }, &r);
+	q = dedit_snap_point(&s, (point_r2) { 0.251, 0.015 }, &r);
 	CHECK_NEAR(q.x, 0.251, 0.0);
 	CHECK_NEAR(q.y, 0.0, 0.0);
 	/* Nothing enabled. */
 	s.flags = DEDIT_SNAP_NONE;
-	q = dedit_snap_point(&s, (point_r2){ 0.999, 0.001 }, NULL);
+	q = dedit_snap_point(&s, (point_r2) { 0.999, 0.001 }, NULL);
 	CHECK_NEAR(q.x, 0.999, 0.0);
 }
 
@@ -75,11 +75,11 @@ grid_par(void)
 	Grid_par_t g = { u, v, 3, 2 };
 	DeditSnap s = { DEDIT_SNAP_GRID, 0.05, 0.0, &g, NULL, 0, NULL, 0 };
 	DeditSnapResult r;
-	point_r2 q = dedit_snap_point(&s, (point_r2){ 0.43, 0.5 }, &r);
+	point_r2 q = dedit_snap_point(&s, (point_r2) { 0.43, 0.5 }, &r);
 	CHECK_NEAR(q.x, 0.4, 0.0);
 	CHECK_NEAR(q.y, 0.5, 0.0);
 	CHECK_INT(r.x, DEDIT_SNAP_GRID);
-	q = dedit_snap_point(&s, (point_r2){ 0.5, 0.97 }, &r);
+	q = dedit_snap_point(&s, (point_r2) { 0.5, 0.97 }, &r);
 	CHECK_NEAR(q.x, 0.5, 0.0);
 	CHECK_NEAR(q.y, 1.0, 0.0);
 }

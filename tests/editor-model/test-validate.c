@@ -15,7 +15,8 @@ count_kind(GPtrArray *probs, DeditProblemKind kind)
 {
 	int n = 0;
 	for (guint i = 0; i < probs->len; i++)
-		n += ((DeditProblem *)g_ptr_array_index(probs, i))->kind == kind;
+		n += ((DeditProblem *)g_ptr_array_index(probs, i))->kind
+		    == kind;
 	return n;
 }
 
@@ -55,8 +56,7 @@ valid_documents_have_none(void)
 	for (int i = 0; i < 30; i++)
 		for (int j = 0; j < 30; j++)
 			fx_add_square(m, i / 30.0 + 0.005, j / 30.0 + 0.005,
-			              (i + 1) / 30.0 - 0.005,
-			              (j + 1) / 30.0 - 0.005);
+			    (i + 1) / 30.0 - 0.005, (j + 1) / 30.0 - 0.005);
 	p = dedit_model_validate(m);
 	CHECK_INT(p->len, 0);
 	g_ptr_array_unref(p);
@@ -71,8 +71,8 @@ valid_documents_have_none(void)
 		CHECK_INT(q->kind, DEDIT_PROBLEM_LOOPS_CROSS);
 		CHECK_INT(q->loop, id);
 		CHECK_INT(q->other, right);
-		CHECK(q->where.x >= 2 / 30.0 + 0.005 - 1e-12 &&
-		      q->where.x <= 2 / 30.0 + 0.01 + 1e-12);
+		CHECK(q->where.x >= 2 / 30.0 + 0.005 - 1e-12
+		    && q->where.x <= 2 / 30.0 + 0.01 + 1e-12);
 		CHECK(q->message && strstr(q->message, "cross"));
 	}
 	g_ptr_array_unref(p);
@@ -83,8 +83,8 @@ static void
 self_intersection(void)
 {
 	DeditModel *m = fx_model();
-	point_r2 bow[4] = { { 0.1, 0.1 }, { 0.3, 0.3 }, { 0.3, 0.1 },
-	                    { 0.1, 0.3 } };
+	point_r2 bow[4]
+	    = { { 0.1, 0.1 }, { 0.3, 0.3 }, { 0.3, 0.1 }, { 0.1, 0.3 } };
 	guint id;
 	CHECK(dedit_model_add_polyline(m, bow, 4, &id, NULL));
 	GPtrArray *p = dedit_model_validate(m);
@@ -101,13 +101,13 @@ self_intersection(void)
 	}
 	g_ptr_array_unref(p);
 	/* Untangle it with one move: valid again. */
-	CHECK(dedit_model_move_point(m, id, 1, (point_r2){ 0.3, 0.1 }, NULL));
-	CHECK(dedit_model_move_point(m, id, 2, (point_r2){ 0.3, 0.3 }, NULL));
+	CHECK(dedit_model_move_point(m, id, 1, (point_r2) { 0.3, 0.1 }, NULL));
+	CHECK(dedit_model_move_point(m, id, 2, (point_r2) { 0.3, 0.3 }, NULL));
 	CHECK(dedit_model_is_valid(m));
 
 	/* A polyline folding back over itself. */
-	point_r2 fold[4] = { { 0.5, 0.5 }, { 0.9, 0.5 }, { 0.7, 0.5 },
-	                     { 0.7, 0.8 } };
+	point_r2 fold[4]
+	    = { { 0.5, 0.5 }, { 0.9, 0.5 }, { 0.7, 0.5 }, { 0.7, 0.8 } };
 	CHECK(dedit_model_add_polyline(m, fold, 4, &id, NULL));
 	p = dedit_model_validate(m);
 	CHECK(count_kind(p, DEDIT_PROBLEM_SELF_INTERSECTION) >= 1);
@@ -123,7 +123,7 @@ nurbs_self_intersection(void)
 {
 	DeditModel *m = fx_model();
 	point_r2 p[5] = { { 0.5, 0.5 }, { 0.9, 0.9 }, { 0.9, 0.1 },
-	                  { 0.1, 0.9 }, { 0.1, 0.1 } };
+		{ 0.1, 0.9 }, { 0.1, 0.1 } };
 	point_r2 cp[6];
 	double w[6] = { 1, 1, 1, 1, 1, 1 };
 	double kn[9] = { 0, 0, 0, 0.25, 0.5, 0.75, 1, 1, 1 };
@@ -169,7 +169,8 @@ loops_cross_and_touch(void)
 	p = dedit_model_validate(m);
 	CHECK(count_kind(p, DEDIT_PROBLEM_LOOPS_CROSS) >= 1);
 	q = first_of(p, DEDIT_PROBLEM_LOOPS_CROSS);
-	CHECK(q && fabs(q->where.x - 0.3) < 1e-12 && fabs(q->where.y - 0.3) < 1e-12);
+	CHECK(q && fabs(q->where.x - 0.3) < 1e-12
+	    && fabs(q->where.y - 0.3) < 1e-12);
 	g_ptr_array_unref(p);
 	dedit_model_free(m);
 
@@ -197,7 +198,8 @@ outside_and_too_few(void)
 	DeditModel *m = fx_model();
 	guint a = fx_add_square(m, -0.1, 0.2, 0.3, 0.4);
 	point_r2 two[2] = { { 0.5, 0.5 }, { 0.6, 0.6 } };
-	point_r2 dup[4] = { { 0.7, 0.7 }, { 0.7, 0.7 }, { 0.8, 0.8 }, { 0.8, 0.8 } };
+	point_r2 dup[4]
+	    = { { 0.7, 0.7 }, { 0.7, 0.7 }, { 0.8, 0.8 }, { 0.8, 0.8 } };
 	guint b, c;
 	CHECK(dedit_model_add_polyline(m, two, 2, &b, NULL));
 	CHECK(dedit_model_add_polyline(m, dup, 4, &c, NULL));
@@ -233,8 +235,8 @@ outside_and_too_few(void)
 	/* A control point far outside (with a small weight): reported,
 	 * since the library would refuse to save it. */
 	m = fx_model();
-	point_r2 bulge[4] = { { 0.5, 0.9 }, { 1.2, 0.95 }, { 0.5, 0.5 },
-	                      { 0.5, 0.9 } };
+	point_r2 bulge[4]
+	    = { { 0.5, 0.9 }, { 1.2, 0.95 }, { 0.5, 0.5 }, { 0.5, 0.9 } };
 	double w4[4] = { 1, 0.01, 1, 1 }, kn4[7] = { 0, 0, 0, 0.5, 1, 1, 1 };
 	guint id;
 	CHECK(dedit_model_add_nurbs(m, 2, 4, bulge, w4, 7, kn4, &id, NULL));
@@ -263,8 +265,8 @@ matches_all_pairs(void)
 			double cy = g_rand_double_range(r, 0.1, 0.9);
 			for (int k = 0; k < 3; k++) {
 				double ang = k * 2.1 + g_rand_double(r);
-				tri[i][k] = (point_r2){ cx + 0.08 * cos(ang),
-				                        cy + 0.08 * sin(ang) };
+				tri[i][k] = (point_r2) { cx + 0.08 * cos(ang),
+					cy + 0.08 * sin(ang) };
 			}
 			dedit_model_add_polyline(m, tri[i], 3, NULL, NULL);
 		}
@@ -273,9 +275,12 @@ matches_all_pairs(void)
 			for (int j = i + 1; j < n; j++)
 				for (int a = 0; a < 3; a++)
 					for (int b = 0; b < 3; b++)
-						want += dedit_geom_segments_meet(
-							tri[i][a], tri[i][(a + 1) % 3],
-							tri[j][b], tri[j][(b + 1) % 3]);
+						want
+						    += dedit_geom_segments_meet(
+						        tri[i][a],
+						        tri[i][(a + 1) % 3],
+						        tri[j][b],
+						        tri[j][(b + 1) % 3]);
 		GPtrArray *p = dedit_model_validate(m);
 		CHECK_INT(count_kind(p, DEDIT_PROBLEM_LOOPS_CROSS), want);
 		CHECK_INT(count_kind(p, DEDIT_PROBLEM_SELF_INTERSECTION), 0);
@@ -295,14 +300,14 @@ crossings_capped(void)
 	/* A zig-zag between y = 0.2 and 0.8 and a horizontal strip through
 	 * it: every tooth crosses twice. */
 	for (int i = 0; i < 100; i++) {
-		comb[2 * i] = (point_r2){ 0.1 + 0.008 * i, 0.2 };
-		comb[2 * i + 1] = (point_r2){ 0.104 + 0.008 * i, 0.8 };
+		comb[2 * i] = (point_r2) { 0.1 + 0.008 * i, 0.2 };
+		comb[2 * i + 1] = (point_r2) { 0.104 + 0.008 * i, 0.8 };
 	}
 	CHECK(dedit_model_add_polyline(m, comb, 200, NULL, NULL));
 	fx_add_square(m, 0.05, 0.45, 0.95, 0.55);
 	GPtrArray *p = dedit_model_validate(m);
 	CHECK_INT(count_kind(p, DEDIT_PROBLEM_LOOPS_CROSS),
-	          DEDIT_VALIDATE_MAX_PER_PAIR);
+	    DEDIT_VALIDATE_MAX_PER_PAIR);
 	g_ptr_array_unref(p);
 	dedit_model_free(m);
 }

@@ -12,9 +12,9 @@ G_BEGIN_DECLS
 #define DEDIT_MODEL_ERROR (dedit_model_error_quark())
 
 typedef enum {
-	DEDIT_MODEL_ERROR_INVALID,   /* a bad argument (count, index, value) */
+	DEDIT_MODEL_ERROR_INVALID, /* a bad argument (count, index, value) */
 	DEDIT_MODEL_ERROR_NOT_FOUND, /* no loop with that id */
-	DEDIT_MODEL_ERROR_IO         /* reading or writing a file failed */
+	DEDIT_MODEL_ERROR_IO /* reading or writing a file failed */
 } DeditModelError;
 
 GQuark dedit_model_error_quark(void);

@@ -33,12 +33,11 @@ static void
 set_io_error(GError **error, const char *what)
 {
 	g_set_error(error, DEDIT_MODEL_ERROR, DEDIT_MODEL_ERROR_IO, "%s%s",
-	            what, Trim_error_msg());
+	    what, Trim_error_msg());
 }
 
 DeditModel *
-dedit_model_load_tree(const char *path, gboolean *tree_differs,
-                      GError **error)
+dedit_model_load_tree(const char *path, gboolean *tree_differs, GError **error)
 {
 	Trimmed_nurbs_t *t = NULL;
 
@@ -46,8 +45,8 @@ dedit_model_load_tree(const char *path, gboolean *tree_differs,
 		set_io_error(error, "");
 		return NULL;
 	}
-	DeditModel *m = dedit_model_new_from_trimmed_nurbs(t, tree_differs,
-	                                                   error);
+	DeditModel *m
+	    = dedit_model_new_from_trimmed_nurbs(t, tree_differs, error);
 	Trim_free_trimmed_nurbs(t);
 	return m;
 }
@@ -107,9 +106,10 @@ dedit_recovery_path_for(const char *doc_path)
 		char *dot = strrchr(base, '.');
 		if (dot && dot != base)
 			*dot = '\0';
-		g_strcanon(base, G_CSET_a_2_z G_CSET_A_2_Z G_CSET_DIGITS "-_.", '_');
-		char *sum = g_compute_checksum_for_string(G_CHECKSUM_SHA1,
-		                                          doc_path, -1);
+		g_strcanon(
+		    base, G_CSET_a_2_z G_CSET_A_2_Z G_CSET_DIGITS "-_.", '_');
+		char *sum = g_compute_checksum_for_string(
+		    G_CHECKSUM_SHA1, doc_path, -1);
 		sum[10] = '\0';
 		name = g_strdup_printf("%s-%s.tree", base, sum);
 		g_free(base);
@@ -136,20 +136,21 @@ append_real(GString *out, double v, char end)
 static void
 write_level(GString *out, const Trimming_tree_t *tree)
 {
-	g_string_append_printf(out, "HOLES %d CURVES %d\n", tree->holes ? 1 : 0,
-	                       tree->ncurves);
+	g_string_append_printf(
+	    out, "HOLES %d CURVES %d\n", tree->holes ? 1 : 0, tree->ncurves);
 	for (int i = 1; i <= tree->ncurves; i++) {
 		const Trimming_curve_t *c = &tree->curves[i];
 		const nurbs_curve *nc = c->nurbs;
 		if (!nc) {
-			g_string_append_printf(out, "POLYLINE %d\n", c->num_vertices);
+			g_string_append_printf(
+			    out, "POLYLINE %d\n", c->num_vertices);
 			for (int j = 1; j <= c->num_vertices; j++) {
 				append_real(out, c->vertices[j].x, ' ');
 				append_real(out, c->vertices[j].y, '\n');
 			}
 		} else {
-			g_string_append_printf(out, "NURBS %d %d %d\n", nc->deg,
-			                       nc->ncp, nc->nk);
+			g_string_append_printf(
+			    out, "NURBS %d %d %d\n", nc->deg, nc->ncp, nc->nk);
 			for (int j = 1; j <= nc->ncp; j++) {
 				append_real(out, nc->cp[j].x, ' ');
 				append_real(out, nc->cp[j].y, ' ');
@@ -172,7 +173,7 @@ surface_text(const nurbs_surface *s, GString *out, GError **error)
 
 	if (!f) {
 		g_set_error(error, DEDIT_MODEL_ERROR, DEDIT_MODEL_ERROR_IO,
-		            "%s", g_strerror(errno));
+		    "%s", g_strerror(errno));
 		return FALSE;
 	}
 	int rc = Trim_write_nurbs(f, s);
@@ -189,8 +190,7 @@ surface_text(const nurbs_surface *s, GString *out, GError **error)
  * renamed over path: there is never half a recovery file.  (Its name
  * does not end in .tree, so a left-over one is never listed.) */
 static gboolean
-write_atomically(const char *path, const char *data, gsize len,
-                 GError **error)
+write_atomically(const char *path, const char *data, gsize len, GError **error)
 {
 	char *tmp = g_strconcat(path, ".XXXXXX", NULL);
 	int fd = g_mkstemp_full(tmp, O_WRONLY, 0600), err = 0;
@@ -213,7 +213,7 @@ write_atomically(const char *path, const char *data, gsize len,
 	if (err) {
 		g_unlink(tmp);
 		g_set_error(error, DEDIT_MODEL_ERROR, DEDIT_MODEL_ERROR_IO,
-		            _("Cannot write %s: %s"), path, g_strerror(err));
+		    _("Cannot write %s: %s"), path, g_strerror(err));
 	}
 	g_free(tmp);
 	return err == 0;
@@ -229,14 +229,14 @@ dedit_recovery_save(DeditModel *model, const char *doc_path, GError **error)
 
 	if (g_mkdir_with_parents(dir, 0700) != 0) {
 		g_set_error(error, DEDIT_MODEL_ERROR, DEDIT_MODEL_ERROR_IO,
-		            _("Cannot create %s: %s"), dir, g_strerror(errno));
+		    _("Cannot create %s: %s"), dir, g_strerror(errno));
 		goto done;
 	}
 	if (!surface_text(dedit_model_get_surface(model), out, error))
 		goto done;
 	char *esc = g_strescape(doc_path ? doc_path : "", NULL);
 	g_string_append_printf(out, "TRIMMING_TREE\n" RECOVERY_TAG "%s%s\n",
-	                       doc_path ? "=" : "-", esc);
+	    doc_path ? "=" : "-", esc);
 	g_free(esc);
 	Trimmed_nurbs_t *t = dedit_model_to_trimmed_nurbs(model);
 	write_level(out, &t->tree);
@@ -276,8 +276,8 @@ expect(Lex *lx, const char *kw)
 	size_t n = strlen(kw);
 
 	skip_space(lx);
-	if ((size_t)(lx->end - lx->p) < n ||
-	    g_ascii_strncasecmp(lx->p, kw, n) != 0)
+	if ((size_t)(lx->end - lx->p) < n
+	    || g_ascii_strncasecmp(lx->p, kw, n) != 0)
 		return FALSE;
 	lx->p += n;
 	return TRUE;
@@ -290,8 +290,8 @@ number(Lex *lx, double *v)
 	size_t n = 0;
 
 	skip_space(lx);
-	while (lx->p + n < lx->end && n + 1 < sizeof buf &&
-	       !g_ascii_isspace(lx->p[n]) && lx->p[n] != '#') {
+	while (lx->p + n < lx->end && n + 1 < sizeof buf
+	    && !g_ascii_isspace(lx->p[n]) && lx->p[n] != '#') {
 		buf[n] = lx->p[n];
 		n++;
 	}
@@ -310,8 +310,8 @@ count(Lex *lx, int lo, int hi, int *out)
 {
 	double v;
 
-	if (!number(lx, &v) || v != (int)v || v < lo || v > hi ||
-	    v > (double)(lx->end - lx->p) / 2.0 + 1.0)
+	if (!number(lx, &v) || v != (int)v || v < lo || v > hi
+	    || v > (double)(lx->end - lx->p) / 2.0 + 1.0)
 		return FALSE;
 	*out = (int)v;
 	return TRUE;
@@ -329,22 +329,22 @@ parse_curve(Lex *lx, Trimming_curve_t *c, int depth)
 		c->num_vertices = n;
 		c->vertices = g_new0(point_r2, n + 1);
 		for (int j = 1; j <= n; j++)
-			if (!number(lx, &c->vertices[j].x) ||
-			    !number(lx, &c->vertices[j].y))
+			if (!number(lx, &c->vertices[j].x)
+			    || !number(lx, &c->vertices[j].y))
 				return FALSE;
 		return parse_level(lx, &c->sub, depth + 1);
 	}
 	if (!expect(lx, "NURBS"))
 		return FALSE;
 	nurbs_curve *nc = c->nurbs = g_new0(nurbs_curve, 1);
-	if (!count(lx, 1, 64, &nc->deg) || !count(lx, 1, 1 << 24, &nc->ncp) ||
-	    !count(lx, 1, (1 << 24) + 65, &nc->nk))
+	if (!count(lx, 1, 64, &nc->deg) || !count(lx, 1, 1 << 24, &nc->ncp)
+	    || !count(lx, 1, (1 << 24) + 65, &nc->nk))
 		return FALSE;
 	nc->cp = g_new0(point_r3, nc->ncp + 1);
 	nc->knot = g_new0(REAL, nc->nk + 1);
 	for (int j = 1; j <= nc->ncp; j++)
-		if (!number(lx, &nc->cp[j].x) || !number(lx, &nc->cp[j].y) ||
-		    !number(lx, &nc->cp[j].z))
+		if (!number(lx, &nc->cp[j].x) || !number(lx, &nc->cp[j].y)
+		    || !number(lx, &nc->cp[j].z))
 			return FALSE;
 	for (int j = 1; j <= nc->nk; j++)
 		if (!number(lx, &nc->knot[j]))
@@ -363,8 +363,8 @@ parse_level(Lex *lx, Trimming_tree_t *tree, int depth)
 {
 	int flag, n;
 
-	if (depth > MAX_DEPTH || !expect(lx, "HOLES") || !count(lx, 0, 1, &flag) ||
-	    !expect(lx, "CURVES") || !count(lx, 0, 1 << 20, &n))
+	if (depth > MAX_DEPTH || !expect(lx, "HOLES") || !count(lx, 0, 1, &flag)
+	    || !expect(lx, "CURVES") || !count(lx, 0, 1 << 20, &n))
 		return FALSE;
 	tree->holes = flag;
 	tree->curves = n ? g_new0(Trimming_curve_t, n + 1) : NULL;
@@ -392,8 +392,8 @@ recovery_doc_path(const char *text)
 	if (*tag != '=')
 		return NULL;
 	const char *eol = strchr(tag, '\n');
-	char *esc = g_strndup(tag + 1, eol ? (gsize)(eol - tag - 1)
-	                                   : strlen(tag + 1));
+	char *esc = g_strndup(
+	    tag + 1, eol ? (gsize)(eol - tag - 1) : strlen(tag + 1));
 	char *path = g_strcompress(esc);
 	g_free(esc);
 	return path;
@@ -408,19 +408,20 @@ parse_recovery(const char *text, gsize len, GError **error)
 	Trimmed_nurbs_t *t = g_new0(Trimmed_nurbs_t, 1);
 
 	if (mark) {
-		FILE *f = fmemopen((void *)text, (size_t)(mark - text + 1), "r");
+		FILE *f
+		    = fmemopen((void *)text, (size_t)(mark - text + 1), "r");
 		if (f) {
 			if (Trim_read_nurbs(f, &t->nurbs) != 0)
 				t->nurbs = NULL;
 			fclose(f);
 		}
 	}
-	Lex lx = { mark ? mark + strlen("\nTRIMMING_TREE\n") : text,
-	           text + len };
+	Lex lx
+	    = { mark ? mark + strlen("\nTRIMMING_TREE\n") : text, text + len };
 	if (!mark || !t->nurbs || !parse_level(&lx, &t->tree, 0)) {
 		g_set_error(error, DEDIT_MODEL_ERROR, DEDIT_MODEL_ERROR_IO,
-		            _("The recovery file is damaged (near byte %ld)."),
-		            (long)(lx.p - text));
+		    _("The recovery file is damaged (near byte %ld)."),
+		    (long)(lx.p - text));
 		dedit_model_free_trimmed_nurbs(t);
 		return NULL;
 	}
@@ -438,8 +439,8 @@ dedit_recovery_load(const char *path, char **doc_path, GError **error)
 	if (!g_file_get_contents(path, &text, &len, error))
 		return NULL;
 	Trimmed_nurbs_t *t = parse_recovery(text, len, error);
-	DeditModel *m = t ? dedit_model_new_from_trimmed_nurbs(t, NULL, error)
-	                  : NULL;
+	DeditModel *m
+	    = t ? dedit_model_new_from_trimmed_nurbs(t, NULL, error) : NULL;
 	dedit_model_free_trimmed_nurbs(t);
 	if (m) {
 		dedit_model_mark_modified(m);
@@ -474,7 +475,8 @@ newest_first(gconstpointer pa, gconstpointer pb)
 GPtrArray *
 dedit_recovery_list(void)
 {
-	GPtrArray *list = g_ptr_array_new_with_free_func((GDestroyNotify)info_free);
+	GPtrArray *list
+	    = g_ptr_array_new_with_free_func((GDestroyNotify)info_free);
 	char *dir = dedit_recovery_dir();
 	GDir *d = g_dir_open(dir, 0, NULL);
 	const char *name;
@@ -505,7 +507,7 @@ dedit_recovery_discard(const char *path, GError **error)
 {
 	if (g_unlink(path) != 0 && errno != ENOENT) {
 		g_set_error(error, DEDIT_MODEL_ERROR, DEDIT_MODEL_ERROR_IO,
-		            _("Cannot remove %s: %s"), path, g_strerror(errno));
+		    _("Cannot remove %s: %s"), path, g_strerror(errno));
 		return FALSE;
 	}
 	return TRUE;

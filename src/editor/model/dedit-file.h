@@ -31,8 +31,8 @@ G_BEGIN_DECLS
  * or a .db file (a new document, the whole square active).  NULL with
  * *error (DEDIT_MODEL_ERROR_IO, the library's "file:line:column: ..."
  * message) on failure. */
-DeditModel *dedit_model_load_tree(const char *path, gboolean *tree_differs,
-                                  GError **error);
+DeditModel *dedit_model_load_tree(
+    const char *path, gboolean *tree_differs, GError **error);
 DeditModel *dedit_model_load_surface(const char *path, GError **error);
 
 /* Save as .tree, atomically; on success the document is marked saved.
@@ -49,13 +49,13 @@ char *dedit_recovery_dir(void);
 char *dedit_recovery_path_for(const char *doc_path);
 
 /* Write the document's recovery file, atomically (mode 0600). */
-gboolean dedit_recovery_save(DeditModel *model, const char *doc_path,
-                             GError **error);
+gboolean dedit_recovery_save(
+    DeditModel *model, const char *doc_path, GError **error);
 
 typedef struct {
-	char *path;      /* the recovery file */
-	char *doc_path;  /* the document it belongs to, NULL if untitled */
-	gint64 mtime;    /* when it was written, seconds since the epoch */
+	char *path; /* the recovery file */
+	char *doc_path; /* the document it belongs to, NULL if untitled */
+	gint64 mtime; /* when it was written, seconds since the epoch */
 } DeditRecoveryInfo;
 
 /* The recovery files there are, newest first: a new array of
@@ -64,8 +64,8 @@ GPtrArray *dedit_recovery_list(void);
 
 /* Read a recovery file: a document marked modified; *doc_path (may be
  * NULL) receives the document's path or NULL (g_free()). */
-DeditModel *dedit_recovery_load(const char *path, char **doc_path,
-                                GError **error);
+DeditModel *dedit_recovery_load(
+    const char *path, char **doc_path, GError **error);
 
 /* Remove a recovery file; a file that is not there is not an error. */
 gboolean dedit_recovery_discard(const char *path, GError **error);

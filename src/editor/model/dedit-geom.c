@@ -113,16 +113,17 @@ dedit_geom_orient(point_r2 a, point_r2 b, point_r2 c)
 static int
 within_box(point_r2 p, point_r2 a, point_r2 b)
 {
-	return fmin(a.x, b.x) <= p.x && p.x <= fmax(a.x, b.x) &&
-	       fmin(a.y, b.y) <= p.y && p.y <= fmax(a.y, b.y);
+	return fmin(a.x, b.x) <= p.x && p.x <= fmax(a.x, b.x)
+	    && fmin(a.y, b.y) <= p.y && p.y <= fmax(a.y, b.y);
 }
 
 int
 dedit_geom_segments_meet(point_r2 a, point_r2 b, point_r2 c, point_r2 d)
 {
 	/* Quick rejection by bounding boxes (exact comparisons). */
-	if (fmax(a.x, b.x) < fmin(c.x, d.x) || fmax(c.x, d.x) < fmin(a.x, b.x) ||
-	    fmax(a.y, b.y) < fmin(c.y, d.y) || fmax(c.y, d.y) < fmin(a.y, b.y))
+	if (fmax(a.x, b.x) < fmin(c.x, d.x) || fmax(c.x, d.x) < fmin(a.x, b.x)
+	    || fmax(a.y, b.y) < fmin(c.y, d.y)
+	    || fmax(c.y, d.y) < fmin(a.y, b.y))
 		return 0;
 
 	int o1 = dedit_geom_orient(a, b, c);
@@ -132,10 +133,10 @@ dedit_geom_segments_meet(point_r2 a, point_r2 b, point_r2 c, point_r2 d)
 
 	if (o1 * o2 < 0 && o3 * o4 < 0)
 		return 1;
-	return (o1 == 0 && within_box(c, a, b)) ||
-	       (o2 == 0 && within_box(d, a, b)) ||
-	       (o3 == 0 && within_box(a, c, d)) ||
-	       (o4 == 0 && within_box(b, c, d));
+	return (o1 == 0 && within_box(c, a, b))
+	    || (o2 == 0 && within_box(d, a, b))
+	    || (o3 == 0 && within_box(a, c, d))
+	    || (o4 == 0 && within_box(b, c, d));
 }
 
 point_r2
@@ -160,8 +161,9 @@ dedit_geom_meeting_point(point_r2 a, point_r2 b, point_r2 c, point_r2 d)
 	const point_r2 cand[4] = { a, b, c, d };
 	for (int i = 0; i < 4; i++) {
 		point_r2 q = cand[i];
-		int on = i < 2 ? dedit_geom_orient(c, d, q) == 0 && within_box(q, c, d)
-		               : dedit_geom_orient(a, b, q) == 0 && within_box(q, a, b);
+		int on = i < 2
+		    ? dedit_geom_orient(c, d, q) == 0 && within_box(q, c, d)
+		    : dedit_geom_orient(a, b, q) == 0 && within_box(q, a, b);
 		if (on) {
 			sxs += q.x;
 			sys += q.y;
@@ -191,7 +193,8 @@ dedit_geom_point_in_polygon(point_r2 p, const point_r2 *pts, int n)
 			continue;
 		}
 		int o = (up || down || within_box(p, a, b))
-		                ? dedit_geom_orient(a, b, p) : 2;
+		    ? dedit_geom_orient(a, b, p)
+		    : 2;
 		if (o == 0 && within_box(p, a, b))
 			return 0;
 		/* The edge crosses the horizontal line through p; count it
@@ -209,8 +212,8 @@ dedit_geom_area2(const point_r2 *pts, int n)
 
 	for (int i = 0; i < n; i++) {
 		point_r2 a = pts[i], b = pts[(i + 1) % n];
-		s += (a.x - pts[0].x) * (b.y - pts[0].y) -
-		     (b.x - pts[0].x) * (a.y - pts[0].y);
+		s += (a.x - pts[0].x) * (b.y - pts[0].y)
+		    - (b.x - pts[0].x) * (a.y - pts[0].y);
 	}
 	return s;
 }
@@ -223,8 +226,8 @@ dedit_geom_dist2_segment(point_r2 p, point_r2 a, point_r2 b, double *t)
 	double u = 0.0;
 
 	if (len2 > 0.0)
-		u = fmin(1.0, fmax(0.0, ((p.x - a.x) * dx + (p.y - a.y) * dy) /
-		                                len2));
+		u = fmin(1.0,
+		    fmax(0.0, ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2));
 	if (t)
 		*t = u;
 	double ex = a.x + u * dx - p.x, ey = a.y + u * dy - p.y;

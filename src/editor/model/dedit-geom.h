@@ -29,8 +29,8 @@ int dedit_geom_segments_meet(point_r2 a, point_r2 b, point_r2 c, point_r2 d);
 /* An approximate common point of two segments that meet (for showing
  * where): the crossing point, or for collinear overlaps the middle of the
  * overlap. */
-point_r2 dedit_geom_meeting_point(point_r2 a, point_r2 b, point_r2 c,
-                                  point_r2 d);
+point_r2 dedit_geom_meeting_point(
+    point_r2 a, point_r2 b, point_r2 c, point_r2 d);
 
 /* Where p is with respect to the closed polygon pts[0..n-1] (the last
  * point joins the first): +1 inside, -1 outside, 0 on its boundary.
@@ -43,7 +43,6 @@ double dedit_geom_area2(const point_r2 *pts, int n);
 
 /* Squared distance from p to the segment [a, b]; *t receives the
  * parameter of the nearest point (0 at a, 1 at b). */
-double dedit_geom_dist2_segment(point_r2 p, point_r2 a, point_r2 b,
-                                double *t);
+double dedit_geom_dist2_segment(point_r2 p, point_r2 a, point_r2 b, double *t);
 
 #endif /* DEDIT_MODEL_GEOM_H */

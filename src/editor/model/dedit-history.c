@@ -14,12 +14,12 @@ struct dedit_history {
 
 DeditSnapshot *
 dedit_snapshot_new(DeditLoop *const *loops, int n, gboolean outside_active,
-                   guint next_id, guint64 serial, const char *label)
+    guint next_id, guint64 serial, const char *label)
 {
 	DeditSnapshot *snap = g_new0(DeditSnapshot, 1);
 
-	snap->loops = g_ptr_array_new_full((guint)MAX(n, 1),
-	                                   (GDestroyNotify)dedit_loop_unref);
+	snap->loops = g_ptr_array_new_full(
+	    (guint)MAX(n, 1), (GDestroyNotify)dedit_loop_unref);
 	for (int i = 0; i < n; i++)
 		g_ptr_array_add(snap->loops, dedit_loop_ref(loops[i]));
 	snap->outside_active = outside_active;
@@ -45,9 +45,9 @@ dedit_history_new(guint limit)
 	DeditHistory *h = g_new0(DeditHistory, 1);
 
 	h->undo = g_ptr_array_new_with_free_func(
-		(GDestroyNotify)dedit_snapshot_free);
+	    (GDestroyNotify)dedit_snapshot_free);
 	h->redo = g_ptr_array_new_with_free_func(
-		(GDestroyNotify)dedit_snapshot_free);
+	    (GDestroyNotify)dedit_snapshot_free);
 	h->limit = MAX(limit, 1);
 	return h;
 }
@@ -118,8 +118,8 @@ dedit_history_undo_label(const DeditHistory *history)
 {
 	if (history->undo->len == 0)
 		return NULL;
-	DeditSnapshot *s = g_ptr_array_index(history->undo,
-	                                     history->undo->len - 1);
+	DeditSnapshot *s
+	    = g_ptr_array_index(history->undo, history->undo->len - 1);
 	return s->label;
 }
 
@@ -128,7 +128,7 @@ dedit_history_redo_label(const DeditHistory *history)
 {
 	if (history->redo->len == 0)
 		return NULL;
-	DeditSnapshot *s = g_ptr_array_index(history->redo,
-	                                     history->redo->len - 1);
+	DeditSnapshot *s
+	    = g_ptr_array_index(history->redo, history->redo->len - 1);
 	return s->label;
 }

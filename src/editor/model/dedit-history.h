@@ -23,17 +23,16 @@
 G_BEGIN_DECLS
 
 typedef struct dedit_snapshot {
-	GPtrArray *loops;        /* DeditLoop, one reference each */
+	GPtrArray *loops; /* DeditLoop, one reference each */
 	gboolean outside_active;
-	guint next_id;           /* the id the next new loop gets */
-	guint64 serial;          /* identifies this state */
-	char *label;             /* the step that followed this state */
+	guint next_id; /* the id the next new loop gets */
+	guint64 serial; /* identifies this state */
+	char *label; /* the step that followed this state */
 } DeditSnapshot;
 
 /* A snapshot holding new references to loops[0..n-1]. */
 DeditSnapshot *dedit_snapshot_new(DeditLoop *const *loops, int n,
-                                  gboolean outside_active, guint next_id,
-                                  guint64 serial, const char *label);
+    gboolean outside_active, guint next_id, guint64 serial, const char *label);
 void dedit_snapshot_free(DeditSnapshot *snap);
 
 typedef struct dedit_history DeditHistory;
@@ -49,11 +48,11 @@ void dedit_history_push(DeditHistory *history, DeditSnapshot *before);
 /* Undo: current (taken over) goes to the redo list under the label of the
  * step undone; returns the state to restore (the caller owns it), or
  * NULL (current is then freed) when there is nothing to undo. */
-DeditSnapshot *dedit_history_undo(DeditHistory *history,
-                                  DeditSnapshot *current);
+DeditSnapshot *dedit_history_undo(
+    DeditHistory *history, DeditSnapshot *current);
 /* The same towards the future. */
-DeditSnapshot *dedit_history_redo(DeditHistory *history,
-                                  DeditSnapshot *current);
+DeditSnapshot *dedit_history_redo(
+    DeditHistory *history, DeditSnapshot *current);
 
 guint dedit_history_n_undo(const DeditHistory *history);
 guint dedit_history_n_redo(const DeditHistory *history);

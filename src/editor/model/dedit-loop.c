@@ -15,7 +15,10 @@
 #include "dedit-loop.h"
 #include "dedit-private.h"
 
+/* The quark's name is the macro's first argument, spelled as is. */
+/* clang-format off */
 G_DEFINE_QUARK(dedit-model-error-quark, dedit_model_error)
+/* clang-format on */
 
 /* Samples per knot span of a NURBS loop, and the most samples of one
  * loop: enough for containment and crossings to be right at the scale
@@ -66,7 +69,8 @@ nurbs_problem(int deg, int n, const double *w, int nknots, const double *knots)
 	if (n <= deg || n > 1000000)
 		return _("there must be more control points than the degree");
 	if (nknots != n + deg + 1)
-		return _("the number of knots must be control points + degree + 1");
+		return _(
+		    "the number of knots must be control points + degree + 1");
 	for (int i = 0; i < n; i++)
 		if (!(w[i] > 0.0) || !isfinite(w[i]))
 			return _("every weight must be greater than 0");
@@ -80,14 +84,13 @@ nurbs_problem(int deg, int n, const double *w, int nknots, const double *knots)
 
 DeditLoop *
 dedit_loop_new_nurbs(guint id, int deg, int n, const point_r2 *pts,
-                     const double *w, int nknots, const double *knots,
-                     GError **error)
+    const double *w, int nknots, const double *knots, GError **error)
 {
 	const char *why = nurbs_problem(deg, n, w, nknots, knots);
 
 	if (why) {
 		g_set_error(error, DEDIT_MODEL_ERROR, DEDIT_MODEL_ERROR_INVALID,
-		            _("Not a valid NURBS trimming curve: %s."), why);
+		    _("Not a valid NURBS trimming curve: %s."), why);
 		return NULL;
 	}
 	DeditLoop *loop = loop_alloc(id, DEDIT_LOOP_NURBS, n);
@@ -127,33 +130,34 @@ dedit_loop_copy(const DeditLoop *loop)
 
 	*c = *loop;
 	c->ref = 1;
-	c->pts = dedit_memdup(loop->pts, (gsize)MAX(loop->npts, 1) * sizeof *c->pts);
+	c->pts = dedit_memdup(
+	    loop->pts, (gsize)MAX(loop->npts, 1) * sizeof *c->pts);
 	if (loop->w)
 		c->w = dedit_memdup(loop->w, (gsize)loop->npts * sizeof *c->w);
 	if (loop->knots)
-		c->knots = dedit_memdup(loop->knots,
-		                     (gsize)loop->nknots * sizeof *c->knots);
-	c->samp = dedit_memdup(loop->samp,
-	                    (gsize)MAX(loop->nsamp, 1) * sizeof *c->samp);
-	c->samp_src = dedit_memdup(loop->samp_src,
-	                        (gsize)MAX(loop->nsamp, 1) * sizeof *c->samp_src);
+		c->knots = dedit_memdup(
+		    loop->knots, (gsize)loop->nknots * sizeof *c->knots);
+	c->samp = dedit_memdup(
+	    loop->samp, (gsize)MAX(loop->nsamp, 1) * sizeof *c->samp);
+	c->samp_src = dedit_memdup(
+	    loop->samp_src, (gsize)MAX(loop->nsamp, 1) * sizeof *c->samp_src);
 	return c;
 }
 
 gboolean
 dedit_loop_equal(const DeditLoop *a, const DeditLoop *b)
 {
-	if (a->id != b->id || a->kind != b->kind || a->npts != b->npts ||
-	    a->deg != b->deg || a->nknots != b->nknots)
+	if (a->id != b->id || a->kind != b->kind || a->npts != b->npts
+	    || a->deg != b->deg || a->nknots != b->nknots)
 		return FALSE;
-	if (a->npts > 0 &&
-	    memcmp(a->pts, b->pts, (size_t)a->npts * sizeof *a->pts) != 0)
+	if (a->npts > 0
+	    && memcmp(a->pts, b->pts, (size_t)a->npts * sizeof *a->pts) != 0)
 		return FALSE;
 	if (a->kind == DEDIT_LOOP_POLYLINE)
 		return TRUE;
-	return memcmp(a->w, b->w, (size_t)a->npts * sizeof *a->w) == 0 &&
-	       memcmp(a->knots, b->knots,
-	              (size_t)a->nknots * sizeof *a->knots) == 0;
+	return memcmp(a->w, b->w, (size_t)a->npts * sizeof *a->w) == 0
+	    && memcmp(a->knots, b->knots, (size_t)a->nknots * sizeof *a->knots)
+	    == 0;
 }
 
 /* ==== NURBS evaluation ============================================== */
@@ -205,8 +209,8 @@ dedit_loop_nurbs_point(const DeditLoop *loop, double t)
 			double den = loop->knots[j + 1 + k - s] - lo;
 			double a = den > 0.0 ? (t - lo) / den : 0.0;
 			for (int c = 0; c < 3; c++)
-				d[3 * j + c] = (1.0 - a) * d[3 * (j - 1) + c] +
-				               a * d[3 * j + c];
+				d[3 * j + c] = (1.0 - a) * d[3 * (j - 1) + c]
+				    + a * d[3 * j + c];
 		}
 	}
 	if (d[3 * p + 2] != 0.0) {
@@ -247,12 +251,14 @@ sample_nurbs(DeditLoop *loop)
 		for (int s = 0; s < per; s++) {
 			double t = a + (b - a) * s / per;
 			int src = k - p;
-			/* The control point whose Greville abscissa is nearest. */
+			/* The control point whose Greville abscissa is nearest.
+			 */
 			for (int i = k - p; i <= k; i++)
-				if (fabs(greville(loop, i) - t) <
-				    fabs(greville(loop, src) - t))
+				if (fabs(greville(loop, i) - t)
+				    < fabs(greville(loop, src) - t))
 					src = i;
-			loop->samp[loop->nsamp] = dedit_loop_nurbs_point(loop, t);
+			loop->samp[loop->nsamp]
+			    = dedit_loop_nurbs_point(loop, t);
 			loop->samp_src[loop->nsamp++] = src;
 		}
 	}
@@ -265,8 +271,8 @@ sample_polyline(DeditLoop *loop)
 {
 	int n = loop->npts;
 
-	if (n > 1 && loop->pts[0].x == loop->pts[n - 1].x &&
-	    loop->pts[0].y == loop->pts[n - 1].y)
+	if (n > 1 && loop->pts[0].x == loop->pts[n - 1].x
+	    && loop->pts[0].y == loop->pts[n - 1].y)
 		n--;
 	loop->samp = g_new(point_r2, MAX(n, 1));
 	loop->samp_src = g_new(int, MAX(n, 1));
@@ -323,10 +329,10 @@ dedit_loop_ends_tied(const DeditLoop *loop)
 {
 	int n = loop->npts;
 
-	return loop->kind == DEDIT_LOOP_NURBS && n > 1 &&
-	       loop->pts[0].x == loop->pts[n - 1].x &&
-	       loop->pts[0].y == loop->pts[n - 1].y &&
-	       loop->w[0] == loop->w[n - 1];
+	return loop->kind == DEDIT_LOOP_NURBS && n > 1
+	    && loop->pts[0].x == loop->pts[n - 1].x
+	    && loop->pts[0].y == loop->pts[n - 1].y
+	    && loop->w[0] == loop->w[n - 1];
 }
 
 void
@@ -363,13 +369,17 @@ insert_knot(DeditLoop *loop, double t, int seg)
 		double a = den > 0.0 ? (t - loop->knots[i]) / den : 0.0;
 		double w0 = loop->w[i - 1], w1 = loop->w[i];
 		qw[i] = a * w1 + (1.0 - a) * w0;
-		q[i].x = (a * w1 * loop->pts[i].x + (1.0 - a) * w0 * loop->pts[i - 1].x) / qw[i];
-		q[i].y = (a * w1 * loop->pts[i].y + (1.0 - a) * w0 * loop->pts[i - 1].y) / qw[i];
+		q[i].x = (a * w1 * loop->pts[i].x
+		             + (1.0 - a) * w0 * loop->pts[i - 1].x)
+		    / qw[i];
+		q[i].y = (a * w1 * loop->pts[i].y
+		             + (1.0 - a) * w0 * loop->pts[i - 1].y)
+		    / qw[i];
 	}
 	memcpy(kn, loop->knots, (size_t)(k + 1) * sizeof *kn);
 	kn[k + 1] = t;
 	memcpy(kn + k + 2, loop->knots + k + 1,
-	       (size_t)(loop->nknots - k - 1) * sizeof *kn);
+	    (size_t)(loop->nknots - k - 1) * sizeof *kn);
 	g_free(loop->pts);
 	g_free(loop->w);
 	g_free(loop->knots);
@@ -390,7 +400,8 @@ dedit_loop_insert(DeditLoop *loop, int seg, double f)
 	f = CLAMP(f, 0.0, 1.0);
 	if (loop->kind == DEDIT_LOOP_NURBS) {
 		int s1 = MIN(seg + 1, n - 1);
-		double t = (1.0 - f) * greville(loop, seg) + f * greville(loop, s1);
+		double t
+		    = (1.0 - f) * greville(loop, seg) + f * greville(loop, s1);
 		double t0 = loop->knots[loop->deg], t1 = loop->knots[n];
 		double eps = 1e-9 * (t1 - t0);
 		/* Never at an end of the range: a knot there would only
@@ -402,7 +413,7 @@ dedit_loop_insert(DeditLoop *loop, int seg, double f)
 		point_r2 m = { a.x + f * (b.x - a.x), a.y + f * (b.y - a.y) };
 		loop->pts = g_renew(point_r2, loop->pts, n + 1);
 		memmove(loop->pts + seg + 2, loop->pts + seg + 1,
-		        (size_t)(n - seg - 1) * sizeof *loop->pts);
+		    (size_t)(n - seg - 1) * sizeof *loop->pts);
 		loop->pts[seg + 1] = m;
 		loop->npts++;
 		idx = seg + 1;
@@ -417,19 +428,20 @@ dedit_loop_remove(DeditLoop *loop, int index)
 	int n = loop->npts;
 
 	memmove(loop->pts + index, loop->pts + index + 1,
-	        (size_t)(n - index - 1) * sizeof *loop->pts);
+	    (size_t)(n - index - 1) * sizeof *loop->pts);
 	if (loop->kind == DEDIT_LOOP_NURBS) {
 		/* Drop the interior knot nearest the point's Greville
 		 * abscissa, so the knot count stays npts + deg + 1. */
 		double g = greville(loop, index);
 		int p = loop->deg, best = p + 1;
 		for (int j = p + 1; j <= n - 1; j++)
-			if (fabs(loop->knots[j] - g) < fabs(loop->knots[best] - g))
+			if (fabs(loop->knots[j] - g)
+			    < fabs(loop->knots[best] - g))
 				best = j;
 		memmove(loop->w + index, loop->w + index + 1,
-		        (size_t)(n - index - 1) * sizeof *loop->w);
+		    (size_t)(n - index - 1) * sizeof *loop->w);
 		memmove(loop->knots + best, loop->knots + best + 1,
-		        (size_t)(loop->nknots - best - 1) * sizeof *loop->knots);
+		    (size_t)(loop->nknots - best - 1) * sizeof *loop->knots);
 		loop->nknots--;
 	}
 	loop->npts--;
@@ -438,7 +450,7 @@ dedit_loop_remove(DeditLoop *loop, int index)
 
 void
 dedit_loop_transform(DeditLoop *loop, point_r2 c, double dx, double dy,
-                     double scale, double angle)
+    double scale, double angle)
 {
 	double cs = cos(angle) * scale, sn = sin(angle) * scale;
 

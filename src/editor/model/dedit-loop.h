@@ -22,31 +22,31 @@ G_BEGIN_DECLS
 
 typedef enum {
 	DEDIT_LOOP_POLYLINE = 0, /* pts are the vertices */
-	DEDIT_LOOP_NURBS = 1     /* pts are the control points */
+	DEDIT_LOOP_NURBS = 1 /* pts are the control points */
 } DeditLoopKind;
 
 typedef struct dedit_loop {
-	guint id;           /* stable: kept through edits, undo and redo */
+	guint id; /* stable: kept through edits, undo and redo */
 	DeditLoopKind kind;
-	int npts;           /* vertices or control points */
-	point_r2 *pts;      /* [0..npts-1] */
-	double *w;          /* NURBS weights [0..npts-1]; NULL for a polyline */
-	int deg;            /* NURBS degree; 0 for a polyline */
-	int nknots;         /* NURBS knots, npts + deg + 1; 0 for a polyline */
-	double *knots;      /* [0..nknots-1], non-decreasing; NULL: polyline */
+	int npts; /* vertices or control points */
+	point_r2 *pts; /* [0..npts-1] */
+	double *w; /* NURBS weights [0..npts-1]; NULL for a polyline */
+	int deg; /* NURBS degree; 0 for a polyline */
+	int nknots; /* NURBS knots, npts + deg + 1; 0 for a polyline */
+	double *knots; /* [0..nknots-1], non-decreasing; NULL: polyline */
 
 	/* Derived from the above by dedit_loop_update(): the closed polygon
 	 * that stands for the loop in containment and validation (a polyline:
 	 * its vertices without a repeated closing point; a NURBS curve: points
 	 * of the curve), its bounding box and its area. */
 	int nsamp;
-	point_r2 *samp;     /* [0..nsamp-1]; for a polyline, an own copy */
-	int *samp_src;      /* polyline: index in pts of each sample; NURBS:
-	                       the control point with the most influence */
+	point_r2 *samp; /* [0..nsamp-1]; for a polyline, an own copy */
+	int *samp_src; /* polyline: index in pts of each sample; NURBS:
+	                  the control point with the most influence */
 	point_r2 bmin, bmax;
-	double area;        /* absolute area of samp */
+	double area; /* absolute area of samp */
 
-	gint ref;           /* private: reference count */
+	gint ref; /* private: reference count */
 } DeditLoop;
 
 /* A new polyline loop with a copy of pts[0..n-1] (n >= 0). */
@@ -56,8 +56,7 @@ DeditLoop *dedit_loop_new_polyline(guint id, const point_r2 *pts, int n);
  * values are not a valid curve (deg >= 1, n > deg, nknots == n + deg + 1,
  * knots non-decreasing with a non-empty range, weights > 0). */
 DeditLoop *dedit_loop_new_nurbs(guint id, int deg, int n, const point_r2 *pts,
-                                const double *w, int nknots,
-                                const double *knots, GError **error);
+    const double *w, int nknots, const double *knots, GError **error);
 
 DeditLoop *dedit_loop_ref(DeditLoop *loop);
 void dedit_loop_unref(DeditLoop *loop);
@@ -95,7 +94,7 @@ int dedit_loop_insert(DeditLoop *loop, int seg, double f);
 void dedit_loop_remove(DeditLoop *loop, int index);
 /* p -> c + s R(angle) (p - c) + (dx, dy) for every point. */
 void dedit_loop_transform(DeditLoop *loop, point_r2 c, double dx, double dy,
-                          double scale, double angle);
+    double scale, double angle);
 
 G_END_DECLS
 

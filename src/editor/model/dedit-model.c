@@ -25,17 +25,17 @@
 #define HISTORY_LIMIT 1000
 
 struct dedit_model {
-	nurbs_surface *surface;   /* owned, never changes */
-	GPtrArray *loops;         /* DeditLoop, one reference each */
+	nurbs_surface *surface; /* owned, never changes */
+	GPtrArray *loops; /* DeditLoop, one reference each */
 	gboolean outside_active;
 	guint next_id;
-	guint64 serial;           /* of the current state */
-	guint64 last_serial;      /* the largest serial handed out */
+	guint64 serial; /* of the current state */
+	guint64 last_serial; /* the largest serial handed out */
 	guint64 saved_serial;
 	guint64 revision;
 	DeditHistory *history;
 
-	DeditSnapshot *pending;   /* state before the edit or drag going on */
+	DeditSnapshot *pending; /* state before the edit or drag going on */
 	gboolean in_drag;
 	gboolean drag_changed;
 
@@ -56,8 +56,8 @@ model_alloc(const nurbs_surface *surface)
 	DeditModel *m = g_new0(DeditModel, 1);
 
 	m->surface = dedit_surface_copy(surface);
-	m->loops = g_ptr_array_new_with_free_func(
-		(GDestroyNotify)dedit_loop_unref);
+	m->loops
+	    = g_ptr_array_new_with_free_func((GDestroyNotify)dedit_loop_unref);
 	m->outside_active = TRUE;
 	m->next_id = 1;
 	m->history = dedit_history_new(HISTORY_LIMIT);
@@ -76,22 +76,22 @@ dedit_model_new_from_surface(const nurbs_surface *surface, GError **error)
 static void ensure_tree(DeditModel *m);
 
 DeditModel *
-dedit_model_new_from_trimmed_nurbs(const Trimmed_nurbs_t *tnurbs,
-                                   gboolean *tree_differs, GError **error)
+dedit_model_new_from_trimmed_nurbs(
+    const Trimmed_nurbs_t *tnurbs, gboolean *tree_differs, GError **error)
 {
 	if (tree_differs)
 		*tree_differs = FALSE;
 	if (!tnurbs) {
 		g_set_error(error, DEDIT_MODEL_ERROR, DEDIT_MODEL_ERROR_INVALID,
-		            _("There is no trimmed surface."));
+		    _("There is no trimmed surface."));
 		return NULL;
 	}
 	if (!dedit_surface_check(tnurbs->nurbs, error))
 		return NULL;
 	DeditModel *m = model_alloc(tnurbs->nurbs);
 	GArray *file_parent = g_array_new(FALSE, FALSE, sizeof(int));
-	if (!dedit_tree_import(&tnurbs->tree, &m->next_id, m->loops,
-	                       file_parent, error)) {
+	if (!dedit_tree_import(
+	        &tnurbs->tree, &m->next_id, m->loops, file_parent, error)) {
 		g_array_unref(file_parent);
 		dedit_model_free(m);
 		return NULL;
@@ -120,8 +120,8 @@ dedit_model_free(DeditModel *model)
 }
 
 void
-dedit_model_set_notify(DeditModel *model, DeditModelNotify notify,
-                       gpointer user_data)
+dedit_model_set_notify(
+    DeditModel *model, DeditModelNotify notify, gpointer user_data)
 {
 	model->notify = notify;
 	model->notify_data = user_data;
@@ -186,8 +186,8 @@ ensure_tree(DeditModel *m)
 	g_free(m->depth);
 	m->parent = g_new(int, MAX(n, 1));
 	m->depth = g_new(int, MAX(n, 1));
-	dedit_tree_build((DeditLoop *const *)m->loops->pdata, n, m->parent,
-	                 m->depth);
+	dedit_tree_build(
+	    (DeditLoop *const *)m->loops->pdata, n, m->parent, m->depth);
 	m->tree_revision = m->revision;
 }
 
@@ -212,8 +212,8 @@ dedit_model_loop_parent(DeditModel *model, guint id)
 	ensure_tree(model);
 	if (model->parent[i] < 0)
 		return 0;
-	return ((DeditLoop *)g_ptr_array_index(model->loops,
-	                                       model->parent[i]))->id;
+	return ((DeditLoop *)g_ptr_array_index(model->loops, model->parent[i]))
+	    ->id;
 }
 
 gboolean
@@ -234,8 +234,8 @@ dedit_model_point_active(DeditModel *model, point_r2 p)
 	/* Each loop around p flips active and removed. */
 	for (guint i = 0; i < model->loops->len; i++) {
 		const DeditLoop *l = g_ptr_array_index(model->loops, i);
-		if (l->nsamp >= 3 &&
-		    dedit_geom_point_in_polygon(p, l->samp, l->nsamp) > 0)
+		if (l->nsamp >= 3
+		    && dedit_geom_point_in_polygon(p, l->samp, l->nsamp) > 0)
 			around++;
 	}
 	return model->outside_active ? around % 2 == 0 : around % 2 == 1;
@@ -248,9 +248,8 @@ dedit_model_to_trimmed_nurbs(DeditModel *model)
 {
 	ensure_tree(model);
 	return dedit_tree_export(model->surface,
-	                         (DeditLoop *const *)model->loops->pdata,
-	                         (int)model->loops->len, model->parent,
-	                         model->outside_active);
+	    (DeditLoop *const *)model->loops->pdata, (int)model->loops->len,
+	    model->parent, model->outside_active);
 }
 
 void
@@ -262,13 +261,13 @@ dedit_model_free_trimmed_nurbs(Trimmed_nurbs_t *tnurbs)
 gboolean
 dedit_model_equal(const DeditModel *a, const DeditModel *b)
 {
-	if (a->outside_active != b->outside_active ||
-	    a->loops->len != b->loops->len ||
-	    !dedit_surface_equal(a->surface, b->surface))
+	if (a->outside_active != b->outside_active
+	    || a->loops->len != b->loops->len
+	    || !dedit_surface_equal(a->surface, b->surface))
 		return FALSE;
 	for (guint i = 0; i < a->loops->len; i++)
 		if (!dedit_loop_equal(g_ptr_array_index(a->loops, i),
-		                      g_ptr_array_index(b->loops, i)))
+		        g_ptr_array_index(b->loops, i)))
 			return FALSE;
 	return TRUE;
 }
@@ -279,8 +278,8 @@ static DeditSnapshot *
 snapshot_of(const DeditModel *m, const char *label)
 {
 	return dedit_snapshot_new((DeditLoop *const *)m->loops->pdata,
-	                          (int)m->loops->len, m->outside_active,
-	                          m->next_id, m->serial, label);
+	    (int)m->loops->len, m->outside_active, m->next_id, m->serial,
+	    label);
 }
 
 /* Put the document in the state snap holds (which stays the caller's). */
@@ -290,7 +289,7 @@ restore(DeditModel *m, const DeditSnapshot *snap)
 	g_ptr_array_set_size(m->loops, 0);
 	for (guint i = 0; i < snap->loops->len; i++)
 		g_ptr_array_add(m->loops,
-		                dedit_loop_ref(g_ptr_array_index(snap->loops, i)));
+		    dedit_loop_ref(g_ptr_array_index(snap->loops, i)));
 	m->outside_active = snap->outside_active;
 	m->next_id = snap->next_id;
 	m->serial = snap->serial;
@@ -350,8 +349,9 @@ find_loop(const DeditModel *m, guint id, GError **error)
 	int i = dedit_model_loop_index(m, id);
 
 	if (i < 0)
-		g_set_error(error, DEDIT_MODEL_ERROR, DEDIT_MODEL_ERROR_NOT_FOUND,
-		            _("There is no trimming curve number %u."), id);
+		g_set_error(error, DEDIT_MODEL_ERROR,
+		    DEDIT_MODEL_ERROR_NOT_FOUND,
+		    _("There is no trimming curve number %u."), id);
 	return i;
 }
 
@@ -361,7 +361,7 @@ bad_index(const DeditLoop *l, int index, GError **error)
 	if (index >= 0 && index < l->npts)
 		return FALSE;
 	g_set_error(error, DEDIT_MODEL_ERROR, DEDIT_MODEL_ERROR_INVALID,
-	            _("Trimming curve %u has no point %d."), l->id, index);
+	    _("Trimming curve %u has no point %d."), l->id, index);
 	return TRUE;
 }
 
@@ -371,20 +371,20 @@ bad_point(point_r2 p, GError **error)
 	if (isfinite(p.x) && isfinite(p.y))
 		return FALSE;
 	g_set_error(error, DEDIT_MODEL_ERROR, DEDIT_MODEL_ERROR_INVALID,
-	            _("A point has a coordinate that is not a number."));
+	    _("A point has a coordinate that is not a number."));
 	return TRUE;
 }
 
 /* ==== Edits ========================================================= */
 
 gboolean
-dedit_model_move_point(DeditModel *model, guint id, int index, point_r2 p,
-                       GError **error)
+dedit_model_move_point(
+    DeditModel *model, guint id, int index, point_r2 p, GError **error)
 {
 	int i = find_loop(model, id, error);
 
-	if (i < 0 || bad_index(g_ptr_array_index(model->loops, i), index, error) ||
-	    bad_point(p, error))
+	if (i < 0 || bad_index(g_ptr_array_index(model->loops, i), index, error)
+	    || bad_point(p, error))
 		return FALSE;
 	const DeditLoop *l = g_ptr_array_index(model->loops, i);
 	if (l->pts[index].x == p.x && l->pts[index].y == p.y)
@@ -397,7 +397,7 @@ dedit_model_move_point(DeditModel *model, guint id, int index, point_r2 p,
 
 gboolean
 dedit_model_insert_point(DeditModel *model, guint id, int seg, double f,
-                         int *new_index, GError **error)
+    int *new_index, GError **error)
 {
 	int i = find_loop(model, id, error);
 
@@ -409,7 +409,7 @@ dedit_model_insert_point(DeditModel *model, guint id, int seg, double f,
 	int nseg = l->kind == DEDIT_LOOP_NURBS ? l->npts - 1 : l->npts;
 	if (seg < 0 || seg >= nseg || !isfinite(f)) {
 		g_set_error(error, DEDIT_MODEL_ERROR, DEDIT_MODEL_ERROR_INVALID,
-		            _("Trimming curve %u has no segment %d."), id, seg);
+		    _("Trimming curve %u has no segment %d."), id, seg);
 		return FALSE;
 	}
 	edit_begin(model, _("Insert point"));
@@ -431,8 +431,8 @@ by_index_desc(const void *a, const void *b)
 /* The distinct indices[0..n-1], largest first, in a new array; *count
  * receives how many.  NULL with *error set on an index out of range. */
 static int *
-distinct_indices(const DeditLoop *l, const int *indices, int n, int *count,
-                 GError **error)
+distinct_indices(
+    const DeditLoop *l, const int *indices, int n, int *count, GError **error)
 {
 	int *sorted = g_new(int, MAX(n, 1));
 	int k = 0;
@@ -453,21 +453,21 @@ distinct_indices(const DeditLoop *l, const int *indices, int n, int *count,
 }
 
 static gboolean
-nurbs_delete_problem(const DeditLoop *l, const int *del, int k,
-                     GError **error)
+nurbs_delete_problem(const DeditLoop *l, const int *del, int k, GError **error)
 {
 	if (l->npts - k <= l->deg) {
 		g_set_error(error, DEDIT_MODEL_ERROR, DEDIT_MODEL_ERROR_INVALID,
-		            _("A NURBS curve of degree %d needs more than %d "
-		              "control points."), l->deg, l->deg);
+		    _("A NURBS curve of degree %d needs more than %d "
+		      "control points."),
+		    l->deg, l->deg);
 		return TRUE;
 	}
 	for (int j = 0; j < k && dedit_loop_ends_tied(l); j++) {
 		if (del[j] == 0 || del[j] == l->npts - 1) {
 			g_set_error(error, DEDIT_MODEL_ERROR,
-			            DEDIT_MODEL_ERROR_INVALID,
-			            _("The end points of a closed NURBS curve "
-			              "cannot be deleted."));
+			    DEDIT_MODEL_ERROR_INVALID,
+			    _("The end points of a closed NURBS curve "
+			      "cannot be deleted."));
 			return TRUE;
 		}
 	}
@@ -475,8 +475,8 @@ nurbs_delete_problem(const DeditLoop *l, const int *del, int k,
 }
 
 gboolean
-dedit_model_delete_points(DeditModel *model, guint id, const int *indices,
-                          int n, GError **error)
+dedit_model_delete_points(
+    DeditModel *model, guint id, const int *indices, int n, GError **error)
 {
 	int i = find_loop(model, id, error), k = 0;
 
@@ -486,7 +486,8 @@ dedit_model_delete_points(DeditModel *model, guint id, const int *indices,
 	int *del = distinct_indices(l, indices, MAX(n, 0), &k, error);
 	if (!del)
 		return FALSE;
-	if (l->kind == DEDIT_LOOP_NURBS && nurbs_delete_problem(l, del, k, error)) {
+	if (l->kind == DEDIT_LOOP_NURBS
+	    && nurbs_delete_problem(l, del, k, error)) {
 		g_free(del);
 		return FALSE;
 	}
@@ -523,7 +524,7 @@ bad_points(const point_r2 *pts, int n, GError **error)
 {
 	if (n < 1 || n > 10000000 || !pts) {
 		g_set_error(error, DEDIT_MODEL_ERROR, DEDIT_MODEL_ERROR_INVALID,
-		            _("A trimming curve needs at least one point."));
+		    _("A trimming curve needs at least one point."));
 		return TRUE;
 	}
 	for (int j = 0; j < n; j++)
@@ -544,32 +545,31 @@ add_loop(DeditModel *model, DeditLoop *loop, const char *label, guint *id)
 }
 
 gboolean
-dedit_model_add_polyline(DeditModel *model, const point_r2 *pts, int n,
-                         guint *id, GError **error)
+dedit_model_add_polyline(
+    DeditModel *model, const point_r2 *pts, int n, guint *id, GError **error)
 {
 	if (bad_points(pts, n, error))
 		return FALSE;
 	if (n > 1 && pts[0].x == pts[n - 1].x && pts[0].y == pts[n - 1].y)
 		n--;
 	add_loop(model, dedit_loop_new_polyline(model->next_id, pts, n),
-	         _("Add curve"), id);
+	    _("Add curve"), id);
 	return TRUE;
 }
 
 gboolean
 dedit_model_add_nurbs(DeditModel *model, int deg, int n, const point_r2 *pts,
-                      const double *w, int nknots, const double *knots,
-                      guint *id, GError **error)
+    const double *w, int nknots, const double *knots, guint *id, GError **error)
 {
 	if (bad_points(pts, n, error))
 		return FALSE;
 	if (!w || !knots || nknots < 1) {
 		g_set_error(error, DEDIT_MODEL_ERROR, DEDIT_MODEL_ERROR_INVALID,
-		            _("A NURBS curve needs weights and knots."));
+		    _("A NURBS curve needs weights and knots."));
 		return FALSE;
 	}
-	DeditLoop *loop = dedit_loop_new_nurbs(model->next_id, deg, n, pts, w,
-	                                       nknots, knots, error);
+	DeditLoop *loop = dedit_loop_new_nurbs(
+	    model->next_id, deg, n, pts, w, nknots, knots, error);
 	if (!loop)
 		return FALSE;
 	add_loop(model, loop, _("Add curve"), id);
@@ -592,16 +592,16 @@ drag_original(const DeditModel *m, guint id)
 
 gboolean
 dedit_model_transform_loop(DeditModel *model, guint id, double dx, double dy,
-                           double scale, double angle, GError **error)
+    double scale, double angle, GError **error)
 {
 	int i = find_loop(model, id, error);
 
 	if (i < 0)
 		return FALSE;
-	if (!isfinite(dx) || !isfinite(dy) || !isfinite(angle) ||
-	    !(scale > 0.0) || !isfinite(scale)) {
+	if (!isfinite(dx) || !isfinite(dy) || !isfinite(angle) || !(scale > 0.0)
+	    || !isfinite(scale)) {
 		g_set_error(error, DEDIT_MODEL_ERROR, DEDIT_MODEL_ERROR_INVALID,
-		            _("The move, scale or rotation is not valid."));
+		    _("The move, scale or rotation is not valid."));
 		return FALSE;
 	}
 	const DeditLoop *orig = drag_original(model, id);
@@ -620,21 +620,21 @@ dedit_model_transform_loop(DeditModel *model, guint id, double dx, double dy,
 }
 
 gboolean
-dedit_model_set_weight(DeditModel *model, guint id, int index, double weight,
-                       GError **error)
+dedit_model_set_weight(
+    DeditModel *model, guint id, int index, double weight, GError **error)
 {
 	int i = find_loop(model, id, error);
 
 	if (i < 0)
 		return FALSE;
 	const DeditLoop *l = g_ptr_array_index(model->loops, i);
-	if (l->kind != DEDIT_LOOP_NURBS || bad_index(l, index, error) ||
-	    !(weight > 0.0) || !isfinite(weight)) {
+	if (l->kind != DEDIT_LOOP_NURBS || bad_index(l, index, error)
+	    || !(weight > 0.0) || !isfinite(weight)) {
 		if (error && !*error)
 			g_set_error(error, DEDIT_MODEL_ERROR,
-			            DEDIT_MODEL_ERROR_INVALID,
-			            _("Weights belong to NURBS curves and must "
-			              "be greater than 0."));
+			    DEDIT_MODEL_ERROR_INVALID,
+			    _("Weights belong to NURBS curves and must "
+			      "be greater than 0."));
 		return FALSE;
 	}
 	if (l->w[index] == weight)
@@ -667,8 +667,9 @@ dedit_model_set_outside_active(DeditModel *model, gboolean active)
 	active = active ? TRUE : FALSE;
 	if (model->outside_active == active)
 		return;
-	edit_begin(model, active ? _("Make the outside active")
-	                         : _("Make the outside removed"));
+	edit_begin(model,
+	    active ? _("Make the outside active")
+	           : _("Make the outside removed"));
 	model->outside_active = active;
 	edit_end(model);
 }
@@ -723,8 +724,8 @@ dedit_model_in_drag(const DeditModel *model)
 gboolean
 dedit_model_can_undo(const DeditModel *model)
 {
-	return dedit_history_n_undo(model->history) > 0 ||
-	       (model->in_drag && model->drag_changed);
+	return dedit_history_n_undo(model->history) > 0
+	    || (model->in_drag && model->drag_changed);
 }
 
 gboolean
@@ -797,8 +798,8 @@ dedit_model_mark_modified(DeditModel *model)
 /* ==== Picking ======================================================= */
 
 gboolean
-dedit_model_pick_point(const DeditModel *model, point_r2 p, double tol,
-                       guint *id, int *index)
+dedit_model_pick_point(
+    const DeditModel *model, point_r2 p, double tol, guint *id, int *index)
 {
 	double best = tol * tol;
 	gboolean found = FALSE;
@@ -823,7 +824,7 @@ dedit_model_pick_point(const DeditModel *model, point_r2 p, double tol,
 
 gboolean
 dedit_model_pick_segment(const DeditModel *model, point_r2 p, double tol,
-                         guint *id, int *seg, double *f)
+    guint *id, int *seg, double *f)
 {
 	double best = tol * tol, t;
 	gboolean found = FALSE;
@@ -833,7 +834,7 @@ dedit_model_pick_segment(const DeditModel *model, point_r2 p, double tol,
 		int nseg = l->kind == DEDIT_LOOP_NURBS ? l->npts - 1 : l->npts;
 		for (int j = 0; j < nseg && l->npts > 1; j++) {
 			double d = dedit_geom_dist2_segment(
-				p, l->pts[j], l->pts[(j + 1) % l->npts], &t);
+			    p, l->pts[j], l->pts[(j + 1) % l->npts], &t);
 			if (d <= best && (!found || d < best)) {
 				best = d;
 				found = TRUE;
@@ -856,8 +857,9 @@ curve_dist2(const DeditLoop *l, point_r2 p)
 	double best = INFINITY;
 
 	for (int j = 0; j < l->nsamp; j++)
-		best = fmin(best, dedit_geom_dist2_segment(
-			p, l->samp[j], l->samp[(j + 1) % l->nsamp], NULL));
+		best = fmin(best,
+		    dedit_geom_dist2_segment(
+		        p, l->samp[j], l->samp[(j + 1) % l->nsamp], NULL));
 	return best;
 }
 
@@ -876,8 +878,8 @@ dedit_model_pick_loop(DeditModel *model, point_r2 p, double tol)
 			best = d;
 			near = l->id;
 		}
-		if (l->nsamp >= 3 && model->depth[i] > inside_depth &&
-		    dedit_geom_point_in_polygon(p, l->samp, l->nsamp) > 0) {
+		if (l->nsamp >= 3 && model->depth[i] > inside_depth
+		    && dedit_geom_point_in_polygon(p, l->samp, l->nsamp) > 0) {
 			inside = l->id;
 			inside_depth = model->depth[i];
 		}

@@ -56,8 +56,8 @@ typedef void (*DeditModelNotify)(DeditModel *model, gpointer user_data);
 
 /* A new document for surface (copied): no loops, the whole square
  * active.  NULL with *error set when the surface is not valid. */
-DeditModel *dedit_model_new_from_surface(const nurbs_surface *surface,
-                                         GError **error);
+DeditModel *dedit_model_new_from_surface(
+    const nurbs_surface *surface, GError **error);
 
 /* A new document holding a copy of tnurbs' surface and every loop of its
  * tree (ids 1, 2, ... in depth-first order), the root flag as "outside
@@ -65,16 +65,15 @@ DeditModel *dedit_model_new_from_surface(const nurbs_surface *surface,
  * *tree_differs (may be NULL) is set to TRUE when the file's tree does
  * not match the one rebuilt from the geometry (a loop under the wrong
  * parent), which the GUI may want to mention. */
-DeditModel *dedit_model_new_from_trimmed_nurbs(const Trimmed_nurbs_t *tnurbs,
-                                               gboolean *tree_differs,
-                                               GError **error);
+DeditModel *dedit_model_new_from_trimmed_nurbs(
+    const Trimmed_nurbs_t *tnurbs, gboolean *tree_differs, GError **error);
 
 void dedit_model_free(DeditModel *model);
 
 /* Called after every change of the document (edits, drag updates, undo,
  * redo).  NULL removes it. */
-void dedit_model_set_notify(DeditModel *model, DeditModelNotify notify,
-                            gpointer user_data);
+void dedit_model_set_notify(
+    DeditModel *model, DeditModelNotify notify, gpointer user_data);
 
 /* Increases with every change; for caches of the GUI. */
 guint64 dedit_model_revision(const DeditModel *model);
@@ -123,38 +122,37 @@ gboolean dedit_model_equal(const DeditModel *a, const DeditModel *b);
 
 /* Move point index of loop id to p (polyline vertex or NURBS control
  * point; the two tied ends of a closed NURBS curve move together). */
-gboolean dedit_model_move_point(DeditModel *model, guint id, int index,
-                                point_r2 p, GError **error);
+gboolean dedit_model_move_point(
+    DeditModel *model, guint id, int index, point_r2 p, GError **error);
 
 /* Insert a point on segment seg of loop id at fraction f (0..1) of the
  * segment.  A polyline gets that point; a NURBS loop a knot, placed from
  * seg and f, which keeps the curve's shape.  *new_index (may be NULL)
  * receives the new point's index. */
 gboolean dedit_model_insert_point(DeditModel *model, guint id, int seg,
-                                  double f, int *new_index, GError **error);
+    double f, int *new_index, GError **error);
 
 /* Delete the points indices[0..n-1] (any order, repeats allowed) of loop
  * id.  A polyline that would be left with no point is deleted as a whole
  * (fewer than 3 are allowed, and reported by the validation).  A NURBS
  * loop must keep more control points than its degree, and the tied ends
  * of a closed curve cannot be deleted. */
-gboolean dedit_model_delete_points(DeditModel *model, guint id,
-                                   const int *indices, int n, GError **error);
+gboolean dedit_model_delete_points(
+    DeditModel *model, guint id, const int *indices, int n, GError **error);
 
 gboolean dedit_model_delete_loop(DeditModel *model, guint id, GError **error);
 
 /* Add a closed polyline through pts[0..n-1] (n >= 1, e.g. clicked
  * points; a last point equal to the first is dropped).  *id (may be
  * NULL) receives the new loop's id. */
-gboolean dedit_model_add_polyline(DeditModel *model, const point_r2 *pts,
-                                  int n, guint *id, GError **error);
+gboolean dedit_model_add_polyline(
+    DeditModel *model, const point_r2 *pts, int n, guint *id, GError **error);
 
 /* Add a closed NURBS loop: control points pts[0..n-1] with weights
  * w[0..n-1], knots[0..nknots-1] (nknots = n + deg + 1). */
 gboolean dedit_model_add_nurbs(DeditModel *model, int deg, int n,
-                               const point_r2 *pts, const double *w,
-                               int nknots, const double *knots, guint *id,
-                               GError **error);
+    const point_r2 *pts, const double *w, int nknots, const double *knots,
+    guint *id, GError **error);
 
 /* Move by (dx, dy), scale by scale (> 0) and rotate by angle (radians,
  * counter-clockwise) loop id about its centre (dedit_loop_centre()).
@@ -162,12 +160,11 @@ gboolean dedit_model_add_nurbs(DeditModel *model, int deg, int n,
  * drag began, so the GUI passes the total motion since the button went
  * down, not increments. */
 gboolean dedit_model_transform_loop(DeditModel *model, guint id, double dx,
-                                    double dy, double scale, double angle,
-                                    GError **error);
+    double dy, double scale, double angle, GError **error);
 
 /* Set the weight (> 0) of control point index of NURBS loop id. */
-gboolean dedit_model_set_weight(DeditModel *model, guint id, int index,
-                                double weight, GError **error);
+gboolean dedit_model_set_weight(
+    DeditModel *model, guint id, int index, double weight, GError **error);
 
 /* Remove every loop; the whole square becomes active.  One step (none if
  * the document already had no loops and outside active). */
@@ -210,13 +207,12 @@ void dedit_model_mark_modified(DeditModel *model);
 /* ==== Picking ======================================================= */
 
 /* The point (of any loop) nearest p within tol; FALSE if none. */
-gboolean dedit_model_pick_point(const DeditModel *model, point_r2 p,
-                                double tol, guint *id, int *index);
+gboolean dedit_model_pick_point(
+    const DeditModel *model, point_r2 p, double tol, guint *id, int *index);
 /* The segment of the control polygon / polyline nearest p within tol,
  * with the fraction *f of the nearest point along it. */
 gboolean dedit_model_pick_segment(const DeditModel *model, point_r2 p,
-                                  double tol, guint *id, int *seg,
-                                  double *f);
+    double tol, guint *id, int *seg, double *f);
 /* The innermost loop whose curve passes within tol of p or that contains
  * p; 0 if none. */
 guint dedit_model_pick_loop(DeditModel *model, point_r2 p, double tol);

@@ -26,8 +26,8 @@ dedit_snap_to_step(double v, double step, double tol, gboolean *hit)
 }
 
 double
-dedit_snap_to_values(double v, const double *values, int n, double tol,
-                     gboolean *hit)
+dedit_snap_to_values(
+    double v, const double *values, int n, double tol, gboolean *hit)
 {
 	double best = v, dist = INFINITY;
 
@@ -54,30 +54,32 @@ dedit_snap_to_border(double v, double tol, gboolean *hit)
 /* One coordinate: the nearest candidate line among the enabled kinds. */
 static double
 snap_coord(const DeditSnap *snap, double v, const double *grid_values,
-           int ngrid, const double *knots, int nknots, DeditSnapFlags *what)
+    int ngrid, const double *knots, int nknots, DeditSnapFlags *what)
 {
 	double best = v, dist = INFINITY, c;
 	gboolean hit = FALSE;
 
 	*what = DEDIT_SNAP_NONE;
-#define TRY(flag, expr)                                          \
-	do {                                                     \
-		c = (expr);                                      \
-		if (hit && fabs(c - v) < dist) {                 \
-			dist = fabs(c - v);                      \
-			best = c;                                \
-			*what = (flag);                          \
-		}                                                \
+#define TRY(flag, expr)                                                        \
+	do {                                                                   \
+		c = (expr);                                                    \
+		if (hit && fabs(c - v) < dist) {                               \
+			dist = fabs(c - v);                                    \
+			best = c;                                              \
+			*what = (flag);                                        \
+		}                                                              \
 	} while (0)
 	/* Order matters on ties: the border first, then knots, then grid. */
 	if (snap->flags & DEDIT_SNAP_BORDER)
-		TRY(DEDIT_SNAP_BORDER, dedit_snap_to_border(v, snap->tol, &hit));
+		TRY(DEDIT_SNAP_BORDER,
+		    dedit_snap_to_border(v, snap->tol, &hit));
 	if (snap->flags & DEDIT_SNAP_KNOTS)
 		TRY(DEDIT_SNAP_KNOTS,
 		    dedit_snap_to_values(v, knots, nknots, snap->tol, &hit));
 	if ((snap->flags & DEDIT_SNAP_GRID) && grid_values)
-		TRY(DEDIT_SNAP_GRID, dedit_snap_to_values(v, grid_values, ngrid,
-		                                          snap->tol, &hit));
+		TRY(DEDIT_SNAP_GRID,
+		    dedit_snap_to_values(
+		        v, grid_values, ngrid, snap->tol, &hit));
 	else if (snap->flags & DEDIT_SNAP_GRID)
 		TRY(DEDIT_SNAP_GRID,
 		    dedit_snap_to_step(v, snap->step, snap->tol, &hit));
@@ -93,9 +95,9 @@ dedit_snap_point(const DeditSnap *snap, point_r2 p, DeditSnapResult *result)
 	point_r2 q;
 
 	q.x = snap_coord(snap, p.x, g && g->u ? g->u + 1 : NULL, g ? g->nu : 0,
-	                 snap->knots_u, snap->n_knots_u, &r.x);
+	    snap->knots_u, snap->n_knots_u, &r.x);
 	q.y = snap_coord(snap, p.y, g && g->v ? g->v + 1 : NULL, g ? g->nv : 0,
-	                 snap->knots_v, snap->n_knots_v, &r.y);
+	    snap->knots_v, snap->n_knots_v, &r.y);
 	if (result)
 		*result = r;
 	return q;

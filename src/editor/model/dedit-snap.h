@@ -20,9 +20,9 @@ G_BEGIN_DECLS
 
 typedef enum {
 	DEDIT_SNAP_NONE = 0,
-	DEDIT_SNAP_GRID = 1 << 0,   /* grid lines (a step or a Grid_par_t) */
-	DEDIT_SNAP_KNOTS = 1 << 1,  /* the surface's knot lines */
-	DEDIT_SNAP_BORDER = 1 << 2  /* the sides of the unit square */
+	DEDIT_SNAP_GRID = 1 << 0, /* grid lines (a step or a Grid_par_t) */
+	DEDIT_SNAP_KNOTS = 1 << 1, /* the surface's knot lines */
+	DEDIT_SNAP_BORDER = 1 << 2 /* the sides of the unit square */
 } DeditSnapFlags;
 
 /* What to snap to; the arrays are borrowed.  Grid lines come from grid
@@ -30,10 +30,10 @@ typedef enum {
  * not NULL, else every multiple of step (> 0). */
 typedef struct {
 	DeditSnapFlags flags;
-	double tol;              /* largest distance a coordinate moves */
-	double step;             /* regular grid spacing, if grid is NULL */
-	const Grid_par_t *grid;  /* or NULL */
-	const double *knots_u;   /* [0..n_knots_u-1], mapped to [0, 1] */
+	double tol; /* largest distance a coordinate moves */
+	double step; /* regular grid spacing, if grid is NULL */
+	const Grid_par_t *grid; /* or NULL */
+	const double *knots_u; /* [0..n_knots_u-1], mapped to [0, 1] */
 	int n_knots_u;
 	const double *knots_v;
 	int n_knots_v;
@@ -46,14 +46,14 @@ typedef struct {
 
 /* Snap p by the settings; returns the snapped point, and in *result (may
  * be NULL) which kind of line each coordinate went to. */
-point_r2 dedit_snap_point(const DeditSnap *snap, point_r2 p,
-                          DeditSnapResult *result);
+point_r2 dedit_snap_point(
+    const DeditSnap *snap, point_r2 p, DeditSnapResult *result);
 
 /* The separate helpers: the nearest line within tol, or v itself.
  * *hit (may be NULL) tells whether it snapped. */
 double dedit_snap_to_step(double v, double step, double tol, gboolean *hit);
-double dedit_snap_to_values(double v, const double *values, int n,
-                            double tol, gboolean *hit);
+double dedit_snap_to_values(
+    double v, const double *values, int n, double tol, gboolean *hit);
 double dedit_snap_to_border(double v, double tol, gboolean *hit);
 
 /* The distinct knot values of a surface in direction u (dir 0) or v

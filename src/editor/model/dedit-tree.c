@@ -27,13 +27,13 @@ dedit_tree_loop_inside(const DeditLoop *a, const DeditLoop *b)
 {
 	if (a->nsamp < 3 || b->nsamp < 1)
 		return FALSE;
-	if (b->bmin.x < a->bmin.x || b->bmax.x > a->bmax.x ||
-	    b->bmin.y < a->bmin.y || b->bmax.y > a->bmax.y)
+	if (b->bmin.x < a->bmin.x || b->bmax.x > a->bmax.x
+	    || b->bmin.y < a->bmin.y || b->bmax.y > a->bmax.y)
 		return FALSE;
 	/* The first point of b that is not on a's boundary decides. */
 	for (int i = 0; i < b->nsamp; i++) {
-		int r = dedit_geom_point_in_polygon(b->samp[i], a->samp,
-		                                    a->nsamp);
+		int r = dedit_geom_point_in_polygon(
+		    b->samp[i], a->samp, a->nsamp);
 		if (r != 0)
 			return r > 0;
 	}
@@ -72,7 +72,7 @@ dedit_tree_build(DeditLoop *const *loops, int n, int *parent, int *depth)
 	int *order = g_new(int, MAX(n, 1));
 
 	for (int i = 0; i < n; i++)
-		sorted[i] = (ByArea){ loops[i]->area, i };
+		sorted[i] = (ByArea) { loops[i]->area, i };
 	qsort(sorted, (size_t)n, sizeof *sorted, by_area);
 	for (int i = 0; i < n; i++)
 		order[i] = sorted[i].index;
@@ -85,8 +85,8 @@ dedit_tree_build(DeditLoop *const *loops, int n, int *parent, int *depth)
 		 * containing b is the smallest. */
 		for (int j = pos - 1; j >= 0; j--) {
 			int a = order[j];
-			if (loops[a]->area > loops[b]->area &&
-			    dedit_tree_loop_inside(loops[a], loops[b])) {
+			if (loops[a]->area > loops[b]->area
+			    && dedit_tree_loop_inside(loops[a], loops[b])) {
 				parent[b] = a;
 				depth[b] = depth[a] + 1;
 				break;
@@ -107,18 +107,17 @@ dedit_surface_check(const nurbs_surface *s, GError **error)
 		why = _("there is no surface");
 	else if (s->degu < 1 || s->degv < 1)
 		why = _("a degree is less than 1");
-	else if (s->ncpu <= s->degu || s->ncpv <= s->degv ||
-	         s->ncpu > 100000 || s->ncpv > 100000 ||
-	         (gint64)s->ncpu * s->ncpv > 10000000)
+	else if (s->ncpu <= s->degu || s->ncpv <= s->degv || s->ncpu > 100000
+	    || s->ncpv > 100000 || (gint64)s->ncpu * s->ncpv > 10000000)
 		why = _("the numbers of control points are not valid");
-	else if (s->nku != s->ncpu + s->degu + 1 ||
-	         s->nkv != s->ncpv + s->degv + 1)
+	else if (s->nku != s->ncpu + s->degu + 1
+	    || s->nkv != s->ncpv + s->degv + 1)
 		why = _("the numbers of knots do not match");
 	else if (!s->ku || !s->kv || !s->cp)
 		why = _("an array is missing");
 	if (why) {
 		g_set_error(error, DEDIT_MODEL_ERROR, DEDIT_MODEL_ERROR_INVALID,
-		            _("Not a valid NURBS surface: %s."), why);
+		    _("Not a valid NURBS surface: %s."), why);
 		return FALSE;
 	}
 	return TRUE;
@@ -155,15 +154,15 @@ dedit_surface_equal(const nurbs_surface *a, const nurbs_surface *b)
 {
 	size_t ncp = (size_t)a->ncpu * (size_t)a->ncpv;
 
-	if (a->degu != b->degu || a->degv != b->degv || a->ncpu != b->ncpu ||
-	    a->ncpv != b->ncpv || a->nku != b->nku || a->nkv != b->nkv)
+	if (a->degu != b->degu || a->degv != b->degv || a->ncpu != b->ncpu
+	    || a->ncpv != b->ncpv || a->nku != b->nku || a->nkv != b->nkv)
 		return FALSE;
 	if (g_strcmp0(a->name ? a->name : "", b->name ? b->name : "") != 0)
 		return FALSE;
 	/* Element 0 is unused: compare from 1. */
-	return memcmp(a->ku + 1, b->ku + 1, (size_t)a->nku * sizeof *a->ku) == 0 &&
-	       memcmp(a->kv + 1, b->kv + 1, (size_t)a->nkv * sizeof *a->kv) == 0 &&
-	       memcmp(a->cp + 1, b->cp + 1, ncp * sizeof *a->cp) == 0;
+	return memcmp(a->ku + 1, b->ku + 1, (size_t)a->nku * sizeof *a->ku) == 0
+	    && memcmp(a->kv + 1, b->kv + 1, (size_t)a->nkv * sizeof *a->kv) == 0
+	    && memcmp(a->cp + 1, b->cp + 1, ncp * sizeof *a->cp) == 0;
 }
 
 /* ==== Export ======================================================== */
@@ -192,7 +191,8 @@ export_curve(Trimming_curve_t *curve, const DeditLoop *loop)
 		nc->cp[i + 1].z = loop->w[i];
 	}
 	nc->knot = g_new0(REAL, loop->nknots + 1);
-	memcpy(nc->knot + 1, loop->knots, (size_t)loop->nknots * sizeof *nc->knot);
+	memcpy(
+	    nc->knot + 1, loop->knots, (size_t)loop->nknots * sizeof *nc->knot);
 	curve->nurbs = nc;
 }
 
@@ -200,7 +200,7 @@ export_curve(Trimming_curve_t *curve, const DeditLoop *loop)
  * and next_sibling give the children in list order. */
 static void
 export_level(Trimming_tree_t *level, DeditLoop *const *loops, int of,
-             const int *first_child, const int *next_sibling, gboolean holes)
+    const int *first_child, const int *next_sibling, gboolean holes)
 {
 	int count = 0, k = 0;
 
@@ -212,14 +212,14 @@ export_level(Trimming_tree_t *level, DeditLoop *const *loops, int of,
 	for (int c = first_child[of + 1]; c >= 0; c = next_sibling[c]) {
 		Trimming_curve_t *curve = &level->curves[++k];
 		export_curve(curve, loops[c]);
-		export_level(&curve->sub, loops, c, first_child, next_sibling,
-		             !holes);
+		export_level(
+		    &curve->sub, loops, c, first_child, next_sibling, !holes);
 	}
 }
 
 Trimmed_nurbs_t *
-dedit_tree_export(const nurbs_surface *surface, DeditLoop *const *loops,
-                  int n, const int *parent, gboolean outside_active)
+dedit_tree_export(const nurbs_surface *surface, DeditLoop *const *loops, int n,
+    const int *parent, gboolean outside_active)
 {
 	Trimmed_nurbs_t *t = g_new0(Trimmed_nurbs_t, 1);
 	/* first_child[p + 1] for parent p (-1 for roots). */
@@ -234,8 +234,8 @@ dedit_tree_export(const nurbs_surface *surface, DeditLoop *const *loops,
 		first_child[parent[i] + 1] = i;
 	}
 	t->nurbs = dedit_surface_copy(surface);
-	export_level(&t->tree, loops, -1, first_child, next_sibling,
-	             outside_active);
+	export_level(
+	    &t->tree, loops, -1, first_child, next_sibling, outside_active);
 	g_free(first_child);
 	g_free(next_sibling);
 	return t;
@@ -276,21 +276,21 @@ import_curve(const Trimming_curve_t *c, guint id, GError **error)
 		int n = c->num_vertices;
 		if (n < 0 || (n > 0 && !c->vertices)) {
 			g_set_error(error, DEDIT_MODEL_ERROR,
-			            DEDIT_MODEL_ERROR_INVALID,
-			            _("A polyline trim has %d points."), n);
+			    DEDIT_MODEL_ERROR_INVALID,
+			    _("A polyline trim has %d points."), n);
 			return NULL;
 		}
 		/* Drop a closing point that repeats the first one. */
-		if (n > 1 && c->vertices[1].x == c->vertices[n].x &&
-		    c->vertices[1].y == c->vertices[n].y)
+		if (n > 1 && c->vertices[1].x == c->vertices[n].x
+		    && c->vertices[1].y == c->vertices[n].y)
 			n--;
 		return dedit_loop_new_polyline(id, c->vertices + 1, n);
 	}
 	const nurbs_curve *nc = c->nurbs;
-	if (nc->ncp < 1 || nc->ncp > 1000000 || !nc->cp || !nc->knot ||
-	    nc->nk != nc->ncp + nc->deg + 1) {
+	if (nc->ncp < 1 || nc->ncp > 1000000 || !nc->cp || !nc->knot
+	    || nc->nk != nc->ncp + nc->deg + 1) {
 		g_set_error(error, DEDIT_MODEL_ERROR, DEDIT_MODEL_ERROR_INVALID,
-		            _("A NURBS trim has inconsistent counts."));
+		    _("A NURBS trim has inconsistent counts."));
 		return NULL;
 	}
 	point_r2 *pts = g_new(point_r2, nc->ncp);
@@ -300,8 +300,8 @@ import_curve(const Trimming_curve_t *c, guint id, GError **error)
 		pts[i].y = nc->cp[i + 1].y;
 		w[i] = nc->cp[i + 1].z;
 	}
-	DeditLoop *loop = dedit_loop_new_nurbs(id, nc->deg, nc->ncp, pts, w,
-	                                       nc->nk, nc->knot + 1, error);
+	DeditLoop *loop = dedit_loop_new_nurbs(
+	    id, nc->deg, nc->ncp, pts, w, nc->nk, nc->knot + 1, error);
 	g_free(pts);
 	g_free(w);
 	return loop;
@@ -309,12 +309,12 @@ import_curve(const Trimming_curve_t *c, guint id, GError **error)
 
 static gboolean
 import_level(const Trimming_tree_t *tree, int parent, int level, guint *next_id,
-             GPtrArray *loops, GArray *file_parent, GError **error)
+    GPtrArray *loops, GArray *file_parent, GError **error)
 {
-	if (level > 100000 || tree->ncurves < 0 ||
-	    (tree->ncurves > 0 && !tree->curves)) {
+	if (level > 100000 || tree->ncurves < 0
+	    || (tree->ncurves > 0 && !tree->curves)) {
 		g_set_error(error, DEDIT_MODEL_ERROR, DEDIT_MODEL_ERROR_INVALID,
-		            _("The trimming tree is malformed."));
+		    _("The trimming tree is malformed."));
 		return FALSE;
 	}
 	for (int i = 1; i <= tree->ncurves; i++) {
@@ -326,15 +326,15 @@ import_level(const Trimming_tree_t *tree, int parent, int level, guint *next_id,
 		g_ptr_array_add(loops, loop);
 		g_array_append_val(file_parent, parent);
 		if (!import_level(&c->sub, me, level + 1, next_id, loops,
-		                  file_parent, error))
+		        file_parent, error))
 			return FALSE;
 	}
 	return TRUE;
 }
 
 gboolean
-dedit_tree_import(const Trimming_tree_t *tree, guint *next_id,
-                  GPtrArray *loops, GArray *file_parent, GError **error)
+dedit_tree_import(const Trimming_tree_t *tree, guint *next_id, GPtrArray *loops,
+    GArray *file_parent, GError **error)
 {
 	return import_level(tree, -1, 0, next_id, loops, file_parent, error);
 }

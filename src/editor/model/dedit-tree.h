@@ -20,8 +20,7 @@ G_BEGIN_DECLS
  * chain of parents.  A loop can only be inside a loop of larger area, so
  * the result is a tree even for crossing loops (where "inside" is judged
  * by the first point of the loop not on the other's boundary). */
-void dedit_tree_build(DeditLoop *const *loops, int n, int *parent,
-                      int *depth);
+void dedit_tree_build(DeditLoop *const *loops, int n, int *parent, int *depth);
 
 /* TRUE when loop b lies inside loop a (see above). */
 gboolean dedit_tree_loop_inside(const DeditLoop *a, const DeditLoop *b);
@@ -29,8 +28,7 @@ gboolean dedit_tree_loop_inside(const DeditLoop *a, const DeditLoop *b);
 /* A Trimmed_nurbs_t (1-based, every array its own allocation) with a copy
  * of surface and the tree given by parent[] (children in list order). */
 Trimmed_nurbs_t *dedit_tree_export(const nurbs_surface *surface,
-                                   DeditLoop *const *loops, int n,
-                                   const int *parent, gboolean outside_active);
+    DeditLoop *const *loops, int n, const int *parent, gboolean outside_active);
 void dedit_tree_free_trimmed(Trimmed_nurbs_t *tnurbs);
 
 /* Loops of tree in depth-first order (a curve, then its subtree), ids
@@ -38,8 +36,7 @@ void dedit_tree_free_trimmed(Trimmed_nurbs_t *tnurbs);
  * for a root), appended to loops (DeditLoop, owned) and file_parent
  * (int).  FALSE with *error set on a curve that is not valid. */
 gboolean dedit_tree_import(const Trimming_tree_t *tree, guint *next_id,
-                           GPtrArray *loops, GArray *file_parent,
-                           GError **error);
+    GPtrArray *loops, GArray *file_parent, GError **error);
 
 /* Surfaces: check, copy (each array its own allocation), free, compare. */
 gboolean dedit_surface_check(const nurbs_surface *s, GError **error);

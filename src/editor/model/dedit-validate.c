@@ -22,13 +22,13 @@
 
 typedef struct {
 	const DeditLoop *loop;
-	int m;          /* points after removing repeats */
-	point_r2 *p;    /* [0..m-1] */
-	int *src;       /* index in loop->pts of each */
+	int m; /* points after removing repeats */
+	point_r2 *p; /* [0..m-1] */
+	int *src; /* index in loop->pts of each */
 } Poly;
 
 typedef struct {
-	int poly, k;    /* segment k of poly: p[k] -> p[(k + 1) % m] */
+	int poly, k; /* segment k of poly: p[k] -> p[(k + 1) % m] */
 	double x0, y0, x1, y1;
 } Seg;
 
@@ -49,7 +49,7 @@ problem_free(DeditProblem *p)
 
 static DeditProblem *
 add_problem(GPtrArray *out, DeditProblemKind kind, guint loop, int index,
-            point_r2 where)
+    point_r2 where)
 {
 	DeditProblem *p = g_new0(DeditProblem, 1);
 
@@ -71,14 +71,14 @@ make_poly(Poly *poly, const DeditLoop *l)
 	poly->m = 0;
 	for (int i = 0; i < l->nsamp; i++) {
 		point_r2 q = l->samp[i];
-		if (poly->m > 0 && poly->p[poly->m - 1].x == q.x &&
-		    poly->p[poly->m - 1].y == q.y)
+		if (poly->m > 0 && poly->p[poly->m - 1].x == q.x
+		    && poly->p[poly->m - 1].y == q.y)
 			continue;
 		poly->p[poly->m] = q;
 		poly->src[poly->m++] = l->samp_src[i];
 	}
-	while (poly->m > 1 && poly->p[0].x == poly->p[poly->m - 1].x &&
-	       poly->p[0].y == poly->p[poly->m - 1].y)
+	while (poly->m > 1 && poly->p[0].x == poly->p[poly->m - 1].x
+	    && poly->p[0].y == poly->p[poly->m - 1].y)
 		poly->m--;
 }
 
@@ -87,24 +87,26 @@ static void
 check_points(GPtrArray *out, const Poly *poly)
 {
 	const DeditLoop *l = poly->loop;
-	point_r2 at = l->npts > 0 ? l->pts[0] : (point_r2){ 0.0, 0.0 };
+	point_r2 at = l->npts > 0 ? l->pts[0] : (point_r2) { 0.0, 0.0 };
 
 	if (poly->m < 3) {
 		DeditProblem *p = add_problem(out, DEDIT_PROBLEM_TOO_FEW_POINTS,
-		                              l->id, l->npts > 0 ? 0 : -1, at);
+		    l->id, l->npts > 0 ? 0 : -1, at);
 		p->message = g_strdup_printf(
-			_("Curve %u has %d distinct points; a trimming curve "
-			  "needs at least 3."), l->id, poly->m);
+		    _("Curve %u has %d distinct points; a trimming curve "
+		      "needs at least 3."),
+		    l->id, poly->m);
 	}
 	if (l->kind == DEDIT_LOOP_NURBS) {
 		point_r2 a = dedit_loop_nurbs_point(l, l->knots[l->deg]);
 		point_r2 b = dedit_loop_nurbs_point(l, l->knots[l->npts]);
 		if (hypot(a.x - b.x, a.y - b.y) > 1e-9) {
-			DeditProblem *p = add_problem(
-				out, DEDIT_PROBLEM_NOT_CLOSED, l->id, l->npts - 1, b);
+			DeditProblem *p = add_problem(out,
+			    DEDIT_PROBLEM_NOT_CLOSED, l->id, l->npts - 1, b);
 			p->message = g_strdup_printf(
-				_("Curve %u is not closed: it ends away from "
-				  "where it starts."), l->id);
+			    _("Curve %u is not closed: it ends away from "
+			      "where it starts."),
+			    l->id);
 		}
 	}
 }
@@ -138,16 +140,16 @@ check_outside(GPtrArray *out, const Poly *poly)
 	}
 	if (outside > 0) {
 		gboolean on_curve = first >= 0;
-		DeditProblem *p = add_problem(
-			out, DEDIT_PROBLEM_OUTSIDE_SQUARE, l->id,
-			on_curve ? poly->src[first] : cp_first,
-			on_curve ? poly->p[first] : l->pts[cp_first]);
+		DeditProblem *p = add_problem(out, DEDIT_PROBLEM_OUTSIDE_SQUARE,
+		    l->id, on_curve ? poly->src[first] : cp_first,
+		    on_curve ? poly->p[first] : l->pts[cp_first]);
 		p->message = g_strdup_printf(
-			ngettext("Curve %u leaves the unit square (%d point "
-			         "outside).",
-			         "Curve %u leaves the unit square (%d points "
-			         "outside).", outside),
-			l->id, outside);
+		    ngettext("Curve %u leaves the unit square (%d point "
+		             "outside).",
+		        "Curve %u leaves the unit square (%d points "
+		        "outside).",
+		        outside),
+		    l->id, outside);
 	}
 }
 
@@ -157,8 +159,8 @@ check_outside(GPtrArray *out, const Poly *poly)
 static gboolean
 folds_back(point_r2 a, point_r2 b, point_r2 c)
 {
-	return dedit_geom_orient(a, b, c) == 0 &&
-	       (c.x - b.x) * (a.x - b.x) + (c.y - b.y) * (a.y - b.y) > 0.0;
+	return dedit_geom_orient(a, b, c) == 0
+	    && (c.x - b.x) * (a.x - b.x) + (c.y - b.y) * (a.y - b.y) > 0.0;
 }
 
 /* A curve passing through a vertex of another meets both segments at
@@ -171,9 +173,9 @@ already_reported(const Report *r, guint a, guint b, point_r2 at)
 		if (p->kind < DEDIT_PROBLEM_SELF_INTERSECTION)
 			break; /* the point checks come first */
 		guint other = p->other ? p->other : p->loop;
-		if (p->loop == a && other == b &&
-		    fabs(p->where.x - at.x) <= 1e-12 &&
-		    fabs(p->where.y - at.y) <= 1e-12)
+		if (p->loop == a && other == b
+		    && fabs(p->where.x - at.x) <= 1e-12
+		    && fabs(p->where.y - at.y) <= 1e-12)
 			return TRUE;
 	}
 	return FALSE;
@@ -184,29 +186,31 @@ already_reported(const Report *r, guint a, guint b, point_r2 at)
 static void
 report_meeting(Report *r, const Seg *lo, const Seg *hi, point_r2 at)
 {
-	gpointer key = GSIZE_TO_POINTER((gsize)lo->poly * r->npolys +
-	                                 (gsize)hi->poly);
+	gpointer key
+	    = GSIZE_TO_POINTER((gsize)lo->poly * r->npolys + (gsize)hi->poly);
 	int count = GPOINTER_TO_INT(g_hash_table_lookup(r->pair_count, key));
 	const Poly *pl = &r->polys[lo->poly], *ph = &r->polys[hi->poly];
 
-	if (count >= DEDIT_VALIDATE_MAX_PER_PAIR ||
-	    already_reported(r, pl->loop->id, ph->loop->id, at))
+	if (count >= DEDIT_VALIDATE_MAX_PER_PAIR
+	    || already_reported(r, pl->loop->id, ph->loop->id, at))
 		return;
 	g_hash_table_insert(r->pair_count, key, GINT_TO_POINTER(count + 1));
 	r->crossings++;
 	DeditProblemKind kind = lo->poly == hi->poly
-	                                ? DEDIT_PROBLEM_SELF_INTERSECTION
-	                                : DEDIT_PROBLEM_LOOPS_CROSS;
-	DeditProblem *p = add_problem(r->out, kind, pl->loop->id,
-	                              pl->src[lo->k], at);
+	    ? DEDIT_PROBLEM_SELF_INTERSECTION
+	    : DEDIT_PROBLEM_LOOPS_CROSS;
+	DeditProblem *p
+	    = add_problem(r->out, kind, pl->loop->id, pl->src[lo->k], at);
 	p->other_index = ph->src[hi->k];
 	if (kind == DEDIT_PROBLEM_LOOPS_CROSS) {
 		p->other = ph->loop->id;
-		p->message = g_strdup_printf(_("Curves %u and %u cross or touch."),
-		                             pl->loop->id, ph->loop->id);
+		p->message
+		    = g_strdup_printf(_("Curves %u and %u cross or touch."),
+		        pl->loop->id, ph->loop->id);
 	} else
 		p->message = g_strdup_printf(_("Curve %u crosses or touches "
-		                               "itself."), pl->loop->id);
+		                               "itself."),
+		    pl->loop->id);
 }
 
 /* Test one pair of segments and report a meeting. */
@@ -267,7 +271,9 @@ grid_fill(Grid *g, const Seg *segs, int n)
 					if (pass == 0)
 						g->start[c + 1]++;
 					else
-						g->items[g->start[c] + fill[c]++] = i;
+						g->items[g->start[c]
+						    + fill[c]++]
+						    = i;
 				}
 		}
 		if (pass == 0) {
@@ -299,13 +305,16 @@ find_crossings(Report *r, const Seg *segs, int n)
 	for (int c = 0; c < g.cells * g.cells; c++) {
 		for (int i = g.start[c]; i < g.start[c + 1]; i++) {
 			for (int j = i + 1; j < g.start[c + 1]; j++) {
-				const Seg *s = &segs[g.items[i]], *t = &segs[g.items[j]];
-				if (s->x1 < t->x0 || t->x1 < s->x0 ||
-				    s->y1 < t->y0 || t->y1 < s->y0)
+				const Seg *s = &segs[g.items[i]],
+				          *t = &segs[g.items[j]];
+				if (s->x1 < t->x0 || t->x1 < s->x0
+				    || s->y1 < t->y0 || t->y1 < s->y0)
 					continue;
 				/* Test each pair in one cell only. */
-				int cx = cell_of(&g, fmax(s->x0, t->x0), g.x0, g.sx);
-				int cy = cell_of(&g, fmax(s->y0, t->y0), g.y0, g.sy);
+				int cx = cell_of(
+				    &g, fmax(s->x0, t->x0), g.x0, g.sx);
+				int cy = cell_of(
+				    &g, fmax(s->y0, t->y0), g.y0, g.sy);
 				if (cy * g.cells + cx == c)
 					test_pair(r, s, t);
 			}
@@ -343,8 +352,9 @@ collect_segments(const Poly *polys, int n, int *nsegs)
 		const Poly *p = &polys[i];
 		for (int j = 0; j < p->m && p->m >= 3; j++) {
 			point_r2 a = p->p[j], b = p->p[(j + 1) % p->m];
-			segs[k++] = (Seg){ i, j, fmin(a.x, b.x), fmin(a.y, b.y),
-			                   fmax(a.x, b.x), fmax(a.y, b.y) };
+			segs[k++]
+			    = (Seg) { i, j, fmin(a.x, b.x), fmin(a.y, b.y),
+				      fmax(a.x, b.x), fmax(a.y, b.y) };
 		}
 	}
 	*nsegs = total;

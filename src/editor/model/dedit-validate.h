@@ -22,22 +22,22 @@
 G_BEGIN_DECLS
 
 typedef enum {
-	DEDIT_PROBLEM_TOO_FEW_POINTS,    /* fewer than 3 distinct points */
-	DEDIT_PROBLEM_NOT_CLOSED,        /* a NURBS curve whose ends differ */
-	DEDIT_PROBLEM_OUTSIDE_SQUARE,    /* leaves [0,1] x [0,1] */
+	DEDIT_PROBLEM_TOO_FEW_POINTS, /* fewer than 3 distinct points */
+	DEDIT_PROBLEM_NOT_CLOSED, /* a NURBS curve whose ends differ */
+	DEDIT_PROBLEM_OUTSIDE_SQUARE, /* leaves [0,1] x [0,1] */
 	DEDIT_PROBLEM_SELF_INTERSECTION, /* a loop crosses or touches itself */
-	DEDIT_PROBLEM_LOOPS_CROSS        /* two loops cross or touch */
+	DEDIT_PROBLEM_LOOPS_CROSS /* two loops cross or touch */
 } DeditProblemKind;
 
 typedef struct {
 	DeditProblemKind kind;
-	guint loop;       /* the loop's id */
-	guint other;      /* the second loop (LOOPS_CROSS), else 0 */
-	int index;        /* a point of loop next to the problem (an index
-	                     into its pts), or -1 */
-	int other_index;  /* the same in other, or -1 */
-	point_r2 where;   /* where to draw the marker */
-	char *message;    /* translated, one sentence */
+	guint loop; /* the loop's id */
+	guint other; /* the second loop (LOOPS_CROSS), else 0 */
+	int index; /* a point of loop next to the problem (an index
+	              into its pts), or -1 */
+	int other_index; /* the same in other, or -1 */
+	point_r2 where; /* where to draw the marker */
+	char *message; /* translated, one sentence */
 } DeditProblem;
 
 /* Intersections reported at most, per pair of loops and in all. */
