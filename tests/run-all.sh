@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # tests/run-all.sh - the whole test suite, as CI runs it: a strict build
 # (warnings are errors) and a build under AddressSanitizer and
-# UndefinedBehaviorSanitizer, each with `make check`.  Prints one closing
-# line "N passed, N failed" over both runs.
+# UndefinedBehaviorSanitizer, each with `make check`, then `make distcheck`
+# in the strict build with one quick test (the full suite already ran;
+# this checks that the tarball is complete and builds out of a read-only
+# tree), counted as one result.  Prints one closing line "N passed, N
+# failed" over all runs.
 set -uo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 cd "$top"
@@ -51,8 +54,27 @@ run_flavour() {
 	passed=$((passed + p)); failed=$((failed + f)); skipped=$((skipped + s))
 }
 
+# run_distcheck: `make distcheck` in the strict build, one result.
+run_distcheck() {
+	local dir="$top/_build-strict"
+	echo "=== distcheck (TESTS=tests/api/test-api)"
+	[ -f "$dir/Makefile" ] || { failed=$((failed + 1)); status=1; return; }
+	if make -C "$dir" -j"$jobs" distcheck TESTS=tests/api/test-api \
+		>"$dir/distcheck.out" 2>&1; then
+		echo "=== distcheck: passed"
+		passed=$((passed + 1))
+	else
+		grep -E '^(ERROR|FAIL|make.*Error)|No rule|not found' \
+			"$dir/distcheck.out" | head -20
+		tail -30 "$dir/distcheck.out"
+		echo "=== distcheck: FAILED (log: $dir/distcheck.out)"
+		failed=$((failed + 1)); status=1
+	fi
+}
+
 run_flavour strict --enable-werror --enable-debug=yes
 run_flavour sanitize --enable-werror --enable-sanitizers --enable-debug=yes
+run_distcheck
 
 echo "$passed passed, $failed failed, $skipped skipped"
 [ "$failed" -eq 0 ] && exit $status
