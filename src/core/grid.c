@@ -471,20 +471,8 @@ trim_grid_cell_bound(
 REAL
 trim_grid_bound_table(const struct trim_bounds *t, const Grid_par_t *g)
 {
-	REAL worst = 0.0;
-	int i, j;
-	for (i = 1; i < g->nu; i++)
-		for (j = 1; j < g->nv; j++) {
-			trim_bound2 m;
-			REAL d;
-			trim_bounds_lookup(
-			    t, g->u[i], g->u[i + 1], g->v[j], g->v[j + 1], &m);
-			d = trim_bound_deviation(
-			    &m, g->u[i + 1] - g->u[i], g->v[j + 1] - g->v[j]);
-			if (d > worst)
-				worst = d;
-		}
-	return worst;
+	/* Cells not subdivided (x / 1 is exactly x). */
+	return trim_grid_bound_refined(t, g, 1, 1);
 }
 
 REAL
