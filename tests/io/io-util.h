@@ -132,4 +132,17 @@ io_slurp(const char *path)
 	return buf;
 }
 
+/* The error set is a read error at line:col whose message holds msg
+ * (a macro: it uses testlib.h's checks, included after this file). */
+#define IO_CHECK_READ_ERROR(line, col, msg)                                \
+	do {                                                               \
+		CHECK_INT(Trim_error_number(), _TRIM_ERR_FREAD);           \
+		CHECK_MSG(_trim_error.line == (line)                       \
+		              && _trim_error.column == (col),              \
+		          "at %d:%d, expected %d:%d: %s", _trim_error.line, \
+		          _trim_error.column, (line), (col),               \
+		          Trim_error_msg());                               \
+		CHECK_CONTAINS(Trim_error_msg(), (msg));                   \
+	} while (0)
+
 #endif /* TRIM_TESTS_IO_UTIL_H */

@@ -198,11 +198,7 @@ expect_mesh_error(const char *text, int line, int col, const char *msg)
 	Trimmed_surface_t *m = read_text(text);
 	CHECK(m == NULL);
 	Trim_delete_surface(m);
-	CHECK_INT(Trim_error_number(), _TRIM_ERR_FREAD);
-	CHECK_MSG(_trim_error.line == line && _trim_error.column == col,
-	          "at %d:%d, expected %d:%d: %s", _trim_error.line,
-	          _trim_error.column, line, col, Trim_error_msg());
-	CHECK_CONTAINS(Trim_error_msg(), msg);
+	IO_CHECK_READ_ERROR(line, col, msg);
 }
 
 static void

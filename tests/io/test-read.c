@@ -130,12 +130,8 @@ expect_error(const char *from, const char *to, int line, int col,
 	CHECK_INT(Trim_read_nurbs(f, &s), _TRIM_ERR_FREAD);
 	fclose(f);
 	CHECK(s == NULL);
-	CHECK_INT(Trim_error_number(), _TRIM_ERR_FREAD);
-	CHECK_MSG(_trim_error.line == line && _trim_error.column == col,
-	          "at %d:%d, expected %d:%d: %s", _trim_error.line,
-	          _trim_error.column, line, col, Trim_error_msg());
+	IO_CHECK_READ_ERROR(line, col, msg);
 	CHECK_STR(_trim_error.file, "<stream>");
-	CHECK_CONTAINS(Trim_error_msg(), msg);
 }
 
 static void
@@ -352,12 +348,8 @@ expect_tree_error(const char *tree, int line, int col, const char *msg)
 	t = read_tree_text(tree);
 	CHECK(t == NULL);
 	Trim_free_trimmed_nurbs(t);
-	CHECK_INT(Trim_error_number(), _TRIM_ERR_FREAD);
 	/* The .db block takes lines 1-25. */
-	CHECK_MSG(_trim_error.line == line && _trim_error.column == col,
-	          "at %d:%d, expected %d:%d: %s", _trim_error.line,
-	          _trim_error.column, line, col, Trim_error_msg());
-	CHECK_CONTAINS(Trim_error_msg(), msg);
+	IO_CHECK_READ_ERROR(line, col, msg);
 }
 
 static void
