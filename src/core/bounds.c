@@ -806,6 +806,19 @@ default_sub(const nurbs_surface *nb, int nsu, int nsv)
 	return sub;
 }
 
+/* Only grids use the table, and no grid holds more knots than
+ * _TRIM_MAXISO: refuse (error set) before allocating for more. */
+static int
+too_many_knots(const struct trim_bounds *t)
+{
+	if (t->nsu + 1 <= _TRIM_MAXISO && t->nsv + 1 <= _TRIM_MAXISO)
+		return 0;
+	return trim_error_set(_TRIM_ERR_GRID,
+	    "the surface has %d x %d distinct knot values: a grid "
+	    "through all of them needs more than %d iso-lines",
+	    t->nsu + 1, t->nsv + 1, _TRIM_MAXISO);
+}
+
 struct trim_bounds *
 trim_bounds_new(const nurbs_surface *nb, int sub)
 {
@@ -823,16 +836,8 @@ trim_bounds_new(const nurbs_surface *nb, int sub)
 	t->bv = trim_bounds_breaks(nb, 1, &t->nsv);
 	if (!t->bu || !t->bv)
 		goto oom;
-	/* Only grids use the table, and no grid holds more knots. */
-	if (t->nsu + 1 > _TRIM_MAXISO || t->nsv + 1 > _TRIM_MAXISO) {
-		trim_error_set(_TRIM_ERR_GRID,
-		    "the surface has %d x %d distinct knot values: a grid "
-		    "through all of them needs more than %d iso-lines",
-		    t->nsu + 1, t->nsv + 1, _TRIM_MAXISO);
-		work_free(w);
-		trim_bounds_free(t);
-		return NULL;
-	}
+	if (too_many_knots(t))
+		goto fail;
 	nspan = (size_t)t->nsu * (size_t)t->nsv;
 	t->sub = sub > 0 ? sub : default_sub(nb, t->nsu, t->nsv);
 	while (t->sub > 1 && nspan * (size_t)(t->sub * t->sub) > (1u << 20))
@@ -849,11 +854,12 @@ trim_bounds_new(const nurbs_surface *nb, int sub)
 	work_free(w);
 	return t;
 oom:
-	work_free(w);
-	trim_bounds_free(t);
 	trim_error_set(_TRIM_ERR_GENERIC,
 	    "out of memory for the bounds of a %dx%d surface", nb->ncpu,
 	    nb->ncpv);
+fail:
+	work_free(w);
+	trim_bounds_free(t);
 	return NULL;
 }
 
