@@ -59,12 +59,15 @@ check_job(const struct obj_job *j)
 	int domain = (j->flags & TRIM_OBJ_DOMAIN) != 0, st;
 	if (!ts || ts->npt < 0 || ts->npol < 0)
 		return trim_error_set(_TRIM_ERR_GENERIC, "no tessellation");
-	if (ts->npt > 0 && (!ts->domain.pt || (!domain && !ts->surface.pt)))
+	if (ts->npt > 0 && !domain && !ts->surface.pt)
 		return trim_error_set(_TRIM_ERR_GENERIC,
-		    "no %s points to save%s", domain ? "domain" : "surface",
-		    domain ? ""
-		           : " (call Trim_new_surface "
-		             "first)");
+		    "no surface points to save (call Trim_new_surface first)");
+	/* A mesh read from a .m file has no domain: fine unless asked. */
+	if (ts->npt > 0 && !ts->domain.pt
+	    && (domain || (j->flags & TRIM_OBJ_TEXCOORDS)))
+		return trim_error_set(_TRIM_ERR_GENERIC,
+		    "no domain points to save%s",
+		    domain ? "" : " as texture coordinates");
 	if (ts->npol > 0 && !(domain ? ts->domain.pol : ts->surface.pol))
 		return trim_error_set(_TRIM_ERR_GENERIC, "no polygons to save");
 	if ((st = check_polygons(ts, domain ? ts->domain.pol : ts->surface.pol))

@@ -46,8 +46,9 @@ TRIM_API void Trim_nurbs_normal(
  * `precision` significant digits (1..17; 0 for 17, which reads back to
  * the same doubles).  Returns 0, _TRIM_ERR_FWRITE (file problems,
  * message naming the file and the system error) or _TRIM_ERR_GENERIC
- * (nothing to save, bad indices).  Trim_save_mbj(tsurf, fn) is
- * Trim_save_obj_ex(tsurf, fn, 0, 17). */
+ * (nothing to save, bad indices).  A mesh from Trim_read_mesh() has no
+ * domain: it saves, but not with TRIM_OBJ_TEXCOORDS or TRIM_OBJ_DOMAIN.
+ * Trim_save_mbj(tsurf, fn) is Trim_save_obj_ex(tsurf, fn, 0, 17). */
 TRIM_API int Trim_save_obj_ex(const Trimmed_surface_t *tsurf, const char *path,
     unsigned flags, int precision);
 

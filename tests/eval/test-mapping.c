@@ -13,6 +13,7 @@
 
 #include <trim/trim-core.h>
 #include <trim/trim-eval.h>
+#include <trim/trim-io.h>
 
 #include "core/nurbs-eval.h"
 #include "core/surface.h"
@@ -229,6 +230,49 @@ obj_matches(const char *path, const Trimmed_surface_t *ts,
 	    && nvn == (domain || !normal ? 0 : ts->npt);
 }
 
+/* Lines of an OBJ file that start with prefix (-1: unreadable). */
+static int
+obj_count(const char *path, const char *prefix)
+{
+	FILE *f = fopen(path, "r");
+	char line[512];
+	int n = 0;
+	if (!f)
+		return -1;
+	while (fgets(line, sizeof line, f))
+		n += strncmp(line, prefix, strlen(prefix)) == 0;
+	fclose(f);
+	return n;
+}
+
+/* A mesh read from a .m file has surface points but no domain: it saves
+ * (with mesh normals), except for texture coordinates. */
+static void
+obj_of_a_read_mesh(void)
+{
+	Trimmed_surface_t *m = NULL;
+	char path[4200];
+	snprintf(path, sizeof path, "%s/data/cube.m",
+	    getenv("TRIM_SRCDIR") ? getenv("TRIM_SRCDIR") : TRIM_SRCDIR);
+	CHECK_INT(Trim_read_mesh_file(path, &m), 0);
+	if (!m)
+		return;
+	CHECK(m->domain.pt == NULL);
+	CHECK_INT(Trim_save_obj_ex(m, tmp_path("mesh.obj"), 0, 0), 0);
+	CHECK_INT(obj_count(tmp_path("mesh.obj"), "v "), m->npt);
+	CHECK_INT(obj_count(tmp_path("mesh.obj"), "f "), m->npol);
+	CHECK_INT(
+	    Trim_save_obj_ex(m, tmp_path("mesh.obj"), TRIM_OBJ_NORMALS, 0), 0);
+	CHECK_INT(obj_count(tmp_path("mesh.obj"), "vn "), m->npt);
+	CHECK_INT(Trim_save_obj_ex(m, tmp_path("mesh.obj"), TRIM_OBJ_TEXCOORDS,
+	              0),
+	    _TRIM_ERR_GENERIC);
+	CHECK_CONTAINS(Trim_error_msg(), "texture coordinates");
+	CHECK_INT(Trim_save_obj_ex(m, tmp_path("mesh.obj"), TRIM_OBJ_DOMAIN, 0),
+	    _TRIM_ERR_GENERIC);
+	Trim_delete_surface(m);
+}
+
 /* Files of tmpdir whose names contain ".tmp" (left-over temporaries). */
 static int
 temporaries_left(void)
@@ -395,10 +439,11 @@ main(void)
 	TL_RUN(mapping_program_made_surface);
 	TL_RUN(obj_reads_back_exactly);
 	TL_RUN(obj_save_is_atomic);
+	TL_RUN(obj_of_a_read_mesh);
 	TL_RUN(bbox_of_tessellations);
 	{
 		const char *names[] = { "out.obj", "out.mbj", "dom.obj",
-			"keep.mbj", "prog.obj" };
+			"keep.mbj", "prog.obj", "mesh.obj" };
 		size_t i;
 		for (i = 0; i < sizeof names / sizeof names[0]; i++)
 			unlink(tmp_path(names[i]));
