@@ -22,6 +22,7 @@
 #include <trim/trim-core.h>
 #include <trim/trim-eval.h>
 
+#include "core/c-locale.h"
 #include "core/error.h"
 #include "core/surface.h"
 
@@ -58,12 +59,15 @@ check_job(const struct obj_job *j)
 	int domain = (j->flags & TRIM_OBJ_DOMAIN) != 0, st;
 	if (!ts || ts->npt < 0 || ts->npol < 0)
 		return trim_error_set(_TRIM_ERR_GENERIC, "no tessellation");
-	if (ts->npt > 0 && (!ts->domain.pt || (!domain && !ts->surface.pt)))
+	if (ts->npt > 0 && !domain && !ts->surface.pt)
 		return trim_error_set(_TRIM_ERR_GENERIC,
-		    "no %s points to save%s", domain ? "domain" : "surface",
-		    domain ? ""
-		           : " (call Trim_new_surface "
-		             "first)");
+		    "no surface points to save (call Trim_new_surface first)");
+	/* A mesh read from a .m file has no domain: fine unless asked. */
+	if (ts->npt > 0 && !ts->domain.pt
+	    && (domain || (j->flags & TRIM_OBJ_TEXCOORDS)))
+		return trim_error_set(_TRIM_ERR_GENERIC,
+		    "no domain points to save%s",
+		    domain ? "" : " as texture coordinates");
 	if (ts->npol > 0 && !(domain ? ts->domain.pol : ts->surface.pol))
 		return trim_error_set(_TRIM_ERR_GENERIC, "no polygons to save");
 	if ((st = check_polygons(ts, domain ? ts->domain.pol : ts->surface.pol))
@@ -148,6 +152,7 @@ write_obj(FILE *f, const struct obj_job *j)
 	int vt = !domain && (j->flags & TRIM_OBJ_TEXCOORDS);
 	int vn = !domain && (j->flags & TRIM_OBJ_NORMALS);
 	const Polvert_t *pol = domain ? ts->domain.pol : ts->surface.pol;
+	locale_t old = trim_c_locale_push(); /* a decimal point, always */
 	fprintf(f, "# libtrim %s tessellation: %d points, %d polygons\n",
 	    domain ? "domain" : "surface", ts->npt, ts->npol);
 	for (i = 1; i <= ts->npt; i++) {
@@ -166,6 +171,7 @@ write_obj(FILE *f, const struct obj_job *j)
 		    j->normal[i].y, p, j->normal[i].z);
 	for (i = 1; i <= ts->npol; i++)
 		write_face(f, pol[i], pol[i][3] ? 4 : 3, vt, vn);
+	trim_c_locale_pop(old);
 }
 
 /* A temporary file next to path; *tmp receives its (malloc'd) name. */

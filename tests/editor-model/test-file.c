@@ -5,6 +5,7 @@
  */
 #include "config.h"
 
+#include <locale.h>
 #include <sys/stat.h>
 
 #include <glib/gstdio.h>
@@ -65,8 +66,8 @@ save_and_reload_equal(void)
 		g_free(b);
 		g_free(file);
 		/* Edited, saved, read again: still equal. */
-		CHECK(dedit_model_move_point(back, 2, 1,
-		                             (point_r2){ 0.55, 0.15 }, NULL));
+		CHECK(dedit_model_move_point(
+		    back, 2, 1, (point_r2) { 0.55, 0.15 }, NULL));
 		CHECK(dedit_model_insert_point(back, 4, 2, 0.5, NULL, NULL));
 		CHECK(dedit_model_save(back, path, NULL));
 		DeditModel *again = dedit_model_load_tree(path, NULL, NULL);
@@ -90,7 +91,7 @@ failed_save_keeps_file(void)
 
 	CHECK(dedit_model_save(m, path, NULL));
 	char *before = read_all(path);
-	CHECK(dedit_model_move_point(m, 1, 0, (point_r2){ -0.5, 0.1 }, NULL));
+	CHECK(dedit_model_move_point(m, 1, 0, (point_r2) { -0.5, 0.1 }, NULL));
 	CHECK(!dedit_model_save(m, path, &err));
 	CHECK(err && err->code == DEDIT_MODEL_ERROR_IO && err->message[0]);
 	g_clear_error(&err);
@@ -125,7 +126,8 @@ load_errors_and_surfaces(void)
 	char *db = g_build_filename(tmpdir, "plane.db", NULL);
 	GError *err = NULL;
 
-	CHECK(g_file_set_contents(bad, "FILENAME : x\nDEGREE_U_V\n1 q\n", -1, NULL));
+	CHECK(g_file_set_contents(
+	    bad, "FILENAME : x\nDEGREE_U_V\n1 q\n", -1, NULL));
 	CHECK(dedit_model_load_tree(bad, NULL, &err) == NULL);
 	CHECK(err && err->code == DEDIT_MODEL_ERROR_IO);
 	CHECK_CONTAINS(err ? err->message : NULL, "bad.tree:");
@@ -165,7 +167,7 @@ recovery_round_trip(void)
 	/* Invalid geometry is kept too: two crossing loops, one outside. */
 	DeditModel *m = sample_document();
 	CHECK(dedit_model_transform_loop(m, 4, -0.25, -0.25, 1.0, 0.0, NULL));
-	CHECK(dedit_model_move_point(m, 1, 0, (point_r2){ -0.2, 0.1 }, NULL));
+	CHECK(dedit_model_move_point(m, 1, 0, (point_r2) { -0.2, 0.1 }, NULL));
 	CHECK(!dedit_model_is_valid(m));
 	const char *doc = "/home/someone/my doc \xc3\xbc.tree";
 	GError *err = NULL;
@@ -249,6 +251,49 @@ recovery_round_trip(void)
 	g_free(cache);
 }
 
+/* The editor runs under the user's locale: with a decimal comma, saved
+ * documents and recovery files must still read back exactly. */
+static void
+comma_locale_round_trip(void)
+{
+	if (!setlocale(LC_ALL, "it_IT.UTF-8")
+	    || strcmp(localeconv()->decimal_point, ",") != 0) {
+		setlocale(LC_ALL, "C");
+		TL_SKIP("no it_IT.UTF-8 locale (.ci/setup generates it)");
+	}
+	char *cache = g_build_filename(tmpdir, "cache-it", NULL);
+	g_setenv("XDG_CACHE_HOME", cache, TRUE);
+	DeditModel *m = sample_document();
+	char *path = g_build_filename(tmpdir, "comma.tree", NULL);
+	CHECK(dedit_model_save(m, path, NULL));
+	DeditModel *back = dedit_model_load_tree(path, NULL, NULL);
+	CHECK(back != NULL && dedit_model_equal(m, back));
+	dedit_model_free(back);
+
+	CHECK(dedit_recovery_save(m, path, NULL));
+	char *rpath = dedit_recovery_path_for(path);
+	char *text = read_all(rpath);
+	CHECK(text != NULL && strstr(text, "0,3") == NULL);
+	back = dedit_recovery_load(rpath, NULL, NULL);
+	CHECK(back != NULL && dedit_model_equal(m, back));
+	CHECK(dedit_recovery_discard(rpath, NULL));
+	setlocale(LC_ALL, "C");
+
+	char *dir = dedit_recovery_dir(), *trimdir = g_path_get_dirname(dir);
+	g_rmdir(dir);
+	g_rmdir(trimdir);
+	g_rmdir(cache);
+	g_remove(path);
+	g_free(trimdir);
+	g_free(dir);
+	g_free(text);
+	g_free(rpath);
+	dedit_model_free(back);
+	dedit_model_free(m);
+	g_free(path);
+	g_free(cache);
+}
+
 int
 main(void)
 {
@@ -261,6 +306,7 @@ main(void)
 	TL_RUN(failed_save_keeps_file);
 	TL_RUN(load_errors_and_surfaces);
 	TL_RUN(recovery_round_trip);
+	TL_RUN(comma_locale_round_trip);
 	g_rmdir(tmpdir);
 	g_free(tmpdir);
 	return tl_done();
