@@ -161,7 +161,12 @@ run_parts(struct frame *fr, part_fn fn, int nitems, int nthreads)
 	job_release(j);
 }
 
-static int forced_threads;
+/* Both are read by every render and may be set from any thread (the
+ * editor renders on its main thread while tests or tools set the count),
+ * so they are atomics; the default is computed once. */
+static _Atomic int forced_threads;
+static pthread_once_t default_threads_once = PTHREAD_ONCE_INIT;
+static int default_threads;
 
 void
 trim_render_set_threads(int n)
@@ -169,21 +174,24 @@ trim_render_set_threads(int n)
 	forced_threads = n < 0 ? 0 : n > MAX_THREADS ? MAX_THREADS : n;
 }
 
-/* Threads to use: TRIM_RENDER_THREADS if set, else the online cores. */
+/* TRIM_RENDER_THREADS if set, else the online cores. */
+static void
+compute_default_threads(void)
+{
+	const char *env = getenv("TRIM_RENDER_THREADS");
+	long c = env ? strtol(env, NULL, 10) : sysconf(_SC_NPROCESSORS_ONLN);
+	default_threads = c < 1 ? 1 : c > MAX_THREADS ? MAX_THREADS : (int)c;
+}
+
+/* Threads to use for one render. */
 static int
 thread_count(void)
 {
-	static int cached;
-	int n = cached;
-	if (forced_threads > 0)
-		return forced_threads;
-	if (n == 0) {
-		const char *env = getenv("TRIM_RENDER_THREADS");
-		long c = env ? strtol(env, NULL, 10) : sysconf(_SC_NPROCESSORS_ONLN);
-		n = c < 1 ? 1 : c > MAX_THREADS ? MAX_THREADS : (int)c;
-		cached = n;
-	}
-	return n;
+	int forced = forced_threads;
+	if (forced > 0)
+		return forced;
+	pthread_once(&default_threads_once, compute_default_threads);
+	return default_threads;
 }
 
 /* ------------------------------------------------------------------ */
