@@ -73,12 +73,51 @@ check_input(const nurbs_surface *nb, const Trimmed_surface_t *ts)
 	return 0;
 }
 
+/* Bucket 0..n-1 of parameter t (anything outside [0, 1], NaN too,
+ * goes to an end). */
+static int
+row_bucket(REAL t, int n)
+{
+	if (!(t > 0.0))
+		return 0;
+	if (t >= 1.0)
+		return n - 1;
+	return (int)(t * (REAL)(n - 1));
+}
+
+/* The points' indices ordered by rows: bucketed on t (one bucket per
+ * point), stable, so the points of one iso-line t, which a triangulation
+ * numbers column by column, come together and the prepared evaluator's
+ * row cache serves them.  The order changes no value, only the speed.
+ * NULL when out of memory (then index order it is). */
+static int *
+row_order(const Trimmed_surface_t *ts)
+{
+	int n = ts->npt, i;
+	int *start = calloc((size_t)n + 2, sizeof *start);
+	int *ord = malloc(((size_t)n + 1) * sizeof *ord);
+	if (!start || !ord) {
+		free(start);
+		free(ord);
+		return NULL;
+	}
+	for (i = 1; i <= n; i++)
+		start[row_bucket(ts->domain.pt[i].y, n) + 1]++;
+	for (i = 1; i <= n; i++)
+		start[i] += start[i - 1];
+	for (i = 1; i <= n; i++)
+		ord[start[row_bucket(ts->domain.pt[i].y, n)]++] = i;
+	free(start);
+	return ord;
+}
+
 static void
 map_points(
     struct trim_nurbs_prepared *pr, Trimmed_surface_t *ts, point_r3 *normal)
 {
-	int i;
-	for (i = 1; i <= ts->npt; i++) {
+	int *ord = ts->npt > 1 ? row_order(ts) : NULL, k;
+	for (k = 0; k < ts->npt; k++) {
+		int i = ord ? ord[k] : k + 1;
 		const point_r2 *d = &ts->domain.pt[i];
 		if (normal)
 			trim_nurbs_prepared_normal(
@@ -87,6 +126,7 @@ map_points(
 			trim_nurbs_prepared_eval(
 			    pr, d->x, d->y, &ts->surface.pt[i], NULL, NULL);
 	}
+	free(ord);
 }
 
 void

@@ -787,26 +787,30 @@ set_row(struct trim_nurbs_prepared *pr, REAL t)
 	}
 }
 
-/* Contract column i of the control net along v at the row. */
+/* Contract column i of the control net along v at the row.  The sums
+ * live in locals: stores through o could alias pr->nv, which would keep
+ * the compiler reloading it. */
 static const REAL *
 row_column(struct trim_nurbs_prepared *pr, int i)
 {
 	REAL *o = pr->rowq + 8 * i;
-	const REAL *h;
-	int j, c;
+	REAL x = 0.0, y = 0.0, z = 0.0, w = 0.0;
+	REAL dx = 0.0, dy = 0.0, dz = 0.0, dw = 0.0;
+	const REAL *h, *nv = pr->nv, *dnv = pr->dnv;
+	int j, q = pr->q;
 	if (pr->rowgen[i] == pr->gen)
 		return o;
 	h = pr->hw
 	    + 4
 	        * ((size_t)i * (size_t)pr->ncpv
-	            + (size_t)(pr->row_span - pr->q));
-	for (c = 0; c < 8; c++)
-		o[c] = 0.0;
-	for (j = 0; j <= pr->q; j++, h += 4)
-		for (c = 0; c < 4; c++) {
-			o[c] += pr->nv[j] * h[c];
-			o[4 + c] += pr->dnv[j] * h[c];
-		}
+	            + (size_t)(pr->row_span - q));
+	for (j = 0; j <= q; j++, h += 4) {
+		REAL n = nv[j], d = dnv[j];
+		x += n * h[0], y += n * h[1], z += n * h[2], w += n * h[3];
+		dx += d * h[0], dy += d * h[1], dz += d * h[2], dw += d * h[3];
+	}
+	o[0] = x, o[1] = y, o[2] = z, o[3] = w;
+	o[4] = dx, o[5] = dy, o[6] = dz, o[7] = dw;
 	pr->rowgen[i] = pr->gen;
 	return o;
 }
@@ -831,10 +835,11 @@ trim_nurbs_prepared_eval(struct trim_nurbs_prepared *pr, REAL s, REAL t,
 	    pr->uinv + (size_t)k * (size_t)(pr->p * (pr->p + 1) / 2), nu, dnu);
 	for (i = 0; i <= pr->p; i++) {
 		const REAL *q = row_column(pr, k - pr->p + i);
+		REAL n = nu[i], d = dnu[i];
 		for (c = 0; c < 4; c++) {
-			a[c] += nu[i] * q[c];
-			as[c] += dnu[i] * q[c];
-			at[c] += nu[i] * q[4 + c];
+			a[c] += n * q[c];
+			as[c] += d * q[c];
+			at[c] += n * q[4 + c];
 		}
 	}
 	iw = 1.0 / a[3];
