@@ -44,6 +44,16 @@
  * any tolerance. */
 #define SNAP 1e-12
 
+/* One direction of the grid for fast lookups: lut[b] is a line index
+ * near the largest one at or below b / nb, so index_below takes a step
+ * or two instead of a binary search. */
+struct axis {
+	const REAL *X; /* 0-based iso-values */
+	int n;
+	int nb;   /* buckets; 0 when lut is missing */
+	int *lut; /* [nb + 1] */
+};
+
 struct tri_ctx {
 	const struct trim_loops *loops;
 	Grid_par_t *g;
@@ -54,6 +64,7 @@ struct tri_ctx {
 	int nrp, caprp;
 	int *loop_first, *loop_n; /* refined loops */
 	int *rp_edge;             /* edge of each refined point, or -1 */
+	struct axis au, av;       /* lookups on U and V */
 };
 
 /* ------------------------------------------------------------------
@@ -77,6 +88,48 @@ index_below(const REAL *X, int n, REAL x)
 	return lo;
 }
 
+/* index_below through the bucket table: the same answer (the search
+ * corrects whatever the table says), in O(1) for grids whose lines are
+ * not crowded into few buckets. */
+static int
+line_below(const struct axis *a, REAL x)
+{
+	const REAL *X = a->X;
+	int k, n = a->n;
+	if (!a->nb || !(x >= 0.0) || !(x < 1.0))
+		return index_below(X, n, x);
+	k = a->lut[(int)(x * a->nb)];
+	while (k > 0 && X[k] > x)
+		k--;
+	while (k + 1 < n && X[k + 1] <= x)
+		k++;
+	return k;
+}
+
+static void
+axis_set(struct axis *a, const REAL *X, int n)
+{
+	int b, k = 0, nb = 4 * n;
+	int *lut = a->nb >= nb ? a->lut : realloc(a->lut, (size_t)(nb + 1) *
+	                                                   sizeof *lut);
+	a->X = X;
+	a->n = n;
+	if (!lut) {
+		free(a->lut);
+		a->lut = NULL;
+		a->nb = 0;
+		return;
+	}
+	a->lut = lut;
+	a->nb = nb;
+	for (b = 0; b <= nb; b++) {
+		REAL x = (REAL)b / nb;
+		while (k + 1 < n && X[k + 1] <= x)
+			k++;
+		lut[b] = k;
+	}
+}
+
 static void
 ctx_grid(struct tri_ctx *c)
 {
@@ -84,6 +137,8 @@ ctx_grid(struct tri_ctx *c)
 	c->V = c->g->v + 1;
 	c->nu = c->g->nu;
 	c->nv = c->g->nv;
+	axis_set(&c->au, c->U, c->nu);
+	axis_set(&c->av, c->V, c->nv);
 }
 
 /* Insert iso-value x into direction dir of the grid, keeping it sorted
@@ -145,11 +200,11 @@ clamp_open(REAL x, REAL lo, REAL hi)
 
 /* The next iso-line index from coordinate x moving in direction s. */
 static int
-next_line(const REAL *X, int n, REAL x, int on, int s)
+next_line(const struct axis *a, REAL x, int on, int s)
 {
 	if (on >= 0)
 		return on + s;
-	return s > 0 ? index_below(X, n, x) + 1 : index_below(X, n, x);
+	return s > 0 ? line_below(a, x) + 1 : line_below(a, x);
 }
 
 /* Which line segment P->Q meets first when both the u-line x = ux and
@@ -176,8 +231,8 @@ cut_segment(struct tri_ctx *c, const struct trim_rpt *P,
 {
 	const REAL *U = c->U, *V = c->V;
 	int sx = (Q->x > P->x) - (Q->x < P->x), sy = (Q->y > P->y) - (Q->y < P->y);
-	int iu = sx ? next_line(U, c->nu, P->x, P->ku, sx) : 0;
-	int iv = sy ? next_line(V, c->nv, P->y, P->kv, sy) : 0;
+	int iu = sx ? next_line(&c->au, P->x, P->ku, sx) : 0;
+	int iv = sy ? next_line(&c->av, P->y, P->kv, sy) : 0;
 	for (;;) {
 		int uok = sx > 0 ? iu < c->nu && U[iu] < Q->x
 		                 : sx < 0 && iu >= 0 && U[iu] > Q->x;
@@ -243,9 +298,10 @@ cut_segment(struct tri_ctx *c, const struct trim_rpt *P,
 
 /* The grid line within SNAP of x, or -1. */
 static int
-snap_line(const REAL *X, int n, REAL x)
+snap_line(const struct axis *a, REAL x)
 {
-	int k = index_below(X, n, x);
+	const REAL *X = a->X;
+	int n = a->n, k = line_below(a, x);
 	if (x - X[k] <= SNAP)
 		return k;
 	if (k + 1 < n && X[k + 1] - x <= SNAP)
@@ -256,8 +312,8 @@ snap_line(const REAL *X, int n, REAL x)
 static void
 classify(const struct tri_ctx *c, const point_r2 *p, struct trim_rpt *r)
 {
-	r->ku = snap_line(c->U, c->nu, p->x);
-	r->kv = snap_line(c->V, c->nv, p->y);
+	r->ku = snap_line(&c->au, p->x);
+	r->kv = snap_line(&c->av, p->y);
 	r->x = r->ku >= 0 ? c->U[r->ku] : p->x;
 	r->y = r->kv >= 0 ? c->V[r->kv] : p->y;
 }
@@ -303,10 +359,10 @@ static int
 point_edge(const struct tri_ctx *c, const struct trim_rpt *r)
 {
 	if (r->ku >= 0 && r->kv < 0)
-		return r->ku * (c->nv - 1) + index_below(c->V, c->nv, r->y);
+		return r->ku * (c->nv - 1) + line_below(&c->av, r->y);
 	if (r->kv >= 0 && r->ku < 0)
 		return c->nu * (c->nv - 1) + r->kv * (c->nu - 1) +
-		       index_below(c->U, c->nu, r->x);
+		       line_below(&c->au, r->x);
 	return -1;
 }
 
@@ -497,8 +553,8 @@ refine_dense(struct tri_ctx *c, struct check_state *s)
 	for (i = 0; i < c->nrp; i++) {
 		const struct trim_rpt *r = &c->rp[i];
 		if (r->ku < 0 && r->kv < 0)
-			count[index_below(c->V, c->nv, r->y) * ncol +
-			      index_below(c->U, c->nu, r->x)]++;
+			count[line_below(&c->av, r->y) * ncol +
+			      line_below(&c->au, r->x)]++;
 	}
 	s->nins = 0;
 	for (i = 0; i < ncells; i++) {
@@ -613,7 +669,7 @@ seg_cell(const struct tri_ctx *c, const struct trim_rpt *A,
 	else if (B->ku >= 0)
 		col = A->x > B->x ? B->ku : B->ku - 1;
 	else
-		col = index_below(c->U, c->nu, A->x);
+		col = line_below(&c->au, A->x);
 	if (A->kv >= 0 && A->kv == B->kv)
 		row = B->x > A->x ? A->kv : A->kv - 1;
 	else if (A->kv >= 0 && B->kv >= 0)
@@ -623,7 +679,7 @@ seg_cell(const struct tri_ctx *c, const struct trim_rpt *A,
 	else if (B->kv >= 0)
 		row = A->y > B->y ? B->kv : B->kv - 1;
 	else
-		row = index_below(c->V, c->nv, A->y);
+		row = line_below(&c->av, A->y);
 	if (col < 0 || col >= c->nu - 1 || row < 0 || row >= c->nv - 1)
 		return -1;
 	return row * (c->nu - 1) + col;
@@ -1098,6 +1154,8 @@ done:
 	free(c.loop_first);
 	free(c.loop_n);
 	free(c.rp_edge);
+	free(c.au.lut);
+	free(c.av.lut);
 	free(s.ins);
 	free(s.bad_seg);
 	return rc;
