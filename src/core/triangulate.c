@@ -931,13 +931,20 @@ emit_cells(struct tri_ctx *c, struct mesh_state *m, struct trim_tri_out *out,
 
 /* Unique edges of the triangles, through the out-edges of each vertex:
  * an edge a-b is listed once, by the triangle that has it as a->b with
- * a < b, or by the only triangle that has it when no twin exists. */
+ * a < b, or by the only triangle that has it when no twin exists.
+ * Each corner of a triangle at a records both its edges, a->next and
+ * prev->a, so whether b->a exists is read from a stamp of a's in-edges:
+ * a vertex of high degree (a fan centre) costs its degree, not its
+ * square. */
 static int
 unique_edges(struct trim_tri_result *res)
 {
-	int n = res->npt, t, k, *start = calloc((size_t)n + 2, sizeof *start);
-	int *to = malloc((size_t)(3 * res->ntri + 1) * sizeof *to), nseg = 0;
-	if (!start || !to)
+	int n = res->npt, t, k, nseg = 0;
+	int *start = calloc((size_t)n + 2, sizeof *start);
+	int *stamp = calloc((size_t)n + 2, sizeof *stamp);
+	int *to = malloc((size_t)(3 * res->ntri + 1) * sizeof *to);
+	int *from = malloc((size_t)(3 * res->ntri + 1) * sizeof *from);
+	if (!start || !stamp || !to || !from)
 		goto fail;
 	for (t = 1; t <= res->ntri; t++)
 		for (k = 0; k < 3; k++)
@@ -947,22 +954,23 @@ unique_edges(struct trim_tri_result *res)
 	/* start[v] ends v's list; filling backwards leaves it at its
 	 * start. */
 	for (t = 1; t <= res->ntri; t++)
-		for (k = 0; k < 3; k++)
-			to[--start[res->tri[t][k]]] = res->tri[t][(k + 1) % 3];
+		for (k = 0; k < 3; k++) {
+			int e = --start[res->tri[t][k]];
+			to[e] = res->tri[t][(k + 1) % 3];
+			from[e] = res->tri[t][(k + 2) % 3];
+		}
 	res->seg = malloc((size_t)(3 * res->ntri / 2 + n + 2) *
 	                  sizeof *res->seg);
 	if (!res->seg)
 		goto fail;
 	for (k = 1; k <= n; k++) {
 		int e;
+		for (e = start[k]; e < start[k + 1]; e++)
+			stamp[from[e]] = k; /* the edge from[e]->k exists */
 		for (e = start[k]; e < start[k + 1]; e++) {
-			int b = to[e], f, twin = 0;
-			if (k > b) {
-				for (f = start[b]; f < start[b + 1] && !twin; f++)
-					twin = to[f] == k;
-				if (twin)
-					continue;
-			}
+			int b = to[e];
+			if (k > b && stamp[b] == k)
+				continue;
 			nseg++;
 			res->seg[nseg][0] = k < b ? k : b;
 			res->seg[nseg][1] = k < b ? b : k;
@@ -970,11 +978,15 @@ unique_edges(struct trim_tri_result *res)
 	}
 	res->nseg = nseg;
 	free(start);
+	free(stamp);
 	free(to);
+	free(from);
 	return 0;
 fail:
 	free(start);
+	free(stamp);
 	free(to);
+	free(from);
 	return -1;
 }
 
