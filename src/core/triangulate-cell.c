@@ -40,6 +40,8 @@ struct cell_work {
 	struct bpoint *bp;
 	int m;
 	int side_first[4];
+	int corner[4];            /* vertex ids of the corners */
+	int edge[4];              /* grid edges of the sides */
 	int *head, *traversed;    /* [m] */
 	int nch;
 	int *ch;                  /* chain indices */
@@ -393,6 +395,14 @@ build_boundary(const struct trim_cut *cut, int i, int j, struct cell_work *w)
 	int right = (i + 1) * (nv - 1) + j, left = i * (nv - 1) + j;
 	w->bp = NULL;
 	w->m = 0;
+	w->corner[0] = i * nv + j;
+	w->corner[1] = (i + 1) * nv + j;
+	w->corner[2] = (i + 1) * nv + j + 1;
+	w->corner[3] = i * nv + j + 1;
+	w->edge[0] = bottom;
+	w->edge[1] = right;
+	w->edge[2] = top;
+	w->edge[3] = left;
 	w->side_first[0] = w->m;
 	if (push_bp(w, &cap, i * nv + j, 0) ||
 	    push_edge(cut, w, &cap, bottom, 0, 0))
@@ -460,13 +470,23 @@ poly_push(struct cell_work *w, int vid)
 	return 0;
 }
 
+/* The boundary point of vertex vid, or -1.  Each side holds its corner
+ * and then its edge's vertices (ids contiguous per edge, increasing on
+ * the bottom and right sides, decreasing on the others), and no id
+ * appears twice, so the index follows from the id. */
 static int
-find_bp(const struct cell_work *w, int vid)
+find_bp(const struct trim_cut *cut, const struct cell_work *w, int vid)
 {
-	int k;
-	for (k = 0; k < w->m; k++)
-		if (w->bp[k].vid == vid)
-			return k;
+	int s;
+	for (s = 0; s < 4; s++) {
+		int a = cut->edge_vstart[w->edge[s]];
+		int b = cut->edge_vstart[w->edge[s] + 1];
+		if (vid == w->corner[s])
+			return w->side_first[s];
+		if (vid >= a && vid < b)
+			return w->side_first[s] + 1 +
+			       (s < 2 ? vid - a : b - 1 - vid);
+	}
 	return -1;
 }
 
@@ -561,8 +581,8 @@ setup_chains(const struct trim_cut *cut, int cell, struct cell_work *w)
 		const struct trim_chain *c;
 		w->ch[q] = cut->chain_order[a + q];
 		c = &cut->chain[w->ch[q]];
-		w->sbp[q] = find_bp(w, cut->rp_vid[chain_rp(cut, c, 0)]);
-		w->ebp[q] = find_bp(w, cut->rp_vid[chain_rp(cut, c, c->nseg)]);
+		w->sbp[q] = find_bp(cut, w, cut->rp_vid[chain_rp(cut, c, 0)]);
+		w->ebp[q] = find_bp(cut, w, cut->rp_vid[chain_rp(cut, c, c->nseg)]);
 		if (w->sbp[q] < 0 || w->ebp[q] < 0)
 			return -1;
 		w->used[q] = 0;
