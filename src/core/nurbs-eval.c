@@ -167,16 +167,18 @@ trim_nurbs_find_span(const REAL *knot, int deg, int ncp, REAL u)
  * The derivatives come from the degree p - 1 values of the last step:
  * N'_{i,p} = p (N_{i,p-1} / (U[i+p] - U[i]) - N_{i+1,p-1} / (U[i+p+1] -
  * U[i+1])), and the quotients are the ones the last step divides by. */
-static void
+static inline __attribute__((always_inline)) void
 basis(const REAL *U, int p, int k, REAL u, REAL *N, REAL *dN)
 {
 	REAL left[MAXD + 1], right[MAXD + 1], saved, prev;
 	int j, r, last = dN ? p - 1 : p;
 	N[0] = 1.0;
+#pragma GCC unroll 8
 	for (j = 1; j <= last; j++) {
 		saved = 0.0;
 		left[j] = u - U[k + 1 - j];
 		right[j] = U[k + j] - u;
+#pragma GCC unroll 8
 		for (r = 0; r < j; r++) {
 			REAL temp = N[r] / (right[r + 1] + left[j - r]);
 			N[r] = saved + right[r + 1] * temp;
@@ -415,24 +417,24 @@ trim_nurbs_deriv1(const nurbs_surface *nb, REAL s, REAL t, point_r3 *p,
 		*p = pt;
 }
 
-void
-trim_nurbs_point(const nurbs_surface *nb, REAL s, REAL t, point_r3 *p)
+/* The point at the located l, for degrees p, q: always inlined, so the
+ * common degrees get loops the compiler unrolls (the same operations in
+ * the same order as for any degree). */
+static inline __attribute__((always_inline)) void
+point_at(const nurbs_surface *nb, int p, int q, const struct locus *l,
+    point_r3 *o)
 {
 	REAL nu[MAXD + 1], nv[MAXD + 1], a[4] = { 0 };
-	struct locus l;
 	int i, j;
-	if (!degrees_ok(nb)) {
-		set_nan(p);
-		return;
-	}
-	locate(nb, s, t, &l);
-	basis(nb->ku + 1, nb->degu, l.ku, l.u, nu, NULL);
-	basis(nb->kv + 1, nb->degv, l.kv, l.v, nv, NULL);
-	for (i = 0; i <= nb->degu; i++) {
-		const point_r4 *row = nb->cp + (l.ku - nb->degu + i) * nb->ncpv
-		    + (l.kv - nb->degv) + 1;
+	basis(nb->ku + 1, p, l->ku, l->u, nu, NULL);
+	basis(nb->kv + 1, q, l->kv, l->v, nv, NULL);
+#pragma GCC unroll 8
+	for (i = 0; i <= p; i++) {
+		const point_r4 *row
+		    = nb->cp + (l->ku - p + i) * nb->ncpv + (l->kv - q) + 1;
 		REAL r[4] = { 0 };
-		for (j = 0; j <= nb->degv; j++) {
+#pragma GCC unroll 8
+		for (j = 0; j <= q; j++) {
 			REAL b = nv[j] * row[j].w;
 			r[0] += b * row[j].x;
 			r[1] += b * row[j].y;
@@ -444,9 +446,26 @@ trim_nurbs_point(const nurbs_surface *nb, REAL s, REAL t, point_r3 *p)
 		a[2] += nu[i] * r[2];
 		a[3] += nu[i] * r[3];
 	}
-	p->x = a[0] / a[3];
-	p->y = a[1] / a[3];
-	p->z = a[2] / a[3];
+	o->x = a[0] / a[3];
+	o->y = a[1] / a[3];
+	o->z = a[2] / a[3];
+}
+
+void
+trim_nurbs_point(const nurbs_surface *nb, REAL s, REAL t, point_r3 *p)
+{
+	struct locus l;
+	if (!degrees_ok(nb)) {
+		set_nan(p);
+		return;
+	}
+	locate(nb, s, t, &l);
+	if (nb->degu == 3 && nb->degv == 3)
+		point_at(nb, 3, 3, &l, p);
+	else if (nb->degu == 2 && nb->degv == 2)
+		point_at(nb, 2, 2, &l, p);
+	else
+		point_at(nb, nb->degu, nb->degv, &l, p);
 }
 
 static void
