@@ -204,18 +204,20 @@ basis(const REAL *U, int p, int k, REAL u, REAL *N, REAL *dN)
 
 /* The same with the denominators' reciprocals inv[j(j-1)/2 + r] of
  * span k (see inv_table), which saves the divisions. */
-static void
+static inline __attribute__((always_inline)) void
 basis_inv(
     const REAL *U, int p, int k, REAL u, const REAL *inv, REAL *N, REAL *dN)
 {
 	REAL left[MAXD + 1], right[MAXD + 1];
 	int j, r;
 	N[0] = 1.0;
+#pragma GCC unroll 8
 	for (j = 1; j < p; j++) {
 		const REAL *iv = inv + j * (j - 1) / 2;
 		REAL saved = 0.0;
 		left[j] = u - U[k + 1 - j];
 		right[j] = U[k + j] - u;
+#pragma GCC unroll 8
 		for (r = 0; r < j; r++) {
 			REAL temp = N[r] * iv[r];
 			N[r] = saved + right[r + 1] * temp;
@@ -228,6 +230,7 @@ basis_inv(
 		REAL saved = 0.0, prev = 0.0;
 		left[p] = u - U[k + 1 - p];
 		right[p] = U[k + p] - u;
+#pragma GCC unroll 8
 		for (r = 0; r < p; r++) {
 			REAL temp = N[r] * iv[r];
 			dN[r] = p * (prev - temp);
@@ -809,20 +812,21 @@ set_row(struct trim_nurbs_prepared *pr, REAL t)
 /* Contract column i of the control net along v at the row.  The sums
  * live in locals: stores through o could alias pr->nv, which would keep
  * the compiler reloading it. */
-static const REAL *
-row_column(struct trim_nurbs_prepared *pr, int i)
+static inline __attribute__((always_inline)) const REAL *
+row_column(struct trim_nurbs_prepared *pr, int q, int i)
 {
 	REAL *o = pr->rowq + 8 * i;
 	REAL x = 0.0, y = 0.0, z = 0.0, w = 0.0;
 	REAL dx = 0.0, dy = 0.0, dz = 0.0, dw = 0.0;
 	const REAL *h, *nv = pr->nv, *dnv = pr->dnv;
-	int j, q = pr->q;
+	int j;
 	if (pr->rowgen[i] == pr->gen)
 		return o;
 	h = pr->hw
 	    + 4
 	        * ((size_t)i * (size_t)pr->ncpv
 	            + (size_t)(pr->row_span - q));
+#pragma GCC unroll 8
 	for (j = 0; j <= q; j++, h += 4) {
 		REAL n = nv[j], d = dnv[j];
 		x += n * h[0], y += n * h[1], z += n * h[2], w += n * h[3];
@@ -834,15 +838,36 @@ row_column(struct trim_nurbs_prepared *pr, int i)
 	return o;
 }
 
+/* The homogeneous point and its partials at s in span k, for degrees
+ * p, q (inlined, so that constant degrees unroll). */
+static inline __attribute__((always_inline)) void
+prepared_sum(struct trim_nurbs_prepared *pr, int p, int q, int k, REAL s,
+    REAL a[4], REAL as[4], REAL at[4])
+{
+	REAL nu[MAXD + 1], dnu[MAXD + 1];
+	int i, c;
+	basis_inv(pr->ku, p, k, s,
+	    pr->uinv + (size_t)k * (size_t)(p * (p + 1) / 2), nu, dnu);
+#pragma GCC unroll 8
+	for (i = 0; i <= p; i++) {
+		const REAL *o = row_column(pr, q, k - p + i);
+		REAL n = nu[i], d = dnu[i];
+		for (c = 0; c < 4; c++) {
+			a[c] += n * o[c];
+			as[c] += d * o[c];
+			at[c] += n * o[4 + c];
+		}
+	}
+}
+
 void
 trim_nurbs_prepared_eval(struct trim_nurbs_prepared *pr, REAL s, REAL t,
     point_r3 *p, point_r3 *ds, point_r3 *dt)
 {
-	REAL nu[MAXD + 1], dnu[MAXD + 1];
 	REAL a[4] = { 0 }, as[4] = { 0 }, at[4] = { 0 }, iw;
 	const REAL *U = pr->ku;
 	point_r3 pt;
-	int k = pr->last_span, i, c;
+	int k = pr->last_span;
 	s = clamp01(s);
 	t = clamp01(t);
 	if (pr->row_span < 0 || t != pr->row_t)
@@ -850,17 +875,10 @@ trim_nurbs_prepared_eval(struct trim_nurbs_prepared *pr, REAL s, REAL t,
 	/* Points come in rows: the span of the last s usually holds s. */
 	if (!(U[k] <= s && s < U[k + 1]))
 		pr->last_span = k = span0(U, pr->p, pr->ncpu - 1, s);
-	basis_inv(U, pr->p, k, s,
-	    pr->uinv + (size_t)k * (size_t)(pr->p * (pr->p + 1) / 2), nu, dnu);
-	for (i = 0; i <= pr->p; i++) {
-		const REAL *q = row_column(pr, k - pr->p + i);
-		REAL n = nu[i], d = dnu[i];
-		for (c = 0; c < 4; c++) {
-			a[c] += n * q[c];
-			as[c] += d * q[c];
-			at[c] += n * q[4 + c];
-		}
-	}
+	if (pr->p == 3 && pr->q == 3)
+		prepared_sum(pr, 3, 3, k, s, a, as, at);
+	else
+		prepared_sum(pr, pr->p, pr->q, k, s, a, as, at);
 	iw = 1.0 / a[3];
 	pt.x = a[0] * iw;
 	pt.y = a[1] * iw;
