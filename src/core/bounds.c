@@ -870,15 +870,33 @@ interval_range(const REAL *b, int n, REAL x0, REAL x1, int *lo, int *hi)
 }
 
 void
-trim_bounds_lookup(const struct trim_bounds *t, REAL s0, REAL s1, REAL t0,
-    REAL t1, trim_bound2 *m)
+trim_bounds_range(const struct trim_bounds *t, int dir, REAL x0, REAL x1,
+    int *lo, int *hi)
 {
-	int nu = t->nsu * t->sub, nv = t->nsv * t->sub, a0, a1, c0, c1, a, c;
-	interval_range(t->sbu, nu, s0, s1, &a0, &a1);
-	interval_range(t->sbv, nv, t0, t1, &c0, &c1);
+	if (dir == 0)
+		interval_range(t->sbu, t->nsu * t->sub, x0, x1, lo, hi);
+	else
+		interval_range(t->sbv, t->nsv * t->sub, x0, x1, lo, hi);
+}
+
+void
+trim_bounds_lookup_range(const struct trim_bounds *t, int a0, int a1, int c0,
+    int c1, trim_bound2 *m)
+{
+	int nv = t->nsv * t->sub, a, c;
 	memset(m, 0, sizeof *m);
 	for (a = a0; a <= a1; a++)
 		for (c = c0; c <= c1; c++)
 			bound_max(
 			    m, &t->rect[(size_t)a * (size_t)nv + (size_t)c]);
+}
+
+void
+trim_bounds_lookup(const struct trim_bounds *t, REAL s0, REAL s1, REAL t0,
+    REAL t1, trim_bound2 *m)
+{
+	int a0, a1, c0, c1;
+	trim_bounds_range(t, 0, s0, s1, &a0, &a1);
+	trim_bounds_range(t, 1, t0, t1, &c0, &c1);
+	trim_bounds_lookup_range(t, a0, a1, c0, c1, m);
 }

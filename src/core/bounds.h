@@ -71,4 +71,13 @@ void trim_bounds_free(struct trim_bounds *b);
 void trim_bounds_lookup(const struct trim_bounds *b, REAL s0, REAL s1, REAL t0,
     REAL t1, trim_bound2 *m);
 
+/* trim_bounds_lookup in two steps, for many cells of one grid: the
+ * sub-rectangles [lo, hi] that [x0, x1] overlaps in direction dir (0 u,
+ * 1 v), found once per grid column and row, then the bound over the
+ * sub-rectangles [a0, a1] x [c0, c1]. */
+void trim_bounds_range(const struct trim_bounds *b, int dir, REAL x0, REAL x1,
+    int *lo, int *hi);
+void trim_bounds_lookup_range(const struct trim_bounds *b, int a0, int a1,
+    int c0, int c1, trim_bound2 *m);
+
 #endif /* TRIM_CORE_BOUNDS_H */

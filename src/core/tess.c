@@ -38,25 +38,39 @@ now_ms(void)
 }
 
 /* Largest certified bound over the cells that hold triangles, from the
- * bounds table (a lookup per cell, no patch extraction). */
+ * bounds table: each column's and row's sub-rectangle range is found
+ * once, then a lookup per cell (no patch extraction).  NaN when out of
+ * memory: never certify what was not checked. */
 static REAL
 used_bound(const struct trim_bounds *t, const Grid_par_t *g,
            const unsigned char *cell_used)
 {
-	int ncol = g->nu - 1, i, j;
+	int ncol = g->nu - 1, nrow = g->nv - 1, i, j;
+	int *ru = malloc((size_t)(2 * (ncol + nrow) + 1) * sizeof *ru);
+	int *rv = ru + 2 * ncol;
 	REAL b = 0.0;
-	for (j = 0; j < g->nv - 1; j++)
+	if (!ru)
+		return NAN;
+	for (i = 0; i < ncol; i++)
+		trim_bounds_range(t, 0, g->u[i + 1], g->u[i + 2], &ru[2 * i],
+		                  &ru[2 * i + 1]);
+	for (j = 0; j < nrow; j++)
+		trim_bounds_range(t, 1, g->v[j + 1], g->v[j + 2], &rv[2 * j],
+		                  &rv[2 * j + 1]);
+	for (j = 0; j < nrow; j++)
 		for (i = 0; i < ncol; i++) {
-			REAL s0 = g->u[i + 1], s1 = g->u[i + 2];
-			REAL t0 = g->v[j + 1], t1 = g->v[j + 2], c;
+			REAL h = g->u[i + 2] - g->u[i + 1];
+			REAL k = g->v[j + 2] - g->v[j + 1], c;
 			trim_bound2 m;
 			if (!cell_used[j * ncol + i])
 				continue;
-			trim_bounds_lookup(t, s0, s1, t0, t1, &m);
-			c = trim_bound_deviation(&m, s1 - s0, t1 - t0);
+			trim_bounds_lookup_range(t, ru[2 * i], ru[2 * i + 1],
+			                         rv[2 * j], rv[2 * j + 1], &m);
+			c = trim_bound_deviation(&m, h, k);
 			if (!(c <= b))
 				b = c; /* NaN propagates: never certify it */
 		}
+	free(ru);
 	return b;
 }
 
