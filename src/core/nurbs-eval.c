@@ -454,6 +454,50 @@ point_at(const nurbs_surface *nb, int p, int q, const struct locus *l,
 	o->z = a[2] / a[3];
 }
 
+/* span0 that tries span *hint first (the span of a nearby point) and
+ * leaves the answer there: the span is unique, so the answer is
+ * span0's. */
+static int
+span_hint(const REAL *U, int p, int n, REAL u, int *hint)
+{
+	int k = *hint;
+	if (k >= p && k <= n && u < U[n + 1] && U[k] <= u && u < U[k + 1])
+		return k;
+	return *hint = span0(U, p, n, u);
+}
+
+void
+trim_nurbs_point_hint(
+    const nurbs_surface *nb, REAL s, REAL t, int hint[2], point_r3 *p)
+{
+	struct locus l;
+	const REAL *U = nb->ku + 1, *V = nb->kv + 1;
+	REAL u0, u1, v0, v1;
+	if (!degrees_ok(nb)) {
+		set_nan(p);
+		return;
+	}
+	/* locate(), with the hints */
+	u0 = U[nb->degu], u1 = U[nb->ncpu];
+	v0 = V[nb->degv], v1 = V[nb->ncpv];
+	l.lu = u1 - u0;
+	l.lv = v1 - v0;
+	l.u = u0 + clamp01(s) * l.lu;
+	l.v = v0 + clamp01(t) * l.lv;
+	if (l.u > u1)
+		l.u = u1;
+	if (l.v > v1)
+		l.v = v1;
+	l.ku = span_hint(U, nb->degu, nb->ncpu - 1, l.u, &hint[0]);
+	l.kv = span_hint(V, nb->degv, nb->ncpv - 1, l.v, &hint[1]);
+	if (nb->degu == 3 && nb->degv == 3)
+		point_at(nb, 3, 3, &l, p);
+	else if (nb->degu == 2 && nb->degv == 2)
+		point_at(nb, 2, 2, &l, p);
+	else
+		point_at(nb, nb->degu, nb->degv, &l, p);
+}
+
 void
 trim_nurbs_point(const nurbs_surface *nb, REAL s, REAL t, point_r3 *p)
 {

@@ -35,6 +35,12 @@ int trim_curve_check(const nurbs_curve *c);
 /* Surface point at (s, t). */
 void trim_nurbs_point(const nurbs_surface *nurbs, REAL s, REAL t, point_r3 *p);
 
+/* trim_nurbs_point for a sequence of nearby points: hint[0], hint[1]
+ * (start them at 0) keep the knot spans of the last point, tried first.
+ * The same values as trim_nurbs_point. */
+void trim_nurbs_point_hint(
+    const nurbs_surface *nurbs, REAL s, REAL t, int hint[2], point_r3 *p);
+
 /* Point and first partials S_s, S_t at (s, t); ds or dt may be NULL. */
 void trim_nurbs_deriv1(const nurbs_surface *nurbs, REAL s, REAL t, point_r3 *p,
     point_r3 *ds, point_r3 *dt);

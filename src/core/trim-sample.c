@@ -24,6 +24,7 @@
 
 struct sampler {
 	const nurbs_surface *nurbs;
+	int span[2]; /* knot spans of the last surface point */
 	REAL crt;
 	point_r2 *pt; /* growing array of samples */
 	int npts, cap;
@@ -37,6 +38,14 @@ dist3(const point_r3 *a, const point_r3 *b)
 {
 	REAL dx = a->x - b->x, dy = a->y - b->y, dz = a->z - b->z;
 	return sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+/* The surface at (x, y): samples come along a curve, so the spans of
+ * the last point are tried first. */
+static void
+surf(struct sampler *s, REAL x, REAL y, point_r3 *p)
+{
+	trim_nurbs_point_hint(s->nurbs, x, y, s->span, p);
 }
 
 static int
@@ -108,7 +117,7 @@ bisect_segment(struct sampler *s, const point_r2 *a, const point_r2 *b,
 	if (depth >= MAX_BISECT || dist3(p0, p1) <= s->crt)
 		return push_point(s, q1->x, q1->y);
 	lerp2(a, b, tm, &qm.x, &qm.y);
-	trim_nurbs_point(s->nurbs, qm.x, qm.y, &pm);
+	surf(s, qm.x, qm.y, &pm);
 	if (bisect_segment(s, a, b, t0, p0, tm, &qm, &pm, depth + 1))
 		return -1;
 	return bisect_segment(s, a, b, tm, &pm, t1, q1, p1, depth + 1);
@@ -123,10 +132,10 @@ sample_segment(struct sampler *s, const point_r2 *a, const point_r2 *b)
 	REAL len = 0.0;
 	double pieces;
 	int i, n;
-	trim_nurbs_point(s->nurbs, a->x, a->y, &prev);
+	surf(s, a->x, a->y, &prev);
 	for (i = 1; i <= LENGTH_PROBES; i++) {
 		lerp2(a, b, (REAL)i / LENGTH_PROBES, &q.x, &q.y);
-		trim_nurbs_point(s->nurbs, q.x, q.y, &cur);
+		surf(s, q.x, q.y, &cur);
 		len += dist3(&prev, &cur);
 		prev = cur;
 	}
@@ -136,14 +145,14 @@ sample_segment(struct sampler *s, const point_r2 *a, const point_r2 *b)
 	if (over_budget(s, pieces))
 		return -1;
 	n = (int)pieces;
-	trim_nurbs_point(s->nurbs, a->x, a->y, &prev);
+	surf(s, a->x, a->y, &prev);
 	for (i = 1; i <= n; i++) {
 		REAL t0 = (REAL)(i - 1) / n, t1 = (REAL)i / n;
 		if (i == n)
 			q = *b;
 		else
 			lerp2(a, b, t1, &q.x, &q.y);
-		trim_nurbs_point(s->nurbs, q.x, q.y, &cur);
+		surf(s, q.x, q.y, &cur);
 		if (bisect_segment(s, a, b, t0, &prev, t1, &q, &cur, 0))
 			return -1;
 		prev = cur;
@@ -191,11 +200,10 @@ bisect_curve(struct sampler *s, const nurbs_curve *c, REAL x0,
 	point_r3 pm, pchord;
 	int split;
 	trim_curve_point(c, xm, &qm, NULL);
-	trim_nurbs_point(s->nurbs, qm.x, qm.y, &pm);
+	surf(s, qm.x, qm.y, &pm);
 	/* Chord length, and how far the polyline's midpoint maps from
 	 * the curve's on the surface. */
-	trim_nurbs_point(s->nurbs, 0.5 * (q0->x + q1->x),
-	                 0.5 * (q0->y + q1->y), &pchord);
+	surf(s, 0.5 * (q0->x + q1->x), 0.5 * (q0->y + q1->y), &pchord);
 	split = dist3(p0, p1) > s->crt || dist3(&pm, &pchord) > s->crt;
 	if (depth >= MAX_BISECT || !split)
 		return push_point(s, q1->x, q1->y);
@@ -215,11 +223,11 @@ sample_span(struct sampler *s, const nurbs_curve *c, REAL x0, REAL x1)
 	double pieces;
 	int i, n;
 	trim_curve_point(c, x0, &qprev, NULL);
-	trim_nurbs_point(s->nurbs, qprev.x, qprev.y, &pprev);
+	surf(s, qprev.x, qprev.y, &pprev);
 	for (i = 1; i <= 2 * LENGTH_PROBES; i++) {
 		trim_curve_point(c, x0 + (x1 - x0) * i / (2 * LENGTH_PROBES),
 		                 &q, NULL);
-		trim_nurbs_point(s->nurbs, q.x, q.y, &p);
+		surf(s, q.x, q.y, &p);
 		len += dist3(&pprev, &p);
 		pprev = p;
 	}
@@ -230,12 +238,12 @@ sample_span(struct sampler *s, const nurbs_curve *c, REAL x0, REAL x1)
 		return -1;
 	n = (int)pieces;
 	trim_curve_point(c, x0, &qprev, NULL);
-	trim_nurbs_point(s->nurbs, qprev.x, qprev.y, &pprev);
+	surf(s, qprev.x, qprev.y, &pprev);
 	for (i = 1; i <= n; i++) {
 		REAL xa = x0 + (x1 - x0) * (i - 1) / n;
 		REAL xb = i == n ? x1 : x0 + (x1 - x0) * i / n;
 		trim_curve_point(c, xb, &q, NULL);
-		trim_nurbs_point(s->nurbs, q.x, q.y, &p);
+		surf(s, q.x, q.y, &p);
 		if (bisect_curve(s, c, xa, &qprev, &pprev, xb, &q, &p, 0))
 			return -1;
 		qprev = q;
