@@ -13,6 +13,7 @@
 #include "config.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -899,4 +900,156 @@ trim_bounds_lookup(const struct trim_bounds *t, REAL s0, REAL s1, REAL t0,
 	trim_bounds_range(t, 0, s0, s1, &a0, &a1);
 	trim_bounds_range(t, 1, t0, t1, &c0, &c1);
 	trim_bounds_lookup_range(t, a0, a1, c0, c1, m);
+}
+
+/* =====================================================================
+ * Shared tables: a small cache by surface contents
+ * =================================================================== */
+
+/* An editor retessellates one surface while a slider moves; its table
+ * is the same every time.  The cache keeps the last few tables with a
+ * copy of their surface (compared byte for byte: a changed surface is
+ * a different key, whatever its address), under a mutex.  Tables are
+ * read-only once built and counted by references, so threads share
+ * them; a table evicted while in use is freed by its last user. */
+#define CACHE_SLOTS 4
+#define CACHE_MAX_BYTES (4u << 20) /* bigger tables are not kept */
+
+struct cache_slot {
+	struct trim_bounds *t; /* holds one reference, or NULL */
+	nurbs_surface key;     /* a copy: ku, kv, cp in block */
+	void *block;
+	unsigned long used;    /* last use, for eviction */
+};
+
+static pthread_mutex_t cache_lock = PTHREAD_MUTEX_INITIALIZER;
+static struct cache_slot cache[CACHE_SLOTS];
+static unsigned long cache_clock;
+
+static size_t
+key_bytes(const nurbs_surface *nb)
+{
+	return ((size_t)nb->nku + (size_t)nb->nkv) * sizeof(REAL)
+	    + (size_t)nb->ncpu * (size_t)nb->ncpv * sizeof(point_r4);
+}
+
+static int
+key_equal(const nurbs_surface *k, const nurbs_surface *nb)
+{
+	size_t ncp = (size_t)nb->ncpu * (size_t)nb->ncpv;
+	return k->degu == nb->degu && k->degv == nb->degv
+	    && k->ncpu == nb->ncpu && k->ncpv == nb->ncpv
+	    && k->nku == nb->nku && k->nkv == nb->nkv
+	    && memcmp(k->ku + 1, nb->ku + 1, (size_t)nb->nku * sizeof(REAL))
+	    == 0
+	    && memcmp(k->kv + 1, nb->kv + 1, (size_t)nb->nkv * sizeof(REAL))
+	    == 0
+	    && memcmp(k->cp + 1, nb->cp + 1, ncp * sizeof(point_r4)) == 0;
+}
+
+/* A copy of nb's numbers in one block (1-based views), or 0. */
+static int
+key_copy(struct cache_slot *c, const nurbs_surface *nb)
+{
+	size_t ncp = (size_t)nb->ncpu * (size_t)nb->ncpv;
+	nurbs_surface *k = &c->key;
+	char *blk = malloc(key_bytes(nb));
+	if (!blk)
+		return 0;
+	c->block = blk;
+	*k = *nb;
+	k->name = NULL;
+	k->cp = (point_r4 *)(void *)blk - 1;
+	k->ku = (REAL *)(void *)(blk + ncp * sizeof(point_r4)) - 1;
+	k->kv = k->ku + nb->nku;
+	memcpy(k->cp + 1, nb->cp + 1, ncp * sizeof(point_r4));
+	memcpy(k->ku + 1, nb->ku + 1, (size_t)nb->nku * sizeof(REAL));
+	memcpy(k->kv + 1, nb->kv + 1, (size_t)nb->nkv * sizeof(REAL));
+	return 1;
+}
+
+static void
+slot_clear(struct cache_slot *c)
+{
+	if (c->t && --c->t->refs == 0)
+		trim_bounds_free(c->t);
+	free(c->block);
+	memset(c, 0, sizeof *c);
+}
+
+static size_t
+table_bytes(const struct trim_bounds *t)
+{
+	size_t nspan = (size_t)t->nsu * (size_t)t->nsv;
+	return nspan * (size_t)(t->sub * t->sub + 1) * sizeof(trim_bound2);
+}
+
+/* Keep t (one more reference) in the least recently used slot. */
+static void
+cache_put(const nurbs_surface *nb, struct trim_bounds *t)
+{
+	struct cache_slot *c = &cache[0];
+	int i;
+	for (i = 1; i < CACHE_SLOTS; i++)
+		if (cache[i].used < c->used)
+			c = &cache[i];
+	slot_clear(c);
+	if (!key_copy(c, nb))
+		return;
+	c->t = t;
+	t->refs++;
+	c->used = ++cache_clock;
+}
+
+struct trim_bounds *
+trim_bounds_shared(const nurbs_surface *nb)
+{
+	struct trim_bounds *t = NULL;
+	int i;
+	if (trim_nurbs_check(nb) != 0)
+		return NULL;
+	pthread_mutex_lock(&cache_lock);
+	for (i = 0; i < CACHE_SLOTS && !t; i++)
+		if (cache[i].t && key_equal(&cache[i].key, nb)) {
+			t = cache[i].t;
+			t->refs++;
+			cache[i].used = ++cache_clock;
+		}
+	pthread_mutex_unlock(&cache_lock);
+	if (t)
+		return t;
+	/* Built outside the lock: two threads may both build it. */
+	if (!(t = trim_bounds_new(nb, 0)))
+		return NULL;
+	t->refs = 1;
+	if (table_bytes(t) + key_bytes(nb) <= CACHE_MAX_BYTES) {
+		pthread_mutex_lock(&cache_lock);
+		cache_put(nb, t);
+		pthread_mutex_unlock(&cache_lock);
+	}
+	return t;
+}
+
+void
+trim_bounds_release(struct trim_bounds *t)
+{
+	int last;
+	if (!t)
+		return;
+	pthread_mutex_lock(&cache_lock);
+	last = --t->refs == 0;
+	pthread_mutex_unlock(&cache_lock);
+	if (last)
+		trim_bounds_free(t);
+}
+
+/* At exit, so that leak checkers see every block freed. */
+static void __attribute__((destructor))
+cache_clear(void)
+{
+	int i;
+	pthread_mutex_lock(&cache_lock);
+	for (i = 0; i < CACHE_SLOTS; i++)
+		slot_clear(&cache[i]);
+	pthread_mutex_unlock(&cache_lock);
 }

@@ -51,6 +51,7 @@ struct trim_bounds {
 	REAL *sbu, *sbv; /* their breaks, [0..nsu*sub], [0..nsv*sub] */
 	trim_bound2 *rect; /* [(I * sub + a) * (nsv * sub) + J * sub + b] */
 	trim_bound2 *span; /* [I * nsv + J], the max over its rectangles */
+	int refs; /* references, for trim_bounds_shared() tables */
 };
 
 /* The distinct knot values of a direction (0: u, 1: v) mapped to the
@@ -63,6 +64,14 @@ REAL *trim_bounds_breaks(const nurbs_surface *nurbs, int dir, int *n);
  * surfaces with many spans: about 48 rectangles a direction at most). */
 struct trim_bounds *trim_bounds_new(const nurbs_surface *nurbs, int sub);
 void trim_bounds_free(struct trim_bounds *b);
+
+/* The default table of nurbs (as trim_bounds_new(nurbs, 0)), shared:
+ * taken from a small thread-safe cache keyed by the surface's contents
+ * (degrees, knots, control points; not its address), or built and kept
+ * there.  Read-only; give it back with trim_bounds_release(), never
+ * trim_bounds_free().  NULL (error set) as trim_bounds_new. */
+struct trim_bounds *trim_bounds_shared(const nurbs_surface *nurbs);
+void trim_bounds_release(struct trim_bounds *b);
 
 /* Bounds over [s0,s1] x [t0,t1] from the table: the largest over the
  * sub-rectangles it overlaps, by exact comparison with their breaks (so

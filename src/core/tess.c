@@ -248,7 +248,7 @@ tessellate(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
 		                      "no surface or no parameters");
 	if ((rc = trim_nurbs_check(nurbs)) != 0)
 		return rc;
-	if (!(bt = trim_bounds_new(nurbs, 0))) {
+	if (!(bt = trim_bounds_shared(nurbs))) {
 		rc = _TRIM_ERR_GENERIC;
 		goto done;
 	}
@@ -292,7 +292,7 @@ done:
 	trim_tri_result_clear(&res);
 	trim_loops_clear(&loops);
 	trim_grid_clear(&g);
-	trim_bounds_free(bt);
+	trim_bounds_release(bt);
 	return rc;
 }
 
