@@ -199,12 +199,14 @@ clamp_open(REAL x, REAL lo, REAL hi)
 }
 
 /* The next iso-line index from coordinate x moving in direction s. */
+/* The next iso-line index moving in direction s from a point on line
+ * on (or -1) whose coordinate has line_below() = below. */
 static int
-next_line(const struct axis *a, REAL x, int on, int s)
+next_line(int below, int on, int s)
 {
 	if (on >= 0)
 		return on + s;
-	return s > 0 ? line_below(a, x) + 1 : line_below(a, x);
+	return s > 0 ? below + 1 : below;
 }
 
 /* Which line segment P->Q meets first when both the u-line x = ux and
@@ -227,12 +229,12 @@ first_line(const struct trim_rpt *P, const struct trim_rpt *Q, REAL ux,
 /* Emit the crossings of segment P->Q with the grid, in order. */
 static int
 cut_segment(struct tri_ctx *c, const struct trim_rpt *P,
-            const struct trim_rpt *Q)
+            const struct trim_rpt *Q, const int below[2])
 {
 	const REAL *U = c->U, *V = c->V;
 	int sx = (Q->x > P->x) - (Q->x < P->x), sy = (Q->y > P->y) - (Q->y < P->y);
-	int iu = sx ? next_line(&c->au, P->x, P->ku, sx) : 0;
-	int iv = sy ? next_line(&c->av, P->y, P->kv, sy) : 0;
+	int iu = sx ? next_line(below[0], P->ku, sx) : 0;
+	int iv = sy ? next_line(below[1], P->kv, sy) : 0;
 	for (;;) {
 		int uok = sx > 0 ? iu < c->nu && U[iu] < Q->x
 		                 : sx < 0 && iu >= 0 && U[iu] > Q->x;
@@ -296,12 +298,13 @@ cut_segment(struct tri_ctx *c, const struct trim_rpt *P,
 	}
 }
 
-/* The grid line within SNAP of x, or -1. */
+/* The grid line within SNAP of x, or -1; *below gets line_below(x). */
 static int
-snap_line(const struct axis *a, REAL x)
+snap_line(const struct axis *a, REAL x, int *below)
 {
 	const REAL *X = a->X;
 	int n = a->n, k = line_below(a, x);
+	*below = k;
 	if (x - X[k] <= SNAP)
 		return k;
 	if (k + 1 < n && X[k + 1] - x <= SNAP)
@@ -309,11 +312,14 @@ snap_line(const struct axis *a, REAL x)
 	return -1;
 }
 
+/* Point p snapped to the grid lines near it; below[] gets the lines at
+ * or below its coordinates, for cut_segment. */
 static void
-classify(const struct tri_ctx *c, const point_r2 *p, struct trim_rpt *r)
+classify(const struct tri_ctx *c, const point_r2 *p, struct trim_rpt *r,
+         int below[2])
 {
-	r->ku = snap_line(&c->au, p->x);
-	r->kv = snap_line(&c->av, p->y);
+	r->ku = snap_line(&c->au, p->x, &below[0]);
+	r->kv = snap_line(&c->av, p->y, &below[1]);
 	r->x = r->ku >= 0 ? c->U[r->ku] : p->x;
 	r->y = r->kv >= 0 ? c->V[r->kv] : p->y;
 }
@@ -327,22 +333,27 @@ cut_loops(struct tri_ctx *c)
 	for (k = 0; k < L->nloops; k++) {
 		const struct trim_loop *l = &L->loop[k];
 		struct trim_rpt first, P, Q;
+		int bfirst[2], bp[2], bq[2];
 		c->loop_first[k] = c->nrp;
 		c->loop_n[k] = 0;
 		if (l->n < 3)
 			continue;
-		classify(c, &L->pt[l->first], &first);
+		classify(c, &L->pt[l->first], &first, bfirst);
 		P = first;
+		bp[0] = bfirst[0], bp[1] = bfirst[1];
 		for (i = 0; i < l->n; i++) {
 			if (push_rp(c, P.x, P.y, P.ku, P.kv))
 				return _TRIM_ERR_GENERIC;
-			if (i + 1 < l->n)
-				classify(c, &L->pt[l->first + i + 1], &Q);
-			else
+			if (i + 1 < l->n) {
+				classify(c, &L->pt[l->first + i + 1], &Q, bq);
+			} else {
 				Q = first;
-			if (cut_segment(c, &P, &Q))
+				bq[0] = bfirst[0], bq[1] = bfirst[1];
+			}
+			if (cut_segment(c, &P, &Q, bp))
 				return _TRIM_ERR_GENERIC;
 			P = Q;
+			bp[0] = bq[0], bp[1] = bq[1];
 		}
 		c->loop_n[k] = c->nrp - c->loop_first[k];
 	}
