@@ -215,9 +215,11 @@ tri_quality(const point_r2 *a, const point_r2 *b, const point_r2 *c)
 }
 
 /* Smallest triangle quality of the fan from v, or -1 if there is no fan
- * from v. */
+ * from v.  The caller only wants fans better than beat: once the worst
+ * triangle is no better, the rest is not looked at (and a value <= beat
+ * returned). */
 static double
-fan_quality(const point_r2 *P, int m, int v)
+fan_quality(const point_r2 *P, int m, int v, double beat)
 {
 	double worst = 1.0;
 	int k;
@@ -228,6 +230,8 @@ fan_quality(const point_r2 *P, int m, int v)
 			return -1.0;
 		q = tri_quality(&P[v], a, b);
 		worst = q < worst ? q : worst;
+		if (worst <= beat)
+			return worst;
 	}
 	return worst;
 }
@@ -276,7 +280,7 @@ try_fan(const point_r2 *P, const int *poly, int m, struct trim_tri_out *out)
 	for (i = 0; i < ncand; i++) {
 		double q;
 		v = m > FAN_MAX ? cand[i] : i;
-		q = fan_quality(P, m, v);
+		q = fan_quality(P, m, v, bq);
 		if (q > bq) {
 			bq = q;
 			best = v;
