@@ -842,11 +842,20 @@ trim_nurbs_prepared_free(struct trim_nurbs_prepared *pr)
 static void
 set_row(struct trim_nurbs_prepared *pr, REAL t)
 {
+	int k = pr->row_span;
 	pr->row_t = t;
-	pr->row_span = span0(pr->kv, pr->q, pr->ncpv - 1, t);
-	basis_inv(pr->kv, pr->q, pr->row_span, t,
-	    pr->vinv + (size_t)pr->row_span * (size_t)(pr->q * (pr->q + 1) / 2),
-	    pr->nv, pr->dnv);
+	/* Rows come in order: the last span usually holds t. */
+	if (!(k >= 0 && t < pr->kv[pr->ncpv] && pr->kv[k] <= t
+	        && t < pr->kv[k + 1]))
+		k = span0(pr->kv, pr->q, pr->ncpv - 1, t);
+	pr->row_span = k;
+	if (pr->q == 3)
+		basis_inv(pr->kv, 3, k, t, pr->vinv + (size_t)k * 6, pr->nv,
+		    pr->dnv);
+	else
+		basis_inv(pr->kv, pr->q, k, t,
+		    pr->vinv + (size_t)k * (size_t)(pr->q * (pr->q + 1) / 2),
+		    pr->nv, pr->dnv);
 	if (++pr->gen == 0) { /* wrapped: forget every column */
 		memset(pr->rowgen, 0, (size_t)pr->ncpu * sizeof *pr->rowgen);
 		pr->gen = 1;
