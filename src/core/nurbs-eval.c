@@ -747,7 +747,15 @@ trim_curve_point(const nurbs_curve *c, REAL x, point_r2 *p, point_r2 *dp)
 	if (u > u1)
 		u = u1;
 	k = span0(U, c->deg, c->ncp - 1, u);
-	basis(U, c->deg, k, u, n, dn);
+	/* Without dN, basis() makes the same N with the same operations. */
+	if (c->deg == 3)
+		basis(U, 3, k, u, n, dp ? dn : NULL);
+	else if (c->deg == 2)
+		basis(U, 2, k, u, n, dp ? dn : NULL);
+	else
+		basis(U, c->deg, k, u, n, dp ? dn : NULL);
+	if (!dp)
+		memset(dn, 0, sizeof dn);
 	for (i = 0; i <= c->deg; i++) {
 		const point_r3 *q = &c->cp[k - c->deg + i + 1];
 		REAL h[3] = { q->x * q->z, q->y * q->z, q->z };
