@@ -91,7 +91,7 @@ index_below(const REAL *X, int n, REAL x)
 /* index_below through the bucket table: the same answer (the search
  * corrects whatever the table says), in O(1) for grids whose lines are
  * not crowded into few buckets. */
-static int
+static inline __attribute__((always_inline)) int
 line_below(const struct axis *a, REAL x)
 {
 	const REAL *X = a->X;
