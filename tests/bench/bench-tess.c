@@ -390,7 +390,8 @@ trim_deviation(const nurbs_surface *s, const Trimmed_surface_t *ts)
 
 struct result {
 	int ntri;
-	double ms;
+	double ms;   /* best of RUNS */
+	double cold; /* the first run (libtrim: bounds table not cached) */
 	REAL dev;
 };
 
@@ -414,6 +415,7 @@ run_trim(Trimmed_nurbs_t *tn, nurbs_surface *s, Trim_par_t *par,
 		t1 = now_ms() - t0;
 		r->ms = t1 < r->ms ? t1 : r->ms;
 		if (k == 0) {
+			r->cold = t1;
 			r->ntri = ts->npol;
 			r->dev = trim_deviation(s, ts);
 		}
@@ -493,10 +495,11 @@ bench_file(const char *name, REAL rel)
 		glu_input_make(tn->nurbs, &in);
 		match_glu(&in, &tn->tree, tn->nurbs, lib.dev, &glu, &tol);
 		glu_input_free(&in);
-		printf("%-18s %8g | %8d %9.3f %9.2e | %8d %9.3f %9.2e %8.1e "
-		       "| %6.2f\n",
-		       name, rel, lib.ntri, lib.ms, lib.dev, glu.ntri, glu.ms,
-		       glu.dev, tol, glu.ms > 0 ? lib.ms / glu.ms : 0.0);
+		printf("%-18s %8g | %8d %9.3f %9.3f %9.2e | %8d %9.3f %9.2e "
+		       "%8.1e | %6.2f\n",
+		       name, rel, lib.ntri, lib.ms, lib.cold, lib.dev,
+		       glu.ntri, glu.ms, glu.dev, tol,
+		       glu.ms > 0 ? lib.ms / glu.ms : 0.0);
 	}
 	Trim_free_trimmed_nurbs(tn);
 }
@@ -524,8 +527,8 @@ bench_50k(const char *name)
 		n += 10;
 	}
 	printf("50k: %s uniform %dx%d: %d triangles in %.3f ms "
-	       "(tessellation + mapping, best of %d)\n",
-	       name, n, n, r.ntri, r.ms, RUNS);
+	       "(tessellation + mapping, best of %d; first run %.3f ms)\n",
+	       name, n, n, r.ntri, r.ms, RUNS, r.cold);
 	Trim_free_trimmed_nurbs(tn);
 }
 
@@ -540,14 +543,16 @@ main(void)
 	       " at matched deviation\n"
 	       "deviation = max |S(bary(uv)) - bary(S(corners))|, SRT and "
 	       "CRT relative to the bbox diagonal\n"
-	       "%-18s %8s | %8s %9s %9s | %8s %9s %9s %8s | %6s\n",
-	       "case", "srt", "trim tri", "trim ms", "trim dev", "glu tri",
-	       "glu ms", "glu dev", "glu tol", "ratio");
+	       "%-18s %8s | %8s %9s %9s %9s | %8s %9s %9s %8s | %6s\n",
+	       "case", "srt", "trim tri", "trim ms", "1st ms", "trim dev",
+	       "glu tri", "glu ms", "glu dev", "glu tol", "ratio");
 	for (f = 0; f < sizeof files / sizeof files[0]; f++)
 		for (k = 0; k < sizeof rels / sizeof rels[0]; k++)
 			bench_file(files[f], rels[k]);
 	printf("ratio = libtrim time / GLU time (lower is better for "
-	       "libtrim)\n");
+	       "libtrim); ms = best of %d runs, 1st ms = the first run of\n"
+	       "the case (the bounds table of a surface is cached by its "
+	       "contents, so later runs and SRTs reuse it)\n", RUNS);
 	bench_50k("baseline.tree");
 	free(soup.uv);
 	return 0;
