@@ -242,23 +242,21 @@ fan_quality(const point_r2 *P, int m, int v, double beat)
 static int
 fan_candidates(const point_r2 *P, int m, int cand[8])
 {
+	REAL key0[4] = { P[0].x, P[0].y, P[0].x + P[0].y, P[0].x - P[0].y };
+	REAL best[8]; /* the keys of the candidates so far */
 	int k, j, n = 0;
-	for (k = 0; k < 8; k++)
+	for (k = 0; k < 8; k++) {
 		cand[k] = 0;
+		best[k] = key0[k / 2];
+	}
 	for (k = 1; k < m; k++) {
 		REAL key[4] = { P[k].x, P[k].y, P[k].x + P[k].y,
 			        P[k].x - P[k].y };
 		for (j = 0; j < 4; j++) {
-			const point_r2 *lo = &P[cand[2 * j]];
-			const point_r2 *hi = &P[cand[2 * j + 1]];
-			REAL klo = j == 0 ? lo->x : j == 1 ? lo->y
-			         : j == 2 ? lo->x + lo->y : lo->x - lo->y;
-			REAL khi = j == 0 ? hi->x : j == 1 ? hi->y
-			         : j == 2 ? hi->x + hi->y : hi->x - hi->y;
-			if (key[j] < klo)
-				cand[2 * j] = k;
-			if (key[j] > khi)
-				cand[2 * j + 1] = k;
+			if (key[j] < best[2 * j])
+				cand[2 * j] = k, best[2 * j] = key[j];
+			if (key[j] > best[2 * j + 1])
+				cand[2 * j + 1] = k, best[2 * j + 1] = key[j];
 		}
 	}
 	for (k = 0; k < 8; k++) {
