@@ -653,12 +653,20 @@ local_bound(const nurbs_surface *nb, struct work *w, REAL a0, REAL a1, REAL b0,
 	    nb->degu, nb->degv, w->sub, (a1 - a0) * lu, (b1 - b0) * lv, m);
 }
 
+/* fmax(a, b) inline (libm's is a call): b when a is NaN, a when b is;
+ * the values are bounds, so the sign of a zero never matters. */
+static inline REAL
+max_of(REAL a, REAL b)
+{
+	return b > a || a != a ? b : a;
+}
+
 static void
 bound_max(trim_bound2 *acc, const trim_bound2 *m)
 {
-	acc->muu = fmax(acc->muu, m->muu);
-	acc->muv = fmax(acc->muv, m->muv);
-	acc->mvv = fmax(acc->mvv, m->mvv);
+	acc->muu = max_of(acc->muu, m->muu);
+	acc->muv = max_of(acc->muv, m->muv);
+	acc->mvv = max_of(acc->mvv, m->mvv);
 }
 
 static REAL
