@@ -860,12 +860,20 @@ cell_neighbour(const struct tri_ctx *c, int cell, int side)
 static void
 flood(const struct tri_ctx *c, struct mesh_state *m, int qhead, int qtail)
 {
+	int ncol = c->nu - 1, nrow = c->nv - 1;
 	while (qhead < qtail) {
 		int cell = m->queue[qhead++], s;
+		int i = cell % ncol, j = cell / ncol;
+		/* cell_neighbour's sides in its order */
+		int nb4[4] = { j > 0 ? cell - ncol : -1,
+			       i + 1 < ncol ? cell + 1 : -1,
+			       j + 1 < nrow ? cell + ncol : -1,
+			       i > 0 ? cell - 1 : -1 };
+		unsigned char st = m->status[cell];
 		for (s = 0; s < 4; s++) {
-			int nb = cell_neighbour(c, cell, s);
+			int nb = nb4[s];
 			if (nb >= 0 && m->status[nb] == 0) {
-				m->status[nb] = m->status[cell];
+				m->status[nb] = st;
 				m->queue[qtail++] = nb;
 			}
 		}
