@@ -51,23 +51,16 @@ struct cell_work {
 };
 
 int
-trim_tri_push(struct trim_tri_out *out, int a, int b, int c)
+trim_tri_grow(struct trim_tri_out *out)
 {
-	if (out->ntri + 1 >= out->cap) {
-		int cap = out->cap ? 2 * out->cap : 1024;
-		Polvert_t *t = realloc(out->tri, (size_t)cap * sizeof *t);
-		if (!t) {
-			out->failed = 1;
-			return -1;
-		}
-		out->tri = t;
-		out->cap = cap;
+	int cap = out->cap ? 2 * out->cap : 1024;
+	Polvert_t *t = realloc(out->tri, (size_t)cap * sizeof *t);
+	if (!t) {
+		out->failed = 1;
+		return -1;
 	}
-	out->ntri++;
-	out->tri[out->ntri][0] = a;
-	out->tri[out->ntri][1] = b;
-	out->tri[out->ntri][2] = c;
-	out->tri[out->ntri][3] = 0;
+	out->tri = t;
+	out->cap = cap;
 	return 0;
 }
 

@@ -73,6 +73,21 @@ int trim_cut_full_cell(const struct trim_cut *cut, int cell,
 int trim_ear_clip(const point_r2 *pos, const int *poly, int n,
                   struct trim_tri_out *out);
 
-int trim_tri_push(struct trim_tri_out *out, int a, int b, int c);
+/* Room for more triangles: 0, or -1 (out->failed set). */
+int trim_tri_grow(struct trim_tri_out *out);
+
+/* Append triangle a b c (inline: one call per triangle adds up). */
+static inline int
+trim_tri_push(struct trim_tri_out *out, int a, int b, int c)
+{
+	if (out->ntri + 1 >= out->cap && trim_tri_grow(out))
+		return -1;
+	out->ntri++;
+	out->tri[out->ntri][0] = a;
+	out->tri[out->ntri][1] = b;
+	out->tri[out->ntri][2] = c;
+	out->tri[out->ntri][3] = 0;
+	return 0;
+}
 
 #endif /* TRIM_CORE_TRIANGULATE_CUT_H */
