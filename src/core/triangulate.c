@@ -170,18 +170,24 @@ grid_insert(struct tri_ctx *c, int dir, REAL x)
  * Stage 1: cutting the loops at the grid lines.
  * ---------------------------------------------------------------- */
 
-static int
+static int __attribute__((noinline))
+grow_rp(struct tri_ctx *c)
+{
+	int cap = c->caprp ? 2 * c->caprp : 4096;
+	struct trim_rpt *p = realloc(c->rp, (size_t)cap * sizeof *p);
+	if (!p)
+		return trim_error_set(_TRIM_ERR_GENERIC,
+		                      "out of memory cutting trims");
+	c->rp = p;
+	c->caprp = cap;
+	return 0;
+}
+
+static inline int
 push_rp(struct tri_ctx *c, REAL x, REAL y, int ku, int kv)
 {
-	if (c->nrp == c->caprp) {
-		int cap = c->caprp ? 2 * c->caprp : 4096;
-		struct trim_rpt *p = realloc(c->rp, (size_t)cap * sizeof *p);
-		if (!p)
-			return trim_error_set(_TRIM_ERR_GENERIC,
-			                      "out of memory cutting trims");
-		c->rp = p;
-		c->caprp = cap;
-	}
+	if (c->nrp == c->caprp && grow_rp(c))
+		return _TRIM_ERR_GENERIC;
 	c->rp[c->nrp].x = x;
 	c->rp[c->nrp].y = y;
 	c->rp[c->nrp].ku = ku;
