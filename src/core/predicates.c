@@ -115,12 +115,6 @@ trim_orient2d(REAL ax, REAL ay, REAL bx, REAL by, REAL cx, REAL cy)
 	return orient_exact(ax, ay, bx, by, cx, cy);
 }
 
-int
-trim_orient2d_pt(const point_r2 *a, const point_r2 *b, const point_r2 *c)
-{
-	return trim_orient2d(a->x, a->y, b->x, b->y, c->x, c->y);
-}
-
 unsigned long
 trim_orient2d_exact_count(void)
 {

@@ -20,9 +20,12 @@
  * Inputs must be finite and of magnitude below 1e150. */
 int trim_orient2d(REAL ax, REAL ay, REAL bx, REAL by, REAL cx, REAL cy);
 
-/* The same for points. */
-int trim_orient2d_pt(const point_r2 *a, const point_r2 *b,
-                     const point_r2 *c);
+/* The same for points (inline: the cell clipper calls it per vertex). */
+static inline int
+trim_orient2d_pt(const point_r2 *a, const point_r2 *b, const point_r2 *c)
+{
+	return trim_orient2d(a->x, a->y, b->x, b->y, c->x, c->y);
+}
 
 /* How often the exact (slow) path has run in this thread, for tests. */
 unsigned long trim_orient2d_exact_count(void);
