@@ -457,7 +457,7 @@ point_at(const nurbs_surface *nb, int p, int q, const struct locus *l,
 /* span0 that tries span *hint first (the span of a nearby point) and
  * leaves the answer there: the span is unique, so the answer is
  * span0's. */
-static int
+static inline int
 span_hint(const REAL *U, int p, int n, REAL u, int *hint)
 {
 	int k = *hint;
