@@ -714,6 +714,31 @@ coord_cmp(const void *a, const void *b)
 	return p->coord < q->coord ? -1 : (p->coord > q->coord ? 1 : 0);
 }
 
+/* Sort the points of one grid edge by coord.  A trim running along the
+ * edge puts them there in loop order, already sorted one way or the
+ * other, which is checked first.  Points of equal coord on one edge
+ * are the same point, so their order does not matter. */
+static void
+sort_edge(struct coord_rp *e, int n)
+{
+	int i, up = 1, down = 1;
+	for (i = 1; i < n && (up || down); i++) {
+		up = up && e[i - 1].coord <= e[i].coord;
+		down = down && e[i - 1].coord >= e[i].coord;
+	}
+	if (up)
+		return;
+	if (!down) {
+		qsort(e, (size_t)n, sizeof *e, coord_cmp);
+		return;
+	}
+	for (i = 0; i < n / 2; i++) {
+		struct coord_rp t = e[i];
+		e[i] = e[n - 1 - i];
+		e[n - 1 - i] = t;
+	}
+}
+
 /* Vertex ids: grid vertices, then the points on grid edges (shared by
  * both cells of the edge, deduplicated, in increasing coordinate per
  * edge), then the trim points inside cells. */
@@ -757,7 +782,7 @@ number_vertices(struct tri_ctx *c, struct mesh_state *m)
 	for (e = 0; e < nedges; e++) {
 		int a = e ? estart[e - 1] : 0, b = estart[e], k;
 		if (b - a > 1)
-			qsort(ep + a, (size_t)(b - a), sizeof *ep, coord_cmp);
+			sort_edge(ep + a, b - a);
 		m->edge_vstart[e] = id;
 		for (k = a; k < b; k++) {
 			if (k == a || ep[k].coord != ep[k - 1].coord) {
