@@ -577,7 +577,8 @@ setup_chains(const struct trim_cut *cut, int cell, struct cell_work *w)
 		w->ch[q] = cut->chain_order[a + q];
 		c = &cut->chain[w->ch[q]];
 		w->sbp[q] = find_bp(cut, w, cut->rp_vid[chain_rp(cut, c, 0)]);
-		w->ebp[q] = find_bp(cut, w, cut->rp_vid[chain_rp(cut, c, c->nseg)]);
+		w->ebp[q] = find_bp(cut, w,
+		                    cut->rp_vid[chain_rp(cut, c, c->nseg)]);
 		if (w->sbp[q] < 0 || w->ebp[q] < 0)
 			return -1;
 		w->used[q] = 0;
