@@ -51,6 +51,7 @@ struct trim_bounds {
 	REAL *sbu, *sbv; /* their breaks, [0..nsu*sub], [0..nsv*sub] */
 	trim_bound2 *rect; /* [(I * sub + a) * (nsv * sub) + J * sub + b] */
 	trim_bound2 *span; /* [I * nsv + J], the max over its rectangles */
+	int refs; /* references, for trim_bounds_shared() tables */
 };
 
 /* The distinct knot values of a direction (0: u, 1: v) mapped to the
@@ -65,11 +66,28 @@ REAL *trim_bounds_breaks(const nurbs_surface *nurbs, int dir, int *n);
 struct trim_bounds *trim_bounds_new(const nurbs_surface *nurbs, int sub);
 void trim_bounds_free(struct trim_bounds *b);
 
+/* The default table of nurbs (as trim_bounds_new(nurbs, 0)), shared:
+ * taken from a small thread-safe cache keyed by the surface's contents
+ * (degrees, knots, control points; not its address), or built and kept
+ * there.  Read-only; give it back with trim_bounds_release(), never
+ * trim_bounds_free().  NULL (error set) as trim_bounds_new. */
+struct trim_bounds *trim_bounds_shared(const nurbs_surface *nurbs);
+void trim_bounds_release(struct trim_bounds *b);
+
 /* Bounds over [s0,s1] x [t0,t1] from the table: the largest over the
  * sub-rectangles it overlaps, by exact comparison with their breaks (so
  * a cell between grid lines that are breaks stays in its rectangle; see
  * trim_bounds_rect_exact for cells crossing knots). */
 void trim_bounds_lookup(const struct trim_bounds *b, REAL s0, REAL s1, REAL t0,
     REAL t1, trim_bound2 *m);
+
+/* trim_bounds_lookup in two steps, for many cells of one grid: the
+ * sub-rectangles [lo, hi] that [x0, x1] overlaps in direction dir (0 u,
+ * 1 v), found once per grid column and row, then the bound over the
+ * sub-rectangles [a0, a1] x [c0, c1]. */
+void trim_bounds_range(const struct trim_bounds *b, int dir, REAL x0, REAL x1,
+    int *lo, int *hi);
+void trim_bounds_lookup_range(const struct trim_bounds *b, int a0, int a1,
+    int c0, int c1, trim_bound2 *m);
 
 #endif /* TRIM_CORE_BOUNDS_H */

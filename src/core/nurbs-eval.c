@@ -167,16 +167,18 @@ trim_nurbs_find_span(const REAL *knot, int deg, int ncp, REAL u)
  * The derivatives come from the degree p - 1 values of the last step:
  * N'_{i,p} = p (N_{i,p-1} / (U[i+p] - U[i]) - N_{i+1,p-1} / (U[i+p+1] -
  * U[i+1])), and the quotients are the ones the last step divides by. */
-static void
+static inline __attribute__((always_inline)) void
 basis(const REAL *U, int p, int k, REAL u, REAL *N, REAL *dN)
 {
 	REAL left[MAXD + 1], right[MAXD + 1], saved, prev;
 	int j, r, last = dN ? p - 1 : p;
 	N[0] = 1.0;
+#pragma GCC unroll 8
 	for (j = 1; j <= last; j++) {
 		saved = 0.0;
 		left[j] = u - U[k + 1 - j];
 		right[j] = U[k + j] - u;
+#pragma GCC unroll 8
 		for (r = 0; r < j; r++) {
 			REAL temp = N[r] / (right[r + 1] + left[j - r]);
 			N[r] = saved + right[r + 1] * temp;
@@ -202,18 +204,20 @@ basis(const REAL *U, int p, int k, REAL u, REAL *N, REAL *dN)
 
 /* The same with the denominators' reciprocals inv[j(j-1)/2 + r] of
  * span k (see inv_table), which saves the divisions. */
-static void
+static inline __attribute__((always_inline)) void
 basis_inv(
     const REAL *U, int p, int k, REAL u, const REAL *inv, REAL *N, REAL *dN)
 {
 	REAL left[MAXD + 1], right[MAXD + 1];
 	int j, r;
 	N[0] = 1.0;
+#pragma GCC unroll 8
 	for (j = 1; j < p; j++) {
 		const REAL *iv = inv + j * (j - 1) / 2;
 		REAL saved = 0.0;
 		left[j] = u - U[k + 1 - j];
 		right[j] = U[k + j] - u;
+#pragma GCC unroll 8
 		for (r = 0; r < j; r++) {
 			REAL temp = N[r] * iv[r];
 			N[r] = saved + right[r + 1] * temp;
@@ -226,6 +230,7 @@ basis_inv(
 		REAL saved = 0.0, prev = 0.0;
 		left[p] = u - U[k + 1 - p];
 		right[p] = U[k + p] - u;
+#pragma GCC unroll 8
 		for (r = 0; r < p; r++) {
 			REAL temp = N[r] * iv[r];
 			dN[r] = p * (prev - temp);
@@ -415,24 +420,24 @@ trim_nurbs_deriv1(const nurbs_surface *nb, REAL s, REAL t, point_r3 *p,
 		*p = pt;
 }
 
-void
-trim_nurbs_point(const nurbs_surface *nb, REAL s, REAL t, point_r3 *p)
+/* The point at the located l, for degrees p, q: always inlined, so the
+ * common degrees get loops the compiler unrolls (the same operations in
+ * the same order as for any degree). */
+static inline __attribute__((always_inline)) void
+point_at(const nurbs_surface *nb, int p, int q, const struct locus *l,
+    point_r3 *o)
 {
 	REAL nu[MAXD + 1], nv[MAXD + 1], a[4] = { 0 };
-	struct locus l;
 	int i, j;
-	if (!degrees_ok(nb)) {
-		set_nan(p);
-		return;
-	}
-	locate(nb, s, t, &l);
-	basis(nb->ku + 1, nb->degu, l.ku, l.u, nu, NULL);
-	basis(nb->kv + 1, nb->degv, l.kv, l.v, nv, NULL);
-	for (i = 0; i <= nb->degu; i++) {
-		const point_r4 *row = nb->cp + (l.ku - nb->degu + i) * nb->ncpv
-		    + (l.kv - nb->degv) + 1;
+	basis(nb->ku + 1, p, l->ku, l->u, nu, NULL);
+	basis(nb->kv + 1, q, l->kv, l->v, nv, NULL);
+#pragma GCC unroll 8
+	for (i = 0; i <= p; i++) {
+		const point_r4 *row
+		    = nb->cp + (l->ku - p + i) * nb->ncpv + (l->kv - q) + 1;
 		REAL r[4] = { 0 };
-		for (j = 0; j <= nb->degv; j++) {
+#pragma GCC unroll 8
+		for (j = 0; j <= q; j++) {
 			REAL b = nv[j] * row[j].w;
 			r[0] += b * row[j].x;
 			r[1] += b * row[j].y;
@@ -444,9 +449,70 @@ trim_nurbs_point(const nurbs_surface *nb, REAL s, REAL t, point_r3 *p)
 		a[2] += nu[i] * r[2];
 		a[3] += nu[i] * r[3];
 	}
-	p->x = a[0] / a[3];
-	p->y = a[1] / a[3];
-	p->z = a[2] / a[3];
+	o->x = a[0] / a[3];
+	o->y = a[1] / a[3];
+	o->z = a[2] / a[3];
+}
+
+/* span0 that tries span *hint first (the span of a nearby point) and
+ * leaves the answer there: the span is unique, so the answer is
+ * span0's. */
+static inline int
+span_hint(const REAL *U, int p, int n, REAL u, int *hint)
+{
+	int k = *hint;
+	if (k >= p && k <= n && u < U[n + 1] && U[k] <= u && u < U[k + 1])
+		return k;
+	return *hint = span0(U, p, n, u);
+}
+
+void
+trim_nurbs_point_hint(
+    const nurbs_surface *nb, REAL s, REAL t, int hint[2], point_r3 *p)
+{
+	struct locus l;
+	const REAL *U = nb->ku + 1, *V = nb->kv + 1;
+	REAL u0, u1, v0, v1;
+	if (!degrees_ok(nb)) {
+		set_nan(p);
+		return;
+	}
+	/* locate(), with the hints */
+	u0 = U[nb->degu], u1 = U[nb->ncpu];
+	v0 = V[nb->degv], v1 = V[nb->ncpv];
+	l.lu = u1 - u0;
+	l.lv = v1 - v0;
+	l.u = u0 + clamp01(s) * l.lu;
+	l.v = v0 + clamp01(t) * l.lv;
+	if (l.u > u1)
+		l.u = u1;
+	if (l.v > v1)
+		l.v = v1;
+	l.ku = span_hint(U, nb->degu, nb->ncpu - 1, l.u, &hint[0]);
+	l.kv = span_hint(V, nb->degv, nb->ncpv - 1, l.v, &hint[1]);
+	if (nb->degu == 3 && nb->degv == 3)
+		point_at(nb, 3, 3, &l, p);
+	else if (nb->degu == 2 && nb->degv == 2)
+		point_at(nb, 2, 2, &l, p);
+	else
+		point_at(nb, nb->degu, nb->degv, &l, p);
+}
+
+void
+trim_nurbs_point(const nurbs_surface *nb, REAL s, REAL t, point_r3 *p)
+{
+	struct locus l;
+	if (!degrees_ok(nb)) {
+		set_nan(p);
+		return;
+	}
+	locate(nb, s, t, &l);
+	if (nb->degu == 3 && nb->degv == 3)
+		point_at(nb, 3, 3, &l, p);
+	else if (nb->degu == 2 && nb->degv == 2)
+		point_at(nb, 2, 2, &l, p);
+	else
+		point_at(nb, nb->degu, nb->degv, &l, p);
 }
 
 static void
@@ -681,7 +747,15 @@ trim_curve_point(const nurbs_curve *c, REAL x, point_r2 *p, point_r2 *dp)
 	if (u > u1)
 		u = u1;
 	k = span0(U, c->deg, c->ncp - 1, u);
-	basis(U, c->deg, k, u, n, dn);
+	/* Without dN, basis() makes the same N with the same operations. */
+	if (c->deg == 3)
+		basis(U, 3, k, u, n, dp ? dn : NULL);
+	else if (c->deg == 2)
+		basis(U, 2, k, u, n, dp ? dn : NULL);
+	else
+		basis(U, c->deg, k, u, n, dp ? dn : NULL);
+	if (!dp)
+		memset(dn, 0, sizeof dn);
 	for (i = 0; i <= c->deg; i++) {
 		const point_r3 *q = &c->cp[k - c->deg + i + 1];
 		REAL h[3] = { q->x * q->z, q->y * q->z, q->z };
@@ -776,50 +850,85 @@ trim_nurbs_prepared_free(struct trim_nurbs_prepared *pr)
 static void
 set_row(struct trim_nurbs_prepared *pr, REAL t)
 {
+	int k = pr->row_span;
 	pr->row_t = t;
-	pr->row_span = span0(pr->kv, pr->q, pr->ncpv - 1, t);
-	basis_inv(pr->kv, pr->q, pr->row_span, t,
-	    pr->vinv + (size_t)pr->row_span * (size_t)(pr->q * (pr->q + 1) / 2),
-	    pr->nv, pr->dnv);
+	/* Rows come in order: the last span usually holds t. */
+	if (!(k >= 0 && t < pr->kv[pr->ncpv] && pr->kv[k] <= t
+	        && t < pr->kv[k + 1]))
+		k = span0(pr->kv, pr->q, pr->ncpv - 1, t);
+	pr->row_span = k;
+	if (pr->q == 3)
+		basis_inv(pr->kv, 3, k, t, pr->vinv + (size_t)k * 6, pr->nv,
+		    pr->dnv);
+	else
+		basis_inv(pr->kv, pr->q, k, t,
+		    pr->vinv + (size_t)k * (size_t)(pr->q * (pr->q + 1) / 2),
+		    pr->nv, pr->dnv);
 	if (++pr->gen == 0) { /* wrapped: forget every column */
 		memset(pr->rowgen, 0, (size_t)pr->ncpu * sizeof *pr->rowgen);
 		pr->gen = 1;
 	}
 }
 
-/* Contract column i of the control net along v at the row. */
-static const REAL *
-row_column(struct trim_nurbs_prepared *pr, int i)
+/* Contract column i of the control net along v at the row.  The sums
+ * live in locals: stores through o could alias pr->nv, which would keep
+ * the compiler reloading it. */
+static inline __attribute__((always_inline)) const REAL *
+row_column(struct trim_nurbs_prepared *pr, int q, int i)
 {
 	REAL *o = pr->rowq + 8 * i;
-	const REAL *h;
-	int j, c;
+	REAL x = 0.0, y = 0.0, z = 0.0, w = 0.0;
+	REAL dx = 0.0, dy = 0.0, dz = 0.0, dw = 0.0;
+	const REAL *h, *nv = pr->nv, *dnv = pr->dnv;
+	int j;
 	if (pr->rowgen[i] == pr->gen)
 		return o;
 	h = pr->hw
 	    + 4
 	        * ((size_t)i * (size_t)pr->ncpv
-	            + (size_t)(pr->row_span - pr->q));
-	for (c = 0; c < 8; c++)
-		o[c] = 0.0;
-	for (j = 0; j <= pr->q; j++, h += 4)
-		for (c = 0; c < 4; c++) {
-			o[c] += pr->nv[j] * h[c];
-			o[4 + c] += pr->dnv[j] * h[c];
-		}
+	            + (size_t)(pr->row_span - q));
+#pragma GCC unroll 8
+	for (j = 0; j <= q; j++, h += 4) {
+		REAL n = nv[j], d = dnv[j];
+		x += n * h[0], y += n * h[1], z += n * h[2], w += n * h[3];
+		dx += d * h[0], dy += d * h[1], dz += d * h[2], dw += d * h[3];
+	}
+	o[0] = x, o[1] = y, o[2] = z, o[3] = w;
+	o[4] = dx, o[5] = dy, o[6] = dz, o[7] = dw;
 	pr->rowgen[i] = pr->gen;
 	return o;
+}
+
+/* The homogeneous point and its partials at s in span k, for degrees
+ * p, q (inlined, so that constant degrees unroll). */
+static inline __attribute__((always_inline)) void
+prepared_sum(struct trim_nurbs_prepared *pr, int p, int q, int k, REAL s,
+    REAL a[4], REAL as[4], REAL at[4])
+{
+	REAL nu[MAXD + 1], dnu[MAXD + 1];
+	int i, c;
+	basis_inv(pr->ku, p, k, s,
+	    pr->uinv + (size_t)k * (size_t)(p * (p + 1) / 2), nu, dnu);
+#pragma GCC unroll 8
+	for (i = 0; i <= p; i++) {
+		const REAL *o = row_column(pr, q, k - p + i);
+		REAL n = nu[i], d = dnu[i];
+		for (c = 0; c < 4; c++) {
+			a[c] += n * o[c];
+			as[c] += d * o[c];
+			at[c] += n * o[4 + c];
+		}
+	}
 }
 
 void
 trim_nurbs_prepared_eval(struct trim_nurbs_prepared *pr, REAL s, REAL t,
     point_r3 *p, point_r3 *ds, point_r3 *dt)
 {
-	REAL nu[MAXD + 1], dnu[MAXD + 1];
 	REAL a[4] = { 0 }, as[4] = { 0 }, at[4] = { 0 }, iw;
 	const REAL *U = pr->ku;
 	point_r3 pt;
-	int k = pr->last_span, i, c;
+	int k = pr->last_span;
 	s = clamp01(s);
 	t = clamp01(t);
 	if (pr->row_span < 0 || t != pr->row_t)
@@ -827,16 +936,10 @@ trim_nurbs_prepared_eval(struct trim_nurbs_prepared *pr, REAL s, REAL t,
 	/* Points come in rows: the span of the last s usually holds s. */
 	if (!(U[k] <= s && s < U[k + 1]))
 		pr->last_span = k = span0(U, pr->p, pr->ncpu - 1, s);
-	basis_inv(U, pr->p, k, s,
-	    pr->uinv + (size_t)k * (size_t)(pr->p * (pr->p + 1) / 2), nu, dnu);
-	for (i = 0; i <= pr->p; i++) {
-		const REAL *q = row_column(pr, k - pr->p + i);
-		for (c = 0; c < 4; c++) {
-			a[c] += nu[i] * q[c];
-			as[c] += dnu[i] * q[c];
-			at[c] += nu[i] * q[4 + c];
-		}
-	}
+	if (pr->p == 3 && pr->q == 3)
+		prepared_sum(pr, 3, 3, k, s, a, as, at);
+	else
+		prepared_sum(pr, pr->p, pr->q, k, s, a, as, at);
 	iw = 1.0 / a[3];
 	pt.x = a[0] * iw;
 	pt.y = a[1] * iw;

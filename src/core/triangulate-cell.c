@@ -40,6 +40,8 @@ struct cell_work {
 	struct bpoint *bp;
 	int m;
 	int side_first[4];
+	int corner[4];            /* vertex ids of the corners */
+	int edge[4];              /* grid edges of the sides */
 	int *head, *traversed;    /* [m] */
 	int nch;
 	int *ch;                  /* chain indices */
@@ -49,23 +51,16 @@ struct cell_work {
 };
 
 int
-trim_tri_push(struct trim_tri_out *out, int a, int b, int c)
+trim_tri_grow(struct trim_tri_out *out)
 {
-	if (out->ntri + 1 >= out->cap) {
-		int cap = out->cap ? 2 * out->cap : 1024;
-		Polvert_t *t = realloc(out->tri, (size_t)cap * sizeof *t);
-		if (!t) {
-			out->failed = 1;
-			return -1;
-		}
-		out->tri = t;
-		out->cap = cap;
+	int cap = out->cap ? 2 * out->cap : 1024;
+	Polvert_t *t = realloc(out->tri, (size_t)cap * sizeof *t);
+	if (!t) {
+		out->failed = 1;
+		return -1;
 	}
-	out->ntri++;
-	out->tri[out->ntri][0] = a;
-	out->tri[out->ntri][1] = b;
-	out->tri[out->ntri][2] = c;
-	out->tri[out->ntri][3] = 0;
+	out->tri = t;
+	out->cap = cap;
 	return 0;
 }
 
@@ -213,9 +208,11 @@ tri_quality(const point_r2 *a, const point_r2 *b, const point_r2 *c)
 }
 
 /* Smallest triangle quality of the fan from v, or -1 if there is no fan
- * from v. */
+ * from v.  The caller only wants fans better than beat: once the worst
+ * triangle is no better, the rest is not looked at (and a value <= beat
+ * returned). */
 static double
-fan_quality(const point_r2 *P, int m, int v)
+fan_quality(const point_r2 *P, int m, int v, double beat)
 {
 	double worst = 1.0;
 	int k;
@@ -226,6 +223,8 @@ fan_quality(const point_r2 *P, int m, int v)
 			return -1.0;
 		q = tri_quality(&P[v], a, b);
 		worst = q < worst ? q : worst;
+		if (worst <= beat)
+			return worst;
 	}
 	return worst;
 }
@@ -236,23 +235,21 @@ fan_quality(const point_r2 *P, int m, int v)
 static int
 fan_candidates(const point_r2 *P, int m, int cand[8])
 {
+	REAL key0[4] = { P[0].x, P[0].y, P[0].x + P[0].y, P[0].x - P[0].y };
+	REAL best[8]; /* the keys of the candidates so far */
 	int k, j, n = 0;
-	for (k = 0; k < 8; k++)
+	for (k = 0; k < 8; k++) {
 		cand[k] = 0;
+		best[k] = key0[k / 2];
+	}
 	for (k = 1; k < m; k++) {
 		REAL key[4] = { P[k].x, P[k].y, P[k].x + P[k].y,
 			        P[k].x - P[k].y };
 		for (j = 0; j < 4; j++) {
-			const point_r2 *lo = &P[cand[2 * j]];
-			const point_r2 *hi = &P[cand[2 * j + 1]];
-			REAL klo = j == 0 ? lo->x : j == 1 ? lo->y
-			         : j == 2 ? lo->x + lo->y : lo->x - lo->y;
-			REAL khi = j == 0 ? hi->x : j == 1 ? hi->y
-			         : j == 2 ? hi->x + hi->y : hi->x - hi->y;
-			if (key[j] < klo)
-				cand[2 * j] = k;
-			if (key[j] > khi)
-				cand[2 * j + 1] = k;
+			if (key[j] < best[2 * j])
+				cand[2 * j] = k, best[2 * j] = key[j];
+			if (key[j] > best[2 * j + 1])
+				cand[2 * j + 1] = k, best[2 * j + 1] = key[j];
 		}
 	}
 	for (k = 0; k < 8; k++) {
@@ -274,7 +271,7 @@ try_fan(const point_r2 *P, const int *poly, int m, struct trim_tri_out *out)
 	for (i = 0; i < ncand; i++) {
 		double q;
 		v = m > FAN_MAX ? cand[i] : i;
-		q = fan_quality(P, m, v);
+		q = fan_quality(P, m, v, bq);
 		if (q > bq) {
 			bq = q;
 			best = v;
@@ -393,6 +390,14 @@ build_boundary(const struct trim_cut *cut, int i, int j, struct cell_work *w)
 	int right = (i + 1) * (nv - 1) + j, left = i * (nv - 1) + j;
 	w->bp = NULL;
 	w->m = 0;
+	w->corner[0] = i * nv + j;
+	w->corner[1] = (i + 1) * nv + j;
+	w->corner[2] = (i + 1) * nv + j + 1;
+	w->corner[3] = i * nv + j + 1;
+	w->edge[0] = bottom;
+	w->edge[1] = right;
+	w->edge[2] = top;
+	w->edge[3] = left;
 	w->side_first[0] = w->m;
 	if (push_bp(w, &cap, i * nv + j, 0) ||
 	    push_edge(cut, w, &cap, bottom, 0, 0))
@@ -460,13 +465,23 @@ poly_push(struct cell_work *w, int vid)
 	return 0;
 }
 
+/* The boundary point of vertex vid, or -1.  Each side holds its corner
+ * and then its edge's vertices (ids contiguous per edge, increasing on
+ * the bottom and right sides, decreasing on the others), and no id
+ * appears twice, so the index follows from the id. */
 static int
-find_bp(const struct cell_work *w, int vid)
+find_bp(const struct trim_cut *cut, const struct cell_work *w, int vid)
 {
-	int k;
-	for (k = 0; k < w->m; k++)
-		if (w->bp[k].vid == vid)
-			return k;
+	int s;
+	for (s = 0; s < 4; s++) {
+		int a = cut->edge_vstart[w->edge[s]];
+		int b = cut->edge_vstart[w->edge[s] + 1];
+		if (vid == w->corner[s])
+			return w->side_first[s];
+		if (vid >= a && vid < b)
+			return w->side_first[s] + 1 +
+			       (s < 2 ? vid - a : b - 1 - vid);
+	}
 	return -1;
 }
 
@@ -561,8 +576,9 @@ setup_chains(const struct trim_cut *cut, int cell, struct cell_work *w)
 		const struct trim_chain *c;
 		w->ch[q] = cut->chain_order[a + q];
 		c = &cut->chain[w->ch[q]];
-		w->sbp[q] = find_bp(w, cut->rp_vid[chain_rp(cut, c, 0)]);
-		w->ebp[q] = find_bp(w, cut->rp_vid[chain_rp(cut, c, c->nseg)]);
+		w->sbp[q] = find_bp(cut, w, cut->rp_vid[chain_rp(cut, c, 0)]);
+		w->ebp[q] = find_bp(cut, w,
+		                    cut->rp_vid[chain_rp(cut, c, c->nseg)]);
 		if (w->sbp[q] < 0 || w->ebp[q] < 0)
 			return -1;
 		w->used[q] = 0;

@@ -44,6 +44,16 @@
  * any tolerance. */
 #define SNAP 1e-12
 
+/* One direction of the grid for fast lookups: lut[b] is a line index
+ * near the largest one at or below b / nb, so index_below takes a step
+ * or two instead of a binary search. */
+struct axis {
+	const REAL *X; /* 0-based iso-values */
+	int n;
+	int nb;   /* buckets; 0 when lut is missing */
+	int *lut; /* [nb + 1] */
+};
+
 struct tri_ctx {
 	const struct trim_loops *loops;
 	Grid_par_t *g;
@@ -54,6 +64,7 @@ struct tri_ctx {
 	int nrp, caprp;
 	int *loop_first, *loop_n; /* refined loops */
 	int *rp_edge;             /* edge of each refined point, or -1 */
+	struct axis au, av;       /* lookups on U and V */
 };
 
 /* ------------------------------------------------------------------
@@ -77,6 +88,48 @@ index_below(const REAL *X, int n, REAL x)
 	return lo;
 }
 
+/* index_below through the bucket table: the same answer (the search
+ * corrects whatever the table says), in O(1) for grids whose lines are
+ * not crowded into few buckets. */
+static inline __attribute__((always_inline)) int
+line_below(const struct axis *a, REAL x)
+{
+	const REAL *X = a->X;
+	int k, n = a->n;
+	if (!a->nb || !(x >= 0.0) || !(x < 1.0))
+		return index_below(X, n, x);
+	k = a->lut[(int)(x * a->nb)];
+	while (k > 0 && X[k] > x)
+		k--;
+	while (k + 1 < n && X[k + 1] <= x)
+		k++;
+	return k;
+}
+
+static void
+axis_set(struct axis *a, const REAL *X, int n)
+{
+	int b, k = 0, nb = 4 * n;
+	int *lut = a->nb >= nb ? a->lut : realloc(a->lut, (size_t)(nb + 1) *
+	                                                   sizeof *lut);
+	a->X = X;
+	a->n = n;
+	if (!lut) {
+		free(a->lut);
+		a->lut = NULL;
+		a->nb = 0;
+		return;
+	}
+	a->lut = lut;
+	a->nb = nb;
+	for (b = 0; b <= nb; b++) {
+		REAL x = (REAL)b / nb;
+		while (k + 1 < n && X[k + 1] <= x)
+			k++;
+		lut[b] = k;
+	}
+}
+
 static void
 ctx_grid(struct tri_ctx *c)
 {
@@ -84,6 +137,8 @@ ctx_grid(struct tri_ctx *c)
 	c->V = c->g->v + 1;
 	c->nu = c->g->nu;
 	c->nv = c->g->nv;
+	axis_set(&c->au, c->U, c->nu);
+	axis_set(&c->av, c->V, c->nv);
 }
 
 /* Insert iso-value x into direction dir of the grid, keeping it sorted
@@ -115,18 +170,24 @@ grid_insert(struct tri_ctx *c, int dir, REAL x)
  * Stage 1: cutting the loops at the grid lines.
  * ---------------------------------------------------------------- */
 
-static int
+static int __attribute__((noinline))
+grow_rp(struct tri_ctx *c)
+{
+	int cap = c->caprp ? 2 * c->caprp : 4096;
+	struct trim_rpt *p = realloc(c->rp, (size_t)cap * sizeof *p);
+	if (!p)
+		return trim_error_set(_TRIM_ERR_GENERIC,
+		                      "out of memory cutting trims");
+	c->rp = p;
+	c->caprp = cap;
+	return 0;
+}
+
+static inline int
 push_rp(struct tri_ctx *c, REAL x, REAL y, int ku, int kv)
 {
-	if (c->nrp == c->caprp) {
-		int cap = c->caprp ? 2 * c->caprp : 4096;
-		struct trim_rpt *p = realloc(c->rp, (size_t)cap * sizeof *p);
-		if (!p)
-			return trim_error_set(_TRIM_ERR_GENERIC,
-			                      "out of memory cutting trims");
-		c->rp = p;
-		c->caprp = cap;
-	}
+	if (c->nrp == c->caprp && grow_rp(c))
+		return _TRIM_ERR_GENERIC;
 	c->rp[c->nrp].x = x;
 	c->rp[c->nrp].y = y;
 	c->rp[c->nrp].ku = ku;
@@ -144,12 +205,14 @@ clamp_open(REAL x, REAL lo, REAL hi)
 }
 
 /* The next iso-line index from coordinate x moving in direction s. */
+/* The next iso-line index moving in direction s from a point on line
+ * on (or -1) whose coordinate has line_below() = below. */
 static int
-next_line(const REAL *X, int n, REAL x, int on, int s)
+next_line(int below, int on, int s)
 {
 	if (on >= 0)
 		return on + s;
-	return s > 0 ? index_below(X, n, x) + 1 : index_below(X, n, x);
+	return s > 0 ? below + 1 : below;
 }
 
 /* Which line segment P->Q meets first when both the u-line x = ux and
@@ -172,12 +235,12 @@ first_line(const struct trim_rpt *P, const struct trim_rpt *Q, REAL ux,
 /* Emit the crossings of segment P->Q with the grid, in order. */
 static int
 cut_segment(struct tri_ctx *c, const struct trim_rpt *P,
-            const struct trim_rpt *Q)
+            const struct trim_rpt *Q, const int below[2])
 {
 	const REAL *U = c->U, *V = c->V;
 	int sx = (Q->x > P->x) - (Q->x < P->x), sy = (Q->y > P->y) - (Q->y < P->y);
-	int iu = sx ? next_line(U, c->nu, P->x, P->ku, sx) : 0;
-	int iv = sy ? next_line(V, c->nv, P->y, P->kv, sy) : 0;
+	int iu = sx ? next_line(below[0], P->ku, sx) : 0;
+	int iv = sy ? next_line(below[1], P->kv, sy) : 0;
 	for (;;) {
 		int uok = sx > 0 ? iu < c->nu && U[iu] < Q->x
 		                 : sx < 0 && iu >= 0 && U[iu] > Q->x;
@@ -241,11 +304,13 @@ cut_segment(struct tri_ctx *c, const struct trim_rpt *P,
 	}
 }
 
-/* The grid line within SNAP of x, or -1. */
+/* The grid line within SNAP of x, or -1; *below gets line_below(x). */
 static int
-snap_line(const REAL *X, int n, REAL x)
+snap_line(const struct axis *a, REAL x, int *below)
 {
-	int k = index_below(X, n, x);
+	const REAL *X = a->X;
+	int n = a->n, k = line_below(a, x);
+	*below = k;
 	if (x - X[k] <= SNAP)
 		return k;
 	if (k + 1 < n && X[k + 1] - x <= SNAP)
@@ -253,11 +318,14 @@ snap_line(const REAL *X, int n, REAL x)
 	return -1;
 }
 
+/* Point p snapped to the grid lines near it; below[] gets the lines at
+ * or below its coordinates, for cut_segment. */
 static void
-classify(const struct tri_ctx *c, const point_r2 *p, struct trim_rpt *r)
+classify(const struct tri_ctx *c, const point_r2 *p, struct trim_rpt *r,
+         int below[2])
 {
-	r->ku = snap_line(c->U, c->nu, p->x);
-	r->kv = snap_line(c->V, c->nv, p->y);
+	r->ku = snap_line(&c->au, p->x, &below[0]);
+	r->kv = snap_line(&c->av, p->y, &below[1]);
 	r->x = r->ku >= 0 ? c->U[r->ku] : p->x;
 	r->y = r->kv >= 0 ? c->V[r->kv] : p->y;
 }
@@ -271,22 +339,27 @@ cut_loops(struct tri_ctx *c)
 	for (k = 0; k < L->nloops; k++) {
 		const struct trim_loop *l = &L->loop[k];
 		struct trim_rpt first, P, Q;
+		int bfirst[2], bp[2], bq[2];
 		c->loop_first[k] = c->nrp;
 		c->loop_n[k] = 0;
 		if (l->n < 3)
 			continue;
-		classify(c, &L->pt[l->first], &first);
+		classify(c, &L->pt[l->first], &first, bfirst);
 		P = first;
+		bp[0] = bfirst[0], bp[1] = bfirst[1];
 		for (i = 0; i < l->n; i++) {
 			if (push_rp(c, P.x, P.y, P.ku, P.kv))
 				return _TRIM_ERR_GENERIC;
-			if (i + 1 < l->n)
-				classify(c, &L->pt[l->first + i + 1], &Q);
-			else
+			if (i + 1 < l->n) {
+				classify(c, &L->pt[l->first + i + 1], &Q, bq);
+			} else {
 				Q = first;
-			if (cut_segment(c, &P, &Q))
+				bq[0] = bfirst[0], bq[1] = bfirst[1];
+			}
+			if (cut_segment(c, &P, &Q, bp))
 				return _TRIM_ERR_GENERIC;
 			P = Q;
+			bp[0] = bq[0], bp[1] = bq[1];
 		}
 		c->loop_n[k] = c->nrp - c->loop_first[k];
 	}
@@ -303,10 +376,10 @@ static int
 point_edge(const struct tri_ctx *c, const struct trim_rpt *r)
 {
 	if (r->ku >= 0 && r->kv < 0)
-		return r->ku * (c->nv - 1) + index_below(c->V, c->nv, r->y);
+		return r->ku * (c->nv - 1) + line_below(&c->av, r->y);
 	if (r->kv >= 0 && r->ku < 0)
 		return c->nu * (c->nv - 1) + r->kv * (c->nu - 1) +
-		       index_below(c->U, c->nu, r->x);
+		       line_below(&c->au, r->x);
 	return -1;
 }
 
@@ -497,8 +570,8 @@ refine_dense(struct tri_ctx *c, struct check_state *s)
 	for (i = 0; i < c->nrp; i++) {
 		const struct trim_rpt *r = &c->rp[i];
 		if (r->ku < 0 && r->kv < 0)
-			count[index_below(c->V, c->nv, r->y) * ncol +
-			      index_below(c->U, c->nu, r->x)]++;
+			count[line_below(&c->av, r->y) * ncol +
+			      line_below(&c->au, r->x)]++;
 	}
 	s->nins = 0;
 	for (i = 0; i < ncells; i++) {
@@ -613,7 +686,7 @@ seg_cell(const struct tri_ctx *c, const struct trim_rpt *A,
 	else if (B->ku >= 0)
 		col = A->x > B->x ? B->ku : B->ku - 1;
 	else
-		col = index_below(c->U, c->nu, A->x);
+		col = line_below(&c->au, A->x);
 	if (A->kv >= 0 && A->kv == B->kv)
 		row = B->x > A->x ? A->kv : A->kv - 1;
 	else if (A->kv >= 0 && B->kv >= 0)
@@ -623,7 +696,7 @@ seg_cell(const struct tri_ctx *c, const struct trim_rpt *A,
 	else if (B->kv >= 0)
 		row = A->y > B->y ? B->kv : B->kv - 1;
 	else
-		row = index_below(c->V, c->nv, A->y);
+		row = line_below(&c->av, A->y);
 	if (col < 0 || col >= c->nu - 1 || row < 0 || row >= c->nv - 1)
 		return -1;
 	return row * (c->nu - 1) + col;
@@ -639,6 +712,31 @@ coord_cmp(const void *a, const void *b)
 {
 	const struct coord_rp *p = a, *q = b;
 	return p->coord < q->coord ? -1 : (p->coord > q->coord ? 1 : 0);
+}
+
+/* Sort the points of one grid edge by coord.  A trim running along the
+ * edge puts them there in loop order, already sorted one way or the
+ * other, which is checked first.  Points of equal coord on one edge
+ * are the same point, so their order does not matter. */
+static void
+sort_edge(struct coord_rp *e, int n)
+{
+	int i, up = 1, down = 1;
+	for (i = 1; i < n && (up || down); i++) {
+		up = up && e[i - 1].coord <= e[i].coord;
+		down = down && e[i - 1].coord >= e[i].coord;
+	}
+	if (up)
+		return;
+	if (!down) {
+		qsort(e, (size_t)n, sizeof *e, coord_cmp);
+		return;
+	}
+	for (i = 0; i < n / 2; i++) {
+		struct coord_rp t = e[i];
+		e[i] = e[n - 1 - i];
+		e[n - 1 - i] = t;
+	}
 }
 
 /* Vertex ids: grid vertices, then the points on grid edges (shared by
@@ -684,7 +782,7 @@ number_vertices(struct tri_ctx *c, struct mesh_state *m)
 	for (e = 0; e < nedges; e++) {
 		int a = e ? estart[e - 1] : 0, b = estart[e], k;
 		if (b - a > 1)
-			qsort(ep + a, (size_t)(b - a), sizeof *ep, coord_cmp);
+			sort_edge(ep + a, b - a);
 		m->edge_vstart[e] = id;
 		for (k = a; k < b; k++) {
 			if (k == a || ep[k].coord != ep[k - 1].coord) {
@@ -793,12 +891,20 @@ cell_neighbour(const struct tri_ctx *c, int cell, int side)
 static void
 flood(const struct tri_ctx *c, struct mesh_state *m, int qhead, int qtail)
 {
+	int ncol = c->nu - 1, nrow = c->nv - 1;
 	while (qhead < qtail) {
 		int cell = m->queue[qhead++], s;
+		int i = cell % ncol, j = cell / ncol;
+		/* cell_neighbour's sides in its order */
+		int nb4[4] = { j > 0 ? cell - ncol : -1,
+			       i + 1 < ncol ? cell + 1 : -1,
+			       j + 1 < nrow ? cell + ncol : -1,
+			       i > 0 ? cell - 1 : -1 };
+		unsigned char st = m->status[cell];
 		for (s = 0; s < 4; s++) {
-			int nb = cell_neighbour(c, cell, s);
+			int nb = nb4[s];
 			if (nb >= 0 && m->status[nb] == 0) {
-				m->status[nb] = m->status[cell];
+				m->status[nb] = st;
 				m->queue[qtail++] = nb;
 			}
 		}
@@ -875,13 +981,20 @@ emit_cells(struct tri_ctx *c, struct mesh_state *m, struct trim_tri_out *out,
 
 /* Unique edges of the triangles, through the out-edges of each vertex:
  * an edge a-b is listed once, by the triangle that has it as a->b with
- * a < b, or by the only triangle that has it when no twin exists. */
+ * a < b, or by the only triangle that has it when no twin exists.
+ * Each corner of a triangle at a records both its edges, a->next and
+ * prev->a, so whether b->a exists is read from a stamp of a's in-edges:
+ * a vertex of high degree (a fan centre) costs its degree, not its
+ * square. */
 static int
 unique_edges(struct trim_tri_result *res)
 {
-	int n = res->npt, t, k, *start = calloc((size_t)n + 2, sizeof *start);
-	int *to = malloc((size_t)(3 * res->ntri + 1) * sizeof *to), nseg = 0;
-	if (!start || !to)
+	int n = res->npt, t, k, nseg = 0;
+	int *start = calloc((size_t)n + 2, sizeof *start);
+	int *stamp = calloc((size_t)n + 2, sizeof *stamp);
+	int *to = malloc((size_t)(3 * res->ntri + 1) * sizeof *to);
+	int *from = malloc((size_t)(3 * res->ntri + 1) * sizeof *from);
+	if (!start || !stamp || !to || !from)
 		goto fail;
 	for (t = 1; t <= res->ntri; t++)
 		for (k = 0; k < 3; k++)
@@ -891,22 +1004,23 @@ unique_edges(struct trim_tri_result *res)
 	/* start[v] ends v's list; filling backwards leaves it at its
 	 * start. */
 	for (t = 1; t <= res->ntri; t++)
-		for (k = 0; k < 3; k++)
-			to[--start[res->tri[t][k]]] = res->tri[t][(k + 1) % 3];
+		for (k = 0; k < 3; k++) {
+			int e = --start[res->tri[t][k]];
+			to[e] = res->tri[t][(k + 1) % 3];
+			from[e] = res->tri[t][(k + 2) % 3];
+		}
 	res->seg = malloc((size_t)(3 * res->ntri / 2 + n + 2) *
 	                  sizeof *res->seg);
 	if (!res->seg)
 		goto fail;
 	for (k = 1; k <= n; k++) {
 		int e;
+		for (e = start[k]; e < start[k + 1]; e++)
+			stamp[from[e]] = k; /* the edge from[e]->k exists */
 		for (e = start[k]; e < start[k + 1]; e++) {
-			int b = to[e], f, twin = 0;
-			if (k > b) {
-				for (f = start[b]; f < start[b + 1] && !twin; f++)
-					twin = to[f] == k;
-				if (twin)
-					continue;
-			}
+			int b = to[e];
+			if (k > b && stamp[b] == k)
+				continue;
 			nseg++;
 			res->seg[nseg][0] = k < b ? k : b;
 			res->seg[nseg][1] = k < b ? b : k;
@@ -914,11 +1028,15 @@ unique_edges(struct trim_tri_result *res)
 	}
 	res->nseg = nseg;
 	free(start);
+	free(stamp);
 	free(to);
+	free(from);
 	return 0;
 fail:
 	free(start);
+	free(stamp);
 	free(to);
+	free(from);
 	return -1;
 }
 
@@ -1098,6 +1216,8 @@ done:
 	free(c.loop_first);
 	free(c.loop_n);
 	free(c.rp_edge);
+	free(c.au.lut);
+	free(c.av.lut);
 	free(s.ins);
 	free(s.bad_seg);
 	return rc;
