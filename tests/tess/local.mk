@@ -17,3 +17,10 @@ tests_tess_test_predicates_SOURCES = tests/tess/test-predicates.c
 tests_tess_test_predicates_CPPFLAGS = $(TESTS_CPPFLAGS)
 tests_tess_test_predicates_LDADD = $(TESTS_CORE_LIBS)
 TESTS += tests/tess/test-predicates
+
+check_PROGRAMS += tests/tess/test-bounds-cache
+tests_tess_test_bounds_cache_SOURCES = tests/tess/test-bounds-cache.c
+tests_tess_test_bounds_cache_CPPFLAGS = $(TESTS_CPPFLAGS)
+tests_tess_test_bounds_cache_CFLAGS = $(AM_CFLAGS) -pthread
+tests_tess_test_bounds_cache_LDADD = $(TESTS_CORE_LIBS) -lpthread
+TESTS += tests/tess/test-bounds-cache
