@@ -74,5 +74,20 @@
       <summary>Show timing</summary>
       <description>Show the time from a change to both panes redrawn.</description>
     </key>
+    <key name="snap-grid" type="b">
+      <default>false</default>
+      <summary>Snap to the grid</summary>
+      <description>Points dragged or drawn in the domain snap to the grid iso-lines.</description>
+    </key>
+    <key name="snap-knots" type="b">
+      <default>false</default>
+      <summary>Snap to knot lines</summary>
+      <description>Points dragged or drawn in the domain snap to the knot lines of the surface.</description>
+    </key>
+    <key name="snap-border" type="b">
+      <default>true</default>
+      <summary>Snap to the border</summary>
+      <description>Points dragged or drawn in the domain snap to the sides of the unit square.</description>
+    </key>
   </schema>
 </schemalist>

@@ -117,7 +117,7 @@ set_accels(GtkApplication *app)
 {
 	static const struct {
 		const char *action;
-		const char *accels[3];
+		const char *accels[3]; /* NULL-terminated */
 	} accels[] = {
 		{ "app.quit", { "<Primary>q", NULL } },
 		{ "win.open", { "<Primary>o", NULL } },
@@ -126,6 +126,15 @@ set_accels(GtkApplication *app)
 		{ "win.reset-views", { "<Primary>0", NULL } },
 		{ "win.show-timing", { "<Primary>t", NULL } },
 		{ "win.show-help-overlay", { "<Primary>question", NULL } },
+		{ "win.undo", { "<Primary>z", NULL } },
+		{ "win.redo", { "<Primary><Shift>z", "<Primary>y" } },
+		{ "win.save", { "<Primary>s", NULL } },
+		{ "win.save-as", { "<Primary><Shift>s", NULL } },
+		{ "win.new-from-surface", { "<Primary>n", NULL } },
+		{ "win.draw-loop", { "<Primary>d", NULL } },
+		{ "win.snap-grid", { "<Primary>g", NULL } },
+		{ "win.snap-knots", { "<Primary>k", NULL } },
+		{ "win.snap-border", { "<Primary>b", NULL } },
 	};
 
 	for (size_t i = 0; i < G_N_ELEMENTS(accels); i++)

@@ -20,12 +20,14 @@
 #include <trim/trim-ext.h>
 
 #include "dedit-document.h"
+#include "model/dedit-file.h"
 
 struct _DeditDocument {
 	GObject parent_instance;
 
 	char *path;
 	DeditGeometry *geom;
+	DeditModel *model; /* NULL for a mesh */
 	DeditParams params;
 
 	guint requested; /* generation of the newest request */
@@ -140,6 +142,7 @@ count_triangles(const Trimmed_surface_t *ts)
 /* What a worker is given: its own references, nothing shared mutable. */
 typedef struct {
 	DeditGeometry *geom;
+	DeditModel *model; /* NULL for a mesh */
 	DeditParams params;
 	guint generation;
 	gint64 requested_at;
@@ -363,6 +366,71 @@ request(DeditDocument *doc)
 }
 
 /* ------------------------------------------------------------------
+ * The editing model
+ * ---------------------------------------------------------------- */
+
+/* Every change of the model (edit, drag update, undo) becomes a new
+ * immutable geometry: the worker may still hold the old one. */
+static void
+model_notify_cb(DeditModel *model, gpointer data)
+{
+	DeditDocument *doc = data;
+	Trimmed_nurbs_t *tn = dedit_model_to_trimmed_nurbs(model);
+
+	if (tn)
+		dedit_document_set_geometry(doc, dedit_geometry_new_tnurbs(tn));
+}
+
+static void
+install_model(DeditDocument *doc, DeditModel *take)
+{
+	if (doc->model) {
+		dedit_model_set_notify(doc->model, NULL, NULL);
+		dedit_model_free(doc->model);
+	}
+	doc->model = take;
+	if (take)
+		dedit_model_set_notify(take, model_notify_cb, doc);
+}
+
+DeditModel *
+dedit_document_get_model(DeditDocument *doc)
+{
+	return doc->model;
+}
+
+void
+dedit_document_set_model(DeditDocument *doc, DeditModel *take, const char *path)
+{
+	char *p = g_strdup(path);
+
+	g_free(doc->path);
+	doc->path = p;
+	install_model(doc, take);
+	if (take)
+		model_notify_cb(take, doc);
+}
+
+gboolean
+dedit_document_save(DeditDocument *doc, const char *path, GError **error)
+{
+	char *p;
+
+	if (!doc->model) {
+		g_set_error(error, DEDIT_ERROR, _TRIM_ERR_FWRITE, "%s",
+		    _("A mesh cannot be saved as a trimmed surface."));
+		return FALSE;
+	}
+	if (!dedit_model_save(doc->model, path, error))
+		return FALSE;
+	p = g_strdup(path);
+	g_free(doc->path);
+	doc->path = p;
+	g_signal_emit(doc, signals[SIGNAL_GEOMETRY_CHANGED], 0);
+	return TRUE;
+}
+
+/* ------------------------------------------------------------------
  * Loading
  * ---------------------------------------------------------------- */
 
@@ -426,6 +494,21 @@ dedit_document_load(DeditDocument *doc, const char *path, GError **error)
 		g_set_error(error, DEDIT_ERROR, rc ? rc : _TRIM_ERR_FREAD, "%s",
 		    Trim_error_msg());
 		return FALSE;
+	}
+	if (g->tnurbs) {
+		GError *e = NULL;
+		DeditModel *m
+		    = dedit_model_new_from_trimmed_nurbs(g->tnurbs, NULL, &e);
+		if (!m) {
+			g_propagate_error(error, e);
+			dedit_geometry_unref(g);
+			doc->err_line = doc->err_column = 0;
+			g_strlcpy(doc->err_file, path, sizeof(doc->err_file));
+			return FALSE;
+		}
+		install_model(doc, m);
+	} else {
+		install_model(doc, NULL);
 	}
 	g_free(doc->path);
 	doc->path = g_strdup(path);
@@ -532,6 +615,7 @@ dedit_document_finalize(GObject *object)
 	DeditDocument *doc = DEDIT_DOCUMENT(object);
 
 	g_free(doc->path);
+	install_model(doc, NULL);
 	dedit_geometry_unref(doc->geom);
 	tess_free(doc->tess);
 	G_OBJECT_CLASS(dedit_document_parent_class)->finalize(object);

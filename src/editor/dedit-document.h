@@ -20,6 +20,8 @@
 #include <gio/gio.h>
 #include <trim/trim-core.h>
 
+#include "model/dedit-model.h"
+
 G_BEGIN_DECLS
 
 /* Immutable, shared geometry: exactly one of tnurbs and mesh is set. */
@@ -97,6 +99,20 @@ gboolean dedit_document_is_busy(DeditDocument *doc);
 void dedit_document_wait(DeditDocument *doc);
 /* Generation of the newest request made. */
 guint dedit_document_get_requested(DeditDocument *doc);
+
+/* The editing model: made on load from a .tree or a .db (the whole
+ * square active); NULL for a .m mesh, which cannot be edited.  Edits go
+ * to the model; its notify callback hands a new geometry to the
+ * document, which retessellates.  Borrowed. */
+DeditModel *dedit_document_get_model(DeditDocument *doc);
+/* Replace the model (a recovered document, a new trimmed surface);
+ * path becomes the document's file (NULL: untitled). */
+void dedit_document_set_model(
+    DeditDocument *doc, DeditModel *take, const char *path);
+/* Save the model as .tree at path (atomic); on success path becomes the
+ * document's file and the model is marked saved. */
+gboolean dedit_document_save(
+    DeditDocument *doc, const char *path, GError **error);
 
 /* Errors of the dedit domain: the code is a _TRIM_ERR_* value. */
 #define DEDIT_ERROR (dedit_error_quark())

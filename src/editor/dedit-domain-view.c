@@ -14,32 +14,13 @@
 
 #include <glib/gi18n.h>
 
-#include "dedit-domain-view.h"
-
-struct _DeditDomainView {
-	GtkDrawingArea parent_instance;
-
-	DeditDocument *doc;
-	gulong changed_id;
-	double zoom; /* 1: the square fits the pane */
-	double pan_x, pan_y; /* pixels */
-	gboolean dragging;
-	double drag_x, drag_y;
-	gboolean hover;
-	double hover_u, hover_v;
-};
+#include "dedit-domain-private.h"
+#include "model/dedit-model.h"
 
 enum { SIGNAL_HOVER, SIGNAL_DRAWN, N_SIGNALS };
 static guint signals[N_SIGNALS];
 
 G_DEFINE_TYPE(DeditDomainView, dedit_domain_view, GTK_TYPE_DRAWING_AREA)
-
-/* How a painter maps the unit square onto the target. */
-typedef struct {
-	double ox, oy; /* device position of (0, 0) */
-	double s; /* device units per domain unit; v grows upwards */
-	double px; /* one device pixel in domain units */
-} Xform;
 
 #define N_LEVEL_COLOURS 6
 static const double level_rgb[N_LEVEL_COLOURS][3] = {
@@ -184,8 +165,8 @@ dedit_region_name(const Trimmed_nurbs_t *tn, gboolean active, int depth)
  * Painting
  * ---------------------------------------------------------------- */
 
-static void
-to_dev(const Xform *x, double u, double v, double *dx, double *dy)
+void
+dedit_domain_to_dev(const Xform *x, double u, double v, double *dx, double *dy)
 {
 	*dx = x->ox + u * x->s;
 	*dy = x->oy - v * x->s;
@@ -198,7 +179,7 @@ loop_path(cairo_t *cr, const Xform *x, const Trimming_curve_t *c)
 	double *xy = dedit_loop_polyline(c, &n), dx, dy;
 
 	for (int i = 0; i < n; i++) {
-		to_dev(x, xy[2 * i], xy[2 * i + 1], &dx, &dy);
+		dedit_domain_to_dev(x, xy[2 * i], xy[2 * i + 1], &dx, &dy);
 		if (i == 0)
 			cairo_move_to(cr, dx, dy);
 		else
@@ -268,14 +249,14 @@ paint_knots(cairo_t *cr, const Xform *x, const nurbs_surface *s)
 	cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
 	cairo_set_dash(cr, dash, 2, 0);
 	for (int i = 0; i < nu; i++) {
-		to_dev(x, ku[i], 0, &d0, &e0);
-		to_dev(x, ku[i], 1, &d1, &e1);
+		dedit_domain_to_dev(x, ku[i], 0, &d0, &e0);
+		dedit_domain_to_dev(x, ku[i], 1, &d1, &e1);
 		cairo_move_to(cr, d0, e0);
 		cairo_line_to(cr, d1, e1);
 	}
 	for (int i = 0; i < nv; i++) {
-		to_dev(x, 0, kv[i], &d0, &e0);
-		to_dev(x, 1, kv[i], &d1, &e1);
+		dedit_domain_to_dev(x, 0, kv[i], &d0, &e0);
+		dedit_domain_to_dev(x, 1, kv[i], &d1, &e1);
 		cairo_move_to(cr, d0, e0);
 		cairo_line_to(cr, d1, e1);
 	}
@@ -295,14 +276,14 @@ paint_grid(cairo_t *cr, const Xform *x, const Grid_par_t *g)
 	    cr, 0.35, 0.35, 0.35, CLAMP(spacing / 12.0, 0.15, 0.55));
 	cairo_set_line_width(cr, 0.7 * x->px);
 	for (int i = 1; i <= g->nu; i++) {
-		to_dev(x, g->u[i], 0, &d0, &e0);
-		to_dev(x, g->u[i], 1, &d1, &e1);
+		dedit_domain_to_dev(x, g->u[i], 0, &d0, &e0);
+		dedit_domain_to_dev(x, g->u[i], 1, &d1, &e1);
 		cairo_move_to(cr, d0, e0);
 		cairo_line_to(cr, d1, e1);
 	}
 	for (int i = 1; i <= g->nv; i++) {
-		to_dev(x, 0, g->v[i], &d0, &e0);
-		to_dev(x, 1, g->v[i], &d1, &e1);
+		dedit_domain_to_dev(x, 0, g->v[i], &d0, &e0);
+		dedit_domain_to_dev(x, 1, g->v[i], &d1, &e1);
 		cairo_move_to(cr, d0, e0);
 		cairo_line_to(cr, d1, e1);
 	}
@@ -391,8 +372,8 @@ paint_triangulation_fast(
 			const point_r2 *a = &t->domain.pt[p[k]];
 			const point_r2 *b = &t->domain.pt[p[(k + 1) % n]];
 			double ax, ay, bx, by;
-			to_dev(x, a->x, a->y, &ax, &ay);
-			to_dev(x, b->x, b->y, &bx, &by);
+			dedit_domain_to_dev(x, a->x, a->y, &ax, &ay);
+			dedit_domain_to_dev(x, b->x, b->y, &bx, &by);
 			mask_line(m, stride, (int)w, (int)h, ax - floor(x0),
 			    ay - floor(y0), bx - floor(x0), by - floor(y0));
 		}
@@ -424,7 +405,7 @@ paint_triangulation(cairo_t *cr, const Xform *x, const Trimmed_surface_t *t)
 		int n = p[3] ? 4 : 3;
 		for (int k = 0; k < n; k++) {
 			const point_r2 *q = &t->domain.pt[p[k]];
-			to_dev(x, q->x, q->y, &dx, &dy);
+			dedit_domain_to_dev(x, q->x, q->y, &dx, &dy);
 			if (k == 0)
 				cairo_move_to(cr, dx, dy);
 			else
@@ -465,7 +446,7 @@ paint_trim_points(cairo_t *cr, const Xform *x, const DeditTess *t)
 	cairo_save(cr);
 	cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
 	for (int i = 0; i < t->ntrim; i++) {
-		to_dev(x, t->trim[2 * i], t->trim[2 * i + 1], &dx, &dy);
+		dedit_domain_to_dev(x, t->trim[2 * i], t->trim[2 * i + 1], &dx, &dy);
 		cairo_rectangle(cr, dx - r, dy - r, 2 * r, 2 * r);
 	}
 	cairo_fill(cr);
@@ -482,8 +463,8 @@ paint_bad_edges(cairo_t *cr, const Xform *x, const DeditTess *t)
 	cairo_set_line_width(cr, 4.0 * x->px);
 	cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
 	for (int i = 0; i < t->nbad; i++) {
-		to_dev(x, t->bad[4 * i], t->bad[4 * i + 1], &d0, &e0);
-		to_dev(x, t->bad[4 * i + 2], t->bad[4 * i + 3], &d1, &e1);
+		dedit_domain_to_dev(x, t->bad[4 * i], t->bad[4 * i + 1], &d0, &e0);
+		dedit_domain_to_dev(x, t->bad[4 * i + 2], t->bad[4 * i + 3], &d1, &e1);
 		cairo_move_to(cr, d0, e0);
 		cairo_line_to(cr, d1, e1);
 	}
@@ -568,7 +549,7 @@ paint_hover(cairo_t *cr, const Xform *x, double u, double v)
 {
 	double dx, dy, r = 7 * x->px;
 
-	to_dev(x, u, v, &dx, &dy);
+	dedit_domain_to_dev(x, u, v, &dx, &dy);
 	cairo_save(cr);
 	cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
 	cairo_set_line_width(cr, 1.2 * x->px);
@@ -603,9 +584,9 @@ paint_all(DeditDocument *doc, cairo_t *cr, const Xform *x, double scale,
     const double *hover)
 {
 	const DeditTess *t = doc ? dedit_document_get_tess(doc) : NULL;
-	DeditGeometry *g = t ? t->geom
-	    : doc            ? dedit_document_get_geometry(doc)
-	                     : NULL;
+	/* The loops as they are now (an edit is drawn at once), the mesh as
+	 * the worker last made it. */
+	DeditGeometry *g = doc ? dedit_document_get_geometry(doc) : NULL;
 	const Trimmed_nurbs_t *tn = g ? g->tnurbs : NULL;
 
 	paint_square(cr, x, tn);
@@ -629,9 +610,11 @@ paint_all(DeditDocument *doc, cairo_t *cr, const Xform *x, double scale,
 		paint_note(cr, x, _("A mesh has no parametric domain."));
 }
 
-static void
-view_xform(DeditDomainView *view, int w, int h, Xform *x)
+void
+dedit_domain_view_xform(DeditDomainView *view, Xform *x)
 {
+	int w = gtk_widget_get_allocated_width(GTK_WIDGET(view));
+	int h = gtk_widget_get_allocated_height(GTK_WIDGET(view));
 	double base = 0.92 * MIN(w, h);
 
 	x->s = base * view->zoom;
@@ -651,10 +634,13 @@ dedit_domain_view_draw(GtkWidget *widget, cairo_t *cr)
 
 	cairo_set_source_rgb(cr, 0.78, 0.79, 0.80);
 	cairo_paint(cr);
-	view_xform(view, w, h, &x);
+	cairo_rectangle(cr, 0, 0, w, h);
+	cairo_clip(cr);
+	dedit_domain_view_xform(view, &x);
 	double hover[2] = { view->hover_u, view->hover_v };
 
 	paint_all(view->doc, cr, &x, 1.0, view->hover ? hover : NULL);
+	dedit_domain_edit_paint(view, cr, &x);
 	t = view->doc ? dedit_document_get_tess(view->doc) : NULL;
 	if (t)
 		g_signal_emit(view, signals[SIGNAL_DRAWN], 0, t->generation);
@@ -747,6 +733,8 @@ dedit_domain_view_button_press(GtkWidget *widget, GdkEventButton *ev)
 	DeditDomainView *view = DEDIT_DOMAIN_VIEW(widget);
 
 	gtk_widget_grab_focus(widget);
+	if (dedit_domain_edit_press(view, ev))
+		return TRUE;
 	if (ev->type == GDK_2BUTTON_PRESS) {
 		dedit_domain_view_reset_zoom(view);
 		return TRUE;
@@ -760,7 +748,10 @@ dedit_domain_view_button_press(GtkWidget *widget, GdkEventButton *ev)
 static gboolean
 dedit_domain_view_button_release(GtkWidget *widget, GdkEventButton *ev)
 {
-	DEDIT_DOMAIN_VIEW(widget)->dragging = FALSE;
+	DeditDomainView *view = DEDIT_DOMAIN_VIEW(widget);
+
+	if (!dedit_domain_edit_release(view, ev))
+		view->dragging = FALSE;
 	return TRUE;
 }
 
@@ -771,14 +762,15 @@ dedit_domain_view_motion(GtkWidget *widget, GdkEventMotion *ev)
 	Xform x;
 	gboolean inside;
 
-	if (view->dragging) {
+	if (dedit_domain_edit_motion(view, ev)) {
+		/* an edit: no pan */
+	} else if (view->dragging) {
 		view->pan_x += ev->x - view->drag_x;
 		view->pan_y += ev->y - view->drag_y;
 		view->drag_x = ev->x;
 		view->drag_y = ev->y;
 	}
-	view_xform(view, gtk_widget_get_allocated_width(widget),
-	    gtk_widget_get_allocated_height(widget), &x);
+	dedit_domain_view_xform(view, &x);
 	view->hover_u = (ev->x - x.ox) / x.s;
 	view->hover_v = (x.oy - ev->y) / x.s;
 	inside = view->hover_u >= 0 && view->hover_u <= 1 && view->hover_v >= 0
@@ -808,6 +800,8 @@ dedit_domain_view_key_press(GtkWidget *widget, GdkEventKey *ev)
 	double cx = 0.5 * gtk_widget_get_allocated_width(widget);
 	double cy = 0.5 * gtk_widget_get_allocated_height(widget);
 
+	if (dedit_domain_edit_key(view, ev))
+		return TRUE;
 	switch (ev->keyval) {
 	case GDK_KEY_plus:
 	case GDK_KEY_KP_Add:
@@ -853,18 +847,29 @@ doc_changed_cb(DeditDocument *doc, DeditDomainView *view)
 	gtk_widget_queue_draw(GTK_WIDGET(view));
 }
 
+static void
+geometry_changed_cb(DeditDocument *doc, DeditDomainView *view)
+{
+	dedit_domain_edit_model_changed(view);
+	gtk_widget_queue_draw(GTK_WIDGET(view));
+}
+
 void
 dedit_domain_view_set_document(DeditDomainView *view, DeditDocument *doc)
 {
 	if (view->doc) {
 		g_signal_handler_disconnect(view->doc, view->changed_id);
+		g_signal_handler_disconnect(view->doc, view->geometry_id);
 		g_clear_object(&view->doc);
 	}
 	if (doc) {
 		view->doc = g_object_ref(doc);
 		view->changed_id = g_signal_connect(
 		    doc, "changed", G_CALLBACK(doc_changed_cb), view);
+		view->geometry_id = g_signal_connect(doc, "geometry-changed",
+		    G_CALLBACK(geometry_changed_cb), view);
 	}
+	dedit_domain_edit_model_changed(view);
 	gtk_widget_queue_draw(GTK_WIDGET(view));
 }
 
@@ -876,12 +881,21 @@ dedit_domain_view_dispose(GObject *object)
 }
 
 static void
+dedit_domain_view_finalize(GObject *object)
+{
+	dedit_domain_edit_finalize(DEDIT_DOMAIN_VIEW(object));
+	G_OBJECT_CLASS(dedit_domain_view_parent_class)->finalize(object);
+}
+
+static void
 dedit_domain_view_class_init(DeditDomainViewClass *klass)
 {
 	GObjectClass *oc = G_OBJECT_CLASS(klass);
 	GtkWidgetClass *wc = GTK_WIDGET_CLASS(klass);
 
 	oc->dispose = dedit_domain_view_dispose;
+	oc->finalize = dedit_domain_view_finalize;
+	dedit_domain_edit_class_init(oc);
 	wc->draw = dedit_domain_view_draw;
 	wc->scroll_event = dedit_domain_view_scroll;
 	wc->button_press_event = dedit_domain_view_button_press;
@@ -903,6 +917,8 @@ static void
 dedit_domain_view_init(DeditDomainView *view)
 {
 	view->zoom = 1.0;
+	view->sel_point = -1;
+	view->draw_pts = g_array_new(FALSE, FALSE, sizeof(point_r2));
 	gtk_widget_set_can_focus(GTK_WIDGET(view), TRUE);
 	gtk_widget_add_events(GTK_WIDGET(view),
 	    GDK_SCROLL_MASK | GDK_SMOOTH_SCROLL_MASK | GDK_BUTTON_PRESS_MASK

@@ -18,5 +18,8 @@
 #define DEDIT_KEY_SRT_LOG "srt-log"
 #define DEDIT_KEY_CRT_LOG "crt-log"
 #define DEDIT_KEY_SHOW_TIMING "show-timing"
+#define DEDIT_KEY_SNAP_GRID "snap-grid"
+#define DEDIT_KEY_SNAP_KNOTS "snap-knots"
+#define DEDIT_KEY_SNAP_BORDER "snap-border"
 
 #endif /* DEDIT_SETTINGS_H */

@@ -14,32 +14,7 @@
 #include <glib/gi18n.h>
 
 #include "dedit-settings.h"
-#include "dedit-window.h"
-
-struct _DeditWindow {
-	GtkApplicationWindow parent_instance;
-
-	GtkHeaderBar *header_bar;
-	GtkMenuButton *recent_button, *menu_button, *export_button;
-	GtkComboBoxText *mode_combo;
-	GtkToggleButton *adaptive_radio, *uniform_radio;
-	GtkSpinButton *nu_spin, *nv_spin;
-	GtkAdjustment *nu_adj, *nv_adj, *srt_adj, *crt_adj, *teta_adj, *fi_adj;
-	GtkEntry *srt_entry, *crt_entry;
-	GtkColorButton *colour_button;
-	GtkCheckButton *viewer_check;
-	GtkLabel *hover_label, *stats_label, *message_label;
-	DeditDomainView *domain_view;
-	DeditSurfaceView *surface_view;
-
-	GSettings *settings;
-	DeditDocument *doc;
-	GtkWidget *error_dialog;
-
-	/* latency of the last change: request to both panes drawn */
-	guint drawn_domain, drawn_surface;
-	double latency_ms;
-};
+#include "dedit-window-private.h"
 
 G_DEFINE_TYPE(DeditWindow, dedit_window, GTK_TYPE_APPLICATION_WINDOW)
 
@@ -187,13 +162,22 @@ set_message(DeditWindow *win, const char *text, const char *style)
 	gtk_label_set_text(win->message_label, text ? text : "");
 }
 
+void
+dedit_window_set_message(DeditWindow *win, const char *text, const char *style)
+{
+	set_message(win, text, style);
+}
+
 static void
 update_message(DeditWindow *win, const DeditTess *t)
 {
 	const char *reason
 	    = dedit_surface_view_get_fallback_reason(win->surface_view);
+	const char *edit = dedit_window_edit_message(win);
 
-	if (t && t->error) {
+	if (edit && win->problem_text) {
+		set_message(win, edit, "dedit-error");
+	} else if (t && t->error) {
 		const char *advice = advice_for(t->error);
 		char *s = advice ? g_strdup(advice)
 		                 : g_strdup_printf(_("Tessellation failed: %s"),
@@ -206,7 +190,7 @@ update_message(DeditWindow *win, const DeditTess *t)
 		set_message(win, s, "dedit-note");
 		g_free(s);
 	} else {
-		set_message(win, NULL, NULL);
+		set_message(win, edit, edit ? "dedit-note" : NULL);
 	}
 }
 
@@ -236,6 +220,12 @@ update_status(DeditWindow *win)
 	gtk_label_set_text(win->stats_label, s->str);
 	g_string_free(s, TRUE);
 	update_message(win, t);
+}
+
+void
+dedit_window_refresh_status(DeditWindow *win)
+{
+	update_status(win);
 }
 
 static void
@@ -342,16 +332,6 @@ show_open_error(DeditWindow *win, const char *path, const GError *error)
 	g_free(pos);
 }
 
-static void
-update_title(DeditWindow *win)
-{
-	const char *path = dedit_document_get_path(win->doc);
-	char *base = path ? g_path_get_basename(path) : NULL;
-
-	gtk_header_bar_set_subtitle(win->header_bar, base);
-	g_free(base);
-}
-
 gboolean
 dedit_window_open(DeditWindow *win, GFile *file)
 {
@@ -367,8 +347,8 @@ dedit_window_open(DeditWindow *win, GFile *file)
 		gtk_recent_manager_add_item(
 		    gtk_recent_manager_get_default(), uri);
 		g_free(uri);
-		update_title(win);
 		apply_params(win);
+		dedit_window_edit_loaded(win);
 		dedit_domain_view_reset_zoom(win->domain_view);
 		g_free(path);
 		return TRUE;
@@ -384,7 +364,7 @@ open_response_cb(GtkNativeDialog *dialog, int response, DeditWindow *win)
 {
 	if (response == GTK_RESPONSE_ACCEPT) {
 		GFile *f = gtk_file_chooser_get_file(GTK_FILE_CHOOSER(dialog));
-		dedit_window_open(win, f);
+		dedit_window_open_confirmed(win, f);
 		g_object_unref(f);
 	}
 	g_object_unref(dialog);
@@ -430,7 +410,7 @@ recent_activated_cb(GtkRecentChooser *chooser, DeditWindow *win)
 	if (!uri)
 		return;
 	f = g_file_new_for_uri(uri);
-	dedit_window_open(win, f);
+	dedit_window_open_confirmed(win, f);
 	g_object_unref(f);
 	g_free(uri);
 }
@@ -461,7 +441,8 @@ drag_data_received_cb(GtkWidget *w, GdkDragContext *ctx, int x, int y,
 
 	if (uris && uris[0]) {
 		GFile *f = g_file_new_for_uri(uris[0]);
-		ok = dedit_window_open(win, f);
+		dedit_window_open_confirmed(win, f);
+		ok = TRUE;
 		g_object_unref(f);
 	}
 	g_strfreev(uris);
@@ -738,6 +719,7 @@ dedit_window_dispose(GObject *object)
 {
 	DeditWindow *win = DEDIT_WINDOW(object);
 
+	dedit_window_edit_dispose(win);
 	if (win->doc)
 		g_signal_handlers_disconnect_by_data(win->doc, win);
 	if (win->settings)
@@ -781,6 +763,12 @@ dedit_window_class_init(DeditWindowClass *klass)
 	BIND(hover_label);
 	BIND(stats_label);
 	BIND(message_label);
+	BIND(sel_label);
+	BIND(sel_u_entry);
+	BIND(sel_v_entry);
+	BIND(sel_w_entry);
+	BIND(recovery_bar);
+	BIND(recovery_label);
 	BIND(domain_view);
 	BIND(surface_view);
 }
@@ -829,6 +817,7 @@ dedit_window_init(DeditWindow *win)
 	apply_all_settings(win);
 	connect_signals(win);
 	setup_recent(win);
+	dedit_window_edit_init(win);
 }
 
 DeditWindow *

@@ -36,6 +36,19 @@ const char *dedit_window_get_message_text(DeditWindow *win);
 /* Slider change to both panes redrawn, ms, of the last change; < 0 none. */
 double dedit_window_get_latency_ms(DeditWindow *win);
 
+/* ---- Editing (dedit-edit-window.c) ---- */
+/* Save the document as .tree at path, atomically, without dialogs; the
+ * recovery file goes.  FALSE with *error on failure (file untouched). */
+gboolean dedit_window_save(DeditWindow *win, const char *path, GError **error);
+/* The window title (a leading "• " marks unsaved changes). */
+const char *dedit_window_get_title_text(DeditWindow *win);
+/* The Save / Discard / Cancel question while it is shown, else NULL. */
+GtkWidget *dedit_window_get_confirm_dialog(DeditWindow *win);
+/* The recovery info bar's file, while it is offered, else NULL. */
+const char *dedit_window_get_offered_recovery(DeditWindow *win);
+/* Write the recovery file now, as the minute timer does. */
+gboolean dedit_window_autosave(DeditWindow *win);
+
 G_END_DECLS
 
 #endif /* DEDIT_WINDOW_H */

@@ -11,6 +11,8 @@ src_editor_libdedit_la_SOURCES = \
 	src/editor/dedit-application.c src/editor/dedit-application.h \
 	src/editor/dedit-document.c src/editor/dedit-document.h \
 	src/editor/dedit-domain-view.c src/editor/dedit-domain-view.h \
+	src/editor/dedit-domain-edit.c src/editor/dedit-domain-private.h \
+	src/editor/dedit-edit-window.c src/editor/dedit-window-private.h \
 	src/editor/dedit-export.c src/editor/dedit-export.h \
 	src/editor/dedit-headless.c src/editor/dedit-headless.h \
 	src/editor/dedit-settings.h \
@@ -25,8 +27,10 @@ DEDIT_CPPFLAGS = $(AM_CPPFLAGS) $(GTK_CFLAGS) $(X11_CFLAGS) \
 	-DDEDIT_APP_ID=\"$(APP_ID)\" \
 	-DGLIB_VERSION_MIN_REQUIRED=GLIB_VERSION_2_56
 src_editor_libdedit_la_CPPFLAGS = $(DEDIT_CPPFLAGS)
-src_editor_libdedit_la_LIBADD = src/libtrim.la $(GTK_LIBS) $(X11_LIBS) $(LIBM)
-DEDIT_LIBS = src/editor/libdedit.la src/libtrim.la $(GTK_LIBS) \
+src_editor_libdedit_la_LIBADD = src/editor/model/libdedit-model.la \
+	src/libtrim.la $(GTK_LIBS) $(X11_LIBS) $(LIBM)
+DEDIT_LIBS = src/editor/libdedit.la src/editor/model/libdedit-model.la \
+	src/libtrim.la $(GTK_LIBS) \
 	$(X11_LIBS) $(LIBM)
 
 bin_PROGRAMS += src/editor/trim-editor

@@ -1,0 +1,811 @@
+/* dedit-edit-window.c - the editing half of the main window: the edit
+ * actions (undo, redo, delete, save, new, remove trims, draw, snap), the
+ * selection's numeric fields, the title's unsaved-changes mark, the
+ * Save / Discard / Cancel question, autosave and recovery.
+ *
+ * Part of libtrim; see COPYING for the licence.
+ *
+ * The question before losing changes is asynchronous (a dialog with a
+ * response handler), so what was asked for (close, open a file, a new
+ * document) is remembered in after_kind and done from the handler; a
+ * "Save" answer that needs a file name or a warning first carries it on
+ * through continue_after_save.
+ */
+#include "config.h"
+
+#include <math.h>
+
+#include <glib/gi18n.h>
+
+#include "dedit-settings.h"
+#include "dedit-window-private.h"
+#include "model/dedit-file.h"
+#include "model/dedit-snap.h"
+#include "model/dedit-validate.h"
+
+enum { AFTER_NONE, AFTER_CLOSE, AFTER_OPEN, AFTER_NEW };
+enum { RESPONSE_SAVE = 1, RESPONSE_DISCARD = 2 };
+enum { RESPONSE_RESTORE = 1, RESPONSE_DROP = 2 };
+
+#define AUTOSAVE_SECONDS 60
+
+static DeditModel *
+model_of(DeditWindow *win)
+{
+	return dedit_document_get_model(win->doc);
+}
+
+static void
+enable(DeditWindow *win, const char *name, gboolean on)
+{
+	GAction *a = g_action_map_lookup_action(G_ACTION_MAP(win), name);
+
+	if (a && G_IS_SIMPLE_ACTION(a))
+		g_simple_action_set_enabled(G_SIMPLE_ACTION(a), on);
+}
+
+/* ------------------------------------------------------------------
+ * Title, problems, selection fields
+ * ---------------------------------------------------------------- */
+
+static void
+update_title(DeditWindow *win)
+{
+	const char *path = dedit_document_get_path(win->doc);
+	DeditModel *m = model_of(win);
+	char *base = path ? g_path_get_basename(path)
+	                  : g_strdup(m ? _("Untitled") : "");
+	gboolean mod = m && dedit_model_is_modified(m);
+	char *sub = g_strconcat(mod ? "• " : "", base, NULL);
+	char *title = g_strdup_printf(_("%s — Trim Domain Editor"), sub);
+
+	gtk_header_bar_set_subtitle(win->header_bar, *sub ? sub : NULL);
+	gtk_window_set_title(GTK_WINDOW(win), title);
+	g_free(title);
+	g_free(sub);
+	g_free(base);
+}
+
+const char *
+dedit_window_get_title_text(DeditWindow *win)
+{
+	return gtk_window_get_title(GTK_WINDOW(win));
+}
+
+static void
+update_problems(DeditWindow *win)
+{
+	GPtrArray *pr = dedit_domain_view_get_problems(win->domain_view);
+
+	g_clear_pointer(&win->problem_text, g_free);
+	if (!model_of(win) || !pr || pr->len == 0)
+		return;
+	const DeditProblem *p = g_ptr_array_index(pr, 0);
+	if (pr->len == 1)
+		win->problem_text = g_strdup(p->message);
+	else
+		win->problem_text = g_strdup_printf(
+		    ngettext("%s (and %u more problem)",
+		        "%s (and %u more problems)", pr->len - 1),
+		    p->message, pr->len - 1);
+}
+
+const char *
+dedit_window_edit_message(DeditWindow *win)
+{
+	DeditGeometry *g = dedit_document_get_geometry(win->doc);
+
+	if (win->problem_text)
+		return win->problem_text;
+	if (g && g->mesh)
+		return _("A mesh (.m) cannot be edited: open a .tree or a .db "
+		         "file to edit trimming curves.");
+	return NULL;
+}
+
+static void
+set_entry(GtkEntry *e, gboolean on, double v)
+{
+	char buf[G_ASCII_DTOSTR_BUF_SIZE];
+
+	gtk_widget_set_sensitive(GTK_WIDGET(e), on);
+	gtk_entry_set_text(
+	    e, on ? g_ascii_formatd(buf, sizeof(buf), "%.6g", v) : "");
+}
+
+static void
+update_selection(DeditWindow *win)
+{
+	DeditModel *m = model_of(win);
+	const DeditLoop *l = NULL;
+	guint id;
+	int idx;
+	char *s;
+
+	dedit_domain_view_get_selection(win->domain_view, &id, &idx);
+	if (m && id)
+		l = dedit_model_loop_by_id(m, id);
+	if (!l)
+		s = g_strdup(_("Nothing selected"));
+	else if (idx < 0)
+		s = g_strdup_printf(
+		    l->kind == DEDIT_LOOP_NURBS ? _("NURBS loop %u (degree %d)")
+		                                : _("Polyline loop %u"),
+		    l->id, l->deg);
+	else
+		s = g_strdup_printf(_("Point %d of %d, loop %u"), idx + 1,
+		    l->npts, l->id);
+	gtk_label_set_text(win->sel_label, s);
+	g_free(s);
+	idx = l ? idx : -1;
+	set_entry(win->sel_u_entry, idx >= 0, idx >= 0 ? l->pts[idx].x : 0);
+	set_entry(win->sel_v_entry, idx >= 0, idx >= 0 ? l->pts[idx].y : 0);
+	set_entry(win->sel_w_entry, idx >= 0 && l->w,
+	    idx >= 0 && l->w ? l->w[idx] : 0);
+	enable(win, "delete", l != NULL);
+	enable(win, "insert-point", l != NULL);
+}
+
+static void
+update_actions(DeditWindow *win)
+{
+	DeditModel *m = model_of(win);
+	GAction *draw
+	    = g_action_map_lookup_action(G_ACTION_MAP(win), "draw-loop");
+	gboolean drawing = dedit_domain_view_get_drawing(win->domain_view);
+
+	enable(win, "undo", m && dedit_model_can_undo(m));
+	enable(win, "redo", m && dedit_model_can_redo(m));
+	enable(win, "save", m != NULL);
+	enable(win, "save-as", m != NULL);
+	enable(win, "new-from-surface", m != NULL);
+	enable(win, "clear-trims", m && dedit_model_n_loops(m) > 0);
+	enable(win, "draw-loop", m != NULL);
+	if (draw && g_variant_get_boolean(g_action_get_state(draw)) != drawing)
+		g_simple_action_set_state(
+		    G_SIMPLE_ACTION(draw), g_variant_new_boolean(drawing));
+}
+
+void
+dedit_window_edit_update(DeditWindow *win)
+{
+	update_title(win);
+	update_problems(win);
+	update_selection(win);
+	update_actions(win);
+	/* The status bar: problems first, then the tessellation's. */
+	dedit_window_refresh_status(win);
+}
+
+static void
+geometry_changed_cb(DeditDocument *doc, DeditWindow *win)
+{
+	dedit_window_edit_update(win);
+}
+
+static void
+selection_changed_cb(DeditDomainView *view, DeditWindow *win)
+{
+	update_selection(win);
+	update_actions(win);
+}
+
+static void
+edit_message_cb(DeditDomainView *view, const char *text, DeditWindow *win)
+{
+	dedit_window_set_message(win, text, "dedit-note");
+}
+
+/* A coordinate or weight typed into the sidebar. */
+static void
+sel_entry_activate_cb(GtkEntry *entry, DeditWindow *win)
+{
+	DeditModel *m = model_of(win);
+	const DeditLoop *l;
+	GError *e = NULL;
+	char *end = NULL;
+	double v = g_ascii_strtod(gtk_entry_get_text(entry), &end);
+	guint id;
+	int idx;
+
+	dedit_domain_view_get_selection(win->domain_view, &id, &idx);
+	l = m && id ? dedit_model_loop_by_id(m, id) : NULL;
+	if (!l || idx < 0 || !end || *end || !isfinite(v)) {
+		gtk_widget_error_bell(GTK_WIDGET(entry));
+		update_selection(win);
+		return;
+	}
+	if (entry == win->sel_w_entry) {
+		dedit_model_set_weight(m, id, idx, v, &e);
+	} else {
+		point_r2 p = l->pts[idx];
+		if (entry == win->sel_u_entry)
+			p.x = v;
+		else
+			p.y = v;
+		dedit_model_move_point(m, id, idx, p, &e);
+	}
+	if (e) {
+		dedit_window_set_message(win, e->message, "dedit-error");
+		g_error_free(e);
+	}
+	update_selection(win);
+}
+
+/* ------------------------------------------------------------------
+ * Saving
+ * ---------------------------------------------------------------- */
+
+static void after_question(DeditWindow *win);
+
+static void
+discard_recovery(const char *doc_path)
+{
+	char *r = dedit_recovery_path_for(doc_path);
+
+	dedit_recovery_discard(r, NULL);
+	g_free(r);
+}
+
+gboolean
+dedit_window_save(DeditWindow *win, const char *path, GError **error)
+{
+	char *old = g_strdup(dedit_document_get_path(win->doc));
+
+	if (!dedit_document_save(win->doc, path, error)) {
+		g_free(old);
+		return FALSE;
+	}
+	/* The file now holds everything: the old recovery files go. */
+	discard_recovery(old);
+	discard_recovery(path);
+	g_free(old);
+	if (g_path_is_absolute(path)) {
+		char *uri = g_filename_to_uri(path, NULL, NULL);
+		if (uri)
+			gtk_recent_manager_add_item(
+			    gtk_recent_manager_get_default(), uri);
+		g_free(uri);
+	}
+	dedit_window_edit_update(win);
+	return TRUE;
+}
+
+static void
+save_now(DeditWindow *win, const char *path)
+{
+	GError *e = NULL;
+
+	if (!dedit_window_save(win, path, &e)) {
+		char *s = g_strdup_printf(_("Could not save: %s"), e->message);
+		dedit_window_set_message(win, s, "dedit-error");
+		g_free(s);
+		g_error_free(e);
+		win->continue_after_save = FALSE;
+		return;
+	}
+	char *s = g_strdup_printf(_("Saved %s"), path);
+	dedit_window_set_message(win, s, "dedit-note");
+	g_free(s);
+	if (win->continue_after_save) {
+		win->continue_after_save = FALSE;
+		after_question(win);
+	}
+}
+
+static void
+invalid_response_cb(GtkDialog *d, int response, DeditWindow *win)
+{
+	char *path = g_strdup(g_object_get_data(G_OBJECT(d), "dedit-path"));
+
+	gtk_widget_destroy(GTK_WIDGET(d));
+	if (response == GTK_RESPONSE_ACCEPT)
+		save_now(win, path);
+	else
+		win->continue_after_save = FALSE;
+	g_free(path);
+}
+
+/* Invalid geometry is saved only when the user says so. */
+static void
+save_checked(DeditWindow *win, const char *path)
+{
+	GtkWidget *d;
+
+	if (dedit_model_is_valid(model_of(win))) {
+		save_now(win, path);
+		return;
+	}
+	d = gtk_message_dialog_new(GTK_WINDOW(win),
+	    GTK_DIALOG_MODAL | GTK_DIALOG_DESTROY_WITH_PARENT,
+	    GTK_MESSAGE_WARNING, GTK_BUTTONS_NONE,
+	    _("The trimming curves have problems"));
+	gtk_message_dialog_format_secondary_text(GTK_MESSAGE_DIALOG(d),
+	    _("%s\n\nThe file may not be usable by other programs, or the "
+	      "library may refuse to write it. Save anyway?"),
+	    win->problem_text ? win->problem_text : "");
+	gtk_dialog_add_buttons(GTK_DIALOG(d), _("_Cancel"),
+	    GTK_RESPONSE_CANCEL, _("Save _Anyway"), GTK_RESPONSE_ACCEPT, NULL);
+	g_object_set_data_full(
+	    G_OBJECT(d), "dedit-path", g_strdup(path), g_free);
+	g_signal_connect(d, "response", G_CALLBACK(invalid_response_cb), win);
+	gtk_widget_show(d);
+}
+
+static void
+save_as_response_cb(GtkNativeDialog *dialog, int response, DeditWindow *win)
+{
+	if (response == GTK_RESPONSE_ACCEPT) {
+		char *path
+		    = gtk_file_chooser_get_filename(GTK_FILE_CHOOSER(dialog));
+		if (!g_str_has_suffix(path, ".tree")) {
+			char *p = g_strconcat(path, ".tree", NULL);
+			g_free(path);
+			path = p;
+		}
+		save_checked(win, path);
+		g_free(path);
+	} else {
+		win->continue_after_save = FALSE;
+	}
+	g_object_unref(dialog);
+}
+
+static void
+save_as_ask(DeditWindow *win)
+{
+	const char *path = dedit_document_get_path(win->doc);
+	char *base = g_path_get_basename(path ? path : _("untitled"));
+	char *dot = strrchr(base, '.'), *name;
+	GtkFileChooserNative *fc
+	    = gtk_file_chooser_native_new(_("Save the Trimmed Surface"),
+	        GTK_WINDOW(win), GTK_FILE_CHOOSER_ACTION_SAVE, _("_Save"),
+	        _("_Cancel"));
+	GtkFileFilter *f = gtk_file_filter_new();
+
+	if (dot)
+		*dot = '\0';
+	name = g_strconcat(base, ".tree", NULL);
+	gtk_file_filter_set_name(f, _("Trimmed NURBS (.tree)"));
+	gtk_file_filter_add_pattern(f, "*.tree");
+	gtk_file_chooser_add_filter(GTK_FILE_CHOOSER(fc), f);
+	gtk_file_chooser_set_current_name(GTK_FILE_CHOOSER(fc), name);
+	gtk_file_chooser_set_do_overwrite_confirmation(
+	    GTK_FILE_CHOOSER(fc), TRUE);
+	g_signal_connect(fc, "response", G_CALLBACK(save_as_response_cb), win);
+	gtk_native_dialog_show(GTK_NATIVE_DIALOG(fc));
+	g_free(name);
+	g_free(base);
+}
+
+/* Save: a .tree keeps its name; a .db or an untitled one asks. */
+static void
+save_flow(DeditWindow *win)
+{
+	const char *path = dedit_document_get_path(win->doc);
+
+	if (path && g_str_has_suffix(path, ".tree"))
+		save_checked(win, path);
+	else
+		save_as_ask(win);
+}
+
+/* ------------------------------------------------------------------
+ * Unsaved changes: the question, and what follows it
+ * ---------------------------------------------------------------- */
+
+static void
+new_from_surface(DeditWindow *win)
+{
+	DeditModel *m = model_of(win);
+	GError *e = NULL;
+	DeditModel *n;
+
+	if (!m)
+		return;
+	n = dedit_model_new_from_surface(dedit_model_get_surface(m), &e);
+	if (!n) {
+		dedit_window_set_message(win, e->message, "dedit-error");
+		g_error_free(e);
+		return;
+	}
+	dedit_domain_view_select(win->domain_view, 0, -1);
+	dedit_document_set_model(win->doc, n, NULL);
+}
+
+static void
+after_question(DeditWindow *win)
+{
+	int kind = win->after_kind;
+	GFile *f = win->after_confirm;
+
+	win->after_kind = AFTER_NONE;
+	win->after_confirm = NULL;
+	if (kind == AFTER_CLOSE) {
+		win->closing = TRUE;
+		gtk_window_close(GTK_WINDOW(win));
+	} else if (kind == AFTER_OPEN && f) {
+		dedit_window_open(win, f);
+	} else if (kind == AFTER_NEW) {
+		new_from_surface(win);
+	}
+	g_clear_object(&f);
+}
+
+static void
+confirm_response_cb(GtkDialog *d, int response, DeditWindow *win)
+{
+	gtk_widget_destroy(GTK_WIDGET(d));
+	win->confirm_dialog = NULL;
+	if (response == RESPONSE_SAVE) {
+		win->continue_after_save = TRUE;
+		save_flow(win);
+	} else if (response == RESPONSE_DISCARD) {
+		discard_recovery(dedit_document_get_path(win->doc));
+		after_question(win);
+	} else {
+		win->after_kind = AFTER_NONE;
+		g_clear_object(&win->after_confirm);
+	}
+}
+
+/* Ask before kind (AFTER_*) loses unsaved changes; TRUE if it may go on
+ * at once. */
+static gboolean
+confirm(DeditWindow *win, int kind, GFile *file)
+{
+	DeditModel *m = model_of(win);
+	const char *path = dedit_document_get_path(win->doc);
+	char *base = path ? g_path_get_basename(path) : g_strdup(_("Untitled"));
+	GtkWidget *d;
+
+	if (!m || !dedit_model_is_modified(m) || win->confirm_dialog) {
+		g_free(base);
+		return !win->confirm_dialog;
+	}
+	win->after_kind = kind;
+	g_set_object(&win->after_confirm, file);
+	d = gtk_message_dialog_new(GTK_WINDOW(win),
+	    GTK_DIALOG_MODAL | GTK_DIALOG_DESTROY_WITH_PARENT,
+	    GTK_MESSAGE_QUESTION, GTK_BUTTONS_NONE,
+	    _("Save the changes to “%s”?"), base);
+	gtk_message_dialog_format_secondary_text(GTK_MESSAGE_DIALOG(d), "%s",
+	    _("If you don't save, your changes will be lost."));
+	gtk_dialog_add_buttons(GTK_DIALOG(d), _("_Discard"), RESPONSE_DISCARD,
+	    _("_Cancel"), GTK_RESPONSE_CANCEL, _("_Save"), RESPONSE_SAVE, NULL);
+	gtk_dialog_set_default_response(GTK_DIALOG(d), RESPONSE_SAVE);
+	g_signal_connect(d, "response", G_CALLBACK(confirm_response_cb), win);
+	win->confirm_dialog = d;
+	gtk_widget_show(d);
+	g_free(base);
+	return FALSE;
+}
+
+GtkWidget *
+dedit_window_get_confirm_dialog(DeditWindow *win)
+{
+	return win->confirm_dialog;
+}
+
+void
+dedit_window_open_confirmed(DeditWindow *win, GFile *file)
+{
+	if (confirm(win, AFTER_OPEN, file))
+		dedit_window_open(win, file);
+}
+
+static gboolean
+delete_event_cb(GtkWidget *w, GdkEvent *ev, DeditWindow *win)
+{
+	if (win->closing)
+		return FALSE;
+	if (!confirm(win, AFTER_CLOSE, NULL))
+		return TRUE;
+	/* A clean close: nothing to recover. */
+	if (model_of(win))
+		discard_recovery(dedit_document_get_path(win->doc));
+	return FALSE;
+}
+
+/* ------------------------------------------------------------------
+ * Autosave and recovery
+ * ---------------------------------------------------------------- */
+
+gboolean
+dedit_window_autosave(DeditWindow *win)
+{
+	DeditModel *m = model_of(win);
+	GError *e = NULL;
+
+	if (!m || !dedit_model_is_modified(m))
+		return FALSE;
+	if (!dedit_recovery_save(m, dedit_document_get_path(win->doc), &e)) {
+		dedit_window_set_message(win, e->message, "dedit-error");
+		g_error_free(e);
+		return FALSE;
+	}
+	return TRUE;
+}
+
+static gboolean
+autosave_cb(gpointer data)
+{
+	dedit_window_autosave(data);
+	return G_SOURCE_CONTINUE;
+}
+
+static void
+recovery_response_cb(GtkInfoBar *bar, int response, DeditWindow *win)
+{
+	char *rec = win->recovery_path;
+	GError *e = NULL;
+
+	win->recovery_path = NULL;
+	gtk_widget_hide(GTK_WIDGET(bar));
+	if (!rec)
+		return;
+	if (response == RESPONSE_RESTORE) {
+		char *doc_path = NULL;
+		DeditModel *m = dedit_recovery_load(rec, &doc_path, &e);
+		if (m) {
+			dedit_domain_view_select(win->domain_view, 0, -1);
+			dedit_document_set_model(win->doc, m, doc_path);
+			dedit_window_set_message(
+			    win, _("Recovered the unsaved changes."), "dedit-note");
+		} else {
+			dedit_window_set_message(win, e->message, "dedit-error");
+			g_error_free(e);
+		}
+		g_free(doc_path);
+	} else if (response == RESPONSE_DROP) {
+		dedit_recovery_discard(rec, NULL);
+	}
+	g_free(rec);
+}
+
+const char *
+dedit_window_get_offered_recovery(DeditWindow *win)
+{
+	return win->recovery_path;
+}
+
+static gboolean
+same_file(const char *a, const char *b)
+{
+	GFile *fa, *fb;
+	gboolean eq;
+
+	if (!a || !b)
+		return FALSE;
+	fa = g_file_new_for_path(a);
+	fb = g_file_new_for_path(b);
+	eq = g_file_equal(fa, fb);
+	g_object_unref(fa);
+	g_object_unref(fb);
+	return eq;
+}
+
+/* Offer the recovery file of the document just opened, if there is one. */
+static void
+offer_recovery(DeditWindow *win)
+{
+	const char *path = dedit_document_get_path(win->doc);
+	GPtrArray *list = dedit_recovery_list();
+
+	g_clear_pointer(&win->recovery_path, g_free);
+	gtk_widget_hide(GTK_WIDGET(win->recovery_bar));
+	for (guint i = 0; i < list->len && model_of(win); i++) {
+		const DeditRecoveryInfo *r = g_ptr_array_index(list, i);
+		if (!same_file(r->doc_path, path))
+			continue;
+		GDateTime *t = g_date_time_new_from_unix_local(r->mtime);
+		char *when = g_date_time_format(t, "%x %X");
+		char *base = g_path_get_basename(path);
+		char *s = g_strdup_printf(
+		    _("Unsaved changes to “%s” from %s were kept when the "
+		      "editor last stopped (%s)."),
+		    base, when, r->path);
+		gtk_label_set_text(win->recovery_label, s);
+		win->recovery_path = g_strdup(r->path);
+		gtk_widget_show(GTK_WIDGET(win->recovery_bar));
+		g_free(s);
+		g_free(base);
+		g_free(when);
+		g_date_time_unref(t);
+		break;
+	}
+	g_ptr_array_unref(list);
+}
+
+void
+dedit_window_edit_loaded(DeditWindow *win)
+{
+	dedit_domain_view_select(win->domain_view, 0, -1);
+	dedit_domain_view_set_drawing(win->domain_view, FALSE);
+	offer_recovery(win);
+	dedit_window_edit_update(win);
+}
+
+/* ------------------------------------------------------------------
+ * Actions
+ * ---------------------------------------------------------------- */
+
+static void
+cmd_undo(GSimpleAction *a, GVariant *p, gpointer data)
+{
+	DeditWindow *win = data;
+
+	if (model_of(win))
+		dedit_model_undo(model_of(win));
+}
+
+static void
+cmd_redo(GSimpleAction *a, GVariant *p, gpointer data)
+{
+	DeditWindow *win = data;
+
+	if (model_of(win))
+		dedit_model_redo(model_of(win));
+}
+
+static void
+cmd_delete(GSimpleAction *a, GVariant *p, gpointer data)
+{
+	DeditWindow *win = data;
+
+	dedit_domain_view_delete_selection(win->domain_view);
+}
+
+static void
+cmd_insert_point(GSimpleAction *a, GVariant *p, gpointer data)
+{
+	DeditWindow *win = data;
+
+	dedit_domain_view_insert_point(win->domain_view);
+}
+
+static void
+cmd_save(GSimpleAction *a, GVariant *p, gpointer data)
+{
+	DeditWindow *win = data;
+
+	win->continue_after_save = FALSE;
+	if (model_of(win))
+		save_flow(win);
+}
+
+static void
+cmd_save_as(GSimpleAction *a, GVariant *p, gpointer data)
+{
+	DeditWindow *win = data;
+
+	win->continue_after_save = FALSE;
+	if (model_of(win))
+		save_as_ask(win);
+}
+
+static void
+cmd_new_from_surface(GSimpleAction *a, GVariant *p, gpointer data)
+{
+	DeditWindow *win = data;
+
+	if (confirm(win, AFTER_NEW, NULL))
+		new_from_surface(win);
+}
+
+static void
+cmd_clear_trims(GSimpleAction *a, GVariant *p, gpointer data)
+{
+	DeditWindow *win = data;
+
+	if (model_of(win))
+		dedit_model_clear_trims(model_of(win));
+}
+
+static void
+cmd_draw_loop(GSimpleAction *a, GVariant *state, gpointer data)
+{
+	DeditWindow *win = data;
+
+	dedit_domain_view_set_drawing(
+	    win->domain_view, g_variant_get_boolean(state));
+	g_simple_action_set_state(a,
+	    g_variant_new_boolean(
+	        dedit_domain_view_get_drawing(win->domain_view)));
+	gtk_widget_grab_focus(GTK_WIDGET(win->domain_view));
+}
+
+static const GActionEntry edit_entries[] = {
+	{ "undo", cmd_undo, NULL, NULL, NULL, { 0 } },
+	{ "redo", cmd_redo, NULL, NULL, NULL, { 0 } },
+	{ "delete", cmd_delete, NULL, NULL, NULL, { 0 } },
+	{ "insert-point", cmd_insert_point, NULL, NULL, NULL, { 0 } },
+	{ "save", cmd_save, NULL, NULL, NULL, { 0 } },
+	{ "save-as", cmd_save_as, NULL, NULL, NULL, { 0 } },
+	{ "new-from-surface", cmd_new_from_surface, NULL, NULL, NULL, { 0 } },
+	{ "clear-trims", cmd_clear_trims, NULL, NULL, NULL, { 0 } },
+	{ "draw-loop", NULL, NULL, "false", cmd_draw_loop, { 0 } },
+};
+
+static void
+apply_snap(DeditWindow *win)
+{
+	guint f = 0;
+
+	if (g_settings_get_boolean(win->settings, DEDIT_KEY_SNAP_GRID))
+		f |= DEDIT_SNAP_GRID;
+	if (g_settings_get_boolean(win->settings, DEDIT_KEY_SNAP_KNOTS))
+		f |= DEDIT_SNAP_KNOTS;
+	if (g_settings_get_boolean(win->settings, DEDIT_KEY_SNAP_BORDER))
+		f |= DEDIT_SNAP_BORDER;
+	dedit_domain_view_set_snap(win->domain_view, f);
+}
+
+static void
+snap_changed_cb(GSettings *s, const char *key, DeditWindow *win)
+{
+	apply_snap(win);
+}
+
+static void
+add_snap_actions(DeditWindow *win)
+{
+	static const char *const keys[] = { DEDIT_KEY_SNAP_GRID,
+		DEDIT_KEY_SNAP_KNOTS, DEDIT_KEY_SNAP_BORDER };
+
+	for (size_t i = 0; i < G_N_ELEMENTS(keys); i++) {
+		GAction *a = g_settings_create_action(win->settings, keys[i]);
+		char *sig = g_strconcat("changed::", keys[i], NULL);
+		g_action_map_add_action(G_ACTION_MAP(win), a);
+		g_object_unref(a);
+		g_signal_connect(
+		    win->settings, sig, G_CALLBACK(snap_changed_cb), win);
+		g_free(sig);
+	}
+	apply_snap(win);
+}
+
+void
+dedit_window_edit_init(DeditWindow *win)
+{
+	g_action_map_add_action_entries(
+	    G_ACTION_MAP(win), edit_entries, G_N_ELEMENTS(edit_entries), win);
+	add_snap_actions(win);
+	gtk_info_bar_add_buttons(win->recovery_bar, _("_Restore"),
+	    RESPONSE_RESTORE, _("_Discard"), RESPONSE_DROP, NULL);
+	g_signal_connect(win->recovery_bar, "response",
+	    G_CALLBACK(recovery_response_cb), win);
+	g_signal_connect(win->doc, "geometry-changed",
+	    G_CALLBACK(geometry_changed_cb), win);
+	g_signal_connect(win->domain_view, "selection-changed",
+	    G_CALLBACK(selection_changed_cb), win);
+	g_signal_connect(win->domain_view, "edit-message",
+	    G_CALLBACK(edit_message_cb), win);
+	for (GtkEntry **e = (GtkEntry *[]) { win->sel_u_entry,
+	         win->sel_v_entry, win->sel_w_entry, NULL };
+	     *e; e++)
+		g_signal_connect(
+		    *e, "activate", G_CALLBACK(sel_entry_activate_cb), win);
+	g_signal_connect(
+	    win, "delete-event", G_CALLBACK(delete_event_cb), win);
+	win->autosave_id
+	    = g_timeout_add_seconds(AUTOSAVE_SECONDS, autosave_cb, win);
+	update_selection(win);
+	update_actions(win);
+}
+
+void
+dedit_window_edit_dispose(DeditWindow *win)
+{
+	if (win->autosave_id) {
+		g_source_remove(win->autosave_id);
+		win->autosave_id = 0;
+	}
+	if (win->confirm_dialog) {
+		gtk_widget_destroy(win->confirm_dialog);
+		win->confirm_dialog = NULL;
+	}
+	g_clear_object(&win->after_confirm);
+	g_clear_pointer(&win->recovery_path, g_free);
+	g_clear_pointer(&win->problem_text, g_free);
+}
