@@ -58,8 +58,6 @@ void dedit_window_edit_update(DeditWindow *win);
 void dedit_window_edit_loaded(DeditWindow *win);
 /* A status-bar message that wins over the tessellation's, or NULL. */
 const char *dedit_window_edit_message(DeditWindow *win);
-/* Open file after asking about unsaved changes. */
-void dedit_window_open_confirmed(DeditWindow *win, GFile *file);
 void dedit_window_refresh_status(DeditWindow *win);
 void dedit_window_set_message(DeditWindow *win, const char *text,
     const char *style);

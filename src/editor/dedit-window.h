@@ -40,6 +40,9 @@ double dedit_window_get_latency_ms(DeditWindow *win);
 /* Save the document as .tree at path, atomically, without dialogs; the
  * recovery file goes.  FALSE with *error on failure (file untouched). */
 gboolean dedit_window_save(DeditWindow *win, const char *path, GError **error);
+/* Open file after asking about unsaved changes (what the Open button,
+ * recent files and drag and drop do). */
+void dedit_window_open_confirmed(DeditWindow *win, GFile *file);
 /* The window title (a leading "• " marks unsaved changes). */
 const char *dedit_window_get_title_text(DeditWindow *win);
 /* The Save / Discard / Cancel question while it is shown, else NULL. */

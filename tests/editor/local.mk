@@ -17,6 +17,13 @@ tests_editor_test_gui_SOURCES = tests/editor/test-gui.c tests/editor/xvfb.h
 tests_editor_test_gui_CPPFLAGS = $(EDITOR_TEST_CPPFLAGS)
 tests_editor_test_gui_LDADD = $(DEDIT_LIBS)
 TESTS += tests/editor/test-gui
+
+check_PROGRAMS += tests/editor/test-edit-gui
+tests_editor_test_edit_gui_SOURCES = tests/editor/test-edit-gui.c \
+	tests/editor/xvfb.h
+tests_editor_test_edit_gui_CPPFLAGS = $(EDITOR_TEST_CPPFLAGS)
+tests_editor_test_edit_gui_LDADD = $(DEDIT_LIBS)
+TESTS += tests/editor/test-edit-gui
 endif
 
 TESTS += tests/editor/test-data-files.sh

@@ -12,6 +12,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -42,8 +43,12 @@ xvfb_start(const char *xvfb, const char *screen)
 		return -1;
 	if (xvfb_pid == 0) {
 		close(fds[0]);
+		/* A test that aborts never runs its atexit handler: the
+		 * server goes with it, and never holds the test's stdout. */
+		prctl(PR_SET_PDEATHSIG, SIGTERM);
 		snprintf(fdarg, sizeof(fdarg), "%d", fds[1]);
-		if (!freopen("/dev/null", "w", stderr))
+		if (!freopen("/dev/null", "w", stderr)
+		    || !freopen("/dev/null", "w", stdout))
 			_exit(126);
 		execlp(xvfb, xvfb, "-displayfd", fdarg, "-screen", "0", screen,
 		    "-nolisten", "tcp", "-noreset", (char *)NULL);

@@ -1,0 +1,589 @@
+/* test-edit-gui.c - editing in the window under its own Xvfb: drag a
+ * point with synthetic events and see the tessellation change, undo it,
+ * save and read the file back, the unsaved-changes mark in the title,
+ * the Save / Discard / Cancel question, drawing and deleting, invalid
+ * geometry shown, autosave and recovery.  GTest, TAP output.
+ *
+ * Part of libtrim; see COPYING for the licence.
+ */
+#include "config.h"
+
+#include <locale.h>
+#include <math.h>
+#include <string.h>
+
+#include <glib/gstdio.h>
+#include <trim/trim-ext.h>
+
+#include "dedit-application.h"
+#include "dedit-window.h"
+#include "model/dedit-file.h"
+#include "model/dedit-validate.h"
+#include "xvfb.h"
+
+/* LeakSanitizer: fontconfig keeps its caches until exit by design. */
+const char *__lsan_default_suppressions(void);
+const char *
+__lsan_default_suppressions(void)
+{
+	return "leak:libfontconfig.so\n";
+}
+
+static DeditApplication *app;
+static DeditWindow *win;
+static char *tmpdir, *doc_path;
+static guint surface_frames;
+
+static void
+surface_drawn_cb(DeditSurfaceView *v, guint gen, gpointer data)
+{
+	surface_frames++;
+}
+
+static DeditDocument *
+doc(void)
+{
+	return dedit_window_get_document(win);
+}
+
+static DeditModel *
+model(void)
+{
+	return dedit_document_get_model(doc());
+}
+
+static void
+settle(void)
+{
+	guint frames;
+
+	dedit_document_wait(doc());
+	frames = surface_frames;
+	gtk_widget_queue_draw(GTK_WIDGET(win));
+	for (int i = 0; i < 2000 && surface_frames == frames; i++)
+		g_main_context_iteration(NULL, FALSE), g_usleep(1000);
+	while (g_main_context_iteration(NULL, FALSE))
+		;
+}
+
+/* ---- synthetic events sent to the domain pane --------------------- */
+
+static void
+send(GdkEvent *ev)
+{
+	GtkWidget *w = GTK_WIDGET(dedit_window_get_domain_view(win));
+
+	gtk_widget_event(w, ev);
+	gdk_event_free(ev);
+}
+
+static GdkEvent *
+new_event(GdkEventType type)
+{
+	GtkWidget *w = GTK_WIDGET(dedit_window_get_domain_view(win));
+	GdkEvent *ev = gdk_event_new(type);
+	GdkSeat *seat = gdk_display_get_default_seat(gtk_widget_get_display(w));
+
+	ev->any.window = g_object_ref(gtk_widget_get_window(w));
+	gdk_event_set_device(ev, gdk_seat_get_pointer(seat));
+	return ev;
+}
+
+static void
+button(GdkEventType type, double u, double v, guint state)
+{
+	GdkEvent *ev = new_event(type);
+
+	dedit_domain_view_to_widget(dedit_window_get_domain_view(win), u, v,
+	    &ev->button.x, &ev->button.y);
+	ev->button.button = 1;
+	ev->button.state = state;
+	send(ev);
+}
+
+static void
+motion(double u, double v, guint state)
+{
+	GdkEvent *ev = new_event(GDK_MOTION_NOTIFY);
+
+	dedit_domain_view_to_widget(dedit_window_get_domain_view(win), u, v,
+	    &ev->motion.x, &ev->motion.y);
+	ev->motion.state = state;
+	send(ev);
+}
+
+static void
+key(guint keyval)
+{
+	GtkWidget *w = GTK_WIDGET(dedit_window_get_domain_view(win));
+	GdkEvent *ev = gdk_event_new(GDK_KEY_PRESS);
+
+	ev->key.window = g_object_ref(gtk_widget_get_window(w));
+	ev->key.keyval = keyval;
+	gtk_widget_event(w, ev);
+	gdk_event_free(ev);
+}
+
+/* A press at a, motion in steps to b, release at b. */
+static void
+drag(point_r2 a, point_r2 b)
+{
+	button(GDK_BUTTON_PRESS, a.x, a.y, 0);
+	for (int i = 1; i <= 5; i++) {
+		motion(a.x + (b.x - a.x) * i / 5, a.y + (b.y - a.y) * i / 5,
+		    GDK_BUTTON1_MASK);
+		g_main_context_iteration(NULL, FALSE);
+	}
+	button(GDK_BUTTON_RELEASE, b.x, b.y, GDK_BUTTON1_MASK);
+}
+
+/* ---- what the panes show ------------------------------------------ */
+
+/* A fingerprint of the tessellation shown: its size and trim points. */
+static double
+tess_print(int *ntri)
+{
+	const DeditTess *t = dedit_document_get_tess(doc());
+	double s = 0;
+
+	g_assert_nonnull(t);
+	*ntri = t->ntriangles;
+	for (int i = 0; i < 2 * t->ntrim; i++)
+		s += t->trim[i] * (1 + i % 7);
+	return s;
+}
+
+static gboolean
+title_marked(void)
+{
+	return g_str_has_prefix(dedit_window_get_title_text(win), "•");
+}
+
+static void
+activate(const char *action)
+{
+	g_action_group_activate_action(G_ACTION_GROUP(win), action, NULL);
+}
+
+/* ---- tests ---------------------------------------------------------- */
+
+static void
+test_open(void)
+{
+	GFile *f = g_file_new_for_path(doc_path);
+
+	g_assert_true(dedit_window_open(win, f));
+	settle();
+	g_assert_nonnull(model());
+	g_assert_cmpint(dedit_model_n_loops(model()), >, 0);
+	g_assert_false(title_marked());
+	g_object_unref(f);
+}
+
+/* The middle of segment 0 of the first loop nudged inwards: a drag of a
+ * vertex that keeps the geometry valid. */
+static void
+first_vertex(guint *id, point_r2 *p)
+{
+	const DeditLoop *l = dedit_model_loop_nth(model(), 0);
+
+	*id = l->id;
+	*p = l->pts[0];
+}
+
+static void
+test_drag_and_undo(void)
+{
+	int tri0, tri1, tri2;
+	double print0 = tess_print(&tri0), print1, print2;
+	DeditModel *before = dedit_model_load_tree(doc_path, NULL, NULL);
+	guint id, sel;
+	int idx;
+	point_r2 p, q;
+	const DeditLoop *l;
+
+	first_vertex(&id, &p);
+	l = dedit_model_loop_by_id(model(), id);
+	q.x = p.x + 0.25 * (dedit_loop_centre(l).x - p.x);
+	q.y = p.y + 0.25 * (dedit_loop_centre(l).y - p.y);
+	drag(p, q);
+	dedit_domain_view_get_selection(
+	    dedit_window_get_domain_view(win), &sel, &idx);
+	g_assert_cmpuint(sel, ==, id);
+	g_assert_cmpint(idx, >=, 0);
+	settle();
+	l = dedit_model_loop_by_id(model(), id);
+	g_test_message("moved point %d of loop %u to (%g, %g)", idx, id,
+	    l->pts[idx].x, l->pts[idx].y);
+	g_assert_cmpfloat(fabs(l->pts[idx].x - q.x), <, 0.02);
+	g_assert_cmpfloat(fabs(l->pts[idx].y - q.y), <, 0.02);
+	print1 = tess_print(&tri1);
+	g_test_message("triangles %d -> %d", tri0, tri1);
+	g_assert_true(print1 != print0 || tri1 != tri0);
+	g_assert_true(title_marked());
+	/* The whole drag is one step. */
+	g_assert_true(dedit_model_can_undo(model()));
+	activate("undo");
+	settle();
+	g_assert_false(dedit_model_can_undo(model()));
+	g_assert_true(dedit_model_equal(model(), before));
+	print2 = tess_print(&tri2);
+	g_assert_cmpint(tri2, ==, tri0);
+	g_assert_cmpfloat(print2, ==, print0);
+	g_assert_false(title_marked());
+	activate("redo");
+	settle();
+	g_assert_true(title_marked());
+	g_assert_cmpint(tess_print(&tri2) == print1, ==, TRUE);
+	dedit_model_free(before);
+}
+
+/* Two trees equal number by number. */
+static void
+check_tree_equal(const Trimming_tree_t *a, const Trimming_tree_t *b)
+{
+	g_assert_cmpint(a->ncurves, ==, b->ncurves);
+	for (int i = 1; i <= a->ncurves; i++) {
+		const Trimming_curve_t *ca = &a->curves[i], *cb = &b->curves[i];
+		g_assert_cmpint(!ca->nurbs, ==, !cb->nurbs);
+		if (ca->nurbs) {
+			g_assert_cmpint(ca->nurbs->ncp, ==, cb->nurbs->ncp);
+			for (int k = 1; k <= ca->nurbs->ncp; k++) {
+				g_assert_cmpfloat(fabs(ca->nurbs->cp[k].x
+				    - cb->nurbs->cp[k].x), <, 1e-9);
+				g_assert_cmpfloat(fabs(ca->nurbs->cp[k].y
+				    - cb->nurbs->cp[k].y), <, 1e-9);
+			}
+		} else {
+			g_assert_cmpint(ca->num_vertices, ==, cb->num_vertices);
+			for (int k = 1; k <= ca->num_vertices; k++) {
+				g_assert_cmpfloat(fabs(ca->vertices[k].x
+				    - cb->vertices[k].x), <, 1e-9);
+				g_assert_cmpfloat(fabs(ca->vertices[k].y
+				    - cb->vertices[k].y), <, 1e-9);
+			}
+		}
+		check_tree_equal(&ca->sub, &cb->sub);
+	}
+}
+
+/* Save writes what the panes show: the file read back has the model's
+ * loops and tessellates to the same mesh. */
+static void
+test_save(void)
+{
+	char *out = g_build_filename(tmpdir, "saved.tree", NULL);
+	Trimmed_nurbs_t *read = NULL, *shown;
+	Trimmed_surface_t *ts = NULL;
+	const DeditParams *p = dedit_document_get_params(doc());
+	Trim_par_t par;
+	GError *e = NULL;
+	DeditModel *back;
+	int ntri;
+
+	g_assert_true(title_marked());
+	g_assert_true(dedit_window_save(win, out, &e));
+	g_assert_no_error(e);
+	g_assert_false(title_marked());
+	g_assert_cmpstr(dedit_document_get_path(doc()), ==, out);
+	g_assert_cmpint(Trim_read_trimmed_nurbs_file(out, &read), ==, 0);
+	shown = dedit_model_to_trimmed_nurbs(model());
+	g_assert_cmpint(read->tree.holes, ==, shown->tree.holes);
+	check_tree_equal(&read->tree, &shown->tree);
+	back = dedit_model_new_from_trimmed_nurbs(read, NULL, &e);
+	g_assert_no_error(e);
+	g_assert_true(dedit_model_equal(back, model()));
+	settle();
+	tess_print(&ntri);
+	Trim_set_params(p->sub, p->nu, p->nv, p->srt, p->crt, &par);
+	g_assert_cmpint(Trim_triangulation(read, &par, &ts), ==, 0);
+	int n = 0;
+	for (int i = 1; i <= ts->npol; i++)
+		n += ts->domain.pol[i][3] == 0 ? 1 : 2;
+	g_test_message("saved file: %d triangles, shown %d", n, ntri);
+	g_assert_cmpint(n, ==, ntri);
+	Trim_delete_surface(ts);
+	dedit_model_free(back);
+	dedit_model_free_trimmed_nurbs(shown);
+	Trim_free_trimmed_nurbs(read);
+	g_free(out);
+}
+
+/* The title's mark follows the model, through undo back to the save. */
+static void
+test_title(void)
+{
+	const DeditLoop *l = dedit_model_loop_nth(model(), 0);
+	point_r2 p = l->pts[0];
+
+	g_assert_false(title_marked());
+	p.x += 0.001;
+	g_assert_true(dedit_model_move_point(model(), l->id, 0, p, NULL));
+	g_assert_true(title_marked());
+	g_assert_nonnull(strstr(dedit_window_get_title_text(win), "saved.tree"));
+	activate("undo");
+	g_assert_false(title_marked());
+	activate("redo");
+	g_assert_true(title_marked());
+	activate("undo");
+	settle();
+}
+
+static void
+test_draw_loop(void)
+{
+	int n = dedit_model_n_loops(model());
+	const point_r2 pts[] = { { 0.02, 0.02 }, { 0.08, 0.02 },
+		{ 0.08, 0.08 }, { 0.02, 0.08 } };
+
+	activate("draw-loop");
+	g_assert_true(
+	    dedit_domain_view_get_drawing(dedit_window_get_domain_view(win)));
+	for (int i = 0; i < 4; i++) {
+		button(GDK_BUTTON_PRESS, pts[i].x, pts[i].y, 0);
+		button(GDK_BUTTON_RELEASE, pts[i].x, pts[i].y, GDK_BUTTON1_MASK);
+	}
+	key(GDK_KEY_Return);
+	settle();
+	g_assert_cmpint(dedit_model_n_loops(model()), ==, n + 1);
+	/* A 4-vertex polyline; Esc leaves the tool. */
+	const DeditLoop *l = dedit_model_loop_nth(model(), n);
+	g_assert_cmpint(l->kind, ==, DEDIT_LOOP_POLYLINE);
+	g_assert_cmpint(l->npts, ==, 4);
+	key(GDK_KEY_Escape);
+	g_assert_false(
+	    dedit_domain_view_get_drawing(dedit_window_get_domain_view(win)));
+	/* Delete a vertex of it, then the loop itself. */
+	button(GDK_BUTTON_PRESS, 0.08, 0.08, 0);
+	button(GDK_BUTTON_RELEASE, 0.08, 0.08, GDK_BUTTON1_MASK);
+	key(GDK_KEY_Delete);
+	l = dedit_model_loop_nth(model(), n);
+	g_assert_cmpint(l->npts, ==, 3);
+	dedit_domain_view_select(dedit_window_get_domain_view(win), l->id, -1);
+	key(GDK_KEY_Delete);
+	g_assert_cmpint(dedit_model_n_loops(model()), ==, n);
+	/* Three undo steps take it all back. */
+	activate("undo");
+	activate("undo");
+	activate("undo");
+	g_assert_cmpint(dedit_model_n_loops(model()), ==, n);
+	g_assert_false(title_marked());
+	settle();
+}
+
+/* A point dragged out of the square: shown, said, and undone. */
+static void
+test_invalid(void)
+{
+	const DeditLoop *l = dedit_model_loop_nth(model(), 0);
+	point_r2 p = l->pts[0], q = { 1.25, p.y };
+	GPtrArray *pr;
+
+	drag(p, q);
+	settle();
+	pr = dedit_domain_view_get_problems(dedit_window_get_domain_view(win));
+	g_assert_nonnull(pr);
+	g_assert_cmpuint(pr->len, >, 0);
+	g_test_message("problem: %s", dedit_window_get_message_text(win));
+	g_assert_cmpstr(dedit_window_get_message_text(win), !=, "");
+	g_assert_nonnull(strstr(dedit_window_get_message_text(win),
+	    ((DeditProblem *)g_ptr_array_index(pr, 0))->message));
+	activate("undo");
+	settle();
+	pr = dedit_domain_view_get_problems(dedit_window_get_domain_view(win));
+	g_assert_cmpuint(pr->len, ==, 0);
+}
+
+/* Opening another file with unsaved changes asks first. */
+static void
+test_confirm(void)
+{
+	const char *path = dedit_document_get_path(doc());
+	char *keep = g_strdup(path);
+	const DeditLoop *l = dedit_model_loop_nth(model(), 0);
+	point_r2 p = l->pts[0];
+	GFile *f = g_file_new_for_path(doc_path);
+	GtkWidget *d;
+
+	p.x += 0.002;
+	dedit_model_move_point(model(), l->id, 0, p, NULL);
+	dedit_window_open_confirmed(win, f);
+	d = dedit_window_get_confirm_dialog(win);
+	g_assert_nonnull(d);
+	gtk_dialog_response(GTK_DIALOG(d), GTK_RESPONSE_CANCEL);
+	g_assert_null(dedit_window_get_confirm_dialog(win));
+	g_assert_cmpstr(dedit_document_get_path(doc()), ==, keep);
+	g_assert_true(dedit_model_is_modified(model()));
+	dedit_window_open_confirmed(win, f);
+	d = dedit_window_get_confirm_dialog(win);
+	g_assert_nonnull(d);
+	gtk_dialog_response(GTK_DIALOG(d), 2 /* Discard */);
+	settle();
+	g_assert_cmpstr(dedit_document_get_path(doc()), ==, doc_path);
+	g_assert_false(dedit_model_is_modified(model()));
+	g_object_unref(f);
+	g_free(keep);
+}
+
+/* Autosave writes the recovery file; a window opening the document
+ * offers it; restoring gives the edited loops; saving removes it. */
+static void
+test_recovery(void)
+{
+	const DeditLoop *l = dedit_model_loop_nth(model(), 0);
+	point_r2 p = l->pts[0];
+	char *rec = dedit_recovery_path_for(doc_path);
+	GFile *f = g_file_new_for_path(doc_path);
+	DeditWindow *w2;
+	GError *e = NULL;
+
+	p.x += 0.003;
+	dedit_model_move_point(model(), l->id, 0, p, NULL);
+	g_assert_true(dedit_window_autosave(win));
+	g_assert_true(g_file_test(rec, G_FILE_TEST_EXISTS));
+	w2 = dedit_window_new(app);
+	gtk_widget_show(GTK_WIDGET(w2));
+	g_assert_true(dedit_window_open(w2, f));
+	g_assert_cmpstr(dedit_window_get_offered_recovery(w2), ==, rec);
+	g_assert_false(dedit_model_equal(
+	    dedit_document_get_model(dedit_window_get_document(w2)), model()));
+	/* The info bar's Restore button. */
+	GtkWidget *label = gtk_test_find_label(GTK_WIDGET(w2), "Restore");
+	g_assert_nonnull(label);
+	gtk_button_clicked(
+	    GTK_BUTTON(gtk_widget_get_ancestor(label, GTK_TYPE_BUTTON)));
+	g_assert_null(dedit_window_get_offered_recovery(w2));
+	g_test_message("w2: %s", dedit_window_get_message_text(w2));
+	DeditModel *m2 = dedit_document_get_model(dedit_window_get_document(w2));
+	Trimmed_nurbs_t *a = dedit_model_to_trimmed_nurbs(m2);
+	Trimmed_nurbs_t *b = dedit_model_to_trimmed_nurbs(model());
+	g_assert_cmpint(a->tree.holes, ==, b->tree.holes);
+	check_tree_equal(&a->tree, &b->tree);
+	dedit_model_free_trimmed_nurbs(a);
+	dedit_model_free_trimmed_nurbs(b);
+	g_test_message("recovered model equal (ids, surface): %d",
+	    dedit_model_equal(m2, model()));
+	g_assert_true(dedit_model_is_modified(m2));
+	dedit_document_wait(dedit_window_get_document(w2));
+	gtk_widget_destroy(GTK_WIDGET(w2));
+	g_assert_true(dedit_window_save(win, doc_path, &e));
+	g_assert_no_error(e);
+	g_assert_false(g_file_test(rec, G_FILE_TEST_EXISTS));
+	g_object_unref(f);
+	g_free(rec);
+}
+
+/* A new trimmed surface from the current one: no loops, untitled. */
+static void
+test_new_and_clear(void)
+{
+	int n = dedit_model_n_loops(model());
+
+	g_assert_cmpint(n, >, 0);
+	activate("clear-trims");
+	settle();
+	g_assert_cmpint(dedit_model_n_loops(model()), ==, 0);
+	g_assert_true(dedit_model_get_outside_active(model()));
+	activate("undo");
+	g_assert_cmpint(dedit_model_n_loops(model()), ==, n);
+	activate("new-from-surface");
+	settle();
+	g_assert_null(dedit_document_get_path(doc()));
+	g_assert_cmpint(dedit_model_n_loops(model()), ==, 0);
+	g_assert_nonnull(strstr(dedit_window_get_title_text(win), "Untitled"));
+	g_assert_cmpint(dedit_document_get_tess(doc())->error, ==, 0);
+}
+
+static void
+setup_environment(void)
+{
+	const char *build = g_getenv("TRIM_BUILDDIR");
+	char *schemas = g_build_filename(
+	    build ? build : TRIM_BUILDDIR, "src", "editor", NULL);
+
+	g_setenv("GDK_BACKEND", "x11", TRUE);
+	g_setenv("NO_AT_BRIDGE", "1", TRUE);
+	g_setenv("GSETTINGS_BACKEND", "memory", TRUE);
+	g_setenv("GSETTINGS_SCHEMA_DIR", schemas, TRUE);
+	g_free(schemas);
+}
+
+/* The fixture, copied: the test saves over it. */
+static char *
+copy_fixture(const char *name)
+{
+	const char *src = g_getenv("TRIM_SRCDIR");
+	char *from = g_build_filename(
+	    src ? src : TRIM_SRCDIR, "tests", "editor", "data", name, NULL);
+	char *to = g_build_filename(tmpdir, name, NULL), *data = NULL;
+	gsize len;
+
+	g_assert_true(g_file_get_contents(from, &data, &len, NULL));
+	g_assert_true(g_file_set_contents(to, data, (gssize)len, NULL));
+	g_free(data);
+	g_free(from);
+	return to;
+}
+
+static void
+remove_tree(const char *dir)
+{
+	GDir *d = g_dir_open(dir, 0, NULL);
+	const char *name;
+
+	while (d && (name = g_dir_read_name(d))) {
+		char *p = g_build_filename(dir, name, NULL);
+		if (g_file_test(p, G_FILE_TEST_IS_DIR))
+			remove_tree(p);
+		else
+			g_unlink(p);
+		g_free(p);
+	}
+	if (d)
+		g_dir_close(d);
+	g_rmdir(dir);
+}
+
+int
+main(int argc, char **argv)
+{
+	int rc;
+
+	setup_environment();
+	if (xvfb_start(XVFB, "1280x800x24") != 0) {
+		printf("Bail out! cannot start %s\n", XVFB);
+		return 1;
+	}
+	gdk_set_allowed_backends("x11");
+	gtk_test_init(&argc, &argv, NULL);
+	setlocale(LC_ALL, "C.UTF-8");
+	tmpdir = g_dir_make_tmp("dedit-edit-XXXXXX", NULL);
+	/* Recovery files and recent files go to the test's own directory. */
+	g_setenv("XDG_CACHE_HOME", tmpdir, TRUE);
+	g_setenv("XDG_DATA_HOME", tmpdir, TRUE);
+	doc_path = copy_fixture("wave-islands.tree");
+	app = dedit_application_new();
+	g_assert_true(g_application_register(G_APPLICATION(app), NULL, NULL));
+	win = dedit_window_new(app);
+	gtk_window_set_default_size(GTK_WINDOW(win), 1100, 650);
+	gtk_widget_show(GTK_WIDGET(win));
+	g_signal_connect(dedit_window_get_surface_view(win), "drawn",
+	    G_CALLBACK(surface_drawn_cb), NULL);
+	g_test_add_func("/edit/open", test_open);
+	g_test_add_func("/edit/drag-and-undo", test_drag_and_undo);
+	g_test_add_func("/edit/save", test_save);
+	g_test_add_func("/edit/title", test_title);
+	g_test_add_func("/edit/draw-loop", test_draw_loop);
+	g_test_add_func("/edit/invalid", test_invalid);
+	g_test_add_func("/edit/confirm", test_confirm);
+	g_test_add_func("/edit/recovery", test_recovery);
+	g_test_add_func("/edit/new-and-clear", test_new_and_clear);
+	rc = g_test_run();
+	dedit_document_wait(doc());
+	gtk_widget_destroy(GTK_WIDGET(win));
+	g_object_unref(app);
+	remove_tree(tmpdir);
+	g_free(tmpdir);
+	g_free(doc_path);
+	return rc;
+}
