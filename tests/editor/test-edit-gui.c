@@ -494,6 +494,19 @@ test_new_and_clear(void)
 	g_assert_cmpint(dedit_document_get_tess(doc())->error, ==, 0);
 }
 
+/* The shortcuts window (with the editing keys) builds. */
+static void
+test_shortcuts(void)
+{
+	GtkBuilder *b = gtk_builder_new_from_resource(
+	    "/io/github/trim/Editor/gtk/help-overlay.ui");
+	GObject *w = gtk_builder_get_object(b, "help_overlay");
+
+	g_assert_true(GTK_IS_SHORTCUTS_WINDOW(w));
+	gtk_widget_destroy(GTK_WIDGET(w));
+	g_object_unref(b);
+}
+
 static void
 setup_environment(void)
 {
@@ -578,6 +591,7 @@ main(int argc, char **argv)
 	g_test_add_func("/edit/confirm", test_confirm);
 	g_test_add_func("/edit/recovery", test_recovery);
 	g_test_add_func("/edit/new-and-clear", test_new_and_clear);
+	g_test_add_func("/edit/shortcuts", test_shortcuts);
 	rc = g_test_run();
 	dedit_document_wait(doc());
 	gtk_widget_destroy(GTK_WIDGET(win));
