@@ -59,7 +59,11 @@ update_title(DeditWindow *win)
 	char *sub = g_strconcat(mod ? "• " : "", base, NULL);
 	char *title = g_strdup_printf(_("%s — Trim Domain Editor"), sub);
 
-	gtk_header_bar_set_subtitle(win->header_bar, *sub ? sub : NULL);
+	char *dir = path ? g_path_get_dirname(path) : NULL;
+
+	/* The title names the file; the subtitle says where it is. */
+	gtk_header_bar_set_subtitle(win->header_bar, dir);
+	g_free(dir);
 	gtk_window_set_title(GTK_WINDOW(win), title);
 	g_free(title);
 	g_free(sub);

@@ -86,7 +86,7 @@ src/editor/$(APP_ID).metainfo.xml: \
 EXTRA_DIST += data/$(APP_ID).desktop.in data/$(APP_ID).metainfo.xml.in \
 	data/screenshots/editor-main.png data/screenshots/editor-error.png \
 	data/screenshots/editor-fine-srt.png data/screenshots/editor-phong.png \
-	data/screenshots/editor-it.png \
+	data/screenshots/editor-it.png data/screenshots/editor-editing.png \
 	tests/editor/screenshots.sh
 CLEANFILES += $(desktop_DATA) $(metainfo_DATA)
 

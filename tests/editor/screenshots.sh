@@ -81,3 +81,26 @@ xdotool type --delay 250 "$baddir/malformed.tree"
 xdotool key Return
 shot 8-bad-file 3
 rm -rf "$baddir"
+
+# Editing (islands.tree at the default size: the square spans x 241..691,
+# y 177..627): drag a vertex of the outer boundary across the round hole
+# (invalid: shown in red), undo, drag it a little, draw a triangle.
+xdotool key Escape
+xdotool mousemove 682 400 mousedown 1
+for x in 675 665 655 645 640; do
+	xdotool mousemove $x $((400 - (682 - x) * 2)); sleep 0.1
+done
+xdotool mouseup 1
+shot 9-edit-invalid
+xdotool key ctrl+z
+xdotool mousemove 619 248 mousedown 1
+for i in 1 2 3 4 5; do
+	xdotool mousemove $((619 + i * 8)) $((248 - i * 6)); sleep 0.1
+done
+xdotool mouseup 1
+xdotool key ctrl+d
+xdotool mousemove 340 540 click 1 mousemove 430 540 click 1 \
+	mousemove 390 515 click 1 mousemove 345 538
+shot 10-edit-drawing
+xdotool click 1 key Escape
+shot 11-edit-drawn 2
