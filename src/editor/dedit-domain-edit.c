@@ -195,6 +195,10 @@ dedit_domain_edit_model_changed(DeditDomainView *view)
 		view->sel_loop = 0, view->sel_point = -1;
 	else if (l && view->sel_point >= l->npts)
 		view->sel_point = -1, lost = TRUE;
+	/* An undo in the middle of a drag closes it in the model. */
+	if (view->drag != DRAG_NONE && view->drag != DRAG_PAN
+	    && (!m || !dedit_model_in_drag(m)))
+		view->drag = DRAG_NONE;
 	g_clear_pointer(&view->problems, g_ptr_array_unref);
 	if (m)
 		view->problems = dedit_model_validate(m);
@@ -215,6 +219,8 @@ dedit_domain_view_set_drawing(DeditDomainView *view, gboolean on)
 		on = FALSE;
 	view->drawing = on;
 	g_array_set_size(view->draw_pts, 0);
+	if (on)
+		view->sel_loop = 0, view->sel_point = -1;
 	if (on)
 		g_signal_emit(view, edit_signals[SIGNAL_EDIT_MESSAGE], 0,
 		    _("Click to add points; click the first point or press "

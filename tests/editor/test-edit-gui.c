@@ -371,6 +371,35 @@ test_draw_loop(void)
 	settle();
 }
 
+/* Keys on a selected loop: rotate, scale, nudge; each one undo step. */
+static void
+test_loop_keys(void)
+{
+	DeditDomainView *dv = dedit_window_get_domain_view(win);
+	DeditModel *before = dedit_model_load_tree(
+	    dedit_document_get_path(doc()), NULL, NULL);
+	const DeditLoop *l = dedit_model_loop_nth(model(), 1);
+	guint id = l->id;
+	point_r2 p0 = l->pts[0], c = dedit_loop_centre(l);
+	const guint keys[] = { GDK_KEY_bracketleft, GDK_KEY_greater };
+
+	g_assert_true(dedit_model_equal(model(), before));
+	dedit_domain_view_select(dv, id, -1);
+	for (size_t k = 0; k < G_N_ELEMENTS(keys); k++) {
+		key(keys[k]);
+		l = dedit_model_loop_by_id(model(), id);
+		g_assert_true(l->pts[0].x != p0.x || l->pts[0].y != p0.y);
+		/* About the centre: it stays where it was. */
+		g_assert_cmpfloat(fabs(dedit_loop_centre(l).x - c.x), <, 0.02);
+		p0 = l->pts[0];
+	}
+	activate("undo");
+	activate("undo");
+	g_assert_true(dedit_model_equal(model(), before));
+	settle();
+	dedit_model_free(before);
+}
+
 /* A point dragged out of the square: shown, said, and undone. */
 static void
 test_invalid(void)
@@ -587,6 +616,7 @@ main(int argc, char **argv)
 	g_test_add_func("/edit/save", test_save);
 	g_test_add_func("/edit/title", test_title);
 	g_test_add_func("/edit/draw-loop", test_draw_loop);
+	g_test_add_func("/edit/loop-keys", test_loop_keys);
 	g_test_add_func("/edit/invalid", test_invalid);
 	g_test_add_func("/edit/confirm", test_confirm);
 	g_test_add_func("/edit/recovery", test_recovery);
