@@ -34,9 +34,9 @@ void
 dedit_domain_edit_class_init(GObjectClass *klass)
 {
 	/* selection-changed: the selected loop or point, or the tool. */
-	edit_signals[SIGNAL_SELECTION_CHANGED] = g_signal_new(
-	    "selection-changed", G_TYPE_FROM_CLASS(klass), G_SIGNAL_RUN_LAST,
-	    0, NULL, NULL, NULL, G_TYPE_NONE, 0);
+	edit_signals[SIGNAL_SELECTION_CHANGED]
+	    = g_signal_new("selection-changed", G_TYPE_FROM_CLASS(klass),
+	        G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL, G_TYPE_NONE, 0);
 	/* edit-message (text): an edit was refused, or a tool hint. */
 	edit_signals[SIGNAL_EDIT_MESSAGE] = g_signal_new("edit-message",
 	    G_TYPE_FROM_CLASS(klass), G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL,
@@ -54,7 +54,8 @@ report(DeditDomainView *view, GError *error)
 {
 	if (!error)
 		return;
-	g_signal_emit(view, edit_signals[SIGNAL_EDIT_MESSAGE], 0, error->message);
+	g_signal_emit(
+	    view, edit_signals[SIGNAL_EDIT_MESSAGE], 0, error->message);
 	g_error_free(error);
 }
 
@@ -186,9 +187,9 @@ void
 dedit_domain_edit_model_changed(DeditDomainView *view)
 {
 	DeditModel *m = model_of(view);
-	const DeditLoop *l
-	    = m && view->sel_loop ? dedit_model_loop_by_id(m, view->sel_loop)
-	                          : NULL;
+	const DeditLoop *l = m && view->sel_loop
+	    ? dedit_model_loop_by_id(m, view->sel_loop)
+	    : NULL;
 	gboolean lost = view->sel_loop && !l;
 
 	if (lost)
@@ -368,7 +369,7 @@ dedit_domain_edit_press(DeditDomainView *view, GdkEventButton *ev)
 	}
 	dedit_domain_view_select(view, id, -1);
 	start_drag(view,
-	    ev->state & GDK_SHIFT_MASK       ? DRAG_SCALE
+	    ev->state & GDK_SHIFT_MASK         ? DRAG_SCALE
 	        : ev->state & GDK_CONTROL_MASK ? DRAG_ROTATE
 	                                       : DRAG_MOVE,
 	    p);
@@ -384,12 +385,12 @@ drag_to(DeditDomainView *view, point_r2 p, const Xform *x)
 
 	switch (view->drag) {
 	case DRAG_POINT:
-		dedit_model_move_point(m, view->sel_loop, view->sel_point,
-		    snap(view, x, p), NULL);
+		dedit_model_move_point(
+		    m, view->sel_loop, view->sel_point, snap(view, x, p), NULL);
 		break;
 	case DRAG_MOVE:
-		dedit_model_transform_loop(m, view->sel_loop, p.x - f.x,
-		    p.y - f.y, 1.0, 0.0, NULL);
+		dedit_model_transform_loop(
+		    m, view->sel_loop, p.x - f.x, p.y - f.y, 1.0, 0.0, NULL);
 		break;
 	case DRAG_SCALE:
 		if (r0 > 0)
@@ -502,7 +503,8 @@ dedit_domain_edit_key(DeditDomainView *view, GdkEventKey *ev)
 	case GDK_KEY_KP_Delete:
 	case GDK_KEY_BackSpace:
 		if (view->drawing && view->draw_pts->len) {
-			g_array_set_size(view->draw_pts, view->draw_pts->len - 1);
+			g_array_set_size(
+			    view->draw_pts, view->draw_pts->len - 1);
 			gtk_widget_queue_draw(GTK_WIDGET(view));
 			return TRUE;
 		}
@@ -539,7 +541,8 @@ dedit_domain_edit_key(DeditDomainView *view, GdkEventKey *ev)
  * ---------------------------------------------------------------- */
 
 static void
-points_path(cairo_t *cr, const Xform *x, const point_r2 *p, int n, gboolean close)
+points_path(
+    cairo_t *cr, const Xform *x, const point_r2 *p, int n, gboolean close)
 {
 	double dx, dy;
 
@@ -591,8 +594,8 @@ paint_control_polygons(cairo_t *cr, const Xform *x, DeditModel *m)
 }
 
 static void
-paint_selection(cairo_t *cr, const Xform *x, DeditDomainView *view,
-    const DeditLoop *l)
+paint_selection(
+    cairo_t *cr, const Xform *x, DeditDomainView *view, const DeditLoop *l)
 {
 	cairo_save(cr);
 	points_path(cr, x, l->samp, l->nsamp, TRUE);
@@ -609,8 +612,7 @@ paint_selection(cairo_t *cr, const Xform *x, DeditDomainView *view,
 	for (int i = 0; i < l->npts; i++)
 		paint_handle(cr, x, l->pts[i], 3.5 * x->px, FALSE);
 	if (view->sel_point >= 0 && view->sel_point < l->npts)
-		paint_handle(
-		    cr, x, l->pts[view->sel_point], 5.0 * x->px, TRUE);
+		paint_handle(cr, x, l->pts[view->sel_point], 5.0 * x->px, TRUE);
 	cairo_restore(cr);
 }
 

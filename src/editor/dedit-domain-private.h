@@ -62,7 +62,8 @@ gboolean dedit_domain_edit_release(DeditDomainView *view, GdkEventButton *ev);
 gboolean dedit_domain_edit_motion(DeditDomainView *view, GdkEventMotion *ev);
 gboolean dedit_domain_edit_key(DeditDomainView *view, GdkEventKey *ev);
 /* Selection, control polygons, the loop being drawn, problems. */
-void dedit_domain_edit_paint(DeditDomainView *view, cairo_t *cr, const Xform *x);
+void dedit_domain_edit_paint(
+    DeditDomainView *view, cairo_t *cr, const Xform *x);
 /* The model changed: drop a selection that went away, revalidate. */
 void dedit_domain_edit_model_changed(DeditDomainView *view);
 void dedit_domain_edit_class_init(GObjectClass *klass);

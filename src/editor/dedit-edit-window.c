@@ -132,13 +132,13 @@ update_selection(DeditWindow *win)
 	if (!l)
 		s = g_strdup(_("Nothing selected"));
 	else if (idx < 0)
-		s = g_strdup_printf(
-		    l->kind == DEDIT_LOOP_NURBS ? _("NURBS loop %u (degree %d)")
-		                                : _("Polyline loop %u"),
+		s = g_strdup_printf(l->kind == DEDIT_LOOP_NURBS
+		        ? _("NURBS loop %u (degree %d)")
+		        : _("Polyline loop %u"),
 		    l->id, l->deg);
 	else
-		s = g_strdup_printf(_("Point %d of %d, loop %u"), idx + 1,
-		    l->npts, l->id);
+		s = g_strdup_printf(
+		    _("Point %d of %d, loop %u"), idx + 1, l->npts, l->id);
 	gtk_label_set_text(win->sel_label, s);
 	g_free(s);
 	idx = l ? idx : -1;
@@ -328,8 +328,8 @@ save_checked(DeditWindow *win, const char *path)
 	    _("%s\n\nThe file may not be usable by other programs, or the "
 	      "library may refuse to write it. Save anyway?"),
 	    win->problem_text ? win->problem_text : "");
-	gtk_dialog_add_buttons(GTK_DIALOG(d), _("_Cancel"),
-	    GTK_RESPONSE_CANCEL, _("Save _Anyway"), GTK_RESPONSE_ACCEPT, NULL);
+	gtk_dialog_add_buttons(GTK_DIALOG(d), _("_Cancel"), GTK_RESPONSE_CANCEL,
+	    _("Save _Anyway"), GTK_RESPONSE_ACCEPT, NULL);
 	g_object_set_data_full(
 	    G_OBJECT(d), "dedit-path", g_strdup(path), g_free);
 	g_signal_connect(d, "response", G_CALLBACK(invalid_response_cb), win);
@@ -361,10 +361,9 @@ save_as_ask(DeditWindow *win)
 	const char *path = dedit_document_get_path(win->doc);
 	char *base = g_path_get_basename(path ? path : _("untitled"));
 	char *dot = strrchr(base, '.'), *name;
-	GtkFileChooserNative *fc
-	    = gtk_file_chooser_native_new(_("Save the Trimmed Surface"),
-	        GTK_WINDOW(win), GTK_FILE_CHOOSER_ACTION_SAVE, _("_Save"),
-	        _("_Cancel"));
+	GtkFileChooserNative *fc = gtk_file_chooser_native_new(
+	    _("Save the Trimmed Surface"), GTK_WINDOW(win),
+	    GTK_FILE_CHOOSER_ACTION_SAVE, _("_Save"), _("_Cancel"));
 	GtkFileFilter *f = gtk_file_filter_new();
 
 	if (dot)
@@ -554,10 +553,11 @@ recovery_response_cb(GtkInfoBar *bar, int response, DeditWindow *win)
 		if (m) {
 			dedit_domain_view_select(win->domain_view, 0, -1);
 			dedit_document_set_model(win->doc, m, doc_path);
-			dedit_window_set_message(
-			    win, _("Recovered the unsaved changes."), "dedit-note");
+			dedit_window_set_message(win,
+			    _("Recovered the unsaved changes."), "dedit-note");
 		} else {
-			dedit_window_set_message(win, e->message, "dedit-error");
+			dedit_window_set_message(
+			    win, e->message, "dedit-error");
 			g_error_free(e);
 		}
 		g_free(doc_path);
@@ -779,19 +779,18 @@ dedit_window_edit_init(DeditWindow *win)
 	    RESPONSE_RESTORE, _("_Discard"), RESPONSE_DROP, NULL);
 	g_signal_connect(win->recovery_bar, "response",
 	    G_CALLBACK(recovery_response_cb), win);
-	g_signal_connect(win->doc, "geometry-changed",
-	    G_CALLBACK(geometry_changed_cb), win);
+	g_signal_connect(
+	    win->doc, "geometry-changed", G_CALLBACK(geometry_changed_cb), win);
 	g_signal_connect(win->domain_view, "selection-changed",
 	    G_CALLBACK(selection_changed_cb), win);
-	g_signal_connect(win->domain_view, "edit-message",
-	    G_CALLBACK(edit_message_cb), win);
-	for (GtkEntry **e = (GtkEntry *[]) { win->sel_u_entry,
-	         win->sel_v_entry, win->sel_w_entry, NULL };
+	g_signal_connect(
+	    win->domain_view, "edit-message", G_CALLBACK(edit_message_cb), win);
+	for (GtkEntry **e = (GtkEntry *[]) { win->sel_u_entry, win->sel_v_entry,
+	         win->sel_w_entry, NULL };
 	     *e; e++)
 		g_signal_connect(
 		    *e, "activate", G_CALLBACK(sel_entry_activate_cb), win);
-	g_signal_connect(
-	    win, "delete-event", G_CALLBACK(delete_event_cb), win);
+	g_signal_connect(win, "delete-event", G_CALLBACK(delete_event_cb), win);
 	win->autosave_id
 	    = g_timeout_add_seconds(AUTOSAVE_SECONDS, autosave_cb, win);
 	update_selection(win);

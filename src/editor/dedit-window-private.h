@@ -59,8 +59,8 @@ void dedit_window_edit_loaded(DeditWindow *win);
 /* A status-bar message that wins over the tessellation's, or NULL. */
 const char *dedit_window_edit_message(DeditWindow *win);
 void dedit_window_refresh_status(DeditWindow *win);
-void dedit_window_set_message(DeditWindow *win, const char *text,
-    const char *style);
+void dedit_window_set_message(
+    DeditWindow *win, const char *text, const char *style);
 
 G_END_DECLS
 

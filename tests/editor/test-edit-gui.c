@@ -250,17 +250,21 @@ check_tree_equal(const Trimming_tree_t *a, const Trimming_tree_t *b)
 			g_assert_cmpint(ca->nurbs->ncp, ==, cb->nurbs->ncp);
 			for (int k = 1; k <= ca->nurbs->ncp; k++) {
 				g_assert_cmpfloat(fabs(ca->nurbs->cp[k].x
-				    - cb->nurbs->cp[k].x), <, 1e-9);
+				                      - cb->nurbs->cp[k].x),
+				    <, 1e-9);
 				g_assert_cmpfloat(fabs(ca->nurbs->cp[k].y
-				    - cb->nurbs->cp[k].y), <, 1e-9);
+				                      - cb->nurbs->cp[k].y),
+				    <, 1e-9);
 			}
 		} else {
 			g_assert_cmpint(ca->num_vertices, ==, cb->num_vertices);
 			for (int k = 1; k <= ca->num_vertices; k++) {
-				g_assert_cmpfloat(fabs(ca->vertices[k].x
-				    - cb->vertices[k].x), <, 1e-9);
-				g_assert_cmpfloat(fabs(ca->vertices[k].y
-				    - cb->vertices[k].y), <, 1e-9);
+				g_assert_cmpfloat(
+				    fabs(ca->vertices[k].x - cb->vertices[k].x),
+				    <, 1e-9);
+				g_assert_cmpfloat(
+				    fabs(ca->vertices[k].y - cb->vertices[k].y),
+				    <, 1e-9);
 			}
 		}
 		check_tree_equal(&ca->sub, &cb->sub);
@@ -320,7 +324,8 @@ test_title(void)
 	p.x += 0.001;
 	g_assert_true(dedit_model_move_point(model(), l->id, 0, p, NULL));
 	g_assert_true(title_marked());
-	g_assert_nonnull(strstr(dedit_window_get_title_text(win), "saved.tree"));
+	g_assert_nonnull(
+	    strstr(dedit_window_get_title_text(win), "saved.tree"));
 	activate("undo");
 	g_assert_false(title_marked());
 	activate("redo");
@@ -333,15 +338,16 @@ static void
 test_draw_loop(void)
 {
 	int n = dedit_model_n_loops(model());
-	const point_r2 pts[] = { { 0.02, 0.02 }, { 0.08, 0.02 },
-		{ 0.08, 0.08 }, { 0.02, 0.08 } };
+	const point_r2 pts[] = { { 0.02, 0.02 }, { 0.08, 0.02 }, { 0.08, 0.08 },
+		{ 0.02, 0.08 } };
 
 	activate("draw-loop");
 	g_assert_true(
 	    dedit_domain_view_get_drawing(dedit_window_get_domain_view(win)));
 	for (int i = 0; i < 4; i++) {
 		button(GDK_BUTTON_PRESS, pts[i].x, pts[i].y, 0);
-		button(GDK_BUTTON_RELEASE, pts[i].x, pts[i].y, GDK_BUTTON1_MASK);
+		button(
+		    GDK_BUTTON_RELEASE, pts[i].x, pts[i].y, GDK_BUTTON1_MASK);
 	}
 	key(GDK_KEY_Return);
 	settle();
@@ -376,8 +382,8 @@ static void
 test_loop_keys(void)
 {
 	DeditDomainView *dv = dedit_window_get_domain_view(win);
-	DeditModel *before = dedit_model_load_tree(
-	    dedit_document_get_path(doc()), NULL, NULL);
+	DeditModel *before
+	    = dedit_model_load_tree(dedit_document_get_path(doc()), NULL, NULL);
 	const DeditLoop *l = dedit_model_loop_nth(model(), 1);
 	guint id = l->id;
 	point_r2 p0 = l->pts[0], c = dedit_loop_centre(l);
@@ -483,7 +489,8 @@ test_recovery(void)
 	    GTK_BUTTON(gtk_widget_get_ancestor(label, GTK_TYPE_BUTTON)));
 	g_assert_null(dedit_window_get_offered_recovery(w2));
 	g_test_message("w2: %s", dedit_window_get_message_text(w2));
-	DeditModel *m2 = dedit_document_get_model(dedit_window_get_document(w2));
+	DeditModel *m2
+	    = dedit_document_get_model(dedit_window_get_document(w2));
 	Trimmed_nurbs_t *a = dedit_model_to_trimmed_nurbs(m2);
 	Trimmed_nurbs_t *b = dedit_model_to_trimmed_nurbs(model());
 	g_assert_cmpint(a->tree.holes, ==, b->tree.holes);
