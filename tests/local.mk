@@ -18,3 +18,4 @@ include tests/editor/local.mk
 endif
 include tests/render/local.mk
 include tests/x11/local.mk
+include tests/valgrind/local.mk
