@@ -126,12 +126,16 @@ job_main(void *arg)
 }
 
 /* Run fn for parts 0..nitems-1 on up to nthreads threads (this one
- * included).  Without memory or threads it all runs here. */
+ * included).  Without memory or threads it all runs here.  A worker that
+ * starts late finds nothing left and ends at once; the helpers are
+ * joined, so no thread of ours outlives the frame (and valgrind sees no
+ * stacks left behind at exit). */
 static void
 run_parts(struct frame *fr, part_fn fn, int nitems, int nthreads)
 {
 	struct job *j = nthreads > 1 ? calloc(1, sizeof *j) : NULL;
-	int i;
+	pthread_t helpers[MAX_THREADS];
+	int i, nhelpers = 0;
 	if (!j) {
 		for (i = 0; i < nitems; i++)
 			fn(fr, i, nitems);
@@ -143,13 +147,12 @@ run_parts(struct frame *fr, part_fn fn, int nitems, int nthreads)
 	j->nitems = nitems;
 	j->fn = fn;
 	j->fr = fr;
-	for (i = 1; i < nthreads; i++) {
-		pthread_t th;
+	for (i = 1; i < nthreads && i < MAX_THREADS; i++) {
 		pthread_mutex_lock(&j->lock);
 		j->refs++;
 		pthread_mutex_unlock(&j->lock);
-		if (pthread_create(&th, NULL, job_main, j) == 0)
-			pthread_detach(th);
+		if (pthread_create(&helpers[nhelpers], NULL, job_main, j) == 0)
+			nhelpers++;
 		else
 			job_release(j); /* cannot be the last reference */
 	}
@@ -158,6 +161,8 @@ run_parts(struct frame *fr, part_fn fn, int nitems, int nthreads)
 	while (j->done < j->nitems)
 		pthread_cond_wait(&j->cond, &j->lock);
 	pthread_mutex_unlock(&j->lock);
+	for (i = 0; i < nhelpers; i++)
+		pthread_join(helpers[i], NULL);
 	job_release(j);
 }
 
