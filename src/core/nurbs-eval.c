@@ -986,3 +986,9 @@ Trim_nurbs_normal(const nurbs_surface *nurbs, REAL s, REAL t, point_r3 *n)
 {
 	trim_nurbs_normal(nurbs, s, t, n);
 }
+
+void
+Trim_curve_eval(const nurbs_curve *c, REAL x, point_r2 *p, point_r2 *dp)
+{
+	trim_curve_point(c, x, p, dp);
+}

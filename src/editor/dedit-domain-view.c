@@ -13,8 +13,10 @@
 #include <math.h>
 
 #include <glib/gi18n.h>
+#include <trim/trim-eval.h>
 
 #include "dedit-domain-private.h"
+#include "dedit-input.h"
 #include "model/dedit-model.h"
 
 enum { SIGNAL_HOVER, SIGNAL_DRAWN, N_SIGNALS };
@@ -36,36 +38,6 @@ static const double level_rgb[N_LEVEL_COLOURS][3] = {
  * Geometry helpers
  * ---------------------------------------------------------------- */
 
-/* A point of a rational B-spline curve, by de Boor in homogeneous form. */
-static void
-curve_point(const nurbs_curve *c, double t, double *x, double *y)
-{
-	int p = c->deg, k = p + 1;
-	double hx[16], hy[16], hw[16];
-
-	if (p > 15)
-		p = 15;
-	while (k < c->ncp && t >= c->knot[k + 1])
-		k++;
-	for (int j = 0; j <= p; j++) {
-		const point_r3 *q = &c->cp[k - p + j];
-		hx[j] = q->x * q->z;
-		hy[j] = q->y * q->z;
-		hw[j] = q->z;
-	}
-	for (int r = 1; r <= p; r++)
-		for (int j = p; j >= r; j--) {
-			int i = k - p + j;
-			double den = c->knot[i + p - r + 1] - c->knot[i];
-			double a = den > 0.0 ? (t - c->knot[i]) / den : 0.0;
-			hx[j] = (1 - a) * hx[j - 1] + a * hx[j];
-			hy[j] = (1 - a) * hy[j - 1] + a * hy[j];
-			hw[j] = (1 - a) * hw[j - 1] + a * hw[j];
-		}
-	*x = hw[p] != 0.0 ? hx[p] / hw[p] : hx[p];
-	*y = hw[p] != 0.0 ? hy[p] / hw[p] : hy[p];
-}
-
 double *
 dedit_loop_polyline(const Trimming_curve_t *c, int *n)
 {
@@ -81,12 +53,14 @@ dedit_loop_polyline(const Trimming_curve_t *c, int *n)
 		return xy;
 	}
 	const nurbs_curve *nc = c->nurbs;
-	double t0 = nc->knot[nc->deg + 1], t1 = nc->knot[nc->ncp + 1];
 	*n = 32 * nc->ncp;
 	xy = g_new(double, 2 * (size_t)*n);
-	for (int i = 0; i < *n; i++)
-		curve_point(
-		    nc, t0 + (t1 - t0) * i / *n, &xy[2 * i], &xy[2 * i + 1]);
+	for (int i = 0; i < *n; i++) {
+		point_r2 p;
+		Trim_curve_eval(nc, (double)i / *n, &p, NULL);
+		xy[2 * i] = p.x;
+		xy[2 * i + 1] = p.y;
+	}
 	return xy;
 }
 
@@ -714,14 +688,8 @@ static gboolean
 dedit_domain_view_scroll(GtkWidget *widget, GdkEventScroll *ev)
 {
 	DeditDomainView *view = DEDIT_DOMAIN_VIEW(widget);
-	double dx = 0, dy = 0;
+	double dy = dedit_scroll_steps(ev);
 
-	if (ev->direction == GDK_SCROLL_UP)
-		dy = -1;
-	else if (ev->direction == GDK_SCROLL_DOWN)
-		dy = 1;
-	else if (ev->direction == GDK_SCROLL_SMOOTH)
-		gdk_event_get_scroll_deltas((GdkEvent *)ev, &dx, &dy);
 	if (dy != 0)
 		zoom_about(view, pow(1.15, -dy), ev->x, ev->y);
 	return TRUE;

@@ -20,6 +20,7 @@
 #include <glib/gi18n.h>
 #include <trim/trim.h>
 
+#include "dedit-input.h"
 #include "dedit-surface-view.h"
 
 struct _DeditSurfaceView {
@@ -507,14 +508,8 @@ static gboolean
 dedit_surface_view_scroll(GtkWidget *widget, GdkEventScroll *ev)
 {
 	DeditSurfaceView *view = DEDIT_SURFACE_VIEW(widget);
-	double dx = 0, dy = 0;
+	double dy = dedit_scroll_steps(ev);
 
-	if (ev->direction == GDK_SCROLL_UP)
-		dy = -1;
-	else if (ev->direction == GDK_SCROLL_DOWN)
-		dy = 1;
-	else if (ev->direction == GDK_SCROLL_SMOOTH)
-		gdk_event_get_scroll_deltas((GdkEvent *)ev, &dx, &dy);
 	if (dy != 0)
 		zoom(view, pow(1.15, dy));
 	return TRUE;

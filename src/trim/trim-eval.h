@@ -30,6 +30,12 @@ TRIM_API void Trim_nurbs_eval(const nurbs_surface *nurbs, REAL s, REAL t,
 TRIM_API void Trim_nurbs_normal(
     const nurbs_surface *nurbs, REAL s, REAL t, point_r3 *n);
 
+/* Point p (and derivative dp, may be NULL) of a NURBS trimming curve at
+ * x in [0, 1], mapped linearly onto its knot range [knot[deg+1],
+ * knot[ncp+1]].  Degrees 1 to 64; outside that, NaN. */
+TRIM_API void Trim_curve_eval(
+    const nurbs_curve *c, REAL x, point_r2 *p, point_r2 *dp);
+
 /* Flags of Trim_save_obj_ex(). */
 #define TRIM_OBJ_TEXCOORDS 1u /* "vt u v": each vertex's domain point */
 #define TRIM_OBJ_NORMALS 2u /* "vn x y z": its exact unit normal */
