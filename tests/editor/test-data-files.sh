@@ -20,7 +20,7 @@ ok() {
 	fi
 }
 
-echo "1..7"
+echo "1..9"
 out=$(desktop-file-validate "$build/src/editor/$id.desktop" 2>&1)
 rc=$?
 [ -n "$out" ] && { echo "$out" | sed 's/^/# /'; rc=1; }
@@ -44,6 +44,33 @@ case $stats in
 *) rc=0 ;;
 esac
 ok $rc "po/it.po translates every message"
+
+# ... including the messages of today's sources: the build does not merge
+# it.po with a new template (PO_DEPENDS_ON_POT = no keeps the tree clean),
+# so extract one here and merge it in a scratch copy.
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+opts=$(sed -n 's/^XGETTEXT_OPTIONS = //p' "$src/po/Makevars")
+(cd "$src" && grep -v '^#' po/POTFILES.in | xargs xgettext $opts \
+	-o "$tmp/trim.pot") 2>&1 | sed 's/^/# /'
+msgmerge -q --no-fuzzy-matching "$src/po/it.po" "$tmp/trim.pot" \
+	-o "$tmp/it.po" 2>&1 | sed 's/^/# /'
+stats=$(LC_ALL=C msgfmt --statistics -o /dev/null "$tmp/it.po" 2>&1)
+echo "# merged with the sources: $stats"
+case $stats in
+*untranslated* | *fuzzy* | "") rc=1 ;;
+*) rc=0 ;;
+esac
+ok $rc "po/it.po translates every message of the current sources"
+
+# Every source with translatable strings is listed in POTFILES.in.
+rc=0
+for f in $(cd "$src" && grep -l -E '\<N?_\("' src/editor/*.c \
+	src/editor/model/*.c); do
+	grep -qx "$f" "$src/po/POTFILES.in" ||
+		{ echo "# $f has _() strings but is not in POTFILES.in"; rc=1; }
+done
+ok $rc "POTFILES.in lists every source with translatable strings"
 
 # The translated desktop file carries the Italian name.
 grep -q '^Name\[it\]=' "$build/src/editor/$id.desktop"
