@@ -30,3 +30,12 @@ tests_bench_bench_tess_SOURCES = tests/bench/bench-tess.c
 tests_bench_bench_tess_CPPFLAGS = $(TESTS_CPPFLAGS) $(GLU_CFLAGS)
 tests_bench_bench_tess_LDADD = $(TESTS_CORE_LIBS) $(GLU_LIBS)
 endif
+
+# The benchmarks' deviation measures, checked on hand-made cases (a test,
+# unlike the benchmarks: `make check` runs it).
+check_PROGRAMS += tests/bench/test-deviation
+tests_bench_test_deviation_SOURCES = tests/bench/test-deviation.c \
+	tests/bench/deviation.c tests/bench/deviation.h
+tests_bench_test_deviation_CPPFLAGS = $(TESTS_CPPFLAGS)
+tests_bench_test_deviation_LDADD = $(TESTS_CORE_LIBS)
+TESTS += tests/bench/test-deviation
