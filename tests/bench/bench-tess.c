@@ -7,14 +7,16 @@
  * context): the sampling matrices are loaded by hand and the vertices
  * come back through callbacks.  A second, bilinear "texture" surface
  * makes GLU report each vertex's (u, v), so both meshes are measured the
- * same way: the largest |S(bary(uv)) - bary(S(corners))| over edge
- * midpoints and centroids, S evaluated by libtrim in double precision.
- * This "interpolate uv and evaluate" deviation is an upper bound of the
- * geometric one and is what libtrim certifies.  For each case libtrim
- * runs at an SRT, and GLU's tolerance is searched for the coarsest one
- * whose achieved deviation is no larger than libtrim's; the times are
- * the best of several runs in this process, libtrim including the
- * mapping onto the surface.
+ * same way (deviation.h): the interior deviation |S(bary(uv)) -
+ * bary(S(corners))|, the boundary deviation (the exact trims mapped onto
+ * the surface against the mesh's boundary edges; GLU's soup is welded
+ * first) and, for information, the closest-point distance to the
+ * surface.  The search is symmetric (bench-common.h): for each target
+ * accuracy (1e-2, 1e-3, 1e-4 of the diagonal) both tools' parameters are
+ * searched, libtrim's CRT (SRT = target) and GLU's tolerance, each for
+ * its cheapest run with max(interior, boundary) <= target; a tool that
+ * cannot get there prints n/a.  Times are the best of several runs in
+ * this process, libtrim including the mapping onto the surface.
  */
 #include "config.h"
 
@@ -22,24 +24,13 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include <GL/glu.h>
 
 #include <trim/trim-core.h>
 #include <trim/trim-ext.h>
 
-#include "core/nurbs-eval.h"
-
-#define RUNS 5
-
-static double
-now_ms(void)
-{
-	struct timespec ts;
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec * 1e-6;
-}
+#include "bench-common.h"
 
 /* ------------------------------------------------------------------
  * A triangle soup in the domain (from GLU's strips and fans).
@@ -324,183 +315,104 @@ glu_run(GLUnurbs *nb, struct glu_input *in, const Trimming_tree_t *tree)
 }
 
 /* ------------------------------------------------------------------
- * Measuring.
+ * GLU's side of the match.
  * ---------------------------------------------------------------- */
 
-static REAL
-tri_deviation(const nurbs_surface *s, const REAL *a, const REAL *b,
-              const REAL *c)
-{
-	static const REAL w[4][3] = { { .5, .5, 0 }, { 0, .5, .5 },
-		                      { .5, 0, .5 }, { 1. / 3, 1. / 3, 1. / 3 } };
-	const REAL *uv[3] = { a, b, c };
-	point_r3 S[3];
-	REAL worst = 0.0;
-	int j, k;
-	for (j = 0; j < 3; j++)
-		trim_nurbs_point(s, uv[j][0], uv[j][1], &S[j]);
-	for (k = 0; k < 4; k++) {
-		REAL u = 0, v = 0, x = 0, y = 0, z = 0, d;
-		point_r3 p;
-		for (j = 0; j < 3; j++) {
-			u += w[k][j] * uv[j][0];
-			v += w[k][j] * uv[j][1];
-			x += w[k][j] * S[j].x;
-			y += w[k][j] * S[j].y;
-			z += w[k][j] * S[j].z;
-		}
-		trim_nurbs_point(s, u, v, &p);
-		d = sqrt((p.x - x) * (p.x - x) + (p.y - y) * (p.y - y) +
-		         (p.z - z) * (p.z - z));
-		worst = d > worst ? d : worst;
-	}
-	return worst;
-}
-
-static REAL
-soup_deviation(const nurbs_surface *s)
-{
-	REAL worst = 0.0;
-	int t;
-	for (t = 0; t + 2 < soup.n; t += 3) {
-		REAL d = tri_deviation(s, soup.uv[t], soup.uv[t + 1],
-		                       soup.uv[t + 2]);
-		worst = d > worst ? d : worst;
-	}
-	return worst;
-}
-
-static REAL
-trim_deviation(const nurbs_surface *s, const Trimmed_surface_t *ts)
-{
-	REAL worst = 0.0, a[2], b[2], c[2];
-	int t;
-	for (t = 1; t <= ts->npol; t++) {
-		const point_r2 *p = ts->domain.pt;
-		const int *v = ts->domain.pol[t];
-		REAL d;
-		a[0] = p[v[0]].x, a[1] = p[v[0]].y;
-		b[0] = p[v[1]].x, b[1] = p[v[1]].y;
-		c[0] = p[v[2]].x, c[1] = p[v[2]].y;
-		d = tri_deviation(s, a, b, c);
-		worst = d > worst ? d : worst;
-	}
-	return worst;
-}
-
-struct result {
-	int ntri;
-	double ms;   /* best of RUNS */
-	double cold; /* the first run (libtrim: bounds table not cached) */
-	REAL dev;
-};
-
-/* libtrim: tessellation and mapping. */
-static int
-run_trim(Trimmed_nurbs_t *tn, nurbs_surface *s, Trim_par_t *par,
-         struct result *r)
-{
-	int k;
-	r->ms = 1e30;
-	for (k = 0; k < RUNS; k++) {
-		Trimmed_surface_t *ts = NULL;
-		double t0 = now_ms(), t1;
-		int rc = tn ? Trim_triangulation(tn, par, &ts)
-		            : Trim_nurbs_triangulation(s, par, &ts);
-		if (rc) {
-			fprintf(stderr, "bench-tess: %s\n", Trim_error_msg());
-			return -1;
-		}
-		Trim_new_surface(s, ts);
-		t1 = now_ms() - t0;
-		r->ms = t1 < r->ms ? t1 : r->ms;
-		if (k == 0) {
-			r->cold = t1;
-			r->ntri = ts->npol;
-			r->dev = trim_deviation(s, ts);
-		}
-		Trim_delete_surface(ts);
-	}
-	return 0;
-}
-
+/* GLU's soup as a welded mesh (seams differ by ~7e-7 in uv). */
 static void
-run_glu(struct glu_input *in, const Trimming_tree_t *tree,
-        const nurbs_surface *s, REAL tol, struct result *r)
+soup_mesh(const nurbs_surface *s, struct bench_mesh *m)
 {
-	int k;
-	r->ms = 1e30;
-	for (k = 0; k < RUNS; k++) {
-		GLUnurbs *nb = glu_new(tol);
-		double t0 = now_ms(), t1;
-		glu_run(nb, in, tree);
-		t1 = now_ms() - t0;
-		gluDeleteNurbsRenderer(nb);
-		r->ms = t1 < r->ms ? t1 : r->ms;
-	}
-	r->ntri = soup.n / 3;
-	r->dev = soup_deviation(s);
+	int i;
+	bench_mesh_clear(m);
+	for (i = 0; i < soup.n; i++)
+		bench_mesh_add_vertex(m, soup.uv[i][0], soup.uv[i][1]);
+	for (i = 0; i + 2 < soup.n; i += 3)
+		bench_mesh_add_tri(m, i, i + 1, i + 2);
+	bench_mesh_weld(m, 2e-6);
+	bench_mesh_map(m, s);
 }
 
-/* The coarsest GLU tolerance (factor 2 steps) whose achieved deviation
- * is no larger than target. */
-static void
-match_glu(struct glu_input *in, const Trimming_tree_t *tree,
-          const nurbs_surface *s, REAL target, struct result *best,
-          REAL *tol_used)
+/* Total unsigned uv area (for BENCH_VERBOSE: GLU kept the right side
+ * of every trim). */
+static REAL
+mesh_area(const struct bench_mesh *m)
 {
+	REAL a = 0.0;
+	int t;
+	for (t = 0; t < m->nt; t++) {
+		const REAL *p = m->uv[m->tri[t][0]], *q = m->uv[m->tri[t][1]];
+		const REAL *r = m->uv[m->tri[t][2]];
+		a += fabs((q[0] - p[0]) * (r[1] - p[1]) -
+		          (r[0] - p[0]) * (q[1] - p[1])) / 2.0;
+	}
+	return a;
+}
+
+static double
+glu_once(struct glu_input *in, const Trimming_tree_t *tree, REAL tol)
+{
+	GLUnurbs *nb = glu_new(tol);
+	double t0 = bench_now_ms(), t1;
+	glu_run(nb, in, tree);
+	t1 = bench_now_ms() - t0;
+	gluDeleteNurbsRenderer(nb);
+	return t1;
+}
+
+/* GLU's ladder: tolerance 16 target, then halved (as long as the mesh
+ * stays under 4M triangles), the first that meets target. */
+static void
+glu_match(Trimmed_nurbs_t *tn, REAL target, struct bench_mesh *m,
+          struct bench_run *r)
+{
+	struct glu_input in;
 	REAL tol = target * 16.0;
 	int k;
-	best->ntri = -1;
+	r->found = 0;
+	glu_input_make(tn->nurbs, &in);
 	for (k = 0; k < 14; k++, tol /= 2.0) {
-		struct result r;
-		run_glu(in, tree, s, tol, &r);
-		*tol_used = tol;
-		*best = r;
-		if (r.dev <= target || r.ntri > 4000000)
-			return;
+		r->cold = r->ms = glu_once(&in, &tn->tree, tol);
+		r->ntri = soup.n / 3;
+		soup_mesh(tn->nurbs, m);
+		bench_dev_measure(tn->nurbs, &tn->tree, m, &r->dev);
+		if (getenv("BENCH_VERBOSE"))
+			fprintf(stderr, "glu tol %.3e: %d triangles, %d "
+			        "vertices, %d boundary edges, interior %.3e, "
+			        "boundary %.3e, uv area %.6f\n", tol, r->ntri,
+			        m->nv, r->dev.nbedges, r->dev.interior,
+			        r->dev.boundary, mesh_area(m));
+		if (bench_dev_max(&r->dev) <= target) {
+			r->found = 1;
+			break;
+		}
+		if (r->ntri > 4000000)
+			break;
 	}
-}
-
-static REAL
-diagonal(nurbs_surface *s)
-{
-	Bbox_t b;
-	Trim_nurbs_bbox(s, &b);
-	return sqrt((b.xmax - b.xmin) * (b.xmax - b.xmin) +
-	            (b.ymax - b.ymin) * (b.ymax - b.ymin) +
-	            (b.zmax - b.zmin) * (b.zmax - b.zmin));
+	if (r->found) {
+		r->param = tol;
+		for (k = 1; k < BENCH_RUNS; k++) {
+			double t = glu_once(&in, &tn->tree, tol);
+			r->ms = t < r->ms ? t : r->ms;
+		}
+		r->dev.closest = bench_dev_closest(tn->nurbs, m);
+	}
+	glu_input_free(&in);
 }
 
 static void
-bench_file(const char *name, REAL rel)
+bench_file(const char *name, REAL rel, struct bench_mesh *m)
 {
-	char path[4096];
 	Trimmed_nurbs_t *tn = NULL;
-	struct glu_input in;
-	struct result lib, glu;
-	Trim_par_t par;
-	REAL d, tol = 0.0;
-	snprintf(path, sizeof path, "%s/data/%s",
-	         getenv("TRIM_SRCDIR") ? getenv("TRIM_SRCDIR") : TRIM_SRCDIR,
-	         name);
-	if (Trim_read_trimmed_nurbs_file(path, &tn)) {
-		printf("%-18s %8g  cannot read: %s\n", name, rel,
-		       Trim_error_msg());
+	struct bench_run lib, glu;
+	REAL target;
+	if (bench_read(name, &tn))
 		return;
-	}
-	d = diagonal(tn->nurbs);
-	Trim_set_params(_TRIM_ADAPTIVE, 0, 0, rel * d, rel * d, &par);
-	if (run_trim(tn, tn->nurbs, &par, &lib) == 0) {
-		glu_input_make(tn->nurbs, &in);
-		match_glu(&in, &tn->tree, tn->nurbs, lib.dev, &glu, &tol);
-		glu_input_free(&in);
-		printf("%-18s %8g | %8d %9.3f %9.3f %9.2e | %8d %9.3f %9.2e "
-		       "%8.1e | %6.2f\n",
-		       name, rel, lib.ntri, lib.ms, lib.cold, lib.dev,
-		       glu.ntri, glu.ms, glu.dev, tol,
-		       glu.ms > 0 ? lib.ms / glu.ms : 0.0);
-	}
+	target = rel * bench_diagonal(tn->nurbs);
+	bench_trim_match(tn, target, m, &lib);
+	glu_match(tn, target, m, &glu);
+	bench_print_row(name, rel, target / rel, "libtrim", "crt", &lib, NULL);
+	bench_print_row(NULL, rel, target / rel, "glu", "tol", &glu, &lib);
+	fflush(stdout);
 	Trim_free_trimmed_nurbs(tn);
 }
 
@@ -508,27 +420,23 @@ bench_file(const char *name, REAL rel)
 static void
 bench_50k(const char *name)
 {
-	char path[4096];
 	Trimmed_nurbs_t *tn = NULL;
 	Trim_par_t par;
-	struct result r;
+	struct bench_run r;
 	int n = 100;
-	snprintf(path, sizeof path, "%s/data/%s",
-	         getenv("TRIM_SRCDIR") ? getenv("TRIM_SRCDIR") : TRIM_SRCDIR,
-	         name);
-	if (Trim_read_trimmed_nurbs_file(path, &tn))
+	if (bench_read(name, &tn))
 		return;
 	for (;;) {
 		Trim_set_params(_TRIM_UNIFORM, n, n, 0.0,
-		                diagonal(tn->nurbs) / 300, &par);
-		if (run_trim(tn, tn->nurbs, &par, &r) || r.ntri >= 50000 ||
-		    n >= 290)
+		                bench_diagonal(tn->nurbs) / 300, &par);
+		if (bench_trim_run(tn, &par, BENCH_RUNS, 0, NULL, &r) ||
+		    r.ntri >= 50000 || n >= 290)
 			break;
 		n += 10;
 	}
 	printf("50k: %s uniform %dx%d: %d triangles in %.3f ms "
 	       "(tessellation + mapping, best of %d; first run %.3f ms)\n",
-	       name, n, n, r.ntri, r.ms, RUNS, r.cold);
+	       name, n, n, r.ntri, r.ms, BENCH_RUNS, r.cold);
 	Trim_free_trimmed_nurbs(tn);
 }
 
@@ -538,22 +446,16 @@ main(void)
 	static const char *files[] = { "baseline.tree", "wave-holes.tree",
 		                       "islands.tree", "nurbs-trim.tree" };
 	static const REAL rels[] = { 1e-2, 1e-3, 1e-4 };
+	struct bench_mesh m;
 	size_t f, k;
-	printf("libtrim vs GLU NURBS tessellator (GLU_OBJECT_PARAMETRIC_ERROR)"
-	       " at matched deviation\n"
-	       "deviation = max |S(bary(uv)) - bary(S(corners))|, SRT and "
-	       "CRT relative to the bbox diagonal\n"
-	       "%-18s %8s | %8s %9s %9s %9s | %8s %9s %9s %8s | %6s\n",
-	       "case", "srt", "trim tri", "trim ms", "1st ms", "trim dev",
-	       "glu tri", "glu ms", "glu dev", "glu tol", "ratio");
+	bench_mesh_init(&m);
+	bench_print_header("GLU NURBS tessellator (GLU_OBJECT_PARAMETRIC_ERROR)");
 	for (f = 0; f < sizeof files / sizeof files[0]; f++)
 		for (k = 0; k < sizeof rels / sizeof rels[0]; k++)
-			bench_file(files[f], rels[k]);
-	printf("ratio = libtrim time / GLU time (lower is better for "
-	       "libtrim); ms = best of %d runs, 1st ms = the first run of\n"
-	       "the case (the bounds table of a surface is cached by its "
-	       "contents, so later runs and SRTs reuse it)\n", RUNS);
+			bench_file(files[f], rels[k], &m);
+	bench_print_legend("GLU", "tolerance = target x 16, 8, 4, ...");
 	bench_50k("baseline.tree");
+	bench_mesh_free(&m);
 	free(soup.uv);
 	return 0;
 }

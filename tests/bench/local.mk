@@ -21,12 +21,16 @@ tests_bench_bench_render_CPPFLAGS += -DHAVE_OSMESA_BENCH $(OSMESA_CFLAGS)
 tests_bench_bench_render_LDADD += $(OSMESA_LIBS)
 endif
 
+# The measuring code the tessellation benchmarks share.
+bench_tess_common = tests/bench/bench-common.c tests/bench/bench-common.h \
+	tests/bench/deviation.c tests/bench/deviation.h
+
 # Trimmed tessellation vs GLU's NURBS tessellator, headless (owner:
-# tessellation).  GLU is a benchmark dependency only.
+# benchdev).  GLU is a benchmark dependency only.
 if HAVE_GLU
 bench_programs += tests/bench/bench-tess
 EXTRA_PROGRAMS += tests/bench/bench-tess
-tests_bench_bench_tess_SOURCES = tests/bench/bench-tess.c
+tests_bench_bench_tess_SOURCES = tests/bench/bench-tess.c $(bench_tess_common)
 tests_bench_bench_tess_CPPFLAGS = $(TESTS_CPPFLAGS) $(GLU_CFLAGS)
 tests_bench_bench_tess_LDADD = $(TESTS_CORE_LIBS) $(GLU_LIBS)
 endif

@@ -1,0 +1,70 @@
+/* bench-common.h - what the tessellation benchmarks (bench-tess against
+ * GLU, bench-occt against OpenCASCADE) share: reading the examples,
+ * libtrim's side of the matched search, and the table they print.
+ *
+ * Part of libtrim; see COPYING for the licence.
+ *
+ * The matching is the same for every tool: for a target accuracy (a
+ * fraction of the bounding-box diagonal) each tool walks its own ladder
+ * of parameters, coarse to fine, and the first (cheapest) run whose
+ * achieved max(interior, boundary) deviation is <= target is the one
+ * timed and printed.  libtrim's ladder: SRT = target, CRT = diagonal / 30
+ * (the guide's default), then halved, BENCH_CRT_STEPS times at most.
+ */
+#ifndef TRIM_TESTS_BENCH_COMMON_H
+#define TRIM_TESTS_BENCH_COMMON_H
+
+#include <trim/trim-types.h>
+
+#include "deviation.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define BENCH_RUNS 5      /* timed runs; the best one counts */
+#define BENCH_CRT_STEPS 14
+
+struct bench_run {
+	int found;       /* the target was met */
+	REAL param;      /* the tool's parameter of this run */
+	int ntri;        /* triangles */
+	double ms;       /* best of the timed runs */
+	double cold;     /* the first run of this parameter */
+	struct bench_dev dev;
+};
+
+double bench_now_ms(void);
+/* Read data/NAME of the source tree (TRIM_SRCDIR); message on failure. */
+int bench_read(const char *name, Trimmed_nurbs_t **tn);
+REAL bench_diagonal(const nurbs_surface *s);
+/* max(interior, boundary). */
+REAL bench_dev_max(const struct bench_dev *d);
+
+/* libtrim, one parameter set: tessellate and map (the first run also
+ * fills m and is measured), then runs - 1 more timed runs (none when
+ * runs is 1).  -1 on a libtrim error (message printed to stderr when
+ * quiet is 0). */
+int bench_trim_run(Trimmed_nurbs_t *tn, const Trim_par_t *par, int runs,
+    int quiet, struct bench_mesh *m, struct bench_run *r);
+/* libtrim's ladder for target (absolute); m keeps the mesh found.
+ * r->found is 0 when no CRT of the ladder meets the target. */
+void bench_trim_match(Trimmed_nurbs_t *tn, REAL target, struct bench_mesh *m,
+    struct bench_run *r);
+
+/* The table: one row per tool and case. */
+void bench_print_header(const char *other);
+/* case and target are printed when name is not NULL; ratio is
+ * libtrim's time / this row's time (printed when ref is not NULL).
+ * Deviations and the parameter are printed divided by diag. */
+void bench_print_row(const char *name, REAL rel, REAL diag, const char *tool,
+    const char *pname, const struct bench_run *r,
+    const struct bench_run *ref);
+/* other: the tool's name; ladder: how its parameter is searched. */
+void bench_print_legend(const char *other, const char *ladder);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* TRIM_TESTS_BENCH_COMMON_H */
