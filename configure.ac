@@ -20,6 +20,9 @@ AM_SILENT_RULES([yes])
 AC_USE_SYSTEM_EXTENSIONS
 
 AC_PROG_CC
+dnl C++ only for tests/bench/bench-occt (OpenCASCADE); before LT_INIT so
+dnl libtool can link C++ programs.
+AC_PROG_CXX
 AM_PROG_AR
 LT_INIT([disable-static])
 LT_LIB_M
@@ -70,6 +73,34 @@ PKG_CHECK_MODULES([GLU], [glu gl], [have_glu=yes], [have_glu=no])
 PKG_CHECK_MODULES([OSMESA], [osmesa], [have_osmesa=yes], [have_osmesa=no])
 AM_CONDITIONAL([HAVE_GLU], [test "x$have_glu" = xyes])
 AM_CONDITIONAL([HAVE_OSMESA], [test "x$have_osmesa" = xyes])
+
+dnl OpenCASCADE's BRepMesh, for bench-occt (C++).  Debian:
+dnl libocct-{foundation,modeling-data,modeling-algorithms}-dev, and
+dnl libocct-visualization-dev for NCollection_AliasedArray.hxx, which
+dnl Poly_Triangulation.hxx includes.  OCCT_CFLAGS / OCCT_LIBS override.
+AC_ARG_VAR([OCCT_CFLAGS], [C++ flags for OpenCASCADE (bench-occt only)])
+AC_ARG_VAR([OCCT_LIBS], [linker flags for OpenCASCADE (bench-occt only)])
+AS_IF([test "x$OCCT_CFLAGS" = x],
+  [OCCT_CFLAGS="-isystem /usr/include/opencascade"])
+AS_IF([test "x$OCCT_LIBS" = x],
+  [OCCT_LIBS="-lTKMesh -lTKTopAlgo -lTKGeomAlgo -lTKBRep -lTKGeomBase -lTKG3d -lTKG2d -lTKMath -lTKernel"])
+have_occt=no
+AC_LANG_PUSH([C++])
+trim_save_CPPFLAGS=$CPPFLAGS
+trim_save_LIBS=$LIBS
+CPPFLAGS="$CPPFLAGS $OCCT_CFLAGS"
+LIBS="$OCCT_LIBS $LIBS"
+AC_CHECK_HEADER([BRepMesh_IncrementalMesh.hxx],
+  [AC_MSG_CHECKING([for OpenCASCADE BRepMesh and Poly_Triangulation])
+   AC_LINK_IFELSE([AC_LANG_PROGRAM([[#include <BRepMesh_IncrementalMesh.hxx>
+#include <Poly_Triangulation.hxx>]],
+       [[BRepMesh_IncrementalMesh m; Poly_Triangulation t;]])],
+     [have_occt=yes])
+   AC_MSG_RESULT([$have_occt])])
+CPPFLAGS=$trim_save_CPPFLAGS
+LIBS=$trim_save_LIBS
+AC_LANG_POP([C++])
+AM_CONDITIONAL([HAVE_OCCT], [test "x$have_occt" = xyes])
 
 dnl X server for the GUI and X11 tests.
 AC_PATH_PROG([XVFB], [Xvfb], [no])
@@ -135,5 +166,6 @@ echo "
     editor (GTK 3):    $enable_editor
     bench vs GLU:      $have_glu
     bench vs OSMesa:   $have_osmesa
+    bench vs OCCT:     $have_occt
     Xvfb for tests:    $XVFB
 "

@@ -53,82 +53,148 @@ bench_dev_max(const struct bench_dev *d)
 	return d->interior > d->boundary ? d->interior : d->boundary;
 }
 
+REAL
+bench_dev_match(const struct bench_dev *d, enum bench_match how)
+{
+	REAL a = how == BENCH_MATCH_UV ? d->interior : d->closest;
+	return a > d->boundary ? a : d->boundary;
+}
+
+/* Measure m for the ladder (closest only when matching on it). */
+static void
+measure(const Trimmed_nurbs_t *tn, enum bench_match how, struct bench_mesh *m,
+        struct bench_dev *d)
+{
+	bench_mesh_map(m, tn->nurbs);
+	bench_dev_measure(tn->nurbs, &tn->tree, m, d);
+	if (how == BENCH_MATCH_GEOM)
+		d->closest = bench_dev_closest(tn->nurbs, m);
+}
+
+/* Time the run found: runs - 1 more runs, the best kept. */
+static void
+time_more(bench_run_fn run, void *ctx, int runs, struct bench_run *r)
+{
+	int k;
+	for (k = 1; k < runs; k++) {
+		double t = run(ctx, r->param, NULL, NULL);
+		r->ms = t >= 0.0 && t < r->ms ? t : r->ms;
+	}
+}
+
+void
+bench_ladder(bench_run_fn run, void *ctx, const Trimmed_nurbs_t *tn, REAL p0,
+             int steps, REAL target, enum bench_match how, int max_tri,
+             double max_ms, int runs, struct bench_mesh *m,
+             struct bench_run *r)
+{
+	REAL p = p0, best = HUGE_VAL, dev;
+	int k, stale = 0;
+	r->found = 0;
+	for (k = 0; k < steps; k++, p /= 2.0) {
+		r->cold = r->ms = run(ctx, p, m, &r->ntri);
+		if (r->ms < 0.0)
+			return;
+		measure(tn, how, m, &r->dev);
+		dev = bench_dev_match(&r->dev, how);
+		if (getenv("BENCH_VERBOSE"))
+			fprintf(stderr, "  param %.3e: %d triangles, %.3f ms, "
+			        "interior %.3e, boundary %.3e (%d edges)\n",
+			        p, r->ntri, r->ms, r->dev.interior,
+			        r->dev.boundary, r->dev.nbedges);
+		if (dev <= target) {
+			r->param = p;
+			r->found = 1;
+			break;
+		}
+		/* "Closer" means by more than 1%: not converging. */
+		stale = dev < 0.99 * best ? 0 : stale + 1;
+		best = dev < best ? dev : best;
+		if (stale >= 6 || r->ntri > max_tri || r->ms > max_ms)
+			return;
+	}
+	if (!r->found)
+		return;
+	time_more(run, ctx, runs, r);
+	if (how != BENCH_MATCH_GEOM)
+		r->dev.closest = bench_dev_closest(tn->nurbs, m);
+}
+
+/* ------------------------------------------------------------------
+ * libtrim's side.
+ * ---------------------------------------------------------------- */
+
+struct trim_ctx {
+	Trimmed_nurbs_t *tn;
+	REAL srt;
+};
+
 /* One tessellation and mapping; its time in *ms. */
 static int
-trim_once(Trimmed_nurbs_t *tn, const Trim_par_t *par, int quiet,
-          Trimmed_surface_t **ts, double *ms)
+trim_once(Trimmed_nurbs_t *tn, const Trim_par_t *par, Trimmed_surface_t **ts,
+          double *ms)
 {
 	Trim_par_t p = *par;
 	double t0 = bench_now_ms();
 	*ts = NULL;
-	if (Trim_triangulation(tn, &p, ts)) {
-		if (!quiet)
-			fprintf(stderr, "bench: libtrim: %s\n",
-			        Trim_error_msg());
+	if (Trim_triangulation(tn, &p, ts))
 		return -1;
-	}
 	Trim_new_surface(tn->nurbs, *ts);
 	*ms = bench_now_ms() - t0;
 	return 0;
 }
 
+static double
+trim_run(void *ctx, REAL crt, struct bench_mesh *m, int *ntri)
+{
+	struct trim_ctx *c = ctx;
+	Trimmed_surface_t *ts;
+	Trim_par_t par;
+	double ms;
+	Trim_set_params(_TRIM_ADAPTIVE, 0, 0, c->srt, crt, &par);
+	/* An SRT or CRT libtrim refuses ends the ladder: finer ones would
+	 * be refused too. */
+	if (trim_once(c->tn, &par, &ts, &ms))
+		return -1.0;
+	if (m) {
+		bench_mesh_from_tsurf(m, ts);
+		*ntri = ts->npol;
+	}
+	Trim_delete_surface(ts);
+	return ms;
+}
+
+void
+bench_trim_match(Trimmed_nurbs_t *tn, REAL target, enum bench_match how,
+                 struct bench_mesh *m, struct bench_run *r)
+{
+	struct trim_ctx c = { tn, target };
+	bench_ladder(trim_run, &c, tn, bench_diagonal(tn->nurbs) / 30.0,
+	             BENCH_CRT_STEPS, target, how, 50000000, 1e5, BENCH_RUNS,
+	             m, r);
+}
+
 int
-bench_trim_run(Trimmed_nurbs_t *tn, const Trim_par_t *par, int runs,
-               int quiet, struct bench_mesh *m, struct bench_run *r)
+bench_trim_time(Trimmed_nurbs_t *tn, const Trim_par_t *par, int runs,
+                struct bench_run *r)
 {
 	Trimmed_surface_t *ts;
 	double ms;
 	int k;
-	if (trim_once(tn, par, quiet, &ts, &ms))
-		return -1;
-	r->cold = r->ms = ms;
-	r->ntri = ts->npol;
-	if (m) {
-		bench_mesh_from_tsurf(m, ts);
-		bench_mesh_map(m, tn->nurbs);
-		bench_dev_measure(tn->nurbs, &tn->tree, m, &r->dev);
-	}
-	Trim_delete_surface(ts);
-	for (k = 1; k < runs; k++) {
-		if (trim_once(tn, par, quiet, &ts, &ms))
+	for (k = 0; k < runs; k++) {
+		if (trim_once(tn, par, &ts, &ms)) {
+			fprintf(stderr, "bench: libtrim: %s\n",
+			        Trim_error_msg());
 			return -1;
+		}
+		if (k == 0) {
+			r->cold = r->ms = ms;
+			r->ntri = ts->npol;
+		}
 		r->ms = ms < r->ms ? ms : r->ms;
 		Trim_delete_surface(ts);
 	}
 	return 0;
-}
-
-void
-bench_trim_match(Trimmed_nurbs_t *tn, REAL target, struct bench_mesh *m,
-                 struct bench_run *r)
-{
-	REAL crt = bench_diagonal(tn->nurbs) / 30.0;
-	int k;
-	r->found = 0;
-	for (k = 0; k < BENCH_CRT_STEPS; k++, crt /= 2.0) {
-		Trim_par_t par;
-		Trim_set_params(_TRIM_ADAPTIVE, 0, 0, target, crt, &par);
-		/* An SRT or CRT libtrim refuses ends the ladder: finer ones
-		 * would be refused too. */
-		if (bench_trim_run(tn, &par, 1, 1, m, r))
-			return;
-		if (bench_dev_max(&r->dev) <= target)
-			break;
-	}
-	if (k == BENCH_CRT_STEPS)
-		return;
-	r->param = crt;
-	r->found = 1;
-	{
-		Trim_par_t par;
-		double cold = r->cold;
-		struct bench_dev d = r->dev;
-		Trim_set_params(_TRIM_ADAPTIVE, 0, 0, target, crt, &par);
-		bench_trim_run(tn, &par, BENCH_RUNS, 0, NULL, r);
-		r->cold = cold;
-		r->dev = d;
-	}
-	r->dev.closest = bench_dev_closest(tn->nurbs, m);
 }
 
 /* ------------------------------------------------------------------
@@ -136,9 +202,12 @@ bench_trim_match(Trimmed_nurbs_t *tn, REAL target, struct bench_mesh *m,
  * ---------------------------------------------------------------- */
 
 void
-bench_print_header(const char *other)
+bench_print_header(const char *other, enum bench_match how)
 {
-	printf("libtrim vs %s at matched achieved deviation\n", other);
+	printf("\nlibtrim vs %s, matched on %s\n", other,
+	       how == BENCH_MATCH_UV
+	               ? "max(interior, boundary) (uv-interpolation bound)"
+	               : "max(closest, boundary) (geometric)");
 	printf("%-16s %6s %-8s %-12s %8s %9s %9s %9s %9s %9s %7s\n", "case",
 	       "target", "tool", "param", "tri", "ms", "1st ms", "interior",
 	       "boundary", "closest", "ratio");
@@ -178,8 +247,10 @@ bench_print_legend(const char *other, const char *ladder)
 	       "deviations and the parameters are fractions of the\n"
 	       "  bbox diagonal.  Each tool's parameter"
 	       " is searched (coarse to fine, factor 2) for its cheapest\n"
-	       "  run with max(interior, boundary) <= target, the same rule for "
-	       "both tools:\n"
+	       "  run whose deviation (as the table's title says) is <= target, "
+	       "the same rule for both\n"
+	       "  tools (a ladder also stops after 6 steps without "
+	       "improvement):\n"
 	       "  libtrim: SRT = target, CRT = diagonal/30, /60, ...; %s: %s\n"
 	       "  n/a: not reached within the ladder (no ratio then).\n"
 	       "interior: max |S(bary(uv)) - bary(S(corners))| (edge "
@@ -187,7 +258,11 @@ bench_print_legend(const char *other, const char *ladder)
 	       "boundary: max distance from the exact trimmed boundary "
 	       "(trims on the surface) to the mesh boundary;\n"
 	       "closest: max distance of triangle midpoints/centroids to the "
-	       "surface (Newton projection), informational.\n"
+	       "surface (Newton projection), the geometric\n"
+	       "  error (<= interior); the second table matches on it, as "
+	       "a tool may follow the geometry and not the\n"
+	       "  parametrization (libtrim keeps SRT = target there: no "
+	       "help for libtrim).\n"
 	       "ms: best of %d runs; 1st ms: the first run with that "
 	       "parameter (libtrim's bounds table is cached by surface\n"
 	       "  contents, so only the first parameter tried on a surface "

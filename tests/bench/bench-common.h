@@ -41,19 +41,38 @@ REAL bench_diagonal(const nurbs_surface *s);
 /* max(interior, boundary). */
 REAL bench_dev_max(const struct bench_dev *d);
 
-/* libtrim, one parameter set: tessellate and map (the first run also
- * fills m and is measured), then runs - 1 more timed runs (none when
- * runs is 1).  -1 on a libtrim error (message printed to stderr when
- * quiet is 0). */
-int bench_trim_run(Trimmed_nurbs_t *tn, const Trim_par_t *par, int runs,
-    int quiet, struct bench_mesh *m, struct bench_run *r);
-/* libtrim's ladder for target (absolute); m keeps the mesh found.
- * r->found is 0 when no CRT of the ladder meets the target. */
-void bench_trim_match(Trimmed_nurbs_t *tn, REAL target, struct bench_mesh *m,
+/* What runs are matched on: the brief's max(interior, boundary), or the
+ * geometric max(closest, boundary) (the same measure for both tools, for
+ * tools that follow the geometry but not the parametrization). */
+enum bench_match { BENCH_MATCH_UV, BENCH_MATCH_GEOM };
+
+REAL bench_dev_match(const struct bench_dev *d, enum bench_match how);
+
+/* One run of a tool with parameter p: returns its time in ms (< 0 when
+ * the tool refuses p); when m is not NULL it also leaves the mesh there,
+ * domain points and triangles (mapped by the caller), and the number of
+ * triangles the tool made in *ntri. */
+typedef double (*bench_run_fn)(void *ctx, REAL p, struct bench_mesh *m,
+    int *ntri);
+
+/* A tool's ladder: p = p0, p0 / 2, ... (steps at most) until a run meets
+ * target under how; it stops early when the tool refuses p, makes more
+ * than max_tri triangles, takes more than max_ms, or six steps in a row
+ * bring the deviation no closer.  The run found is timed runs times
+ * (best kept) and gets its closest-point deviation; m keeps its mesh. */
+void bench_ladder(bench_run_fn run, void *ctx, const Trimmed_nurbs_t *tn,
+    REAL p0, int steps, REAL target, enum bench_match how, int max_tri,
+    double max_ms, int runs, struct bench_mesh *m, struct bench_run *r);
+
+/* libtrim's ladder: SRT = target, CRT = diagonal/30 halved. */
+void bench_trim_match(Trimmed_nurbs_t *tn, REAL target, enum bench_match how,
+    struct bench_mesh *m, struct bench_run *r);
+/* libtrim once with par, timed runs times (r->ntri, r->ms, r->cold). */
+int bench_trim_time(Trimmed_nurbs_t *tn, const Trim_par_t *par, int runs,
     struct bench_run *r);
 
 /* The table: one row per tool and case. */
-void bench_print_header(const char *other);
+void bench_print_header(const char *other, enum bench_match how);
 /* case and target are printed when name is not NULL; ratio is
  * libtrim's time / this row's time (printed when ref is not NULL).
  * Deviations and the parameter are printed divided by diag. */

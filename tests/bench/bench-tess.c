@@ -320,7 +320,7 @@ glu_run(GLUnurbs *nb, struct glu_input *in, const Trimming_tree_t *tree)
 
 /* GLU's soup as a welded mesh (seams differ by ~7e-7 in uv). */
 static void
-soup_mesh(const nurbs_surface *s, struct bench_mesh *m)
+soup_mesh(struct bench_mesh *m)
 {
 	int i;
 	bench_mesh_clear(m);
@@ -329,89 +329,52 @@ soup_mesh(const nurbs_surface *s, struct bench_mesh *m)
 	for (i = 0; i + 2 < soup.n; i += 3)
 		bench_mesh_add_tri(m, i, i + 1, i + 2);
 	bench_mesh_weld(m, 2e-6);
-	bench_mesh_map(m, s);
 }
 
-/* Total unsigned uv area (for BENCH_VERBOSE: GLU kept the right side
- * of every trim). */
-static REAL
-mesh_area(const struct bench_mesh *m)
-{
-	REAL a = 0.0;
-	int t;
-	for (t = 0; t < m->nt; t++) {
-		const REAL *p = m->uv[m->tri[t][0]], *q = m->uv[m->tri[t][1]];
-		const REAL *r = m->uv[m->tri[t][2]];
-		a += fabs((q[0] - p[0]) * (r[1] - p[1]) -
-		          (r[0] - p[0]) * (q[1] - p[1])) / 2.0;
-	}
-	return a;
-}
+struct glu_ctx {
+	struct glu_input in;
+	const Trimming_tree_t *tree;
+};
 
+/* One GLU run at tolerance tol (the renderer's set-up not timed). */
 static double
-glu_once(struct glu_input *in, const Trimming_tree_t *tree, REAL tol)
+glu_once(void *ctx, REAL tol, struct bench_mesh *m, int *ntri)
 {
+	struct glu_ctx *c = ctx;
 	GLUnurbs *nb = glu_new(tol);
 	double t0 = bench_now_ms(), t1;
-	glu_run(nb, in, tree);
+	glu_run(nb, &c->in, c->tree);
 	t1 = bench_now_ms() - t0;
 	gluDeleteNurbsRenderer(nb);
+	if (m) {
+		*ntri = soup.n / 3;
+		soup_mesh(m);
+	}
 	return t1;
 }
 
-/* GLU's ladder: tolerance 16 target, then halved (as long as the mesh
- * stays under 4M triangles), the first that meets target. */
 static void
-glu_match(Trimmed_nurbs_t *tn, REAL target, struct bench_mesh *m,
-          struct bench_run *r)
-{
-	struct glu_input in;
-	REAL tol = target * 16.0;
-	int k;
-	r->found = 0;
-	glu_input_make(tn->nurbs, &in);
-	for (k = 0; k < 14; k++, tol /= 2.0) {
-		r->cold = r->ms = glu_once(&in, &tn->tree, tol);
-		r->ntri = soup.n / 3;
-		soup_mesh(tn->nurbs, m);
-		bench_dev_measure(tn->nurbs, &tn->tree, m, &r->dev);
-		if (getenv("BENCH_VERBOSE"))
-			fprintf(stderr, "glu tol %.3e: %d triangles, %d "
-			        "vertices, %d boundary edges, interior %.3e, "
-			        "boundary %.3e, uv area %.6f\n", tol, r->ntri,
-			        m->nv, r->dev.nbedges, r->dev.interior,
-			        r->dev.boundary, mesh_area(m));
-		if (bench_dev_max(&r->dev) <= target) {
-			r->found = 1;
-			break;
-		}
-		if (r->ntri > 4000000)
-			break;
-	}
-	if (r->found) {
-		r->param = tol;
-		for (k = 1; k < BENCH_RUNS; k++) {
-			double t = glu_once(&in, &tn->tree, tol);
-			r->ms = t < r->ms ? t : r->ms;
-		}
-		r->dev.closest = bench_dev_closest(tn->nurbs, m);
-	}
-	glu_input_free(&in);
-}
-
-static void
-bench_file(const char *name, REAL rel, struct bench_mesh *m)
+bench_file(const char *name, REAL rel, enum bench_match how,
+           struct bench_mesh *m)
 {
 	Trimmed_nurbs_t *tn = NULL;
 	struct bench_run lib, glu;
-	REAL target;
+	struct glu_ctx c;
+	REAL target, diag;
 	if (bench_read(name, &tn))
 		return;
-	target = rel * bench_diagonal(tn->nurbs);
-	bench_trim_match(tn, target, m, &lib);
-	glu_match(tn, target, m, &glu);
-	bench_print_row(name, rel, target / rel, "libtrim", "crt", &lib, NULL);
-	bench_print_row(NULL, rel, target / rel, "glu", "tol", &glu, &lib);
+	diag = bench_diagonal(tn->nurbs);
+	target = rel * diag;
+	bench_trim_match(tn, target, how, m, &lib);
+	/* GLU's ladder: tolerance 16 target, then halved, while under 4M
+	 * triangles. */
+	glu_input_make(tn->nurbs, &c.in);
+	c.tree = &tn->tree;
+	bench_ladder(glu_once, &c, tn, 16.0 * target, 14, target, how,
+	             4000000, 1e5, BENCH_RUNS, m, &glu);
+	glu_input_free(&c.in);
+	bench_print_row(name, rel, diag, "libtrim", "crt", &lib, NULL);
+	bench_print_row(NULL, rel, diag, "glu", "tol", &glu, &lib);
 	fflush(stdout);
 	Trim_free_trimmed_nurbs(tn);
 }
@@ -429,7 +392,7 @@ bench_50k(const char *name)
 	for (;;) {
 		Trim_set_params(_TRIM_UNIFORM, n, n, 0.0,
 		                bench_diagonal(tn->nurbs) / 300, &par);
-		if (bench_trim_run(tn, &par, BENCH_RUNS, 0, NULL, &r) ||
+		if (bench_trim_time(tn, &par, BENCH_RUNS, &r) ||
 		    r.ntri >= 50000 || n >= 290)
 			break;
 		n += 10;
@@ -448,11 +411,17 @@ main(void)
 	static const REAL rels[] = { 1e-2, 1e-3, 1e-4 };
 	struct bench_mesh m;
 	size_t f, k;
+	int h;
 	bench_mesh_init(&m);
-	bench_print_header("GLU NURBS tessellator (GLU_OBJECT_PARAMETRIC_ERROR)");
-	for (f = 0; f < sizeof files / sizeof files[0]; f++)
-		for (k = 0; k < sizeof rels / sizeof rels[0]; k++)
-			bench_file(files[f], rels[k], &m);
+	for (h = BENCH_MATCH_UV; h <= BENCH_MATCH_GEOM; h++) {
+		bench_print_header("GLU NURBS tessellator "
+		                   "(GLU_OBJECT_PARAMETRIC_ERROR)",
+		                   (enum bench_match)h);
+		for (f = 0; f < sizeof files / sizeof files[0]; f++)
+			for (k = 0; k < sizeof rels / sizeof rels[0]; k++)
+				bench_file(files[f], rels[k],
+				           (enum bench_match)h, &m);
+	}
 	bench_print_legend("GLU", "tolerance = target x 16, 8, 4, ...");
 	bench_50k("baseline.tree");
 	bench_mesh_free(&m);

@@ -43,3 +43,27 @@ tests_bench_test_deviation_SOURCES = tests/bench/test-deviation.c \
 tests_bench_test_deviation_CPPFLAGS = $(TESTS_CPPFLAGS)
 tests_bench_test_deviation_LDADD = $(TESTS_CORE_LIBS)
 TESTS += tests/bench/test-deviation
+
+# Trimmed tessellation vs OpenCASCADE's BRepMesh (owner: benchdev).  The
+# only C++ of the project; OCCT is a benchmark dependency only.  Without
+# it `make bench` runs a stand-in that says so.
+if HAVE_OCCT
+bench_programs += tests/bench/bench-occt
+EXTRA_PROGRAMS += tests/bench/bench-occt
+tests_bench_bench_occt_SOURCES = tests/bench/bench-occt.cc $(bench_tess_common)
+tests_bench_bench_occt_CPPFLAGS = $(TESTS_CPPFLAGS) $(OCCT_CFLAGS)
+tests_bench_bench_occt_CXXFLAGS = -std=c++17 -Wall -Wextra -Wshadow \
+	-Wno-unused-parameter $(filter -Werror,$(TRIM_WARN_CFLAGS)) \
+	$(SANITIZER_FLAGS)
+tests_bench_bench_occt_LDADD = $(TESTS_CORE_LIBS) $(OCCT_LIBS)
+else
+bench_programs += tests/bench/bench-occt-missing
+CLEANFILES += tests/bench/bench-occt-missing
+tests/bench/bench-occt-missing:
+	$(AM_V_GEN)$(MKDIR_P) tests/bench && \
+	{ echo '#!/bin/sh'; \
+	  echo 'echo "bench-occt: OpenCASCADE was not found by configure:' \
+	       'install libocct-foundation-dev libocct-modeling-data-dev' \
+	       'libocct-modeling-algorithms-dev libocct-visualization-dev' \
+	       'and configure again (skipped)"'; } > $@ && chmod +x $@
+endif
