@@ -7,8 +7,9 @@
  * The matching is the same for every tool: for a target accuracy (a
  * fraction of the bounding-box diagonal) each tool walks its own ladder
  * of parameters, coarse to fine, and the first (cheapest) run whose
- * achieved max(interior, boundary) deviation is <= target is the one
- * timed and printed.  libtrim's ladder: SRT = target, CRT = diagonal / 30
+ * achieved max(interior, boundary) deviation (or, in the geometric
+ * table, max(closest, boundary)) is <= target is the one timed and
+ * printed.  libtrim's ladder: SRT = target, CRT = diagonal / 30
  * (the guide's default), then halved, BENCH_CRT_STEPS times at most.
  */
 #ifndef TRIM_TESTS_BENCH_COMMON_H

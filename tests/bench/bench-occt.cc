@@ -17,9 +17,15 @@
  * deflection; the mesh's UV nodes (mapped back to the unit square) and
  * triangles are measured with the same code as libtrim's (deviation.h),
  * and the search for the cheapest run that meets each target is the one
- * of bench-tess (bench-common.h).  OCCT's time is BRepMesh alone, on
- * faces cleaned of any earlier mesh (building the faces is set-up, like
- * reading the file is for libtrim).
+ * of bench-tess (bench-common.h), in two tables: matched on
+ * max(interior, boundary), then on max(closest, boundary).  The second
+ * is the fair one for OCCT: it bounds the geometric deflection, not the
+ * uv interpolation, so where an edge is straight in space but not
+ * uniformly parametrized (the domain square's sides on baseline.tree) it
+ * keeps long slivers whose interior deviation stays near 5e-2 at any
+ * deflection.  OCCT's time is BRepMesh alone, on faces cleaned of any
+ * earlier mesh (building the faces is set-up, like reading the file is
+ * for libtrim).
  */
 #include "config.h"
 
@@ -280,7 +286,8 @@ collect(builder &b, const nurbs_surface *s, bench_mesh *m, double *node_err)
 	for (TopExp_Explorer ex(b.all, TopAbs_FACE); ex.More(); ex.Next()) {
 		TopLoc_Location loc;
 		const TopoDS_Face &f = TopoDS::Face(ex.Current());
-		Handle(Poly_Triangulation) tri = BRep_Tool::Triangulation(f, loc);
+		Handle(Poly_Triangulation) tri =
+		        BRep_Tool::Triangulation(f, loc);
 		if (tri.IsNull() || !tri->HasUVNodes())
 			continue;
 		int base = m->nv;
@@ -289,7 +296,8 @@ collect(builder &b, const nurbs_surface *s, bench_mesh *m, double *node_err)
 			double su = (uv.X() - b.r.u0) / (b.r.u1 - b.r.u0);
 			double sv = (uv.Y() - b.r.v0) / (b.r.v1 - b.r.v0);
 			bench_mesh_add_vertex(m, su, sv);
-			gp_Pnt p = tri->Node(i).Transformed(loc.Transformation());
+			gp_Pnt p = tri->Node(i).Transformed(
+			        loc.Transformation());
 			point_r3 q;
 			Trim_nurbs_eval(s, su, sv, &q, NULL, NULL);
 			double d = p.Distance(gp_Pnt(q.x, q.y, q.z));
@@ -364,9 +372,9 @@ main()
 	bench_mesh_init(&m);
 	try {
 		for (bench_match h : { BENCH_MATCH_UV, BENCH_MATCH_GEOM }) {
-			bench_print_header("OpenCASCADE BRepMesh_IncrementalMesh"
-			                   " (angular deflection 0.5, one "
-			                   "thread)", h);
+			bench_print_header("OpenCASCADE "
+			                   "BRepMesh_IncrementalMesh (angular "
+			                   "deflection 0.5, one thread)", h);
 			for (const char *f : files)
 				for (REAL rel : rels)
 					bench_file(f, rel, h, &m);

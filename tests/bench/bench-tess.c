@@ -10,13 +10,16 @@
  * same way (deviation.h): the interior deviation |S(bary(uv)) -
  * bary(S(corners))|, the boundary deviation (the exact trims mapped onto
  * the surface against the mesh's boundary edges; GLU's soup is welded
- * first) and, for information, the closest-point distance to the
- * surface.  The search is symmetric (bench-common.h): for each target
- * accuracy (1e-2, 1e-3, 1e-4 of the diagonal) both tools' parameters are
- * searched, libtrim's CRT (SRT = target) and GLU's tolerance, each for
- * its cheapest run with max(interior, boundary) <= target; a tool that
- * cannot get there prints n/a.  Times are the best of several runs in
- * this process, libtrim including the mapping onto the surface.
+ * first) and the closest-point distance to the surface.  The search is
+ * symmetric (bench-common.h): for each target accuracy (1e-2, 1e-3,
+ * 1e-4 of the diagonal) both tools' parameters are searched, libtrim's
+ * CRT (with SRT = target) and GLU's tolerance, each for its cheapest run
+ * whose deviation meets the target; a tool that cannot get there prints
+ * n/a.  The first table matches on
+ * max(interior, boundary), the second on max(closest, boundary), the
+ * geometric error (a tool may follow the geometry but not the
+ * parametrization).  Times are the best of several runs in this
+ * process, libtrim including the mapping onto the surface.
  */
 #include "config.h"
 

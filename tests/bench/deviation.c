@@ -110,7 +110,8 @@ bench_mesh_from_tsurf(struct bench_mesh *m, const Trimmed_surface_t *ts)
 	int i;
 	bench_mesh_clear(m);
 	for (i = 1; i <= ts->npt; i++)
-		bench_mesh_add_vertex(m, ts->domain.pt[i].x, ts->domain.pt[i].y);
+		bench_mesh_add_vertex(m, ts->domain.pt[i].x,
+		                      ts->domain.pt[i].y);
 	for (i = 1; i <= ts->npol; i++) {
 		const int *p = ts->domain.pol[i];
 		bench_mesh_add_tri(m, p[0] - 1, p[1] - 1, p[2] - 1);
@@ -302,7 +303,8 @@ bench_closest_point(const nurbs_surface *s, const point_r3 *q, REAL u, REAL v,
 		for (ls = 0; ls < 40; ls++, step *= 0.5) {
 			point_r3 p;
 			REAL dd;
-			nu = clamp01(u + step * du), nv = clamp01(v + step * dv);
+			nu = clamp01(u + step * du);
+			nv = clamp01(v + step * dv);
 			trim_nurbs_point(s, nu, nv, &p);
 			dd = dist3(&p, q);
 			if (dd < best) {
@@ -337,7 +339,8 @@ bench_dev_closest(const nurbs_surface *s, const struct bench_mesh *m)
 			REAL uv[2], d;
 			point_r3 x;
 			tri_sample(m, t, k, uv, &x);
-			d = bench_closest_point(s, &x, uv[0], uv[1], NULL, NULL);
+			d = bench_closest_point(s, &x, uv[0], uv[1], NULL,
+			                        NULL);
 			worst = d > worst ? d : worst;
 		}
 	return worst;
@@ -400,7 +403,8 @@ grid_segment(struct seg_grid *g, int k, int fill)
 		for (i = c0[0]; i <= c1[0]; i++)
 			for (j = c0[1]; j <= c1[1]; j++)
 				for (l = c0[2]; l <= c1[2]; l++) {
-					size_t hh = cell_hash3(i, j, l, g->mask);
+					size_t hh =
+					        cell_hash3(i, j, l, g->mask);
 					if (fill)
 						g->item[--g->start[hh]] = k;
 					else
@@ -550,7 +554,8 @@ boundary_edges(const struct bench_mesh *m, point_r3 **a, point_r3 **b)
 		if (v[0] == v[1] || v[1] == v[2] || v[2] == v[0])
 			continue;
 		for (j = 0; j < 3; j++) {
-			uint64_t p = (uint64_t)v[j] + 1, q = (uint64_t)v[(j + 1) % 3] + 1;
+			uint64_t p = (uint64_t)v[j] + 1;
+			uint64_t q = (uint64_t)v[(j + 1) % 3] + 1;
 			uint64_t k = p < q ? p << 32 | q : q << 32 | p;
 			h = (size_t)((k * 0x9E3779B97F4A7C15u) >> 17) & mask;
 			while (key[h] && key[h] != k)
@@ -640,7 +645,8 @@ piece_point(const nurbs_surface *s, const struct loop *l, int k, REAL x,
 	if (l->nurbs) {
 		Trim_curve_eval(l->nurbs, x, &uv, NULL);
 	} else {
-		const point_r2 *a = &l->pt[k], *b = &l->pt[k < l->n ? k + 1 : 1];
+		const point_r2 *a = &l->pt[k];
+		const point_r2 *b = &l->pt[k < l->n ? k + 1 : 1];
 		uv.x = a->x + x * (b->x - a->x);
 		uv.y = a->y + x * (b->y - a->y);
 	}
@@ -664,9 +670,28 @@ piece_len(const nurbs_surface *s, const struct loop *l, int k)
 	return len;
 }
 
-/* At least 16 samples per mesh boundary edge on average, so the largest
- * distance between two samples is found to about 1 / 256 of itself
- * (it is parabolic there); polyline corners are always samples. */
+/* Largest distance from the samples of piece k of loop l (ns of them,
+ * evenly spaced in its parameter) to the mesh boundary in g. */
+static REAL
+piece_max_dist(const nurbs_surface *s, const struct loop *l, int k, int ns,
+               const struct seg_grid *g)
+{
+	REAL worst = 0.0;
+	int j;
+	for (j = 0; j < ns; j++) {
+		point_r3 p;
+		REAL d;
+		piece_point(s, l, k, (REAL)j / ns, &p);
+		d = grid_nearest(g, &p);
+		worst = d > worst ? d : worst;
+	}
+	return worst;
+}
+
+/* At least 16 samples per mesh boundary edge on average (and 8192), so
+ * the largest distance between two samples is found to about 1 / 256 of
+ * itself (it is parabolic there); polyline corners are always samples.
+ * The samples are shared out by the pieces' lengths. */
 REAL
 bench_dev_boundary(const nurbs_surface *s, const Trimming_tree_t *tree,
                    const struct bench_mesh *m, int *nbedges)
@@ -675,8 +700,8 @@ bench_dev_boundary(const nurbs_surface *s, const Trimming_tree_t *tree,
 	struct seg_grid g;
 	point_r3 *a, *b;
 	REAL total = 0.0, worst = 0.0;
-	int ne = boundary_edges(m, &a, &b), i, k, j;
-	double want = 16.0 * ne > 8192.0 ? 16.0 * ne : 8192.0;
+	int ne = boundary_edges(m, &a, &b), i, k;
+	double want = fmin(fmax(16.0 * ne, 8192.0), 4e6);
 	if (nbedges)
 		*nbedges = ne;
 	if (tree->holes || tree->ncurves == 0)
@@ -685,27 +710,20 @@ bench_dev_boundary(const nurbs_surface *s, const Trimming_tree_t *tree,
 	for (i = 0; i < c.n; i++)
 		for (k = 1; k <= loop_pieces(&c.l[i]); k++)
 			total += piece_len(s, &c.l[i], k);
-	want = want < 4e6 ? want : 4e6;
 	if (ne == 0) {
 		worst = c.n ? HUGE_VAL : 0.0;
-		goto done;
-	}
-	grid_build(&g, a, b, ne);
-	for (i = 0; i < c.n; i++)
-		for (k = 1; k <= loop_pieces(&c.l[i]); k++) {
-			REAL len = piece_len(s, &c.l[i], k);
-			int ns = total > 0.0 ? (int)ceil(want * len / total) : 1;
-			ns = ns < 2 ? 2 : ns;
-			for (j = 0; j < ns; j++) {
-				point_r3 p;
-				REAL d;
-				piece_point(s, &c.l[i], k, (REAL)j / ns, &p);
-				d = grid_nearest(&g, &p);
-				worst = d > worst ? d : worst;
+	} else {
+		grid_build(&g, a, b, ne);
+		for (i = 0; i < c.n; i++)
+			for (k = 1; k <= loop_pieces(&c.l[i]); k++) {
+				REAL len = piece_len(s, &c.l[i], k);
+				int ns = total > 0.0 ? (int)ceil(want * len /
+				                                 total) : 1;
+				worst = fmax(worst, piece_max_dist(s, &c.l[i],
+				             k, ns < 2 ? 2 : ns, &g));
 			}
-		}
-	grid_free(&g);
-done:
+		grid_free(&g);
+	}
 	free(a);
 	free(b);
 	free(c.l);

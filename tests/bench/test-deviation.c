@@ -60,7 +60,8 @@ ref_segment(const point_r3 *p, const point_r3 *a, const point_r3 *b)
 	for (i = 0; i <= 200000; i++) {
 		REAL t = i / 200000.0, x = a->x + t * (b->x - a->x);
 		REAL y = a->y + t * (b->y - a->y), z = a->z + t * (b->z - a->z);
-		REAL d = sqrt((p->x - x) * (p->x - x) + (p->y - y) * (p->y - y) +
+		REAL d = sqrt((p->x - x) * (p->x - x) +
+		              (p->y - y) * (p->y - y) +
 		              (p->z - z) * (p->z - z));
 		best = d < best ? d : best;
 	}
