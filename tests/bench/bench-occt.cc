@@ -324,10 +324,17 @@ double
 occt_run(void *ctx, REAL defl, bench_mesh *m, int *ntri)
 {
 	occt_ctx *c = static_cast<occt_ctx *>(ctx);
-	double ms = mesh_once(*c->b, defl);
-	if (m)
-		*ntri = collect(*c->b, c->s, m, &c->node_err);
-	return ms;
+	/* No exception may cross the C ladder: a failure ends it. */
+	try {
+		double ms = mesh_once(*c->b, defl);
+		if (m)
+			*ntri = collect(*c->b, c->s, m, &c->node_err);
+		return ms;
+	} catch (const Standard_Failure &e) {
+		std::fprintf(stderr, "bench-occt: BRepMesh failed at "
+		             "deflection %g: %s\n", defl, e.GetMessageString());
+		return -1.0;
+	}
 }
 
 void
@@ -337,7 +344,15 @@ bench_file(const char *name, REAL rel, bench_match how, bench_mesh *m)
 	if (bench_read(name, &tn))
 		return;
 	builder b;
-	bool ok = build_shape(tn, b);
+	bool ok;
+	try {
+		ok = build_shape(tn, b);
+	} catch (const Standard_Failure &e) {
+		std::printf("%-16s OCCT cannot build the faces: %s\n", name,
+		            e.GetMessageString());
+		Trim_free_trimmed_nurbs(tn);
+		return;
+	}
 	REAL diag = bench_diagonal(tn->nurbs), target = rel * diag;
 	bench_run lib, occt;
 	occt_ctx c = { &b, tn->nurbs, 0.0 };
@@ -370,20 +385,12 @@ main()
 	static const REAL rels[] = { 1e-2, 1e-3, 1e-4 };
 	bench_mesh m;
 	bench_mesh_init(&m);
-	try {
-		for (bench_match h : { BENCH_MATCH_UV, BENCH_MATCH_GEOM }) {
-			bench_print_header("OpenCASCADE "
-			                   "BRepMesh_IncrementalMesh (angular "
-			                   "deflection 0.5, one thread)", h);
-			for (const char *f : files)
-				for (REAL rel : rels)
-					bench_file(f, rel, h, &m);
-		}
-	} catch (const Standard_Failure &e) {
-		std::printf("bench-occt: OCCT failed: %s\n",
-		            e.GetMessageString());
-		bench_mesh_free(&m);
-		return 1;
+	for (bench_match h : { BENCH_MATCH_UV, BENCH_MATCH_GEOM }) {
+		bench_print_header("OpenCASCADE BRepMesh_IncrementalMesh "
+		                   "(angular deflection 0.5, one thread)", h);
+		for (const char *f : files)
+			for (REAL rel : rels)
+				bench_file(f, rel, h, &m);
 	}
 	bench_print_legend("OCCT", "deflection = target x 16, 8, 4, ...");
 	std::printf("the issue's goal is libtrim 50x faster than BRepMesh: "
