@@ -1,0 +1,90 @@
+/* bench-common.h - what the tessellation benchmarks (bench-tess against
+ * GLU, bench-occt against OpenCASCADE) share: reading the examples,
+ * libtrim's side of the matched search, and the table they print.
+ *
+ * Part of libtrim; see COPYING for the licence.
+ *
+ * The matching is the same for every tool: for a target accuracy (a
+ * fraction of the bounding-box diagonal) each tool walks its own ladder
+ * of parameters, coarse to fine, and the first (cheapest) run whose
+ * achieved max(interior, boundary) deviation (or, in the geometric
+ * table, max(closest, boundary)) is <= target is the one timed and
+ * printed.  libtrim's ladder: SRT = target, CRT = diagonal / 30
+ * (the guide's default), then halved, BENCH_CRT_STEPS times at most.
+ */
+#ifndef TRIM_TESTS_BENCH_COMMON_H
+#define TRIM_TESTS_BENCH_COMMON_H
+
+#include <trim/trim-types.h>
+
+#include "deviation.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define BENCH_RUNS 5      /* timed runs; the best one counts */
+#define BENCH_CRT_STEPS 14
+
+struct bench_run {
+	int found;       /* the target was met */
+	REAL param;      /* the tool's parameter of this run */
+	int ntri;        /* triangles */
+	double ms;       /* best of the timed runs */
+	double cold;     /* the first run of this parameter */
+	struct bench_dev dev;
+};
+
+double bench_now_ms(void);
+/* Read data/NAME of the source tree (TRIM_SRCDIR); message on failure. */
+int bench_read(const char *name, Trimmed_nurbs_t **tn);
+REAL bench_diagonal(const nurbs_surface *s);
+/* max(interior, boundary). */
+REAL bench_dev_max(const struct bench_dev *d);
+
+/* What runs are matched on: the brief's max(interior, boundary), or the
+ * geometric max(closest, boundary) (the same measure for both tools, for
+ * tools that follow the geometry but not the parametrization). */
+enum bench_match { BENCH_MATCH_UV, BENCH_MATCH_GEOM };
+
+REAL bench_dev_match(const struct bench_dev *d, enum bench_match how);
+
+/* One run of a tool with parameter p: returns its time in ms (< 0 when
+ * the tool refuses p); when m is not NULL it also leaves the mesh there,
+ * domain points and triangles (mapped by the caller), and the number of
+ * triangles the tool made in *ntri. */
+typedef double (*bench_run_fn)(void *ctx, REAL p, struct bench_mesh *m,
+    int *ntri);
+
+/* A tool's ladder: p = p0, p0 / 2, ... (steps at most) until a run meets
+ * target under how; it stops early when the tool refuses p, makes more
+ * than max_tri triangles, takes more than max_ms, or six steps in a row
+ * bring the deviation no closer.  The run found is timed runs times
+ * (best kept) and gets its closest-point deviation; m keeps its mesh. */
+void bench_ladder(bench_run_fn run, void *ctx, const Trimmed_nurbs_t *tn,
+    REAL p0, int steps, REAL target, enum bench_match how, int max_tri,
+    double max_ms, int runs, struct bench_mesh *m, struct bench_run *r);
+
+/* libtrim's ladder: SRT = target, CRT = diagonal/30 halved. */
+void bench_trim_match(Trimmed_nurbs_t *tn, REAL target, enum bench_match how,
+    struct bench_mesh *m, struct bench_run *r);
+/* libtrim once with par, timed runs times (r->ntri, r->ms, r->cold). */
+int bench_trim_time(Trimmed_nurbs_t *tn, const Trim_par_t *par, int runs,
+    struct bench_run *r);
+
+/* The table: one row per tool and case. */
+void bench_print_header(const char *other, enum bench_match how);
+/* case and target are printed when name is not NULL; ratio is
+ * libtrim's time / this row's time (printed when ref is not NULL).
+ * Deviations and the parameter are printed divided by diag. */
+void bench_print_row(const char *name, REAL rel, REAL diag, const char *tool,
+    const char *pname, const struct bench_run *r,
+    const struct bench_run *ref);
+/* other: the tool's name; ladder: how its parameter is searched. */
+void bench_print_legend(const char *other, const char *ladder);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* TRIM_TESTS_BENCH_COMMON_H */
