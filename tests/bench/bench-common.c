@@ -91,6 +91,7 @@ bench_ladder(bench_run_fn run, void *ctx, const Trimmed_nurbs_t *tn, REAL p0,
 	REAL p = p0, best = HUGE_VAL, dev;
 	int k, stale = 0;
 	r->found = 0;
+	r->srt = 0.0;
 	for (k = 0; k < steps; k++, p /= 2.0) {
 		r->cold = r->ms = run(ctx, p, m, &r->ntri);
 		if (r->ms < 0.0)
@@ -164,14 +165,27 @@ trim_run(void *ctx, REAL crt, struct bench_mesh *m, int *ntri)
 	return ms;
 }
 
+/* libtrim's search.  Matched on the uv bound, SRT is the target (what
+ * libtrim certifies).  Matched on the geometric error, libtrim may loosen
+ * SRT as the other tools loosen their tolerance: SRT = 8, 4, 2, 1 times
+ * the target, each with its CRT ladder, the fastest run that meets the
+ * target kept. */
 void
 bench_trim_match(Trimmed_nurbs_t *tn, REAL target, enum bench_match how,
                  struct bench_mesh *m, struct bench_run *r)
 {
-	struct trim_ctx c = { tn, target };
-	bench_ladder(trim_run, &c, tn, bench_diagonal(tn->nurbs) / 30.0,
-	             BENCH_CRT_STEPS, target, how, 50000000, 1e5, BENCH_RUNS,
-	             m, r);
+	REAL mult = how == BENCH_MATCH_GEOM ? 8.0 : 1.0;
+	r->found = 0;
+	for (; mult >= 1.0; mult /= 2.0) {
+		struct trim_ctx c = { tn, mult * target };
+		struct bench_run t;
+		bench_ladder(trim_run, &c, tn, bench_diagonal(tn->nurbs) / 30.0,
+		             BENCH_CRT_STEPS, target, how, 50000000, 1e5,
+		             BENCH_RUNS, m, &t);
+		t.srt = c.srt;
+		if (t.found && (!r->found || t.ms < r->ms))
+			*r = t;
+	}
 }
 
 int
@@ -208,7 +222,7 @@ bench_print_header(const char *other, enum bench_match how)
 	       how == BENCH_MATCH_UV
 	               ? "max(interior, boundary) (uv-interpolation bound)"
 	               : "max(closest, boundary) (geometric)");
-	printf("%-16s %6s %-8s %-12s %8s %9s %9s %9s %9s %9s %7s\n", "case",
+	printf("%-16s %6s %-8s %-22s %8s %9s %9s %9s %9s %9s %7s\n", "case",
 	       "target", "tool", "param", "tri", "ms", "1st ms", "interior",
 	       "boundary", "closest", "ratio");
 }
@@ -218,17 +232,21 @@ bench_print_row(const char *name, REAL rel, REAL diag, const char *tool,
                 const char *pname, const struct bench_run *r,
                 const struct bench_run *ref)
 {
-	char target[16] = "", param[32] = "-";
+	char target[16] = "", param[48] = "-";
 	if (name)
 		snprintf(target, sizeof target, "%.0e", rel);
 	if (!r->found) {
-		printf("%-16s %6s %-8s %-12s %8s %9s %9s %9s %9s %9s %7s\n",
+		printf("%-16s %6s %-8s %-22s %8s %9s %9s %9s %9s %9s %7s\n",
 		       name ? name : "", target, tool, param, "n/a", "n/a",
 		       "n/a", "n/a", "n/a", "n/a", ref ? "n/a" : "");
 		return;
 	}
-	snprintf(param, sizeof param, "%s=%.2e", pname, r->param / diag);
-	printf("%-16s %6s %-8s %-12s %8d %9.3f %9.3f %9.2e %9.2e %9.2e ",
+	if (r->srt > 0.0)
+		snprintf(param, sizeof param, "srt=%.0e,%s=%.2e", r->srt / diag,
+		         pname, r->param / diag);
+	else
+		snprintf(param, sizeof param, "%s=%.2e", pname, r->param / diag);
+	printf("%-16s %6s %-8s %-22s %8d %9.3f %9.3f %9.2e %9.2e %9.2e ",
 	       name ? name : "", target, tool, param, r->ntri, r->ms, r->cold,
 	       r->dev.interior / diag, r->dev.boundary / diag,
 	       r->dev.closest / diag);
@@ -251,7 +269,8 @@ bench_print_legend(const char *other, const char *ladder)
 	       "target, the same rule for both\n"
 	       "  tools (a ladder also stops after 6 steps without "
 	       "improvement):\n"
-	       "  libtrim: SRT = target, CRT = diagonal/30, /60, ...; %s: %s\n"
+	       "  libtrim: SRT = target (geometric table: 8, 4, 2, 1 x "
+	       "target), CRT = diagonal/30, /60, ...;\n  %s: %s\n"
 	       "  n/a: not reached within the ladder (no ratio then).\n"
 	       "interior: max |S(bary(uv)) - bary(S(corners))| (edge "
 	       "midpoints, centroids), the bound libtrim certifies;\n"
@@ -261,8 +280,7 @@ bench_print_legend(const char *other, const char *ladder)
 	       "surface (Newton projection), the geometric\n"
 	       "  error (<= interior); the second table matches on it, as "
 	       "a tool may follow the geometry and not the\n"
-	       "  parametrization (libtrim keeps SRT = target there: no "
-	       "help for libtrim).\n"
+	       "  parametrization.\n"
 	       "ms: best of %d runs; 1st ms: the first run with that "
 	       "parameter (libtrim's bounds table is cached by surface\n"
 	       "  contents, so only the first parameter tried on a surface "

@@ -33,6 +33,7 @@ struct bench_run {
 	double ms;       /* best of the timed runs */
 	double cold;     /* the first run of this parameter */
 	struct bench_dev dev;
+	REAL srt;        /* libtrim's SRT (0 for the other tools) */
 };
 
 double bench_now_ms(void);
