@@ -11,6 +11,7 @@
  */
 #include "config.h"
 
+#include <malloc.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -124,6 +125,7 @@ tess_free(DeditTess *t)
 	g_free(t->message);
 	g_free(t->bad);
 	g_free(t->trim);
+	g_free(t->edges);
 	g_free(t);
 }
 
@@ -157,19 +159,13 @@ job_free(gpointer data)
 	g_free(job);
 }
 
-/* The trim points of a tessellation: the ends of its boundary edges.
- * The polygons are consistently oriented, so a directed edge a->b lies on
- * the boundary when no polygon has b->a.  Out-edges are grouped per
- * vertex (a counting sort): the points come in spatial order, so the
- * look-ups stay in cache, unlike a hash table of edges.  Points on the
- * square's border are left out when the whole square is active: they are
- * not trim samples. */
-static void
-find_trim_points(DeditTess *t, gboolean skip_border)
+/* Directed edges grouped by their first vertex (a counting sort): the
+ * points come in spatial order, so the look-ups stay in cache, unlike a
+ * hash table of edges.  start[a]..start[a + 1] - 1 index to[]. */
+static int *
+out_edges(const Trimmed_surface_t *ts, int **start_out)
 {
-	const Trimmed_surface_t *ts = t->tsurf;
 	int n = ts->npt, *start = g_new0(int, (size_t)n + 2), *to, nedge = 0;
-	guint8 *on = g_new0(guint8, (size_t)n + 1);
 
 	for (int i = 1; i <= ts->npol; i++) {
 		const int *p = ts->domain.pol[i];
@@ -190,6 +186,25 @@ find_trim_points(DeditTess *t, gboolean skip_border)
 	for (int v = n + 1; v > 0; v--)
 		start[v] = start[v - 1];
 	start[0] = 0;
+	*start_out = start;
+	return to;
+}
+
+/* The mesh edges, each once, and the trim points: the ends of the
+ * boundary edges.  The polygons are consistently oriented, so a directed
+ * edge a->b lies on the boundary when no polygon has b->a; an inner edge
+ * is kept as its a < b half.  The domain pane strokes half as many edges
+ * as the polygons have.  Points on the square's border are left out of
+ * the trim points when the whole square is active: they are not trim
+ * samples. */
+static void
+find_edges(DeditTess *t, gboolean skip_border)
+{
+	const Trimmed_surface_t *ts = t->tsurf;
+	int n = ts->npt, *start, *to = out_edges(ts, &start);
+	guint8 *on = g_new0(guint8, (size_t)n + 1);
+
+	t->edges = g_new(int, 2 * (size_t)start[n + 1] + 2);
 	for (int a = 1; a <= n; a++)
 		for (int e = start[a]; e < start[a + 1]; e++) {
 			int b = to[e], twin = 0;
@@ -197,6 +212,11 @@ find_trim_points(DeditTess *t, gboolean skip_border)
 				twin = to[f] == a;
 			if (!twin)
 				on[a] = on[b] = 1;
+			if (!twin || a < b) {
+				t->edges[2 * t->nedges] = a;
+				t->edges[2 * t->nedges + 1] = b;
+				t->nedges++;
+			}
 		}
 	t->trim = g_new(double, 2 * (size_t)n + 2);
 	for (int i = 1; i <= n; i++) {
@@ -266,8 +286,8 @@ tess_run(const TessJob *job)
 	t->tess_ms = (double)(g_get_monotonic_time() - t0) / 1000.0;
 	tess_fill_report(t, &report);
 	Trim_tess_report_free(&report);
-	if (t->tsurf)
-		find_trim_points(t, tn->tree.holes);
+	if (t->tsurf && t->tsurf->domain.pt)
+		find_edges(t, tn->tree.holes);
 	return t;
 }
 
@@ -289,6 +309,7 @@ install(DeditDocument *doc, DeditTess *t)
 	 * their "changed" handlers, only then is the old one freed. */
 	doc->tess = t;
 	doc->shown = t->generation;
+	t->delivered_at = g_get_monotonic_time();
 	g_signal_emit(doc, signals[SIGNAL_CHANGED], 0);
 	tess_free(old);
 }
@@ -621,11 +642,25 @@ dedit_document_finalize(GObject *object)
 	G_OBJECT_CLASS(dedit_document_parent_class)->finalize(object);
 }
 
+/* Every tessellation allocates and frees the same tens of megabytes.
+ * glibc returns blocks above its mmap threshold, and the top of a heap
+ * above its trim threshold, to the kernel at once, so the next one
+ * page-faults all of it in again: measured, that doubled the worker's
+ * time on a 50k-triangle surface.  Keeping freed memory in the heap
+ * caps the process at its peak, which an editor reaches anyway. */
+static void
+keep_freed_memory(void)
+{
+	mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+	mallopt(M_TRIM_THRESHOLD, 256 * 1024 * 1024);
+}
+
 static void
 dedit_document_class_init(DeditDocumentClass *klass)
 {
 	GObjectClass *oc = G_OBJECT_CLASS(klass);
 
+	keep_freed_memory();
 	oc->finalize = dedit_document_finalize;
 	/* A new tessellation is available (dedit_document_get_tess()). */
 	signals[SIGNAL_CHANGED]

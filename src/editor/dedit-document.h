@@ -57,6 +57,7 @@ typedef struct {
 	char *message; /* the library's message, or NULL */
 	double tess_ms; /* triangulation + mapping, in the worker */
 	gint64 requested_at; /* g_get_monotonic_time() of the request */
+	gint64 delivered_at; /* ... of its arrival on the main loop */
 	int ntriangles; /* quads count as two */
 	int iso_u, iso_v; /* grid lines actually used, 0 for a mesh */
 	double bound; /* certified deviation bound, < 0: unknown */
@@ -64,6 +65,8 @@ typedef struct {
 	double *bad; /* [4 * nbad]: u0 v0 u1 v1 per edge */
 	int ntrim; /* mesh points on the trimming loops */
 	double *trim; /* [2 * ntrim]: u v per point */
+	int nedges; /* mesh edges, each once (0 for a .m mesh) */
+	int *edges; /* [2 * nedges]: indices into tsurf->domain.pt */
 } DeditTess;
 
 #define DEDIT_TYPE_DOCUMENT (dedit_document_get_type())

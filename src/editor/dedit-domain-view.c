@@ -16,6 +16,7 @@
 #include <trim/trim-eval.h>
 
 #include "dedit-domain-private.h"
+#include "dedit-domain-raster.h"
 #include "dedit-input.h"
 #include "model/dedit-model.h"
 
@@ -238,16 +239,80 @@ paint_knots(cairo_t *cr, const Xform *x, const nurbs_surface *s)
 	cairo_restore(cr);
 }
 
-static void
-paint_grid(cairo_t *cr, const Xform *x, const Grid_par_t *g)
-{
-	double d0, d1, e0, e1;
+/* ------------------------------------------------------------------
+ * Dense layers: on a raster target the grid and the mesh go through
+ * hand-made masks (dedit-domain-raster.c), on SVG and PDF through
+ * cairo's vector strokes.
+ * ---------------------------------------------------------------- */
 
+/* An A8 mask covering cr's image target in device pixels, cleared, with
+ * the view in those pixels in *rx and one user unit in device pixels in
+ * *dev; NULL for vector targets and rotated or skewed matrices.  reuse
+ * (may be NULL) is taken when it has the right size. */
+static cairo_surface_t *
+raster_mask(cairo_t *cr, const Xform *x, cairo_surface_t *reuse,
+    struct dedit_raster_xform *rx, double *dev)
+{
+	cairo_surface_t *target = cairo_get_target(cr);
+	cairo_matrix_t m;
+	double dsx, dsy;
+	int w, h;
+
+	cairo_get_matrix(cr, &m);
+	if (cairo_surface_get_type(target) != CAIRO_SURFACE_TYPE_IMAGE
+	    || m.xy != 0 || m.yx != 0 || m.xx != m.yy || !(m.xx > 0))
+		return NULL;
+	cairo_surface_get_device_scale(target, &dsx, &dsy);
+	w = cairo_image_surface_get_width(target);
+	h = cairo_image_surface_get_height(target);
+	if (dsx != dsy || w < 1 || h < 1)
+		return NULL;
+	*dev = dsx * m.xx;
+	rx->ox = dsx * (m.xx * x->ox + m.x0);
+	rx->oy = dsx * (m.yy * x->oy + m.y0);
+	rx->s = *dev * x->s;
+	if (reuse && cairo_image_surface_get_width(reuse) == w
+	    && cairo_image_surface_get_height(reuse) == h) {
+		dedit_raster_clear(reuse);
+		cairo_surface_set_device_scale(reuse, dsx, dsy);
+		return cairo_surface_reference(reuse);
+	}
+	reuse = cairo_image_surface_create(CAIRO_FORMAT_A8, w, h);
+	cairo_surface_set_device_scale(reuse, dsx, dsy);
+	return reuse;
+}
+
+/* Paint the current source through mask, which covers the target. */
+static void
+paint_mask(cairo_t *cr, cairo_surface_t *mask)
+{
+	cairo_save(cr);
+	cairo_identity_matrix(cr);
+	cairo_mask_surface(cr, mask, 0, 0);
+	cairo_restore(cr);
+	cairo_surface_destroy(mask);
+}
+
+static void
+paint_grid(cairo_t *cr, const Xform *x, const Grid_par_t *g,
+    cairo_surface_t *scratch)
+{
+	struct dedit_raster_xform rx;
+	double d0, d1, e0, e1, dev;
 	double spacing = x->s / MAX(MAX(g->nu, g->nv), 1);
+	cairo_surface_t *mask;
 
 	cairo_save(cr);
 	cairo_set_source_rgba(
 	    cr, 0.35, 0.35, 0.35, CLAMP(spacing / 12.0, 0.15, 0.55));
+	mask = raster_mask(cr, x, scratch, &rx, &dev);
+	if (mask) {
+		dedit_raster_grid(
+		    mask, &rx, g->u, g->nu, g->v, g->nv, 0.7 * x->px * dev);
+		paint_mask(cr, mask);
+		cairo_restore(cr);
+		return;
+	}
 	cairo_set_line_width(cr, 0.7 * x->px);
 	for (int i = 1; i <= g->nu; i++) {
 		dedit_domain_to_dev(x, g->u[i], 0, &d0, &e0);
@@ -265,102 +330,35 @@ paint_grid(cairo_t *cr, const Xform *x, const Grid_par_t *g)
 	cairo_restore(cr);
 }
 
-/* Clip segment (x0, y0)-(x1, y1) to [0, w] x [0, h] (Liang-Barsky);
- * FALSE when nothing is left. */
+/* Raster targets get one-pixel edges (each drawn once when the document
+ * listed them) through a mask: cairo's stroker takes tens of ms for a
+ * 50k-triangle mesh, this one or two. */
 static gboolean
-clip_segment(double w, double h, double *x0, double *y0, double *x1, double *y1)
+paint_triangulation_fast(cairo_t *cr, const Xform *x, const DeditTess *t,
+    cairo_surface_t *scratch)
 {
-	double dx = *x1 - *x0, dy = *y1 - *y0, t0 = 0, t1 = 1;
-	double p[4] = { -dx, dx, -dy, dy };
-	double q[4] = { *x0, w - *x0, *y0, h - *y0 };
+	const Trimmed_surface_t *ts = t->tsurf;
+	struct dedit_raster_xform rx;
+	cairo_surface_t *mask;
+	double dev;
 
-	for (int i = 0; i < 4; i++) {
-		if (p[i] == 0) {
-			if (q[i] < 0)
-				return FALSE;
-			continue;
-		}
-		double r = q[i] / p[i];
-		if (p[i] < 0)
-			t0 = MAX(t0, r);
-		else
-			t1 = MIN(t1, r);
-	}
-	if (t0 > t1)
+	mask = raster_mask(cr, x, scratch, &rx, &dev);
+	if (!mask)
 		return FALSE;
-	*x1 = *x0 + t1 * dx;
-	*y1 = *y0 + t1 * dy;
-	*x0 += t0 * dx;
-	*y0 += t0 * dy;
-	return TRUE;
-}
-
-/* A one-pixel line into an A8 mask. */
-static void
-mask_line(guint8 *m, int stride, int w, int h, double x0, double y0, double x1,
-    double y1)
-{
-	int n;
-
-	if (!clip_segment(w - 1, h - 1, &x0, &y0, &x1, &y1))
-		return;
-	n = (int)ceil(MAX(fabs(x1 - x0), fabs(y1 - y0)));
-	for (int i = 0; i <= n; i++) {
-		double t = n ? (double)i / n : 0;
-		int x = (int)(x0 + t * (x1 - x0) + 0.5);
-		int y = (int)(y0 + t * (y1 - y0) + 0.5);
-		m[(size_t)y * (size_t)stride + (size_t)x] = 255;
-	}
-}
-
-/* Raster targets get the mesh edges drawn by hand into a mask: cairo's
- * stroker takes a third of a second for 50k triangles, this a few ms. */
-static gboolean
-paint_triangulation_fast(
-    cairo_t *cr, const Xform *x, const Trimmed_surface_t *t)
-{
-	cairo_surface_t *target = cairo_get_target(cr), *mask;
-	double x0, y0, x1, y1, w, h;
-	cairo_surface_type_t type = cairo_surface_get_type(target);
-	cairo_matrix_t mat;
-	guint8 *m;
-	int stride;
-
-	cairo_get_matrix(cr, &mat);
-	if (type == CAIRO_SURFACE_TYPE_PDF || type == CAIRO_SURFACE_TYPE_SVG
-	    || type == CAIRO_SURFACE_TYPE_PS || mat.xx != 1 || mat.yy != 1
-	    || mat.xy != 0 || mat.yx != 0)
-		return FALSE;
-	cairo_clip_extents(cr, &x0, &y0, &x1, &y1);
-	w = ceil(x1) - floor(x0);
-	h = ceil(y1) - floor(y0);
-	if (w < 1 || h < 1 || w > 16384 || h > 16384)
-		return FALSE;
-	mask = cairo_image_surface_create(CAIRO_FORMAT_A8, (int)w, (int)h);
-	m = cairo_image_surface_get_data(mask);
-	stride = cairo_image_surface_get_stride(mask);
-	for (int i = 1; i <= t->npol; i++) {
-		const int *p = t->domain.pol[i];
-		int n = p[3] ? 4 : 3;
-		for (int k = 0; k < n; k++) {
-			const point_r2 *a = &t->domain.pt[p[k]];
-			const point_r2 *b = &t->domain.pt[p[(k + 1) % n]];
-			double ax, ay, bx, by;
-			dedit_domain_to_dev(x, a->x, a->y, &ax, &ay);
-			dedit_domain_to_dev(x, b->x, b->y, &bx, &by);
-			mask_line(m, stride, (int)w, (int)h, ax - floor(x0),
-			    ay - floor(y0), bx - floor(x0), by - floor(y0));
-		}
-	}
-	cairo_surface_mark_dirty(mask);
-	cairo_mask_surface(cr, mask, floor(x0), floor(y0));
-	cairo_surface_destroy(mask);
+	if (t->edges)
+		dedit_raster_edges(mask, &rx, ts->domain.pt, t->edges, t->nedges);
+	else
+		dedit_raster_polygons(
+		    mask, &rx, ts->domain.pt, ts->domain.pol, ts->npol);
+	paint_mask(cr, mask);
 	return TRUE;
 }
 
 static void
-paint_triangulation(cairo_t *cr, const Xform *x, const Trimmed_surface_t *t)
+paint_triangulation(cairo_t *cr, const Xform *x, const DeditTess *tess,
+    cairo_surface_t *scratch)
 {
+	const Trimmed_surface_t *t = tess->tsurf;
 	double dx, dy;
 	/* Dense meshes would paint the square solid: fade their edges by the
 	 * number of triangles per square pixel of the domain. */
@@ -369,7 +367,7 @@ paint_triangulation(cairo_t *cr, const Xform *x, const Trimmed_surface_t *t)
 
 	cairo_save(cr);
 	cairo_set_source_rgba(cr, 0.05, 0.15, 0.35, alpha);
-	if (paint_triangulation_fast(cr, x, t)) {
+	if (paint_triangulation_fast(cr, x, tess, scratch)) {
 		cairo_restore(cr);
 		return;
 	}
@@ -565,11 +563,11 @@ paint_all(DeditDocument *doc, cairo_t *cr, const Xform *x, double scale,
 
 	paint_square(cr, x, tn);
 	if (t && t->tsurf && t->tsurf->grid)
-		paint_grid(cr, x, t->tsurf->grid);
+		paint_grid(cr, x, t->tsurf->grid, NULL);
 	if (tn)
 		paint_knots(cr, x, tn->nurbs);
 	if (t && t->tsurf && tn)
-		paint_triangulation(cr, x, t->tsurf);
+		paint_triangulation(cr, x, t, NULL);
 	if (t && t->ntrim)
 		paint_trim_points(cr, x, t);
 	if (tn)

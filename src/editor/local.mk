@@ -11,6 +11,7 @@ src_editor_libdedit_la_SOURCES = \
 	src/editor/dedit-application.c src/editor/dedit-application.h \
 	src/editor/dedit-document.c src/editor/dedit-document.h \
 	src/editor/dedit-domain-view.c src/editor/dedit-domain-view.h \
+	src/editor/dedit-domain-raster.c src/editor/dedit-domain-raster.h \
 	src/editor/dedit-input.h \
 	src/editor/dedit-domain-edit.c src/editor/dedit-domain-private.h \
 	src/editor/dedit-edit-window.c src/editor/dedit-window-private.h \
