@@ -18,6 +18,10 @@ typedef struct {
 	double px; /* one device pixel in domain units */
 } Xform;
 
+/* The screen's cached layers (dedit-domain-view.c). */
+typedef struct _DeditDomainLayers DeditDomainLayers;
+void dedit_domain_layers_free(DeditDomainLayers *layers);
+
 /* What a button press started. */
 typedef enum {
 	DRAG_NONE,
@@ -39,6 +43,8 @@ struct _DeditDomainView {
 	double drag_x, drag_y;
 	gboolean hover;
 	double hover_u, hover_v;
+	DeditDomainLayers *layers; /* NULL until the first draw */
+	double draw_ms; /* the last draw */
 
 	/* Editing */
 	guint sel_loop; /* selected loop id, 0: none */

@@ -595,28 +595,203 @@ dedit_domain_view_xform(DeditDomainView *view, Xform *x)
 	x->px = 1.0;
 }
 
+/* ------------------------------------------------------------------
+ * The screen: layers the slider does not change (background, square,
+ * active fills; knot lines; loops and legend) are cached per geometry,
+ * view and size; the frame (those plus grid, mesh and trim points) per
+ * tessellation.  A slider change repaints the frame from the caches and
+ * two masks; hover and the editing overlay only composite the frame.
+ * ---------------------------------------------------------------- */
+
+struct layer_key {
+	DeditGeometry *geom; /* a reference */
+	int w, h, sf, legend;
+	gboolean bad;
+	double ox, oy, s;
+};
+
+struct _DeditDomainLayers {
+	struct layer_key key;
+	cairo_surface_t *base, *knots, *over, *frame, *scratch;
+	guint frame_gen; /* tessellation in the frame, 0: none */
+	gboolean frame_ok;
+};
+
+static void
+layers_drop(DeditDomainLayers *l)
+{
+	g_clear_pointer(&l->base, cairo_surface_destroy);
+	g_clear_pointer(&l->knots, cairo_surface_destroy);
+	g_clear_pointer(&l->over, cairo_surface_destroy);
+	g_clear_pointer(&l->frame, cairo_surface_destroy);
+	g_clear_pointer(&l->key.geom, dedit_geometry_unref);
+	l->frame_ok = FALSE;
+}
+
+void
+dedit_domain_layers_free(DeditDomainLayers *l)
+{
+	if (!l)
+		return;
+	layers_drop(l);
+	g_clear_pointer(&l->scratch, cairo_surface_destroy);
+	g_free(l);
+}
+
+/* A transparent (or opaque, RGB24) image of the pane in device pixels,
+ * drawn in the pane's units; *cr to paint it. */
+static cairo_surface_t *
+layer_new(const struct layer_key *k, cairo_format_t format, cairo_t **cr)
+{
+	cairo_surface_t *s
+	    = cairo_image_surface_create(format, k->w * k->sf, k->h * k->sf);
+
+	cairo_surface_set_device_scale(s, k->sf, k->sf);
+	*cr = cairo_create(s);
+	return s;
+}
+
+static void
+layers_make(DeditDomainLayers *l, const Xform *x, const Trimmed_nurbs_t *tn,
+    const DeditTess *t)
+{
+	cairo_t *cr;
+
+	l->base = layer_new(&l->key, CAIRO_FORMAT_RGB24, &cr);
+	cairo_set_source_rgb(cr, 0.78, 0.79, 0.80);
+	cairo_paint(cr);
+	paint_square(cr, x, tn);
+	cairo_destroy(cr);
+	if (!tn)
+		return;
+	l->knots = layer_new(&l->key, CAIRO_FORMAT_ARGB32, &cr);
+	paint_knots(cr, x, tn->nurbs);
+	cairo_destroy(cr);
+	l->over = layer_new(&l->key, CAIRO_FORMAT_ARGB32, &cr);
+	paint_tree(cr, x, tn, &tn->tree, 1);
+	/* Bad edges go over the loops and under the legend. */
+	if (!l->key.bad)
+		paint_legend(cr, tn, t, 1.0);
+	cairo_destroy(cr);
+}
+
+static void
+paint_layer(cairo_t *cr, cairo_surface_t *layer)
+{
+	if (!layer)
+		return;
+	cairo_set_source_surface(cr, layer, 0, 0);
+	cairo_paint(cr);
+}
+
+static void
+frame_make(DeditDomainLayers *l, const Xform *x, const DeditGeometry *g,
+    const DeditTess *t)
+{
+	const Trimmed_nurbs_t *tn = g ? g->tnurbs : NULL;
+	cairo_t *cr;
+
+	if (!l->frame)
+		l->frame = layer_new(&l->key, CAIRO_FORMAT_RGB24, &cr);
+	else
+		cr = cairo_create(l->frame);
+	paint_layer(cr, l->base);
+	if (t && t->tsurf && t->tsurf->grid)
+		paint_grid(cr, x, t->tsurf->grid, l->scratch);
+	paint_layer(cr, l->knots);
+	if (t && t->tsurf && tn)
+		paint_triangulation(cr, x, t, l->scratch);
+	if (t && t->ntrim)
+		paint_trim_points(cr, x, t);
+	paint_layer(cr, l->over);
+	if (t && t->nbad) {
+		paint_bad_edges(cr, x, t);
+		if (tn)
+			paint_legend(cr, tn, t, 1.0);
+	}
+	if (g && g->mesh)
+		paint_note(cr, x, _("A mesh has no parametric domain."));
+	cairo_destroy(cr);
+	l->frame_gen = t ? t->generation : 0;
+	l->frame_ok = TRUE;
+}
+
+static gboolean
+key_equal(const struct layer_key *a, const struct layer_key *b)
+{
+	return a->geom == b->geom && a->w == b->w && a->h == b->h
+	    && a->sf == b->sf && a->legend == b->legend && a->bad == b->bad
+	    && a->ox == b->ox && a->oy == b->oy && a->s == b->s;
+}
+
+/* The frame for what the view shows now, remade as little as needed. */
+static cairo_surface_t *
+view_frame(DeditDomainView *view, const Xform *x, int w, int h)
+{
+	DeditDomainLayers *l = view->layers;
+	const DeditTess *t = view->doc ? dedit_document_get_tess(view->doc)
+	                               : NULL;
+	DeditGeometry *g
+	    = view->doc ? dedit_document_get_geometry(view->doc) : NULL;
+	const Trimmed_nurbs_t *tn = g ? g->tnurbs : NULL;
+	struct layer_key k = { g, w, h,
+		gtk_widget_get_scale_factor(GTK_WIDGET(view)),
+		tn ? legend_lines(tn, t) : 0, t && t->nbad, x->ox, x->oy,
+		x->s };
+
+	if (!l)
+		l = view->layers = g_new0(DeditDomainLayers, 1);
+	if (!key_equal(&k, &l->key)) {
+		layers_drop(l);
+		l->key = k;
+		if (g)
+			dedit_geometry_ref(g);
+		layers_make(l, x, tn, t);
+	}
+	if (!l->frame_ok || l->frame_gen != (t ? t->generation : 0)) {
+		/* One scratch mask of the frame's size serves grid and mesh
+		 * (kept: a fresh one per frame costs page faults). */
+		if (!l->scratch
+		    || cairo_image_surface_get_width(l->scratch) != w * k.sf
+		    || cairo_image_surface_get_height(l->scratch) != h * k.sf) {
+			g_clear_pointer(&l->scratch, cairo_surface_destroy);
+			l->scratch = cairo_image_surface_create(
+			    CAIRO_FORMAT_A8, w * k.sf, h * k.sf);
+		}
+		frame_make(l, x, g, t);
+	}
+	return l->frame;
+}
+
 static gboolean
 dedit_domain_view_draw(GtkWidget *widget, cairo_t *cr)
 {
 	DeditDomainView *view = DEDIT_DOMAIN_VIEW(widget);
 	int w = gtk_widget_get_allocated_width(widget);
 	int h = gtk_widget_get_allocated_height(widget);
+	gint64 t0 = g_get_monotonic_time();
 	const DeditTess *t;
 	Xform x;
 
-	cairo_set_source_rgb(cr, 0.78, 0.79, 0.80);
-	cairo_paint(cr);
-	cairo_rectangle(cr, 0, 0, w, h);
-	cairo_clip(cr);
+	if (w < 1 || h < 1)
+		return TRUE;
 	dedit_domain_view_xform(view, &x);
-	double hover[2] = { view->hover_u, view->hover_v };
-
-	paint_all(view->doc, cr, &x, 1.0, view->hover ? hover : NULL);
+	cairo_set_source_surface(cr, view_frame(view, &x, w, h), 0, 0);
+	cairo_paint(cr);
+	if (view->hover)
+		paint_hover(cr, &x, view->hover_u, view->hover_v);
 	dedit_domain_edit_paint(view, cr, &x);
+	view->draw_ms = (double)(g_get_monotonic_time() - t0) / 1000.0;
 	t = view->doc ? dedit_document_get_tess(view->doc) : NULL;
 	if (t)
 		g_signal_emit(view, signals[SIGNAL_DRAWN], 0, t->generation);
 	return TRUE;
+}
+
+double
+dedit_domain_view_get_draw_ms(DeditDomainView *view)
+{
+	return view->draw_ms;
 }
 
 void
@@ -850,6 +1025,7 @@ static void
 dedit_domain_view_finalize(GObject *object)
 {
 	dedit_domain_edit_finalize(DEDIT_DOMAIN_VIEW(object));
+	dedit_domain_layers_free(DEDIT_DOMAIN_VIEW(object)->layers);
 	G_OBJECT_CLASS(dedit_domain_view_parent_class)->finalize(object);
 }
 

@@ -23,6 +23,8 @@ void dedit_domain_view_paint_export(
     DeditDomainView *view, cairo_t *cr, int width, int height);
 /* The same for a document, without a widget (headless output). */
 void dedit_domain_paint(DeditDocument *doc, cairo_t *cr, int width, int height);
+/* How long the last draw of the pane took, in ms. */
+double dedit_domain_view_get_draw_ms(DeditDomainView *view);
 /* Forget zoom and pan. */
 void dedit_domain_view_reset_zoom(DeditDomainView *view);
 

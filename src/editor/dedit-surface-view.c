@@ -261,9 +261,12 @@ ensure_visual(DeditSurfaceView *view)
 	if (!view->visual_dirty && view->visid >= 0)
 		return;
 	view->visual_dirty = FALSE;
-	destroy_visual(view);
-	if (!view->shown)
+	if (!view->shown) {
+		destroy_visual(view);
 		return;
+	}
+	/* A live id is replaced in place (the guide's way to change mode):
+	 * its image buffers and shared memory stay, only the scene is new. */
 	vt[0] = (Trimmed_surface_t *)view->shown;
 	if (Trim_visual_create(
 	        &view->win, &view->vis, &view->attr, vt, 1, &view->visid)
@@ -746,7 +749,8 @@ doc_changed_cb(DeditDocument *doc, DeditSurfaceView *view)
 	 * soon as this handler returns. */
 	view->shown = t ? t->tsurf : NULL;
 	view->generation = t ? t->generation : 0;
-	destroy_visual(view);
+	/* The scene holds copies: it may outlive the old tessellation until
+	 * the next draw replaces it. */
 	view->visual_dirty = TRUE;
 	if (!view->view_set && t && t->tsurf)
 		dedit_surface_view_reset_view(view);

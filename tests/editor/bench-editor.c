@@ -2,8 +2,11 @@
  * a parameter change to a new tessellation drawn in the domain pane and
  * the 3D pane, for a surface of about 50k triangles, against the library
  * alone (triangulation + mapping on the calling thread) in the same run.
- * Headless: the panes are drawn into memory (cairo image, libtrim's
- * offscreen renderer), as the window's fallback path does.
+ * Two cases: headless (the document, the domain painter on a cairo
+ * image, libtrim's offscreen renderer, one after the other), and the
+ * real window under its own Xvfb: the SRT slider's adjustment moves, and
+ * the clock stops when both panes have drawn that tessellation and the
+ * X server has done the drawing.
  *
  * Part of libtrim; see COPYING for the licence.
  */
@@ -16,8 +19,19 @@
 #include <cairo.h>
 #include <trim/trim-ext.h>
 
+#include "dedit-application.h"
 #include "dedit-document.h"
 #include "dedit-domain-view.h"
+#include "dedit-window.h"
+#include "xvfb.h"
+
+/* LeakSanitizer: fontconfig keeps its caches until exit by design. */
+const char *__lsan_default_suppressions(void);
+const char *
+__lsan_default_suppressions(void)
+{
+	return "leak:libfontconfig.so\n";
+}
 
 #define TARGET_TRIANGLES 50000
 #define PANE 700
@@ -112,6 +126,171 @@ draw_panes(
 	ren_ms[run] = ms_since(t0);
 }
 
+/* ------------------------------------------------------------------
+ * The window
+ * ---------------------------------------------------------------- */
+
+static guint domain_gen, surface_gen;
+
+static void
+domain_drawn_cb(DeditDomainView *v, guint gen, gpointer data)
+{
+	domain_gen = gen;
+}
+
+static void
+surface_drawn_cb(DeditSurfaceView *v, guint gen, gpointer data)
+{
+	surface_gen = gen;
+}
+
+/* Let the main loop run for ms: each change starts from an idle window,
+ * not from inside the frame clock's wait after the previous frame. */
+static void
+idle_ms(int ms)
+{
+	gint64 end = g_get_monotonic_time() + 1000 * (gint64)ms;
+
+	while (g_get_monotonic_time() < end) {
+		while (g_main_context_iteration(NULL, FALSE))
+			;
+		g_usleep(1000);
+	}
+}
+
+/* Move the slider to value; run until both panes drew the result. */
+static double
+slide(DeditWindow *win, double value)
+{
+	DeditDocument *doc = dedit_window_get_document(win);
+	GdkDisplay *dpy = gtk_widget_get_display(GTK_WIDGET(win));
+	gint64 t0 = g_get_monotonic_time();
+	guint req;
+
+	gtk_adjustment_set_value(dedit_window_get_srt_adjustment(win), value);
+	req = dedit_document_get_requested(doc);
+	while (dedit_document_is_busy(doc) || domain_gen != req
+	    || surface_gen != req)
+		g_main_context_iteration(NULL, TRUE);
+	gdk_display_sync(dpy);
+	return ms_since(t0);
+}
+
+static int
+window_triangles(DeditWindow *win, double value)
+{
+	const DeditTess *t;
+
+	slide(win, value);
+	t = dedit_document_get_tess(dedit_window_get_document(win));
+	return t && t->tsurf ? t->ntriangles : -1;
+}
+
+/* The slider position whose mesh has about TARGET_TRIANGLES triangles. */
+static double
+window_find(DeditWindow *win)
+{
+	GtkAdjustment *adj = dedit_window_get_srt_adjustment(win);
+	double lo = gtk_adjustment_get_lower(adj);
+	double hi = gtk_adjustment_get_upper(adj);
+
+	for (int i = 0; i < 20; i++) {
+		double mid = 0.5 * (lo + hi);
+		int n = window_triangles(win, mid);
+		if (n < 0 || n > TARGET_TRIANGLES)
+			lo = mid;
+		else
+			hi = mid;
+	}
+	return lo;
+}
+
+static void
+setup_environment(void)
+{
+	const char *build = g_getenv("TRIM_BUILDDIR");
+	char *schemas = g_build_filename(
+	    build ? build : TRIM_BUILDDIR, "src", "editor", NULL);
+
+	g_setenv("GDK_BACKEND", "x11", TRUE);
+	g_setenv("NO_AT_BRIDGE", "1", TRUE);
+	g_setenv("GSETTINGS_BACKEND", "memory", TRUE);
+	g_setenv("GSETTINGS_SCHEMA_DIR", schemas, TRUE);
+	g_free(schemas);
+}
+
+static void
+window_report(DeditWindow *win, double ml, const double *total,
+    const double *stage[4])
+{
+	GtkWidget *dv = GTK_WIDGET(dedit_window_get_domain_view(win));
+	GtkWidget *sv = GTK_WIDGET(dedit_window_get_surface_view(win));
+	double v[RUNS], me;
+	const DeditTess *t
+	    = dedit_document_get_tess(dedit_window_get_document(win));
+
+	memcpy(v, total, sizeof(v));
+	me = median(v, RUNS);
+	printf("%-24s %10d %7.2f %10.2f %11.2f %12.2f\n", "window-slider",
+	    t->ntriangles, ml, me, me / ml, me / 16.0);
+	for (int k = 0; k < 4; k++) {
+		memcpy(v, stage[k], sizeof(v));
+		v[0] = median(v, RUNS);
+		printf(k == 0 ? "  of which: worker and delivery %.2f ms"
+		    : k == 1  ? ", domain pane %.2f ms"
+		    : k == 2  ? ", 3D pane %.2f ms"
+		              : ", the rest %.2f ms\n",
+		    v[0]);
+	}
+	printf("  panes: domain %dx%d, 3D %dx%d\n",
+	    gtk_widget_get_allocated_width(dv),
+	    gtk_widget_get_allocated_height(dv),
+	    gtk_widget_get_allocated_width(sv),
+	    gtk_widget_get_allocated_height(sv));
+}
+
+static void
+window_bench(const char *path, double ml)
+{
+	DeditApplication *app = dedit_application_new();
+	DeditWindow *win;
+	GFile *f = g_file_new_for_path(path);
+	double total[RUNS], work[RUNS], dom[RUNS], sur[RUNS], rest[RUNS];
+	const double *stage[4] = { work, dom, sur, rest };
+	double v1, v2;
+
+	g_application_register(G_APPLICATION(app), NULL, NULL);
+	win = dedit_window_new(app);
+	gtk_window_set_default_size(GTK_WINDOW(win), 1400, 800);
+	g_signal_connect(dedit_window_get_domain_view(win), "drawn",
+	    G_CALLBACK(domain_drawn_cb), NULL);
+	g_signal_connect(dedit_window_get_surface_view(win), "drawn",
+	    G_CALLBACK(surface_drawn_cb), NULL);
+	gtk_widget_show(GTK_WIDGET(win));
+	if (!dedit_window_open(win, f)) {
+		fprintf(stderr, "bench-editor: cannot open %s\n", path);
+		exit(1);
+	}
+	v1 = window_find(win);
+	v2 = v1 + log10(1.02);
+	for (int i = 0; i < RUNS; i++) {
+		const DeditTess *t;
+		idle_ms(50);
+		total[i] = slide(win, i % 2 ? v1 : v2);
+		t = dedit_document_get_tess(dedit_window_get_document(win));
+		work[i] = (double)(t->delivered_at - t->requested_at) / 1000.0;
+		dom[i] = dedit_domain_view_get_draw_ms(
+		    dedit_window_get_domain_view(win));
+		sur[i] = dedit_surface_view_get_render_ms(
+		    dedit_window_get_surface_view(win));
+		rest[i] = total[i] - work[i] - dom[i] - sur[i];
+	}
+	window_report(win, ml, total, stage);
+	gtk_widget_destroy(GTK_WIDGET(win));
+	g_object_unref(app);
+	g_object_unref(f);
+}
+
 int
 main(int argc, char **argv)
 {
@@ -163,7 +342,7 @@ main(int argc, char **argv)
 	double ml = median(lib, RUNS), me = median(ed, RUNS);
 	printf("case                      triangles  lib_ms  editor_ms  "
 	       "editor/lib  editor/16ms\n");
-	printf("%-24s %10d %7.2f %10.2f %11.2f %12.2f\n", "slider-to-panes",
+	printf("%-24s %10d %7.2f %10.2f %11.2f %12.2f\n", "headless-slider",
 	    ntri, ml, me, me / ml, me / 16.0);
 	printf("  of which: worker and delivery %.2f ms, domain pane %.2f ms, "
 	       "3D pane %.2f ms\n",
@@ -171,6 +350,15 @@ main(int argc, char **argv)
 	Trim_offscreen_free(off);
 	cairo_surface_destroy(img);
 	g_object_unref(doc);
+	setup_environment();
+	fflush(stdout); /* the server's fork must not copy the buffer */
+	if (xvfb_start(XVFB, "1600x1000x24") != 0) {
+		printf("window-slider: skipped, cannot start %s\n", XVFB);
+	} else {
+		gdk_set_allowed_backends("x11");
+		gtk_init(&argc, &argv);
+		window_bench(path, ml);
+	}
 	g_free(path);
 	return 0;
 }
