@@ -21,6 +21,7 @@
 #include <trim/trim-ext.h>
 
 #include "dedit-document.h"
+#include "dedit-domain-raster.h"
 #include "model/dedit-file.h"
 
 struct _DeditDocument {
@@ -37,6 +38,7 @@ struct _DeditDocument {
 	gboolean pending; /* a request waits for it */
 	gint64 pending_at; /* when that request was made */
 	DeditTess *tess; /* the newest result delivered */
+	DeditRasterView raster; /* for the worker's masks */
 
 	char err_file[TRIM_ERROR_FILE_MAX];
 	int err_line, err_column;
@@ -126,6 +128,8 @@ tess_free(DeditTess *t)
 	g_free(t->bad);
 	g_free(t->trim);
 	g_free(t->edges);
+	g_clear_pointer(&t->grid_mask, cairo_surface_destroy);
+	g_clear_pointer(&t->mesh_mask, cairo_surface_destroy);
 	g_free(t);
 }
 
@@ -146,6 +150,7 @@ typedef struct {
 	DeditGeometry *geom;
 	DeditModel *model; /* NULL for a mesh */
 	DeditParams params;
+	DeditRasterView raster;
 	guint generation;
 	gint64 requested_at;
 } TessJob;
@@ -262,6 +267,52 @@ tess_fill_report(DeditTess *t, const Trim_tess_report *r)
 	}
 }
 
+/* The domain pane's side of a tessellation: edges, trim points and the
+ * masks.  It only reads the domain half of tsurf, which the mapping
+ * leaves alone, so it runs beside Trim_new_surface(). */
+typedef struct {
+	DeditTess *t;
+	gboolean skip_border;
+} DomainJob;
+
+static gpointer
+domain_run(gpointer data)
+{
+	DomainJob *d = data;
+	DeditTess *t = d->t;
+	const Trimmed_surface_t *ts = t->tsurf;
+	const DeditRasterView *rv = &t->raster;
+	struct dedit_raster_xform x = { rv->ox, rv->oy, rv->s };
+
+	find_edges(t, d->skip_border);
+	if (rv->w < 1 || rv->h < 1 || rv->w > 16384 || rv->h > 16384)
+		return NULL;
+	if (ts->grid) {
+		t->grid_mask = cairo_image_surface_create(
+		    CAIRO_FORMAT_A8, rv->w, rv->h);
+		dedit_raster_grid(t->grid_mask, &x, ts->grid->u, ts->grid->nu,
+		    ts->grid->v, ts->grid->nv, rv->grid_width);
+	}
+	t->mesh_mask
+	    = cairo_image_surface_create(CAIRO_FORMAT_A8, rv->w, rv->h);
+	dedit_raster_edges(t->mesh_mask, &x, ts->domain.pt, t->edges, t->nedges);
+	return NULL;
+}
+
+/* Map the surface; meanwhile a second thread prepares the domain. */
+static void
+map_and_prepare(DeditTess *t, Trimmed_nurbs_t *tn)
+{
+	DomainJob d = { t, tn->tree.holes };
+	GThread *th = g_thread_try_new("dedit-domain", domain_run, &d, NULL);
+
+	Trim_new_surface(tn->nurbs, t->tsurf);
+	if (th)
+		g_thread_join(th);
+	else
+		domain_run(&d);
+}
+
 static DeditTess *
 tess_run(const TessJob *job)
 {
@@ -276,18 +327,19 @@ tess_run(const TessJob *job)
 	t->generation = job->generation;
 	t->geom = dedit_geometry_ref(job->geom);
 	t->requested_at = job->requested_at;
+	t->raster = job->raster;
 	Trim_error_clear();
 	Trim_set_params(p->sub, p->nu, p->nv, p->srt, p->crt, &par);
 	t->error = Trim_triangulation_ex(tn, &par, &t->tsurf, &report);
-	if (t->error == 0 && t->tsurf)
+	if (t->error == 0 && t->tsurf && t->tsurf->domain.pt)
+		map_and_prepare(t, tn);
+	else if (t->error == 0 && t->tsurf)
 		Trim_new_surface(tn->nurbs, t->tsurf);
 	if (t->error)
 		t->message = g_strdup(Trim_error_msg());
 	t->tess_ms = (double)(g_get_monotonic_time() - t0) / 1000.0;
 	tess_fill_report(t, &report);
 	Trim_tess_report_free(&report);
-	if (t->tsurf && t->tsurf->domain.pt)
-		find_edges(t, tn->tree.holes);
 	return t;
 }
 
@@ -342,6 +394,7 @@ start_worker(DeditDocument *doc, gint64 requested_at)
 	job = g_new0(TessJob, 1);
 	job->geom = dedit_geometry_ref(doc->geom);
 	job->params = doc->params;
+	job->raster = doc->raster;
 	job->generation = doc->requested;
 	job->requested_at = requested_at;
 	doc->busy = TRUE;
@@ -599,6 +652,12 @@ dedit_document_default_params(DeditDocument *doc, DeditParams *par)
 	par->nu = par->nv = 20;
 	par->srt = 0.5 * diag / 200.0;
 	par->crt = diag / 30.0;
+}
+
+void
+dedit_document_set_raster_view(DeditDocument *doc, const DeditRasterView *rv)
+{
+	doc->raster = *rv;
 }
 
 const DeditTess *

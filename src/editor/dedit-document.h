@@ -17,6 +17,7 @@
 #ifndef DEDIT_DOCUMENT_H
 #define DEDIT_DOCUMENT_H
 
+#include <cairo.h>
 #include <gio/gio.h>
 #include <trim/trim-core.h>
 
@@ -47,6 +48,15 @@ typedef struct {
 	double srt, crt;
 } DeditParams;
 
+/* Where the domain pane draws the unit square, in device pixels: the
+ * worker rasterizes the grid and the mesh for it while the library maps
+ * the surface, so the pane only composites them.  w == 0: nothing. */
+typedef struct {
+	int w, h; /* the pane */
+	double ox, oy, s; /* (u, v) is at (ox + u s, oy - v s) */
+	double grid_width; /* iso-line width */
+} DeditRasterView;
+
 /* One finished tessellation, owned by the document. */
 typedef struct {
 	guint generation;
@@ -67,6 +77,8 @@ typedef struct {
 	double *trim; /* [2 * ntrim]: u v per point */
 	int nedges; /* mesh edges, each once (0 for a .m mesh) */
 	int *edges; /* [2 * nedges]: indices into tsurf->domain.pt */
+	DeditRasterView raster; /* what the masks were made for */
+	cairo_surface_t *grid_mask, *mesh_mask; /* A8, or NULL */
 } DeditTess;
 
 #define DEDIT_TYPE_DOCUMENT (dedit_document_get_type())
@@ -93,6 +105,10 @@ void dedit_document_set_params(DeditDocument *doc, const DeditParams *par);
 /* The guide's estimates for the current geometry: SRT = r / 200,
  * CRT = diagonal / 30. */
 void dedit_document_default_params(DeditDocument *doc, DeditParams *par);
+
+/* The domain pane's placement for the next tessellations' masks. */
+void dedit_document_set_raster_view(
+    DeditDocument *doc, const DeditRasterView *rv);
 
 /* The newest tessellation delivered, or NULL before the first one. */
 const DeditTess *dedit_document_get_tess(DeditDocument *doc);

@@ -45,6 +45,7 @@ struct _DeditDomainView {
 	double hover_u, hover_v;
 	DeditDomainLayers *layers; /* NULL until the first draw */
 	double draw_ms; /* the last draw */
+	guint paint_id; /* idle that paints a new tessellation at once */
 
 	/* Editing */
 	guint sel_loop; /* selected loop id, 0: none */

@@ -11,6 +11,7 @@
 #include "config.h"
 
 #include <math.h>
+#include <string.h>
 
 #include <glib/gi18n.h>
 #include <trim/trim-eval.h>
@@ -293,9 +294,10 @@ paint_mask(cairo_t *cr, cairo_surface_t *mask)
 	cairo_surface_destroy(mask);
 }
 
+/* premade: the worker's mask for this target, or NULL. */
 static void
 paint_grid(cairo_t *cr, const Xform *x, const Grid_par_t *g,
-    cairo_surface_t *scratch)
+    cairo_surface_t *scratch, cairo_surface_t *premade)
 {
 	struct dedit_raster_xform rx;
 	double d0, d1, e0, e1, dev;
@@ -305,6 +307,11 @@ paint_grid(cairo_t *cr, const Xform *x, const Grid_par_t *g,
 	cairo_save(cr);
 	cairo_set_source_rgba(
 	    cr, 0.35, 0.35, 0.35, CLAMP(spacing / 12.0, 0.15, 0.55));
+	if (premade) {
+		paint_mask(cr, cairo_surface_reference(premade));
+		cairo_restore(cr);
+		return;
+	}
 	mask = raster_mask(cr, x, scratch, &rx, &dev);
 	if (mask) {
 		dedit_raster_grid(
@@ -356,7 +363,7 @@ paint_triangulation_fast(cairo_t *cr, const Xform *x, const DeditTess *t,
 
 static void
 paint_triangulation(cairo_t *cr, const Xform *x, const DeditTess *tess,
-    cairo_surface_t *scratch)
+    cairo_surface_t *scratch, cairo_surface_t *premade)
 {
 	const Trimmed_surface_t *t = tess->tsurf;
 	double dx, dy;
@@ -367,6 +374,11 @@ paint_triangulation(cairo_t *cr, const Xform *x, const DeditTess *tess,
 
 	cairo_save(cr);
 	cairo_set_source_rgba(cr, 0.05, 0.15, 0.35, alpha);
+	if (premade) {
+		paint_mask(cr, cairo_surface_reference(premade));
+		cairo_restore(cr);
+		return;
+	}
 	if (paint_triangulation_fast(cr, x, tess, scratch)) {
 		cairo_restore(cr);
 		return;
@@ -563,11 +575,11 @@ paint_all(DeditDocument *doc, cairo_t *cr, const Xform *x, double scale,
 
 	paint_square(cr, x, tn);
 	if (t && t->tsurf && t->tsurf->grid)
-		paint_grid(cr, x, t->tsurf->grid, NULL);
+		paint_grid(cr, x, t->tsurf->grid, NULL, NULL);
 	if (tn)
 		paint_knots(cr, x, tn->nurbs);
 	if (t && t->tsurf && tn)
-		paint_triangulation(cr, x, t, NULL);
+		paint_triangulation(cr, x, t, NULL, NULL);
 	if (t && t->ntrim)
 		paint_trim_points(cr, x, t);
 	if (tn)
@@ -684,9 +696,30 @@ paint_layer(cairo_t *cr, cairo_surface_t *layer)
 	cairo_paint(cr);
 }
 
+/* The placement of the frame in device pixels, as the worker sees it. */
+static void
+raster_view(const struct layer_key *k, const Xform *x, DeditRasterView *rv)
+{
+	memset(rv, 0, sizeof(*rv));
+	rv->w = k->w * k->sf;
+	rv->h = k->h * k->sf;
+	rv->ox = k->sf * x->ox;
+	rv->oy = k->sf * x->oy;
+	rv->s = k->sf * x->s;
+	rv->grid_width = 0.7 * x->px * k->sf;
+}
+
+static gboolean
+raster_view_equal(const DeditRasterView *a, const DeditRasterView *b)
+{
+	return a->w == b->w && a->h == b->h && a->ox == b->ox && a->oy == b->oy
+	    && a->s == b->s && a->grid_width == b->grid_width;
+}
+
+/* premade: t's masks were made for this frame. */
 static void
 frame_make(DeditDomainLayers *l, const Xform *x, const DeditGeometry *g,
-    const DeditTess *t)
+    const DeditTess *t, gboolean premade)
 {
 	const Trimmed_nurbs_t *tn = g ? g->tnurbs : NULL;
 	cairo_t *cr;
@@ -697,10 +730,12 @@ frame_make(DeditDomainLayers *l, const Xform *x, const DeditGeometry *g,
 		cr = cairo_create(l->frame);
 	paint_layer(cr, l->base);
 	if (t && t->tsurf && t->tsurf->grid)
-		paint_grid(cr, x, t->tsurf->grid, l->scratch);
+		paint_grid(cr, x, t->tsurf->grid, l->scratch,
+		    premade ? t->grid_mask : NULL);
 	paint_layer(cr, l->knots);
 	if (t && t->tsurf && tn)
-		paint_triangulation(cr, x, t, l->scratch);
+		paint_triangulation(
+		    cr, x, t, l->scratch, premade ? t->mesh_mask : NULL);
 	if (t && t->ntrim)
 		paint_trim_points(cr, x, t);
 	paint_layer(cr, l->over);
@@ -739,8 +774,14 @@ view_frame(DeditDomainView *view, const Xform *x, int w, int h)
 		tn ? legend_lines(tn, t) : 0, t && t->nbad, x->ox, x->oy,
 		x->s };
 
+	DeditRasterView rv;
+
 	if (!l)
 		l = view->layers = g_new0(DeditDomainLayers, 1);
+	/* The next tessellations are rasterized for this placement. */
+	raster_view(&k, x, &rv);
+	if (view->doc)
+		dedit_document_set_raster_view(view->doc, &rv);
 	if (!key_equal(&k, &l->key)) {
 		layers_drop(l);
 		l->key = k;
@@ -758,7 +799,7 @@ view_frame(DeditDomainView *view, const Xform *x, int w, int h)
 			l->scratch = cairo_image_surface_create(
 			    CAIRO_FORMAT_A8, w * k.sf, h * k.sf);
 		}
-		frame_make(l, x, g, t);
+		frame_make(l, x, g, t, t && raster_view_equal(&t->raster, &rv));
 	}
 	return l->frame;
 }
@@ -982,10 +1023,33 @@ dedit_domain_view_key_press(GtkWidget *widget, GdkEventKey *ev)
  * GObject
  * ---------------------------------------------------------------- */
 
+/* Paint the window now instead of at the frame clock's next tick: it
+ * ticks at most every 16.7 ms from the slider's own redraw, which would
+ * hold a tessellation that came sooner until then. */
+static gboolean
+paint_now(gpointer data)
+{
+	DeditDomainView *view = data;
+	GtkWidget *top = gtk_widget_get_toplevel(GTK_WIDGET(view));
+	GdkWindow *gw = gtk_widget_get_window(top);
+
+	view->paint_id = 0;
+	if (gw && gtk_widget_get_mapped(GTK_WIDGET(view))) {
+		G_GNUC_BEGIN_IGNORE_DEPRECATIONS
+		gdk_window_process_updates(gw, TRUE);
+		G_GNUC_END_IGNORE_DEPRECATIONS
+	}
+	return G_SOURCE_REMOVE;
+}
+
 static void
 doc_changed_cb(DeditDocument *doc, DeditDomainView *view)
 {
 	gtk_widget_queue_draw(GTK_WIDGET(view));
+	/* After the other panes' handlers have queued theirs. */
+	if (!view->paint_id)
+		view->paint_id
+		    = g_idle_add_full(G_PRIORITY_HIGH, paint_now, view, NULL);
 }
 
 static void
@@ -1017,6 +1081,12 @@ dedit_domain_view_set_document(DeditDomainView *view, DeditDocument *doc)
 static void
 dedit_domain_view_dispose(GObject *object)
 {
+	DeditDomainView *view = DEDIT_DOMAIN_VIEW(object);
+
+	if (view->paint_id) {
+		g_source_remove(view->paint_id);
+		view->paint_id = 0;
+	}
 	dedit_domain_view_set_document(DEDIT_DOMAIN_VIEW(object), NULL);
 	G_OBJECT_CLASS(dedit_domain_view_parent_class)->dispose(object);
 }

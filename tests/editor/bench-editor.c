@@ -131,16 +131,24 @@ draw_panes(
  * ---------------------------------------------------------------- */
 
 static guint domain_gen, surface_gen;
+static gint64 domain_at, surface_at; /* when they drew */
+static int domain_draws, surface_draws;
 
 static void
 domain_drawn_cb(DeditDomainView *v, guint gen, gpointer data)
 {
+	if (gen != domain_gen)
+		domain_at = g_get_monotonic_time();
+	domain_draws++;
 	domain_gen = gen;
 }
 
 static void
 surface_drawn_cb(DeditSurfaceView *v, guint gen, gpointer data)
 {
+	if (gen != surface_gen)
+		surface_at = g_get_monotonic_time();
+	surface_draws++;
 	surface_gen = gen;
 }
 
@@ -158,13 +166,15 @@ idle_ms(int ms)
 	}
 }
 
+static gint64 slide_t0;
+
 /* Move the slider to value; run until both panes drew the result. */
 static double
 slide(DeditWindow *win, double value)
 {
 	DeditDocument *doc = dedit_window_get_document(win);
 	GdkDisplay *dpy = gtk_widget_get_display(GTK_WIDGET(win));
-	gint64 t0 = g_get_monotonic_time();
+	gint64 t0 = slide_t0 = g_get_monotonic_time();
 	guint req;
 
 	gtk_adjustment_set_value(dedit_window_get_srt_adjustment(win), value);
@@ -233,6 +243,9 @@ window_report(DeditWindow *win, double ml, const double *total,
 	me = median(v, RUNS);
 	printf("%-24s %10d %7.2f %10.2f %11.2f %12.2f\n", "window-slider",
 	    t->ntriangles, ml, me, me / ml, me / 16.0);
+	/* On a shared machine the best run is closer to a quiet one. */
+	printf("  best run %.2f ms; panes drawn at 60 Hz need <= 16 ms\n",
+	    v[0]);
 	for (int k = 0; k < 4; k++) {
 		memcpy(v, stage[k], sizeof(v));
 		v[0] = median(v, RUNS);
@@ -276,6 +289,10 @@ window_bench(const char *path, double ml)
 	for (int i = 0; i < RUNS; i++) {
 		const DeditTess *t;
 		idle_ms(50);
+		if (i > 0 && g_getenv("BENCH_EDITOR_TRACE"))
+			fprintf(stderr, "  draws: domain %d, 3D %d\n",
+			    domain_draws, surface_draws);
+		domain_draws = surface_draws = 0;
 		total[i] = slide(win, i % 2 ? v1 : v2);
 		t = dedit_document_get_tess(dedit_window_get_document(win));
 		work[i] = (double)(t->delivered_at - t->requested_at) / 1000.0;
@@ -284,6 +301,16 @@ window_bench(const char *path, double ml)
 		sur[i] = dedit_surface_view_get_render_ms(
 		    dedit_window_get_surface_view(win));
 		rest[i] = total[i] - work[i] - dom[i] - sur[i];
+		if (g_getenv("BENCH_EDITOR_TRACE"))
+			fprintf(stderr,
+			    "run %d: requested +%.2f delivered +%.2f domain "
+			    "drawn +%.2f (%.2f) 3D drawn +%.2f (%.2f) total "
+			    "%.2f\n",
+			    i, (double)(t->requested_at - slide_t0) / 1e3,
+			    (double)(t->delivered_at - slide_t0) / 1e3,
+			    (double)(domain_at - slide_t0) / 1e3, dom[i],
+			    (double)(surface_at - slide_t0) / 1e3, sur[i],
+			    total[i]);
 	}
 	window_report(win, ml, total, stage);
 	gtk_widget_destroy(GTK_WIDGET(win));
