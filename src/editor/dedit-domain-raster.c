@@ -90,6 +90,8 @@ line(const struct mask *k, double x0, double y0, double x1, double y1)
 	/* Just inside the far border, so floor() stays in the mask. */
 	double wl = k->w - 1e-6, hl = k->h - 1e-6;
 
+	if (!isfinite(x0 + y0 + x1 + y1))
+		return;
 	if (x1 < x0 || (x1 == x0 && y1 < y0)) {
 		double tx = x0, ty = y0;
 		x0 = x1, y0 = y1, x1 = tx, y1 = ty;
@@ -227,18 +229,26 @@ dedit_raster_grid(cairo_surface_t *mask,
 	/* horizontal lines: v grows upwards */
 	strips(row, k.h, v, nv, x->oy, -x->s, 0.5 * width);
 	add_interval(colext, k.w, x->ox, x->ox + x->s);
+	/* Most rows cross only the vertical lines, fully: one pattern. */
+	guint8 *plain = g_malloc((size_t)k.w);
+	for (int i = 0; i < k.w; i++)
+		plain[i] = (guint8)(col[i] * 255.0f + 0.5f);
 	for (int j = 0; j < k.h; j++) {
 		guint8 *m = k.m + (size_t)j * (size_t)k.stride;
 		float rv = rowext[j], rh = row[j];
 		if (rv == 0 && rh == 0)
 			continue;
+		if (rv == 1 && rh == 0) {
+			memcpy(m, plain, (size_t)k.w);
+			continue;
+		}
 		for (int i = 0; i < k.w; i++) {
 			float a = col[i] * rv, b = rh * colext[i];
 			float c = a + b - a * b;
-			if (c > 0)
-				m[i] = (guint8)MIN(255.0f, c * 255.0f + 0.5f);
+			m[i] = (guint8)(MIN(c, 1.0f) * 255.0f + 0.5f);
 		}
 	}
+	g_free(plain);
 	g_free(col);
 	cairo_surface_mark_dirty(mask);
 }

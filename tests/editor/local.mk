@@ -11,6 +11,12 @@ tests_editor_test_document_CPPFLAGS = $(EDITOR_TEST_CPPFLAGS)
 tests_editor_test_document_LDADD = $(DEDIT_LIBS)
 TESTS += tests/editor/test-document
 
+check_PROGRAMS += tests/editor/test-domain-raster
+tests_editor_test_domain_raster_SOURCES = tests/editor/test-domain-raster.c
+tests_editor_test_domain_raster_CPPFLAGS = $(EDITOR_TEST_CPPFLAGS)
+tests_editor_test_domain_raster_LDADD = $(DEDIT_LIBS)
+TESTS += tests/editor/test-domain-raster
+
 if HAVE_XVFB
 check_PROGRAMS += tests/editor/test-gui
 tests_editor_test_gui_SOURCES = tests/editor/test-gui.c tests/editor/xvfb.h
