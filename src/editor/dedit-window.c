@@ -212,10 +212,18 @@ update_status(DeditWindow *win)
 			g_string_append_printf(
 			    s, _("   Bound: %.3g"), t->bound);
 		if (g_settings_get_boolean(win->settings, DEDIT_KEY_SHOW_TIMING)
-		    && win->latency_ms >= 0)
+		    && win->latency_ms >= 0) {
 			g_string_append_printf(s,
 			    _("   Change to both panes: %.1f ms"),
 			    win->latency_ms);
+			/* where it went: worker (tessellation, mapping and the
+			 * domain masks, delivery), then each pane's draw */
+			g_string_append_printf(s,
+			    _(" (worker %.1f, domain %.1f, 3D %.1f)"),
+			    (double)(t->delivered_at - t->requested_at) / 1000.0,
+			    dedit_domain_view_get_draw_ms(win->domain_view),
+			    dedit_surface_view_get_render_ms(win->surface_view));
+		}
 	}
 	gtk_label_set_text(win->stats_label, s->str);
 	g_string_free(s, TRUE);
