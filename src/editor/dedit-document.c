@@ -130,6 +130,7 @@ tess_free(DeditTess *t)
 	g_free(t->edges);
 	g_clear_pointer(&t->grid_mask, cairo_surface_destroy);
 	g_clear_pointer(&t->mesh_mask, cairo_surface_destroy);
+	g_clear_pointer(&t->trim_mask, cairo_surface_destroy);
 	g_free(t);
 }
 
@@ -296,6 +297,12 @@ domain_run(gpointer data)
 	t->mesh_mask
 	    = cairo_image_surface_create(CAIRO_FORMAT_A8, rv->w, rv->h);
 	dedit_raster_edges(t->mesh_mask, &x, ts->domain.pt, t->edges, t->nedges);
+	if (t->ntrim) {
+		t->trim_mask = cairo_image_surface_create(
+		    CAIRO_FORMAT_A8, rv->w, rv->h);
+		dedit_raster_boxes(
+		    t->trim_mask, &x, t->trim, t->ntrim, rv->point_size);
+	}
 	return NULL;
 }
 

@@ -55,6 +55,7 @@ typedef struct {
 	int w, h; /* the pane */
 	double ox, oy, s; /* (u, v) is at (ox + u s, oy - v s) */
 	double grid_width; /* iso-line width */
+	double point_size; /* half side of a trim point's square */
 } DeditRasterView;
 
 /* One finished tessellation, owned by the document. */
@@ -78,7 +79,7 @@ typedef struct {
 	int nedges; /* mesh edges, each once (0 for a .m mesh) */
 	int *edges; /* [2 * nedges]: indices into tsurf->domain.pt */
 	DeditRasterView raster; /* what the masks were made for */
-	cairo_surface_t *grid_mask, *mesh_mask; /* A8, or NULL */
+	cairo_surface_t *grid_mask, *mesh_mask, *trim_mask; /* A8 or NULL */
 } DeditTess;
 
 #define DEDIT_TYPE_DOCUMENT (dedit_document_get_type())

@@ -252,3 +252,31 @@ dedit_raster_grid(cairo_surface_t *mask,
 	g_free(col);
 	cairo_surface_mark_dirty(mask);
 }
+
+/* ------------------------------------------------------------------
+ * Trim points: small squares, filled by cairo (which is safe on an
+ * image of one thread's own): the union of many overlapping squares
+ * is what its rasterizer does exactly.
+ * ---------------------------------------------------------------- */
+
+void
+dedit_raster_boxes(cairo_surface_t *mask,
+    const struct dedit_raster_xform *x, const double *uv, int n, double r)
+{
+	double w = cairo_image_surface_get_width(mask);
+	double h = cairo_image_surface_get_height(mask);
+	cairo_t *cr;
+
+	if (cairo_image_surface_get_format(mask) != CAIRO_FORMAT_A8
+	    || !(r > 0) || r > 64)
+		return;
+	cr = cairo_create(mask);
+	for (int p = 0; p < n; p++) {
+		double cx = x->ox + uv[2 * p] * x->s;
+		double cy = x->oy - uv[2 * p + 1] * x->s;
+		if (cx + r > 0 && cx - r < w && cy + r > 0 && cy - r < h)
+			cairo_rectangle(cr, cx - r, cy - r, 2 * r, 2 * r);
+	}
+	cairo_fill(cr);
+	cairo_destroy(cr);
+}

@@ -46,4 +46,9 @@ void dedit_raster_grid(cairo_surface_t *mask,
     const struct dedit_raster_xform *x, const REAL *u, int nu,
     const REAL *v, int nv, double width);
 
+/* Antialiased squares of half side r centred on (uv[2k], uv[2k + 1]),
+ * k < n (the trim points), added to the mask: cairo's fill of them. */
+void dedit_raster_boxes(cairo_surface_t *mask,
+    const struct dedit_raster_xform *x, const double *uv, int n, double r);
+
 #endif /* DEDIT_DOMAIN_RASTER_H */

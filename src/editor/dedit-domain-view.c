@@ -421,14 +421,21 @@ paint_tree(cairo_t *cr, const Xform *x, const Trimmed_nurbs_t *tn,
 	}
 }
 
-/* The trim points of the tessellation (found by the document). */
+/* The trim points of the tessellation (found by the document); premade:
+ * the worker's mask of them for this target, or NULL. */
 static void
-paint_trim_points(cairo_t *cr, const Xform *x, const DeditTess *t)
+paint_trim_points(cairo_t *cr, const Xform *x, const DeditTess *t,
+    cairo_surface_t *premade)
 {
 	double dx, dy, r = 1.3 * x->px;
 
 	cairo_save(cr);
 	cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
+	if (premade) {
+		paint_mask(cr, cairo_surface_reference(premade));
+		cairo_restore(cr);
+		return;
+	}
 	for (int i = 0; i < t->ntrim; i++) {
 		dedit_domain_to_dev(x, t->trim[2 * i], t->trim[2 * i + 1], &dx, &dy);
 		cairo_rectangle(cr, dx - r, dy - r, 2 * r, 2 * r);
@@ -581,7 +588,7 @@ paint_all(DeditDocument *doc, cairo_t *cr, const Xform *x, double scale,
 	if (t && t->tsurf && tn)
 		paint_triangulation(cr, x, t, NULL, NULL);
 	if (t && t->ntrim)
-		paint_trim_points(cr, x, t);
+		paint_trim_points(cr, x, t, NULL);
 	if (tn)
 		paint_tree(cr, x, tn, &tn->tree, 1);
 	if (t && t->nbad)
@@ -707,13 +714,15 @@ raster_view(const struct layer_key *k, const Xform *x, DeditRasterView *rv)
 	rv->oy = k->sf * x->oy;
 	rv->s = k->sf * x->s;
 	rv->grid_width = 0.7 * x->px * k->sf;
+	rv->point_size = 1.3 * x->px * k->sf;
 }
 
 static gboolean
 raster_view_equal(const DeditRasterView *a, const DeditRasterView *b)
 {
 	return a->w == b->w && a->h == b->h && a->ox == b->ox && a->oy == b->oy
-	    && a->s == b->s && a->grid_width == b->grid_width;
+	    && a->s == b->s && a->grid_width == b->grid_width
+	    && a->point_size == b->point_size;
 }
 
 /* premade: t's masks were made for this frame. */
@@ -737,7 +746,7 @@ frame_make(DeditDomainLayers *l, const Xform *x, const DeditGeometry *g,
 		paint_triangulation(
 		    cr, x, t, l->scratch, premade ? t->mesh_mask : NULL);
 	if (t && t->ntrim)
-		paint_trim_points(cr, x, t);
+		paint_trim_points(cr, x, t, premade ? t->trim_mask : NULL);
 	paint_layer(cr, l->over);
 	if (t && t->nbad) {
 		paint_bad_edges(cr, x, t);

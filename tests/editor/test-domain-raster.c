@@ -269,6 +269,50 @@ test_grid_vs_cairo(void)
 	cairo_surface_destroy(ref);
 }
 
+/* Trim point squares against cairo's fill of all the rectangles: the
+ * squares left out as off the mask take nothing with them. */
+static void
+test_boxes_vs_cairo(void)
+{
+	double uv[2 * 70];
+	int n = 0, worst = 0;
+	double sum = 0, ink_mine = 0, ink_ref = 0;
+	cairo_surface_t *m = mask_new(), *ref = mask_new();
+	cairo_t *cr = cairo_create(ref);
+
+	/* points along a circle, some overlapping, some off the mask */
+	for (int i = 0; i < 60; i++, n++) {
+		double a = 2 * G_PI * i / 45.0, rad = 0.3 + 0.5 * (i >= 45);
+		uv[2 * n] = 0.5 + rad * cos(a);
+		uv[2 * n + 1] = 0.5 + rad * sin(a);
+	}
+	/* and a run of squares overlapping by three quarters */
+	for (int i = 0; i < 10; i++, n++) {
+		uv[2 * n] = 0.1 + i * 0.004;
+		uv[2 * n + 1] = 0.52;
+	}
+	dedit_raster_boxes(m, &view, uv, n, 1.3);
+	for (int i = 0; i < n; i++)
+		cairo_rectangle(cr, view.ox + uv[2 * i] * view.s - 1.3,
+		    view.oy - uv[2 * i + 1] * view.s - 1.3, 2.6, 2.6);
+	cairo_fill(cr);
+	cairo_destroy(cr);
+	for (int y = 0; y < H; y++)
+		for (int x = 0; x < W; x++) {
+			int d = abs(at(m, x, y) - at(ref, x, y));
+			worst = d > worst ? d : worst;
+			sum += d;
+			ink_mine += at(m, x, y);
+			ink_ref += at(ref, x, y);
+		}
+	printf("# boxes: worst pixel %d/255, mean %.4f, ink %.0f vs %.0f\n",
+	    worst, sum / (W * H), ink_mine, ink_ref);
+	CHECK(ink_ref > 60 * 255);
+	CHECK_INT(worst, 0);
+	cairo_surface_destroy(m);
+	cairo_surface_destroy(ref);
+}
+
 static int
 mask_differences(cairo_surface_t *a, cairo_surface_t *b)
 {
@@ -286,7 +330,7 @@ static void
 test_document_masks(void)
 {
 	DeditDocument *doc = dedit_document_new();
-	DeditRasterView rv = { W, H, view.ox, view.oy, view.s, 0.7 };
+	DeditRasterView rv = { W, H, view.ox, view.oy, view.s, 0.7, 1.3 };
 	const DeditTess *t;
 	cairo_surface_t *mesh = mask_new(), *grid = mask_new();
 	GError *error = NULL;
@@ -309,6 +353,10 @@ test_document_masks(void)
 	dedit_raster_grid(grid, &view, t->tsurf->grid->u, t->tsurf->grid->nu,
 	    t->tsurf->grid->v, t->tsurf->grid->nv, 0.7);
 	CHECK_INT(mask_differences(grid, t->grid_mask), 0);
+	CHECK(t->ntrim > 0 && t->trim_mask);
+	dedit_raster_clear(grid);
+	dedit_raster_boxes(grid, &view, t->trim, t->ntrim, 1.3);
+	CHECK_INT(mask_differences(grid, t->trim_mask), 0);
 	cairo_surface_destroy(mesh);
 	cairo_surface_destroy(grid);
 	g_object_unref(doc);
@@ -321,6 +369,7 @@ main(void)
 	TL_RUN(test_edges_vs_cairo);
 	TL_RUN(test_edges_clip);
 	TL_RUN(test_grid_vs_cairo);
+	TL_RUN(test_boxes_vs_cairo);
 	TL_RUN(test_document_masks);
 	return tl_done();
 }
