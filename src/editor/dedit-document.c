@@ -268,6 +268,12 @@ tess_fill_report(DeditTess *t, const Trim_tess_report *r)
 	}
 }
 
+static gboolean
+raster_view_ok(const DeditRasterView *rv)
+{
+	return rv->w >= 1 && rv->h >= 1 && rv->w <= 16384 && rv->h <= 16384;
+}
+
 /* The domain pane's side of a tessellation: edges, trim points and the
  * masks.  It only reads the domain half of tsurf, which the mapping
  * leaves alone, so it runs beside Trim_new_surface(). */
@@ -286,14 +292,8 @@ domain_run(gpointer data)
 	struct dedit_raster_xform x = { rv->ox, rv->oy, rv->s };
 
 	find_edges(t, d->skip_border);
-	if (rv->w < 1 || rv->h < 1 || rv->w > 16384 || rv->h > 16384)
+	if (!raster_view_ok(rv))
 		return NULL;
-	if (ts->grid) {
-		t->grid_mask = cairo_image_surface_create(
-		    CAIRO_FORMAT_A8, rv->w, rv->h);
-		dedit_raster_grid(t->grid_mask, &x, ts->grid->u, ts->grid->nu,
-		    ts->grid->v, ts->grid->nv, rv->grid_width);
-	}
 	t->mesh_mask
 	    = cairo_image_surface_create(CAIRO_FORMAT_A8, rv->w, rv->h);
 	dedit_raster_edges(t->mesh_mask, &x, ts->domain.pt, t->edges, t->nedges);
@@ -306,6 +306,22 @@ domain_run(gpointer data)
 	return NULL;
 }
 
+/* The grid mask, on the mapping's thread: the two halves take about as
+ * long. */
+static void
+grid_run(DeditTess *t)
+{
+	const Grid_par_t *g = t->tsurf->grid;
+	const DeditRasterView *rv = &t->raster;
+	struct dedit_raster_xform x = { rv->ox, rv->oy, rv->s };
+
+	if (!g || !raster_view_ok(rv))
+		return;
+	t->grid_mask = cairo_image_surface_create(CAIRO_FORMAT_A8, rv->w, rv->h);
+	dedit_raster_grid(
+	    t->grid_mask, &x, g->u, g->nu, g->v, g->nv, rv->grid_width);
+}
+
 /* Map the surface; meanwhile a second thread prepares the domain. */
 static void
 map_and_prepare(DeditTess *t, Trimmed_nurbs_t *tn)
@@ -314,6 +330,7 @@ map_and_prepare(DeditTess *t, Trimmed_nurbs_t *tn)
 	GThread *th = g_thread_try_new("dedit-domain", domain_run, &d, NULL);
 
 	Trim_new_surface(tn->nurbs, t->tsurf);
+	grid_run(t);
 	if (th)
 		g_thread_join(th);
 	else

@@ -87,31 +87,39 @@ clip_segment(double w, double h, double *x0, double *y0, double *x1, double *y1)
 static void
 line(const struct mask *k, double x0, double y0, double x1, double y1)
 {
-	/* Just inside the far border, so floor() stays in the mask. */
+	/* Just inside the far border, so the samples stay in the mask. */
 	double wl = k->w - 1e-6, hl = k->h - 1e-6;
 
-	if (!isfinite(x0 + y0 + x1 + y1))
-		return;
 	if (x1 < x0 || (x1 == x0 && y1 < y0)) {
 		double tx = x0, ty = y0;
 		x0 = x1, y0 = y1, x1 = tx, y1 = ty;
 	}
-	if (!(x0 >= 0 && x1 <= wl && MIN(y0, y1) >= 0 && MAX(y0, y1) <= hl)
-	    && !clip_segment(wl, hl, &x0, &y0, &x1, &y1))
+	/* NaN fails these tests too, and is dropped below. */
+	if (!(x0 >= 0 && x1 <= wl && y0 >= 0 && y0 <= hl && y1 >= 0
+	        && y1 <= hl)) {
+		if (!isfinite(x0 + y0 + x1 + y1)
+		    || !clip_segment(wl, hl, &x0, &y0, &x1, &y1))
+			return;
+	}
+	double dx = x1 - x0, dy = y1 - y0;
+	double len = MAX(dx, fabs(dy)); /* dx >= 0 */
+	int n = (int)len;
+
+	n += n < len;
+	if (n == 0) {
+		k->m[(int)y0 * k->stride + (int)x0] = 255;
 		return;
-	double len = MAX(fabs(x1 - x0), fabs(y1 - y0));
-	int n = (int)ceil(len);
+	}
+	double step = FIX_ONE / n;
 	int64_t fx = (int64_t)(x0 * FIX_ONE), fy = (int64_t)(y0 * FIX_ONE);
-	int64_t sx = n ? (int64_t)((x1 - x0) / n * FIX_ONE) : 0;
-	int64_t sy = n ? (int64_t)((y1 - y0) / n * FIX_ONE) : 0;
+	int64_t sx = (int64_t)(dx * step), sy = (int64_t)(dy * step);
+	int64_t maxx = (int64_t)(k->w - 1), maxy = (int64_t)(k->h - 1);
 
 	for (int i = 0; i <= n; i++, fx += sx, fy += sy) {
-		int64_t px = fx >> 32, py = fy >> 32;
 		/* Rounding of the steps may carry the last sample a hair past
-		 * the clipped end. */
-		px = CLAMP(px, 0, k->w - 1);
-		py = CLAMP(py, 0, k->h - 1);
-		k->m[py * k->stride + px] = 255;
+		 * the end. */
+		int64_t px = MIN(fx >> 32, maxx), py = MIN(fy >> 32, maxy);
+		k->m[MAX(py, 0) * k->stride + MAX(px, 0)] = 255;
 	}
 }
 
@@ -129,14 +137,14 @@ dedit_raster_edges(cairo_surface_t *mask,
     const int *edges, int nedges)
 {
 	struct mask k;
+	double ox = x->ox, oy = x->oy, s = x->s;
 
 	if (!mask_get(mask, &k))
 		return;
 	for (int e = 0; e < nedges; e++) {
-		double ax, ay, bx, by;
-		to_dev(x, &pt[edges[2 * e]], &ax, &ay);
-		to_dev(x, &pt[edges[2 * e + 1]], &bx, &by);
-		line(&k, ax, ay, bx, by);
+		const point_r2 *a = &pt[edges[2 * e]], *b = &pt[edges[2 * e + 1]];
+		line(&k, ox + a->x * s, oy - a->y * s, ox + b->x * s,
+		    oy - b->y * s);
 	}
 	cairo_surface_mark_dirty(mask);
 }
