@@ -296,10 +296,11 @@ domain_run(gpointer data)
 		return NULL;
 	t->mesh_mask
 	    = cairo_image_surface_create(CAIRO_FORMAT_A8, rv->w, rv->h);
-	dedit_raster_edges(t->mesh_mask, &x, ts->domain.pt, t->edges, t->nedges);
+	dedit_raster_edges(
+	    t->mesh_mask, &x, ts->domain.pt, t->edges, t->nedges);
 	if (t->ntrim) {
-		t->trim_mask = cairo_image_surface_create(
-		    CAIRO_FORMAT_A8, rv->w, rv->h);
+		t->trim_mask
+		    = cairo_image_surface_create(CAIRO_FORMAT_A8, rv->w, rv->h);
 		dedit_raster_boxes(
 		    t->trim_mask, &x, t->trim, t->ntrim, rv->point_size);
 	}
@@ -317,7 +318,8 @@ grid_run(DeditTess *t)
 
 	if (!g || !raster_view_ok(rv))
 		return;
-	t->grid_mask = cairo_image_surface_create(CAIRO_FORMAT_A8, rv->w, rv->h);
+	t->grid_mask
+	    = cairo_image_surface_create(CAIRO_FORMAT_A8, rv->w, rv->h);
 	dedit_raster_grid(
 	    t->grid_mask, &x, g->u, g->nu, g->v, g->nv, rv->grid_width);
 }

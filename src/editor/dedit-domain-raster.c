@@ -132,9 +132,8 @@ to_dev(const struct dedit_raster_xform *x, const point_r2 *p, double *dx,
 }
 
 void
-dedit_raster_edges(cairo_surface_t *mask,
-    const struct dedit_raster_xform *x, const point_r2 *pt,
-    const int *edges, int nedges)
+dedit_raster_edges(cairo_surface_t *mask, const struct dedit_raster_xform *x,
+    const point_r2 *pt, const int *edges, int nedges)
 {
 	struct mask k;
 	double ox = x->ox, oy = x->oy, s = x->s;
@@ -142,7 +141,8 @@ dedit_raster_edges(cairo_surface_t *mask,
 	if (!mask_get(mask, &k))
 		return;
 	for (int e = 0; e < nedges; e++) {
-		const point_r2 *a = &pt[edges[2 * e]], *b = &pt[edges[2 * e + 1]];
+		const point_r2 *a = &pt[edges[2 * e]],
+		               *b = &pt[edges[2 * e + 1]];
 		line(&k, ox + a->x * s, oy - a->y * s, ox + b->x * s,
 		    oy - b->y * s);
 	}
@@ -150,9 +150,8 @@ dedit_raster_edges(cairo_surface_t *mask,
 }
 
 void
-dedit_raster_polygons(cairo_surface_t *mask,
-    const struct dedit_raster_xform *x, const point_r2 *pt,
-    const Polvert_t *pol, int npol)
+dedit_raster_polygons(cairo_surface_t *mask, const struct dedit_raster_xform *x,
+    const point_r2 *pt, const Polvert_t *pol, int npol)
 {
 	struct mask k;
 
@@ -193,8 +192,8 @@ add_interval(float *cov, int n, double a, double b)
  * k = 1..nt, as the union: t is sorted, so overlapping neighbours merge
  * before they are added (dense lines never count twice). */
 static void
-strips(float *cov, int n, const REAL *t, int nt, double o, double s,
-    double half)
+strips(
+    float *cov, int n, const REAL *t, int nt, double o, double s, double half)
 {
 	double a = 0, b = 0;
 	gboolean open = FALSE;
@@ -218,9 +217,8 @@ strips(float *cov, int n, const REAL *t, int nt, double o, double s,
 }
 
 void
-dedit_raster_grid(cairo_surface_t *mask,
-    const struct dedit_raster_xform *x, const REAL *u, int nu,
-    const REAL *v, int nv, double width)
+dedit_raster_grid(cairo_surface_t *mask, const struct dedit_raster_xform *x,
+    const REAL *u, int nu, const REAL *v, int nv, double width)
 {
 	struct mask k;
 	float *col, *row, *colext, *rowext;
@@ -268,15 +266,15 @@ dedit_raster_grid(cairo_surface_t *mask,
  * ---------------------------------------------------------------- */
 
 void
-dedit_raster_boxes(cairo_surface_t *mask,
-    const struct dedit_raster_xform *x, const double *uv, int n, double r)
+dedit_raster_boxes(cairo_surface_t *mask, const struct dedit_raster_xform *x,
+    const double *uv, int n, double r)
 {
 	double w = cairo_image_surface_get_width(mask);
 	double h = cairo_image_surface_get_height(mask);
 	cairo_t *cr;
 
-	if (cairo_image_surface_get_format(mask) != CAIRO_FORMAT_A8
-	    || !(r > 0) || r > 64)
+	if (cairo_image_surface_get_format(mask) != CAIRO_FORMAT_A8 || !(r > 0)
+	    || r > 64)
 		return;
 	cr = cairo_create(mask);
 	for (int p = 0; p < n; p++) {

@@ -30,8 +30,8 @@ void dedit_raster_clear(cairo_surface_t *mask);
  * of the whole path would be).  A line is the same whichever way round
  * its ends are given, so each edge needs drawing only once. */
 void dedit_raster_edges(cairo_surface_t *mask,
-    const struct dedit_raster_xform *x, const point_r2 *pt,
-    const int *edges, int nedges);
+    const struct dedit_raster_xform *x, const point_r2 *pt, const int *edges,
+    int nedges);
 
 /* The same for the outlines of polygons pol[1..npol] (quads when
  * pol[i][3] != 0): every inner edge is drawn twice. */
@@ -43,8 +43,8 @@ void dedit_raster_polygons(cairo_surface_t *mask,
  * square, width device pixels wide with butt ends: the coverage of the
  * union of their rectangles, as cairo strokes them. */
 void dedit_raster_grid(cairo_surface_t *mask,
-    const struct dedit_raster_xform *x, const REAL *u, int nu,
-    const REAL *v, int nv, double width);
+    const struct dedit_raster_xform *x, const REAL *u, int nu, const REAL *v,
+    int nv, double width);
 
 /* Antialiased squares of half side r centred on (uv[2k], uv[2k + 1]),
  * k < n (the trim points), added to the mask: cairo's fill of them. */

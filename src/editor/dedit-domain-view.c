@@ -341,8 +341,8 @@ paint_grid(cairo_t *cr, const Xform *x, const Grid_par_t *g,
  * listed them) through a mask: cairo's stroker takes tens of ms for a
  * 50k-triangle mesh, this one or two. */
 static gboolean
-paint_triangulation_fast(cairo_t *cr, const Xform *x, const DeditTess *t,
-    cairo_surface_t *scratch)
+paint_triangulation_fast(
+    cairo_t *cr, const Xform *x, const DeditTess *t, cairo_surface_t *scratch)
 {
 	const Trimmed_surface_t *ts = t->tsurf;
 	struct dedit_raster_xform rx;
@@ -353,7 +353,8 @@ paint_triangulation_fast(cairo_t *cr, const Xform *x, const DeditTess *t,
 	if (!mask)
 		return FALSE;
 	if (t->edges)
-		dedit_raster_edges(mask, &rx, ts->domain.pt, t->edges, t->nedges);
+		dedit_raster_edges(
+		    mask, &rx, ts->domain.pt, t->edges, t->nedges);
 	else
 		dedit_raster_polygons(
 		    mask, &rx, ts->domain.pt, ts->domain.pol, ts->npol);
@@ -424,8 +425,8 @@ paint_tree(cairo_t *cr, const Xform *x, const Trimmed_nurbs_t *tn,
 /* The trim points of the tessellation (found by the document); premade:
  * the worker's mask of them for this target, or NULL. */
 static void
-paint_trim_points(cairo_t *cr, const Xform *x, const DeditTess *t,
-    cairo_surface_t *premade)
+paint_trim_points(
+    cairo_t *cr, const Xform *x, const DeditTess *t, cairo_surface_t *premade)
 {
 	double dx, dy, r = 1.3 * x->px;
 
@@ -437,7 +438,8 @@ paint_trim_points(cairo_t *cr, const Xform *x, const DeditTess *t,
 		return;
 	}
 	for (int i = 0; i < t->ntrim; i++) {
-		dedit_domain_to_dev(x, t->trim[2 * i], t->trim[2 * i + 1], &dx, &dy);
+		dedit_domain_to_dev(
+		    x, t->trim[2 * i], t->trim[2 * i + 1], &dx, &dy);
 		cairo_rectangle(cr, dx - r, dy - r, 2 * r, 2 * r);
 	}
 	cairo_fill(cr);
@@ -454,8 +456,10 @@ paint_bad_edges(cairo_t *cr, const Xform *x, const DeditTess *t)
 	cairo_set_line_width(cr, 4.0 * x->px);
 	cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
 	for (int i = 0; i < t->nbad; i++) {
-		dedit_domain_to_dev(x, t->bad[4 * i], t->bad[4 * i + 1], &d0, &e0);
-		dedit_domain_to_dev(x, t->bad[4 * i + 2], t->bad[4 * i + 3], &d1, &e1);
+		dedit_domain_to_dev(
+		    x, t->bad[4 * i], t->bad[4 * i + 1], &d0, &e0);
+		dedit_domain_to_dev(
+		    x, t->bad[4 * i + 2], t->bad[4 * i + 3], &d1, &e1);
 		cairo_move_to(cr, d0, e0);
 		cairo_line_to(cr, d1, e1);
 	}
@@ -773,15 +777,15 @@ static cairo_surface_t *
 view_frame(DeditDomainView *view, const Xform *x, int w, int h)
 {
 	DeditDomainLayers *l = view->layers;
-	const DeditTess *t = view->doc ? dedit_document_get_tess(view->doc)
-	                               : NULL;
+	const DeditTess *t
+	    = view->doc ? dedit_document_get_tess(view->doc) : NULL;
 	DeditGeometry *g
 	    = view->doc ? dedit_document_get_geometry(view->doc) : NULL;
 	const Trimmed_nurbs_t *tn = g ? g->tnurbs : NULL;
-	struct layer_key k = { g, w, h,
-		gtk_widget_get_scale_factor(GTK_WIDGET(view)),
-		tn ? legend_lines(tn, t) : 0, t && t->nbad, x->ox, x->oy,
-		x->s };
+	struct layer_key k
+	    = { g, w, h, gtk_widget_get_scale_factor(GTK_WIDGET(view)),
+		      tn ? legend_lines(tn, t) : 0, t && t->nbad, x->ox, x->oy,
+		      x->s };
 
 	DeditRasterView rv;
 

@@ -220,9 +220,11 @@ update_status(DeditWindow *win)
 			 * domain masks, delivery), then each pane's draw */
 			g_string_append_printf(s,
 			    _(" (worker %.1f, domain %.1f, 3D %.1f)"),
-			    (double)(t->delivered_at - t->requested_at) / 1000.0,
+			    (double)(t->delivered_at - t->requested_at)
+			        / 1000.0,
 			    dedit_domain_view_get_draw_ms(win->domain_view),
-			    dedit_surface_view_get_render_ms(win->surface_view));
+			    dedit_surface_view_get_render_ms(
+			        win->surface_view));
 		}
 	}
 	gtk_label_set_text(win->stats_label, s->str);

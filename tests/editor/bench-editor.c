@@ -215,6 +215,29 @@ window_find(DeditWindow *win)
 	return lo;
 }
 
+/* The pointer moves over the domain: the median draw of the pane, which
+ * composites its cached frame and the cross. */
+static double
+hover_ms(DeditWindow *win)
+{
+	DeditDomainView *dv = dedit_window_get_domain_view(win);
+	GtkWidget *w = GTK_WIDGET(dv);
+	double v[RUNS];
+
+	for (int i = 0; i < RUNS; i++) {
+		GdkEvent *ev = gdk_event_new(GDK_MOTION_NOTIFY);
+		ev->motion.window = g_object_ref(gtk_widget_get_window(w));
+		ev->motion.x
+		    = gtk_widget_get_allocated_width(w) * (0.3 + 0.02 * i);
+		ev->motion.y = gtk_widget_get_allocated_height(w) * 0.5;
+		gtk_widget_event(w, ev);
+		gdk_event_free(ev);
+		idle_ms(20);
+		v[i] = dedit_domain_view_get_draw_ms(dv);
+	}
+	return median(v, RUNS);
+}
+
 static void
 setup_environment(void)
 {
@@ -230,8 +253,8 @@ setup_environment(void)
 }
 
 static void
-window_report(DeditWindow *win, double ml, const double *total,
-    const double *stage[4])
+window_report(
+    DeditWindow *win, double ml, const double *total, const double *stage[4])
 {
 	GtkWidget *dv = GTK_WIDGET(dedit_window_get_domain_view(win));
 	GtkWidget *sv = GTK_WIDGET(dedit_window_get_surface_view(win));
@@ -244,15 +267,15 @@ window_report(DeditWindow *win, double ml, const double *total,
 	printf("%-24s %10d %7.2f %10.2f %11.2f %12.2f\n", "window-slider",
 	    t->ntriangles, ml, me, me / ml, me / 16.0);
 	/* On a shared machine the best run is closer to a quiet one. */
-	printf("  best run %.2f ms; panes drawn at 60 Hz need <= 16 ms\n",
-	    v[0]);
+	printf(
+	    "  best run %.2f ms; panes drawn at 60 Hz need <= 16 ms\n", v[0]);
 	for (int k = 0; k < 4; k++) {
 		memcpy(v, stage[k], sizeof(v));
 		v[0] = median(v, RUNS);
-		printf(k == 0 ? "  of which: worker and delivery %.2f ms"
-		    : k == 1  ? ", domain pane %.2f ms"
-		    : k == 2  ? ", 3D pane %.2f ms"
-		              : ", the rest %.2f ms\n",
+		printf(k == 0    ? "  of which: worker and delivery %.2f ms"
+		        : k == 1 ? ", domain pane %.2f ms"
+		        : k == 2 ? ", 3D pane %.2f ms"
+		                 : ", the rest %.2f ms\n",
 		    v[0]);
 	}
 	printf("  panes: domain %dx%d, 3D %dx%d\n",
@@ -313,6 +336,7 @@ window_bench(const char *path, double ml)
 			    total[i]);
 	}
 	window_report(win, ml, total, stage);
+	printf("  hover redraw of the domain pane: %.2f ms\n", hover_ms(win));
 	gtk_widget_destroy(GTK_WIDGET(win));
 	g_object_unref(app);
 	g_object_unref(f);

@@ -112,7 +112,8 @@ cairo_outlines(const struct dedit_raster_xform *x, const point_r2 *pt,
 		int m = pol[i][3] ? 4 : 3;
 		for (int k = 0; k < m; k++) {
 			const point_r2 *p = &pt[pol[i][k]];
-			double dx = x->ox + p->x * x->s, dy = x->oy - p->y * x->s;
+			double dx = x->ox + p->x * x->s,
+			       dy = x->oy - p->y * x->s;
 			if (k == 0)
 				cairo_move_to(cr, dx, dy);
 			else
@@ -184,8 +185,7 @@ test_edges_vs_cairo(void)
 				stray += at(wide, x, y) == 0;
 			}
 		}
-	printf("# mesh: %d pixels set, cairo covers %d over half\n", mine,
-	    ref);
+	printf("# mesh: %d pixels set, cairo covers %d over half\n", mine, ref);
 	CHECK(ref > 1000);
 	CHECK_INT(dropped, 0);
 	CHECK_INT(stray, 0);
@@ -201,16 +201,16 @@ test_edges_vs_cairo(void)
 static void
 test_edges_clip(void)
 {
-	point_r2 pt[8] = { { 0, 0 }, { -500, 0.5 }, { 500, 0.6 },
-		{ 0.5, 0.5 }, { 0.5, 0.5 }, { NAN, 0.2 }, { 0.25, 1e9 },
-		{ 0.25, 0.1 } };
+	point_r2 pt[8] = { { 0, 0 }, { -500, 0.5 }, { 500, 0.6 }, { 0.5, 0.5 },
+		{ 0.5, 0.5 }, { NAN, 0.2 }, { 0.25, 1e9 }, { 0.25, 0.1 } };
 	int edges[] = { 1, 2, 3, 4, 5, 3, 7, 6 };
 	cairo_surface_t *m = mask_new();
 	int row = (int)floor(view.oy - 0.55 * view.s), across = 0, total = 0;
 
 	dedit_raster_edges(m, &view, pt, edges, 4);
 	for (int x = 0; x < W; x++)
-		across += at(m, x, row) || at(m, x, row - 1) || at(m, x, row + 1);
+		across
+		    += at(m, x, row) || at(m, x, row - 1) || at(m, x, row + 1);
 	for (int y = 0; y < H; y++)
 		for (int x = 0; x < W; x++)
 			total += at(m, x, y) != 0;
@@ -337,8 +337,8 @@ test_document_masks(void)
 	int directed = 0;
 
 	dedit_document_set_raster_view(doc, &rv);
-	CHECK(dedit_document_load(doc,
-	    tl_srcpath("tests/editor/data/wave-islands.tree"), &error));
+	CHECK(dedit_document_load(
+	    doc, tl_srcpath("tests/editor/data/wave-islands.tree"), &error));
 	dedit_document_wait(doc);
 	t = dedit_document_get_tess(doc);
 	CHECK(t && t->tsurf && t->mesh_mask && t->grid_mask);
