@@ -204,13 +204,14 @@ out_edges(const Trimmed_surface_t *ts, int **start_out)
  * the trim points when the whole square is active: they are not trim
  * samples. */
 static void
-find_edges(DeditTess *t, gboolean skip_border)
+find_edges(DeditTess *t, gboolean skip_border, gboolean list)
 {
 	const Trimmed_surface_t *ts = t->tsurf;
 	int n = ts->npt, *start, *to = out_edges(ts, &start);
 	guint8 *on = g_new0(guint8, (size_t)n + 1);
 
-	t->edges = g_new(int, 2 * (size_t)start[n + 1] + 2);
+	if (list)
+		t->edges = g_new(int, 2 * (size_t)start[n + 1] + 2);
 	for (int a = 1; a <= n; a++)
 		for (int e = start[a]; e < start[a + 1]; e++) {
 			int b = to[e], twin = 0;
@@ -218,7 +219,7 @@ find_edges(DeditTess *t, gboolean skip_border)
 				twin = to[f] == a;
 			if (!twin)
 				on[a] = on[b] = 1;
-			if (!twin || a < b) {
+			if (list && (!twin || a < b)) {
 				t->edges[2 * t->nedges] = a;
 				t->edges[2 * t->nedges + 1] = b;
 				t->nedges++;
@@ -274,30 +275,56 @@ raster_view_ok(const DeditRasterView *rv)
 	return rv->w >= 1 && rv->h >= 1 && rv->w <= 16384 && rv->h <= 16384;
 }
 
-/* The domain pane's side of a tessellation: edges, trim points and the
- * masks.  It only reads the domain half of tsurf, which the mapping
- * leaves alone, so it runs beside Trim_new_surface(). */
+/* The domain pane's side of a tessellation: trim points and the masks.
+ * It only reads the domain half of tsurf, which the mapping leaves
+ * alone, so it runs on a second thread beside Trim_new_surface(); the
+ * mapping's thread then takes the grid and the last part of the mesh
+ * edges (into a mask of its own: two threads never write one byte). */
 typedef struct {
 	DeditTess *t;
 	gboolean skip_border;
+	int split; /* edges [0, split) here, the rest on the mapping's side */
+	cairo_surface_t *rest; /* the mapping side's part of the mesh */
 } DomainJob;
+
+/* Part of the mesh edges into a new mask of the pane's size. */
+static cairo_surface_t *
+mesh_part(const DeditTess *t, int from, int to)
+{
+	const DeditRasterView *rv = &t->raster;
+	struct dedit_raster_xform x = { rv->ox, rv->oy, rv->s };
+	cairo_surface_t *m
+	    = cairo_image_surface_create(CAIRO_FORMAT_A8, rv->w, rv->h);
+	int n;
+	const int *e = dedit_tess_edges(t, &n);
+
+	to = MIN(to, n);
+	if (from < to)
+		dedit_raster_edges(
+		    m, &x, t->tsurf->domain.pt, e + 2 * from, to - from);
+	return m;
+}
 
 static gpointer
 domain_run(gpointer data)
 {
 	DomainJob *d = data;
 	DeditTess *t = d->t;
-	const Trimmed_surface_t *ts = t->tsurf;
 	const DeditRasterView *rv = &t->raster;
 	struct dedit_raster_xform x = { rv->ox, rv->oy, rv->s };
+	gboolean listed = t->tsurf->domain.seg && t->tsurf->nseg > 0;
 
-	find_edges(t, d->skip_border);
-	if (!raster_view_ok(rv))
+	if (!raster_view_ok(rv)) {
+		find_edges(t, d->skip_border, !listed);
 		return NULL;
-	t->mesh_mask
-	    = cairo_image_surface_create(CAIRO_FORMAT_A8, rv->w, rv->h);
-	dedit_raster_edges(
-	    t->mesh_mask, &x, ts->domain.pt, t->edges, t->nedges);
+	}
+	/* The library's segments are the edges, each once: start on them
+	 * at once; without them the edges come from the polygons first. */
+	if (listed)
+		t->mesh_mask = mesh_part(t, 0, d->split);
+	find_edges(t, d->skip_border, !listed);
+	if (!listed)
+		t->mesh_mask = mesh_part(t, 0, G_MAXINT);
 	if (t->ntrim) {
 		t->trim_mask
 		    = cairo_image_surface_create(CAIRO_FORMAT_A8, rv->w, rv->h);
@@ -307,8 +334,7 @@ domain_run(gpointer data)
 	return NULL;
 }
 
-/* The grid mask, on the mapping's thread: the two halves take about as
- * long. */
+/* The grid mask, on the mapping's thread. */
 static void
 grid_run(DeditTess *t)
 {
@@ -324,19 +350,29 @@ grid_run(DeditTess *t)
 	    t->grid_mask, &x, g->u, g->nu, g->v, g->nv, rv->grid_width);
 }
 
-/* Map the surface; meanwhile a second thread prepares the domain. */
+/* Map the surface; meanwhile a second thread prepares the domain.  The
+ * split of the edges balances the two (measured: finding the trim points
+ * costs about as much as the mapping). */
 static void
 map_and_prepare(DeditTess *t, Trimmed_nurbs_t *tn)
 {
-	DomainJob d = { t, tn->tree.holes };
+	gboolean listed = t->tsurf->domain.seg && t->tsurf->nseg > 0;
+	DomainJob d
+	    = { t, tn->tree.holes, listed ? t->tsurf->nseg * 3 / 5 : 0, NULL };
 	GThread *th = g_thread_try_new("dedit-domain", domain_run, &d, NULL);
 
 	Trim_new_surface(tn->nurbs, t->tsurf);
 	grid_run(t);
+	if (listed && raster_view_ok(&t->raster))
+		d.rest = mesh_part(t, d.split, G_MAXINT);
 	if (th)
 		g_thread_join(th);
 	else
 		domain_run(&d);
+	if (d.rest) {
+		dedit_raster_merge(t->mesh_mask, d.rest);
+		cairo_surface_destroy(d.rest);
+	}
 }
 
 static DeditTess *
@@ -684,6 +720,19 @@ void
 dedit_document_set_raster_view(DeditDocument *doc, const DeditRasterView *rv)
 {
 	doc->raster = *rv;
+}
+
+const int *
+dedit_tess_edges(const DeditTess *t, int *n)
+{
+	const Trimmed_surface_t *ts = t->tsurf;
+
+	if (ts && ts->domain.seg && ts->nseg > 0) {
+		*n = ts->nseg;
+		return &ts->domain.seg[1][0];
+	}
+	*n = t->nedges;
+	return t->edges;
 }
 
 const DeditTess *

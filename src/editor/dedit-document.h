@@ -76,7 +76,7 @@ typedef struct {
 	double *bad; /* [4 * nbad]: u0 v0 u1 v1 per edge */
 	int ntrim; /* mesh points on the trimming loops */
 	double *trim; /* [2 * ntrim]: u v per point */
-	int nedges; /* mesh edges, each once (0 for a .m mesh) */
+	int nedges; /* mesh edges, each once, when the library listed none */
 	int *edges; /* [2 * nedges]: indices into tsurf->domain.pt */
 	DeditRasterView raster; /* what the masks were made for */
 	cairo_surface_t *grid_mask, *mesh_mask, *trim_mask; /* A8 or NULL */
@@ -106,6 +106,11 @@ void dedit_document_set_params(DeditDocument *doc, const DeditParams *par);
 /* The guide's estimates for the current geometry: SRT = r / 200,
  * CRT = diagonal / 30. */
 void dedit_document_default_params(DeditDocument *doc, DeditParams *par);
+
+/* The mesh edges of t, each once, as 2 * *n indices into
+ * t->tsurf->domain.pt: the library's segments, else t->edges; NULL
+ * when neither is there (a .m mesh). */
+const int *dedit_tess_edges(const DeditTess *t, int *n);
 
 /* The domain pane's placement for the next tessellations' masks. */
 void dedit_document_set_raster_view(

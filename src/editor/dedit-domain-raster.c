@@ -45,6 +45,23 @@ dedit_raster_clear(cairo_surface_t *mask)
 	cairo_surface_mark_dirty(mask);
 }
 
+void
+dedit_raster_merge(cairo_surface_t *dst, cairo_surface_t *src)
+{
+	struct mask a, b;
+
+	if (!mask_get(dst, &a) || !mask_get(src, &b) || a.w != b.w
+	    || a.h != b.h)
+		return;
+	for (int j = 0; j < a.h; j++) {
+		guint8 *p = a.m + (size_t)j * (size_t)a.stride;
+		const guint8 *q = b.m + (size_t)j * (size_t)b.stride;
+		for (int i = 0; i < a.w; i++)
+			p[i] = MAX(p[i], q[i]);
+	}
+	cairo_surface_mark_dirty(dst);
+}
+
 /* ------------------------------------------------------------------
  * One-pixel lines
  * ---------------------------------------------------------------- */

@@ -46,6 +46,9 @@ void dedit_raster_grid(cairo_surface_t *mask,
     const struct dedit_raster_xform *x, const REAL *u, int nu, const REAL *v,
     int nv, double width);
 
+/* dst = max(dst, src), two masks of one size. */
+void dedit_raster_merge(cairo_surface_t *dst, cairo_surface_t *src);
+
 /* Antialiased squares of half side r centred on (uv[2k], uv[2k + 1]),
  * k < n (the trim points), added to the mask: cairo's fill of them. */
 void dedit_raster_boxes(cairo_surface_t *mask,

@@ -347,14 +347,16 @@ paint_triangulation_fast(
 	const Trimmed_surface_t *ts = t->tsurf;
 	struct dedit_raster_xform rx;
 	cairo_surface_t *mask;
+	const int *edges;
 	double dev;
+	int n;
 
 	mask = raster_mask(cr, x, scratch, &rx, &dev);
 	if (!mask)
 		return FALSE;
-	if (t->edges)
-		dedit_raster_edges(
-		    mask, &rx, ts->domain.pt, t->edges, t->nedges);
+	edges = dedit_tess_edges(t, &n);
+	if (edges)
+		dedit_raster_edges(mask, &rx, ts->domain.pt, edges, n);
 	else
 		dedit_raster_polygons(
 		    mask, &rx, ts->domain.pt, ts->domain.pol, ts->npol);

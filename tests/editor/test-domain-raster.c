@@ -334,7 +334,7 @@ test_document_masks(void)
 	const DeditTess *t;
 	cairo_surface_t *mesh = mask_new(), *grid = mask_new();
 	GError *error = NULL;
-	int directed = 0;
+	int directed = 0, nedges = 0;
 
 	dedit_document_set_raster_view(doc, &rv);
 	CHECK(dedit_document_load(
@@ -346,7 +346,8 @@ test_document_masks(void)
 		return;
 	for (int i = 1; i <= t->tsurf->npol; i++)
 		directed += t->tsurf->domain.pol[i][3] ? 4 : 3;
-	CHECK(t->nedges > directed / 2 && t->nedges < directed);
+	CHECK(dedit_tess_edges(t, &nedges) != NULL);
+	CHECK(nedges > directed / 2 && nedges < directed);
 	dedit_raster_polygons(mesh, &view, t->tsurf->domain.pt,
 	    t->tsurf->domain.pol, t->tsurf->npol);
 	CHECK_INT(mask_differences(mesh, t->mesh_mask), 0);
