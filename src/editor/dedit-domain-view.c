@@ -295,6 +295,18 @@ paint_mask(cairo_t *cr, cairo_surface_t *mask)
 }
 
 /* premade: the worker's mask for this target, or NULL. */
+/* A mask the worker made in the target's device pixels: it gets the
+ * target's device scale (HiDPI), so one mask pixel is one device pixel. */
+static void
+paint_premade(cairo_t *cr, cairo_surface_t *mask)
+{
+	double sx, sy;
+
+	cairo_surface_get_device_scale(cairo_get_target(cr), &sx, &sy);
+	cairo_surface_set_device_scale(mask, sx, sy);
+	paint_mask(cr, cairo_surface_reference(mask));
+}
+
 static void
 paint_grid(cairo_t *cr, const Xform *x, const Grid_par_t *g,
     cairo_surface_t *scratch, cairo_surface_t *premade)
@@ -308,7 +320,7 @@ paint_grid(cairo_t *cr, const Xform *x, const Grid_par_t *g,
 	cairo_set_source_rgba(
 	    cr, 0.35, 0.35, 0.35, CLAMP(spacing / 12.0, 0.15, 0.55));
 	if (premade) {
-		paint_mask(cr, cairo_surface_reference(premade));
+		paint_premade(cr, premade);
 		cairo_restore(cr);
 		return;
 	}
@@ -378,7 +390,7 @@ paint_triangulation(cairo_t *cr, const Xform *x, const DeditTess *tess,
 	cairo_save(cr);
 	cairo_set_source_rgba(cr, 0.05, 0.15, 0.35, alpha);
 	if (premade) {
-		paint_mask(cr, cairo_surface_reference(premade));
+		paint_premade(cr, premade);
 		cairo_restore(cr);
 		return;
 	}
@@ -435,7 +447,7 @@ paint_trim_points(
 	cairo_save(cr);
 	cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
 	if (premade) {
-		paint_mask(cr, cairo_surface_reference(premade));
+		paint_premade(cr, premade);
 		cairo_restore(cr);
 		return;
 	}
