@@ -6,7 +6,12 @@
  * iso-lines with the knot lines marked, the triangulation, the trimming
  * loops coloured by tree level, the sampled trim points, the grid edges
  * that broke the one-crossing rule, the hover cross, and the legend.
- * The same painter serves the screen and the PNG/SVG/PDF exports.
+ * The same painter serves the screen and the PNG/SVG/PDF exports; on
+ * raster targets the dense layers (grid, mesh, trim points) are masks
+ * made by hand (dedit-domain-raster.c), on SVG and PDF cairo strokes.
+ * The screen caches what a slider leaves alone and takes the masks the
+ * worker made beside the mapping (dedit-document.c), so a new
+ * tessellation costs the main thread a few composites.
  */
 #include "config.h"
 
