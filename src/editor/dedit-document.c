@@ -11,6 +11,7 @@
  */
 #include "config.h"
 
+#include <malloc.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -20,6 +21,7 @@
 #include <trim/trim-ext.h>
 
 #include "dedit-document.h"
+#include "dedit-domain-raster.h"
 #include "model/dedit-file.h"
 
 struct _DeditDocument {
@@ -36,6 +38,7 @@ struct _DeditDocument {
 	gboolean pending; /* a request waits for it */
 	gint64 pending_at; /* when that request was made */
 	DeditTess *tess; /* the newest result delivered */
+	DeditRasterView raster; /* for the worker's masks */
 
 	char err_file[TRIM_ERROR_FILE_MAX];
 	int err_line, err_column;
@@ -124,6 +127,10 @@ tess_free(DeditTess *t)
 	g_free(t->message);
 	g_free(t->bad);
 	g_free(t->trim);
+	g_free(t->edges);
+	g_clear_pointer(&t->grid_mask, cairo_surface_destroy);
+	g_clear_pointer(&t->mesh_mask, cairo_surface_destroy);
+	g_clear_pointer(&t->trim_mask, cairo_surface_destroy);
 	g_free(t);
 }
 
@@ -144,6 +151,7 @@ typedef struct {
 	DeditGeometry *geom;
 	DeditModel *model; /* NULL for a mesh */
 	DeditParams params;
+	DeditRasterView raster;
 	guint generation;
 	gint64 requested_at;
 } TessJob;
@@ -157,19 +165,13 @@ job_free(gpointer data)
 	g_free(job);
 }
 
-/* The trim points of a tessellation: the ends of its boundary edges.
- * The polygons are consistently oriented, so a directed edge a->b lies on
- * the boundary when no polygon has b->a.  Out-edges are grouped per
- * vertex (a counting sort): the points come in spatial order, so the
- * look-ups stay in cache, unlike a hash table of edges.  Points on the
- * square's border are left out when the whole square is active: they are
- * not trim samples. */
-static void
-find_trim_points(DeditTess *t, gboolean skip_border)
+/* Directed edges grouped by their first vertex (a counting sort): the
+ * points come in spatial order, so the look-ups stay in cache, unlike a
+ * hash table of edges.  start[a]..start[a + 1] - 1 index to[]. */
+static int *
+out_edges(const Trimmed_surface_t *ts, int **start_out)
 {
-	const Trimmed_surface_t *ts = t->tsurf;
 	int n = ts->npt, *start = g_new0(int, (size_t)n + 2), *to, nedge = 0;
-	guint8 *on = g_new0(guint8, (size_t)n + 1);
 
 	for (int i = 1; i <= ts->npol; i++) {
 		const int *p = ts->domain.pol[i];
@@ -190,6 +192,26 @@ find_trim_points(DeditTess *t, gboolean skip_border)
 	for (int v = n + 1; v > 0; v--)
 		start[v] = start[v - 1];
 	start[0] = 0;
+	*start_out = start;
+	return to;
+}
+
+/* The mesh edges, each once, and the trim points: the ends of the
+ * boundary edges.  The polygons are consistently oriented, so a directed
+ * edge a->b lies on the boundary when no polygon has b->a; an inner edge
+ * is kept as its a < b half.  The domain pane strokes half as many edges
+ * as the polygons have.  Points on the square's border are left out of
+ * the trim points when the whole square is active: they are not trim
+ * samples. */
+static void
+find_edges(DeditTess *t, gboolean skip_border, gboolean list)
+{
+	const Trimmed_surface_t *ts = t->tsurf;
+	int n = ts->npt, *start, *to = out_edges(ts, &start);
+	guint8 *on = g_new0(guint8, (size_t)n + 1);
+
+	if (list)
+		t->edges = g_new(int, 2 * (size_t)start[n + 1] + 2);
 	for (int a = 1; a <= n; a++)
 		for (int e = start[a]; e < start[a + 1]; e++) {
 			int b = to[e], twin = 0;
@@ -197,6 +219,11 @@ find_trim_points(DeditTess *t, gboolean skip_border)
 				twin = to[f] == a;
 			if (!twin)
 				on[a] = on[b] = 1;
+			if (list && (!twin || a < b)) {
+				t->edges[2 * t->nedges] = a;
+				t->edges[2 * t->nedges + 1] = b;
+				t->nedges++;
+			}
 		}
 	t->trim = g_new(double, 2 * (size_t)n + 2);
 	for (int i = 1; i <= n; i++) {
@@ -242,6 +269,112 @@ tess_fill_report(DeditTess *t, const Trim_tess_report *r)
 	}
 }
 
+static gboolean
+raster_view_ok(const DeditRasterView *rv)
+{
+	return rv->w >= 1 && rv->h >= 1 && rv->w <= 16384 && rv->h <= 16384;
+}
+
+/* The domain pane's side of a tessellation: trim points and the masks.
+ * It only reads the domain half of tsurf, which the mapping leaves
+ * alone, so it runs on a second thread beside Trim_new_surface(); the
+ * mapping's thread then takes the grid and the last part of the mesh
+ * edges (into a mask of its own: two threads never write one byte). */
+typedef struct {
+	DeditTess *t;
+	gboolean skip_border;
+	int split; /* edges [0, split) here, the rest on the mapping's side */
+	cairo_surface_t *rest; /* the mapping side's part of the mesh */
+} DomainJob;
+
+/* Part of the mesh edges into a new mask of the pane's size. */
+static cairo_surface_t *
+mesh_part(const DeditTess *t, int from, int to)
+{
+	const DeditRasterView *rv = &t->raster;
+	struct dedit_raster_xform x = { rv->ox, rv->oy, rv->s };
+	cairo_surface_t *m
+	    = cairo_image_surface_create(CAIRO_FORMAT_A8, rv->w, rv->h);
+	int n;
+	const int *e = dedit_tess_edges(t, &n);
+
+	to = MIN(to, n);
+	if (from < to)
+		dedit_raster_edges(
+		    m, &x, t->tsurf->domain.pt, e + 2 * from, to - from);
+	return m;
+}
+
+static gpointer
+domain_run(gpointer data)
+{
+	DomainJob *d = data;
+	DeditTess *t = d->t;
+	const DeditRasterView *rv = &t->raster;
+	struct dedit_raster_xform x = { rv->ox, rv->oy, rv->s };
+	gboolean listed = t->tsurf->domain.seg && t->tsurf->nseg > 0;
+
+	if (!raster_view_ok(rv)) {
+		find_edges(t, d->skip_border, !listed);
+		return NULL;
+	}
+	/* The library's segments are the edges, each once: start on them
+	 * at once; without them the edges come from the polygons first. */
+	if (listed)
+		t->mesh_mask = mesh_part(t, 0, d->split);
+	find_edges(t, d->skip_border, !listed);
+	if (!listed)
+		t->mesh_mask = mesh_part(t, 0, G_MAXINT);
+	if (t->ntrim) {
+		t->trim_mask
+		    = cairo_image_surface_create(CAIRO_FORMAT_A8, rv->w, rv->h);
+		dedit_raster_boxes(
+		    t->trim_mask, &x, t->trim, t->ntrim, rv->point_size);
+	}
+	return NULL;
+}
+
+/* The grid mask, on the mapping's thread. */
+static void
+grid_run(DeditTess *t)
+{
+	const Grid_par_t *g = t->tsurf->grid;
+	const DeditRasterView *rv = &t->raster;
+	struct dedit_raster_xform x = { rv->ox, rv->oy, rv->s };
+
+	if (!g || !raster_view_ok(rv))
+		return;
+	t->grid_mask
+	    = cairo_image_surface_create(CAIRO_FORMAT_A8, rv->w, rv->h);
+	dedit_raster_grid(
+	    t->grid_mask, &x, g->u, g->nu, g->v, g->nv, rv->grid_width);
+}
+
+/* Map the surface; meanwhile a second thread prepares the domain.  The
+ * split of the edges balances the two (measured: finding the trim points
+ * costs about as much as the mapping). */
+static void
+map_and_prepare(DeditTess *t, Trimmed_nurbs_t *tn)
+{
+	gboolean listed = t->tsurf->domain.seg && t->tsurf->nseg > 0;
+	DomainJob d
+	    = { t, tn->tree.holes, listed ? t->tsurf->nseg * 3 / 5 : 0, NULL };
+	GThread *th = g_thread_try_new("dedit-domain", domain_run, &d, NULL);
+
+	Trim_new_surface(tn->nurbs, t->tsurf);
+	grid_run(t);
+	if (listed && raster_view_ok(&t->raster))
+		d.rest = mesh_part(t, d.split, G_MAXINT);
+	if (th)
+		g_thread_join(th);
+	else
+		domain_run(&d);
+	if (d.rest) {
+		dedit_raster_merge(t->mesh_mask, d.rest);
+		cairo_surface_destroy(d.rest);
+	}
+}
+
 static DeditTess *
 tess_run(const TessJob *job)
 {
@@ -256,18 +389,19 @@ tess_run(const TessJob *job)
 	t->generation = job->generation;
 	t->geom = dedit_geometry_ref(job->geom);
 	t->requested_at = job->requested_at;
+	t->raster = job->raster;
 	Trim_error_clear();
 	Trim_set_params(p->sub, p->nu, p->nv, p->srt, p->crt, &par);
 	t->error = Trim_triangulation_ex(tn, &par, &t->tsurf, &report);
-	if (t->error == 0 && t->tsurf)
+	if (t->error == 0 && t->tsurf && t->tsurf->domain.pt)
+		map_and_prepare(t, tn);
+	else if (t->error == 0 && t->tsurf)
 		Trim_new_surface(tn->nurbs, t->tsurf);
 	if (t->error)
 		t->message = g_strdup(Trim_error_msg());
 	t->tess_ms = (double)(g_get_monotonic_time() - t0) / 1000.0;
 	tess_fill_report(t, &report);
 	Trim_tess_report_free(&report);
-	if (t->tsurf)
-		find_trim_points(t, tn->tree.holes);
 	return t;
 }
 
@@ -289,6 +423,7 @@ install(DeditDocument *doc, DeditTess *t)
 	 * their "changed" handlers, only then is the old one freed. */
 	doc->tess = t;
 	doc->shown = t->generation;
+	t->delivered_at = g_get_monotonic_time();
 	g_signal_emit(doc, signals[SIGNAL_CHANGED], 0);
 	tess_free(old);
 }
@@ -321,6 +456,7 @@ start_worker(DeditDocument *doc, gint64 requested_at)
 	job = g_new0(TessJob, 1);
 	job->geom = dedit_geometry_ref(doc->geom);
 	job->params = doc->params;
+	job->raster = doc->raster;
 	job->generation = doc->requested;
 	job->requested_at = requested_at;
 	doc->busy = TRUE;
@@ -580,6 +716,25 @@ dedit_document_default_params(DeditDocument *doc, DeditParams *par)
 	par->crt = diag / 30.0;
 }
 
+void
+dedit_document_set_raster_view(DeditDocument *doc, const DeditRasterView *rv)
+{
+	doc->raster = *rv;
+}
+
+const int *
+dedit_tess_edges(const DeditTess *t, int *n)
+{
+	const Trimmed_surface_t *ts = t->tsurf;
+
+	if (ts && ts->domain.seg && ts->nseg > 0) {
+		*n = ts->nseg;
+		return &ts->domain.seg[1][0];
+	}
+	*n = t->nedges;
+	return t->edges;
+}
+
 const DeditTess *
 dedit_document_get_tess(DeditDocument *doc)
 {
@@ -621,11 +776,25 @@ dedit_document_finalize(GObject *object)
 	G_OBJECT_CLASS(dedit_document_parent_class)->finalize(object);
 }
 
+/* Every tessellation allocates and frees the same tens of megabytes.
+ * glibc returns blocks above its mmap threshold, and the top of a heap
+ * above its trim threshold, to the kernel at once, so the next one
+ * page-faults all of it in again: measured, that doubled the worker's
+ * time on a 50k-triangle surface.  Keeping freed memory in the heap
+ * caps the process at its peak, which an editor reaches anyway. */
+static void
+keep_freed_memory(void)
+{
+	mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+	mallopt(M_TRIM_THRESHOLD, 256 * 1024 * 1024);
+}
+
 static void
 dedit_document_class_init(DeditDocumentClass *klass)
 {
 	GObjectClass *oc = G_OBJECT_CLASS(klass);
 
+	keep_freed_memory();
 	oc->finalize = dedit_document_finalize;
 	/* A new tessellation is available (dedit_document_get_tess()). */
 	signals[SIGNAL_CHANGED]

@@ -17,6 +17,7 @@
 #ifndef DEDIT_DOCUMENT_H
 #define DEDIT_DOCUMENT_H
 
+#include <cairo.h>
 #include <gio/gio.h>
 #include <trim/trim-core.h>
 
@@ -47,6 +48,16 @@ typedef struct {
 	double srt, crt;
 } DeditParams;
 
+/* Where the domain pane draws the unit square, in device pixels: the
+ * worker rasterizes the grid and the mesh for it while the library maps
+ * the surface, so the pane only composites them.  w == 0: nothing. */
+typedef struct {
+	int w, h; /* the pane */
+	double ox, oy, s; /* (u, v) is at (ox + u s, oy - v s) */
+	double grid_width; /* iso-line width */
+	double point_size; /* half side of a trim point's square */
+} DeditRasterView;
+
 /* One finished tessellation, owned by the document. */
 typedef struct {
 	guint generation;
@@ -57,6 +68,7 @@ typedef struct {
 	char *message; /* the library's message, or NULL */
 	double tess_ms; /* triangulation + mapping, in the worker */
 	gint64 requested_at; /* g_get_monotonic_time() of the request */
+	gint64 delivered_at; /* ... of its arrival on the main loop */
 	int ntriangles; /* quads count as two */
 	int iso_u, iso_v; /* grid lines actually used, 0 for a mesh */
 	double bound; /* certified deviation bound, < 0: unknown */
@@ -64,6 +76,10 @@ typedef struct {
 	double *bad; /* [4 * nbad]: u0 v0 u1 v1 per edge */
 	int ntrim; /* mesh points on the trimming loops */
 	double *trim; /* [2 * ntrim]: u v per point */
+	int nedges; /* mesh edges, each once, when the library listed none */
+	int *edges; /* [2 * nedges]: indices into tsurf->domain.pt */
+	DeditRasterView raster; /* what the masks were made for */
+	cairo_surface_t *grid_mask, *mesh_mask, *trim_mask; /* A8 or NULL */
 } DeditTess;
 
 #define DEDIT_TYPE_DOCUMENT (dedit_document_get_type())
@@ -90,6 +106,15 @@ void dedit_document_set_params(DeditDocument *doc, const DeditParams *par);
 /* The guide's estimates for the current geometry: SRT = r / 200,
  * CRT = diagonal / 30. */
 void dedit_document_default_params(DeditDocument *doc, DeditParams *par);
+
+/* The mesh edges of t, each once, as 2 * *n indices into
+ * t->tsurf->domain.pt: the library's segments, else t->edges; NULL
+ * when neither is there (a .m mesh). */
+const int *dedit_tess_edges(const DeditTess *t, int *n);
+
+/* The domain pane's placement for the next tessellations' masks. */
+void dedit_document_set_raster_view(
+    DeditDocument *doc, const DeditRasterView *rv);
 
 /* The newest tessellation delivered, or NULL before the first one. */
 const DeditTess *dedit_document_get_tess(DeditDocument *doc);

@@ -6,16 +6,23 @@
  * iso-lines with the knot lines marked, the triangulation, the trimming
  * loops coloured by tree level, the sampled trim points, the grid edges
  * that broke the one-crossing rule, the hover cross, and the legend.
- * The same painter serves the screen and the PNG/SVG/PDF exports.
+ * The same painter serves the screen and the PNG/SVG/PDF exports; on
+ * raster targets the dense layers (grid, mesh, trim points) are masks
+ * made by hand (dedit-domain-raster.c), on SVG and PDF cairo strokes.
+ * The screen caches what a slider leaves alone and takes the masks the
+ * worker made beside the mapping (dedit-document.c), so a new
+ * tessellation costs the main thread a few composites.
  */
 #include "config.h"
 
 #include <math.h>
+#include <string.h>
 
 #include <glib/gi18n.h>
 #include <trim/trim-eval.h>
 
 #include "dedit-domain-private.h"
+#include "dedit-domain-raster.h"
 #include "dedit-input.h"
 #include "model/dedit-model.h"
 
@@ -238,16 +245,98 @@ paint_knots(cairo_t *cr, const Xform *x, const nurbs_surface *s)
 	cairo_restore(cr);
 }
 
-static void
-paint_grid(cairo_t *cr, const Xform *x, const Grid_par_t *g)
-{
-	double d0, d1, e0, e1;
+/* ------------------------------------------------------------------
+ * Dense layers: on a raster target the grid and the mesh go through
+ * hand-made masks (dedit-domain-raster.c), on SVG and PDF through
+ * cairo's vector strokes.
+ * ---------------------------------------------------------------- */
 
+/* An A8 mask covering cr's image target in device pixels, cleared, with
+ * the view in those pixels in *rx and one user unit in device pixels in
+ * *dev; NULL for vector targets and rotated or skewed matrices.  reuse
+ * (may be NULL) is taken when it has the right size. */
+static cairo_surface_t *
+raster_mask(cairo_t *cr, const Xform *x, cairo_surface_t *reuse,
+    struct dedit_raster_xform *rx, double *dev)
+{
+	cairo_surface_t *target = cairo_get_target(cr);
+	cairo_matrix_t m;
+	double dsx, dsy;
+	int w, h;
+
+	cairo_get_matrix(cr, &m);
+	if (cairo_surface_get_type(target) != CAIRO_SURFACE_TYPE_IMAGE
+	    || m.xy != 0 || m.yx != 0 || m.xx != m.yy || !(m.xx > 0))
+		return NULL;
+	cairo_surface_get_device_scale(target, &dsx, &dsy);
+	w = cairo_image_surface_get_width(target);
+	h = cairo_image_surface_get_height(target);
+	if (dsx != dsy || w < 1 || h < 1)
+		return NULL;
+	*dev = dsx * m.xx;
+	rx->ox = dsx * (m.xx * x->ox + m.x0);
+	rx->oy = dsx * (m.yy * x->oy + m.y0);
+	rx->s = *dev * x->s;
+	if (reuse && cairo_image_surface_get_width(reuse) == w
+	    && cairo_image_surface_get_height(reuse) == h) {
+		dedit_raster_clear(reuse);
+		cairo_surface_set_device_scale(reuse, dsx, dsy);
+		return cairo_surface_reference(reuse);
+	}
+	reuse = cairo_image_surface_create(CAIRO_FORMAT_A8, w, h);
+	cairo_surface_set_device_scale(reuse, dsx, dsy);
+	return reuse;
+}
+
+/* Paint the current source through mask, which covers the target. */
+static void
+paint_mask(cairo_t *cr, cairo_surface_t *mask)
+{
+	cairo_save(cr);
+	cairo_identity_matrix(cr);
+	cairo_mask_surface(cr, mask, 0, 0);
+	cairo_restore(cr);
+	cairo_surface_destroy(mask);
+}
+
+/* premade: the worker's mask for this target, or NULL. */
+/* A mask the worker made in the target's device pixels: it gets the
+ * target's device scale (HiDPI), so one mask pixel is one device pixel. */
+static void
+paint_premade(cairo_t *cr, cairo_surface_t *mask)
+{
+	double sx, sy;
+
+	cairo_surface_get_device_scale(cairo_get_target(cr), &sx, &sy);
+	cairo_surface_set_device_scale(mask, sx, sy);
+	paint_mask(cr, cairo_surface_reference(mask));
+}
+
+static void
+paint_grid(cairo_t *cr, const Xform *x, const Grid_par_t *g,
+    cairo_surface_t *scratch, cairo_surface_t *premade)
+{
+	struct dedit_raster_xform rx;
+	double d0, d1, e0, e1, dev;
 	double spacing = x->s / MAX(MAX(g->nu, g->nv), 1);
+	cairo_surface_t *mask;
 
 	cairo_save(cr);
 	cairo_set_source_rgba(
 	    cr, 0.35, 0.35, 0.35, CLAMP(spacing / 12.0, 0.15, 0.55));
+	if (premade) {
+		paint_premade(cr, premade);
+		cairo_restore(cr);
+		return;
+	}
+	mask = raster_mask(cr, x, scratch, &rx, &dev);
+	if (mask) {
+		dedit_raster_grid(
+		    mask, &rx, g->u, g->nu, g->v, g->nv, 0.7 * x->px * dev);
+		paint_mask(cr, mask);
+		cairo_restore(cr);
+		return;
+	}
 	cairo_set_line_width(cr, 0.7 * x->px);
 	for (int i = 1; i <= g->nu; i++) {
 		dedit_domain_to_dev(x, g->u[i], 0, &d0, &e0);
@@ -265,102 +354,38 @@ paint_grid(cairo_t *cr, const Xform *x, const Grid_par_t *g)
 	cairo_restore(cr);
 }
 
-/* Clip segment (x0, y0)-(x1, y1) to [0, w] x [0, h] (Liang-Barsky);
- * FALSE when nothing is left. */
-static gboolean
-clip_segment(double w, double h, double *x0, double *y0, double *x1, double *y1)
-{
-	double dx = *x1 - *x0, dy = *y1 - *y0, t0 = 0, t1 = 1;
-	double p[4] = { -dx, dx, -dy, dy };
-	double q[4] = { *x0, w - *x0, *y0, h - *y0 };
-
-	for (int i = 0; i < 4; i++) {
-		if (p[i] == 0) {
-			if (q[i] < 0)
-				return FALSE;
-			continue;
-		}
-		double r = q[i] / p[i];
-		if (p[i] < 0)
-			t0 = MAX(t0, r);
-		else
-			t1 = MIN(t1, r);
-	}
-	if (t0 > t1)
-		return FALSE;
-	*x1 = *x0 + t1 * dx;
-	*y1 = *y0 + t1 * dy;
-	*x0 += t0 * dx;
-	*y0 += t0 * dy;
-	return TRUE;
-}
-
-/* A one-pixel line into an A8 mask. */
-static void
-mask_line(guint8 *m, int stride, int w, int h, double x0, double y0, double x1,
-    double y1)
-{
-	int n;
-
-	if (!clip_segment(w - 1, h - 1, &x0, &y0, &x1, &y1))
-		return;
-	n = (int)ceil(MAX(fabs(x1 - x0), fabs(y1 - y0)));
-	for (int i = 0; i <= n; i++) {
-		double t = n ? (double)i / n : 0;
-		int x = (int)(x0 + t * (x1 - x0) + 0.5);
-		int y = (int)(y0 + t * (y1 - y0) + 0.5);
-		m[(size_t)y * (size_t)stride + (size_t)x] = 255;
-	}
-}
-
-/* Raster targets get the mesh edges drawn by hand into a mask: cairo's
- * stroker takes a third of a second for 50k triangles, this a few ms. */
+/* Raster targets get one-pixel edges (each drawn once when the document
+ * listed them) through a mask: cairo's stroker takes tens of ms for a
+ * 50k-triangle mesh, this one or two. */
 static gboolean
 paint_triangulation_fast(
-    cairo_t *cr, const Xform *x, const Trimmed_surface_t *t)
+    cairo_t *cr, const Xform *x, const DeditTess *t, cairo_surface_t *scratch)
 {
-	cairo_surface_t *target = cairo_get_target(cr), *mask;
-	double x0, y0, x1, y1, w, h;
-	cairo_surface_type_t type = cairo_surface_get_type(target);
-	cairo_matrix_t mat;
-	guint8 *m;
-	int stride;
+	const Trimmed_surface_t *ts = t->tsurf;
+	struct dedit_raster_xform rx;
+	cairo_surface_t *mask;
+	const int *edges;
+	double dev;
+	int n;
 
-	cairo_get_matrix(cr, &mat);
-	if (type == CAIRO_SURFACE_TYPE_PDF || type == CAIRO_SURFACE_TYPE_SVG
-	    || type == CAIRO_SURFACE_TYPE_PS || mat.xx != 1 || mat.yy != 1
-	    || mat.xy != 0 || mat.yx != 0)
+	mask = raster_mask(cr, x, scratch, &rx, &dev);
+	if (!mask)
 		return FALSE;
-	cairo_clip_extents(cr, &x0, &y0, &x1, &y1);
-	w = ceil(x1) - floor(x0);
-	h = ceil(y1) - floor(y0);
-	if (w < 1 || h < 1 || w > 16384 || h > 16384)
-		return FALSE;
-	mask = cairo_image_surface_create(CAIRO_FORMAT_A8, (int)w, (int)h);
-	m = cairo_image_surface_get_data(mask);
-	stride = cairo_image_surface_get_stride(mask);
-	for (int i = 1; i <= t->npol; i++) {
-		const int *p = t->domain.pol[i];
-		int n = p[3] ? 4 : 3;
-		for (int k = 0; k < n; k++) {
-			const point_r2 *a = &t->domain.pt[p[k]];
-			const point_r2 *b = &t->domain.pt[p[(k + 1) % n]];
-			double ax, ay, bx, by;
-			dedit_domain_to_dev(x, a->x, a->y, &ax, &ay);
-			dedit_domain_to_dev(x, b->x, b->y, &bx, &by);
-			mask_line(m, stride, (int)w, (int)h, ax - floor(x0),
-			    ay - floor(y0), bx - floor(x0), by - floor(y0));
-		}
-	}
-	cairo_surface_mark_dirty(mask);
-	cairo_mask_surface(cr, mask, floor(x0), floor(y0));
-	cairo_surface_destroy(mask);
+	edges = dedit_tess_edges(t, &n);
+	if (edges)
+		dedit_raster_edges(mask, &rx, ts->domain.pt, edges, n);
+	else
+		dedit_raster_polygons(
+		    mask, &rx, ts->domain.pt, ts->domain.pol, ts->npol);
+	paint_mask(cr, mask);
 	return TRUE;
 }
 
 static void
-paint_triangulation(cairo_t *cr, const Xform *x, const Trimmed_surface_t *t)
+paint_triangulation(cairo_t *cr, const Xform *x, const DeditTess *tess,
+    cairo_surface_t *scratch, cairo_surface_t *premade)
 {
+	const Trimmed_surface_t *t = tess->tsurf;
 	double dx, dy;
 	/* Dense meshes would paint the square solid: fade their edges by the
 	 * number of triangles per square pixel of the domain. */
@@ -369,7 +394,12 @@ paint_triangulation(cairo_t *cr, const Xform *x, const Trimmed_surface_t *t)
 
 	cairo_save(cr);
 	cairo_set_source_rgba(cr, 0.05, 0.15, 0.35, alpha);
-	if (paint_triangulation_fast(cr, x, t)) {
+	if (premade) {
+		paint_premade(cr, premade);
+		cairo_restore(cr);
+		return;
+	}
+	if (paint_triangulation_fast(cr, x, tess, scratch)) {
 		cairo_restore(cr);
 		return;
 	}
@@ -411,16 +441,24 @@ paint_tree(cairo_t *cr, const Xform *x, const Trimmed_nurbs_t *tn,
 	}
 }
 
-/* The trim points of the tessellation (found by the document). */
+/* The trim points of the tessellation (found by the document); premade:
+ * the worker's mask of them for this target, or NULL. */
 static void
-paint_trim_points(cairo_t *cr, const Xform *x, const DeditTess *t)
+paint_trim_points(
+    cairo_t *cr, const Xform *x, const DeditTess *t, cairo_surface_t *premade)
 {
 	double dx, dy, r = 1.3 * x->px;
 
 	cairo_save(cr);
 	cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
+	if (premade) {
+		paint_premade(cr, premade);
+		cairo_restore(cr);
+		return;
+	}
 	for (int i = 0; i < t->ntrim; i++) {
-		dedit_domain_to_dev(x, t->trim[2 * i], t->trim[2 * i + 1], &dx, &dy);
+		dedit_domain_to_dev(
+		    x, t->trim[2 * i], t->trim[2 * i + 1], &dx, &dy);
 		cairo_rectangle(cr, dx - r, dy - r, 2 * r, 2 * r);
 	}
 	cairo_fill(cr);
@@ -437,8 +475,10 @@ paint_bad_edges(cairo_t *cr, const Xform *x, const DeditTess *t)
 	cairo_set_line_width(cr, 4.0 * x->px);
 	cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
 	for (int i = 0; i < t->nbad; i++) {
-		dedit_domain_to_dev(x, t->bad[4 * i], t->bad[4 * i + 1], &d0, &e0);
-		dedit_domain_to_dev(x, t->bad[4 * i + 2], t->bad[4 * i + 3], &d1, &e1);
+		dedit_domain_to_dev(
+		    x, t->bad[4 * i], t->bad[4 * i + 1], &d0, &e0);
+		dedit_domain_to_dev(
+		    x, t->bad[4 * i + 2], t->bad[4 * i + 3], &d1, &e1);
 		cairo_move_to(cr, d0, e0);
 		cairo_line_to(cr, d1, e1);
 	}
@@ -565,13 +605,13 @@ paint_all(DeditDocument *doc, cairo_t *cr, const Xform *x, double scale,
 
 	paint_square(cr, x, tn);
 	if (t && t->tsurf && t->tsurf->grid)
-		paint_grid(cr, x, t->tsurf->grid);
+		paint_grid(cr, x, t->tsurf->grid, NULL, NULL);
 	if (tn)
 		paint_knots(cr, x, tn->nurbs);
 	if (t && t->tsurf && tn)
-		paint_triangulation(cr, x, t->tsurf);
+		paint_triangulation(cr, x, t, NULL, NULL);
 	if (t && t->ntrim)
-		paint_trim_points(cr, x, t);
+		paint_trim_points(cr, x, t, NULL);
 	if (tn)
 		paint_tree(cr, x, tn, &tn->tree, 1);
 	if (t && t->nbad)
@@ -597,28 +637,234 @@ dedit_domain_view_xform(DeditDomainView *view, Xform *x)
 	x->px = 1.0;
 }
 
+/* ------------------------------------------------------------------
+ * The screen: layers the slider does not change (background, square,
+ * active fills; knot lines; loops and legend) are cached per geometry,
+ * view and size; the frame (those plus grid, mesh and trim points) per
+ * tessellation.  A slider change repaints the frame from the caches and
+ * two masks; hover and the editing overlay only composite the frame.
+ * ---------------------------------------------------------------- */
+
+struct layer_key {
+	DeditGeometry *geom; /* a reference */
+	int w, h, sf, legend;
+	gboolean bad;
+	double ox, oy, s;
+};
+
+struct _DeditDomainLayers {
+	struct layer_key key;
+	cairo_surface_t *base, *knots, *over, *frame, *scratch;
+	guint frame_gen; /* tessellation in the frame, 0: none */
+	gboolean frame_ok;
+};
+
+static void
+layers_drop(DeditDomainLayers *l)
+{
+	g_clear_pointer(&l->base, cairo_surface_destroy);
+	g_clear_pointer(&l->knots, cairo_surface_destroy);
+	g_clear_pointer(&l->over, cairo_surface_destroy);
+	g_clear_pointer(&l->frame, cairo_surface_destroy);
+	g_clear_pointer(&l->key.geom, dedit_geometry_unref);
+	l->frame_ok = FALSE;
+}
+
+void
+dedit_domain_layers_free(DeditDomainLayers *l)
+{
+	if (!l)
+		return;
+	layers_drop(l);
+	g_clear_pointer(&l->scratch, cairo_surface_destroy);
+	g_free(l);
+}
+
+/* A transparent (or opaque, RGB24) image of the pane in device pixels,
+ * drawn in the pane's units; *cr to paint it. */
+static cairo_surface_t *
+layer_new(const struct layer_key *k, cairo_format_t format, cairo_t **cr)
+{
+	cairo_surface_t *s
+	    = cairo_image_surface_create(format, k->w * k->sf, k->h * k->sf);
+
+	cairo_surface_set_device_scale(s, k->sf, k->sf);
+	*cr = cairo_create(s);
+	return s;
+}
+
+static void
+layers_make(DeditDomainLayers *l, const Xform *x, const Trimmed_nurbs_t *tn,
+    const DeditTess *t)
+{
+	cairo_t *cr;
+
+	l->base = layer_new(&l->key, CAIRO_FORMAT_RGB24, &cr);
+	cairo_set_source_rgb(cr, 0.78, 0.79, 0.80);
+	cairo_paint(cr);
+	paint_square(cr, x, tn);
+	cairo_destroy(cr);
+	if (!tn)
+		return;
+	l->knots = layer_new(&l->key, CAIRO_FORMAT_ARGB32, &cr);
+	paint_knots(cr, x, tn->nurbs);
+	cairo_destroy(cr);
+	l->over = layer_new(&l->key, CAIRO_FORMAT_ARGB32, &cr);
+	paint_tree(cr, x, tn, &tn->tree, 1);
+	/* Bad edges go over the loops and under the legend. */
+	if (!l->key.bad)
+		paint_legend(cr, tn, t, 1.0);
+	cairo_destroy(cr);
+}
+
+static void
+paint_layer(cairo_t *cr, cairo_surface_t *layer)
+{
+	if (!layer)
+		return;
+	cairo_set_source_surface(cr, layer, 0, 0);
+	cairo_paint(cr);
+}
+
+/* The placement of the frame in device pixels, as the worker sees it. */
+static void
+raster_view(const struct layer_key *k, const Xform *x, DeditRasterView *rv)
+{
+	memset(rv, 0, sizeof(*rv));
+	rv->w = k->w * k->sf;
+	rv->h = k->h * k->sf;
+	rv->ox = k->sf * x->ox;
+	rv->oy = k->sf * x->oy;
+	rv->s = k->sf * x->s;
+	rv->grid_width = 0.7 * x->px * k->sf;
+	rv->point_size = 1.3 * x->px * k->sf;
+}
+
+static gboolean
+raster_view_equal(const DeditRasterView *a, const DeditRasterView *b)
+{
+	return a->w == b->w && a->h == b->h && a->ox == b->ox && a->oy == b->oy
+	    && a->s == b->s && a->grid_width == b->grid_width
+	    && a->point_size == b->point_size;
+}
+
+/* premade: t's masks were made for this frame. */
+static void
+frame_make(DeditDomainLayers *l, const Xform *x, const DeditGeometry *g,
+    const DeditTess *t, gboolean premade)
+{
+	const Trimmed_nurbs_t *tn = g ? g->tnurbs : NULL;
+	cairo_t *cr;
+
+	if (!l->frame)
+		l->frame = layer_new(&l->key, CAIRO_FORMAT_RGB24, &cr);
+	else
+		cr = cairo_create(l->frame);
+	paint_layer(cr, l->base);
+	if (t && t->tsurf && t->tsurf->grid)
+		paint_grid(cr, x, t->tsurf->grid, l->scratch,
+		    premade ? t->grid_mask : NULL);
+	paint_layer(cr, l->knots);
+	if (t && t->tsurf && tn)
+		paint_triangulation(
+		    cr, x, t, l->scratch, premade ? t->mesh_mask : NULL);
+	if (t && t->ntrim)
+		paint_trim_points(cr, x, t, premade ? t->trim_mask : NULL);
+	paint_layer(cr, l->over);
+	if (t && t->nbad) {
+		paint_bad_edges(cr, x, t);
+		if (tn)
+			paint_legend(cr, tn, t, 1.0);
+	}
+	if (g && g->mesh)
+		paint_note(cr, x, _("A mesh has no parametric domain."));
+	cairo_destroy(cr);
+	l->frame_gen = t ? t->generation : 0;
+	l->frame_ok = TRUE;
+}
+
+static gboolean
+key_equal(const struct layer_key *a, const struct layer_key *b)
+{
+	return a->geom == b->geom && a->w == b->w && a->h == b->h
+	    && a->sf == b->sf && a->legend == b->legend && a->bad == b->bad
+	    && a->ox == b->ox && a->oy == b->oy && a->s == b->s;
+}
+
+/* The frame for what the view shows now, remade as little as needed. */
+static cairo_surface_t *
+view_frame(DeditDomainView *view, const Xform *x, int w, int h)
+{
+	DeditDomainLayers *l = view->layers;
+	const DeditTess *t
+	    = view->doc ? dedit_document_get_tess(view->doc) : NULL;
+	DeditGeometry *g
+	    = view->doc ? dedit_document_get_geometry(view->doc) : NULL;
+	const Trimmed_nurbs_t *tn = g ? g->tnurbs : NULL;
+	struct layer_key k
+	    = { g, w, h, gtk_widget_get_scale_factor(GTK_WIDGET(view)),
+		      tn ? legend_lines(tn, t) : 0, t && t->nbad, x->ox, x->oy,
+		      x->s };
+
+	DeditRasterView rv;
+
+	if (!l)
+		l = view->layers = g_new0(DeditDomainLayers, 1);
+	/* The next tessellations are rasterized for this placement. */
+	raster_view(&k, x, &rv);
+	if (view->doc)
+		dedit_document_set_raster_view(view->doc, &rv);
+	if (!key_equal(&k, &l->key)) {
+		layers_drop(l);
+		l->key = k;
+		if (g)
+			dedit_geometry_ref(g);
+		layers_make(l, x, tn, t);
+	}
+	if (!l->frame_ok || l->frame_gen != (t ? t->generation : 0)) {
+		/* One scratch mask of the frame's size serves grid and mesh
+		 * (kept: a fresh one per frame costs page faults). */
+		if (!l->scratch
+		    || cairo_image_surface_get_width(l->scratch) != w * k.sf
+		    || cairo_image_surface_get_height(l->scratch) != h * k.sf) {
+			g_clear_pointer(&l->scratch, cairo_surface_destroy);
+			l->scratch = cairo_image_surface_create(
+			    CAIRO_FORMAT_A8, w * k.sf, h * k.sf);
+		}
+		frame_make(l, x, g, t, t && raster_view_equal(&t->raster, &rv));
+	}
+	return l->frame;
+}
+
 static gboolean
 dedit_domain_view_draw(GtkWidget *widget, cairo_t *cr)
 {
 	DeditDomainView *view = DEDIT_DOMAIN_VIEW(widget);
 	int w = gtk_widget_get_allocated_width(widget);
 	int h = gtk_widget_get_allocated_height(widget);
+	gint64 t0 = g_get_monotonic_time();
 	const DeditTess *t;
 	Xform x;
 
-	cairo_set_source_rgb(cr, 0.78, 0.79, 0.80);
-	cairo_paint(cr);
-	cairo_rectangle(cr, 0, 0, w, h);
-	cairo_clip(cr);
+	if (w < 1 || h < 1)
+		return TRUE;
 	dedit_domain_view_xform(view, &x);
-	double hover[2] = { view->hover_u, view->hover_v };
-
-	paint_all(view->doc, cr, &x, 1.0, view->hover ? hover : NULL);
+	cairo_set_source_surface(cr, view_frame(view, &x, w, h), 0, 0);
+	cairo_paint(cr);
+	if (view->hover)
+		paint_hover(cr, &x, view->hover_u, view->hover_v);
 	dedit_domain_edit_paint(view, cr, &x);
+	view->draw_ms = (double)(g_get_monotonic_time() - t0) / 1000.0;
 	t = view->doc ? dedit_document_get_tess(view->doc) : NULL;
 	if (t)
 		g_signal_emit(view, signals[SIGNAL_DRAWN], 0, t->generation);
 	return TRUE;
+}
+
+double
+dedit_domain_view_get_draw_ms(DeditDomainView *view)
+{
+	return view->draw_ms;
 }
 
 void
@@ -809,10 +1055,33 @@ dedit_domain_view_key_press(GtkWidget *widget, GdkEventKey *ev)
  * GObject
  * ---------------------------------------------------------------- */
 
+/* Paint the window now instead of at the frame clock's next tick: it
+ * ticks at most every 16.7 ms from the slider's own redraw, which would
+ * hold a tessellation that came sooner until then. */
+static gboolean
+paint_now(gpointer data)
+{
+	DeditDomainView *view = data;
+	GtkWidget *top = gtk_widget_get_toplevel(GTK_WIDGET(view));
+	GdkWindow *gw = gtk_widget_get_window(top);
+
+	view->paint_id = 0;
+	if (gw && gtk_widget_get_mapped(GTK_WIDGET(view))) {
+		G_GNUC_BEGIN_IGNORE_DEPRECATIONS
+		gdk_window_process_updates(gw, TRUE);
+		G_GNUC_END_IGNORE_DEPRECATIONS
+	}
+	return G_SOURCE_REMOVE;
+}
+
 static void
 doc_changed_cb(DeditDocument *doc, DeditDomainView *view)
 {
 	gtk_widget_queue_draw(GTK_WIDGET(view));
+	/* After the other panes' handlers have queued theirs. */
+	if (!view->paint_id)
+		view->paint_id
+		    = g_idle_add_full(G_PRIORITY_HIGH, paint_now, view, NULL);
 }
 
 static void
@@ -844,6 +1113,12 @@ dedit_domain_view_set_document(DeditDomainView *view, DeditDocument *doc)
 static void
 dedit_domain_view_dispose(GObject *object)
 {
+	DeditDomainView *view = DEDIT_DOMAIN_VIEW(object);
+
+	if (view->paint_id) {
+		g_source_remove(view->paint_id);
+		view->paint_id = 0;
+	}
 	dedit_domain_view_set_document(DEDIT_DOMAIN_VIEW(object), NULL);
 	G_OBJECT_CLASS(dedit_domain_view_parent_class)->dispose(object);
 }
@@ -852,6 +1127,7 @@ static void
 dedit_domain_view_finalize(GObject *object)
 {
 	dedit_domain_edit_finalize(DEDIT_DOMAIN_VIEW(object));
+	dedit_domain_layers_free(DEDIT_DOMAIN_VIEW(object)->layers);
 	G_OBJECT_CLASS(dedit_domain_view_parent_class)->finalize(object);
 }
 
