@@ -200,9 +200,12 @@ copy_surface(struct trim_scene *sc, const Trimmed_surface_t *ts, long *pt0,
 static void
 finish_normals(struct trim_scene *sc, const unsigned char *have_normal)
 {
-	long t, i;
+	long t, i, missing = 0;
 	int k;
-	for (t = 0; t < sc->ntri; t++) {
+	for (i = 0; i < sc->npt; i++)
+		missing += !have_normal[i];
+	/* Library-made surfaces have every normal: skip the averaging. */
+	for (t = 0; missing > 0 && t < sc->ntri; t++) {
 		double n[3];
 		face_normal(sc->pos, sc->tri + 3 * t, n);
 		for (k = 0; k < 3; k++) {
@@ -214,7 +217,7 @@ finish_normals(struct trim_scene *sc, const unsigned char *have_normal)
 			sc->nrm[3 * v + 2] += (float)n[2];
 		}
 	}
-	for (i = 0; i < sc->npt; i++)
+	for (i = 0; missing > 0 && i < sc->npt; i++)
 		if (!have_normal[i])
 			unit(sc->nrm + 3 * i);
 	for (t = 0; t < sc->ntri; t++) {
