@@ -65,6 +65,14 @@ struct tri_ctx {
 	int *loop_first, *loop_n; /* refined loops */
 	int *rp_edge;             /* edge of each refined point, or -1 */
 	struct axis au, av;       /* lookups on U and V */
+	/* For cutting again after a refinement round: where each trim
+	 * point's piece starts in rp, a second buffer, and the grid the
+	 * pieces were cut against. */
+	int *pt_rp;               /* [loops->npts] */
+	struct trim_rpt *rp2;
+	int caprp2;
+	REAL *old;                /* old U (onu values), then old V */
+	int onu, onv, capold;
 };
 
 /* ------------------------------------------------------------------
@@ -348,6 +356,7 @@ cut_loops(struct tri_ctx *c)
 		P = first;
 		bp[0] = bfirst[0], bp[1] = bfirst[1];
 		for (i = 0; i < l->n; i++) {
+			c->pt_rp[l->first + i] = c->nrp;
 			if (push_rp(c, P.x, P.y, P.ku, P.kv))
 				return _TRIM_ERR_GENERIC;
 			if (i + 1 < l->n) {
@@ -364,6 +373,178 @@ cut_loops(struct tri_ctx *c)
 		c->loop_n[k] = c->nrp - c->loop_first[k];
 	}
 	return 0;
+}
+
+/* ------------------------------------------------------------------
+ * Stage 1 again, after a refinement round: only the pieces of trim
+ * (a trim point and the crossings up to the next one) that come within
+ * SNAP of an inserted line are cut again; every other piece met no new
+ * line and no snapping decision near one, so cutting it again would
+ * give the same points, and it is copied with its line indices
+ * renumbered.  A round then costs the copy, not the cut.
+ * ---------------------------------------------------------------- */
+
+/* Keep the grid the current pieces were cut against. */
+static int
+save_grid(struct tri_ctx *c)
+{
+	int need = c->nu + c->nv;
+	if (need > c->capold) {
+		REAL *p = realloc(c->old, (size_t)need * sizeof *p);
+		if (!p)
+			return trim_error_set(_TRIM_ERR_GENERIC,
+			                      "out of memory");
+		c->old = p;
+		c->capold = need;
+	}
+	memcpy(c->old, c->U, (size_t)c->nu * sizeof *c->old);
+	memcpy(c->old + c->nu, c->V, (size_t)c->nv * sizeof *c->old);
+	c->onu = c->nu;
+	c->onv = c->nv;
+	return 0;
+}
+
+/* map[k]: the new index of old line k.  The old lines are all still
+ * there, in order. */
+static void
+line_map(const REAL *old, int on, const REAL *X, int n, int *map)
+{
+	int k, j = 0;
+	for (k = 0; k < on; k++) {
+		while (j < n && X[j] < old[k])
+			j++;
+		map[k] = j;
+	}
+}
+
+/* Buckets of [0, 1] (nb of them, plus one for 1 itself) near an
+ * inserted line: cnt[b] counts the marked buckets among 0..b, so an
+ * interval's test is two lookups. */
+static void
+mark_new(const REAL *old, int on, const REAL *X, int n, int nb, int *cnt)
+{
+	int k, j = 0, b;
+	memset(cnt, 0, (size_t)(nb + 1) * sizeof *cnt);
+	for (k = 0; k < n; k++) {
+		int b0, b1;
+		while (j < on && old[j] < X[k])
+			j++;
+		if (j < on && old[j] == X[k])
+			continue;
+		b0 = (int)((X[k] - 2 * SNAP) * nb);
+		b1 = (int)((X[k] + 2 * SNAP) * nb);
+		b0 = b0 < 0 ? 0 : b0;
+		b1 = b1 > nb ? nb : b1;
+		for (b = b0; b <= b1; b++)
+			cnt[b] = 1;
+	}
+	for (b = 1; b <= nb; b++)
+		cnt[b] += cnt[b - 1];
+}
+
+/* Whether a marked bucket meets [lo, hi] (trims lie in [0, 1]; anything
+ * else counts as near, to be cut again). */
+static inline int
+new_line_near(const int *cnt, int nb, REAL lo, REAL hi)
+{
+	int bl, bh;
+	if (!(lo >= 0.0 && hi <= 1.0))
+		return 1;
+	bl = (int)(lo * nb);
+	bh = (int)(hi * nb);
+	return cnt[bh] - (bl > 0 ? cnt[bl - 1] : 0) > 0;
+}
+
+struct recut {
+	const struct trim_rpt *old;
+	const int *mapu, *mapv, *cntu, *cntv;
+	int nbu, nbv;
+};
+
+/* Piece of trim segment p -> q, old points old[a .. b-1], into c->rp. */
+static int
+recut_piece(struct tri_ctx *c, const struct recut *r, const point_r2 *p,
+            const point_r2 *q, int a, int b)
+{
+	struct trim_rpt P, Q;
+	int bp[2], bq[2], k;
+	if (!new_line_near(r->cntu, r->nbu, p->x < q->x ? p->x : q->x,
+	                   p->x < q->x ? q->x : p->x) &&
+	    !new_line_near(r->cntv, r->nbv, p->y < q->y ? p->y : q->y,
+	                   p->y < q->y ? q->y : p->y)) {
+		for (k = a; k < b; k++) {
+			const struct trim_rpt *o = &r->old[k];
+			if (push_rp(c, o->x, o->y,
+			            o->ku >= 0 ? r->mapu[o->ku] : -1,
+			            o->kv >= 0 ? r->mapv[o->kv] : -1))
+				return _TRIM_ERR_GENERIC;
+		}
+		return 0;
+	}
+	classify(c, p, &P, bp);
+	classify(c, q, &Q, bq);
+	if (push_rp(c, P.x, P.y, P.ku, P.kv))
+		return _TRIM_ERR_GENERIC;
+	return cut_segment(c, &P, &Q, bp);
+}
+
+static int
+recut_loops_with(struct tri_ctx *c, const struct recut *r)
+{
+	const struct trim_loops *L = c->loops;
+	int k, i;
+	c->nrp = 0;
+	for (k = 0; k < L->nloops; k++) {
+		const struct trim_loop *l = &L->loop[k];
+		int end = c->loop_first[k] + c->loop_n[k];
+		c->loop_first[k] = c->nrp;
+		c->loop_n[k] = 0;
+		if (l->n < 3)
+			continue;
+		for (i = 0; i < l->n; i++) {
+			int g = l->first + i, a = c->pt_rp[g];
+			int b = i + 1 < l->n ? c->pt_rp[g + 1] : end;
+			c->pt_rp[g] = c->nrp;
+			if (recut_piece(c, r, &L->pt[g],
+			                &L->pt[i + 1 < l->n ? g + 1 : l->first],
+			                a, b))
+				return _TRIM_ERR_GENERIC;
+		}
+		c->loop_n[k] = c->nrp - c->loop_first[k];
+	}
+	return 0;
+}
+
+/* Cut the loops against the refined grid, reusing the old pieces. */
+static int
+recut_loops(struct tri_ctx *c)
+{
+	struct recut r;
+	struct trim_rpt *old = c->rp;
+	int oldcap = c->caprp, rc, nbu = 4 * c->nu, nbv = 4 * c->nv;
+	int *buf = malloc((size_t)(c->onu + c->onv + nbu + nbv + 2) *
+	                  sizeof *buf);
+	if (!buf)
+		return trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
+	r.old = old;
+	r.mapu = buf;
+	r.mapv = buf + c->onu;
+	r.cntu = buf + c->onu + c->onv;
+	r.cntv = r.cntu + nbu + 1;
+	r.nbu = nbu;
+	r.nbv = nbv;
+	line_map(c->old, c->onu, c->U, c->nu, buf);
+	line_map(c->old + c->onu, c->onv, c->V, c->nv, buf + c->onu);
+	mark_new(c->old, c->onu, c->U, c->nu, nbu, buf + c->onu + c->onv);
+	mark_new(c->old + c->onu, c->onv, c->V, c->nv, nbv,
+	         buf + c->onu + c->onv + nbu + 1);
+	c->rp = c->rp2;
+	c->caprp = c->caprp2;
+	rc = recut_loops_with(c, &r);
+	c->rp2 = old;
+	c->caprp2 = oldcap;
+	free(buf);
+	return rc;
 }
 
 /* ------------------------------------------------------------------
@@ -1180,12 +1361,13 @@ trim_triangulate(const struct trim_loops *loops, Grid_par_t *g,
 	ctx_grid(&c);
 	c.loop_first = malloc((size_t)(loops->nloops + 1) * sizeof(int));
 	c.loop_n = malloc((size_t)(loops->nloops + 1) * sizeof(int));
-	if (!c.loop_first || !c.loop_n) {
+	c.pt_rp = malloc((size_t)(loops->npts + 1) * sizeof(int));
+	if (!c.loop_first || !c.loop_n || !c.pt_rp) {
 		rc = trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
 		goto done;
 	}
 	for (round = 0;; round++) {
-		if (cut_loops(&c)) {
+		if (round == 0 ? cut_loops(&c) : recut_loops(&c)) {
 			rc = _TRIM_ERR_GENERIC;
 			goto done;
 		}
@@ -1199,6 +1381,10 @@ trim_triangulate(const struct trim_loops *loops, Grid_par_t *g,
 			rc = fail_grid(&s, res, round);
 			goto done;
 		}
+		if (save_grid(&c)) {
+			rc = _TRIM_ERR_GENERIC;
+			goto done;
+		}
 		rc = check_round(&c, &s, round < 4);
 		if (rc == 0)
 			break;
@@ -1210,8 +1396,18 @@ trim_triangulate(const struct trim_loops *loops, Grid_par_t *g,
 			goto done;
 	}
 	res->rounds = round;
+	/* The refinement's scratch goes before the mesh's arrives. */
+	free(c.rp2);
+	free(c.pt_rp);
+	free(c.old);
+	c.rp2 = NULL;
+	c.pt_rp = NULL;
+	c.old = NULL;
 	rc = build_mesh(&c, res);
 done:
+	free(c.rp2);
+	free(c.pt_rp);
+	free(c.old);
 	free(c.rp);
 	free(c.loop_first);
 	free(c.loop_n);

@@ -30,3 +30,12 @@ tests_bench_bench_tess_SOURCES = tests/bench/bench-tess.c
 tests_bench_bench_tess_CPPFLAGS = $(TESTS_CPPFLAGS) $(GLU_CFLAGS)
 tests_bench_bench_tess_LDADD = $(TESTS_CORE_LIBS) $(GLU_LIBS)
 endif
+
+# Linear scaling of the trimmed tessellation: ns and peak bytes per
+# triangle for growing sizes (owner: tessellation).  With FILE REL
+# arguments it runs one case, for profiling.
+bench_programs += tests/bench/bench-tess-scale
+EXTRA_PROGRAMS += tests/bench/bench-tess-scale
+tests_bench_bench_tess_scale_SOURCES = tests/bench/bench-tess-scale.c
+tests_bench_bench_tess_scale_CPPFLAGS = $(TESTS_CPPFLAGS)
+tests_bench_bench_tess_scale_LDADD = $(TESTS_CORE_LIBS)

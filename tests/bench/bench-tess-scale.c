@@ -1,0 +1,255 @@
+/* bench-tess-scale.c - does the trimmed tessellation stay linear?  Time
+ * and peak memory per triangle for growing sizes (`make bench`).
+ *
+ * Part of libtrim; see COPYING for the licence.
+ *
+ * For each case the first call (a surface the bounds cache has not seen
+ * yet) and the best of a few later calls are timed, tessellation plus
+ * mapping; ns/tri should stay about flat as the triangle count grows by
+ * 1000x, and so should bytes/tri.  Peak memory is counted by wrapping
+ * malloc (glibc's __libc_* allocator, usable sizes): the largest heap in
+ * use during the first call, above what was in use before it, so the
+ * bounds table, the scratch arrays and the result all count.
+ *
+ * With arguments, `bench-tess-scale FILE REL [RUNS]` runs one adaptive
+ * case RUNS times (default 20) and prints its figures: a target for
+ * callgrind or perf.  REL < 0 means a uniform grid of -REL lines.
+ */
+#include "config.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include <trim/trim-core.h>
+#include <trim/trim-ext.h>
+
+/* ------------------------------------------------------------------
+ * Counting allocator (glibc only, and not under a sanitizer, which has
+ * its own).
+ * ---------------------------------------------------------------- */
+
+#if defined(__SANITIZE_ADDRESS__)
+#define NO_COUNTING 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define NO_COUNTING 1
+#endif
+#endif
+
+#if defined(__GLIBC__) && !defined(NO_COUNTING)
+#include <malloc.h>
+#define COUNTING 1
+
+extern void *__libc_malloc(size_t);
+extern void *__libc_calloc(size_t, size_t);
+extern void *__libc_realloc(void *, size_t);
+extern void __libc_free(void *);
+
+static size_t heap_now, heap_peak;
+
+static void
+heap_add(void *p)
+{
+	if (p) {
+		heap_now += malloc_usable_size(p);
+		if (heap_now > heap_peak)
+			heap_peak = heap_now;
+	}
+}
+
+void *
+malloc(size_t n)
+{
+	void *p = __libc_malloc(n);
+	heap_add(p);
+	return p;
+}
+
+void *
+calloc(size_t n, size_t m)
+{
+	void *p = __libc_calloc(n, m);
+	heap_add(p);
+	return p;
+}
+
+void *
+realloc(void *q, size_t n)
+{
+	size_t old = q ? malloc_usable_size(q) : 0;
+	void *p = __libc_realloc(q, n);
+	if (p || n == 0)
+		heap_now -= old;
+	heap_add(p);
+	return p;
+}
+
+void
+free(void *p)
+{
+	if (p)
+		heap_now -= malloc_usable_size(p);
+	__libc_free(p);
+}
+#endif
+
+static double
+now_ms(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec * 1e-6;
+}
+
+static REAL
+diagonal(nurbs_surface *s)
+{
+	Bbox_t b;
+	Trim_nurbs_bbox(s, &b);
+	return sqrt((b.xmax - b.xmin) * (b.xmax - b.xmin) +
+	            (b.ymax - b.ymin) * (b.ymax - b.ymin) +
+	            (b.zmax - b.zmin) * (b.zmax - b.zmin));
+}
+
+struct figures {
+	int ntri;
+	double first, best; /* ms */
+	double peak;        /* bytes over the first call, or -1 */
+};
+
+/* One tessellation and mapping; its time, or -1 on failure. */
+static double
+once(Trimmed_nurbs_t *tn, Trim_par_t *par, int *ntri)
+{
+	Trimmed_surface_t *ts = NULL;
+	double t0 = now_ms(), t;
+	if (Trim_triangulation(tn, par, &ts)) {
+		fprintf(stderr, "bench-tess-scale: %s\n", Trim_error_msg());
+		return -1.0;
+	}
+	Trim_new_surface(tn->nurbs, ts);
+	t = now_ms() - t0;
+	*ntri = ts->npol;
+	Trim_delete_surface(ts);
+	return t;
+}
+
+static int
+measure(Trimmed_nurbs_t *tn, Trim_par_t *par, int runs, struct figures *f)
+{
+	int k;
+#ifdef COUNTING
+	size_t base = heap_now;
+	heap_peak = heap_now;
+#endif
+	f->first = once(tn, par, &f->ntri);
+	if (f->first < 0.0)
+		return -1;
+#ifdef COUNTING
+	f->peak = (double)(heap_peak - base);
+#else
+	f->peak = -1.0;
+#endif
+	f->best = f->first;
+	for (k = 1; k < runs; k++) {
+		double t = once(tn, par, &f->ntri);
+		if (t < 0.0)
+			return -1;
+		f->best = t < f->best ? t : f->best;
+	}
+	return 0;
+}
+
+static Trimmed_nurbs_t *
+load(const char *name)
+{
+	char path[4096];
+	Trimmed_nurbs_t *tn = NULL;
+	if (strchr(name, '/'))
+		snprintf(path, sizeof path, "%s", name);
+	else
+		snprintf(path, sizeof path, "%s/data/%s",
+		         getenv("TRIM_SRCDIR") ? getenv("TRIM_SRCDIR")
+		                               : TRIM_SRCDIR,
+		         name);
+	if (Trim_read_trimmed_nurbs_file(path, &tn)) {
+		fprintf(stderr, "bench-tess-scale: %s\n", Trim_error_msg());
+		return NULL;
+	}
+	return tn;
+}
+
+/* rel > 0: adaptive, SRT = CRT = rel * diagonal; rel <= 0: uniform
+ * -rel x -rel lines, CRT = diagonal / 300 (as bench-tess's 50k row). */
+static void
+set_params(Trimmed_nurbs_t *tn, REAL rel, Trim_par_t *par)
+{
+	REAL d = diagonal(tn->nurbs);
+	if (rel > 0.0)
+		Trim_set_params(_TRIM_ADAPTIVE, 0, 0, rel * d, rel * d, par);
+	else
+		Trim_set_params(_TRIM_UNIFORM, (int)-rel, (int)-rel, 0.0,
+		                d / 300, par);
+}
+
+static void
+print_row(const char *name, REAL rel, const struct figures *f)
+{
+	char label[64];
+	if (rel > 0.0)
+		snprintf(label, sizeof label, "srt %g", rel);
+	else
+		snprintf(label, sizeof label, "uniform %d", (int)-rel);
+	printf("%-16s %-12s | %8d %9.3f %9.3f | %7.1f %7.1f | %7.1f\n",
+	       name, label, f->ntri, f->first, f->best,
+	       1e6 * f->first / f->ntri, 1e6 * f->best / f->ntri,
+	       f->peak >= 0.0 ? f->peak / f->ntri : -1.0);
+}
+
+static int
+run_case(const char *name, REAL rel, int runs)
+{
+	Trimmed_nurbs_t *tn = load(name);
+	Trim_par_t par;
+	struct figures f;
+	int rc;
+	if (!tn)
+		return 1;
+	set_params(tn, rel, &par);
+	rc = measure(tn, &par, runs, &f);
+	if (rc == 0)
+		print_row(name, rel, &f);
+	Trim_free_trimmed_nurbs(tn);
+	return rc ? 1 : 0;
+}
+
+int
+main(int argc, char **argv)
+{
+	static const struct {
+		const char *file;
+		REAL rel;
+	} cases[] = { { "baseline.tree", 1e-2 }, { "baseline.tree", 1e-3 },
+		      { "baseline.tree", 1e-4 }, { "baseline.tree", 1e-5 },
+		      { "islands.tree", 1e-3 },  { "islands.tree", 1e-4 },
+		      { "islands.tree", 1e-5 },  { "baseline.tree", -100 },
+		      { "baseline.tree", -200 }, { "baseline.tree", -290 } };
+	size_t k;
+	int rc = 0;
+	printf("%-16s %-12s | %8s %9s %9s | %7s %7s | %7s\n", "case", "grid",
+	       "tri", "1st ms", "best ms", "ns/tri", "ns/tri", "B/tri");
+	printf("%-16s %-12s | %8s %9s %9s | %7s %7s | %7s\n", "", "", "", "",
+	       "", "1st", "best", "peak 1st");
+	if (argc > 2)
+		return run_case(argv[1], atof(argv[2]),
+		                argc > 3 ? atoi(argv[3]) : 20);
+	for (k = 0; k < sizeof cases / sizeof cases[0]; k++)
+		rc |= run_case(cases[k].file, cases[k].rel, 3);
+	printf("ns/tri: time per triangle of the first call and of the best "
+	       "of 3; B/tri: peak heap\nbytes per triangle during the first "
+	       "call (counting malloc; -1 where not available)\n");
+	return rc;
+}
