@@ -1160,64 +1160,64 @@ emit_cells(struct tri_ctx *c, struct mesh_state *m, struct trim_tri_out *out,
 	return 0;
 }
 
-/* Unique edges of the triangles, through the out-edges of each vertex:
- * an edge a-b is listed once, by the triangle that has it as a->b with
- * a < b, or by the only triangle that has it when no twin exists.
- * Each corner of a triangle at a records both its edges, a->next and
- * prev->a, so whether b->a exists is read from a stamp of a's in-edges:
- * a vertex of high degree (a fan centre) costs its degree, not its
- * square. */
+/* Unique edges of the triangles: every triangle side a-b goes into the
+ * bucket of its smaller end, as the larger one, and each bucket drops
+ * its repeats with a stamp (an interior edge comes twice, once from
+ * each side).  Edges come out ordered by their smaller end; a vertex of
+ * high degree (a fan centre) costs its degree, not its square.  Memory:
+ * one int per triangle side and two per vertex. */
 static int
 unique_edges(struct trim_tri_result *res)
 {
 	int n = res->npt, t, k, nseg = 0;
 	int *start = calloc((size_t)n + 2, sizeof *start);
 	int *stamp = calloc((size_t)n + 2, sizeof *stamp);
-	int *to = malloc((size_t)(3 * res->ntri + 1) * sizeof *to);
-	int *from = malloc((size_t)(3 * res->ntri + 1) * sizeof *from);
-	if (!start || !stamp || !to || !from)
+	int *big = malloc((size_t)(3 * res->ntri + 1) * sizeof *big);
+	Poledge_t *seg;
+	if (!start || !stamp || !big)
 		goto fail;
 	for (t = 1; t <= res->ntri; t++)
-		for (k = 0; k < 3; k++)
-			start[res->tri[t][k]]++;
+		for (k = 0; k < 3; k++) {
+			int a = res->tri[t][k], b = res->tri[t][(k + 1) % 3];
+			start[a < b ? a : b]++;
+		}
 	for (k = 1; k <= n + 1; k++)
 		start[k] += start[k - 1];
-	/* start[v] ends v's list; filling backwards leaves it at its
+	/* start[v] ends v's bucket; filling backwards leaves it at its
 	 * start. */
 	for (t = 1; t <= res->ntri; t++)
 		for (k = 0; k < 3; k++) {
-			int e = --start[res->tri[t][k]];
-			to[e] = res->tri[t][(k + 1) % 3];
-			from[e] = res->tri[t][(k + 2) % 3];
+			int a = res->tri[t][k], b = res->tri[t][(k + 1) % 3];
+			big[--start[a < b ? a : b]] = a < b ? b : a;
 		}
-	res->seg = malloc((size_t)(3 * res->ntri / 2 + n + 2) *
-	                  sizeof *res->seg);
-	if (!res->seg)
+	seg = malloc((size_t)(3 * res->ntri + 2) * sizeof *seg);
+	if (!seg)
 		goto fail;
 	for (k = 1; k <= n; k++) {
 		int e;
-		for (e = start[k]; e < start[k + 1]; e++)
-			stamp[from[e]] = k; /* the edge from[e]->k exists */
 		for (e = start[k]; e < start[k + 1]; e++) {
-			int b = to[e];
-			if (k > b && stamp[b] == k)
+			if (stamp[big[e]] == k)
 				continue;
+			stamp[big[e]] = k;
 			nseg++;
-			res->seg[nseg][0] = k < b ? k : b;
-			res->seg[nseg][1] = k < b ? b : k;
+			seg[nseg][0] = k;
+			seg[nseg][1] = big[e];
 		}
 	}
-	res->nseg = nseg;
 	free(start);
 	free(stamp);
-	free(to);
-	free(from);
+	free(big);
+	start = stamp = big = NULL;
+	/* Give back the room of the edges that came twice. */
+	res->seg = realloc(seg, (size_t)(nseg + 1) * sizeof *seg);
+	if (!res->seg)
+		res->seg = seg;
+	res->nseg = nseg;
 	return 0;
 fail:
 	free(start);
 	free(stamp);
-	free(to);
-	free(from);
+	free(big);
 	return -1;
 }
 
@@ -1260,25 +1260,46 @@ compact(struct mesh_state *m, struct trim_tri_out *out,
 		return -1;
 	}
 	memset(out->tri[0], 0, sizeof out->tri[0]);
+	/* The room made for the estimate goes back. */
+	if (out->cap > out->ntri + 1) {
+		Polvert_t *p = realloc(out->tri, (size_t)(out->ntri + 1) *
+		                                 sizeof *p);
+		if (p)
+			out->tri = p;
+	}
 	res->tri = out->tri;
 	res->ntri = out->ntri;
 	out->tri = NULL;
 	free(map);
-	return unique_edges(res);
+	return 0;
 }
 
+/* Everything but the vertices (pos, gv_trim); NULLs left behind. */
 static void
-mesh_free(struct mesh_state *m)
+mesh_free_cells(struct mesh_state *m)
 {
-	free(m->pos);
 	free(m->edge_vstart);
 	free(m->rp_vid);
-	free(m->gv_trim);
 	free(m->chain);
 	free(m->cell_chain_start);
 	free(m->chain_order);
 	free(m->status);
 	free(m->queue);
+	m->edge_vstart = m->rp_vid = NULL;
+	m->chain = NULL;
+	m->cell_chain_start = m->chain_order = NULL;
+	m->status = NULL;
+	m->queue = NULL;
+}
+
+static void
+mesh_free(struct mesh_state *m)
+{
+	mesh_free_cells(m);
+	free(m->pos);
+	free(m->gv_trim);
+	m->pos = NULL;
+	m->gv_trim = NULL;
 }
 
 static int
@@ -1313,8 +1334,11 @@ build_mesh(struct tri_ctx *c, struct trim_tri_result *res)
 	m.cut.chain = m.chain;
 	m.cut.cell_chain_start = m.cell_chain_start;
 	m.cut.chain_order = m.chain_order;
-	/* Room for the usual count, so the full cells never reallocate. */
-	out.cap = 2 * ncells + 4 * c->nrp + 16;
+	/* Room for the usual count: two triangles a cell, about one a
+	 * trim point (a cut cell's polygon of n points gives n - 2); the
+	 * rare excess grows the array, and compact() gives back the
+	 * rest. */
+	out.cap = 2 * ncells + c->nrp + c->nrp / 8 + 64;
 	out.tri = malloc((size_t)out.cap * sizeof *out.tri);
 	if (!out.tri)
 		goto done;
@@ -1322,7 +1346,19 @@ build_mesh(struct tri_ctx *c, struct trim_tri_result *res)
 		rc = 1;
 		goto done;
 	}
+	/* Only the vertices are left to number: the cut pieces and the
+	 * cell tables go first, so that they never sit beside the edge
+	 * lists (the peak of the whole tessellation). */
+	free(c->rp);
+	free(c->rp_edge);
+	c->rp = NULL;
+	c->rp_edge = NULL;
+	c->nrp = c->caprp = 0;
+	mesh_free_cells(&m);
 	rc = compact(&m, &out, res);
+	mesh_free(&m);
+	if (rc == 0)
+		rc = unique_edges(res);
 done:
 	free(out.tri);
 	mesh_free(&m);

@@ -118,7 +118,13 @@ struct figures {
 	int ntri;
 	double first, best; /* ms */
 	double peak;        /* bytes over the first call, or -1 */
+	double phase[4];    /* per triangle, as phase[] */
 };
+
+/* Heap figures of the last call (bytes above the heap before it): the
+ * peak of the triangulation, what it left, the peak of the mapping and
+ * what that left (the result). */
+static double phase[4];
 
 /* One tessellation and mapping; its time, or -1 on failure. */
 static double
@@ -126,12 +132,25 @@ once(Trimmed_nurbs_t *tn, Trim_par_t *par, int *ntri)
 {
 	Trimmed_surface_t *ts = NULL;
 	double t0 = now_ms(), t;
+#ifdef COUNTING
+	size_t base = heap_now;
+	heap_peak = heap_now;
+#endif
 	if (Trim_triangulation(tn, par, &ts)) {
 		fprintf(stderr, "bench-tess-scale: %s\n", Trim_error_msg());
 		return -1.0;
 	}
+#ifdef COUNTING
+	phase[0] = (double)(heap_peak - base);
+	phase[1] = (double)(heap_now - base);
+	heap_peak = heap_now;
+#endif
 	Trim_new_surface(tn->nurbs, ts);
 	t = now_ms() - t0;
+#ifdef COUNTING
+	phase[2] = (double)(heap_peak - base);
+	phase[3] = (double)(heap_now - base);
+#endif
 	*ntri = ts->npol;
 	Trim_delete_surface(ts);
 	return t;
@@ -141,15 +160,13 @@ static int
 measure(Trimmed_nurbs_t *tn, Trim_par_t *par, int runs, struct figures *f)
 {
 	int k;
-#ifdef COUNTING
-	size_t base = heap_now;
-	heap_peak = heap_now;
-#endif
 	f->first = once(tn, par, &f->ntri);
 	if (f->first < 0.0)
 		return -1;
 #ifdef COUNTING
-	f->peak = (double)(heap_peak - base);
+	f->peak = phase[0] > phase[2] ? phase[0] : phase[2];
+	for (k = 0; k < 4; k++)
+		f->phase[k] = phase[k] / f->ntri;
 #else
 	f->peak = -1.0;
 #endif
@@ -210,7 +227,7 @@ print_row(const char *name, REAL rel, const struct figures *f)
 }
 
 static int
-run_case(const char *name, REAL rel, int runs)
+run_case(const char *name, REAL rel, int runs, int verbose)
 {
 	Trimmed_nurbs_t *tn = load(name);
 	Trim_par_t par;
@@ -222,6 +239,10 @@ run_case(const char *name, REAL rel, int runs)
 	rc = measure(tn, &par, runs, &f);
 	if (rc == 0)
 		print_row(name, rel, &f);
+	if (rc == 0 && verbose && f.peak >= 0.0)
+		printf("  bytes/tri: triangulation peak %.1f, left %.1f; "
+		       "mapping peak %.1f, left %.1f\n", f.phase[0],
+		       f.phase[1], f.phase[2], f.phase[3]);
 	Trim_free_trimmed_nurbs(tn);
 	return rc ? 1 : 0;
 }
@@ -245,9 +266,9 @@ main(int argc, char **argv)
 	       "", "1st", "best", "peak 1st");
 	if (argc > 2)
 		return run_case(argv[1], atof(argv[2]),
-		                argc > 3 ? atoi(argv[3]) : 20);
+		                argc > 3 ? atoi(argv[3]) : 20, 1);
 	for (k = 0; k < sizeof cases / sizeof cases[0]; k++)
-		rc |= run_case(cases[k].file, cases[k].rel, 3);
+		rc |= run_case(cases[k].file, cases[k].rel, 3, 0);
 	printf("ns/tri: time per triangle of the first call and of the best "
 	       "of 3; B/tri: peak heap\nbytes per triangle during the first "
 	       "call (counting malloc; -1 where not available)\n");
