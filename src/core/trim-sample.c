@@ -26,12 +26,112 @@ struct sampler {
 	const nurbs_surface *nurbs;
 	int span[2]; /* knot spans of the last surface point */
 	REAL crt;
+	REAL lip[2]; /* bounds of |S_s|, |S_t| over the square (or inf) */
 	point_r2 *pt; /* growing array of samples */
 	int npts, cap;
 	struct trim_loop *loop;
 	int nloops;
 	int failed; /* error code already set */
 };
+
+/* ------------------------------------------------------------------
+ * A Lipschitz bound of the surface: |S(a) - S(b)| <= lip[0] |a.s - b.s|
+ * + lip[1] |a.t - b.t| (the mean value inequality along the segment ab,
+ * which stays in the square).  With A = w (S - c) and w the weight
+ * B-splines, S_s = (A_s - w_s (S - c)) / w, so |S_s| <= (|A_s| + |w_s|
+ * R) / w_min, R = max |P - c| (S lies in the hull of the P); A_s and
+ * w_s are B-splines whose control points are the scaled differences of
+ * those of A and w, and bound them (convex hull again).  Only used to
+ * skip evaluations whose test it decides, never to accept a chord.
+ * ---------------------------------------------------------------- */
+
+static const point_r4 *
+cp_at(const nurbs_surface *nb, int i, int j)
+{
+	return &nb->cp[i * nb->ncpv + j + 1];
+}
+
+/* Hull centre, radius and least weight of the control points. */
+static void
+hull(const nurbs_surface *nb, point_r3 *c, REAL *R, REAL *wmin)
+{
+	int i, n = nb->ncpu * nb->ncpv;
+	REAL lo[3] = { HUGE_VAL, HUGE_VAL, HUGE_VAL }, hi[3];
+	hi[0] = hi[1] = hi[2] = -HUGE_VAL;
+	*wmin = HUGE_VAL;
+	for (i = 1; i <= n; i++) {
+		const point_r4 *p = &nb->cp[i];
+		REAL v[3] = { p->x, p->y, p->z };
+		int k;
+		for (k = 0; k < 3; k++) {
+			lo[k] = v[k] < lo[k] ? v[k] : lo[k];
+			hi[k] = v[k] > hi[k] ? v[k] : hi[k];
+		}
+		*wmin = p->w < *wmin ? p->w : *wmin;
+	}
+	c->x = 0.5 * (lo[0] + hi[0]);
+	c->y = 0.5 * (lo[1] + hi[1]);
+	c->z = 0.5 * (lo[2] + hi[2]);
+	*R = 0.0;
+	for (i = 1; i <= n; i++) {
+		const point_r4 *p = &nb->cp[i];
+		REAL dx = p->x - c->x, dy = p->y - c->y, dz = p->z - c->z;
+		REAL r = sqrt(dx * dx + dy * dy + dz * dz);
+		*R = r > *R ? r : *R;
+	}
+}
+
+/* Bound of |S_s| (dir 0) or |S_t| (dir 1) in domain units. */
+static REAL
+lip_dir(const nurbs_surface *nb, int dir, const point_r3 *c, REAL R,
+        REAL wmin)
+{
+	int p = dir ? nb->degv : nb->degu;
+	int n = dir ? nb->ncpv : nb->ncpu, m = dir ? nb->ncpu : nb->ncpv;
+	const REAL *U = (dir ? nb->kv : nb->ku) + 1; /* 0-based */
+	REAL range = U[n] - U[p], amax = 0.0, wmax = 0.0;
+	int i, j;
+	for (i = 0; i + 1 < n; i++) {
+		REAL d = U[i + p + 1] - U[i + 1];
+		if (!(d > 0.0))
+			return HUGE_VAL; /* a full-multiplicity knot */
+		for (j = 0; j < m; j++) {
+			const point_r4 *a = dir ? cp_at(nb, j, i) : cp_at(nb, i, j);
+			const point_r4 *b = dir ? cp_at(nb, j, i + 1)
+			                        : cp_at(nb, i + 1, j);
+			REAL dx = b->w * (b->x - c->x) - a->w * (a->x - c->x);
+			REAL dy = b->w * (b->y - c->y) - a->w * (a->y - c->y);
+			REAL dz = b->w * (b->z - c->z) - a->w * (a->z - c->z);
+			REAL f = p * range / d;
+			REAL da = f * sqrt(dx * dx + dy * dy + dz * dz);
+			REAL dw = f * fabs(b->w - a->w);
+			amax = da > amax ? da : amax;
+			wmax = dw > wmax ? dw : wmax;
+		}
+	}
+	return (amax + wmax * R) / wmin;
+}
+
+static void
+lipschitz(const nurbs_surface *nb, REAL lip[2])
+{
+	point_r3 c;
+	REAL R, wmin;
+	hull(nb, &c, &R, &wmin);
+	lip[0] = lip_dir(nb, 0, &c, R, wmin);
+	lip[1] = lip_dir(nb, 1, &c, R, wmin);
+	if (!isfinite(lip[0]) || !isfinite(lip[1]) || !(wmin > 0.0))
+		lip[0] = lip[1] = HUGE_VAL;
+}
+
+/* Whether |S(a) - S(b)| <= crt follows from the bound alone (with a
+ * margin far above the rounding of the bound). */
+static int
+surely_close(const struct sampler *s, const point_r2 *a, const point_r2 *b)
+{
+	return s->lip[0] * fabs(a->x - b->x) + s->lip[1] * fabs(a->y - b->y) <=
+	       0.99 * s->crt;
+}
 
 static REAL
 dist3(const point_r3 *a, const point_r3 *b)
@@ -196,15 +296,22 @@ bisect_curve(struct sampler *s, const nurbs_curve *c, REAL x0,
              const point_r2 *q1, const point_r3 *p1, int depth)
 {
 	REAL xm = 0.5 * (x0 + x1);
-	point_r2 qm;
+	point_r2 qm, qc;
 	point_r3 pm, pchord;
 	int split;
 	trim_curve_point(c, xm, &qm, NULL);
 	surf(s, qm.x, qm.y, &pm);
 	/* Chord length, and how far the polyline's midpoint maps from
-	 * the curve's on the surface. */
-	surf(s, 0.5 * (q0->x + q1->x), 0.5 * (q0->y + q1->y), &pchord);
-	split = dist3(p0, p1) > s->crt || dist3(&pm, &pchord) > s->crt;
+	 * the curve's on the surface: the Lipschitz bound settles the
+	 * second test without evaluating when the two are near in the
+	 * domain, which is the rule once the pieces are short. */
+	qc.x = 0.5 * (q0->x + q1->x);
+	qc.y = 0.5 * (q0->y + q1->y);
+	split = dist3(p0, p1) > s->crt;
+	if (!split && !surely_close(s, &qm, &qc)) {
+		surf(s, qc.x, qc.y, &pchord);
+		split = dist3(&pm, &pchord) > s->crt;
+	}
 	if (depth >= MAX_BISECT || !split)
 		return push_point(s, q1->x, q1->y);
 	if (bisect_curve(s, c, x0, q0, p0, xm, &qm, &pm, depth + 1))
@@ -352,6 +459,7 @@ trim_sample_tree(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
 	memset(&s, 0, sizeof s);
 	s.nurbs = nurbs;
 	s.crt = crt;
+	lipschitz(nurbs, s.lip);
 	s.loop = calloc((size_t)(n > 0 ? n : 1), sizeof *s.loop);
 	if (!s.loop)
 		return trim_error_set(_TRIM_ERR_GENERIC,
