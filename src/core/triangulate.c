@@ -1190,15 +1190,26 @@ unique_edges(struct trim_tri_result *res)
 			int a = res->tri[t][k], b = res->tri[t][(k + 1) % 3];
 			big[--start[a < b ? a : b]] = a < b ? b : a;
 		}
-	seg = malloc((size_t)(3 * res->ntri + 2) * sizeof *seg);
+	/* Count first (stamps k), then fill the exact array (stamps
+	 * n + 1 + k). */
+	for (k = 1; k <= n; k++) {
+		int e;
+		for (e = start[k]; e < start[k + 1]; e++)
+			if (stamp[big[e]] != k) {
+				stamp[big[e]] = k;
+				nseg++;
+			}
+	}
+	seg = malloc((size_t)(nseg + 1) * sizeof *seg);
 	if (!seg)
 		goto fail;
+	nseg = 0;
 	for (k = 1; k <= n; k++) {
 		int e;
 		for (e = start[k]; e < start[k + 1]; e++) {
-			if (stamp[big[e]] == k)
+			if (stamp[big[e]] == n + 1 + k)
 				continue;
-			stamp[big[e]] = k;
+			stamp[big[e]] = n + 1 + k;
 			nseg++;
 			seg[nseg][0] = k;
 			seg[nseg][1] = big[e];
@@ -1207,11 +1218,7 @@ unique_edges(struct trim_tri_result *res)
 	free(start);
 	free(stamp);
 	free(big);
-	start = stamp = big = NULL;
-	/* Give back the room of the edges that came twice. */
-	res->seg = realloc(seg, (size_t)(nseg + 1) * sizeof *seg);
-	if (!res->seg)
-		res->seg = seg;
+	res->seg = seg;
 	res->nseg = nseg;
 	return 0;
 fail:
@@ -1349,14 +1356,7 @@ build_mesh(struct tri_ctx *c, struct trim_tri_result *res)
 	/* Only the vertices are left to number: the cut pieces and the
 	 * cell tables go first, so that they never sit beside the edge
 	 * lists (the peak of the whole tessellation). */
-	free(c->rp);
-	free(c->rp_edge);
-	c->rp = NULL;
-	c->rp_edge = NULL;
-	c->nrp = c->caprp = 0;
-	mesh_free_cells(&m);
 	rc = compact(&m, &out, res);
-	mesh_free(&m);
 	if (rc == 0)
 		rc = unique_edges(res);
 done:

@@ -23,6 +23,8 @@
 #include <string.h>
 #include <time.h>
 
+#include <sys/resource.h>
+
 #include <trim/trim-core.h>
 #include <trim/trim-ext.h>
 
@@ -119,18 +121,29 @@ struct figures {
 	double first, best; /* ms */
 	double peak;        /* bytes over the first call, or -1 */
 	double phase[4];    /* per triangle, as phase[] */
+	long faults[2];     /* the first call's, as faults[] */
 };
 
 /* Heap figures of the last call (bytes above the heap before it): the
  * peak of the triangulation, what it left, the peak of the mapping and
  * what that left (the result). */
 static double phase[4];
+static long faults[2]; /* minor page faults of the last call's phases */
+
+static long
+minflt(void)
+{
+	struct rusage ru;
+	getrusage(RUSAGE_SELF, &ru);
+	return ru.ru_minflt;
+}
 
 /* One tessellation and mapping; its time, or -1 on failure. */
 static double
 once(Trimmed_nurbs_t *tn, Trim_par_t *par, int *ntri)
 {
 	Trimmed_surface_t *ts = NULL;
+	long f0 = minflt(), f1;
 	double t0 = now_ms(), t;
 #ifdef COUNTING
 	size_t base = heap_now;
@@ -140,6 +153,8 @@ once(Trimmed_nurbs_t *tn, Trim_par_t *par, int *ntri)
 		fprintf(stderr, "bench-tess-scale: %s\n", Trim_error_msg());
 		return -1.0;
 	}
+	f1 = minflt();
+	faults[0] = f1 - f0;
 #ifdef COUNTING
 	phase[0] = (double)(heap_peak - base);
 	phase[1] = (double)(heap_now - base);
@@ -147,6 +162,7 @@ once(Trimmed_nurbs_t *tn, Trim_par_t *par, int *ntri)
 #endif
 	Trim_new_surface(tn->nurbs, ts);
 	t = now_ms() - t0;
+	faults[1] = minflt() - f1;
 #ifdef COUNTING
 	phase[2] = (double)(heap_peak - base);
 	phase[3] = (double)(heap_now - base);
@@ -167,6 +183,8 @@ measure(Trimmed_nurbs_t *tn, Trim_par_t *par, int runs, struct figures *f)
 	f->peak = phase[0] > phase[2] ? phase[0] : phase[2];
 	for (k = 0; k < 4; k++)
 		f->phase[k] = phase[k] / f->ntri;
+	f->faults[0] = faults[0];
+	f->faults[1] = faults[1];
 #else
 	f->peak = -1.0;
 #endif
@@ -243,6 +261,10 @@ run_case(const char *name, REAL rel, int runs, int verbose)
 		printf("  bytes/tri: triangulation peak %.1f, left %.1f; "
 		       "mapping peak %.1f, left %.1f\n", f.phase[0],
 		       f.phase[1], f.phase[2], f.phase[3]);
+	if (rc == 0 && verbose)
+		printf("  page faults: first call %ld + %ld, last call %ld + "
+		       "%ld (triangulation + mapping)\n", f.faults[0],
+		       f.faults[1], faults[0], faults[1]);
 	Trim_free_trimmed_nurbs(tn);
 	return rc ? 1 : 0;
 }
