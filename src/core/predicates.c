@@ -80,38 +80,8 @@ orient_exact(double ax, double ay, double bx, double by, double cx,
 }
 
 int
-trim_orient2d(REAL ax, REAL ay, REAL bx, REAL by, REAL cx, REAL cy)
+trim_orient2d_exact(REAL ax, REAL ay, REAL bx, REAL by, REAL cx, REAL cy)
 {
-	/* (3 + 16 eps) eps, eps = 2^-53: Shewchuk's bound for this form. */
-	static const double errbound = (3.0 + 16.0 * (DBL_EPSILON / 2)) *
-	                               (DBL_EPSILON / 2);
-	double l, r, det, sum;
-	/* Points on one grid line (the common degenerate case of cut
-	 * cells) are collinear without arithmetic. */
-	if ((ax == bx && bx == cx) || (ay == by && by == cy))
-		return 0;
-	l = (ax - cx) * (by - cy);
-	r = (ay - cy) * (bx - cx);
-	det = l - r;
-	if (l > 0.0) {
-		if (r <= 0.0)
-			return det > 0.0 ? 1 : (det < 0.0 ? -1 : 0);
-		sum = l + r;
-	} else if (l < 0.0) {
-		if (r >= 0.0)
-			return det > 0.0 ? 1 : (det < 0.0 ? -1 : 0);
-		sum = -l - r;
-	} else {
-		/* l is exactly zero only if a factor is; then det = -r is
-		 * the exact value up to one rounding of r, whose sign is
-		 * right (a product of two exact differences can round to
-		 * zero only by underflow). */
-		if (r == 0.0)
-			return orient_exact(ax, ay, bx, by, cx, cy);
-		return r > 0.0 ? -1 : 1;
-	}
-	if (det >= errbound * sum || -det >= errbound * sum)
-		return det > 0.0 ? 1 : -1;
 	return orient_exact(ax, ay, bx, by, cx, cy);
 }
 

@@ -215,9 +215,10 @@ static double
 fan_quality(const point_r2 *P, int m, int v, double beat)
 {
 	double worst = 1.0;
-	int k;
+	int k, ia = v + 1 < m ? v + 1 : 0; /* (v + k) mod m, stepped */
 	for (k = 1; k + 1 < m; k++) {
-		const point_r2 *a = &P[(v + k) % m], *b = &P[(v + k + 1) % m];
+		int ib = ia + 1 < m ? ia + 1 : 0;
+		const point_r2 *a = &P[ia], *b = &P[ib];
 		double q;
 		if (trim_orient2d_pt(&P[v], a, b) <= 0)
 			return -1.0;
@@ -225,6 +226,7 @@ fan_quality(const point_r2 *P, int m, int v, double beat)
 		worst = q < worst ? q : worst;
 		if (worst <= beat)
 			return worst;
+		ia = ib;
 	}
 	return worst;
 }
@@ -279,10 +281,12 @@ try_fan(const point_r2 *P, const int *poly, int m, struct trim_tri_out *out)
 	}
 	if (best < 0)
 		return 1;
-	for (k = 1; k + 1 < m; k++)
-		if (trim_tri_push(out, poly[best], poly[(best + k) % m],
-		                  poly[(best + k + 1) % m]))
+	for (k = 1, v = best + 1 < m ? best + 1 : 0; k + 1 < m; k++) {
+		int w = v + 1 < m ? v + 1 : 0;
+		if (trim_tri_push(out, poly[best], poly[v], poly[w]))
 			return -1;
+		v = w;
+	}
 	return 0;
 }
 
@@ -426,7 +430,8 @@ static int
 chain_rp(const struct trim_cut *cut, const struct trim_chain *c, int k)
 {
 	int f = cut->loop_first[c->loop], n = cut->loop_n[c->loop];
-	return f + (c->first - f + k) % n;
+	int i = c->first - f + k; /* < 2 n: k <= nseg <= n */
+	return f + (i >= n ? i - n : i);
 }
 
 /* Whether A lies on the ray from X in direction dir. */
@@ -492,7 +497,7 @@ choose_next(const struct trim_cut *cut, const struct cell_work *w, int k,
             const point_r2 *ref, int q0)
 {
 	const point_r2 *X = &cut->pos[w->bp[k].vid];
-	const point_r2 *best = &cut->pos[w->bp[(k + 1) % w->m].vid];
+	const point_r2 *best = &cut->pos[w->bp[k + 1 < w->m ? k + 1 : 0].vid];
 	int dir = w->bp[k].dir, e, choice = -1;
 	for (e = w->head[k]; e >= 0; e = w->nxt[e]) {
 		const struct trim_chain *c = &cut->chain[w->ch[e]];
@@ -541,7 +546,7 @@ trace(const struct trim_cut *cut, struct cell_work *w, int q0)
 				return -1;
 			w->traversed[k] = 1;
 			ref = &cut->pos[w->bp[k].vid];
-			k = (k + 1) % w->m;
+			k = k + 1 < w->m ? k + 1 : 0;
 		}
 	}
 }

@@ -1190,26 +1190,15 @@ unique_edges(struct trim_tri_result *res)
 			int a = res->tri[t][k], b = res->tri[t][(k + 1) % 3];
 			big[--start[a < b ? a : b]] = a < b ? b : a;
 		}
-	/* Count first (stamps k), then fill the exact array (stamps
-	 * n + 1 + k). */
-	for (k = 1; k <= n; k++) {
-		int e;
-		for (e = start[k]; e < start[k + 1]; e++)
-			if (stamp[big[e]] != k) {
-				stamp[big[e]] = k;
-				nseg++;
-			}
-	}
-	seg = malloc((size_t)(nseg + 1) * sizeof *seg);
+	seg = malloc((size_t)(3 * res->ntri + 2) * sizeof *seg);
 	if (!seg)
 		goto fail;
-	nseg = 0;
 	for (k = 1; k <= n; k++) {
 		int e;
 		for (e = start[k]; e < start[k + 1]; e++) {
-			if (stamp[big[e]] == n + 1 + k)
+			if (stamp[big[e]] == k)
 				continue;
-			stamp[big[e]] = n + 1 + k;
+			stamp[big[e]] = k;
 			nseg++;
 			seg[nseg][0] = k;
 			seg[nseg][1] = big[e];
@@ -1218,7 +1207,10 @@ unique_edges(struct trim_tri_result *res)
 	free(start);
 	free(stamp);
 	free(big);
-	res->seg = seg;
+	/* Give back the room of the edges that came twice. */
+	res->seg = realloc(seg, (size_t)(nseg + 1) * sizeof *seg);
+	if (!res->seg)
+		res->seg = seg;
 	res->nseg = nseg;
 	return 0;
 fail:
