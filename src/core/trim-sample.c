@@ -298,22 +298,26 @@ bisect_curve(struct sampler *s, const nurbs_curve *c, REAL x0,
 	REAL xm = 0.5 * (x0 + x1);
 	point_r2 qm, qc;
 	point_r3 pm, pchord;
-	int split;
+	int split, have_pm = 0;
 	trim_curve_point(c, xm, &qm, NULL);
-	surf(s, qm.x, qm.y, &pm);
 	/* Chord length, and how far the polyline's midpoint maps from
 	 * the curve's on the surface: the Lipschitz bound settles the
 	 * second test without evaluating when the two are near in the
-	 * domain, which is the rule once the pieces are short. */
+	 * domain, which is the rule once the pieces are short; the
+	 * curve's midpoint on the surface is then only needed to split. */
 	qc.x = 0.5 * (q0->x + q1->x);
 	qc.y = 0.5 * (q0->y + q1->y);
 	split = dist3(p0, p1) > s->crt;
 	if (!split && !surely_close(s, &qm, &qc)) {
+		surf(s, qm.x, qm.y, &pm);
 		surf(s, qc.x, qc.y, &pchord);
 		split = dist3(&pm, &pchord) > s->crt;
+		have_pm = 1;
 	}
 	if (depth >= MAX_BISECT || !split)
 		return push_point(s, q1->x, q1->y);
+	if (!have_pm)
+		surf(s, qm.x, qm.y, &pm);
 	if (bisect_curve(s, c, x0, q0, p0, xm, &qm, &pm, depth + 1))
 		return -1;
 	return bisect_curve(s, c, xm, &qm, &pm, x1, q1, p1, depth + 1);
