@@ -112,8 +112,8 @@ lip_dir(const nurbs_surface *nb, int dir, const point_r3 *c, REAL R,
 	return (amax + wmax * R) / wmin;
 }
 
-static void
-lipschitz(const nurbs_surface *nb, REAL lip[2])
+void
+trim_sample_lipschitz(const nurbs_surface *nb, REAL lip[2])
 {
 	point_r3 c;
 	REAL R, wmin;
@@ -463,7 +463,7 @@ trim_sample_tree(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
 	memset(&s, 0, sizeof s);
 	s.nurbs = nurbs;
 	s.crt = crt;
-	lipschitz(nurbs, s.lip);
+	trim_sample_lipschitz(nurbs, s.lip);
 	s.loop = calloc((size_t)(n > 0 ? n : 1), sizeof *s.loop);
 	if (!s.loop)
 		return trim_error_set(_TRIM_ERR_GENERIC,

@@ -31,6 +31,13 @@
 int trim_sample_tree(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
                      REAL crt, struct trim_loops *out);
 
+/* Bounds lip[0] >= |S_s|, lip[1] >= |S_t| over the unit square, from
+ * the control net (so |S(a) - S(b)| <= lip[0] |a.x - b.x| + lip[1]
+ * |a.y - b.y|); HUGE_VAL for surfaces where no such bound follows (a
+ * knot of full multiplicity inside).  The sampler uses it to skip
+ * surface evaluations whose test it already decides. */
+void trim_sample_lipschitz(const nurbs_surface *nurbs, REAL lip[2]);
+
 /* Free the arrays of loops and zero it. */
 void trim_loops_clear(struct trim_loops *loops);
 

@@ -680,6 +680,49 @@ tess_linear_growth(void)
 	ts_free(s);
 }
 
+/* The sampler's Lipschitz bound, which lets it skip evaluations, must
+ * hold: |S(a) - S(b)| <= lip_s |ds| + lip_t |dt| for random pairs, near
+ * and far, on polynomial, rational, unclamped and C0 surfaces. */
+static void
+tess_lipschitz_bound(void)
+{
+	nurbs_surface *s[6];
+	int k, i, ok = 1, tight = 0;
+	s[0] = ts_wave(6, 0.3);
+	s[1] = ts_sphere(2.0, 1.0, 0.0, -1.0);
+	s[2] = ts_octant();
+	s[3] = ts_random(3, 2, 7, 6, 1, 1);
+	s[4] = ts_random(2, 3, 6, 7, 0, 1);
+	s[5] = ts_random(3, 3, 8, 8, 1, 3);
+	for (k = 0; k < 6; k++) {
+		REAL lip[2], worst = 0.0;
+		trim_sample_lipschitz(s[k], lip);
+		CHECK(lip[0] > 0.0 && lip[1] > 0.0);
+		for (i = 0; i < 4000; i++) {
+			REAL r = i % 2 ? 1e-3 : 1.0; /* near, or anywhere */
+			REAL ax = ts_rand(), ay = ts_rand(), bound, d;
+			REAL bx = ax + r * (ts_rand() - 0.5);
+			REAL by = ay + r * (ts_rand() - 0.5);
+			point_r3 pa, pb;
+			bx = bx < 0.0 ? 0.0 : (bx > 1.0 ? 1.0 : bx);
+			by = by < 0.0 ? 0.0 : (by > 1.0 ? 1.0 : by);
+			trim_nurbs_point(s[k], ax, ay, &pa);
+			trim_nurbs_point(s[k], bx, by, &pb);
+			bound = lip[0] * fabs(ax - bx) + lip[1] * fabs(ay - by);
+			d = dist3(&pa, &pb);
+			ok &= d <= bound * (1.0 + 1e-9) + 1e-15;
+			if (bound > 0.0 && d / bound > worst)
+				worst = d / bound;
+		}
+		/* and not uselessly loose: some pair gets within 10x */
+		tight += worst > 0.1;
+	}
+	CHECK(ok);
+	CHECK_INT(tight, 6);
+	for (k = 0; k < 6; k++)
+		ts_free(s[k]);
+}
+
 static void
 tess_bad_arguments(void)
 {
@@ -715,6 +758,7 @@ main(void)
 	TL_RUN(tess_crt_and_srt_errors);
 	TL_RUN(tess_grid_refinement_and_error);
 	TL_RUN(tess_linear_growth);
+	TL_RUN(tess_lipschitz_bound);
 	TL_RUN(tess_bad_arguments);
 	return tl_done();
 }
