@@ -11,6 +11,7 @@
  */
 #include "config.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -111,15 +112,204 @@ row_order(const Trimmed_surface_t *ts)
 	return ord;
 }
 
+/* ------------------------------------------------------------------
+ * Points alone on their row (trim points, mostly: each has a t of its
+ * own) gain nothing from the prepared evaluator's row cache, which
+ * would contract the row for them alone; they are evaluated directly
+ * from the prepared knots and homogeneous points, two coordinates per
+ * operation (GCC vector extensions: SSE2 on x86-64, plain pairs
+ * elsewhere), with knot-span hints (trim points come along their
+ * loops).  Rows keep the prepared evaluator.
+ * ---------------------------------------------------------------- */
+
+#define MAPD TRIM_NURBS_MAX_DEGREE
+#define NORMAL_TOL 1e-10 /* as the library's normals: rounding noise */
+
+/* Two doubles; may_alias and aligned(8) so that it can load pairs of
+ * the homogeneous points in place. */
+typedef double pair
+    __attribute__((vector_size(16), aligned(8), may_alias));
+
+/* Span k, p <= k <= n, with U[k] <= u < U[k+1] (0-based knots); the last
+ * non-empty span for u at the end.  *hint is tried first and updated. */
+static int
+span_of(const REAL *U, int p, int n, REAL u, int *hint)
+{
+	int lo = p, hi = n + 1, k = *hint;
+	if (k >= p && k <= n && U[k] <= u && u < U[k + 1])
+		return k;
+	if (u >= U[n + 1]) {
+		lo = n;
+		while (lo > p && !(U[lo] < U[lo + 1]))
+			lo--;
+		return *hint = lo;
+	}
+	while (hi - lo > 1) {
+		int mid = (lo + hi) / 2;
+		if (u < U[mid])
+			hi = mid;
+		else
+			lo = mid;
+	}
+	return *hint = lo;
+}
+
+/* The p + 1 basis functions of span k at u and their derivatives, by
+ * the triangular recursion; its last step gives the derivatives from the
+ * degree p - 1 values: N'_{i,p} = p (N_{i,p-1} / (U[i+p] - U[i]) -
+ * N_{i+1,p-1} / (U[i+p+1] - U[i+1])). */
+static inline __attribute__((always_inline)) void
+basis_d1(const REAL *U, int p, int k, REAL u, REAL *N, REAL *dN)
+{
+	REAL left[MAPD + 1], right[MAPD + 1], saved, prev;
+	int j, r;
+	N[0] = 1.0;
+#pragma GCC unroll 8
+	for (j = 1; j < p; j++) {
+		saved = 0.0;
+		left[j] = u - U[k + 1 - j];
+		right[j] = U[k + j] - u;
+#pragma GCC unroll 8
+		for (r = 0; r < j; r++) {
+			REAL temp = N[r] / (right[r + 1] + left[j - r]);
+			N[r] = saved + right[r + 1] * temp;
+			saved = left[j - r] * temp;
+		}
+		N[j] = saved;
+	}
+	saved = prev = 0.0;
+	left[p] = u - U[k + 1 - p];
+	right[p] = U[k + p] - u;
+#pragma GCC unroll 8
+	for (r = 0; r < p; r++) {
+		REAL temp = N[r] / (right[r + 1] + left[p - r]);
+		dN[r] = p * (prev - temp);
+		prev = temp;
+		N[r] = saved + right[r + 1] * temp;
+		saved = left[p - r] * temp;
+	}
+	N[p] = saved;
+	dN[p] = p * prev;
+}
+
+/* Homogeneous point and partials at (s, t) for degrees p, q (inlined so
+ * that constant degrees unroll): h[0] = (x, y), h[1] = (z, w) of the
+ * point, hs and ht of its partials. */
+static inline __attribute__((always_inline)) void
+direct_sum(const struct trim_nurbs_prepared *pr, int p, int q, REAL s,
+           REAL t, int hint[2], pair h[2], pair hs[2], pair ht[2])
+{
+	REAL nu[MAPD + 1], dnu[MAPD + 1], nv[MAPD + 1], dnv[MAPD + 1];
+	int ku = span_of(pr->ku, p, pr->ncpu - 1, s, &hint[0]);
+	int kv = span_of(pr->kv, q, pr->ncpv - 1, t, &hint[1]);
+	const pair zero = { 0.0, 0.0 };
+	int i, j;
+	basis_d1(pr->ku, p, ku, s, nu, dnu);
+	basis_d1(pr->kv, q, kv, t, nv, dnv);
+	h[0] = h[1] = hs[0] = hs[1] = ht[0] = ht[1] = zero;
+#pragma GCC unroll 8
+	for (i = 0; i <= p; i++) {
+		const REAL *c = pr->hw + 4 * ((size_t)(ku - p + i) *
+		                              (size_t)pr->ncpv +
+		                              (size_t)(kv - q));
+		pair a0 = zero, a1 = zero, d0 = zero, d1 = zero, n, dn;
+#pragma GCC unroll 8
+		for (j = 0; j <= q; j++, c += 4) {
+			pair c0 = *(const pair *)c, c1 = *(const pair *)(c + 2);
+			pair vn = { nv[j], nv[j] }, vd = { dnv[j], dnv[j] };
+			a0 += vn * c0, a1 += vn * c1;
+			d0 += vd * c0, d1 += vd * c1;
+		}
+		n = (pair){ nu[i], nu[i] };
+		dn = (pair){ dnu[i], dnu[i] };
+		h[0] += n * a0, h[1] += n * a1;
+		hs[0] += dn * a0, hs[1] += dn * a1;
+		ht[0] += n * d0, ht[1] += n * d1;
+	}
+}
+
+/* The point, and S_s x S_t normalised when n; 0 when the normal is
+ * degenerate there (the caller then asks the library's normal, with
+ * its fallbacks). */
+static int
+direct_normal(const pair h[2], const pair hs[2], const pair ht[2],
+              point_r3 *p, point_r3 *n)
+{
+	const REAL tol2 = NORMAL_TOL * NORMAL_TOL;
+	REAL iw = 1.0 / h[1][1], ls, lt, mag, ln, f;
+	point_r3 ds, dt, c;
+	p->x = h[0][0] * iw, p->y = h[0][1] * iw, p->z = h[1][0] * iw;
+	if (!n)
+		return 1;
+	ds.x = (hs[0][0] - hs[1][1] * p->x) * iw;
+	ds.y = (hs[0][1] - hs[1][1] * p->y) * iw;
+	ds.z = (hs[1][0] - hs[1][1] * p->z) * iw;
+	dt.x = (ht[0][0] - ht[1][1] * p->x) * iw;
+	dt.y = (ht[0][1] - ht[1][1] * p->y) * iw;
+	dt.z = (ht[1][0] - ht[1][1] * p->z) * iw;
+	ls = ds.x * ds.x + ds.y * ds.y + ds.z * ds.z;
+	lt = dt.x * dt.x + dt.y * dt.y + dt.z * dt.z;
+	mag = p->x * p->x + p->y * p->y + p->z * p->z + ls + lt;
+	if (!(ls > tol2 * mag) || !(lt > tol2 * mag))
+		return 0;
+	c.x = ds.y * dt.z - ds.z * dt.y;
+	c.y = ds.z * dt.x - ds.x * dt.z;
+	c.z = ds.x * dt.y - ds.y * dt.x;
+	ln = c.x * c.x + c.y * c.y + c.z * c.z;
+	if (!(ln > tol2 * ls * lt) || !isfinite(ln))
+		return 0;
+	f = 1.0 / sqrt(ln);
+	n->x = c.x * f, n->y = c.y * f, n->z = c.z * f;
+	return 1;
+}
+
+static REAL
+clamp_unit(REAL x)
+{
+	if (!(x >= 0.0)) /* NaN too */
+		return 0.0;
+	return x > 1.0 ? 1.0 : x;
+}
+
+/* One point alone on its row: the point, and the normal if n. */
+static void
+map_direct(struct trim_nurbs_prepared *pr, REAL s, REAL t, int hint[2],
+           point_r3 *p, point_r3 *n)
+{
+	pair h[2], hs[2], ht[2];
+	s = clamp_unit(s);
+	t = clamp_unit(t);
+	if (pr->p == 3 && pr->q == 3)
+		direct_sum(pr, 3, 3, s, t, hint, h, hs, ht);
+	else
+		direct_sum(pr, pr->p, pr->q, s, t, hint, h, hs, ht);
+	if (!direct_normal(h, hs, ht, p, n))
+		trim_nurbs_prepared_normal(pr, s, t, p, n);
+}
+
+/* Whether the k-th point in order ord shares its t with a neighbour. */
+static int
+in_row(const Trimmed_surface_t *ts, const int *ord, int k)
+{
+	REAL t = ts->domain.pt[ord[k]].y;
+	return (k > 0 && ts->domain.pt[ord[k - 1]].y == t) ||
+	       (k + 1 < ts->npt && ts->domain.pt[ord[k + 1]].y == t);
+}
+
 static void
 map_points(
     struct trim_nurbs_prepared *pr, Trimmed_surface_t *ts, point_r3 *normal)
 {
-	int *ord = ts->npt > 1 ? row_order(ts) : NULL, k;
+	int *ord = ts->npt > 1 ? row_order(ts) : NULL, k, hint[2];
+	hint[0] = pr->p;
+	hint[1] = pr->q;
 	for (k = 0; k < ts->npt; k++) {
 		int i = ord ? ord[k] : k + 1;
 		const point_r2 *d = &ts->domain.pt[i];
-		if (normal)
+		if (ord && !in_row(ts, ord, k))
+			map_direct(pr, d->x, d->y, hint, &ts->surface.pt[i],
+			           normal ? &normal[i] : NULL);
+		else if (normal)
 			trim_nurbs_prepared_normal(
 			    pr, d->x, d->y, &ts->surface.pt[i], &normal[i]);
 		else

@@ -12,6 +12,7 @@
 #include <trim/trim-ext.h>
 
 #include "core/nurbs-eval.h"
+#include "core/surface.h"
 #include "core/trim-sample.h"
 #include "eval/surfaces.h"
 #include "testlib.h"
@@ -723,6 +724,54 @@ tess_lipschitz_bound(void)
 		ts_free(s[k]);
 }
 
+/* Trim points are mapped by their own evaluator (not the row cache of
+ * the grid points): every point and normal must agree with the plain
+ * evaluators, on rational surfaces and near collapsed edges too. */
+static void
+tess_mapping_of_trim_points(void)
+{
+	nurbs_surface *s[3];
+	int k, i, ndirect = 0;
+	s[0] = ts_sphere(1.5, 0.0, 0.0, 0.0);
+	s[1] = ts_random(3, 2, 7, 6, 1, 1);
+	s[2] = ts_random(4, 3, 9, 7, 0, 1);
+	for (k = 0; k < 3; k++) {
+		Trimming_tree_t t = { TRUE, 0, NULL };
+		Trimmed_nurbs_t tn;
+		Trimmed_surface_t *ts = NULL;
+		Trim_par_t par;
+		REAL worst = 0.0;
+		tt_circle(&t, 0.4, 0.5, 0.3);
+		tt_circle(&t, 0.8, 0.03, 0.02); /* by the v = 0 edge */
+		tn.nurbs = s[k];
+		tn.tree = t;
+		Trim_set_params(_TRIM_UNIFORM, 20, 20, 0.0, 0.02, &par);
+		CHECK_INT(Trim_triangulation(&tn, &par, &ts), 0);
+		if (ts) {
+			const point_r3 *nrm;
+			Trim_new_surface(s[k], ts);
+			nrm = trim_surface_ext_of(ts)->normal;
+			CHECK(nrm != NULL);
+			for (i = 1; nrm && i <= ts->npt; i++) {
+				const point_r2 *d = &ts->domain.pt[i];
+				point_r3 p, n;
+				trim_nurbs_point(s[k], d->x, d->y, &p);
+				trim_nurbs_normal(s[k], d->x, d->y, &n);
+				worst = fmax(worst,
+				             dist3(&p, &ts->surface.pt[i]));
+				worst = fmax(worst, 1e-3 * dist3(&n, &nrm[i]));
+				ndirect += d->y != 0.0 && d->y != 1.0;
+			}
+			CHECK_MSG(worst < 1e-12, "surface %d: mapping differs "
+			          "by %g", k, worst);
+			Trim_delete_surface(ts);
+		}
+		tt_free_level(&t);
+		ts_free(s[k]);
+	}
+	CHECK(ndirect > 0);
+}
+
 static void
 tess_bad_arguments(void)
 {
@@ -759,6 +808,7 @@ main(void)
 	TL_RUN(tess_grid_refinement_and_error);
 	TL_RUN(tess_linear_growth);
 	TL_RUN(tess_lipschitz_bound);
+	TL_RUN(tess_mapping_of_trim_points);
 	TL_RUN(tess_bad_arguments);
 	return tl_done();
 }
