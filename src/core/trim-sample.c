@@ -223,41 +223,109 @@ bisect_segment(struct sampler *s, const point_r2 *a, const point_r2 *b,
 	return bisect_segment(s, a, b, tm, &pm, t1, q1, p1, depth + 1);
 }
 
-/* Emit segment ab's points after a (b included). */
-static int
-sample_segment(struct sampler *s, const point_r2 *a, const point_r2 *b)
+/* Cumulative surface length cl[0..np] at np + 1 equally spaced
+ * parameters of segment ab (cl[0] = 0). */
+static void
+probe_lengths(struct sampler *s, const point_r2 *a, const point_r2 *b,
+              int np, REAL *cl)
 {
 	point_r3 prev, cur;
 	point_r2 q;
-	REAL len = 0.0;
-	double pieces;
-	int i, n;
+	int i;
 	surf(s, a->x, a->y, &prev);
-	for (i = 1; i <= LENGTH_PROBES; i++) {
-		lerp2(a, b, (REAL)i / LENGTH_PROBES, &q.x, &q.y);
+	cl[0] = 0.0;
+	for (i = 1; i <= np; i++) {
+		lerp2(a, b, (REAL)i / np, &q.x, &q.y);
 		surf(s, q.x, q.y, &cur);
-		len += dist3(&prev, &cur);
+		cl[i] = cl[i - 1] + dist3(&prev, &cur);
 		prev = cur;
 	}
-	pieces = ceil(len / s->crt);
-	if (!(pieces >= 1.0))
-		pieces = 1.0;
-	if (over_budget(s, pieces))
-		return -1;
-	n = (int)pieces;
+}
+
+/* Parameter where the probes' length reaches target (*k: the probe
+ * interval to start from, advanced), linear within an interval. */
+static REAL
+param_at(const REAL *cl, int np, REAL target, int *k)
+{
+	REAL d;
+	while (*k < np - 1 && cl[*k + 1] < target)
+		(*k)++;
+	d = cl[*k + 1] - cl[*k];
+	if (!(d > 0.0))
+		return (REAL)*k / np;
+	d = (target - cl[*k]) / d;
+	d = d < 0.0 ? 0.0 : (d > 1.0 ? 1.0 : d);
+	return (*k + d) / np;
+}
+
+/* Emit segment ab's points after a (b included): pieces of equal
+ * surface length (by the probes' chords, one probe per PROBE_PIECES
+ * pieces on long segments, so that a surface stretching unevenly along
+ * the segment still gets pieces that fit) aimed a little under CRT, so
+ * that the bisection, which checks every chord, seldom has to split
+ * one (a split piece costs a point and an evaluation more). */
+#define PROBE_PIECES 16
+#define MAX_PROBES 4096
+#define PIECE_AIM 0.97
+
+static int
+sample_pieces(struct sampler *s, const point_r2 *a, const point_r2 *b,
+              const REAL *cl, int np, int n)
+{
+	point_r3 prev, cur;
+	point_r2 q;
+	REAL t0 = 0.0;
+	int i, k = 0;
 	surf(s, a->x, a->y, &prev);
 	for (i = 1; i <= n; i++) {
-		REAL t0 = (REAL)(i - 1) / n, t1 = (REAL)i / n;
+		REAL t1 = 1.0;
 		if (i == n)
 			q = *b;
-		else
+		else {
+			t1 = param_at(cl, np, cl[np] * i / n, &k);
+			t1 = t1 < t0 ? t0 : t1;
 			lerp2(a, b, t1, &q.x, &q.y);
+		}
 		surf(s, q.x, q.y, &cur);
 		if (bisect_segment(s, a, b, t0, &prev, t1, &q, &cur, 0))
 			return -1;
 		prev = cur;
+		t0 = t1;
 	}
 	return 0;
+}
+
+static int
+sample_segment(struct sampler *s, const point_r2 *a, const point_r2 *b)
+{
+	REAL cl8[LENGTH_PROBES + 1], *cl = cl8;
+	double pieces;
+	int np = LENGTH_PROBES, rc;
+	probe_lengths(s, a, b, np, cl);
+	pieces = ceil(cl[np] / (PIECE_AIM * s->crt));
+	if (over_budget(s, pieces))
+		return -1;
+	if (pieces > PROBE_PIECES * LENGTH_PROBES) {
+		double want = ceil(pieces / PROBE_PIECES);
+		np = want > MAX_PROBES ? MAX_PROBES : (int)want;
+		cl = malloc((size_t)(np + 1) * sizeof *cl);
+		if (!cl) {
+			s->failed = trim_error_set(_TRIM_ERR_GENERIC,
+			                           "out of memory sampling "
+			                           "trims");
+			return -1;
+		}
+		probe_lengths(s, a, b, np, cl);
+		pieces = ceil(cl[np] / (PIECE_AIM * s->crt));
+	}
+	if (!(pieces >= 1.0))
+		pieces = 1.0;
+	rc = over_budget(s, pieces) ? -1
+	                            : sample_pieces(s, a, b, cl, np,
+	                                            (int)pieces);
+	if (cl != cl8)
+		free(cl);
+	return rc;
 }
 
 static int
