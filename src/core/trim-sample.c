@@ -391,44 +391,90 @@ bisect_curve(struct sampler *s, const nurbs_curve *c, REAL x0,
 	return bisect_curve(s, c, xm, &qm, &pm, x1, q1, p1, depth + 1);
 }
 
-/* Sample [x0, x1] of curve c, one knot span: cut it into pieces from
- * its estimated surface length (at least 4 when curved), then bisect. */
+/* Cumulative surface length cl[0..np] at np + 1 equally spaced
+ * parameters of [x0, x1] of curve c (cl[0] = 0). */
+static void
+curve_lengths(struct sampler *s, const nurbs_curve *c, REAL x0, REAL x1,
+              int np, REAL *cl)
+{
+	point_r2 q;
+	point_r3 prev, cur;
+	int i;
+	trim_curve_point(c, x0, &q, NULL);
+	surf(s, q.x, q.y, &prev);
+	cl[0] = 0.0;
+	for (i = 1; i <= np; i++) {
+		trim_curve_point(c, x0 + (x1 - x0) * i / np, &q, NULL);
+		surf(s, q.x, q.y, &cur);
+		cl[i] = cl[i - 1] + dist3(&prev, &cur);
+		prev = cur;
+	}
+}
+
 static int
-sample_span(struct sampler *s, const nurbs_curve *c, REAL x0, REAL x1)
+curve_pieces(struct sampler *s, const nurbs_curve *c, REAL x0, REAL x1,
+             const REAL *cl, int np, int n)
 {
 	point_r2 q, qprev;
 	point_r3 p, pprev;
-	REAL len = 0.0;
-	double pieces;
-	int i, n;
-	trim_curve_point(c, x0, &qprev, NULL);
-	surf(s, qprev.x, qprev.y, &pprev);
-	for (i = 1; i <= 2 * LENGTH_PROBES; i++) {
-		trim_curve_point(c, x0 + (x1 - x0) * i / (2 * LENGTH_PROBES),
-		                 &q, NULL);
-		surf(s, q.x, q.y, &p);
-		len += dist3(&pprev, &p);
-		pprev = p;
-	}
-	pieces = ceil(len / s->crt);
-	if (!(pieces >= (c->deg > 1 ? 4.0 : 1.0)))
-		pieces = c->deg > 1 ? 4.0 : 1.0;
-	if (over_budget(s, pieces))
-		return -1;
-	n = (int)pieces;
+	REAL xa = x0;
+	int i, k = 0;
 	trim_curve_point(c, x0, &qprev, NULL);
 	surf(s, qprev.x, qprev.y, &pprev);
 	for (i = 1; i <= n; i++) {
-		REAL xa = x0 + (x1 - x0) * (i - 1) / n;
-		REAL xb = i == n ? x1 : x0 + (x1 - x0) * i / n;
+		REAL xb = x1;
+		if (i < n) {
+			xb = x0 + (x1 - x0) * param_at(cl, np, cl[np] * i / n,
+			                               &k);
+			xb = xb < xa ? xa : xb;
+		}
 		trim_curve_point(c, xb, &q, NULL);
 		surf(s, q.x, q.y, &p);
 		if (bisect_curve(s, c, xa, &qprev, &pprev, xb, &q, &p, 0))
 			return -1;
 		qprev = q;
 		pprev = p;
+		xa = xb;
 	}
 	return 0;
+}
+
+/* Sample [x0, x1] of curve c, one knot span: pieces of equal surface
+ * length as for polyline segments (at least 4 when curved), then
+ * bisection where a chord or the curve's midpoint is off by more than
+ * CRT. */
+static int
+sample_span(struct sampler *s, const nurbs_curve *c, REAL x0, REAL x1)
+{
+	REAL cl16[2 * LENGTH_PROBES + 1], *cl = cl16;
+	REAL least = c->deg > 1 ? 4.0 : 1.0;
+	double pieces;
+	int np = 2 * LENGTH_PROBES, rc;
+	curve_lengths(s, c, x0, x1, np, cl);
+	pieces = ceil(cl[np] / (PIECE_AIM * s->crt));
+	if (over_budget(s, pieces))
+		return -1;
+	if (pieces > PROBE_PIECES * np) {
+		double want = ceil(pieces / PROBE_PIECES);
+		np = want > MAX_PROBES ? MAX_PROBES : (int)want;
+		cl = malloc((size_t)(np + 1) * sizeof *cl);
+		if (!cl) {
+			s->failed = trim_error_set(_TRIM_ERR_GENERIC,
+			                           "out of memory sampling "
+			                           "trims");
+			return -1;
+		}
+		curve_lengths(s, c, x0, x1, np, cl);
+		pieces = ceil(cl[np] / (PIECE_AIM * s->crt));
+	}
+	if (!(pieces >= least))
+		pieces = least;
+	rc = over_budget(s, pieces) ? -1
+	                            : curve_pieces(s, c, x0, x1, cl, np,
+	                                           (int)pieces);
+	if (cl != cl16)
+		free(cl);
+	return rc;
 }
 
 static int
