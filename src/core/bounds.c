@@ -745,7 +745,59 @@ trim_bounds_free(struct trim_bounds *b)
 	free(b->span);
 	free(b->sbu);
 	free(b->sbv);
+	free(b->memo_u);
+	free(b->memo_v);
+	pthread_mutex_destroy(&b->memo_lock);
 	free(b);
+}
+
+int
+trim_bounds_grid_get(
+    struct trim_bounds *t, REAL srt, Grid_par_t *g, int *fu, int *fv)
+{
+	int hit = 0;
+	pthread_mutex_lock(&t->memo_lock);
+	if (t->memo_ok && t->memo_srt == srt) {
+		hit = trim_grid_alloc(g, t->memo_nu, t->memo_nv) == 0 ? 1 : -1;
+		if (hit == 1) {
+			memcpy(g->u + 1, t->memo_u + 1,
+			    (size_t)t->memo_nu * sizeof *g->u);
+			memcpy(g->v + 1, t->memo_v + 1,
+			    (size_t)t->memo_nv * sizeof *g->v);
+			*fu = t->memo_fu;
+			*fv = t->memo_fv;
+		}
+	}
+	pthread_mutex_unlock(&t->memo_lock);
+	return hit;
+}
+
+void
+trim_bounds_grid_put(
+    struct trim_bounds *t, REAL srt, const Grid_par_t *g, int fu, int fv)
+{
+	REAL *u = malloc(((size_t)g->nu + 1) * sizeof *u);
+	REAL *v = malloc(((size_t)g->nv + 1) * sizeof *v);
+	if (!u || !v) { /* no memo then: only slower */
+		free(u);
+		free(v);
+		return;
+	}
+	memcpy(u + 1, g->u + 1, (size_t)g->nu * sizeof *u);
+	memcpy(v + 1, g->v + 1, (size_t)g->nv * sizeof *v);
+	u[0] = v[0] = 0.0;
+	pthread_mutex_lock(&t->memo_lock);
+	free(t->memo_u);
+	free(t->memo_v);
+	t->memo_u = u;
+	t->memo_v = v;
+	t->memo_nu = g->nu;
+	t->memo_nv = g->nv;
+	t->memo_fu = fu;
+	t->memo_fv = fv;
+	t->memo_srt = srt;
+	t->memo_ok = 1;
+	pthread_mutex_unlock(&t->memo_lock);
 }
 
 /* Fill the sub x sub rectangles of span (I, J) and the span's max. */
@@ -838,6 +890,8 @@ trim_bounds_new(const nurbs_surface *nb, int sub)
 	if (trim_nurbs_check(nb) != 0)
 		return NULL;
 	t = calloc(1, sizeof *t);
+	if (t)
+		pthread_mutex_init(&t->memo_lock, NULL);
 	w = work_new(nb);
 	if (!t || !w)
 		goto oom;

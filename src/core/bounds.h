@@ -24,6 +24,8 @@
 #ifndef TRIM_CORE_BOUNDS_H
 #define TRIM_CORE_BOUNDS_H
 
+#include <pthread.h>
+
 #include <trim/trim-types.h>
 
 #include "core/grid.h"
@@ -52,6 +54,16 @@ struct trim_bounds {
 	trim_bound2 *rect; /* [(I * sub + a) * (nsv * sub) + J * sub + b] */
 	trim_bound2 *span; /* [I * nsv + J], the max over its rectangles */
 	int refs; /* references, for trim_bounds_shared() tables */
+	/* The last adaptive grid planned on this table, for the next
+	 * tessellation at the same SRT (planning costs as much as a small
+	 * mesh, and an editor retessellates with new trims and the same
+	 * surface and SRT).  Guarded by memo_lock; see
+	 * trim_bounds_grid_get(). */
+	pthread_mutex_t memo_lock;
+	int memo_ok;
+	REAL memo_srt;
+	int memo_nu, memo_nv, memo_fu, memo_fv;
+	REAL *memo_u, *memo_v; /* [1..memo_nu], [1..memo_nv] */
 };
 
 /* The distinct knot values of a direction (0: u, 1: v) mapped to the
@@ -73,6 +85,17 @@ void trim_bounds_free(struct trim_bounds *b);
  * trim_bounds_free().  NULL (error set) as trim_bounds_new. */
 struct trim_bounds *trim_bounds_shared(const nurbs_surface *nurbs);
 void trim_bounds_release(struct trim_bounds *b);
+
+/* The grid trim_grid_adaptive_refined(t, srt, ...) gave last time, if
+ * srt is the same: 1 and g allocated (trim_grid_alloc) and filled, *fu,
+ * *fv set; 0 when there is none; -1 out of memory (error set).  Put a
+ * successful plan there with trim_bounds_grid_put().  Both are safe on
+ * a table shared between threads (the memo is the one part of a shared
+ * table that changes, under its lock). */
+int trim_bounds_grid_get(struct trim_bounds *t, REAL srt, Grid_par_t *g,
+    int *fu, int *fv);
+void trim_bounds_grid_put(struct trim_bounds *t, REAL srt,
+    const Grid_par_t *g, int fu, int fv);
 
 /* Bounds over [s0,s1] x [t0,t1] from the table: the largest over the
  * sub-rectangles it overlaps, by exact comparison with their breaks (so

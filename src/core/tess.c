@@ -106,8 +106,25 @@ subdivide_grid(Grid_par_t *g, int fu, int fv)
 	return rc;
 }
 
+/* The adaptive grid for srt: the table's memo when it planned for this
+ * srt before, else planned and remembered. */
 static int
-make_grid(const nurbs_surface *nurbs, const struct trim_bounds *t,
+adaptive_grid(struct trim_bounds *t, REAL srt, Grid_par_t *g, int *fu,
+              int *fv)
+{
+	int rc = trim_bounds_grid_get(t, srt, g, fu, fv);
+	if (rc == 1)
+		return 0;
+	if (rc < 0)
+		return _TRIM_ERR_GENERIC;
+	rc = trim_grid_adaptive_refined(t, srt, g, fu, fv);
+	if (rc == 0)
+		trim_bounds_grid_put(t, srt, g, *fu, *fv);
+	return rc;
+}
+
+static int
+make_grid(const nurbs_surface *nurbs, struct trim_bounds *t,
           const Trim_par_t *par, Grid_par_t *g)
 {
 	if (par->sub_type == _TRIM_UNIFORM)
@@ -120,8 +137,7 @@ make_grid(const nurbs_surface *nurbs, const struct trim_bounds *t,
 			                      "SRT must be a positive number, "
 			                      "not %g",
 			                      par->sub_par.srt);
-		rc = trim_grid_adaptive_refined(t, par->sub_par.srt, g, &fu,
-		                                &fv);
+		rc = adaptive_grid(t, par->sub_par.srt, g, &fu, &fv);
 		if (rc == 0 && (fu > 1 || fv > 1))
 			rc = subdivide_grid(g, fu, fv);
 		return rc;

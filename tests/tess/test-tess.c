@@ -772,6 +772,41 @@ tess_mapping_of_trim_points(void)
 	CHECK(ndirect > 0);
 }
 
+/* The adaptive grid is remembered per surface and SRT: tessellating at
+ * SRT a, b, then a again gives the first result exactly, b its own. */
+static void
+tess_grid_memo(void)
+{
+	char path[4096];
+	Trimmed_nurbs_t *tn = NULL;
+	Trimmed_surface_t *ts[3] = { NULL, NULL, NULL };
+	REAL srt[3] = { 2e-3, 5e-3, 2e-3 };
+	int k, same;
+	snprintf(path, sizeof path, "%s", tl_srcpath("data/islands.tree"));
+	CHECK_INT(Trim_read_trimmed_nurbs_file(path, &tn), 0);
+	if (!tn)
+		return;
+	for (k = 0; k < 3; k++) {
+		Trim_par_t par;
+		Trim_set_params(_TRIM_ADAPTIVE, 0, 0, srt[k], srt[k], &par);
+		CHECK_INT(Trim_triangulation(tn, &par, &ts[k]), 0);
+	}
+	if (ts[0] && ts[1] && ts[2]) {
+		const Grid_par_t *a = ts[0]->grid, *c = ts[2]->grid;
+		same = a->nu == c->nu && a->nv == c->nv &&
+		       memcmp(a->u + 1, c->u + 1, a->nu * sizeof *a->u) == 0 &&
+		       memcmp(a->v + 1, c->v + 1, a->nv * sizeof *a->v) == 0 &&
+		       ts[0]->npol == ts[2]->npol &&
+		       memcmp(ts[0]->domain.pol + 1, ts[2]->domain.pol + 1,
+		              (size_t)ts[0]->npol * sizeof(Polvert_t)) == 0;
+		CHECK(same);
+		CHECK(ts[1]->grid->nu < a->nu || ts[1]->grid->nv < a->nv);
+	}
+	for (k = 0; k < 3; k++)
+		Trim_delete_surface(ts[k]);
+	Trim_free_trimmed_nurbs(tn);
+}
+
 static void
 tess_bad_arguments(void)
 {
@@ -809,6 +844,7 @@ main(void)
 	TL_RUN(tess_linear_growth);
 	TL_RUN(tess_lipschitz_bound);
 	TL_RUN(tess_mapping_of_trim_points);
+	TL_RUN(tess_grid_memo);
 	TL_RUN(tess_bad_arguments);
 	return tl_done();
 }
