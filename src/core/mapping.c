@@ -5,7 +5,8 @@
  *
  * Points are evaluated with the prepared evaluator, which contracts the
  * surface along the last row t it saw: the grid points a tessellator
- * emits row by row then cost one curve evaluation each.  Normals come
+ * emits row by row then cost one curve evaluation each.  Points alone
+ * on their row (trim points) are evaluated directly instead.  Normals come
  * from the same derivatives (S_s x S_t, with the limit at poles), so
  * shading is exact rather than averaged from the triangles.
  */

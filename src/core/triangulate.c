@@ -14,7 +14,8 @@
  *  2. check: a grid edge met by the trims at more than one place, or a
  *     loop that meets no grid line, gets iso-lines inserted between the
  *     contacts (the guide's _TRIM_ERR_GRID rule, fixed locally instead of
- *     failing); repeat from 1.
+ *     failing); repeat from 1, cutting again only the pieces of trim
+ *     near the inserted lines.
  *  3. mesh: points on grid edges are shared by the two cells of the edge;
  *     cells with chains are clipped (triangulate-cell.c), cells without
  *     inherit active/removed from a neighbour, by flood fill.

@@ -3,11 +3,14 @@
  * Part of libtrim; see COPYING for the licence.
  *
  * Distances are measured on the surface: consecutive samples p, q must
- * satisfy |S(p) - S(q)| <= CRT.  A segment is first cut into as many
- * equal pieces as its surface length (estimated from a few chords)
- * divided by CRT, then each piece is bisected until its chord fits, so a
- * piece whose ends map to nearby points while its middle wanders off
- * (a loop around a pole, say) is still caught by the length estimate.
+ * satisfy |S(p) - S(q)| <= CRT.  A segment (or a NURBS trim's knot span)
+ * is first cut into pieces of equal surface length, by the chords of a
+ * few probes (more on long segments), aimed a little under CRT; then
+ * each piece is bisected until its chord fits, so a piece whose ends
+ * map to nearby points while its middle wanders off (a loop around a
+ * pole, say) is still caught by the length estimate.  A Lipschitz bound
+ * of the surface decides some tests without evaluating (never one that
+ * would accept a chord the evaluation rejects).
  */
 #include "config.h"
 
@@ -96,7 +99,8 @@ lip_dir(const nurbs_surface *nb, int dir, const point_r3 *c, REAL R,
 		if (!(d > 0.0))
 			return HUGE_VAL; /* a full-multiplicity knot */
 		for (j = 0; j < m; j++) {
-			const point_r4 *a = dir ? cp_at(nb, j, i) : cp_at(nb, i, j);
+			const point_r4 *a = dir ? cp_at(nb, j, i)
+			                        : cp_at(nb, i, j);
 			const point_r4 *b = dir ? cp_at(nb, j, i + 1)
 			                        : cp_at(nb, i + 1, j);
 			REAL dx = b->w * (b->x - c->x) - a->w * (a->x - c->x);
