@@ -182,7 +182,11 @@ grid_insert(struct tri_ctx *c, int dir, REAL x)
 static int __attribute__((noinline))
 grow_rp(struct tri_ctx *c)
 {
-	int cap = c->caprp ? 2 * c->caprp : 4096;
+	/* First room for the trim points and a quarter more for the
+	 * crossings, which is usually enough: small cases stay small and
+	 * big ones rarely copy. */
+	int cap = c->caprp ? 2 * c->caprp
+	                   : c->loops->npts + c->loops->npts / 4 + 64;
 	struct trim_rpt *p = realloc(c->rp, (size_t)cap * sizeof *p);
 	if (!p)
 		return trim_error_set(_TRIM_ERR_GENERIC,
