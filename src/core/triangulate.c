@@ -14,7 +14,8 @@
  *  2. check: a grid edge met by the trims at more than one place, or a
  *     loop that meets no grid line, gets iso-lines inserted between the
  *     contacts (the guide's _TRIM_ERR_GRID rule, fixed locally instead of
- *     failing); repeat from 1.
+ *     failing); repeat from 1, cutting again only the pieces of trim
+ *     near the inserted lines.
  *  3. mesh: points on grid edges are shared by the two cells of the edge;
  *     cells with chains are clipped (triangulate-cell.c), cells without
  *     inherit active/removed from a neighbour, by flood fill.
@@ -65,6 +66,14 @@ struct tri_ctx {
 	int *loop_first, *loop_n; /* refined loops */
 	int *rp_edge;             /* edge of each refined point, or -1 */
 	struct axis au, av;       /* lookups on U and V */
+	/* For cutting again after a refinement round: where each trim
+	 * point's piece starts in rp, a second buffer, and the grid the
+	 * pieces were cut against. */
+	int *pt_rp;               /* [loops->npts] */
+	struct trim_rpt *rp2;
+	int caprp2;
+	REAL *old;                /* old U (onu values), then old V */
+	int onu, onv, capold;
 };
 
 /* ------------------------------------------------------------------
@@ -173,7 +182,11 @@ grid_insert(struct tri_ctx *c, int dir, REAL x)
 static int __attribute__((noinline))
 grow_rp(struct tri_ctx *c)
 {
-	int cap = c->caprp ? 2 * c->caprp : 4096;
+	/* First room for the trim points and a quarter more for the
+	 * crossings, which is usually enough: small cases stay small and
+	 * big ones rarely copy. */
+	int cap = c->caprp ? 2 * c->caprp
+	                   : c->loops->npts + c->loops->npts / 4 + 64;
 	struct trim_rpt *p = realloc(c->rp, (size_t)cap * sizeof *p);
 	if (!p)
 		return trim_error_set(_TRIM_ERR_GENERIC,
@@ -348,6 +361,7 @@ cut_loops(struct tri_ctx *c)
 		P = first;
 		bp[0] = bfirst[0], bp[1] = bfirst[1];
 		for (i = 0; i < l->n; i++) {
+			c->pt_rp[l->first + i] = c->nrp;
 			if (push_rp(c, P.x, P.y, P.ku, P.kv))
 				return _TRIM_ERR_GENERIC;
 			if (i + 1 < l->n) {
@@ -364,6 +378,178 @@ cut_loops(struct tri_ctx *c)
 		c->loop_n[k] = c->nrp - c->loop_first[k];
 	}
 	return 0;
+}
+
+/* ------------------------------------------------------------------
+ * Stage 1 again, after a refinement round: only the pieces of trim
+ * (a trim point and the crossings up to the next one) that come within
+ * SNAP of an inserted line are cut again; every other piece met no new
+ * line and no snapping decision near one, so cutting it again would
+ * give the same points, and it is copied with its line indices
+ * renumbered.  A round then costs the copy, not the cut.
+ * ---------------------------------------------------------------- */
+
+/* Keep the grid the current pieces were cut against. */
+static int
+save_grid(struct tri_ctx *c)
+{
+	int need = c->nu + c->nv;
+	if (need > c->capold) {
+		REAL *p = realloc(c->old, (size_t)need * sizeof *p);
+		if (!p)
+			return trim_error_set(_TRIM_ERR_GENERIC,
+			                      "out of memory");
+		c->old = p;
+		c->capold = need;
+	}
+	memcpy(c->old, c->U, (size_t)c->nu * sizeof *c->old);
+	memcpy(c->old + c->nu, c->V, (size_t)c->nv * sizeof *c->old);
+	c->onu = c->nu;
+	c->onv = c->nv;
+	return 0;
+}
+
+/* map[k]: the new index of old line k.  The old lines are all still
+ * there, in order. */
+static void
+line_map(const REAL *old, int on, const REAL *X, int n, int *map)
+{
+	int k, j = 0;
+	for (k = 0; k < on; k++) {
+		while (j < n && X[j] < old[k])
+			j++;
+		map[k] = j;
+	}
+}
+
+/* Buckets of [0, 1] (nb of them, plus one for 1 itself) near an
+ * inserted line: cnt[b] counts the marked buckets among 0..b, so an
+ * interval's test is two lookups. */
+static void
+mark_new(const REAL *old, int on, const REAL *X, int n, int nb, int *cnt)
+{
+	int k, j = 0, b;
+	memset(cnt, 0, (size_t)(nb + 1) * sizeof *cnt);
+	for (k = 0; k < n; k++) {
+		int b0, b1;
+		while (j < on && old[j] < X[k])
+			j++;
+		if (j < on && old[j] == X[k])
+			continue;
+		b0 = (int)((X[k] - 2 * SNAP) * nb);
+		b1 = (int)((X[k] + 2 * SNAP) * nb);
+		b0 = b0 < 0 ? 0 : b0;
+		b1 = b1 > nb ? nb : b1;
+		for (b = b0; b <= b1; b++)
+			cnt[b] = 1;
+	}
+	for (b = 1; b <= nb; b++)
+		cnt[b] += cnt[b - 1];
+}
+
+/* Whether a marked bucket meets [lo, hi] (trims lie in [0, 1]; anything
+ * else counts as near, to be cut again). */
+static inline int
+new_line_near(const int *cnt, int nb, REAL lo, REAL hi)
+{
+	int bl, bh;
+	if (!(lo >= 0.0 && hi <= 1.0))
+		return 1;
+	bl = (int)(lo * nb);
+	bh = (int)(hi * nb);
+	return cnt[bh] - (bl > 0 ? cnt[bl - 1] : 0) > 0;
+}
+
+struct recut {
+	const struct trim_rpt *old;
+	const int *mapu, *mapv, *cntu, *cntv;
+	int nbu, nbv;
+};
+
+/* Piece of trim segment p -> q, old points old[a .. b-1], into c->rp. */
+static int
+recut_piece(struct tri_ctx *c, const struct recut *r, const point_r2 *p,
+            const point_r2 *q, int a, int b)
+{
+	struct trim_rpt P, Q;
+	int bp[2], bq[2], k;
+	if (!new_line_near(r->cntu, r->nbu, p->x < q->x ? p->x : q->x,
+	                   p->x < q->x ? q->x : p->x) &&
+	    !new_line_near(r->cntv, r->nbv, p->y < q->y ? p->y : q->y,
+	                   p->y < q->y ? q->y : p->y)) {
+		for (k = a; k < b; k++) {
+			const struct trim_rpt *o = &r->old[k];
+			if (push_rp(c, o->x, o->y,
+			            o->ku >= 0 ? r->mapu[o->ku] : -1,
+			            o->kv >= 0 ? r->mapv[o->kv] : -1))
+				return _TRIM_ERR_GENERIC;
+		}
+		return 0;
+	}
+	classify(c, p, &P, bp);
+	classify(c, q, &Q, bq);
+	if (push_rp(c, P.x, P.y, P.ku, P.kv))
+		return _TRIM_ERR_GENERIC;
+	return cut_segment(c, &P, &Q, bp);
+}
+
+static int
+recut_loops_with(struct tri_ctx *c, const struct recut *r)
+{
+	const struct trim_loops *L = c->loops;
+	int k, i;
+	c->nrp = 0;
+	for (k = 0; k < L->nloops; k++) {
+		const struct trim_loop *l = &L->loop[k];
+		int end = c->loop_first[k] + c->loop_n[k];
+		c->loop_first[k] = c->nrp;
+		c->loop_n[k] = 0;
+		if (l->n < 3)
+			continue;
+		for (i = 0; i < l->n; i++) {
+			int g = l->first + i, a = c->pt_rp[g];
+			int b = i + 1 < l->n ? c->pt_rp[g + 1] : end;
+			c->pt_rp[g] = c->nrp;
+			if (recut_piece(c, r, &L->pt[g],
+			                &L->pt[i + 1 < l->n ? g + 1 : l->first],
+			                a, b))
+				return _TRIM_ERR_GENERIC;
+		}
+		c->loop_n[k] = c->nrp - c->loop_first[k];
+	}
+	return 0;
+}
+
+/* Cut the loops against the refined grid, reusing the old pieces. */
+static int
+recut_loops(struct tri_ctx *c)
+{
+	struct recut r;
+	struct trim_rpt *old = c->rp;
+	int oldcap = c->caprp, rc, nbu = 4 * c->nu, nbv = 4 * c->nv;
+	int *buf = malloc((size_t)(c->onu + c->onv + nbu + nbv + 2) *
+	                  sizeof *buf);
+	if (!buf)
+		return trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
+	r.old = old;
+	r.mapu = buf;
+	r.mapv = buf + c->onu;
+	r.cntu = buf + c->onu + c->onv;
+	r.cntv = r.cntu + nbu + 1;
+	r.nbu = nbu;
+	r.nbv = nbv;
+	line_map(c->old, c->onu, c->U, c->nu, buf);
+	line_map(c->old + c->onu, c->onv, c->V, c->nv, buf + c->onu);
+	mark_new(c->old, c->onu, c->U, c->nu, nbu, buf + c->onu + c->onv);
+	mark_new(c->old + c->onu, c->onv, c->V, c->nv, nbv,
+	         buf + c->onu + c->onv + nbu + 1);
+	c->rp = c->rp2;
+	c->caprp = c->caprp2;
+	rc = recut_loops_with(c, &r);
+	c->rp2 = old;
+	c->caprp2 = oldcap;
+	free(buf);
+	return rc;
 }
 
 /* ------------------------------------------------------------------
@@ -979,64 +1165,63 @@ emit_cells(struct tri_ctx *c, struct mesh_state *m, struct trim_tri_out *out,
 	return 0;
 }
 
-/* Unique edges of the triangles, through the out-edges of each vertex:
- * an edge a-b is listed once, by the triangle that has it as a->b with
- * a < b, or by the only triangle that has it when no twin exists.
- * Each corner of a triangle at a records both its edges, a->next and
- * prev->a, so whether b->a exists is read from a stamp of a's in-edges:
- * a vertex of high degree (a fan centre) costs its degree, not its
- * square. */
+/* Unique edges of the triangles: every triangle side a-b goes into the
+ * bucket of its smaller end, as the larger one, and each bucket drops
+ * its repeats with a stamp (an interior edge comes twice, once from
+ * each side).  Edges come out ordered by their smaller end; a vertex of
+ * high degree (a fan centre) costs its degree, not its square.  Memory:
+ * one int per triangle side and two per vertex. */
 static int
 unique_edges(struct trim_tri_result *res)
 {
 	int n = res->npt, t, k, nseg = 0;
 	int *start = calloc((size_t)n + 2, sizeof *start);
 	int *stamp = calloc((size_t)n + 2, sizeof *stamp);
-	int *to = malloc((size_t)(3 * res->ntri + 1) * sizeof *to);
-	int *from = malloc((size_t)(3 * res->ntri + 1) * sizeof *from);
-	if (!start || !stamp || !to || !from)
+	int *big = malloc((size_t)(3 * res->ntri + 1) * sizeof *big);
+	Poledge_t *seg;
+	if (!start || !stamp || !big)
 		goto fail;
 	for (t = 1; t <= res->ntri; t++)
-		for (k = 0; k < 3; k++)
-			start[res->tri[t][k]]++;
+		for (k = 0; k < 3; k++) {
+			int a = res->tri[t][k], b = res->tri[t][(k + 1) % 3];
+			start[a < b ? a : b]++;
+		}
 	for (k = 1; k <= n + 1; k++)
 		start[k] += start[k - 1];
-	/* start[v] ends v's list; filling backwards leaves it at its
+	/* start[v] ends v's bucket; filling backwards leaves it at its
 	 * start. */
 	for (t = 1; t <= res->ntri; t++)
 		for (k = 0; k < 3; k++) {
-			int e = --start[res->tri[t][k]];
-			to[e] = res->tri[t][(k + 1) % 3];
-			from[e] = res->tri[t][(k + 2) % 3];
+			int a = res->tri[t][k], b = res->tri[t][(k + 1) % 3];
+			big[--start[a < b ? a : b]] = a < b ? b : a;
 		}
-	res->seg = malloc((size_t)(3 * res->ntri / 2 + n + 2) *
-	                  sizeof *res->seg);
-	if (!res->seg)
+	seg = malloc((size_t)(3 * res->ntri + 2) * sizeof *seg);
+	if (!seg)
 		goto fail;
 	for (k = 1; k <= n; k++) {
 		int e;
-		for (e = start[k]; e < start[k + 1]; e++)
-			stamp[from[e]] = k; /* the edge from[e]->k exists */
 		for (e = start[k]; e < start[k + 1]; e++) {
-			int b = to[e];
-			if (k > b && stamp[b] == k)
+			if (stamp[big[e]] == k)
 				continue;
+			stamp[big[e]] = k;
 			nseg++;
-			res->seg[nseg][0] = k < b ? k : b;
-			res->seg[nseg][1] = k < b ? b : k;
+			seg[nseg][0] = k;
+			seg[nseg][1] = big[e];
 		}
 	}
-	res->nseg = nseg;
 	free(start);
 	free(stamp);
-	free(to);
-	free(from);
+	free(big);
+	/* Give back the room of the edges that came twice. */
+	res->seg = realloc(seg, (size_t)(nseg + 1) * sizeof *seg);
+	if (!res->seg)
+		res->seg = seg;
+	res->nseg = nseg;
 	return 0;
 fail:
 	free(start);
 	free(stamp);
-	free(to);
-	free(from);
+	free(big);
 	return -1;
 }
 
@@ -1079,25 +1264,46 @@ compact(struct mesh_state *m, struct trim_tri_out *out,
 		return -1;
 	}
 	memset(out->tri[0], 0, sizeof out->tri[0]);
+	/* The room made for the estimate goes back. */
+	if (out->cap > out->ntri + 1) {
+		Polvert_t *p = realloc(out->tri, (size_t)(out->ntri + 1) *
+		                                 sizeof *p);
+		if (p)
+			out->tri = p;
+	}
 	res->tri = out->tri;
 	res->ntri = out->ntri;
 	out->tri = NULL;
 	free(map);
-	return unique_edges(res);
+	return 0;
 }
 
+/* Everything but the vertices (pos, gv_trim); NULLs left behind. */
 static void
-mesh_free(struct mesh_state *m)
+mesh_free_cells(struct mesh_state *m)
 {
-	free(m->pos);
 	free(m->edge_vstart);
 	free(m->rp_vid);
-	free(m->gv_trim);
 	free(m->chain);
 	free(m->cell_chain_start);
 	free(m->chain_order);
 	free(m->status);
 	free(m->queue);
+	m->edge_vstart = m->rp_vid = NULL;
+	m->chain = NULL;
+	m->cell_chain_start = m->chain_order = NULL;
+	m->status = NULL;
+	m->queue = NULL;
+}
+
+static void
+mesh_free(struct mesh_state *m)
+{
+	mesh_free_cells(m);
+	free(m->pos);
+	free(m->gv_trim);
+	m->pos = NULL;
+	m->gv_trim = NULL;
 }
 
 static int
@@ -1132,8 +1338,11 @@ build_mesh(struct tri_ctx *c, struct trim_tri_result *res)
 	m.cut.chain = m.chain;
 	m.cut.cell_chain_start = m.cell_chain_start;
 	m.cut.chain_order = m.chain_order;
-	/* Room for the usual count, so the full cells never reallocate. */
-	out.cap = 2 * ncells + 4 * c->nrp + 16;
+	/* Room for the usual count: two triangles a cell, about one a
+	 * trim point (a cut cell's polygon of n points gives n - 2); the
+	 * rare excess grows the array, and compact() gives back the
+	 * rest. */
+	out.cap = 2 * ncells + c->nrp + c->nrp / 8 + 64;
 	out.tri = malloc((size_t)out.cap * sizeof *out.tri);
 	if (!out.tri)
 		goto done;
@@ -1141,7 +1350,12 @@ build_mesh(struct tri_ctx *c, struct trim_tri_result *res)
 		rc = 1;
 		goto done;
 	}
+	/* Only the vertices are left to number: the cut pieces and the
+	 * cell tables go first, so that they never sit beside the edge
+	 * lists (the peak of the whole tessellation). */
 	rc = compact(&m, &out, res);
+	if (rc == 0)
+		rc = unique_edges(res);
 done:
 	free(out.tri);
 	mesh_free(&m);
@@ -1180,12 +1394,13 @@ trim_triangulate(const struct trim_loops *loops, Grid_par_t *g,
 	ctx_grid(&c);
 	c.loop_first = malloc((size_t)(loops->nloops + 1) * sizeof(int));
 	c.loop_n = malloc((size_t)(loops->nloops + 1) * sizeof(int));
-	if (!c.loop_first || !c.loop_n) {
+	c.pt_rp = malloc((size_t)(loops->npts + 1) * sizeof(int));
+	if (!c.loop_first || !c.loop_n || !c.pt_rp) {
 		rc = trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
 		goto done;
 	}
 	for (round = 0;; round++) {
-		if (cut_loops(&c)) {
+		if (round == 0 ? cut_loops(&c) : recut_loops(&c)) {
 			rc = _TRIM_ERR_GENERIC;
 			goto done;
 		}
@@ -1199,6 +1414,10 @@ trim_triangulate(const struct trim_loops *loops, Grid_par_t *g,
 			rc = fail_grid(&s, res, round);
 			goto done;
 		}
+		if (save_grid(&c)) {
+			rc = _TRIM_ERR_GENERIC;
+			goto done;
+		}
 		rc = check_round(&c, &s, round < 4);
 		if (rc == 0)
 			break;
@@ -1210,8 +1429,18 @@ trim_triangulate(const struct trim_loops *loops, Grid_par_t *g,
 			goto done;
 	}
 	res->rounds = round;
+	/* The refinement's scratch goes before the mesh's arrives. */
+	free(c.rp2);
+	free(c.pt_rp);
+	free(c.old);
+	c.rp2 = NULL;
+	c.pt_rp = NULL;
+	c.old = NULL;
 	rc = build_mesh(&c, res);
 done:
+	free(c.rp2);
+	free(c.pt_rp);
+	free(c.old);
 	free(c.rp);
 	free(c.loop_first);
 	free(c.loop_n);

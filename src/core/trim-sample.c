@@ -3,11 +3,14 @@
  * Part of libtrim; see COPYING for the licence.
  *
  * Distances are measured on the surface: consecutive samples p, q must
- * satisfy |S(p) - S(q)| <= CRT.  A segment is first cut into as many
- * equal pieces as its surface length (estimated from a few chords)
- * divided by CRT, then each piece is bisected until its chord fits, so a
- * piece whose ends map to nearby points while its middle wanders off
- * (a loop around a pole, say) is still caught by the length estimate.
+ * satisfy |S(p) - S(q)| <= CRT.  A segment (or a NURBS trim's knot span)
+ * is first cut into pieces of equal surface length, by the chords of a
+ * few probes (more on long segments), aimed a little under CRT; then
+ * each piece is bisected until its chord fits, so a piece whose ends
+ * map to nearby points while its middle wanders off (a loop around a
+ * pole, say) is still caught by the length estimate.  A Lipschitz bound
+ * of the surface decides some tests without evaluating (never one that
+ * would accept a chord the evaluation rejects).
  */
 #include "config.h"
 
@@ -26,12 +29,113 @@ struct sampler {
 	const nurbs_surface *nurbs;
 	int span[2]; /* knot spans of the last surface point */
 	REAL crt;
+	REAL lip[2]; /* bounds of |S_s|, |S_t| over the square (or inf) */
 	point_r2 *pt; /* growing array of samples */
 	int npts, cap;
 	struct trim_loop *loop;
 	int nloops;
 	int failed; /* error code already set */
 };
+
+/* ------------------------------------------------------------------
+ * A Lipschitz bound of the surface: |S(a) - S(b)| <= lip[0] |a.s - b.s|
+ * + lip[1] |a.t - b.t| (the mean value inequality along the segment ab,
+ * which stays in the square).  With A = w (S - c) and w the weight
+ * B-splines, S_s = (A_s - w_s (S - c)) / w, so |S_s| <= (|A_s| + |w_s|
+ * R) / w_min, R = max |P - c| (S lies in the hull of the P); A_s and
+ * w_s are B-splines whose control points are the scaled differences of
+ * those of A and w, and bound them (convex hull again).  Only used to
+ * skip evaluations whose test it decides, never to accept a chord.
+ * ---------------------------------------------------------------- */
+
+static const point_r4 *
+cp_at(const nurbs_surface *nb, int i, int j)
+{
+	return &nb->cp[i * nb->ncpv + j + 1];
+}
+
+/* Hull centre, radius and least weight of the control points. */
+static void
+hull(const nurbs_surface *nb, point_r3 *c, REAL *R, REAL *wmin)
+{
+	int i, n = nb->ncpu * nb->ncpv;
+	REAL lo[3] = { HUGE_VAL, HUGE_VAL, HUGE_VAL }, hi[3];
+	hi[0] = hi[1] = hi[2] = -HUGE_VAL;
+	*wmin = HUGE_VAL;
+	for (i = 1; i <= n; i++) {
+		const point_r4 *p = &nb->cp[i];
+		REAL v[3] = { p->x, p->y, p->z };
+		int k;
+		for (k = 0; k < 3; k++) {
+			lo[k] = v[k] < lo[k] ? v[k] : lo[k];
+			hi[k] = v[k] > hi[k] ? v[k] : hi[k];
+		}
+		*wmin = p->w < *wmin ? p->w : *wmin;
+	}
+	c->x = 0.5 * (lo[0] + hi[0]);
+	c->y = 0.5 * (lo[1] + hi[1]);
+	c->z = 0.5 * (lo[2] + hi[2]);
+	*R = 0.0;
+	for (i = 1; i <= n; i++) {
+		const point_r4 *p = &nb->cp[i];
+		REAL dx = p->x - c->x, dy = p->y - c->y, dz = p->z - c->z;
+		REAL r = sqrt(dx * dx + dy * dy + dz * dz);
+		*R = r > *R ? r : *R;
+	}
+}
+
+/* Bound of |S_s| (dir 0) or |S_t| (dir 1) in domain units. */
+static REAL
+lip_dir(const nurbs_surface *nb, int dir, const point_r3 *c, REAL R,
+        REAL wmin)
+{
+	int p = dir ? nb->degv : nb->degu;
+	int n = dir ? nb->ncpv : nb->ncpu, m = dir ? nb->ncpu : nb->ncpv;
+	const REAL *U = (dir ? nb->kv : nb->ku) + 1; /* 0-based */
+	REAL range = U[n] - U[p], amax = 0.0, wmax = 0.0;
+	int i, j;
+	for (i = 0; i + 1 < n; i++) {
+		REAL d = U[i + p + 1] - U[i + 1];
+		if (!(d > 0.0))
+			return HUGE_VAL; /* a full-multiplicity knot */
+		for (j = 0; j < m; j++) {
+			const point_r4 *a = dir ? cp_at(nb, j, i)
+			                        : cp_at(nb, i, j);
+			const point_r4 *b = dir ? cp_at(nb, j, i + 1)
+			                        : cp_at(nb, i + 1, j);
+			REAL dx = b->w * (b->x - c->x) - a->w * (a->x - c->x);
+			REAL dy = b->w * (b->y - c->y) - a->w * (a->y - c->y);
+			REAL dz = b->w * (b->z - c->z) - a->w * (a->z - c->z);
+			REAL f = p * range / d;
+			REAL da = f * sqrt(dx * dx + dy * dy + dz * dz);
+			REAL dw = f * fabs(b->w - a->w);
+			amax = da > amax ? da : amax;
+			wmax = dw > wmax ? dw : wmax;
+		}
+	}
+	return (amax + wmax * R) / wmin;
+}
+
+void
+trim_sample_lipschitz(const nurbs_surface *nb, REAL lip[2])
+{
+	point_r3 c;
+	REAL R, wmin;
+	hull(nb, &c, &R, &wmin);
+	lip[0] = lip_dir(nb, 0, &c, R, wmin);
+	lip[1] = lip_dir(nb, 1, &c, R, wmin);
+	if (!isfinite(lip[0]) || !isfinite(lip[1]) || !(wmin > 0.0))
+		lip[0] = lip[1] = HUGE_VAL;
+}
+
+/* Whether |S(a) - S(b)| <= crt follows from the bound alone (with a
+ * margin far above the rounding of the bound). */
+static int
+surely_close(const struct sampler *s, const point_r2 *a, const point_r2 *b)
+{
+	return s->lip[0] * fabs(a->x - b->x) + s->lip[1] * fabs(a->y - b->y) <=
+	       0.99 * s->crt;
+}
 
 static REAL
 dist3(const point_r3 *a, const point_r3 *b)
@@ -123,41 +227,109 @@ bisect_segment(struct sampler *s, const point_r2 *a, const point_r2 *b,
 	return bisect_segment(s, a, b, tm, &pm, t1, q1, p1, depth + 1);
 }
 
-/* Emit segment ab's points after a (b included). */
-static int
-sample_segment(struct sampler *s, const point_r2 *a, const point_r2 *b)
+/* Cumulative surface length cl[0..np] at np + 1 equally spaced
+ * parameters of segment ab (cl[0] = 0). */
+static void
+probe_lengths(struct sampler *s, const point_r2 *a, const point_r2 *b,
+              int np, REAL *cl)
 {
 	point_r3 prev, cur;
 	point_r2 q;
-	REAL len = 0.0;
-	double pieces;
-	int i, n;
+	int i;
 	surf(s, a->x, a->y, &prev);
-	for (i = 1; i <= LENGTH_PROBES; i++) {
-		lerp2(a, b, (REAL)i / LENGTH_PROBES, &q.x, &q.y);
+	cl[0] = 0.0;
+	for (i = 1; i <= np; i++) {
+		lerp2(a, b, (REAL)i / np, &q.x, &q.y);
 		surf(s, q.x, q.y, &cur);
-		len += dist3(&prev, &cur);
+		cl[i] = cl[i - 1] + dist3(&prev, &cur);
 		prev = cur;
 	}
-	pieces = ceil(len / s->crt);
-	if (!(pieces >= 1.0))
-		pieces = 1.0;
-	if (over_budget(s, pieces))
-		return -1;
-	n = (int)pieces;
+}
+
+/* Parameter where the probes' length reaches target (*k: the probe
+ * interval to start from, advanced), linear within an interval. */
+static REAL
+param_at(const REAL *cl, int np, REAL target, int *k)
+{
+	REAL d;
+	while (*k < np - 1 && cl[*k + 1] < target)
+		(*k)++;
+	d = cl[*k + 1] - cl[*k];
+	if (!(d > 0.0))
+		return (REAL)*k / np;
+	d = (target - cl[*k]) / d;
+	d = d < 0.0 ? 0.0 : (d > 1.0 ? 1.0 : d);
+	return (*k + d) / np;
+}
+
+/* Emit segment ab's points after a (b included): pieces of equal
+ * surface length (by the probes' chords, one probe per PROBE_PIECES
+ * pieces on long segments, so that a surface stretching unevenly along
+ * the segment still gets pieces that fit) aimed a little under CRT, so
+ * that the bisection, which checks every chord, seldom has to split
+ * one (a split piece costs a point and an evaluation more). */
+#define PROBE_PIECES 16
+#define MAX_PROBES 4096
+#define PIECE_AIM 0.97
+
+static int
+sample_pieces(struct sampler *s, const point_r2 *a, const point_r2 *b,
+              const REAL *cl, int np, int n)
+{
+	point_r3 prev, cur;
+	point_r2 q;
+	REAL t0 = 0.0;
+	int i, k = 0;
 	surf(s, a->x, a->y, &prev);
 	for (i = 1; i <= n; i++) {
-		REAL t0 = (REAL)(i - 1) / n, t1 = (REAL)i / n;
+		REAL t1 = 1.0;
 		if (i == n)
 			q = *b;
-		else
+		else {
+			t1 = param_at(cl, np, cl[np] * i / n, &k);
+			t1 = t1 < t0 ? t0 : t1;
 			lerp2(a, b, t1, &q.x, &q.y);
+		}
 		surf(s, q.x, q.y, &cur);
 		if (bisect_segment(s, a, b, t0, &prev, t1, &q, &cur, 0))
 			return -1;
 		prev = cur;
+		t0 = t1;
 	}
 	return 0;
+}
+
+static int
+sample_segment(struct sampler *s, const point_r2 *a, const point_r2 *b)
+{
+	REAL cl8[LENGTH_PROBES + 1], *cl = cl8;
+	double pieces;
+	int np = LENGTH_PROBES, rc;
+	probe_lengths(s, a, b, np, cl);
+	pieces = ceil(cl[np] / (PIECE_AIM * s->crt));
+	if (over_budget(s, pieces))
+		return -1;
+	if (pieces > PROBE_PIECES * LENGTH_PROBES) {
+		double want = ceil(pieces / PROBE_PIECES);
+		np = want > MAX_PROBES ? MAX_PROBES : (int)want;
+		cl = malloc((size_t)(np + 1) * sizeof *cl);
+		if (!cl) {
+			s->failed = trim_error_set(_TRIM_ERR_GENERIC,
+			                           "out of memory sampling "
+			                           "trims");
+			return -1;
+		}
+		probe_lengths(s, a, b, np, cl);
+		pieces = ceil(cl[np] / (PIECE_AIM * s->crt));
+	}
+	if (!(pieces >= 1.0))
+		pieces = 1.0;
+	rc = over_budget(s, pieces) ? -1
+	                            : sample_pieces(s, a, b, cl, np,
+	                                            (int)pieces);
+	if (cl != cl8)
+		free(cl);
+	return rc;
 }
 
 static int
@@ -196,60 +368,117 @@ bisect_curve(struct sampler *s, const nurbs_curve *c, REAL x0,
              const point_r2 *q1, const point_r3 *p1, int depth)
 {
 	REAL xm = 0.5 * (x0 + x1);
-	point_r2 qm;
+	point_r2 qm, qc;
 	point_r3 pm, pchord;
-	int split;
+	int split, have_pm = 0;
 	trim_curve_point(c, xm, &qm, NULL);
-	surf(s, qm.x, qm.y, &pm);
 	/* Chord length, and how far the polyline's midpoint maps from
-	 * the curve's on the surface. */
-	surf(s, 0.5 * (q0->x + q1->x), 0.5 * (q0->y + q1->y), &pchord);
-	split = dist3(p0, p1) > s->crt || dist3(&pm, &pchord) > s->crt;
+	 * the curve's on the surface: the Lipschitz bound settles the
+	 * second test without evaluating when the two are near in the
+	 * domain, which is the rule once the pieces are short; the
+	 * curve's midpoint on the surface is then only needed to split. */
+	qc.x = 0.5 * (q0->x + q1->x);
+	qc.y = 0.5 * (q0->y + q1->y);
+	split = dist3(p0, p1) > s->crt;
+	if (!split && !surely_close(s, &qm, &qc)) {
+		surf(s, qm.x, qm.y, &pm);
+		surf(s, qc.x, qc.y, &pchord);
+		split = dist3(&pm, &pchord) > s->crt;
+		have_pm = 1;
+	}
 	if (depth >= MAX_BISECT || !split)
 		return push_point(s, q1->x, q1->y);
+	if (!have_pm)
+		surf(s, qm.x, qm.y, &pm);
 	if (bisect_curve(s, c, x0, q0, p0, xm, &qm, &pm, depth + 1))
 		return -1;
 	return bisect_curve(s, c, xm, &qm, &pm, x1, q1, p1, depth + 1);
 }
 
-/* Sample [x0, x1] of curve c, one knot span: cut it into pieces from
- * its estimated surface length (at least 4 when curved), then bisect. */
+/* Cumulative surface length cl[0..np] at np + 1 equally spaced
+ * parameters of [x0, x1] of curve c (cl[0] = 0). */
+static void
+curve_lengths(struct sampler *s, const nurbs_curve *c, REAL x0, REAL x1,
+              int np, REAL *cl)
+{
+	point_r2 q;
+	point_r3 prev, cur;
+	int i;
+	trim_curve_point(c, x0, &q, NULL);
+	surf(s, q.x, q.y, &prev);
+	cl[0] = 0.0;
+	for (i = 1; i <= np; i++) {
+		trim_curve_point(c, x0 + (x1 - x0) * i / np, &q, NULL);
+		surf(s, q.x, q.y, &cur);
+		cl[i] = cl[i - 1] + dist3(&prev, &cur);
+		prev = cur;
+	}
+}
+
 static int
-sample_span(struct sampler *s, const nurbs_curve *c, REAL x0, REAL x1)
+curve_pieces(struct sampler *s, const nurbs_curve *c, REAL x0, REAL x1,
+             const REAL *cl, int np, int n)
 {
 	point_r2 q, qprev;
 	point_r3 p, pprev;
-	REAL len = 0.0;
-	double pieces;
-	int i, n;
-	trim_curve_point(c, x0, &qprev, NULL);
-	surf(s, qprev.x, qprev.y, &pprev);
-	for (i = 1; i <= 2 * LENGTH_PROBES; i++) {
-		trim_curve_point(c, x0 + (x1 - x0) * i / (2 * LENGTH_PROBES),
-		                 &q, NULL);
-		surf(s, q.x, q.y, &p);
-		len += dist3(&pprev, &p);
-		pprev = p;
-	}
-	pieces = ceil(len / s->crt);
-	if (!(pieces >= (c->deg > 1 ? 4.0 : 1.0)))
-		pieces = c->deg > 1 ? 4.0 : 1.0;
-	if (over_budget(s, pieces))
-		return -1;
-	n = (int)pieces;
+	REAL xa = x0;
+	int i, k = 0;
 	trim_curve_point(c, x0, &qprev, NULL);
 	surf(s, qprev.x, qprev.y, &pprev);
 	for (i = 1; i <= n; i++) {
-		REAL xa = x0 + (x1 - x0) * (i - 1) / n;
-		REAL xb = i == n ? x1 : x0 + (x1 - x0) * i / n;
+		REAL xb = x1;
+		if (i < n) {
+			xb = x0 + (x1 - x0) * param_at(cl, np, cl[np] * i / n,
+			                               &k);
+			xb = xb < xa ? xa : xb;
+		}
 		trim_curve_point(c, xb, &q, NULL);
 		surf(s, q.x, q.y, &p);
 		if (bisect_curve(s, c, xa, &qprev, &pprev, xb, &q, &p, 0))
 			return -1;
 		qprev = q;
 		pprev = p;
+		xa = xb;
 	}
 	return 0;
+}
+
+/* Sample [x0, x1] of curve c, one knot span: pieces of equal surface
+ * length as for polyline segments (at least 4 when curved), then
+ * bisection where a chord or the curve's midpoint is off by more than
+ * CRT. */
+static int
+sample_span(struct sampler *s, const nurbs_curve *c, REAL x0, REAL x1)
+{
+	REAL cl16[2 * LENGTH_PROBES + 1], *cl = cl16;
+	REAL least = c->deg > 1 ? 4.0 : 1.0;
+	double pieces;
+	int np = 2 * LENGTH_PROBES, rc;
+	curve_lengths(s, c, x0, x1, np, cl);
+	pieces = ceil(cl[np] / (PIECE_AIM * s->crt));
+	if (over_budget(s, pieces))
+		return -1;
+	if (pieces > PROBE_PIECES * np) {
+		double want = ceil(pieces / PROBE_PIECES);
+		np = want > MAX_PROBES ? MAX_PROBES : (int)want;
+		cl = malloc((size_t)(np + 1) * sizeof *cl);
+		if (!cl) {
+			s->failed = trim_error_set(_TRIM_ERR_GENERIC,
+			                           "out of memory sampling "
+			                           "trims");
+			return -1;
+		}
+		curve_lengths(s, c, x0, x1, np, cl);
+		pieces = ceil(cl[np] / (PIECE_AIM * s->crt));
+	}
+	if (!(pieces >= least))
+		pieces = least;
+	rc = over_budget(s, pieces) ? -1
+	                            : curve_pieces(s, c, x0, x1, cl, np,
+	                                           (int)pieces);
+	if (cl != cl16)
+		free(cl);
+	return rc;
 }
 
 static int
@@ -352,6 +581,7 @@ trim_sample_tree(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
 	memset(&s, 0, sizeof s);
 	s.nurbs = nurbs;
 	s.crt = crt;
+	trim_sample_lipschitz(nurbs, s.lip);
 	s.loop = calloc((size_t)(n > 0 ? n : 1), sizeof *s.loop);
 	if (!s.loop)
 		return trim_error_set(_TRIM_ERR_GENERIC,

@@ -12,6 +12,7 @@
 #include <trim/trim-ext.h>
 
 #include "core/nurbs-eval.h"
+#include "core/surface.h"
 #include "core/trim-sample.h"
 #include "eval/surfaces.h"
 #include "testlib.h"
@@ -680,6 +681,132 @@ tess_linear_growth(void)
 	ts_free(s);
 }
 
+/* The sampler's Lipschitz bound, which lets it skip evaluations, must
+ * hold: |S(a) - S(b)| <= lip_s |ds| + lip_t |dt| for random pairs, near
+ * and far, on polynomial, rational, unclamped and C0 surfaces. */
+static void
+tess_lipschitz_bound(void)
+{
+	nurbs_surface *s[6];
+	int k, i, ok = 1, tight = 0;
+	s[0] = ts_wave(6, 0.3);
+	s[1] = ts_sphere(2.0, 1.0, 0.0, -1.0);
+	s[2] = ts_octant();
+	s[3] = ts_random(3, 2, 7, 6, 1, 1);
+	s[4] = ts_random(2, 3, 6, 7, 0, 1);
+	s[5] = ts_random(3, 3, 8, 8, 1, 3);
+	for (k = 0; k < 6; k++) {
+		REAL lip[2], worst = 0.0;
+		trim_sample_lipschitz(s[k], lip);
+		CHECK(lip[0] > 0.0 && lip[1] > 0.0);
+		for (i = 0; i < 4000; i++) {
+			REAL r = i % 2 ? 1e-3 : 1.0; /* near, or anywhere */
+			REAL ax = ts_rand(), ay = ts_rand(), bound, d;
+			REAL bx = ax + r * (ts_rand() - 0.5);
+			REAL by = ay + r * (ts_rand() - 0.5);
+			point_r3 pa, pb;
+			bx = bx < 0.0 ? 0.0 : (bx > 1.0 ? 1.0 : bx);
+			by = by < 0.0 ? 0.0 : (by > 1.0 ? 1.0 : by);
+			trim_nurbs_point(s[k], ax, ay, &pa);
+			trim_nurbs_point(s[k], bx, by, &pb);
+			bound = lip[0] * fabs(ax - bx) + lip[1] * fabs(ay - by);
+			d = dist3(&pa, &pb);
+			ok &= d <= bound * (1.0 + 1e-9) + 1e-15;
+			if (bound > 0.0 && d / bound > worst)
+				worst = d / bound;
+		}
+		/* and not uselessly loose: some pair gets within 10x */
+		tight += worst > 0.1;
+	}
+	CHECK(ok);
+	CHECK_INT(tight, 6);
+	for (k = 0; k < 6; k++)
+		ts_free(s[k]);
+}
+
+/* Trim points are mapped by their own evaluator (not the row cache of
+ * the grid points): every point and normal must agree with the plain
+ * evaluators, on rational surfaces and near collapsed edges too. */
+static void
+tess_mapping_of_trim_points(void)
+{
+	nurbs_surface *s[3];
+	int k, i, ndirect = 0;
+	s[0] = ts_sphere(1.5, 0.0, 0.0, 0.0);
+	s[1] = ts_random(3, 2, 7, 6, 1, 1);
+	s[2] = ts_random(4, 3, 9, 7, 0, 1);
+	for (k = 0; k < 3; k++) {
+		Trimming_tree_t t = { TRUE, 0, NULL };
+		Trimmed_nurbs_t tn;
+		Trimmed_surface_t *ts = NULL;
+		Trim_par_t par;
+		REAL worst = 0.0;
+		tt_circle(&t, 0.4, 0.5, 0.3);
+		tt_circle(&t, 0.8, 0.03, 0.02); /* by the v = 0 edge */
+		tn.nurbs = s[k];
+		tn.tree = t;
+		Trim_set_params(_TRIM_UNIFORM, 20, 20, 0.0, 0.02, &par);
+		CHECK_INT(Trim_triangulation(&tn, &par, &ts), 0);
+		if (ts) {
+			const point_r3 *nrm;
+			Trim_new_surface(s[k], ts);
+			nrm = trim_surface_ext_of(ts)->normal;
+			CHECK(nrm != NULL);
+			for (i = 1; nrm && i <= ts->npt; i++) {
+				const point_r2 *d = &ts->domain.pt[i];
+				point_r3 p, n;
+				trim_nurbs_point(s[k], d->x, d->y, &p);
+				trim_nurbs_normal(s[k], d->x, d->y, &n);
+				worst = fmax(worst,
+				             dist3(&p, &ts->surface.pt[i]));
+				worst = fmax(worst, 1e-3 * dist3(&n, &nrm[i]));
+				ndirect += d->y != 0.0 && d->y != 1.0;
+			}
+			CHECK_MSG(worst < 1e-12, "surface %d: mapping differs "
+			          "by %g", k, worst);
+			Trim_delete_surface(ts);
+		}
+		tt_free_level(&t);
+		ts_free(s[k]);
+	}
+	CHECK(ndirect > 0);
+}
+
+/* The adaptive grid is remembered per surface and SRT: tessellating at
+ * SRT a, b, then a again gives the first result exactly, b its own. */
+static void
+tess_grid_memo(void)
+{
+	char path[4096];
+	Trimmed_nurbs_t *tn = NULL;
+	Trimmed_surface_t *ts[3] = { NULL, NULL, NULL };
+	REAL srt[3] = { 2e-3, 5e-3, 2e-3 };
+	int k, same;
+	snprintf(path, sizeof path, "%s", tl_srcpath("data/islands.tree"));
+	CHECK_INT(Trim_read_trimmed_nurbs_file(path, &tn), 0);
+	if (!tn)
+		return;
+	for (k = 0; k < 3; k++) {
+		Trim_par_t par;
+		Trim_set_params(_TRIM_ADAPTIVE, 0, 0, srt[k], srt[k], &par);
+		CHECK_INT(Trim_triangulation(tn, &par, &ts[k]), 0);
+	}
+	if (ts[0] && ts[1] && ts[2]) {
+		const Grid_par_t *a = ts[0]->grid, *c = ts[2]->grid;
+		same = a->nu == c->nu && a->nv == c->nv &&
+		       memcmp(a->u + 1, c->u + 1, a->nu * sizeof *a->u) == 0 &&
+		       memcmp(a->v + 1, c->v + 1, a->nv * sizeof *a->v) == 0 &&
+		       ts[0]->npol == ts[2]->npol &&
+		       memcmp(ts[0]->domain.pol + 1, ts[2]->domain.pol + 1,
+		              (size_t)ts[0]->npol * sizeof(Polvert_t)) == 0;
+		CHECK(same);
+		CHECK(ts[1]->grid->nu < a->nu || ts[1]->grid->nv < a->nv);
+	}
+	for (k = 0; k < 3; k++)
+		Trim_delete_surface(ts[k]);
+	Trim_free_trimmed_nurbs(tn);
+}
+
 static void
 tess_bad_arguments(void)
 {
@@ -715,6 +842,9 @@ main(void)
 	TL_RUN(tess_crt_and_srt_errors);
 	TL_RUN(tess_grid_refinement_and_error);
 	TL_RUN(tess_linear_growth);
+	TL_RUN(tess_lipschitz_bound);
+	TL_RUN(tess_mapping_of_trim_points);
+	TL_RUN(tess_grid_memo);
 	TL_RUN(tess_bad_arguments);
 	return tl_done();
 }
