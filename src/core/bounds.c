@@ -55,12 +55,6 @@ work_new(const nurbs_surface *nb)
 	return w;
 }
 
-REAL
-trim_bound_deviation(const trim_bound2 *m, REAL h, REAL k)
-{
-	return (h * h * m->muu + 2.0 * h * k * m->muv + k * k * m->mvv) / 8.0;
-}
-
 /* =====================================================================
  * Blossoms
  * =================================================================== */

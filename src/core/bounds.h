@@ -32,7 +32,11 @@
 
 /* The FMM deviation bound (h^2 Muu + 2 h k Muv + k^2 Mvv) / 8 of an
  * h x k cell with second-derivative bounds m. */
-REAL trim_bound_deviation(const trim_bound2 *m, REAL h, REAL k);
+static inline REAL
+trim_bound_deviation(const trim_bound2 *m, REAL h, REAL k)
+{
+	return (h * h * m->muu + 2.0 * h * k * m->muv + k * k * m->mvv) / 8.0;
+}
 
 /* Second-derivative bounds over [s0,s1] x [t0,t1], computed on the
  * Bezier sub-patch of that very rectangle (the tightest this module

@@ -206,6 +206,8 @@ struct plan {
 	REAL srt;
 	long limit; /* most lines a direction may have */
 	int *m, *n; /* cells per interval in u and in v */
+	REAL *au, *av; /* see start_bounds */
+	REAL *k; /* cell widths of the other direction, see widths */
 };
 
 /* Largest h with (h^2 a + 2 h k b + k^2 c) / 8 <= srt, 0 if none. */
@@ -242,49 +244,67 @@ fewest(const struct plan *pl, int dir, int I)
 {
 	const struct field *f = pl->f;
 	int nother = dir ? f->nu : f->nv, J, best = 1;
-	const REAL *b = dir ? f->bv : f->bu, *o = dir ? f->bu : f->bv;
-	REAL len = b[I + 1] - b[I];
+	const REAL *b = dir ? f->bv : f->bu;
+	REAL len = b[I + 1] - b[I], h = len;
 	for (J = 0; J < nother; J++) {
 		const trim_bound2 *M
 		    = dir ? &f->M[J * f->nv + I] : &f->M[I * f->nv + J];
-		int cnt = dir ? pl->m[J] : pl->n[J], c;
-		REAL k = (o[J + 1] - o[J]) / cnt;
+		int c;
+		REAL k = pl->k[J];
 		/* For v, the same problem with the roles swapped. */
 		trim_bound2 sw = { M->mvv, M->muv, M->muu };
 		const trim_bound2 *A = dir ? &sw : M;
+		/* Cells of width h (the most so far) already meet this
+		 * sub-rectangle's bound: it cannot raise the count, so skip
+		 * the square root.  Most are skipped; the plan is the same. */
+		if (trim_bound_deviation(A, h, k) <= pl->srt)
+			continue;
 		c = cells_for(len, widest(A->muu, A->muv, A->mvv, k, pl->srt));
 		while (c < COUNT_CAP
 		    && trim_bound_deviation(A, len / c, k) > pl->srt)
 			c++;
-		if (c > best)
+		if (c > best) {
 			best = c;
+			h = len / c;
+		}
 	}
 	return best;
 }
 
-/* A feasible start: a share theta of SRT for u, 1 - theta for v. */
+/* A feasible start: a share theta of SRT for u, 1 - theta for v.  Each
+ * interval's count follows from its largest bound (au, av). */
 static void
 start(const struct plan *pl, REAL theta)
 {
 	const struct field *f = pl->f;
 	int I, J;
 	for (I = 0; I < f->nu; I++)
-		pl->m[I] = 1;
+		pl->m[I] = cells_for(f->bu[I + 1] - f->bu[I],
+		    sqrt(8.0 * pl->srt * theta / pl->au[I]));
 	for (J = 0; J < f->nv; J++)
-		pl->n[J] = 1;
+		pl->n[J] = cells_for(f->bv[J + 1] - f->bv[J],
+		    sqrt(8.0 * pl->srt * (1 - theta) / pl->av[J]));
+}
+
+/* The largest bound a start must meet along each interval: Muu + Muv
+ * over a u interval's sub-rectangles, Mvv + Muv over a v interval's (a
+ * NaN counts as infinite, as it would in cells_for). */
+static void
+start_bounds(const struct field *f, REAL *au, REAL *av)
+{
+	int I, J;
+	for (I = 0; I < f->nu; I++)
+		au[I] = 0.0;
+	for (J = 0; J < f->nv; J++)
+		av[J] = 0.0;
 	for (I = 0; I < f->nu; I++)
 		for (J = 0; J < f->nv; J++) {
 			const trim_bound2 *M = &f->M[I * f->nv + J];
-			REAL hu
-			    = sqrt(8.0 * pl->srt * theta / (M->muu + M->muv));
-			REAL hv = sqrt(
-			    8.0 * pl->srt * (1 - theta) / (M->mvv + M->muv));
-			int cu = cells_for(f->bu[I + 1] - f->bu[I], hu);
-			int cv = cells_for(f->bv[J + 1] - f->bv[J], hv);
-			if (cu > pl->m[I])
-				pl->m[I] = cu;
-			if (cv > pl->n[J])
-				pl->n[J] = cv;
+			REAL a = M->muu + M->muv, b = M->mvv + M->muv;
+			au[I] = a > au[I] || isnan(a) ? (isnan(a) ? HUGE_VAL : a)
+			                              : au[I];
+			av[J] = b > av[J] || isnan(b) ? (isnan(b) ? HUGE_VAL : b)
+			                              : av[J];
 		}
 }
 
@@ -298,6 +318,19 @@ total(const int *c, int n)
 	return s;
 }
 
+/* The cell widths across the intervals of the other direction than
+ * dir, which stay fixed while dir's counts are chosen. */
+static void
+widths(const struct plan *pl, int dir)
+{
+	const struct field *f = pl->f;
+	const REAL *o = dir ? f->bu : f->bv;
+	const int *cnt = dir ? pl->m : pl->n;
+	int J, n = dir ? f->nu : f->nv;
+	for (J = 0; J < n; J++)
+		pl->k[J] = (o[J + 1] - o[J]) / cnt[J];
+}
+
 /* Run the plan for one share theta; returns the line counts. */
 static void
 plan_run(const struct plan *pl, REAL theta, long *lu, long *lv)
@@ -305,8 +338,10 @@ plan_run(const struct plan *pl, REAL theta, long *lu, long *lv)
 	int round, I;
 	start(pl, theta);
 	for (round = 0; round < 2; round++) {
+		widths(pl, 0);
 		for (I = 0; I < pl->f->nu; I++)
 			pl->m[I] = fewest(pl, 0, I);
+		widths(pl, 1);
 		for (I = 0; I < pl->f->nv; I++)
 			pl->n[I] = fewest(pl, 1, I);
 	}
@@ -359,6 +394,41 @@ plan_best(const struct plan *pl, struct choice *ch)
 	}
 }
 
+/* A plan on field f with its scratch: counts and the best counts (ints),
+ * start bounds and widths (reals).  Returns -1 when out of memory. */
+static int
+plan_init(struct plan *pl, struct choice *ch, const struct field *f,
+    REAL srt, long limit)
+{
+	size_t n = (size_t)f->nu + (size_t)f->nv;
+	int *buf = malloc(2 * n * sizeof *buf);
+	REAL *rbuf = malloc(2 * n * sizeof *rbuf);
+	if (!buf || !rbuf) {
+		free(buf);
+		free(rbuf);
+		return -1;
+	}
+	pl->f = f;
+	pl->srt = srt;
+	pl->limit = limit;
+	pl->m = buf;
+	pl->n = buf + f->nu;
+	ch->bm = buf + n;
+	ch->bn = ch->bm + f->nu;
+	pl->au = rbuf;
+	pl->av = rbuf + f->nu;
+	pl->k = rbuf + n;
+	start_bounds(f, pl->au, pl->av);
+	return 0;
+}
+
+static void
+plan_fini(struct plan *pl)
+{
+	free(pl->m);
+	free(pl->au);
+}
+
 /* Plan on one field; the grid is written when this plan has fewer cells
  * than *best (then updated). */
 static int
@@ -367,16 +437,8 @@ plan_field(
 {
 	struct plan pl;
 	struct choice ch;
-	int *buf = malloc(2 * (size_t)(f->nu + f->nv) * sizeof *buf);
-	if (!buf)
+	if (plan_init(&pl, &ch, f, srt, _TRIM_MAXISO) != 0)
 		return trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
-	pl.f = f;
-	pl.srt = srt;
-	pl.limit = _TRIM_MAXISO;
-	pl.m = buf;
-	pl.n = buf + f->nu;
-	ch.bm = buf + f->nu + f->nv;
-	ch.bn = ch.bm + f->nu;
 	plan_best(&pl, &ch);
 	if (ch.cells < 0 && need[0] == 0)
 		need[0] = ch.need[0], need[1] = ch.need[1];
@@ -386,13 +448,13 @@ plan_field(
 		if (trim_grid_alloc(g, (int)total(ch.bm, f->nu) + 1,
 		        (int)total(ch.bn, f->nv) + 1)
 		    != 0) {
-			free(buf);
+			plan_fini(&pl);
 			return Trim_error_state()->number;
 		}
 		place(f->bu, f->nu, ch.bm, g->u);
 		place(f->bv, f->nv, ch.bn, g->v);
 	}
-	free(buf);
+	plan_fini(&pl);
 	return 0;
 }
 
@@ -520,16 +582,9 @@ refine_plan(
 	struct field fs = { t->nsu, t->nsv, t->bu, t->bv, t->span };
 	struct plan pl;
 	struct choice ch;
-	int *buf = malloc(2 * (size_t)(t->nsu + t->nsv) * sizeof *buf), st = 0;
-	if (!buf)
+	int st = 0;
+	if (plan_init(&pl, &ch, &fs, srt, COUNT_CAP) != 0)
 		return trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
-	pl.f = &fs;
-	pl.srt = srt;
-	pl.limit = COUNT_CAP;
-	pl.m = buf;
-	pl.n = buf + t->nsu;
-	ch.bm = buf + t->nsu + t->nsv;
-	ch.bn = ch.bm + t->nsu;
 	plan_best(&pl, &ch);
 	if (ch.cells < 0 || reduce_counts(ch.bm, t->nsu, fu) != 0
 	    || reduce_counts(ch.bn, t->nsv, fv) != 0)
@@ -543,7 +598,7 @@ refine_plan(
 		place(t->bu, t->nsu, ch.bm, g->u);
 		place(t->bv, t->nsv, ch.bn, g->v);
 	}
-	free(buf);
+	plan_fini(&pl);
 	return st;
 }
 

@@ -128,6 +128,7 @@ bench_ladder(bench_run_fn run, void *ctx, const Trimmed_nurbs_t *tn, REAL p0,
 struct trim_ctx {
 	Trimmed_nurbs_t *tn;
 	REAL srt;
+	int calls;
 };
 
 /* One tessellation and mapping; its time in *ms. */
@@ -152,7 +153,13 @@ trim_run(void *ctx, REAL crt, struct bench_mesh *m, int *ntri)
 	Trimmed_surface_t *ts;
 	Trim_par_t par;
 	double ms;
-	Trim_set_params(_TRIM_ADAPTIVE, 0, 0, c->srt, crt, &par);
+	/* libtrim remembers the grid it planned for the last SRT of a
+	 * surface (the editor's CRT slider keeps SRT); each run here asks
+	 * for an SRT a hair different, so every time is that of a new
+	 * request, as GLU's are.  The per-surface bounds table stays (the
+	 * first run of a surface, "1st ms", shows its cost). */
+	REAL srt = c->srt * (1.0 - 1e-12 * c->calls++);
+	Trim_set_params(_TRIM_ADAPTIVE, 0, 0, srt, crt, &par);
 	/* An SRT or CRT libtrim refuses ends the ladder: finer ones would
 	 * be refused too. */
 	if (trim_once(c->tn, &par, &ts, &ms))
@@ -177,7 +184,7 @@ bench_trim_match(Trimmed_nurbs_t *tn, REAL target, enum bench_match how,
 	REAL mult = how == BENCH_MATCH_GEOM ? 8.0 : 1.0;
 	r->found = 0;
 	for (; mult >= 1.0; mult /= 2.0) {
-		struct trim_ctx c = { tn, mult * target };
+		struct trim_ctx c = { tn, mult * target, 0 };
 		struct bench_run t;
 		bench_ladder(trim_run, &c, tn, bench_diagonal(tn->nurbs) / 30.0,
 		             BENCH_CRT_STEPS, target, how, 50000000, 1e5,
@@ -284,6 +291,11 @@ bench_print_legend(const char *other, const char *ladder)
 	       "ms: best of %d runs; 1st ms: the first run with that "
 	       "parameter (libtrim's bounds table is cached by surface\n"
 	       "  contents, so only the first parameter tried on a surface "
-	       "pays for it); ratio = libtrim ms / %s ms.\n",
+	       "pays for it; its memo of the last grid\n"
+	       "  plan is defeated: every libtrim run asks for an SRT a hair "
+	       "different); ratio = libtrim ms / %s ms.\n"
+	       "Each run's output is new memory for both tools (libtrim: "
+	       "a new mesh with points and normals; GLU: a soup\n"
+	       "  of positions and normals).\n",
 	       other, ladder, BENCH_RUNS, other);
 }

@@ -13,9 +13,12 @@
  * first) and the closest-point distance to the surface.  The search is
  * symmetric (bench-common.h): for each target accuracy (1e-2, 1e-3,
  * 1e-4 of the diagonal) both tools' parameters are searched, libtrim's
- * CRT (with SRT = target) and GLU's tolerance, each for its cheapest run
- * whose deviation meets the target; a tool that cannot get there prints
- * n/a.  The first table matches on
+ * CRT (with SRT = target; in the geometric table SRT = 8, 4, 2, 1 x
+ * target) and GLU's tolerance, each for its cheapest run whose deviation
+ * meets the target; a tool that cannot get there prints n/a.  Both
+ * produce the same output in fresh memory each run: libtrim a new mesh
+ * with points and normals, GLU (normal callback on) a soup holding each
+ * vertex's position and normal.  The first table matches on
  * max(interior, boundary), the second on max(closest, boundary), the
  * geometric error (a tool may follow the geometry but not the
  * parametrization).  Times are the best of several runs in this
@@ -36,39 +39,54 @@
 #include "bench-common.h"
 
 /* ------------------------------------------------------------------
- * A triangle soup in the domain (from GLU's strips and fans).
+ * GLU's output: a triangle soup (from its strips and fans) of what a
+ * program keeps of a tessellation, as libtrim's mesh holds it: each
+ * vertex's position and normal, and its (u, v) for the measures.
  * ---------------------------------------------------------------- */
 
+struct soup_vertex {
+	REAL uv[2];
+	GLfloat xyz[3], nrm[3];
+};
+
 struct soup {
-	REAL (*uv)[2];
+	struct soup_vertex *v;
 	int n, cap; /* vertices, three per triangle */
-	/* the current primitive */
+	/* the current primitive and vertex */
 	GLenum type;
-	REAL prim[2][2];
+	struct soup_vertex prim[2], cur;
 	int nprim;
-	REAL cur_uv[2];
 };
 
 static struct soup soup;
 
+/* Each run's soup starts in fresh memory, as each libtrim run returns a
+ * new mesh: neither tool reuses the last run's output buffers. */
 static void
-soup_push(const REAL *p)
+soup_reset(void)
+{
+	free(soup.v);
+	soup.v = NULL;
+	soup.n = soup.cap = 0;
+}
+
+static void
+soup_push(const struct soup_vertex *p)
 {
 	if (soup.n == soup.cap) {
-		soup.cap = soup.cap ? 2 * soup.cap : 1 << 16;
-		soup.uv = realloc(soup.uv, (size_t)soup.cap * sizeof *soup.uv);
-		if (!soup.uv) {
+		soup.cap = soup.cap ? 2 * soup.cap : 1 << 12;
+		soup.v = realloc(soup.v, (size_t)soup.cap * sizeof *soup.v);
+		if (!soup.v) {
 			fprintf(stderr, "bench-tess: out of memory\n");
 			exit(1);
 		}
 	}
-	soup.uv[soup.n][0] = p[0];
-	soup.uv[soup.n][1] = p[1];
-	soup.n++;
+	soup.v[soup.n++] = *p;
 }
 
 static void
-tri3(const REAL *a, const REAL *b, const REAL *c)
+tri3(const struct soup_vertex *a, const struct soup_vertex *b,
+     const struct soup_vertex *c)
 {
 	soup_push(a);
 	soup_push(b);
@@ -85,42 +103,41 @@ cb_begin(GLenum type)
 static void GLAPIENTRY
 cb_texcoord(GLfloat *t)
 {
-	soup.cur_uv[0] = t[0];
-	soup.cur_uv[1] = t[1];
+	soup.cur.uv[0] = t[0];
+	soup.cur.uv[1] = t[1];
 }
 
-/* The vertex callback follows the texture one for the same vertex. */
+static void GLAPIENTRY
+cb_normal(GLfloat *n)
+{
+	memcpy(soup.cur.nrm, n, sizeof soup.cur.nrm);
+}
+
+/* The vertex callback follows the texture and normal ones of the same
+ * vertex. */
 static void GLAPIENTRY
 cb_vertex(GLfloat *v)
 {
-	REAL *p = soup.cur_uv;
-	(void)v;
+	const struct soup_vertex *p = &soup.cur;
+	memcpy(soup.cur.xyz, v, sizeof soup.cur.xyz);
+	if (soup.nprim < 2) {
+		soup.prim[soup.nprim++] = *p;
+		return;
+	}
 	switch (soup.type) {
 	case GL_TRIANGLES:
-		if (soup.nprim < 2) {
-			memcpy(soup.prim[soup.nprim++], p, sizeof soup.prim[0]);
-			return;
-		}
-		tri3(soup.prim[0], soup.prim[1], p);
+		tri3(&soup.prim[0], &soup.prim[1], p);
 		soup.nprim = 0;
 		return;
 	case GL_TRIANGLE_FAN:
-		if (soup.nprim < 2) {
-			memcpy(soup.prim[soup.nprim++], p, sizeof soup.prim[0]);
-			return;
-		}
-		tri3(soup.prim[0], soup.prim[1], p);
-		memcpy(soup.prim[1], p, sizeof soup.prim[1]);
+		tri3(&soup.prim[0], &soup.prim[1], p);
+		soup.prim[1] = *p;
 		return;
 	case GL_TRIANGLE_STRIP:
 	case GL_QUAD_STRIP:
-		if (soup.nprim < 2) {
-			memcpy(soup.prim[soup.nprim++], p, sizeof soup.prim[0]);
-			return;
-		}
-		tri3(soup.prim[0], soup.prim[1], p);
-		memcpy(soup.prim[0], soup.prim[1], sizeof soup.prim[0]);
-		memcpy(soup.prim[1], p, sizeof soup.prim[1]);
+		tri3(&soup.prim[0], &soup.prim[1], p);
+		soup.prim[0] = soup.prim[1];
+		soup.prim[1] = *p;
 		return;
 	default:
 		return; /* lines and points carry no area */
@@ -294,6 +311,7 @@ glu_new(REAL tol)
 	gluNurbsProperty(nb, GLU_DISPLAY_MODE, GLU_FILL);
 	gluNurbsCallback(nb, GLU_NURBS_BEGIN, (void (*)(void))cb_begin);
 	gluNurbsCallback(nb, GLU_NURBS_VERTEX, (void (*)(void))cb_vertex);
+	gluNurbsCallback(nb, GLU_NURBS_NORMAL, (void (*)(void))cb_normal);
 	gluNurbsCallback(nb, GLU_NURBS_TEXTURE_COORD,
 	                 (void (*)(void))cb_texcoord);
 	gluNurbsCallback(nb, GLU_NURBS_END, (void (*)(void))cb_end);
@@ -303,7 +321,7 @@ glu_new(REAL tol)
 static void
 glu_run(GLUnurbs *nb, struct glu_input *in, const Trimming_tree_t *tree)
 {
-	soup.n = 0;
+	soup_reset();
 	gluBeginSurface(nb);
 	gluNurbsSurface(nb, 4, in->tex_k, 4, in->tex_k, 4, 2, in->tex_cp, 2,
 	                2, GL_MAP2_TEXTURE_COORD_2);
@@ -328,7 +346,7 @@ soup_mesh(struct bench_mesh *m)
 	int i;
 	bench_mesh_clear(m);
 	for (i = 0; i < soup.n; i++)
-		bench_mesh_add_vertex(m, soup.uv[i][0], soup.uv[i][1]);
+		bench_mesh_add_vertex(m, soup.v[i].uv[0], soup.v[i].uv[1]);
 	for (i = 0; i + 2 < soup.n; i += 3)
 		bench_mesh_add_tri(m, i, i + 1, i + 2);
 	bench_mesh_weld(m, 2e-6);
@@ -428,6 +446,6 @@ main(void)
 	bench_print_legend("GLU", "tolerance = target x 16, 8, 4, ...");
 	bench_50k("baseline.tree");
 	bench_mesh_free(&m);
-	free(soup.uv);
+	soup_reset();
 	return 0;
 }
