@@ -17,6 +17,7 @@
 
 #include <glib/gi18n.h>
 
+#include "dedit-dialogs.h"
 #include "dedit-settings.h"
 #include "dedit-window-private.h"
 #include "model/dedit-file.h"
@@ -302,6 +303,8 @@ invalid_response_cb(GtkDialog *d, int response, DeditWindow *win)
 {
 	char *path = g_strdup(g_object_get_data(G_OBJECT(d), "dedit-path"));
 
+	if (win->invalid_dialog == GTK_WIDGET(d))
+		win->invalid_dialog = NULL;
 	gtk_widget_destroy(GTK_WIDGET(d));
 	if (response == GTK_RESPONSE_ACCEPT)
 		save_now(win, path);
@@ -314,26 +317,32 @@ invalid_response_cb(GtkDialog *d, int response, DeditWindow *win)
 static void
 save_checked(DeditWindow *win, const char *path)
 {
-	GtkWidget *d;
+	char *why;
 
 	if (dedit_model_is_valid(model_of(win))) {
 		save_now(win, path);
 		return;
 	}
-	d = gtk_message_dialog_new(GTK_WINDOW(win),
-	    GTK_DIALOG_MODAL | GTK_DIALOG_DESTROY_WITH_PARENT,
-	    GTK_MESSAGE_WARNING, GTK_BUTTONS_NONE,
-	    _("The trimming curves have problems"));
-	gtk_message_dialog_format_secondary_text(GTK_MESSAGE_DIALOG(d),
+	if (win->invalid_dialog)
+		gtk_widget_destroy(win->invalid_dialog);
+	why = g_strdup_printf(
 	    _("%s\n\nThe file may not be usable by other programs, or the "
 	      "library may refuse to write it. Save anyway?"),
 	    win->problem_text ? win->problem_text : "");
-	gtk_dialog_add_buttons(GTK_DIALOG(d), _("_Cancel"), GTK_RESPONSE_CANCEL,
-	    _("Save _Anyway"), GTK_RESPONSE_ACCEPT, NULL);
-	g_object_set_data_full(
-	    G_OBJECT(d), "dedit-path", g_strdup(path), g_free);
-	g_signal_connect(d, "response", G_CALLBACK(invalid_response_cb), win);
-	gtk_widget_show(d);
+	win->invalid_dialog = dedit_message_dialog_show(GTK_WINDOW(win),
+	    GTK_MESSAGE_WARNING, _("The trimming curves have problems"), why,
+	    GTK_RESPONSE_CANCEL, G_CALLBACK(invalid_response_cb), win,
+	    _("_Cancel"), GTK_RESPONSE_CANCEL, _("Save _Anyway"),
+	    GTK_RESPONSE_ACCEPT, NULL);
+	g_object_set_data_full(G_OBJECT(win->invalid_dialog), "dedit-path",
+	    g_strdup(path), g_free);
+	g_free(why);
+}
+
+GtkWidget *
+dedit_window_get_invalid_dialog(DeditWindow *win)
+{
+	return win->invalid_dialog;
 }
 
 static void
@@ -358,27 +367,13 @@ save_as_response_cb(GtkNativeDialog *dialog, int response, DeditWindow *win)
 static void
 save_as_ask(DeditWindow *win)
 {
-	const char *path = dedit_document_get_path(win->doc);
-	char *base = g_path_get_basename(path ? path : _("untitled"));
-	char *dot = strrchr(base, '.'), *name;
-	GtkFileChooserNative *fc = gtk_file_chooser_native_new(
-	    _("Save the Trimmed Surface"), GTK_WINDOW(win),
-	    GTK_FILE_CHOOSER_ACTION_SAVE, _("_Save"), _("_Cancel"));
 	GtkFileFilter *f = gtk_file_filter_new();
 
-	if (dot)
-		*dot = '\0';
-	name = g_strconcat(base, ".tree", NULL);
 	gtk_file_filter_set_name(f, _("Trimmed NURBS (.tree)"));
 	gtk_file_filter_add_pattern(f, "*.tree");
-	gtk_file_chooser_add_filter(GTK_FILE_CHOOSER(fc), f);
-	gtk_file_chooser_set_current_name(GTK_FILE_CHOOSER(fc), name);
-	gtk_file_chooser_set_do_overwrite_confirmation(
-	    GTK_FILE_CHOOSER(fc), TRUE);
-	g_signal_connect(fc, "response", G_CALLBACK(save_as_response_cb), win);
-	gtk_native_dialog_show(GTK_NATIVE_DIALOG(fc));
-	g_free(name);
-	g_free(base);
+	dedit_save_chooser_show(GTK_WINDOW(win), _("Save the Trimmed Surface"),
+	    dedit_document_get_path(win->doc), _("untitled"), ".tree", f,
+	    G_CALLBACK(save_as_response_cb), win);
 }
 
 /* Save: a .tree keeps its name; a .db or an untitled one asks. */
@@ -459,27 +454,21 @@ confirm(DeditWindow *win, int kind, GFile *file)
 {
 	DeditModel *m = model_of(win);
 	const char *path = dedit_document_get_path(win->doc);
-	char *base = path ? g_path_get_basename(path) : g_strdup(_("Untitled"));
-	GtkWidget *d;
+	char *base, *primary;
 
-	if (!m || !dedit_model_is_modified(m) || win->confirm_dialog) {
-		g_free(base);
+	if (!m || !dedit_model_is_modified(m) || win->confirm_dialog)
 		return !win->confirm_dialog;
-	}
 	win->after_kind = kind;
 	g_set_object(&win->after_confirm, file);
-	d = gtk_message_dialog_new(GTK_WINDOW(win),
-	    GTK_DIALOG_MODAL | GTK_DIALOG_DESTROY_WITH_PARENT,
-	    GTK_MESSAGE_QUESTION, GTK_BUTTONS_NONE,
-	    _("Save the changes to “%s”?"), base);
-	gtk_message_dialog_format_secondary_text(GTK_MESSAGE_DIALOG(d), "%s",
-	    _("If you don't save, your changes will be lost."));
-	gtk_dialog_add_buttons(GTK_DIALOG(d), _("_Discard"), RESPONSE_DISCARD,
-	    _("_Cancel"), GTK_RESPONSE_CANCEL, _("_Save"), RESPONSE_SAVE, NULL);
-	gtk_dialog_set_default_response(GTK_DIALOG(d), RESPONSE_SAVE);
-	g_signal_connect(d, "response", G_CALLBACK(confirm_response_cb), win);
-	win->confirm_dialog = d;
-	gtk_widget_show(d);
+	base = path ? g_path_get_basename(path) : g_strdup(_("Untitled"));
+	primary = g_strdup_printf(_("Save the changes to “%s”?"), base);
+	win->confirm_dialog = dedit_message_dialog_show(GTK_WINDOW(win),
+	    GTK_MESSAGE_QUESTION, primary,
+	    _("If you don't save, your changes will be lost."), RESPONSE_SAVE,
+	    G_CALLBACK(confirm_response_cb), win, _("_Discard"),
+	    RESPONSE_DISCARD, _("_Cancel"), GTK_RESPONSE_CANCEL, _("_Save"),
+	    RESPONSE_SAVE, NULL);
+	g_free(primary);
 	g_free(base);
 	return FALSE;
 }
@@ -807,6 +796,10 @@ dedit_window_edit_dispose(DeditWindow *win)
 	if (win->confirm_dialog) {
 		gtk_widget_destroy(win->confirm_dialog);
 		win->confirm_dialog = NULL;
+	}
+	if (win->invalid_dialog) {
+		gtk_widget_destroy(win->invalid_dialog);
+		win->invalid_dialog = NULL;
 	}
 	g_clear_object(&win->after_confirm);
 	g_clear_pointer(&win->recovery_path, g_free);

@@ -8,8 +8,14 @@
  * into, exactly as the guide's examples do with windows of their own.  The
  * draw handler renders into the pixmap and copies it to the window: GTK
  * only asks for a redraw on exposes, resizes and our own queue_draw.
- * Where Xlib cannot serve (no X11 display, 8-bit PseudoColor, which GTK 3
- * draws wrongly) the pane paints the frame libtrim renders into memory.
+ * Where Xlib cannot serve (no X11 display; a window whose visual is not
+ * the screen's default TrueColor one, as on an 8-bit PseudoColor screen
+ * where the window borrows a TrueColor visual because GTK 3 cannot draw
+ * with a palette; Trim_init() or Trim_visual_create() failing) the pane
+ * paints the frame libtrim renders into memory.
+ *
+ * HiDPI: the allocation is in logical pixels, the X window and the
+ * frames are scale factor times larger; events stay logical.
  */
 #include "config.h"
 
@@ -39,7 +45,7 @@ struct _DeditSurfaceView {
 
 	/* X path */
 	gboolean x_ok;
-	const char *fallback;
+	char *fallback; /* why the X path is not used, or NULL */
 	Display *dpy;
 	TWin_t win;
 	Pixmap pixmap;
@@ -60,7 +66,7 @@ struct _DeditSurfaceView {
 	double drag_x, drag_y;
 };
 
-enum { PROP_0, PROP_MODE, N_PROPS };
+enum { PROP_0, PROP_MODE, PROP_FALLBACK, N_PROPS };
 static GParamSpec *props[N_PROPS];
 enum { SIGNAL_DRAWN, N_SIGNALS };
 static guint signals[N_SIGNALS];
@@ -253,76 +259,89 @@ ensure_pixmap(DeditSurfaceView *view, int w, int h)
 	return TRUE;
 }
 
-static void
+static void fall_back(DeditSurfaceView *view, char *reason);
+
+/* FALSE when libtrim refused the window: the pane falls back. */
+static gboolean
 ensure_visual(DeditSurfaceView *view)
 {
 	Trimmed_surface_t *vt[1];
 
 	if (!view->visual_dirty && view->visid >= 0)
-		return;
+		return TRUE;
 	view->visual_dirty = FALSE;
 	destroy_visual(view);
 	if (!view->shown)
-		return;
+		return TRUE;
 	vt[0] = (Trimmed_surface_t *)view->shown;
 	if (Trim_visual_create(
 	        &view->win, &view->vis, &view->attr, vt, 1, &view->visid)
 	    != 0) {
-		g_warning("Trim_visual_create: %s", Trim_error_msg());
 		view->visid = -1;
+		fall_back(view,
+		    g_strdup_printf(_("the X visualization failed: %s"),
+		        Trim_error_msg()));
+		return FALSE;
 	}
+	return TRUE;
 }
 
+/* The mark at device size w x h; s is the scale factor. */
 static void
-draw_mark_x(DeditSurfaceView *view, int w, int h)
+draw_mark_x(DeditSurfaceView *view, int w, int h, int s)
 {
-	int x, y;
+	int x, y, r = 6 * s, d = 2 * r;
 
 	if (!mark_position(view, w, h, &x, &y))
 		return;
 	XSetLineAttributes(
-	    view->dpy, view->gc, 3, LineSolid, CapRound, JoinRound);
+	    view->dpy, view->gc, 3 * (unsigned)s, LineSolid, CapRound, JoinRound);
 	XSetForeground(view->dpy, view->gc, _trim_grey[_TRIM_NGREY - 1]);
-	XDrawArc(view->dpy, view->pixmap, view->gc, x - 6, y - 6, 12, 12, 0,
-	    360 * 64);
+	XDrawArc(view->dpy, view->pixmap, view->gc, x - r, y - r, (unsigned)d,
+	    (unsigned)d, 0, 360 * 64);
 	XSetLineAttributes(
-	    view->dpy, view->gc, 1, LineSolid, CapRound, JoinRound);
+	    view->dpy, view->gc, (unsigned)s, LineSolid, CapRound, JoinRound);
 	XSetForeground(view->dpy, view->gc, _trim_grey[0]);
-	XDrawArc(view->dpy, view->pixmap, view->gc, x - 6, y - 6, 12, 12, 0,
-	    360 * 64);
-	XFillArc(
-	    view->dpy, view->pixmap, view->gc, x - 2, y - 2, 4, 4, 0, 360 * 64);
+	XDrawArc(view->dpy, view->pixmap, view->gc, x - r, y - r, (unsigned)d,
+	    (unsigned)d, 0, 360 * 64);
+	XFillArc(view->dpy, view->pixmap, view->gc, x - 2 * s, y - 2 * s,
+	    4 * (unsigned)s, 4 * (unsigned)s, 0, 360 * 64);
 }
 
-static void
-render_x(DeditSurfaceView *view, cairo_t *cr, int w, int h)
+/* Render at device size w x h (the allocation times scale s).  FALSE
+ * when the X path failed and the pane has fallen back. */
+static gboolean
+render_x(DeditSurfaceView *view, cairo_t *cr, int w, int h, int s)
 {
 	if (ensure_pixmap(view, w, h))
 		view->visual_dirty = TRUE;
-	ensure_visual(view);
+	if (!ensure_visual(view))
+		return FALSE;
 	XSetForeground(view->dpy, view->gc, _trim_grey[0]);
 	XFillRectangle(
 	    view->dpy, view->pixmap, view->gc, 0, 0, (unsigned)w, (unsigned)h);
 	if (view->visid >= 0 && view->view_set
 	    && Trim_visual_do(view->visid, &view->view) != 0)
 		g_warning("Trim_visual_do: %s", Trim_error_msg());
-	draw_mark_x(view, w, h);
+	draw_mark_x(view, w, h, s);
 	/* GDK does not flush cairo to a native child by itself; flush what
 	 * it may hold before Xlib writes the window. */
 	cairo_surface_flush(cairo_get_target(cr));
 	XCopyArea(view->dpy, view->pixmap, view->win.winid, view->gc, 0, 0,
 	    (unsigned)w, (unsigned)h, 0, 0);
 	XFlush(view->dpy);
+	return TRUE;
 }
 
 /* ------------------------------------------------------------------
  * The fallback: draw the frame through cairo
  * ---------------------------------------------------------------- */
 
-/* The frame libtrim rendered in memory, with the mark, as a cairo image
- * that is also what the 3D export saves. */
+/* The frame libtrim rendered in memory at device size w x h, with the
+ * mark, as a cairo image that is also what the 3D export saves; its
+ * device scale s makes it paint over the logical allocation. */
 static void
-render_offscreen(DeditSurfaceView *view, int w, int h)
+render_offscreen(DeditSurfaceView *view, int w, int h, int s)
 {
 	Trimmed_surface_t *vt[1];
 	const unsigned int *px;
@@ -358,27 +377,31 @@ render_offscreen(DeditSurfaceView *view, int w, int h)
 	cairo_surface_mark_dirty(view->frame);
 	if (mark_position(view, w, h, &x, &y)) {
 		cairo_t *cr = cairo_create(view->frame);
-		cairo_arc(cr, x, y, 6, 0, 2 * G_PI);
+		cairo_arc(cr, x, y, 6 * s, 0, 2 * G_PI);
 		cairo_set_source_rgb(cr, 1, 1, 1);
-		cairo_set_line_width(cr, 3);
+		cairo_set_line_width(cr, 3 * s);
 		cairo_stroke_preserve(cr);
 		cairo_set_source_rgb(cr, 0, 0, 0);
-		cairo_set_line_width(cr, 1);
+		cairo_set_line_width(cr, s);
 		cairo_stroke(cr);
 		cairo_destroy(cr);
 	}
+	cairo_surface_set_device_scale(view->frame, s, s);
 }
 
 static void
-render_fallback(DeditSurfaceView *view, cairo_t *cr, int w, int h)
+render_fallback(DeditSurfaceView *view, cairo_t *cr, int w, int h, int s)
 {
-	render_offscreen(view, w, h);
+	render_offscreen(view, w * s, h * s, s);
 	cairo_set_source_rgb(cr, 0, 0, 0);
 	cairo_paint(cr);
 	if (view->frame) {
 		cairo_set_source_surface(cr, view->frame, 0, 0);
 		cairo_paint(cr);
 	}
+	/* The pane may be a native child (after a failed X path): GDK does
+	 * not flush cairo there by itself. */
+	cairo_surface_flush(cairo_get_target(cr));
 }
 
 static gboolean
@@ -387,14 +410,13 @@ dedit_surface_view_draw(GtkWidget *widget, cairo_t *cr)
 	DeditSurfaceView *view = DEDIT_SURFACE_VIEW(widget);
 	int w = gtk_widget_get_allocated_width(widget);
 	int h = gtk_widget_get_allocated_height(widget);
+	int s = MAX(gtk_widget_get_scale_factor(widget), 1);
 	gint64 t0 = g_get_monotonic_time();
 
 	if (w < 2 || h < 2)
 		return TRUE;
-	if (view->x_ok)
-		render_x(view, cr, w, h);
-	else
-		render_fallback(view, cr, w, h);
+	if (!view->x_ok || !render_x(view, cr, w * s, h * s, s))
+		render_fallback(view, cr, w, h, s);
 	view->render_ms = (double)(g_get_monotonic_time() - t0) / 1000.0;
 	view->drawn_generation = view->generation;
 	if (view->shown)
@@ -406,21 +428,71 @@ dedit_surface_view_draw(GtkWidget *widget, cairo_t *cr)
  * Realize: decide between Xlib and the fallback.
  * ---------------------------------------------------------------- */
 
-static const char *
+/* Pixels of visual a (depth da) mean what they mean in b (depth db):
+ * GDK may pick another TrueColor visual than the default one (a GLX
+ * capable one), which is as good when depth and masks agree. */
+static gboolean
+same_pixels(const Visual *a, const Visual *b, int da, int db)
+{
+	return a->class == b->class && da == db && a->red_mask == b->red_mask
+	    && a->green_mask == b->green_mask && a->blue_mask == b->blue_mask;
+}
+
+/* Why libtrim cannot draw into this widget's window (a new string), or
+ * NULL.  libtrim draws with the screen's default visual and colormap
+ * (the guide's programs do), so the window must have that visual, and
+ * it must be TrueColor: GTK 3 itself cannot draw with a palette. */
+static char *
 x_unusable(GtkWidget *widget)
 {
 	GdkDisplay *gd = gtk_widget_get_display(widget);
 	GdkVisual *gv;
+	Visual *xv;
+	Display *dpy;
 
 	if (!GDK_IS_X11_DISPLAY(gd))
-		return _("not an X11 display");
+		return g_strdup(_("not an X11 display"));
+	dpy = gdk_x11_display_get_xdisplay(gd);
+	xv = DefaultVisual(dpy, DefaultScreen(dpy));
+	if (xv->class != TrueColor)
+		return g_strdup_printf(_("the screen is %d-bit %s, not TrueColor"),
+		    DefaultDepth(dpy, DefaultScreen(dpy)),
+		    xv->class == PseudoColor ? "PseudoColor"
+		    : xv->class == DirectColor ? "DirectColor"
+		    : xv->class == GrayScale   ? "GrayScale"
+		                               : _("palette"));
 	gv = gdk_window_get_visual(gtk_widget_get_window(widget));
-	if (gdk_visual_get_visual_type(gv) != GDK_VISUAL_TRUE_COLOR
-	    && gdk_visual_get_visual_type(gv) != GDK_VISUAL_DIRECT_COLOR)
-		return _("the screen is not TrueColor");
+	if (!same_pixels(gdk_x11_visual_get_xvisual(gv), xv,
+	        gdk_visual_get_depth(gv), DefaultDepth(dpy, DefaultScreen(dpy))))
+		return g_strdup(
+		    _("the window does not use the screen's default visual"));
 	if (g_getenv("DEDIT_FORCE_FALLBACK"))
-		return _("fallback forced by DEDIT_FORCE_FALLBACK");
+		return g_strdup(_("fallback forced by DEDIT_FORCE_FALLBACK"));
 	return NULL;
+}
+
+/* Leave the X path: free what it holds; the cairo path takes over. */
+static void
+x_teardown(DeditSurfaceView *view)
+{
+	if (!view->x_ok)
+		return;
+	destroy_visual(view);
+	free_pixmap(view);
+	XFreeGC(view->dpy, view->gc);
+	if (--trim_users == 0)
+		Trim_close();
+	view->x_ok = FALSE;
+}
+
+/* Use the cairo path from now on, for reason (taken). */
+static void
+fall_back(DeditSurfaceView *view, char *reason)
+{
+	x_teardown(view);
+	g_free(view->fallback);
+	view->fallback = reason;
+	g_object_notify_by_pspec(G_OBJECT(view), props[PROP_FALLBACK]);
 }
 
 static void
@@ -429,35 +501,39 @@ realize_after_cb(GtkWidget *widget, gpointer data)
 	DeditSurfaceView *view = DEDIT_SURFACE_VIEW(widget);
 	GdkWindow *gw = gtk_widget_get_window(widget);
 	GdkDisplay *gd = gtk_widget_get_display(widget);
+	char *why = x_unusable(widget);
 
-	view->fallback = x_unusable(widget);
-	view->x_ok = view->fallback == NULL;
-	if (!view->x_ok)
+	if (why) {
+		fall_back(view, why);
 		return;
+	}
 	gdk_window_ensure_native(gw);
 	view->dpy = gdk_x11_display_get_xdisplay(gd);
 	view->win.winid = gdk_x11_window_get_xid(gw);
 	view->gc = XCreateGC(view->dpy, view->win.winid, 0, NULL);
+	view->x_ok = TRUE;
 	if (trim_users++ == 0) {
 		int scr = DefaultScreen(view->dpy);
+		Trim_error_clear();
 		Trim_init(view->dpy, DefaultColormap(view->dpy, scr));
+		if (Trim_error_number() != 0) {
+			fall_back(view,
+			    g_strdup_printf(_("Trim_init failed: %s"),
+			        Trim_error_msg()));
+			return;
+		}
 	}
 	view->visual_dirty = TRUE;
+	if (view->fallback) {
+		g_clear_pointer(&view->fallback, g_free);
+		g_object_notify_by_pspec(G_OBJECT(view), props[PROP_FALLBACK]);
+	}
 }
 
 static void
 dedit_surface_view_unrealize(GtkWidget *widget)
 {
-	DeditSurfaceView *view = DEDIT_SURFACE_VIEW(widget);
-
-	if (view->x_ok) {
-		destroy_visual(view);
-		free_pixmap(view);
-		XFreeGC(view->dpy, view->gc);
-		if (--trim_users == 0)
-			Trim_close();
-		view->x_ok = FALSE;
-	}
+	x_teardown(DEDIT_SURFACE_VIEW(widget));
 	GTK_WIDGET_CLASS(dedit_surface_view_parent_class)->unrealize(widget);
 }
 
@@ -490,7 +566,11 @@ dedit_surface_view_motion(GtkWidget *widget, GdkEventMotion *ev)
 {
 	DeditSurfaceView *view = DEDIT_SURFACE_VIEW(widget);
 	double dx = ev->x - view->drag_x, dy = ev->y - view->drag_y;
-	int h = MAX(gtk_widget_get_allocated_height(widget), 1);
+	/* The projection maps 2 da to the shorter side (persp.c), so this
+	 * keeps the picture under the pointer; logical pixels both. */
+	int h = MAX(MIN(gtk_widget_get_allocated_width(widget),
+	                gtk_widget_get_allocated_height(widget)),
+	    1);
 
 	if (!view->drag_button)
 		return FALSE;
@@ -790,6 +870,8 @@ dedit_surface_view_get_property(
 
 	if (id == PROP_MODE)
 		g_value_set_int(value, (int)view->vis.mode);
+	else if (id == PROP_FALLBACK)
+		g_value_set_string(value, view->fallback);
 	else
 		G_OBJECT_WARN_INVALID_PROPERTY_ID(object, id, pspec);
 }
@@ -818,12 +900,20 @@ dedit_surface_view_dispose(GObject *object)
 }
 
 static void
+dedit_surface_view_finalize(GObject *object)
+{
+	g_free(DEDIT_SURFACE_VIEW(object)->fallback);
+	G_OBJECT_CLASS(dedit_surface_view_parent_class)->finalize(object);
+}
+
+static void
 dedit_surface_view_class_init(DeditSurfaceViewClass *klass)
 {
 	GObjectClass *oc = G_OBJECT_CLASS(klass);
 	GtkWidgetClass *wc = GTK_WIDGET_CLASS(klass);
 
 	oc->dispose = dedit_surface_view_dispose;
+	oc->finalize = dedit_surface_view_finalize;
 	oc->get_property = dedit_surface_view_get_property;
 	oc->set_property = dedit_surface_view_set_property;
 	wc->draw = dedit_surface_view_draw;
@@ -838,6 +928,10 @@ dedit_surface_view_class_init(DeditSurfaceViewClass *klass)
 	        _TRIM_WIREFRAME, _TRIM_PHONG, _TRIM_DEF_MODE,
 	        G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY
 	            | G_PARAM_STATIC_STRINGS);
+	/* Why the cairo path is used (NULL: the X path), for the status. */
+	props[PROP_FALLBACK] = g_param_spec_string("fallback-reason",
+	    "Fallback reason", "Why the X path is not used", NULL,
+	    G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
 	g_object_class_install_properties(oc, N_PROPS, props);
 	/* drawn (generation): a frame of that tessellation was shown. */
 	signals[SIGNAL_DRAWN]

@@ -42,6 +42,7 @@ struct _DeditWindow {
 	guint autosave_id;
 	char *recovery_path; /* offered in the info bar */
 	GtkWidget *confirm_dialog; /* Save / Discard / Cancel */
+	GtkWidget *invalid_dialog; /* save invalid geometry anyway? */
 	int after_kind; /* what follows the question: AFTER_* */
 	GFile *after_confirm; /* AFTER_OPEN: this file */
 	gboolean continue_after_save; /* a save answers the question */

@@ -13,6 +13,7 @@
 
 #include <glib/gi18n.h>
 
+#include "dedit-dialogs.h"
 #include "dedit-settings.h"
 #include "dedit-window-private.h"
 
@@ -234,6 +235,13 @@ doc_changed_cb(DeditDocument *doc, DeditWindow *win)
 	update_status(win);
 }
 
+/* The 3D pane left the X path (or came back to it): say so. */
+static void
+fallback_notify_cb(GObject *view, GParamSpec *pspec, DeditWindow *win)
+{
+	update_status(win);
+}
+
 /* Both panes have drawn generation gen: that ends one change. */
 static void
 pane_drawn(DeditWindow *win)
@@ -307,8 +315,7 @@ show_open_error(DeditWindow *win, const char *path, const GError *error)
 {
 	const char *file;
 	int line, column;
-	GtkWidget *d;
-	char *pos, *base = g_path_get_basename(path);
+	char *pos, *primary, *secondary, *base = g_path_get_basename(path);
 
 	dedit_document_last_error_position(win->doc, &file, &line, &column);
 	if (line > 0)
@@ -318,16 +325,16 @@ show_open_error(DeditWindow *win, const char *path, const GError *error)
 		pos = g_strdup_printf(_("File: %s"), file);
 	if (win->error_dialog)
 		gtk_widget_destroy(win->error_dialog);
-	d = gtk_message_dialog_new(GTK_WINDOW(win),
-	    GTK_DIALOG_DESTROY_WITH_PARENT, GTK_MESSAGE_ERROR,
-	    GTK_BUTTONS_CLOSE, _("Could not open “%s”"), base);
-	gtk_message_dialog_format_secondary_text(GTK_MESSAGE_DIALOG(d),
-	    _("%s\n\n%s\n\nThe current document stays "
-	      "open."),
-	    pos, error->message);
-	g_signal_connect(d, "response", G_CALLBACK(error_response_cb), win);
-	win->error_dialog = d;
-	gtk_widget_show(d);
+	primary = g_strdup_printf(_("Could not open “%s”"), base);
+	secondary = g_strdup_printf(
+	    _("%s\n\n%s\n\nThe current document stays open."), pos,
+	    error->message);
+	win->error_dialog = dedit_message_dialog_show(GTK_WINDOW(win),
+	    GTK_MESSAGE_ERROR, primary, secondary, GTK_RESPONSE_CLOSE,
+	    G_CALLBACK(error_response_cb), win, _("_Close"),
+	    GTK_RESPONSE_CLOSE, NULL);
+	g_free(secondary);
+	g_free(primary);
 	g_free(base);
 	g_free(pos);
 }
@@ -494,26 +501,14 @@ export_response_cb(GtkNativeDialog *dialog, int response, DeditWindow *win)
 static void
 export_ask(DeditWindow *win, DeditExportKind kind)
 {
-	const char *path = dedit_document_get_path(win->doc);
-	char *base = g_path_get_basename(path ? path : "surface");
-	char *dot = strrchr(base, '.');
-	char *name;
-	GtkFileChooserNative *fc
-	    = gtk_file_chooser_native_new(_("Export"), GTK_WINDOW(win),
-	        GTK_FILE_CHOOSER_ACTION_SAVE, _("_Save"), _("_Cancel"));
-
-	if (dot)
-		*dot = '\0';
-	name = g_strconcat(base, kind == DEDIT_EXPORT_VIEW_PNG ? "-3d" : "",
+	char *suffix = g_strconcat(kind == DEDIT_EXPORT_VIEW_PNG ? "-3d" : "",
 	    dedit_export_suffix(kind), NULL);
-	gtk_file_chooser_set_current_name(GTK_FILE_CHOOSER(fc), name);
-	gtk_file_chooser_set_do_overwrite_confirmation(
-	    GTK_FILE_CHOOSER(fc), TRUE);
+	GtkFileChooserNative *fc = dedit_save_chooser_show(GTK_WINDOW(win),
+	    _("Export"), dedit_document_get_path(win->doc), "surface", suffix,
+	    NULL, G_CALLBACK(export_response_cb), win);
+
 	g_object_set_data(G_OBJECT(fc), "dedit-kind", GINT_TO_POINTER(kind));
-	g_signal_connect(fc, "response", G_CALLBACK(export_response_cb), win);
-	gtk_native_dialog_show(GTK_NATIVE_DIALOG(fc));
-	g_free(name);
-	g_free(base);
+	g_free(suffix);
 }
 
 static void
@@ -781,6 +776,8 @@ connect_signals(DeditWindow *win)
 	    win->settings, "changed", G_CALLBACK(settings_changed_cb), win);
 	g_signal_connect(
 	    win->surface_view, "notify::mode", G_CALLBACK(mode_notify_cb), win);
+	g_signal_connect(win->surface_view, "notify::fallback-reason",
+	    G_CALLBACK(fallback_notify_cb), win);
 	g_signal_connect(
 	    win->srt_entry, "activate", G_CALLBACK(tolerance_activate_cb), win);
 	g_signal_connect(
@@ -803,6 +800,9 @@ dedit_window_init(DeditWindow *win)
 	GAction *timing;
 
 	gtk_widget_init_template(GTK_WIDGET(win));
+	/* Before the window is realized: on a palette screen GTK 3 draws
+	 * only in a TrueColor window (the 3D pane then uses cairo). */
+	dedit_use_drawable_visual(GTK_WIDGET(win));
 	win->latency_ms = -1;
 	win->doc = dedit_document_new();
 	win->settings = g_settings_new(DEDIT_SCHEMA_ID);

@@ -47,6 +47,8 @@ void dedit_window_open_confirmed(DeditWindow *win, GFile *file);
 const char *dedit_window_get_title_text(DeditWindow *win);
 /* The Save / Discard / Cancel question while it is shown, else NULL. */
 GtkWidget *dedit_window_get_confirm_dialog(DeditWindow *win);
+/* The "save invalid geometry anyway?" question while shown, else NULL. */
+GtkWidget *dedit_window_get_invalid_dialog(DeditWindow *win);
 /* The recovery info bar's file, while it is offered, else NULL. */
 const char *dedit_window_get_offered_recovery(DeditWindow *win);
 /* Write the recovery file now, as the minute timer does. */

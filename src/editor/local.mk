@@ -9,6 +9,7 @@ APP_ID = io.github.trim.Editor
 noinst_LTLIBRARIES += src/editor/libdedit.la
 src_editor_libdedit_la_SOURCES = \
 	src/editor/dedit-application.c src/editor/dedit-application.h \
+	src/editor/dedit-dialogs.c src/editor/dedit-dialogs.h \
 	src/editor/dedit-document.c src/editor/dedit-document.h \
 	src/editor/dedit-domain-view.c src/editor/dedit-domain-view.h \
 	src/editor/dedit-input.h \

@@ -4,6 +4,7 @@
 
 EDITOR_TEST_CPPFLAGS = $(DEDIT_CPPFLAGS) -I$(top_srcdir)/src/editor \
 	-I$(top_srcdir)/tests -DXVFB=\"$(XVFB)\"
+EDITOR_GUI_SOURCES = tests/editor/gui-harness.c tests/editor/gui-harness.h
 
 check_PROGRAMS += tests/editor/test-document
 tests_editor_test_document_SOURCES = tests/editor/test-document.c
@@ -13,17 +14,32 @@ TESTS += tests/editor/test-document
 
 if HAVE_XVFB
 check_PROGRAMS += tests/editor/test-gui
-tests_editor_test_gui_SOURCES = tests/editor/test-gui.c tests/editor/xvfb.h
+tests_editor_test_gui_SOURCES = tests/editor/test-gui.c \
+	$(EDITOR_GUI_SOURCES)
 tests_editor_test_gui_CPPFLAGS = $(EDITOR_TEST_CPPFLAGS)
 tests_editor_test_gui_LDADD = $(DEDIT_LIBS)
 TESTS += tests/editor/test-gui
 
 check_PROGRAMS += tests/editor/test-edit-gui
 tests_editor_test_edit_gui_SOURCES = tests/editor/test-edit-gui.c \
-	tests/editor/xvfb.h
+	$(EDITOR_GUI_SOURCES)
 tests_editor_test_edit_gui_CPPFLAGS = $(EDITOR_TEST_CPPFLAGS)
 tests_editor_test_edit_gui_LDADD = $(DEDIT_LIBS)
 TESTS += tests/editor/test-edit-gui
+
+check_PROGRAMS += tests/editor/test-pseudocolor
+tests_editor_test_pseudocolor_SOURCES = tests/editor/test-pseudocolor.c \
+	$(EDITOR_GUI_SOURCES)
+tests_editor_test_pseudocolor_CPPFLAGS = $(EDITOR_TEST_CPPFLAGS)
+tests_editor_test_pseudocolor_LDADD = $(DEDIT_LIBS)
+TESTS += tests/editor/test-pseudocolor
+
+check_PROGRAMS += tests/editor/test-hidpi
+tests_editor_test_hidpi_SOURCES = tests/editor/test-hidpi.c \
+	$(EDITOR_GUI_SOURCES)
+tests_editor_test_hidpi_CPPFLAGS = $(EDITOR_TEST_CPPFLAGS)
+tests_editor_test_hidpi_LDADD = $(DEDIT_LIBS)
+TESTS += tests/editor/test-hidpi
 endif
 
 TESTS += tests/editor/test-data-files.sh

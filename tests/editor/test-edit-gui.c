@@ -15,30 +15,12 @@
 #include <glib/gstdio.h>
 #include <trim/trim-ext.h>
 
-#include "dedit-application.h"
-#include "dedit-window.h"
+#include "gui-harness.h"
 #include "model/dedit-file.h"
 #include "model/dedit-validate.h"
-#include "xvfb.h"
 
-/* LeakSanitizer: fontconfig keeps its caches until exit by design. */
-const char *__lsan_default_suppressions(void);
-const char *
-__lsan_default_suppressions(void)
-{
-	return "leak:libfontconfig.so\n";
-}
-
-static DeditApplication *app;
 static DeditWindow *win;
 static char *tmpdir, *doc_path;
-static guint surface_frames;
-
-static void
-surface_drawn_cb(DeditSurfaceView *v, guint gen, gpointer data)
-{
-	surface_frames++;
-}
 
 static DeditDocument *
 doc(void)
@@ -55,15 +37,7 @@ model(void)
 static void
 settle(void)
 {
-	guint frames;
-
-	dedit_document_wait(doc());
-	frames = surface_frames;
-	gtk_widget_queue_draw(GTK_WIDGET(win));
-	for (int i = 0; i < 2000 && surface_frames == frames; i++)
-		g_main_context_iteration(NULL, FALSE), g_usleep(1000);
-	while (g_main_context_iteration(NULL, FALSE))
-		;
+	harness_settle(win);
 }
 
 /* ---- synthetic events sent to the domain pane --------------------- */
@@ -476,7 +450,7 @@ test_recovery(void)
 	dedit_model_move_point(model(), l->id, 0, p, NULL);
 	g_assert_true(dedit_window_autosave(win));
 	g_assert_true(g_file_test(rec, G_FILE_TEST_EXISTS));
-	w2 = dedit_window_new(app);
+	w2 = dedit_window_new(harness_app());
 	gtk_widget_show(GTK_WIDGET(w2));
 	g_assert_true(dedit_window_open(w2, f));
 	g_assert_cmpstr(dedit_window_get_offered_recovery(w2), ==, rec);
@@ -543,81 +517,19 @@ test_shortcuts(void)
 	g_object_unref(b);
 }
 
-static void
-setup_environment(void)
-{
-	const char *build = g_getenv("TRIM_BUILDDIR");
-	char *schemas = g_build_filename(
-	    build ? build : TRIM_BUILDDIR, "src", "editor", NULL);
-
-	g_setenv("GDK_BACKEND", "x11", TRUE);
-	g_setenv("NO_AT_BRIDGE", "1", TRUE);
-	g_setenv("GSETTINGS_BACKEND", "memory", TRUE);
-	g_setenv("GSETTINGS_SCHEMA_DIR", schemas, TRUE);
-	g_free(schemas);
-}
-
-/* The fixture, copied: the test saves over it. */
-static char *
-copy_fixture(const char *name)
-{
-	const char *src = g_getenv("TRIM_SRCDIR");
-	char *from = g_build_filename(
-	    src ? src : TRIM_SRCDIR, "tests", "editor", "data", name, NULL);
-	char *to = g_build_filename(tmpdir, name, NULL), *data = NULL;
-	gsize len;
-
-	g_assert_true(g_file_get_contents(from, &data, &len, NULL));
-	g_assert_true(g_file_set_contents(to, data, (gssize)len, NULL));
-	g_free(data);
-	g_free(from);
-	return to;
-}
-
-static void
-remove_tree(const char *dir)
-{
-	GDir *d = g_dir_open(dir, 0, NULL);
-	const char *name;
-
-	while (d && (name = g_dir_read_name(d))) {
-		char *p = g_build_filename(dir, name, NULL);
-		if (g_file_test(p, G_FILE_TEST_IS_DIR))
-			remove_tree(p);
-		else
-			g_unlink(p);
-		g_free(p);
-	}
-	if (d)
-		g_dir_close(d);
-	g_rmdir(dir);
-}
-
 int
 main(int argc, char **argv)
 {
 	int rc;
 
-	setup_environment();
-	if (xvfb_start(XVFB, "1280x800x24") != 0) {
-		printf("Bail out! cannot start %s\n", XVFB);
+	if (!harness_init(&argc, &argv, "1280x800x24"))
 		return 1;
-	}
-	gdk_set_allowed_backends("x11");
-	gtk_test_init(&argc, &argv, NULL);
-	setlocale(LC_ALL, "C.UTF-8");
-	tmpdir = g_dir_make_tmp("dedit-edit-XXXXXX", NULL);
+	tmpdir = harness_tmpdir("dedit-edit-XXXXXX");
 	/* Recovery files and recent files go to the test's own directory. */
 	g_setenv("XDG_CACHE_HOME", tmpdir, TRUE);
 	g_setenv("XDG_DATA_HOME", tmpdir, TRUE);
-	doc_path = copy_fixture("wave-islands.tree");
-	app = dedit_application_new();
-	g_assert_true(g_application_register(G_APPLICATION(app), NULL, NULL));
-	win = dedit_window_new(app);
-	gtk_window_set_default_size(GTK_WINDOW(win), 1100, 650);
-	gtk_widget_show(GTK_WIDGET(win));
-	g_signal_connect(dedit_window_get_surface_view(win), "drawn",
-	    G_CALLBACK(surface_drawn_cb), NULL);
+	doc_path = harness_copy_fixture(tmpdir, "wave-islands.tree");
+	win = harness_window(1100, 650);
 	g_test_add_func("/edit/open", test_open);
 	g_test_add_func("/edit/drag-and-undo", test_drag_and_undo);
 	g_test_add_func("/edit/save", test_save);
@@ -632,8 +544,8 @@ main(int argc, char **argv)
 	rc = g_test_run();
 	dedit_document_wait(doc());
 	gtk_widget_destroy(GTK_WIDGET(win));
-	g_object_unref(app);
-	remove_tree(tmpdir);
+	g_object_unref(harness_app());
+	harness_remove_tree(tmpdir);
 	g_free(tmpdir);
 	g_free(doc_path);
 	return rc;

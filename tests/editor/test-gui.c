@@ -10,59 +10,21 @@
 #include <locale.h>
 #include <string.h>
 
-#include <X11/Xlib.h>
-#include <X11/Xutil.h>
-#include <gdk/gdkx.h>
 #include <glib/gstdio.h>
 
-#include "dedit-application.h"
 #include "dedit-settings.h"
-#include "dedit-window.h"
-#include "xvfb.h"
+#include "gui-harness.h"
 
-/* LeakSanitizer (the --enable-sanitizers build): fontconfig keeps its
- * caches until exit by design; everything of ours is still checked. */
-const char *__lsan_default_suppressions(void);
-const char *
-__lsan_default_suppressions(void)
-{
-	return "leak:libfontconfig.so\n";
-}
-
-static DeditApplication *app;
 static DeditWindow *win;
 static char *tmpdir;
-static guint surface_frames;
 
-static char *
-fixture(const char *name)
-{
-	const char *src = g_getenv("TRIM_SRCDIR");
-
-	return g_build_filename(
-	    src ? src : TRIM_SRCDIR, "tests", "editor", "data", name, NULL);
-}
-
-static void
-surface_drawn_cb(DeditSurfaceView *v, guint gen, gpointer data)
-{
-	surface_frames++;
-}
+#define fixture harness_fixture
 
 /* Let the worker finish and both panes draw what it made. */
 static void
 settle(void)
 {
-	DeditDocument *doc = dedit_window_get_document(win);
-	guint frames;
-
-	dedit_document_wait(doc);
-	frames = surface_frames;
-	gtk_widget_queue_draw(GTK_WIDGET(win));
-	for (int i = 0; i < 2000 && surface_frames == frames; i++)
-		g_main_context_iteration(NULL, FALSE), g_usleep(1000);
-	while (g_main_context_iteration(NULL, FALSE))
-		;
+	harness_settle(win);
 }
 
 static int
@@ -163,27 +125,22 @@ static void
 read_pane(guint64 *sum, int *lit)
 {
 	DeditSurfaceView *sv = dedit_window_get_surface_view(win);
-	GdkDisplay *gd = gtk_widget_get_display(GTK_WIDGET(sv));
-	Display *dpy = gdk_x11_display_get_xdisplay(gd);
-	Window xid = dedit_surface_view_get_xid(sv);
-	int w = gtk_widget_get_allocated_width(GTK_WIDGET(sv));
-	int h = gtk_widget_get_allocated_height(GTK_WIDGET(sv));
-	XImage *im;
+	cairo_surface_t *im;
+	unsigned char *d;
+	int stride;
 
-	g_assert_cmpuint(xid, !=, 0);
-	XSync(dpy, False);
-	im = XGetImage(
-	    dpy, xid, 0, 0, (unsigned)w, (unsigned)h, AllPlanes, ZPixmap);
+	g_assert_cmpuint(dedit_surface_view_get_xid(sv), !=, 0);
+	im = harness_grab(GTK_WIDGET(sv));
 	g_assert_nonnull(im);
+	d = cairo_image_surface_get_data(im);
+	stride = cairo_image_surface_get_stride(im);
 	*sum = 0;
-	*lit = 0;
-	for (int y = 0; y < h; y++)
-		for (int x = 0; x < w; x++) {
-			unsigned long p = XGetPixel(im, x, y) & 0xffffff;
-			*sum = *sum * 1099511628211ull + p;
-			*lit += p != 0;
-		}
-	XDestroyImage(im);
+	for (int y = 0; y < cairo_image_surface_get_height(im); y++)
+		for (int x = 0; x < cairo_image_surface_get_width(im); x++)
+			*sum = *sum * 1099511628211ull
+			    + (((guint32 *)(d + y * stride))[x] & 0xffffff);
+	*lit = harness_lit(im, NULL, NULL);
+	cairo_surface_destroy(im);
 }
 
 static void
@@ -363,7 +320,7 @@ test_fallback(void)
 	int lit = 0;
 
 	g_setenv("DEDIT_FORCE_FALLBACK", "1", TRUE);
-	w2 = dedit_window_new(app);
+	w2 = dedit_window_new(harness_app());
 	gtk_widget_show(GTK_WIDGET(w2));
 	g_assert_true(dedit_window_open(w2, f));
 	dedit_document_wait(dedit_window_get_document(w2));
@@ -390,41 +347,15 @@ test_fallback(void)
 	g_free(path);
 }
 
-static void
-setup_environment(void)
-{
-	const char *build = g_getenv("TRIM_BUILDDIR");
-	char *schemas = g_build_filename(
-	    build ? build : TRIM_BUILDDIR, "src", "editor", NULL);
-
-	g_setenv("GDK_BACKEND", "x11", TRUE);
-	g_setenv("NO_AT_BRIDGE", "1", TRUE);
-	g_setenv("GSETTINGS_BACKEND", "memory", TRUE);
-	g_setenv("GSETTINGS_SCHEMA_DIR", schemas, TRUE);
-	g_free(schemas);
-}
-
 int
 main(int argc, char **argv)
 {
 	int rc;
 
-	setup_environment();
-	if (xvfb_start(XVFB, "1280x800x24") != 0) {
-		printf("Bail out! cannot start %s\n", XVFB);
+	if (!harness_init(&argc, &argv, "1280x800x24"))
 		return 1;
-	}
-	gdk_set_allowed_backends("x11");
-	gtk_test_init(&argc, &argv, NULL);
-	setlocale(LC_ALL, "C.UTF-8");
-	tmpdir = g_dir_make_tmp("dedit-gui-XXXXXX", NULL);
-	app = dedit_application_new();
-	g_assert_true(g_application_register(G_APPLICATION(app), NULL, NULL));
-	win = dedit_window_new(app);
-	gtk_window_set_default_size(GTK_WINDOW(win), 1100, 650);
-	gtk_widget_show(GTK_WIDGET(win));
-	g_signal_connect(dedit_window_get_surface_view(win), "drawn",
-	    G_CALLBACK(surface_drawn_cb), NULL);
+	tmpdir = harness_tmpdir("dedit-gui-XXXXXX");
+	win = harness_window(1100, 650);
 	g_test_add_func("/gui/open-example", test_open_example);
 	g_test_add_func("/gui/srt-slider", test_srt_slider);
 	g_test_add_func("/gui/timing", test_timing);
@@ -435,8 +366,8 @@ main(int argc, char **argv)
 	g_test_add_func("/gui/fallback", test_fallback);
 	rc = g_test_run();
 	gtk_widget_destroy(GTK_WIDGET(win));
-	g_object_unref(app);
-	g_rmdir(tmpdir);
+	g_object_unref(harness_app());
+	harness_remove_tree(tmpdir);
 	g_free(tmpdir);
 	return rc;
 }

@@ -1,0 +1,54 @@
+/* gui-harness.h - what every GUI test of the editor needs: a private
+ * Xvfb, GTK on it, a shown window, waiting for both panes, fixtures and
+ * pixels read back from the server.
+ *
+ * Part of libtrim; see COPYING for the licence.
+ */
+#ifndef TESTS_EDITOR_GUI_HARNESS_H
+#define TESTS_EDITOR_GUI_HARNESS_H
+
+#include <gtk/gtk.h>
+
+#include "dedit-application.h"
+#include "dedit-window.h"
+
+G_BEGIN_DECLS
+
+/* The environment of a GUI test, a private Xvfb with screen ("WxHxD"),
+ * GTK on it (gtk_test_init) and the C.UTF-8 locale.  FALSE (after a
+ * "Bail out!" line) when the server does not start. */
+gboolean harness_init(int *argc, char ***argv, const char *screen);
+
+/* A registered application, and a window of it of size w x h, shown,
+ * whose 3D pane's frames are counted for harness_settle(). */
+DeditApplication *harness_app(void);
+DeditWindow *harness_window(int w, int h);
+
+/* Until the worker is done and both panes of win have drawn it (polled,
+ * up to two seconds), then the pending events. */
+void harness_settle(DeditWindow *win);
+/* Iterate the main loop until done(data) or about timeout_ms passed;
+ * the value of done at the end. */
+gboolean harness_wait(gboolean (*done)(gpointer), gpointer data,
+    int timeout_ms);
+
+/* tests/editor/data/name (new string); a copy of it in dir. */
+char *harness_fixture(const char *name);
+char *harness_copy_fixture(const char *dir, const char *name);
+/* A new temporary directory, and removing one with all it holds. */
+char *harness_tmpdir(const char *templ);
+void harness_remove_tree(const char *dir);
+
+/* What the X server shows of widget (whole device pixels, as RGB24 in
+ * a new cairo image; the widget's own window or, for a widget without
+ * one, its part of the toplevel's), or NULL. */
+cairo_surface_t *harness_grab(GtkWidget *widget);
+/* With DEDIT_TEST_SHOTS=DIR in the environment, save harness_grab()
+ * of widget as DIR/name (for a person to look at); else nothing. */
+void harness_shot(GtkWidget *widget, const char *name);
+/* Pixels of image that are not black; their mean position. */
+int harness_lit(cairo_surface_t *image, double *cx, double *cy);
+
+G_END_DECLS
+
+#endif /* TESTS_EDITOR_GUI_HARNESS_H */

@@ -1,0 +1,212 @@
+/* test-hidpi.c - the editor at GDK_SCALE=2 (its own Xvfb): the 3D pane,
+ * drawn by libtrim into the pane's own X window, fills the whole pane
+ * at device pixels, a drag pans by device pixels twice the logical
+ * ones, and the domain pane's hover still names the point under the
+ * pointer.  The cairo fallback fills the pane too.  GTest, TAP output.
+ *
+ * Part of libtrim; see COPYING for the licence.
+ */
+#include "config.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "gui-harness.h"
+
+static DeditWindow *win;
+
+static gboolean
+frame_ready(gpointer data)
+{
+	return dedit_surface_view_snapshot_ready(data);
+}
+
+static void
+open_example(DeditWindow *w)
+{
+	char *path = harness_fixture("wave-islands.tree");
+	GFile *f = g_file_new_for_path(path);
+
+	g_assert_true(dedit_window_open(w, f));
+	harness_settle(w);
+	g_assert_true(harness_wait(
+	    frame_ready, dedit_window_get_surface_view(w), 3000));
+	g_object_unref(f);
+	g_free(path);
+}
+
+static void
+test_scale(void)
+{
+	g_assert_cmpint(gtk_widget_get_scale_factor(GTK_WIDGET(win)), ==, 2);
+	open_example(win);
+	g_test_message("fallback: %s", dedit_surface_view_get_fallback_reason(
+	    dedit_window_get_surface_view(win)));
+	g_assert_null(dedit_surface_view_get_fallback_reason(
+	    dedit_window_get_surface_view(win)));
+}
+
+/* Lit pixels over the pane at device size: their box spans most of the
+ * pane and their mean is near its middle (unscaled, the frame would
+ * sit in the top-left quarter). */
+static void
+check_fills(GtkWidget *pane, cairo_surface_t *im)
+{
+	int w = cairo_image_surface_get_width(im);
+	int h = cairo_image_surface_get_height(im);
+	double cx, cy;
+	int lit = harness_lit(im, &cx, &cy);
+
+	g_test_message("pane %dx%d logical, %dx%d device: %d lit about "
+	               "(%.0f, %.0f)",
+	    gtk_widget_get_allocated_width(pane),
+	    gtk_widget_get_allocated_height(pane), w, h, lit, cx, cy);
+	g_assert_cmpint(w, ==, 2 * gtk_widget_get_allocated_width(pane));
+	g_assert_cmpint(h, ==, 2 * gtk_widget_get_allocated_height(pane));
+	g_assert_cmpint(lit, >, w * h / 20);
+	g_assert_cmpfloat(fabs(cx - w / 2.0), <, w * 0.12);
+	g_assert_cmpfloat(fabs(cy - h / 2.0), <, h * 0.12);
+}
+
+static void
+test_fills_pane(void)
+{
+	GtkWidget *sv = GTK_WIDGET(dedit_window_get_surface_view(win));
+	cairo_surface_t *im = harness_grab(sv), *snap;
+
+	g_assert_nonnull(im);
+	check_fills(sv, im);
+	/* The 3D export is the device-size frame too. */
+	snap = dedit_surface_view_snapshot(DEDIT_SURFACE_VIEW(sv));
+	g_assert_cmpint(cairo_image_surface_get_width(snap), ==,
+	    cairo_image_surface_get_width(im));
+	cairo_surface_destroy(snap);
+	cairo_surface_destroy(im);
+	harness_shot(GTK_WIDGET(win), "hidpi-window.png");
+}
+
+static void
+send_button(GtkWidget *w, GdkEventType type, double x, double y)
+{
+	GdkEvent *ev = gdk_event_new(type);
+	GdkSeat *seat = gdk_display_get_default_seat(gtk_widget_get_display(w));
+
+	ev->button.window = g_object_ref(gtk_widget_get_window(w));
+	gdk_event_set_device(ev, gdk_seat_get_pointer(seat));
+	ev->button.x = x;
+	ev->button.y = y;
+	ev->button.button = 2;
+	gtk_widget_event(w, ev);
+	gdk_event_free(ev);
+}
+
+static void
+send_motion(GtkWidget *w, double x, double y)
+{
+	GdkEvent *ev = gdk_event_new(GDK_MOTION_NOTIFY);
+	GdkSeat *seat = gdk_display_get_default_seat(gtk_widget_get_display(w));
+
+	ev->motion.window = g_object_ref(gtk_widget_get_window(w));
+	gdk_event_set_device(ev, gdk_seat_get_pointer(seat));
+	ev->motion.x = x;
+	ev->motion.y = y;
+	ev->motion.state = GDK_BUTTON2_MASK;
+	gtk_widget_event(w, ev);
+	gdk_event_free(ev);
+}
+
+/* Events are logical: a 15-pixel drag moves the picture 30 device
+ * pixels, the way the pointer went. */
+static void
+test_pan(void)
+{
+	GtkWidget *sv = GTK_WIDGET(dedit_window_get_surface_view(win));
+	cairo_surface_t *a = harness_grab(sv), *b;
+	double ax, ay, bx, by;
+
+	harness_lit(a, &ax, &ay);
+	send_button(sv, GDK_BUTTON_PRESS, 200, 200);
+	for (int i = 1; i <= 3; i++)
+		send_motion(sv, 200 + 5 * i, 200);
+	send_button(sv, GDK_BUTTON_RELEASE, 215, 200);
+	harness_settle(win);
+	b = harness_grab(sv);
+	harness_lit(b, &bx, &by);
+	g_test_message("centre of the picture moved by (%.1f, %.1f) device "
+	               "pixels",
+	    bx - ax, by - ay);
+	g_assert_cmpfloat(fabs(bx - ax - 30), <, 3);
+	g_assert_cmpfloat(fabs(by - ay), <, 3);
+	cairo_surface_destroy(a);
+	cairo_surface_destroy(b);
+	dedit_surface_view_reset_view(DEDIT_SURFACE_VIEW(sv));
+	harness_settle(win);
+}
+
+/* The domain pane maps logical pointer positions to (u, v). */
+static void
+test_hover(void)
+{
+	GtkWidget *w = GTK_WIDGET(dedit_window_get_domain_view(win));
+	GdkEvent *ev = gdk_event_new(GDK_MOTION_NOTIFY);
+	double x, y;
+	GtkLabel *label;
+
+	dedit_domain_view_to_widget(
+	    dedit_window_get_domain_view(win), 0.25, 0.75, &x, &y);
+	ev->motion.window = g_object_ref(gtk_widget_get_window(w));
+	ev->motion.x = x;
+	ev->motion.y = y;
+	gtk_widget_event(w, ev);
+	gdk_event_free(ev);
+	label = GTK_LABEL(gtk_test_find_label(GTK_WIDGET(win), "u = *"));
+	g_assert_nonnull(label);
+	g_test_message("hover at (%.0f, %.0f): %s", x, y,
+	    gtk_label_get_text(label));
+	g_assert_nonnull(strstr(gtk_label_get_text(label), "u = 0.2500"));
+	g_assert_nonnull(strstr(gtk_label_get_text(label), "v = 0.7500"));
+}
+
+/* The cairo path paints a device-size frame over the pane. */
+static void
+test_fallback(void)
+{
+	DeditWindow *w2;
+	GtkWidget *sv;
+	cairo_surface_t *im;
+
+	g_setenv("DEDIT_FORCE_FALLBACK", "1", TRUE);
+	w2 = harness_window(900, 600);
+	open_example(w2);
+	sv = GTK_WIDGET(dedit_window_get_surface_view(w2));
+	g_assert_nonnull(
+	    dedit_surface_view_get_fallback_reason(DEDIT_SURFACE_VIEW(sv)));
+	im = harness_grab(sv);
+	check_fills(sv, im);
+	cairo_surface_destroy(im);
+	harness_shot(GTK_WIDGET(w2), "hidpi-fallback.png");
+	dedit_document_wait(dedit_window_get_document(w2));
+	gtk_widget_destroy(GTK_WIDGET(w2));
+	g_unsetenv("DEDIT_FORCE_FALLBACK");
+}
+
+int
+main(int argc, char **argv)
+{
+	int rc;
+
+	g_setenv("GDK_SCALE", "2", TRUE);
+	if (!harness_init(&argc, &argv, "2800x1600x24"))
+		return 1;
+	win = harness_window(1100, 650);
+	g_test_add_func("/hidpi/scale", test_scale);
+	g_test_add_func("/hidpi/fills-pane", test_fills_pane);
+	g_test_add_func("/hidpi/pan", test_pan);
+	g_test_add_func("/hidpi/hover", test_hover);
+	g_test_add_func("/hidpi/fallback", test_fallback);
+	rc = g_test_run();
+	dedit_document_wait(dedit_window_get_document(win));
+	gtk_widget_destroy(GTK_WIDGET(win));
+	g_object_unref(harness_app());
+	return rc;
+}

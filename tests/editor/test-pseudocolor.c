@@ -1,0 +1,141 @@
+/* test-pseudocolor.c - the editor on an 8-bit PseudoColor screen (its
+ * own Xvfb): GTK 3 cannot draw with a palette, so the window takes a
+ * TrueColor visual; libtrim's X path draws with the screen's default
+ * (palette) visual, so the 3D pane falls back to painting libtrim's
+ * pixel buffer through cairo and the status bar says so.  The pixels
+ * are read back from the server.  GTest, TAP output.
+ *
+ * Part of libtrim; see COPYING for the licence.
+ */
+#include "config.h"
+
+#include <string.h>
+
+#include <X11/Xlib.h>
+#include <gdk/gdkx.h>
+
+#include "gui-harness.h"
+
+static DeditWindow *win;
+
+/* The server is what the test is about, and the window can draw. */
+static void
+test_screen(void)
+{
+	Display *dpy = gdk_x11_display_get_xdisplay(gdk_display_get_default());
+	GdkVisual *v = gtk_widget_get_visual(GTK_WIDGET(win));
+
+	g_assert_cmpint(DefaultDepth(dpy, DefaultScreen(dpy)), ==, 8);
+	g_assert_cmpint(
+	    DefaultVisual(dpy, DefaultScreen(dpy))->class, ==, PseudoColor);
+	g_assert_cmpint(gdk_visual_get_visual_type(v), ==,
+	    GDK_VISUAL_TRUE_COLOR);
+}
+
+static gboolean
+frame_ready(gpointer data)
+{
+	return dedit_surface_view_snapshot_ready(data);
+}
+
+static void
+test_open(void)
+{
+	char *path = harness_fixture("wave-islands.tree");
+	GFile *f = g_file_new_for_path(path);
+	DeditSurfaceView *sv = dedit_window_get_surface_view(win);
+
+	g_assert_true(dedit_window_open(win, f));
+	harness_settle(win);
+	g_assert_true(harness_wait(frame_ready, sv, 3000));
+	g_assert_cmpint(dedit_document_get_tess(dedit_window_get_document(win))
+	                    ->ntriangles,
+	    >, 0);
+	g_object_unref(f);
+	g_free(path);
+}
+
+/* The status bar names the fallback and why. */
+static void
+test_status(void)
+{
+	DeditSurfaceView *sv = dedit_window_get_surface_view(win);
+	const char *msg = dedit_window_get_message_text(win);
+
+	g_test_message("fallback: %s", msg);
+	g_assert_nonnull(dedit_surface_view_get_fallback_reason(sv));
+	g_assert_nonnull(
+	    strstr(dedit_surface_view_get_fallback_reason(sv), "PseudoColor"));
+	g_assert_cmpuint(dedit_surface_view_get_xid(sv), ==, 0);
+	g_assert_nonnull(strstr(msg, "cairo"));
+	g_assert_nonnull(strstr(msg, "PseudoColor"));
+}
+
+/* What the server shows: the surface in the 3D pane, the domain pane
+ * drawn (not the black of a window GTK could not paint). */
+static void
+test_pixels(void)
+{
+	GtkWidget *sv = GTK_WIDGET(dedit_window_get_surface_view(win));
+	GtkWidget *dv = GTK_WIDGET(dedit_window_get_domain_view(win));
+	cairo_surface_t *im = harness_grab(sv);
+	int w, h, lit;
+	double cx, cy;
+
+	g_assert_nonnull(im);
+	w = cairo_image_surface_get_width(im);
+	h = cairo_image_surface_get_height(im);
+	lit = harness_lit(im, &cx, &cy);
+	g_test_message("3D pane %dx%d: %d lit pixels about (%.0f, %.0f)", w,
+	    h, lit, cx, cy);
+	g_assert_cmpint(lit, >, w * h / 50);
+	g_assert_cmpint(lit, <, w * h);
+	cairo_surface_destroy(im);
+	im = harness_grab(dv);
+	lit = harness_lit(im, NULL, NULL);
+	w = cairo_image_surface_get_width(im);
+	h = cairo_image_surface_get_height(im);
+	g_test_message("domain pane: %d of %d pixels not black", lit, w * h);
+	g_assert_cmpint(lit, >, w * h / 2);
+	cairo_surface_destroy(im);
+	harness_shot(GTK_WIDGET(win), "pseudocolor-window.png");
+}
+
+/* Another mode changes what the fallback shows. */
+static void
+test_mode(void)
+{
+	DeditSurfaceView *sv = dedit_window_get_surface_view(win);
+	cairo_surface_t *a = harness_grab(GTK_WIDGET(sv)), *b;
+	int la = harness_lit(a, NULL, NULL), lb;
+
+	dedit_surface_view_set_mode(sv, _TRIM_WIREFRAME);
+	harness_settle(win);
+	b = harness_grab(GTK_WIDGET(sv));
+	lb = harness_lit(b, NULL, NULL);
+	g_test_message("lit pixels: shaded %d, wireframe %d", la, lb);
+	g_assert_cmpint(lb, >, 100);
+	g_assert_cmpint(lb, <, la);
+	cairo_surface_destroy(a);
+	cairo_surface_destroy(b);
+}
+
+int
+main(int argc, char **argv)
+{
+	int rc;
+
+	if (!harness_init(&argc, &argv, "1280x800x8"))
+		return 1;
+	win = harness_window(1100, 650);
+	g_test_add_func("/pseudocolor/screen", test_screen);
+	g_test_add_func("/pseudocolor/open", test_open);
+	g_test_add_func("/pseudocolor/status", test_status);
+	g_test_add_func("/pseudocolor/pixels", test_pixels);
+	g_test_add_func("/pseudocolor/mode", test_mode);
+	rc = g_test_run();
+	dedit_document_wait(dedit_window_get_document(win));
+	gtk_widget_destroy(GTK_WIDGET(win));
+	g_object_unref(harness_app());
+	return rc;
+}
