@@ -347,6 +347,120 @@ test_fallback(void)
 	g_free(path);
 }
 
+/* ---- drag and drop: a real XDND drop from a source window of this
+ * process onto the editor window, carrying a text/uri-list as a file
+ * manager sends it (a comment line, CRLF, an escaped space). */
+
+static char *drop_list; /* what the source sends */
+
+static void
+drag_data_get_cb(GtkWidget *w, GdkDragContext *ctx, GtkSelectionData *data,
+    guint info, guint time, gpointer user)
+{
+	gtk_selection_data_set(data, gdk_atom_intern_static_string("text/uri-list"),
+	    8, (const guchar *)drop_list, (int)strlen(drop_list));
+}
+
+static gboolean
+drop_done(gpointer data)
+{
+	const char *path = dedit_document_get_path(dedit_window_get_document(win));
+
+	return (path && g_str_equal(path, data)) || dedit_window_get_error_dialog(win);
+}
+
+static gboolean
+status_came(gpointer data)
+{
+	return gdk_drag_context_get_selected_action(data) != 0;
+}
+
+/* Drag from source to the middle of the editor window and drop. */
+static void
+drop_on_window(GtkWidget *source, const char *expect)
+{
+	GtkTargetList *targets = gtk_target_list_new(NULL, 0);
+	GdkWindow *top = gtk_widget_get_window(GTK_WIDGET(win)), *dest = NULL;
+	GdkDragProtocol proto = GDK_DRAG_PROTO_NONE;
+	GdkDragContext *ctx;
+	int x, y;
+
+	gtk_target_list_add_uri_targets(targets, 0);
+	ctx = gtk_drag_begin_with_coordinates(
+	    source, targets, GDK_ACTION_COPY, 1, NULL, -1, -1);
+	g_assert_nonnull(ctx);
+	gdk_window_get_origin(top, &x, &y);
+	x += gtk_widget_get_allocated_width(GTK_WIDGET(win)) / 2;
+	y += gtk_widget_get_allocated_height(GTK_WIDGET(win)) / 2;
+	gdk_drag_find_window_for_screen(ctx, NULL,
+	    gtk_widget_get_screen(source), x, y, &dest, &proto);
+	g_assert_nonnull(dest);
+	g_assert_cmpint(proto, !=, GDK_DRAG_PROTO_NONE);
+	gdk_drag_motion(ctx, dest, proto, x, y, GDK_ACTION_COPY,
+	    GDK_ACTION_COPY, GDK_CURRENT_TIME);
+	g_assert_true(harness_wait(status_came, ctx, 3000));
+	gdk_drag_drop(ctx, GDK_CURRENT_TIME);
+	g_assert_true(harness_wait(drop_done, (gpointer)expect, 3000));
+	gtk_target_list_unref(targets);
+}
+
+static void
+test_drop(void)
+{
+	GtkWidget *src_win = gtk_window_new(GTK_WINDOW_TOPLEVEL);
+	GtkWidget *src = gtk_button_new_with_label("drag me");
+	char *dir = g_build_filename(tmpdir, "a dir", NULL);
+	char *from = fixture("wave.db"), *data = NULL, *to, *uri;
+	gsize len;
+
+	/* The file, in a directory whose name the URI escapes. */
+	g_assert_cmpint(g_mkdir(dir, 0700), ==, 0);
+	to = g_build_filename(dir, "dropped.db", NULL);
+	g_assert_true(g_file_get_contents(from, &data, &len, NULL));
+	g_assert_true(g_file_set_contents(to, data, (gssize)len, NULL));
+	uri = g_filename_to_uri(to, NULL, NULL);
+	g_assert_nonnull(strstr(uri, "a%20dir"));
+	drop_list = g_strdup_printf("# from a file manager\r\n%s\r\n"
+	                            "file:///nonexistent/second.tree\r\n",
+	    uri);
+	gtk_container_add(GTK_CONTAINER(src_win), src);
+	gtk_drag_source_set(src, GDK_BUTTON1_MASK, NULL, 0, GDK_ACTION_COPY);
+	gtk_drag_source_add_uri_targets(src);
+	g_signal_connect(src, "drag-data-get", G_CALLBACK(drag_data_get_cb), NULL);
+	gtk_window_move(GTK_WINDOW(src_win), 1200, 700);
+	gtk_widget_show_all(src_win);
+	g_assert_true(gtk_widget_get_realized(src));
+
+	drop_on_window(src, to);
+	g_test_message("dropped: %s", dedit_document_get_path(
+	    dedit_window_get_document(win)));
+	g_assert_null(dedit_window_get_error_dialog(win));
+	g_assert_cmpstr(dedit_document_get_path(dedit_window_get_document(win)),
+	    ==, to);
+	settle();
+	g_assert_cmpint(status_triangles(), >, 0);
+
+	/* A URI that is not a local file: said, and the document stays. */
+	g_free(drop_list);
+	drop_list = g_strdup("http://example.invalid/remote.tree\r\n");
+	drop_on_window(src, "(none)");
+	g_assert_nonnull(dedit_window_get_error_dialog(win));
+	g_assert_cmpstr(dedit_document_get_path(dedit_window_get_document(win)),
+	    ==, to);
+	gtk_dialog_response(
+	    GTK_DIALOG(dedit_window_get_error_dialog(win)), GTK_RESPONSE_CLOSE);
+
+	gtk_widget_destroy(src_win);
+	g_unlink(to);
+	g_rmdir(dir);
+	g_free(drop_list);
+	g_free(uri);
+	g_free(data);
+	g_free(from);
+	g_free(to);
+	g_free(dir);
+}
+
 int
 main(int argc, char **argv)
 {
@@ -364,6 +478,7 @@ main(int argc, char **argv)
 	g_test_add_func("/gui/exports", test_exports);
 	g_test_add_func("/gui/malformed", test_malformed);
 	g_test_add_func("/gui/fallback", test_fallback);
+	g_test_add_func("/gui/drop", test_drop);
 	rc = g_test_run();
 	gtk_widget_destroy(GTK_WIDGET(win));
 	g_object_unref(harness_app());
