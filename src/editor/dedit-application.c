@@ -173,6 +173,9 @@ dedit_application_activate(GApplication *gapp)
 		g_object_unref(f);
 		g_free(example);
 	}
+	/* Started without a file: an untitled document lost last time is
+	 * offered too (a titled one is offered when its file opens). */
+	dedit_window_offer_untitled_recovery(win);
 }
 
 static void

@@ -151,6 +151,25 @@ update_selection(DeditWindow *win)
 	enable(win, "insert-point", l != NULL);
 }
 
+/* The toggle shows the model's root flag (after undo, redo, a load). */
+static void
+sync_outside(DeditWindow *win)
+{
+	DeditModel *m = model_of(win);
+	GAction *a
+	    = g_action_map_lookup_action(G_ACTION_MAP(win), "outside-active");
+	gboolean on = m ? dedit_model_get_outside_active(m) : FALSE;
+	GVariant *st;
+
+	if (!a)
+		return;
+	st = g_action_get_state(a);
+	if (g_variant_get_boolean(st) != on)
+		g_simple_action_set_state(
+		    G_SIMPLE_ACTION(a), g_variant_new_boolean(on));
+	g_variant_unref(st);
+}
+
 static void
 update_actions(DeditWindow *win)
 {
@@ -166,9 +185,15 @@ update_actions(DeditWindow *win)
 	enable(win, "new-from-surface", m != NULL);
 	enable(win, "clear-trims", m && dedit_model_n_loops(m) > 0);
 	enable(win, "draw-loop", m != NULL);
-	if (draw && g_variant_get_boolean(g_action_get_state(draw)) != drawing)
-		g_simple_action_set_state(
-		    G_SIMPLE_ACTION(draw), g_variant_new_boolean(drawing));
+	enable(win, "outside-active", m != NULL);
+	sync_outside(win);
+	if (draw) {
+		GVariant *st = g_action_get_state(draw);
+		if (g_variant_get_boolean(st) != drawing)
+			g_simple_action_set_state(G_SIMPLE_ACTION(draw),
+			    g_variant_new_boolean(drawing));
+		g_variant_unref(st);
+	}
 }
 
 void
@@ -578,36 +603,71 @@ same_file(const char *a, const char *b)
 	return eq;
 }
 
+/* Show the info bar offering recovery file r (of the document at path,
+ * NULL for an untitled one). */
+static void
+show_recovery(DeditWindow *win, const DeditRecoveryInfo *r, const char *path)
+{
+	GDateTime *t = g_date_time_new_from_unix_local(r->mtime);
+	char *when = g_date_time_format(t, "%x %X");
+	char *base = path ? g_path_get_basename(path) : NULL;
+	char *s = base ? g_strdup_printf(
+	              _("Unsaved changes to “%s” from %s were kept when the "
+	                "editor last stopped (%s)."),
+	              base, when, r->path)
+	               : g_strdup_printf(
+	                   _("An untitled document from %s was kept when the "
+	                     "editor last stopped (%s)."),
+	                   when, r->path);
+
+	gtk_label_set_text(win->recovery_label, s);
+	g_free(win->recovery_path);
+	win->recovery_path = g_strdup(r->path);
+	gtk_widget_show(GTK_WIDGET(win->recovery_bar));
+	g_free(s);
+	g_free(base);
+	g_free(when);
+	g_date_time_unref(t);
+}
+
+/* Offer the newest recovery file of the document at path (NULL: of an
+ * untitled document); TRUE if there was one. */
+static gboolean
+offer_recovery_of(DeditWindow *win, const char *path)
+{
+	GPtrArray *list = dedit_recovery_list();
+	gboolean found = FALSE;
+
+	for (guint i = 0; i < list->len && model_of(win) && !found; i++) {
+		const DeditRecoveryInfo *r = g_ptr_array_index(list, i);
+		if (path ? same_file(r->doc_path, path) : r->doc_path == NULL) {
+			show_recovery(win, r, path);
+			found = TRUE;
+		}
+	}
+	g_ptr_array_unref(list);
+	return found;
+}
+
 /* Offer the recovery file of the document just opened, if there is one. */
 static void
 offer_recovery(DeditWindow *win)
 {
 	const char *path = dedit_document_get_path(win->doc);
-	GPtrArray *list = dedit_recovery_list();
 
 	g_clear_pointer(&win->recovery_path, g_free);
 	gtk_widget_hide(GTK_WIDGET(win->recovery_bar));
-	for (guint i = 0; i < list->len && model_of(win); i++) {
-		const DeditRecoveryInfo *r = g_ptr_array_index(list, i);
-		if (!same_file(r->doc_path, path))
-			continue;
-		GDateTime *t = g_date_time_new_from_unix_local(r->mtime);
-		char *when = g_date_time_format(t, "%x %X");
-		char *base = g_path_get_basename(path);
-		char *s = g_strdup_printf(
-		    _("Unsaved changes to “%s” from %s were kept when the "
-		      "editor last stopped (%s)."),
-		    base, when, r->path);
-		gtk_label_set_text(win->recovery_label, s);
-		win->recovery_path = g_strdup(r->path);
-		gtk_widget_show(GTK_WIDGET(win->recovery_bar));
-		g_free(s);
-		g_free(base);
-		g_free(when);
-		g_date_time_unref(t);
-		break;
-	}
-	g_ptr_array_unref(list);
+	if (path)
+		offer_recovery_of(win, path);
+}
+
+gboolean
+dedit_window_offer_untitled_recovery(DeditWindow *win)
+{
+	/* The document's own recovery file, offered by the open, wins. */
+	if (win->recovery_path)
+		return FALSE;
+	return offer_recovery_of(win, NULL);
 }
 
 void
@@ -708,6 +768,19 @@ cmd_draw_loop(GSimpleAction *a, GVariant *state, gpointer data)
 	gtk_widget_grab_focus(GTK_WIDGET(win->domain_view));
 }
 
+/* The root flag of the tree: an undoable edit of the model, whose
+ * geometry-changed brings the state back through sync_outside(). */
+static void
+cmd_outside_active(GSimpleAction *a, GVariant *state, gpointer data)
+{
+	DeditWindow *win = data;
+
+	if (model_of(win))
+		dedit_model_set_outside_active(
+		    model_of(win), g_variant_get_boolean(state));
+	sync_outside(win);
+}
+
 static const GActionEntry edit_entries[] = {
 	{ "undo", cmd_undo, NULL, NULL, NULL, { 0 } },
 	{ "redo", cmd_redo, NULL, NULL, NULL, { 0 } },
@@ -718,6 +791,7 @@ static const GActionEntry edit_entries[] = {
 	{ "new-from-surface", cmd_new_from_surface, NULL, NULL, NULL, { 0 } },
 	{ "clear-trims", cmd_clear_trims, NULL, NULL, NULL, { 0 } },
 	{ "draw-loop", NULL, NULL, "false", cmd_draw_loop, { 0 } },
+	{ "outside-active", NULL, NULL, "false", cmd_outside_active, { 0 } },
 };
 
 static void

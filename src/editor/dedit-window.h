@@ -51,6 +51,10 @@ GtkWidget *dedit_window_get_confirm_dialog(DeditWindow *win);
 GtkWidget *dedit_window_get_invalid_dialog(DeditWindow *win);
 /* The recovery info bar's file, while it is offered, else NULL. */
 const char *dedit_window_get_offered_recovery(DeditWindow *win);
+/* At start: offer the newest recovery file of an untitled document (a
+ * crash or a stop without saving a new one), unless the info bar already
+ * offers one; TRUE if offered. */
+gboolean dedit_window_offer_untitled_recovery(DeditWindow *win);
 /* Write the recovery file now, as the minute timer does. */
 gboolean dedit_window_autosave(DeditWindow *win);
 

@@ -242,6 +242,40 @@ harness_remove_tree(const char *dir)
 	g_rmdir(dir);
 }
 
+/* ---- widgets ---------------------------------------------------------- */
+
+GtkWidget *
+harness_find(GtkWidget *root, const char *id)
+{
+	GList *kids;
+	GtkWidget *found = NULL;
+
+	if (GTK_IS_BUILDABLE(root)
+	    && g_strcmp0(gtk_buildable_get_name(GTK_BUILDABLE(root)), id) == 0)
+		return root;
+	if (!GTK_IS_CONTAINER(root))
+		return NULL;
+	kids = gtk_container_get_children(GTK_CONTAINER(root));
+	for (GList *l = kids; l && !found; l = l->next)
+		found = harness_find(l->data, id);
+	g_list_free(kids);
+	return found;
+}
+
+GtkWidget *
+harness_find_toplevel(GType type, GtkWidget *except)
+{
+	GList *all = gtk_window_list_toplevels();
+	GtkWidget *found = NULL;
+
+	for (GList *l = all; l && !found; l = l->next)
+		if (l->data != except && G_TYPE_CHECK_INSTANCE_TYPE(l->data, type)
+		    && gtk_widget_get_visible(l->data))
+			found = l->data;
+	g_list_free(all);
+	return found;
+}
+
 /* ---- pixels ----------------------------------------------------------- */
 
 /* One channel of pixel p under mask, scaled to 0..255. */
@@ -299,9 +333,12 @@ harness_grab(GtkWidget *widget)
 		x *= scale;
 		y *= scale;
 	}
+	/* A window partly off the screen cannot be read (BadMatch). */
+	gdk_x11_display_error_trap_push(gtk_widget_get_display(widget));
 	XSync(dpy, False);
 	im = XGetImage(dpy, gdk_x11_window_get_xid(gw), x, y, (unsigned)w,
 	    (unsigned)h, AllPlanes, ZPixmap);
+	gdk_x11_display_error_trap_pop_ignored(gtk_widget_get_display(widget));
 	if (!im)
 		return NULL;
 	s = image_to_rgb(im, gdk_x11_visual_get_xvisual(gdk_window_get_visual(gw)));
@@ -316,8 +353,13 @@ harness_shot(GtkWidget *widget, const char *name)
 	cairo_surface_t *im;
 	char *path;
 
-	if (!dir || !(im = harness_grab(widget)))
+	if (!dir)
 		return;
+	gtk_test_widget_wait_for_draw(widget);
+	if (!(im = harness_grab(widget))) {
+		g_test_message("no screenshot of %s: not on the screen", name);
+		return;
+	}
 	path = g_build_filename(dir, name, NULL);
 	cairo_surface_write_to_png(im, path);
 	g_test_message("screenshot %s", path);

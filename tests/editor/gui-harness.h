@@ -39,6 +39,12 @@ char *harness_copy_fixture(const char *dir, const char *name);
 char *harness_tmpdir(const char *templ);
 void harness_remove_tree(const char *dir);
 
+/* The widget under root built from a .ui file with id (GtkBuilder names
+ * each object after its id), or NULL. */
+GtkWidget *harness_find(GtkWidget *root, const char *id);
+/* The shown toplevel of type type other than except, or NULL. */
+GtkWidget *harness_find_toplevel(GType type, GtkWidget *except);
+
 /* What the X server shows of widget (whole device pixels, as RGB24 in
  * a new cairo image; the widget's own window or, for a widget without
  * one, its part of the toplevel's), or NULL. */

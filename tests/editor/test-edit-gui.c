@@ -504,6 +504,304 @@ test_new_and_clear(void)
 	g_assert_cmpint(dedit_document_get_tess(doc())->error, ==, 0);
 }
 
+/* An untitled document's recovery file is offered at the next start
+ * (the application's activate), and restores it untitled. */
+static void
+test_untitled_recovery(void)
+{
+	char *rec = dedit_recovery_path_for(NULL);
+	const point_r2 pts[] = { { 0.3, 0.3 }, { 0.6, 0.3 }, { 0.45, 0.6 } };
+	GtkWidget *label;
+	DeditWindow *w2;
+	DeditModel *m2;
+
+	g_assert_null(dedit_document_get_path(doc()));
+	g_assert_true(dedit_model_add_polyline(model(), pts, 3, NULL, NULL));
+	g_assert_true(dedit_window_autosave(win));
+	g_assert_true(g_file_test(rec, G_FILE_TEST_EXISTS));
+	g_application_activate(G_APPLICATION(harness_app()));
+	w2 = DEDIT_WINDOW(harness_find_toplevel(DEDIT_TYPE_WINDOW, GTK_WIDGET(win)));
+	g_assert_nonnull(w2);
+	g_assert_cmpstr(dedit_window_get_offered_recovery(w2), ==, rec);
+	label = gtk_test_find_label(GTK_WIDGET(w2), "An untitled document*");
+	g_assert_nonnull(label);
+	g_test_message("offered: %s", gtk_label_get_text(GTK_LABEL(label)));
+	label = gtk_test_find_label(GTK_WIDGET(w2), "Restore");
+	gtk_button_clicked(
+	    GTK_BUTTON(gtk_widget_get_ancestor(label, GTK_TYPE_BUTTON)));
+	m2 = dedit_document_get_model(dedit_window_get_document(w2));
+	g_assert_null(dedit_document_get_path(dedit_window_get_document(w2)));
+	g_assert_cmpint(dedit_model_n_loops(m2), ==, 1);
+	g_assert_cmpint(dedit_model_loop_nth(m2, 0)->npts, ==, 3);
+	g_assert_true(dedit_model_is_modified(m2));
+	g_assert_nonnull(strstr(dedit_window_get_title_text(w2), "Untitled"));
+	dedit_document_wait(dedit_window_get_document(w2));
+	gtk_widget_destroy(GTK_WIDGET(w2));
+	dedit_recovery_discard(rec, NULL);
+	g_free(rec);
+}
+
+static void
+open_copy(const char *name)
+{
+	const char *src = g_getenv("TRIM_SRCDIR");
+	char *from = g_build_filename(src ? src : TRIM_SRCDIR, "data", name, NULL);
+	char *to = g_build_filename(tmpdir, name, NULL), *data = NULL;
+	GFile *f;
+	gsize len;
+
+	g_assert_true(g_file_get_contents(from, &data, &len, NULL));
+	g_assert_true(g_file_set_contents(to, data, (gssize)len, NULL));
+	f = g_file_new_for_path(to);
+	g_assert_true(dedit_window_open(win, f));
+	settle();
+	g_object_unref(f);
+	g_free(data);
+	g_free(to);
+	g_free(from);
+}
+
+static void
+type_into(const char *id, const char *text)
+{
+	GtkWidget *e = harness_find(GTK_WIDGET(win), id);
+
+	g_assert_nonnull(e);
+	g_assert_true(gtk_widget_get_sensitive(e));
+	gtk_entry_set_text(GTK_ENTRY(e), text);
+	gtk_widget_activate(e);
+}
+
+static const char *
+entry_text(const char *id)
+{
+	return gtk_entry_get_text(GTK_ENTRY(harness_find(GTK_WIDGET(win), id)));
+}
+
+/* The u, v and weight fields of a selected NURBS control point: shown,
+ * typed in (one undo step each), bad input refused. */
+static void
+test_selection_entries(void)
+{
+	DeditModel *before;
+	const DeditLoop *l;
+	char buf[G_ASCII_DTOSTR_BUF_SIZE];
+	guint id;
+
+	open_copy("nurbs-trim.tree");
+	before = dedit_model_load_tree(dedit_document_get_path(doc()), NULL, NULL);
+	l = dedit_model_loop_nth(model(), 0);
+	g_assert_cmpint(l->kind, ==, DEDIT_LOOP_NURBS);
+	id = l->id;
+	dedit_domain_view_select(dedit_window_get_domain_view(win), id, 1);
+	g_assert_cmpstr(entry_text("sel_u_entry"), ==,
+	    g_ascii_formatd(buf, sizeof(buf), "%.6g", l->pts[1].x));
+	g_assert_cmpstr(entry_text("sel_v_entry"), ==,
+	    g_ascii_formatd(buf, sizeof(buf), "%.6g", l->pts[1].y));
+	g_assert_cmpstr(entry_text("sel_w_entry"), ==,
+	    g_ascii_formatd(buf, sizeof(buf), "%.6g", l->w[1]));
+	type_into("sel_u_entry", "0.9");
+	type_into("sel_v_entry", "0.85");
+	type_into("sel_w_entry", "0.5");
+	l = dedit_model_loop_by_id(model(), id);
+	g_assert_cmpfloat(l->pts[1].x, ==, 0.9);
+	g_assert_cmpfloat(l->pts[1].y, ==, 0.85);
+	g_assert_cmpfloat(l->w[1], ==, 0.5);
+	g_assert_true(title_marked());
+	/* Not a number, and a weight that must be > 0: nothing changes. */
+	type_into("sel_u_entry", "0.5x");
+	g_assert_cmpstr(entry_text("sel_u_entry"), ==, "0.9");
+	type_into("sel_w_entry", "-2");
+	g_test_message("weight -2: %s", dedit_window_get_message_text(win));
+	g_assert_cmpstr(dedit_window_get_message_text(win), !=, "");
+	l = dedit_model_loop_by_id(model(), id);
+	g_assert_cmpfloat(l->w[1], ==, 0.5);
+	g_assert_cmpstr(entry_text("sel_w_entry"), ==, "0.5");
+	settle();
+	activate("undo");
+	activate("undo");
+	activate("undo");
+	g_assert_true(dedit_model_equal(model(), before));
+	g_assert_false(title_marked());
+	settle();
+	dedit_model_free(before);
+}
+
+/* The trimming tree's root flag from the sidebar's check button: the
+ * tessellation follows, undo brings the flag and the button back. */
+static void
+test_outside_active(void)
+{
+	GtkWidget *check = harness_find(GTK_WIDGET(win), "outside_check");
+	gboolean was = dedit_model_get_outside_active(model());
+	int tri0, tri1, pts0, pts1;
+
+	g_assert_nonnull(check);
+	tess_print(&tri0);
+	pts0 = dedit_document_get_tess(doc())->tsurf->npt;
+	g_assert_cmpint(gtk_toggle_button_get_active(GTK_TOGGLE_BUTTON(check)),
+	    ==, was);
+	gtk_button_clicked(GTK_BUTTON(check));
+	settle();
+	g_assert_cmpint(dedit_model_get_outside_active(model()), ==, !was);
+	tess_print(&tri1);
+	pts1 = dedit_document_get_tess(doc())->tsurf->npt;
+	g_test_message("outside %s: %d points, then %d (root HOLES %d)",
+	    was ? "on" : "off", pts0, pts1,
+	    dedit_document_get_geometry(doc())->tnurbs->tree.holes);
+	g_assert_cmpint(dedit_document_get_geometry(doc())->tnurbs->tree.holes,
+	    ==, !was);
+	/* The other region: not the same mesh (here the same number of
+	 * triangles, but other points). */
+	g_assert_true(pts1 != pts0 || tri1 != tri0);
+	g_assert_true(title_marked());
+	activate("undo");
+	settle();
+	g_assert_cmpint(dedit_model_get_outside_active(model()), ==, was);
+	g_assert_cmpint(gtk_toggle_button_get_active(GTK_TOGGLE_BUTTON(check)),
+	    ==, was);
+	tess_print(&tri1);
+	g_assert_cmpint(tri1, ==, tri0);
+	g_assert_cmpint(dedit_document_get_tess(doc())->tsurf->npt, ==, pts0);
+	g_assert_false(title_marked());
+	activate("redo");
+	g_assert_true(gtk_toggle_button_get_active(GTK_TOGGLE_BUTTON(check))
+	    != was);
+	activate("undo");
+	settle();
+}
+
+static gboolean
+chooser_shown(gpointer data)
+{
+	return harness_find_toplevel(GTK_TYPE_FILE_CHOOSER_DIALOG, NULL) != NULL;
+}
+
+static gboolean
+path_is(gpointer want)
+{
+	return g_strcmp0(dedit_document_get_path(doc()), want) == 0;
+}
+
+/* Save As: the chooser proposes the document's name, a name typed
+ * without the suffix gets ".tree", the file is written and becomes the
+ * document. */
+static void
+test_save_as(void)
+{
+	const DeditLoop *l = dedit_model_loop_nth(model(), 0);
+	point_r2 p = l->pts[0];
+	char *want = g_build_filename(tmpdir, "saved-as.tree", NULL);
+	GtkWidget *d;
+	DeditModel *back;
+
+	p.y += 0.01;
+	g_assert_true(dedit_model_move_point(model(), l->id, 0, p, NULL));
+	activate("save-as");
+	g_assert_true(harness_wait(chooser_shown, NULL, 3000));
+	d = harness_find_toplevel(GTK_TYPE_FILE_CHOOSER_DIALOG, NULL);
+	g_assert_cmpstr(gtk_file_chooser_get_current_name(GTK_FILE_CHOOSER(d)),
+	    ==, "nurbs-trim.tree");
+	harness_shot(d, "save-as.png");
+	g_assert_true(gtk_file_chooser_set_current_folder(GTK_FILE_CHOOSER(d),
+	    tmpdir));
+	gtk_file_chooser_set_current_name(GTK_FILE_CHOOSER(d), "saved-as");
+	/* The Save button; the chooser checks the name asynchronously. */
+	gtk_button_clicked(GTK_BUTTON(
+	    gtk_dialog_get_widget_for_response(GTK_DIALOG(d), GTK_RESPONSE_ACCEPT)));
+	g_assert_true(harness_wait(path_is, want, 3000));
+	g_test_message("after Save As: %s", dedit_window_get_message_text(win));
+	g_assert_cmpstr(dedit_document_get_path(doc()), ==, want);
+	g_assert_false(title_marked());
+	back = dedit_model_load_tree(want, NULL, NULL);
+	g_assert_nonnull(back);
+	g_assert_true(dedit_model_equal(back, model()));
+	g_assert_null(harness_find_toplevel(GTK_TYPE_FILE_CHOOSER_DIALOG, NULL));
+	dedit_model_free(back);
+	g_free(want);
+}
+
+static char *
+file_text(const char *path)
+{
+	char *t = NULL;
+
+	g_assert_true(g_file_get_contents(path, &t, NULL, NULL));
+	return t;
+}
+
+/* Save, answering the invalid-geometry question with response. */
+static void
+save_answering(int response)
+{
+	GtkWidget *d;
+	char *text = NULL;
+
+	activate("save");
+	d = dedit_window_get_invalid_dialog(win);
+	g_assert_nonnull(d);
+	g_object_get(d, "secondary-text", &text, NULL);
+	g_test_message("question: %s", text);
+	g_assert_nonnull(strstr(text, "Save anyway?"));
+	harness_shot(d, "invalid-save.png");
+	gtk_dialog_response(GTK_DIALOG(d), response);
+	g_assert_null(dedit_window_get_invalid_dialog(win));
+	g_free(text);
+}
+
+static void
+check_file_is(const char *path, const char *want)
+{
+	char *now = file_text(path);
+
+	g_assert_cmpstr(now, ==, want);
+	g_free(now);
+}
+
+/* Saving geometry with problems asks first.  Cancel leaves the file as
+ * it was; Save Anyway of a point outside the square is refused by the
+ * library and the file is still as it was; loops that cross are saved
+ * as shown. */
+static void
+test_invalid_save(void)
+{
+	char *keep = g_strdup(dedit_document_get_path(doc()));
+	char *old = file_text(keep);
+	const DeditLoop *l = dedit_model_loop_nth(model(), 0);
+	guint id = l->id;
+	point_r2 out = { 1.3, l->pts[1].y }, in = { 0.45, 0.45 };
+	DeditModel *back;
+
+	g_assert_true(dedit_model_move_point(model(), id, 1, out, NULL));
+	settle();
+	g_assert_false(dedit_model_is_valid(model()));
+	save_answering(GTK_RESPONSE_CANCEL);
+	check_file_is(keep, old);
+	g_assert_true(title_marked());
+	save_answering(GTK_RESPONSE_ACCEPT);
+	g_test_message("after Save Anyway: %s",
+	    dedit_window_get_message_text(win));
+	g_assert_nonnull(
+	    strstr(dedit_window_get_message_text(win), "Could not save"));
+	check_file_is(keep, old);
+	g_assert_true(title_marked());
+	activate("undo");
+	/* The outer loop dented into the inner one: they cross. */
+	g_assert_true(dedit_model_move_point(model(), id, 1, in, NULL));
+	settle();
+	g_assert_false(dedit_model_is_valid(model()));
+	save_answering(GTK_RESPONSE_ACCEPT);
+	g_test_message("after Save Anyway: %s",
+	    dedit_window_get_message_text(win));
+	g_assert_false(title_marked());
+	back = dedit_model_load_tree(keep, NULL, NULL);
+	g_assert_nonnull(back);
+	g_assert_true(dedit_model_equal(back, model()));
+	dedit_model_free(back);
+	g_free(old);
+	g_free(keep);
+}
+
 /* The shortcuts window (with the editing keys) builds. */
 static void
 test_shortcuts(void)
@@ -540,6 +838,11 @@ main(int argc, char **argv)
 	g_test_add_func("/edit/confirm", test_confirm);
 	g_test_add_func("/edit/recovery", test_recovery);
 	g_test_add_func("/edit/new-and-clear", test_new_and_clear);
+	g_test_add_func("/edit/untitled-recovery", test_untitled_recovery);
+	g_test_add_func("/edit/selection-entries", test_selection_entries);
+	g_test_add_func("/edit/outside-active", test_outside_active);
+	g_test_add_func("/edit/save-as", test_save_as);
+	g_test_add_func("/edit/invalid-save", test_invalid_save);
 	g_test_add_func("/edit/shortcuts", test_shortcuts);
 	rc = g_test_run();
 	dedit_document_wait(doc());
