@@ -33,7 +33,7 @@ enum { RESPONSE_RESTORE = 1, RESPONSE_DROP = 2 };
 static DeditModel *
 model_of(DeditWindow *win)
 {
-	return dedit_document_get_model(win->doc);
+	return win->doc ? dedit_document_get_model(win->doc) : NULL;
 }
 
 static void
@@ -683,76 +683,40 @@ dedit_window_edit_loaded(DeditWindow *win)
  * Actions
  * ---------------------------------------------------------------- */
 
-static void
-cmd_undo(GSimpleAction *a, GVariant *p, gpointer data)
-{
-	DeditWindow *win = data;
-
-	if (model_of(win))
-		dedit_model_undo(model_of(win));
-}
+/* The plain edit commands, run by edit_command() by their index. */
+enum { CMD_UNDO, CMD_REDO, CMD_DELETE, CMD_INSERT_POINT, CMD_SAVE,
+	CMD_SAVE_AS, CMD_NEW_FROM_SURFACE, CMD_CLEAR_TRIMS, N_CMDS };
+static const char *const edit_commands[N_CMDS] = { "undo", "redo",
+	"delete", "insert-point", "save", "save-as", "new-from-surface",
+	"clear-trims" };
 
 static void
-cmd_redo(GSimpleAction *a, GVariant *p, gpointer data)
+edit_command(DeditWindow *win, int index)
 {
-	DeditWindow *win = data;
+	DeditModel *m = model_of(win);
 
-	if (model_of(win))
-		dedit_model_redo(model_of(win));
-}
-
-static void
-cmd_delete(GSimpleAction *a, GVariant *p, gpointer data)
-{
-	DeditWindow *win = data;
-
-	dedit_domain_view_delete_selection(win->domain_view);
-}
-
-static void
-cmd_insert_point(GSimpleAction *a, GVariant *p, gpointer data)
-{
-	DeditWindow *win = data;
-
-	dedit_domain_view_insert_point(win->domain_view);
-}
-
-static void
-cmd_save(GSimpleAction *a, GVariant *p, gpointer data)
-{
-	DeditWindow *win = data;
-
-	win->continue_after_save = FALSE;
-	if (model_of(win))
+	/* A save asked for here answers no Save / Discard question. */
+	if (index == CMD_SAVE || index == CMD_SAVE_AS)
+		win->continue_after_save = FALSE;
+	if (index == CMD_DELETE)
+		dedit_domain_view_delete_selection(win->domain_view);
+	else if (index == CMD_INSERT_POINT)
+		dedit_domain_view_insert_point(win->domain_view);
+	else if (index == CMD_NEW_FROM_SURFACE) {
+		if (confirm(win, AFTER_NEW, NULL))
+			new_from_surface(win);
+	} else if (!m)
+		return; /* the rest need a model (not a mesh) */
+	else if (index == CMD_UNDO)
+		dedit_model_undo(m);
+	else if (index == CMD_REDO)
+		dedit_model_redo(m);
+	else if (index == CMD_SAVE)
 		save_flow(win);
-}
-
-static void
-cmd_save_as(GSimpleAction *a, GVariant *p, gpointer data)
-{
-	DeditWindow *win = data;
-
-	win->continue_after_save = FALSE;
-	if (model_of(win))
+	else if (index == CMD_SAVE_AS)
 		save_as_ask(win);
-}
-
-static void
-cmd_new_from_surface(GSimpleAction *a, GVariant *p, gpointer data)
-{
-	DeditWindow *win = data;
-
-	if (confirm(win, AFTER_NEW, NULL))
-		new_from_surface(win);
-}
-
-static void
-cmd_clear_trims(GSimpleAction *a, GVariant *p, gpointer data)
-{
-	DeditWindow *win = data;
-
-	if (model_of(win))
-		dedit_model_clear_trims(model_of(win));
+	else if (index == CMD_CLEAR_TRIMS)
+		dedit_model_clear_trims(m);
 }
 
 static void
@@ -782,14 +746,6 @@ cmd_outside_active(GSimpleAction *a, GVariant *state, gpointer data)
 }
 
 static const GActionEntry edit_entries[] = {
-	{ "undo", cmd_undo, NULL, NULL, NULL, { 0 } },
-	{ "redo", cmd_redo, NULL, NULL, NULL, { 0 } },
-	{ "delete", cmd_delete, NULL, NULL, NULL, { 0 } },
-	{ "insert-point", cmd_insert_point, NULL, NULL, NULL, { 0 } },
-	{ "save", cmd_save, NULL, NULL, NULL, { 0 } },
-	{ "save-as", cmd_save_as, NULL, NULL, NULL, { 0 } },
-	{ "new-from-surface", cmd_new_from_surface, NULL, NULL, NULL, { 0 } },
-	{ "clear-trims", cmd_clear_trims, NULL, NULL, NULL, { 0 } },
 	{ "draw-loop", NULL, NULL, "false", cmd_draw_loop, { 0 } },
 	{ "outside-active", NULL, NULL, "false", cmd_outside_active, { 0 } },
 };
@@ -835,6 +791,7 @@ add_snap_actions(DeditWindow *win)
 void
 dedit_window_edit_init(DeditWindow *win)
 {
+	dedit_window_add_commands(win, edit_commands, N_CMDS, edit_command);
 	g_action_map_add_action_entries(
 	    G_ACTION_MAP(win), edit_entries, G_N_ELEMENTS(edit_entries), win);
 	add_snap_actions(win);
@@ -863,6 +820,9 @@ dedit_window_edit_init(DeditWindow *win)
 void
 dedit_window_edit_dispose(DeditWindow *win)
 {
+	/* The panes go after the document: they must not call back. */
+	if (win->domain_view)
+		g_signal_handlers_disconnect_by_data(win->domain_view, win);
 	if (win->autosave_id) {
 		g_source_remove(win->autosave_id);
 		win->autosave_id = 0;

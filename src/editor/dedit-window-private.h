@@ -50,6 +50,13 @@ struct _DeditWindow {
 	char *problem_text; /* first problem of the geometry, or NULL */
 };
 
+/* dedit-window.c: add parameterless actions names[0..n-1] to win; each
+ * calls run(win, i) with its index i (one handler for a family of
+ * commands instead of one near-copy each). */
+typedef void (*DeditWindowCommand)(DeditWindow *win, int index);
+void dedit_window_add_commands(DeditWindow *win, const char *const *names,
+    int n, DeditWindowCommand run);
+
 /* dedit-edit-window.c */
 void dedit_window_edit_init(DeditWindow *win);
 void dedit_window_edit_dispose(DeditWindow *win);

@@ -511,34 +511,48 @@ export_ask(DeditWindow *win, DeditExportKind kind)
 	g_free(suffix);
 }
 
-static void
-dedit_window_cmd_export_obj(GSimpleAction *a, GVariant *p, gpointer win)
-{
-	export_ask(win, DEDIT_EXPORT_OBJ);
-}
+/* The export actions, in the order of export_kinds. */
+static const char *const export_actions[] = { "export-obj",
+	"export-domain-png", "export-domain-svg", "export-domain-pdf",
+	"export-view-png" };
+static const DeditExportKind export_kinds[] = { DEDIT_EXPORT_OBJ,
+	DEDIT_EXPORT_DOMAIN_PNG, DEDIT_EXPORT_DOMAIN_SVG,
+	DEDIT_EXPORT_DOMAIN_PDF, DEDIT_EXPORT_VIEW_PNG };
 
 static void
-dedit_window_cmd_export_domain_png(GSimpleAction *a, GVariant *p, gpointer win)
+export_command(DeditWindow *win, int index)
 {
-	export_ask(win, DEDIT_EXPORT_DOMAIN_PNG);
+	export_ask(win, export_kinds[index]);
 }
 
-static void
-dedit_window_cmd_export_domain_svg(GSimpleAction *a, GVariant *p, gpointer win)
-{
-	export_ask(win, DEDIT_EXPORT_DOMAIN_SVG);
-}
+struct command {
+	DeditWindow *win;
+	DeditWindowCommand run;
+	int index;
+};
 
 static void
-dedit_window_cmd_export_domain_pdf(GSimpleAction *a, GVariant *p, gpointer win)
+command_activate_cb(GSimpleAction *a, GVariant *p, struct command *c)
 {
-	export_ask(win, DEDIT_EXPORT_DOMAIN_PDF);
+	c->run(c->win, c->index);
 }
 
-static void
-dedit_window_cmd_export_view_png(GSimpleAction *a, GVariant *p, gpointer win)
+void
+dedit_window_add_commands(DeditWindow *win, const char *const *names, int n,
+    DeditWindowCommand run)
 {
-	export_ask(win, DEDIT_EXPORT_VIEW_PNG);
+	for (int i = 0; i < n; i++) {
+		GSimpleAction *a = g_simple_action_new(names[i], NULL);
+		struct command *c = g_new(struct command, 1);
+		c->win = win;
+		c->run = run;
+		c->index = i;
+		g_signal_connect_data(a, "activate",
+		    G_CALLBACK(command_activate_cb), c,
+		    (GClosureNotify)(void (*)(void))g_free, 0);
+		g_action_map_add_action(G_ACTION_MAP(win), G_ACTION(a));
+		g_object_unref(a);
+	}
 }
 
 static void
@@ -552,15 +566,6 @@ dedit_window_cmd_reset_views(GSimpleAction *a, GVariant *p, gpointer data)
 
 static const GActionEntry win_entries[] = {
 	{ "open", dedit_window_cmd_open, NULL, NULL, NULL, { 0 } },
-	{ "export-obj", dedit_window_cmd_export_obj, NULL, NULL, NULL, { 0 } },
-	{ "export-domain-png", dedit_window_cmd_export_domain_png, NULL, NULL,
-	    NULL, { 0 } },
-	{ "export-domain-svg", dedit_window_cmd_export_domain_svg, NULL, NULL,
-	    NULL, { 0 } },
-	{ "export-domain-pdf", dedit_window_cmd_export_domain_pdf, NULL, NULL,
-	    NULL, { 0 } },
-	{ "export-view-png", dedit_window_cmd_export_view_png, NULL, NULL, NULL,
-	    { 0 } },
 	{ "reset-views", dedit_window_cmd_reset_views, NULL, NULL, NULL,
 	    { 0 } },
 };
@@ -715,6 +720,8 @@ dedit_window_dispose(GObject *object)
 	DeditWindow *win = DEDIT_WINDOW(object);
 
 	dedit_window_edit_dispose(win);
+	if (win->surface_view)
+		g_signal_handlers_disconnect_by_data(win->surface_view, win);
 	if (win->doc)
 		g_signal_handlers_disconnect_by_data(win->doc, win);
 	if (win->settings)
@@ -810,6 +817,10 @@ dedit_window_init(DeditWindow *win)
 	dedit_surface_view_set_document(win->surface_view, win->doc);
 	g_action_map_add_action_entries(
 	    G_ACTION_MAP(win), win_entries, G_N_ELEMENTS(win_entries), win);
+	G_STATIC_ASSERT(
+	    G_N_ELEMENTS(export_actions) == G_N_ELEMENTS(export_kinds));
+	dedit_window_add_commands(win, export_actions,
+	    G_N_ELEMENTS(export_actions), export_command);
 	timing = g_settings_create_action(win->settings, DEDIT_KEY_SHOW_TIMING);
 	g_action_map_add_action(G_ACTION_MAP(win), timing);
 	g_object_unref(timing);

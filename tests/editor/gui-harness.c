@@ -242,6 +242,27 @@ harness_remove_tree(const char *dir)
 	g_rmdir(dir);
 }
 
+/* ---- events ----------------------------------------------------------- */
+
+GdkEvent *
+harness_event(GtkWidget *widget, GdkEventType type)
+{
+	GdkEvent *ev = gdk_event_new(type);
+	GdkSeat *seat
+	    = gdk_display_get_default_seat(gtk_widget_get_display(widget));
+
+	ev->any.window = g_object_ref(gtk_widget_get_window(widget));
+	gdk_event_set_device(ev, gdk_seat_get_pointer(seat));
+	return ev;
+}
+
+void
+harness_send(GtkWidget *widget, GdkEvent *event)
+{
+	gtk_widget_event(widget, event);
+	gdk_event_free(event);
+}
+
 /* ---- widgets ---------------------------------------------------------- */
 
 GtkWidget *

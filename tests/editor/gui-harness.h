@@ -39,6 +39,11 @@ char *harness_copy_fixture(const char *dir, const char *name);
 char *harness_tmpdir(const char *templ);
 void harness_remove_tree(const char *dir);
 
+/* A new event of type for widget's window from the default pointer, and
+ * sending one (freed) to widget as GDK would. */
+GdkEvent *harness_event(GtkWidget *widget, GdkEventType type);
+void harness_send(GtkWidget *widget, GdkEvent *event);
+
 /* The widget under root built from a .ui file with id (GtkBuilder names
  * each object after its id), or NULL. */
 GtkWidget *harness_find(GtkWidget *root, const char *id);

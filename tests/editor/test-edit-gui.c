@@ -45,22 +45,14 @@ settle(void)
 static void
 send(GdkEvent *ev)
 {
-	GtkWidget *w = GTK_WIDGET(dedit_window_get_domain_view(win));
-
-	gtk_widget_event(w, ev);
-	gdk_event_free(ev);
+	harness_send(GTK_WIDGET(dedit_window_get_domain_view(win)), ev);
 }
 
 static GdkEvent *
 new_event(GdkEventType type)
 {
-	GtkWidget *w = GTK_WIDGET(dedit_window_get_domain_view(win));
-	GdkEvent *ev = gdk_event_new(type);
-	GdkSeat *seat = gdk_display_get_default_seat(gtk_widget_get_display(w));
-
-	ev->any.window = g_object_ref(gtk_widget_get_window(w));
-	gdk_event_set_device(ev, gdk_seat_get_pointer(seat));
-	return ev;
+	return harness_event(
+	    GTK_WIDGET(dedit_window_get_domain_view(win)), type);
 }
 
 static void
@@ -683,6 +675,16 @@ path_is(gpointer want)
 	return g_strcmp0(dedit_document_get_path(doc()), want) == 0;
 }
 
+static gboolean
+folder_is(gpointer chooser)
+{
+	char *f = gtk_file_chooser_get_current_folder(chooser);
+	gboolean in = g_strcmp0(f, tmpdir) == 0;
+
+	g_free(f);
+	return in;
+}
+
 /* Save As: the chooser proposes the document's name, a name typed
  * without the suffix gets ".tree", the file is written and becomes the
  * document. */
@@ -691,7 +693,7 @@ test_save_as(void)
 {
 	const DeditLoop *l = dedit_model_loop_nth(model(), 0);
 	point_r2 p = l->pts[0];
-	char *want = g_build_filename(tmpdir, "saved-as.tree", NULL);
+	char *want = g_build_filename(tmpdir, "saved-as.tree", NULL), *name;
 	GtkWidget *d;
 	DeditModel *back;
 
@@ -700,16 +702,24 @@ test_save_as(void)
 	activate("save-as");
 	g_assert_true(harness_wait(chooser_shown, NULL, 3000));
 	d = harness_find_toplevel(GTK_TYPE_FILE_CHOOSER_DIALOG, NULL);
-	g_assert_cmpstr(gtk_file_chooser_get_current_name(GTK_FILE_CHOOSER(d)),
-	    ==, "nurbs-trim.tree");
-	harness_shot(d, "save-as.png");
+	name = gtk_file_chooser_get_current_name(GTK_FILE_CHOOSER(d));
+	g_assert_cmpstr(name, ==, "nurbs-trim.tree");
+	g_free(name);
+	/* As a person would: once it is drawn, go to the folder, wait for
+	 * the chooser to be there, type the name. */
+	gtk_test_widget_wait_for_draw(d);
 	g_assert_true(gtk_file_chooser_set_current_folder(GTK_FILE_CHOOSER(d),
 	    tmpdir));
+	g_assert_true(harness_wait(folder_is, d, 3000));
 	gtk_file_chooser_set_current_name(GTK_FILE_CHOOSER(d), "saved-as");
+	harness_shot(d, "save-as.png");
 	/* The Save button; the chooser checks the name asynchronously. */
 	gtk_button_clicked(GTK_BUTTON(
 	    gtk_dialog_get_widget_for_response(GTK_DIALOG(d), GTK_RESPONSE_ACCEPT)));
-	g_assert_true(harness_wait(path_is, want, 3000));
+	if (!harness_wait(path_is, want, 3000))
+		g_test_message("still shown: %d; message: %s",
+		    chooser_shown(NULL), dedit_window_get_message_text(win));
+	g_assert_cmpstr(dedit_document_get_path(doc()), ==, want);
 	g_test_message("after Save As: %s", dedit_window_get_message_text(win));
 	g_assert_cmpstr(dedit_document_get_path(doc()), ==, want);
 	g_assert_false(title_marked());

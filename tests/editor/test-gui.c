@@ -101,15 +101,13 @@ test_hover(void)
 	GtkWidget *w = GTK_WIDGET(dv);
 	int cw = gtk_widget_get_allocated_width(w);
 	int ch = gtk_widget_get_allocated_height(w);
-	GdkEvent *ev = gdk_event_new(GDK_MOTION_NOTIFY);
+	GdkEvent *ev = harness_event(w, GDK_MOTION_NOTIFY);
 	GtkLabel *label;
 
 	/* The pane's centre is domain point (0.5, 0.5) before any zoom. */
-	ev->motion.window = g_object_ref(gtk_widget_get_window(w));
 	ev->motion.x = cw / 2.0;
 	ev->motion.y = ch / 2.0;
-	gtk_widget_event(w, ev);
-	gdk_event_free(ev);
+	harness_send(w, ev);
 	label = GTK_LABEL(gtk_test_find_label(GTK_WIDGET(win), "u = *"));
 	g_assert_nonnull(label);
 	g_test_message("hover: %s", gtk_label_get_text(label));

@@ -88,31 +88,23 @@ test_fills_pane(void)
 static void
 send_button(GtkWidget *w, GdkEventType type, double x, double y)
 {
-	GdkEvent *ev = gdk_event_new(type);
-	GdkSeat *seat = gdk_display_get_default_seat(gtk_widget_get_display(w));
+	GdkEvent *ev = harness_event(w, type);
 
-	ev->button.window = g_object_ref(gtk_widget_get_window(w));
-	gdk_event_set_device(ev, gdk_seat_get_pointer(seat));
 	ev->button.x = x;
 	ev->button.y = y;
 	ev->button.button = 2;
-	gtk_widget_event(w, ev);
-	gdk_event_free(ev);
+	harness_send(w, ev);
 }
 
 static void
 send_motion(GtkWidget *w, double x, double y)
 {
-	GdkEvent *ev = gdk_event_new(GDK_MOTION_NOTIFY);
-	GdkSeat *seat = gdk_display_get_default_seat(gtk_widget_get_display(w));
+	GdkEvent *ev = harness_event(w, GDK_MOTION_NOTIFY);
 
-	ev->motion.window = g_object_ref(gtk_widget_get_window(w));
-	gdk_event_set_device(ev, gdk_seat_get_pointer(seat));
 	ev->motion.x = x;
 	ev->motion.y = y;
 	ev->motion.state = GDK_BUTTON2_MASK;
-	gtk_widget_event(w, ev);
-	gdk_event_free(ev);
+	harness_send(w, ev);
 }
 
 /* Events are logical: a 15-pixel drag moves the picture 30 device
@@ -148,17 +140,15 @@ static void
 test_hover(void)
 {
 	GtkWidget *w = GTK_WIDGET(dedit_window_get_domain_view(win));
-	GdkEvent *ev = gdk_event_new(GDK_MOTION_NOTIFY);
+	GdkEvent *ev = harness_event(w, GDK_MOTION_NOTIFY);
 	double x, y;
 	GtkLabel *label;
 
 	dedit_domain_view_to_widget(
 	    dedit_window_get_domain_view(win), 0.25, 0.75, &x, &y);
-	ev->motion.window = g_object_ref(gtk_widget_get_window(w));
 	ev->motion.x = x;
 	ev->motion.y = y;
-	gtk_widget_event(w, ev);
-	gdk_event_free(ev);
+	harness_send(w, ev);
 	label = GTK_LABEL(gtk_test_find_label(GTK_WIDGET(win), "u = *"));
 	g_assert_nonnull(label);
 	g_test_message("hover at (%.0f, %.0f): %s", x, y,
