@@ -87,10 +87,24 @@ main(int argc, char **argv)
 		return status;
 	}
 	/* libtrim draws with Xlib: use XWayland rather than Wayland when an
-	 * X server is there; without one GDK picks what it can and the 3D
-	 * pane falls back to painting through cairo. */
-	if (g_getenv("DISPLAY"))
+	 * X server is there (unless GDK_BACKEND says otherwise); without one
+	 * GDK picks what it can and the 3D pane falls back to painting
+	 * through cairo. */
+	if (g_getenv("DISPLAY") && !g_getenv("GDK_BACKEND"))
 		gdk_set_allowed_backends("x11");
+	if (!gtk_init_check(&argc, &argv)) {
+		/* A display was named but cannot be opened (no compositor, a
+		 * dead X server, a backend that is not there): say so, and
+		 * still show something. */
+		g_printerr(_("trim-editor: cannot open the display "
+		             "(GDK_BACKEND=%s, DISPLAY=%s, WAYLAND_DISPLAY=%s)\n"),
+		    g_getenv("GDK_BACKEND") ? g_getenv("GDK_BACKEND") : "",
+		    g_getenv("DISPLAY") ? g_getenv("DISPLAY") : "",
+		    g_getenv("WAYLAND_DISPLAY") ? g_getenv("WAYLAND_DISPLAY")
+		                                : "");
+		return run_headless(
+		    argc > 1 ? argv[1] : NULL, "trim-editor-demo.png");
+	}
 	app = dedit_application_new();
 	status = g_application_run(G_APPLICATION(app), argc, argv);
 	g_object_unref(app);

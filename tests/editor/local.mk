@@ -42,8 +42,9 @@ tests_editor_test_hidpi_LDADD = $(DEDIT_LIBS)
 TESTS += tests/editor/test-hidpi
 endif
 
-TESTS += tests/editor/test-data-files.sh
+TESTS += tests/editor/test-data-files.sh tests/editor/test-no-display.sh
 EXTRA_DIST += tests/editor/test-data-files.sh \
+	tests/editor/test-no-display.sh \
 	tests/editor/data/wave-islands.tree tests/editor/data/wave.db \
 	tests/editor/data/malformed.tree
 

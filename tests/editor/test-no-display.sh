@@ -1,0 +1,44 @@
+#!/bin/sh
+# test-no-display.sh - trim-editor where no window can be shown: with no
+# display at all, and with one that is named but cannot be opened
+# (GDK_BACKEND=wayland without a compositor, a dead X server).  Each time
+# it says why, renders the PNG it promises and succeeds.  TAP output.
+#
+# Part of libtrim; see COPYING for the licence.
+src=${TRIM_SRCDIR:-.}
+build=${TRIM_BUILDDIR:-.}
+editor=$build/src/editor/trim-editor
+file=$src/tests/editor/data/wave-islands.tree
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+n=0
+fail=0
+
+# case NAME WANT ENV...: run in $dir with ENV, check the message and PNG.
+case_() {
+	name=$1 want=$2
+	shift 2
+	rm -f "$dir/trim-editor-demo.png"
+	out=$(cd "$dir" && env -u DISPLAY -u WAYLAND_DISPLAY -u GDK_BACKEND \
+		GSETTINGS_BACKEND=memory NO_AT_BRIDGE=1 LANGUAGE= "$@" \
+		"$editor" "$file" 2>&1)
+	rc=$?
+	echo "$out" | sed 's/^/# /'
+	n=$((n + 1))
+	sig=$(od -An -tx1 -N8 "$dir/trim-editor-demo.png" 2>/dev/null | tr -d ' ')
+	if [ $rc -eq 0 ] && echo "$out" | grep -q "$want" \
+	    && [ "$sig" = 89504e470d0a1a0a ]; then
+		echo "ok $n - $name"
+	else
+		echo "not ok $n - $name (exit $rc, PNG signature '$sig')"
+		fail=1
+	fi
+}
+
+echo "1..3"
+case_ "no display: renders a PNG" "no display; rendered"
+case_ "GDK_BACKEND=wayland without a compositor" "cannot open the display" \
+	GDK_BACKEND=wayland WAYLAND_DISPLAY=trim-test-no-such-socket
+case_ "an X display that is not there" "cannot open the display" \
+	DISPLAY=:4095
+exit $fail
