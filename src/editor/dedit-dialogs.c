@@ -29,7 +29,8 @@ best_truecolor(GdkScreen *screen)
 		GdkVisual *v = l->data;
 		if (gdk_visual_get_visual_type(v) != GDK_VISUAL_TRUE_COLOR)
 			continue;
-		if (!best || gdk_visual_get_depth(v) > gdk_visual_get_depth(best))
+		if (!best
+		    || gdk_visual_get_depth(v) > gdk_visual_get_depth(best))
 			best = v;
 	}
 	g_list_free(all);

@@ -23,8 +23,8 @@ gboolean dedit_use_drawable_visual(GtkWidget *toplevel);
  * itself with its parent; the caller destroys it when answered. */
 GtkWidget *dedit_message_dialog_show(GtkWindow *parent, GtkMessageType type,
     const char *primary, const char *secondary, int default_response,
-    GCallback response_cb, gpointer data, const char *first_label, ...)
-    G_GNUC_NULL_TERMINATED;
+    GCallback response_cb, gpointer data, const char *first_label,
+    ...) G_GNUC_NULL_TERMINATED;
 
 /* A "save" file chooser on parent proposing the name of doc_path (or
  * fallback when NULL) with its extension replaced by suffix, asking

@@ -487,12 +487,12 @@ confirm(DeditWindow *win, int kind, GFile *file)
 	g_set_object(&win->after_confirm, file);
 	base = path ? g_path_get_basename(path) : g_strdup(_("Untitled"));
 	primary = g_strdup_printf(_("Save the changes to “%s”?"), base);
-	win->confirm_dialog = dedit_message_dialog_show(GTK_WINDOW(win),
-	    GTK_MESSAGE_QUESTION, primary,
-	    _("If you don't save, your changes will be lost."), RESPONSE_SAVE,
-	    G_CALLBACK(confirm_response_cb), win, _("_Discard"),
-	    RESPONSE_DISCARD, _("_Cancel"), GTK_RESPONSE_CANCEL, _("_Save"),
-	    RESPONSE_SAVE, NULL);
+	win->confirm_dialog
+	    = dedit_message_dialog_show(GTK_WINDOW(win), GTK_MESSAGE_QUESTION,
+	        primary, _("If you don't save, your changes will be lost."),
+	        RESPONSE_SAVE, G_CALLBACK(confirm_response_cb), win,
+	        _("_Discard"), RESPONSE_DISCARD, _("_Cancel"),
+	        GTK_RESPONSE_CANCEL, _("_Save"), RESPONSE_SAVE, NULL);
 	g_free(primary);
 	g_free(base);
 	return FALSE;
@@ -611,14 +611,17 @@ show_recovery(DeditWindow *win, const DeditRecoveryInfo *r, const char *path)
 	GDateTime *t = g_date_time_new_from_unix_local(r->mtime);
 	char *when = g_date_time_format(t, "%x %X");
 	char *base = path ? g_path_get_basename(path) : NULL;
-	char *s = base ? g_strdup_printf(
-	              _("Unsaved changes to “%s” from %s were kept when the "
-	                "editor last stopped (%s)."),
-	              base, when, r->path)
-	               : g_strdup_printf(
-	                   _("An untitled document from %s was kept when the "
-	                     "editor last stopped (%s)."),
-	                   when, r->path);
+	char *s;
+
+	if (base)
+		s = g_strdup_printf(
+		    _("Unsaved changes to “%s” from %s were "
+		      "kept when the editor last stopped (%s)."),
+		    base, when, r->path);
+	else
+		s = g_strdup_printf(_("An untitled document from %s was kept "
+		                      "when the editor last stopped (%s)."),
+		    when, r->path);
 
 	gtk_label_set_text(win->recovery_label, s);
 	g_free(win->recovery_path);
@@ -684,11 +687,19 @@ dedit_window_edit_loaded(DeditWindow *win)
  * ---------------------------------------------------------------- */
 
 /* The plain edit commands, run by edit_command() by their index. */
-enum { CMD_UNDO, CMD_REDO, CMD_DELETE, CMD_INSERT_POINT, CMD_SAVE,
-	CMD_SAVE_AS, CMD_NEW_FROM_SURFACE, CMD_CLEAR_TRIMS, N_CMDS };
-static const char *const edit_commands[N_CMDS] = { "undo", "redo",
-	"delete", "insert-point", "save", "save-as", "new-from-surface",
-	"clear-trims" };
+enum {
+	CMD_UNDO,
+	CMD_REDO,
+	CMD_DELETE,
+	CMD_INSERT_POINT,
+	CMD_SAVE,
+	CMD_SAVE_AS,
+	CMD_NEW_FROM_SURFACE,
+	CMD_CLEAR_TRIMS,
+	N_CMDS
+};
+static const char *const edit_commands[N_CMDS] = { "undo", "redo", "delete",
+	"insert-point", "save", "save-as", "new-from-surface", "clear-trims" };
 
 static void
 edit_command(DeditWindow *win, int index)

@@ -279,8 +279,8 @@ ensure_visual(DeditSurfaceView *view)
 	    != 0) {
 		view->visid = -1;
 		fall_back(view,
-		    g_strdup_printf(_("the X visualization failed: %s"),
-		        Trim_error_msg()));
+		    g_strdup_printf(
+		        _("the X visualization failed: %s"), Trim_error_msg()));
 		return FALSE;
 	}
 	return TRUE;
@@ -294,8 +294,8 @@ draw_mark_x(DeditSurfaceView *view, int w, int h, int s)
 
 	if (!mark_position(view, w, h, &x, &y))
 		return;
-	XSetLineAttributes(
-	    view->dpy, view->gc, 3 * (unsigned)s, LineSolid, CapRound, JoinRound);
+	XSetLineAttributes(view->dpy, view->gc, 3 * (unsigned)s, LineSolid,
+	    CapRound, JoinRound);
 	XSetForeground(view->dpy, view->gc, _trim_grey[_TRIM_NGREY - 1]);
 	XDrawArc(view->dpy, view->pixmap, view->gc, x - r, y - r, (unsigned)d,
 	    (unsigned)d, 0, 360 * 64);
@@ -455,15 +455,17 @@ x_unusable(GtkWidget *widget)
 	dpy = gdk_x11_display_get_xdisplay(gd);
 	xv = DefaultVisual(dpy, DefaultScreen(dpy));
 	if (xv->class != TrueColor)
-		return g_strdup_printf(_("the screen is %d-bit %s, not TrueColor"),
+		return g_strdup_printf(
+		    _("the screen is %d-bit %s, not TrueColor"),
 		    DefaultDepth(dpy, DefaultScreen(dpy)),
-		    xv->class == PseudoColor ? "PseudoColor"
-		    : xv->class == DirectColor ? "DirectColor"
-		    : xv->class == GrayScale   ? "GrayScale"
-		                               : _("palette"));
+		    xv->class == PseudoColor       ? "PseudoColor"
+		        : xv->class == DirectColor ? "DirectColor"
+		        : xv->class == GrayScale   ? "GrayScale"
+		                                   : _("palette"));
 	gv = gdk_window_get_visual(gtk_widget_get_window(widget));
 	if (!same_pixels(gdk_x11_visual_get_xvisual(gv), xv,
-	        gdk_visual_get_depth(gv), DefaultDepth(dpy, DefaultScreen(dpy))))
+	        gdk_visual_get_depth(gv),
+	        DefaultDepth(dpy, DefaultScreen(dpy))))
 		return g_strdup(
 		    _("the window does not use the screen's default visual"));
 	if (g_getenv("DEDIT_FORCE_FALLBACK"))
@@ -518,8 +520,8 @@ realize_after_cb(GtkWidget *widget, gpointer data)
 		Trim_init(view->dpy, DefaultColormap(view->dpy, scr));
 		if (Trim_error_number() != 0) {
 			fall_back(view,
-			    g_strdup_printf(_("Trim_init failed: %s"),
-			        Trim_error_msg()));
+			    g_strdup_printf(
+			        _("Trim_init failed: %s"), Trim_error_msg()));
 			return;
 		}
 	}
@@ -931,7 +933,8 @@ dedit_surface_view_class_init(DeditSurfaceViewClass *klass)
 	/* Why the cairo path is used (NULL: the X path), for the status. */
 	props[PROP_FALLBACK] = g_param_spec_string("fallback-reason",
 	    "Fallback reason", "Why the X path is not used", NULL,
-	    G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+	    G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY
+	        | G_PARAM_STATIC_STRINGS);
 	g_object_class_install_properties(oc, N_PROPS, props);
 	/* drawn (generation): a frame of that tessellation was shown. */
 	signals[SIGNAL_DRAWN]

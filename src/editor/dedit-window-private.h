@@ -54,8 +54,8 @@ struct _DeditWindow {
  * calls run(win, i) with its index i (one handler for a family of
  * commands instead of one near-copy each). */
 typedef void (*DeditWindowCommand)(DeditWindow *win, int index);
-void dedit_window_add_commands(DeditWindow *win, const char *const *names,
-    int n, DeditWindowCommand run);
+void dedit_window_add_commands(
+    DeditWindow *win, const char *const *names, int n, DeditWindowCommand run);
 
 /* dedit-edit-window.c */
 void dedit_window_edit_init(DeditWindow *win);

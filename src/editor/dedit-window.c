@@ -326,13 +326,13 @@ show_open_error(DeditWindow *win, const char *path, const GError *error)
 	if (win->error_dialog)
 		gtk_widget_destroy(win->error_dialog);
 	primary = g_strdup_printf(_("Could not open “%s”"), base);
-	secondary = g_strdup_printf(
-	    _("%s\n\n%s\n\nThe current document stays open."), pos,
-	    error->message);
+	secondary
+	    = g_strdup_printf(_("%s\n\n%s\n\nThe current document stays open."),
+	        pos, error->message);
 	win->error_dialog = dedit_message_dialog_show(GTK_WINDOW(win),
 	    GTK_MESSAGE_ERROR, primary, secondary, GTK_RESPONSE_CLOSE,
-	    G_CALLBACK(error_response_cb), win, _("_Close"),
-	    GTK_RESPONSE_CLOSE, NULL);
+	    G_CALLBACK(error_response_cb), win, _("_Close"), GTK_RESPONSE_CLOSE,
+	    NULL);
 	g_free(secondary);
 	g_free(primary);
 	g_free(base);
@@ -512,12 +512,11 @@ export_ask(DeditWindow *win, DeditExportKind kind)
 }
 
 /* The export actions, in the order of export_kinds. */
-static const char *const export_actions[] = { "export-obj",
-	"export-domain-png", "export-domain-svg", "export-domain-pdf",
-	"export-view-png" };
-static const DeditExportKind export_kinds[] = { DEDIT_EXPORT_OBJ,
-	DEDIT_EXPORT_DOMAIN_PNG, DEDIT_EXPORT_DOMAIN_SVG,
-	DEDIT_EXPORT_DOMAIN_PDF, DEDIT_EXPORT_VIEW_PNG };
+static const char *const export_actions[] = { "export-obj", "export-domain-png",
+	"export-domain-svg", "export-domain-pdf", "export-view-png" };
+static const DeditExportKind export_kinds[]
+    = { DEDIT_EXPORT_OBJ, DEDIT_EXPORT_DOMAIN_PNG, DEDIT_EXPORT_DOMAIN_SVG,
+	      DEDIT_EXPORT_DOMAIN_PDF, DEDIT_EXPORT_VIEW_PNG };
 
 static void
 export_command(DeditWindow *win, int index)
@@ -538,8 +537,8 @@ command_activate_cb(GSimpleAction *a, GVariant *p, struct command *c)
 }
 
 void
-dedit_window_add_commands(DeditWindow *win, const char *const *names, int n,
-    DeditWindowCommand run)
+dedit_window_add_commands(
+    DeditWindow *win, const char *const *names, int n, DeditWindowCommand run)
 {
 	for (int i = 0; i < n; i++) {
 		GSimpleAction *a = g_simple_action_new(names[i], NULL);
@@ -819,8 +818,8 @@ dedit_window_init(DeditWindow *win)
 	    G_ACTION_MAP(win), win_entries, G_N_ELEMENTS(win_entries), win);
 	G_STATIC_ASSERT(
 	    G_N_ELEMENTS(export_actions) == G_N_ELEMENTS(export_kinds));
-	dedit_window_add_commands(win, export_actions,
-	    G_N_ELEMENTS(export_actions), export_command);
+	dedit_window_add_commands(
+	    win, export_actions, G_N_ELEMENTS(export_actions), export_command);
 	timing = g_settings_create_action(win->settings, DEDIT_KEY_SHOW_TIMING);
 	g_action_map_add_action(G_ACTION_MAP(win), timing);
 	g_object_unref(timing);

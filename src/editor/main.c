@@ -96,8 +96,9 @@ main(int argc, char **argv)
 		/* A display was named but cannot be opened (no compositor, a
 		 * dead X server, a backend that is not there): say so, and
 		 * still show something. */
-		g_printerr(_("trim-editor: cannot open the display "
-		             "(GDK_BACKEND=%s, DISPLAY=%s, WAYLAND_DISPLAY=%s)\n"),
+		g_printerr(
+		    _("trim-editor: cannot open the display "
+		      "(GDK_BACKEND=%s, DISPLAY=%s, WAYLAND_DISPLAY=%s)\n"),
 		    g_getenv("GDK_BACKEND") ? g_getenv("GDK_BACKEND") : "",
 		    g_getenv("DISPLAY") ? g_getenv("DISPLAY") : "",
 		    g_getenv("WAYLAND_DISPLAY") ? g_getenv("WAYLAND_DISPLAY")

@@ -290,7 +290,8 @@ harness_find_toplevel(GType type, GtkWidget *except)
 	GtkWidget *found = NULL;
 
 	for (GList *l = all; l && !found; l = l->next)
-		if (l->data != except && G_TYPE_CHECK_INSTANCE_TYPE(l->data, type)
+		if (l->data != except
+		    && G_TYPE_CHECK_INSTANCE_TYPE(l->data, type)
 		    && gtk_widget_get_visible(l->data))
 			found = l->data;
 	g_list_free(all);
@@ -338,7 +339,8 @@ cairo_surface_t *
 harness_grab(GtkWidget *widget)
 {
 	GdkWindow *gw = gtk_widget_get_window(widget);
-	Display *dpy = gdk_x11_display_get_xdisplay(gtk_widget_get_display(widget));
+	Display *dpy
+	    = gdk_x11_display_get_xdisplay(gtk_widget_get_display(widget));
 	int scale = gtk_widget_get_scale_factor(widget);
 	int x = 0, y = 0, w, h;
 	XImage *im;
@@ -362,7 +364,8 @@ harness_grab(GtkWidget *widget)
 	gdk_x11_display_error_trap_pop_ignored(gtk_widget_get_display(widget));
 	if (!im)
 		return NULL;
-	s = image_to_rgb(im, gdk_x11_visual_get_xvisual(gdk_window_get_visual(gw)));
+	s = image_to_rgb(
+	    im, gdk_x11_visual_get_xvisual(gdk_window_get_visual(gw)));
 	XDestroyImage(im);
 	return s;
 }

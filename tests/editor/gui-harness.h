@@ -29,8 +29,8 @@ DeditWindow *harness_window(int w, int h);
 void harness_settle(DeditWindow *win);
 /* Iterate the main loop until done(data) or about timeout_ms passed;
  * the value of done at the end. */
-gboolean harness_wait(gboolean (*done)(gpointer), gpointer data,
-    int timeout_ms);
+gboolean harness_wait(
+    gboolean (*done)(gpointer), gpointer data, int timeout_ms);
 
 /* tests/editor/data/name (new string); a copy of it in dir. */
 char *harness_fixture(const char *name);

@@ -512,7 +512,8 @@ test_untitled_recovery(void)
 	g_assert_true(dedit_window_autosave(win));
 	g_assert_true(g_file_test(rec, G_FILE_TEST_EXISTS));
 	g_application_activate(G_APPLICATION(harness_app()));
-	w2 = DEDIT_WINDOW(harness_find_toplevel(DEDIT_TYPE_WINDOW, GTK_WIDGET(win)));
+	w2 = DEDIT_WINDOW(
+	    harness_find_toplevel(DEDIT_TYPE_WINDOW, GTK_WIDGET(win)));
 	g_assert_nonnull(w2);
 	g_assert_cmpstr(dedit_window_get_offered_recovery(w2), ==, rec);
 	label = gtk_test_find_label(GTK_WIDGET(w2), "An untitled document*");
@@ -537,7 +538,8 @@ static void
 open_copy(const char *name)
 {
 	const char *src = g_getenv("TRIM_SRCDIR");
-	char *from = g_build_filename(src ? src : TRIM_SRCDIR, "data", name, NULL);
+	char *from
+	    = g_build_filename(src ? src : TRIM_SRCDIR, "data", name, NULL);
 	char *to = g_build_filename(tmpdir, name, NULL), *data = NULL;
 	GFile *f;
 	gsize len;
@@ -581,7 +583,8 @@ test_selection_entries(void)
 	guint id;
 
 	open_copy("nurbs-trim.tree");
-	before = dedit_model_load_tree(dedit_document_get_path(doc()), NULL, NULL);
+	before
+	    = dedit_model_load_tree(dedit_document_get_path(doc()), NULL, NULL);
 	l = dedit_model_loop_nth(model(), 0);
 	g_assert_cmpint(l->kind, ==, DEDIT_LOOP_NURBS);
 	id = l->id;
@@ -631,8 +634,8 @@ test_outside_active(void)
 	g_assert_nonnull(check);
 	tess_print(&tri0);
 	pts0 = dedit_document_get_tess(doc())->tsurf->npt;
-	g_assert_cmpint(gtk_toggle_button_get_active(GTK_TOGGLE_BUTTON(check)),
-	    ==, was);
+	g_assert_cmpint(
+	    gtk_toggle_button_get_active(GTK_TOGGLE_BUTTON(check)), ==, was);
 	gtk_button_clicked(GTK_BUTTON(check));
 	settle();
 	g_assert_cmpint(dedit_model_get_outside_active(model()), ==, !was);
@@ -641,8 +644,8 @@ test_outside_active(void)
 	g_test_message("outside %s: %d points, then %d (root HOLES %d)",
 	    was ? "on" : "off", pts0, pts1,
 	    dedit_document_get_geometry(doc())->tnurbs->tree.holes);
-	g_assert_cmpint(dedit_document_get_geometry(doc())->tnurbs->tree.holes,
-	    ==, !was);
+	g_assert_cmpint(
+	    dedit_document_get_geometry(doc())->tnurbs->tree.holes, ==, !was);
 	/* The other region: not the same mesh (here the same number of
 	 * triangles, but other points). */
 	g_assert_true(pts1 != pts0 || tri1 != tri0);
@@ -650,15 +653,15 @@ test_outside_active(void)
 	activate("undo");
 	settle();
 	g_assert_cmpint(dedit_model_get_outside_active(model()), ==, was);
-	g_assert_cmpint(gtk_toggle_button_get_active(GTK_TOGGLE_BUTTON(check)),
-	    ==, was);
+	g_assert_cmpint(
+	    gtk_toggle_button_get_active(GTK_TOGGLE_BUTTON(check)), ==, was);
 	tess_print(&tri1);
 	g_assert_cmpint(tri1, ==, tri0);
 	g_assert_cmpint(dedit_document_get_tess(doc())->tsurf->npt, ==, pts0);
 	g_assert_false(title_marked());
 	activate("redo");
-	g_assert_true(gtk_toggle_button_get_active(GTK_TOGGLE_BUTTON(check))
-	    != was);
+	g_assert_true(
+	    gtk_toggle_button_get_active(GTK_TOGGLE_BUTTON(check)) != was);
 	activate("undo");
 	settle();
 }
@@ -666,7 +669,8 @@ test_outside_active(void)
 static gboolean
 chooser_shown(gpointer data)
 {
-	return harness_find_toplevel(GTK_TYPE_FILE_CHOOSER_DIALOG, NULL) != NULL;
+	return harness_find_toplevel(GTK_TYPE_FILE_CHOOSER_DIALOG, NULL)
+	    != NULL;
 }
 
 static gboolean
@@ -708,14 +712,14 @@ test_save_as(void)
 	/* As a person would: once it is drawn, go to the folder, wait for
 	 * the chooser to be there, type the name. */
 	gtk_test_widget_wait_for_draw(d);
-	g_assert_true(gtk_file_chooser_set_current_folder(GTK_FILE_CHOOSER(d),
-	    tmpdir));
+	g_assert_true(
+	    gtk_file_chooser_set_current_folder(GTK_FILE_CHOOSER(d), tmpdir));
 	g_assert_true(harness_wait(folder_is, d, 3000));
 	gtk_file_chooser_set_current_name(GTK_FILE_CHOOSER(d), "saved-as");
 	harness_shot(d, "save-as.png");
 	/* The Save button; the chooser checks the name asynchronously. */
-	gtk_button_clicked(GTK_BUTTON(
-	    gtk_dialog_get_widget_for_response(GTK_DIALOG(d), GTK_RESPONSE_ACCEPT)));
+	gtk_button_clicked(GTK_BUTTON(gtk_dialog_get_widget_for_response(
+	    GTK_DIALOG(d), GTK_RESPONSE_ACCEPT)));
 	if (!harness_wait(path_is, want, 3000))
 		g_test_message("still shown: %d; message: %s",
 		    chooser_shown(NULL), dedit_window_get_message_text(win));
@@ -726,7 +730,8 @@ test_save_as(void)
 	back = dedit_model_load_tree(want, NULL, NULL);
 	g_assert_nonnull(back);
 	g_assert_true(dedit_model_equal(back, model()));
-	g_assert_null(harness_find_toplevel(GTK_TYPE_FILE_CHOOSER_DIALOG, NULL));
+	g_assert_null(
+	    harness_find_toplevel(GTK_TYPE_FILE_CHOOSER_DIALOG, NULL));
 	dedit_model_free(back);
 	g_free(want);
 }
@@ -789,8 +794,8 @@ test_invalid_save(void)
 	check_file_is(keep, old);
 	g_assert_true(title_marked());
 	save_answering(GTK_RESPONSE_ACCEPT);
-	g_test_message("after Save Anyway: %s",
-	    dedit_window_get_message_text(win));
+	g_test_message(
+	    "after Save Anyway: %s", dedit_window_get_message_text(win));
 	g_assert_nonnull(
 	    strstr(dedit_window_get_message_text(win), "Could not save"));
 	check_file_is(keep, old);
@@ -801,8 +806,8 @@ test_invalid_save(void)
 	settle();
 	g_assert_false(dedit_model_is_valid(model()));
 	save_answering(GTK_RESPONSE_ACCEPT);
-	g_test_message("after Save Anyway: %s",
-	    dedit_window_get_message_text(win));
+	g_test_message(
+	    "after Save Anyway: %s", dedit_window_get_message_text(win));
 	g_assert_false(title_marked());
 	back = dedit_model_load_tree(keep, NULL, NULL);
 	g_assert_nonnull(back);

@@ -355,16 +355,19 @@ static void
 drag_data_get_cb(GtkWidget *w, GdkDragContext *ctx, GtkSelectionData *data,
     guint info, guint time, gpointer user)
 {
-	gtk_selection_data_set(data, gdk_atom_intern_static_string("text/uri-list"),
-	    8, (const guchar *)drop_list, (int)strlen(drop_list));
+	gtk_selection_data_set(data,
+	    gdk_atom_intern_static_string("text/uri-list"), 8,
+	    (const guchar *)drop_list, (int)strlen(drop_list));
 }
 
 static gboolean
 drop_done(gpointer data)
 {
-	const char *path = dedit_document_get_path(dedit_window_get_document(win));
+	const char *path
+	    = dedit_document_get_path(dedit_window_get_document(win));
 
-	return (path && g_str_equal(path, data)) || dedit_window_get_error_dialog(win);
+	return (path && g_str_equal(path, data))
+	    || dedit_window_get_error_dialog(win);
 }
 
 static gboolean
@@ -390,8 +393,8 @@ drop_on_window(GtkWidget *source, const char *expect)
 	gdk_window_get_origin(top, &x, &y);
 	x += gtk_widget_get_allocated_width(GTK_WIDGET(win)) / 2;
 	y += gtk_widget_get_allocated_height(GTK_WIDGET(win)) / 2;
-	gdk_drag_find_window_for_screen(ctx, NULL,
-	    gtk_widget_get_screen(source), x, y, &dest, &proto);
+	gdk_drag_find_window_for_screen(
+	    ctx, NULL, gtk_widget_get_screen(source), x, y, &dest, &proto);
 	g_assert_nonnull(dest);
 	g_assert_cmpint(proto, !=, GDK_DRAG_PROTO_NONE);
 	gdk_drag_motion(ctx, dest, proto, x, y, GDK_ACTION_COPY,
@@ -424,17 +427,18 @@ test_drop(void)
 	gtk_container_add(GTK_CONTAINER(src_win), src);
 	gtk_drag_source_set(src, GDK_BUTTON1_MASK, NULL, 0, GDK_ACTION_COPY);
 	gtk_drag_source_add_uri_targets(src);
-	g_signal_connect(src, "drag-data-get", G_CALLBACK(drag_data_get_cb), NULL);
+	g_signal_connect(
+	    src, "drag-data-get", G_CALLBACK(drag_data_get_cb), NULL);
 	gtk_window_move(GTK_WINDOW(src_win), 1200, 700);
 	gtk_widget_show_all(src_win);
 	g_assert_true(gtk_widget_get_realized(src));
 
 	drop_on_window(src, to);
-	g_test_message("dropped: %s", dedit_document_get_path(
-	    dedit_window_get_document(win)));
+	g_test_message("dropped: %s",
+	    dedit_document_get_path(dedit_window_get_document(win)));
 	g_assert_null(dedit_window_get_error_dialog(win));
-	g_assert_cmpstr(dedit_document_get_path(dedit_window_get_document(win)),
-	    ==, to);
+	g_assert_cmpstr(
+	    dedit_document_get_path(dedit_window_get_document(win)), ==, to);
 	settle();
 	g_assert_cmpint(status_triangles(), >, 0);
 
@@ -443,8 +447,8 @@ test_drop(void)
 	drop_list = g_strdup("http://example.invalid/remote.tree\r\n");
 	drop_on_window(src, "(none)");
 	g_assert_nonnull(dedit_window_get_error_dialog(win));
-	g_assert_cmpstr(dedit_document_get_path(dedit_window_get_document(win)),
-	    ==, to);
+	g_assert_cmpstr(
+	    dedit_document_get_path(dedit_window_get_document(win)), ==, to);
 	gtk_dialog_response(
 	    GTK_DIALOG(dedit_window_get_error_dialog(win)), GTK_RESPONSE_CLOSE);
 

@@ -29,8 +29,8 @@ open_example(DeditWindow *w)
 
 	g_assert_true(dedit_window_open(w, f));
 	harness_settle(w);
-	g_assert_true(harness_wait(
-	    frame_ready, dedit_window_get_surface_view(w), 3000));
+	g_assert_true(
+	    harness_wait(frame_ready, dedit_window_get_surface_view(w), 3000));
 	g_object_unref(f);
 	g_free(path);
 }
@@ -40,8 +40,9 @@ test_scale(void)
 {
 	g_assert_cmpint(gtk_widget_get_scale_factor(GTK_WIDGET(win)), ==, 2);
 	open_example(win);
-	g_test_message("fallback: %s", dedit_surface_view_get_fallback_reason(
-	    dedit_window_get_surface_view(win)));
+	g_test_message("fallback: %s",
+	    dedit_surface_view_get_fallback_reason(
+	        dedit_window_get_surface_view(win)));
 	g_assert_null(dedit_surface_view_get_fallback_reason(
 	    dedit_window_get_surface_view(win)));
 }
@@ -151,8 +152,8 @@ test_hover(void)
 	harness_send(w, ev);
 	label = GTK_LABEL(gtk_test_find_label(GTK_WIDGET(win), "u = *"));
 	g_assert_nonnull(label);
-	g_test_message("hover at (%.0f, %.0f): %s", x, y,
-	    gtk_label_get_text(label));
+	g_test_message(
+	    "hover at (%.0f, %.0f): %s", x, y, gtk_label_get_text(label));
 	g_assert_nonnull(strstr(gtk_label_get_text(label), "u = 0.2500"));
 	g_assert_nonnull(strstr(gtk_label_get_text(label), "v = 0.7500"));
 }

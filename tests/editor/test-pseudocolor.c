@@ -28,8 +28,8 @@ test_screen(void)
 	g_assert_cmpint(DefaultDepth(dpy, DefaultScreen(dpy)), ==, 8);
 	g_assert_cmpint(
 	    DefaultVisual(dpy, DefaultScreen(dpy))->class, ==, PseudoColor);
-	g_assert_cmpint(gdk_visual_get_visual_type(v), ==,
-	    GDK_VISUAL_TRUE_COLOR);
+	g_assert_cmpint(
+	    gdk_visual_get_visual_type(v), ==, GDK_VISUAL_TRUE_COLOR);
 }
 
 static gboolean
@@ -48,8 +48,8 @@ test_open(void)
 	g_assert_true(dedit_window_open(win, f));
 	harness_settle(win);
 	g_assert_true(harness_wait(frame_ready, sv, 3000));
-	g_assert_cmpint(dedit_document_get_tess(dedit_window_get_document(win))
-	                    ->ntriangles,
+	g_assert_cmpint(
+	    dedit_document_get_tess(dedit_window_get_document(win))->ntriangles,
 	    >, 0);
 	g_object_unref(f);
 	g_free(path);
@@ -86,8 +86,8 @@ test_pixels(void)
 	w = cairo_image_surface_get_width(im);
 	h = cairo_image_surface_get_height(im);
 	lit = harness_lit(im, &cx, &cy);
-	g_test_message("3D pane %dx%d: %d lit pixels about (%.0f, %.0f)", w,
-	    h, lit, cx, cy);
+	g_test_message("3D pane %dx%d: %d lit pixels about (%.0f, %.0f)", w, h,
+	    lit, cx, cy);
 	g_assert_cmpint(lit, >, w * h / 50);
 	g_assert_cmpint(lit, <, w * h);
 	cairo_surface_destroy(im);
