@@ -11,6 +11,7 @@
 #include <glib/gi18n.h>
 
 #include "dedit-application.h"
+#include "dedit-dialogs.h"
 #include "dedit-resources.h"
 #include "dedit-settings.h"
 #include "dedit-window.h"
@@ -148,6 +149,9 @@ dedit_application_startup(GApplication *gapp)
 	GtkCssProvider *css;
 
 	G_APPLICATION_CLASS(dedit_application_parent_class)->startup(gapp);
+	/* On a palette screen GTK 3 draws only in TrueColor windows (the 3D
+	 * pane then paints through cairo). */
+	dedit_use_drawable_visuals();
 	g_action_map_add_action_entries(
 	    G_ACTION_MAP(gapp), app_entries, G_N_ELEMENTS(app_entries), gapp);
 	set_accels(GTK_APPLICATION(gapp));

@@ -40,19 +40,71 @@ best_truecolor(GdkScreen *screen)
 gboolean
 dedit_use_drawable_visual(GtkWidget *toplevel)
 {
+	static gboolean warned;
 	GdkScreen *screen = gtk_widget_get_screen(toplevel);
 	GdkVisual *sys = gdk_screen_get_system_visual(screen), *tc;
 
-	if (gdk_visual_get_visual_type(sys) == GDK_VISUAL_TRUE_COLOR)
+	if (gdk_visual_get_visual_type(sys) == GDK_VISUAL_TRUE_COLOR
+	    || gdk_visual_get_visual_type(gtk_widget_get_visual(toplevel))
+	        == GDK_VISUAL_TRUE_COLOR)
 		return TRUE;
 	tc = best_truecolor(screen);
 	if (!tc) {
-		g_warning("no TrueColor visual: GTK 3 cannot draw on this "
-		          "screen (try trim-editor --render-png=FILE)");
+		if (!warned)
+			g_warning("no TrueColor visual: GTK 3 cannot draw on "
+			          "this screen (try trim-editor "
+			          "--render-png=FILE)");
+		warned = TRUE;
 		return FALSE;
 	}
 	gtk_widget_set_visual(toplevel, tc);
 	return TRUE;
+}
+
+/* GtkWindow's own realize, which the patched one calls. */
+static void (*window_realize)(GtkWidget *widget);
+
+static void
+drawable_window_realize(GtkWidget *widget)
+{
+	dedit_use_drawable_visual(widget);
+	window_realize(widget);
+}
+
+/* Give every class of type and below that GTK has already made (and so
+ * copied GtkWindow's realize into) the patched realize; classes made
+ * later copy it from their parent. */
+static void
+patch_realize(GType type)
+{
+	GtkWidgetClass *wc = g_type_class_peek(type);
+	GType *kids;
+	guint n;
+
+	if (wc && wc->realize == window_realize)
+		wc->realize = drawable_window_realize;
+	kids = g_type_children(type, &n);
+	for (guint i = 0; i < n; i++)
+		patch_realize(kids[i]);
+	g_free(kids);
+}
+
+/* GTK 3 has no hook to choose the visual of the windows it makes itself
+ * (a combo box's menu, a tooltip, the file chooser behind
+ * GtkFileChooserNative), and it chooses the screen's system visual: on a
+ * palette screen, black windows.  So the realize of GtkWindow, which
+ * every toplevel runs (subclasses chain up to it), picks a TrueColor
+ * visual first.  On a TrueColor screen it does nothing. */
+void
+dedit_use_drawable_visuals(void)
+{
+	GtkWidgetClass *wc = g_type_class_ref(GTK_TYPE_WINDOW);
+
+	if (!window_realize) {
+		window_realize = wc->realize;
+		patch_realize(GTK_TYPE_WINDOW);
+	}
+	g_type_class_unref(wc);
 }
 
 GtkWidget *
@@ -65,7 +117,6 @@ dedit_message_dialog_show(GtkWindow *parent, GtkMessageType type,
 	    GTK_BUTTONS_NONE, "%s", primary);
 	va_list ap;
 
-	dedit_use_drawable_visual(d);
 	if (secondary)
 		gtk_message_dialog_format_secondary_text(
 		    GTK_MESSAGE_DIALOG(d), "%s", secondary);

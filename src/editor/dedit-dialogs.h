@@ -16,6 +16,11 @@ G_BEGIN_DECLS
  * FALSE if there is none (the window will stay blank). */
 gboolean dedit_use_drawable_visual(GtkWidget *toplevel);
 
+/* Do that for every GtkWindow the process realizes from now on (the
+ * main window, dialogs, file choosers, menus and tooltips of combo
+ * boxes): once, at application start-up. */
+void dedit_use_drawable_visuals(void);
+
 /* A message dialog on parent, shown at once: the primary text, the
  * secondary text (may be NULL), then buttons as label / response id
  * pairs ending with NULL; default_response is focused.  response_cb

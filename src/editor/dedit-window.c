@@ -806,9 +806,6 @@ dedit_window_init(DeditWindow *win)
 	GAction *timing;
 
 	gtk_widget_init_template(GTK_WIDGET(win));
-	/* Before the window is realized: on a palette screen GTK 3 draws
-	 * only in a TrueColor window (the 3D pane then uses cairo). */
-	dedit_use_drawable_visual(GTK_WIDGET(win));
 	win->latency_ms = -1;
 	win->doc = dedit_document_new();
 	win->settings = g_settings_new(DEDIT_SCHEMA_ID);

@@ -335,6 +335,30 @@ image_to_rgb(XImage *im, Visual *v)
 	return s;
 }
 
+/* Cut the rectangle (x, y, w, h) of window xw to the part on the
+ * screen. */
+static void
+clip_to_screen(Display *dpy, Window xw, int *x, int *y, int *w, int *h)
+{
+	Window root = DefaultRootWindow(dpy), child;
+	int rx, ry, sw = DisplayWidth(dpy, DefaultScreen(dpy));
+	int sh = DisplayHeight(dpy, DefaultScreen(dpy));
+
+	XTranslateCoordinates(dpy, xw, root, *x, *y, &rx, &ry, &child);
+	if (rx < 0) {
+		*x -= rx;
+		*w += rx;
+		rx = 0;
+	}
+	if (ry < 0) {
+		*y -= ry;
+		*h += ry;
+		ry = 0;
+	}
+	*w = MIN(*w, sw - rx);
+	*h = MIN(*h, sh - ry);
+}
+
 cairo_surface_t *
 harness_grab(GtkWidget *widget)
 {
@@ -356,7 +380,10 @@ harness_grab(GtkWidget *widget)
 		x *= scale;
 		y *= scale;
 	}
-	/* A window partly off the screen cannot be read (BadMatch). */
+	/* Only what is on the screen can be read (else BadMatch). */
+	clip_to_screen(dpy, gdk_x11_window_get_xid(gw), &x, &y, &w, &h);
+	if (w <= 0 || h <= 0)
+		return NULL;
 	gdk_x11_display_error_trap_push(gtk_widget_get_display(widget));
 	XSync(dpy, False);
 	im = XGetImage(dpy, gdk_x11_window_get_xid(gw), x, y, (unsigned)w,

@@ -120,6 +120,87 @@ test_mode(void)
 	cairo_surface_destroy(b);
 }
 
+static gboolean
+is_truecolor(GtkWidget *w)
+{
+	return gdk_visual_get_visual_type(gtk_widget_get_visual(w))
+	    == GDK_VISUAL_TRUE_COLOR;
+}
+
+/* Pixels of w on the server that are not black, as a share. */
+static double
+drawn_share(GtkWidget *w)
+{
+	cairo_surface_t *im;
+	double share;
+
+	gtk_test_widget_wait_for_draw(w);
+	im = harness_grab(w);
+	g_assert_nonnull(im);
+	share = (double)harness_lit(im, NULL, NULL)
+	    / (cairo_image_surface_get_width(im)
+	        * cairo_image_surface_get_height(im));
+	cairo_surface_destroy(im);
+	return share;
+}
+
+/* A dialog the window makes: TrueColor, and drawn. */
+static void
+test_dialog(void)
+{
+	char *bad = harness_fixture("malformed.tree");
+	GFile *f = g_file_new_for_path(bad);
+	GtkWidget *d;
+	double share;
+
+	g_assert_false(dedit_window_open(win, f));
+	d = dedit_window_get_error_dialog(win);
+	g_assert_nonnull(d);
+	g_assert_true(is_truecolor(d));
+	share = drawn_share(d);
+	g_test_message("error dialog: %.0f%% of its pixels drawn", 100 * share);
+	g_assert_cmpfloat(share, >, 0.5);
+	harness_shot(d, "pseudocolor-dialog.png");
+	gtk_dialog_response(GTK_DIALOG(d), GTK_RESPONSE_CLOSE);
+	g_object_unref(f);
+	g_free(bad);
+}
+
+static gboolean
+chooser_shown(gpointer data)
+{
+	*(GtkWidget **)data
+	    = harness_find_toplevel(GTK_TYPE_FILE_CHOOSER_DIALOG, NULL);
+	return *(GtkWidget **)data != NULL;
+}
+
+/* Windows GTK makes by itself are TrueColor and drawn too: the file
+ * chooser behind Save As (GtkFileChooserNative's), and a popup window
+ * like those of menus and tooltips. */
+static void
+test_gtk_windows(void)
+{
+	GtkWidget *d = NULL, *pop, *label;
+	double share;
+
+	g_action_group_activate_action(G_ACTION_GROUP(win), "save-as", NULL);
+	g_assert_true(harness_wait(chooser_shown, &d, 3000));
+	g_assert_true(is_truecolor(d));
+	share = drawn_share(d);
+	g_test_message("file chooser: %.0f%% of its pixels drawn", 100 * share);
+	g_assert_cmpfloat(share, >, 0.5);
+	gtk_dialog_response(GTK_DIALOG(d), GTK_RESPONSE_CANCEL);
+	pop = gtk_window_new(GTK_WINDOW_POPUP);
+	label = gtk_label_new("Gouraud shading");
+	gtk_container_add(GTK_CONTAINER(pop), label);
+	gtk_widget_show_all(pop);
+	g_assert_true(is_truecolor(pop));
+	share = drawn_share(pop);
+	g_test_message("popup window: %.0f%% of its pixels drawn", 100 * share);
+	g_assert_cmpfloat(share, >, 0.5);
+	gtk_widget_destroy(pop);
+}
+
 int
 main(int argc, char **argv)
 {
@@ -133,6 +214,8 @@ main(int argc, char **argv)
 	g_test_add_func("/pseudocolor/status", test_status);
 	g_test_add_func("/pseudocolor/pixels", test_pixels);
 	g_test_add_func("/pseudocolor/mode", test_mode);
+	g_test_add_func("/pseudocolor/dialog", test_dialog);
+	g_test_add_func("/pseudocolor/gtk-windows", test_gtk_windows);
 	rc = g_test_run();
 	dedit_document_wait(dedit_window_get_document(win));
 	gtk_widget_destroy(GTK_WIDGET(win));
