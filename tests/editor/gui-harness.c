@@ -25,12 +25,23 @@
 #include "gui-harness.h"
 
 /* LeakSanitizer (the --enable-sanitizers build): fontconfig keeps its
- * caches until exit by design; everything of ours is still checked. */
+ * caches until exit by design, and GLib drops its quark table, made in
+ * its library constructor, when it grows past 2048 quarks (the file
+ * chooser makes that many); everything of ours is still checked.  GLib
+ * has no frame pointers, so only full unwinding sees where an
+ * allocation came from. */
+const char *__asan_default_options(void);
+const char *
+__asan_default_options(void)
+{
+	return "fast_unwind_on_malloc=0";
+}
+
 const char *__lsan_default_suppressions(void);
 const char *
 __lsan_default_suppressions(void)
 {
-	return "leak:libfontconfig.so\n";
+	return "leak:libfontconfig.so\nleak:_dl_init\n";
 }
 
 static pid_t xvfb_pid;
@@ -170,21 +181,30 @@ harness_wait(gboolean (*done)(gpointer), gpointer data, int timeout_ms)
 	return done(data);
 }
 
+struct settle {
+	DeditWindow *win;
+	guint frames;
+};
+
+/* A frame came, or there is nothing to draw (a failed tessellation). */
 static gboolean
 frame_came(gpointer data)
 {
-	return surface_frames != *(guint *)data;
+	struct settle *st = data;
+	const DeditTess *t
+	    = dedit_document_get_tess(dedit_window_get_document(st->win));
+
+	return surface_frames != st->frames || !t || !t->tsurf;
 }
 
 void
 harness_settle(DeditWindow *win)
 {
-	guint frames;
+	struct settle st = { win, surface_frames };
 
 	dedit_document_wait(dedit_window_get_document(win));
-	frames = surface_frames;
 	gtk_widget_queue_draw(GTK_WIDGET(win));
-	harness_wait(frame_came, &frames, 2000);
+	harness_wait(frame_came, &st, HARNESS_TIMEOUT_MS);
 	while (g_main_context_iteration(NULL, FALSE))
 		;
 }

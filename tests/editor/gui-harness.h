@@ -14,6 +14,11 @@
 
 G_BEGIN_DECLS
 
+/* How long a test waits for something that should come at once (polled:
+ * it costs nothing when things are fast; generous for a loaded CI
+ * machine running the sanitizer build). */
+#define HARNESS_TIMEOUT_MS 15000
+
 /* The environment of a GUI test, a private Xvfb with screen ("WxHxD"),
  * GTK on it (gtk_test_init) and the C.UTF-8 locale.  FALSE (after a
  * "Bail out!" line) when the server does not start. */
@@ -24,8 +29,8 @@ gboolean harness_init(int *argc, char ***argv, const char *screen);
 DeditApplication *harness_app(void);
 DeditWindow *harness_window(int w, int h);
 
-/* Until the worker is done and both panes of win have drawn it (polled,
- * up to two seconds), then the pending events. */
+/* Until the worker is done and the 3D pane of win has drawn a frame
+ * since (polled, up to HARNESS_TIMEOUT_MS), then the pending events. */
 void harness_settle(DeditWindow *win);
 /* Iterate the main loop until done(data) or about timeout_ms passed;
  * the value of done at the end. */

@@ -704,7 +704,7 @@ test_save_as(void)
 	p.y += 0.01;
 	g_assert_true(dedit_model_move_point(model(), l->id, 0, p, NULL));
 	activate("save-as");
-	g_assert_true(harness_wait(chooser_shown, NULL, 3000));
+	g_assert_true(harness_wait(chooser_shown, NULL, HARNESS_TIMEOUT_MS));
 	d = harness_find_toplevel(GTK_TYPE_FILE_CHOOSER_DIALOG, NULL);
 	name = gtk_file_chooser_get_current_name(GTK_FILE_CHOOSER(d));
 	g_assert_cmpstr(name, ==, "nurbs-trim.tree");
@@ -714,13 +714,13 @@ test_save_as(void)
 	gtk_test_widget_wait_for_draw(d);
 	g_assert_true(
 	    gtk_file_chooser_set_current_folder(GTK_FILE_CHOOSER(d), tmpdir));
-	g_assert_true(harness_wait(folder_is, d, 3000));
+	g_assert_true(harness_wait(folder_is, d, HARNESS_TIMEOUT_MS));
 	gtk_file_chooser_set_current_name(GTK_FILE_CHOOSER(d), "saved-as");
 	harness_shot(d, "save-as.png");
 	/* The Save button; the chooser checks the name asynchronously. */
 	gtk_button_clicked(GTK_BUTTON(gtk_dialog_get_widget_for_response(
 	    GTK_DIALOG(d), GTK_RESPONSE_ACCEPT)));
-	if (!harness_wait(path_is, want, 3000))
+	if (!harness_wait(path_is, want, HARNESS_TIMEOUT_MS))
 		g_test_message("still shown: %d; message: %s",
 		    chooser_shown(NULL), dedit_window_get_message_text(win));
 	g_assert_cmpstr(dedit_document_get_path(doc()), ==, want);

@@ -305,6 +305,12 @@ test_malformed(void)
 	g_object_unref(f);
 }
 
+static gboolean
+frame_ready(gpointer sv)
+{
+	return dedit_surface_view_snapshot_ready(sv);
+}
+
 /* Where Xlib cannot serve, the pane paints libtrim's in-memory frame
  * through cairo and the status bar says so. */
 static void
@@ -323,8 +329,7 @@ test_fallback(void)
 	g_assert_true(dedit_window_open(w2, f));
 	dedit_document_wait(dedit_window_get_document(w2));
 	sv = dedit_window_get_surface_view(w2);
-	for (int i = 0; i < 3000 && !dedit_surface_view_snapshot_ready(sv); i++)
-		g_main_context_iteration(NULL, FALSE), g_usleep(1000);
+	g_assert_true(harness_wait(frame_ready, sv, HARNESS_TIMEOUT_MS));
 	g_assert_nonnull(dedit_surface_view_get_fallback_reason(sv));
 	g_assert_cmpuint(dedit_surface_view_get_xid(sv), ==, 0);
 	g_assert_nonnull(strstr(dedit_window_get_message_text(w2), "cairo"));
@@ -399,9 +404,10 @@ drop_on_window(GtkWidget *source, const char *expect)
 	g_assert_cmpint(proto, !=, GDK_DRAG_PROTO_NONE);
 	gdk_drag_motion(ctx, dest, proto, x, y, GDK_ACTION_COPY,
 	    GDK_ACTION_COPY, GDK_CURRENT_TIME);
-	g_assert_true(harness_wait(status_came, ctx, 3000));
+	g_assert_true(harness_wait(status_came, ctx, HARNESS_TIMEOUT_MS));
 	gdk_drag_drop(ctx, GDK_CURRENT_TIME);
-	g_assert_true(harness_wait(drop_done, (gpointer)expect, 3000));
+	g_assert_true(
+	    harness_wait(drop_done, (gpointer)expect, HARNESS_TIMEOUT_MS));
 	gtk_target_list_unref(targets);
 }
 

@@ -29,8 +29,8 @@ open_example(DeditWindow *w)
 
 	g_assert_true(dedit_window_open(w, f));
 	harness_settle(w);
-	g_assert_true(
-	    harness_wait(frame_ready, dedit_window_get_surface_view(w), 3000));
+	g_assert_true(harness_wait(
+	    frame_ready, dedit_window_get_surface_view(w), HARNESS_TIMEOUT_MS));
 	g_object_unref(f);
 	g_free(path);
 }

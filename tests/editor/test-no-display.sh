@@ -11,6 +11,11 @@ editor=$build/src/editor/trim-editor
 file=$src/tests/editor/data/wave-islands.tree
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
+# In the sanitizer build: fontconfig keeps its caches until exit by
+# design (the GUI tests suppress the same in their own code).
+echo "leak:libfontconfig.so" > "$dir/lsan.supp"
+LSAN_OPTIONS="${LSAN_OPTIONS:+$LSAN_OPTIONS:}suppressions=$dir/lsan.supp"
+export LSAN_OPTIONS
 n=0
 fail=0
 

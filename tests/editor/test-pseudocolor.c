@@ -47,7 +47,7 @@ test_open(void)
 
 	g_assert_true(dedit_window_open(win, f));
 	harness_settle(win);
-	g_assert_true(harness_wait(frame_ready, sv, 3000));
+	g_assert_true(harness_wait(frame_ready, sv, HARNESS_TIMEOUT_MS));
 	g_assert_cmpint(
 	    dedit_document_get_tess(dedit_window_get_document(win))->ntriangles,
 	    >, 0);
@@ -184,7 +184,7 @@ test_gtk_windows(void)
 	double share;
 
 	g_action_group_activate_action(G_ACTION_GROUP(win), "save-as", NULL);
-	g_assert_true(harness_wait(chooser_shown, &d, 3000));
+	g_assert_true(harness_wait(chooser_shown, &d, HARNESS_TIMEOUT_MS));
 	g_assert_true(is_truecolor(d));
 	share = drawn_share(d);
 	g_test_message("file chooser: %.0f%% of its pixels drawn", 100 * share);
