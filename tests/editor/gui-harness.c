@@ -181,6 +181,18 @@ harness_wait(gboolean (*done)(gpointer), gpointer data, int timeout_ms)
 	return done(data);
 }
 
+static gboolean
+frame_ready(gpointer sv)
+{
+	return dedit_surface_view_snapshot_ready(sv);
+}
+
+gboolean
+harness_wait_frame(DeditSurfaceView *sv)
+{
+	return harness_wait(frame_ready, sv, HARNESS_TIMEOUT_MS);
+}
+
 struct settle {
 	DeditWindow *win;
 	guint frames;

@@ -32,6 +32,8 @@ DeditWindow *harness_window(int w, int h);
 /* Until the worker is done and the 3D pane of win has drawn a frame
  * since (polled, up to HARNESS_TIMEOUT_MS), then the pending events. */
 void harness_settle(DeditWindow *win);
+/* Until the 3D pane sv has drawn the current tessellation; TRUE if so. */
+gboolean harness_wait_frame(DeditSurfaceView *sv);
 /* Iterate the main loop until done(data) or about timeout_ms passed;
  * the value of done at the end. */
 gboolean harness_wait(

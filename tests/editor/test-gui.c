@@ -305,12 +305,6 @@ test_malformed(void)
 	g_object_unref(f);
 }
 
-static gboolean
-frame_ready(gpointer sv)
-{
-	return dedit_surface_view_snapshot_ready(sv);
-}
-
 /* Where Xlib cannot serve, the pane paints libtrim's in-memory frame
  * through cairo and the status bar says so. */
 static void
@@ -329,7 +323,7 @@ test_fallback(void)
 	g_assert_true(dedit_window_open(w2, f));
 	dedit_document_wait(dedit_window_get_document(w2));
 	sv = dedit_window_get_surface_view(w2);
-	g_assert_true(harness_wait(frame_ready, sv, HARNESS_TIMEOUT_MS));
+	g_assert_true(harness_wait_frame(sv));
 	g_assert_nonnull(dedit_surface_view_get_fallback_reason(sv));
 	g_assert_cmpuint(dedit_surface_view_get_xid(sv), ==, 0);
 	g_assert_nonnull(strstr(dedit_window_get_message_text(w2), "cairo"));

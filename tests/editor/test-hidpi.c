@@ -15,12 +15,6 @@
 
 static DeditWindow *win;
 
-static gboolean
-frame_ready(gpointer data)
-{
-	return dedit_surface_view_snapshot_ready(data);
-}
-
 static void
 open_example(DeditWindow *w)
 {
@@ -29,8 +23,7 @@ open_example(DeditWindow *w)
 
 	g_assert_true(dedit_window_open(w, f));
 	harness_settle(w);
-	g_assert_true(harness_wait(
-	    frame_ready, dedit_window_get_surface_view(w), HARNESS_TIMEOUT_MS));
+	g_assert_true(harness_wait_frame(dedit_window_get_surface_view(w)));
 	g_object_unref(f);
 	g_free(path);
 }

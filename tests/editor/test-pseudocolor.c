@@ -32,12 +32,6 @@ test_screen(void)
 	    gdk_visual_get_visual_type(v), ==, GDK_VISUAL_TRUE_COLOR);
 }
 
-static gboolean
-frame_ready(gpointer data)
-{
-	return dedit_surface_view_snapshot_ready(data);
-}
-
 static void
 test_open(void)
 {
@@ -47,7 +41,7 @@ test_open(void)
 
 	g_assert_true(dedit_window_open(win, f));
 	harness_settle(win);
-	g_assert_true(harness_wait(frame_ready, sv, HARNESS_TIMEOUT_MS));
+	g_assert_true(harness_wait_frame(sv));
 	g_assert_cmpint(
 	    dedit_document_get_tess(dedit_window_get_document(win))->ntriangles,
 	    >, 0);
