@@ -344,6 +344,47 @@ test_fallback(void)
 	g_free(path);
 }
 
+/* A window whose visual is not the screen's default one (here the 32-bit
+ * ARGB visual, on a 24-bit screen): libtrim's pixmaps have the default
+ * depth and could not be copied there, so the pane falls back, says why,
+ * and still shows the surface on the server. */
+static void
+test_fallback_visual(void)
+{
+	GdkVisual *argb = gdk_screen_get_rgba_visual(gdk_screen_get_default());
+	char *path = fixture("wave-islands.tree");
+	GFile *f = g_file_new_for_path(path);
+	DeditSurfaceView *sv;
+	cairo_surface_t *im;
+	DeditWindow *w2;
+	int lit;
+
+	g_assert_nonnull(argb);
+	g_assert_cmpint(gdk_visual_get_depth(argb), ==, 32);
+	w2 = dedit_window_new(harness_app());
+	gtk_widget_set_visual(GTK_WIDGET(w2), argb);
+	gtk_window_set_default_size(GTK_WINDOW(w2), 900, 600);
+	gtk_widget_show(GTK_WIDGET(w2));
+	g_assert_true(dedit_window_open(w2, f));
+	dedit_document_wait(dedit_window_get_document(w2));
+	sv = dedit_window_get_surface_view(w2);
+	g_assert_true(harness_wait_frame(sv));
+	g_test_message("%s", dedit_window_get_message_text(w2));
+	g_assert_nonnull(strstr(
+	    dedit_surface_view_get_fallback_reason(sv), "default visual"));
+	g_assert_nonnull(strstr(dedit_window_get_message_text(w2), "cairo"));
+	im = harness_grab(GTK_WIDGET(sv));
+	g_assert_nonnull(im);
+	lit = harness_lit(im, NULL, NULL);
+	g_test_message("3D pane on the ARGB visual: %d lit pixels", lit);
+	g_assert_cmpint(lit, >, 500);
+	cairo_surface_destroy(im);
+	dedit_document_wait(dedit_window_get_document(w2));
+	gtk_widget_destroy(GTK_WIDGET(w2));
+	g_object_unref(f);
+	g_free(path);
+}
+
 /* ---- drag and drop: a real XDND drop from a source window of this
  * process onto the editor window, carrying a text/uri-list as a file
  * manager sends it (a comment line, CRLF, an escaped space). */
@@ -480,6 +521,7 @@ main(int argc, char **argv)
 	g_test_add_func("/gui/exports", test_exports);
 	g_test_add_func("/gui/malformed", test_malformed);
 	g_test_add_func("/gui/fallback", test_fallback);
+	g_test_add_func("/gui/fallback-visual", test_fallback_visual);
 	g_test_add_func("/gui/drop", test_drop);
 	rc = g_test_run();
 	gtk_widget_destroy(GTK_WIDGET(win));
