@@ -17,6 +17,7 @@
 
 #include <glib/gi18n.h>
 
+#include "dedit-dialogs.h"
 #include "dedit-settings.h"
 #include "dedit-window-private.h"
 #include "model/dedit-file.h"
@@ -32,7 +33,7 @@ enum { RESPONSE_RESTORE = 1, RESPONSE_DROP = 2 };
 static DeditModel *
 model_of(DeditWindow *win)
 {
-	return dedit_document_get_model(win->doc);
+	return win->doc ? dedit_document_get_model(win->doc) : NULL;
 }
 
 static void
@@ -150,6 +151,25 @@ update_selection(DeditWindow *win)
 	enable(win, "insert-point", l != NULL);
 }
 
+/* The toggle shows the model's root flag (after undo, redo, a load). */
+static void
+sync_outside(DeditWindow *win)
+{
+	DeditModel *m = model_of(win);
+	GAction *a
+	    = g_action_map_lookup_action(G_ACTION_MAP(win), "outside-active");
+	gboolean on = m ? dedit_model_get_outside_active(m) : FALSE;
+	GVariant *st;
+
+	if (!a)
+		return;
+	st = g_action_get_state(a);
+	if (g_variant_get_boolean(st) != on)
+		g_simple_action_set_state(
+		    G_SIMPLE_ACTION(a), g_variant_new_boolean(on));
+	g_variant_unref(st);
+}
+
 static void
 update_actions(DeditWindow *win)
 {
@@ -165,9 +185,15 @@ update_actions(DeditWindow *win)
 	enable(win, "new-from-surface", m != NULL);
 	enable(win, "clear-trims", m && dedit_model_n_loops(m) > 0);
 	enable(win, "draw-loop", m != NULL);
-	if (draw && g_variant_get_boolean(g_action_get_state(draw)) != drawing)
-		g_simple_action_set_state(
-		    G_SIMPLE_ACTION(draw), g_variant_new_boolean(drawing));
+	enable(win, "outside-active", m != NULL);
+	sync_outside(win);
+	if (draw) {
+		GVariant *st = g_action_get_state(draw);
+		if (g_variant_get_boolean(st) != drawing)
+			g_simple_action_set_state(G_SIMPLE_ACTION(draw),
+			    g_variant_new_boolean(drawing));
+		g_variant_unref(st);
+	}
 }
 
 void
@@ -302,6 +328,8 @@ invalid_response_cb(GtkDialog *d, int response, DeditWindow *win)
 {
 	char *path = g_strdup(g_object_get_data(G_OBJECT(d), "dedit-path"));
 
+	if (win->invalid_dialog == GTK_WIDGET(d))
+		win->invalid_dialog = NULL;
 	gtk_widget_destroy(GTK_WIDGET(d));
 	if (response == GTK_RESPONSE_ACCEPT)
 		save_now(win, path);
@@ -314,26 +342,32 @@ invalid_response_cb(GtkDialog *d, int response, DeditWindow *win)
 static void
 save_checked(DeditWindow *win, const char *path)
 {
-	GtkWidget *d;
+	char *why;
 
 	if (dedit_model_is_valid(model_of(win))) {
 		save_now(win, path);
 		return;
 	}
-	d = gtk_message_dialog_new(GTK_WINDOW(win),
-	    GTK_DIALOG_MODAL | GTK_DIALOG_DESTROY_WITH_PARENT,
-	    GTK_MESSAGE_WARNING, GTK_BUTTONS_NONE,
-	    _("The trimming curves have problems"));
-	gtk_message_dialog_format_secondary_text(GTK_MESSAGE_DIALOG(d),
+	if (win->invalid_dialog)
+		gtk_widget_destroy(win->invalid_dialog);
+	why = g_strdup_printf(
 	    _("%s\n\nThe file may not be usable by other programs, or the "
 	      "library may refuse to write it. Save anyway?"),
 	    win->problem_text ? win->problem_text : "");
-	gtk_dialog_add_buttons(GTK_DIALOG(d), _("_Cancel"), GTK_RESPONSE_CANCEL,
-	    _("Save _Anyway"), GTK_RESPONSE_ACCEPT, NULL);
-	g_object_set_data_full(
-	    G_OBJECT(d), "dedit-path", g_strdup(path), g_free);
-	g_signal_connect(d, "response", G_CALLBACK(invalid_response_cb), win);
-	gtk_widget_show(d);
+	win->invalid_dialog = dedit_message_dialog_show(GTK_WINDOW(win),
+	    GTK_MESSAGE_WARNING, _("The trimming curves have problems"), why,
+	    GTK_RESPONSE_CANCEL, G_CALLBACK(invalid_response_cb), win,
+	    _("_Cancel"), GTK_RESPONSE_CANCEL, _("Save _Anyway"),
+	    GTK_RESPONSE_ACCEPT, NULL);
+	g_object_set_data_full(G_OBJECT(win->invalid_dialog), "dedit-path",
+	    g_strdup(path), g_free);
+	g_free(why);
+}
+
+GtkWidget *
+dedit_window_get_invalid_dialog(DeditWindow *win)
+{
+	return win->invalid_dialog;
 }
 
 static void
@@ -358,27 +392,13 @@ save_as_response_cb(GtkNativeDialog *dialog, int response, DeditWindow *win)
 static void
 save_as_ask(DeditWindow *win)
 {
-	const char *path = dedit_document_get_path(win->doc);
-	char *base = g_path_get_basename(path ? path : _("untitled"));
-	char *dot = strrchr(base, '.'), *name;
-	GtkFileChooserNative *fc = gtk_file_chooser_native_new(
-	    _("Save the Trimmed Surface"), GTK_WINDOW(win),
-	    GTK_FILE_CHOOSER_ACTION_SAVE, _("_Save"), _("_Cancel"));
 	GtkFileFilter *f = gtk_file_filter_new();
 
-	if (dot)
-		*dot = '\0';
-	name = g_strconcat(base, ".tree", NULL);
 	gtk_file_filter_set_name(f, _("Trimmed NURBS (.tree)"));
 	gtk_file_filter_add_pattern(f, "*.tree");
-	gtk_file_chooser_add_filter(GTK_FILE_CHOOSER(fc), f);
-	gtk_file_chooser_set_current_name(GTK_FILE_CHOOSER(fc), name);
-	gtk_file_chooser_set_do_overwrite_confirmation(
-	    GTK_FILE_CHOOSER(fc), TRUE);
-	g_signal_connect(fc, "response", G_CALLBACK(save_as_response_cb), win);
-	gtk_native_dialog_show(GTK_NATIVE_DIALOG(fc));
-	g_free(name);
-	g_free(base);
+	dedit_save_chooser_show(GTK_WINDOW(win), _("Save the Trimmed Surface"),
+	    dedit_document_get_path(win->doc), _("untitled"), ".tree", f,
+	    G_CALLBACK(save_as_response_cb), win);
 }
 
 /* Save: a .tree keeps its name; a .db or an untitled one asks. */
@@ -459,27 +479,21 @@ confirm(DeditWindow *win, int kind, GFile *file)
 {
 	DeditModel *m = model_of(win);
 	const char *path = dedit_document_get_path(win->doc);
-	char *base = path ? g_path_get_basename(path) : g_strdup(_("Untitled"));
-	GtkWidget *d;
+	char *base, *primary;
 
-	if (!m || !dedit_model_is_modified(m) || win->confirm_dialog) {
-		g_free(base);
+	if (!m || !dedit_model_is_modified(m) || win->confirm_dialog)
 		return !win->confirm_dialog;
-	}
 	win->after_kind = kind;
 	g_set_object(&win->after_confirm, file);
-	d = gtk_message_dialog_new(GTK_WINDOW(win),
-	    GTK_DIALOG_MODAL | GTK_DIALOG_DESTROY_WITH_PARENT,
-	    GTK_MESSAGE_QUESTION, GTK_BUTTONS_NONE,
-	    _("Save the changes to “%s”?"), base);
-	gtk_message_dialog_format_secondary_text(GTK_MESSAGE_DIALOG(d), "%s",
-	    _("If you don't save, your changes will be lost."));
-	gtk_dialog_add_buttons(GTK_DIALOG(d), _("_Discard"), RESPONSE_DISCARD,
-	    _("_Cancel"), GTK_RESPONSE_CANCEL, _("_Save"), RESPONSE_SAVE, NULL);
-	gtk_dialog_set_default_response(GTK_DIALOG(d), RESPONSE_SAVE);
-	g_signal_connect(d, "response", G_CALLBACK(confirm_response_cb), win);
-	win->confirm_dialog = d;
-	gtk_widget_show(d);
+	base = path ? g_path_get_basename(path) : g_strdup(_("Untitled"));
+	primary = g_strdup_printf(_("Save the changes to “%s”?"), base);
+	win->confirm_dialog
+	    = dedit_message_dialog_show(GTK_WINDOW(win), GTK_MESSAGE_QUESTION,
+	        primary, _("If you don't save, your changes will be lost."),
+	        RESPONSE_SAVE, G_CALLBACK(confirm_response_cb), win,
+	        _("_Discard"), RESPONSE_DISCARD, _("_Cancel"),
+	        GTK_RESPONSE_CANCEL, _("_Save"), RESPONSE_SAVE, NULL);
+	g_free(primary);
 	g_free(base);
 	return FALSE;
 }
@@ -589,36 +603,74 @@ same_file(const char *a, const char *b)
 	return eq;
 }
 
+/* Show the info bar offering recovery file r (of the document at path,
+ * NULL for an untitled one). */
+static void
+show_recovery(DeditWindow *win, const DeditRecoveryInfo *r, const char *path)
+{
+	GDateTime *t = g_date_time_new_from_unix_local(r->mtime);
+	char *when = g_date_time_format(t, "%x %X");
+	char *base = path ? g_path_get_basename(path) : NULL;
+	char *s;
+
+	if (base)
+		s = g_strdup_printf(
+		    _("Unsaved changes to “%s” from %s were "
+		      "kept when the editor last stopped (%s)."),
+		    base, when, r->path);
+	else
+		s = g_strdup_printf(_("An untitled document from %s was kept "
+		                      "when the editor last stopped (%s)."),
+		    when, r->path);
+
+	gtk_label_set_text(win->recovery_label, s);
+	g_free(win->recovery_path);
+	win->recovery_path = g_strdup(r->path);
+	gtk_widget_show(GTK_WIDGET(win->recovery_bar));
+	g_free(s);
+	g_free(base);
+	g_free(when);
+	g_date_time_unref(t);
+}
+
+/* Offer the newest recovery file of the document at path (NULL: of an
+ * untitled document); TRUE if there was one. */
+static gboolean
+offer_recovery_of(DeditWindow *win, const char *path)
+{
+	GPtrArray *list = dedit_recovery_list();
+	gboolean found = FALSE;
+
+	for (guint i = 0; i < list->len && model_of(win) && !found; i++) {
+		const DeditRecoveryInfo *r = g_ptr_array_index(list, i);
+		if (path ? same_file(r->doc_path, path) : r->doc_path == NULL) {
+			show_recovery(win, r, path);
+			found = TRUE;
+		}
+	}
+	g_ptr_array_unref(list);
+	return found;
+}
+
 /* Offer the recovery file of the document just opened, if there is one. */
 static void
 offer_recovery(DeditWindow *win)
 {
 	const char *path = dedit_document_get_path(win->doc);
-	GPtrArray *list = dedit_recovery_list();
 
 	g_clear_pointer(&win->recovery_path, g_free);
 	gtk_widget_hide(GTK_WIDGET(win->recovery_bar));
-	for (guint i = 0; i < list->len && model_of(win); i++) {
-		const DeditRecoveryInfo *r = g_ptr_array_index(list, i);
-		if (!same_file(r->doc_path, path))
-			continue;
-		GDateTime *t = g_date_time_new_from_unix_local(r->mtime);
-		char *when = g_date_time_format(t, "%x %X");
-		char *base = g_path_get_basename(path);
-		char *s = g_strdup_printf(
-		    _("Unsaved changes to “%s” from %s were kept when the "
-		      "editor last stopped (%s)."),
-		    base, when, r->path);
-		gtk_label_set_text(win->recovery_label, s);
-		win->recovery_path = g_strdup(r->path);
-		gtk_widget_show(GTK_WIDGET(win->recovery_bar));
-		g_free(s);
-		g_free(base);
-		g_free(when);
-		g_date_time_unref(t);
-		break;
-	}
-	g_ptr_array_unref(list);
+	if (path)
+		offer_recovery_of(win, path);
+}
+
+gboolean
+dedit_window_offer_untitled_recovery(DeditWindow *win)
+{
+	/* The document's own recovery file, offered by the open, wins. */
+	if (win->recovery_path)
+		return FALSE;
+	return offer_recovery_of(win, NULL);
 }
 
 void
@@ -634,76 +686,48 @@ dedit_window_edit_loaded(DeditWindow *win)
  * Actions
  * ---------------------------------------------------------------- */
 
-static void
-cmd_undo(GSimpleAction *a, GVariant *p, gpointer data)
-{
-	DeditWindow *win = data;
-
-	if (model_of(win))
-		dedit_model_undo(model_of(win));
-}
-
-static void
-cmd_redo(GSimpleAction *a, GVariant *p, gpointer data)
-{
-	DeditWindow *win = data;
-
-	if (model_of(win))
-		dedit_model_redo(model_of(win));
-}
+/* The plain edit commands, run by edit_command() by their index. */
+enum {
+	CMD_UNDO,
+	CMD_REDO,
+	CMD_DELETE,
+	CMD_INSERT_POINT,
+	CMD_SAVE,
+	CMD_SAVE_AS,
+	CMD_NEW_FROM_SURFACE,
+	CMD_CLEAR_TRIMS,
+	N_CMDS
+};
+static const char *const edit_commands[N_CMDS] = { "undo", "redo", "delete",
+	"insert-point", "save", "save-as", "new-from-surface", "clear-trims" };
 
 static void
-cmd_delete(GSimpleAction *a, GVariant *p, gpointer data)
+edit_command(DeditWindow *win, int index)
 {
-	DeditWindow *win = data;
+	DeditModel *m = model_of(win);
 
-	dedit_domain_view_delete_selection(win->domain_view);
-}
-
-static void
-cmd_insert_point(GSimpleAction *a, GVariant *p, gpointer data)
-{
-	DeditWindow *win = data;
-
-	dedit_domain_view_insert_point(win->domain_view);
-}
-
-static void
-cmd_save(GSimpleAction *a, GVariant *p, gpointer data)
-{
-	DeditWindow *win = data;
-
-	win->continue_after_save = FALSE;
-	if (model_of(win))
+	/* A save asked for here answers no Save / Discard question. */
+	if (index == CMD_SAVE || index == CMD_SAVE_AS)
+		win->continue_after_save = FALSE;
+	if (index == CMD_DELETE)
+		dedit_domain_view_delete_selection(win->domain_view);
+	else if (index == CMD_INSERT_POINT)
+		dedit_domain_view_insert_point(win->domain_view);
+	else if (index == CMD_NEW_FROM_SURFACE) {
+		if (confirm(win, AFTER_NEW, NULL))
+			new_from_surface(win);
+	} else if (!m)
+		return; /* the rest need a model (not a mesh) */
+	else if (index == CMD_UNDO)
+		dedit_model_undo(m);
+	else if (index == CMD_REDO)
+		dedit_model_redo(m);
+	else if (index == CMD_SAVE)
 		save_flow(win);
-}
-
-static void
-cmd_save_as(GSimpleAction *a, GVariant *p, gpointer data)
-{
-	DeditWindow *win = data;
-
-	win->continue_after_save = FALSE;
-	if (model_of(win))
+	else if (index == CMD_SAVE_AS)
 		save_as_ask(win);
-}
-
-static void
-cmd_new_from_surface(GSimpleAction *a, GVariant *p, gpointer data)
-{
-	DeditWindow *win = data;
-
-	if (confirm(win, AFTER_NEW, NULL))
-		new_from_surface(win);
-}
-
-static void
-cmd_clear_trims(GSimpleAction *a, GVariant *p, gpointer data)
-{
-	DeditWindow *win = data;
-
-	if (model_of(win))
-		dedit_model_clear_trims(model_of(win));
+	else if (index == CMD_CLEAR_TRIMS)
+		dedit_model_clear_trims(m);
 }
 
 static void
@@ -719,16 +743,22 @@ cmd_draw_loop(GSimpleAction *a, GVariant *state, gpointer data)
 	gtk_widget_grab_focus(GTK_WIDGET(win->domain_view));
 }
 
+/* The root flag of the tree: an undoable edit of the model, whose
+ * geometry-changed brings the state back through sync_outside(). */
+static void
+cmd_outside_active(GSimpleAction *a, GVariant *state, gpointer data)
+{
+	DeditWindow *win = data;
+
+	if (model_of(win))
+		dedit_model_set_outside_active(
+		    model_of(win), g_variant_get_boolean(state));
+	sync_outside(win);
+}
+
 static const GActionEntry edit_entries[] = {
-	{ "undo", cmd_undo, NULL, NULL, NULL, { 0 } },
-	{ "redo", cmd_redo, NULL, NULL, NULL, { 0 } },
-	{ "delete", cmd_delete, NULL, NULL, NULL, { 0 } },
-	{ "insert-point", cmd_insert_point, NULL, NULL, NULL, { 0 } },
-	{ "save", cmd_save, NULL, NULL, NULL, { 0 } },
-	{ "save-as", cmd_save_as, NULL, NULL, NULL, { 0 } },
-	{ "new-from-surface", cmd_new_from_surface, NULL, NULL, NULL, { 0 } },
-	{ "clear-trims", cmd_clear_trims, NULL, NULL, NULL, { 0 } },
 	{ "draw-loop", NULL, NULL, "false", cmd_draw_loop, { 0 } },
+	{ "outside-active", NULL, NULL, "false", cmd_outside_active, { 0 } },
 };
 
 static void
@@ -772,6 +802,7 @@ add_snap_actions(DeditWindow *win)
 void
 dedit_window_edit_init(DeditWindow *win)
 {
+	dedit_window_add_commands(win, edit_commands, N_CMDS, edit_command);
 	g_action_map_add_action_entries(
 	    G_ACTION_MAP(win), edit_entries, G_N_ELEMENTS(edit_entries), win);
 	add_snap_actions(win);
@@ -800,6 +831,9 @@ dedit_window_edit_init(DeditWindow *win)
 void
 dedit_window_edit_dispose(DeditWindow *win)
 {
+	/* The panes go after the document: they must not call back. */
+	if (win->domain_view)
+		g_signal_handlers_disconnect_by_data(win->domain_view, win);
 	if (win->autosave_id) {
 		g_source_remove(win->autosave_id);
 		win->autosave_id = 0;
@@ -807,6 +841,10 @@ dedit_window_edit_dispose(DeditWindow *win)
 	if (win->confirm_dialog) {
 		gtk_widget_destroy(win->confirm_dialog);
 		win->confirm_dialog = NULL;
+	}
+	if (win->invalid_dialog) {
+		gtk_widget_destroy(win->invalid_dialog);
+		win->invalid_dialog = NULL;
 	}
 	g_clear_object(&win->after_confirm);
 	g_clear_pointer(&win->recovery_path, g_free);

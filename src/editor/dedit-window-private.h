@@ -42,12 +42,20 @@ struct _DeditWindow {
 	guint autosave_id;
 	char *recovery_path; /* offered in the info bar */
 	GtkWidget *confirm_dialog; /* Save / Discard / Cancel */
+	GtkWidget *invalid_dialog; /* save invalid geometry anyway? */
 	int after_kind; /* what follows the question: AFTER_* */
 	GFile *after_confirm; /* AFTER_OPEN: this file */
 	gboolean continue_after_save; /* a save answers the question */
 	gboolean closing; /* the window may go */
 	char *problem_text; /* first problem of the geometry, or NULL */
 };
+
+/* dedit-window.c: add parameterless actions names[0..n-1] to win; each
+ * calls run(win, i) with its index i (one handler for a family of
+ * commands instead of one near-copy each). */
+typedef void (*DeditWindowCommand)(DeditWindow *win, int index);
+void dedit_window_add_commands(
+    DeditWindow *win, const char *const *names, int n, DeditWindowCommand run);
 
 /* dedit-edit-window.c */
 void dedit_window_edit_init(DeditWindow *win);

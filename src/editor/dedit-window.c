@@ -13,6 +13,7 @@
 
 #include <glib/gi18n.h>
 
+#include "dedit-dialogs.h"
 #include "dedit-settings.h"
 #include "dedit-window-private.h"
 
@@ -244,6 +245,13 @@ doc_changed_cb(DeditDocument *doc, DeditWindow *win)
 	update_status(win);
 }
 
+/* The 3D pane left the X path (or came back to it): say so. */
+static void
+fallback_notify_cb(GObject *view, GParamSpec *pspec, DeditWindow *win)
+{
+	update_status(win);
+}
+
 /* Both panes have drawn generation gen: that ends one change. */
 static void
 pane_drawn(DeditWindow *win)
@@ -317,8 +325,7 @@ show_open_error(DeditWindow *win, const char *path, const GError *error)
 {
 	const char *file;
 	int line, column;
-	GtkWidget *d;
-	char *pos, *base = g_path_get_basename(path);
+	char *pos, *primary, *secondary, *base = g_path_get_basename(path);
 
 	dedit_document_last_error_position(win->doc, &file, &line, &column);
 	if (line > 0)
@@ -328,16 +335,16 @@ show_open_error(DeditWindow *win, const char *path, const GError *error)
 		pos = g_strdup_printf(_("File: %s"), file);
 	if (win->error_dialog)
 		gtk_widget_destroy(win->error_dialog);
-	d = gtk_message_dialog_new(GTK_WINDOW(win),
-	    GTK_DIALOG_DESTROY_WITH_PARENT, GTK_MESSAGE_ERROR,
-	    GTK_BUTTONS_CLOSE, _("Could not open “%s”"), base);
-	gtk_message_dialog_format_secondary_text(GTK_MESSAGE_DIALOG(d),
-	    _("%s\n\n%s\n\nThe current document stays "
-	      "open."),
-	    pos, error->message);
-	g_signal_connect(d, "response", G_CALLBACK(error_response_cb), win);
-	win->error_dialog = d;
-	gtk_widget_show(d);
+	primary = g_strdup_printf(_("Could not open “%s”"), base);
+	secondary
+	    = g_strdup_printf(_("%s\n\n%s\n\nThe current document stays open."),
+	        pos, error->message);
+	win->error_dialog = dedit_message_dialog_show(GTK_WINDOW(win),
+	    GTK_MESSAGE_ERROR, primary, secondary, GTK_RESPONSE_CLOSE,
+	    G_CALLBACK(error_response_cb), win, _("_Close"), GTK_RESPONSE_CLOSE,
+	    NULL);
+	g_free(secondary);
+	g_free(primary);
 	g_free(base);
 	g_free(pos);
 }
@@ -504,56 +511,57 @@ export_response_cb(GtkNativeDialog *dialog, int response, DeditWindow *win)
 static void
 export_ask(DeditWindow *win, DeditExportKind kind)
 {
-	const char *path = dedit_document_get_path(win->doc);
-	char *base = g_path_get_basename(path ? path : "surface");
-	char *dot = strrchr(base, '.');
-	char *name;
-	GtkFileChooserNative *fc
-	    = gtk_file_chooser_native_new(_("Export"), GTK_WINDOW(win),
-	        GTK_FILE_CHOOSER_ACTION_SAVE, _("_Save"), _("_Cancel"));
-
-	if (dot)
-		*dot = '\0';
-	name = g_strconcat(base, kind == DEDIT_EXPORT_VIEW_PNG ? "-3d" : "",
+	char *suffix = g_strconcat(kind == DEDIT_EXPORT_VIEW_PNG ? "-3d" : "",
 	    dedit_export_suffix(kind), NULL);
-	gtk_file_chooser_set_current_name(GTK_FILE_CHOOSER(fc), name);
-	gtk_file_chooser_set_do_overwrite_confirmation(
-	    GTK_FILE_CHOOSER(fc), TRUE);
+	GtkFileChooserNative *fc = dedit_save_chooser_show(GTK_WINDOW(win),
+	    _("Export"), dedit_document_get_path(win->doc), "surface", suffix,
+	    NULL, G_CALLBACK(export_response_cb), win);
+
 	g_object_set_data(G_OBJECT(fc), "dedit-kind", GINT_TO_POINTER(kind));
-	g_signal_connect(fc, "response", G_CALLBACK(export_response_cb), win);
-	gtk_native_dialog_show(GTK_NATIVE_DIALOG(fc));
-	g_free(name);
-	g_free(base);
+	g_free(suffix);
 }
 
-static void
-dedit_window_cmd_export_obj(GSimpleAction *a, GVariant *p, gpointer win)
-{
-	export_ask(win, DEDIT_EXPORT_OBJ);
-}
+/* The export actions, in the order of export_kinds. */
+static const char *const export_actions[] = { "export-obj", "export-domain-png",
+	"export-domain-svg", "export-domain-pdf", "export-view-png" };
+static const DeditExportKind export_kinds[]
+    = { DEDIT_EXPORT_OBJ, DEDIT_EXPORT_DOMAIN_PNG, DEDIT_EXPORT_DOMAIN_SVG,
+	      DEDIT_EXPORT_DOMAIN_PDF, DEDIT_EXPORT_VIEW_PNG };
 
 static void
-dedit_window_cmd_export_domain_png(GSimpleAction *a, GVariant *p, gpointer win)
+export_command(DeditWindow *win, int index)
 {
-	export_ask(win, DEDIT_EXPORT_DOMAIN_PNG);
+	export_ask(win, export_kinds[index]);
 }
 
-static void
-dedit_window_cmd_export_domain_svg(GSimpleAction *a, GVariant *p, gpointer win)
-{
-	export_ask(win, DEDIT_EXPORT_DOMAIN_SVG);
-}
+struct command {
+	DeditWindow *win;
+	DeditWindowCommand run;
+	int index;
+};
 
 static void
-dedit_window_cmd_export_domain_pdf(GSimpleAction *a, GVariant *p, gpointer win)
+command_activate_cb(GSimpleAction *a, GVariant *p, struct command *c)
 {
-	export_ask(win, DEDIT_EXPORT_DOMAIN_PDF);
+	c->run(c->win, c->index);
 }
 
-static void
-dedit_window_cmd_export_view_png(GSimpleAction *a, GVariant *p, gpointer win)
+void
+dedit_window_add_commands(
+    DeditWindow *win, const char *const *names, int n, DeditWindowCommand run)
 {
-	export_ask(win, DEDIT_EXPORT_VIEW_PNG);
+	for (int i = 0; i < n; i++) {
+		GSimpleAction *a = g_simple_action_new(names[i], NULL);
+		struct command *c = g_new(struct command, 1);
+		c->win = win;
+		c->run = run;
+		c->index = i;
+		g_signal_connect_data(a, "activate",
+		    G_CALLBACK(command_activate_cb), c,
+		    (GClosureNotify)(void (*)(void))g_free, 0);
+		g_action_map_add_action(G_ACTION_MAP(win), G_ACTION(a));
+		g_object_unref(a);
+	}
 }
 
 static void
@@ -567,15 +575,6 @@ dedit_window_cmd_reset_views(GSimpleAction *a, GVariant *p, gpointer data)
 
 static const GActionEntry win_entries[] = {
 	{ "open", dedit_window_cmd_open, NULL, NULL, NULL, { 0 } },
-	{ "export-obj", dedit_window_cmd_export_obj, NULL, NULL, NULL, { 0 } },
-	{ "export-domain-png", dedit_window_cmd_export_domain_png, NULL, NULL,
-	    NULL, { 0 } },
-	{ "export-domain-svg", dedit_window_cmd_export_domain_svg, NULL, NULL,
-	    NULL, { 0 } },
-	{ "export-domain-pdf", dedit_window_cmd_export_domain_pdf, NULL, NULL,
-	    NULL, { 0 } },
-	{ "export-view-png", dedit_window_cmd_export_view_png, NULL, NULL, NULL,
-	    { 0 } },
 	{ "reset-views", dedit_window_cmd_reset_views, NULL, NULL, NULL,
 	    { 0 } },
 };
@@ -730,6 +729,8 @@ dedit_window_dispose(GObject *object)
 	DeditWindow *win = DEDIT_WINDOW(object);
 
 	dedit_window_edit_dispose(win);
+	if (win->surface_view)
+		g_signal_handlers_disconnect_by_data(win->surface_view, win);
 	if (win->doc)
 		g_signal_handlers_disconnect_by_data(win->doc, win);
 	if (win->settings)
@@ -791,6 +792,8 @@ connect_signals(DeditWindow *win)
 	    win->settings, "changed", G_CALLBACK(settings_changed_cb), win);
 	g_signal_connect(
 	    win->surface_view, "notify::mode", G_CALLBACK(mode_notify_cb), win);
+	g_signal_connect(win->surface_view, "notify::fallback-reason",
+	    G_CALLBACK(fallback_notify_cb), win);
 	g_signal_connect(
 	    win->srt_entry, "activate", G_CALLBACK(tolerance_activate_cb), win);
 	g_signal_connect(
@@ -820,6 +823,10 @@ dedit_window_init(DeditWindow *win)
 	dedit_surface_view_set_document(win->surface_view, win->doc);
 	g_action_map_add_action_entries(
 	    G_ACTION_MAP(win), win_entries, G_N_ELEMENTS(win_entries), win);
+	G_STATIC_ASSERT(
+	    G_N_ELEMENTS(export_actions) == G_N_ELEMENTS(export_kinds));
+	dedit_window_add_commands(
+	    win, export_actions, G_N_ELEMENTS(export_actions), export_command);
 	timing = g_settings_create_action(win->settings, DEDIT_KEY_SHOW_TIMING);
 	g_action_map_add_action(G_ACTION_MAP(win), timing);
 	g_object_unref(timing);

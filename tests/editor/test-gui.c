@@ -10,59 +10,21 @@
 #include <locale.h>
 #include <string.h>
 
-#include <X11/Xlib.h>
-#include <X11/Xutil.h>
-#include <gdk/gdkx.h>
 #include <glib/gstdio.h>
 
-#include "dedit-application.h"
 #include "dedit-settings.h"
-#include "dedit-window.h"
-#include "xvfb.h"
+#include "gui-harness.h"
 
-/* LeakSanitizer (the --enable-sanitizers build): fontconfig keeps its
- * caches until exit by design; everything of ours is still checked. */
-const char *__lsan_default_suppressions(void);
-const char *
-__lsan_default_suppressions(void)
-{
-	return "leak:libfontconfig.so\n";
-}
-
-static DeditApplication *app;
 static DeditWindow *win;
 static char *tmpdir;
-static guint surface_frames;
 
-static char *
-fixture(const char *name)
-{
-	const char *src = g_getenv("TRIM_SRCDIR");
-
-	return g_build_filename(
-	    src ? src : TRIM_SRCDIR, "tests", "editor", "data", name, NULL);
-}
-
-static void
-surface_drawn_cb(DeditSurfaceView *v, guint gen, gpointer data)
-{
-	surface_frames++;
-}
+#define fixture harness_fixture
 
 /* Let the worker finish and both panes draw what it made. */
 static void
 settle(void)
 {
-	DeditDocument *doc = dedit_window_get_document(win);
-	guint frames;
-
-	dedit_document_wait(doc);
-	frames = surface_frames;
-	gtk_widget_queue_draw(GTK_WIDGET(win));
-	for (int i = 0; i < 2000 && surface_frames == frames; i++)
-		g_main_context_iteration(NULL, FALSE), g_usleep(1000);
-	while (g_main_context_iteration(NULL, FALSE))
-		;
+	harness_settle(win);
 }
 
 static int
@@ -139,15 +101,13 @@ test_hover(void)
 	GtkWidget *w = GTK_WIDGET(dv);
 	int cw = gtk_widget_get_allocated_width(w);
 	int ch = gtk_widget_get_allocated_height(w);
-	GdkEvent *ev = gdk_event_new(GDK_MOTION_NOTIFY);
+	GdkEvent *ev = harness_event(w, GDK_MOTION_NOTIFY);
 	GtkLabel *label;
 
 	/* The pane's centre is domain point (0.5, 0.5) before any zoom. */
-	ev->motion.window = g_object_ref(gtk_widget_get_window(w));
 	ev->motion.x = cw / 2.0;
 	ev->motion.y = ch / 2.0;
-	gtk_widget_event(w, ev);
-	gdk_event_free(ev);
+	harness_send(w, ev);
 	label = GTK_LABEL(gtk_test_find_label(GTK_WIDGET(win), "u = *"));
 	g_assert_nonnull(label);
 	g_test_message("hover: %s", gtk_label_get_text(label));
@@ -163,27 +123,22 @@ static void
 read_pane(guint64 *sum, int *lit)
 {
 	DeditSurfaceView *sv = dedit_window_get_surface_view(win);
-	GdkDisplay *gd = gtk_widget_get_display(GTK_WIDGET(sv));
-	Display *dpy = gdk_x11_display_get_xdisplay(gd);
-	Window xid = dedit_surface_view_get_xid(sv);
-	int w = gtk_widget_get_allocated_width(GTK_WIDGET(sv));
-	int h = gtk_widget_get_allocated_height(GTK_WIDGET(sv));
-	XImage *im;
+	cairo_surface_t *im;
+	unsigned char *d;
+	int stride;
 
-	g_assert_cmpuint(xid, !=, 0);
-	XSync(dpy, False);
-	im = XGetImage(
-	    dpy, xid, 0, 0, (unsigned)w, (unsigned)h, AllPlanes, ZPixmap);
+	g_assert_cmpuint(dedit_surface_view_get_xid(sv), !=, 0);
+	im = harness_grab(GTK_WIDGET(sv));
 	g_assert_nonnull(im);
+	d = cairo_image_surface_get_data(im);
+	stride = cairo_image_surface_get_stride(im);
 	*sum = 0;
-	*lit = 0;
-	for (int y = 0; y < h; y++)
-		for (int x = 0; x < w; x++) {
-			unsigned long p = XGetPixel(im, x, y) & 0xffffff;
-			*sum = *sum * 1099511628211ull + p;
-			*lit += p != 0;
-		}
-	XDestroyImage(im);
+	for (int y = 0; y < cairo_image_surface_get_height(im); y++)
+		for (int x = 0; x < cairo_image_surface_get_width(im); x++)
+			*sum = *sum * 1099511628211ull
+			    + (((guint32 *)(d + y * stride))[x] & 0xffffff);
+	*lit = harness_lit(im, NULL, NULL);
+	cairo_surface_destroy(im);
 }
 
 static void
@@ -363,13 +318,12 @@ test_fallback(void)
 	int lit = 0;
 
 	g_setenv("DEDIT_FORCE_FALLBACK", "1", TRUE);
-	w2 = dedit_window_new(app);
+	w2 = dedit_window_new(harness_app());
 	gtk_widget_show(GTK_WIDGET(w2));
 	g_assert_true(dedit_window_open(w2, f));
 	dedit_document_wait(dedit_window_get_document(w2));
 	sv = dedit_window_get_surface_view(w2);
-	for (int i = 0; i < 3000 && !dedit_surface_view_snapshot_ready(sv); i++)
-		g_main_context_iteration(NULL, FALSE), g_usleep(1000);
+	g_assert_true(harness_wait_frame(sv));
 	g_assert_nonnull(dedit_surface_view_get_fallback_reason(sv));
 	g_assert_cmpuint(dedit_surface_view_get_xid(sv), ==, 0);
 	g_assert_nonnull(strstr(dedit_window_get_message_text(w2), "cairo"));
@@ -390,18 +344,164 @@ test_fallback(void)
 	g_free(path);
 }
 
+/* A window whose visual is not the screen's default one (here the 32-bit
+ * ARGB visual, on a 24-bit screen): libtrim's pixmaps have the default
+ * depth and could not be copied there, so the pane falls back, says why,
+ * and still shows the surface on the server. */
 static void
-setup_environment(void)
+test_fallback_visual(void)
 {
-	const char *build = g_getenv("TRIM_BUILDDIR");
-	char *schemas = g_build_filename(
-	    build ? build : TRIM_BUILDDIR, "src", "editor", NULL);
+	GdkVisual *argb = gdk_screen_get_rgba_visual(gdk_screen_get_default());
+	char *path = fixture("wave-islands.tree");
+	GFile *f = g_file_new_for_path(path);
+	DeditSurfaceView *sv;
+	cairo_surface_t *im;
+	DeditWindow *w2;
+	int lit;
 
-	g_setenv("GDK_BACKEND", "x11", TRUE);
-	g_setenv("NO_AT_BRIDGE", "1", TRUE);
-	g_setenv("GSETTINGS_BACKEND", "memory", TRUE);
-	g_setenv("GSETTINGS_SCHEMA_DIR", schemas, TRUE);
-	g_free(schemas);
+	g_assert_nonnull(argb);
+	g_assert_cmpint(gdk_visual_get_depth(argb), ==, 32);
+	w2 = dedit_window_new(harness_app());
+	gtk_widget_set_visual(GTK_WIDGET(w2), argb);
+	gtk_window_set_default_size(GTK_WINDOW(w2), 900, 600);
+	gtk_widget_show(GTK_WIDGET(w2));
+	g_assert_true(dedit_window_open(w2, f));
+	dedit_document_wait(dedit_window_get_document(w2));
+	sv = dedit_window_get_surface_view(w2);
+	g_assert_true(harness_wait_frame(sv));
+	g_test_message("%s", dedit_window_get_message_text(w2));
+	g_assert_nonnull(strstr(
+	    dedit_surface_view_get_fallback_reason(sv), "default visual"));
+	g_assert_nonnull(strstr(dedit_window_get_message_text(w2), "cairo"));
+	im = harness_grab(GTK_WIDGET(sv));
+	g_assert_nonnull(im);
+	lit = harness_lit(im, NULL, NULL);
+	g_test_message("3D pane on the ARGB visual: %d lit pixels", lit);
+	g_assert_cmpint(lit, >, 500);
+	cairo_surface_destroy(im);
+	dedit_document_wait(dedit_window_get_document(w2));
+	gtk_widget_destroy(GTK_WIDGET(w2));
+	g_object_unref(f);
+	g_free(path);
+}
+
+/* ---- drag and drop: a real XDND drop from a source window of this
+ * process onto the editor window, carrying a text/uri-list as a file
+ * manager sends it (a comment line, CRLF, an escaped space). */
+
+static char *drop_list; /* what the source sends */
+
+static void
+drag_data_get_cb(GtkWidget *w, GdkDragContext *ctx, GtkSelectionData *data,
+    guint info, guint time, gpointer user)
+{
+	gtk_selection_data_set(data,
+	    gdk_atom_intern_static_string("text/uri-list"), 8,
+	    (const guchar *)drop_list, (int)strlen(drop_list));
+}
+
+static gboolean
+drop_done(gpointer data)
+{
+	const char *path
+	    = dedit_document_get_path(dedit_window_get_document(win));
+
+	return (path && g_str_equal(path, data))
+	    || dedit_window_get_error_dialog(win);
+}
+
+static gboolean
+status_came(gpointer data)
+{
+	return gdk_drag_context_get_selected_action(data) != 0;
+}
+
+/* Drag from source to the middle of the editor window and drop. */
+static void
+drop_on_window(GtkWidget *source, const char *expect)
+{
+	GtkTargetList *targets = gtk_target_list_new(NULL, 0);
+	GdkWindow *top = gtk_widget_get_window(GTK_WIDGET(win)), *dest = NULL;
+	GdkDragProtocol proto = GDK_DRAG_PROTO_NONE;
+	GdkDragContext *ctx;
+	int x, y;
+
+	gtk_target_list_add_uri_targets(targets, 0);
+	ctx = gtk_drag_begin_with_coordinates(
+	    source, targets, GDK_ACTION_COPY, 1, NULL, -1, -1);
+	g_assert_nonnull(ctx);
+	gdk_window_get_origin(top, &x, &y);
+	x += gtk_widget_get_allocated_width(GTK_WIDGET(win)) / 2;
+	y += gtk_widget_get_allocated_height(GTK_WIDGET(win)) / 2;
+	gdk_drag_find_window_for_screen(
+	    ctx, NULL, gtk_widget_get_screen(source), x, y, &dest, &proto);
+	g_assert_nonnull(dest);
+	g_assert_cmpint(proto, !=, GDK_DRAG_PROTO_NONE);
+	gdk_drag_motion(ctx, dest, proto, x, y, GDK_ACTION_COPY,
+	    GDK_ACTION_COPY, GDK_CURRENT_TIME);
+	g_assert_true(harness_wait(status_came, ctx, HARNESS_TIMEOUT_MS));
+	gdk_drag_drop(ctx, GDK_CURRENT_TIME);
+	g_assert_true(
+	    harness_wait(drop_done, (gpointer)expect, HARNESS_TIMEOUT_MS));
+	gtk_target_list_unref(targets);
+}
+
+static void
+test_drop(void)
+{
+	GtkWidget *src_win = gtk_window_new(GTK_WINDOW_TOPLEVEL);
+	GtkWidget *src = gtk_button_new_with_label("drag me");
+	char *dir = g_build_filename(tmpdir, "a dir", NULL);
+	char *from = fixture("wave.db"), *data = NULL, *to, *uri;
+	gsize len;
+
+	/* The file, in a directory whose name the URI escapes. */
+	g_assert_cmpint(g_mkdir(dir, 0700), ==, 0);
+	to = g_build_filename(dir, "dropped.db", NULL);
+	g_assert_true(g_file_get_contents(from, &data, &len, NULL));
+	g_assert_true(g_file_set_contents(to, data, (gssize)len, NULL));
+	uri = g_filename_to_uri(to, NULL, NULL);
+	g_assert_nonnull(strstr(uri, "a%20dir"));
+	drop_list = g_strdup_printf("# from a file manager\r\n%s\r\n"
+	                            "file:///nonexistent/second.tree\r\n",
+	    uri);
+	gtk_container_add(GTK_CONTAINER(src_win), src);
+	gtk_drag_source_set(src, GDK_BUTTON1_MASK, NULL, 0, GDK_ACTION_COPY);
+	gtk_drag_source_add_uri_targets(src);
+	g_signal_connect(
+	    src, "drag-data-get", G_CALLBACK(drag_data_get_cb), NULL);
+	gtk_window_move(GTK_WINDOW(src_win), 1200, 700);
+	gtk_widget_show_all(src_win);
+	g_assert_true(gtk_widget_get_realized(src));
+
+	drop_on_window(src, to);
+	g_test_message("dropped: %s",
+	    dedit_document_get_path(dedit_window_get_document(win)));
+	g_assert_null(dedit_window_get_error_dialog(win));
+	g_assert_cmpstr(
+	    dedit_document_get_path(dedit_window_get_document(win)), ==, to);
+	settle();
+	g_assert_cmpint(status_triangles(), >, 0);
+
+	/* A URI that is not a local file: said, and the document stays. */
+	g_free(drop_list);
+	drop_list = g_strdup("http://example.invalid/remote.tree\r\n");
+	drop_on_window(src, "(none)");
+	g_assert_nonnull(dedit_window_get_error_dialog(win));
+	g_assert_cmpstr(
+	    dedit_document_get_path(dedit_window_get_document(win)), ==, to);
+	gtk_dialog_response(
+	    GTK_DIALOG(dedit_window_get_error_dialog(win)), GTK_RESPONSE_CLOSE);
+
+	gtk_widget_destroy(src_win);
+	g_unlink(to);
+	g_rmdir(dir);
+	g_free(drop_list);
+	g_free(uri);
+	g_free(data);
+	g_free(from);
+	g_free(to);
+	g_free(dir);
 }
 
 int
@@ -409,22 +509,10 @@ main(int argc, char **argv)
 {
 	int rc;
 
-	setup_environment();
-	if (xvfb_start(XVFB, "1280x800x24") != 0) {
-		printf("Bail out! cannot start %s\n", XVFB);
+	if (!harness_init(&argc, &argv, "1280x800x24"))
 		return 1;
-	}
-	gdk_set_allowed_backends("x11");
-	gtk_test_init(&argc, &argv, NULL);
-	setlocale(LC_ALL, "C.UTF-8");
-	tmpdir = g_dir_make_tmp("dedit-gui-XXXXXX", NULL);
-	app = dedit_application_new();
-	g_assert_true(g_application_register(G_APPLICATION(app), NULL, NULL));
-	win = dedit_window_new(app);
-	gtk_window_set_default_size(GTK_WINDOW(win), 1100, 650);
-	gtk_widget_show(GTK_WIDGET(win));
-	g_signal_connect(dedit_window_get_surface_view(win), "drawn",
-	    G_CALLBACK(surface_drawn_cb), NULL);
+	tmpdir = harness_tmpdir("dedit-gui-XXXXXX");
+	win = harness_window(1100, 650);
 	g_test_add_func("/gui/open-example", test_open_example);
 	g_test_add_func("/gui/srt-slider", test_srt_slider);
 	g_test_add_func("/gui/timing", test_timing);
@@ -433,10 +521,12 @@ main(int argc, char **argv)
 	g_test_add_func("/gui/exports", test_exports);
 	g_test_add_func("/gui/malformed", test_malformed);
 	g_test_add_func("/gui/fallback", test_fallback);
+	g_test_add_func("/gui/fallback-visual", test_fallback_visual);
+	g_test_add_func("/gui/drop", test_drop);
 	rc = g_test_run();
 	gtk_widget_destroy(GTK_WIDGET(win));
-	g_object_unref(app);
-	g_rmdir(tmpdir);
+	g_object_unref(harness_app());
+	harness_remove_tree(tmpdir);
 	g_free(tmpdir);
 	return rc;
 }
