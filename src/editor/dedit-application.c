@@ -8,6 +8,8 @@
  */
 #include "config.h"
 
+#include <malloc.h>
+
 #include <glib/gi18n.h>
 
 #include "dedit-application.h"
@@ -203,9 +205,23 @@ dedit_application_class_init(DeditApplicationClass *klass)
 	ac->open = dedit_application_open;
 }
 
+/* Every tessellation allocates and frees the same tens of megabytes.
+ * glibc returns blocks above its mmap threshold, and the top of a heap
+ * above its trim threshold, to the kernel at once, so the next one
+ * page-faults all of it in again: measured, that doubled the worker's
+ * time on a 50k-triangle surface.  Keeping freed memory in the heap
+ * caps the process at its peak, which an editor reaches anyway. */
+static void
+keep_freed_memory(void)
+{
+	mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+	mallopt(M_TRIM_THRESHOLD, 256 * 1024 * 1024);
+}
+
 static void
 dedit_application_init(DeditApplication *app)
 {
+	keep_freed_memory();
 	/* The resource lives in a static library: register it by hand so
 	 * the linker keeps it, before GTK looks for gtk/menus.ui. */
 	g_resources_register(dedit_get_resource());

@@ -11,7 +11,6 @@
  */
 #include "config.h"
 
-#include <malloc.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -776,25 +775,11 @@ dedit_document_finalize(GObject *object)
 	G_OBJECT_CLASS(dedit_document_parent_class)->finalize(object);
 }
 
-/* Every tessellation allocates and frees the same tens of megabytes.
- * glibc returns blocks above its mmap threshold, and the top of a heap
- * above its trim threshold, to the kernel at once, so the next one
- * page-faults all of it in again: measured, that doubled the worker's
- * time on a 50k-triangle surface.  Keeping freed memory in the heap
- * caps the process at its peak, which an editor reaches anyway. */
-static void
-keep_freed_memory(void)
-{
-	mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
-	mallopt(M_TRIM_THRESHOLD, 256 * 1024 * 1024);
-}
-
 static void
 dedit_document_class_init(DeditDocumentClass *klass)
 {
 	GObjectClass *oc = G_OBJECT_CLASS(klass);
 
-	keep_freed_memory();
 	oc->finalize = dedit_document_finalize;
 	/* A new tessellation is available (dedit_document_get_tess()). */
 	signals[SIGNAL_CHANGED]
