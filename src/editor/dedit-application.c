@@ -211,8 +211,8 @@ dedit_application_class_init(DeditApplicationClass *klass)
  * page-faults all of it in again: measured, that doubled the worker's
  * time on a 50k-triangle surface.  Keeping freed memory in the heap
  * caps the process at its peak, which an editor reaches anyway. */
-static void
-keep_freed_memory(void)
+void
+dedit_keep_freed_memory(void)
 {
 	mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
 	mallopt(M_TRIM_THRESHOLD, 256 * 1024 * 1024);
@@ -221,7 +221,7 @@ keep_freed_memory(void)
 static void
 dedit_application_init(DeditApplication *app)
 {
-	keep_freed_memory();
+	dedit_keep_freed_memory();
 	/* The resource lives in a static library: register it by hand so
 	 * the linker keeps it, before GTK looks for gtk/menus.ui. */
 	g_resources_register(dedit_get_resource());

@@ -20,6 +20,10 @@ GSettings *dedit_application_get_settings(DeditApplication *app);
 char *dedit_application_find_example(void);
 /* Point GSettings at the build tree's schemas when run uninstalled. */
 void dedit_application_setup_uninstalled(void);
+/* Keep freed memory in the heap (made by every application at start;
+ * a benchmark of the parts calls it too, to measure what the editor
+ * runs). */
+void dedit_keep_freed_memory(void);
 
 G_END_DECLS
 

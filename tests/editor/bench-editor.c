@@ -23,15 +23,9 @@
 #include "dedit-document.h"
 #include "dedit-domain-view.h"
 #include "dedit-window.h"
-#include "xvfb.h"
+#include "gui-harness.h"
 
-/* LeakSanitizer: fontconfig keeps its caches until exit by design. */
-const char *__lsan_default_suppressions(void);
-const char *
-__lsan_default_suppressions(void)
-{
-	return "leak:libfontconfig.so\n";
-}
+/* The sanitizer settings (fontconfig's caches) come with gui-harness.c. */
 
 #define TARGET_TRIANGLES 50000
 #define PANE 700
@@ -239,20 +233,6 @@ hover_ms(DeditWindow *win)
 }
 
 static void
-setup_environment(void)
-{
-	const char *build = g_getenv("TRIM_BUILDDIR");
-	char *schemas = g_build_filename(
-	    build ? build : TRIM_BUILDDIR, "src", "editor", NULL);
-
-	g_setenv("GDK_BACKEND", "x11", TRUE);
-	g_setenv("NO_AT_BRIDGE", "1", TRUE);
-	g_setenv("GSETTINGS_BACKEND", "memory", TRUE);
-	g_setenv("GSETTINGS_SCHEMA_DIR", schemas, TRUE);
-	g_free(schemas);
-}
-
-static void
 window_report(
     DeditWindow *win, double ml, const double *total, const double *stage[4])
 {
@@ -353,7 +333,7 @@ main(int argc, char **argv)
 	             : "tests/editor/data/"
 	               "wave-islands.tree",
 	    NULL);
-	DeditDocument *doc = dedit_document_new();
+	DeditDocument *doc;
 	cairo_surface_t *img
 	    = cairo_image_surface_create(CAIRO_FORMAT_RGB24, PANE, PANE);
 	Trim_offscreen_t *off = Trim_offscreen_new(PANE, PANE);
@@ -361,6 +341,9 @@ main(int argc, char **argv)
 	GError *error = NULL;
 	int ntri;
 
+	/* The library and the parts run with the editor's memory setting. */
+	dedit_keep_freed_memory();
+	doc = dedit_document_new();
 	if (!dedit_document_load(doc, path, &error)) {
 		fprintf(stderr, "bench-editor: %s\n", error->message);
 		return 1;
@@ -401,9 +384,8 @@ main(int argc, char **argv)
 	Trim_offscreen_free(off);
 	cairo_surface_destroy(img);
 	g_object_unref(doc);
-	setup_environment();
 	fflush(stdout); /* the server's fork must not copy the buffer */
-	if (xvfb_start(XVFB, "1600x1000x24") != 0) {
+	if (!harness_server_start("1600x1000x24")) {
 		printf("window-slider: skipped, cannot start %s\n", XVFB);
 	} else {
 		gdk_set_allowed_backends("x11");

@@ -127,10 +127,16 @@ setup_environment(void)
 }
 
 gboolean
-harness_init(int *argc, char ***argv, const char *screen)
+harness_server_start(const char *screen)
 {
 	setup_environment();
-	if (!xvfb_start(screen)) {
+	return xvfb_start(screen);
+}
+
+gboolean
+harness_init(int *argc, char ***argv, const char *screen)
+{
+	if (!harness_server_start(screen)) {
 		printf("Bail out! cannot start %s\n", XVFB);
 		return FALSE;
 	}

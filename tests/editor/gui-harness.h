@@ -23,6 +23,9 @@ G_BEGIN_DECLS
  * GTK on it (gtk_test_init) and the C.UTF-8 locale.  FALSE (after a
  * "Bail out!" line) when the server does not start. */
 gboolean harness_init(int *argc, char ***argv, const char *screen);
+/* Only the private server with screen ("WxHxD") and the environment of
+ * harness_init, for programs that start GTK themselves (benchmarks). */
+gboolean harness_server_start(const char *screen);
 
 /* A registered application, and a window of it of size w x h, shown,
  * whose 3D pane's frames are counted for harness_settle(). */

@@ -57,6 +57,7 @@ EXTRA_DIST += tests/editor/test-data-files.sh \
 # bench-editor: slider change to both panes drawn, against the library.
 bench_programs += tests/editor/bench-editor
 EXTRA_PROGRAMS += tests/editor/bench-editor
-tests_editor_bench_editor_SOURCES = tests/editor/bench-editor.c
+tests_editor_bench_editor_SOURCES = tests/editor/bench-editor.c \
+	$(EDITOR_GUI_SOURCES)
 tests_editor_bench_editor_CPPFLAGS = $(EDITOR_TEST_CPPFLAGS)
 tests_editor_bench_editor_LDADD = $(DEDIT_LIBS)
