@@ -50,12 +50,15 @@ include src/local.mk
 include tests/local.mk
 include data/local.mk
 
-# `make bench`: the side-by-side benchmarks against the baselines.
+# `make bench`: the side-by-side benchmarks against the baselines;
+# `make bench-programs` only builds them (CI does, so they never rot).
+bench-programs: $(bench_programs)
+
 bench: $(bench_programs)
 	@set -e; for b in $(bench_programs); do \
 		echo "== $$b"; ./$$b; \
 	done
-.PHONY: bench
+.PHONY: bench bench-programs
 
 pkgconfigdir = $(libdir)/pkgconfig
 pkgconfig_DATA = trim.pc

@@ -72,7 +72,23 @@ run_distcheck() {
 	fi
 }
 
+# run_bench_build: the benchmarks (never run by CI, timings decide no
+# test) still build, warnings as errors, in the strict build; one result.
+run_bench_build() {
+	local dir="$top/_build-strict"
+	if make -C "$dir" -j"$jobs" -s bench-programs >"$dir/bench.out" 2>&1
+	then
+		echo "=== benchmarks build: passed"
+		passed=$((passed + 1))
+	else
+		tail -40 "$dir/bench.out"
+		echo "=== benchmarks build: FAILED"
+		failed=$((failed + 1)); status=1
+	fi
+}
+
 run_flavour strict --enable-werror --enable-debug=yes
+run_bench_build
 run_flavour sanitize --enable-werror --enable-sanitizers --enable-debug=yes
 run_distcheck
 
