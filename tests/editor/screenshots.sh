@@ -86,6 +86,10 @@ rm -rf "$baddir"
 # y 177..627): drag a vertex of the outer boundary across the round hole
 # (invalid: shown in red), undo, drag it a little, draw a triangle.
 xdotool key Escape
+# Back to the whole square (Home in the domain pane; the failed open
+# kept the zoom, as it keeps the document).
+xdotool mousemove 236 740 click 1 key Home
+sleep 1
 xdotool mousemove 682 400 mousedown 1
 for x in 675 665 655 645 640; do
 	xdotool mousemove $x $((400 - (682 - x) * 2)); sleep 0.1
