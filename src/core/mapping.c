@@ -20,6 +20,7 @@
 
 #include "core/error.h"
 #include "core/nurbs-eval.h"
+#include "core/nurbs-basis.h"
 #include "core/surface.h"
 
 /* Free the surface side of tsurf (and the normals), leaving NULLs. */
@@ -155,44 +156,6 @@ span_of(const REAL *U, int p, int n, REAL u, int *hint)
 	return *hint = lo;
 }
 
-/* The p + 1 basis functions of span k at u and their derivatives, by
- * the triangular recursion; its last step gives the derivatives from the
- * degree p - 1 values: N'_{i,p} = p (N_{i,p-1} / (U[i+p] - U[i]) -
- * N_{i+1,p-1} / (U[i+p+1] - U[i+1])). */
-static inline __attribute__((always_inline)) void
-basis_d1(const REAL *U, int p, int k, REAL u, REAL *N, REAL *dN)
-{
-	REAL left[MAPD + 1], right[MAPD + 1], saved, prev;
-	int j, r;
-	N[0] = 1.0;
-#pragma GCC unroll 8
-	for (j = 1; j < p; j++) {
-		saved = 0.0;
-		left[j] = u - U[k + 1 - j];
-		right[j] = U[k + j] - u;
-#pragma GCC unroll 8
-		for (r = 0; r < j; r++) {
-			REAL temp = N[r] / (right[r + 1] + left[j - r]);
-			N[r] = saved + right[r + 1] * temp;
-			saved = left[j - r] * temp;
-		}
-		N[j] = saved;
-	}
-	saved = prev = 0.0;
-	left[p] = u - U[k + 1 - p];
-	right[p] = U[k + p] - u;
-#pragma GCC unroll 8
-	for (r = 0; r < p; r++) {
-		REAL temp = N[r] / (right[r + 1] + left[p - r]);
-		dN[r] = p * (prev - temp);
-		prev = temp;
-		N[r] = saved + right[r + 1] * temp;
-		saved = left[p - r] * temp;
-	}
-	N[p] = saved;
-	dN[p] = p * prev;
-}
-
 /* Homogeneous point and partials at (s, t) for degrees p, q (inlined so
  * that constant degrees unroll): h[0] = (x, y), h[1] = (z, w) of the
  * point, hs and ht of its partials. */
@@ -205,8 +168,8 @@ direct_sum(const struct trim_nurbs_prepared *pr, int p, int q, REAL s,
 	int kv = span_of(pr->kv, q, pr->ncpv - 1, t, &hint[1]);
 	const pair zero = { 0.0, 0.0 };
 	int i, j;
-	basis_d1(pr->ku, p, ku, s, nu, dnu);
-	basis_d1(pr->kv, q, kv, t, nv, dnv);
+	trim_nurbs_basis(pr->ku, p, ku, s, nu, dnu);
+	trim_nurbs_basis(pr->kv, q, kv, t, nv, dnv);
 	h[0] = h[1] = hs[0] = hs[1] = ht[0] = ht[1] = zero;
 #pragma GCC unroll 8
 	for (i = 0; i <= p; i++) {

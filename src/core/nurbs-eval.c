@@ -21,6 +21,7 @@
 
 #include "core/error.h"
 #include "core/nurbs-eval.h"
+#include "core/nurbs-basis.h"
 
 #define MAXD TRIM_NURBS_MAX_DEGREE
 
@@ -160,46 +161,6 @@ int
 trim_nurbs_find_span(const REAL *knot, int deg, int ncp, REAL u)
 {
 	return span0(knot + 1, deg, ncp - 1, u) + 1;
-}
-
-/* The p + 1 basis functions N[0..p] non-zero on span k at u (function
- * k - p + r is N[r]), and their first derivatives dN when dN != NULL.
- * The derivatives come from the degree p - 1 values of the last step:
- * N'_{i,p} = p (N_{i,p-1} / (U[i+p] - U[i]) - N_{i+1,p-1} / (U[i+p+1] -
- * U[i+1])), and the quotients are the ones the last step divides by. */
-static inline __attribute__((always_inline)) void
-basis(const REAL *U, int p, int k, REAL u, REAL *N, REAL *dN)
-{
-	REAL left[MAXD + 1], right[MAXD + 1], saved, prev;
-	int j, r, last = dN ? p - 1 : p;
-	N[0] = 1.0;
-#pragma GCC unroll 8
-	for (j = 1; j <= last; j++) {
-		saved = 0.0;
-		left[j] = u - U[k + 1 - j];
-		right[j] = U[k + j] - u;
-#pragma GCC unroll 8
-		for (r = 0; r < j; r++) {
-			REAL temp = N[r] / (right[r + 1] + left[j - r]);
-			N[r] = saved + right[r + 1] * temp;
-			saved = left[j - r] * temp;
-		}
-		N[j] = saved;
-	}
-	if (!dN)
-		return;
-	saved = prev = 0.0;
-	left[p] = u - U[k + 1 - p];
-	right[p] = U[k + p] - u;
-	for (r = 0; r < p; r++) {
-		REAL temp = N[r] / (right[r + 1] + left[p - r]);
-		dN[r] = p * (prev - temp);
-		prev = temp;
-		N[r] = saved + right[r + 1] * temp;
-		saved = left[p - r] * temp;
-	}
-	N[p] = saved;
-	dN[p] = p * prev;
 }
 
 /* The same with the denominators' reciprocals inv[j(j-1)/2 + r] of
@@ -390,8 +351,8 @@ trim_nurbs_deriv1(const nurbs_surface *nb, REAL s, REAL t, point_r3 *p,
 		return;
 	}
 	locate(nb, s, t, &l);
-	basis(nb->ku + 1, nb->degu, l.ku, l.u, nu, dnu);
-	basis(nb->kv + 1, nb->degv, l.kv, l.v, nv, dnv);
+	trim_nurbs_basis(nb->ku + 1, nb->degu, l.ku, l.u, nu, dnu);
+	trim_nurbs_basis(nb->kv + 1, nb->degv, l.kv, l.v, nv, dnv);
 	for (i = 0; i <= nb->degu; i++) {
 		const point_r4 *row = nb->cp + (l.ku - nb->degu + i) * nb->ncpv
 		    + (l.kv - nb->degv) + 1;
@@ -429,8 +390,8 @@ point_at(const nurbs_surface *nb, int p, int q, const struct locus *l,
 {
 	REAL nu[MAXD + 1], nv[MAXD + 1], a[4] = { 0 };
 	int i, j;
-	basis(nb->ku + 1, p, l->ku, l->u, nu, NULL);
-	basis(nb->kv + 1, q, l->kv, l->v, nv, NULL);
+	trim_nurbs_basis(nb->ku + 1, p, l->ku, l->u, nu, NULL);
+	trim_nurbs_basis(nb->kv + 1, q, l->kv, l->v, nv, NULL);
 #pragma GCC unroll 8
 	for (i = 0; i <= p; i++) {
 		const point_r4 *row
@@ -747,13 +708,13 @@ trim_curve_point(const nurbs_curve *c, REAL x, point_r2 *p, point_r2 *dp)
 	if (u > u1)
 		u = u1;
 	k = span0(U, c->deg, c->ncp - 1, u);
-	/* Without dN, basis() makes the same N with the same operations. */
+	/* Without dN, trim_nurbs_basis() makes the same N with the same operations. */
 	if (c->deg == 3)
-		basis(U, 3, k, u, n, dp ? dn : NULL);
+		trim_nurbs_basis(U, 3, k, u, n, dp ? dn : NULL);
 	else if (c->deg == 2)
-		basis(U, 2, k, u, n, dp ? dn : NULL);
+		trim_nurbs_basis(U, 2, k, u, n, dp ? dn : NULL);
 	else
-		basis(U, c->deg, k, u, n, dp ? dn : NULL);
+		trim_nurbs_basis(U, c->deg, k, u, n, dp ? dn : NULL);
 	if (!dp)
 		memset(dn, 0, sizeof dn);
 	for (i = 0; i <= c->deg; i++) {

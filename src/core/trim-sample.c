@@ -272,6 +272,46 @@ param_at(const REAL *cl, int np, REAL target, int *k)
 #define MAX_PROBES 4096
 #define PIECE_AIM 0.97
 
+/* What a path's length probes need: the path (a segment, or a span of a
+ * NURBS curve) and the function that probes it. */
+struct length_probe {
+	void (*lengths)(struct sampler *s, const struct length_probe *lp,
+	                int np, REAL *cl);
+	const point_r2 *a, *b;  /* a segment */
+	const nurbs_curve *c;   /* or a curve's span [x0, x1] */
+	REAL x0, x1;
+};
+
+/* The pieces of about CRT along the path, with the table of cumulative
+ * lengths they are placed by: *cl starts as the caller's table of *np + 1
+ * entries; a path longer than PROBE_PIECES pieces a probe gets a finer
+ * table (allocated: the caller frees *cl when it is not its own).
+ * -1 with the error set when over budget or out of memory. */
+static double
+piece_table(struct sampler *s, const struct length_probe *lp, int *np,
+            REAL **cl)
+{
+	double pieces;
+	lp->lengths(s, lp, *np, *cl);
+	pieces = ceil((*cl)[*np] / (PIECE_AIM * s->crt));
+	if (over_budget(s, pieces))
+		return -1.0;
+	if (pieces > PROBE_PIECES * *np) {
+		double want = ceil(pieces / PROBE_PIECES);
+		*np = want > MAX_PROBES ? MAX_PROBES : (int)want;
+		*cl = malloc((size_t)(*np + 1) * sizeof **cl);
+		if (!*cl) {
+			s->failed = trim_error_set(_TRIM_ERR_GENERIC,
+			                           "out of memory sampling "
+			                           "trims");
+			return -1.0;
+		}
+		lp->lengths(s, lp, *np, *cl);
+		pieces = ceil((*cl)[*np] / (PIECE_AIM * s->crt));
+	}
+	return pieces;
+}
+
 static int
 sample_pieces(struct sampler *s, const point_r2 *a, const point_r2 *b,
               const REAL *cl, int np, int n)
@@ -299,35 +339,30 @@ sample_pieces(struct sampler *s, const point_r2 *a, const point_r2 *b,
 	return 0;
 }
 
+static void
+segment_lengths(struct sampler *s, const struct length_probe *lp, int np,
+                REAL *cl)
+{
+	probe_lengths(s, lp->a, lp->b, np, cl);
+}
+
 static int
 sample_segment(struct sampler *s, const point_r2 *a, const point_r2 *b)
 {
 	REAL cl8[LENGTH_PROBES + 1], *cl = cl8;
-	double pieces;
+	struct length_probe lp = { segment_lengths, a, b, NULL, 0.0, 0.0 };
 	int np = LENGTH_PROBES, rc;
-	probe_lengths(s, a, b, np, cl);
-	pieces = ceil(cl[np] / (PIECE_AIM * s->crt));
-	if (over_budget(s, pieces))
-		return -1;
-	if (pieces > PROBE_PIECES * LENGTH_PROBES) {
-		double want = ceil(pieces / PROBE_PIECES);
-		np = want > MAX_PROBES ? MAX_PROBES : (int)want;
-		cl = malloc((size_t)(np + 1) * sizeof *cl);
-		if (!cl) {
-			s->failed = trim_error_set(_TRIM_ERR_GENERIC,
-			                           "out of memory sampling "
-			                           "trims");
-			return -1;
-		}
-		probe_lengths(s, a, b, np, cl);
-		pieces = ceil(cl[np] / (PIECE_AIM * s->crt));
+	double pieces = piece_table(s, &lp, &np, &cl);
+	if (pieces < 0.0)
+		rc = -1;
+	else {
+		if (!(pieces >= 1.0))
+			pieces = 1.0;
+		rc = over_budget(s, pieces) ? -1
+		                            : sample_pieces(s, a, b, cl, np,
+		                                            (int)pieces);
 	}
-	if (!(pieces >= 1.0))
-		pieces = 1.0;
-	rc = over_budget(s, pieces) ? -1
-	                            : sample_pieces(s, a, b, cl, np,
-	                                            (int)pieces);
-	if (cl != cl8)
+	if (cl != cl8 && cl)
 		free(cl);
 	return rc;
 }
@@ -447,36 +482,31 @@ curve_pieces(struct sampler *s, const nurbs_curve *c, REAL x0, REAL x1,
  * length as for polyline segments (at least 4 when curved), then
  * bisection where a chord or the curve's midpoint is off by more than
  * CRT. */
+static void
+span_lengths(struct sampler *s, const struct length_probe *lp, int np,
+             REAL *cl)
+{
+	curve_lengths(s, lp->c, lp->x0, lp->x1, np, cl);
+}
+
 static int
 sample_span(struct sampler *s, const nurbs_curve *c, REAL x0, REAL x1)
 {
 	REAL cl16[2 * LENGTH_PROBES + 1], *cl = cl16;
 	REAL least = c->deg > 1 ? 4.0 : 1.0;
-	double pieces;
+	struct length_probe lp = { span_lengths, NULL, NULL, c, x0, x1 };
 	int np = 2 * LENGTH_PROBES, rc;
-	curve_lengths(s, c, x0, x1, np, cl);
-	pieces = ceil(cl[np] / (PIECE_AIM * s->crt));
-	if (over_budget(s, pieces))
-		return -1;
-	if (pieces > PROBE_PIECES * np) {
-		double want = ceil(pieces / PROBE_PIECES);
-		np = want > MAX_PROBES ? MAX_PROBES : (int)want;
-		cl = malloc((size_t)(np + 1) * sizeof *cl);
-		if (!cl) {
-			s->failed = trim_error_set(_TRIM_ERR_GENERIC,
-			                           "out of memory sampling "
-			                           "trims");
-			return -1;
-		}
-		curve_lengths(s, c, x0, x1, np, cl);
-		pieces = ceil(cl[np] / (PIECE_AIM * s->crt));
+	double pieces = piece_table(s, &lp, &np, &cl);
+	if (pieces < 0.0)
+		rc = -1;
+	else {
+		if (!(pieces >= least))
+			pieces = least;
+		rc = over_budget(s, pieces) ? -1
+		                            : curve_pieces(s, c, x0, x1, cl,
+		                                           np, (int)pieces);
 	}
-	if (!(pieces >= least))
-		pieces = least;
-	rc = over_budget(s, pieces) ? -1
-	                            : curve_pieces(s, c, x0, x1, cl, np,
-	                                           (int)pieces);
-	if (cl != cl16)
+	if (cl != cl16 && cl)
 		free(cl);
 	return rc;
 }
