@@ -5,7 +5,6 @@
  */
 #include "config.h"
 
-#include <math.h>
 #include <string.h>
 
 #include <cairo.h>
@@ -14,30 +13,7 @@
 
 #include "dedit-domain-view.h"
 #include "dedit-headless.h"
-
-/* The guide's view: centre of projection at +2r in x and +r in z. */
-static void
-guide_view(const Bbox_t *bb, View_par_t *v)
-{
-	double dx = bb->xmax - bb->xmin, dy = bb->ymax - bb->ymin;
-	double dz = bb->zmax - bb->zmin;
-	double r = 0.5 * sqrt(dx * dx + dy * dy + dz * dz);
-
-	memset(v, 0, sizeof(*v));
-	v->cs.x = 0.5 * (bb->xmax + bb->xmin);
-	v->cs.y = 0.5 * (bb->ymax + bb->ymin);
-	v->cs.z = 0.5 * (bb->zmax + bb->zmin);
-	v->r = r > 0 ? r : 1.0;
-	v->cop.x = v->cs.x + 2 * v->r;
-	v->cop.y = v->cs.y;
-	v->cop.z = v->cs.z + v->r;
-	/* The window that just holds the bounding sphere (the guide's r / 2
-	 * shows only its middle): sqrt(5) r / 2 at distance sqrt(5) r. */
-	/* The projection plane through the scene centre, whatever the
-	 * renderer's automatic distance is. */
-	v->di = sqrt(5.0) * v->r;
-	v->da = 0.5 * sqrt(5.0) * v->r;
-}
+#include "dedit-surface-view.h"
 
 /* The shaded surface as a cairo image of w x h, or NULL. */
 static cairo_surface_t *
@@ -59,7 +35,8 @@ render_surface(DeditDocument *doc, int mode, int w, int h)
 	Trim_default_attrib(&attr);
 	vis.mode = (Drawing_mode_t)mode;
 	attr.color.c[0] = 240, attr.color.c[1] = 217, attr.color.c[2] = 168;
-	guide_view(&t->geom->bbox, &view);
+	memset(&view, 0, sizeof(view));
+	dedit_view_frame_bbox(&view, &t->geom->bbox);
 	vt[0] = t->tsurf;
 	Trim_offscreen_clear(off, 0, 0, 0);
 	Trim_offscreen_render(off, &vis, &attr, vt, 1, &view);

@@ -80,8 +80,8 @@ static int trim_users; /* Trim_init() once per process, for every pane */
  * projection at +2r in x and +r in z.
  * ---------------------------------------------------------------- */
 
-static void
-view_from_bbox(View_par_t *v, const Bbox_t *bb)
+void
+dedit_view_frame_bbox(View_par_t *v, const Bbox_t *bb)
 {
 	double dx = bb->xmax - bb->xmin, dy = bb->ymax - bb->ymin;
 	double dz = bb->zmax - bb->zmin;
@@ -113,7 +113,7 @@ dedit_surface_view_reset_view(DeditSurfaceView *view)
 
 	if (!g)
 		return;
-	view_from_bbox(&view->view, &g->bbox);
+	dedit_view_frame_bbox(&view->view, &g->bbox);
 	view->view_set = TRUE;
 	gtk_widget_queue_draw(GTK_WIDGET(view));
 }

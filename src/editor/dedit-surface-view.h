@@ -33,6 +33,10 @@ void dedit_surface_view_set_mark(
     DeditSurfaceView *view, gboolean on, double u, double v);
 /* Back to the guide's view of the whole surface. */
 void dedit_surface_view_reset_view(DeditSurfaceView *view);
+/* The guide's view of box bb (scene centre at its centre, centre of
+ * projection at +2r in x and +r in z), framing its bounding sphere: the
+ * pane's start view, and the headless render's. */
+void dedit_view_frame_bbox(View_par_t *v, const Bbox_t *bb);
 /* Why the X path is not used, or NULL when it is. */
 const char *dedit_surface_view_get_fallback_reason(DeditSurfaceView *view);
 /* The last frame as an image (a new reference), or NULL. */
