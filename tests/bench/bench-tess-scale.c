@@ -17,16 +17,16 @@
  */
 #include "config.h"
 
-#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include <sys/resource.h>
 
 #include <trim/trim-core.h>
 #include <trim/trim-ext.h>
+
+#include "bench-common.h"
 
 /* ------------------------------------------------------------------
  * Counting allocator (glibc only, and not under a sanitizer, which has
@@ -98,24 +98,6 @@ free(void *p)
 }
 #endif
 
-static double
-now_ms(void)
-{
-	struct timespec ts;
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec * 1e-6;
-}
-
-static REAL
-diagonal(nurbs_surface *s)
-{
-	Bbox_t b;
-	Trim_nurbs_bbox(s, &b);
-	return sqrt((b.xmax - b.xmin) * (b.xmax - b.xmin) +
-	            (b.ymax - b.ymin) * (b.ymax - b.ymin) +
-	            (b.zmax - b.zmin) * (b.zmax - b.zmin));
-}
-
 struct figures {
 	int ntri;
 	double first, best; /* ms */
@@ -144,7 +126,7 @@ once(Trimmed_nurbs_t *tn, Trim_par_t *par, int *ntri)
 {
 	Trimmed_surface_t *ts = NULL;
 	long f0 = minflt(), f1;
-	double t0 = now_ms(), t;
+	double t0 = bench_now_ms(), t;
 #ifdef COUNTING
 	size_t base = heap_now;
 	heap_peak = heap_now;
@@ -161,7 +143,7 @@ once(Trimmed_nurbs_t *tn, Trim_par_t *par, int *ntri)
 	heap_peak = heap_now;
 #endif
 	Trim_new_surface(tn->nurbs, ts);
-	t = now_ms() - t0;
+	t = bench_now_ms() - t0;
 	faults[1] = minflt() - f1;
 #ifdef COUNTING
 	phase[2] = (double)(heap_peak - base);
@@ -222,7 +204,7 @@ load(const char *name)
 static void
 set_params(Trimmed_nurbs_t *tn, REAL rel, Trim_par_t *par)
 {
-	REAL d = diagonal(tn->nurbs);
+	REAL d = bench_diagonal(tn->nurbs);
 	if (rel > 0.0)
 		Trim_set_params(_TRIM_ADAPTIVE, 0, 0, rel * d, rel * d, par);
 	else

@@ -73,6 +73,7 @@ endif
 # arguments it runs one case, for profiling.
 bench_programs += tests/bench/bench-tess-scale
 EXTRA_PROGRAMS += tests/bench/bench-tess-scale
-tests_bench_bench_tess_scale_SOURCES = tests/bench/bench-tess-scale.c
+tests_bench_bench_tess_scale_SOURCES = tests/bench/bench-tess-scale.c \
+	$(bench_tess_common)
 tests_bench_bench_tess_scale_CPPFLAGS = $(TESTS_CPPFLAGS)
 tests_bench_bench_tess_scale_LDADD = $(TESTS_CORE_LIBS)
