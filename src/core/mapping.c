@@ -12,7 +12,6 @@
  */
 #include "config.h"
 
-#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -125,36 +124,11 @@ row_order(const Trimmed_surface_t *ts)
  * ---------------------------------------------------------------- */
 
 #define MAPD TRIM_NURBS_MAX_DEGREE
-#define NORMAL_TOL 1e-10 /* as the library's normals: rounding noise */
 
 /* Two doubles; may_alias and aligned(8) so that it can load pairs of
  * the homogeneous points in place. */
 typedef double pair
     __attribute__((vector_size(16), aligned(8), may_alias));
-
-/* Span k, p <= k <= n, with U[k] <= u < U[k+1] (0-based knots); the last
- * non-empty span for u at the end.  *hint is tried first and updated. */
-static int
-span_of(const REAL *U, int p, int n, REAL u, int *hint)
-{
-	int lo = p, hi = n + 1, k = *hint;
-	if (k >= p && k <= n && U[k] <= u && u < U[k + 1])
-		return k;
-	if (u >= U[n + 1]) {
-		lo = n;
-		while (lo > p && !(U[lo] < U[lo + 1]))
-			lo--;
-		return *hint = lo;
-	}
-	while (hi - lo > 1) {
-		int mid = (lo + hi) / 2;
-		if (u < U[mid])
-			hi = mid;
-		else
-			lo = mid;
-	}
-	return *hint = lo;
-}
 
 /* Homogeneous point and partials at (s, t) for degrees p, q (inlined so
  * that constant degrees unroll): h[0] = (x, y), h[1] = (z, w) of the
@@ -164,8 +138,8 @@ direct_sum(const struct trim_nurbs_prepared *pr, int p, int q, REAL s,
            REAL t, int hint[2], pair h[2], pair hs[2], pair ht[2])
 {
 	REAL nu[MAPD + 1], dnu[MAPD + 1], nv[MAPD + 1], dnv[MAPD + 1];
-	int ku = span_of(pr->ku, p, pr->ncpu - 1, s, &hint[0]);
-	int kv = span_of(pr->kv, q, pr->ncpv - 1, t, &hint[1]);
+	int ku = trim_nurbs_span_hint(pr->ku, p, pr->ncpu - 1, s, &hint[0]);
+	int kv = trim_nurbs_span_hint(pr->kv, q, pr->ncpv - 1, t, &hint[1]);
 	const pair zero = { 0.0, 0.0 };
 	int i, j;
 	trim_nurbs_basis(pr->ku, p, ku, s, nu, dnu);
@@ -199,9 +173,8 @@ static int
 direct_normal(const pair h[2], const pair hs[2], const pair ht[2],
               point_r3 *p, point_r3 *n)
 {
-	const REAL tol2 = NORMAL_TOL * NORMAL_TOL;
-	REAL iw = 1.0 / h[1][1], ls, lt, mag, ln, f;
-	point_r3 ds, dt, c;
+	REAL iw = 1.0 / h[1][1];
+	point_r3 ds, dt;
 	p->x = h[0][0] * iw, p->y = h[0][1] * iw, p->z = h[1][0] * iw;
 	if (!n)
 		return 1;
@@ -211,20 +184,7 @@ direct_normal(const pair h[2], const pair hs[2], const pair ht[2],
 	dt.x = (ht[0][0] - ht[1][1] * p->x) * iw;
 	dt.y = (ht[0][1] - ht[1][1] * p->y) * iw;
 	dt.z = (ht[1][0] - ht[1][1] * p->z) * iw;
-	ls = ds.x * ds.x + ds.y * ds.y + ds.z * ds.z;
-	lt = dt.x * dt.x + dt.y * dt.y + dt.z * dt.z;
-	mag = p->x * p->x + p->y * p->y + p->z * p->z + ls + lt;
-	if (!(ls > tol2 * mag) || !(lt > tol2 * mag))
-		return 0;
-	c.x = ds.y * dt.z - ds.z * dt.y;
-	c.y = ds.z * dt.x - ds.x * dt.z;
-	c.z = ds.x * dt.y - ds.y * dt.x;
-	ln = c.x * c.x + c.y * c.y + c.z * c.z;
-	if (!(ln > tol2 * ls * lt) || !isfinite(ln))
-		return 0;
-	f = 1.0 / sqrt(ln);
-	n->x = c.x * f, n->y = c.y * f, n->z = c.z * f;
-	return 1;
+	return trim_nurbs_regular_normal(p, &ds, &dt, n);
 }
 
 static REAL

@@ -137,8 +137,8 @@ clamp01(REAL x)
 
 /* Span k, p <= k <= n, with U[k] <= u < U[k+1]; for u at the end of the
  * range, the last non-empty span. */
-static int
-span0(const REAL *U, int p, int n, REAL u)
+int
+trim_nurbs_span0(const REAL *U, int p, int n, REAL u)
 {
 	int lo = p, hi = n + 1;
 	if (u >= U[n + 1]) {
@@ -160,7 +160,7 @@ span0(const REAL *U, int p, int n, REAL u)
 int
 trim_nurbs_find_span(const REAL *knot, int deg, int ncp, REAL u)
 {
-	return span0(knot + 1, deg, ncp - 1, u) + 1;
+	return trim_nurbs_span0(knot + 1, deg, ncp - 1, u) + 1;
 }
 
 /* The same with the denominators' reciprocals inv[j(j-1)/2 + r] of
@@ -325,8 +325,8 @@ locate(const nurbs_surface *nb, REAL s, REAL t, struct locus *l)
 		l->u = u1;
 	if (l->v > v1)
 		l->v = v1;
-	l->ku = span0(U, nb->degu, nb->ncpu - 1, l->u);
-	l->kv = span0(V, nb->degv, nb->ncpv - 1, l->v);
+	l->ku = trim_nurbs_span0(U, nb->degu, nb->ncpu - 1, l->u);
+	l->kv = trim_nurbs_span0(V, nb->degv, nb->ncpv - 1, l->v);
 }
 
 static void
@@ -415,18 +415,6 @@ point_at(const nurbs_surface *nb, int p, int q, const struct locus *l,
 	o->z = a[2] / a[3];
 }
 
-/* span0 that tries span *hint first (the span of a nearby point) and
- * leaves the answer there: the span is unique, so the answer is
- * span0's. */
-static inline int
-span_hint(const REAL *U, int p, int n, REAL u, int *hint)
-{
-	int k = *hint;
-	if (k >= p && k <= n && u < U[n + 1] && U[k] <= u && u < U[k + 1])
-		return k;
-	return *hint = span0(U, p, n, u);
-}
-
 void
 trim_nurbs_point_hint(
     const nurbs_surface *nb, REAL s, REAL t, int hint[2], point_r3 *p)
@@ -449,8 +437,8 @@ trim_nurbs_point_hint(
 		l.u = u1;
 	if (l.v > v1)
 		l.v = v1;
-	l.ku = span_hint(U, nb->degu, nb->ncpu - 1, l.u, &hint[0]);
-	l.kv = span_hint(V, nb->degv, nb->ncpv - 1, l.v, &hint[1]);
+	l.ku = trim_nurbs_span_hint(U, nb->degu, nb->ncpu - 1, l.u, &hint[0]);
+	l.kv = trim_nurbs_span_hint(V, nb->degv, nb->ncpv - 1, l.v, &hint[1]);
 	if (nb->degu == 3 && nb->degv == 3)
 		point_at(nb, 3, 3, &l, p);
 	else if (nb->degu == 2 && nb->degv == 2)
@@ -579,11 +567,8 @@ axpy3(point_r3 *o, REAL a, const point_r3 *x, REAL b, const point_r3 *y)
 	o->z = a * x->z + b * y->z;
 }
 
-/* n = ds x dt normalised, when neither derivative is rounding noise
- * (compared with the size of the point) and they are not parallel.
- * Returns whether it could. */
-static int
-regular_normal(
+int
+trim_nurbs_regular_normal(
     const point_r3 *p, const point_r3 *ds, const point_r3 *dt, point_r3 *n)
 {
 	const REAL tol2 = DEGENERATE_TOL * DEGENERATE_TOL;
@@ -654,7 +639,7 @@ nearby_normal(const nurbs_surface *nb, REAL s, REAL t, point_r3 *n)
 		REAL s1 = s + step[i] * (0.5 - s), t1 = t + step[i] * (0.5 - t);
 		point_r3 p, ds, dt;
 		trim_nurbs_deriv1(nb, s1, t1, &p, &ds, &dt);
-		if (regular_normal(&p, &ds, &dt, n))
+		if (trim_nurbs_regular_normal(&p, &ds, &dt, n))
 			return 1;
 	}
 	return 0;
@@ -679,7 +664,7 @@ trim_nurbs_normal(const nurbs_surface *nb, REAL s, REAL t, point_r3 *n)
 		return;
 	}
 	trim_nurbs_deriv1(nb, s, t, &p, &ds, &dt);
-	if (!regular_normal(&p, &ds, &dt, n))
+	if (!trim_nurbs_regular_normal(&p, &ds, &dt, n))
 		fallback_normal(nb, s, t, n);
 }
 
@@ -707,7 +692,7 @@ trim_curve_point(const nurbs_curve *c, REAL x, point_r2 *p, point_r2 *dp)
 	u = u0 + clamp01(x) * (u1 - u0);
 	if (u > u1)
 		u = u1;
-	k = span0(U, c->deg, c->ncp - 1, u);
+	k = trim_nurbs_span0(U, c->deg, c->ncp - 1, u);
 	/* Without dN, trim_nurbs_basis() makes the same N with the same operations. */
 	if (c->deg == 3)
 		trim_nurbs_basis(U, 3, k, u, n, dp ? dn : NULL);
@@ -816,7 +801,7 @@ set_row(struct trim_nurbs_prepared *pr, REAL t)
 	/* Rows come in order: the last span usually holds t. */
 	if (!(k >= 0 && t < pr->kv[pr->ncpv] && pr->kv[k] <= t
 	        && t < pr->kv[k + 1]))
-		k = span0(pr->kv, pr->q, pr->ncpv - 1, t);
+		k = trim_nurbs_span0(pr->kv, pr->q, pr->ncpv - 1, t);
 	pr->row_span = k;
 	if (pr->q == 3)
 		basis_inv(pr->kv, 3, k, t, pr->vinv + (size_t)k * 6, pr->nv,
@@ -896,7 +881,7 @@ trim_nurbs_prepared_eval(struct trim_nurbs_prepared *pr, REAL s, REAL t,
 		set_row(pr, t);
 	/* Points come in rows: the span of the last s usually holds s. */
 	if (!(U[k] <= s && s < U[k + 1]))
-		pr->last_span = k = span0(U, pr->p, pr->ncpu - 1, s);
+		pr->last_span = k = trim_nurbs_span0(U, pr->p, pr->ncpu - 1, s);
 	if (pr->p == 3 && pr->q == 3)
 		prepared_sum(pr, 3, 3, k, s, a, as, at);
 	else
@@ -925,7 +910,7 @@ trim_nurbs_prepared_normal(
 {
 	point_r3 pt, ds, dt;
 	trim_nurbs_prepared_eval(pr, s, t, &pt, &ds, &dt);
-	if (!regular_normal(&pt, &ds, &dt, n))
+	if (!trim_nurbs_regular_normal(&pt, &ds, &dt, n))
 		fallback_normal(pr->nurbs, s, t, n);
 	if (p)
 		*p = pt;

@@ -65,6 +65,27 @@ void trim_curve_point(const nurbs_curve *c, REAL x, point_r2 *p, point_r2 *dp);
  * 1-based index k, deg+1 <= k <= ncp, with knot[k] <= u < knot[k+1]
  * (the last non-empty span for u at or past the end). */
 int trim_nurbs_find_span(const REAL *knot, int deg, int ncp, REAL u);
+/* The same for 0-based knots U[0..n+p+1]: span k, p <= k <= n. */
+int trim_nurbs_span0(const REAL *U, int p, int n, REAL u);
+
+/* trim_nurbs_span0 that tries span *hint first (the span of a nearby
+ * point) and leaves the answer there: the span is unique, so the answer
+ * is trim_nurbs_span0's. */
+static inline int
+trim_nurbs_span_hint(const REAL *U, int p, int n, REAL u, int *hint)
+{
+	int k = *hint;
+	if (k >= p && k <= n && u < U[n + 1] && U[k] <= u && u < U[k + 1])
+		return k;
+	return *hint = trim_nurbs_span0(U, p, n, u);
+}
+
+/* n = ds x dt normalised, from a point p and its partials ds, dt, when
+ * neither derivative is rounding noise (compared with the size of the
+ * point) and they are not parallel.  Returns whether it could (else the
+ * evaluators' normal functions have the fallbacks). */
+int trim_nurbs_regular_normal(const point_r3 *p, const point_r3 *ds,
+                              const point_r3 *dt, point_r3 *n);
 
 /* ---------------------------------------------------------------------
  * Prepared evaluator, for many points of one surface.
