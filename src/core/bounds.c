@@ -17,6 +17,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <trim/trim-core.h>
+
 #include "core/bounds.h"
 #include "core/error.h"
 #include "core/nurbs-eval.h"
@@ -739,8 +741,7 @@ trim_bounds_free(struct trim_bounds *b)
 	free(b->span);
 	free(b->sbu);
 	free(b->sbv);
-	free(b->memo_u);
-	free(b->memo_v);
+	trim_grid_clear(&b->memo_grid);
 	pthread_mutex_destroy(&b->memo_lock);
 	free(b);
 }
@@ -751,16 +752,10 @@ trim_bounds_grid_get(
 {
 	int hit = 0;
 	pthread_mutex_lock(&t->memo_lock);
-	if (t->memo_ok && t->memo_srt == srt) {
-		hit = trim_grid_alloc(g, t->memo_nu, t->memo_nv) == 0 ? 1 : -1;
-		if (hit == 1) {
-			memcpy(g->u + 1, t->memo_u + 1,
-			    (size_t)t->memo_nu * sizeof *g->u);
-			memcpy(g->v + 1, t->memo_v + 1,
-			    (size_t)t->memo_nv * sizeof *g->v);
-			*fu = t->memo_fu;
-			*fv = t->memo_fv;
-		}
+	if (t->memo_grid.nu > 0 && t->memo_srt == srt) {
+		hit = trim_grid_copy(g, &t->memo_grid) == 0 ? 1 : -1;
+		*fu = t->memo_fu;
+		*fv = t->memo_fv;
 	}
 	pthread_mutex_unlock(&t->memo_lock);
 	return hit;
@@ -770,28 +765,19 @@ void
 trim_bounds_grid_put(
     struct trim_bounds *t, REAL srt, const Grid_par_t *g, int fu, int fv)
 {
-	REAL *u = malloc(((size_t)g->nu + 1) * sizeof *u);
-	REAL *v = malloc(((size_t)g->nv + 1) * sizeof *v);
-	if (!u || !v) { /* no memo then: only slower */
-		free(u);
-		free(v);
+	Grid_par_t copy, old;
+	if (trim_grid_copy(&copy, g) != 0) { /* no memo then: only slower */
+		Trim_error_clear();
 		return;
 	}
-	memcpy(u + 1, g->u + 1, (size_t)g->nu * sizeof *u);
-	memcpy(v + 1, g->v + 1, (size_t)g->nv * sizeof *v);
-	u[0] = v[0] = 0.0;
 	pthread_mutex_lock(&t->memo_lock);
-	free(t->memo_u);
-	free(t->memo_v);
-	t->memo_u = u;
-	t->memo_v = v;
-	t->memo_nu = g->nu;
-	t->memo_nv = g->nv;
+	old = t->memo_grid;
+	t->memo_grid = copy;
 	t->memo_fu = fu;
 	t->memo_fv = fv;
 	t->memo_srt = srt;
-	t->memo_ok = 1;
 	pthread_mutex_unlock(&t->memo_lock);
+	trim_grid_clear(&old);
 }
 
 /* Fill the sub x sub rectangles of span (I, J) and the span's max. */

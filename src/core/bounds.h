@@ -64,10 +64,9 @@ struct trim_bounds {
 	 * surface and SRT).  Guarded by memo_lock; see
 	 * trim_bounds_grid_get(). */
 	pthread_mutex_t memo_lock;
-	int memo_ok;
+	Grid_par_t memo_grid; /* nu == 0: none yet */
 	REAL memo_srt;
-	int memo_nu, memo_nv, memo_fu, memo_fv;
-	REAL *memo_u, *memo_v; /* [1..memo_nu], [1..memo_nv] */
+	int memo_fu, memo_fv;
 };
 
 /* The distinct knot values of a direction (0: u, 1: v) mapped to the

@@ -76,6 +76,18 @@ trim_grid_clear(Grid_par_t *g)
 }
 
 int
+trim_grid_copy(Grid_par_t *dst, const Grid_par_t *src)
+{
+	int rc = trim_grid_alloc(dst, src->nu, src->nv);
+	if (rc)
+		return rc;
+	memcpy(dst->u + 1, src->u + 1, (size_t)src->nu * sizeof *dst->u);
+	memcpy(dst->v + 1, src->v + 1, (size_t)src->nv * sizeof *dst->v);
+	dst->u[0] = dst->v[0] = 0.0;
+	return 0;
+}
+
+int
 trim_grid_insert(Grid_par_t *g, int dir, REAL x)
 {
 	REAL *a = dir ? g->v : g->u;

@@ -33,6 +33,10 @@ int trim_grid_alloc(Grid_par_t *g, int nu, int nv);
  * never moves them. */
 void trim_grid_clear(Grid_par_t *g);
 
+/* dst = a copy of grid src (dst allocated as by trim_grid_alloc()).
+ * Returns 0 or _TRIM_ERR_GENERIC (error set). */
+int trim_grid_copy(Grid_par_t *dst, const Grid_par_t *src);
+
 /* Uniform grid: at most nu x nv iso-lines (clamped to
  * [_TRIM_MINISO, _TRIM_MAXISO], and at least 2), containing every knot,
  * spread as evenly as the knots allow (the widest cell is as narrow as it
