@@ -172,23 +172,24 @@ trim_run(void *ctx, REAL crt, struct bench_mesh *m, int *ntri)
 	return ms;
 }
 
-/* libtrim's search.  Matched on the uv bound, SRT is the target (what
- * libtrim certifies).  Matched on the geometric error, libtrim may loosen
- * SRT as the other tools loosen their tolerance: SRT = 8, 4, 2, 1 times
- * the target, each with its CRT ladder, the fastest run that meets the
- * target kept. */
+/* libtrim's search, by the rule the other tools' ladders follow: SRT
+ * from 16 times the target down to the target (as their tolerances
+ * start at 16 times the target), each with a CRT ladder from 16 times
+ * the guide's default (diagonal / 30) down; the fastest run that meets
+ * the target is kept.  SRT = target always meets the interior part of
+ * the uv table (libtrim certifies it); a looser SRT may still meet it, as
+ * the certified bound is an upper bound. */
 void
 bench_trim_match(Trimmed_nurbs_t *tn, REAL target, enum bench_match how,
                  struct bench_mesh *m, struct bench_run *r)
 {
-	REAL mult = how == BENCH_MATCH_GEOM ? 8.0 : 1.0;
+	REAL mult, crt0 = BENCH_CRT_START * bench_diagonal(tn->nurbs);
 	r->found = 0;
-	for (; mult >= 1.0; mult /= 2.0) {
+	for (mult = BENCH_SRT_START; mult >= 1.0; mult /= 2.0) {
 		struct trim_ctx c = { tn, mult * target, 0 };
 		struct bench_run t;
-		bench_ladder(trim_run, &c, tn, bench_diagonal(tn->nurbs) / 30.0,
-		             BENCH_CRT_STEPS, target, how, 50000000, 1e5,
-		             BENCH_RUNS, m, &t);
+		bench_ladder(trim_run, &c, tn, crt0, BENCH_CRT_STEPS, target,
+		             how, 50000000, 1e5, BENCH_RUNS, m, &t);
 		t.srt = c.srt;
 		if (t.found && (!r->found || t.ms < r->ms))
 			*r = t;
@@ -276,8 +277,10 @@ bench_print_legend(const char *other, const char *ladder)
 	       "target, the same rule for both\n"
 	       "  tools (a ladder also stops after 6 steps without "
 	       "improvement):\n"
-	       "  libtrim: SRT = target (geometric table: 8, 4, 2, 1 x "
-	       "target), CRT = diagonal/30, /60, ...;\n  %s: %s\n"
+	       "  libtrim: SRT = target x 16, 8, 4, 2, 1, each with CRT = "
+	       "diagonal x 16/30, 8/30, ... (16 x the guide's\n"
+	       "  default, then halved); the fastest run that meets the "
+	       "target counts;\n  %s: %s\n"
 	       "  n/a: not reached within the ladder (no ratio then).\n"
 	       "interior: max |S(bary(uv)) - bary(S(corners))| (edge "
 	       "midpoints, centroids), the bound libtrim certifies;\n"

@@ -9,8 +9,10 @@
  * of parameters, coarse to fine, and the first (cheapest) run whose
  * achieved max(interior, boundary) deviation (or, in the geometric
  * table, max(closest, boundary)) is <= target is the one timed and
- * printed.  libtrim's ladder: SRT = target, CRT = diagonal / 30
- * (the guide's default), then halved, BENCH_CRT_STEPS times at most.
+ * printed.  libtrim has two parameters: for each SRT of 16, 8, 4, 2, 1
+ * times the target it walks a CRT ladder from 16 times the guide's
+ * default (diagonal / 30) down, BENCH_CRT_STEPS steps at most, and the
+ * fastest run found counts.
  */
 #ifndef TRIM_TESTS_BENCH_COMMON_H
 #define TRIM_TESTS_BENCH_COMMON_H
@@ -24,7 +26,9 @@ extern "C" {
 #endif
 
 #define BENCH_RUNS 5      /* timed runs; the best one counts */
-#define BENCH_CRT_STEPS 14
+#define BENCH_SRT_START 16.0 /* SRT ladder: 16, 8, 4, 2, 1 x target */
+#define BENCH_CRT_START (16.0 / 30.0) /* x diagonal, then halved */
+#define BENCH_CRT_STEPS 18
 
 struct bench_run {
 	int found;       /* the target was met */
@@ -66,7 +70,7 @@ void bench_ladder(bench_run_fn run, void *ctx, const Trimmed_nurbs_t *tn,
     REAL p0, int steps, REAL target, enum bench_match how, int max_tri,
     double max_ms, int runs, struct bench_mesh *m, struct bench_run *r);
 
-/* libtrim's ladder: SRT = target, CRT = diagonal/30 halved. */
+/* libtrim's search (see the top of this file). */
 void bench_trim_match(Trimmed_nurbs_t *tn, REAL target, enum bench_match how,
     struct bench_mesh *m, struct bench_run *r);
 /* libtrim once with par, timed runs times (r->ntri, r->ms, r->cold). */

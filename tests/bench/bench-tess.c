@@ -13,8 +13,9 @@
  * first) and the closest-point distance to the surface.  The search is
  * symmetric (bench-common.h): for each target accuracy (1e-2, 1e-3,
  * 1e-4 of the diagonal) both tools' parameters are searched, libtrim's
- * CRT (with SRT = target; in the geometric table SRT = 8, 4, 2, 1 x
- * target) and GLU's tolerance, each for its cheapest run whose deviation
+ * SRT and CRT (bench-common.h) and GLU's tolerance, each from 16 times
+ * the target (CRT: 16 times the guide's default) down, for the cheapest
+ * run whose deviation
  * meets the target; a tool that cannot get there prints n/a.  Both
  * produce the same output in fresh memory each run: libtrim a new mesh
  * with points and normals, GLU (normal callback on) a soup holding each
