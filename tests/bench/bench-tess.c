@@ -15,8 +15,8 @@
  * 1e-4 of the diagonal) both tools' parameters are searched, libtrim's
  * SRT and CRT (bench-common.h) and GLU's tolerance, each from 16 times
  * the target (CRT: 16 times the guide's default) down, for the cheapest
- * run whose deviation
- * meets the target; a tool that cannot get there prints n/a.  Both
+ * run whose deviation meets the target; a tool that cannot get there
+ * prints n/a.  Both
  * produce the same output in fresh memory each run: libtrim a new mesh
  * with points and normals, GLU (normal callback on) a soup holding each
  * vertex's position and normal.  The first table matches on
