@@ -184,23 +184,6 @@ has_ext(const char *path, const char *ext)
 	return n > e && strcasecmp(path + n - e, ext) == 0;
 }
 
-static void
-points_bbox(const Trimmed_surface_t *ts, Bbox_t *bb)
-{
-	int i;
-	bb->xmin = bb->ymin = bb->zmin = INFINITY;
-	bb->xmax = bb->ymax = bb->zmax = -INFINITY;
-	for (i = 1; i <= ts->npt; i++) {
-		const point_r3 *p = &ts->surface.pt[i];
-		bb->xmin = fmin(bb->xmin, p->x);
-		bb->xmax = fmax(bb->xmax, p->x);
-		bb->ymin = fmin(bb->ymin, p->y);
-		bb->ymax = fmax(bb->ymax, p->y);
-		bb->zmin = fmin(bb->zmin, p->z);
-		bb->zmax = fmax(bb->zmax, p->z);
-	}
-}
-
 /* Tessellate a NURBS surface (tnurbs NULL) or a trimmed one with an
  * adaptive grid; tolerances default to a fraction of its size. */
 static int
@@ -326,34 +309,13 @@ write_png(const char *path, const unsigned char *rgba, int w, int h)
  * Rendering
  * ------------------------------------------------------------------- */
 
-/* The view of the guide's xtreeview/xmview (visual_do). */
-static void
-guide_view(const Trimmed_surface_t *ts, View_par_t *view)
-{
-	Bbox_t bb;
-	double cr;
-	points_bbox(ts, &bb);
-	cr = 0.5 * sqrt((bb.xmax - bb.xmin) * (bb.xmax - bb.xmin) +
-	                (bb.ymax - bb.ymin) * (bb.ymax - bb.ymin) +
-	                (bb.zmax - bb.zmin) * (bb.zmax - bb.zmin));
-	memset(view, 0, sizeof *view);
-	view->cs.x = (bb.xmax + bb.xmin) / 2.0;
-	view->cs.y = (bb.ymax + bb.ymin) / 2.0;
-	view->cs.z = (bb.zmax + bb.zmin) / 2.0;
-	view->cop.x = view->cs.x + 2 * cr;
-	view->cop.y = view->cs.y;
-	view->cop.z = view->cs.z + cr;
-	view->r = cr;
-	view->di = 0.0;
-	view->da = cr / 2.0;
-}
-
 static int
 render(const struct options *o, Trimmed_surface_t *ts)
 {
 	static const BYTE black[3] = { 0, 0, 0 };
 	Visual_par_t vis;
 	View_par_t view;
+	Bbox_t bb;
 	unsigned char *rgba;
 	char *out = NULL;
 	int err;
@@ -361,7 +323,8 @@ render(const struct options *o, Trimmed_surface_t *ts)
 		fprintf(stderr, "trim-render: %s: nothing to draw\n", o->in);
 		return -1;
 	}
-	guide_view(ts, &view);
+	Trim_surface_bbox(ts, &bb);
+	Trim_guide_view(&bb, &view);
 	Trim_default_visual(&vis);
 	vis.mode = (Drawing_mode_t)o->mode;
 	vis.pos.teta = 0.0;

@@ -74,6 +74,14 @@ TRIM_API int Trim_render_to_rgba(Visual_par_t *vis, Obj_attrib_t *attr,
                                  const BYTE background[3],
                                  unsigned char *rgba);
 
+/* The view the guide's example programs (xtreeview, xmview: visual_do)
+ * set up for a scene whose bounding box is bb: the scene centre at the
+ * box centre, the centre of projection 2 r along x and r along z from it
+ * (r: half the box diagonal, the radius of the scene), the automatic
+ * distance (di = 0) and da = r / 2, no offset.  bb as
+ * Trim_surface_list_bbox() gives it. */
+TRIM_API void Trim_guide_view(const Bbox_t *bb, View_par_t *view);
+
 #ifdef __cplusplus
 }
 #endif

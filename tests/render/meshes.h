@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include <trim/trim-core.h>
+#include <trim/trim-render.h>
 
 __attribute__((unused)) static void
 mesh_free(Trimmed_surface_t *ts)
@@ -148,36 +149,13 @@ mesh_sphere(int nlat, int nlon, double r)
 	return ts;
 }
 
-/* The guide's view of a surface list (xtreeview's visual_do): scene
- * centre at the bounding box centre, cop at +2r in x and +r in z, da =
- * r/2. */
+/* The guide's view of a surface list (xtreeview's visual_do). */
 __attribute__((unused)) static void
 mesh_guide_view(Trimmed_surface_t **vt, int n, View_par_t *view)
 {
 	Bbox_t bb;
-	double cr;
-	int s, i;
-	bb.xmin = bb.ymin = bb.zmin = INFINITY;
-	bb.xmax = bb.ymax = bb.zmax = -INFINITY;
-	for (s = 0; s < n; s++)
-		for (i = 1; i <= vt[s]->npt; i++) {
-			const point_r3 *p = &vt[s]->surface.pt[i];
-			bb.xmin = fmin(bb.xmin, p->x), bb.xmax = fmax(bb.xmax, p->x);
-			bb.ymin = fmin(bb.ymin, p->y), bb.ymax = fmax(bb.ymax, p->y);
-			bb.zmin = fmin(bb.zmin, p->z), bb.zmax = fmax(bb.zmax, p->z);
-		}
-	cr = 0.5 * sqrt((bb.xmax - bb.xmin) * (bb.xmax - bb.xmin) +
-	                (bb.ymax - bb.ymin) * (bb.ymax - bb.ymin) +
-	                (bb.zmax - bb.zmin) * (bb.zmax - bb.zmin));
-	memset(view, 0, sizeof *view);
-	view->cs.x = (bb.xmax + bb.xmin) / 2.0;
-	view->cs.y = (bb.ymax + bb.ymin) / 2.0;
-	view->cs.z = (bb.zmax + bb.zmin) / 2.0;
-	view->cop.x = view->cs.x + 2 * cr;
-	view->cop.y = view->cs.y;
-	view->cop.z = view->cs.z + cr;
-	view->r = cr;
-	view->da = cr / 2.0;
+	Trim_surface_list_bbox(vt, n, &bb);
+	Trim_guide_view(&bb, view);
 }
 
 #endif /* TRIM_TESTS_RENDER_MESHES_H */

@@ -494,6 +494,26 @@ gouraud_is_perspective_correct(void)
 	trim_pixbuf_free(pb);
 }
 
+/* The guide's view of a box: xtreeview's numbers, worked by hand for a
+ * 6 x 4 x 12 box (diagonal 14, so r = 7). */
+static void
+guide_view_is_the_examples_view(void)
+{
+	Bbox_t bb = { -1.0, 5.0, 2.0, 6.0, -3.0, 9.0 };
+	View_par_t v;
+	memset(&v, 0x55, sizeof v);
+	Trim_guide_view(&bb, &v);
+	CHECK_NEAR(v.cs.x, 2.0, 1e-12);
+	CHECK_NEAR(v.cs.y, 4.0, 1e-12);
+	CHECK_NEAR(v.cs.z, 3.0, 1e-12);
+	CHECK_NEAR(v.r, 7.0, 1e-12);
+	CHECK_NEAR(v.cop.x, 16.0, 1e-12);
+	CHECK_NEAR(v.cop.y, 4.0, 1e-12);
+	CHECK_NEAR(v.cop.z, 10.0, 1e-12);
+	CHECK_NEAR(v.da, 3.5, 1e-12);
+	CHECK(v.di == 0.0 && v.ox == 0.0 && v.oy == 0.0);
+}
+
 /* A user-made surface with a NaN or infinite point: the primitives on
  * it are dropped, the rest is drawn, nothing crashes. */
 static void
@@ -724,6 +744,7 @@ main(void)
 	TL_RUN(back_faces_are_lit);
 	TL_RUN(library_normals_are_used);
 	TL_RUN(gouraud_is_perspective_correct);
+	TL_RUN(guide_view_is_the_examples_view);
 	TL_RUN(bad_points_are_dropped);
 	TL_RUN(threads_draw_the_same_image);
 	TL_RUN(viewport_is_respected);
