@@ -45,6 +45,7 @@ __lsan_default_suppressions(void)
 }
 
 static pid_t xvfb_pid;
+static int xvfb_class = -1; /* Xvfb -cc: the default visual's class */
 static DeditApplication *app;
 static guint surface_frames;
 
@@ -63,7 +64,7 @@ xvfb_stop(void)
 static void
 xvfb_exec(int fd, const char *screen)
 {
-	char fdarg[16];
+	char fdarg[16], cc[16];
 
 	/* A test that aborts never runs its atexit handler: the server
 	 * goes with it, and never holds the test's stdout. */
@@ -72,8 +73,13 @@ xvfb_exec(int fd, const char *screen)
 	if (!freopen("/dev/null", "w", stderr)
 	    || !freopen("/dev/null", "w", stdout))
 		_exit(126);
-	execlp(XVFB, XVFB, "-displayfd", fdarg, "-screen", "0", screen,
-	    "-nolisten", "tcp", "-noreset", (char *)NULL);
+	snprintf(cc, sizeof(cc), "%d", xvfb_class);
+	if (xvfb_class >= 0)
+		execlp(XVFB, XVFB, "-displayfd", fdarg, "-cc", cc, "-screen",
+		    "0", screen, "-nolisten", "tcp", "-noreset", (char *)NULL);
+	else
+		execlp(XVFB, XVFB, "-displayfd", fdarg, "-screen", "0",
+		    screen, "-nolisten", "tcp", "-noreset", (char *)NULL);
 	_exit(127);
 }
 
@@ -124,6 +130,12 @@ setup_environment(void)
 	g_setenv("GSETTINGS_BACKEND", "memory", TRUE);
 	g_setenv("GSETTINGS_SCHEMA_DIR", schemas, TRUE);
 	g_free(schemas);
+}
+
+void
+harness_set_visual_class(int visual_class)
+{
+	xvfb_class = visual_class;
 }
 
 gboolean

@@ -23,6 +23,10 @@ G_BEGIN_DECLS
  * GTK on it (gtk_test_init) and the C.UTF-8 locale.  FALSE (after a
  * "Bail out!" line) when the server does not start. */
 gboolean harness_init(int *argc, char ***argv, const char *screen);
+/* The class of the server's default visual (an X11 visual class such as
+ * DirectColor; Xvfb's -cc), for the next server started; by default
+ * Xvfb's own choice (TrueColor, PseudoColor at 8 bits). */
+void harness_set_visual_class(int visual_class);
 /* Only the private server with screen ("WxHxD") and the environment of
  * harness_init, for programs that start GTK themselves (benchmarks). */
 gboolean harness_server_start(const char *screen);

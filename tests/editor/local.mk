@@ -33,12 +33,20 @@ tests_editor_test_edit_gui_CPPFLAGS = $(EDITOR_TEST_CPPFLAGS)
 tests_editor_test_edit_gui_LDADD = $(DEDIT_LIBS)
 TESTS += tests/editor/test-edit-gui
 
-check_PROGRAMS += tests/editor/test-pseudocolor
-tests_editor_test_pseudocolor_SOURCES = tests/editor/test-pseudocolor.c \
+# One test of screens whose default visual is not TrueColor, built for
+# two of them.
+check_PROGRAMS += tests/editor/test-pseudocolor tests/editor/test-directcolor
+tests_editor_test_pseudocolor_SOURCES = tests/editor/test-visuals.c \
 	$(EDITOR_GUI_SOURCES)
-tests_editor_test_pseudocolor_CPPFLAGS = $(EDITOR_TEST_CPPFLAGS)
+tests_editor_test_pseudocolor_CPPFLAGS = $(EDITOR_TEST_CPPFLAGS) \
+	-DVISUAL_CLASS=PseudoColor
 tests_editor_test_pseudocolor_LDADD = $(DEDIT_LIBS)
-TESTS += tests/editor/test-pseudocolor
+tests_editor_test_directcolor_SOURCES = tests/editor/test-visuals.c \
+	$(EDITOR_GUI_SOURCES)
+tests_editor_test_directcolor_CPPFLAGS = $(EDITOR_TEST_CPPFLAGS) \
+	-DVISUAL_CLASS=DirectColor
+tests_editor_test_directcolor_LDADD = $(DEDIT_LIBS)
+TESTS += tests/editor/test-pseudocolor tests/editor/test-directcolor
 
 check_PROGRAMS += tests/editor/test-hidpi
 tests_editor_test_hidpi_SOURCES = tests/editor/test-hidpi.c \

@@ -1,9 +1,11 @@
-/* test-pseudocolor.c - the editor on an 8-bit PseudoColor screen (its
- * own Xvfb): GTK 3 cannot draw with a palette, so the window takes a
- * TrueColor visual; libtrim's X path draws with the screen's default
- * (palette) visual, so the 3D pane falls back to painting libtrim's
- * pixel buffer through cairo and the status bar says so.  The pixels
- * are read back from the server.  GTest, TAP output.
+/* test-visuals.c - the editor on a screen whose default visual is not
+ * TrueColor (its own Xvfb): built twice, as test-pseudocolor (8 bits,
+ * PseudoColor) and test-directcolor (24 bits, DirectColor), by
+ * VISUAL_CLASS.  GTK 3 cannot draw with a colormap of its own, so every
+ * window takes a TrueColor visual; libtrim's X path draws with the
+ * screen's default visual, so the 3D pane falls back to painting
+ * libtrim's pixel buffer through cairo and the status bar says so.  The
+ * pixels are read back from the server.  GTest, TAP output.
  *
  * Part of libtrim; see COPYING for the licence.
  */
@@ -16,6 +18,24 @@
 
 #include "gui-harness.h"
 
+#ifndef VISUAL_CLASS
+#define VISUAL_CLASS PseudoColor
+#endif
+
+#if VISUAL_CLASS == PseudoColor
+#define SCREEN "1280x800x8"
+#define DEPTH 8
+#define NAME "PseudoColor"
+#define TAG "pseudocolor"
+#elif VISUAL_CLASS == DirectColor
+#define SCREEN "1280x800x24"
+#define DEPTH 24
+#define NAME "DirectColor"
+#define TAG "directcolor"
+#else
+#error "VISUAL_CLASS: PseudoColor or DirectColor"
+#endif
+
 static DeditWindow *win;
 
 /* The server is what the test is about, and the window can draw. */
@@ -25,9 +45,9 @@ test_screen(void)
 	Display *dpy = gdk_x11_display_get_xdisplay(gdk_display_get_default());
 	GdkVisual *v = gtk_widget_get_visual(GTK_WIDGET(win));
 
-	g_assert_cmpint(DefaultDepth(dpy, DefaultScreen(dpy)), ==, 8);
+	g_assert_cmpint(DefaultDepth(dpy, DefaultScreen(dpy)), ==, DEPTH);
 	g_assert_cmpint(
-	    DefaultVisual(dpy, DefaultScreen(dpy))->class, ==, PseudoColor);
+	    DefaultVisual(dpy, DefaultScreen(dpy))->class, ==, VISUAL_CLASS);
 	g_assert_cmpint(
 	    gdk_visual_get_visual_type(v), ==, GDK_VISUAL_TRUE_COLOR);
 }
@@ -59,10 +79,10 @@ test_status(void)
 	g_test_message("fallback: %s", msg);
 	g_assert_nonnull(dedit_surface_view_get_fallback_reason(sv));
 	g_assert_nonnull(
-	    strstr(dedit_surface_view_get_fallback_reason(sv), "PseudoColor"));
+	    strstr(dedit_surface_view_get_fallback_reason(sv), NAME));
 	g_assert_cmpuint(dedit_surface_view_get_xid(sv), ==, 0);
 	g_assert_nonnull(strstr(msg, "cairo"));
-	g_assert_nonnull(strstr(msg, "PseudoColor"));
+	g_assert_nonnull(strstr(msg, NAME));
 }
 
 /* What the server shows: the surface in the 3D pane, the domain pane
@@ -92,7 +112,7 @@ test_pixels(void)
 	g_test_message("domain pane: %d of %d pixels not black", lit, w * h);
 	g_assert_cmpint(lit, >, w * h / 2);
 	cairo_surface_destroy(im);
-	harness_shot(GTK_WIDGET(win), "pseudocolor-window.png");
+	harness_shot(GTK_WIDGET(win), TAG "-window.png");
 }
 
 /* Another mode changes what the fallback shows. */
@@ -154,7 +174,7 @@ test_dialog(void)
 	share = drawn_share(d);
 	g_test_message("error dialog: %.0f%% of its pixels drawn", 100 * share);
 	g_assert_cmpfloat(share, >, 0.5);
-	harness_shot(d, "pseudocolor-dialog.png");
+	harness_shot(d, TAG "-dialog.png");
 	gtk_dialog_response(GTK_DIALOG(d), GTK_RESPONSE_CLOSE);
 	g_object_unref(f);
 	g_free(bad);
@@ -200,16 +220,17 @@ main(int argc, char **argv)
 {
 	int rc;
 
-	if (!harness_init(&argc, &argv, "1280x800x8"))
+	harness_set_visual_class(VISUAL_CLASS);
+	if (!harness_init(&argc, &argv, SCREEN))
 		return 1;
 	win = harness_window(1100, 650);
-	g_test_add_func("/pseudocolor/screen", test_screen);
-	g_test_add_func("/pseudocolor/open", test_open);
-	g_test_add_func("/pseudocolor/status", test_status);
-	g_test_add_func("/pseudocolor/pixels", test_pixels);
-	g_test_add_func("/pseudocolor/mode", test_mode);
-	g_test_add_func("/pseudocolor/dialog", test_dialog);
-	g_test_add_func("/pseudocolor/gtk-windows", test_gtk_windows);
+	g_test_add_func("/" TAG "/screen", test_screen);
+	g_test_add_func("/" TAG "/open", test_open);
+	g_test_add_func("/" TAG "/status", test_status);
+	g_test_add_func("/" TAG "/pixels", test_pixels);
+	g_test_add_func("/" TAG "/mode", test_mode);
+	g_test_add_func("/" TAG "/dialog", test_dialog);
+	g_test_add_func("/" TAG "/gtk-windows", test_gtk_windows);
 	rc = g_test_run();
 	dedit_document_wait(dedit_window_get_document(win));
 	gtk_widget_destroy(GTK_WIDGET(win));
