@@ -2,7 +2,7 @@
  * drawn by libtrim into the pane's own X window, fills the whole pane
  * at device pixels, a drag pans by device pixels twice the logical
  * ones, and the domain pane's hover still names the point under the
- * pointer.  The cairo fallback fills the pane too.  GTest, TAP output.
+ * pointer, with its cross drawn at device size.  The cairo fallback fills the pane too.  GTest, TAP output.
  *
  * Part of libtrim; see COPYING for the licence.
  */
@@ -129,7 +129,36 @@ test_pan(void)
 	harness_settle(win);
 }
 
-/* The domain pane maps logical pointer positions to (u, v). */
+/* The box of the pixels that differ between two grabs of one widget;
+ * FALSE when none do. */
+static gboolean
+changed_box(cairo_surface_t *a, cairo_surface_t *b, int box[4])
+{
+	int w = cairo_image_surface_get_width(a);
+	int h = cairo_image_surface_get_height(a);
+	int sa = cairo_image_surface_get_stride(a);
+	int sb = cairo_image_surface_get_stride(b);
+	const guint8 *pa = cairo_image_surface_get_data(a);
+	const guint8 *pb = cairo_image_surface_get_data(b);
+
+	g_assert_cmpint(w, ==, cairo_image_surface_get_width(b));
+	g_assert_cmpint(h, ==, cairo_image_surface_get_height(b));
+	box[0] = w, box[1] = h, box[2] = -1, box[3] = -1;
+	for (int y = 0; y < h; y++)
+		for (int x = 0; x < w; x++) {
+			guint32 ca = ((const guint32 *)(pa + y * sa))[x];
+			guint32 cb = ((const guint32 *)(pb + y * sb))[x];
+			if ((ca & 0xffffff) == (cb & 0xffffff))
+				continue;
+			box[0] = MIN(box[0], x), box[1] = MIN(box[1], y);
+			box[2] = MAX(box[2], x), box[3] = MAX(box[3], y);
+		}
+	return box[2] >= 0;
+}
+
+/* The domain pane maps logical pointer positions to (u, v), and its
+ * hover cross (7 logical pixels each way) is drawn at device size: 14
+ * device pixels each way, centred on the pointer's device position. */
 static void
 test_hover(void)
 {
@@ -137,12 +166,30 @@ test_hover(void)
 	GdkEvent *ev = harness_event(w, GDK_MOTION_NOTIFY);
 	double x, y;
 	GtkLabel *label;
+	cairo_surface_t *before, *after;
+	int box[4];
 
+	gtk_test_widget_wait_for_draw(w);
+	before = harness_grab(w);
 	dedit_domain_view_to_widget(
 	    dedit_window_get_domain_view(win), 0.25, 0.75, &x, &y);
 	ev->motion.x = x;
 	ev->motion.y = y;
 	harness_send(w, ev);
+	gtk_test_widget_wait_for_draw(w);
+	after = harness_grab(w);
+	g_assert_true(changed_box(before, after, box));
+	g_test_message("hover cross: device pixels x %d..%d, y %d..%d", box[0],
+	    box[2], box[1], box[3]);
+	/* 28 pixels across with antialiasing: 27..31. */
+	g_assert_cmpint(box[2] - box[0] + 1, >=, 27);
+	g_assert_cmpint(box[2] - box[0] + 1, <=, 31);
+	g_assert_cmpint(box[3] - box[1] + 1, >=, 27);
+	g_assert_cmpint(box[3] - box[1] + 1, <=, 31);
+	g_assert_cmpfloat(fabs(0.5 * (box[0] + box[2] + 1) - 2 * x), <=, 1.5);
+	g_assert_cmpfloat(fabs(0.5 * (box[1] + box[3] + 1) - 2 * y), <=, 1.5);
+	cairo_surface_destroy(before);
+	cairo_surface_destroy(after);
 	label = GTK_LABEL(gtk_test_find_label(GTK_WIDGET(win), "u = *"));
 	g_assert_nonnull(label);
 	g_test_message(
