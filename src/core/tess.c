@@ -37,40 +37,95 @@ now_ms(void)
 	return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec * 1e-6;
 }
 
+/* max that keeps a NaN (a bound that could not be computed). */
+static inline REAL
+max_keep_nan(REAL a, REAL b)
+{
+	return a > b || isnan(a) ? a : b;
+}
+
+static inline void
+bound_max_keep_nan(trim_bound2 *acc, const trim_bound2 *m)
+{
+	acc->muu = max_keep_nan(acc->muu, m->muu);
+	acc->muv = max_keep_nan(acc->muv, m->muv);
+	acc->mvv = max_keep_nan(acc->mvv, m->mvv);
+}
+
+/* The bounds of one grid column: the table's sub-rectangles it covers in
+ * u ([a0, a1]) reduced to one bound per sub-rectangle row in v, into
+ * col[0..nvs-1]. */
+static void
+column_bounds(const struct trim_bounds *t, int a0, int a1, trim_bound2 *col)
+{
+	int nvs = t->nsv * t->sub, a, c;
+	for (c = 0; c < nvs; c++)
+		col[c] = t->rect[(size_t)a0 * (size_t)nvs + (size_t)c];
+	for (a = a0 + 1; a <= a1; a++)
+		for (c = 0; c < nvs; c++)
+			bound_max_keep_nan(
+			    &col[c], &t->rect[(size_t)a * (size_t)nvs + (size_t)c]);
+}
+
+/* The largest bound of the used cells of grid column i. */
+static REAL
+column_used_bound(const Grid_par_t *g, int i, const int *rv,
+                  const trim_bound2 *col, const unsigned char *cell_used)
+{
+	int ncol = g->nu - 1, nrow = g->nv - 1, j, c;
+	REAL h = g->u[i + 2] - g->u[i + 1], b = 0.0;
+	for (j = 0; j < nrow; j++) {
+		trim_bound2 m = col[rv[2 * j]];
+		if (!cell_used[j * ncol + i])
+			continue;
+		for (c = rv[2 * j] + 1; c <= rv[2 * j + 1]; c++)
+			bound_max_keep_nan(&m, &col[c]);
+		b = max_keep_nan(trim_bound_deviation(&m, h,
+		                     g->v[j + 2] - g->v[j + 1]), b);
+	}
+	return b;
+}
+
+static int
+column_has_used(const Grid_par_t *g, int i, const unsigned char *cell_used)
+{
+	int ncol = g->nu - 1, j;
+	for (j = 0; j < g->nv - 1; j++)
+		if (cell_used[j * ncol + i])
+			return 1;
+	return 0;
+}
+
 /* Largest certified bound over the cells that hold triangles, from the
- * bounds table: each column's and row's sub-rectangle range is found
- * once, then a lookup per cell (no patch extraction).  NaN when out of
- * memory: never certify what was not checked. */
+ * bounds table: each column's sub-rectangles are reduced to one bound per
+ * v sub-rectangle once, then each used cell takes the largest over its v
+ * range (no patch extraction).  NaN when out of memory or when a bound is
+ * NaN: never certify what was not checked. */
 static REAL
 used_bound(const struct trim_bounds *t, const Grid_par_t *g,
            const unsigned char *cell_used)
 {
-	int ncol = g->nu - 1, nrow = g->nv - 1, i, j;
-	int *ru = malloc((size_t)(2 * (ncol + nrow) + 1) * sizeof *ru);
-	int *rv = ru + 2 * ncol;
+	int ncol = g->nu - 1, nrow = g->nv - 1, nvs = t->nsv * t->sub, i, j;
+	int *rv = malloc((size_t)(2 * nrow + 1) * sizeof *rv), a0, a1;
+	trim_bound2 *col = malloc((size_t)nvs * sizeof *col);
 	REAL b = 0.0;
-	if (!ru)
+	if (!rv || !col) {
+		free(rv);
+		free(col);
 		return NAN;
-	for (i = 0; i < ncol; i++)
-		trim_bounds_range(t, 0, g->u[i + 1], g->u[i + 2], &ru[2 * i],
-		                  &ru[2 * i + 1]);
+	}
 	for (j = 0; j < nrow; j++)
 		trim_bounds_range(t, 1, g->v[j + 1], g->v[j + 2], &rv[2 * j],
 		                  &rv[2 * j + 1]);
-	for (j = 0; j < nrow; j++)
-		for (i = 0; i < ncol; i++) {
-			REAL h = g->u[i + 2] - g->u[i + 1];
-			REAL k = g->v[j + 2] - g->v[j + 1], c;
-			trim_bound2 m;
-			if (!cell_used[j * ncol + i])
-				continue;
-			trim_bounds_lookup_range(t, ru[2 * i], ru[2 * i + 1],
-			                         rv[2 * j], rv[2 * j + 1], &m);
-			c = trim_bound_deviation(&m, h, k);
-			if (!(c <= b))
-				b = c; /* NaN propagates: never certify it */
-		}
-	free(ru);
+	for (i = 0; i < ncol; i++) {
+		if (!column_has_used(g, i, cell_used))
+			continue;
+		trim_bounds_range(t, 0, g->u[i + 1], g->u[i + 2], &a0, &a1);
+		column_bounds(t, a0, a1, col);
+		b = max_keep_nan(column_used_bound(g, i, rv, col, cell_used), b);
+	}
+	free(rv);
+	free(col);
 	return b;
 }
 
