@@ -741,6 +741,7 @@ trim_bounds_free(struct trim_bounds *b)
 	free(b->span);
 	free(b->sbu);
 	free(b->sbv);
+	trim_grid_aid_free(b->aid);
 	trim_grid_clear(&b->memo_grid);
 	pthread_mutex_destroy(&b->memo_lock);
 	free(b);
@@ -895,6 +896,9 @@ trim_bounds_new(const nurbs_surface *nb, int sub)
 		for (J = 0; J < t->nsv; J++)
 			fill_span(nb, t, w, I, J);
 	work_free(w);
+	w = NULL;
+	if (!(t->aid = trim_grid_aid_new(t)))
+		goto fail;
 	return t;
 oom:
 	trim_error_set(_TRIM_ERR_GENERIC,

@@ -57,6 +57,7 @@ struct trim_bounds {
 	REAL *sbu, *sbv; /* their breaks, [0..nsu*sub], [0..nsv*sub] */
 	trim_bound2 *rect; /* [(I * sub + a) * (nsv * sub) + J * sub + b] */
 	trim_bound2 *span; /* [I * nsv + J], the max over its rectangles */
+	struct trim_grid_aid *aid; /* for grid planning (grid.h) */
 	int refs; /* references, for trim_bounds_shared() tables */
 	/* The last adaptive grid planned on this table, for the next
 	 * tessellation at the same SRT (planning costs as much as a small

@@ -22,6 +22,14 @@
  * and then alternately taking, for fixed counts in one direction, the
  * fewest counts in the other that keep every cell within SRT.  Each step
  * keeps the grid feasible; the best of a few shares theta wins.
+ *
+ * Planning is a fixed cost of every tessellation, so it takes shortcuts
+ * that never change the plan: maxima of the bounds over blocks of
+ * sub-rectangles, made once per table, pass over a whole block with one
+ * test; each step's counts are worked out once per plan (shares often
+ * meet the same ones); and a lower bound of the cells (every interval
+ * needs h^2 Muu / 8 <= SRT) skips the table plan when it cannot beat
+ * the span plan, and later shares once one reaches it.
  */
 #include "config.h"
 
@@ -205,22 +213,153 @@ done:
  * Adaptive grids
  * =================================================================== */
 
+/* The shares theta of SRT tried, the first the usual winner. */
+static const REAL share[] = { 0.5, 0.1, 0.25, 0.4, 0.6, 0.75, 0.9 };
+#define NSHARE ((int)(sizeof share / sizeof share[0]))
+
+/* Intervals per block of the maxima of struct field_aid. */
+#define BLOCK 8
+
+/* What planning precomputes on a field (below), once per table.  The
+ * bound (h^2 Muu + 2 h k Muv + k^2 Mvv) / 8 of bounds.h, evaluated in
+ * floating point, never decreases when Muu, Muv, Mvv or k grow (h, k
+ * and the maxima are >= 0), so cells that fit the maxima of a block of
+ * sub-rectangles at its widest k fit every one of them: one test passes
+ * over the block.  The bounds are kept as seen from each direction
+ * (for v, Muu and Mvv swap roles), row by row.  A NaN in a maximum
+ * counts as infinite (it fits nothing). */
+struct field_aid {
+	int nb[2]; /* blocks of BLOCK u intervals, of v intervals */
+	trim_bound2 *mt; /* [J * nu + I]: M[I * nv + J] seen from v */
+	trim_bound2 *blk[2]; /* [I * nb[1] + B]: max over J in block B of
+	                      * M[I][J]; [J * nb[0] + A]: of mt[J][I] */
+	REAL *av; /* [J]: max over I of Muv + Mvv (a start's bound) */
+	REAL *ruu, *rvv; /* [I]: max Muu over J; [J]: max Mvv over I */
+};
+
+struct trim_grid_aid {
+	struct field_aid span, rect;
+};
+
 /* What a plan works on: intervals of u and v (spans, or the table's
- * sub-rectangles) and a bound for each pair. */
+ * sub-rectangles), a bound for each pair, and their maxima. */
 struct field {
 	int nu, nv;
 	const REAL *bu, *bv; /* breaks [0..nu], [0..nv] */
 	const trim_bound2 *M; /* [I * nv + J] */
+	const struct field_aid *aid;
+};
+
+/* The counts of one direction are a function of the other's (see
+ * half_step), and the shares often meet the same counts: every input
+ * met is kept with its output, at most two per share. */
+#define MEMO (2 * NSHARE)
+struct memo {
+	int len[2]; /* entries that give u counts (0), v counts (1) */
+	int *ent[2]; /* entry e: the input counts, then the output */
 };
 
 struct plan {
 	const struct field *f;
 	REAL srt;
 	long limit; /* most lines a direction may have */
+	long least; /* no plan on f has fewer cells (plan_least) */
 	int *m, *n; /* cells per interval in u and in v */
-	REAL *au, *av; /* see start_bounds */
-	REAL *k; /* cell widths of the other direction, see widths */
+	int *hint[2]; /* per u, v interval: the other's that decided last */
+	REAL *k, *kmax; /* other direction's widths, and their block maxima */
+	struct memo memo;
 };
+
+/* NaN-safe maximum, NaN as infinite. */
+static REAL
+nan_max(REAL acc, REAL x)
+{
+	if (isnan(x))
+		return HUGE_VAL;
+	return x > acc ? x : acc;
+}
+
+static void
+bound_acc(trim_bound2 *acc, const trim_bound2 *m)
+{
+	acc->muu = nan_max(acc->muu, m->muu);
+	acc->muv = nan_max(acc->muv, m->muv);
+	acc->mvv = nan_max(acc->mvv, m->mvv);
+}
+
+static void
+aid_clear(struct field_aid *a)
+{
+	free(a->mt);
+	free(a->blk[0]);
+	free(a->blk[1]);
+	free(a->av);
+}
+
+/* Bound m seen from direction dir: for v the roles of u and v swap. */
+static void
+oriented(const trim_bound2 *m, int dir, trim_bound2 *A)
+{
+	A->muu = dir ? m->mvv : m->muu;
+	A->muv = m->muv;
+	A->mvv = dir ? m->muu : m->mvv;
+}
+
+/* The maxima of the nu x nv bounds M; -1 when out of memory. */
+static int
+aid_fill(struct field_aid *a, int nu, int nv, const trim_bound2 *M)
+{
+	int I, J, nbu = (nu + BLOCK - 1) / BLOCK,
+	          nbv = (nv + BLOCK - 1) / BLOCK;
+	a->nb[0] = nbu;
+	a->nb[1] = nbv;
+	a->mt = malloc((size_t)nu * (size_t)nv * sizeof *a->mt);
+	a->blk[0] = calloc((size_t)nu * (size_t)nbv, sizeof *a->blk[0]);
+	a->blk[1] = calloc((size_t)nv * (size_t)nbu, sizeof *a->blk[1]);
+	a->av = calloc(2 * (size_t)nv + (size_t)nu, sizeof *a->av);
+	if (!a->mt || !a->blk[0] || !a->blk[1] || !a->av)
+		return -1;
+	a->rvv = a->av + nv;
+	a->ruu = a->rvv + nv;
+	for (I = 0; I < nu; I++)
+		for (J = 0; J < nv; J++) {
+			const trim_bound2 *m = &M[I * nv + J];
+			trim_bound2 *t = &a->mt[J * nu + I];
+			oriented(m, 1, t);
+			bound_acc(&a->blk[0][I * nbv + J / BLOCK], m);
+			bound_acc(&a->blk[1][J * nbu + I / BLOCK], t);
+			a->av[J] = nan_max(a->av[J], m->mvv + m->muv);
+			a->ruu[I] = nan_max(a->ruu[I], m->muu);
+			a->rvv[J] = nan_max(a->rvv[J], m->mvv);
+		}
+	return 0;
+}
+
+struct trim_grid_aid *
+trim_grid_aid_new(const struct trim_bounds *t)
+{
+	struct trim_grid_aid *a = calloc(1, sizeof *a);
+	int S = t->sub;
+	if (!a || aid_fill(&a->span, t->nsu, t->nsv, t->span) != 0
+	    || aid_fill(&a->rect, t->nsu * S, t->nsv * S, t->rect) != 0) {
+		trim_grid_aid_free(a);
+		trim_error_set(_TRIM_ERR_GENERIC,
+		    "out of memory for the plan maxima of a %d x %d table",
+		    t->nsu * S, t->nsv * S);
+		return NULL;
+	}
+	return a;
+}
+
+void
+trim_grid_aid_free(struct trim_grid_aid *a)
+{
+	if (!a)
+		return;
+	aid_clear(&a->span);
+	aid_clear(&a->rect);
+	free(a);
+}
 
 /* Largest h with (h^2 a + 2 h k b + k^2 c) / 8 <= srt, 0 if none. */
 static REAL
@@ -249,75 +388,87 @@ cells_for(REAL len, REAL hmax)
 	return c < 1.0 ? 1 : (int)c;
 }
 
-/* The fewest cells for interval I of direction dir (0: u) given the
- * counts of the other direction, checked against rounding. */
+/* Whether c cells over len fit bound A against the width k. */
+static int
+fits(const trim_bound2 *A, REAL len, int c, REAL k, REAL srt)
+{
+	return trim_bound_deviation(A, len / c, k) <= srt;
+}
+
+/* The fewest cells (1..COUNT_CAP; COUNT_CAP when none fit) over len
+ * that fit A against k.  Fitting only gets easier with more cells, so
+ * the estimate of widest() is checked and moved to the least count
+ * that fits (doubling steps, then halving: a poor estimate, from
+ * rounding or cancellation, stays cheap). */
+static int
+least_cells(const trim_bound2 *A, REAL len, REAL k, REAL srt)
+{
+	int c = cells_for(len, widest(A->muu, A->muv, A->mvv, k, srt));
+	int lo, hi, d = 1; /* lo does not fit (0: none below), hi fits */
+	if (fits(A, len, c, k, srt)) {
+		for (hi = c;; hi = lo, d *= 2) {
+			lo = hi - d < 1 ? 0 : hi - d;
+			if (lo == 0 || !fits(A, len, lo, k, srt))
+				break;
+		}
+	} else {
+		for (lo = c;; lo = hi, d *= 2) {
+			if (lo >= COUNT_CAP)
+				return COUNT_CAP;
+			hi = lo > COUNT_CAP - d ? COUNT_CAP : lo + d;
+			if (fits(A, len, hi, k, srt))
+				break;
+		}
+	}
+	while (hi - lo > 1) {
+		int mid = lo + (hi - lo) / 2;
+		if (fits(A, len, mid, k, srt))
+			hi = mid;
+		else
+			lo = mid;
+	}
+	return hi;
+}
+
+/* The fewest cells for interval I of direction dir (0: u) such that
+ * every sub-rectangle along it fits, given the widths pl->k of the
+ * other direction: the largest of their least counts.  The one that
+ * decided last time is asked first; then each block whose maxima fit
+ * the count so far is passed over with one test, and in the others
+ * each sub-rectangle that fits it (most do). */
 static int
 fewest(const struct plan *pl, int dir, int I)
 {
 	const struct field *f = pl->f;
-	int nother = dir ? f->nu : f->nv, J, best = 1;
-	const REAL *b = dir ? f->bv : f->bu;
-	REAL len = b[I + 1] - b[I], h = len;
-	for (J = 0; J < nother; J++) {
-		const trim_bound2 *M
-		    = dir ? &f->M[J * f->nv + I] : &f->M[I * f->nv + J];
-		int c;
-		REAL k = pl->k[J];
-		/* For v, the same problem with the roles swapped. */
-		trim_bound2 sw = { M->mvv, M->muv, M->muu };
-		const trim_bound2 *A = dir ? &sw : M;
-		/* Cells of width h (the most so far) already meet this
-		 * sub-rectangle's bound: it cannot raise the count, so skip
-		 * the square root.  Most are skipped; the plan is the same. */
-		if (trim_bound_deviation(A, h, k) <= pl->srt)
+	const struct field_aid *a = f->aid;
+	int nother = dir ? f->nu : f->nv, nb = a->nb[!dir];
+	const trim_bound2 *row = dir ? &a->mt[I * f->nu] : &f->M[I * f->nv];
+	const trim_bound2 *blk = &a->blk[dir][I * nb];
+	const REAL *b = dir ? f->bv : f->bu, *k = pl->k;
+	REAL len = b[I + 1] - b[I], srt = pl->srt, h;
+	int *hint = &pl->hint[dir][I], best = 1, B, J;
+	if (*hint >= 0)
+		best = least_cells(&row[*hint], len, k[*hint], srt);
+	h = len / best;
+	for (B = 0; B < nb; B++) {
+		int J1
+		    = B * BLOCK + BLOCK < nother ? B * BLOCK + BLOCK : nother;
+		if (nb > 1
+		    && trim_bound_deviation(&blk[B], h, pl->kmax[B]) <= srt)
 			continue;
-		c = cells_for(len, widest(A->muu, A->muv, A->mvv, k, pl->srt));
-		while (c < COUNT_CAP
-		    && trim_bound_deviation(A, len / c, k) > pl->srt)
-			c++;
-		if (c > best) {
-			best = c;
-			h = len / c;
+		for (J = B * BLOCK; J < J1; J++) {
+			int c;
+			if (trim_bound_deviation(&row[J], h, k[J]) <= srt)
+				continue;
+			c = least_cells(&row[J], len, k[J], srt);
+			if (c > best) {
+				best = c;
+				h = len / best;
+				*hint = J;
+			}
 		}
 	}
 	return best;
-}
-
-/* A feasible start: a share theta of SRT for u, 1 - theta for v.  Each
- * interval's count follows from its largest bound (au, av). */
-static void
-start(const struct plan *pl, REAL theta)
-{
-	const struct field *f = pl->f;
-	int I, J;
-	for (I = 0; I < f->nu; I++)
-		pl->m[I] = cells_for(f->bu[I + 1] - f->bu[I],
-		    sqrt(8.0 * pl->srt * theta / pl->au[I]));
-	for (J = 0; J < f->nv; J++)
-		pl->n[J] = cells_for(f->bv[J + 1] - f->bv[J],
-		    sqrt(8.0 * pl->srt * (1 - theta) / pl->av[J]));
-}
-
-/* The largest bound a start must meet along each interval: Muu + Muv
- * over a u interval's sub-rectangles, Mvv + Muv over a v interval's (a
- * NaN counts as infinite, as it would in cells_for). */
-static void
-start_bounds(const struct field *f, REAL *au, REAL *av)
-{
-	int I, J;
-	for (I = 0; I < f->nu; I++)
-		au[I] = 0.0;
-	for (J = 0; J < f->nv; J++)
-		av[J] = 0.0;
-	for (I = 0; I < f->nu; I++)
-		for (J = 0; J < f->nv; J++) {
-			const trim_bound2 *M = &f->M[I * f->nv + J];
-			REAL a = M->muu + M->muv, b = M->mvv + M->muv;
-			au[I] = a > au[I] || isnan(a) ? (isnan(a) ? HUGE_VAL : a)
-			                              : au[I];
-			av[J] = b > av[J] || isnan(b) ? (isnan(b) ? HUGE_VAL : b)
-			                              : av[J];
-		}
 }
 
 static long
@@ -331,7 +482,8 @@ total(const int *c, int n)
 }
 
 /* The cell widths across the intervals of the other direction than
- * dir, which stay fixed while dir's counts are chosen. */
+ * dir, which stay fixed while dir's counts are chosen, and their
+ * maxima over blocks. */
 static void
 widths(const struct plan *pl, int dir)
 {
@@ -339,26 +491,56 @@ widths(const struct plan *pl, int dir)
 	const REAL *o = dir ? f->bu : f->bv;
 	const int *cnt = dir ? pl->m : pl->n;
 	int J, n = dir ? f->nu : f->nv;
-	for (J = 0; J < n; J++)
+	for (J = 0; J < n; J++) {
 		pl->k[J] = (o[J + 1] - o[J]) / cnt[J];
+		if (J % BLOCK == 0 || pl->k[J] > pl->kmax[J / BLOCK])
+			pl->kmax[J / BLOCK] = pl->k[J];
+	}
 }
 
-/* Run the plan for one share theta; returns the line counts. */
+/* The counts of direction dir (0: u) from those of the other: the
+ * fewest for each interval; worked out once per input (the memo). */
 static void
-plan_run(const struct plan *pl, REAL theta, long *lu, long *lv)
+half_step(struct plan *pl, int dir)
 {
-	int round, I;
-	start(pl, theta);
-	for (round = 0; round < 2; round++) {
-		widths(pl, 0);
-		for (I = 0; I < pl->f->nu; I++)
-			pl->m[I] = fewest(pl, 0, I);
-		widths(pl, 1);
-		for (I = 0; I < pl->f->nv; I++)
-			pl->n[I] = fewest(pl, 1, I);
+	const struct field *f = pl->f;
+	int nin = dir ? f->nu : f->nv, nout = dir ? f->nv : f->nu, e, I;
+	const int *in = dir ? pl->m : pl->n;
+	int *out = dir ? pl->n : pl->m, *ent = pl->memo.ent[dir];
+	size_t row = (size_t)nin + (size_t)nout;
+	for (e = 0; e < pl->memo.len[dir]; e++, ent += row)
+		if (memcmp(ent, in, (size_t)nin * sizeof *in) == 0) {
+			memcpy(out, ent + nin, (size_t)nout * sizeof *out);
+			return;
+		}
+	widths(pl, dir);
+	for (I = 0; I < nout; I++)
+		out[I] = fewest(pl, dir, I);
+	if (pl->memo.len[dir] < MEMO) {
+		pl->memo.len[dir]++;
+		memcpy(ent, in, (size_t)nin * sizeof *in);
+		memcpy(ent + nin, out, (size_t)nout * sizeof *out);
 	}
-	*lu = total(pl->m, pl->f->nu) + 1;
-	*lv = total(pl->n, pl->f->nv) + 1;
+}
+
+/* Run the plan for one share theta; returns the line counts.  A start
+ * gives v a share 1 - theta of SRT (each interval's count from its
+ * largest bound: feasible whatever u does); the u counts follow from
+ * it, and so on, two rounds. */
+static void
+plan_run(struct plan *pl, REAL theta, long *lu, long *lv)
+{
+	const struct field *f = pl->f;
+	int round, J;
+	for (J = 0; J < f->nv; J++)
+		pl->n[J] = cells_for(f->bv[J + 1] - f->bv[J],
+		    sqrt(8.0 * pl->srt * (1 - theta) / f->aid->av[J]));
+	for (round = 0; round < 2; round++) {
+		half_step(pl, 0);
+		half_step(pl, 1);
+	}
+	*lu = total(pl->m, f->nu) + 1;
+	*lv = total(pl->n, f->nv) + 1;
 }
 
 /* Iso-values of intervals b[0..ns] cut into c[I] equal cells. */
@@ -374,6 +556,37 @@ place(const REAL *b, int ns, const int *c, REAL *out)
 	out[pos] = 1.0;
 }
 
+/* Cells interval I needs at least for its largest mx[I]: each cell's
+ * bound has a term h^2 mx / 8 <= SRT of its own (a hair less against
+ * rounding).  0 (no bound) where a tiny length or SRT could underflow. */
+static long
+least_lines(const REAL *b, int n, const REAL *mx, REAL srt)
+{
+	long s = 0;
+	int I;
+	if (!(srt >= 1e-300))
+		return 0;
+	for (I = 0; I < n; I++) {
+		REAL len = b[I + 1] - b[I], c;
+		if (!(len >= 1e-140))
+			return 0;
+		c = ceil(len * sqrt(mx[I]) / sqrt(8.0 * srt) * (1.0 - 1e-9));
+		s += !(c >= 1.0) ? 1 : c > COUNT_CAP ? COUNT_CAP : (long)c;
+		if (s > COUNT_CAP)
+			return COUNT_CAP;
+	}
+	return s;
+}
+
+/* No plan on f that fits has fewer cells than this (see least_lines;
+ * a plan's last counts fit every sub-rectangle). */
+static long
+plan_least(const struct field *f, REAL srt)
+{
+	return least_lines(f->bu, f->nu, f->aid->ruu, srt)
+	    * least_lines(f->bv, f->nv, f->aid->rvv, srt);
+}
+
 /* The best plan over a few shares: cells (lines - 1 product) in *cells,
  * or -1 with the smallest need in need[2] when none fits. */
 struct choice {
@@ -382,15 +595,14 @@ struct choice {
 };
 
 static void
-plan_best(const struct plan *pl, struct choice *ch)
+plan_best(struct plan *pl, struct choice *ch)
 {
-	static const REAL share[] = { 0.5, 0.1, 0.25, 0.4, 0.6, 0.75, 0.9 };
 	const struct field *f = pl->f;
 	long lu, lv;
-	size_t i;
+	int i;
 	ch->cells = -1;
 	ch->need[0] = ch->need[1] = 0;
-	for (i = 0; i < sizeof share / sizeof share[0]; i++) {
+	for (i = 0; i < NSHARE; i++) {
 		plan_run(pl, share[i], &lu, &lv);
 		if (lu <= pl->limit && lv <= pl->limit
 		    && (ch->cells < 0 || (lu - 1) * (lv - 1) < ch->cells)) {
@@ -403,34 +615,44 @@ plan_best(const struct plan *pl, struct choice *ch)
 		               ? ch->need[0]
 		               : ch->need[1]))
 			ch->need[0] = lu, ch->need[1] = lv;
+		/* Later shares cannot do better than the least. */
+		if (ch->cells >= 0 && ch->cells <= pl->least)
+			break;
 	}
 }
 
-/* A plan on field f with its scratch: counts and the best counts (ints),
- * start bounds and widths (reals).  Returns -1 when out of memory. */
+/* A plan on field f with its scratch: counts, best counts, hints and
+ * the memo (ints), widths (reals).  Returns -1 when out of memory. */
 static int
-plan_init(struct plan *pl, struct choice *ch, const struct field *f,
-    REAL srt, long limit)
+plan_init(struct plan *pl, struct choice *ch, const struct field *f, REAL srt,
+    long limit, long least)
 {
-	size_t n = (size_t)f->nu + (size_t)f->nv;
-	int *buf = malloc(2 * n * sizeof *buf);
-	REAL *rbuf = malloc(2 * n * sizeof *rbuf);
+	size_t n = (size_t)f->nu + (size_t)f->nv, i;
+	size_t nk = (size_t)(f->nu > f->nv ? f->nu : f->nv);
+	int *buf = malloc((3 + 2 * MEMO) * n * sizeof *buf);
+	REAL *rbuf = malloc(2 * nk * sizeof *rbuf);
 	if (!buf || !rbuf) {
 		free(buf);
 		free(rbuf);
 		return -1;
 	}
+	memset(pl, 0, sizeof *pl);
 	pl->f = f;
 	pl->srt = srt;
 	pl->limit = limit;
+	pl->least = least;
 	pl->m = buf;
 	pl->n = buf + f->nu;
 	ch->bm = buf + n;
 	ch->bn = ch->bm + f->nu;
-	pl->au = rbuf;
-	pl->av = rbuf + f->nu;
-	pl->k = rbuf + n;
-	start_bounds(f, pl->au, pl->av);
+	pl->hint[0] = buf + 2 * n;
+	pl->hint[1] = pl->hint[0] + f->nu;
+	for (i = 0; i < n; i++)
+		pl->hint[0][i] = -1;
+	pl->memo.ent[0] = buf + 3 * n;
+	pl->memo.ent[1] = pl->memo.ent[0] + MEMO * n;
+	pl->k = rbuf;
+	pl->kmax = rbuf + nk;
 	return 0;
 }
 
@@ -438,7 +660,7 @@ static void
 plan_fini(struct plan *pl)
 {
 	free(pl->m);
-	free(pl->au);
+	free(pl->k);
 }
 
 /* Plan on one field; the grid is written when this plan has fewer cells
@@ -449,7 +671,10 @@ plan_field(
 {
 	struct plan pl;
 	struct choice ch;
-	if (plan_init(&pl, &ch, f, srt, _TRIM_MAXISO) != 0)
+	long least = plan_least(f, srt);
+	if (*best >= 0 && least >= *best)
+		return 0; /* even its least cannot win */
+	if (plan_init(&pl, &ch, f, srt, _TRIM_MAXISO, least) != 0)
 		return trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
 	plan_best(&pl, &ch);
 	if (ch.cells < 0 && need[0] == 0)
@@ -470,16 +695,27 @@ plan_field(
 	return 0;
 }
 
+/* The table's maxima, or new ones in *own (freed by the caller) for a
+ * table made without them. */
+static const struct trim_grid_aid *
+table_aid(const struct trim_bounds *t, struct trim_grid_aid **own)
+{
+	*own = NULL;
+	if (t->aid)
+		return t->aid;
+	return *own = trim_grid_aid_new(t);
+}
+
 /* Two plans: equal cells per knot span, and equal cells per
  * sub-rectangle of the table (denser where the surface bends more
  * within a span, but with the sub-rectangle breaks as lines).  The one
- * with fewer cells wins. */
+ * with fewer cells wins; the second is not even tried when its least
+ * (every sub-rectangle break a line) cannot. */
 int
 trim_grid_adaptive_table(const struct trim_bounds *t, REAL srt, Grid_par_t *g)
 {
-	struct field fs = { t->nsu, t->nsv, t->bu, t->bv, t->span };
-	struct field fr
-	    = { t->nsu * t->sub, t->nsv * t->sub, t->sbu, t->sbv, t->rect };
+	struct trim_grid_aid *own;
+	const struct trim_grid_aid *aid;
 	long best = -1, need[2] = { 0, 0 };
 	int st;
 	memset(g, 0, sizeof *g);
@@ -489,9 +725,19 @@ trim_grid_adaptive_table(const struct trim_bounds *t, REAL srt, Grid_par_t *g)
 	if (t->nsu + 1 > _TRIM_MAXISO || t->nsv + 1 > _TRIM_MAXISO)
 		return too_many_knots(t->nsu + 1 > _TRIM_MAXISO ? 0 : 1,
 		    t->nsu + 1 > _TRIM_MAXISO ? t->nsu : t->nsv);
-	st = plan_field(&fs, srt, &best, need, g);
-	if (!st && t->sub > 1 && fr.nu < _TRIM_MAXISO && fr.nv < _TRIM_MAXISO)
-		st = plan_field(&fr, srt, &best, need, g);
+	if (!(aid = table_aid(t, &own)))
+		return Trim_error_state()->number;
+	{
+		struct field fs
+		    = { t->nsu, t->nsv, t->bu, t->bv, t->span, &aid->span };
+		struct field fr = { t->nsu * t->sub, t->nsv * t->sub, t->sbu,
+			t->sbv, t->rect, &aid->rect };
+		st = plan_field(&fs, srt, &best, need, g);
+		if (!st && t->sub > 1 && fr.nu < _TRIM_MAXISO
+		    && fr.nv < _TRIM_MAXISO)
+			st = plan_field(&fr, srt, &best, need, g);
+	}
+	trim_grid_aid_free(own);
 	if (st) {
 		trim_grid_clear(g);
 		return st;
@@ -591,12 +837,20 @@ static int
 refine_plan(
     const struct trim_bounds *t, REAL srt, Grid_par_t *g, int *fu, int *fv)
 {
-	struct field fs = { t->nsu, t->nsv, t->bu, t->bv, t->span };
+	struct trim_grid_aid *own;
+	const struct trim_grid_aid *aid = table_aid(t, &own);
+	struct field fs = { t->nsu, t->nsv, t->bu, t->bv, t->span,
+		aid ? &aid->span : NULL };
 	struct plan pl;
 	struct choice ch;
 	int st = 0;
-	if (plan_init(&pl, &ch, &fs, srt, COUNT_CAP) != 0)
+	if (!aid)
+		return Trim_error_state()->number;
+	if (plan_init(&pl, &ch, &fs, srt, COUNT_CAP, plan_least(&fs, srt))
+	    != 0) {
+		trim_grid_aid_free(own);
 		return trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
+	}
 	plan_best(&pl, &ch);
 	if (ch.cells < 0 || reduce_counts(ch.bm, t->nsu, fu) != 0
 	    || reduce_counts(ch.bn, t->nsv, fv) != 0)
@@ -611,6 +865,7 @@ refine_plan(
 		place(t->bv, t->nsv, ch.bn, g->v);
 	}
 	plan_fini(&pl);
+	trim_grid_aid_free(own);
 	return st;
 }
 

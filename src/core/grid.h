@@ -57,6 +57,13 @@ struct trim_bounds;
 int trim_grid_adaptive_table(
     const struct trim_bounds *t, REAL srt, Grid_par_t *g);
 
+/* What planning precomputes on a bounds table (maxima of its bounds
+ * over blocks; grid.c), made with the table by trim_bounds_new().
+ * NULL (error set) when out of memory. */
+struct trim_grid_aid;
+struct trim_grid_aid *trim_grid_aid_new(const struct trim_bounds *t);
+void trim_grid_aid_free(struct trim_grid_aid *a);
+
 /* When SRT needs more than _TRIM_MAXISO lines (a full cylinder at 1e-5
  * of its diagonal needs about 380 around), a tessellator may cut each
  * grid cell into fu x fv equal sub-cells (triangles inside cells, no new

@@ -404,6 +404,233 @@ grid_insert_keeps_order(void)
 	CHECK_INT(trim_grid_alloc(&g, 1, 5), _TRIM_ERR_GENERIC);
 }
 
+/* =====================================================================
+ * The adaptive plan against a straightforward reference
+ * =================================================================== */
+
+/* The plan of grid.c written the plain way, to check its shortcuts
+ * (block maxima, the memo of half-steps, hints, lower bounds that skip
+ * the table plan or later shares).  On a field of nu x nv intervals
+ * with bounds M[I * nv + J], for each share theta of SRT: v starts with
+ * the cells its largest Muv + Mvv needs within (1 - theta) SRT, then
+ * twice, u gets for each interval the fewest cells that fit every
+ * sub-rectangle along it at v's widths, and v likewise.  The fewest
+ * cells that fit are found by plain search here. */
+#define REF_CAP 1000000
+static const double ref_share[] = { 0.5, 0.1, 0.25, 0.4, 0.6, 0.75, 0.9 };
+
+struct ref_field {
+	int nu, nv;
+	const REAL *bu, *bv;
+	const trim_bound2 *M;
+};
+
+static int
+ref_fits(const trim_bound2 *A, double len, int c, double k, double srt)
+{
+	return trim_bound_deviation(A, len / c, k) <= srt;
+}
+
+/* The least c in [1, REF_CAP] that fits, or REF_CAP: doubling, then
+ * bisection (fitting only gets easier with more cells). */
+static int
+ref_least(const trim_bound2 *A, double len, double k, double srt)
+{
+	int lo = 0, hi = 1;
+	while (!ref_fits(A, len, hi, k, srt)) {
+		if (hi >= REF_CAP)
+			return REF_CAP;
+		lo = hi;
+		hi = hi > REF_CAP / 2 ? REF_CAP : 2 * hi;
+	}
+	while (hi - lo > 1) {
+		int mid = lo + (hi - lo) / 2;
+		if (ref_fits(A, len, mid, k, srt))
+			hi = mid;
+		else
+			lo = mid;
+	}
+	return hi;
+}
+
+/* Counts out[] of direction dir (0: u) from the other's counts in[]. */
+static void
+ref_step(
+    const struct ref_field *f, int dir, const int *in, int *out, double srt)
+{
+	int n = dir ? f->nv : f->nu, no = dir ? f->nu : f->nv, I, J;
+	const REAL *b = dir ? f->bv : f->bu, *o = dir ? f->bu : f->bv;
+	for (I = 0; I < n; I++) {
+		out[I] = 1;
+		for (J = 0; J < no; J++) {
+			const trim_bound2 *m
+			    = dir ? &f->M[J * f->nv + I] : &f->M[I * f->nv + J];
+			trim_bound2 A = *m;
+			int c;
+			if (dir)
+				A.muu = m->mvv, A.mvv = m->muu;
+			c = ref_least(&A, b[I + 1] - b[I],
+			    (o[J + 1] - o[J]) / in[J], srt);
+			out[I] = c > out[I] ? c : out[I];
+		}
+	}
+}
+
+/* v's start for share theta (as grid.c: NaN bounds as infinite). */
+static void
+ref_start(const struct ref_field *f, double theta, double srt, int *n)
+{
+	int I, J;
+	for (J = 0; J < f->nv; J++) {
+		double av = 0.0, len = f->bv[J + 1] - f->bv[J], hmax, c;
+		for (I = 0; I < f->nu; I++) {
+			double s
+			    = f->M[I * f->nv + J].mvv + f->M[I * f->nv + J].muv;
+			av = isnan(s) ? HUGE_VAL : fmax(av, s);
+		}
+		hmax = sqrt(8.0 * srt * (1 - theta) / av);
+		c = hmax > 0.0 ? ceil(len / hmax) : REF_CAP;
+		n[J] = c > REF_CAP ? REF_CAP : c < 1.0 ? 1 : (int)c;
+	}
+}
+
+static long
+ref_sum(const int *c, int n)
+{
+	long s = 0;
+	while (n-- > 0)
+		s += c[n];
+	return s;
+}
+
+/* The best share on f: its cells (-1: none within _TRIM_MAXISO lines)
+ * and counts bm, bn. */
+static long
+ref_field_plan(const struct ref_field *f, double srt, int *bm, int *bn)
+{
+	int *m = malloc((size_t)(f->nu + f->nv) * sizeof *m), *n = m + f->nu;
+	long best = -1;
+	size_t s;
+	for (s = 0; s < sizeof ref_share / sizeof ref_share[0]; s++) {
+		long lu, lv;
+		ref_start(f, ref_share[s], srt, n);
+		ref_step(f, 0, n, m, srt);
+		ref_step(f, 1, m, n, srt);
+		ref_step(f, 0, n, m, srt);
+		ref_step(f, 1, m, n, srt);
+		lu = ref_sum(m, f->nu) + 1;
+		lv = ref_sum(n, f->nv) + 1;
+		if (lu <= _TRIM_MAXISO && lv <= _TRIM_MAXISO
+		    && (best < 0 || (lu - 1) * (lv - 1) < best)) {
+			best = (lu - 1) * (lv - 1);
+			memcpy(bm, m, (size_t)f->nu * sizeof *m);
+			memcpy(bn, n, (size_t)f->nv * sizeof *n);
+		}
+	}
+	free(m);
+	return best;
+}
+
+/* Whether grid line list a[1..na] is breaks b[0..nb] cut into c[]. */
+static int
+ref_same_lines(const REAL *a, int na, const REAL *b, int nb, const int *c)
+{
+	int I, k, pos = 1;
+	if (na != ref_sum(c, nb) + 1)
+		return 0;
+	for (I = 0; I < nb; I++)
+		for (k = 0; k < c[I]; k++, pos++)
+			if (a[pos]
+			    != (k == 0 ? b[I]
+			               : b[I] + (b[I + 1] - b[I]) * k / c[I]))
+				return 0;
+	return a[pos] == 1.0;
+}
+
+/* Whether g (status st) is the reference plan of table t at srt: the
+ * span plan, or the table plan when it has strictly fewer cells. */
+static int
+ref_agrees(const struct trim_bounds *t, double srt, int st, const Grid_par_t *g)
+{
+	struct ref_field f[2] = {
+		{ t->nsu, t->nsv, t->bu, t->bv, t->span },
+		{ t->nsu * t->sub, t->nsv * t->sub, t->sbu, t->sbv, t->rect },
+	};
+	int nf = t->sub > 1 && f[1].nu < _TRIM_MAXISO && f[1].nv < _TRIM_MAXISO
+	    ? 2
+	    : 1;
+	int i, win = -1, ok;
+	long best = -1;
+	int *c[2];
+	for (i = 0; i < 2; i++)
+		c[i] = malloc((size_t)(f[i].nu + f[i].nv) * sizeof *c[i]);
+	for (i = 0; i < nf; i++) {
+		int *m = malloc((size_t)(f[i].nu + f[i].nv) * sizeof *m);
+		long cells = ref_field_plan(&f[i], srt, m, m + f[i].nu);
+		if (cells >= 0 && (best < 0 || cells < best)) {
+			best = cells;
+			win = i;
+			memcpy(
+			    c[i], m, (size_t)(f[i].nu + f[i].nv) * sizeof *m);
+		}
+		free(m);
+	}
+	if (win < 0)
+		ok = st == _TRIM_ERR_SRT;
+	else
+		ok = st == 0
+		    && ref_same_lines(g->u, g->nu, f[win].bu, f[win].nu, c[win])
+		    && ref_same_lines(
+		        g->v, g->nv, f[win].bv, f[win].nv, c[win] + f[win].nu);
+	free(c[0]);
+	free(c[1]);
+	return ok;
+}
+
+/* The adaptive grid is the reference plan exactly, on surfaces with
+ * few and many spans, rational and not, flat and bent, over SRT from
+ * 1e-1 to 1e-5 of the diagonal (also planned without the table's
+ * precomputed maxima). */
+static void
+grid_adaptive_plan_is_reference(void)
+{
+	nurbs_surface *s[] = { test_surface(0), test_surface(1),
+		test_surface(3), test_surface(4), gentle_surface(1),
+		gentle_surface(2), ts_graph(3, 4, 9, 8, 0.0),
+		ts_random(3, 3, 40, 12, 1, 1) };
+	size_t k;
+	int e, bad = 0, planned = 0;
+	for (k = 0; k < sizeof s / sizeof s[0]; k++) {
+		struct trim_bounds *t = trim_bounds_new(s[k], 0);
+		double diag = bbox_diagonal(s[k]);
+		CHECK(t != NULL);
+		for (e = 0; t && e <= 12; e++) {
+			double srt = diag * pow(10.0, -1.0 - e / 3.0);
+			struct trim_grid_aid *aid = t->aid;
+			Grid_par_t g, h;
+			int st = trim_grid_adaptive_table(t, srt, &g), st2;
+			t->aid = NULL; /* planned with maxima of its own */
+			st2 = trim_grid_adaptive_table(t, srt, &h);
+			t->aid = aid;
+			if (!ref_agrees(t, srt, st, &g)
+			    || !ref_agrees(t, srt, st2, &h)) {
+				bad++;
+				printf(
+				    "# surface %zu srt %g: not the reference "
+				    "plan\n",
+				    k, srt);
+			}
+			planned += st == 0;
+			trim_grid_clear(&g);
+			trim_grid_clear(&h);
+		}
+		trim_bounds_free(t);
+		ts_free(s[k]);
+	}
+	CHECK_INT(bad, 0);
+	CHECK(planned > 50); /* most levels fit: the comparison is real */
+}
+
 int
 main(void)
 {
@@ -412,6 +639,7 @@ main(void)
 	TL_RUN(grid_adaptive_meets_srt);
 	TL_RUN(grid_adaptive_refuses_tiny_srt);
 	TL_RUN(grid_adaptive_flat_needs_only_knots);
+	TL_RUN(grid_adaptive_plan_is_reference);
 	TL_RUN(grid_uniform_contains_knots);
 	TL_RUN(grid_uniform_too_many_knots);
 	TL_RUN(grid_insert_keeps_order);
