@@ -217,8 +217,14 @@ done:
 static const REAL share[] = { 0.5, 0.1, 0.25, 0.4, 0.6, 0.75, 0.9 };
 #define NSHARE ((int)(sizeof share / sizeof share[0]))
 
-/* Intervals per block of the maxima of struct field_aid. */
-#define BLOCK 8
+/* Intervals per block of the maxima of struct field_aid: a test
+ * passes over more sub-rectangles in a long block, but fails more
+ * often (its maxima are further above each one). */
+static int
+block_size(int n)
+{
+	return n >= 24 ? 4 : 8;
+}
 
 /* What planning precomputes on a field (below), once per table.  The
  * bound (h^2 Muu + 2 h k Muv + k^2 Mvv) / 8 of bounds.h, evaluated in
@@ -229,7 +235,7 @@ static const REAL share[] = { 0.5, 0.1, 0.25, 0.4, 0.6, 0.75, 0.9 };
  * (for v, Muu and Mvv swap roles), row by row.  A NaN in a maximum
  * counts as infinite (it fits nothing). */
 struct field_aid {
-	int nb[2]; /* blocks of BLOCK u intervals, of v intervals */
+	int bs[2], nb[2]; /* block size and blocks of u, of v intervals */
 	trim_bound2 *mt; /* [J * nu + I]: M[I * nv + J] seen from v */
 	trim_bound2 *blk[2]; /* [I * nb[1] + B]: max over J in block B of
 	                      * M[I][J]; [J * nb[0] + A]: of mt[J][I] */
@@ -309,8 +315,10 @@ oriented(const trim_bound2 *m, int dir, trim_bound2 *A)
 static int
 aid_fill(struct field_aid *a, int nu, int nv, const trim_bound2 *M)
 {
-	int I, J, nbu = (nu + BLOCK - 1) / BLOCK,
-	          nbv = (nv + BLOCK - 1) / BLOCK;
+	int I, J, bsu = block_size(nu), bsv = block_size(nv);
+	int nbu = (nu + bsu - 1) / bsu, nbv = (nv + bsv - 1) / bsv;
+	a->bs[0] = bsu;
+	a->bs[1] = bsv;
 	a->nb[0] = nbu;
 	a->nb[1] = nbv;
 	a->mt = malloc((size_t)nu * (size_t)nv * sizeof *a->mt);
@@ -326,8 +334,8 @@ aid_fill(struct field_aid *a, int nu, int nv, const trim_bound2 *M)
 			const trim_bound2 *m = &M[I * nv + J];
 			trim_bound2 *t = &a->mt[J * nu + I];
 			oriented(m, 1, t);
-			bound_acc(&a->blk[0][I * nbv + J / BLOCK], m);
-			bound_acc(&a->blk[1][J * nbu + I / BLOCK], t);
+			bound_acc(&a->blk[0][I * nbv + J / bsv], m);
+			bound_acc(&a->blk[1][J * nbu + I / bsu], t);
 			a->av[J] = nan_max(a->av[J], m->mvv + m->muv);
 			a->ruu[I] = nan_max(a->ruu[I], m->muu);
 			a->rvv[J] = nan_max(a->rvv[J], m->mvv);
@@ -380,12 +388,15 @@ static int
 cells_for(REAL len, REAL hmax)
 {
 	REAL c;
+	int n;
 	if (!(hmax > 0.0))
 		return COUNT_CAP;
-	c = ceil(len / hmax);
+	c = len / hmax;
 	if (c > COUNT_CAP)
 		return COUNT_CAP;
-	return c < 1.0 ? 1 : (int)c;
+	n = (int)c; /* ceil(c), without the call */
+	n += n < c;
+	return n < 1 ? 1 : n;
 }
 
 /* Whether c cells over len fit bound A against the width k. */
@@ -397,14 +408,15 @@ fits(const trim_bound2 *A, REAL len, int c, REAL k, REAL srt)
 
 /* The fewest cells (1..COUNT_CAP; COUNT_CAP when none fit) over len
  * that fit A against k.  Fitting only gets easier with more cells, so
- * the estimate of widest() is checked and moved to the least count
- * that fits (doubling steps, then halving: a poor estimate, from
- * rounding or cancellation, stays cheap). */
+ * an estimate c (from widest() when c < 1) is checked and moved to the
+ * least count that fits (doubling steps, then halving: a poor estimate,
+ * from rounding, cancellation or a stale count, stays cheap). */
 static int
-least_cells(const trim_bound2 *A, REAL len, REAL k, REAL srt)
+least_cells(const trim_bound2 *A, REAL len, REAL k, REAL srt, int c)
 {
-	int c = cells_for(len, widest(A->muu, A->muv, A->mvv, k, srt));
 	int lo, hi, d = 1; /* lo does not fit (0: none below), hi fits */
+	if (c < 1)
+		c = cells_for(len, widest(A->muu, A->muv, A->mvv, k, srt));
 	if (fits(A, len, c, k, srt)) {
 		for (hi = c;; hi = lo, d *= 2) {
 			lo = hi - d < 1 ? 0 : hi - d;
@@ -441,26 +453,26 @@ fewest(const struct plan *pl, int dir, int I)
 {
 	const struct field *f = pl->f;
 	const struct field_aid *a = f->aid;
-	int nother = dir ? f->nu : f->nv, nb = a->nb[!dir];
+	int nother = dir ? f->nu : f->nv, nb = a->nb[!dir], bs = a->bs[!dir];
 	const trim_bound2 *row = dir ? &a->mt[I * f->nu] : &f->M[I * f->nv];
 	const trim_bound2 *blk = &a->blk[dir][I * nb];
 	const REAL *b = dir ? f->bv : f->bu, *k = pl->k;
 	REAL len = b[I + 1] - b[I], srt = pl->srt, h;
 	int *hint = &pl->hint[dir][I], best = 1, B, J;
-	if (*hint >= 0)
-		best = least_cells(&row[*hint], len, k[*hint], srt);
+	if (*hint >= 0) /* estimate: the count it gave last time */
+		best = least_cells(
+		    &row[*hint], len, k[*hint], srt, (dir ? pl->n : pl->m)[I]);
 	h = len / best;
 	for (B = 0; B < nb; B++) {
-		int J1
-		    = B * BLOCK + BLOCK < nother ? B * BLOCK + BLOCK : nother;
+		int J1 = B * bs + bs < nother ? B * bs + bs : nother;
 		if (nb > 1
 		    && trim_bound_deviation(&blk[B], h, pl->kmax[B]) <= srt)
 			continue;
-		for (J = B * BLOCK; J < J1; J++) {
+		for (J = B * bs; J < J1; J++) {
 			int c;
 			if (trim_bound_deviation(&row[J], h, k[J]) <= srt)
 				continue;
-			c = least_cells(&row[J], len, k[J], srt);
+			c = least_cells(&row[J], len, k[J], srt, 0);
 			if (c > best) {
 				best = c;
 				h = len / best;
@@ -490,11 +502,11 @@ widths(const struct plan *pl, int dir)
 	const struct field *f = pl->f;
 	const REAL *o = dir ? f->bu : f->bv;
 	const int *cnt = dir ? pl->m : pl->n;
-	int J, n = dir ? f->nu : f->nv;
+	int J, n = dir ? f->nu : f->nv, bs = f->aid->bs[!dir];
 	for (J = 0; J < n; J++) {
 		pl->k[J] = (o[J + 1] - o[J]) / cnt[J];
-		if (J % BLOCK == 0 || pl->k[J] > pl->kmax[J / BLOCK])
-			pl->kmax[J / BLOCK] = pl->k[J];
+		if (J % bs == 0 || pl->k[J] > pl->kmax[J / bs])
+			pl->kmax[J / bs] = pl->k[J];
 	}
 }
 
