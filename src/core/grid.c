@@ -240,7 +240,9 @@ struct field_aid {
 	trim_bound2 *blk[2]; /* [I * nb[1] + B]: max over J in block B of
 	                      * M[I][J]; [J * nb[0] + A]: of mt[J][I] */
 	REAL *av; /* [J]: max over I of Muv + Mvv (a start's bound) */
-	REAL *ruu, *rvv; /* [I]: max Muu over J; [J]: max Mvv over I */
+	REAL *ruu, *rvv; /* [I]: L_I sqrt(max Muu over J); [J]: likewise
+	                  * for Mvv (lengths L; see least_lines) */
+	int tiny; /* a length below 1e-140: no lower bounds */
 };
 
 struct trim_grid_aid {
@@ -313,7 +315,8 @@ oriented(const trim_bound2 *m, int dir, trim_bound2 *A)
 
 /* The maxima of the nu x nv bounds M; -1 when out of memory. */
 static int
-aid_fill(struct field_aid *a, int nu, int nv, const trim_bound2 *M)
+aid_fill(struct field_aid *a, int nu, int nv, const REAL *bu, const REAL *bv,
+    const trim_bound2 *M)
 {
 	int I, J, bsu = block_size(nu), bsv = block_size(nv);
 	int nbu = (nu + bsu - 1) / bsu, nbv = (nv + bsv - 1) / bsv;
@@ -340,6 +343,14 @@ aid_fill(struct field_aid *a, int nu, int nv, const trim_bound2 *M)
 			a->ruu[I] = nan_max(a->ruu[I], m->muu);
 			a->rvv[J] = nan_max(a->rvv[J], m->mvv);
 		}
+	for (I = 0; I < nu; I++) {
+		a->tiny |= !(bu[I + 1] - bu[I] >= 1e-140);
+		a->ruu[I] = (bu[I + 1] - bu[I]) * sqrt(a->ruu[I]);
+	}
+	for (J = 0; J < nv; J++) {
+		a->tiny |= !(bv[J + 1] - bv[J] >= 1e-140);
+		a->rvv[J] = (bv[J + 1] - bv[J]) * sqrt(a->rvv[J]);
+	}
 	return 0;
 }
 
@@ -348,8 +359,10 @@ trim_grid_aid_new(const struct trim_bounds *t)
 {
 	struct trim_grid_aid *a = calloc(1, sizeof *a);
 	int S = t->sub;
-	if (!a || aid_fill(&a->span, t->nsu, t->nsv, t->span) != 0
-	    || aid_fill(&a->rect, t->nsu * S, t->nsv * S, t->rect) != 0) {
+	if (!a || aid_fill(&a->span, t->nsu, t->nsv, t->bu, t->bv, t->span) != 0
+	    || aid_fill(
+	           &a->rect, t->nsu * S, t->nsv * S, t->sbu, t->sbv, t->rect)
+	        != 0) {
 		trim_grid_aid_free(a);
 		trim_error_set(_TRIM_ERR_GENERIC,
 		    "out of memory for the plan maxima of a %d x %d table",
@@ -568,22 +581,26 @@ place(const REAL *b, int ns, const int *c, REAL *out)
 	out[pos] = 1.0;
 }
 
-/* Cells interval I needs at least for its largest mx[I]: each cell's
- * bound has a term h^2 mx / 8 <= SRT of its own (a hair less against
- * rounding).  0 (no bound) where a tiny length or SRT could underflow. */
+/* Cells intervals need at least, given r[I] = L_I sqrt(max Muu) of
+ * each (or Mvv): each cell's bound has a term h^2 Muu / 8 <= SRT of its
+ * own, so L_I / h >= r[I] / sqrt(8 SRT) (a hair less against
+ * rounding).  0 (no bound) where a tiny SRT could underflow. */
 static long
-least_lines(const REAL *b, int n, const REAL *mx, REAL srt)
+least_lines(const REAL *r, int n, REAL srt)
 {
+	REAL q = sqrt(8.0 * srt);
 	long s = 0;
 	int I;
 	if (!(srt >= 1e-300))
 		return 0;
 	for (I = 0; I < n; I++) {
-		REAL len = b[I + 1] - b[I], c;
-		if (!(len >= 1e-140))
-			return 0;
-		c = ceil(len * sqrt(mx[I]) / sqrt(8.0 * srt) * (1.0 - 1e-9));
-		s += !(c >= 1.0) ? 1 : c > COUNT_CAP ? COUNT_CAP : (long)c;
+		REAL c = r[I] / q * (1.0 - 1e-9);
+		int m;
+		if (!(c <= COUNT_CAP))
+			return COUNT_CAP;
+		m = (int)c; /* ceil(c) */
+		m += m < c;
+		s += m < 1 ? 1 : m;
 		if (s > COUNT_CAP)
 			return COUNT_CAP;
 	}
@@ -595,8 +612,10 @@ least_lines(const REAL *b, int n, const REAL *mx, REAL srt)
 static long
 plan_least(const struct field *f, REAL srt)
 {
-	return least_lines(f->bu, f->nu, f->aid->ruu, srt)
-	    * least_lines(f->bv, f->nv, f->aid->rvv, srt);
+	if (f->aid->tiny)
+		return 0;
+	return least_lines(f->aid->ruu, f->nu, srt)
+	    * least_lines(f->aid->rvv, f->nv, srt);
 }
 
 /* The best plan over a few shares: cells (lines - 1 product) in *cells,
