@@ -649,22 +649,6 @@ local_bound(const nurbs_surface *nb, struct work *w, REAL a0, REAL a1, REAL b0,
 	    nb->degu, nb->degv, w->sub, (a1 - a0) * lu, (b1 - b0) * lv, m);
 }
 
-/* fmax(a, b) inline (libm's is a call): b when a is NaN, a when b is;
- * the values are bounds, so the sign of a zero never matters. */
-static inline REAL
-max_of(REAL a, REAL b)
-{
-	return b > a || a != a ? b : a;
-}
-
-static void
-bound_max(trim_bound2 *acc, const trim_bound2 *m)
-{
-	acc->muu = max_of(acc->muu, m->muu);
-	acc->muv = max_of(acc->muv, m->muv);
-	acc->mvv = max_of(acc->mvv, m->mvv);
-}
-
 static REAL
 clamp01(REAL x)
 {
@@ -695,7 +679,7 @@ rect_exact(const nurbs_surface *nb, struct work *w, const REAL *bu, int nsu,
 			    clamp01((r[1] - bu[I]) / lu),
 			    clamp01((r[2] - bv[J]) / lv),
 			    clamp01((r[3] - bv[J]) / lv), lu, lv, &m);
-			bound_max(b, &m);
+			trim_bound2_max(b, &m);
 		}
 }
 
@@ -804,7 +788,7 @@ fill_span(const nurbs_surface *nb, struct trim_bounds *t, struct work *w, int I,
 			convert(q, p + 1, w->tmp, w->sub, 1, q + 1, NULL, 0,
 			    (REAL)c / S, (REAL)(c + 1) / S);
 			patch_bound(p, q, w->sub, lu / S, lv / S, m);
-			bound_max(sp, m);
+			trim_bound2_max(sp, m);
 		}
 	}
 }
@@ -940,7 +924,7 @@ trim_bounds_lookup_range(const struct trim_bounds *t, int a0, int a1, int c0,
 	memset(m, 0, sizeof *m);
 	for (a = a0; a <= a1; a++)
 		for (c = c0; c <= c1; c++)
-			bound_max(
+			trim_bound2_max(
 			    m, &t->rect[(size_t)a * (size_t)nv + (size_t)c]);
 }
 
@@ -1029,11 +1013,14 @@ slot_clear(struct cache_slot *c)
 	memset(c, 0, sizeof *c);
 }
 
+/* What a table holds (for the cache's limit): its bounds and what
+ * planning keeps with them. */
 static size_t
 table_bytes(const struct trim_bounds *t)
 {
 	size_t nspan = (size_t)t->nsu * (size_t)t->nsv;
-	return nspan * (size_t)(t->sub * t->sub + 1) * sizeof(trim_bound2);
+	return nspan * (size_t)(t->sub * t->sub + 1) * sizeof(trim_bound2)
+	    + trim_grid_aid_bytes(t);
 }
 
 /* Keep t (one more reference) in the least recently used slot. */

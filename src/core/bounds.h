@@ -24,11 +24,32 @@
 #ifndef TRIM_CORE_BOUNDS_H
 #define TRIM_CORE_BOUNDS_H
 
+#include <math.h>
 #include <pthread.h>
 
 #include <trim/trim-types.h>
 
 #include "core/grid.h"
+
+/* The larger of two bounds, a NaN counting as infinite: a bound that
+ * could not be computed bounds nothing, and must not be dropped (as
+ * fmax() would) or certify anything. */
+static inline REAL
+trim_bound_max(REAL a, REAL b)
+{
+	if (isnan(a) || isnan(b))
+		return HUGE_VAL;
+	return a > b ? a : b;
+}
+
+/* acc = the larger of acc and m, term by term (trim_bound_max). */
+static inline void
+trim_bound2_max(trim_bound2 *acc, const trim_bound2 *m)
+{
+	acc->muu = trim_bound_max(acc->muu, m->muu);
+	acc->muv = trim_bound_max(acc->muv, m->muv);
+	acc->mvv = trim_bound_max(acc->mvv, m->mvv);
+}
 
 /* The FMM deviation bound (h^2 Muu + 2 h k Muv + k^2 Mvv) / 8 of an
  * h x k cell with second-derivative bounds m. */

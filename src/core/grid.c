@@ -278,23 +278,6 @@ struct plan {
 	struct memo memo;
 };
 
-/* NaN-safe maximum, NaN as infinite. */
-static REAL
-nan_max(REAL acc, REAL x)
-{
-	if (isnan(x))
-		return HUGE_VAL;
-	return x > acc ? x : acc;
-}
-
-static void
-bound_acc(trim_bound2 *acc, const trim_bound2 *m)
-{
-	acc->muu = nan_max(acc->muu, m->muu);
-	acc->muv = nan_max(acc->muv, m->muv);
-	acc->mvv = nan_max(acc->mvv, m->mvv);
-}
-
 static void
 aid_clear(struct field_aid *a)
 {
@@ -337,11 +320,11 @@ aid_fill(struct field_aid *a, int nu, int nv, const REAL *bu, const REAL *bv,
 			const trim_bound2 *m = &M[I * nv + J];
 			trim_bound2 *t = &a->mt[J * nu + I];
 			oriented(m, 1, t);
-			bound_acc(&a->blk[0][I * nbv + J / bsv], m);
-			bound_acc(&a->blk[1][J * nbu + I / bsu], t);
-			a->av[J] = nan_max(a->av[J], m->mvv + m->muv);
-			a->ruu[I] = nan_max(a->ruu[I], m->muu);
-			a->rvv[J] = nan_max(a->rvv[J], m->mvv);
+			trim_bound2_max(&a->blk[0][I * nbv + J / bsv], m);
+			trim_bound2_max(&a->blk[1][J * nbu + I / bsu], t);
+			a->av[J] = trim_bound_max(a->av[J], m->mvv + m->muv);
+			a->ruu[I] = trim_bound_max(a->ruu[I], m->muu);
+			a->rvv[J] = trim_bound_max(a->rvv[J], m->mvv);
 		}
 	for (I = 0; I < nu; I++) {
 		a->tiny |= !(bu[I + 1] - bu[I] >= 1e-140);
@@ -370,6 +353,24 @@ trim_grid_aid_new(const struct trim_bounds *t)
 		return NULL;
 	}
 	return a;
+}
+
+/* What aid_fill allocates for an nu x nv field. */
+static size_t
+field_aid_bytes(int nu, int nv)
+{
+	size_t u = (size_t)nu, v = (size_t)nv;
+	size_t nbu = (u + (size_t)block_size(nu) - 1) / (size_t)block_size(nu);
+	size_t nbv = (v + (size_t)block_size(nv) - 1) / (size_t)block_size(nv);
+	return (u * v + u * nbv + v * nbu) * sizeof(trim_bound2)
+	    + (2 * v + u) * sizeof(REAL);
+}
+
+size_t
+trim_grid_aid_bytes(const struct trim_bounds *t)
+{
+	return sizeof(struct trim_grid_aid) + field_aid_bytes(t->nsu, t->nsv)
+	    + field_aid_bytes(t->nsu * t->sub, t->nsv * t->sub);
 }
 
 void

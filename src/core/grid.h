@@ -16,6 +16,8 @@
 #ifndef TRIM_CORE_GRID_H
 #define TRIM_CORE_GRID_H
 
+#include <stddef.h>
+
 #include <trim/trim-types.h>
 
 /* Second-derivative bounds of a surface over a domain rectangle. */
@@ -63,6 +65,8 @@ int trim_grid_adaptive_table(
 struct trim_grid_aid;
 struct trim_grid_aid *trim_grid_aid_new(const struct trim_bounds *t);
 void trim_grid_aid_free(struct trim_grid_aid *a);
+/* The bytes trim_grid_aid_new() takes for table t. */
+size_t trim_grid_aid_bytes(const struct trim_bounds *t);
 
 /* When SRT needs more than _TRIM_MAXISO lines (a full cylinder at 1e-5
  * of its diagonal needs about 380 around), a tessellator may cut each

@@ -37,21 +37,6 @@ now_ms(void)
 	return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec * 1e-6;
 }
 
-/* max that keeps a NaN (a bound that could not be computed). */
-static inline REAL
-max_keep_nan(REAL a, REAL b)
-{
-	return a > b || isnan(a) ? a : b;
-}
-
-static inline void
-bound_max_keep_nan(trim_bound2 *acc, const trim_bound2 *m)
-{
-	acc->muu = max_keep_nan(acc->muu, m->muu);
-	acc->muv = max_keep_nan(acc->muv, m->muv);
-	acc->mvv = max_keep_nan(acc->mvv, m->mvv);
-}
-
 /* The bounds of one grid column: the table's sub-rectangles it covers in
  * u ([a0, a1]) reduced to one bound per sub-rectangle row in v, into
  * col[0..nvs-1]. */
@@ -63,7 +48,7 @@ column_bounds(const struct trim_bounds *t, int a0, int a1, trim_bound2 *col)
 		col[c] = t->rect[(size_t)a0 * (size_t)nvs + (size_t)c];
 	for (a = a0 + 1; a <= a1; a++)
 		for (c = 0; c < nvs; c++)
-			bound_max_keep_nan(
+			trim_bound2_max(
 			    &col[c], &t->rect[(size_t)a * (size_t)nvs + (size_t)c]);
 }
 
@@ -79,9 +64,9 @@ column_used_bound(const Grid_par_t *g, int i, const int *rv,
 		if (!cell_used[j * ncol + i])
 			continue;
 		for (c = rv[2 * j] + 1; c <= rv[2 * j + 1]; c++)
-			bound_max_keep_nan(&m, &col[c]);
-		b = max_keep_nan(trim_bound_deviation(&m, h,
-		                     g->v[j + 2] - g->v[j + 1]), b);
+			trim_bound2_max(&m, &col[c]);
+		b = trim_bound_max(
+		    trim_bound_deviation(&m, h, g->v[j + 2] - g->v[j + 1]), b);
 	}
 	return b;
 }
@@ -99,8 +84,8 @@ column_has_used(const Grid_par_t *g, int i, const unsigned char *cell_used)
 /* Largest certified bound over the cells that hold triangles, from the
  * bounds table: each column's sub-rectangles are reduced to one bound per
  * v sub-rectangle once, then each used cell takes the largest over its v
- * range (no patch extraction).  NaN when out of memory or when a bound is
- * NaN: never certify what was not checked. */
+ * range (no patch extraction).  NaN when out of memory, infinite when a
+ * bound is NaN: never certify what was not checked. */
 static REAL
 used_bound(const struct trim_bounds *t, const Grid_par_t *g,
            const unsigned char *cell_used)
@@ -122,7 +107,7 @@ used_bound(const struct trim_bounds *t, const Grid_par_t *g,
 			continue;
 		trim_bounds_range(t, 0, g->u[i + 1], g->u[i + 2], &a0, &a1);
 		column_bounds(t, a0, a1, col);
-		b = max_keep_nan(column_used_bound(g, i, rv, col, cell_used), b);
+		b = trim_bound_max(column_used_bound(g, i, rv, col, cell_used), b);
 	}
 	free(rv);
 	free(col);
