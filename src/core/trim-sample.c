@@ -10,7 +10,10 @@
  * map to nearby points while its middle wanders off (a loop around a
  * pole, say) is still caught by the length estimate.  A Lipschitz bound
  * of the surface decides some tests without evaluating (never one that
- * would accept a chord the evaluation rejects).
+ * would accept a chord the evaluation rejects): samples carry their
+ * surface point once evaluated and are evaluated only when a test needs
+ * them, so a segment the bound proves short costs no evaluation, and
+ * the point where one segment or span ends is evaluated once for both.
  */
 #include "config.h"
 
@@ -18,6 +21,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/bounds.h"
 #include "core/error.h"
 #include "core/nurbs-eval.h"
 #include "core/trim-sample.h"
@@ -30,6 +34,14 @@ struct sampler {
 	int span[2]; /* knot spans of the last surface point */
 	REAL crt;
 	REAL lip[2]; /* bounds of |S_s|, |S_t| over the square (or inf) */
+	REAL noise; /* bound of the rounding of a computed chord */
+	/* Bounds of |S_ss|, |S_st|, |S_tt| over the square, from the
+	 * shared bounds table, taken when a segment first needs them
+	 * (curv: 0 not yet, 1 there, -1 none to be had). */
+	int curv;
+	int c1; /* the surface is C1 across its knot lines */
+	struct trim_bounds *bt;
+	trim_bound2 m2;
 	point_r2 *pt; /* growing array of samples */
 	int npts, cap;
 	struct trim_loop *loop;
@@ -116,25 +128,48 @@ lip_dir(const nurbs_surface *nb, int dir, const point_r3 *c, REAL R,
 	return (amax + wmax * R) / wmin;
 }
 
-void
-trim_sample_lipschitz(const nurbs_surface *nb, REAL lip[2])
+/* The bound, and *noise: how far the rounding of two evaluated points
+ * can move their distance (a generous multiple of the unit roundoff
+ * times the size of the control points, which bounds the terms of the
+ * sums), so that a test decided by the bound is decided as the
+ * evaluation would decide it. */
+static void
+lipschitz(const nurbs_surface *nb, REAL lip[2], REAL *noise)
 {
 	point_r3 c;
 	REAL R, wmin;
 	hull(nb, &c, &R, &wmin);
 	lip[0] = lip_dir(nb, 0, &c, R, wmin);
 	lip[1] = lip_dir(nb, 1, &c, R, wmin);
-	if (!isfinite(lip[0]) || !isfinite(lip[1]) || !(wmin > 0.0))
+	*noise = 1e-12 * (fabs(c.x) + fabs(c.y) + fabs(c.z) + R);
+	if (!isfinite(lip[0]) || !isfinite(lip[1]) || !(wmin > 0.0) ||
+	    !isfinite(*noise))
 		lip[0] = lip[1] = HUGE_VAL;
 }
 
-/* Whether |S(a) - S(b)| <= crt follows from the bound alone (with a
- * margin far above the rounding of the bound). */
+void
+trim_sample_lipschitz(const nurbs_surface *nb, REAL lip[2])
+{
+	REAL noise;
+	lipschitz(nb, lip, &noise);
+}
+
+/* Whether the bound proves |S(a) - S(b)| <= limit, for the computed
+ * points as well (margins far above the rounding of the bound, and the
+ * noise of each of the chords summed). */
+static int
+bound_within(const struct sampler *s, const point_r2 *a, const point_r2 *b,
+             int chords, REAL limit)
+{
+	REAL d = s->lip[0] * fabs(a->x - b->x) + s->lip[1] * fabs(a->y - b->y);
+	return d + 2.0 * chords * s->noise <= 0.99 * limit;
+}
+
+/* Whether |S(a) - S(b)| <= crt follows from the bound alone. */
 static int
 surely_close(const struct sampler *s, const point_r2 *a, const point_r2 *b)
 {
-	return s->lip[0] * fabs(a->x - b->x) + s->lip[1] * fabs(a->y - b->y) <=
-	       0.99 * s->crt;
+	return bound_within(s, a, b, 1, s->crt);
 }
 
 static REAL
@@ -150,6 +185,52 @@ static void
 surf(struct sampler *s, REAL x, REAL y, point_r3 *p)
 {
 	trim_nurbs_point_hint(s->nurbs, x, y, s->span, p);
+}
+
+/* A sample: its domain point, and its surface point once a test needed
+ * it (have). */
+struct sample {
+	point_r2 q;
+	point_r3 p;
+	int have;
+};
+
+static void
+sample_set(struct sample *x, REAL qx, REAL qy)
+{
+	x->q.x = qx;
+	x->q.y = qy;
+	x->have = 0;
+}
+
+static const point_r3 *
+sample_at(struct sampler *s, struct sample *x)
+{
+	if (!x->have) {
+		surf(s, x->q.x, x->q.y, &x->p);
+		x->have = 1;
+	}
+	return &x->p;
+}
+
+/* Whether the surface chord between a and b is within CRT: by the bound
+ * when it proves it (which the evaluation would confirm), else by
+ * evaluating. */
+static int
+chord_fits(struct sampler *s, struct sample *a, struct sample *b)
+{
+	return surely_close(s, &a->q, &b->q) ||
+	       dist3(sample_at(s, a), sample_at(s, b)) <= s->crt;
+}
+
+/* b takes a's surface point when they are the same domain point. */
+static void
+reuse_point(struct sample *b, const struct sample *a)
+{
+	if (!b->have && a->have && a->q.x == b->q.x && a->q.y == b->q.y) {
+		b->p = a->p;
+		b->have = 1;
+	}
 }
 
 static int
@@ -208,42 +289,66 @@ lerp2(const point_r2 *a, const point_r2 *b, REAL t, REAL *x, REAL *y)
 }
 
 /* Emit the points of (t0, t1] of segment ab, bisecting until the
- * surface chord is within CRT; q1 is the point at t1 (exactly b at the
+ * surface chord is within CRT; x1 is the sample at t1 (exactly b at the
  * end, which a lerp to t = 1 need not give).  The point at t0 is out. */
 static int
 bisect_segment(struct sampler *s, const point_r2 *a, const point_r2 *b,
-               REAL t0, const point_r3 *p0, REAL t1, const point_r2 *q1,
-               const point_r3 *p1, int depth)
+               REAL t0, struct sample *x0, REAL t1, struct sample *x1,
+               int depth)
 {
 	REAL tm = 0.5 * (t0 + t1);
-	point_r2 qm;
-	point_r3 pm;
-	if (depth >= MAX_BISECT || dist3(p0, p1) <= s->crt)
-		return push_point(s, q1->x, q1->y);
-	lerp2(a, b, tm, &qm.x, &qm.y);
-	surf(s, qm.x, qm.y, &pm);
-	if (bisect_segment(s, a, b, t0, p0, tm, &qm, &pm, depth + 1))
+	struct sample xm;
+	if (depth >= MAX_BISECT || chord_fits(s, x0, x1))
+		return push_point(s, x1->q.x, x1->q.y);
+	lerp2(a, b, tm, &xm.q.x, &xm.q.y);
+	xm.have = 0;
+	if (bisect_segment(s, a, b, t0, x0, tm, &xm, depth + 1))
 		return -1;
-	return bisect_segment(s, a, b, tm, &pm, t1, q1, p1, depth + 1);
+	return bisect_segment(s, a, b, tm, &xm, t1, x1, depth + 1);
 }
+
+/* Emit segment ab's points after a (b included): pieces of equal
+ * surface length (by the probes' chords, one probe per PROBE_PIECES
+ * pieces on long segments, so that a surface stretching unevenly along
+ * the segment still gets pieces that fit) aimed a little under CRT, so
+ * that the bisection, which checks every chord, seldom has to split
+ * one (a split piece costs a point and an evaluation more). */
+#define PROBE_PIECES 16
+#define MAX_PROBES 4096
+#define PIECE_AIM 0.97
+
+/* What a path's length probes need: the path (a segment, or a span of a
+ * NURBS curve) and the function that probes it; first is the sample at
+ * the path's start (evaluated by the probes), last the one at the last
+ * probe (the path's end, up to rounding). */
+struct length_probe {
+	void (*lengths)(struct sampler *s, struct length_probe *lp, int np,
+	                REAL *cl);
+	const point_r2 *a, *b;  /* a segment */
+	const nurbs_curve *c;   /* or a curve's span [x0, x1] */
+	REAL x0, x1;
+	struct sample *first, last;
+};
 
 /* Cumulative surface length cl[0..np] at np + 1 equally spaced
  * parameters of segment ab (cl[0] = 0). */
 static void
-probe_lengths(struct sampler *s, const point_r2 *a, const point_r2 *b,
-              int np, REAL *cl)
+segment_lengths(struct sampler *s, struct length_probe *lp, int np,
+                REAL *cl)
 {
-	point_r3 prev, cur;
-	point_r2 q;
+	struct sample prev, cur;
 	int i;
-	surf(s, a->x, a->y, &prev);
 	cl[0] = 0.0;
+	sample_at(s, lp->first);
+	prev = *lp->first;
 	for (i = 1; i <= np; i++) {
-		lerp2(a, b, (REAL)i / np, &q.x, &q.y);
-		surf(s, q.x, q.y, &cur);
-		cl[i] = cl[i - 1] + dist3(&prev, &cur);
+		lerp2(lp->a, lp->b, (REAL)i / np, &cur.q.x, &cur.q.y);
+		cur.have = 0;
+		cl[i] = cl[i - 1] + dist3(sample_at(s, &prev),
+		                          sample_at(s, &cur));
 		prev = cur;
 	}
+	lp->last = prev;
 }
 
 /* Parameter where the probes' length reaches target (*k: the probe
@@ -262,34 +367,13 @@ param_at(const REAL *cl, int np, REAL target, int *k)
 	return (*k + d) / np;
 }
 
-/* Emit segment ab's points after a (b included): pieces of equal
- * surface length (by the probes' chords, one probe per PROBE_PIECES
- * pieces on long segments, so that a surface stretching unevenly along
- * the segment still gets pieces that fit) aimed a little under CRT, so
- * that the bisection, which checks every chord, seldom has to split
- * one (a split piece costs a point and an evaluation more). */
-#define PROBE_PIECES 16
-#define MAX_PROBES 4096
-#define PIECE_AIM 0.97
-
-/* What a path's length probes need: the path (a segment, or a span of a
- * NURBS curve) and the function that probes it. */
-struct length_probe {
-	void (*lengths)(struct sampler *s, const struct length_probe *lp,
-	                int np, REAL *cl);
-	const point_r2 *a, *b;  /* a segment */
-	const nurbs_curve *c;   /* or a curve's span [x0, x1] */
-	REAL x0, x1;
-};
-
 /* The pieces of about CRT along the path, with the table of cumulative
  * lengths they are placed by: *cl starts as the caller's table of *np + 1
  * entries; a path longer than PROBE_PIECES pieces a probe gets a finer
  * table (allocated: the caller frees *cl when it is not its own).
  * -1 with the error set when over budget or out of memory. */
 static double
-piece_table(struct sampler *s, const struct length_probe *lp, int *np,
-            REAL **cl)
+piece_table(struct sampler *s, struct length_probe *lp, int *np, REAL **cl)
 {
 	double pieces;
 	lp->lengths(s, lp, *np, *cl);
@@ -312,55 +396,162 @@ piece_table(struct sampler *s, const struct length_probe *lp, int *np,
 	return pieces;
 }
 
+/* The n pieces of segment ab after its first sample *x, up to the
+ * sample *xb at b (left in *x). */
 static int
-sample_pieces(struct sampler *s, const point_r2 *a, const point_r2 *b,
-              const REAL *cl, int np, int n)
+sample_pieces(struct sampler *s, const struct length_probe *lp,
+              const REAL *cl, int np, int n, struct sample *x,
+              const struct sample *xb)
 {
-	point_r3 prev, cur;
-	point_r2 q;
+	struct sample prev = *x, cur;
 	REAL t0 = 0.0;
 	int i, k = 0;
-	surf(s, a->x, a->y, &prev);
 	for (i = 1; i <= n; i++) {
 		REAL t1 = 1.0;
 		if (i == n)
-			q = *b;
+			cur = *xb;
 		else {
 			t1 = param_at(cl, np, cl[np] * i / n, &k);
 			t1 = t1 < t0 ? t0 : t1;
-			lerp2(a, b, t1, &q.x, &q.y);
+			lerp2(lp->a, lp->b, t1, &cur.q.x, &cur.q.y);
+			cur.have = 0;
 		}
-		surf(s, q.x, q.y, &cur);
-		if (bisect_segment(s, a, b, t0, &prev, t1, &q, &cur, 0))
+		if (bisect_segment(s, lp->a, lp->b, t0, &prev, t1, &cur, 0))
 			return -1;
 		prev = cur;
 		t0 = t1;
 	}
+	*x = prev;
 	return 0;
 }
 
-static void
-segment_lengths(struct sampler *s, const struct length_probe *lp, int np,
-                REAL *cl)
+/* Whether the interior knots of a direction leave the surface C1
+ * (multiplicity below the degree). */
+static int
+knots_c1(const REAL *k, int deg, int ncp)
 {
-	probe_lengths(s, lp->a, lp->b, np, cl);
+	int i = deg + 2, m;
+	while (i <= ncp) {
+		for (m = 1; i + m <= ncp && k[i + m] == k[i]; m++)
+			;
+		if (k[i] > k[deg + 1] && k[i] < k[ncp + 1] && m >= deg)
+			return 0;
+		i += m;
+	}
+	return 1;
 }
 
+/* The second-derivative bounds over the square (the largest of the
+ * shared table's spans), or NULL when there is no table (no memory,
+ * too many knots: then the probes measure every segment). */
+static const trim_bound2 *
+curvature(struct sampler *s)
+{
+	const nurbs_surface *nb = s->nurbs;
+	int i, n;
+	if (s->curv)
+		return s->curv > 0 ? &s->m2 : NULL;
+	s->curv = -1;
+	if (!isfinite(s->lip[0]) || !isfinite(s->lip[1]) ||
+	    !(s->bt = trim_bounds_shared(nb)))
+		return NULL;
+	n = s->bt->nsu * s->bt->nsv;
+	memset(&s->m2, 0, sizeof s->m2);
+	for (i = 0; i < n; i++) {
+		const trim_bound2 *b = &s->bt->span[i];
+		s->m2.muu = b->muu > s->m2.muu ? b->muu : s->m2.muu;
+		s->m2.muv = b->muv > s->m2.muv ? b->muv : s->m2.muv;
+		s->m2.mvv = b->mvv > s->m2.mvv ? b->mvv : s->m2.mvv;
+	}
+	if (!isfinite(s->m2.muu + s->m2.muv + s->m2.mvv))
+		return NULL;
+	s->c1 = knots_c1(nb->ku, nb->degu, nb->ncpu) &&
+	        knots_c1(nb->kv, nb->degv, nb->ncpv);
+	s->curv = 1;
+	return &s->m2;
+}
+
+/* Whether a break of b[1..n-1] lies strictly between lo and hi. */
 static int
-sample_segment(struct sampler *s, const point_r2 *a, const point_r2 *b)
+break_between(const REAL *b, int n, REAL lo, REAL hi)
+{
+	int a = 0, c = n; /* b[a] <= lo < b[c] */
+	if (!(lo < hi))
+		return 0;
+	while (c - a > 1) {
+		int m = (a + c) / 2;
+		if (b[m] <= lo)
+			a = m;
+		else
+			c = m;
+	}
+	return c < n && b[c] < hi;
+}
+
+/* Whether segment ab is one piece for the probes (their chords sum to
+ * at most PIECE_AIM CRT), proved from its chord c alone: along the
+ * segment g(t) = S(a + t (b - a)) has |g''| <= K (the second-derivative
+ * bounds), so |g' - (g(1) - g(0))| <= K (t^2 + (1 - t)^2) / 2 and, the
+ * mean of g' being the chord, the length is at most sqrt(c^2 + 7 K^2 /
+ * 60) (Cauchy-Schwarz); the probes' polyline is never longer.  Only
+ * where g' is Lipschitz: a C1 surface, or a segment within one knot
+ * span.  Margins for the rounding of the chords and of the probes'
+ * positions (a few units of roundoff in the domain). */
+static int
+one_piece(struct sampler *s, struct sample *a, struct sample *b)
+{
+	const trim_bound2 *m = curvature(s);
+	REAL dx = fabs(a->q.x - b->q.x), dy = fabs(a->q.y - b->q.y), k, c;
+	if (!m)
+		return 0;
+	if (!s->c1 &&
+	    (break_between(s->bt->bu, s->bt->nsu, fmin(a->q.x, b->q.x),
+	                   fmax(a->q.x, b->q.x)) ||
+	     break_between(s->bt->bv, s->bt->nsv, fmin(a->q.y, b->q.y),
+	                   fmax(a->q.y, b->q.y))))
+		return 0;
+	k = m->muu * dx * dx + 2.0 * m->muv * dx * dy + m->mvv * dy * dy;
+	c = dist3(sample_at(s, a), sample_at(s, b)) + s->noise;
+	return sqrt(c * c + 7.0 / 60.0 * k * k) +
+	           2.0 * LENGTH_PROBES *
+	               (s->noise + 1e-15 * (s->lip[0] + s->lip[1])) <=
+	       0.99 * PIECE_AIM * s->crt;
+}
+
+/* Segment from the sample *x (its start, a) to b; *x becomes the sample
+ * at b.  A segment the bound proves shorter than a piece is one piece
+ * whose chord fits: its end is all it emits, and nothing is evaluated
+ * (as the probes and the bisection would find). */
+static int
+sample_segment(struct sampler *s, struct sample *x, const point_r2 *b)
 {
 	REAL cl8[LENGTH_PROBES + 1], *cl = cl8;
-	struct length_probe lp = { segment_lengths, a, b, NULL, 0.0, 0.0 };
+	point_r2 a = x->q;
+	struct length_probe lp = { segment_lengths, &a, b, NULL, 0.0, 0.0,
+	                           x, { { 0.0, 0.0 }, { 0.0, 0.0, 0.0 }, 0 } };
+	struct sample xb;
 	int np = LENGTH_PROBES, rc;
-	double pieces = piece_table(s, &lp, &np, &cl);
+	double pieces;
+	sample_set(&xb, b->x, b->y);
+	if (bound_within(s, &a, b, LENGTH_PROBES, PIECE_AIM * s->crt) ||
+	    one_piece(s, x, &xb)) {
+		/* the chord fits: one_piece's is shorter than a piece */
+		if (over_budget(s, 1.0))
+			return -1;
+		*x = xb;
+		return push_point(s, b->x, b->y);
+	}
+	pieces = piece_table(s, &lp, &np, &cl);
 	if (pieces < 0.0)
 		rc = -1;
 	else {
 		if (!(pieces >= 1.0))
 			pieces = 1.0;
+		reuse_point(&xb, &lp.last);
 		rc = over_budget(s, pieces) ? -1
-		                            : sample_pieces(s, a, b, cl, np,
-		                                            (int)pieces);
+		                            : sample_pieces(s, &lp, cl, np,
+		                                            (int)pieces, x,
+		                                            &xb);
 	}
 	if (cl != cl8 && cl)
 		free(cl);
@@ -372,6 +563,7 @@ sample_polyline(struct sampler *s, const Trimming_curve_t *c)
 {
 	int n = c->num_vertices, i, first = s->npts;
 	const point_r2 *v = c->vertices;
+	struct sample x;
 	if (n < 1 || !v)
 		return 0;
 	/* A loop is closed whether or not it repeats its first point. */
@@ -379,11 +571,13 @@ sample_polyline(struct sampler *s, const Trimming_curve_t *c)
 		n--;
 	if (push_point(s, v[1].x, v[1].y))
 		return -1;
+	sample_set(&x, v[1].x, v[1].y);
 	for (i = 1; i <= n; i++) {
-		const point_r2 *a = &v[i], *b = &v[i < n ? i + 1 : 1];
-		if (a->x == b->x && a->y == b->y)
+		const point_r2 *b = &v[i < n ? i + 1 : 1];
+		if (v[i].x == b->x && v[i].y == b->y)
 			continue;
-		if (sample_segment(s, a, b))
+		/* x is at v[i]: where the last segment ended */
+		if (sample_segment(s, &x, b))
 			return -1;
 	}
 	/* The last point repeats the first. */
@@ -397,69 +591,71 @@ sample_polyline(struct sampler *s, const Trimming_curve_t *c)
  * NURBS trims: curves in the domain.
  * ---------------------------------------------------------------- */
 
+/* The sample at parameter x of curve c. */
+static void
+curve_sample(const nurbs_curve *c, REAL x, struct sample *o)
+{
+	trim_curve_point(c, x, &o->q, NULL);
+	o->have = 0;
+}
+
 static int
 bisect_curve(struct sampler *s, const nurbs_curve *c, REAL x0,
-             const point_r2 *q0, const point_r3 *p0, REAL x1,
-             const point_r2 *q1, const point_r3 *p1, int depth)
+             struct sample *a, REAL x1, struct sample *b, int depth)
 {
 	REAL xm = 0.5 * (x0 + x1);
-	point_r2 qm, qc;
-	point_r3 pm, pchord;
-	int split, have_pm = 0;
-	trim_curve_point(c, xm, &qm, NULL);
+	struct sample m;
+	point_r2 qc;
+	point_r3 pchord;
+	int split;
+	curve_sample(c, xm, &m);
 	/* Chord length, and how far the polyline's midpoint maps from
 	 * the curve's on the surface: the Lipschitz bound settles the
-	 * second test without evaluating when the two are near in the
+	 * tests without evaluating when the points are near in the
 	 * domain, which is the rule once the pieces are short; the
 	 * curve's midpoint on the surface is then only needed to split. */
-	qc.x = 0.5 * (q0->x + q1->x);
-	qc.y = 0.5 * (q0->y + q1->y);
-	split = dist3(p0, p1) > s->crt;
-	if (!split && !surely_close(s, &qm, &qc)) {
-		surf(s, qm.x, qm.y, &pm);
+	qc.x = 0.5 * (a->q.x + b->q.x);
+	qc.y = 0.5 * (a->q.y + b->q.y);
+	split = !chord_fits(s, a, b);
+	if (!split && !surely_close(s, &m.q, &qc)) {
 		surf(s, qc.x, qc.y, &pchord);
-		split = dist3(&pm, &pchord) > s->crt;
-		have_pm = 1;
+		split = dist3(sample_at(s, &m), &pchord) > s->crt;
 	}
 	if (depth >= MAX_BISECT || !split)
-		return push_point(s, q1->x, q1->y);
-	if (!have_pm)
-		surf(s, qm.x, qm.y, &pm);
-	if (bisect_curve(s, c, x0, q0, p0, xm, &qm, &pm, depth + 1))
+		return push_point(s, b->q.x, b->q.y);
+	if (bisect_curve(s, c, x0, a, xm, &m, depth + 1))
 		return -1;
-	return bisect_curve(s, c, xm, &qm, &pm, x1, q1, p1, depth + 1);
+	return bisect_curve(s, c, xm, &m, x1, b, depth + 1);
 }
 
 /* Cumulative surface length cl[0..np] at np + 1 equally spaced
  * parameters of [x0, x1] of curve c (cl[0] = 0). */
 static void
-curve_lengths(struct sampler *s, const nurbs_curve *c, REAL x0, REAL x1,
-              int np, REAL *cl)
+span_lengths(struct sampler *s, struct length_probe *lp, int np, REAL *cl)
 {
-	point_r2 q;
-	point_r3 prev, cur;
+	struct sample prev, cur;
+	REAL x0 = lp->x0, x1 = lp->x1;
 	int i;
-	trim_curve_point(c, x0, &q, NULL);
-	surf(s, q.x, q.y, &prev);
+	sample_at(s, lp->first);
+	prev = *lp->first;
 	cl[0] = 0.0;
 	for (i = 1; i <= np; i++) {
-		trim_curve_point(c, x0 + (x1 - x0) * i / np, &q, NULL);
-		surf(s, q.x, q.y, &cur);
-		cl[i] = cl[i - 1] + dist3(&prev, &cur);
+		curve_sample(lp->c, x0 + (x1 - x0) * i / np, &cur);
+		cl[i] = cl[i - 1] + dist3(&prev.p, sample_at(s, &cur));
 		prev = cur;
 	}
+	lp->last = prev;
 }
 
+/* The n pieces of the span after its first sample *x (left at the
+ * span's end). */
 static int
-curve_pieces(struct sampler *s, const nurbs_curve *c, REAL x0, REAL x1,
-             const REAL *cl, int np, int n)
+curve_pieces(struct sampler *s, const struct length_probe *lp,
+             const REAL *cl, int np, int n, struct sample *x)
 {
-	point_r2 q, qprev;
-	point_r3 p, pprev;
-	REAL xa = x0;
+	struct sample prev = *x, cur;
+	REAL x0 = lp->x0, x1 = lp->x1, xa = x0;
 	int i, k = 0;
-	trim_curve_point(c, x0, &qprev, NULL);
-	surf(s, qprev.x, qprev.y, &pprev);
 	for (i = 1; i <= n; i++) {
 		REAL xb = x1;
 		if (i < n) {
@@ -467,34 +663,30 @@ curve_pieces(struct sampler *s, const nurbs_curve *c, REAL x0, REAL x1,
 			                               &k);
 			xb = xb < xa ? xa : xb;
 		}
-		trim_curve_point(c, xb, &q, NULL);
-		surf(s, q.x, q.y, &p);
-		if (bisect_curve(s, c, xa, &qprev, &pprev, xb, &q, &p, 0))
+		curve_sample(lp->c, xb, &cur);
+		if (i == n)
+			reuse_point(&cur, &lp->last);
+		if (bisect_curve(s, lp->c, xa, &prev, xb, &cur, 0))
 			return -1;
-		qprev = q;
-		pprev = p;
+		prev = cur;
 		xa = xb;
 	}
+	*x = prev;
 	return 0;
 }
 
-/* Sample [x0, x1] of curve c, one knot span: pieces of equal surface
- * length as for polyline segments (at least 4 when curved), then
- * bisection where a chord or the curve's midpoint is off by more than
- * CRT. */
-static void
-span_lengths(struct sampler *s, const struct length_probe *lp, int np,
-             REAL *cl)
-{
-	curve_lengths(s, lp->c, lp->x0, lp->x1, np, cl);
-}
-
+/* Sample [x0, x1] of curve c, one knot span, from its first sample *x
+ * (left at the span's end): pieces of equal surface length as for
+ * polyline segments (at least 4 when curved), then bisection where a
+ * chord or the curve's midpoint is off by more than CRT. */
 static int
-sample_span(struct sampler *s, const nurbs_curve *c, REAL x0, REAL x1)
+sample_span(struct sampler *s, const nurbs_curve *c, REAL x0, REAL x1,
+            struct sample *x)
 {
 	REAL cl16[2 * LENGTH_PROBES + 1], *cl = cl16;
 	REAL least = c->deg > 1 ? 4.0 : 1.0;
-	struct length_probe lp = { span_lengths, NULL, NULL, c, x0, x1 };
+	struct length_probe lp = { span_lengths, NULL, NULL, c, x0, x1,
+	                           x, { { 0.0, 0.0 }, { 0.0, 0.0, 0.0 }, 0 } };
 	int np = 2 * LENGTH_PROBES, rc;
 	double pieces = piece_table(s, &lp, &np, &cl);
 	if (pieces < 0.0)
@@ -503,8 +695,8 @@ sample_span(struct sampler *s, const nurbs_curve *c, REAL x0, REAL x1)
 		if (!(pieces >= least))
 			pieces = least;
 		rc = over_budget(s, pieces) ? -1
-		                            : curve_pieces(s, c, x0, x1, cl,
-		                                           np, (int)pieces);
+		                            : curve_pieces(s, &lp, cl, np,
+		                                           (int)pieces, x);
 	}
 	if (cl != cl16 && cl)
 		free(cl);
@@ -516,7 +708,7 @@ sample_nurbs(struct sampler *s, const nurbs_curve *c)
 {
 	REAL k0, k1, prev;
 	int i, first = s->npts;
-	point_r2 q;
+	struct sample x;
 	if (c->deg < 1 || c->ncp <= c->deg || c->nk != c->ncp + c->deg + 1 ||
 	    !c->cp || !c->knot)
 		return s->failed = trim_error_set(_TRIM_ERR_GENERIC,
@@ -530,19 +722,20 @@ sample_nurbs(struct sampler *s, const nurbs_curve *c)
 		return s->failed = trim_error_set(_TRIM_ERR_GENERIC,
 		                                  "NURBS trim with an empty "
 		                                  "knot range");
-	trim_curve_point(c, 0.0, &q, NULL);
-	if (push_point(s, q.x, q.y))
+	curve_sample(c, 0.0, &x);
+	if (push_point(s, x.q.x, x.q.y))
 		return -1;
 	prev = 0.0;
 	for (i = c->deg + 2; i <= c->ncp + 1; i++) {
-		REAL x = (c->knot[i] - k0) / (k1 - k0);
+		REAL xk = (c->knot[i] - k0) / (k1 - k0);
 		if (i == c->ncp + 1)
-			x = 1.0;
-		if (!(x > prev))
+			xk = 1.0;
+		if (!(xk > prev))
 			continue;
-		if (sample_span(s, c, prev, x))
+		/* x is the sample at prev: where the last span ended */
+		if (sample_span(s, c, prev, xk, &x))
 			return -1;
-		prev = x;
+		prev = xk;
 	}
 	if (s->npts - first > 1 && s->pt[s->npts - 1].x == s->pt[first].x &&
 	    s->pt[s->npts - 1].y == s->pt[first].y)
@@ -611,12 +804,14 @@ trim_sample_tree(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
 	memset(&s, 0, sizeof s);
 	s.nurbs = nurbs;
 	s.crt = crt;
-	trim_sample_lipschitz(nurbs, s.lip);
+	lipschitz(nurbs, s.lip, &s.noise);
 	s.loop = calloc((size_t)(n > 0 ? n : 1), sizeof *s.loop);
 	if (!s.loop)
 		return trim_error_set(_TRIM_ERR_GENERIC,
 		                      "out of memory for %d trims", n);
 	rc = trim_tree_walk(tree, visit_curve, &s);
+	if (s.bt)
+		trim_bounds_release(s.bt);
 	if (rc) {
 		free(s.loop);
 		free(s.pt);
