@@ -381,14 +381,22 @@ trim_nurbs_deriv1(const nurbs_surface *nb, REAL s, REAL t, point_r3 *p,
 		*p = pt;
 }
 
+/* Two doubles, for sums done two coordinates at a time (GCC vector
+ * extensions: SSE2 on x86-64, plain pairs elsewhere); may_alias and
+ * aligned(8) so that it loads pairs of control point coordinates in
+ * place.  Each lane does the operations of the scalar code. */
+typedef double pair2 __attribute__((vector_size(16), aligned(8), may_alias));
+
 /* The point at the located l, for degrees p, q: always inlined, so the
  * common degrees get loops the compiler unrolls (the same operations in
- * the same order as for any degree). */
+ * the same order as for any degree).  Sums in pairs (x, y) and (z, w):
+ * w's term is b times 1, which is b. */
 static inline __attribute__((always_inline)) void
 point_at(const nurbs_surface *nb, int p, int q, const struct locus *l,
     point_r3 *o)
 {
-	REAL nu[MAXD + 1], nv[MAXD + 1], a[4] = { 0 };
+	REAL nu[MAXD + 1], nv[MAXD + 1];
+	pair2 a01 = { 0.0, 0.0 }, a23 = { 0.0, 0.0 };
 	int i, j;
 	trim_nurbs_basis(nb->ku + 1, p, l->ku, l->u, nu, NULL);
 	trim_nurbs_basis(nb->kv + 1, q, l->kv, l->v, nv, NULL);
@@ -396,23 +404,35 @@ point_at(const nurbs_surface *nb, int p, int q, const struct locus *l,
 	for (i = 0; i <= p; i++) {
 		const point_r4 *row
 		    = nb->cp + (l->ku - p + i) * nb->ncpv + (l->kv - q) + 1;
-		REAL r[4] = { 0 };
+		pair2 r01 = { 0.0, 0.0 }, r23 = { 0.0, 0.0 }, n;
 #pragma GCC unroll 8
 		for (j = 0; j <= q; j++) {
 			REAL b = nv[j] * row[j].w;
-			r[0] += b * row[j].x;
-			r[1] += b * row[j].y;
-			r[2] += b * row[j].z;
-			r[3] += b;
+			pair2 bb = { b, b }, z1 = { row[j].z, 1.0 };
+			r01 += bb * *(const pair2 *)&row[j].x;
+			r23 += bb * z1;
 		}
-		a[0] += nu[i] * r[0];
-		a[1] += nu[i] * r[1];
-		a[2] += nu[i] * r[2];
-		a[3] += nu[i] * r[3];
+		n = (pair2){ nu[i], nu[i] };
+		a01 += n * r01;
+		a23 += n * r23;
 	}
-	o->x = a[0] / a[3];
-	o->y = a[1] / a[3];
-	o->z = a[2] / a[3];
+	o->x = a01[0] / a23[1];
+	o->y = a01[1] / a23[1];
+	o->z = a23[0] / a23[1];
+}
+
+/* point_at for the degrees at hand, the common ones unrolled. */
+static void
+point_at_any(const nurbs_surface *nb, const struct locus *l, point_r3 *p)
+{
+	if (nb->degu == 3 && nb->degv == 3)
+		point_at(nb, 3, 3, l, p);
+	else if (nb->degu == 2 && nb->degv == 2)
+		point_at(nb, 2, 2, l, p);
+	else if (nb->degu == 1 && nb->degv == 1)
+		point_at(nb, 1, 1, l, p);
+	else
+		point_at(nb, nb->degu, nb->degv, l, p);
 }
 
 void
@@ -439,12 +459,7 @@ trim_nurbs_point_hint(
 		l.v = v1;
 	l.ku = trim_nurbs_span_hint(U, nb->degu, nb->ncpu - 1, l.u, &hint[0]);
 	l.kv = trim_nurbs_span_hint(V, nb->degv, nb->ncpv - 1, l.v, &hint[1]);
-	if (nb->degu == 3 && nb->degv == 3)
-		point_at(nb, 3, 3, &l, p);
-	else if (nb->degu == 2 && nb->degv == 2)
-		point_at(nb, 2, 2, &l, p);
-	else
-		point_at(nb, nb->degu, nb->degv, &l, p);
+	point_at_any(nb, &l, p);
 }
 
 void
@@ -456,12 +471,7 @@ trim_nurbs_point(const nurbs_surface *nb, REAL s, REAL t, point_r3 *p)
 		return;
 	}
 	locate(nb, s, t, &l);
-	if (nb->degu == 3 && nb->degv == 3)
-		point_at(nb, 3, 3, &l, p);
-	else if (nb->degu == 2 && nb->degv == 2)
-		point_at(nb, 2, 2, &l, p);
-	else
-		point_at(nb, nb->degu, nb->degv, &l, p);
+	point_at_any(nb, &l, p);
 }
 
 static void
@@ -567,8 +577,8 @@ axpy3(point_r3 *o, REAL a, const point_r3 *x, REAL b, const point_r3 *y)
 	o->z = a * x->z + b * y->z;
 }
 
-int
-trim_nurbs_regular_normal(
+static inline __attribute__((always_inline)) int
+regular_normal(
     const point_r3 *p, const point_r3 *ds, const point_r3 *dt, point_r3 *n)
 {
 	const REAL tol2 = DEGENERATE_TOL * DEGENERATE_TOL;
@@ -587,6 +597,13 @@ trim_nurbs_regular_normal(
 	n->y = c.y * f;
 	n->z = c.z * f;
 	return 1;
+}
+
+int
+trim_nurbs_regular_normal(
+    const point_r3 *p, const point_r3 *ds, const point_r3 *dt, point_r3 *n)
+{
+	return regular_normal(p, ds, dt, n);
 }
 
 static int
@@ -672,13 +689,38 @@ trim_nurbs_normal(const nurbs_surface *nb, REAL s, REAL t, point_r3 *n)
  * Trimming curves
  * =================================================================== */
 
+/* The homogeneous point a (x w, y w, w) of curve c at knot-range u in
+ * span k for degree p, and its derivative ad when ad != NULL (inlined:
+ * constant degrees unroll, and a point alone skips the derivative's
+ * sums). */
+static inline __attribute__((always_inline)) void
+curve_sum(const nurbs_curve *c, int p, int k, REAL u, REAL a[3], REAL *ad)
+{
+	REAL n[MAXD + 1], dn[MAXD + 1];
+	const point_r3 *q = &c->cp[k - p + 1];
+	int i;
+	trim_nurbs_basis(c->knot + 1, p, k, u, n, ad ? dn : NULL);
+	a[0] = a[1] = a[2] = 0.0;
+	if (ad)
+		ad[0] = ad[1] = ad[2] = 0.0;
+#pragma GCC unroll 8
+	for (i = 0; i <= p; i++) {
+		REAL h0 = q[i].x * q[i].z, h1 = q[i].y * q[i].z, h2 = q[i].z;
+		a[0] += n[i] * h0, a[1] += n[i] * h1, a[2] += n[i] * h2;
+		if (ad) {
+			ad[0] += dn[i] * h0, ad[1] += dn[i] * h1;
+			ad[2] += dn[i] * h2;
+		}
+	}
+}
+
 void
 trim_curve_point(const nurbs_curve *c, REAL x, point_r2 *p, point_r2 *dp)
 {
-	REAL n[MAXD + 1], dn[MAXD + 1], a[3] = { 0 }, ad[3] = { 0 };
+	REAL a[3], ad[3], *pd = dp ? ad : NULL;
 	const REAL *U;
 	REAL u0, u1, u, px, py;
-	int k, i;
+	int k;
 	if (!c || c->deg < 1 || c->deg > MAXD) {
 		if (p)
 			p->x = p->y = NAN;
@@ -693,22 +735,12 @@ trim_curve_point(const nurbs_curve *c, REAL x, point_r2 *p, point_r2 *dp)
 	if (u > u1)
 		u = u1;
 	k = trim_nurbs_span0(U, c->deg, c->ncp - 1, u);
-	/* Without dN, trim_nurbs_basis() makes the same N with the same operations. */
-	if (c->deg == 3)
-		trim_nurbs_basis(U, 3, k, u, n, dp ? dn : NULL);
-	else if (c->deg == 2)
-		trim_nurbs_basis(U, 2, k, u, n, dp ? dn : NULL);
+	if (c->deg == 2 && !dp)
+		curve_sum(c, 2, k, u, a, NULL);
+	else if (c->deg == 3 && !dp)
+		curve_sum(c, 3, k, u, a, NULL);
 	else
-		trim_nurbs_basis(U, c->deg, k, u, n, dp ? dn : NULL);
-	if (!dp)
-		memset(dn, 0, sizeof dn);
-	for (i = 0; i <= c->deg; i++) {
-		const point_r3 *q = &c->cp[k - c->deg + i + 1];
-		REAL h[3] = { q->x * q->z, q->y * q->z, q->z };
-		a[0] += n[i] * h[0], a[1] += n[i] * h[1], a[2] += n[i] * h[2];
-		ad[0] += dn[i] * h[0], ad[1] += dn[i] * h[1];
-		ad[2] += dn[i] * h[2];
-	}
+		curve_sum(c, c->deg, k, u, a, pd);
 	px = a[0] / a[2];
 	py = a[1] / a[2];
 	if (p) {
@@ -724,6 +756,13 @@ trim_curve_point(const nurbs_curve *c, REAL x, point_r2 *p, point_r2 *dp)
 /* =====================================================================
  * Prepared evaluator
  * =================================================================== */
+
+/* REALs per column cache entry for degree p: s, span, N, dN. */
+static int
+col_stride(int p)
+{
+	return 2 * (p + 1) + 2;
+}
 
 static int
 prepare_oom(struct trim_nurbs_prepared *pr, const nurbs_surface *nb)
@@ -750,6 +789,14 @@ trim_nurbs_prepare(struct trim_nurbs_prepared *pr, const nurbs_surface *nb)
 	pr->rowgen = calloc((size_t)nb->ncpu, sizeof *pr->rowgen);
 	if (!pr->ku || !pr->kv || !pr->hw || !pr->rowq || !pr->rowgen)
 		return prepare_oom(pr, nb);
+	if (nb->degu <= TRIM_NURBS_COL_DEGREE) {
+		size_t e = (size_t)col_stride(nb->degu);
+		pr->col = malloc(TRIM_NURBS_COL_ENTRIES * e * sizeof *pr->col);
+		if (!pr->col)
+			return prepare_oom(pr, nb);
+		for (i = 0; i < TRIM_NURBS_COL_ENTRIES; i++)
+			pr->col[(size_t)i * e] = NAN; /* equal to no s */
+	}
 	pr->nurbs = nb;
 	pr->p = nb->degu;
 	pr->q = nb->degv;
@@ -787,6 +834,7 @@ trim_nurbs_prepared_free(struct trim_nurbs_prepared *pr)
 	free(pr->hw);
 	free(pr->rowq);
 	free(pr->rowgen);
+	free(pr->col);
 	free(pr->uinv);
 	free(pr->vinv);
 	memset(pr, 0, sizeof *pr);
@@ -845,63 +893,121 @@ row_column(struct trim_nurbs_prepared *pr, int q, int i)
 	return o;
 }
 
-/* The homogeneous point and its partials at s in span k, for degrees
- * p, q (inlined, so that constant degrees unroll). */
-static inline __attribute__((always_inline)) void
-prepared_sum(struct trim_nurbs_prepared *pr, int p, int q, int k, REAL s,
-    REAL a[4], REAL as[4], REAL at[4])
+/* The column cache entry of s: its slot's, which holds s or is to be
+ * filled for it. */
+static inline REAL *
+col_entry(const struct trim_nurbs_prepared *pr, REAL s)
 {
-	REAL nu[MAXD + 1], dnu[MAXD + 1];
-	int i, c;
-	basis_inv(pr->ku, p, k, s,
-	    pr->uinv + (size_t)k * (size_t)(p * (p + 1) / 2), nu, dnu);
+	unsigned long long bits;
+	unsigned slot;
+	memcpy(&bits, &s, sizeof bits);
+	slot = (unsigned)((bits * 0x9E3779B97F4A7C15ull) >> 56);
+	return pr->col + (size_t)slot * (size_t)col_stride(pr->p);
+}
+
+/* The span of s (in [0, 1]), from the last one when it holds s. */
+static inline int
+prepared_span(struct trim_nurbs_prepared *pr, REAL s)
+{
+	const REAL *U = pr->ku;
+	int k = pr->last_span;
+	/* Points come in rows: the span of the last s usually holds s. */
+	if (!(U[k] <= s && s < U[k + 1]))
+		pr->last_span = k = trim_nurbs_span0(U, pr->p, pr->ncpu - 1, s);
+	return k;
+}
+
+/* The u basis nu, dnu at s and its span *k: from the column cache when
+ * it has s (the same values: they were computed the same way), else
+ * computed, and cached.  Returns where N and dN are. */
+static inline __attribute__((always_inline)) const REAL *
+prepared_ubasis(struct trim_nurbs_prepared *pr, int p, REAL s, int *k,
+    REAL *buf)
+{
+	REAL *e = pr->col ? col_entry(pr, s) : NULL, *o = buf;
+	/* bits, not values: 0 and -0 may give bases that differ in the
+	 * signs of zeros */
+	if (e && memcmp(e, &s, sizeof s) == 0) {
+		*k = (int)e[1];
+		return e + 2;
+	}
+	*k = prepared_span(pr, s);
+	if (e) {
+		e[0] = s;
+		e[1] = (REAL)*k;
+		o = e + 2;
+	}
+	basis_inv(pr->ku, p, *k, s,
+	    pr->uinv + (size_t)*k * (size_t)(p * (p + 1) / 2), o, o + p + 1);
+	return o;
+}
+
+/* The homogeneous point and its partials at s, for degrees p, q
+ * (inlined, so that constant degrees unroll), in pairs: a[0] = (x, y),
+ * a[1] = (z, w) of the point, as and at of its partials (each lane the
+ * operations of a scalar sum, in the same order). */
+static inline __attribute__((always_inline)) void
+prepared_sum(struct trim_nurbs_prepared *pr, int p, int q, REAL s,
+    pair2 a[2], pair2 as[2], pair2 at[2])
+{
+	REAL buf[2 * (MAXD + 1)];
+	const pair2 zero = { 0.0, 0.0 };
+	int i, k;
+	const REAL *nu = prepared_ubasis(pr, p, s, &k, buf), *dnu = nu + p + 1;
+	a[0] = a[1] = as[0] = as[1] = at[0] = at[1] = zero;
 #pragma GCC unroll 8
 	for (i = 0; i <= p; i++) {
 		const REAL *o = row_column(pr, q, k - p + i);
-		REAL n = nu[i], d = dnu[i];
-		for (c = 0; c < 4; c++) {
-			a[c] += n * o[c];
-			as[c] += d * o[c];
-			at[c] += n * o[4 + c];
-		}
+		pair2 n = { nu[i], nu[i] }, d = { dnu[i], dnu[i] };
+		pair2 o0 = *(const pair2 *)o, o1 = *(const pair2 *)(o + 2);
+		a[0] += n * o0, a[1] += n * o1;
+		as[0] += d * o0, as[1] += d * o1;
+		at[0] += n * *(const pair2 *)(o + 4);
+		at[1] += n * *(const pair2 *)(o + 6);
 	}
+}
+
+/* Point and partials at (s, t) (inlined into the two entry points). */
+static inline __attribute__((always_inline)) void
+prepared_eval(struct trim_nurbs_prepared *pr, REAL s, REAL t, point_r3 *p,
+    point_r3 *ds, point_r3 *dt)
+{
+	pair2 a[2], as[2], at[2];
+	REAL iw;
+	point_r3 pt;
+	s = clamp01(s);
+	t = clamp01(t);
+	if (pr->row_span < 0 || t != pr->row_t)
+		set_row(pr, t);
+	if (pr->p == 3 && pr->q == 3)
+		prepared_sum(pr, 3, 3, s, a, as, at);
+	else if (pr->p == 1 && pr->q == 1)
+		prepared_sum(pr, 1, 1, s, a, as, at);
+	else
+		prepared_sum(pr, pr->p, pr->q, s, a, as, at);
+	iw = 1.0 / a[1][1];
+	pt.x = a[0][0] * iw;
+	pt.y = a[0][1] * iw;
+	pt.z = a[1][0] * iw;
+	if (ds) {
+		ds->x = (as[0][0] - as[1][1] * pt.x) * iw;
+		ds->y = (as[0][1] - as[1][1] * pt.y) * iw;
+		ds->z = (as[1][0] - as[1][1] * pt.z) * iw;
+	}
+	if (dt) {
+		dt->x = (at[0][0] - at[1][1] * pt.x) * iw;
+		dt->y = (at[0][1] - at[1][1] * pt.y) * iw;
+		dt->z = (at[1][0] - at[1][1] * pt.z) * iw;
+	}
+	if (p)
+		*p = pt;
 }
 
 void
 trim_nurbs_prepared_eval(struct trim_nurbs_prepared *pr, REAL s, REAL t,
     point_r3 *p, point_r3 *ds, point_r3 *dt)
 {
-	REAL a[4] = { 0 }, as[4] = { 0 }, at[4] = { 0 }, iw;
-	const REAL *U = pr->ku;
-	point_r3 pt;
-	int k = pr->last_span;
-	s = clamp01(s);
-	t = clamp01(t);
-	if (pr->row_span < 0 || t != pr->row_t)
-		set_row(pr, t);
-	/* Points come in rows: the span of the last s usually holds s. */
-	if (!(U[k] <= s && s < U[k + 1]))
-		pr->last_span = k = trim_nurbs_span0(U, pr->p, pr->ncpu - 1, s);
-	if (pr->p == 3 && pr->q == 3)
-		prepared_sum(pr, 3, 3, k, s, a, as, at);
-	else
-		prepared_sum(pr, pr->p, pr->q, k, s, a, as, at);
-	iw = 1.0 / a[3];
-	pt.x = a[0] * iw;
-	pt.y = a[1] * iw;
-	pt.z = a[2] * iw;
-	if (ds) {
-		ds->x = (as[0] - as[3] * pt.x) * iw;
-		ds->y = (as[1] - as[3] * pt.y) * iw;
-		ds->z = (as[2] - as[3] * pt.z) * iw;
-	}
-	if (dt) {
-		dt->x = (at[0] - at[3] * pt.x) * iw;
-		dt->y = (at[1] - at[3] * pt.y) * iw;
-		dt->z = (at[2] - at[3] * pt.z) * iw;
-	}
-	if (p)
-		*p = pt;
+	prepared_eval(pr, s, t, p, ds, dt);
 }
 
 void
@@ -909,8 +1015,8 @@ trim_nurbs_prepared_normal(
     struct trim_nurbs_prepared *pr, REAL s, REAL t, point_r3 *p, point_r3 *n)
 {
 	point_r3 pt, ds, dt;
-	trim_nurbs_prepared_eval(pr, s, t, &pt, &ds, &dt);
-	if (!trim_nurbs_regular_normal(&pt, &ds, &dt, n))
+	prepared_eval(pr, s, t, &pt, &ds, &dt);
+	if (!regular_normal(&pt, &ds, &dt, n))
 		fallback_normal(pr->nurbs, s, t, n);
 	if (p)
 		*p = pt;
