@@ -488,34 +488,62 @@ break_between(const REAL *b, int n, REAL lo, REAL hi)
 	return c < n && b[c] < hi;
 }
 
+/* A bound of the surface length of segment ab whose computed chord is
+ * c: along the segment g(t) = S(a + t (b - a)) has |g''| <= K (the
+ * second-derivative bounds), so |g' - (g(1) - g(0))| <= K (t^2 + (1 -
+ * t)^2) / 2 and, the mean of g' being the chord, the length is at most
+ * sqrt(c^2 + 7 K^2 / 60) (Cauchy-Schwarz).  Only where g' is
+ * Lipschitz: a C1 surface, or a segment within one knot span; HUGE_VAL
+ * elsewhere and without bounds. */
+static REAL
+arc_bound(struct sampler *s, const point_r2 *a, const point_r2 *b, REAL c)
+{
+	const trim_bound2 *m = curvature(s);
+	REAL dx = fabs(a->x - b->x), dy = fabs(a->y - b->y), k;
+	if (!m)
+		return HUGE_VAL;
+	if (!s->c1 &&
+	    (break_between(s->bt->bu, s->bt->nsu, fmin(a->x, b->x),
+	                   fmax(a->x, b->x)) ||
+	     break_between(s->bt->bv, s->bt->nsv, fmin(a->y, b->y),
+	                   fmax(a->y, b->y))))
+		return HUGE_VAL;
+	k = m->muu * dx * dx + 2.0 * m->muv * dx * dy + m->mvv * dy * dy;
+	c += s->noise;
+	return sqrt(c * c + 7.0 / 60.0 * k * k);
+}
+
 /* Whether segment ab is one piece for the probes (their chords sum to
- * at most PIECE_AIM CRT), proved from its chord c alone: along the
- * segment g(t) = S(a + t (b - a)) has |g''| <= K (the second-derivative
- * bounds), so |g' - (g(1) - g(0))| <= K (t^2 + (1 - t)^2) / 2 and, the
- * mean of g' being the chord, the length is at most sqrt(c^2 + 7 K^2 /
- * 60) (Cauchy-Schwarz); the probes' polyline is never longer.  Only
- * where g' is Lipschitz: a C1 surface, or a segment within one knot
- * span.  Margins for the rounding of the chords and of the probes'
- * positions (a few units of roundoff in the domain). */
+ * at most PIECE_AIM CRT), proved from its chord alone: the probes'
+ * polyline is never longer than the arc.  Margins for the rounding of
+ * the probes' chords and positions (a few units of roundoff in the
+ * domain). */
 static int
 one_piece(struct sampler *s, struct sample *a, struct sample *b)
 {
-	const trim_bound2 *m = curvature(s);
-	REAL dx = fabs(a->q.x - b->q.x), dy = fabs(a->q.y - b->q.y), k, c;
-	if (!m)
-		return 0;
-	if (!s->c1 &&
-	    (break_between(s->bt->bu, s->bt->nsu, fmin(a->q.x, b->q.x),
-	                   fmax(a->q.x, b->q.x)) ||
-	     break_between(s->bt->bv, s->bt->nsv, fmin(a->q.y, b->q.y),
-	                   fmax(a->q.y, b->q.y))))
-		return 0;
-	k = m->muu * dx * dx + 2.0 * m->muv * dx * dy + m->mvv * dy * dy;
-	c = dist3(sample_at(s, a), sample_at(s, b)) + s->noise;
-	return sqrt(c * c + 7.0 / 60.0 * k * k) +
+	REAL c = dist3(sample_at(s, a), sample_at(s, b));
+	return arc_bound(s, &a->q, &b->q, c) +
 	           2.0 * LENGTH_PROBES *
 	               (s->noise + 1e-15 * (s->lip[0] + s->lip[1])) <=
 	       0.99 * PIECE_AIM * s->crt;
+}
+
+REAL
+trim_sample_arc_bound(const nurbs_surface *nurbs, const point_r2 *a,
+                      const point_r2 *b)
+{
+	struct sampler s;
+	point_r3 pa, pb;
+	REAL r;
+	memset(&s, 0, sizeof s);
+	s.nurbs = nurbs;
+	lipschitz(nurbs, s.lip, &s.noise);
+	trim_nurbs_point(nurbs, a->x, a->y, &pa);
+	trim_nurbs_point(nurbs, b->x, b->y, &pb);
+	r = arc_bound(&s, a, b, dist3(&pa, &pb));
+	if (s.bt)
+		trim_bounds_release(s.bt);
+	return r;
 }
 
 /* Segment from the sample *x (its start, a) to b; *x becomes the sample

@@ -38,6 +38,14 @@ int trim_sample_tree(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
  * surface evaluations whose test it already decides. */
 void trim_sample_lipschitz(const nurbs_surface *nurbs, REAL lip[2]);
 
+/* A bound of the length of the surface curve S(a + t (b - a)), t in
+ * [0, 1], from its chord and the second-derivative bounds of bounds.h:
+ * what lets the sampler skip the length probes of a segment shorter
+ * than a piece.  HUGE_VAL where it has none (a segment across a knot
+ * line where the surface is not C1, no bounds table). */
+REAL trim_sample_arc_bound(const nurbs_surface *nurbs, const point_r2 *a,
+                           const point_r2 *b);
+
 /* Free the arrays of loops and zero it. */
 void trim_loops_clear(struct trim_loops *loops);
 

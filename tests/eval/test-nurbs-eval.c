@@ -272,6 +272,49 @@ eval_prepared_matches_plain(void)
 	}
 }
 
+/* The prepared evaluator's values depend on (s, t) alone, not on what
+ * it evaluated before: its row and column caches (the column cache is
+ * direct-mapped, so more than its 256 entries of distinct s collide)
+ * give the bits a fresh evaluator gives, in grid order, shuffled, and
+ * for s = -0 and 0. */
+static void
+eval_prepared_caches_exact(void)
+{
+	nurbs_surface *n[3];
+	int i, k;
+	n[0] = ts_wave(9, 0.3);
+	n[1] = ts_sphere(1.0, 0.2, 0, 0);
+	n[2] = ts_random(5, 7, 11, 12, 0, 2);
+	for (i = 0; i < 3; i++) {
+		struct trim_nurbs_prepared pr;
+		int same = 1;
+		CHECK_INT(trim_nurbs_prepare(&pr, n[i]), 0);
+		for (k = 0; k < 3000; k++) {
+			/* 600 columns, rows of 10; then random repeats */
+			double s = k < 2000 ? (k % 600) / 599.0
+			                    : ((int)(ts_rand() * 600)) / 599.0;
+			double t = k < 2000 ? (k / 200) / 9.0 : ts_rand();
+			struct trim_nurbs_prepared fresh;
+			point_r3 p, ds, dt, q, qs, qt, nn, nq;
+			if (k % 97 == 0)
+				s = k % 2 ? -0.0 : 0.0;
+			trim_nurbs_prepared_eval(&pr, s, t, &p, &ds, &dt);
+			trim_nurbs_prepared_normal(&pr, s, t, NULL, &nn);
+			trim_nurbs_prepare(&fresh, n[i]);
+			trim_nurbs_prepared_eval(&fresh, s, t, &q, &qs, &qt);
+			trim_nurbs_prepared_normal(&fresh, s, t, NULL, &nq);
+			trim_nurbs_prepared_free(&fresh);
+			same &= memcmp(&p, &q, sizeof p) == 0 &&
+			        memcmp(&ds, &qs, sizeof ds) == 0 &&
+			        memcmp(&dt, &qt, sizeof dt) == 0 &&
+			        memcmp(&nn, &nq, sizeof nn) == 0;
+		}
+		CHECK_MSG(same, "surface %d: cached values differ", i);
+		trim_nurbs_prepared_free(&pr);
+		ts_free(n[i]);
+	}
+}
+
 /* On the sphere the normal is the radius direction everywhere, poles
  * and seams included: finite, unit, and pointing the right way. */
 static void
@@ -358,6 +401,9 @@ eval_trimming_curve_circle(void)
 		double x = i / 100.0, h = 1e-6;
 		trim_curve_point(&cv, x, &p, &dp);
 		CHECK_NEAR(hypot(p.x - 0.5, p.y - 0.5), 0.3, 1e-14);
+		/* a point alone (no derivative sums) is the same point */
+		trim_curve_point(&cv, x, &a, NULL);
+		CHECK(a.x == p.x && a.y == p.y);
 		if (i > 0 && i < 100 && i % 25 != 0) {
 			trim_curve_point(&cv, x + h, &a, NULL);
 			trim_curve_point(&cv, x - h, &b, NULL);
@@ -380,6 +426,7 @@ main(void)
 	TL_RUN(eval_check_rejects_bad_surfaces);
 	TL_RUN(eval_clamps_parameters);
 	TL_RUN(eval_prepared_matches_plain);
+	TL_RUN(eval_prepared_caches_exact);
 	TL_RUN(eval_normals_at_poles_and_seams);
 	TL_RUN(eval_normal_at_collapsed_edge);
 	TL_RUN(eval_trimming_curve_circle);

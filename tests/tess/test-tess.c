@@ -724,6 +724,62 @@ tess_lipschitz_bound(void)
 		ts_free(s[k]);
 }
 
+/* The arc-length bound that lets the sampler skip a segment's length
+ * probes must hold: a fine polyline along random segments (short and
+ * long) is never longer, on smooth, rational, C1 and C0 surfaces; it is
+ * tight on short segments; and it refuses segments across a knot line
+ * where the surface is only C0 (there the derivative jumps). */
+static void
+tess_arc_bound(void)
+{
+	nurbs_surface *s[5];
+	int k, i, j, ok = 1, finite = 0, tight = 0;
+	s[0] = ts_wave(6, 0.3);
+	s[1] = ts_random(3, 3, 8, 8, 1, 1);
+	s[2] = ts_random(3, 2, 7, 6, 0, 2); /* C1 in u, C0 in v */
+	s[3] = ts_random(1, 1, 4, 5, 1, 1); /* C0 at every knot */
+	s[4] = ts_sphere(2.0, 1.0, 0.0, -1.0);
+	for (k = 0; k < 5; k++) {
+		for (i = 0; i < 300; i++) {
+			REAL r = i % 3 == 0 ? 0.3 : (i % 3 == 1 ? 0.03 : 0.003);
+			point_r2 a = { ts_rand(), ts_rand() }, b;
+			point_r3 p0, p1;
+			REAL len = 0.0, bound;
+			b.x = fmin(1.0, fmax(0.0, a.x + r * (ts_rand() - 0.5)));
+			b.y = fmin(1.0, fmax(0.0, a.y + r * (ts_rand() - 0.5)));
+			bound = trim_sample_arc_bound(s[k], &a, &b);
+			if (!(bound < HUGE_VAL))
+				continue;
+			finite++;
+			trim_nurbs_point(s[k], a.x, a.y, &p0);
+			for (j = 1; j <= 2000; j++) {
+				REAL t = j / 2000.0;
+				trim_nurbs_point(s[k], a.x + (b.x - a.x) * t,
+				                 a.y + (b.y - a.y) * t, &p1);
+				len += dist3(&p0, &p1);
+				p0 = p1;
+			}
+			ok &= len <= bound * (1.0 + 1e-9) + 1e-12;
+			tight += r < 0.01 && len > 0.0 && bound < 1.01 * len;
+		}
+	}
+	CHECK(ok);
+	CHECK(finite > 800);
+	CHECK(tight > 100);
+	/* across the degree 1 surface's interior knot lines: refused */
+	for (i = s[3]->degu + 2; i <= s[3]->ncpu; i++) {
+		const REAL *ku = s[3]->ku;
+		REAL x = (ku[i] - ku[2]) / (ku[s[3]->ncpu + 1] - ku[2]);
+		point_r2 a = { x - 0.01, 0.5 }, b = { x + 0.01, 0.5 };
+		point_r2 c = { x + 0.001, 0.5 }, d = { x + 0.002, 0.5 };
+		CHECK(!(trim_sample_arc_bound(s[3], &a, &b) < HUGE_VAL));
+		/* and accepted within a span, up to the knot line */
+		CHECK(trim_sample_arc_bound(s[3], &c, &d) < HUGE_VAL);
+	}
+	for (k = 0; k < 5; k++)
+		ts_free(s[k]);
+}
+
 /* Trim points are mapped by their own evaluator (not the row cache of
  * the grid points): every point and normal must agree with the plain
  * evaluators, on rational surfaces and near collapsed edges too. */
@@ -843,6 +899,7 @@ main(void)
 	TL_RUN(tess_grid_refinement_and_error);
 	TL_RUN(tess_linear_growth);
 	TL_RUN(tess_lipschitz_bound);
+	TL_RUN(tess_arc_bound);
 	TL_RUN(tess_mapping_of_trim_points);
 	TL_RUN(tess_grid_memo);
 	TL_RUN(tess_bad_arguments);
