@@ -96,19 +96,22 @@ static int *
 row_order(const Trimmed_surface_t *ts)
 {
 	int n = ts->npt, i;
-	int *start = calloc((size_t)n + 2, sizeof *start);
+	int *start = calloc(2 * (size_t)n + 3, sizeof *start);
 	int *ord = malloc(((size_t)n + 1) * sizeof *ord);
+	int *bucket = start + n + 2; /* [1..n] */
 	if (!start || !ord) {
 		free(start);
 		free(ord);
 		return NULL;
 	}
-	for (i = 1; i <= n; i++)
-		start[row_bucket(ts->domain.pt[i].y, n) + 1]++;
+	for (i = 1; i <= n; i++) {
+		bucket[i] = row_bucket(ts->domain.pt[i].y, n);
+		start[bucket[i] + 1]++;
+	}
 	for (i = 1; i <= n; i++)
 		start[i] += start[i - 1];
 	for (i = 1; i <= n; i++)
-		ord[start[row_bucket(ts->domain.pt[i].y, n)]++] = i;
+		ord[start[bucket[i]]++] = i;
 	free(start);
 	return ord;
 }
@@ -205,40 +208,43 @@ map_direct(struct trim_nurbs_prepared *pr, REAL s, REAL t, int hint[2],
 	t = clamp_unit(t);
 	if (pr->p == 3 && pr->q == 3)
 		direct_sum(pr, 3, 3, s, t, hint, h, hs, ht);
+	else if (pr->p == 1 && pr->q == 1)
+		direct_sum(pr, 1, 1, s, t, hint, h, hs, ht);
 	else
 		direct_sum(pr, pr->p, pr->q, s, t, hint, h, hs, ht);
 	if (!direct_normal(h, hs, ht, p, n))
 		trim_nurbs_prepared_normal(pr, s, t, p, n);
 }
 
-/* Whether the k-th point in order ord shares its t with a neighbour. */
-static int
-in_row(const Trimmed_surface_t *ts, const int *ord, int k)
-{
-	REAL t = ts->domain.pt[ord[k]].y;
-	return (k > 0 && ts->domain.pt[ord[k - 1]].y == t) ||
-	       (k + 1 < ts->npt && ts->domain.pt[ord[k + 1]].y == t);
-}
-
+/* Points in row order: a run of points with the same t (a row of the
+ * grid, with the trim points on it) goes to the prepared evaluator in
+ * one call, a point alone on its row to the direct path.  Without the
+ * order (out of memory), all go to the prepared evaluator. */
 static void
 map_points(
     struct trim_nurbs_prepared *pr, Trimmed_surface_t *ts, point_r3 *normal)
 {
-	int *ord = ts->npt > 1 ? row_order(ts) : NULL, k, hint[2];
+	const point_r2 *d = ts->domain.pt;
+	int *ord = ts->npt > 1 ? row_order(ts) : NULL, k, m, hint[2];
 	hint[0] = pr->p;
 	hint[1] = pr->q;
-	for (k = 0; k < ts->npt; k++) {
-		int i = ord ? ord[k] : k + 1;
-		const point_r2 *d = &ts->domain.pt[i];
-		if (ord && !in_row(ts, ord, k))
-			map_direct(pr, d->x, d->y, hint, &ts->surface.pt[i],
-			           normal ? &normal[i] : NULL);
-		else if (normal)
-			trim_nurbs_prepared_normal(
-			    pr, d->x, d->y, &ts->surface.pt[i], &normal[i]);
+	if (!ord) {
+		for (k = 1; k <= ts->npt; k++)
+			trim_nurbs_prepared_row(pr, d, &k, 1, ts->surface.pt,
+			                        normal);
+		return;
+	}
+	for (k = 0; k < ts->npt; k += m) {
+		REAL t = d[ord[k]].y;
+		for (m = 1; k + m < ts->npt && d[ord[k + m]].y == t; m++)
+			;
+		if (m > 1)
+			trim_nurbs_prepared_row(pr, d, ord + k, m,
+			                        ts->surface.pt, normal);
 		else
-			trim_nurbs_prepared_eval(
-			    pr, d->x, d->y, &ts->surface.pt[i], NULL, NULL);
+			map_direct(pr, d[ord[k]].x, t, hint,
+			           &ts->surface.pt[ord[k]],
+			           normal ? &normal[ord[k]] : NULL);
 	}
 	free(ord);
 }

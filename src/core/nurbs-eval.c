@@ -1022,6 +1022,26 @@ trim_nurbs_prepared_normal(
 		*p = pt;
 }
 
+void
+trim_nurbs_prepared_row(struct trim_nurbs_prepared *pr, const point_r2 *dom,
+    const int *idx, int m, point_r3 *p, point_r3 *n)
+{
+	int k;
+	/* prepared_eval inlined, one call a row: the row is set by the
+	 * first point (the others have the same t) */
+	for (k = 0; k < m; k++) {
+		const point_r2 *d = &dom[idx[k]];
+		point_r3 ds, dt;
+		if (!n) {
+			prepared_eval(pr, d->x, d->y, &p[idx[k]], NULL, NULL);
+			continue;
+		}
+		prepared_eval(pr, d->x, d->y, &p[idx[k]], &ds, &dt);
+		if (!regular_normal(&p[idx[k]], &ds, &dt, &n[idx[k]]))
+			fallback_normal(pr->nurbs, d->x, d->y, &n[idx[k]]);
+	}
+}
+
 /* =====================================================================
  * Public extensions (trim-eval.h)
  * =================================================================== */

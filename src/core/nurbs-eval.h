@@ -142,4 +142,11 @@ void trim_nurbs_prepared_eval(struct trim_nurbs_prepared *pr, REAL s, REAL t,
 void trim_nurbs_prepared_normal(
     struct trim_nurbs_prepared *pr, REAL s, REAL t, point_r3 *p, point_r3 *n);
 
+/* trim_nurbs_prepared_normal (trim_nurbs_prepared_eval when n is NULL)
+ * at the m domain points dom[idx[0..m-1]], into p[idx[k]] and
+ * n[idx[k]]: the same values, in one call, for the points of a row
+ * (the same t), which is fastest. */
+void trim_nurbs_prepared_row(struct trim_nurbs_prepared *pr,
+    const point_r2 *dom, const int *idx, int m, point_r3 *p, point_r3 *n);
+
 #endif /* TRIM_CORE_NURBS_EVAL_H */
