@@ -779,6 +779,7 @@ trim_nurbs_prepare(struct trim_nurbs_prepared *pr, const nurbs_surface *nb)
 	int i, st;
 	memset(pr, 0, sizeof *pr);
 	pr->row_span = -1;
+	pr->cols_span = -1;
 	if ((st = trim_nurbs_check(nb)) != 0)
 		return st;
 	ncp = (size_t)nb->ncpu * (size_t)nb->ncpv;
@@ -861,6 +862,7 @@ set_row(struct trim_nurbs_prepared *pr, REAL t)
 	if (++pr->gen == 0) { /* wrapped: forget every column */
 		memset(pr->rowgen, 0, (size_t)pr->ncpu * sizeof *pr->rowgen);
 		pr->gen = 1;
+		pr->cols_span = -1;
 	}
 }
 
@@ -955,9 +957,15 @@ prepared_sum(struct trim_nurbs_prepared *pr, int p, int q, REAL s,
 	int i, k;
 	const REAL *nu = prepared_ubasis(pr, p, s, &k, buf), *dnu = nu + p + 1;
 	a[0] = a[1] = as[0] = as[1] = at[0] = at[1] = zero;
+	if (k != pr->cols_span || pr->cols_gen != pr->gen) {
+		for (i = 0; i <= p; i++)
+			row_column(pr, q, k - p + i);
+		pr->cols_span = k;
+		pr->cols_gen = pr->gen;
+	}
 #pragma GCC unroll 8
 	for (i = 0; i <= p; i++) {
-		const REAL *o = row_column(pr, q, k - p + i);
+		const REAL *o = pr->rowq + 8 * (k - p + i);
 		pair2 n = { nu[i], nu[i] }, d = { dnu[i], dnu[i] };
 		pair2 o0 = *(const pair2 *)o, o1 = *(const pair2 *)(o + 2);
 		a[0] += n * o0, a[1] += n * o1;
@@ -986,18 +994,23 @@ prepared_eval(struct trim_nurbs_prepared *pr, REAL s, REAL t, point_r3 *p,
 	else
 		prepared_sum(pr, pr->p, pr->q, s, a, as, at);
 	iw = 1.0 / a[1][1];
-	pt.x = a[0][0] * iw;
-	pt.y = a[0][1] * iw;
-	pt.z = a[1][0] * iw;
-	if (ds) {
-		ds->x = (as[0][0] - as[1][1] * pt.x) * iw;
-		ds->y = (as[0][1] - as[1][1] * pt.y) * iw;
-		ds->z = (as[1][0] - as[1][1] * pt.z) * iw;
-	}
-	if (dt) {
-		dt->x = (at[0][0] - at[1][1] * pt.x) * iw;
-		dt->y = (at[0][1] - at[1][1] * pt.y) * iw;
-		dt->z = (at[1][0] - at[1][1] * pt.z) * iw;
+	{ /* (x, y) in pairs, z alone: the same operations */
+		pair2 iw2 = { iw, iw }, xy = a[0] * iw2;
+		pt.x = xy[0];
+		pt.y = xy[1];
+		pt.z = a[1][0] * iw;
+		if (ds) {
+			pair2 w = { as[1][1], as[1][1] }, d = (as[0] - w * xy) * iw2;
+			ds->x = d[0];
+			ds->y = d[1];
+			ds->z = (as[1][0] - as[1][1] * pt.z) * iw;
+		}
+		if (dt) {
+			pair2 w = { at[1][1], at[1][1] }, d = (at[0] - w * xy) * iw2;
+			dt->x = d[0];
+			dt->y = d[1];
+			dt->z = (at[1][0] - at[1][1] * pt.z) * iw;
+		}
 	}
 	if (p)
 		*p = pt;

@@ -113,6 +113,10 @@ struct trim_nurbs_prepared {
 	REAL *rowq; /* ncpu x 8: Q_i(t) and dQ_i/dt */
 	unsigned *rowgen; /* rowq[i] valid when rowgen[i] == gen */
 	unsigned gen;
+	/* The columns of span cols_span are all valid when cols_gen ==
+	 * gen (points of a row mostly share a span). */
+	int cols_span;
+	unsigned cols_gen;
 	REAL nv[TRIM_NURBS_MAX_DEGREE + 1]; /* v basis at row_t */
 	REAL dnv[TRIM_NURBS_MAX_DEGREE + 1]; /* and its derivative */
 	/* Column cache: the u basis (and its derivative) of the last s
