@@ -145,8 +145,17 @@ direct_sum(const struct trim_nurbs_prepared *pr, int p, int q, REAL s,
 	int kv = trim_nurbs_span_hint(pr->kv, q, pr->ncpv - 1, t, &hint[1]);
 	const pair zero = { 0.0, 0.0 };
 	int i, j;
-	trim_nurbs_basis(pr->ku, p, ku, s, nu, dnu);
-	trim_nurbs_basis(pr->kv, q, kv, t, nv, dnv);
+	if (p == q) { /* both bases at once, in pairs */
+		trim_basis_pair B[MAPD + 1], dB[MAPD + 1];
+		trim_nurbs_basis2(pr->ku, ku, s, pr->kv, kv, t, p, B, dB);
+		for (i = 0; i <= p; i++) {
+			nu[i] = B[i][0], nv[i] = B[i][1];
+			dnu[i] = dB[i][0], dnv[i] = dB[i][1];
+		}
+	} else {
+		trim_nurbs_basis(pr->ku, p, ku, s, nu, dnu);
+		trim_nurbs_basis(pr->kv, q, kv, t, nv, dnv);
+	}
 	h[0] = h[1] = hs[0] = hs[1] = ht[0] = ht[1] = zero;
 #pragma GCC unroll 8
 	for (i = 0; i <= p; i++) {

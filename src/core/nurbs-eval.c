@@ -398,8 +398,16 @@ point_at(const nurbs_surface *nb, int p, int q, const struct locus *l,
 	REAL nu[MAXD + 1], nv[MAXD + 1];
 	pair2 a01 = { 0.0, 0.0 }, a23 = { 0.0, 0.0 };
 	int i, j;
-	trim_nurbs_basis(nb->ku + 1, p, l->ku, l->u, nu, NULL);
-	trim_nurbs_basis(nb->kv + 1, q, l->kv, l->v, nv, NULL);
+	if (p == q) { /* both bases at once, in pairs */
+		trim_basis_pair B[MAXD + 1];
+		trim_nurbs_basis2(nb->ku + 1, l->ku, l->u, nb->kv + 1, l->kv,
+		    l->v, p, B, NULL);
+		for (i = 0; i <= p; i++)
+			nu[i] = B[i][0], nv[i] = B[i][1];
+	} else {
+		trim_nurbs_basis(nb->ku + 1, p, l->ku, l->u, nu, NULL);
+		trim_nurbs_basis(nb->kv + 1, q, l->kv, l->v, nv, NULL);
+	}
 #pragma GCC unroll 8
 	for (i = 0; i <= p; i++) {
 		const point_r4 *row

@@ -7,6 +7,7 @@
 #include <trim/trim-core.h>
 #include <trim/trim-eval.h>
 
+#include "core/nurbs-basis.h"
 #include "core/nurbs-eval.h"
 #include "eval/surfaces.h"
 #include "testlib.h"
@@ -272,6 +273,40 @@ eval_prepared_matches_plain(void)
 	}
 }
 
+/* The paired basis (two directions of one degree at once) gives the
+ * bits of the scalar one in each lane, with and without derivatives,
+ * on random clamped and unclamped knots. */
+static void
+eval_paired_basis_exact(void)
+{
+	int p, trial, same = 1;
+	for (p = 1; p <= 7; p++)
+		for (trial = 0; trial < 200; trial++) {
+			REAL U[40], V[40], nu[8], dnu[8], nv[8], dnv[8], u, v;
+			trim_basis_pair B[TRIM_NURBS_MAX_DEGREE + 1];
+			trim_basis_pair dB[TRIM_NURBS_MAX_DEGREE + 1];
+			int n = p + 4, ku, kv, r;
+			ts_random_knots(U, p, n, trial % 2, 1 + trial % p);
+			ts_random_knots(V, p, n, 1, 1);
+			/* 0-based knots: U + 1; a parameter in the range */
+			u = U[p + 1] + ts_rand() * (U[n + 1] - U[p + 1]);
+			v = V[p + 1] + ts_rand() * (V[n + 1] - V[p + 1]);
+			ku = trim_nurbs_span0(U + 1, p, n - 1, u);
+			kv = trim_nurbs_span0(V + 1, p, n - 1, v);
+			trim_nurbs_basis(U + 1, p, ku, u, nu, dnu);
+			trim_nurbs_basis(V + 1, p, kv, v, nv, dnv);
+			trim_nurbs_basis2(U + 1, ku, u, V + 1, kv, v, p, B, dB);
+			for (r = 0; r <= p; r++)
+				same &= B[r][0] == nu[r] && B[r][1] == nv[r] &&
+				        dB[r][0] == dnu[r] && dB[r][1] == dnv[r];
+			trim_nurbs_basis(U + 1, p, ku, u, nu, NULL);
+			trim_nurbs_basis2(U + 1, ku, u, V + 1, kv, v, p, B, NULL);
+			for (r = 0; r <= p; r++)
+				same &= B[r][0] == nu[r];
+		}
+	CHECK(same);
+}
+
 /* The prepared evaluator's values depend on (s, t) alone, not on what
  * it evaluated before: its row and column caches (the column cache is
  * direct-mapped, so more than its 256 entries of distinct s collide)
@@ -427,6 +462,7 @@ main(void)
 	TL_RUN(eval_clamps_parameters);
 	TL_RUN(eval_prepared_matches_plain);
 	TL_RUN(eval_prepared_caches_exact);
+	TL_RUN(eval_paired_basis_exact);
 	TL_RUN(eval_normals_at_poles_and_seams);
 	TL_RUN(eval_normal_at_collapsed_edge);
 	TL_RUN(eval_trimming_curve_circle);
