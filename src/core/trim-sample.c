@@ -154,15 +154,24 @@ trim_sample_lipschitz(const nurbs_surface *nb, REAL lip[2])
 	lipschitz(nb, lip, &noise);
 }
 
-/* Whether the bound proves |S(a) - S(b)| <= limit, for the computed
- * points as well (margins far above the rounding of the bound, and the
- * noise of each of the chords summed). */
+/* Rounding allowance of one computed chord: the noise of its two
+ * points, and the bound times a few units of roundoff in the domain
+ * (probe positions are lerps, off the segment by an ulp or so). */
+static REAL
+chord_slack(const struct sampler *s)
+{
+	return 2.0 * (s->noise + 1e-15 * (s->lip[0] + s->lip[1]));
+}
+
+/* Whether the bound proves that chords computed along ab (`chords` of
+ * them, summed) stay within limit (margins far above the rounding of
+ * the bound). */
 static int
 bound_within(const struct sampler *s, const point_r2 *a, const point_r2 *b,
              int chords, REAL limit)
 {
 	REAL d = s->lip[0] * fabs(a->x - b->x) + s->lip[1] * fabs(a->y - b->y);
-	return d + 2.0 * chords * s->noise <= 0.99 * limit;
+	return d + chords * chord_slack(s) <= 0.99 * limit;
 }
 
 /* Whether |S(a) - S(b)| <= crt follows from the bound alone. */
@@ -522,9 +531,7 @@ static int
 one_piece(struct sampler *s, struct sample *a, struct sample *b)
 {
 	REAL c = dist3(sample_at(s, a), sample_at(s, b));
-	return arc_bound(s, &a->q, &b->q, c) +
-	           2.0 * LENGTH_PROBES *
-	               (s->noise + 1e-15 * (s->lip[0] + s->lip[1])) <=
+	return arc_bound(s, &a->q, &b->q, c) + LENGTH_PROBES * chord_slack(s) <=
 	       0.99 * PIECE_AIM * s->crt;
 }
 
