@@ -429,8 +429,9 @@ point_at(const nurbs_surface *nb, int p, int q, const struct locus *l,
 	o->z = a23[0] / a23[1];
 }
 
-/* point_at for the degrees at hand, the common ones unrolled. */
-static void
+/* point_at for the degrees at hand, the common ones unrolled (inlined
+ * into its two callers: the locus stays in registers). */
+static inline __attribute__((always_inline)) void
 point_at_any(const nurbs_surface *nb, const struct locus *l, point_r3 *p)
 {
 	if (nb->degu == 3 && nb->degv == 3)
