@@ -726,6 +726,14 @@ curve_sum(const nurbs_curve *c, int p, int k, REAL u, REAL a[3], REAL *ad)
 void
 trim_curve_point(const nurbs_curve *c, REAL x, point_r2 *p, point_r2 *dp)
 {
+	int hint = -1;
+	trim_curve_point_hint(c, x, &hint, p, dp);
+}
+
+void
+trim_curve_point_hint(const nurbs_curve *c, REAL x, int *hint, point_r2 *p,
+    point_r2 *dp)
+{
 	REAL a[3], ad[3], *pd = dp ? ad : NULL;
 	const REAL *U;
 	REAL u0, u1, u, px, py;
@@ -743,7 +751,7 @@ trim_curve_point(const nurbs_curve *c, REAL x, point_r2 *p, point_r2 *dp)
 	u = u0 + clamp01(x) * (u1 - u0);
 	if (u > u1)
 		u = u1;
-	k = trim_nurbs_span0(U, c->deg, c->ncp - 1, u);
+	k = trim_nurbs_span_hint(U, c->deg, c->ncp - 1, u, hint);
 	if (c->deg == 2 && !dp)
 		curve_sum(c, 2, k, u, a, NULL);
 	else if (c->deg == 3 && !dp)

@@ -61,6 +61,12 @@ void trim_nurbs_normal(const nurbs_surface *nurbs, REAL s, REAL t, point_r3 *n);
  * parameter x in [0, 1] mapped onto [knot[deg+1], knot[ncp+1]]. */
 void trim_curve_point(const nurbs_curve *c, REAL x, point_r2 *p, point_r2 *dp);
 
+/* trim_curve_point for a sequence of nearby parameters: *hint (start it
+ * at -1) keeps the knot span of the last one, tried first.  The same
+ * values. */
+void trim_curve_point_hint(const nurbs_curve *c, REAL x, int *hint,
+    point_r2 *p, point_r2 *dp);
+
 /* Knot span of parameter u for 1-based knots knot[1..ncp+deg+1]: the
  * 1-based index k, deg+1 <= k <= ncp, with knot[k] <= u < knot[k+1]
  * (the last non-empty span for u at or past the end). */

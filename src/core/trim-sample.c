@@ -32,6 +32,7 @@
 struct sampler {
 	const nurbs_surface *nurbs;
 	int span[2]; /* knot spans of the last surface point */
+	int cspan; /* knot span of the last NURBS trim point, or -1 */
 	REAL crt;
 	REAL lip[2]; /* bounds of |S_s|, |S_t| over the square (or inf) */
 	REAL noise; /* bound of the rounding of a computed chord */
@@ -626,11 +627,12 @@ sample_polyline(struct sampler *s, const Trimming_curve_t *c)
  * NURBS trims: curves in the domain.
  * ---------------------------------------------------------------- */
 
-/* The sample at parameter x of curve c. */
+/* The sample at parameter x of curve c (the last span tried first). */
 static void
-curve_sample(const nurbs_curve *c, REAL x, struct sample *o)
+curve_sample(struct sampler *s, const nurbs_curve *c, REAL x,
+             struct sample *o)
 {
-	trim_curve_point(c, x, &o->q, NULL);
+	trim_curve_point_hint(c, x, &s->cspan, &o->q, NULL);
 	o->have = 0;
 }
 
@@ -643,7 +645,7 @@ bisect_curve(struct sampler *s, const nurbs_curve *c, REAL x0,
 	point_r2 qc;
 	point_r3 pchord;
 	int split;
-	curve_sample(c, xm, &m);
+	curve_sample(s, c, xm, &m);
 	/* Chord length, and how far the polyline's midpoint maps from
 	 * the curve's on the surface: the Lipschitz bound settles the
 	 * tests without evaluating when the points are near in the
@@ -675,7 +677,7 @@ span_lengths(struct sampler *s, struct length_probe *lp, int np, REAL *cl)
 	prev = *lp->first;
 	cl[0] = 0.0;
 	for (i = 1; i <= np; i++) {
-		curve_sample(lp->c, x0 + (x1 - x0) * i / np, &cur);
+		curve_sample(s, lp->c, x0 + (x1 - x0) * i / np, &cur);
 		cl[i] = cl[i - 1] + dist3(&prev.p, sample_at(s, &cur));
 		prev = cur;
 	}
@@ -698,7 +700,7 @@ curve_pieces(struct sampler *s, const struct length_probe *lp,
 			                               &k);
 			xb = xb < xa ? xa : xb;
 		}
-		curve_sample(lp->c, xb, &cur);
+		curve_sample(s, lp->c, xb, &cur);
 		if (i == n)
 			reuse_point(&cur, &lp->last);
 		if (bisect_curve(s, lp->c, xa, &prev, xb, &cur, 0))
@@ -757,7 +759,8 @@ sample_nurbs(struct sampler *s, const nurbs_curve *c)
 		return s->failed = trim_error_set(_TRIM_ERR_GENERIC,
 		                                  "NURBS trim with an empty "
 		                                  "knot range");
-	curve_sample(c, 0.0, &x);
+	s->cspan = -1; /* a new curve */
+	curve_sample(s, c, 0.0, &x);
 	if (push_point(s, x.q.x, x.q.y))
 		return -1;
 	prev = 0.0;

@@ -436,9 +436,15 @@ eval_trimming_curve_circle(void)
 		double x = i / 100.0, h = 1e-6;
 		trim_curve_point(&cv, x, &p, &dp);
 		CHECK_NEAR(hypot(p.x - 0.5, p.y - 0.5), 0.3, 1e-14);
-		/* a point alone (no derivative sums) is the same point */
+		/* a point alone (no derivative sums) is the same point, and
+		 * so is one found from any span hint */
 		trim_curve_point(&cv, x, &a, NULL);
 		CHECK(a.x == p.x && a.y == p.y);
+		{
+			int hint = (i * 7) % 12 - 1; /* stale, wrong, -1 */
+			trim_curve_point_hint(&cv, x, &hint, &b, NULL);
+			CHECK(b.x == p.x && b.y == p.y);
+		}
 		if (i > 0 && i < 100 && i % 25 != 0) {
 			trim_curve_point(&cv, x + h, &a, NULL);
 			trim_curve_point(&cv, x - h, &b, NULL);
