@@ -83,7 +83,8 @@ trim_nurbs_basis2(const REAL *U, int ku, REAL u, const REAL *V, int kv,
 		right[j] = (trim_basis_pair){ U[ku + j], V[kv + j] } - x;
 #pragma GCC unroll 8
 		for (r = 0; r < j; r++) {
-			trim_basis_pair temp = N[r] / (right[r + 1] + left[j - r]);
+			trim_basis_pair temp =
+			    N[r] / (right[r + 1] + left[j - r]);
 			N[r] = saved + right[r + 1] * temp;
 			saved = left[j - r] * temp;
 		}

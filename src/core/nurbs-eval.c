@@ -1017,13 +1017,15 @@ prepared_eval(struct trim_nurbs_prepared *pr, REAL s, REAL t, point_r3 *p,
 		pt.y = xy[1];
 		pt.z = a[1][0] * iw;
 		if (ds) {
-			pair2 w = { as[1][1], as[1][1] }, d = (as[0] - w * xy) * iw2;
+			pair2 w = { as[1][1], as[1][1] };
+			pair2 d = (as[0] - w * xy) * iw2;
 			ds->x = d[0];
 			ds->y = d[1];
 			ds->z = (as[1][0] - as[1][1] * pt.z) * iw;
 		}
 		if (dt) {
-			pair2 w = { at[1][1], at[1][1] }, d = (at[0] - w * xy) * iw2;
+			pair2 w = { at[1][1], at[1][1] };
+			pair2 d = (at[0] - w * xy) * iw2;
 			dt->x = d[0];
 			dt->y = d[1];
 			dt->z = (at[1][0] - at[1][1] * pt.z) * iw;
