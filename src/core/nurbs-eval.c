@@ -781,6 +781,23 @@ col_stride(int p)
 	return 2 * (p + 1) + 2;
 }
 
+/* The column cache for degree p in u (none above TRIM_NURBS_COL_DEGREE),
+ * every entry empty.  -1 when out of memory. */
+static int
+col_alloc(struct trim_nurbs_prepared *pr, int p)
+{
+	size_t e = (size_t)col_stride(p);
+	int i;
+	if (p > TRIM_NURBS_COL_DEGREE)
+		return 0;
+	pr->col = malloc(TRIM_NURBS_COL_ENTRIES * e * sizeof *pr->col);
+	if (!pr->col)
+		return -1;
+	for (i = 0; i < TRIM_NURBS_COL_ENTRIES; i++)
+		pr->col[(size_t)i * e] = NAN; /* the bits of no s */
+	return 0;
+}
+
 static int
 prepare_oom(struct trim_nurbs_prepared *pr, const nurbs_surface *nb)
 {
@@ -807,14 +824,8 @@ trim_nurbs_prepare(struct trim_nurbs_prepared *pr, const nurbs_surface *nb)
 	pr->rowgen = calloc((size_t)nb->ncpu, sizeof *pr->rowgen);
 	if (!pr->ku || !pr->kv || !pr->hw || !pr->rowq || !pr->rowgen)
 		return prepare_oom(pr, nb);
-	if (nb->degu <= TRIM_NURBS_COL_DEGREE) {
-		size_t e = (size_t)col_stride(nb->degu);
-		pr->col = malloc(TRIM_NURBS_COL_ENTRIES * e * sizeof *pr->col);
-		if (!pr->col)
-			return prepare_oom(pr, nb);
-		for (i = 0; i < TRIM_NURBS_COL_ENTRIES; i++)
-			pr->col[(size_t)i * e] = NAN; /* equal to no s */
-	}
+	if (col_alloc(pr, nb->degu) != 0)
+		return prepare_oom(pr, nb);
 	pr->nurbs = nb;
 	pr->p = nb->degu;
 	pr->q = nb->degv;
