@@ -345,6 +345,33 @@ eval_prepared_caches_exact(void)
 			        memcmp(&nn, &nq, sizeof nn) == 0;
 		}
 		CHECK_MSG(same, "surface %d: cached values differ", i);
+		/* a row in one call: each point's prepared_normal */
+		{
+			point_r2 dom[41];
+			point_r3 p[41], nn[41], q, nq;
+			int idx[20];
+			for (k = 0; k < 20; k++) {
+				idx[k] = 40 - 2 * k; /* any order, gaps */
+				dom[idx[k]].x = ts_rand();
+				dom[idx[k]].y = 0.375;
+			}
+			trim_nurbs_prepared_row(&pr, dom, idx, 20, p, nn);
+			for (k = 0; k < 20; k++) {
+				const point_r2 *dd = &dom[idx[k]];
+				trim_nurbs_prepared_normal(&pr, dd->x, dd->y, &q,
+				                           &nq);
+				same &= memcmp(&p[idx[k]], &q, sizeof q) == 0 &&
+				        memcmp(&nn[idx[k]], &nq, sizeof nq) == 0;
+			}
+			trim_nurbs_prepared_row(&pr, dom, idx, 20, p, NULL);
+			for (k = 0; k < 20; k++) {
+				const point_r2 *dd = &dom[idx[k]];
+				trim_nurbs_prepared_eval(&pr, dd->x, dd->y, &q,
+				                         NULL, NULL);
+				same &= memcmp(&p[idx[k]], &q, sizeof q) == 0;
+			}
+			CHECK_MSG(same, "surface %d: row values differ", i);
+		}
 		trim_nurbs_prepared_free(&pr);
 		ts_free(n[i]);
 	}
