@@ -61,6 +61,12 @@ void trim_nurbs_normal(const nurbs_surface *nurbs, REAL s, REAL t, point_r3 *n);
  * parameter x in [0, 1] mapped onto [knot[deg+1], knot[ncp+1]]. */
 void trim_curve_point(const nurbs_curve *c, REAL x, point_r2 *p, point_r2 *dp);
 
+/* trim_curve_point for a sequence of nearby parameters: *hint (start it
+ * at -1) keeps the knot span of the last one, tried first.  The same
+ * values. */
+void trim_curve_point_hint(const nurbs_curve *c, REAL x, int *hint,
+    point_r2 *p, point_r2 *dp);
+
 /* Knot span of parameter u for 1-based knots knot[1..ncp+deg+1]: the
  * 1-based index k, deg+1 <= k <= ncp, with knot[k] <= u < knot[k+1]
  * (the last non-empty span for u at or past the end). */
@@ -113,9 +119,23 @@ struct trim_nurbs_prepared {
 	REAL *rowq; /* ncpu x 8: Q_i(t) and dQ_i/dt */
 	unsigned *rowgen; /* rowq[i] valid when rowgen[i] == gen */
 	unsigned gen;
+	/* The columns of span cols_span are all valid when cols_gen ==
+	 * gen (points of a row mostly share a span). */
+	int cols_span;
+	unsigned cols_gen;
 	REAL nv[TRIM_NURBS_MAX_DEGREE + 1]; /* v basis at row_t */
 	REAL dnv[TRIM_NURBS_MAX_DEGREE + 1]; /* and its derivative */
+	/* Column cache: the u basis (and its derivative) of the last s
+	 * values seen, direct-mapped by the bits of s, for degrees up to
+	 * TRIM_NURBS_COL_DEGREE (else NULL): the points of a grid share
+	 * their s with the points of the other rows.  Entry e holds s,
+	 * then the span as a REAL, then p + 1 values N and p + 1 dN. */
+	REAL *col;
 };
+
+/* Entries of the column cache, and the highest degree it serves. */
+#define TRIM_NURBS_COL_ENTRIES 256
+#define TRIM_NURBS_COL_DEGREE 8
 
 /* Prepare pr for nurbs.  Returns 0, or an error code (error set) when the
  * surface is invalid (trim_nurbs_check) or memory runs out; pr is then
@@ -131,5 +151,12 @@ void trim_nurbs_prepared_eval(struct trim_nurbs_prepared *pr, REAL s, REAL t,
 /* Point and unit normal (with the fallback of trim_nurbs_normal). */
 void trim_nurbs_prepared_normal(
     struct trim_nurbs_prepared *pr, REAL s, REAL t, point_r3 *p, point_r3 *n);
+
+/* trim_nurbs_prepared_normal (trim_nurbs_prepared_eval when n is NULL)
+ * at the m domain points dom[idx[0..m-1]], into p[idx[k]] and
+ * n[idx[k]]: the same values, in one call, for the points of a row
+ * (the same t), which is fastest. */
+void trim_nurbs_prepared_row(struct trim_nurbs_prepared *pr,
+    const point_r2 *dom, const int *idx, int m, point_r3 *p, point_r3 *n);
 
 #endif /* TRIM_CORE_NURBS_EVAL_H */

@@ -7,6 +7,7 @@
 #include <trim/trim-core.h>
 #include <trim/trim-eval.h>
 
+#include "core/nurbs-basis.h"
 #include "core/nurbs-eval.h"
 #include "eval/surfaces.h"
 #include "testlib.h"
@@ -272,6 +273,110 @@ eval_prepared_matches_plain(void)
 	}
 }
 
+/* The paired basis (two directions of one degree at once) gives the
+ * bits of the scalar one in each lane, with and without derivatives,
+ * on random clamped and unclamped knots. */
+static void
+eval_paired_basis_exact(void)
+{
+	int p, trial, same = 1;
+	for (p = 1; p <= 7; p++)
+		for (trial = 0; trial < 200; trial++) {
+			REAL U[40], V[40], nu[8], dnu[8], nv[8], dnv[8], u, v;
+			trim_basis_pair B[TRIM_NURBS_MAX_DEGREE + 1];
+			trim_basis_pair dB[TRIM_NURBS_MAX_DEGREE + 1];
+			int n = p + 4, ku, kv, r;
+			ts_random_knots(U, p, n, trial % 2, 1 + trial % p);
+			ts_random_knots(V, p, n, 1, 1);
+			/* 0-based knots: U + 1; a parameter in the range */
+			u = U[p + 1] + ts_rand() * (U[n + 1] - U[p + 1]);
+			v = V[p + 1] + ts_rand() * (V[n + 1] - V[p + 1]);
+			ku = trim_nurbs_span0(U + 1, p, n - 1, u);
+			kv = trim_nurbs_span0(V + 1, p, n - 1, v);
+			trim_nurbs_basis(U + 1, p, ku, u, nu, dnu);
+			trim_nurbs_basis(V + 1, p, kv, v, nv, dnv);
+			trim_nurbs_basis2(U + 1, ku, u, V + 1, kv, v, p, B, dB);
+			for (r = 0; r <= p; r++)
+				same &= B[r][0] == nu[r] && B[r][1] == nv[r] &&
+				        dB[r][0] == dnu[r] && dB[r][1] == dnv[r];
+			trim_nurbs_basis(U + 1, p, ku, u, nu, NULL);
+			trim_nurbs_basis2(U + 1, ku, u, V + 1, kv, v, p, B, NULL);
+			for (r = 0; r <= p; r++)
+				same &= B[r][0] == nu[r];
+		}
+	CHECK(same);
+}
+
+/* The prepared evaluator's values depend on (s, t) alone, not on what
+ * it evaluated before: its row and column caches (the column cache is
+ * direct-mapped, so more than its 256 entries of distinct s collide)
+ * give the bits a fresh evaluator gives, in grid order, shuffled, and
+ * for s = -0 and 0. */
+static void
+eval_prepared_caches_exact(void)
+{
+	nurbs_surface *n[3];
+	int i, k;
+	n[0] = ts_wave(9, 0.3);
+	n[1] = ts_sphere(1.0, 0.2, 0, 0);
+	n[2] = ts_random(5, 7, 11, 12, 0, 2);
+	for (i = 0; i < 3; i++) {
+		struct trim_nurbs_prepared pr;
+		int same = 1;
+		CHECK_INT(trim_nurbs_prepare(&pr, n[i]), 0);
+		for (k = 0; k < 3000; k++) {
+			/* 600 columns, rows of 10; then random repeats */
+			double s = k < 2000 ? (k % 600) / 599.0
+			                    : ((int)(ts_rand() * 600)) / 599.0;
+			double t = k < 2000 ? (k / 200) / 9.0 : ts_rand();
+			struct trim_nurbs_prepared fresh;
+			point_r3 p, ds, dt, q, qs, qt, nn, nq;
+			if (k % 97 == 0)
+				s = k % 2 ? -0.0 : 0.0;
+			trim_nurbs_prepared_eval(&pr, s, t, &p, &ds, &dt);
+			trim_nurbs_prepared_normal(&pr, s, t, NULL, &nn);
+			trim_nurbs_prepare(&fresh, n[i]);
+			trim_nurbs_prepared_eval(&fresh, s, t, &q, &qs, &qt);
+			trim_nurbs_prepared_normal(&fresh, s, t, NULL, &nq);
+			trim_nurbs_prepared_free(&fresh);
+			same &= memcmp(&p, &q, sizeof p) == 0 &&
+			        memcmp(&ds, &qs, sizeof ds) == 0 &&
+			        memcmp(&dt, &qt, sizeof dt) == 0 &&
+			        memcmp(&nn, &nq, sizeof nn) == 0;
+		}
+		CHECK_MSG(same, "surface %d: cached values differ", i);
+		/* a row in one call: each point's prepared_normal */
+		{
+			point_r2 dom[41];
+			point_r3 p[41], nn[41], q, nq;
+			int idx[20];
+			for (k = 0; k < 20; k++) {
+				idx[k] = 40 - 2 * k; /* any order, gaps */
+				dom[idx[k]].x = ts_rand();
+				dom[idx[k]].y = 0.375;
+			}
+			trim_nurbs_prepared_row(&pr, dom, idx, 20, p, nn);
+			for (k = 0; k < 20; k++) {
+				const point_r2 *dd = &dom[idx[k]];
+				trim_nurbs_prepared_normal(&pr, dd->x, dd->y, &q,
+				                           &nq);
+				same &= memcmp(&p[idx[k]], &q, sizeof q) == 0 &&
+				        memcmp(&nn[idx[k]], &nq, sizeof nq) == 0;
+			}
+			trim_nurbs_prepared_row(&pr, dom, idx, 20, p, NULL);
+			for (k = 0; k < 20; k++) {
+				const point_r2 *dd = &dom[idx[k]];
+				trim_nurbs_prepared_eval(&pr, dd->x, dd->y, &q,
+				                         NULL, NULL);
+				same &= memcmp(&p[idx[k]], &q, sizeof q) == 0;
+			}
+			CHECK_MSG(same, "surface %d: row values differ", i);
+		}
+		trim_nurbs_prepared_free(&pr);
+		ts_free(n[i]);
+	}
+}
+
 /* On the sphere the normal is the radius direction everywhere, poles
  * and seams included: finite, unit, and pointing the right way. */
 static void
@@ -358,6 +463,15 @@ eval_trimming_curve_circle(void)
 		double x = i / 100.0, h = 1e-6;
 		trim_curve_point(&cv, x, &p, &dp);
 		CHECK_NEAR(hypot(p.x - 0.5, p.y - 0.5), 0.3, 1e-14);
+		/* a point alone (no derivative sums) is the same point, and
+		 * so is one found from any span hint */
+		trim_curve_point(&cv, x, &a, NULL);
+		CHECK(a.x == p.x && a.y == p.y);
+		{
+			int hint = (i * 7) % 12 - 1; /* stale, wrong, -1 */
+			trim_curve_point_hint(&cv, x, &hint, &b, NULL);
+			CHECK(b.x == p.x && b.y == p.y);
+		}
 		if (i > 0 && i < 100 && i % 25 != 0) {
 			trim_curve_point(&cv, x + h, &a, NULL);
 			trim_curve_point(&cv, x - h, &b, NULL);
@@ -380,6 +494,8 @@ main(void)
 	TL_RUN(eval_check_rejects_bad_surfaces);
 	TL_RUN(eval_clamps_parameters);
 	TL_RUN(eval_prepared_matches_plain);
+	TL_RUN(eval_prepared_caches_exact);
+	TL_RUN(eval_paired_basis_exact);
 	TL_RUN(eval_normals_at_poles_and_seams);
 	TL_RUN(eval_normal_at_collapsed_edge);
 	TL_RUN(eval_trimming_curve_circle);
