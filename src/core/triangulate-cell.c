@@ -46,8 +46,9 @@ struct cell_work {
 	int nch;
 	int *ch;                  /* chain indices */
 	int *sbp, *ebp, *nxt, *used; /* [nch] */
-	int *poly;
-	int npoly, cappoly;
+	int *poly;                /* the scratch's, while it does not move */
+	int npoly;
+	struct trim_cell_scratch *sc;
 };
 
 int
@@ -359,65 +360,52 @@ grow(void **p, int *cap, int need, size_t size)
 	return 0;
 }
 
-static int
-push_bp(struct cell_work *w, int *cap, int vid, int dir)
-{
-	if (grow((void **)&w->bp, cap, w->m + 1, sizeof *w->bp))
-		return -1;
-	w->bp[w->m].vid = vid;
-	w->bp[w->m].dir = dir;
-	w->m++;
-	return 0;
-}
-
 /* Append the points of edge e in increasing (rev = 0) or decreasing
- * coordinate. */
+ * coordinate, after the side's corner. */
 static int
-push_edge(const struct trim_cut *cut, struct cell_work *w, int *cap, int e,
-          int dir, int rev)
+put_side(const struct trim_cut *cut, struct bpoint *bp, int k, int corner,
+         int e, int dir, int rev)
 {
-	int a = cut->edge_vstart[e], b = cut->edge_vstart[e + 1], k;
-	for (k = 0; k < b - a; k++)
-		if (push_bp(w, cap, rev ? b - 1 - k : a + k, dir))
-			return -1;
-	return 0;
+	int a = cut->edge_vstart[e], b = cut->edge_vstart[e + 1], v;
+	bp[k].vid = corner;
+	bp[k++].dir = dir;
+	if (rev)
+		for (v = b - 1; v >= a; v--, k++)
+			bp[k].vid = v, bp[k].dir = dir;
+	else
+		for (v = a; v < b; v++, k++)
+			bp[k].vid = v, bp[k].dir = dir;
+	return k;
 }
 
 /* The boundary of cell (i, j), counter-clockwise from its lower-left
- * corner; grid vertex (i, j) has id i * nv + j. */
+ * corner; grid vertex (i, j) has id i * nv + j.  Its size is known from
+ * the edges' point counts, so it is filled in place. */
 static int
 build_boundary(const struct trim_cut *cut, int i, int j, struct cell_work *w)
 {
-	int cap = 0, nv = cut->nv, nu = cut->nu;
-	int bottom = cut->nve + j * (nu - 1) + i;
-	int top = cut->nve + (j + 1) * (nu - 1) + i;
-	int right = (i + 1) * (nv - 1) + j, left = i * (nv - 1) + j;
-	w->bp = NULL;
-	w->m = 0;
+	struct trim_cell_scratch *sc = cut->scratch;
+	const int *vs = cut->edge_vstart;
+	int nv = cut->nv, nu = cut->nu, s, m = 4;
 	w->corner[0] = i * nv + j;
 	w->corner[1] = (i + 1) * nv + j;
 	w->corner[2] = (i + 1) * nv + j + 1;
 	w->corner[3] = i * nv + j + 1;
-	w->edge[0] = bottom;
-	w->edge[1] = right;
-	w->edge[2] = top;
-	w->edge[3] = left;
-	w->side_first[0] = w->m;
-	if (push_bp(w, &cap, i * nv + j, 0) ||
-	    push_edge(cut, w, &cap, bottom, 0, 0))
+	w->edge[0] = cut->nve + j * (nu - 1) + i;      /* bottom */
+	w->edge[1] = (i + 1) * (nv - 1) + j;           /* right */
+	w->edge[2] = cut->nve + (j + 1) * (nu - 1) + i; /* top */
+	w->edge[3] = i * (nv - 1) + j;                 /* left */
+	for (s = 0; s < 4; s++)
+		m += vs[w->edge[s] + 1] - vs[w->edge[s]];
+	if (grow(&sc->bp, &sc->capbp, m, sizeof *w->bp))
 		return -1;
-	w->side_first[1] = w->m;
-	if (push_bp(w, &cap, (i + 1) * nv + j, 1) ||
-	    push_edge(cut, w, &cap, right, 1, 0))
-		return -1;
-	w->side_first[2] = w->m;
-	if (push_bp(w, &cap, (i + 1) * nv + j + 1, 2) ||
-	    push_edge(cut, w, &cap, top, 2, 1))
-		return -1;
-	w->side_first[3] = w->m;
-	if (push_bp(w, &cap, i * nv + j + 1, 3) ||
-	    push_edge(cut, w, &cap, left, 3, 1))
-		return -1;
+	w->bp = sc->bp;
+	w->m = 0;
+	for (s = 0; s < 4; s++) {
+		w->side_first[s] = w->m;
+		w->m = put_side(cut, w->bp, w->m, w->corner[s], w->edge[s], s,
+		                s >= 2);
+	}
 	return 0;
 }
 
@@ -460,11 +448,22 @@ angle_cmp(const point_r2 *X, int dir, const point_r2 *A, const point_r2 *B)
 	return b0 - a0;
 }
 
-static int
+/* Room for n more polygon vertices (out of line: rarely taken). */
+static int __attribute__((noinline))
+poly_grow(struct cell_work *w, int n)
+{
+	struct trim_cell_scratch *sc = w->sc;
+	if (grow((void **)&sc->poly, &sc->cappoly, w->npoly + n,
+	         sizeof *sc->poly))
+		return -1;
+	w->poly = sc->poly;
+	return 0;
+}
+
+static inline int
 poly_push(struct cell_work *w, int vid)
 {
-	if (grow((void **)&w->poly, &w->cappoly, w->npoly + 1,
-	         sizeof *w->poly))
+	if (w->npoly >= w->sc->cappoly && poly_grow(w, 1))
 		return -1;
 	w->poly[w->npoly++] = vid;
 	return 0;
@@ -520,15 +519,22 @@ choose_next(const struct trim_cut *cut, const struct cell_work *w, int k,
 static int
 trace(const struct trim_cut *cut, struct cell_work *w, int q0)
 {
-	int q = q0, steps = 0, limit = 4 * (w->m + w->nch) + 16, k, s;
+	int q = q0, steps = 0, limit = 4 * (w->m + w->nch) + 16, k, s, r, end;
 	w->npoly = 0;
 	for (;;) {
 		const struct trim_chain *c = &cut->chain[w->ch[q]];
 		const point_r2 *ref;
 		w->used[q] = 1;
-		for (s = 0; s < c->nseg; s++)
-			if (poly_push(w, cut->rp_vid[chain_rp(cut, c, s)]))
-				return -1;
+		if (w->npoly + c->nseg > w->sc->cappoly &&
+		    poly_grow(w, c->nseg))
+			return -1;
+		/* Points first .. first + nseg - 1, cyclic in the loop. */
+		r = chain_rp(cut, c, 0);
+		end = cut->loop_first[c->loop] + cut->loop_n[c->loop];
+		for (s = 0; s < c->nseg; s++) {
+			w->poly[w->npoly++] = cut->rp_vid[r];
+			r = r + 1 < end ? r + 1 : cut->loop_first[c->loop];
+		}
 		k = w->ebp[q];
 		ref = &cut->pos[cut->rp_vid[chain_rp(cut, c, c->nseg - 1)]];
 		for (;;) {
@@ -551,25 +557,17 @@ trace(const struct trim_cut *cut, struct cell_work *w, int q0)
 	}
 }
 
-static void
-work_free(struct cell_work *w)
-{
-	free(w->bp);
-	free(w->head);
-	free(w->sbp);
-	free(w->poly);
-}
-
 static int
 setup_chains(const struct trim_cut *cut, int cell, struct cell_work *w)
 {
 	int a = cut->cell_chain_start[cell], b = cut->cell_chain_start[cell + 1];
 	int q;
 	w->nch = b - a;
-	w->head = malloc((size_t)(2 * w->m + 1) * sizeof *w->head);
-	w->sbp = malloc((size_t)(5 * w->nch + 1) * sizeof *w->sbp);
-	if (!w->head || !w->sbp)
+	if (grow((void **)&w->sc->ints, &w->sc->capints,
+	         2 * w->m + 5 * w->nch + 1, sizeof *w->sc->ints))
 		return -1;
+	w->head = w->sc->ints;
+	w->sbp = w->head + 2 * w->m;
 	w->traversed = w->head + w->m;
 	w->ebp = w->sbp + w->nch;
 	w->nxt = w->sbp + 2 * w->nch;
@@ -593,33 +591,47 @@ setup_chains(const struct trim_cut *cut, int cell, struct cell_work *w)
 	return 0;
 }
 
+/* A cell's work area over the caller's scratch. */
+static void
+work_init(const struct trim_cut *cut, struct cell_work *w)
+{
+	memset(w, 0, sizeof *w);
+	w->sc = cut->scratch;
+	w->poly = w->sc->poly;
+}
+
+void
+trim_cell_scratch_free(struct trim_cell_scratch *s)
+{
+	free(s->bp);
+	free(s->ints);
+	free(s->poly);
+	memset(s, 0, sizeof *s);
+}
+
 int
 trim_cut_cell(const struct trim_cut *cut, int cell, struct trim_tri_out *out,
               int side_status[4])
 {
 	struct cell_work w;
-	int i = cell % cut->ncol, j = cell / cut->ncol, q, s, rc = 0;
-	memset(&w, 0, sizeof w);
+	int i = cell % cut->ncol, j = cell / cut->ncol, q, s;
+	work_init(cut, &w);
 	if (build_boundary(cut, i, j, &w) || setup_chains(cut, cell, &w)) {
-		rc = -1;
-		goto done;
+		out->failed = 1;
+		return -1;
 	}
 	for (q = 0; q < w.nch; q++) {
 		if (w.used[q])
 			continue;
 		if (trace(cut, &w, q) ||
 		    trim_ear_clip(cut->pos, w.poly, w.npoly, out)) {
-			rc = -1;
-			goto done;
+			out->failed = 1;
+			return -1;
 		}
 	}
 	for (s = 0; s < 4; s++)
 		side_status[s] = w.traversed[w.side_first[s]] ? 1 : 2;
-done:
-	work_free(&w);
-	if (rc)
-		out->failed = 1;
-	return rc;
+	return 0;
 }
 
 int
@@ -627,16 +639,16 @@ trim_cut_full_cell(const struct trim_cut *cut, int cell,
                    struct trim_tri_out *out)
 {
 	struct cell_work w;
-	int i = cell % cut->ncol, j = cell / cut->ncol, k, rc = -1;
-	memset(&w, 0, sizeof w);
-	if (build_boundary(cut, i, j, &w) == 0) {
-		for (k = 0; k < w.m; k++)
-			if (poly_push(&w, w.bp[k].vid))
-				break;
-		if (k == w.m)
-			rc = trim_ear_clip(cut->pos, w.poly, w.npoly, out);
+	int i = cell % cut->ncol, j = cell / cut->ncol, k, rc;
+	work_init(cut, &w);
+	if (build_boundary(cut, i, j, &w) || poly_grow(&w, w.m)) {
+		out->failed = 1;
+		return -1;
 	}
-	work_free(&w);
+	for (k = 0; k < w.m; k++)
+		w.poly[k] = w.bp[k].vid;
+	w.npoly = w.m;
+	rc = trim_ear_clip(cut->pos, w.poly, w.npoly, out);
 	if (rc)
 		out->failed = 1;
 	return rc;

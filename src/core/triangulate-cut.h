@@ -36,6 +36,20 @@ struct trim_tri_out {
 	int failed; /* out of memory or a cell the clipper could not do */
 };
 
+/* Scratch of the cell clipper, kept from one cell to the next so that a
+ * cell allocates nothing once the buffers have grown to the biggest
+ * cell.  Zero it before the first cell; trim_cell_scratch_free(). */
+struct trim_cell_scratch {
+	void *bp;
+	int capbp;
+	int *ints;   /* per boundary point and per chain */
+	int capints;
+	int *poly;
+	int cappoly;
+};
+
+void trim_cell_scratch_free(struct trim_cell_scratch *s);
+
 /* What the cell clipper needs. */
 struct trim_cut {
 	const REAL *U, *V; /* iso-values, 0-based */
@@ -53,6 +67,7 @@ struct trim_cut {
 	const int *cell_chain_start; /* chains of cell c: chain_order[
 	                                cell_chain_start[c] .. [c+1]-1] */
 	const int *chain_order;
+	struct trim_cell_scratch *scratch; /* written by the clipper */
 };
 
 /* Clip cell `cell` (which has chains) to its active polygons and

@@ -1311,9 +1311,11 @@ build_mesh(struct tri_ctx *c, struct trim_tri_result *res)
 {
 	struct mesh_state m;
 	struct trim_tri_out out;
+	struct trim_cell_scratch scratch;
 	int ncells = (c->nu - 1) * (c->nv - 1), rc = -1;
 	memset(&m, 0, sizeof m);
 	memset(&out, 0, sizeof out);
+	memset(&scratch, 0, sizeof scratch);
 	m.ng = c->nu * c->nv;
 	m.nedges = c->nu * (c->nv - 1) + c->nv * (c->nu - 1);
 	m.status = calloc((size_t)ncells + 1, 1);
@@ -1338,6 +1340,7 @@ build_mesh(struct tri_ctx *c, struct trim_tri_result *res)
 	m.cut.chain = m.chain;
 	m.cut.cell_chain_start = m.cell_chain_start;
 	m.cut.chain_order = m.chain_order;
+	m.cut.scratch = &scratch;
 	/* Room for the usual count: two triangles a cell, about one a
 	 * trim point (a cut cell's polygon of n points gives n - 2); the
 	 * rare excess grows the array, and compact() gives back the
@@ -1346,7 +1349,9 @@ build_mesh(struct tri_ctx *c, struct trim_tri_result *res)
 	out.tri = malloc((size_t)out.cap * sizeof *out.tri);
 	if (!out.tri)
 		goto done;
-	if (emit_cells(c, &m, &out, res->cell_used) || out.failed) {
+	rc = emit_cells(c, &m, &out, res->cell_used) || out.failed;
+	trim_cell_scratch_free(&scratch);
+	if (rc) {
 		rc = 1;
 		goto done;
 	}
@@ -1357,6 +1362,7 @@ build_mesh(struct tri_ctx *c, struct trim_tri_result *res)
 	if (rc == 0)
 		rc = unique_edges(res);
 done:
+	trim_cell_scratch_free(&scratch);
 	free(out.tri);
 	mesh_free(&m);
 	if (rc == 1)
