@@ -635,29 +635,38 @@ add_insertion(struct check_state *s, int dir, REAL x)
 }
 
 /* Count the contacts of every edge: a run of consecutive points on the
- * same edge (a trim running along it) is one contact. */
-static void
+ * same edge (a trim running along it) is one contact.  Returns the
+ * number of edges with more than one (usually none: then the scans for
+ * them are skipped). */
+static int
 count_contacts(struct tri_ctx *c, struct check_state *s)
 {
-	int k, i;
+	int k, i, nbad = 0;
 	for (i = 0; i < c->nrp; i++)
 		c->rp_edge[i] = point_edge(c, &c->rp[i]);
 	for (k = 0; k < c->loops->nloops; k++) {
 		int f = c->loop_first[k], n = c->loop_n[k];
+		const int *re = c->rp_edge + f;
+		int pe = n > 0 ? re[n - 1] : -1;
 		for (i = 0; i < n; i++) {
-			int e = c->rp_edge[f + i];
-			int pe = c->rp_edge[f + (i + n - 1) % n];
-			if (e >= 0 && e != pe)
-				s->count[e]++;
+			int e = re[i];
+			if (e >= 0 && e != pe && ++s->count[e] == 2)
+				nbad++;
+			pe = e;
 		}
 	}
+	return nbad;
 }
 
 /* Contacts on bad edges, numbered, for placing the new iso-lines. */
 static int
-collect_bad(struct tri_ctx *c, struct check_state *s)
+collect_bad(struct tri_ctx *c, struct check_state *s, int nbad)
 {
 	int k, i, id = 0, nct = 0;
+	if (nbad == 0) {
+		s->ct = malloc(sizeof *s->ct);
+		return s->ct ? 0 : -1;
+	}
 	for (i = 0; i < c->nrp; i++)
 		if (c->rp_edge[i] >= 0 && s->count[c->rp_edge[i]] > 1)
 			nct++;
@@ -723,18 +732,17 @@ plan_loop_splits(struct tri_ctx *c, struct check_state *s)
 	return 0;
 }
 
+/* The n edges with more than one contact, as domain segments. */
 static int
-record_bad(struct tri_ctx *c, struct check_state *s, int nedges)
+record_bad(struct tri_ctx *c, struct check_state *s, int nedges, int n)
 {
-	int e, n = 0;
+	int e;
 	s->nbad = 0;
-	for (e = 0; e < nedges; e++)
-		n += s->count[e] > 1;
 	free(s->bad_seg);
 	s->bad_seg = malloc((size_t)(n + 1) * sizeof *s->bad_seg);
 	if (!s->bad_seg)
 		return -1;
-	for (e = 0; e < nedges; e++)
+	for (e = 0; e < nedges && s->nbad < n; e++)
 		if (s->count[e] > 1)
 			edge_segment(c, e, s->bad_seg[s->nbad++]);
 	return 0;
@@ -786,14 +794,15 @@ static int
 check_round(struct tri_ctx *c, struct check_state *s, int dense)
 {
 	int nedges = c->nu * (c->nv - 1) + c->nv * (c->nu - 1), i, rc = 0;
+	int nbad;
 	s->count = calloc((size_t)nedges + 1, sizeof *s->count);
 	s->ct = NULL;
 	s->nct = 0;
 	s->nins = 0;
 	if (!s->count)
 		return trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
-	count_contacts(c, s);
-	if (record_bad(c, s, nedges) || collect_bad(c, s) ||
+	nbad = count_contacts(c, s);
+	if (record_bad(c, s, nedges, nbad) || collect_bad(c, s, nbad) ||
 	    plan_insertions(c, s) || plan_loop_splits(c, s)) {
 		rc = trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
 		goto done;
@@ -851,6 +860,7 @@ struct mesh_state {
 	int nchain;
 	int *cell_chain_start, *chain_order;
 	unsigned char *status; /* 0 unknown, 1 active, 2 removed, 3 cut */
+	unsigned char *edge_pts; /* cells with points on their sides */
 	int *queue;
 };
 
@@ -925,6 +935,27 @@ sort_edge(struct coord_rp *e, int n)
 	}
 }
 
+/* Mark the cells on both sides of grid edge e (which holds points):
+ * whole active cells among them need their sides' points. */
+static void
+mark_edge_cells(const struct tri_ctx *c, struct mesh_state *m, int e)
+{
+	int nve = c->nu * (c->nv - 1), ncol = c->nu - 1;
+	if (e < nve) {
+		int ku = e / (c->nv - 1), row = e % (c->nv - 1);
+		if (ku > 0)
+			m->edge_pts[row * ncol + ku - 1] = 1;
+		if (ku < ncol)
+			m->edge_pts[row * ncol + ku] = 1;
+	} else {
+		int kv = (e - nve) / ncol, col = (e - nve) % ncol;
+		if (kv > 0)
+			m->edge_pts[(kv - 1) * ncol + col] = 1;
+		if (kv < c->nv - 1)
+			m->edge_pts[kv * ncol + col] = 1;
+	}
+}
+
 /* Vertex ids: grid vertices, then the points on grid edges (shared by
  * both cells of the edge, deduplicated, in increasing coordinate per
  * edge), then the trim points inside cells. */
@@ -936,8 +967,8 @@ number_vertices(struct tri_ctx *c, struct mesh_state *m)
 	struct coord_rp *ep;
 	if (!estart)
 		return -1;
+	/* rp_edge is the last round's: that round changed no line. */
 	for (i = 0; i < c->nrp; i++) {
-		c->rp_edge[i] = point_edge(c, &c->rp[i]);
 		if (c->rp_edge[i] >= 0)
 			estart[c->rp_edge[i] + 1]++, nep++;
 		else if (c->rp[i].ku < 0 && c->rp[i].kv < 0)
@@ -970,6 +1001,8 @@ number_vertices(struct tri_ctx *c, struct mesh_state *m)
 		if (b - a > 1)
 			sort_edge(ep + a, b - a);
 		m->edge_vstart[e] = id;
+		if (b > a)
+			mark_edge_cells(c, m, e);
 		for (k = a; k < b; k++) {
 			if (k == a || ep[k].coord != ep[k - 1].coord) {
 				m->pos[id].x = c->rp[ep[k].rp].x;
@@ -1097,18 +1130,43 @@ flood(const struct tri_ctx *c, struct mesh_state *m, int qhead, int qtail)
 	}
 }
 
+/* The cells without chains, in cell order: the tree decides those no
+ * neighbour did, whole active cells give two triangles (or their
+ * polygon when their sides carry points). */
 static int
-cell_has_edge_points(const struct tri_ctx *c, const struct mesh_state *m,
-                     int cell)
+emit_whole_cells(struct tri_ctx *c, struct mesh_state *m,
+                 struct trim_tri_out *out, unsigned char *cell_used)
 {
-	int ncol = c->nu - 1, i = cell % ncol, j = cell / ncol, nv = c->nv;
-	int nve = c->nu * (nv - 1);
-	int e[4] = { nve + j * ncol + i, nve + (j + 1) * ncol + i,
-	             i * (nv - 1) + j, (i + 1) * (nv - 1) + j };
-	int k;
-	for (k = 0; k < 4; k++)
-		if (m->edge_vstart[e[k] + 1] > m->edge_vstart[e[k]])
-			return 1;
+	int ncol = c->nu - 1, nrow = c->nv - 1, nv = c->nv, i, j;
+	for (j = 0; j < nrow; j++)
+		for (i = 0; i < ncol; i++) {
+			int cell = j * ncol + i, before = out->ntri, v00, v10;
+			if (m->status[cell] == 0) {
+				/* No trim anywhere near: ask the tree. */
+				point_r2 p;
+				p.x = 0.5 * (c->U[i] + c->U[i + 1]);
+				p.y = 0.5 * (c->V[j] + c->V[j + 1]);
+				m->status[cell] = trim_tree_point_active(
+				                          c->loops, &p) == 1 ? 1 : 2;
+				m->queue[0] = cell;
+				flood(c, m, 0, 1);
+			}
+			if (m->status[cell] != 1)
+				continue;
+			if (m->edge_pts[cell]) {
+				if (trim_cut_full_cell(&m->cut, cell, out))
+					return -1;
+				cell_used[cell] = out->ntri > before;
+				continue;
+			}
+			if (out->ntri + 2 >= out->cap && trim_tri_grow(out))
+				return -1;
+			v00 = i * nv + j;
+			v10 = v00 + nv;
+			trim_tri_push(out, v00, v10, v10 + 1);
+			trim_tri_push(out, v00, v10 + 1, v00 + 1);
+			cell_used[cell] = 1;
+		}
 	return 0;
 }
 
@@ -1117,7 +1175,6 @@ emit_cells(struct tri_ctx *c, struct mesh_state *m, struct trim_tri_out *out,
            unsigned char *cell_used)
 {
 	int ncol = c->nu - 1, ncells = ncol * (c->nv - 1), cell, qtail = 0;
-	int nv = c->nv;
 	for (cell = 0; cell < ncells; cell++)
 		if (m->cell_chain_start[cell + 1] > m->cell_chain_start[cell])
 			m->status[cell] = 3;
@@ -1137,32 +1194,7 @@ emit_cells(struct tri_ctx *c, struct mesh_state *m, struct trim_tri_out *out,
 		}
 	}
 	flood(c, m, 0, qtail);
-	for (cell = 0; cell < ncells; cell++) {
-		int i = cell % ncol, j = cell / ncol, before = out->ntri;
-		if (m->status[cell] == 0) {
-			/* No trim anywhere near: ask the tree. */
-			point_r2 p;
-			p.x = 0.5 * (c->U[i] + c->U[i + 1]);
-			p.y = 0.5 * (c->V[j] + c->V[j + 1]);
-			m->status[cell] =
-				trim_tree_point_active(c->loops, &p) == 1 ? 1 : 2;
-			m->queue[0] = cell;
-			flood(c, m, 0, 1);
-		}
-		if (m->status[cell] != 1)
-			continue;
-		if (cell_has_edge_points(c, m, cell)) {
-			if (trim_cut_full_cell(&m->cut, cell, out))
-				return -1;
-		} else {
-			int v00 = i * nv + j, v10 = (i + 1) * nv + j;
-			if (trim_tri_push(out, v00, v10, v10 + 1) ||
-			    trim_tri_push(out, v00, v10 + 1, v00 + 1))
-				return -1;
-		}
-		cell_used[cell] = out->ntri > before;
-	}
-	return 0;
+	return emit_whole_cells(c, m, out, cell_used);
 }
 
 /* Unique edges of the triangles: every triangle side a-b goes into the
@@ -1171,42 +1203,58 @@ emit_cells(struct tri_ctx *c, struct mesh_state *m, struct trim_tri_out *out,
  * each side).  Edges come out ordered by their smaller end; a vertex of
  * high degree (a fan centre) costs its degree, not its square.  Memory:
  * one int per triangle side and two per vertex. */
+static inline int
+min_int(int a, int b)
+{
+	return a < b ? a : b;
+}
+
+static inline int
+max_int(int a, int b)
+{
+	return a < b ? b : a;
+}
+
 static int
 unique_edges(struct trim_tri_result *res)
 {
-	int n = res->npt, t, k, nseg = 0;
+	int n = res->npt, t, k, nseg = 0, ntri = res->ntri;
 	int *start = calloc((size_t)n + 2, sizeof *start);
 	int *stamp = calloc((size_t)n + 2, sizeof *stamp);
-	int *big = malloc((size_t)(3 * res->ntri + 1) * sizeof *big);
+	int *big = malloc((size_t)(3 * ntri + 1) * sizeof *big);
+	const Polvert_t *tri = res->tri;
 	Poledge_t *seg;
 	if (!start || !stamp || !big)
 		goto fail;
-	for (t = 1; t <= res->ntri; t++)
-		for (k = 0; k < 3; k++) {
-			int a = res->tri[t][k], b = res->tri[t][(k + 1) % 3];
-			start[a < b ? a : b]++;
-		}
+	for (t = 1; t <= ntri; t++) {
+		int a = tri[t][0], b = tri[t][1], c = tri[t][2];
+		start[min_int(a, b)]++;
+		start[min_int(b, c)]++;
+		start[min_int(c, a)]++;
+	}
 	for (k = 1; k <= n + 1; k++)
 		start[k] += start[k - 1];
 	/* start[v] ends v's bucket; filling backwards leaves it at its
 	 * start. */
-	for (t = 1; t <= res->ntri; t++)
-		for (k = 0; k < 3; k++) {
-			int a = res->tri[t][k], b = res->tri[t][(k + 1) % 3];
-			big[--start[a < b ? a : b]] = a < b ? b : a;
-		}
-	seg = malloc((size_t)(3 * res->ntri + 2) * sizeof *seg);
+	for (t = 1; t <= ntri; t++) {
+		int a = tri[t][0], b = tri[t][1], c = tri[t][2];
+		big[--start[min_int(a, b)]] = max_int(a, b);
+		big[--start[min_int(b, c)]] = max_int(b, c);
+		big[--start[min_int(c, a)]] = max_int(c, a);
+	}
+	seg = malloc((size_t)(3 * ntri + 2) * sizeof *seg);
 	if (!seg)
 		goto fail;
 	for (k = 1; k <= n; k++) {
-		int e;
-		for (e = start[k]; e < start[k + 1]; e++) {
-			if (stamp[big[e]] == k)
+		int e, end = start[k + 1];
+		for (e = start[k]; e < end; e++) {
+			int v = big[e];
+			if (stamp[v] == k)
 				continue;
-			stamp[big[e]] = k;
+			stamp[v] = k;
 			nseg++;
 			seg[nseg][0] = k;
-			seg[nseg][1] = big[e];
+			seg[nseg][1] = v;
 		}
 	}
 	free(start);
@@ -1231,14 +1279,15 @@ static int
 compact(struct mesh_state *m, struct trim_tri_out *out,
         struct trim_tri_result *res)
 {
-	int *map = malloc((size_t)(m->nvert + 1) * sizeof *map), v, t, k;
+	int *map = calloc((size_t)m->nvert + 1, sizeof *map), v, t;
+	Polvert_t *tri = out->tri;
 	if (!map)
 		return -1;
-	for (v = 0; v < m->nvert; v++)
-		map[v] = 0;
-	for (t = 1; t <= out->ntri; t++)
-		for (k = 0; k < 3; k++)
-			map[out->tri[t][k]] = 1;
+	for (t = 1; t <= out->ntri; t++) {
+		map[tri[t][0]] = 1;
+		map[tri[t][1]] = 1;
+		map[tri[t][2]] = 1;
+	}
 	res->npt = 0;
 	res->ntrim_points = 0;
 	for (v = 0; v < m->nvert; v++)
@@ -1256,9 +1305,11 @@ compact(struct mesh_state *m, struct trim_tri_out *out,
 	for (v = 0; v < m->nvert; v++)
 		if (map[v])
 			res->pt[map[v]] = m->pos[v];
-	for (t = 1; t <= out->ntri; t++)
-		for (k = 0; k < 3; k++)
-			out->tri[t][k] = map[out->tri[t][k]];
+	for (t = 1; t <= out->ntri; t++) {
+		tri[t][0] = map[tri[t][0]];
+		tri[t][1] = map[tri[t][1]];
+		tri[t][2] = map[tri[t][2]];
+	}
 	if (!out->tri && !(out->tri = calloc(1, sizeof *out->tri))) {
 		free(map);
 		return -1;
@@ -1292,7 +1343,7 @@ mesh_free_cells(struct mesh_state *m)
 	m->edge_vstart = m->rp_vid = NULL;
 	m->chain = NULL;
 	m->cell_chain_start = m->chain_order = NULL;
-	m->status = NULL;
+	m->status = m->edge_pts = NULL;
 	m->queue = NULL;
 }
 
@@ -1318,7 +1369,8 @@ build_mesh(struct tri_ctx *c, struct trim_tri_result *res)
 	memset(&scratch, 0, sizeof scratch);
 	m.ng = c->nu * c->nv;
 	m.nedges = c->nu * (c->nv - 1) + c->nv * (c->nu - 1);
-	m.status = calloc((size_t)ncells + 1, 1);
+	m.status = calloc(2 * (size_t)ncells + 2, 1);
+	m.edge_pts = m.status ? m.status + ncells + 1 : NULL;
 	m.queue = malloc((size_t)(ncells + 1) * sizeof *m.queue);
 	res->cell_used = calloc((size_t)ncells + 1, 1);
 	if (!m.status || !m.queue || !res->cell_used ||
