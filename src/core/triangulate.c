@@ -859,7 +859,9 @@ struct mesh_state {
 	struct trim_chain *chain;
 	int nchain;
 	int *cell_chain_start, *chain_order;
-	unsigned char *status; /* 0 unknown, 1 active, 2 removed, 3 cut */
+	/* 0 unknown, 1 active, 2 removed, 3 cut, BORDER; padded */
+	unsigned char *pstatus;
+	int pw;
 	unsigned char *edge_pts; /* cells with points on their sides */
 	int *queue;
 };
@@ -962,7 +964,7 @@ mark_edge_cells(const struct tri_ctx *c, struct mesh_state *m, int e)
 static int
 number_vertices(struct tri_ctx *c, struct mesh_state *m)
 {
-	int nedges = m->nedges, i, e, nep = 0, nin = 0, id;
+	int nedges = m->nedges, i, e, nep = 0, nin = 0, id, a;
 	int *estart = calloc((size_t)nedges + 2, sizeof *estart);
 	struct coord_rp *ep;
 	if (!estart)
@@ -994,15 +996,17 @@ number_vertices(struct tri_ctx *c, struct mesh_state *m)
 			q->rp = i;
 		}
 	}
-	/* estart[e] now ends bucket e; it starts at estart[e - 1]. */
+	/* estart[e] now ends bucket e; it starts where e - 1's ends.  Most
+	 * edges hold no point. */
 	id = m->ng;
-	for (e = 0; e < nedges; e++) {
-		int a = e ? estart[e - 1] : 0, b = estart[e], k;
+	for (e = 0, a = 0; e < nedges; e++) {
+		int b = estart[e], k;
+		m->edge_vstart[e] = id;
+		if (b == a)
+			continue;
 		if (b - a > 1)
 			sort_edge(ep + a, b - a);
-		m->edge_vstart[e] = id;
-		if (b > a)
-			mark_edge_cells(c, m, e);
+		mark_edge_cells(c, m, e);
 		for (k = a; k < b; k++) {
 			if (k == a || ep[k].coord != ep[k - 1].coord) {
 				m->pos[id].x = c->rp[ep[k].rp].x;
@@ -1011,15 +1015,18 @@ number_vertices(struct tri_ctx *c, struct mesh_state *m)
 			}
 			m->rp_vid[ep[k].rp] = id - 1;
 		}
+		a = b;
 	}
 	m->edge_vstart[nedges] = id;
 	free(estart);
 	free(ep);
 	for (i = 0; i < c->nu; i++) {
+		point_r2 *p = m->pos + i * c->nv;
+		REAL x = c->U[i];
 		int j;
 		for (j = 0; j < c->nv; j++) {
-			m->pos[i * c->nv + j].x = c->U[i];
-			m->pos[i * c->nv + j].y = c->V[j];
+			p[j].x = x;
+			p[j].y = c->V[j];
 		}
 	}
 	for (i = 0; i < c->nrp; i++) {
@@ -1076,57 +1083,65 @@ build_chains(struct tri_ctx *c, struct mesh_state *m)
 					ch->nseg = len;
 				ch->loop = k;
 				ch->next = -1;
-				m->cell_chain_start[cell + 1]++;
+				m->cell_chain_start[cell]++;
 			}
 			a = b;
 		} while (a != s0);
 	}
-	for (i = 0; i < ncells; i++)
-		m->cell_chain_start[i + 1] += m->cell_chain_start[i];
-	for (q = 0; q < m->nchain; q++)
-		m->chain_order[m->cell_chain_start[m->chain[q].cell]++] = q;
-	/* Shift the ends back to starts. */
-	for (i = ncells; i > 0; i--)
-		m->cell_chain_start[i] = m->cell_chain_start[i - 1];
-	m->cell_chain_start[0] = 0;
+	/* Counts to bucket ends, then filled from the back: each bucket
+	 * holds its chains in increasing order and its start is left. */
+	for (i = 1; i <= ncells; i++)
+		m->cell_chain_start[i] += m->cell_chain_start[i - 1];
+	for (q = m->nchain - 1; q >= 0; q--)
+		m->chain_order[--m->cell_chain_start[m->chain[q].cell]] = q;
 	return 0;
 }
 
-static int
-cell_neighbour(const struct tri_ctx *c, int cell, int side)
+/* Cell statuses live in a grid with a border of one cell on each side
+ * (pstatus, row length pw = ncol + 2), set to BORDER, so a neighbour is
+ * an index step with no range test. */
+#define BORDER 4
+
+static void
+status_init(struct mesh_state *m, int ncol, int nrow)
 {
-	int ncol = c->nu - 1, nrow = c->nv - 1;
-	int i = cell % ncol, j = cell / ncol;
-	switch (side) {
-	case 0: return j > 0 ? cell - ncol : -1;
-	case 1: return i + 1 < ncol ? cell + 1 : -1;
-	case 2: return j + 1 < nrow ? cell + ncol : -1;
-	default: return i > 0 ? cell - 1 : -1;
+	int pw = ncol + 2, i, j;
+	m->pw = pw;
+	for (i = 0; i < pw; i++) {
+		m->pstatus[i] = BORDER;
+		m->pstatus[(nrow + 1) * pw + i] = BORDER;
+	}
+	for (j = 1; j <= nrow; j++) {
+		m->pstatus[j * pw] = BORDER;
+		m->pstatus[j * pw + ncol + 1] = BORDER;
 	}
 }
 
-/* Spread statuses from the queued cells to their trim-free neighbours:
- * no trim lies between two such cells, so they agree. */
-static void
-flood(const struct tri_ctx *c, struct mesh_state *m, int qhead, int qtail)
+/* Give status st to padded cell p when it is still unknown, and queue
+ * it. */
+static inline void
+spread(struct mesh_state *m, int p, unsigned char st, int *qtail)
 {
-	int ncol = c->nu - 1, nrow = c->nv - 1;
+	if (m->pstatus[p] == 0) {
+		m->pstatus[p] = st;
+		m->queue[(*qtail)++] = p;
+	}
+}
+
+/* Spread statuses from the queued cells to their trim-free neighbours
+ * (bottom, right, top, left): no trim lies between two such cells, so
+ * they agree. */
+static void
+flood(struct mesh_state *m, int qhead, int qtail)
+{
+	int pw = m->pw;
 	while (qhead < qtail) {
-		int cell = m->queue[qhead++], s;
-		int i = cell % ncol, j = cell / ncol;
-		/* cell_neighbour's sides in its order */
-		int nb4[4] = { j > 0 ? cell - ncol : -1,
-			       i + 1 < ncol ? cell + 1 : -1,
-			       j + 1 < nrow ? cell + ncol : -1,
-			       i > 0 ? cell - 1 : -1 };
-		unsigned char st = m->status[cell];
-		for (s = 0; s < 4; s++) {
-			int nb = nb4[s];
-			if (nb >= 0 && m->status[nb] == 0) {
-				m->status[nb] = st;
-				m->queue[qtail++] = nb;
-			}
-		}
+		int p = m->queue[qhead++];
+		unsigned char st = m->pstatus[p];
+		spread(m, p - pw, st, &qtail);
+		spread(m, p + 1, st, &qtail);
+		spread(m, p + pw, st, &qtail);
+		spread(m, p - 1, st, &qtail);
 	}
 }
 
@@ -1138,20 +1153,21 @@ emit_whole_cells(struct tri_ctx *c, struct mesh_state *m,
                  struct trim_tri_out *out, unsigned char *cell_used)
 {
 	int ncol = c->nu - 1, nrow = c->nv - 1, nv = c->nv, i, j;
-	for (j = 0; j < nrow; j++)
+	for (j = 0; j < nrow; j++) {
+		unsigned char *st = m->pstatus + (j + 1) * m->pw + 1;
 		for (i = 0; i < ncol; i++) {
 			int cell = j * ncol + i, before = out->ntri, v00, v10;
-			if (m->status[cell] == 0) {
+			if (st[i] == 0) {
 				/* No trim anywhere near: ask the tree. */
 				point_r2 p;
 				p.x = 0.5 * (c->U[i] + c->U[i + 1]);
 				p.y = 0.5 * (c->V[j] + c->V[j + 1]);
-				m->status[cell] = trim_tree_point_active(
-				                          c->loops, &p) == 1 ? 1 : 2;
-				m->queue[0] = cell;
-				flood(c, m, 0, 1);
+				st[i] = trim_tree_point_active(c->loops, &p) ==
+				                1 ? 1 : 2;
+				m->queue[0] = (int)(st + i - m->pstatus);
+				flood(m, 0, 1);
 			}
-			if (m->status[cell] != 1)
+			if (st[i] != 1)
 				continue;
 			if (m->edge_pts[cell]) {
 				if (trim_cut_full_cell(&m->cut, cell, out))
@@ -1167,33 +1183,37 @@ emit_whole_cells(struct tri_ctx *c, struct mesh_state *m,
 			trim_tri_push(out, v00, v10 + 1, v00 + 1);
 			cell_used[cell] = 1;
 		}
+	}
 	return 0;
 }
 
+/* Cut cells first (in cell order: chain_order is sorted by cell), their
+ * sides seeding the statuses of the cells around them, then the rest. */
 static int
 emit_cells(struct tri_ctx *c, struct mesh_state *m, struct trim_tri_out *out,
            unsigned char *cell_used)
 {
-	int ncol = c->nu - 1, ncells = ncol * (c->nv - 1), cell, qtail = 0;
-	for (cell = 0; cell < ncells; cell++)
-		if (m->cell_chain_start[cell + 1] > m->cell_chain_start[cell])
-			m->status[cell] = 3;
-	for (cell = 0; cell < ncells; cell++) {
-		int side[4], s, before = out->ntri;
-		if (m->status[cell] != 3)
+	int ncol = c->nu - 1, pw = m->pw, q, qtail = 0, prev = -1;
+	for (q = 0; q < m->nchain; q++) {
+		int cell = m->chain[m->chain_order[q]].cell;
+		m->pstatus[(cell / ncol + 1) * pw + cell % ncol + 1] = 3;
+	}
+	for (q = 0; q < m->nchain; q++) {
+		int cell = m->chain[m->chain_order[q]].cell, side[4], before, p;
+		if (cell == prev)
 			continue;
+		prev = cell;
+		before = out->ntri;
 		if (trim_cut_cell(&m->cut, cell, out, side))
 			return -1;
 		cell_used[cell] = out->ntri > before;
-		for (s = 0; s < 4; s++) {
-			int nb = cell_neighbour(c, cell, s);
-			if (nb >= 0 && m->status[nb] == 0) {
-				m->status[nb] = (unsigned char)side[s];
-				m->queue[qtail++] = nb;
-			}
-		}
+		p = (cell / ncol + 1) * pw + cell % ncol + 1;
+		spread(m, p - pw, (unsigned char)side[0], &qtail);
+		spread(m, p + 1, (unsigned char)side[1], &qtail);
+		spread(m, p + pw, (unsigned char)side[2], &qtail);
+		spread(m, p - 1, (unsigned char)side[3], &qtail);
 	}
-	flood(c, m, 0, qtail);
+	flood(m, 0, qtail);
 	return emit_whole_cells(c, m, out, cell_used);
 }
 
@@ -1338,12 +1358,12 @@ mesh_free_cells(struct mesh_state *m)
 	free(m->chain);
 	free(m->cell_chain_start);
 	free(m->chain_order);
-	free(m->status);
+	free(m->pstatus);
 	free(m->queue);
 	m->edge_vstart = m->rp_vid = NULL;
 	m->chain = NULL;
 	m->cell_chain_start = m->chain_order = NULL;
-	m->status = m->edge_pts = NULL;
+	m->pstatus = m->edge_pts = NULL;
 	m->queue = NULL;
 }
 
@@ -1369,11 +1389,14 @@ build_mesh(struct tri_ctx *c, struct trim_tri_result *res)
 	memset(&scratch, 0, sizeof scratch);
 	m.ng = c->nu * c->nv;
 	m.nedges = c->nu * (c->nv - 1) + c->nv * (c->nu - 1);
-	m.status = calloc(2 * (size_t)ncells + 2, 1);
-	m.edge_pts = m.status ? m.status + ncells + 1 : NULL;
+	m.pstatus = calloc((size_t)(c->nu + 1) * (size_t)(c->nv + 1) +
+	                   (size_t)ncells + 1, 1);
+	m.edge_pts = m.pstatus ? m.pstatus + (c->nu + 1) * (c->nv + 1) : NULL;
 	m.queue = malloc((size_t)(ncells + 1) * sizeof *m.queue);
+	if (m.pstatus)
+		status_init(&m, c->nu - 1, c->nv - 1);
 	res->cell_used = calloc((size_t)ncells + 1, 1);
-	if (!m.status || !m.queue || !res->cell_used ||
+	if (!m.pstatus || !m.queue || !res->cell_used ||
 	    number_vertices(c, &m) || build_chains(c, &m))
 		goto done;
 	m.cut.U = c->U;
