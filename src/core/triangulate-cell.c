@@ -14,6 +14,8 @@
  */
 #include "config.h"
 
+#include <float.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -194,40 +196,49 @@ clip_linked(const point_r2 *P, const int *poly, int *prv, int *nxt, int n,
  * this kind (a cell corner sees the whole trim chain), and a fan from a
  * well-placed vertex avoids the slivers that ear clipping leaves between
  * nearly collinear trim points. */
-static double
-tri_quality(const point_r2 *a, const point_r2 *b, const point_r2 *c)
-{
-	double area = (b->x - a->x) * (c->y - a->y) -
-	              (c->x - a->x) * (b->y - a->y);
-	double l = (b->x - a->x) * (b->x - a->x) +
-	           (b->y - a->y) * (b->y - a->y) +
-	           (c->x - b->x) * (c->x - b->x) +
-	           (c->y - b->y) * (c->y - b->y) +
-	           (a->x - c->x) * (a->x - c->x) +
-	           (a->y - c->y) * (a->y - c->y);
-	return l > 0.0 ? area / l : 0.0;
-}
+/* The quality of a fan triangle v a b is its area over the sum of its
+ * squared sides, (a - v) x (b - v) / (|a - v|^2 + |b - a|^2 + |v - b|^2),
+ * the sums taken x then y, side by side in that order (largest for
+ * equilateral). */
 
 /* Smallest triangle quality of the fan from v, or -1 if there is no fan
  * from v.  The caller only wants fans better than beat: once the worst
  * triangle is no better, the rest is not looked at (and a value <= beat
- * returned). */
+ * returned).  This is the inner loop of the cell clipper: the
+ * differences to v are carried from one triangle to the next (each
+ * rounding stays what it was, so the choices do), and a triangle's
+ * orientation is read off its area when the orientation filter's error
+ * bound proves it, the predicate called only when not. */
 static double
 fan_quality(const point_r2 *P, int m, int v, double beat)
 {
-	double worst = 1.0;
+	/* trim_orient2d()'s bound, for the same determinant. */
+	const double errbound = (3.0 + 16.0 * (DBL_EPSILON / 2)) *
+	                        (DBL_EPSILON / 2);
+	double worst = 1.0, vx = P[v].x, vy = P[v].y;
 	int k, ia = v + 1 < m ? v + 1 : 0; /* (v + k) mod m, stepped */
+	double dxa = P[ia].x - vx, dya = P[ia].y - vy;
+	double sxa = dxa * dxa, sya = dya * dya;
 	for (k = 1; k + 1 < m; k++) {
 		int ib = ia + 1 < m ? ia + 1 : 0;
 		const point_r2 *a = &P[ia], *b = &P[ib];
-		double q;
-		if (trim_orient2d_pt(&P[v], a, b) <= 0)
+		double dxb = b->x - vx, dyb = b->y - vy;
+		double l = dxa * dyb, r = dxb * dya, area = l - r;
+		double ex = b->x - a->x, ey = b->y - a->y;
+		double sxb = dxb * dxb, syb = dyb * dyb, len, q;
+		if (!(area > errbound * (fabs(l) + fabs(r))) &&
+		    trim_orient2d_pt(&P[v], a, b) <= 0)
 			return -1.0;
-		q = tri_quality(&P[v], a, b);
+		len = sxa + sya + ex * ex + ey * ey + sxb + syb;
+		q = len > 0.0 ? area / len : 0.0;
 		worst = q < worst ? q : worst;
 		if (worst <= beat)
 			return worst;
 		ia = ib;
+		dxa = dxb;
+		dya = dyb;
+		sxa = sxb;
+		sya = syb;
 	}
 	return worst;
 }
