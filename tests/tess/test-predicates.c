@@ -57,6 +57,62 @@ orient_random_dyadic(void)
 	CHECK(trim_orient2d_exact_count() > 0);
 }
 
+/* Exactly collinear and nearly collinear triples of the uncertain kind,
+ * on both sides of the slow path: nearby points (whose differences are
+ * exact doubles: the products are split exactly) and points at very
+ * different scales (a difference rounds: the full expansion).  The
+ * coordinates are integers times 2^-60 (at most 53 significant bits, so
+ * exact doubles), checked in 128-bit integers. */
+static int
+orient_vs_int(int64_t ax, int64_t ay, int64_t bx, int64_t by, int64_t cx,
+              int64_t cy)
+{
+	const double u = 1.0 / 1152921504606846976.0; /* 2^-60 */
+	int s = trim_orient2d((double)ax * u, (double)ay * u, (double)bx * u,
+	                      (double)by * u, (double)cx * u, (double)cy * u);
+	return s == exact_sign(ax, ay, bx, by, cx, cy);
+}
+
+static void
+orient_exact_paths(void)
+{
+	unsigned long before = trim_orient2d_exact_count();
+	int k, wrong = 0;
+	for (k = 0; k < 50000; k++) {
+		/* c, a = c + s d near it and b = c + t d + (e, 0) far away
+		 * (up to 2^52 units): the determinant, s dy e, is about
+		 * 2^-52 of the products, where the filter gives up. */
+		int64_t cx = rnd30(), cy = rnd30();
+		int64_t dx = (rnd30() >> 8) + 1, dy = (rnd30() >> 8) + 1;
+		int64_t s = k % 8 + 1, t = (1 << 29) + (rnd30() >> 2);
+		int64_t e = (k % 3) - 1;
+		/* Exact differences (integers below 2^53). */
+		wrong += !orient_vs_int(cx + s * dx, cy + s * dy,
+		                        cx + t * dx + e, cy + t * dy, cx, cy);
+		/* Rounded differences: a = 2 b far from a tiny c, on
+		 * the line through b or next to it (a - c needs more than
+		 * 53 bits). */
+		dx = (rnd30() >> 6) | 1;
+		dy = (rnd30() >> 6) | 1;
+		wrong += !orient_vs_int(dx << 33, dy << 33, dx << 32, dy << 32,
+		                        dx * (k % 3), dy * (k % 3) + e);
+	}
+	/* Products that round to the same double: (2^27 + 1)^2 against
+	 * 2^27 (2^27 + 2), a determinant of 1 below both ulps. */
+	wrong += !orient_vs_int((1 << 27) + 1, 1 << 27, (1 << 27) + 2,
+	                        (1 << 27) + 1, 0, 0);
+	wrong += !orient_vs_int((1 << 27) + 2, (1 << 27) + 1, (1 << 27) + 1,
+	                        1 << 27, 0, 0);
+	CHECK_INT(wrong, 0);
+	/* Both kinds reached the slow path. */
+	CHECK(trim_orient2d_exact_count() > before + 1000);
+	CHECK_INT(trim_orient2d(0.25, 0.25, 0.5, 0.5, 0.75, 0.75), 0);
+	CHECK_INT(trim_orient2d(0.25, 0.25, 0.5, 0.5,
+	                        0.75, nextafter(0.75, 1.0)), 1);
+	CHECK_INT(trim_orient2d(1e-30, 1e-30, 0.5, 0.5, 0.75, 0.75), 0);
+	CHECK_INT(trim_orient2d(1e-30, 3e-30, 0.5, 0.5, 0.75, 0.75), 1);
+}
+
 static void
 orient_classic_degenerate(void)
 {
@@ -134,6 +190,7 @@ main(void)
 {
 	TL_RUN(orient_random_dyadic);
 	TL_RUN(orient_classic_degenerate);
+	TL_RUN(orient_exact_paths);
 	TL_RUN(tree_levels_and_activity);
 	return tl_done();
 }
