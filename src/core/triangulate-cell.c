@@ -332,14 +332,17 @@ trim_ear_clip(const point_r2 *pos, const int *poly_in, int n,
 			poly[m++] = poly_in[i];
 	while (m > 1 && poly[m - 1] == poly[0])
 		m--;
-	for (i = 0; i < m; i++) {
+	for (i = 0; i < m; i++)
 		P[i] = pos[poly[i]];
-		prv[i] = i ? i - 1 : m - 1;
-		nxt[i] = i + 1 < m ? i + 1 : 0;
-	}
 	rc = m >= 3 ? try_fan(P, poly, m, out) : 0;
-	if (rc == 1)
+	if (rc == 1) {
+		/* No fan: the links for ear clipping. */
+		for (i = 0; i < m; i++) {
+			prv[i] = i ? i - 1 : m - 1;
+			nxt[i] = i + 1 < m ? i + 1 : 0;
+		}
 		rc = clip_linked(P, poly, prv, nxt, m, q, out);
+	}
 	if (buf != sbuf) {
 		free(buf);
 		free(P);
@@ -506,9 +509,13 @@ static int
 choose_next(const struct trim_cut *cut, const struct cell_work *w, int k,
             const point_r2 *ref, int q0)
 {
-	const point_r2 *X = &cut->pos[w->bp[k].vid];
-	const point_r2 *best = &cut->pos[w->bp[k + 1 < w->m ? k + 1 : 0].vid];
-	int dir = w->bp[k].dir, e, choice = -1;
+	const point_r2 *X, *best;
+	int dir, e, choice = -1;
+	if (w->head[k] < 0)
+		return -1; /* no chain starts here: on along the boundary */
+	X = &cut->pos[w->bp[k].vid];
+	best = &cut->pos[w->bp[k + 1 < w->m ? k + 1 : 0].vid];
+	dir = w->bp[k].dir;
 	for (e = w->head[k]; e >= 0; e = w->nxt[e]) {
 		const struct trim_chain *c = &cut->chain[w->ch[e]];
 		const point_r2 *A;

@@ -1235,23 +1235,18 @@ max_int(int a, int b)
 	return a < b ? b : a;
 }
 
+/* start[0 .. npt + 1] holds the sides of each smaller end, counted by
+ * compact() as it renumbers; it is freed here. */
 static int
-unique_edges(struct trim_tri_result *res)
+unique_edges(struct trim_tri_result *res, int *start)
 {
 	int n = res->npt, t, k, nseg = 0, ntri = res->ntri;
-	int *start = calloc((size_t)n + 2, sizeof *start);
 	int *stamp = calloc((size_t)n + 2, sizeof *stamp);
 	int *big = malloc((size_t)(3 * ntri + 1) * sizeof *big);
 	const Polvert_t *tri = res->tri;
 	Poledge_t *seg;
-	if (!start || !stamp || !big)
+	if (!stamp || !big)
 		goto fail;
-	for (t = 1; t <= ntri; t++) {
-		int a = tri[t][0], b = tri[t][1], c = tri[t][2];
-		start[min_int(a, b)]++;
-		start[min_int(b, c)]++;
-		start[min_int(c, a)]++;
-	}
 	for (k = 1; k <= n + 1; k++)
 		start[k] += start[k - 1];
 	/* start[v] ends v's bucket; filling backwards leaves it at its
@@ -1294,10 +1289,11 @@ fail:
 }
 
 /* Keep only the vertices the triangles use, renumbered from 1 in id
- * order. */
+ * order.  *start gets the side counts for unique_edges() (freed by the
+ * caller when this fails). */
 static int
 compact(struct mesh_state *m, struct trim_tri_out *out,
-        struct trim_tri_result *res)
+        struct trim_tri_result *res, int **start)
 {
 	int *map = calloc((size_t)m->nvert + 1, sizeof *map), v, t;
 	Polvert_t *tri = out->tri;
@@ -1325,10 +1321,21 @@ compact(struct mesh_state *m, struct trim_tri_out *out,
 	for (v = 0; v < m->nvert; v++)
 		if (map[v])
 			res->pt[map[v]] = m->pos[v];
+	/* Renumbered, the triangles' sides are counted for unique_edges()
+	 * by their smaller end. */
+	*start = calloc((size_t)res->npt + 2, sizeof **start);
+	if (!*start) {
+		free(map);
+		return -1;
+	}
 	for (t = 1; t <= out->ntri; t++) {
-		tri[t][0] = map[tri[t][0]];
-		tri[t][1] = map[tri[t][1]];
-		tri[t][2] = map[tri[t][2]];
+		int a = map[tri[t][0]], b = map[tri[t][1]], c = map[tri[t][2]];
+		tri[t][0] = a;
+		tri[t][1] = b;
+		tri[t][2] = c;
+		(*start)[min_int(a, b)]++;
+		(*start)[min_int(b, c)]++;
+		(*start)[min_int(c, a)]++;
 	}
 	if (!out->tri && !(out->tri = calloc(1, sizeof *out->tri))) {
 		free(map);
@@ -1383,6 +1390,7 @@ build_mesh(struct tri_ctx *c, struct trim_tri_result *res)
 	struct mesh_state m;
 	struct trim_tri_out out;
 	struct trim_cell_scratch scratch;
+	int *start = NULL;
 	int ncells = (c->nu - 1) * (c->nv - 1), rc = -1;
 	memset(&m, 0, sizeof m);
 	memset(&out, 0, sizeof out);
@@ -1433,9 +1441,11 @@ build_mesh(struct tri_ctx *c, struct trim_tri_result *res)
 	/* Only the vertices are left to number: the cut pieces and the
 	 * cell tables go first, so that they never sit beside the edge
 	 * lists (the peak of the whole tessellation). */
-	rc = compact(&m, &out, res);
+	rc = compact(&m, &out, res, &start);
 	if (rc == 0)
-		rc = unique_edges(res);
+		rc = unique_edges(res, start);
+	else
+		free(start);
 done:
 	trim_cell_scratch_free(&scratch);
 	free(out.tri);
