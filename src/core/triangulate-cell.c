@@ -38,6 +38,9 @@ struct bpoint {
  * no step is worse than linear per clipped ear. */
 #define FAN_MAX 32
 
+/* Polygons from this size pick their fan by bounds (pick_fan). */
+#define FAN_BOUND 8
+
 struct cell_work {
 	struct bpoint *bp;
 	int m;
@@ -201,25 +204,28 @@ clip_linked(const point_r2 *P, const int *poly, int *prv, int *nxt, int n,
  * the sums taken x then y, side by side in that order (largest for
  * equilateral). */
 
-/* Smallest triangle quality of the fan from v, or -1 if there is no fan
- * from v.  The caller only wants fans better than beat: once the worst
- * triangle is no better, the rest is not looked at (and a value <= beat
- * returned).  This is the inner loop of the cell clipper: the
- * differences to v are carried from one triangle to the next (each
- * rounding stays what it was, so the choices do), and a triangle's
- * orientation is read off its area when the orientation filter's error
- * bound proves it, the predicate called only when not. */
-static double
-fan_quality(const point_r2 *P, int m, int v, double beat)
+/* The smallest of worst and the qualities of the fan triangles k0 ..
+ * k1 - 1 from v (triangle k is v, v + k, v + k + 1, indices mod m), or
+ * -1 if one of them is not counter-clockwise.  The caller only wants
+ * values above beat (or, with tie, at least beat): once worst is no
+ * such value, the rest is not looked at.  This is the inner loop of the
+ * cell clipper: the differences to v are carried from one triangle to
+ * the next, and a triangle's orientation is read off its area when the
+ * orientation filter's error bound proves it, the predicate called only
+ * when not.  A triangle's value depends on v and k alone, whatever
+ * range it is computed in. */
+static inline __attribute__((always_inline)) double
+fan_quality(const point_r2 *P, int m, int v, int k0, int k1, double worst,
+            double beat, int tie)
 {
 	/* trim_orient2d()'s bound, for the same determinant. */
 	const double errbound = (3.0 + 16.0 * (DBL_EPSILON / 2)) *
 	                        (DBL_EPSILON / 2);
-	double worst = 1.0, vx = P[v].x, vy = P[v].y;
-	int k, ia = v + 1 < m ? v + 1 : 0; /* (v + k) mod m, stepped */
+	double vx = P[v].x, vy = P[v].y;
+	int k, ia = v + k0 < m ? v + k0 : v + k0 - m; /* stepped mod m */
 	double dxa = P[ia].x - vx, dya = P[ia].y - vy;
 	double sxa = dxa * dxa, sya = dya * dya;
-	for (k = 1; k + 1 < m; k++) {
+	for (k = k0; k < k1; k++) {
 		int ib = ia + 1 < m ? ia + 1 : 0;
 		const point_r2 *a = &P[ia], *b = &P[ib];
 		double dxb = b->x - vx, dyb = b->y - vy;
@@ -232,7 +238,7 @@ fan_quality(const point_r2 *P, int m, int v, double beat)
 		len = sxa + sya + ex * ex + ey * ey + sxb + syb;
 		q = len > 0.0 ? area / len : 0.0;
 		worst = q < worst ? q : worst;
-		if (worst <= beat)
+		if (tie ? worst < beat : worst <= beat)
 			return worst;
 		ia = ib;
 		dxa = dxb;
@@ -275,21 +281,61 @@ fan_candidates(const point_r2 *P, int m, int cand[8])
 	return n;
 }
 
+/* The fan whose worst triangle is best, the first candidate on ties,
+ * if any fan has a triangle of positive quality.  Each candidate's
+ * first triangle bounds its fan; the candidate of the best bound is
+ * evaluated first, and the others only as far as their bound and their
+ * triangles can still beat it (which picks the fan a plain scan of the
+ * candidates in order would, at a fraction of the triangles). */
+static int
+pick_fan(const point_r2 *P, int m, const int *cand, int ncand)
+{
+	double f[FAN_MAX > 8 ? FAN_MAX : 8], bq = 0.0;
+	int i, k, top = 0, best = -1;
+	for (i = 0; i < ncand; i++) {
+		f[i] = fan_quality(P, m, cand[i], 1, 2, 1.0, -1.0, 0);
+		if (f[i] > f[top])
+			top = i;
+	}
+	for (k = -1; k < ncand; k++) {
+		int j = k < 0 ? top : k, tie;
+		double q;
+		if (k == top)
+			continue;
+		/* An earlier candidate wins a tie. */
+		tie = best >= 0 && j < best;
+		if (tie ? !(f[j] >= bq) : !(f[j] > bq))
+			continue;
+		q = fan_quality(P, m, cand[j], 2, m - 1, f[j], bq, tie);
+		if (tie ? q >= bq : q > bq) {
+			bq = q;
+			best = j;
+		}
+	}
+	return best < 0 ? -1 : cand[best];
+}
+
 static int
 try_fan(const point_r2 *P, const int *poly, int m, struct trim_tri_out *out)
 {
-	int v, best = -1, k, cand[8], ncand = m, i;
+	int v, best = -1, k, cand[FAN_MAX > 8 ? FAN_MAX : 8], ncand = m;
 	double bq = 0.0;
-	if (m > FAN_MAX)
-		ncand = fan_candidates(P, m, cand);
-	for (i = 0; i < ncand; i++) {
-		double q;
-		v = m > FAN_MAX ? cand[i] : i;
-		q = fan_quality(P, m, v, bq);
-		if (q > bq) {
-			bq = q;
-			best = v;
+	if (m < FAN_BOUND) {
+		/* Few triangles a fan: the plain scan is cheaper. */
+		for (v = 0; v < m; v++) {
+			double q = fan_quality(P, m, v, 1, m - 1, 1.0, bq, 0);
+			if (q > bq) {
+				bq = q;
+				best = v;
+			}
 		}
+	} else {
+		if (m > FAN_MAX)
+			ncand = fan_candidates(P, m, cand);
+		else
+			for (k = 0; k < m; k++)
+				cand[k] = k;
+		best = pick_fan(P, m, cand, ncand);
 	}
 	if (best < 0)
 		return 1;
