@@ -24,3 +24,9 @@ tests_tess_test_bounds_cache_CPPFLAGS = $(TESTS_CPPFLAGS)
 tests_tess_test_bounds_cache_CFLAGS = $(AM_CFLAGS) -pthread
 tests_tess_test_bounds_cache_LDADD = $(TESTS_CORE_LIBS) -lpthread
 TESTS += tests/tess/test-bounds-cache
+
+check_PROGRAMS += tests/tess/test-triangulate
+tests_tess_test_triangulate_SOURCES = tests/tess/test-triangulate.c
+tests_tess_test_triangulate_CPPFLAGS = $(TESTS_CPPFLAGS)
+tests_tess_test_triangulate_LDADD = $(TESTS_CORE_LIBS)
+TESTS += tests/tess/test-triangulate

@@ -1,0 +1,216 @@
+/* test-triangulate.c - the cell clipper's polygon triangulation: the fan
+ * it picks and the validity of what it emits.
+ *
+ * Part of libtrim; see COPYING for the licence.
+ */
+#include "config.h"
+
+#include <stdlib.h>
+
+#include "core/predicates.h"
+#include "core/triangulate-cut.h"
+#include "eval/surfaces.h"
+#include "testlib.h"
+
+#define MAXN 64
+
+/* The fan choice as first written: every candidate centre in order, each
+ * fan evaluated whole, quality = area / sum of squared sides. */
+static double
+ref_quality(const point_r2 *a, const point_r2 *b, const point_r2 *c)
+{
+	double area = (b->x - a->x) * (c->y - a->y) -
+	              (c->x - a->x) * (b->y - a->y);
+	double l = (b->x - a->x) * (b->x - a->x) +
+	           (b->y - a->y) * (b->y - a->y) +
+	           (c->x - b->x) * (c->x - b->x) +
+	           (c->y - b->y) * (c->y - b->y) +
+	           (a->x - c->x) * (a->x - c->x) +
+	           (a->y - c->y) * (a->y - c->y);
+	return l > 0.0 ? area / l : 0.0;
+}
+
+static int
+ref_fan(const point_r2 *P, int m)
+{
+	double bq = 0.0;
+	int v, k, best = -1;
+	for (v = 0; v < m; v++) {
+		double worst = 1.0;
+		for (k = 1; k + 1 < m; k++) {
+			const point_r2 *a = &P[(v + k) % m];
+			const point_r2 *b = &P[(v + k + 1) % m];
+			double q;
+			if (trim_orient2d_pt(&P[v], a, b) <= 0) {
+				worst = -1.0;
+				break;
+			}
+			q = ref_quality(&P[v], a, b);
+			worst = q < worst ? q : worst;
+		}
+		if (worst > bq) {
+			bq = worst;
+			best = v;
+		}
+	}
+	return best;
+}
+
+static double
+poly_area(const point_r2 *P, int m)
+{
+	double a = 0.0;
+	int i;
+	for (i = 0; i < m; i++) {
+		const point_r2 *p = &P[i], *q = &P[(i + 1) % m];
+		a += p->x * q->y - q->x * p->y;
+	}
+	return 0.5 * a;
+}
+
+/* Triangulate P[0..m-1]; check the triangles are counter-clockwise,
+ * m - 2 of them, covering the polygon's area.  Returns the fan centre
+ * when the triangles form a fan in the fan order, else -1. */
+static int
+clip_and_check(const point_r2 *P, int m, int *ok)
+{
+	struct trim_tri_out out = { NULL, 0, 0, 0 };
+	int poly[MAXN], i, t, centre = -1;
+	double area = 0.0;
+	for (i = 0; i < m; i++)
+		poly[i] = i;
+	*ok = trim_ear_clip(P, poly, m, &out) == 0 && !out.failed &&
+	      out.ntri == m - 2;
+	for (t = 1; *ok && t <= out.ntri; t++) {
+		const point_r2 *a = &P[out.tri[t][0]], *b = &P[out.tri[t][1]];
+		const point_r2 *c = &P[out.tri[t][2]];
+		*ok = trim_orient2d_pt(a, b, c) > 0;
+		area += 0.5 * ((b->x - a->x) * (c->y - a->y) -
+		               (c->x - a->x) * (b->y - a->y));
+	}
+	if (*ok && fabs(area - poly_area(P, m)) > 1e-12)
+		*ok = 0;
+	if (*ok && out.ntri > 0) {
+		centre = out.tri[1][0];
+		for (t = 1; t <= out.ntri; t++)
+			if (out.tri[t][0] != centre ||
+			    out.tri[t][1] != (centre + t) % m ||
+			    out.tri[t][2] != (centre + t + 1) % m)
+				centre = -1;
+	}
+	free(out.tri);
+	return centre;
+}
+
+/* A random polygon star-shaped from its centre (angles jittered within
+ * 0.4 of their sector: every gap below pi), not always from a vertex:
+ * some candidate fans are invalid. */
+static void
+star(point_r2 *P, int m, double rmin)
+{
+	int i;
+	for (i = 0; i < m; i++) {
+		double a = 2 * M_PI * (i + 0.4 * ts_rand()) / m;
+		double r = rmin + (1 - rmin) * ts_rand();
+		P[i].x = 0.5 + 0.4 * r * cos(a);
+		P[i].y = 0.5 + 0.4 * r * sin(a);
+	}
+}
+
+static void
+fan_is_the_best_one(void)
+{
+	point_r2 P[MAXN];
+	int k, wrong = 0, invalid = 0, fans = 0, big = 0;
+	for (k = 0; k < 3000; k++) {
+		int m = 3 + k % 30, ok, got, want;
+		star(P, m, k % 2 ? 0.2 : 0.8);
+		got = clip_and_check(P, m, &ok);
+		invalid += !ok;
+		want = ref_fan(P, m);
+		/* With no fan the polygon is ear-clipped (got is then -1
+		 * or a fan by chance: only validity counts). */
+		if (want >= 0) {
+			wrong += got != want;
+			fans++;
+			big += m >= 8;
+		}
+	}
+	CHECK_INT(invalid, 0);
+	CHECK_INT(wrong, 0);
+	CHECK(fans > 1000 && big > 500);
+}
+
+/* Exact ties: symmetric dyadic octagons and a square whose fans have
+ * equal worst triangles; the first centre wins, as in the reference. */
+static void
+fan_ties_go_to_the_first(void)
+{
+	static const point_r2 oct[8] = {
+		{ 0.25, 0 }, { 0.75, 0 }, { 1, 0.25 }, { 1, 0.75 },
+		{ 0.75, 1 }, { 0.25, 1 }, { 0, 0.75 }, { 0, 0.25 } };
+	static const point_r2 mir[8] = {
+		{ 0.375, 0 }, { 0.625, 0 }, { 1, 0.25 }, { 0.875, 0.625 },
+		{ 0.625, 1 }, { 0.375, 1 }, { 0.125, 0.625 }, { 0, 0.25 } };
+	static const point_r2 sq[4] = { { 0, 0 }, { 1, 0 }, { 1, 1 },
+		                        { 0, 1 } };
+	point_r2 P[8];
+	int ok, s, i;
+	CHECK_INT(clip_and_check(oct, 8, &ok), ref_fan(oct, 8));
+	CHECK(ok);
+	CHECK_INT(clip_and_check(sq, 4, &ok), 0);
+	CHECK(ok);
+	/* The octagons from every starting vertex.  The mirror-symmetric
+	 * one has pairs of fans with equal worst triangles but different
+	 * first ones, so the bounds visit the later one first. */
+	for (s = 0; s < 16; s++) {
+		for (i = 0; i < 8; i++)
+			P[i] = (s < 8 ? oct : mir)[(i + s) % 8];
+		CHECK_INT(clip_and_check(P, 8, &ok), ref_fan(P, 8));
+		CHECK(ok);
+	}
+}
+
+/* Polygons too big for every candidate (fans from extreme vertices) or
+ * without any fan (ear clipping): still valid. */
+static void
+big_and_fanless_polygons_valid(void)
+{
+	point_r2 P[MAXN];
+	int k, invalid = 0, i, n;
+	for (k = 0; k < 300; k++) {
+		int m = 33 + k % 31, ok;
+		star(P, m, 0.3);
+		clip_and_check(P, m, &ok);
+		invalid += !ok;
+	}
+	/* A comb, counter-clockwise: the bottom, the right side, then
+	 * teeth of width 1/8 down to y = 1/4 leftwards; no vertex sees
+	 * every edge. */
+	n = 0;
+	P[n].x = 0, P[n++].y = 0;
+	P[n].x = 1, P[n++].y = 0;
+	P[n].x = 1, P[n++].y = 1;
+	for (i = 0; i < 4; i++) {
+		double x0 = 1 - 0.25 * i;
+		P[n].x = x0 - 0.125, P[n++].y = 1;
+		P[n].x = x0 - 0.125, P[n++].y = 0.25;
+		P[n].x = x0 - 0.25, P[n++].y = 0.25;
+		if (i < 3)
+			P[n].x = x0 - 0.25, P[n++].y = 1;
+	}
+	CHECK_INT(n, 18);
+	CHECK_INT(ref_fan(P, n), -1);
+	clip_and_check(P, n, &i);
+	invalid += !i;
+	CHECK_INT(invalid, 0);
+}
+
+int
+main(void)
+{
+	TL_RUN(fan_is_the_best_one);
+	TL_RUN(fan_ties_go_to_the_first);
+	TL_RUN(big_and_fanless_polygons_valid);
+	return tl_done();
+}
