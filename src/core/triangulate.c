@@ -1304,23 +1304,29 @@ compact(struct mesh_state *m, struct trim_tri_out *out,
 		map[tri[t][1]] = 1;
 		map[tri[t][2]] = 1;
 	}
-	res->npt = 0;
-	res->ntrim_points = 0;
-	for (v = 0; v < m->nvert; v++)
-		if (map[v]) {
-			map[v] = ++res->npt;
-			if (v >= m->ng || m->gv_trim[v])
-				res->ntrim_points++;
-		}
-	res->pt = malloc((size_t)(res->npt + 1) * sizeof *res->pt);
+	/* The points in one pass, into room for all vertices that is
+	 * given back after (the used ones are most of them). */
+	res->pt = malloc((size_t)(m->nvert + 1) * sizeof *res->pt);
 	if (!res->pt) {
 		free(map);
 		return -1;
 	}
 	res->pt[0].x = res->pt[0].y = 0.0;
+	res->npt = 0;
+	res->ntrim_points = 0;
 	for (v = 0; v < m->nvert; v++)
-		if (map[v])
-			res->pt[map[v]] = m->pos[v];
+		if (map[v]) {
+			map[v] = ++res->npt;
+			res->pt[res->npt] = m->pos[v];
+			if (v >= m->ng || m->gv_trim[v])
+				res->ntrim_points++;
+		}
+	if (res->npt < m->nvert) {
+		point_r2 *p = realloc(res->pt, (size_t)(res->npt + 1) *
+		                               sizeof *p);
+		if (p)
+			res->pt = p;
+	}
 	/* Renumbered, the triangles' sides are counted for unique_edges()
 	 * by their smaller end. */
 	*start = calloc((size_t)res->npt + 2, sizeof **start);
