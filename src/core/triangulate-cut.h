@@ -88,6 +88,25 @@ int trim_cut_full_cell(const struct trim_cut *cut, int cell,
 int trim_ear_clip(const point_r2 *pos, const int *poly, int n,
                   struct trim_tri_out *out);
 
+static inline int
+trim_min_int(int a, int b)
+{
+	return a < b ? a : b;
+}
+
+static inline int
+trim_max_int(int a, int b)
+{
+	return a < b ? b : a;
+}
+
+/* The unique edges of res's triangles into res->seg / res->nseg, ordered
+ * by their smaller end.  start[0 .. npt + 1] holds how many triangle
+ * sides have each vertex as their smaller end (counted as the triangles
+ * were renumbered); it is used up and freed here, in every case.
+ * Returns 0 or -1 (out of memory). */
+int trim_tri_unique_edges(struct trim_tri_result *res, int *start);
+
 /* Room for more triangles: 0, or -1 (out->failed set). */
 int trim_tri_grow(struct trim_tri_out *out);
 

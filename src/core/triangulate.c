@@ -1217,80 +1217,9 @@ emit_cells(struct tri_ctx *c, struct mesh_state *m, struct trim_tri_out *out,
 	return emit_whole_cells(c, m, out, cell_used);
 }
 
-/* Unique edges of the triangles: every triangle side a-b goes into the
- * bucket of its smaller end, as the larger one, and each bucket drops
- * its repeats with a stamp (an interior edge comes twice, once from
- * each side).  Edges come out ordered by their smaller end; a vertex of
- * high degree (a fan centre) costs its degree, not its square.  Memory:
- * one int per triangle side and two per vertex. */
-static inline int
-min_int(int a, int b)
-{
-	return a < b ? a : b;
-}
-
-static inline int
-max_int(int a, int b)
-{
-	return a < b ? b : a;
-}
-
-/* start[0 .. npt + 1] holds the sides of each smaller end, counted by
- * compact() as it renumbers; it is freed here. */
-static int
-unique_edges(struct trim_tri_result *res, int *start)
-{
-	int n = res->npt, t, k, nseg = 0, ntri = res->ntri;
-	int *stamp = calloc((size_t)n + 2, sizeof *stamp);
-	int *big = malloc((size_t)(3 * ntri + 1) * sizeof *big);
-	const Polvert_t *tri = res->tri;
-	Poledge_t *seg;
-	if (!stamp || !big)
-		goto fail;
-	for (k = 1; k <= n + 1; k++)
-		start[k] += start[k - 1];
-	/* start[v] ends v's bucket; filling backwards leaves it at its
-	 * start. */
-	for (t = 1; t <= ntri; t++) {
-		int a = tri[t][0], b = tri[t][1], c = tri[t][2];
-		big[--start[min_int(a, b)]] = max_int(a, b);
-		big[--start[min_int(b, c)]] = max_int(b, c);
-		big[--start[min_int(c, a)]] = max_int(c, a);
-	}
-	seg = malloc((size_t)(3 * ntri + 2) * sizeof *seg);
-	if (!seg)
-		goto fail;
-	for (k = 1; k <= n; k++) {
-		int e, end = start[k + 1];
-		for (e = start[k]; e < end; e++) {
-			int v = big[e];
-			if (stamp[v] == k)
-				continue;
-			stamp[v] = k;
-			nseg++;
-			seg[nseg][0] = k;
-			seg[nseg][1] = v;
-		}
-	}
-	free(start);
-	free(stamp);
-	free(big);
-	/* Give back the room of the edges that came twice. */
-	res->seg = realloc(seg, (size_t)(nseg + 1) * sizeof *seg);
-	if (!res->seg)
-		res->seg = seg;
-	res->nseg = nseg;
-	return 0;
-fail:
-	free(start);
-	free(stamp);
-	free(big);
-	return -1;
-}
-
 /* Keep only the vertices the triangles use, renumbered from 1 in id
- * order.  *start gets the side counts for unique_edges() (freed by the
- * caller when this fails). */
+ * order.  *start gets the side counts for trim_tri_unique_edges()
+ * (freed by the caller when this fails). */
 static int
 compact(struct mesh_state *m, struct trim_tri_out *out,
         struct trim_tri_result *res, int **start)
@@ -1327,8 +1256,8 @@ compact(struct mesh_state *m, struct trim_tri_out *out,
 		if (p)
 			res->pt = p;
 	}
-	/* Renumbered, the triangles' sides are counted for unique_edges()
-	 * by their smaller end. */
+	/* Renumbered, the triangles' sides are counted by their smaller
+	 * end, for trim_tri_unique_edges(). */
 	*start = calloc((size_t)res->npt + 2, sizeof **start);
 	if (!*start) {
 		free(map);
@@ -1339,9 +1268,9 @@ compact(struct mesh_state *m, struct trim_tri_out *out,
 		tri[t][0] = a;
 		tri[t][1] = b;
 		tri[t][2] = c;
-		(*start)[min_int(a, b)]++;
-		(*start)[min_int(b, c)]++;
-		(*start)[min_int(c, a)]++;
+		(*start)[trim_min_int(a, b)]++;
+		(*start)[trim_min_int(b, c)]++;
+		(*start)[trim_min_int(c, a)]++;
 	}
 	if (!out->tri && !(out->tri = calloc(1, sizeof *out->tri))) {
 		free(map);
@@ -1449,7 +1378,7 @@ build_mesh(struct tri_ctx *c, struct trim_tri_result *res)
 	 * lists (the peak of the whole tessellation). */
 	rc = compact(&m, &out, res, &start);
 	if (rc == 0)
-		rc = unique_edges(res, start);
+		rc = trim_tri_unique_edges(res, start);
 	else
 		free(start);
 done:
