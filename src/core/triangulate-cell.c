@@ -14,6 +14,8 @@
  */
 #include "config.h"
 
+#include <float.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -36,6 +38,9 @@ struct bpoint {
  * no step is worse than linear per clipped ear. */
 #define FAN_MAX 32
 
+/* Polygons from this size pick their fan by bounds (pick_fan). */
+#define FAN_BOUND 8
+
 struct cell_work {
 	struct bpoint *bp;
 	int m;
@@ -46,8 +51,9 @@ struct cell_work {
 	int nch;
 	int *ch;                  /* chain indices */
 	int *sbp, *ebp, *nxt, *used; /* [nch] */
-	int *poly;
-	int npoly, cappoly;
+	int *poly;                /* the scratch's, while it does not move */
+	int npoly;
+	struct trim_cell_scratch *sc;
 };
 
 int
@@ -193,40 +199,52 @@ clip_linked(const point_r2 *P, const int *poly, int *prv, int *nxt, int n,
  * this kind (a cell corner sees the whole trim chain), and a fan from a
  * well-placed vertex avoids the slivers that ear clipping leaves between
  * nearly collinear trim points. */
-static double
-tri_quality(const point_r2 *a, const point_r2 *b, const point_r2 *c)
-{
-	double area = (b->x - a->x) * (c->y - a->y) -
-	              (c->x - a->x) * (b->y - a->y);
-	double l = (b->x - a->x) * (b->x - a->x) +
-	           (b->y - a->y) * (b->y - a->y) +
-	           (c->x - b->x) * (c->x - b->x) +
-	           (c->y - b->y) * (c->y - b->y) +
-	           (a->x - c->x) * (a->x - c->x) +
-	           (a->y - c->y) * (a->y - c->y);
-	return l > 0.0 ? area / l : 0.0;
-}
+/* The quality of a fan triangle v a b is its area over the sum of its
+ * squared sides, (a - v) x (b - v) / (|a - v|^2 + |b - a|^2 + |v - b|^2),
+ * the sums taken x then y, side by side in that order (largest for
+ * equilateral). */
 
-/* Smallest triangle quality of the fan from v, or -1 if there is no fan
- * from v.  The caller only wants fans better than beat: once the worst
- * triangle is no better, the rest is not looked at (and a value <= beat
- * returned). */
-static double
-fan_quality(const point_r2 *P, int m, int v, double beat)
+/* The smallest of worst and the qualities of the fan triangles k0 ..
+ * k1 - 1 from v (triangle k is v, v + k, v + k + 1, indices mod m), or
+ * -1 if one of them is not counter-clockwise.  The caller only wants
+ * values above beat (or, with tie, at least beat): once worst is no
+ * such value, the rest is not looked at.  This is the inner loop of the
+ * cell clipper: the differences to v are carried from one triangle to
+ * the next, and a triangle's orientation is read off its area when the
+ * orientation filter's error bound proves it, the predicate called only
+ * when not.  A triangle's value depends on v and k alone, whatever
+ * range it is computed in. */
+static inline __attribute__((always_inline)) double
+fan_quality(const point_r2 *P, int m, int v, int k0, int k1, double worst,
+            double beat, int tie)
 {
-	double worst = 1.0;
-	int k, ia = v + 1 < m ? v + 1 : 0; /* (v + k) mod m, stepped */
-	for (k = 1; k + 1 < m; k++) {
+	/* trim_orient2d()'s bound, for the same determinant. */
+	const double errbound = (3.0 + 16.0 * (DBL_EPSILON / 2)) *
+	                        (DBL_EPSILON / 2);
+	double vx = P[v].x, vy = P[v].y;
+	int k, ia = v + k0 < m ? v + k0 : v + k0 - m; /* stepped mod m */
+	double dxa = P[ia].x - vx, dya = P[ia].y - vy;
+	double sxa = dxa * dxa, sya = dya * dya;
+	for (k = k0; k < k1; k++) {
 		int ib = ia + 1 < m ? ia + 1 : 0;
 		const point_r2 *a = &P[ia], *b = &P[ib];
-		double q;
-		if (trim_orient2d_pt(&P[v], a, b) <= 0)
+		double dxb = b->x - vx, dyb = b->y - vy;
+		double l = dxa * dyb, r = dxb * dya, area = l - r;
+		double ex = b->x - a->x, ey = b->y - a->y;
+		double sxb = dxb * dxb, syb = dyb * dyb, len, q;
+		if (!(area > errbound * (fabs(l) + fabs(r))) &&
+		    trim_orient2d_pt(&P[v], a, b) <= 0)
 			return -1.0;
-		q = tri_quality(&P[v], a, b);
+		len = sxa + sya + ex * ex + ey * ey + sxb + syb;
+		q = len > 0.0 ? area / len : 0.0;
 		worst = q < worst ? q : worst;
-		if (worst <= beat)
+		if (tie ? worst < beat : worst <= beat)
 			return worst;
 		ia = ib;
+		dxa = dxb;
+		dya = dyb;
+		sxa = sxb;
+		sya = syb;
 	}
 	return worst;
 }
@@ -263,21 +281,61 @@ fan_candidates(const point_r2 *P, int m, int cand[8])
 	return n;
 }
 
+/* The fan whose worst triangle is best, the first candidate on ties,
+ * if any fan has a triangle of positive quality.  Each candidate's
+ * first triangle bounds its fan; the candidate of the best bound is
+ * evaluated first, and the others only as far as their bound and their
+ * triangles can still beat it (which picks the fan a plain scan of the
+ * candidates in order would, at a fraction of the triangles). */
+static int
+pick_fan(const point_r2 *P, int m, const int *cand, int ncand)
+{
+	double f[FAN_MAX > 8 ? FAN_MAX : 8], bq = 0.0;
+	int i, k, top = 0, best = -1;
+	for (i = 0; i < ncand; i++) {
+		f[i] = fan_quality(P, m, cand[i], 1, 2, 1.0, -1.0, 0);
+		if (f[i] > f[top])
+			top = i;
+	}
+	for (k = -1; k < ncand; k++) {
+		int j = k < 0 ? top : k, tie;
+		double q;
+		if (k == top)
+			continue;
+		/* An earlier candidate wins a tie. */
+		tie = best >= 0 && j < best;
+		if (tie ? !(f[j] >= bq) : !(f[j] > bq))
+			continue;
+		q = fan_quality(P, m, cand[j], 2, m - 1, f[j], bq, tie);
+		if (tie ? q >= bq : q > bq) {
+			bq = q;
+			best = j;
+		}
+	}
+	return best < 0 ? -1 : cand[best];
+}
+
 static int
 try_fan(const point_r2 *P, const int *poly, int m, struct trim_tri_out *out)
 {
-	int v, best = -1, k, cand[8], ncand = m, i;
+	int v, best = -1, k, cand[FAN_MAX > 8 ? FAN_MAX : 8], ncand = m;
 	double bq = 0.0;
-	if (m > FAN_MAX)
-		ncand = fan_candidates(P, m, cand);
-	for (i = 0; i < ncand; i++) {
-		double q;
-		v = m > FAN_MAX ? cand[i] : i;
-		q = fan_quality(P, m, v, bq);
-		if (q > bq) {
-			bq = q;
-			best = v;
+	if (m < FAN_BOUND) {
+		/* Few triangles a fan: the plain scan is cheaper. */
+		for (v = 0; v < m; v++) {
+			double q = fan_quality(P, m, v, 1, m - 1, 1.0, bq, 0);
+			if (q > bq) {
+				bq = q;
+				best = v;
+			}
 		}
+	} else {
+		if (m > FAN_MAX)
+			ncand = fan_candidates(P, m, cand);
+		else
+			for (k = 0; k < m; k++)
+				cand[k] = k;
+		best = pick_fan(P, m, cand, ncand);
 	}
 	if (best < 0)
 		return 1;
@@ -320,14 +378,17 @@ trim_ear_clip(const point_r2 *pos, const int *poly_in, int n,
 			poly[m++] = poly_in[i];
 	while (m > 1 && poly[m - 1] == poly[0])
 		m--;
-	for (i = 0; i < m; i++) {
+	for (i = 0; i < m; i++)
 		P[i] = pos[poly[i]];
-		prv[i] = i ? i - 1 : m - 1;
-		nxt[i] = i + 1 < m ? i + 1 : 0;
-	}
 	rc = m >= 3 ? try_fan(P, poly, m, out) : 0;
-	if (rc == 1)
+	if (rc == 1) {
+		/* No fan: the links for ear clipping. */
+		for (i = 0; i < m; i++) {
+			prv[i] = i ? i - 1 : m - 1;
+			nxt[i] = i + 1 < m ? i + 1 : 0;
+		}
 		rc = clip_linked(P, poly, prv, nxt, m, q, out);
+	}
 	if (buf != sbuf) {
 		free(buf);
 		free(P);
@@ -359,65 +420,52 @@ grow(void **p, int *cap, int need, size_t size)
 	return 0;
 }
 
-static int
-push_bp(struct cell_work *w, int *cap, int vid, int dir)
-{
-	if (grow((void **)&w->bp, cap, w->m + 1, sizeof *w->bp))
-		return -1;
-	w->bp[w->m].vid = vid;
-	w->bp[w->m].dir = dir;
-	w->m++;
-	return 0;
-}
-
 /* Append the points of edge e in increasing (rev = 0) or decreasing
- * coordinate. */
+ * coordinate, after the side's corner. */
 static int
-push_edge(const struct trim_cut *cut, struct cell_work *w, int *cap, int e,
-          int dir, int rev)
+put_side(const struct trim_cut *cut, struct bpoint *bp, int k, int corner,
+         int e, int dir, int rev)
 {
-	int a = cut->edge_vstart[e], b = cut->edge_vstart[e + 1], k;
-	for (k = 0; k < b - a; k++)
-		if (push_bp(w, cap, rev ? b - 1 - k : a + k, dir))
-			return -1;
-	return 0;
+	int a = cut->edge_vstart[e], b = cut->edge_vstart[e + 1], v;
+	bp[k].vid = corner;
+	bp[k++].dir = dir;
+	if (rev)
+		for (v = b - 1; v >= a; v--, k++)
+			bp[k].vid = v, bp[k].dir = dir;
+	else
+		for (v = a; v < b; v++, k++)
+			bp[k].vid = v, bp[k].dir = dir;
+	return k;
 }
 
 /* The boundary of cell (i, j), counter-clockwise from its lower-left
- * corner; grid vertex (i, j) has id i * nv + j. */
+ * corner; grid vertex (i, j) has id i * nv + j.  Its size is known from
+ * the edges' point counts, so it is filled in place. */
 static int
 build_boundary(const struct trim_cut *cut, int i, int j, struct cell_work *w)
 {
-	int cap = 0, nv = cut->nv, nu = cut->nu;
-	int bottom = cut->nve + j * (nu - 1) + i;
-	int top = cut->nve + (j + 1) * (nu - 1) + i;
-	int right = (i + 1) * (nv - 1) + j, left = i * (nv - 1) + j;
-	w->bp = NULL;
-	w->m = 0;
+	struct trim_cell_scratch *sc = cut->scratch;
+	const int *vs = cut->edge_vstart;
+	int nv = cut->nv, nu = cut->nu, s, m = 4;
 	w->corner[0] = i * nv + j;
 	w->corner[1] = (i + 1) * nv + j;
 	w->corner[2] = (i + 1) * nv + j + 1;
 	w->corner[3] = i * nv + j + 1;
-	w->edge[0] = bottom;
-	w->edge[1] = right;
-	w->edge[2] = top;
-	w->edge[3] = left;
-	w->side_first[0] = w->m;
-	if (push_bp(w, &cap, i * nv + j, 0) ||
-	    push_edge(cut, w, &cap, bottom, 0, 0))
+	w->edge[0] = cut->nve + j * (nu - 1) + i;      /* bottom */
+	w->edge[1] = (i + 1) * (nv - 1) + j;           /* right */
+	w->edge[2] = cut->nve + (j + 1) * (nu - 1) + i; /* top */
+	w->edge[3] = i * (nv - 1) + j;                 /* left */
+	for (s = 0; s < 4; s++)
+		m += vs[w->edge[s] + 1] - vs[w->edge[s]];
+	if (grow(&sc->bp, &sc->capbp, m, sizeof *w->bp))
 		return -1;
-	w->side_first[1] = w->m;
-	if (push_bp(w, &cap, (i + 1) * nv + j, 1) ||
-	    push_edge(cut, w, &cap, right, 1, 0))
-		return -1;
-	w->side_first[2] = w->m;
-	if (push_bp(w, &cap, (i + 1) * nv + j + 1, 2) ||
-	    push_edge(cut, w, &cap, top, 2, 1))
-		return -1;
-	w->side_first[3] = w->m;
-	if (push_bp(w, &cap, i * nv + j + 1, 3) ||
-	    push_edge(cut, w, &cap, left, 3, 1))
-		return -1;
+	w->bp = sc->bp;
+	w->m = 0;
+	for (s = 0; s < 4; s++) {
+		w->side_first[s] = w->m;
+		w->m = put_side(cut, w->bp, w->m, w->corner[s], w->edge[s], s,
+		                s >= 2);
+	}
 	return 0;
 }
 
@@ -460,11 +508,22 @@ angle_cmp(const point_r2 *X, int dir, const point_r2 *A, const point_r2 *B)
 	return b0 - a0;
 }
 
-static int
+/* Room for n more polygon vertices (out of line: rarely taken). */
+static int __attribute__((noinline))
+poly_grow(struct cell_work *w, int n)
+{
+	struct trim_cell_scratch *sc = w->sc;
+	if (grow((void **)&sc->poly, &sc->cappoly, w->npoly + n,
+	         sizeof *sc->poly))
+		return -1;
+	w->poly = sc->poly;
+	return 0;
+}
+
+static inline int
 poly_push(struct cell_work *w, int vid)
 {
-	if (grow((void **)&w->poly, &w->cappoly, w->npoly + 1,
-	         sizeof *w->poly))
+	if (w->npoly >= w->sc->cappoly && poly_grow(w, 1))
 		return -1;
 	w->poly[w->npoly++] = vid;
 	return 0;
@@ -496,9 +555,13 @@ static int
 choose_next(const struct trim_cut *cut, const struct cell_work *w, int k,
             const point_r2 *ref, int q0)
 {
-	const point_r2 *X = &cut->pos[w->bp[k].vid];
-	const point_r2 *best = &cut->pos[w->bp[k + 1 < w->m ? k + 1 : 0].vid];
-	int dir = w->bp[k].dir, e, choice = -1;
+	const point_r2 *X, *best;
+	int dir, e, choice = -1;
+	if (w->head[k] < 0)
+		return -1; /* no chain starts here: on along the boundary */
+	X = &cut->pos[w->bp[k].vid];
+	best = &cut->pos[w->bp[k + 1 < w->m ? k + 1 : 0].vid];
+	dir = w->bp[k].dir;
 	for (e = w->head[k]; e >= 0; e = w->nxt[e]) {
 		const struct trim_chain *c = &cut->chain[w->ch[e]];
 		const point_r2 *A;
@@ -520,15 +583,22 @@ choose_next(const struct trim_cut *cut, const struct cell_work *w, int k,
 static int
 trace(const struct trim_cut *cut, struct cell_work *w, int q0)
 {
-	int q = q0, steps = 0, limit = 4 * (w->m + w->nch) + 16, k, s;
+	int q = q0, steps = 0, limit = 4 * (w->m + w->nch) + 16, k, s, r, end;
 	w->npoly = 0;
 	for (;;) {
 		const struct trim_chain *c = &cut->chain[w->ch[q]];
 		const point_r2 *ref;
 		w->used[q] = 1;
-		for (s = 0; s < c->nseg; s++)
-			if (poly_push(w, cut->rp_vid[chain_rp(cut, c, s)]))
-				return -1;
+		if (w->npoly + c->nseg > w->sc->cappoly &&
+		    poly_grow(w, c->nseg))
+			return -1;
+		/* Points first .. first + nseg - 1, cyclic in the loop. */
+		r = chain_rp(cut, c, 0);
+		end = cut->loop_first[c->loop] + cut->loop_n[c->loop];
+		for (s = 0; s < c->nseg; s++) {
+			w->poly[w->npoly++] = cut->rp_vid[r];
+			r = r + 1 < end ? r + 1 : cut->loop_first[c->loop];
+		}
 		k = w->ebp[q];
 		ref = &cut->pos[cut->rp_vid[chain_rp(cut, c, c->nseg - 1)]];
 		for (;;) {
@@ -551,25 +621,17 @@ trace(const struct trim_cut *cut, struct cell_work *w, int q0)
 	}
 }
 
-static void
-work_free(struct cell_work *w)
-{
-	free(w->bp);
-	free(w->head);
-	free(w->sbp);
-	free(w->poly);
-}
-
 static int
 setup_chains(const struct trim_cut *cut, int cell, struct cell_work *w)
 {
 	int a = cut->cell_chain_start[cell], b = cut->cell_chain_start[cell + 1];
 	int q;
 	w->nch = b - a;
-	w->head = malloc((size_t)(2 * w->m + 1) * sizeof *w->head);
-	w->sbp = malloc((size_t)(5 * w->nch + 1) * sizeof *w->sbp);
-	if (!w->head || !w->sbp)
+	if (grow((void **)&w->sc->ints, &w->sc->capints,
+	         2 * w->m + 5 * w->nch + 1, sizeof *w->sc->ints))
 		return -1;
+	w->head = w->sc->ints;
+	w->sbp = w->head + 2 * w->m;
 	w->traversed = w->head + w->m;
 	w->ebp = w->sbp + w->nch;
 	w->nxt = w->sbp + 2 * w->nch;
@@ -593,33 +655,47 @@ setup_chains(const struct trim_cut *cut, int cell, struct cell_work *w)
 	return 0;
 }
 
+/* A cell's work area over the caller's scratch. */
+static void
+work_init(const struct trim_cut *cut, struct cell_work *w)
+{
+	memset(w, 0, sizeof *w);
+	w->sc = cut->scratch;
+	w->poly = w->sc->poly;
+}
+
+void
+trim_cell_scratch_free(struct trim_cell_scratch *s)
+{
+	free(s->bp);
+	free(s->ints);
+	free(s->poly);
+	memset(s, 0, sizeof *s);
+}
+
 int
 trim_cut_cell(const struct trim_cut *cut, int cell, struct trim_tri_out *out,
               int side_status[4])
 {
 	struct cell_work w;
-	int i = cell % cut->ncol, j = cell / cut->ncol, q, s, rc = 0;
-	memset(&w, 0, sizeof w);
+	int i = cell % cut->ncol, j = cell / cut->ncol, q, s;
+	work_init(cut, &w);
 	if (build_boundary(cut, i, j, &w) || setup_chains(cut, cell, &w)) {
-		rc = -1;
-		goto done;
+		out->failed = 1;
+		return -1;
 	}
 	for (q = 0; q < w.nch; q++) {
 		if (w.used[q])
 			continue;
 		if (trace(cut, &w, q) ||
 		    trim_ear_clip(cut->pos, w.poly, w.npoly, out)) {
-			rc = -1;
-			goto done;
+			out->failed = 1;
+			return -1;
 		}
 	}
 	for (s = 0; s < 4; s++)
 		side_status[s] = w.traversed[w.side_first[s]] ? 1 : 2;
-done:
-	work_free(&w);
-	if (rc)
-		out->failed = 1;
-	return rc;
+	return 0;
 }
 
 int
@@ -627,16 +703,16 @@ trim_cut_full_cell(const struct trim_cut *cut, int cell,
                    struct trim_tri_out *out)
 {
 	struct cell_work w;
-	int i = cell % cut->ncol, j = cell / cut->ncol, k, rc = -1;
-	memset(&w, 0, sizeof w);
-	if (build_boundary(cut, i, j, &w) == 0) {
-		for (k = 0; k < w.m; k++)
-			if (poly_push(&w, w.bp[k].vid))
-				break;
-		if (k == w.m)
-			rc = trim_ear_clip(cut->pos, w.poly, w.npoly, out);
+	int i = cell % cut->ncol, j = cell / cut->ncol, k, rc;
+	work_init(cut, &w);
+	if (build_boundary(cut, i, j, &w) || poly_grow(&w, w.m)) {
+		out->failed = 1;
+		return -1;
 	}
-	work_free(&w);
+	for (k = 0; k < w.m; k++)
+		w.poly[k] = w.bp[k].vid;
+	w.npoly = w.m;
+	rc = trim_ear_clip(cut->pos, w.poly, w.npoly, out);
 	if (rc)
 		out->failed = 1;
 	return rc;

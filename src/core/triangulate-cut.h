@@ -36,6 +36,20 @@ struct trim_tri_out {
 	int failed; /* out of memory or a cell the clipper could not do */
 };
 
+/* Scratch of the cell clipper, kept from one cell to the next so that a
+ * cell allocates nothing once the buffers have grown to the biggest
+ * cell.  Zero it before the first cell; trim_cell_scratch_free(). */
+struct trim_cell_scratch {
+	void *bp;
+	int capbp;
+	int *ints;   /* per boundary point and per chain */
+	int capints;
+	int *poly;
+	int cappoly;
+};
+
+void trim_cell_scratch_free(struct trim_cell_scratch *s);
+
 /* What the cell clipper needs. */
 struct trim_cut {
 	const REAL *U, *V; /* iso-values, 0-based */
@@ -53,6 +67,7 @@ struct trim_cut {
 	const int *cell_chain_start; /* chains of cell c: chain_order[
 	                                cell_chain_start[c] .. [c+1]-1] */
 	const int *chain_order;
+	struct trim_cell_scratch *scratch; /* written by the clipper */
 };
 
 /* Clip cell `cell` (which has chains) to its active polygons and
@@ -72,6 +87,25 @@ int trim_cut_full_cell(const struct trim_cut *cut, int cell,
  * when no ear could be found in a polygon of positive area. */
 int trim_ear_clip(const point_r2 *pos, const int *poly, int n,
                   struct trim_tri_out *out);
+
+static inline int
+trim_min_int(int a, int b)
+{
+	return a < b ? a : b;
+}
+
+static inline int
+trim_max_int(int a, int b)
+{
+	return a < b ? b : a;
+}
+
+/* The unique edges of res's triangles into res->seg / res->nseg, ordered
+ * by their smaller end.  start[0 .. npt + 1] holds how many triangle
+ * sides have each vertex as their smaller end (counted as the triangles
+ * were renumbered); it is used up and freed here, in every case.
+ * Returns 0 or -1 (out of memory). */
+int trim_tri_unique_edges(struct trim_tri_result *res, int *start);
 
 /* Room for more triangles: 0, or -1 (out->failed set). */
 int trim_tri_grow(struct trim_tri_out *out);

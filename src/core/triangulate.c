@@ -635,29 +635,38 @@ add_insertion(struct check_state *s, int dir, REAL x)
 }
 
 /* Count the contacts of every edge: a run of consecutive points on the
- * same edge (a trim running along it) is one contact. */
-static void
+ * same edge (a trim running along it) is one contact.  Returns the
+ * number of edges with more than one (usually none: then the scans for
+ * them are skipped). */
+static int
 count_contacts(struct tri_ctx *c, struct check_state *s)
 {
-	int k, i;
+	int k, i, nbad = 0;
 	for (i = 0; i < c->nrp; i++)
 		c->rp_edge[i] = point_edge(c, &c->rp[i]);
 	for (k = 0; k < c->loops->nloops; k++) {
 		int f = c->loop_first[k], n = c->loop_n[k];
+		const int *re = c->rp_edge + f;
+		int pe = n > 0 ? re[n - 1] : -1;
 		for (i = 0; i < n; i++) {
-			int e = c->rp_edge[f + i];
-			int pe = c->rp_edge[f + (i + n - 1) % n];
-			if (e >= 0 && e != pe)
-				s->count[e]++;
+			int e = re[i];
+			if (e >= 0 && e != pe && ++s->count[e] == 2)
+				nbad++;
+			pe = e;
 		}
 	}
+	return nbad;
 }
 
 /* Contacts on bad edges, numbered, for placing the new iso-lines. */
 static int
-collect_bad(struct tri_ctx *c, struct check_state *s)
+collect_bad(struct tri_ctx *c, struct check_state *s, int nbad)
 {
 	int k, i, id = 0, nct = 0;
+	if (nbad == 0) {
+		s->ct = malloc(sizeof *s->ct);
+		return s->ct ? 0 : -1;
+	}
 	for (i = 0; i < c->nrp; i++)
 		if (c->rp_edge[i] >= 0 && s->count[c->rp_edge[i]] > 1)
 			nct++;
@@ -723,18 +732,17 @@ plan_loop_splits(struct tri_ctx *c, struct check_state *s)
 	return 0;
 }
 
+/* The n edges with more than one contact, as domain segments. */
 static int
-record_bad(struct tri_ctx *c, struct check_state *s, int nedges)
+record_bad(struct tri_ctx *c, struct check_state *s, int nedges, int n)
 {
-	int e, n = 0;
+	int e;
 	s->nbad = 0;
-	for (e = 0; e < nedges; e++)
-		n += s->count[e] > 1;
 	free(s->bad_seg);
 	s->bad_seg = malloc((size_t)(n + 1) * sizeof *s->bad_seg);
 	if (!s->bad_seg)
 		return -1;
-	for (e = 0; e < nedges; e++)
+	for (e = 0; e < nedges && s->nbad < n; e++)
 		if (s->count[e] > 1)
 			edge_segment(c, e, s->bad_seg[s->nbad++]);
 	return 0;
@@ -786,14 +794,15 @@ static int
 check_round(struct tri_ctx *c, struct check_state *s, int dense)
 {
 	int nedges = c->nu * (c->nv - 1) + c->nv * (c->nu - 1), i, rc = 0;
+	int nbad;
 	s->count = calloc((size_t)nedges + 1, sizeof *s->count);
 	s->ct = NULL;
 	s->nct = 0;
 	s->nins = 0;
 	if (!s->count)
 		return trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
-	count_contacts(c, s);
-	if (record_bad(c, s, nedges) || collect_bad(c, s) ||
+	nbad = count_contacts(c, s);
+	if (record_bad(c, s, nedges, nbad) || collect_bad(c, s, nbad) ||
 	    plan_insertions(c, s) || plan_loop_splits(c, s)) {
 		rc = trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
 		goto done;
@@ -850,7 +859,10 @@ struct mesh_state {
 	struct trim_chain *chain;
 	int nchain;
 	int *cell_chain_start, *chain_order;
-	unsigned char *status; /* 0 unknown, 1 active, 2 removed, 3 cut */
+	/* 0 unknown, 1 active, 2 removed, 3 cut, BORDER; padded */
+	unsigned char *pstatus;
+	int pw;
+	unsigned char *edge_pts; /* cells with points on their sides */
 	int *queue;
 };
 
@@ -925,19 +937,40 @@ sort_edge(struct coord_rp *e, int n)
 	}
 }
 
+/* Mark the cells on both sides of grid edge e (which holds points):
+ * whole active cells among them need their sides' points. */
+static void
+mark_edge_cells(const struct tri_ctx *c, struct mesh_state *m, int e)
+{
+	int nve = c->nu * (c->nv - 1), ncol = c->nu - 1;
+	if (e < nve) {
+		int ku = e / (c->nv - 1), row = e % (c->nv - 1);
+		if (ku > 0)
+			m->edge_pts[row * ncol + ku - 1] = 1;
+		if (ku < ncol)
+			m->edge_pts[row * ncol + ku] = 1;
+	} else {
+		int kv = (e - nve) / ncol, col = (e - nve) % ncol;
+		if (kv > 0)
+			m->edge_pts[(kv - 1) * ncol + col] = 1;
+		if (kv < c->nv - 1)
+			m->edge_pts[kv * ncol + col] = 1;
+	}
+}
+
 /* Vertex ids: grid vertices, then the points on grid edges (shared by
  * both cells of the edge, deduplicated, in increasing coordinate per
  * edge), then the trim points inside cells. */
 static int
 number_vertices(struct tri_ctx *c, struct mesh_state *m)
 {
-	int nedges = m->nedges, i, e, nep = 0, nin = 0, id;
+	int nedges = m->nedges, i, e, nep = 0, nin = 0, id, a;
 	int *estart = calloc((size_t)nedges + 2, sizeof *estart);
 	struct coord_rp *ep;
 	if (!estart)
 		return -1;
+	/* rp_edge is the last round's: that round changed no line. */
 	for (i = 0; i < c->nrp; i++) {
-		c->rp_edge[i] = point_edge(c, &c->rp[i]);
 		if (c->rp_edge[i] >= 0)
 			estart[c->rp_edge[i] + 1]++, nep++;
 		else if (c->rp[i].ku < 0 && c->rp[i].kv < 0)
@@ -963,13 +996,17 @@ number_vertices(struct tri_ctx *c, struct mesh_state *m)
 			q->rp = i;
 		}
 	}
-	/* estart[e] now ends bucket e; it starts at estart[e - 1]. */
+	/* estart[e] now ends bucket e; it starts where e - 1's ends.  Most
+	 * edges hold no point. */
 	id = m->ng;
-	for (e = 0; e < nedges; e++) {
-		int a = e ? estart[e - 1] : 0, b = estart[e], k;
+	for (e = 0, a = 0; e < nedges; e++) {
+		int b = estart[e], k;
+		m->edge_vstart[e] = id;
+		if (b == a)
+			continue;
 		if (b - a > 1)
 			sort_edge(ep + a, b - a);
-		m->edge_vstart[e] = id;
+		mark_edge_cells(c, m, e);
 		for (k = a; k < b; k++) {
 			if (k == a || ep[k].coord != ep[k - 1].coord) {
 				m->pos[id].x = c->rp[ep[k].rp].x;
@@ -978,15 +1015,18 @@ number_vertices(struct tri_ctx *c, struct mesh_state *m)
 			}
 			m->rp_vid[ep[k].rp] = id - 1;
 		}
+		a = b;
 	}
 	m->edge_vstart[nedges] = id;
 	free(estart);
 	free(ep);
 	for (i = 0; i < c->nu; i++) {
+		point_r2 *p = m->pos + i * c->nv;
+		REAL x = c->U[i];
 		int j;
 		for (j = 0; j < c->nv; j++) {
-			m->pos[i * c->nv + j].x = c->U[i];
-			m->pos[i * c->nv + j].y = c->V[j];
+			p[j].x = x;
+			p[j].y = c->V[j];
 		}
 	}
 	for (i = 0; i < c->nrp; i++) {
@@ -1043,222 +1083,195 @@ build_chains(struct tri_ctx *c, struct mesh_state *m)
 					ch->nseg = len;
 				ch->loop = k;
 				ch->next = -1;
-				m->cell_chain_start[cell + 1]++;
+				m->cell_chain_start[cell]++;
 			}
 			a = b;
 		} while (a != s0);
 	}
-	for (i = 0; i < ncells; i++)
-		m->cell_chain_start[i + 1] += m->cell_chain_start[i];
-	for (q = 0; q < m->nchain; q++)
-		m->chain_order[m->cell_chain_start[m->chain[q].cell]++] = q;
-	/* Shift the ends back to starts. */
-	for (i = ncells; i > 0; i--)
-		m->cell_chain_start[i] = m->cell_chain_start[i - 1];
-	m->cell_chain_start[0] = 0;
+	/* Counts to bucket ends, then filled from the back: each bucket
+	 * holds its chains in increasing order and its start is left. */
+	for (i = 1; i <= ncells; i++)
+		m->cell_chain_start[i] += m->cell_chain_start[i - 1];
+	for (q = m->nchain - 1; q >= 0; q--)
+		m->chain_order[--m->cell_chain_start[m->chain[q].cell]] = q;
 	return 0;
 }
 
-static int
-cell_neighbour(const struct tri_ctx *c, int cell, int side)
+/* Cell statuses live in a grid with a border of one cell on each side
+ * (pstatus, row length pw = ncol + 2), set to BORDER, so a neighbour is
+ * an index step with no range test. */
+#define BORDER 4
+
+static void
+status_init(struct mesh_state *m, int ncol, int nrow)
 {
-	int ncol = c->nu - 1, nrow = c->nv - 1;
-	int i = cell % ncol, j = cell / ncol;
-	switch (side) {
-	case 0: return j > 0 ? cell - ncol : -1;
-	case 1: return i + 1 < ncol ? cell + 1 : -1;
-	case 2: return j + 1 < nrow ? cell + ncol : -1;
-	default: return i > 0 ? cell - 1 : -1;
+	int pw = ncol + 2, i, j;
+	m->pw = pw;
+	for (i = 0; i < pw; i++) {
+		m->pstatus[i] = BORDER;
+		m->pstatus[(nrow + 1) * pw + i] = BORDER;
+	}
+	for (j = 1; j <= nrow; j++) {
+		m->pstatus[j * pw] = BORDER;
+		m->pstatus[j * pw + ncol + 1] = BORDER;
 	}
 }
 
-/* Spread statuses from the queued cells to their trim-free neighbours:
- * no trim lies between two such cells, so they agree. */
-static void
-flood(const struct tri_ctx *c, struct mesh_state *m, int qhead, int qtail)
+/* Give status st to padded cell p when it is still unknown, and queue
+ * it. */
+static inline void
+spread(struct mesh_state *m, int p, unsigned char st, int *qtail)
 {
-	int ncol = c->nu - 1, nrow = c->nv - 1;
+	if (m->pstatus[p] == 0) {
+		m->pstatus[p] = st;
+		m->queue[(*qtail)++] = p;
+	}
+}
+
+/* Spread statuses from the queued cells to their trim-free neighbours
+ * (bottom, right, top, left): no trim lies between two such cells, so
+ * they agree. */
+static void
+flood(struct mesh_state *m, int qhead, int qtail)
+{
+	int pw = m->pw;
 	while (qhead < qtail) {
-		int cell = m->queue[qhead++], s;
-		int i = cell % ncol, j = cell / ncol;
-		/* cell_neighbour's sides in its order */
-		int nb4[4] = { j > 0 ? cell - ncol : -1,
-			       i + 1 < ncol ? cell + 1 : -1,
-			       j + 1 < nrow ? cell + ncol : -1,
-			       i > 0 ? cell - 1 : -1 };
-		unsigned char st = m->status[cell];
-		for (s = 0; s < 4; s++) {
-			int nb = nb4[s];
-			if (nb >= 0 && m->status[nb] == 0) {
-				m->status[nb] = st;
-				m->queue[qtail++] = nb;
+		int p = m->queue[qhead++];
+		unsigned char st = m->pstatus[p];
+		spread(m, p - pw, st, &qtail);
+		spread(m, p + 1, st, &qtail);
+		spread(m, p + pw, st, &qtail);
+		spread(m, p - 1, st, &qtail);
+	}
+}
+
+/* The cells without chains, in cell order: the tree decides those no
+ * neighbour did, whole active cells give two triangles (or their
+ * polygon when their sides carry points). */
+static int
+emit_whole_cells(struct tri_ctx *c, struct mesh_state *m,
+                 struct trim_tri_out *out, unsigned char *cell_used)
+{
+	int ncol = c->nu - 1, nrow = c->nv - 1, nv = c->nv, i, j;
+	for (j = 0; j < nrow; j++) {
+		unsigned char *st = m->pstatus + (j + 1) * m->pw + 1;
+		for (i = 0; i < ncol; i++) {
+			int cell = j * ncol + i, before = out->ntri, v00, v10;
+			if (st[i] == 0) {
+				/* No trim anywhere near: ask the tree. */
+				point_r2 p;
+				p.x = 0.5 * (c->U[i] + c->U[i + 1]);
+				p.y = 0.5 * (c->V[j] + c->V[j + 1]);
+				st[i] = trim_tree_point_active(c->loops, &p) ==
+				                1 ? 1 : 2;
+				m->queue[0] = (int)(st + i - m->pstatus);
+				flood(m, 0, 1);
 			}
+			if (st[i] != 1)
+				continue;
+			if (m->edge_pts[cell]) {
+				if (trim_cut_full_cell(&m->cut, cell, out))
+					return -1;
+				cell_used[cell] = out->ntri > before;
+				continue;
+			}
+			if (out->ntri + 2 >= out->cap && trim_tri_grow(out))
+				return -1;
+			v00 = i * nv + j;
+			v10 = v00 + nv;
+			trim_tri_push(out, v00, v10, v10 + 1);
+			trim_tri_push(out, v00, v10 + 1, v00 + 1);
+			cell_used[cell] = 1;
 		}
 	}
-}
-
-static int
-cell_has_edge_points(const struct tri_ctx *c, const struct mesh_state *m,
-                     int cell)
-{
-	int ncol = c->nu - 1, i = cell % ncol, j = cell / ncol, nv = c->nv;
-	int nve = c->nu * (nv - 1);
-	int e[4] = { nve + j * ncol + i, nve + (j + 1) * ncol + i,
-	             i * (nv - 1) + j, (i + 1) * (nv - 1) + j };
-	int k;
-	for (k = 0; k < 4; k++)
-		if (m->edge_vstart[e[k] + 1] > m->edge_vstart[e[k]])
-			return 1;
 	return 0;
 }
 
+/* Cut cells first (in cell order: chain_order is sorted by cell), their
+ * sides seeding the statuses of the cells around them, then the rest. */
 static int
 emit_cells(struct tri_ctx *c, struct mesh_state *m, struct trim_tri_out *out,
            unsigned char *cell_used)
 {
-	int ncol = c->nu - 1, ncells = ncol * (c->nv - 1), cell, qtail = 0;
-	int nv = c->nv;
-	for (cell = 0; cell < ncells; cell++)
-		if (m->cell_chain_start[cell + 1] > m->cell_chain_start[cell])
-			m->status[cell] = 3;
-	for (cell = 0; cell < ncells; cell++) {
-		int side[4], s, before = out->ntri;
-		if (m->status[cell] != 3)
+	int ncol = c->nu - 1, pw = m->pw, q, qtail = 0, prev = -1;
+	for (q = 0; q < m->nchain; q++) {
+		int cell = m->chain[m->chain_order[q]].cell;
+		m->pstatus[(cell / ncol + 1) * pw + cell % ncol + 1] = 3;
+	}
+	for (q = 0; q < m->nchain; q++) {
+		int cell = m->chain[m->chain_order[q]].cell, side[4], before, p;
+		if (cell == prev)
 			continue;
+		prev = cell;
+		before = out->ntri;
 		if (trim_cut_cell(&m->cut, cell, out, side))
 			return -1;
 		cell_used[cell] = out->ntri > before;
-		for (s = 0; s < 4; s++) {
-			int nb = cell_neighbour(c, cell, s);
-			if (nb >= 0 && m->status[nb] == 0) {
-				m->status[nb] = (unsigned char)side[s];
-				m->queue[qtail++] = nb;
-			}
-		}
+		p = (cell / ncol + 1) * pw + cell % ncol + 1;
+		spread(m, p - pw, (unsigned char)side[0], &qtail);
+		spread(m, p + 1, (unsigned char)side[1], &qtail);
+		spread(m, p + pw, (unsigned char)side[2], &qtail);
+		spread(m, p - 1, (unsigned char)side[3], &qtail);
 	}
-	flood(c, m, 0, qtail);
-	for (cell = 0; cell < ncells; cell++) {
-		int i = cell % ncol, j = cell / ncol, before = out->ntri;
-		if (m->status[cell] == 0) {
-			/* No trim anywhere near: ask the tree. */
-			point_r2 p;
-			p.x = 0.5 * (c->U[i] + c->U[i + 1]);
-			p.y = 0.5 * (c->V[j] + c->V[j + 1]);
-			m->status[cell] =
-				trim_tree_point_active(c->loops, &p) == 1 ? 1 : 2;
-			m->queue[0] = cell;
-			flood(c, m, 0, 1);
-		}
-		if (m->status[cell] != 1)
-			continue;
-		if (cell_has_edge_points(c, m, cell)) {
-			if (trim_cut_full_cell(&m->cut, cell, out))
-				return -1;
-		} else {
-			int v00 = i * nv + j, v10 = (i + 1) * nv + j;
-			if (trim_tri_push(out, v00, v10, v10 + 1) ||
-			    trim_tri_push(out, v00, v10 + 1, v00 + 1))
-				return -1;
-		}
-		cell_used[cell] = out->ntri > before;
-	}
-	return 0;
-}
-
-/* Unique edges of the triangles: every triangle side a-b goes into the
- * bucket of its smaller end, as the larger one, and each bucket drops
- * its repeats with a stamp (an interior edge comes twice, once from
- * each side).  Edges come out ordered by their smaller end; a vertex of
- * high degree (a fan centre) costs its degree, not its square.  Memory:
- * one int per triangle side and two per vertex. */
-static int
-unique_edges(struct trim_tri_result *res)
-{
-	int n = res->npt, t, k, nseg = 0;
-	int *start = calloc((size_t)n + 2, sizeof *start);
-	int *stamp = calloc((size_t)n + 2, sizeof *stamp);
-	int *big = malloc((size_t)(3 * res->ntri + 1) * sizeof *big);
-	Poledge_t *seg;
-	if (!start || !stamp || !big)
-		goto fail;
-	for (t = 1; t <= res->ntri; t++)
-		for (k = 0; k < 3; k++) {
-			int a = res->tri[t][k], b = res->tri[t][(k + 1) % 3];
-			start[a < b ? a : b]++;
-		}
-	for (k = 1; k <= n + 1; k++)
-		start[k] += start[k - 1];
-	/* start[v] ends v's bucket; filling backwards leaves it at its
-	 * start. */
-	for (t = 1; t <= res->ntri; t++)
-		for (k = 0; k < 3; k++) {
-			int a = res->tri[t][k], b = res->tri[t][(k + 1) % 3];
-			big[--start[a < b ? a : b]] = a < b ? b : a;
-		}
-	seg = malloc((size_t)(3 * res->ntri + 2) * sizeof *seg);
-	if (!seg)
-		goto fail;
-	for (k = 1; k <= n; k++) {
-		int e;
-		for (e = start[k]; e < start[k + 1]; e++) {
-			if (stamp[big[e]] == k)
-				continue;
-			stamp[big[e]] = k;
-			nseg++;
-			seg[nseg][0] = k;
-			seg[nseg][1] = big[e];
-		}
-	}
-	free(start);
-	free(stamp);
-	free(big);
-	/* Give back the room of the edges that came twice. */
-	res->seg = realloc(seg, (size_t)(nseg + 1) * sizeof *seg);
-	if (!res->seg)
-		res->seg = seg;
-	res->nseg = nseg;
-	return 0;
-fail:
-	free(start);
-	free(stamp);
-	free(big);
-	return -1;
+	flood(m, 0, qtail);
+	return emit_whole_cells(c, m, out, cell_used);
 }
 
 /* Keep only the vertices the triangles use, renumbered from 1 in id
- * order. */
+ * order.  *start gets the side counts for trim_tri_unique_edges()
+ * (freed by the caller when this fails). */
 static int
 compact(struct mesh_state *m, struct trim_tri_out *out,
-        struct trim_tri_result *res)
+        struct trim_tri_result *res, int **start)
 {
-	int *map = malloc((size_t)(m->nvert + 1) * sizeof *map), v, t, k;
+	int *map = calloc((size_t)m->nvert + 1, sizeof *map), v, t;
+	Polvert_t *tri = out->tri;
 	if (!map)
 		return -1;
-	for (v = 0; v < m->nvert; v++)
-		map[v] = 0;
-	for (t = 1; t <= out->ntri; t++)
-		for (k = 0; k < 3; k++)
-			map[out->tri[t][k]] = 1;
-	res->npt = 0;
-	res->ntrim_points = 0;
-	for (v = 0; v < m->nvert; v++)
-		if (map[v]) {
-			map[v] = ++res->npt;
-			if (v >= m->ng || m->gv_trim[v])
-				res->ntrim_points++;
-		}
-	res->pt = malloc((size_t)(res->npt + 1) * sizeof *res->pt);
+	for (t = 1; t <= out->ntri; t++) {
+		map[tri[t][0]] = 1;
+		map[tri[t][1]] = 1;
+		map[tri[t][2]] = 1;
+	}
+	/* The points in one pass, into room for all vertices that is
+	 * given back after (the used ones are most of them). */
+	res->pt = malloc((size_t)(m->nvert + 1) * sizeof *res->pt);
 	if (!res->pt) {
 		free(map);
 		return -1;
 	}
 	res->pt[0].x = res->pt[0].y = 0.0;
+	res->npt = 0;
+	res->ntrim_points = 0;
 	for (v = 0; v < m->nvert; v++)
-		if (map[v])
-			res->pt[map[v]] = m->pos[v];
-	for (t = 1; t <= out->ntri; t++)
-		for (k = 0; k < 3; k++)
-			out->tri[t][k] = map[out->tri[t][k]];
+		if (map[v]) {
+			map[v] = ++res->npt;
+			res->pt[res->npt] = m->pos[v];
+			if (v >= m->ng || m->gv_trim[v])
+				res->ntrim_points++;
+		}
+	if (res->npt < m->nvert) {
+		point_r2 *p = realloc(res->pt, (size_t)(res->npt + 1) *
+		                               sizeof *p);
+		if (p)
+			res->pt = p;
+	}
+	/* Renumbered, the triangles' sides are counted by their smaller
+	 * end, for trim_tri_unique_edges(). */
+	*start = calloc((size_t)res->npt + 2, sizeof **start);
+	if (!*start) {
+		free(map);
+		return -1;
+	}
+	for (t = 1; t <= out->ntri; t++) {
+		int a = map[tri[t][0]], b = map[tri[t][1]], c = map[tri[t][2]];
+		tri[t][0] = a;
+		tri[t][1] = b;
+		tri[t][2] = c;
+		(*start)[trim_min_int(a, b)]++;
+		(*start)[trim_min_int(b, c)]++;
+		(*start)[trim_min_int(c, a)]++;
+	}
 	if (!out->tri && !(out->tri = calloc(1, sizeof *out->tri))) {
 		free(map);
 		return -1;
@@ -1287,12 +1300,12 @@ mesh_free_cells(struct mesh_state *m)
 	free(m->chain);
 	free(m->cell_chain_start);
 	free(m->chain_order);
-	free(m->status);
+	free(m->pstatus);
 	free(m->queue);
 	m->edge_vstart = m->rp_vid = NULL;
 	m->chain = NULL;
 	m->cell_chain_start = m->chain_order = NULL;
-	m->status = NULL;
+	m->pstatus = m->edge_pts = NULL;
 	m->queue = NULL;
 }
 
@@ -1311,15 +1324,22 @@ build_mesh(struct tri_ctx *c, struct trim_tri_result *res)
 {
 	struct mesh_state m;
 	struct trim_tri_out out;
+	struct trim_cell_scratch scratch;
+	int *start = NULL;
 	int ncells = (c->nu - 1) * (c->nv - 1), rc = -1;
 	memset(&m, 0, sizeof m);
 	memset(&out, 0, sizeof out);
+	memset(&scratch, 0, sizeof scratch);
 	m.ng = c->nu * c->nv;
 	m.nedges = c->nu * (c->nv - 1) + c->nv * (c->nu - 1);
-	m.status = calloc((size_t)ncells + 1, 1);
+	m.pstatus = calloc((size_t)(c->nu + 1) * (size_t)(c->nv + 1) +
+	                   (size_t)ncells + 1, 1);
+	m.edge_pts = m.pstatus ? m.pstatus + (c->nu + 1) * (c->nv + 1) : NULL;
 	m.queue = malloc((size_t)(ncells + 1) * sizeof *m.queue);
+	if (m.pstatus)
+		status_init(&m, c->nu - 1, c->nv - 1);
 	res->cell_used = calloc((size_t)ncells + 1, 1);
-	if (!m.status || !m.queue || !res->cell_used ||
+	if (!m.pstatus || !m.queue || !res->cell_used ||
 	    number_vertices(c, &m) || build_chains(c, &m))
 		goto done;
 	m.cut.U = c->U;
@@ -1338,6 +1358,7 @@ build_mesh(struct tri_ctx *c, struct trim_tri_result *res)
 	m.cut.chain = m.chain;
 	m.cut.cell_chain_start = m.cell_chain_start;
 	m.cut.chain_order = m.chain_order;
+	m.cut.scratch = &scratch;
 	/* Room for the usual count: two triangles a cell, about one a
 	 * trim point (a cut cell's polygon of n points gives n - 2); the
 	 * rare excess grows the array, and compact() gives back the
@@ -1346,17 +1367,22 @@ build_mesh(struct tri_ctx *c, struct trim_tri_result *res)
 	out.tri = malloc((size_t)out.cap * sizeof *out.tri);
 	if (!out.tri)
 		goto done;
-	if (emit_cells(c, &m, &out, res->cell_used) || out.failed) {
+	rc = emit_cells(c, &m, &out, res->cell_used) || out.failed;
+	trim_cell_scratch_free(&scratch);
+	if (rc) {
 		rc = 1;
 		goto done;
 	}
 	/* Only the vertices are left to number: the cut pieces and the
 	 * cell tables go first, so that they never sit beside the edge
 	 * lists (the peak of the whole tessellation). */
-	rc = compact(&m, &out, res);
+	rc = compact(&m, &out, res, &start);
 	if (rc == 0)
-		rc = unique_edges(res);
+		rc = trim_tri_unique_edges(res, start);
+	else
+		free(start);
 done:
+	trim_cell_scratch_free(&scratch);
 	free(out.tri);
 	mesh_free(&m);
 	if (rc == 1)
