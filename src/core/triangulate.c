@@ -209,11 +209,16 @@ push_rp(struct tri_ctx *c, REAL x, REAL y, int ku, int kv)
 	return 0;
 }
 
-/* Clamp x into the open interval (lo, hi), which holds the exact value. */
+/* Clamp x into the open interval (lo, hi), which holds the exact value.
+ * A value already inside is returned as it is (the usual case), without
+ * the two nextafter() calls the clamp needs. */
 static REAL
 clamp_open(REAL x, REAL lo, REAL hi)
 {
-	REAL l = nextafter(lo, hi), h = nextafter(hi, lo);
+	REAL l, h;
+	if (x > lo && x < hi)
+		return x;
+	l = nextafter(lo, hi), h = nextafter(hi, lo);
 	return x < l ? l : (x > h ? h : x);
 }
 
@@ -466,13 +471,21 @@ struct recut {
 	int nbu, nbv;
 };
 
+/* The end point of the last piece cut again, classified: the next
+ * piece starts there, so its classification is reused. */
+struct recut_end {
+	const point_r2 *q; /* NULL when the last piece was copied */
+	struct trim_rpt Q;
+	int bq[2];
+};
+
 /* Piece of trim segment p -> q, old points old[a .. b-1], into c->rp. */
 static int
 recut_piece(struct tri_ctx *c, const struct recut *r, const point_r2 *p,
-            const point_r2 *q, int a, int b)
+            const point_r2 *q, int a, int b, struct recut_end *e)
 {
-	struct trim_rpt P, Q;
-	int bp[2], bq[2], k;
+	struct trim_rpt P;
+	int bp[2], k;
 	if (!new_line_near(r->cntu, r->nbu, p->x < q->x ? p->x : q->x,
 	                   p->x < q->x ? q->x : p->x) &&
 	    !new_line_near(r->cntv, r->nbv, p->y < q->y ? p->y : q->y,
@@ -484,13 +497,20 @@ recut_piece(struct tri_ctx *c, const struct recut *r, const point_r2 *p,
 			            o->kv >= 0 ? r->mapv[o->kv] : -1))
 				return _TRIM_ERR_GENERIC;
 		}
+		e->q = NULL;
 		return 0;
 	}
-	classify(c, p, &P, bp);
-	classify(c, q, &Q, bq);
+	if (e->q == p) {
+		P = e->Q;
+		bp[0] = e->bq[0], bp[1] = e->bq[1];
+	} else {
+		classify(c, p, &P, bp);
+	}
+	classify(c, q, &e->Q, e->bq);
+	e->q = q;
 	if (push_rp(c, P.x, P.y, P.ku, P.kv))
 		return _TRIM_ERR_GENERIC;
-	return cut_segment(c, &P, &Q, bp);
+	return cut_segment(c, &P, &e->Q, bp);
 }
 
 static int
@@ -502,6 +522,7 @@ recut_loops_with(struct tri_ctx *c, const struct recut *r)
 	for (k = 0; k < L->nloops; k++) {
 		const struct trim_loop *l = &L->loop[k];
 		int end = c->loop_first[k] + c->loop_n[k];
+		struct recut_end e = { NULL, { 0 }, { 0, 0 } };
 		c->loop_first[k] = c->nrp;
 		c->loop_n[k] = 0;
 		if (l->n < 3)
@@ -512,7 +533,7 @@ recut_loops_with(struct tri_ctx *c, const struct recut *r)
 			c->pt_rp[g] = c->nrp;
 			if (recut_piece(c, r, &L->pt[g],
 			                &L->pt[i + 1 < l->n ? g + 1 : l->first],
-			                a, b))
+			                a, b, &e))
 				return _TRIM_ERR_GENERIC;
 		}
 		c->loop_n[k] = c->nrp - c->loop_first[k];
