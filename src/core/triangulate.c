@@ -53,6 +53,7 @@ struct axis {
 	int n;
 	int nb;   /* buckets; 0 when lut is missing */
 	int *lut; /* [nb + 1] */
+	int cap;  /* room of lut */
 };
 
 struct tri_ctx {
@@ -61,10 +62,12 @@ struct tri_ctx {
 	int maxiso; /* line limit per direction for the refinement */
 	const REAL *U, *V; /* 0-based views of g->u, g->v */
 	int nu, nv;
+	int capu, capv;    /* room of g->u, g->v (entries, with [0]) */
 	struct trim_rpt *rp;
 	int nrp, caprp;
 	int *loop_first, *loop_n; /* refined loops */
 	int *rp_edge;             /* edge of each refined point, or -1 */
+	int caprp_edge;
 	struct axis au, av;       /* lookups on U and V */
 	/* For cutting again after a refinement round: where each trim
 	 * point's piece starts in rp, a second buffer, and the grid the
@@ -119,15 +122,21 @@ static void
 axis_set(struct axis *a, const REAL *X, int n)
 {
 	int b, k = 0, nb = 4 * n;
-	int *lut = a->nb >= nb ? a->lut : realloc(a->lut, (size_t)(nb + 1) *
-	                                                   sizeof *lut);
+	int *lut = a->lut;
 	a->X = X;
 	a->n = n;
-	if (!lut) {
-		free(a->lut);
-		a->lut = NULL;
-		a->nb = 0;
-		return;
+	if (nb + 1 > a->cap) {
+		/* Room for a few more lines: the refinement rounds add
+		 * some, and each would otherwise move the table. */
+		int cap = nb + 1 + 64;
+		lut = realloc(a->lut, (size_t)cap * sizeof *lut);
+		if (!lut) {
+			free(a->lut);
+			a->lut = NULL;
+			a->nb = a->cap = 0;
+			return;
+		}
+		a->cap = cap;
 	}
 	a->lut = lut;
 	a->nb = nb;
@@ -159,15 +168,20 @@ grid_insert(struct tri_ctx *c, int dir, REAL x)
 {
 	REAL **a = dir ? &c->g->v : &c->g->u, *p;
 	int *n = dir ? &c->g->nv : &c->g->nu, k, j;
+	int *cap = dir ? &c->capv : &c->capu;
 	k = index_below(*a + 1, *n, x);
 	if ((*a)[k + 1] == x)
 		return 0;
 	if (*n >= c->maxiso || !(x > 0.0 && x < 1.0))
 		return _TRIM_ERR_GRID;
-	p = realloc(*a, (size_t)(*n + 2) * sizeof *p);
-	if (!p)
-		return _TRIM_ERR_GRID;
-	*a = p;
+	if (*n + 2 > *cap) {
+		p = realloc(*a, (size_t)(*n + 2) * sizeof *p);
+		if (!p)
+			return _TRIM_ERR_GRID;
+		*a = p;
+		*cap = *n + 2;
+	}
+	p = *a;
 	for (j = *n; j > k + 1; j--)
 		p[j + 1] = p[j];
 	p[k + 2] = x;
@@ -630,6 +644,7 @@ struct insertion {
 
 struct check_state {
 	int *count;             /* contacts per edge */
+	int capcount;           /* room of count */
 	struct contact *ct;     /* contacts on bad edges */
 	int nct;
 	struct insertion *ins;
@@ -775,6 +790,29 @@ record_bad(struct tri_ctx *c, struct check_state *s, int nedges, int n)
 #define DENSE_CELL 200
 
 /* Optional refinement of dense cells: returns 1 when lines went in. */
+/* Room in the grid arrays for all of a round's insertions at once, so
+ * that grid_insert() moves each array once a round, not once a line.
+ * Failing is harmless: grid_insert() then grows them itself. */
+static void
+grid_reserve(struct tri_ctx *c, const struct check_state *s)
+{
+	int i, add[2] = { 0, 0 }, dir;
+	for (i = 0; i < s->nins; i++)
+		add[s->ins[i].dir != 0]++;
+	for (dir = 0; dir < 2; dir++) {
+		REAL **a = dir ? &c->g->v : &c->g->u, *p;
+		int need = (dir ? c->g->nv : c->g->nu) + add[dir] + 1;
+		int *cap = dir ? &c->capv : &c->capu;
+		if (!add[dir] || need <= *cap)
+			continue;
+		p = realloc(*a, (size_t)need * sizeof *p);
+		if (p) {
+			*a = p;
+			*cap = need;
+		}
+	}
+}
+
 static int
 refine_dense(struct tri_ctx *c, struct check_state *s)
 {
@@ -798,6 +836,7 @@ refine_dense(struct tri_ctx *c, struct check_state *s)
 			break;
 	}
 	free(count);
+	grid_reserve(c, s);
 	for (i = 0; i < s->nins; i++) {
 		int n = s->ins[i].dir ? c->g->nv : c->g->nu;
 		if (n < c->maxiso &&
@@ -816,7 +855,16 @@ check_round(struct tri_ctx *c, struct check_state *s, int dense)
 {
 	int nedges = c->nu * (c->nv - 1) + c->nv * (c->nu - 1), i, rc = 0;
 	int nbad;
-	s->count = calloc((size_t)nedges + 1, sizeof *s->count);
+	if (nedges + 1 > s->capcount) {
+		/* Kept from round to round: the rounds add few lines. */
+		free(s->count);
+		s->capcount = nedges + 1 + nedges / 4;
+		s->count = calloc((size_t)s->capcount, sizeof *s->count);
+		if (!s->count)
+			s->capcount = 0;
+	} else {
+		memset(s->count, 0, (size_t)(nedges + 1) * sizeof *s->count);
+	}
 	s->ct = NULL;
 	s->nct = 0;
 	s->nins = 0;
@@ -834,6 +882,7 @@ check_round(struct tri_ctx *c, struct check_state *s, int dense)
 			rc = 1;
 		goto done;
 	}
+	grid_reserve(c, s);
 	for (i = 0; i < s->nins; i++)
 		if (grid_insert(c, s->ins[i].dir, s->ins[i].x)) {
 			rc = _TRIM_ERR_GRID;
@@ -842,9 +891,7 @@ check_round(struct tri_ctx *c, struct check_state *s, int dense)
 	ctx_grid(c);
 	rc = 1;
 done:
-	free(s->count);
 	free(s->ct);
-	s->count = NULL;
 	s->ct = NULL;
 	return rc;
 }
@@ -1435,6 +1482,8 @@ trim_triangulate(const struct trim_loops *loops, Grid_par_t *g,
 		return trim_error_set(_TRIM_ERR_GENERIC, "invalid grid");
 	c.loops = loops;
 	c.g = g;
+	c.capu = g->nu + 1;
+	c.capv = g->nv + 1;
 	c.maxiso = _TRIM_MAXISO;
 	if (g->nu > _TRIM_MAXISO || g->nv > _TRIM_MAXISO)
 		c.maxiso = (g->nu > g->nv ? g->nu : g->nv) + _TRIM_MAXISO;
@@ -1451,11 +1500,19 @@ trim_triangulate(const struct trim_loops *loops, Grid_par_t *g,
 			rc = _TRIM_ERR_GENERIC;
 			goto done;
 		}
-		free(c.rp_edge);
-		c.rp_edge = malloc((size_t)(c.nrp + 1) * sizeof *c.rp_edge);
-		if (!c.rp_edge) {
-			rc = trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
-			goto done;
+		if (c.nrp + 1 > c.caprp_edge) {
+			/* Every entry is set again each round, so the old
+			 * array serves while it is big enough. */
+			free(c.rp_edge);
+			c.caprp_edge = c.nrp + 1 + c.nrp / 4;
+			c.rp_edge = malloc((size_t)c.caprp_edge *
+			                   sizeof *c.rp_edge);
+			if (!c.rp_edge) {
+				c.caprp_edge = 0;
+				rc = trim_error_set(_TRIM_ERR_GENERIC,
+				                    "out of memory");
+				goto done;
+			}
 		}
 		if (round == MAX_ROUNDS) {
 			rc = fail_grid(&s, res, round);
@@ -1495,6 +1552,7 @@ done:
 	free(c.au.lut);
 	free(c.av.lut);
 	free(s.ins);
+	free(s.count);
 	free(s.bad_seg);
 	return rc;
 }
