@@ -140,12 +140,19 @@ axis_set(struct axis *a, const REAL *X, int n)
 	}
 	a->lut = lut;
 	a->nb = nb;
-	for (b = 0; b <= nb; b++) {
-		REAL x = (REAL)b / nb;
-		while (k + 1 < n && X[k + 1] <= x)
-			k++;
-		lut[b] = k;
+	/* Line k - 1 for the buckets from the last one's end up to line
+	 * k's first, b >= X[k] nb: a fill by lines, not a search a bucket.
+	 * Rounding here moves no answer, only the start of the search. */
+	for (b = 0, k = 1; k < n; k++) {
+		REAL t = X[k] * nb;
+		int e = t > 0.0 ? (t < nb + 1 ? (int)t : nb + 1) : 0;
+		if (e <= nb && (REAL)e < t)
+			e++;
+		while (b < e)
+			lut[b++] = k - 1;
 	}
+	while (b <= nb)
+		lut[b++] = n - 1;
 }
 
 static void
