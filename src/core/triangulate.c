@@ -939,6 +939,12 @@ struct mesh_state {
 	int pw;
 	unsigned char *edge_pts; /* cells with points on their sides */
 	int *queue;
+	/* One block for the cell tables above (edge_vstart .. queue) and
+	 * number_vertices()'s buckets (estart, ep): all are sized from
+	 * counts known before the mesh is built and go together. */
+	void *arena;
+	int *estart;
+	struct coord_rp *ep;
 };
 
 /* Cell of the refined segment A->B (both in one closed cell), or -1 when
@@ -1040,10 +1046,8 @@ static int
 number_vertices(struct tri_ctx *c, struct mesh_state *m)
 {
 	int nedges = m->nedges, i, e, nep = 0, nin = 0, id, a;
-	int *estart = calloc((size_t)nedges + 2, sizeof *estart);
-	struct coord_rp *ep;
-	if (!estart)
-		return -1;
+	int *estart = m->estart;
+	struct coord_rp *ep = m->ep;
 	/* rp_edge is the last round's: that round changed no line. */
 	for (i = 0; i < c->nrp; i++) {
 		if (c->rp_edge[i] >= 0)
@@ -1053,16 +1057,10 @@ number_vertices(struct tri_ctx *c, struct mesh_state *m)
 	}
 	for (e = 0; e < nedges; e++)
 		estart[e + 1] += estart[e];
-	ep = malloc((size_t)(nep + 1) * sizeof *ep);
-	m->edge_vstart = malloc((size_t)(nedges + 1) * sizeof *m->edge_vstart);
-	m->rp_vid = malloc((size_t)(c->nrp + 1) * sizeof *m->rp_vid);
 	m->pos = malloc((size_t)(m->ng + nep + nin + 1) * sizeof *m->pos);
 	m->gv_trim = calloc((size_t)m->ng, 1);
-	if (!ep || !m->edge_vstart || !m->rp_vid || !m->pos || !m->gv_trim) {
-		free(estart);
-		free(ep);
+	if (!m->pos || !m->gv_trim)
 		return -1;
-	}
 	for (i = 0; i < c->nrp; i++) {
 		e = c->rp_edge[i];
 		if (e >= 0) {
@@ -1093,8 +1091,6 @@ number_vertices(struct tri_ctx *c, struct mesh_state *m)
 		a = b;
 	}
 	m->edge_vstart[nedges] = id;
-	free(estart);
-	free(ep);
 	for (i = 0; i < c->nu; i++) {
 		point_r2 *p = m->pos + i * c->nv;
 		REAL x = c->U[i];
@@ -1124,15 +1120,9 @@ number_vertices(struct tri_ctx *c, struct mesh_state *m)
 static int
 build_chains(struct tri_ctx *c, struct mesh_state *m)
 {
-	int ncells = (c->nu - 1) * (c->nv - 1), k, i, n = 0, q;
-	for (i = 0; i < c->nrp; i++)
-		n += c->rp[i].ku >= 0 || c->rp[i].kv >= 0;
-	m->chain = malloc((size_t)(n + 1) * sizeof *m->chain);
-	m->cell_chain_start = calloc((size_t)ncells + 2,
-	                             sizeof *m->cell_chain_start);
-	m->chain_order = malloc((size_t)(n + 1) * sizeof *m->chain_order);
-	if (!m->chain || !m->cell_chain_start || !m->chain_order)
-		return -1;
+	int ncells = (c->nu - 1) * (c->nv - 1), k, i, q;
+	/* chain, chain_order: room for c->nrp chains (a chain starts at a
+	 * point on a grid line); cell_chain_start zeroed, in the arena. */
 	m->nchain = 0;
 	for (k = 0; k < c->loops->nloops; k++) {
 		int f = c->loop_first[k], len = c->loop_n[k], s0 = -1, a;
@@ -1370,13 +1360,10 @@ compact(struct mesh_state *m, struct trim_tri_out *out,
 static void
 mesh_free_cells(struct mesh_state *m)
 {
-	free(m->edge_vstart);
-	free(m->rp_vid);
-	free(m->chain);
-	free(m->cell_chain_start);
-	free(m->chain_order);
-	free(m->pstatus);
-	free(m->queue);
+	free(m->arena);
+	m->arena = NULL;
+	m->estart = NULL;
+	m->ep = NULL;
 	m->edge_vstart = m->rp_vid = NULL;
 	m->chain = NULL;
 	m->cell_chain_start = m->chain_order = NULL;
@@ -1394,6 +1381,48 @@ mesh_free(struct mesh_state *m)
 	m->gv_trim = NULL;
 }
 
+/* Bytes for n items of size sz, rounded up to keep 8-byte alignment. */
+static size_t
+room(size_t n, size_t sz)
+{
+	return (n * sz + 7) & ~(size_t)7;
+}
+
+/* The cell tables and the vertex buckets in one block (m->arena),
+ * the counted and status parts zeroed. */
+static int
+mesh_arena(const struct tri_ctx *c, struct mesh_state *m, int ncells)
+{
+	size_t nrp = (size_t)c->nrp + 1, ne = (size_t)m->nedges;
+	size_t nc = (size_t)ncells, ns = (size_t)(c->nu + 1) *
+	                                 (size_t)(c->nv + 1) + nc + 1;
+	size_t o_ep = room(nrp, sizeof *m->chain);
+	size_t o_ev = o_ep + room(nrp, sizeof *m->ep);
+	size_t o_rv = o_ev + room(ne + 1, sizeof(int));
+	size_t o_co = o_rv + room(nrp, sizeof(int));
+	size_t o_q = o_co + room(nrp, sizeof(int));
+	size_t o_es = o_q + room(nc + 1, sizeof(int));
+	size_t o_cs = o_es + room(ne + 2, sizeof(int));
+	size_t o_ps = o_cs + room(nc + 2, sizeof(int));
+	char *b = malloc(o_ps + ns);
+	if (!b)
+		return -1;
+	m->arena = b;
+	m->chain = (struct trim_chain *)b;
+	m->ep = (struct coord_rp *)(b + o_ep);
+	m->edge_vstart = (int *)(b + o_ev);
+	m->rp_vid = (int *)(b + o_rv);
+	m->chain_order = (int *)(b + o_co);
+	m->queue = (int *)(b + o_q);
+	m->estart = (int *)(b + o_es);
+	m->cell_chain_start = (int *)(b + o_cs);
+	m->pstatus = (unsigned char *)(b + o_ps);
+	/* estart, cell_chain_start and pstatus are counted into. */
+	memset(b + o_es, 0, o_ps + ns - o_es);
+	m->edge_pts = m->pstatus + (c->nu + 1) * (c->nv + 1);
+	return 0;
+}
+
 static int
 build_mesh(struct tri_ctx *c, struct trim_tri_result *res)
 {
@@ -1407,14 +1436,10 @@ build_mesh(struct tri_ctx *c, struct trim_tri_result *res)
 	memset(&scratch, 0, sizeof scratch);
 	m.ng = c->nu * c->nv;
 	m.nedges = c->nu * (c->nv - 1) + c->nv * (c->nu - 1);
-	m.pstatus = calloc((size_t)(c->nu + 1) * (size_t)(c->nv + 1) +
-	                   (size_t)ncells + 1, 1);
-	m.edge_pts = m.pstatus ? m.pstatus + (c->nu + 1) * (c->nv + 1) : NULL;
-	m.queue = malloc((size_t)(ncells + 1) * sizeof *m.queue);
-	if (m.pstatus)
+	if (mesh_arena(c, &m, ncells) == 0)
 		status_init(&m, c->nu - 1, c->nv - 1);
 	res->cell_used = calloc((size_t)ncells + 1, 1);
-	if (!m.pstatus || !m.queue || !res->cell_used ||
+	if (!m.arena || !res->cell_used ||
 	    number_vertices(c, &m) || build_chains(c, &m))
 		goto done;
 	m.cut.U = c->U;
