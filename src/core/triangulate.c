@@ -167,9 +167,12 @@ ctx_grid(struct tri_ctx *c)
 }
 
 /* Insert iso-value x into direction dir of the grid, keeping it sorted
- * (no-op when present).  _TRIM_ERR_GRID beyond c->maxiso lines: the
- * guide's _TRIM_MAXISO, or for a grid already cut into sub-cells beyond
- * that, its own count plus _TRIM_MAXISO. */
+ * (no-op when a line lies within SNAP of it: the midpoints planned for
+ * two edges can differ by an ulp, and two lines that close would make a
+ * row of cells 1e-17 wide; the one line splits both edges' contacts,
+ * which lie much further apart).  _TRIM_ERR_GRID beyond c->maxiso
+ * lines: the guide's _TRIM_MAXISO, or for a grid already cut into
+ * sub-cells beyond that, its own count plus _TRIM_MAXISO. */
 static int
 grid_insert(struct tri_ctx *c, int dir, REAL x)
 {
@@ -177,7 +180,7 @@ grid_insert(struct tri_ctx *c, int dir, REAL x)
 	int *n = dir ? &c->g->nv : &c->g->nu, k, j;
 	int *cap = dir ? &c->capv : &c->capu;
 	k = index_below(*a + 1, *n, x);
-	if ((*a)[k + 1] == x)
+	if (x - (*a)[k + 1] <= SNAP || (k + 1 < *n && (*a)[k + 2] - x <= SNAP))
 		return 0;
 	if (*n >= c->maxiso || !(x > 0.0 && x < 1.0))
 		return _TRIM_ERR_GRID;

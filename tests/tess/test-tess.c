@@ -105,6 +105,19 @@ crt_respected(const nurbs_surface *s, const Trimming_tree_t *tree, REAL crt)
 	return ok;
 }
 
+/* The grid's lines increase by more than the triangulation's snapping
+ * distance (1e-12): two lines closer than that would make a row of
+ * cells (and triangles) 1e-17 wide. */
+static int
+lines_apart(const REAL *x, int n)
+{
+	int i;
+	for (i = 1; i < n; i++)
+		if (!(x[i + 1] - x[i] > 1e-12))
+			return 0;
+	return 1;
+}
+
 /* Tessellate at one parameter set, check validity and accuracy.  Returns
  * the triangle count, -1 on failure (reported). */
 static int
@@ -128,6 +141,9 @@ check_case(nurbs_surface *s, const Trimming_tree_t *tree, Trim_par_t *par,
 	rc = Trim_tess_check(ts, tree ? &tn : NULL);
 	CHECK_MSG(rc == 0, "%s (srt %g): invalid mesh: %s", what, srt,
 	          Trim_error_msg());
+	CHECK_MSG(lines_apart(ts->grid->u, ts->grid->nu)
+	              && lines_apart(ts->grid->v, ts->grid->nv),
+	          "%s (srt %g): two grid lines within 1e-12", what, srt);
 	dev = max_deviation(s, ts);
 	CHECK_MSG(Trim_surface_bound(ts) >= 0.0, "%s: no bound", what);
 	CHECK_MSG(dev <= Trim_surface_bound(ts) * (1 + 1e-9) + 1e-13,
