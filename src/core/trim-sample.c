@@ -712,20 +712,73 @@ curve_pieces(struct sampler *s, const struct length_probe *lp,
 	return 0;
 }
 
-/* Sample [x0, x1] of curve c, one knot span, from its first sample *x
- * (left at the span's end): pieces of equal surface length as for
- * polyline segments (at least 4 when curved), then bisection where a
- * chord or the curve's midpoint is off by more than CRT. */
+/* A bound of the surface length of the span whose control points are
+ * q[0..deg] (HUGE_VAL when a weight is not positive or there is no
+ * bound): with positive weights, knot insertion and the rational de
+ * Casteljau steps cut corners of the projected control polygon, so the
+ * variations of the span's s and t are at most the polygon's, and the
+ * Lipschitz bound turns them into surface length. */
+static REAL
+span_bound(const struct sampler *s, const point_r3 *q, int deg)
+{
+	REAL b = 0.0;
+	int i;
+	if (!isfinite(s->lip[0]) || !isfinite(s->lip[1]))
+		return HUGE_VAL;
+	for (i = 0; i <= deg; i++)
+		if (!(q[i].z > 0.0) || !isfinite(q[i].x + q[i].y + q[i].z))
+			return HUGE_VAL;
+	for (i = 1; i <= deg; i++)
+		b += s->lip[0] * fabs(q[i].x - q[i - 1].x) +
+		     s->lip[1] * fabs(q[i].y - q[i - 1].y);
+	return b;
+}
+
+/* The span's pieces when the bound proves the probes would ask for
+ * no more than the least number: placed at equal parameter steps (the
+ * probes, which would only place them by length, are skipped; the
+ * bisection still checks every chord and midpoint). */
 static int
-sample_span(struct sampler *s, const nurbs_curve *c, REAL x0, REAL x1,
-            struct sample *x)
+even_pieces(struct sampler *s, const nurbs_curve *c, REAL x0, REAL x1,
+            int n, struct sample *x)
+{
+	struct sample prev = *x, cur;
+	REAL xa = x0;
+	int i;
+	if (over_budget(s, n))
+		return -1;
+	for (i = 1; i <= n; i++) {
+		REAL xb = i == n ? x1 : x0 + (x1 - x0) * i / n;
+		curve_sample(s, c, xb, &cur);
+		if (bisect_curve(s, c, xa, &prev, xb, &cur, 0))
+			return -1;
+		prev = cur;
+		xa = xb;
+	}
+	*x = prev;
+	return 0;
+}
+
+/* Sample [x0, x1] of curve c, one knot span whose control points are
+ * q[0..deg], from its first sample *x (left at the span's end): pieces
+ * of equal surface length as for polyline segments (at least 4 when
+ * curved), then bisection where a chord or the curve's midpoint is off
+ * by more than CRT.  A span the bound proves short enough for the
+ * least number of pieces skips the probes. */
+static int
+sample_span(struct sampler *s, const nurbs_curve *c, const point_r3 *q,
+            REAL x0, REAL x1, struct sample *x)
 {
 	REAL cl16[2 * LENGTH_PROBES + 1], *cl = cl16;
 	REAL least = c->deg > 1 ? 4.0 : 1.0;
 	struct length_probe lp = { span_lengths, NULL, NULL, c, x0, x1,
 	                           x, { { 0.0, 0.0 }, { 0.0, 0.0, 0.0 }, 0 } };
 	int np = 2 * LENGTH_PROBES, rc;
-	double pieces = piece_table(s, &lp, &np, &cl);
+	double pieces;
+	if (span_bound(s, q, c->deg) + np * chord_slack(s) <=
+	    0.99 * least * PIECE_AIM * s->crt)
+		return even_pieces(s, c, x0, x1, (int)least, x);
+	pieces = piece_table(s, &lp, &np, &cl);
 	if (pieces < 0.0)
 		rc = -1;
 	else {
@@ -771,7 +824,8 @@ sample_nurbs(struct sampler *s, const nurbs_curve *c)
 		if (!(xk > prev))
 			continue;
 		/* x is the sample at prev: where the last span ended */
-		if (sample_span(s, c, prev, xk, &x))
+		/* the span [knot[i - 1], knot[i]]: points i - 1 - deg on */
+		if (sample_span(s, c, &c->cp[i - 1 - c->deg], prev, xk, &x))
 			return -1;
 		prev = xk;
 	}
