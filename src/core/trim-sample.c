@@ -700,9 +700,15 @@ curve_pieces(struct sampler *s, const struct length_probe *lp,
 			                               &k);
 			xb = xb < xa ? xa : xb;
 		}
-		curve_sample(s, lp->c, xb, &cur);
-		if (i == n)
-			reuse_point(&cur, &lp->last);
+		/* The span's end is the last probe's point when the
+		 * probes' parameter there is x1 itself. */
+		if (i == n && x0 + (x1 - x0) * np / np == x1)
+			cur = lp->last;
+		else {
+			curve_sample(s, lp->c, xb, &cur);
+			if (i == n)
+				reuse_point(&cur, &lp->last);
+		}
 		if (bisect_curve(s, lp->c, xa, &prev, xb, &cur, 0))
 			return -1;
 		prev = cur;
