@@ -458,21 +458,24 @@ static const trim_bound2 *
 curvature(struct sampler *s)
 {
 	const nurbs_surface *nb = s->nurbs;
+	Trim_error_t saved;
 	int i, n;
 	if (s->curv)
 		return s->curv > 0 ? &s->m2 : NULL;
 	s->curv = -1;
-	if (!isfinite(s->lip[0]) || !isfinite(s->lip[1]) ||
-	    !(s->bt = trim_bounds_shared(nb)))
+	if (!isfinite(s->lip[0]) || !isfinite(s->lip[1]))
 		return NULL;
+	/* Without a table the probes do the work and sampling succeeds:
+	 * the table's error must not outlive it. */
+	saved = *Trim_error_state();
+	if (!(s->bt = trim_bounds_shared(nb))) {
+		*Trim_error_state() = saved;
+		return NULL;
+	}
 	n = s->bt->nsu * s->bt->nsv;
 	memset(&s->m2, 0, sizeof s->m2);
-	for (i = 0; i < n; i++) {
-		const trim_bound2 *b = &s->bt->span[i];
-		s->m2.muu = b->muu > s->m2.muu ? b->muu : s->m2.muu;
-		s->m2.muv = b->muv > s->m2.muv ? b->muv : s->m2.muv;
-		s->m2.mvv = b->mvv > s->m2.mvv ? b->mvv : s->m2.mvv;
-	}
+	for (i = 0; i < n; i++)
+		trim_bound2_max(&s->m2, &s->bt->span[i]);
 	if (!isfinite(s->m2.muu + s->m2.muv + s->m2.mvv))
 		return NULL;
 	s->c1 = knots_c1(nb->ku, nb->degu, nb->ncpu) &&
