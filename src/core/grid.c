@@ -236,9 +236,10 @@ block_size(int n)
  * counts as infinite (it fits nothing). */
 struct field_aid {
 	int bs[2], nb[2]; /* block size and blocks of u, of v intervals */
-	trim_bound2 *mt; /* [J * nu + I]: M[I * nv + J] seen from v */
 	trim_bound2 *blk[2]; /* [I * nb[1] + B]: max over J in block B of
-	                      * M[I][J]; [J * nb[0] + A]: of mt[J][I] */
+	                      * M[I][J]; [J * nb[0] + A]: max over I in
+	                      * block A of M[I][J] seen from v (Muu and Mvv
+	                      * swapped, see oriented) */
 	REAL *av; /* [J]: max over I of Muv + Mvv (a start's bound) */
 	REAL *ruu, *rvv; /* [I]: L_I sqrt(max Muu over J); [J]: likewise
 	                  * for Mvv (lengths L; see least_lines) */
@@ -281,14 +282,13 @@ struct plan {
 static void
 aid_clear(struct field_aid *a)
 {
-	free(a->mt);
 	free(a->blk[0]);
 	free(a->blk[1]);
 	free(a->av);
 }
 
 /* Bound m seen from direction dir: for v the roles of u and v swap. */
-static void
+static inline void
 oriented(const trim_bound2 *m, int dir, trim_bound2 *A)
 {
 	A->muu = dir ? m->mvv : m->muu;
@@ -307,21 +307,20 @@ aid_fill(struct field_aid *a, int nu, int nv, const REAL *bu, const REAL *bv,
 	a->bs[1] = bsv;
 	a->nb[0] = nbu;
 	a->nb[1] = nbv;
-	a->mt = malloc((size_t)nu * (size_t)nv * sizeof *a->mt);
 	a->blk[0] = calloc((size_t)nu * (size_t)nbv, sizeof *a->blk[0]);
 	a->blk[1] = calloc((size_t)nv * (size_t)nbu, sizeof *a->blk[1]);
 	a->av = calloc(2 * (size_t)nv + (size_t)nu, sizeof *a->av);
-	if (!a->mt || !a->blk[0] || !a->blk[1] || !a->av)
+	if (!a->blk[0] || !a->blk[1] || !a->av)
 		return -1;
 	a->rvv = a->av + nv;
 	a->ruu = a->rvv + nv;
 	for (I = 0; I < nu; I++)
 		for (J = 0; J < nv; J++) {
 			const trim_bound2 *m = &M[I * nv + J];
-			trim_bound2 *t = &a->mt[J * nu + I];
-			oriented(m, 1, t);
+			trim_bound2 t;
+			oriented(m, 1, &t);
 			trim_bound2_max(&a->blk[0][I * nbv + J / bsv], m);
-			trim_bound2_max(&a->blk[1][J * nbu + I / bsu], t);
+			trim_bound2_max(&a->blk[1][J * nbu + I / bsu], &t);
 			a->av[J] = trim_bound_max(a->av[J], m->mvv + m->muv);
 			a->ruu[I] = trim_bound_max(a->ruu[I], m->muu);
 			a->rvv[J] = trim_bound_max(a->rvv[J], m->mvv);
@@ -362,7 +361,7 @@ field_aid_bytes(int nu, int nv)
 	size_t u = (size_t)nu, v = (size_t)nv;
 	size_t nbu = (u + (size_t)block_size(nu) - 1) / (size_t)block_size(nu);
 	size_t nbv = (v + (size_t)block_size(nv) - 1) / (size_t)block_size(nv);
-	return (u * v + u * nbv + v * nbu) * sizeof(trim_bound2)
+	return (u * nbv + v * nbu) * sizeof(trim_bound2)
 	    + (2 * v + u) * sizeof(REAL);
 }
 
@@ -456,6 +455,15 @@ least_cells(const trim_bound2 *A, REAL len, REAL k, REAL srt, int c)
 	return hi;
 }
 
+/* Sub-rectangle J along interval I of direction dir, seen from dir
+ * (for v, Muu and Mvv swapped).  Read in place rather than from a
+ * transposed copy: the copy cost as much memory as the table. */
+static inline void
+along(const struct field *f, int dir, int I, int J, trim_bound2 *A)
+{
+	oriented(dir ? &f->M[J * f->nv + I] : &f->M[I * f->nv + J], dir, A);
+}
+
 /* The fewest cells for interval I of direction dir (0: u) such that
  * every sub-rectangle along it fits, given the widths pl->k of the
  * other direction: the largest of their least counts.  The one that
@@ -468,14 +476,16 @@ fewest(const struct plan *pl, int dir, int I)
 	const struct field *f = pl->f;
 	const struct field_aid *a = f->aid;
 	int nother = dir ? f->nu : f->nv, nb = a->nb[!dir], bs = a->bs[!dir];
-	const trim_bound2 *row = dir ? &a->mt[I * f->nu] : &f->M[I * f->nv];
 	const trim_bound2 *blk = &a->blk[dir][I * nb];
 	const REAL *b = dir ? f->bv : f->bu, *k = pl->k;
 	REAL len = b[I + 1] - b[I], srt = pl->srt, h;
 	int *hint = &pl->hint[dir][I], best = 1, B, J;
-	if (*hint >= 0) /* estimate: the count it gave last time */
+	trim_bound2 A;
+	if (*hint >= 0) { /* estimate: the count it gave last time */
+		along(f, dir, I, *hint, &A);
 		best = least_cells(
-		    &row[*hint], len, k[*hint], srt, (dir ? pl->n : pl->m)[I]);
+		    &A, len, k[*hint], srt, (dir ? pl->n : pl->m)[I]);
+	}
 	h = len / best;
 	for (B = 0; B < nb; B++) {
 		int J1 = B * bs + bs < nother ? B * bs + bs : nother;
@@ -484,9 +494,10 @@ fewest(const struct plan *pl, int dir, int I)
 			continue;
 		for (J = B * bs; J < J1; J++) {
 			int c;
-			if (trim_bound_deviation(&row[J], h, k[J]) <= srt)
+			along(f, dir, I, J, &A);
+			if (trim_bound_deviation(&A, h, k[J]) <= srt)
 				continue;
-			c = least_cells(&row[J], len, k[J], srt, 0);
+			c = least_cells(&A, len, k[J], srt, 0);
 			if (c > best) {
 				best = c;
 				h = len / best;
