@@ -238,6 +238,16 @@ eval_clamps_parameters(void)
 	ts_free(n);
 }
 
+/* The surfaces the prepared evaluator is checked on: a wave, a
+ * rational sphere and a random surface. */
+static void
+prepared_cases(nurbs_surface *n[3])
+{
+	n[0] = ts_wave(9, 0.3);
+	n[1] = ts_sphere(1.0, 0.2, 0, 0);
+	n[2] = ts_random(5, 7, 11, 12, 0, 2);
+}
+
 /* The prepared evaluator gives the plain evaluator's values, in rows and
  * at random points. */
 static void
@@ -245,9 +255,7 @@ eval_prepared_matches_plain(void)
 {
 	nurbs_surface *n[3];
 	int i, k;
-	n[0] = ts_wave(9, 0.3);
-	n[1] = ts_sphere(1.0, 0.2, 0, 0);
-	n[2] = ts_random(5, 7, 11, 12, 0, 2);
+	prepared_cases(n);
 	for (i = 0; i < 3; i++) {
 		struct trim_nurbs_prepared pr;
 		double worst = 0.0;
@@ -317,9 +325,7 @@ eval_prepared_caches_exact(void)
 {
 	nurbs_surface *n[3];
 	int i, k;
-	n[0] = ts_wave(9, 0.3);
-	n[1] = ts_sphere(1.0, 0.2, 0, 0);
-	n[2] = ts_random(5, 7, 11, 12, 0, 2);
+	prepared_cases(n);
 	for (i = 0; i < 3; i++) {
 		struct trim_nurbs_prepared pr;
 		int same = 1;
