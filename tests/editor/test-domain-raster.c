@@ -225,12 +225,30 @@ test_edges_clip(void)
 	cairo_surface_destroy(m);
 }
 
+/* How mask m differs from the reference ref: the largest pixel
+ * difference, the sum of the differences, and each mask's total ink. */
+static void
+compare_ink(cairo_surface_t *m, cairo_surface_t *ref, int *worst,
+    double *sum, double *ink_mine, double *ink_ref)
+{
+	*worst = 0;
+	*sum = *ink_mine = *ink_ref = 0;
+	for (int y = 0; y < H; y++)
+		for (int x = 0; x < W; x++) {
+			int d = abs(at(m, x, y) - at(ref, x, y));
+			*worst = d > *worst ? d : *worst;
+			*sum += d;
+			*ink_mine += at(m, x, y);
+			*ink_ref += at(ref, x, y);
+		}
+}
+
 static void
 test_grid_vs_cairo(void)
 {
 	REAL u[40], v[40];
-	int nu = 0, nv = 0, worst = 0;
-	double sum = 0, ink_mine = 0, ink_ref = 0;
+	int nu = 0, nv = 0, worst;
+	double sum, ink_mine, ink_ref;
 	cairo_surface_t *m = mask_new(), *ref = mask_new();
 	cairo_t *cr = cairo_create(ref);
 
@@ -251,14 +269,7 @@ test_grid_vs_cairo(void)
 	cairo_set_line_width(cr, 0.7);
 	cairo_stroke(cr);
 	cairo_destroy(cr);
-	for (int y = 0; y < H; y++)
-		for (int x = 0; x < W; x++) {
-			int d = abs(at(m, x, y) - at(ref, x, y));
-			worst = d > worst ? d : worst;
-			sum += d;
-			ink_mine += at(m, x, y);
-			ink_ref += at(ref, x, y);
-		}
+	compare_ink(m, ref, &worst, &sum, &ink_mine, &ink_ref);
 	printf("# grid: worst pixel %d/255, mean %.3f, ink %.0f vs %.0f\n",
 	    worst, sum / (W * H), ink_mine, ink_ref);
 	CHECK(ink_ref > 0);
@@ -275,8 +286,8 @@ static void
 test_boxes_vs_cairo(void)
 {
 	double uv[2 * 70];
-	int n = 0, worst = 0;
-	double sum = 0, ink_mine = 0, ink_ref = 0;
+	int n = 0, worst;
+	double sum, ink_mine, ink_ref;
 	cairo_surface_t *m = mask_new(), *ref = mask_new();
 	cairo_t *cr = cairo_create(ref);
 
@@ -297,14 +308,7 @@ test_boxes_vs_cairo(void)
 		    view.oy - uv[2 * i + 1] * view.s - 1.3, 2.6, 2.6);
 	cairo_fill(cr);
 	cairo_destroy(cr);
-	for (int y = 0; y < H; y++)
-		for (int x = 0; x < W; x++) {
-			int d = abs(at(m, x, y) - at(ref, x, y));
-			worst = d > worst ? d : worst;
-			sum += d;
-			ink_mine += at(m, x, y);
-			ink_ref += at(ref, x, y);
-		}
+	compare_ink(m, ref, &worst, &sum, &ink_mine, &ink_ref);
 	printf("# boxes: worst pixel %d/255, mean %.4f, ink %.0f vs %.0f\n",
 	    worst, sum / (W * H), ink_mine, ink_ref);
 	CHECK(ink_ref > 60 * 255);
