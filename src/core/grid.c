@@ -226,6 +226,13 @@ block_size(int n)
 	return n >= 24 ? 4 : 8;
 }
 
+/* The blocks of n intervals. */
+static int
+block_count(int n)
+{
+	return (n + block_size(n) - 1) / block_size(n);
+}
+
 /* What planning precomputes on a field (below), once per table.  The
  * bound (h^2 Muu + 2 h k Muv + k^2 Mvv) / 8 of bounds.h, evaluated in
  * floating point, never decreases when Muu, Muv, Mvv or k grow (h, k
@@ -302,7 +309,7 @@ aid_fill(struct field_aid *a, int nu, int nv, const REAL *bu, const REAL *bv,
     const trim_bound2 *M)
 {
 	int I, J, bsu = block_size(nu), bsv = block_size(nv);
-	int nbu = (nu + bsu - 1) / bsu, nbv = (nv + bsv - 1) / bsv;
+	int nbu = block_count(nu), nbv = block_count(nv);
 	a->bs[0] = bsu;
 	a->bs[1] = bsv;
 	a->nb[0] = nbu;
@@ -359,8 +366,7 @@ static size_t
 field_aid_bytes(int nu, int nv)
 {
 	size_t u = (size_t)nu, v = (size_t)nv;
-	size_t nbu = (u + (size_t)block_size(nu) - 1) / (size_t)block_size(nu);
-	size_t nbv = (v + (size_t)block_size(nv) - 1) / (size_t)block_size(nv);
+	size_t nbu = (size_t)block_count(nu), nbv = (size_t)block_count(nv);
 	return (u * nbv + v * nbu) * sizeof(trim_bound2)
 	    + (2 * v + u) * sizeof(REAL);
 }
