@@ -83,26 +83,18 @@ static int trim_users; /* Trim_init() once per process, for every pane */
 void
 dedit_view_frame_bbox(View_par_t *v, const Bbox_t *bb)
 {
-	double dx = bb->xmax - bb->xmin, dy = bb->ymax - bb->ymin;
-	double dz = bb->zmax - bb->zmin;
-	double r = 0.5 * sqrt(dx * dx + dy * dy + dz * dz);
-
-	if (!(r > 0))
-		r = 1.0;
-	v->cs.x = 0.5 * (bb->xmax + bb->xmin);
-	v->cs.y = 0.5 * (bb->ymax + bb->ymin);
-	v->cs.z = 0.5 * (bb->zmax + bb->zmin);
-	v->cop.x = v->cs.x + 2 * r;
-	v->cop.y = v->cs.y;
-	v->cop.z = v->cs.z + r;
-	v->r = r;
+	Trim_guide_view(bb, v);
+	if (!(v->r > 0)) { /* a single point: a unit sphere about it */
+		v->r = 1.0;
+		v->cop.x = v->cs.x + 2.0;
+		v->cop.z = v->cs.z + 1.0;
+	}
 	/* The window that just holds the bounding sphere (the guide's r / 2
 	 * shows only its middle): sqrt(5) r / 2 at distance sqrt(5) r. */
 	/* The projection plane through the scene centre, whatever the
 	 * renderer's automatic distance is. */
-	v->di = sqrt(5.0) * r;
-	v->da = 0.5 * sqrt(5.0) * r;
-	v->ox = v->oy = 0.0;
+	v->di = sqrt(5.0) * v->r;
+	v->da = 0.5 * sqrt(5.0) * v->r;
 }
 
 void
