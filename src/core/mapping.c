@@ -199,22 +199,14 @@ direct_normal(const pair h[2], const pair hs[2], const pair ht[2],
 	return trim_nurbs_regular_normal(p, &ds, &dt, n);
 }
 
-static REAL
-clamp_unit(REAL x)
-{
-	if (!(x >= 0.0)) /* NaN too */
-		return 0.0;
-	return x > 1.0 ? 1.0 : x;
-}
-
 /* One point alone on its row: the point, and the normal if n. */
 static void
 map_direct(struct trim_nurbs_prepared *pr, REAL s, REAL t, int hint[2],
            point_r3 *p, point_r3 *n)
 {
 	pair h[2], hs[2], ht[2];
-	s = clamp_unit(s);
-	t = clamp_unit(t);
+	s = trim_clamp_unit(s);
+	t = trim_clamp_unit(t);
 	if (pr->p == 3 && pr->q == 3)
 		direct_sum(pr, 3, 3, s, t, hint, h, hs, ht);
 	else if (pr->p == 1 && pr->q == 1)

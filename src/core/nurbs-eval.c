@@ -127,14 +127,6 @@ trim_curve_check(const nurbs_curve *c)
  * Basis functions (0-based knot arrays U[0..n+p+1], n = ncp - 1)
  * =================================================================== */
 
-static REAL
-clamp01(REAL x)
-{
-	if (!(x >= 0.0)) /* also NaN */
-		return 0.0;
-	return x > 1.0 ? 1.0 : x;
-}
-
 /* Span k, p <= k <= n, with U[k] <= u < U[k+1]; for u at the end of the
  * range, the last non-empty span. */
 int
@@ -319,8 +311,8 @@ locate(const nurbs_surface *nb, REAL s, REAL t, struct locus *l)
 	REAL v0 = V[nb->degv], v1 = V[nb->ncpv];
 	l->lu = u1 - u0;
 	l->lv = v1 - v0;
-	l->u = u0 + clamp01(s) * l->lu;
-	l->v = v0 + clamp01(t) * l->lv;
+	l->u = u0 + trim_clamp_unit(s) * l->lu;
+	l->v = v0 + trim_clamp_unit(t) * l->lv;
 	if (l->u > u1)
 		l->u = u1;
 	if (l->v > v1)
@@ -460,8 +452,8 @@ trim_nurbs_point_hint(
 	v0 = V[nb->degv], v1 = V[nb->ncpv];
 	l.lu = u1 - u0;
 	l.lv = v1 - v0;
-	l.u = u0 + clamp01(s) * l.lu;
-	l.v = v0 + clamp01(t) * l.lv;
+	l.u = u0 + trim_clamp_unit(s) * l.lu;
+	l.v = v0 + trim_clamp_unit(t) * l.lv;
 	if (l.u > u1)
 		l.u = u1;
 	if (l.v > v1)
@@ -659,8 +651,8 @@ nearby_normal(const nurbs_surface *nb, REAL s, REAL t, point_r3 *n)
 {
 	static const REAL step[] = { 1e-7, 1e-5, 1e-3, 1e-2, 1e-1 };
 	size_t i;
-	s = clamp01(s);
-	t = clamp01(t);
+	s = trim_clamp_unit(s);
+	t = trim_clamp_unit(t);
 	for (i = 0; i < sizeof step / sizeof step[0]; i++) {
 		REAL s1 = s + step[i] * (0.5 - s), t1 = t + step[i] * (0.5 - t);
 		point_r3 p, ds, dt;
@@ -748,7 +740,7 @@ trim_curve_point_hint(const nurbs_curve *c, REAL x, int *hint, point_r2 *p,
 	U = c->knot + 1;
 	u0 = U[c->deg];
 	u1 = U[c->ncp];
-	u = u0 + clamp01(x) * (u1 - u0);
+	u = u0 + trim_clamp_unit(x) * (u1 - u0);
 	if (u > u1)
 		u = u1;
 	k = trim_nurbs_span_hint(U, c->deg, c->ncp - 1, u, hint);
@@ -1011,8 +1003,8 @@ prepared_eval(struct trim_nurbs_prepared *pr, REAL s, REAL t, point_r3 *p,
 	pair2 a[2], as[2], at[2];
 	REAL iw;
 	point_r3 pt;
-	s = clamp01(s);
-	t = clamp01(t);
+	s = trim_clamp_unit(s);
+	t = trim_clamp_unit(t);
 	if (pr->row_span < 0 || t != pr->row_t)
 		set_row(pr, t);
 	if (pr->p == 3 && pr->q == 3)

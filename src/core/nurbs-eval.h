@@ -74,6 +74,16 @@ int trim_nurbs_find_span(const REAL *knot, int deg, int ncp, REAL u);
 /* The same for 0-based knots U[0..n+p+1]: span k, p <= k <= n. */
 int trim_nurbs_span0(const REAL *U, int p, int n, REAL u);
 
+/* A domain coordinate clamped to the unit square's [0, 1] (a NaN to 0),
+ * as every evaluator takes its (s, t). */
+static inline REAL
+trim_clamp_unit(REAL x)
+{
+	if (!(x >= 0.0)) /* also NaN */
+		return 0.0;
+	return x > 1.0 ? 1.0 : x;
+}
+
 /* trim_nurbs_span0 that tries span *hint first (the span of a nearby
  * point) and leaves the answer there: the span is unique, so the answer
  * is trim_nurbs_span0's. */
