@@ -263,6 +263,22 @@ corner(const Trimmed_surface_t *ts, int t, int j)
 	return &ts->domain.pt[ts->domain.pol[t][j % 3]];
 }
 
+/* Twice the area of triangle a b c over its longest side squared: its
+ * height over its longest side.  The orientation test is exact, so
+ * three points of one straight segment, collinear but for the rounding
+ * of their coordinates, pass it; this catches them. */
+static REAL
+flatness(const point_r2 *a, const point_r2 *b, const point_r2 *c)
+{
+	REAL ab = (b->x - a->x) * (b->x - a->x) + (b->y - a->y) * (b->y - a->y);
+	REAL bc = (c->x - b->x) * (c->x - b->x) + (c->y - b->y) * (c->y - b->y);
+	REAL ca = (a->x - c->x) * (a->x - c->x) + (a->y - c->y) * (a->y - c->y);
+	REAL l = ab > bc ? (ab > ca ? ab : ca) : (bc > ca ? bc : ca);
+	REAL area2 = (b->x - a->x) * (c->y - a->y) -
+	             (c->x - a->x) * (b->y - a->y);
+	return area2 / l;
+}
+
 static int
 check_triangles(struct check *C)
 {
@@ -280,6 +296,13 @@ check_triangles(struct check *C)
 			                      "is %s", t, a->x, a->y, b->x, b->y,
 			                      c->x, c->y,
 			                      o ? "clockwise" : "degenerate");
+		if (!(flatness(a, b, c) >= TRIM_CHECK_FLAT_TOL))
+			return trim_error_set(_TRIM_ERR_GENERIC,
+			                      "triangle %d (%.17g %.17g, %.17g "
+			                      "%.17g, %.17g %.17g) is flat: height "
+			                      "%g of its longest side", t, a->x,
+			                      a->y, b->x, b->y, c->x, c->y,
+			                      flatness(a, b, c));
 		area += 0.5 * ((b->x - a->x) * (c->y - a->y) -
 		               (c->x - a->x) * (b->y - a->y));
 		m.x = (a->x + b->x + c->x) / 3.0;

@@ -41,6 +41,19 @@ struct bpoint {
 /* Polygons from this size pick their fan by bounds (pick_fan). */
 #define FAN_BOUND 8
 
+/* Height over longest side, and absolute height, below which a vertex
+ * counts as on the line of its neighbours: well above the rounding of
+ * coordinates in the unit square (1e-16) and below the checker's least
+ * height ratio (TRIM_CHECK_FLAT_TOL, 1e-12), so that what is kept makes
+ * triangles the checker accepts. */
+#define FLAT_REL 1e-11
+#define FLAT_ABS 1e-13
+
+/* The least quality of a fan's worst triangle (below: no fan).  The
+ * quality, area over the sum of the squared sides, is at most the
+ * height over the longest side. */
+#define FAN_LEAST_Q FLAT_REL
+
 struct cell_work {
 	struct bpoint *bp;
 	int m;
@@ -282,7 +295,7 @@ fan_candidates(const point_r2 *P, int m, int cand[8])
 }
 
 /* The fan whose worst triangle is best, the first candidate on ties,
- * if any fan has a triangle of positive quality.  Each candidate's
+ * if any fan's worst triangle has a quality above FAN_LEAST_Q.  Each candidate's
  * first triangle bounds its fan; the candidate of the best bound is
  * evaluated first, and the others only as far as their bound and their
  * triangles can still beat it (which picks the fan a plain scan of the
@@ -290,7 +303,7 @@ fan_candidates(const point_r2 *P, int m, int cand[8])
 static int
 pick_fan(const point_r2 *P, int m, const int *cand, int ncand)
 {
-	double f[FAN_MAX > 8 ? FAN_MAX : 8], bq = 0.0;
+	double f[FAN_MAX > 8 ? FAN_MAX : 8], bq = FAN_LEAST_Q;
 	int i, k, top = 0, best = -1;
 	for (i = 0; i < ncand; i++) {
 		f[i] = fan_quality(P, m, cand[i], 1, 2, 1.0, -1.0, 0);
@@ -319,7 +332,7 @@ static int
 try_fan(const point_r2 *P, const int *poly, int m, struct trim_tri_out *out)
 {
 	int v, best = -1, k, cand[FAN_MAX > 8 ? FAN_MAX : 8], ncand = m;
-	double bq = 0.0;
+	double bq = FAN_LEAST_Q;
 	if (m < FAN_BOUND) {
 		/* Few triangles a fan: the plain scan is cheaper. */
 		for (v = 0; v < m; v++) {
@@ -348,52 +361,244 @@ try_fan(const point_r2 *P, const int *poly, int m, struct trim_tri_out *out)
 	return 0;
 }
 
+/* ------------------------------------------------------------------
+ * Flat vertices.
+ *
+ * The points of one straight trim segment (a polyline side split to
+ * meet the CRT, a cell side with trim points on it) are collinear but
+ * for the rounding of their coordinates.  The exact tests then see a
+ * turn of 1e-17, and three of them pass as a triangle of area 1e-19: a
+ * degenerate one.  Such flat vertices are taken out first, the rest is
+ * triangulated, and each run of them is put back by fanning the
+ * triangle on its edge from the opposite corner, well off that edge.
+ * ---------------------------------------------------------------- */
+
+/* Whether b lies on segment a c but for rounding: a turn below the
+ * tolerances, going on forward (no spike back), and no two of the three
+ * at one position (the polygon touching itself: left to the exact
+ * tests). */
+static int
+is_flat(const point_r2 *a, const point_r2 *b, const point_r2 *c)
+{
+	double ux = b->x - a->x, uy = b->y - a->y;
+	double vx = c->x - b->x, vy = c->y - b->y;
+	double area2 = fabs(ux * vy - vx * uy);
+	double lu = ux * ux + uy * uy, lv = vx * vx + vy * vy;
+	double wx = c->x - a->x, wy = c->y - a->y, l = wx * wx + wy * wy;
+	/* Cheap exit: the longest side squared is at most 2 (lu + lv). */
+	if (area2 > 2.0 * FLAT_REL * (lu + lv))
+		return 0;
+	l = l > lu ? l : lu;
+	l = l > lv ? l : lv;
+	if (area2 > FLAT_REL * l && area2 * area2 > FLAT_ABS * FLAT_ABS * l)
+		return 0;
+	return lu > 0.0 && lv > 0.0 && ux * vx + uy * vy > 0.0;
+}
+
+/* Unlink the flat vertices from the cyclic list prv / nxt over
+ * P[0 .. m-1], clearing their keep[], while more than three are left: a
+ * vertex whose neighbour went is looked at again.  Returns how many are
+ * left. */
+static int
+unlink_flats(const point_r2 *P, int m, int *prv, int *nxt,
+             unsigned char *keep)
+{
+	int left = m, todo = m, i = 0;
+	while (todo > 0 && left > 3) {
+		int a = prv[i], c = nxt[i];
+		if (is_flat(&P[a], &P[i], &P[c])) {
+			nxt[a] = c;
+			prv[c] = a;
+			keep[i] = 0;
+			left--;
+			todo = left;
+			i = a;
+		} else {
+			todo--;
+			i = c;
+		}
+	}
+	return left;
+}
+
+/* Whether edge a -> b of the reduced polygon had flat vertices taken out
+ * (they are a + 1 .. b - 1, cyclically). */
+static int
+has_run(const int *nxt, const unsigned char *keep, int m, int a, int b)
+{
+	return keep[a] && nxt[a] == b && (a + 1 < m ? a + 1 : 0) != b;
+}
+
+/* Push triangle a b c (local indices, counter-clockwise) with the flat
+ * runs of its edges put back: a run on a -> b is fanned from c, and the
+ * two end triangles, which hold the other two edges, go the same way
+ * (at most three levels, one per edge). */
+static int
+push_with_runs(const int *poly, const int *nxt, const unsigned char *keep,
+               int m, int a, int b, int c, struct trim_tri_out *out)
+{
+	int r, f, prev;
+	for (r = 0; r < 3 && !has_run(nxt, keep, m, a, b); r++) {
+		int t = a;
+		a = b;
+		b = c;
+		c = t;
+	}
+	if (r == 3)
+		return trim_tri_push(out, poly[a], poly[b], poly[c]);
+	for (prev = a;; prev = f) {
+		f = prev + 1 < m ? prev + 1 : 0;
+		if (push_with_runs(poly, nxt, keep, m, prev, f, c, out))
+			return -1;
+		if (f == b)
+			return 0;
+	}
+}
+
+/* ------------------------------------------------------------------
+ * The polygon clipper.
+ * ---------------------------------------------------------------- */
+
+/* Arrays for a polygon of n vertices, on the stack when small. */
+struct clip_work {
+	point_r2 *P, *RP;         /* positions: whole, reduced */
+	double *q;                /* ear qualities */
+	int *poly, *prv, *nxt;    /* vertex ids; their links */
+	int *rloc, *rprv, *rnxt;  /* the reduced polygon: local indices */
+	int *rtri;                /* its triangles, 3 local indices each */
+	unsigned char *keep;      /* not flat */
+	void *heap;
+};
+
+#define CLIP_BYTES(n)                                                     \
+	((size_t)(n) * (2 * sizeof(point_r2) + sizeof(double) +           \
+	                10 * sizeof(int) + 1))
+
+static int
+clip_work_init(struct clip_work *w, int n, void *stack, size_t stack_size)
+{
+	char *p = stack;
+	w->heap = NULL;
+	if (CLIP_BYTES(n) > stack_size) {
+		p = w->heap = malloc(CLIP_BYTES(n));
+		if (!p)
+			return -1;
+	}
+	/* Widest types first, so that each part is aligned. */
+	w->P = (point_r2 *)(void *)p;
+	w->RP = w->P + n;
+	w->q = (double *)(void *)(w->RP + n);
+	w->poly = (int *)(void *)(w->q + n);
+	w->prv = w->poly + n;
+	w->nxt = w->prv + n;
+	w->rloc = w->nxt + n;
+	w->rprv = w->rloc + n;
+	w->rnxt = w->rprv + n;
+	w->rtri = w->rnxt + n;
+	w->keep = (unsigned char *)(w->rtri + 3 * n);
+	return 0;
+}
+
+static void
+link_cycle(int *prv, int *nxt, int m)
+{
+	int i;
+	for (i = 0; i < m; i++) {
+		prv[i] = i ? i - 1 : m - 1;
+		nxt[i] = i + 1 < m ? i + 1 : 0;
+	}
+}
+
+/* Triangulate P[0 .. m-1], pushing the ids ids[]: the best fan, or ear
+ * clipping when there is none. */
+static int
+fan_or_clip(const point_r2 *P, const int *ids, int m, int *prv, int *nxt,
+            double *q, struct trim_tri_out *out)
+{
+	int rc = m >= 3 ? try_fan(P, ids, m, out) : 0;
+	if (rc == 1) {
+		link_cycle(prv, nxt, m);
+		rc = clip_linked(P, ids, prv, nxt, m, q, out);
+	}
+	return rc;
+}
+
+/* Triangulate the polygon without its flat vertices (left of its m are
+ * kept) and put them back.  Returns 0; 1 when that did not work out,
+ * with nothing pushed (the caller triangulates the whole polygon); or
+ * -1, out of memory. */
+static int
+clip_without_flats(const struct clip_work *w, int m, int left,
+                   const point_r2 *pos, struct trim_tri_out *out)
+{
+	int t0 = out->ntri, k, i, ntri, start = 0;
+	while (!w->keep[start])
+		start++;
+	for (k = 0, i = start; k == 0 || i != start; k++, i = w->nxt[i]) {
+		w->rloc[k] = i;
+		w->RP[k] = w->P[i];
+	}
+	if (fan_or_clip(w->RP, w->rloc, left, w->rprv, w->rnxt, w->q, out))
+		goto undo;
+	ntri = out->ntri - t0;
+	for (k = 0; k < ntri; k++)
+		for (i = 0; i < 3; i++)
+			w->rtri[3 * k + i] = out->tri[t0 + 1 + k][i];
+	out->ntri = t0;
+	for (k = 0; k < ntri; k++)
+		if (push_with_runs(w->poly, w->nxt, w->keep, m, w->rtri[3 * k],
+		                   w->rtri[3 * k + 1], w->rtri[3 * k + 2], out))
+			return -1;
+	/* The runs were fanned from a corner that should be well off
+	 * them; make sure. */
+	for (k = t0 + 1; k <= out->ntri; k++)
+		if (trim_orient2d_pt(&pos[out->tri[k][0]], &pos[out->tri[k][1]],
+		                     &pos[out->tri[k][2]]) <= 0)
+			goto undo;
+	return 0;
+undo:
+	if (out->failed)
+		return -1;
+	out->ntri = t0;
+	return 1;
+}
+
 int
 trim_ear_clip(const point_r2 *pos, const int *poly_in, int n,
               struct trim_tri_out *out)
 {
-	int sbuf[4 * SMALL], *buf = sbuf, *poly, *prv, *nxt, i, m = 0, rc;
-	point_r2 pbuf[SMALL], *P = pbuf;
-	double qbuf[SMALL], *q = qbuf;
+	unsigned char stack[CLIP_BYTES(SMALL)] __attribute__((aligned(16)));
+	struct clip_work w;
+	int i, m = 0, rc = 0, left;
 	if (n < 3)
 		return 0;
-	if (n > SMALL) {
-		buf = malloc((size_t)n * 3 * sizeof *buf);
-		P = malloc((size_t)n * sizeof *P);
-		q = malloc((size_t)n * sizeof *q);
-		if (!buf || !P || !q) {
-			free(buf);
-			free(P);
-			free(q);
-			out->failed = 1;
-			return -1;
-		}
+	if (clip_work_init(&w, n, stack, sizeof stack)) {
+		out->failed = 1;
+		return -1;
 	}
-	poly = buf;
-	prv = buf + n;
-	nxt = buf + 2 * n;
 	/* Drop consecutive repeats (cyclic). */
 	for (i = 0; i < n; i++)
-		if (m == 0 || poly[m - 1] != poly_in[i])
-			poly[m++] = poly_in[i];
-	while (m > 1 && poly[m - 1] == poly[0])
+		if (m == 0 || w.poly[m - 1] != poly_in[i])
+			w.poly[m++] = poly_in[i];
+	while (m > 1 && w.poly[m - 1] == w.poly[0])
 		m--;
 	for (i = 0; i < m; i++)
-		P[i] = pos[poly[i]];
-	rc = m >= 3 ? try_fan(P, poly, m, out) : 0;
+		w.P[i] = pos[w.poly[i]];
+	/* Nearly every cell has a fan; the others lose their flat
+	 * vertices before ear clipping, which could otherwise clip the
+	 * corners first and be left with three of them. */
+	rc = m >= 3 ? try_fan(w.P, w.poly, m, out) : 0;
 	if (rc == 1) {
-		/* No fan: the links for ear clipping. */
-		for (i = 0; i < m; i++) {
-			prv[i] = i ? i - 1 : m - 1;
-			nxt[i] = i + 1 < m ? i + 1 : 0;
-		}
-		rc = clip_linked(P, poly, prv, nxt, m, q, out);
+		memset(w.keep, 1, (size_t)m);
+		link_cycle(w.prv, w.nxt, m);
+		left = unlink_flats(w.P, m, w.prv, w.nxt, w.keep);
+		rc = left < m ? clip_without_flats(&w, m, left, pos, out) : 1;
 	}
-	if (buf != sbuf) {
-		free(buf);
-		free(P);
-		free(q);
+	if (rc == 1) {
+		link_cycle(w.prv, w.nxt, m);
+		rc = clip_linked(w.P, w.poly, w.prv, w.nxt, m, w.q, out);
 	}
+	free(w.heap);
 	if (rc)
 		out->failed = 1;
 	return rc;

@@ -264,6 +264,48 @@ tess_untrimmed_counts(void)
 	ts_free(s);
 }
 
+static int
+point_at(const Trimmed_surface_t *ts, REAL x, REAL y)
+{
+	int i;
+	for (i = 1; i <= ts->npt; i++)
+		if (ts->domain.pt[i].x == x && ts->domain.pt[i].y == y)
+			return i;
+	return 0;
+}
+
+/* The checker itself: a triangle turned clockwise, and one made of the
+ * three points of the middle row, the middle one an ulp below it
+ * (counter-clockwise by the exact test, but flat). */
+static void
+tess_checker_finds_bad_triangles(void)
+{
+	nurbs_surface *s = ts_bilinear();
+	Trim_par_t par;
+	Trimmed_surface_t *ts = NULL;
+	int a, m, b, k;
+	Trim_set_params(_TRIM_UNIFORM, 3, 3, 0.0, 0.1, &par);
+	CHECK_INT(Trim_nurbs_triangulation(s, &par, &ts), 0);
+	a = point_at(ts, 0.0, 0.5);
+	m = point_at(ts, 0.5, 0.5);
+	b = point_at(ts, 1.0, 0.5);
+	CHECK(a && m && b);
+	CHECK_INT(Trim_tess_check(ts, NULL), 0);
+	k = ts->domain.pol[1][1];
+	ts->domain.pol[1][1] = ts->domain.pol[1][2];
+	ts->domain.pol[1][2] = k;
+	CHECK_INT(Trim_tess_check(ts, NULL), _TRIM_ERR_GENERIC);
+	CHECK_CONTAINS(Trim_error_msg(), "clockwise");
+	ts->domain.pol[1][0] = a;
+	ts->domain.pol[1][1] = m;
+	ts->domain.pol[1][2] = b;
+	ts->domain.pt[m].y = nextafter(0.5, 0.0);
+	CHECK_INT(Trim_tess_check(ts, NULL), _TRIM_ERR_GENERIC);
+	CHECK_CONTAINS(Trim_error_msg(), "is flat");
+	Trim_delete_surface(ts);
+	ts_free(s);
+}
+
 static void
 tess_formats_example(void)
 {
@@ -898,6 +940,7 @@ int
 main(void)
 {
 	TL_RUN(tess_untrimmed_counts);
+	TL_RUN(tess_checker_finds_bad_triangles);
 	TL_RUN(tess_formats_example);
 	TL_RUN(tess_through_grid_vertices);
 	TL_RUN(tess_along_knot_lines);

@@ -30,10 +30,14 @@ ref_quality(const point_r2 *a, const point_r2 *b, const point_r2 *c)
 	return l > 0.0 ? area / l : 0.0;
 }
 
+/* No fan whose worst triangle is this flat or flatter (the library's
+ * FAN_LEAST_Q). */
+#define LEAST_Q 1e-11
+
 static int
 ref_fan(const point_r2 *P, int m)
 {
-	double bq = 0.0;
+	double bq = LEAST_Q;
 	int v, k, best = -1;
 	for (v = 0; v < m; v++) {
 		double worst = 1.0;
@@ -68,8 +72,20 @@ poly_area(const point_r2 *P, int m)
 	return 0.5 * a;
 }
 
-/* Triangulate P[0..m-1]; check the triangles are counter-clockwise,
- * m - 2 of them, covering the polygon's area.  Returns the fan centre
+/* Twice the area of a b c over its longest side squared. */
+static double
+flatness(const point_r2 *a, const point_r2 *b, const point_r2 *c)
+{
+	double l = fmax(fmax(hypot(b->x - a->x, b->y - a->y),
+	                     hypot(c->x - b->x, c->y - b->y)),
+	                hypot(a->x - c->x, a->y - c->y));
+	return ((b->x - a->x) * (c->y - a->y) -
+	        (c->x - a->x) * (b->y - a->y)) / (l * l);
+}
+
+/* Triangulate P[0..m-1]; check the triangles are counter-clockwise and
+ * not flat (height at least 1e-12 of the longest side, as the mesh
+ * checker asks), m - 2 of them, covering the polygon's area.  Returns the fan centre
  * when the triangles form a fan in the fan order, else -1. */
 static int
 clip_and_check(const point_r2 *P, int m, int *ok)
@@ -84,7 +100,8 @@ clip_and_check(const point_r2 *P, int m, int *ok)
 	for (t = 1; *ok && t <= out.ntri; t++) {
 		const point_r2 *a = &P[out.tri[t][0]], *b = &P[out.tri[t][1]];
 		const point_r2 *c = &P[out.tri[t][2]];
-		*ok = trim_orient2d_pt(a, b, c) > 0;
+		*ok = trim_orient2d_pt(a, b, c) > 0 &&
+		      flatness(a, b, c) >= 1e-12;
 		area += 0.5 * ((b->x - a->x) * (c->y - a->y) -
 		               (c->x - a->x) * (b->y - a->y));
 	}
@@ -206,11 +223,98 @@ big_and_fanless_polygons_valid(void)
 	CHECK_INT(invalid, 0);
 }
 
+/* Point t of the way from a to b, rounded as the trim sampler's are:
+ * on the segment but for the rounding of the coordinates. */
+static point_r2
+lerp(const point_r2 *a, const point_r2 *b, double t)
+{
+	point_r2 p = { a->x + t * (b->x - a->x), a->y + t * (b->y - a->y) };
+	return p;
+}
+
+/* Append the points of segment a b, from a, split into k pieces (b is
+ * left to the next side). */
+static int
+put_side(point_r2 *P, int n, const point_r2 *a, const point_r2 *b, int k)
+{
+	int i;
+	for (i = 0; i < k; i++)
+		P[n++] = lerp(a, b, (double)i / k);
+	return n;
+}
+
+/* Straight trim segments split into collinear points (but for
+ * rounding) make no triangle of three of them.  Cases: the cut cell of
+ * baseline.tree (SRT 0.1, CRT 0.01) that used to give eight such
+ * triangles (it has no fan); triangles with points on all three sides
+ * (no fan either); cells cut by a straight trim that dips to the bottom
+ * side at its end, as in that cell. */
+static void
+flat_runs_make_no_flat_triangles(void)
+{
+	static const point_r2 cell[16] = {
+		{ 0.80000000000000004, 0.35541038372308831 },
+		{ 0.80234914723274253, 0.35525828359880879 },
+		{ 0.81267085722167476, 0.35458998433249972 },
+		{ 0.8227963135777191, 0.35393439189083603 },
+		{ 0.83253221750796669, 0.35330402178157927 },
+		{ 0.84200438843967773, 0.35269072758024983 },
+		{ 0.85124162771800005, 0.35209264448752164 },
+		{ 0.86001040220331149, 0.35152489306249157 },
+		{ 0.86850839880226494, 0.35097467368040597 },
+		{ 0.87673335580797551, 0.350442132779893 },
+		{ 0.88450424157063501, 0.34993899160858266 },
+		{ 0.89216904260722463, 0.34944271909999153 },
+		{ 0.8865589646744092, 0.34478438901012637 },
+		{ 0.90000000000000002, 0.34478438901012637 },
+		{ 0.90000000000000002, 0.40000000000000002 },
+		{ 0.80000000000000004, 0.40000000000000002 } };
+	point_r2 P[MAXN], c[3];
+	int ok, k, n, i, invalid = 0, cases = 0;
+	CHECK_INT(ref_fan(cell, 16), -1);
+	clip_and_check(cell, 16, &ok);
+	CHECK(ok);
+	for (k = 0; k < 400; k++) {
+		int ks = 2 + k % 17;
+		for (i = 0; i < 3; i++) {
+			double a = 2 * M_PI * (i + 0.3 * ts_rand()) / 3;
+			c[i].x = 0.5 + 0.4 * cos(a);
+			c[i].y = 0.5 + 0.4 * sin(a);
+		}
+		for (n = 0, i = 0; i < 3; i++)
+			n = put_side(P, n, &c[i], &c[(i + 1) % 3], ks);
+		clip_and_check(P, n, &ok);
+		invalid += !ok;
+		cases++;
+	}
+	for (k = 0; k < 400; k++) {
+		/* Cell [x0, x0 + h]^2; the trim from the left side to near
+		 * the right one, then down to the bottom side. */
+		double h = 0.01 + 0.2 * ts_rand(), x0 = 0.7 * ts_rand();
+		double y0 = 0.7 * ts_rand();
+		point_r2 L = { x0, y0 + h * (0.3 + 0.6 * ts_rand()) };
+		point_r2 R = { x0 + h * (0.8 + 0.15 * ts_rand()),
+			       y0 + h * (0.2 + 0.6 * ts_rand()) };
+		n = put_side(P, 0, &L, &R, 2 + k % 40);
+		P[n++] = R;
+		P[n].x = R.x - 0.05 * h, P[n++].y = y0;
+		P[n].x = x0 + h, P[n++].y = y0;
+		P[n].x = x0 + h, P[n++].y = y0 + h;
+		P[n].x = x0, P[n++].y = y0 + h;
+		clip_and_check(P, n, &ok);
+		invalid += !ok;
+		cases++;
+	}
+	CHECK_INT(invalid, 0);
+	CHECK_INT(cases, 800);
+}
+
 int
 main(void)
 {
 	TL_RUN(fan_is_the_best_one);
 	TL_RUN(fan_ties_go_to_the_first);
 	TL_RUN(big_and_fanless_polygons_valid);
+	TL_RUN(flat_runs_make_no_flat_triangles);
 	return tl_done();
 }
