@@ -33,6 +33,7 @@
  */
 #include "config.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -60,9 +61,12 @@ trim_grid_alloc(Grid_par_t *g, int nu, int nv)
 		    "grid of %d x %d iso-lines: each must be "
 		    "in [2, %d]",
 		    nu, nv, _TRIM_MAXISO);
-	/* Room for _TRIM_MAXISO lines, so that insertions never move. */
-	g->u = malloc((_TRIM_MAXISO + 1) * sizeof *g->u);
-	g->v = malloc((_TRIM_MAXISO + 1) * sizeof *g->v);
+	/* Exact sizes: the grid moves into the result surface, and room
+	 * for _TRIM_MAXISO lines would be 4.8 KB per grid, most of the
+	 * memory of a small mesh's grid and of its planning memo.
+	 * Insertions grow the arrays (trim_grid_insert). */
+	g->u = malloc(((size_t)nu + 1) * sizeof *g->u);
+	g->v = malloc(((size_t)nv + 1) * sizeof *g->v);
 	if (!g->u || !g->v) {
 		trim_grid_clear(g);
 		return trim_error_set(
@@ -117,6 +121,10 @@ trim_grid_insert(Grid_par_t *g, int dir, REAL x)
 		    "cannot insert %s = %.17g: the grid "
 		    "already has %d iso-lines (the maximum)",
 		    dir ? "v" : "u", x, _TRIM_MAXISO);
+	if (!(a = realloc(a, ((size_t)*n + 2) * sizeof *a)))
+		return trim_error_set(_TRIM_ERR_GENERIC,
+		    "out of memory for a grid of %d iso-lines", *n + 1);
+	*(dir ? &g->v : &g->u) = a;
 	for (i = *n; i >= hi; i--)
 		a[i + 1] = a[i];
 	a[hi] = x;
@@ -233,21 +241,32 @@ block_count(int n)
 	return (n + block_size(n) - 1) / block_size(n);
 }
 
+/* A bound rounded up to floats: what the block maxima keep (below). */
+struct bound2f {
+	float muu, muv, mvv;
+};
+
 /* What planning precomputes on a field (below), once per table.  The
  * bound (h^2 Muu + 2 h k Muv + k^2 Mvv) / 8 of bounds.h, evaluated in
  * floating point, never decreases when Muu, Muv, Mvv or k grow (h, k
  * and the maxima are >= 0), so cells that fit the maxima of a block of
  * sub-rectangles at its widest k fit every one of them: one test passes
- * over the block.  The bounds are kept as seen from each direction
- * (for v, Muu and Mvv swap roles), row by row.  A NaN in a maximum
- * counts as infinite (it fits nothing). */
+ * over the block.  The maxima are floats rounded up (half the memory of
+ * doubles, the largest part of a small mesh's planning aid): still
+ * >= every bound of the block, so a pass is still right, and a block
+ * that would have passed in doubles and fails in floats only gets its
+ * sub-rectangles tested one by one, which all fit: the plan is the
+ * same.  The bounds are kept as seen from each direction (for v, Muu
+ * and Mvv swap roles), row by row.  A NaN in a maximum counts as
+ * infinite (it fits nothing). */
 struct field_aid {
 	int bs[2], nb[2]; /* block size and blocks of u, of v intervals */
-	trim_bound2 *blk[2]; /* [I * nb[1] + B]: max over J in block B of
+	struct bound2f *blk[2]; /* [I * nb[1] + B]: max over J in block B of
 	                      * M[I][J]; [J * nb[0] + A]: max over I in
 	                      * block A of M[I][J] seen from v (Muu and Mvv
 	                      * swapped, see oriented) */
-	REAL *av; /* [J]: max over I of Muv + Mvv (a start's bound) */
+	REAL *av; /* [J]: max over I of Muv + Mvv (a start's bound); the
+	           * block that holds all these arrays */
 	REAL *ruu, *rvv; /* [I]: L_I sqrt(max Muu over J); [J]: likewise
 	                  * for Mvv (lengths L; see least_lines) */
 	int tiny; /* a length below 1e-140: no lower bounds */
@@ -289,9 +308,43 @@ struct plan {
 static void
 aid_clear(struct field_aid *a)
 {
-	free(a->blk[0]);
-	free(a->blk[1]);
 	free(a->av);
+}
+
+/* x rounded up to a float; a NaN becomes infinite. */
+static float
+up_float(REAL x)
+{
+	float f;
+	if (isnan(x) || x > FLT_MAX)
+		return HUGE_VALF;
+	f = (float)x;
+	return (REAL)f < x ? nextafterf(f, HUGE_VALF) : f;
+}
+
+static inline float
+max_float(float a, float b)
+{
+	return a > b ? a : b;
+}
+
+/* acc = the larger of acc and m (rounded up), term by term. */
+static void
+bound2f_max(struct bound2f *acc, const trim_bound2 *m)
+{
+	acc->muu = max_float(acc->muu, up_float(m->muu));
+	acc->muv = max_float(acc->muv, up_float(m->muv));
+	acc->mvv = max_float(acc->mvv, up_float(m->mvv));
+}
+
+/* trim_bound_deviation() of a block's maxima: the same expression, so
+ * never below the deviation of a bound that the maxima are >= to. */
+static inline REAL
+block_deviation(const struct bound2f *m, REAL h, REAL k)
+{
+	return (h * h * (REAL)m->muu + 2.0 * h * k * (REAL)m->muv
+	           + k * k * (REAL)m->mvv)
+	    / 8.0;
 }
 
 /* Bound m seen from direction dir: for v the roles of u and v swap. */
@@ -301,6 +354,17 @@ oriented(const trim_bound2 *m, int dir, trim_bound2 *A)
 	A->muu = dir ? m->mvv : m->muu;
 	A->muv = m->muv;
 	A->mvv = dir ? m->muu : m->mvv;
+}
+
+/* What aid_fill allocates for an nu x nv field: one block, the reals
+ * first (the floats need no more alignment). */
+static size_t
+field_aid_bytes(int nu, int nv)
+{
+	size_t u = (size_t)nu, v = (size_t)nv;
+	size_t nbu = (size_t)block_count(nu), nbv = (size_t)block_count(nv);
+	return (u * nbv + v * nbu) * sizeof(struct bound2f)
+	    + (2 * v + u) * sizeof(REAL);
 }
 
 /* The maxima of the nu x nv bounds M; -1 when out of memory. */
@@ -314,20 +378,20 @@ aid_fill(struct field_aid *a, int nu, int nv, const REAL *bu, const REAL *bv,
 	a->bs[1] = bsv;
 	a->nb[0] = nbu;
 	a->nb[1] = nbv;
-	a->blk[0] = calloc((size_t)nu * (size_t)nbv, sizeof *a->blk[0]);
-	a->blk[1] = calloc((size_t)nv * (size_t)nbu, sizeof *a->blk[1]);
-	a->av = calloc(2 * (size_t)nv + (size_t)nu, sizeof *a->av);
-	if (!a->blk[0] || !a->blk[1] || !a->av)
+	a->av = calloc(1, field_aid_bytes(nu, nv));
+	if (!a->av)
 		return -1;
 	a->rvv = a->av + nv;
 	a->ruu = a->rvv + nv;
+	a->blk[0] = (struct bound2f *)(void *)(a->ruu + nu);
+	a->blk[1] = a->blk[0] + (size_t)nu * (size_t)nbv;
 	for (I = 0; I < nu; I++)
 		for (J = 0; J < nv; J++) {
 			const trim_bound2 *m = &M[I * nv + J];
 			trim_bound2 t;
 			oriented(m, 1, &t);
-			trim_bound2_max(&a->blk[0][I * nbv + J / bsv], m);
-			trim_bound2_max(&a->blk[1][J * nbu + I / bsu], &t);
+			bound2f_max(&a->blk[0][I * nbv + J / bsv], m);
+			bound2f_max(&a->blk[1][J * nbu + I / bsu], &t);
 			a->av[J] = trim_bound_max(a->av[J], m->mvv + m->muv);
 			a->ruu[I] = trim_bound_max(a->ruu[I], m->muu);
 			a->rvv[J] = trim_bound_max(a->rvv[J], m->mvv);
@@ -359,16 +423,6 @@ trim_grid_aid_new(const struct trim_bounds *t)
 		return NULL;
 	}
 	return a;
-}
-
-/* What aid_fill allocates for an nu x nv field. */
-static size_t
-field_aid_bytes(int nu, int nv)
-{
-	size_t u = (size_t)nu, v = (size_t)nv;
-	size_t nbu = (size_t)block_count(nu), nbv = (size_t)block_count(nv);
-	return (u * nbv + v * nbu) * sizeof(trim_bound2)
-	    + (2 * v + u) * sizeof(REAL);
 }
 
 size_t
@@ -482,7 +536,7 @@ fewest(const struct plan *pl, int dir, int I)
 	const struct field *f = pl->f;
 	const struct field_aid *a = f->aid;
 	int nother = dir ? f->nu : f->nv, nb = a->nb[!dir], bs = a->bs[!dir];
-	const trim_bound2 *blk = &a->blk[dir][I * nb];
+	const struct bound2f *blk = &a->blk[dir][I * nb];
 	const REAL *b = dir ? f->bv : f->bu, *k = pl->k;
 	REAL len = b[I + 1] - b[I], srt = pl->srt, h;
 	int *hint = &pl->hint[dir][I], best = 1, B, J;
@@ -496,7 +550,7 @@ fewest(const struct plan *pl, int dir, int I)
 	for (B = 0; B < nb; B++) {
 		int J1 = B * bs + bs < nother ? B * bs + bs : nother;
 		if (nb > 1
-		    && trim_bound_deviation(&blk[B], h, pl->kmax[B]) <= srt)
+		    && block_deviation(&blk[B], h, pl->kmax[B]) <= srt)
 			continue;
 		for (J = B * bs; J < J1; J++) {
 			int c;

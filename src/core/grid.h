@@ -31,8 +31,8 @@ int trim_grid_alloc(Grid_par_t *g, int nu, int nv);
 
 /* Free the arrays of g (not g itself) and zero it; Grid_par_t made by the
  * library on the heap is freed with trim_grid_clear(g); free(g).  The
- * arrays always have room for _TRIM_MAXISO values, so trim_grid_insert()
- * never moves them. */
+ * arrays hold exactly nu + 1 and nv + 1 values ([0] unused), so
+ * trim_grid_insert() may move them. */
 void trim_grid_clear(Grid_par_t *g);
 
 /* dst = a copy of grid src (dst allocated as by trim_grid_alloc()).
@@ -103,8 +103,9 @@ REAL trim_grid_bound(const nurbs_surface *nurbs, const Grid_par_t *g);
 REAL trim_grid_bound_table(const struct trim_bounds *t, const Grid_par_t *g);
 
 /* Insert iso-value x into the u (dir 0) or v (dir 1) list, keeping it
- * sorted; no-op when already present.  Returns 0, or _TRIM_ERR_GRID when
- * the list would exceed _TRIM_MAXISO. */
+ * sorted (the array grows, so g->u or g->v may move); no-op when already
+ * present.  Returns 0, or _TRIM_ERR_GRID when the list would exceed
+ * _TRIM_MAXISO, _TRIM_ERR_GENERIC out of memory (g unchanged). */
 int trim_grid_insert(Grid_par_t *g, int dir, REAL x);
 
 #endif /* TRIM_CORE_GRID_H */

@@ -888,6 +888,24 @@ visit_curve(const Trimming_curve_t *c, int index, int depth, int parent,
 	return 0;
 }
 
+/* The points grew by doubling, and they live through the whole
+ * triangulation: give back the unused room (a shrinking realloc stays
+ * in place) when it is worth a call, as it was up to half the buffer
+ * and, at the first call on a small mesh, the largest slack in the
+ * heap. */
+static void
+shrink_points(struct sampler *s)
+{
+	point_r2 *p;
+	if (s->cap - s->npts < 64)
+		return;
+	p = realloc(s->pt, (size_t)(s->npts > 0 ? s->npts : 1) * sizeof *p);
+	if (p) {
+		s->pt = p;
+		s->cap = s->npts;
+	}
+}
+
 int
 trim_sample_tree(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
                  REAL crt, struct trim_loops *out)
@@ -918,6 +936,7 @@ trim_sample_tree(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
 		free(s.pt);
 		return rc;
 	}
+	shrink_points(&s);
 	out->nloops = n;
 	out->loop = s.loop;
 	out->npts = s.npts;
