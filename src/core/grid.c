@@ -316,7 +316,7 @@ static float
 up_float(REAL x)
 {
 	float f;
-	if (isnan(x) || x > FLT_MAX)
+	if (isnan(x) || x > (REAL)FLT_MAX)
 		return HUGE_VALF;
 	f = (float)x;
 	return (REAL)f < x ? nextafterf(f, HUGE_VALF) : f;

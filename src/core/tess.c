@@ -81,6 +81,10 @@ column_has_used(const Grid_par_t *g, int i, const unsigned char *cell_used)
 	return 0;
 }
 
+/* Scratch of used_bound() on the stack when it fits (the usual
+ * case): one bound per v sub-rectangle, then two ints per grid row. */
+#define USED_STACK 160
+
 /* Largest certified bound over the cells that hold triangles, from the
  * bounds table: each column's sub-rectangles are reduced to one bound per
  * v sub-rectangle once, then each used cell takes the largest over its v
@@ -91,14 +95,16 @@ used_bound(const struct trim_bounds *t, const Grid_par_t *g,
            const unsigned char *cell_used)
 {
 	int ncol = g->nu - 1, nrow = g->nv - 1, nvs = t->nsv * t->sub, i, j;
-	int *rv = malloc((size_t)(2 * nrow + 1) * sizeof *rv), a0, a1;
-	trim_bound2 *col = malloc((size_t)nvs * sizeof *col);
+	/* The ints of rv, counted in bounds (after col, aligned). */
+	size_t nrv = ((2 * (size_t)nrow + 1) * sizeof(int) +
+	              sizeof(trim_bound2) - 1) / sizeof(trim_bound2);
+	trim_bound2 stack[USED_STACK], *col = stack;
+	int *rv, a0, a1;
 	REAL b = 0.0;
-	if (!rv || !col) {
-		free(rv);
-		free(col);
+	if ((size_t)nvs + nrv > USED_STACK &&
+	    !(col = malloc(((size_t)nvs + nrv) * sizeof *col)))
 		return NAN;
-	}
+	rv = (int *)(void *)(col + nvs);
 	for (j = 0; j < nrow; j++)
 		trim_bounds_range(t, 1, g->v[j + 1], g->v[j + 2], &rv[2 * j],
 		                  &rv[2 * j + 1]);
@@ -109,8 +115,8 @@ used_bound(const struct trim_bounds *t, const Grid_par_t *g,
 		column_bounds(t, a0, a1, col);
 		b = trim_bound_max(column_used_bound(g, i, rv, col, cell_used), b);
 	}
-	free(rv);
-	free(col);
+	if (col != stack)
+		free(col);
 	return b;
 }
 

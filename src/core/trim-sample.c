@@ -43,10 +43,12 @@ struct sampler {
 	int c1; /* the surface is C1 across its knot lines */
 	struct trim_bounds *bt;
 	trim_bound2 m2;
-	point_r2 *pt; /* growing array of samples */
-	int npts, cap;
+	/* One growing block: the loops' records, then the samples (one
+	 * allocation a call where there were two; see place_block). */
 	struct trim_loop *loop;
-	int nloops;
+	point_r2 *pt;
+	int npts, cap;
+	int nloops, nrec; /* loops found, records in the block */
 	int failed; /* error code already set */
 };
 
@@ -255,25 +257,42 @@ over_budget(struct sampler *s, double more)
 	return 1;
 }
 
+/* Bytes of the block for the loop records and cap points. */
+static size_t
+block_bytes(const struct sampler *s, int cap)
+{
+	return (size_t)s->nrec * sizeof *s->loop + (size_t)cap * sizeof *s->pt;
+}
+
+/* Resize the block to cap points (records kept); -1 when out of
+ * memory (the block unchanged). */
+static int
+place_block(struct sampler *s, int cap)
+{
+	char *b = realloc(s->loop, block_bytes(s, cap));
+	if (!b)
+		return -1;
+	s->loop = (struct trim_loop *)(void *)b;
+	s->pt = (point_r2 *)(void *)(b + (size_t)s->nrec * sizeof *s->loop);
+	s->cap = cap;
+	return 0;
+}
+
 static int
 push_point(struct sampler *s, REAL x, REAL y)
 {
 	if (s->npts == s->cap) {
 		int cap = s->cap ? 2 * s->cap : 1024;
-		point_r2 *p;
 		if (over_budget(s, 1.0))
 			return -1;
 		if (cap > TRIM_SAMPLE_MAX_POINTS + 1)
 			cap = TRIM_SAMPLE_MAX_POINTS + 1;
-		p = realloc(s->pt, (size_t)cap * sizeof *p);
-		if (!p) {
+		if (place_block(s, cap)) {
 			s->failed = trim_error_set(_TRIM_ERR_GENERIC,
 			                           "out of memory sampling "
 			                           "trims");
 			return -1;
 		}
-		s->pt = p;
-		s->cap = cap;
 	}
 	/* Trims live in the unit square; clamp stray rounding. */
 	x = x < 0.0 ? 0.0 : (x > 1.0 ? 1.0 : x);
@@ -873,6 +892,7 @@ visit_curve(const Trimming_curve_t *c, int index, int depth, int parent,
 	l->first = s->npts;
 	if ((c->nurbs ? sample_nurbs(s, c->nurbs) : sample_polyline(s, c)))
 		return s->failed ? s->failed : _TRIM_ERR_GENERIC;
+	l = &s->loop[index]; /* the block may have moved */
 	l->n = s->npts - l->first;
 	area = l->n >= 3 ? trim_polygon_area(s->pt + l->first, l->n) : 0.0;
 	if (area == 0.0) {
@@ -896,14 +916,8 @@ visit_curve(const Trimming_curve_t *c, int index, int depth, int parent,
 static void
 shrink_points(struct sampler *s)
 {
-	point_r2 *p;
-	if (s->cap - s->npts < 64)
-		return;
-	p = realloc(s->pt, (size_t)(s->npts > 0 ? s->npts : 1) * sizeof *p);
-	if (p) {
-		s->pt = p;
-		s->cap = s->npts;
-	}
+	if (s->cap - s->npts >= 64)
+		place_block(s, s->npts); /* failing only keeps the room */
 }
 
 int
@@ -924,16 +938,16 @@ trim_sample_tree(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
 	s.nurbs = nurbs;
 	s.crt = crt;
 	lipschitz(nurbs, s.lip, &s.noise);
-	s.loop = calloc((size_t)(n > 0 ? n : 1), sizeof *s.loop);
-	if (!s.loop)
+	s.nrec = n > 0 ? n : 1;
+	if (place_block(&s, 1024))
 		return trim_error_set(_TRIM_ERR_GENERIC,
 		                      "out of memory for %d trims", n);
+	memset(s.loop, 0, (size_t)s.nrec * sizeof *s.loop);
 	rc = trim_tree_walk(tree, visit_curve, &s);
 	if (s.bt)
 		trim_bounds_release(s.bt);
 	if (rc) {
 		free(s.loop);
-		free(s.pt);
 		return rc;
 	}
 	shrink_points(&s);
@@ -948,7 +962,7 @@ trim_sample_tree(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
 void
 trim_loops_clear(struct trim_loops *loops)
 {
-	free(loops->loop);
-	free(loops->pt);
+	/* One block when trim_sample_tree made them (loop first). */
+	free(loops->loop ? (void *)loops->loop : (void *)loops->pt);
 	memset(loops, 0, sizeof *loops);
 }

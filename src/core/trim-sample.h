@@ -46,7 +46,8 @@ void trim_sample_lipschitz(const nurbs_surface *nurbs, REAL lip[2]);
 REAL trim_sample_arc_bound(const nurbs_surface *nurbs, const point_r2 *a,
                            const point_r2 *b);
 
-/* Free the arrays of loops and zero it. */
+/* Free the arrays of loops (as trim_sample_tree made them: one block,
+ * loop first and pt inside it) and zero it. */
 void trim_loops_clear(struct trim_loops *loops);
 
 #endif /* TRIM_CORE_TRIM_SAMPLE_H */
