@@ -180,41 +180,54 @@ too_many_knots(int dir, int ns)
 	    ns + 1, dir ? "v" : "u", _TRIM_MAXISO);
 }
 
-int
-trim_grid_uniform(const nurbs_surface *nb, int nu, int nv, Grid_par_t *g)
+/* The uniform grid through breaks bu[0..nsu], bv[0..nsv] (see
+ * trim_grid_uniform). */
+static int
+uniform_grid(const REAL *bu, int nsu, const REAL *bv, int nsv, int nu, int nv,
+    Grid_par_t *g)
 {
-	REAL *bu = NULL, *bv = NULL;
-	int *m = NULL, nsu = 0, nsv = 0, st;
-	memset(g, 0, sizeof *g);
-	if ((st = trim_nurbs_check(nb)) != 0)
-		return st;
-	bu = trim_bounds_breaks(nb, 0, &nsu);
-	bv = trim_bounds_breaks(nb, 1, &nsv);
-	m = malloc((size_t)(nb->ncpu + nb->ncpv + 2) * sizeof *m);
-	if (!bu || !bv || !m) {
-		st = trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
-		goto done;
-	}
+	int m[_TRIM_MAXISO], st; /* cells per span: fewer than nu spans */
 	nu = clamp_iso(nu);
 	nv = clamp_iso(nv);
 	if (nu < nsu + 1)
 		nu = nsu + 1; /* the knots must be in */
 	if (nv < nsv + 1)
 		nv = nsv + 1;
-	if (nu > _TRIM_MAXISO || nv > _TRIM_MAXISO) {
-		st = too_many_knots(
+	if (nu > _TRIM_MAXISO || nv > _TRIM_MAXISO)
+		return too_many_knots(
 		    nu > _TRIM_MAXISO ? 0 : 1, nu > _TRIM_MAXISO ? nsu : nsv);
-		goto done;
-	}
 	if ((st = trim_grid_alloc(g, nu, nv)) != 0)
-		goto done;
+		return st;
 	spread(bu, nsu, nu - 1, m, g->u);
 	spread(bv, nsv, nv - 1, m, g->v);
-done:
+	return 0;
+}
+
+int
+trim_grid_uniform(const nurbs_surface *nb, int nu, int nv, Grid_par_t *g)
+{
+	REAL *bu = NULL, *bv = NULL;
+	int nsu = 0, nsv = 0, st;
+	memset(g, 0, sizeof *g);
+	if ((st = trim_nurbs_check(nb)) != 0)
+		return st;
+	bu = trim_bounds_breaks(nb, 0, &nsu);
+	bv = trim_bounds_breaks(nb, 1, &nsv);
+	if (!bu || !bv)
+		st = trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
+	else
+		st = uniform_grid(bu, nsu, bv, nsv, nu, nv, g);
 	free(bu);
 	free(bv);
-	free(m);
 	return st;
+}
+
+int
+trim_grid_uniform_table(
+    const struct trim_bounds *t, int nu, int nv, Grid_par_t *g)
+{
+	memset(g, 0, sizeof *g);
+	return uniform_grid(t->bu, t->nsu, t->bv, t->nsv, nu, nv, g);
 }
 
 /* =====================================================================

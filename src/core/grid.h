@@ -48,6 +48,12 @@ int trim_grid_copy(Grid_par_t *dst, const Grid_par_t *src);
 int trim_grid_uniform(
     const nurbs_surface *nurbs, int nu, int nv, Grid_par_t *g);
 
+/* The same from a bounds table (bounds.h; its knot breaks), without
+ * working them out again. */
+struct trim_bounds;
+int trim_grid_uniform_table(
+    const struct trim_bounds *t, int nu, int nv, Grid_par_t *g);
+
 /* Adaptive certified grid: the fewest iso-lines (per knot span) such that
  * every cell's bound is <= srt.  _TRIM_ERR_SRT (error set, naming the
  * count needed) when a direction would need more than _TRIM_MAXISO. */

@@ -170,12 +170,11 @@ adaptive_grid(struct trim_bounds *t, REAL srt, Grid_par_t *g, int *fu,
 }
 
 static int
-make_grid(const nurbs_surface *nurbs, struct trim_bounds *t,
-          const Trim_par_t *par, Grid_par_t *g)
+make_grid(struct trim_bounds *t, const Trim_par_t *par, Grid_par_t *g)
 {
 	if (par->sub_type == _TRIM_UNIFORM)
-		return trim_grid_uniform(nurbs, par->sub_par.niso.nu,
-		                         par->sub_par.niso.nv, g);
+		return trim_grid_uniform_table(t, par->sub_par.niso.nu,
+		                               par->sub_par.niso.nv, g);
 	if (par->sub_type == _TRIM_ADAPTIVE) {
 		int fu, fv, rc;
 		if (!(par->sub_par.srt > 0.0) || !isfinite(par->sub_par.srt))
@@ -314,7 +313,7 @@ tessellate(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
 		rc = _TRIM_ERR_GENERIC;
 		goto done;
 	}
-	if ((rc = make_grid(nurbs, bt, par, &g)) != 0)
+	if ((rc = make_grid(bt, par, &g)) != 0)
 		goto done;
 	nu0 = g.nu;
 	nv0 = g.nv;
