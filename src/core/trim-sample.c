@@ -49,6 +49,10 @@ struct sampler {
 	point_r2 *pt;
 	int npts, cap;
 	int nloops, nrec; /* loops found, records in the block */
+	/* The finer length tables of long segments (piece_table), kept
+	 * for the whole tree: one allocation, not one a segment. */
+	REAL *cl;
+	int ncl;
 	int failed; /* error code already set */
 };
 
@@ -396,11 +400,32 @@ param_at(const REAL *cl, int np, REAL target, int *k)
 	return (*k + d) / np;
 }
 
+/* Room for n entries in the sampler's length table (grown by doubling,
+ * at most MAX_PROBES + 1); -1 with the error set when out of memory. */
+static int
+length_room(struct sampler *s, int n)
+{
+	REAL *p;
+	int cap = s->ncl;
+	if (n <= cap)
+		return 0;
+	cap = 2 * cap > n ? 2 * cap : n;
+	cap = cap > MAX_PROBES + 1 ? MAX_PROBES + 1 : cap;
+	if (!(p = realloc(s->cl, (size_t)cap * sizeof *p))) {
+		s->failed = trim_error_set(_TRIM_ERR_GENERIC,
+		                           "out of memory sampling trims");
+		return -1;
+	}
+	s->cl = p;
+	s->ncl = cap;
+	return 0;
+}
+
 /* The pieces of about CRT along the path, with the table of cumulative
  * lengths they are placed by: *cl starts as the caller's table of *np + 1
  * entries; a path longer than PROBE_PIECES pieces a probe gets a finer
- * table (allocated: the caller frees *cl when it is not its own).
- * -1 with the error set when over budget or out of memory. */
+ * table (the sampler's, s->cl).  -1 with the error set when over budget
+ * or out of memory. */
 static double
 piece_table(struct sampler *s, struct length_probe *lp, int *np, REAL **cl)
 {
@@ -412,13 +437,9 @@ piece_table(struct sampler *s, struct length_probe *lp, int *np, REAL **cl)
 	if (pieces > PROBE_PIECES * *np) {
 		double want = ceil(pieces / PROBE_PIECES);
 		*np = want > MAX_PROBES ? MAX_PROBES : (int)want;
-		*cl = malloc((size_t)(*np + 1) * sizeof **cl);
-		if (!*cl) {
-			s->failed = trim_error_set(_TRIM_ERR_GENERIC,
-			                           "out of memory sampling "
-			                           "trims");
+		if (length_room(s, *np + 1))
 			return -1.0;
-		}
+		*cl = s->cl;
 		lp->lengths(s, lp, *np, *cl);
 		pieces = ceil((*cl)[*np] / (PIECE_AIM * s->crt));
 	}
@@ -611,8 +632,6 @@ sample_segment(struct sampler *s, struct sample *x, const point_r2 *b)
 		                                            (int)pieces, x,
 		                                            &xb);
 	}
-	if (cl != cl8 && cl)
-		free(cl);
 	return rc;
 }
 
@@ -816,8 +835,6 @@ sample_span(struct sampler *s, const nurbs_curve *c, const point_r3 *q,
 		                            : curve_pieces(s, &lp, cl, np,
 		                                           (int)pieces, x);
 	}
-	if (cl != cl16 && cl)
-		free(cl);
 	return rc;
 }
 
@@ -946,6 +963,7 @@ trim_sample_tree(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
 	rc = trim_tree_walk(tree, visit_curve, &s);
 	if (s.bt)
 		trim_bounds_release(s.bt);
+	free(s.cl);
 	if (rc) {
 		free(s.loop);
 		return rc;
