@@ -9,7 +9,9 @@
  * 1000x, and so should bytes/tri.  Peak memory is counted by wrapping
  * malloc (glibc's __libc_* allocator, usable sizes): the largest heap in
  * use during the first call, above what was in use before it, so the
- * bounds table, the scratch arrays and the result all count.
+ * bounds table, the scratch arrays and the result all count.  The
+ * same wrapper counts the allocation calls (malloc, calloc, realloc) of
+ * a later call: fewer, larger blocks are a speed win on small meshes.
  *
  * With arguments, `bench-tess-scale FILE REL [RUNS]` runs one adaptive
  * case RUNS times (default 20) and prints its figures: a target for
@@ -51,10 +53,12 @@ extern void *__libc_realloc(void *, size_t);
 extern void __libc_free(void *);
 
 static size_t heap_now, heap_peak;
+static long heap_calls; /* allocation calls so far */
 
 static void
 heap_add(void *p)
 {
+	heap_calls++;
 	if (p) {
 		heap_now += malloc_usable_size(p);
 		if (heap_now > heap_peak)
@@ -104,6 +108,7 @@ struct figures {
 	double peak;        /* bytes over the first call, or -1 */
 	double phase[4];    /* per triangle, as phase[] */
 	long faults[2];     /* the first call's, as faults[] */
+	long allocs[2];     /* allocation calls of the first, the last call */
 };
 
 /* Heap figures of the last call (bytes above the heap before it): the
@@ -111,6 +116,7 @@ struct figures {
  * what that left (the result). */
 static double phase[4];
 static long faults[2]; /* minor page faults of the last call's phases */
+static long allocs; /* allocation calls of the last call, or -1 */
 
 static long
 minflt(void)
@@ -129,6 +135,7 @@ once(Trimmed_nurbs_t *tn, Trim_par_t *par, int *ntri)
 	double t0 = bench_now_ms(), t;
 #ifdef COUNTING
 	size_t base = heap_now;
+	long calls = heap_calls;
 	heap_peak = heap_now;
 #endif
 	if (Trim_triangulation(tn, par, &ts)) {
@@ -148,6 +155,9 @@ once(Trimmed_nurbs_t *tn, Trim_par_t *par, int *ntri)
 #ifdef COUNTING
 	phase[2] = (double)(heap_peak - base);
 	phase[3] = (double)(heap_now - base);
+	allocs = heap_calls - calls;
+#else
+	allocs = -1;
 #endif
 	*ntri = ts->npol;
 	Trim_delete_surface(ts);
@@ -170,12 +180,14 @@ measure(Trimmed_nurbs_t *tn, Trim_par_t *par, int runs, struct figures *f)
 #else
 	f->peak = -1.0;
 #endif
+	f->allocs[0] = f->allocs[1] = allocs;
 	f->best = f->first;
 	for (k = 1; k < runs; k++) {
 		double t = once(tn, par, &f->ntri);
 		if (t < 0.0)
 			return -1;
 		f->best = t < f->best ? t : f->best;
+		f->allocs[1] = allocs;
 	}
 	return 0;
 }
@@ -220,10 +232,10 @@ print_row(const char *name, REAL rel, const struct figures *f)
 		snprintf(label, sizeof label, "srt %g", rel);
 	else
 		snprintf(label, sizeof label, "uniform %d", (int)-rel);
-	printf("%-16s %-12s | %8d %9.3f %9.3f | %7.1f %7.1f | %7.1f\n",
+	printf("%-16s %-12s | %8d %9.3f %9.3f | %7.1f %7.1f | %7.1f %6ld\n",
 	       name, label, f->ntri, f->first, f->best,
 	       1e6 * f->first / f->ntri, 1e6 * f->best / f->ntri,
-	       f->peak >= 0.0 ? f->peak / f->ntri : -1.0);
+	       f->peak >= 0.0 ? f->peak / f->ntri : -1.0, f->allocs[1]);
 }
 
 static int
@@ -247,6 +259,9 @@ run_case(const char *name, REAL rel, int runs, int verbose)
 		printf("  page faults: first call %ld + %ld, last call %ld + "
 		       "%ld (triangulation + mapping)\n", f.faults[0],
 		       f.faults[1], faults[0], faults[1]);
+	if (rc == 0 && verbose && f.allocs[1] >= 0)
+		printf("  allocation calls: first call %ld, last call %ld\n",
+		       f.allocs[0], f.allocs[1]);
 	Trim_free_trimmed_nurbs(tn);
 	return rc ? 1 : 0;
 }
@@ -264,10 +279,11 @@ main(int argc, char **argv)
 		      { "baseline.tree", -200 }, { "baseline.tree", -290 } };
 	size_t k;
 	int rc = 0;
-	printf("%-16s %-12s | %8s %9s %9s | %7s %7s | %7s\n", "case", "grid",
-	       "tri", "1st ms", "best ms", "ns/tri", "ns/tri", "B/tri");
-	printf("%-16s %-12s | %8s %9s %9s | %7s %7s | %7s\n", "", "", "", "",
-	       "", "1st", "best", "peak 1st");
+	printf("%-16s %-12s | %8s %9s %9s | %7s %7s | %7s %6s\n", "case",
+	       "grid", "tri", "1st ms", "best ms", "ns/tri", "ns/tri", "B/tri",
+	       "allocs");
+	printf("%-16s %-12s | %8s %9s %9s | %7s %7s | %7s %6s\n", "", "", "",
+	       "", "", "1st", "best", "peak 1st", "later");
 	if (argc > 2)
 		return run_case(argv[1], atof(argv[2]),
 		                argc > 3 ? atoi(argv[3]) : 20, 1);
@@ -275,6 +291,8 @@ main(int argc, char **argv)
 		rc |= run_case(cases[k].file, cases[k].rel, 3, 0);
 	printf("ns/tri: time per triangle of the first call and of the best "
 	       "of 3; B/tri: peak heap\nbytes per triangle during the first "
-	       "call (counting malloc; -1 where not available)\n");
+	       "call; allocs: allocation calls (malloc, calloc,\nrealloc) "
+	       "of the last call (both counting malloc; -1 where not "
+	       "available)\n");
 	return rc;
 }
