@@ -5,6 +5,8 @@
  */
 #include "config.h"
 
+#include <string.h>
+
 #include <trim/trim-core.h>
 
 #include "core/bounds.h"
@@ -363,6 +365,44 @@ grid_uniform_contains_knots(void)
 	ts_free(ns);
 }
 
+/* The uniform grid from a bounds table's breaks is the one from the
+ * surface, bit for bit (the tessellator uses the table's). */
+static int
+same_grid(const Grid_par_t *a, const Grid_par_t *b)
+{
+	return a->nu == b->nu && a->nv == b->nv
+	    && memcmp(a->u + 1, b->u + 1, (size_t)a->nu * sizeof *a->u) == 0
+	    && memcmp(a->v + 1, b->v + 1, (size_t)a->nv * sizeof *a->v) == 0;
+}
+
+static void
+grid_uniform_table_is_uniform(void)
+{
+	static const int size[][2] = { { 40, 30 }, { 3, 2 }, { 100000, -5 },
+		{ 7, 300 } };
+	int k, n;
+	for (k = 0; k < 4; k++) {
+		nurbs_surface *ns = ts_random(1 + k, 3 - k / 2, 9 + 5 * k,
+		    4 + 3 * k, k % 2, 1 + k % 3);
+		struct trim_bounds *t = trim_bounds_new(ns, 0);
+		CHECK(t != NULL);
+		for (n = 0; t && n < 4; n++) {
+			Grid_par_t a, b;
+			CHECK_INT(trim_grid_uniform(ns, size[n][0], size[n][1],
+			              &a),
+			    0);
+			CHECK_INT(trim_grid_uniform_table(t, size[n][0],
+			              size[n][1], &b),
+			    0);
+			CHECK(same_grid(&a, &b));
+			trim_grid_clear(&a);
+			trim_grid_clear(&b);
+		}
+		trim_bounds_free(t);
+		ts_free(ns);
+	}
+}
+
 static void
 grid_uniform_too_many_knots(void)
 {
@@ -641,6 +681,7 @@ main(void)
 	TL_RUN(grid_adaptive_flat_needs_only_knots);
 	TL_RUN(grid_adaptive_plan_is_reference);
 	TL_RUN(grid_uniform_contains_knots);
+	TL_RUN(grid_uniform_table_is_uniform);
 	TL_RUN(grid_uniform_too_many_knots);
 	TL_RUN(grid_insert_keeps_order);
 	return tl_done();
