@@ -916,6 +916,32 @@ trim_bounds_range(const struct trim_bounds *t, int dir, REAL x0, REAL x1,
 		interval_range(t->sbv, t->nsv * t->sub, x0, x1, lo, hi);
 }
 
+/* The walk of trim_bounds_ranges: break_index() for increasing x from
+ * *i on (the same index: the one with b[i] <= x < b[i + 1], or n - 1). */
+static int
+walk_index(const REAL *b, int n, REAL x, int *i)
+{
+	while (*i < n - 1 && x >= b[*i + 1])
+		(*i)++;
+	return *i;
+}
+
+void
+trim_bounds_ranges(const struct trim_bounds *t, int dir, const REAL *x,
+    int nx, int *r)
+{
+	const REAL *b = dir ? t->sbv : t->sbu;
+	int n = (dir ? t->nsv : t->nsu) * t->sub, k, ilo = 0, ihi = 0;
+	for (k = 0; k < nx; k++) {
+		int lo = walk_index(b, n, x[k], &ilo);
+		int hi = walk_index(b, n, x[k + 1], &ihi);
+		if (hi > lo && x[k + 1] <= b[hi])
+			hi--;
+		r[2 * k] = lo;
+		r[2 * k + 1] = hi;
+	}
+}
+
 void
 trim_bounds_lookup_range(const struct trim_bounds *t, int a0, int a1, int c0,
     int c1, trim_bound2 *m)

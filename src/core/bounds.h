@@ -138,4 +138,11 @@ void trim_bounds_range(const struct trim_bounds *b, int dir, REAL x0, REAL x1,
 void trim_bounds_lookup_range(const struct trim_bounds *b, int a0, int a1,
     int c0, int c1, trim_bound2 *m);
 
+/* trim_bounds_range for the nx intervals [x[k], x[k+1]] of increasing
+ * values x[0..nx] (the lines of a grid), into r[2k] (lo), r[2k+1] (hi):
+ * the same ranges, found by one walk along the breaks instead of a
+ * search per interval. */
+void trim_bounds_ranges(const struct trim_bounds *b, int dir, const REAL *x,
+    int nx, int *r);
+
 #endif /* TRIM_CORE_BOUNDS_H */

@@ -82,37 +82,42 @@ column_has_used(const Grid_par_t *g, int i, const unsigned char *cell_used)
 }
 
 /* Scratch of used_bound() on the stack when it fits (the usual
- * case): one bound per v sub-rectangle, then two ints per grid row. */
+ * case): one bound per v sub-rectangle, then two ints per grid row and
+ * per grid column. */
 #define USED_STACK 160
 
 /* Largest certified bound over the cells that hold triangles, from the
  * bounds table: each column's sub-rectangles are reduced to one bound per
- * v sub-rectangle once, then each used cell takes the largest over its v
+ * v sub-rectangle once (and kept for the next columns over the same
+ * sub-rectangles), then each used cell takes the largest over its v
  * range (no patch extraction).  NaN when out of memory, infinite when a
  * bound is NaN: never certify what was not checked. */
 static REAL
 used_bound(const struct trim_bounds *t, const Grid_par_t *g,
            const unsigned char *cell_used)
 {
-	int ncol = g->nu - 1, nrow = g->nv - 1, nvs = t->nsv * t->sub, i, j;
-	/* The ints of rv, counted in bounds (after col, aligned). */
-	size_t nrv = ((2 * (size_t)nrow + 1) * sizeof(int) +
-	              sizeof(trim_bound2) - 1) / sizeof(trim_bound2);
+	int ncol = g->nu - 1, nrow = g->nv - 1, nvs = t->nsv * t->sub, i;
+	/* The ints of rv and ru, counted in bounds (after col, aligned). */
+	size_t nr = ((2 * (size_t)(nrow + ncol) + 2) * sizeof(int) +
+	             sizeof(trim_bound2) - 1) / sizeof(trim_bound2);
 	trim_bound2 stack[USED_STACK], *col = stack;
-	int *rv, a0, a1;
+	int *rv, *ru, a0 = -1, a1 = -1;
 	REAL b = 0.0;
-	if ((size_t)nvs + nrv > USED_STACK &&
-	    !(col = malloc(((size_t)nvs + nrv) * sizeof *col)))
+	if ((size_t)nvs + nr > USED_STACK &&
+	    !(col = malloc(((size_t)nvs + nr) * sizeof *col)))
 		return NAN;
 	rv = (int *)(void *)(col + nvs);
-	for (j = 0; j < nrow; j++)
-		trim_bounds_range(t, 1, g->v[j + 1], g->v[j + 2], &rv[2 * j],
-		                  &rv[2 * j + 1]);
+	ru = rv + 2 * nrow + 1;
+	trim_bounds_ranges(t, 1, g->v + 1, nrow, rv);
+	trim_bounds_ranges(t, 0, g->u + 1, ncol, ru);
 	for (i = 0; i < ncol; i++) {
 		if (!column_has_used(g, i, cell_used))
 			continue;
-		trim_bounds_range(t, 0, g->u[i + 1], g->u[i + 2], &a0, &a1);
-		column_bounds(t, a0, a1, col);
+		if (ru[2 * i] != a0 || ru[2 * i + 1] != a1) {
+			a0 = ru[2 * i];
+			a1 = ru[2 * i + 1];
+			column_bounds(t, a0, a1, col);
+		}
 		b = trim_bound_max(column_used_bound(g, i, rv, col, cell_used), b);
 	}
 	if (col != stack)

@@ -403,6 +403,53 @@ grid_uniform_table_is_uniform(void)
 	}
 }
 
+/* Increasing lines: every other a break of the table's (the exact
+ * doubles, where the ranges must not step into the next interval), the
+ * others random, and 0 and 1. */
+static int
+mixed_lines(const struct trim_bounds *t, int dir, REAL *x, int max)
+{
+	const REAL *b = dir ? t->sbv : t->sbu;
+	int nb = (dir ? t->nsv : t->nsu) * t->sub, i, n = 1;
+	x[0] = 0.0;
+	for (i = 1; i < nb && n < max - 2; i++) {
+		REAL r = b[i - 1] + (b[i] - b[i - 1]) * ts_rand();
+		if (r > x[n - 1] && r < b[i] && ts_rand() < 0.7)
+			x[n++] = r;
+		if (ts_rand() < 0.6)
+			x[n++] = b[i];
+	}
+	x[n] = 1.0;
+	return n; /* intervals */
+}
+
+/* The ranges of a grid's intervals found by one walk are those of the
+ * search per interval. */
+static void
+grid_ranges_walk_is_search(void)
+{
+	int k, dir, i, same = 1;
+	for (k = 0; k < 6; k++) {
+		nurbs_surface *ns = ts_random(1 + k % 3, 2, 6 + 4 * k, 5 + k,
+		    k % 2, 1 + k % 2);
+		struct trim_bounds *t = trim_bounds_new(ns, 0);
+		CHECK(t != NULL);
+		for (dir = 0; t && dir < 2; dir++) {
+			REAL x[400];
+			int r[800], n = mixed_lines(t, dir, x, 400);
+			trim_bounds_ranges(t, dir, x, n, r);
+			for (i = 0; i < n; i++) {
+				int lo, hi;
+				trim_bounds_range(t, dir, x[i], x[i + 1], &lo, &hi);
+				same &= lo == r[2 * i] && hi == r[2 * i + 1];
+			}
+		}
+		trim_bounds_free(t);
+		ts_free(ns);
+	}
+	CHECK(same);
+}
+
 static void
 grid_uniform_too_many_knots(void)
 {
@@ -683,6 +730,7 @@ main(void)
 	TL_RUN(grid_uniform_contains_knots);
 	TL_RUN(grid_uniform_table_is_uniform);
 	TL_RUN(grid_uniform_too_many_knots);
+	TL_RUN(grid_ranges_walk_is_search);
 	TL_RUN(grid_insert_keeps_order);
 	return tl_done();
 }
