@@ -22,6 +22,7 @@
 #include "core/bounds.h"
 #include "core/error.h"
 #include "core/nurbs-eval.h"
+#include "core/trim-sample.h"
 
 #define MAXD TRIM_NURBS_MAX_DEGREE
 /* Scratch space for patches (too large for the stack at high degree),
@@ -883,6 +884,7 @@ trim_bounds_new(const nurbs_surface *nb, int sub)
 	w = NULL;
 	if (!(t->aid = trim_grid_aid_new(t)))
 		goto fail;
+	trim_sample_lipschitz_noise(nb, t->lip, &t->lip_noise);
 	return t;
 oom:
 	trim_error_set(_TRIM_ERR_GENERIC,

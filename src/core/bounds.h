@@ -79,6 +79,10 @@ struct trim_bounds {
 	trim_bound2 *rect; /* [(I * sub + a) * (nsv * sub) + J * sub + b] */
 	trim_bound2 *span; /* [I * nsv + J], the max over its rectangles */
 	struct trim_grid_aid *aid; /* for grid planning (grid.h) */
+	/* The sampler's Lipschitz bound of the surface and its rounding
+	 * allowance (trim_sample_lipschitz_noise), made once with the
+	 * table instead of once a tessellation. */
+	REAL lip[2], lip_noise;
 	int refs; /* references, for trim_bounds_shared() tables */
 	/* The last adaptive grid planned on this table, for the next
 	 * tessellation at the same SRT (planning costs as much as a small

@@ -323,7 +323,7 @@ tessellate(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
 	nu0 = g.nu;
 	nv0 = g.nv;
 	if (tree)
-		rc = trim_sample_tree(nurbs, tree, par->crt, &loops);
+		rc = trim_sample_tree_table(nurbs, bt, tree, par->crt, &loops);
 	else
 		loops.root_holes = TRUE; /* untrimmed: the whole square */
 	if (rc)

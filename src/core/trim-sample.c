@@ -42,6 +42,7 @@ struct sampler {
 	int curv;
 	int c1; /* the surface is C1 across its knot lines */
 	struct trim_bounds *bt;
+	int own_bt; /* bt taken by the sampler (released at the end) */
 	trim_bound2 m2;
 	/* One growing block: the loops' records, then the samples (one
 	 * allocation a call where there were two; see place_block). */
@@ -159,6 +160,13 @@ trim_sample_lipschitz(const nurbs_surface *nb, REAL lip[2])
 {
 	REAL noise;
 	lipschitz(nb, lip, &noise);
+}
+
+void
+trim_sample_lipschitz_noise(const nurbs_surface *nb, REAL lip[2],
+                            REAL *noise)
+{
+	lipschitz(nb, lip, noise);
 }
 
 /* Rounding allowance of one computed chord: the noise of its two
@@ -508,9 +516,12 @@ curvature(struct sampler *s)
 	/* Without a table the probes do the work and sampling succeeds:
 	 * the table's error must not outlive it. */
 	saved = *Trim_error_state();
-	if (!(s->bt = trim_bounds_shared(nb))) {
-		*Trim_error_state() = saved;
-		return NULL;
+	if (!s->bt) {
+		if (!(s->bt = trim_bounds_shared(nb))) {
+			*Trim_error_state() = saved;
+			return NULL;
+		}
+		s->own_bt = 1;
 	}
 	n = s->bt->nsu * s->bt->nsv;
 	memset(&s->m2, 0, sizeof s->m2);
@@ -592,7 +603,7 @@ trim_sample_arc_bound(const nurbs_surface *nurbs, const point_r2 *a,
 	trim_nurbs_point(nurbs, a->x, a->y, &pa);
 	trim_nurbs_point(nurbs, b->x, b->y, &pb);
 	r = arc_bound(&s, a, b, dist3(&pa, &pb));
-	if (s.bt)
+	if (s.own_bt)
 		trim_bounds_release(s.bt);
 	return r;
 }
@@ -941,6 +952,14 @@ int
 trim_sample_tree(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
                  REAL crt, struct trim_loops *out)
 {
+	return trim_sample_tree_table(nurbs, NULL, tree, crt, out);
+}
+
+int
+trim_sample_tree_table(const nurbs_surface *nurbs, struct trim_bounds *bt,
+                       const Trimming_tree_t *tree, REAL crt,
+                       struct trim_loops *out)
+{
 	struct sampler s;
 	int n, rc;
 	memset(out, 0, sizeof *out);
@@ -954,14 +973,19 @@ trim_sample_tree(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
 	memset(&s, 0, sizeof s);
 	s.nurbs = nurbs;
 	s.crt = crt;
-	lipschitz(nurbs, s.lip, &s.noise);
+	if ((s.bt = bt)) {
+		s.lip[0] = bt->lip[0];
+		s.lip[1] = bt->lip[1];
+		s.noise = bt->lip_noise;
+	} else
+		lipschitz(nurbs, s.lip, &s.noise);
 	s.nrec = n > 0 ? n : 1;
 	if (place_block(&s, 1024))
 		return trim_error_set(_TRIM_ERR_GENERIC,
 		                      "out of memory for %d trims", n);
 	memset(s.loop, 0, (size_t)s.nrec * sizeof *s.loop);
 	rc = trim_tree_walk(tree, visit_curve, &s);
-	if (s.bt)
+	if (s.own_bt)
 		trim_bounds_release(s.bt);
 	free(s.cl);
 	if (rc) {

@@ -31,12 +31,27 @@
 int trim_sample_tree(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
                      REAL crt, struct trim_loops *out);
 
+/* The same with the surface's shared bounds table bt (bounds.h), which
+ * the tessellator holds anyway: its Lipschitz bound and its bounds are
+ * taken from there instead of worked out or looked up again.  bt NULL:
+ * as trim_sample_tree. */
+struct trim_bounds;
+int trim_sample_tree_table(const nurbs_surface *nurbs,
+                           struct trim_bounds *bt,
+                           const Trimming_tree_t *tree, REAL crt,
+                           struct trim_loops *out);
+
 /* Bounds lip[0] >= |S_s|, lip[1] >= |S_t| over the unit square, from
  * the control net (so |S(a) - S(b)| <= lip[0] |a.x - b.x| + lip[1]
  * |a.y - b.y|); HUGE_VAL for surfaces where no such bound follows (a
  * knot of full multiplicity inside).  The sampler uses it to skip
  * surface evaluations whose test it already decides. */
 void trim_sample_lipschitz(const nurbs_surface *nurbs, REAL lip[2]);
+
+/* The same and *noise, the rounding allowance of an evaluated chord that
+ * goes with it (what the sampler and the bounds table keep). */
+void trim_sample_lipschitz_noise(const nurbs_surface *nurbs, REAL lip[2],
+                                 REAL *noise);
 
 /* A bound of the length of the surface curve S(a + t (b - a)), t in
  * [0, 1], from its chord and the second-derivative bounds of bounds.h:
