@@ -833,6 +833,16 @@ default_sub(const nurbs_surface *nb, int nsu, int nsv)
 	return sub;
 }
 
+static int
+any_nan(const trim_bound2 *m, size_t n)
+{
+	size_t i;
+	for (i = 0; i < n; i++)
+		if (isnan(m[i].muu) || isnan(m[i].muv) || isnan(m[i].mvv))
+			return 1;
+	return 0;
+}
+
 /* Only grids use the table, and no grid holds more knots than
  * _TRIM_MAXISO: refuse (error set) before allocating for more. */
 static int
@@ -880,6 +890,7 @@ trim_bounds_new(const nurbs_surface *nb, int sub)
 	for (I = 0; I < t->nsu; I++)
 		for (J = 0; J < t->nsv; J++)
 			fill_span(nb, t, w, I, J);
+	t->rect_nan = any_nan(t->rect, nspan * (size_t)(t->sub * t->sub));
 	work_free(w);
 	w = NULL;
 	if (!(t->aid = trim_grid_aid_new(t)))

@@ -77,6 +77,7 @@ struct trim_bounds {
 	int sub; /* sub-rectangles per span and direction */
 	REAL *sbu, *sbv; /* their breaks, [0..nsu*sub], [0..nsv*sub] */
 	trim_bound2 *rect; /* [(I * sub + a) * (nsv * sub) + J * sub + b] */
+	int rect_nan; /* some bound of rect is NaN (else plain maxima do) */
 	trim_bound2 *span; /* [I * nsv + J], the max over its rectangles */
 	struct trim_grid_aid *aid; /* for grid planning (grid.h) */
 	/* The sampler's Lipschitz bound of the surface and its rounding

@@ -37,22 +37,61 @@ now_ms(void)
 	return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec * 1e-6;
 }
 
+/* The larger of a and b as trim_bound_max() takes it for numbers (the
+ * same expression: the same bits, signed zeros too), without its NaN
+ * tests, for bounds known to hold no NaN. */
+static inline REAL
+plain_max1(REAL a, REAL b)
+{
+	return a > b ? a : b;
+}
+
+static inline void
+plain_max(trim_bound2 *acc, const trim_bound2 *m)
+{
+	acc->muu = plain_max1(acc->muu, m->muu);
+	acc->muv = plain_max1(acc->muv, m->muv);
+	acc->mvv = plain_max1(acc->mvv, m->mvv);
+}
+
+/* NaN terms made infinite, as trim_bound_max() would make any maximum
+ * they enter (and a cell's deviation from them is then infinite or
+ * NaN, which trim_bound_max() makes infinite: the same bound). */
+static void
+no_nan(trim_bound2 *m)
+{
+	m->muu = isnan(m->muu) ? HUGE_VAL : m->muu;
+	m->muv = isnan(m->muv) ? HUGE_VAL : m->muv;
+	m->mvv = isnan(m->mvv) ? HUGE_VAL : m->mvv;
+}
+
 /* The bounds of one grid column: the table's sub-rectangles it covers in
  * u ([a0, a1]) reduced to one bound per sub-rectangle row in v, into
- * col[0..nvs-1]. */
+ * col[0..nvs-1], NaN terms made infinite.  Plain maxima unless the
+ * table holds a NaN. */
 static void
 column_bounds(const struct trim_bounds *t, int a0, int a1, trim_bound2 *col)
 {
 	int nvs = t->nsv * t->sub, a, c;
 	for (c = 0; c < nvs; c++)
 		col[c] = t->rect[(size_t)a0 * (size_t)nvs + (size_t)c];
+	if (!t->rect_nan) {
+		for (a = a0 + 1; a <= a1; a++)
+			for (c = 0; c < nvs; c++)
+				plain_max(&col[c], &t->rect[(size_t)a * (size_t)nvs
+				                            + (size_t)c]);
+		return;
+	}
 	for (a = a0 + 1; a <= a1; a++)
 		for (c = 0; c < nvs; c++)
 			trim_bound2_max(
 			    &col[c], &t->rect[(size_t)a * (size_t)nvs + (size_t)c]);
+	for (c = 0; c < nvs; c++)
+		no_nan(&col[c]);
 }
 
-/* The largest bound of the used cells of grid column i. */
+/* The largest bound of the used cells of grid column i (col holds no
+ * NaN: see column_bounds). */
 static REAL
 column_used_bound(const Grid_par_t *g, int i, const int *rv,
                   const trim_bound2 *col, const unsigned char *cell_used)
@@ -64,7 +103,7 @@ column_used_bound(const Grid_par_t *g, int i, const int *rv,
 		if (!cell_used[j * ncol + i])
 			continue;
 		for (c = rv[2 * j] + 1; c <= rv[2 * j + 1]; c++)
-			trim_bound2_max(&m, &col[c]);
+			plain_max(&m, &col[c]);
 		b = trim_bound_max(
 		    trim_bound_deviation(&m, h, g->v[j + 2] - g->v[j + 1]), b);
 	}

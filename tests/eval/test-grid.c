@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include <trim/trim-core.h>
+#include <trim/trim-tess.h>
 
 #include "core/bounds.h"
 #include "core/grid.h"
@@ -450,6 +451,33 @@ grid_ranges_walk_is_search(void)
 	CHECK(same);
 }
 
+/* A surface whose bounds overflow into NaN (control points near the
+ * largest double, of both signs) certifies nothing: the tessellation's
+ * bound is infinite, never a number, on the table's path for NaN. */
+static void
+grid_nan_bounds_certify_nothing(void)
+{
+	nurbs_surface *ns = ts_random(3, 3, 6, 6, 1, 1);
+	struct trim_bounds *t;
+	Trimmed_surface_t *ts = NULL;
+	Trim_par_t par;
+	int i;
+	for (i = 1; i <= 36; i++) {
+		ns->cp[i].x = (i % 2 ? 1.7e308 : -1.7e308) * ts_rand();
+		ns->cp[i].w = 1.0;
+	}
+	t = trim_bounds_new(ns, 0);
+	CHECK(t != NULL);
+	CHECK(t && t->rect_nan);
+	Trim_set_params(_TRIM_UNIFORM, 9, 7, 0.0, 0.1, &par);
+	CHECK_INT(Trim_nurbs_triangulation(ns, &par, &ts), 0);
+	CHECK(ts && Trim_surface_bound(ts) == HUGE_VAL);
+	if (ts)
+		Trim_delete_surface(ts);
+	trim_bounds_free(t);
+	ts_free(ns);
+}
+
 static void
 grid_uniform_too_many_knots(void)
 {
@@ -731,6 +759,7 @@ main(void)
 	TL_RUN(grid_uniform_table_is_uniform);
 	TL_RUN(grid_uniform_too_many_knots);
 	TL_RUN(grid_ranges_walk_is_search);
+	TL_RUN(grid_nan_bounds_certify_nothing);
 	TL_RUN(grid_insert_keeps_order);
 	return tl_done();
 }
