@@ -1084,8 +1084,13 @@ trim_bounds_shared(const nurbs_surface *nb)
 {
 	struct trim_bounds *t = NULL;
 	int i;
-	if (trim_nurbs_check(nb) != 0)
+	/* A surface equal byte for byte to a key is as valid as the
+	 * surface the key was made from: only a miss needs the full check
+	 * (one pass over the control points less a call). */
+	if (!nb || !nb->ku || !nb->kv || !nb->cp) {
+		trim_nurbs_check(nb); /* sets the error */
 		return NULL;
+	}
 	pthread_mutex_lock(&cache_lock);
 	for (i = 0; i < CACHE_SLOTS && !t; i++)
 		if (cache[i].t && key_equal(&cache[i].key, nb)) {
@@ -1096,6 +1101,8 @@ trim_bounds_shared(const nurbs_surface *nb)
 	pthread_mutex_unlock(&cache_lock);
 	if (t)
 		return t;
+	if (trim_nurbs_check(nb) != 0)
+		return NULL;
 	/* Built outside the lock: two threads may both build it. */
 	if (!(t = trim_bounds_new(nb, 0)))
 		return NULL;
