@@ -111,10 +111,12 @@ struct figures {
 	long allocs[2];     /* allocation calls of the first, the last call */
 };
 
+#ifdef COUNTING
 /* Heap figures of the last call (bytes above the heap before it): the
  * peak of the triangulation, what it left, the peak of the mapping and
  * what that left (the result). */
 static double phase[4];
+#endif
 static long faults[2]; /* minor page faults of the last call's phases */
 static long allocs; /* allocation calls of the last call, or -1 */
 
@@ -175,11 +177,12 @@ measure(Trimmed_nurbs_t *tn, Trim_par_t *par, int runs, struct figures *f)
 	f->peak = phase[0] > phase[2] ? phase[0] : phase[2];
 	for (k = 0; k < 4; k++)
 		f->phase[k] = phase[k] / f->ntri;
-	f->faults[0] = faults[0];
-	f->faults[1] = faults[1];
 #else
 	f->peak = -1.0;
 #endif
+	/* Page faults are counted with or without the allocator. */
+	f->faults[0] = faults[0];
+	f->faults[1] = faults[1];
 	f->allocs[0] = f->allocs[1] = allocs;
 	f->best = f->first;
 	for (k = 1; k < runs; k++) {
