@@ -76,10 +76,11 @@ column_bounds(const struct trim_bounds *t, int a0, int a1, trim_bound2 *col)
 	for (c = 0; c < nvs; c++)
 		col[c] = t->rect[(size_t)a0 * (size_t)nvs + (size_t)c];
 	if (!t->rect_nan) {
-		for (a = a0 + 1; a <= a1; a++)
+		for (a = a0 + 1; a <= a1; a++) {
+			const trim_bound2 *r = &t->rect[(size_t)a * (size_t)nvs];
 			for (c = 0; c < nvs; c++)
-				plain_max(&col[c], &t->rect[(size_t)a * (size_t)nvs
-				                            + (size_t)c]);
+				plain_max(&col[c], &r[c]);
+		}
 		return;
 	}
 	for (a = a0 + 1; a <= a1; a++)

@@ -441,7 +441,8 @@ grid_ranges_walk_is_search(void)
 			trim_bounds_ranges(t, dir, x, n, r);
 			for (i = 0; i < n; i++) {
 				int lo, hi;
-				trim_bounds_range(t, dir, x[i], x[i + 1], &lo, &hi);
+				trim_bounds_range(t, dir, x[i], x[i + 1], &lo,
+				    &hi);
 				same &= lo == r[2 * i] && hi == r[2 * i + 1];
 			}
 		}
