@@ -22,6 +22,7 @@
 #include "core/bounds.h"
 #include "core/error.h"
 #include "core/nurbs-eval.h"
+#include "core/trim-sample.h"
 
 #define MAXD TRIM_NURBS_MAX_DEGREE
 /* Scratch space for patches (too large for the stack at high degree),
@@ -832,6 +833,16 @@ default_sub(const nurbs_surface *nb, int nsu, int nsv)
 	return sub;
 }
 
+static int
+any_nan(const trim_bound2 *m, size_t n)
+{
+	size_t i;
+	for (i = 0; i < n; i++)
+		if (isnan(m[i].muu) || isnan(m[i].muv) || isnan(m[i].mvv))
+			return 1;
+	return 0;
+}
+
 /* Only grids use the table, and no grid holds more knots than
  * _TRIM_MAXISO: refuse (error set) before allocating for more. */
 static int
@@ -879,10 +890,12 @@ trim_bounds_new(const nurbs_surface *nb, int sub)
 	for (I = 0; I < t->nsu; I++)
 		for (J = 0; J < t->nsv; J++)
 			fill_span(nb, t, w, I, J);
+	t->rect_nan = any_nan(t->rect, nspan * (size_t)(t->sub * t->sub));
 	work_free(w);
 	w = NULL;
 	if (!(t->aid = trim_grid_aid_new(t)))
 		goto fail;
+	trim_sample_lipschitz_noise(nb, t->lip, &t->lip_noise);
 	return t;
 oom:
 	trim_error_set(_TRIM_ERR_GENERIC,
@@ -914,6 +927,32 @@ trim_bounds_range(const struct trim_bounds *t, int dir, REAL x0, REAL x1,
 		interval_range(t->sbu, t->nsu * t->sub, x0, x1, lo, hi);
 	else
 		interval_range(t->sbv, t->nsv * t->sub, x0, x1, lo, hi);
+}
+
+/* The walk of trim_bounds_ranges: break_index() for increasing x from
+ * *i on (the same index: the one with b[i] <= x < b[i + 1], or n - 1). */
+static int
+walk_index(const REAL *b, int n, REAL x, int *i)
+{
+	while (*i < n - 1 && x >= b[*i + 1])
+		(*i)++;
+	return *i;
+}
+
+void
+trim_bounds_ranges(const struct trim_bounds *t, int dir, const REAL *x,
+    int nx, int *r)
+{
+	const REAL *b = dir ? t->sbv : t->sbu;
+	int n = (dir ? t->nsv : t->nsu) * t->sub, k, ilo = 0, ihi = 0;
+	for (k = 0; k < nx; k++) {
+		int lo = walk_index(b, n, x[k], &ilo);
+		int hi = walk_index(b, n, x[k + 1], &ihi);
+		if (hi > lo && x[k + 1] <= b[hi])
+			hi--;
+		r[2 * k] = lo;
+		r[2 * k + 1] = hi;
+	}
 }
 
 void
@@ -1045,8 +1084,13 @@ trim_bounds_shared(const nurbs_surface *nb)
 {
 	struct trim_bounds *t = NULL;
 	int i;
-	if (trim_nurbs_check(nb) != 0)
+	/* A surface equal byte for byte to a key is as valid as the
+	 * surface the key was made from: only a miss needs the full check
+	 * (one pass over the control points less a call). */
+	if (!nb || !nb->ku || !nb->kv || !nb->cp) {
+		trim_nurbs_check(nb); /* sets the error */
 		return NULL;
+	}
 	pthread_mutex_lock(&cache_lock);
 	for (i = 0; i < CACHE_SLOTS && !t; i++)
 		if (cache[i].t && key_equal(&cache[i].key, nb)) {
@@ -1057,6 +1101,8 @@ trim_bounds_shared(const nurbs_surface *nb)
 	pthread_mutex_unlock(&cache_lock);
 	if (t)
 		return t;
+	if (trim_nurbs_check(nb) != 0)
+		return NULL;
 	/* Built outside the lock: two threads may both build it. */
 	if (!(t = trim_bounds_new(nb, 0)))
 		return NULL;

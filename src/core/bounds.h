@@ -77,8 +77,13 @@ struct trim_bounds {
 	int sub; /* sub-rectangles per span and direction */
 	REAL *sbu, *sbv; /* their breaks, [0..nsu*sub], [0..nsv*sub] */
 	trim_bound2 *rect; /* [(I * sub + a) * (nsv * sub) + J * sub + b] */
+	int rect_nan; /* some bound of rect is NaN (else plain maxima do) */
 	trim_bound2 *span; /* [I * nsv + J], the max over its rectangles */
 	struct trim_grid_aid *aid; /* for grid planning (grid.h) */
+	/* The sampler's Lipschitz bound of the surface and its rounding
+	 * allowance (trim_sample_lipschitz_noise), made once with the
+	 * table instead of once a tessellation. */
+	REAL lip[2], lip_noise;
 	int refs; /* references, for trim_bounds_shared() tables */
 	/* The last adaptive grid planned on this table, for the next
 	 * tessellation at the same SRT (planning costs as much as a small
@@ -137,5 +142,12 @@ void trim_bounds_range(const struct trim_bounds *b, int dir, REAL x0, REAL x1,
     int *lo, int *hi);
 void trim_bounds_lookup_range(const struct trim_bounds *b, int a0, int a1,
     int c0, int c1, trim_bound2 *m);
+
+/* trim_bounds_range for the nx intervals [x[k], x[k+1]] of increasing
+ * values x[0..nx] (the lines of a grid), into r[2k] (lo), r[2k+1] (hi):
+ * the same ranges, found by one walk along the breaks instead of a
+ * search per interval. */
+void trim_bounds_ranges(const struct trim_bounds *b, int dir, const REAL *x,
+    int nx, int *r);
 
 #endif /* TRIM_CORE_BOUNDS_H */

@@ -37,22 +37,62 @@ now_ms(void)
 	return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec * 1e-6;
 }
 
+/* The larger of a and b as trim_bound_max() takes it for numbers (the
+ * same expression: the same bits, signed zeros too), without its NaN
+ * tests, for bounds known to hold no NaN. */
+static inline REAL
+plain_max1(REAL a, REAL b)
+{
+	return a > b ? a : b;
+}
+
+static inline void
+plain_max(trim_bound2 *acc, const trim_bound2 *m)
+{
+	acc->muu = plain_max1(acc->muu, m->muu);
+	acc->muv = plain_max1(acc->muv, m->muv);
+	acc->mvv = plain_max1(acc->mvv, m->mvv);
+}
+
+/* NaN terms made infinite, as trim_bound_max() would make any maximum
+ * they enter (and a cell's deviation from them is then infinite or
+ * NaN, which trim_bound_max() makes infinite: the same bound). */
+static void
+no_nan(trim_bound2 *m)
+{
+	m->muu = isnan(m->muu) ? HUGE_VAL : m->muu;
+	m->muv = isnan(m->muv) ? HUGE_VAL : m->muv;
+	m->mvv = isnan(m->mvv) ? HUGE_VAL : m->mvv;
+}
+
 /* The bounds of one grid column: the table's sub-rectangles it covers in
  * u ([a0, a1]) reduced to one bound per sub-rectangle row in v, into
- * col[0..nvs-1]. */
+ * col[0..nvs-1], NaN terms made infinite.  Plain maxima unless the
+ * table holds a NaN. */
 static void
 column_bounds(const struct trim_bounds *t, int a0, int a1, trim_bound2 *col)
 {
 	int nvs = t->nsv * t->sub, a, c;
 	for (c = 0; c < nvs; c++)
 		col[c] = t->rect[(size_t)a0 * (size_t)nvs + (size_t)c];
+	if (!t->rect_nan) {
+		for (a = a0 + 1; a <= a1; a++) {
+			const trim_bound2 *r = &t->rect[(size_t)a * (size_t)nvs];
+			for (c = 0; c < nvs; c++)
+				plain_max(&col[c], &r[c]);
+		}
+		return;
+	}
 	for (a = a0 + 1; a <= a1; a++)
 		for (c = 0; c < nvs; c++)
 			trim_bound2_max(
 			    &col[c], &t->rect[(size_t)a * (size_t)nvs + (size_t)c]);
+	for (c = 0; c < nvs; c++)
+		no_nan(&col[c]);
 }
 
-/* The largest bound of the used cells of grid column i. */
+/* The largest bound of the used cells of grid column i (col holds no
+ * NaN: see column_bounds). */
 static REAL
 column_used_bound(const Grid_par_t *g, int i, const int *rv,
                   const trim_bound2 *col, const unsigned char *cell_used)
@@ -64,7 +104,7 @@ column_used_bound(const Grid_par_t *g, int i, const int *rv,
 		if (!cell_used[j * ncol + i])
 			continue;
 		for (c = rv[2 * j] + 1; c <= rv[2 * j + 1]; c++)
-			trim_bound2_max(&m, &col[c]);
+			plain_max(&m, &col[c]);
 		b = trim_bound_max(
 		    trim_bound_deviation(&m, h, g->v[j + 2] - g->v[j + 1]), b);
 	}
@@ -81,36 +121,47 @@ column_has_used(const Grid_par_t *g, int i, const unsigned char *cell_used)
 	return 0;
 }
 
+/* Scratch of used_bound() on the stack when it fits (the usual
+ * case): one bound per v sub-rectangle, then two ints per grid row and
+ * per grid column. */
+#define USED_STACK 160
+
 /* Largest certified bound over the cells that hold triangles, from the
  * bounds table: each column's sub-rectangles are reduced to one bound per
- * v sub-rectangle once, then each used cell takes the largest over its v
+ * v sub-rectangle once (and kept for the next columns over the same
+ * sub-rectangles), then each used cell takes the largest over its v
  * range (no patch extraction).  NaN when out of memory, infinite when a
  * bound is NaN: never certify what was not checked. */
 static REAL
 used_bound(const struct trim_bounds *t, const Grid_par_t *g,
            const unsigned char *cell_used)
 {
-	int ncol = g->nu - 1, nrow = g->nv - 1, nvs = t->nsv * t->sub, i, j;
-	int *rv = malloc((size_t)(2 * nrow + 1) * sizeof *rv), a0, a1;
-	trim_bound2 *col = malloc((size_t)nvs * sizeof *col);
+	int ncol = g->nu - 1, nrow = g->nv - 1, nvs = t->nsv * t->sub, i;
+	/* The ints of rv and ru, counted in bounds (after col, aligned). */
+	size_t nr = ((2 * (size_t)(nrow + ncol) + 2) * sizeof(int) +
+	             sizeof(trim_bound2) - 1) / sizeof(trim_bound2);
+	trim_bound2 stack[USED_STACK], *col = stack;
+	int *rv, *ru, a0 = -1, a1 = -1;
 	REAL b = 0.0;
-	if (!rv || !col) {
-		free(rv);
-		free(col);
+	if ((size_t)nvs + nr > USED_STACK &&
+	    !(col = malloc(((size_t)nvs + nr) * sizeof *col)))
 		return NAN;
-	}
-	for (j = 0; j < nrow; j++)
-		trim_bounds_range(t, 1, g->v[j + 1], g->v[j + 2], &rv[2 * j],
-		                  &rv[2 * j + 1]);
+	rv = (int *)(void *)(col + nvs);
+	ru = rv + 2 * nrow + 1;
+	trim_bounds_ranges(t, 1, g->v + 1, nrow, rv);
+	trim_bounds_ranges(t, 0, g->u + 1, ncol, ru);
 	for (i = 0; i < ncol; i++) {
 		if (!column_has_used(g, i, cell_used))
 			continue;
-		trim_bounds_range(t, 0, g->u[i + 1], g->u[i + 2], &a0, &a1);
-		column_bounds(t, a0, a1, col);
+		if (ru[2 * i] != a0 || ru[2 * i + 1] != a1) {
+			a0 = ru[2 * i];
+			a1 = ru[2 * i + 1];
+			column_bounds(t, a0, a1, col);
+		}
 		b = trim_bound_max(column_used_bound(g, i, rv, col, cell_used), b);
 	}
-	free(rv);
-	free(col);
+	if (col != stack)
+		free(col);
 	return b;
 }
 
@@ -164,12 +215,11 @@ adaptive_grid(struct trim_bounds *t, REAL srt, Grid_par_t *g, int *fu,
 }
 
 static int
-make_grid(const nurbs_surface *nurbs, struct trim_bounds *t,
-          const Trim_par_t *par, Grid_par_t *g)
+make_grid(struct trim_bounds *t, const Trim_par_t *par, Grid_par_t *g)
 {
 	if (par->sub_type == _TRIM_UNIFORM)
-		return trim_grid_uniform(nurbs, par->sub_par.niso.nu,
-		                         par->sub_par.niso.nv, g);
+		return trim_grid_uniform_table(t, par->sub_par.niso.nu,
+		                               par->sub_par.niso.nv, g);
 	if (par->sub_type == _TRIM_ADAPTIVE) {
 		int fu, fv, rc;
 		if (!(par->sub_par.srt > 0.0) || !isfinite(par->sub_par.srt))
@@ -308,12 +358,12 @@ tessellate(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
 		rc = _TRIM_ERR_GENERIC;
 		goto done;
 	}
-	if ((rc = make_grid(nurbs, bt, par, &g)) != 0)
+	if ((rc = make_grid(bt, par, &g)) != 0)
 		goto done;
 	nu0 = g.nu;
 	nv0 = g.nv;
 	if (tree)
-		rc = trim_sample_tree(nurbs, tree, par->crt, &loops);
+		rc = trim_sample_tree_table(nurbs, bt, tree, par->crt, &loops);
 	else
 		loops.root_holes = TRUE; /* untrimmed: the whole square */
 	if (rc)

@@ -42,11 +42,18 @@ struct sampler {
 	int curv;
 	int c1; /* the surface is C1 across its knot lines */
 	struct trim_bounds *bt;
+	int own_bt; /* bt taken by the sampler (released at the end) */
 	trim_bound2 m2;
-	point_r2 *pt; /* growing array of samples */
-	int npts, cap;
+	/* One growing block: the loops' records, then the samples (one
+	 * allocation a call where there were two; see place_block). */
 	struct trim_loop *loop;
-	int nloops;
+	point_r2 *pt;
+	int npts, cap;
+	int nloops, nrec; /* loops found, records in the block */
+	/* The finer length tables of long segments (piece_table), kept
+	 * for the whole tree: one allocation, not one a segment. */
+	REAL *cl;
+	int ncl;
 	int failed; /* error code already set */
 };
 
@@ -155,6 +162,13 @@ trim_sample_lipschitz(const nurbs_surface *nb, REAL lip[2])
 	lipschitz(nb, lip, &noise);
 }
 
+void
+trim_sample_lipschitz_noise(const nurbs_surface *nb, REAL lip[2],
+                            REAL *noise)
+{
+	lipschitz(nb, lip, noise);
+}
+
 /* Rounding allowance of one computed chord: the noise of its two
  * points, and the bound times a few units of roundoff in the domain
  * (probe positions are lerps, off the segment by an ulp or so). */
@@ -255,25 +269,42 @@ over_budget(struct sampler *s, double more)
 	return 1;
 }
 
+/* Bytes of the block for the loop records and cap points. */
+static size_t
+block_bytes(const struct sampler *s, int cap)
+{
+	return (size_t)s->nrec * sizeof *s->loop + (size_t)cap * sizeof *s->pt;
+}
+
+/* Resize the block to cap points (records kept); -1 when out of
+ * memory (the block unchanged). */
+static int
+place_block(struct sampler *s, int cap)
+{
+	char *b = realloc(s->loop, block_bytes(s, cap));
+	if (!b)
+		return -1;
+	s->loop = (struct trim_loop *)(void *)b;
+	s->pt = (point_r2 *)(void *)(b + (size_t)s->nrec * sizeof *s->loop);
+	s->cap = cap;
+	return 0;
+}
+
 static int
 push_point(struct sampler *s, REAL x, REAL y)
 {
 	if (s->npts == s->cap) {
 		int cap = s->cap ? 2 * s->cap : 1024;
-		point_r2 *p;
 		if (over_budget(s, 1.0))
 			return -1;
 		if (cap > TRIM_SAMPLE_MAX_POINTS + 1)
 			cap = TRIM_SAMPLE_MAX_POINTS + 1;
-		p = realloc(s->pt, (size_t)cap * sizeof *p);
-		if (!p) {
+		if (place_block(s, cap)) {
 			s->failed = trim_error_set(_TRIM_ERR_GENERIC,
 			                           "out of memory sampling "
 			                           "trims");
 			return -1;
 		}
-		s->pt = p;
-		s->cap = cap;
 	}
 	/* Trims live in the unit square; clamp stray rounding. */
 	x = x < 0.0 ? 0.0 : (x > 1.0 ? 1.0 : x);
@@ -377,11 +408,32 @@ param_at(const REAL *cl, int np, REAL target, int *k)
 	return (*k + d) / np;
 }
 
+/* Room for n entries in the sampler's length table (grown by doubling,
+ * at most MAX_PROBES + 1); -1 with the error set when out of memory. */
+static int
+length_room(struct sampler *s, int n)
+{
+	REAL *p;
+	int cap = s->ncl;
+	if (n <= cap)
+		return 0;
+	cap = 2 * cap > n ? 2 * cap : n;
+	cap = cap > MAX_PROBES + 1 ? MAX_PROBES + 1 : cap;
+	if (!(p = realloc(s->cl, (size_t)cap * sizeof *p))) {
+		s->failed = trim_error_set(_TRIM_ERR_GENERIC,
+		                           "out of memory sampling trims");
+		return -1;
+	}
+	s->cl = p;
+	s->ncl = cap;
+	return 0;
+}
+
 /* The pieces of about CRT along the path, with the table of cumulative
  * lengths they are placed by: *cl starts as the caller's table of *np + 1
  * entries; a path longer than PROBE_PIECES pieces a probe gets a finer
- * table (allocated: the caller frees *cl when it is not its own).
- * -1 with the error set when over budget or out of memory. */
+ * table (the sampler's, s->cl).  -1 with the error set when over budget
+ * or out of memory. */
 static double
 piece_table(struct sampler *s, struct length_probe *lp, int *np, REAL **cl)
 {
@@ -393,13 +445,9 @@ piece_table(struct sampler *s, struct length_probe *lp, int *np, REAL **cl)
 	if (pieces > PROBE_PIECES * *np) {
 		double want = ceil(pieces / PROBE_PIECES);
 		*np = want > MAX_PROBES ? MAX_PROBES : (int)want;
-		*cl = malloc((size_t)(*np + 1) * sizeof **cl);
-		if (!*cl) {
-			s->failed = trim_error_set(_TRIM_ERR_GENERIC,
-			                           "out of memory sampling "
-			                           "trims");
+		if (length_room(s, *np + 1))
 			return -1.0;
-		}
+		*cl = s->cl;
 		lp->lengths(s, lp, *np, *cl);
 		pieces = ceil((*cl)[*np] / (PIECE_AIM * s->crt));
 	}
@@ -468,9 +516,12 @@ curvature(struct sampler *s)
 	/* Without a table the probes do the work and sampling succeeds:
 	 * the table's error must not outlive it. */
 	saved = *Trim_error_state();
-	if (!(s->bt = trim_bounds_shared(nb))) {
-		*Trim_error_state() = saved;
-		return NULL;
+	if (!s->bt) {
+		if (!(s->bt = trim_bounds_shared(nb))) {
+			*Trim_error_state() = saved;
+			return NULL;
+		}
+		s->own_bt = 1;
 	}
 	n = s->bt->nsu * s->bt->nsv;
 	memset(&s->m2, 0, sizeof s->m2);
@@ -552,7 +603,7 @@ trim_sample_arc_bound(const nurbs_surface *nurbs, const point_r2 *a,
 	trim_nurbs_point(nurbs, a->x, a->y, &pa);
 	trim_nurbs_point(nurbs, b->x, b->y, &pb);
 	r = arc_bound(&s, a, b, dist3(&pa, &pb));
-	if (s.bt)
+	if (s.own_bt)
 		trim_bounds_release(s.bt);
 	return r;
 }
@@ -592,8 +643,6 @@ sample_segment(struct sampler *s, struct sample *x, const point_r2 *b)
 		                                            (int)pieces, x,
 		                                            &xb);
 	}
-	if (cl != cl8 && cl)
-		free(cl);
 	return rc;
 }
 
@@ -797,8 +846,6 @@ sample_span(struct sampler *s, const nurbs_curve *c, const point_r3 *q,
 		                            : curve_pieces(s, &lp, cl, np,
 		                                           (int)pieces, x);
 	}
-	if (cl != cl16 && cl)
-		free(cl);
 	return rc;
 }
 
@@ -873,6 +920,7 @@ visit_curve(const Trimming_curve_t *c, int index, int depth, int parent,
 	l->first = s->npts;
 	if ((c->nurbs ? sample_nurbs(s, c->nurbs) : sample_polyline(s, c)))
 		return s->failed ? s->failed : _TRIM_ERR_GENERIC;
+	l = &s->loop[index]; /* the block may have moved */
 	l->n = s->npts - l->first;
 	area = l->n >= 3 ? trim_polygon_area(s->pt + l->first, l->n) : 0.0;
 	if (area == 0.0) {
@@ -888,9 +936,29 @@ visit_curve(const Trimming_curve_t *c, int index, int depth, int parent,
 	return 0;
 }
 
+/* The points grew by doubling, and they live through the whole
+ * triangulation: give back the unused room (a shrinking realloc stays
+ * in place) when it is worth a call, as it was up to half the buffer
+ * and, at the first call on a small mesh, the largest slack in the
+ * heap. */
+static void
+shrink_points(struct sampler *s)
+{
+	if (s->cap - s->npts >= 64)
+		place_block(s, s->npts); /* failing only keeps the room */
+}
+
 int
 trim_sample_tree(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
                  REAL crt, struct trim_loops *out)
+{
+	return trim_sample_tree_table(nurbs, NULL, tree, crt, out);
+}
+
+int
+trim_sample_tree_table(const nurbs_surface *nurbs, struct trim_bounds *bt,
+                       const Trimming_tree_t *tree, REAL crt,
+                       struct trim_loops *out)
 {
 	struct sampler s;
 	int n, rc;
@@ -905,19 +973,26 @@ trim_sample_tree(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
 	memset(&s, 0, sizeof s);
 	s.nurbs = nurbs;
 	s.crt = crt;
-	lipschitz(nurbs, s.lip, &s.noise);
-	s.loop = calloc((size_t)(n > 0 ? n : 1), sizeof *s.loop);
-	if (!s.loop)
+	if ((s.bt = bt)) {
+		s.lip[0] = bt->lip[0];
+		s.lip[1] = bt->lip[1];
+		s.noise = bt->lip_noise;
+	} else
+		lipschitz(nurbs, s.lip, &s.noise);
+	s.nrec = n > 0 ? n : 1;
+	if (place_block(&s, 1024))
 		return trim_error_set(_TRIM_ERR_GENERIC,
 		                      "out of memory for %d trims", n);
+	memset(s.loop, 0, (size_t)s.nrec * sizeof *s.loop);
 	rc = trim_tree_walk(tree, visit_curve, &s);
-	if (s.bt)
+	if (s.own_bt)
 		trim_bounds_release(s.bt);
+	free(s.cl);
 	if (rc) {
 		free(s.loop);
-		free(s.pt);
 		return rc;
 	}
+	shrink_points(&s);
 	out->nloops = n;
 	out->loop = s.loop;
 	out->npts = s.npts;
@@ -929,7 +1004,7 @@ trim_sample_tree(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
 void
 trim_loops_clear(struct trim_loops *loops)
 {
-	free(loops->loop);
-	free(loops->pt);
+	/* One block when trim_sample_tree made them (loop first). */
+	free(loops->loop ? (void *)loops->loop : (void *)loops->pt);
 	memset(loops, 0, sizeof *loops);
 }

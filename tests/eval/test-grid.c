@@ -5,7 +5,10 @@
  */
 #include "config.h"
 
+#include <string.h>
+
 #include <trim/trim-core.h>
+#include <trim/trim-tess.h>
 
 #include "core/bounds.h"
 #include "core/grid.h"
@@ -363,6 +366,119 @@ grid_uniform_contains_knots(void)
 	ts_free(ns);
 }
 
+/* The uniform grid from a bounds table's breaks is the one from the
+ * surface, bit for bit (the tessellator uses the table's). */
+static int
+same_grid(const Grid_par_t *a, const Grid_par_t *b)
+{
+	return a->nu == b->nu && a->nv == b->nv
+	    && memcmp(a->u + 1, b->u + 1, (size_t)a->nu * sizeof *a->u) == 0
+	    && memcmp(a->v + 1, b->v + 1, (size_t)a->nv * sizeof *a->v) == 0;
+}
+
+static void
+grid_uniform_table_is_uniform(void)
+{
+	static const int size[][2] = { { 40, 30 }, { 3, 2 }, { 100000, -5 },
+		{ 7, 300 } };
+	int k, n;
+	for (k = 0; k < 4; k++) {
+		nurbs_surface *ns = ts_random(1 + k, 3 - k / 2, 9 + 5 * k,
+		    4 + 3 * k, k % 2, 1 + k % 3);
+		struct trim_bounds *t = trim_bounds_new(ns, 0);
+		CHECK(t != NULL);
+		for (n = 0; t && n < 4; n++) {
+			Grid_par_t a, b;
+			CHECK_INT(trim_grid_uniform(ns, size[n][0], size[n][1],
+			              &a),
+			    0);
+			CHECK_INT(trim_grid_uniform_table(t, size[n][0],
+			              size[n][1], &b),
+			    0);
+			CHECK(same_grid(&a, &b));
+			trim_grid_clear(&a);
+			trim_grid_clear(&b);
+		}
+		trim_bounds_free(t);
+		ts_free(ns);
+	}
+}
+
+/* Increasing lines: every other a break of the table's (the exact
+ * doubles, where the ranges must not step into the next interval), the
+ * others random, and 0 and 1. */
+static int
+mixed_lines(const struct trim_bounds *t, int dir, REAL *x, int max)
+{
+	const REAL *b = dir ? t->sbv : t->sbu;
+	int nb = (dir ? t->nsv : t->nsu) * t->sub, i, n = 1;
+	x[0] = 0.0;
+	for (i = 1; i < nb && n < max - 2; i++) {
+		REAL r = b[i - 1] + (b[i] - b[i - 1]) * ts_rand();
+		if (r > x[n - 1] && r < b[i] && ts_rand() < 0.7)
+			x[n++] = r;
+		if (ts_rand() < 0.6)
+			x[n++] = b[i];
+	}
+	x[n] = 1.0;
+	return n; /* intervals */
+}
+
+/* The ranges of a grid's intervals found by one walk are those of the
+ * search per interval. */
+static void
+grid_ranges_walk_is_search(void)
+{
+	int k, dir, i, same = 1;
+	for (k = 0; k < 6; k++) {
+		nurbs_surface *ns = ts_random(1 + k % 3, 2, 6 + 4 * k, 5 + k,
+		    k % 2, 1 + k % 2);
+		struct trim_bounds *t = trim_bounds_new(ns, 0);
+		CHECK(t != NULL);
+		for (dir = 0; t && dir < 2; dir++) {
+			REAL x[400];
+			int r[800], n = mixed_lines(t, dir, x, 400);
+			trim_bounds_ranges(t, dir, x, n, r);
+			for (i = 0; i < n; i++) {
+				int lo, hi;
+				trim_bounds_range(t, dir, x[i], x[i + 1], &lo,
+				    &hi);
+				same &= lo == r[2 * i] && hi == r[2 * i + 1];
+			}
+		}
+		trim_bounds_free(t);
+		ts_free(ns);
+	}
+	CHECK(same);
+}
+
+/* A surface whose bounds overflow into NaN (control points near the
+ * largest double, of both signs) certifies nothing: the tessellation's
+ * bound is infinite, never a number, on the table's path for NaN. */
+static void
+grid_nan_bounds_certify_nothing(void)
+{
+	nurbs_surface *ns = ts_random(3, 3, 6, 6, 1, 1);
+	struct trim_bounds *t;
+	Trimmed_surface_t *ts = NULL;
+	Trim_par_t par;
+	int i;
+	for (i = 1; i <= 36; i++) {
+		ns->cp[i].x = (i % 2 ? 1.7e308 : -1.7e308) * ts_rand();
+		ns->cp[i].w = 1.0;
+	}
+	t = trim_bounds_new(ns, 0);
+	CHECK(t != NULL);
+	CHECK(t && t->rect_nan);
+	Trim_set_params(_TRIM_UNIFORM, 9, 7, 0.0, 0.1, &par);
+	CHECK_INT(Trim_nurbs_triangulation(ns, &par, &ts), 0);
+	CHECK(ts && Trim_surface_bound(ts) == HUGE_VAL);
+	if (ts)
+		Trim_delete_surface(ts);
+	trim_bounds_free(t);
+	ts_free(ns);
+}
+
 static void
 grid_uniform_too_many_knots(void)
 {
@@ -641,7 +757,10 @@ main(void)
 	TL_RUN(grid_adaptive_flat_needs_only_knots);
 	TL_RUN(grid_adaptive_plan_is_reference);
 	TL_RUN(grid_uniform_contains_knots);
+	TL_RUN(grid_uniform_table_is_uniform);
 	TL_RUN(grid_uniform_too_many_knots);
+	TL_RUN(grid_ranges_walk_is_search);
+	TL_RUN(grid_nan_bounds_certify_nothing);
 	TL_RUN(grid_insert_keeps_order);
 	return tl_done();
 }
