@@ -103,9 +103,10 @@ trim_max_int(int a, int b)
 /* The unique edges of res's triangles into res->seg / res->nseg, ordered
  * by their smaller end.  start[0 .. npt + 1] holds how many triangle
  * sides have each vertex as their smaller end (counted as the triangles
- * were renumbered); it is used up and freed here, in every case.
- * Returns 0 or -1 (out of memory). */
-int trim_tri_unique_edges(struct trim_tri_result *res, int *start);
+ * were renumbered); it is used up here.  stamp: scratch of npt + 2 ints.
+ * Both stay the caller's.  Returns 0 or -1 (out of memory). */
+int trim_tri_unique_edges(struct trim_tri_result *res, int *start,
+                          int *stamp);
 
 /* Room for more triangles: 0, or -1 (out->failed set). */
 int trim_tri_grow(struct trim_tri_out *out);

@@ -5,6 +5,7 @@
 #include "config.h"
 
 #include <stdlib.h>
+#include <string.h>
 
 #include "core/triangulate-cut.h"
 
@@ -12,18 +13,23 @@
  * bucket of its smaller end, as the larger one, and each bucket drops
  * its repeats with a stamp (an interior edge comes twice, once from
  * each side).  Edges come out ordered by their smaller end; a vertex of
- * high degree (a fan centre) costs its degree, not its square.  Memory:
- * one int per triangle side and two per vertex. */
+ * high degree (a fan centre) costs its degree, not its square.  The
+ * buckets live in the top of the edge array: edge k is written at most
+ * as far as bucket entry k has been read, which lies far above it, so
+ * one block serves both (2 ints per triangle side, 2 per vertex). */
 int
-trim_tri_unique_edges(struct trim_tri_result *res, int *start)
+trim_tri_unique_edges(struct trim_tri_result *res, int *start, int *stamp)
 {
 	int n = res->npt, t, k, nseg = 0, ntri = res->ntri;
-	int *stamp = calloc((size_t)n + 2, sizeof *stamp);
-	int *big = malloc((size_t)(3 * ntri + 1) * sizeof *big);
+	size_t nsides = 3 * (size_t)ntri;
 	const Polvert_t *tri = res->tri;
-	Poledge_t *seg;
-	if (!stamp || !big)
-		goto fail;
+	Poledge_t *seg = malloc((nsides + 2) * sizeof *seg);
+	int *big;
+	if (!seg)
+		return -1;
+	/* Entry e at int nsides + 4 + e; edge k (k <= e + 1) ends at int
+	 * 2 k + 1 < nsides + 4 + e. */
+	big = &seg[0][0] + nsides + 4;
 	for (k = 1; k <= n + 1; k++)
 		start[k] += start[k - 1];
 	/* start[v] ends v's bucket; filling backwards leaves it at its
@@ -34,9 +40,7 @@ trim_tri_unique_edges(struct trim_tri_result *res, int *start)
 		big[--start[trim_min_int(b, c)]] = trim_max_int(b, c);
 		big[--start[trim_min_int(c, a)]] = trim_max_int(c, a);
 	}
-	seg = malloc((size_t)(3 * ntri + 2) * sizeof *seg);
-	if (!seg)
-		goto fail;
+	memset(stamp, 0, ((size_t)n + 2) * sizeof *stamp);
 	for (k = 1; k <= n; k++) {
 		int e, end = start[k + 1];
 		for (e = start[k]; e < end; e++) {
@@ -49,18 +53,11 @@ trim_tri_unique_edges(struct trim_tri_result *res, int *start)
 			seg[nseg][1] = v;
 		}
 	}
-	free(start);
-	free(stamp);
-	free(big);
-	/* Give back the room of the edges that came twice. */
+	/* Give back the room of the buckets and of the edges that came
+	 * twice. */
 	res->seg = realloc(seg, (size_t)(nseg + 1) * sizeof *seg);
 	if (!res->seg)
 		res->seg = seg;
 	res->nseg = nseg;
 	return 0;
-fail:
-	free(start);
-	free(stamp);
-	free(big);
-	return -1;
 }

@@ -77,6 +77,8 @@ struct tri_ctx {
 	int caprp2;
 	REAL *old;                /* old U (onu values), then old V */
 	int onu, onv, capold;
+	int *rbuf;                /* recut_loops()'s tables */
+	int caprbuf;
 };
 
 /* ------------------------------------------------------------------
@@ -571,11 +573,20 @@ recut_loops(struct tri_ctx *c)
 {
 	struct recut r;
 	struct trim_rpt *old = c->rp;
-	int oldcap = c->caprp, rc, nbu = 4 * c->nu, nbv = 4 * c->nv;
-	int *buf = malloc((size_t)(c->onu + c->onv + nbu + nbv + 2) *
-	                  sizeof *buf);
-	if (!buf)
-		return trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
+	int oldcap = c->caprp, rc, nbu = 4 * c->nu, nbv = 4 * c->nv, *buf;
+	int need = c->onu + c->onv + nbu + nbv + 2;
+	if (need > c->caprbuf) {
+		/* Kept for the next round, with room for its lines. */
+		free(c->rbuf);
+		c->caprbuf = need + 256;
+		c->rbuf = malloc((size_t)c->caprbuf * sizeof *c->rbuf);
+		if (!c->rbuf) {
+			c->caprbuf = 0;
+			return trim_error_set(_TRIM_ERR_GENERIC,
+			                      "out of memory");
+		}
+	}
+	buf = c->rbuf;
 	r.old = old;
 	r.mapu = buf;
 	r.mapv = buf + c->onu;
@@ -593,7 +604,6 @@ recut_loops(struct tri_ctx *c)
 	rc = recut_loops_with(c, &r);
 	c->rp2 = old;
 	c->caprp2 = oldcap;
-	free(buf);
 	return rc;
 }
 
@@ -620,13 +630,35 @@ struct contact {
 	REAL coord;
 };
 
+/* By edge, then coord, then id: ids grow along the loops, so this is
+ * the order a stable sort by edge and coord gives (contacts equal in
+ * all three are alike), whatever the sort. */
 static int
 contact_cmp(const void *a, const void *b)
 {
 	const struct contact *p = a, *q = b;
 	if (p->edge != q->edge)
 		return p->edge < q->edge ? -1 : 1;
-	return p->coord < q->coord ? -1 : (p->coord > q->coord ? 1 : 0);
+	if (p->coord != q->coord)
+		return p->coord < q->coord ? -1 : 1;
+	return (p->id > q->id) - (p->id < q->id);
+}
+
+/* Few contacts (the usual case) are sorted in place; many by qsort. */
+static void
+sort_contacts(struct contact *ct, int n)
+{
+	int i, j;
+	if (n > 32) {
+		qsort(ct, (size_t)n, sizeof *ct, contact_cmp);
+		return;
+	}
+	for (i = 1; i < n; i++) {
+		struct contact t = ct[i];
+		for (j = i; j > 0 && contact_cmp(&ct[j - 1], &t) > 0; j--)
+			ct[j] = ct[j - 1];
+		ct[j] = t;
+	}
 }
 
 /* Domain segment of grid edge e. */
@@ -656,7 +688,8 @@ struct check_state {
 	int *count;             /* contacts per edge */
 	int capcount;           /* room of count */
 	struct contact *ct;     /* contacts on bad edges */
-	int nct;
+	int nct, capct;         /* kept from round to round, as are */
+	int capbad;             /* bad_seg and ins */
 	struct insertion *ins;
 	int nins, capins;
 	int nbad;
@@ -709,16 +742,20 @@ static int
 collect_bad(struct tri_ctx *c, struct check_state *s, int nbad)
 {
 	int k, i, id = 0, nct = 0;
-	if (nbad == 0) {
-		s->ct = malloc(sizeof *s->ct);
-		return s->ct ? 0 : -1;
-	}
+	if (nbad == 0)
+		return 0;
 	for (i = 0; i < c->nrp; i++)
 		if (c->rp_edge[i] >= 0 && s->count[c->rp_edge[i]] > 1)
 			nct++;
-	s->ct = malloc((size_t)(nct + 1) * sizeof *s->ct);
-	if (!s->ct)
-		return -1;
+	if (nct + 1 > s->capct) {
+		free(s->ct);
+		s->capct = nct + 1 + nct / 2;
+		s->ct = malloc((size_t)s->capct * sizeof *s->ct);
+		if (!s->ct) {
+			s->capct = 0;
+			return -1;
+		}
+	}
 	for (k = 0; k < c->loops->nloops; k++) {
 		int f = c->loop_first[k], n = c->loop_n[k];
 		for (i = 0; i < n; i++) {
@@ -735,7 +772,7 @@ collect_bad(struct tri_ctx *c, struct check_state *s, int nbad)
 			s->nct++;
 		}
 	}
-	qsort(s->ct, (size_t)s->nct, sizeof *s->ct, contact_cmp);
+	sort_contacts(s->ct, s->nct);
 	return 0;
 }
 
@@ -784,10 +821,15 @@ record_bad(struct tri_ctx *c, struct check_state *s, int nedges, int n)
 {
 	int e;
 	s->nbad = 0;
-	free(s->bad_seg);
-	s->bad_seg = malloc((size_t)(n + 1) * sizeof *s->bad_seg);
-	if (!s->bad_seg)
-		return -1;
+	if (n + 1 > s->capbad) {
+		free(s->bad_seg);
+		s->capbad = n + 1;
+		s->bad_seg = malloc((size_t)s->capbad * sizeof *s->bad_seg);
+		if (!s->bad_seg) {
+			s->capbad = 0;
+			return -1;
+		}
+	}
 	for (e = 0; e < nedges && s->nbad < n; e++)
 		if (s->count[e] > 1)
 			edge_segment(c, e, s->bad_seg[s->nbad++]);
@@ -826,8 +868,14 @@ grid_reserve(struct tri_ctx *c, const struct check_state *s)
 static int
 refine_dense(struct tri_ctx *c, struct check_state *s)
 {
-	int ncol = c->nu - 1, ncells = ncol * (c->nv - 1), i, added = 0;
-	int *count = calloc((size_t)ncells + 1, sizeof *count);
+	int ncol = c->nu - 1, ncells = ncol * (c->nv - 1), i, added = 0, nin = 0;
+	int *count;
+	/* No cell can be dense with few points in all (the usual case). */
+	for (i = 0; i < c->nrp; i++)
+		nin += c->rp[i].ku < 0 && c->rp[i].kv < 0;
+	if (nin <= DENSE_CELL)
+		return 0;
+	count = calloc((size_t)ncells + 1, sizeof *count);
 	if (!count)
 		return 0;
 	for (i = 0; i < c->nrp; i++) {
@@ -875,35 +923,26 @@ check_round(struct tri_ctx *c, struct check_state *s, int dense)
 	} else {
 		memset(s->count, 0, (size_t)(nedges + 1) * sizeof *s->count);
 	}
-	s->ct = NULL;
 	s->nct = 0;
 	s->nins = 0;
 	if (!s->count)
 		return trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
 	nbad = count_contacts(c, s);
 	if (record_bad(c, s, nedges, nbad) || collect_bad(c, s, nbad) ||
-	    plan_insertions(c, s) || plan_loop_splits(c, s)) {
-		rc = trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
-		goto done;
-	}
+	    plan_insertions(c, s) || plan_loop_splits(c, s))
+		return trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
 	if (s->nins == 0) {
 		rc = s->nbad ? _TRIM_ERR_GRID : 0;
 		if (rc == 0 && dense && refine_dense(c, s))
 			rc = 1;
-		goto done;
+		return rc;
 	}
 	grid_reserve(c, s);
 	for (i = 0; i < s->nins; i++)
-		if (grid_insert(c, s->ins[i].dir, s->ins[i].x)) {
-			rc = _TRIM_ERR_GRID;
-			goto done;
-		}
+		if (grid_insert(c, s->ins[i].dir, s->ins[i].x))
+			return _TRIM_ERR_GRID;
 	ctx_grid(c);
-	rc = 1;
-done:
-	free(s->ct);
-	s->ct = NULL;
-	return rc;
+	return 1;
 }
 
 /* Hand the bad edges (recorded in the coordinates of the grid they were
@@ -911,9 +950,10 @@ done:
 static int
 fail_grid(struct check_state *s, struct trim_tri_result *res, int rounds)
 {
-	res->bad = s->bad_seg;
+	res->bad = s->bad_seg ? s->bad_seg : malloc(sizeof *res->bad);
 	res->nbad = s->nbad;
 	s->bad_seg = NULL;
+	s->capbad = 0;
 	return trim_error_set(_TRIM_ERR_GRID,
 	                      "no valid grid: %d grid edge%s still meet%s the "
 	                      "trimming curves more than once after %d "
@@ -1286,16 +1326,14 @@ emit_cells(struct tri_ctx *c, struct mesh_state *m, struct trim_tri_out *out,
 }
 
 /* Keep only the vertices the triangles use, renumbered from 1 in id
- * order.  *start gets the side counts for trim_tri_unique_edges()
- * (freed by the caller when this fails). */
+ * order.  blk: 2 (nvert + 2) zeroed ints, the renumbering map and then
+ * start, which gets the side counts for trim_tri_unique_edges(). */
 static int
 compact(struct mesh_state *m, struct trim_tri_out *out,
-        struct trim_tri_result *res, int **start)
+        struct trim_tri_result *res, int *blk)
 {
-	int *map = calloc((size_t)m->nvert + 1, sizeof *map), v, t;
+	int *map = blk, *start = blk + m->nvert + 2, v, t;
 	Polvert_t *tri = out->tri;
-	if (!map)
-		return -1;
 	for (t = 1; t <= out->ntri; t++) {
 		map[tri[t][0]] = 1;
 		map[tri[t][1]] = 1;
@@ -1304,10 +1342,8 @@ compact(struct mesh_state *m, struct trim_tri_out *out,
 	/* The points in one pass, into room for all vertices that is
 	 * given back after (the used ones are most of them). */
 	res->pt = malloc((size_t)(m->nvert + 1) * sizeof *res->pt);
-	if (!res->pt) {
-		free(map);
+	if (!res->pt)
 		return -1;
-	}
 	res->pt[0].x = res->pt[0].y = 0.0;
 	res->npt = 0;
 	res->ntrim_points = 0;
@@ -1326,24 +1362,17 @@ compact(struct mesh_state *m, struct trim_tri_out *out,
 	}
 	/* Renumbered, the triangles' sides are counted by their smaller
 	 * end, for trim_tri_unique_edges(). */
-	*start = calloc((size_t)res->npt + 2, sizeof **start);
-	if (!*start) {
-		free(map);
-		return -1;
-	}
 	for (t = 1; t <= out->ntri; t++) {
 		int a = map[tri[t][0]], b = map[tri[t][1]], c = map[tri[t][2]];
 		tri[t][0] = a;
 		tri[t][1] = b;
 		tri[t][2] = c;
-		(*start)[trim_min_int(a, b)]++;
-		(*start)[trim_min_int(b, c)]++;
-		(*start)[trim_min_int(c, a)]++;
+		start[trim_min_int(a, b)]++;
+		start[trim_min_int(b, c)]++;
+		start[trim_min_int(c, a)]++;
 	}
-	if (!out->tri && !(out->tri = calloc(1, sizeof *out->tri))) {
-		free(map);
+	if (!out->tri && !(out->tri = calloc(1, sizeof *out->tri)))
 		return -1;
-	}
 	memset(out->tri[0], 0, sizeof out->tri[0]);
 	/* The room made for the estimate goes back. */
 	if (out->cap > out->ntri + 1) {
@@ -1355,7 +1384,6 @@ compact(struct mesh_state *m, struct trim_tri_out *out,
 	res->tri = out->tri;
 	res->ntri = out->ntri;
 	out->tri = NULL;
-	free(map);
 	return 0;
 }
 
@@ -1432,7 +1460,7 @@ build_mesh(struct tri_ctx *c, struct trim_tri_result *res)
 	struct mesh_state m;
 	struct trim_tri_out out;
 	struct trim_cell_scratch scratch;
-	int *start = NULL;
+	int *blk = NULL;
 	int ncells = (c->nu - 1) * (c->nv - 1), rc = -1;
 	memset(&m, 0, sizeof m);
 	memset(&out, 0, sizeof out);
@@ -1479,11 +1507,13 @@ build_mesh(struct tri_ctx *c, struct trim_tri_result *res)
 	/* Only the vertices are left to number: the cut pieces and the
 	 * cell tables go first, so that they never sit beside the edge
 	 * lists (the peak of the whole tessellation). */
-	rc = compact(&m, &out, res, &start);
+	mesh_free_cells(&m);
+	blk = calloc(2 * ((size_t)m.nvert + 2), sizeof *blk);
+	rc = blk && compact(&m, &out, res, blk) == 0 ? 0 : -1;
+	/* The map is done with: its room is the edges' stamp. */
 	if (rc == 0)
-		rc = trim_tri_unique_edges(res, start);
-	else
-		free(start);
+		rc = trim_tri_unique_edges(res, blk + m.nvert + 2, blk);
+	free(blk);
 done:
 	trim_cell_scratch_free(&scratch);
 	free(out.tri);
@@ -1572,14 +1602,17 @@ trim_triangulate(const struct trim_loops *loops, Grid_par_t *g,
 	free(c.rp2);
 	free(c.pt_rp);
 	free(c.old);
+	free(c.rbuf);
 	c.rp2 = NULL;
 	c.pt_rp = NULL;
 	c.old = NULL;
+	c.rbuf = NULL;
 	rc = build_mesh(&c, res);
 done:
 	free(c.rp2);
 	free(c.pt_rp);
 	free(c.old);
+	free(c.rbuf);
 	free(c.rp);
 	free(c.loop_first);
 	free(c.loop_n);
@@ -1588,6 +1621,7 @@ done:
 	free(c.av.lut);
 	free(s.ins);
 	free(s.count);
+	free(s.ct);
 	free(s.bad_seg);
 	return rc;
 }
