@@ -281,22 +281,50 @@ fan_candidates(const point_r2 *P, int m, int cand[8])
 	return n;
 }
 
+/* A bound on what fan_quality() gives a triangle from one corner, from
+ * q, what it gave the triangle from another, when that is no
+ * orientation failure and the triangle is not tiny (its side a b at
+ * least 1e-100 long, so no product underflows to matter): the areas are
+ * within orient2d's error bound (at most 0.51 errbound len) of the true
+ * one, the lengths within 8.1 eps of each other, so the two values lie
+ * within 3.4e-16 + 2.2e-15 |q| of each other; the margin is four times
+ * that.  HUGE_VAL when there is no bound, -1 when the triangle is not
+ * counter-clockwise (from any corner: the predicate is exact). */
+static double
+other_corner_bound(double q, const point_r2 *a, const point_r2 *b)
+{
+	if (q == -1.0)
+		return -1.0;
+	if (!(fabs(b->x - a->x) >= 1e-100 || fabs(b->y - a->y) >= 1e-100))
+		return HUGE_VAL;
+	return q + 1e-14 * (1.0 + fabs(q));
+}
+
 /* The fan whose worst triangle is best, the first candidate on ties,
  * if any fan has a triangle of positive quality.  Each candidate's
- * first triangle bounds its fan; the candidate of the best bound is
- * evaluated first, and the others only as far as their bound and their
- * triangles can still beat it (which picks the fan a plain scan of the
- * candidates in order would, at a fraction of the triangles). */
+ * first triangle bounds its fan, and when every vertex is a candidate
+ * so does its last one, which is the first triangle of the fan two
+ * vertices back seen from another corner (other_corner_bound).  The
+ * candidate of the best bound is evaluated first, and the others only
+ * as far as their bound and their triangles can still beat it (which
+ * picks the fan a plain scan of the candidates in order would, at a
+ * fraction of the triangles). */
 static int
 pick_fan(const point_r2 *P, int m, const int *cand, int ncand)
 {
-	double f[FAN_MAX > 8 ? FAN_MAX : 8], bq = 0.0;
+	double f[FAN_MAX > 8 ? FAN_MAX : 8], ub[FAN_MAX > 8 ? FAN_MAX : 8];
+	double bq = 0.0;
 	int i, k, top = 0, best = -1;
-	for (i = 0; i < ncand; i++) {
-		f[i] = fan_quality(P, m, cand[i], 1, 2, 1.0, -1.0, 0);
-		if (f[i] > f[top])
-			top = i;
+	for (i = 0; i < ncand; i++)
+		f[i] = ub[i] = fan_quality(P, m, cand[i], 1, 2, 1.0, -1.0, 0);
+	for (i = 0; ncand == m && i < m; i++) {
+		int p = i >= 2 ? i - 2 : i + m - 2; /* cand[i] == i */
+		double b = other_corner_bound(f[p], &P[p], &P[i]);
+		ub[i] = b < ub[i] ? b : ub[i];
 	}
+	for (i = 1; i < ncand; i++)
+		if (ub[i] > ub[top])
+			top = i;
 	for (k = -1; k < ncand; k++) {
 		int j = k < 0 ? top : k, tie;
 		double q;
@@ -304,7 +332,7 @@ pick_fan(const point_r2 *P, int m, const int *cand, int ncand)
 			continue;
 		/* An earlier candidate wins a tie. */
 		tie = best >= 0 && j < best;
-		if (tie ? !(f[j] >= bq) : !(f[j] > bq))
+		if (tie ? !(ub[j] >= bq) : !(ub[j] > bq))
 			continue;
 		q = fan_quality(P, m, cand[j], 2, m - 1, f[j], bq, tie);
 		if (tie ? q >= bq : q > bq) {
