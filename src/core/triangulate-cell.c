@@ -51,6 +51,7 @@ struct cell_work {
 	int nch;
 	int *ch;                  /* chain indices */
 	int *sbp, *ebp, *nxt, *used; /* [nch] */
+	int *second;              /* [nch]: vertex of each chain's point 1 */
 	int *poly;                /* the scratch's, while it does not move */
 	int npoly;
 	struct trim_cell_scratch *sc;
@@ -349,9 +350,20 @@ try_fan(const point_r2 *P, const int *poly, int m, struct trim_tri_out *out)
 	int v, best = -1, k, cand[FAN_MAX > 8 ? FAN_MAX : 8], ncand = m;
 	double bq = 0.0;
 	if (m < FAN_BOUND) {
-		/* Few triangles a fan: the plain scan is cheaper. */
+		/* Few triangles a fan: the plain scan is cheaper, each fan
+		 * v >= 2 first bounded by its last triangle, the first of
+		 * fan v - 2 seen from another corner (HUGE_VAL: not
+		 * computed). */
+		double first[FAN_BOUND];
 		for (v = 0; v < m; v++) {
-			double q = fan_quality(P, m, v, 1, m - 1, 1.0, bq, 0);
+			double q;
+			first[v] = HUGE_VAL;
+			if (v >= 2 && !(other_corner_bound(first[v - 2], &P[v - 2],
+			                                   &P[v]) > bq))
+				continue;
+			q = first[v] = fan_quality(P, m, v, 1, 2, 1.0, -1.0, 0);
+			if (q > bq)
+				q = fan_quality(P, m, v, 2, m - 1, q, bq, 0);
 			if (q > bq) {
 				bq = q;
 				best = v;
@@ -591,11 +603,10 @@ choose_next(const struct trim_cut *cut, const struct cell_work *w, int k,
 	best = &cut->pos[w->bp[k + 1 < w->m ? k + 1 : 0].vid];
 	dir = w->bp[k].dir;
 	for (e = w->head[k]; e >= 0; e = w->nxt[e]) {
-		const struct trim_chain *c = &cut->chain[w->ch[e]];
 		const point_r2 *A;
 		if (w->used[e] && e != q0)
 			continue;
-		A = &cut->pos[cut->rp_vid[chain_rp(cut, c, 1)]];
+		A = &cut->pos[w->second[e]];
 		/* Largest angle below the one we came from; on a tie a
 		 * chain wins over the cell boundary it runs along. */
 		if (angle_cmp(X, dir, A, ref) < 0 &&
@@ -621,7 +632,7 @@ trace(const struct trim_cut *cut, struct cell_work *w, int q0)
 		    poly_grow(w, c->nseg))
 			return -1;
 		/* Points first .. first + nseg - 1, cyclic in the loop. */
-		r = chain_rp(cut, c, 0);
+		r = c->first; /* chain_rp(cut, c, 0) */
 		end = cut->loop_first[c->loop] + cut->loop_n[c->loop];
 		for (s = 0; s < c->nseg; s++) {
 			w->poly[w->npoly++] = cut->rp_vid[r];
@@ -656,7 +667,7 @@ setup_chains(const struct trim_cut *cut, int cell, struct cell_work *w)
 	int q;
 	w->nch = b - a;
 	if (grow((void **)&w->sc->ints, &w->sc->capints,
-	         2 * w->m + 5 * w->nch + 1, sizeof *w->sc->ints))
+	         2 * w->m + 6 * w->nch + 1, sizeof *w->sc->ints))
 		return -1;
 	w->head = w->sc->ints;
 	w->sbp = w->head + 2 * w->m;
@@ -665,13 +676,15 @@ setup_chains(const struct trim_cut *cut, int cell, struct cell_work *w)
 	w->nxt = w->sbp + 2 * w->nch;
 	w->used = w->sbp + 3 * w->nch;
 	w->ch = w->sbp + 4 * w->nch;
+	w->second = w->sbp + 5 * w->nch;
 	for (q = 0; q < w->m; q++)
 		w->head[q] = -1, w->traversed[q] = 0;
 	for (q = 0; q < w->nch; q++) {
 		const struct trim_chain *c;
 		w->ch[q] = cut->chain_order[a + q];
 		c = &cut->chain[w->ch[q]];
-		w->sbp[q] = find_bp(cut, w, cut->rp_vid[chain_rp(cut, c, 0)]);
+		w->sbp[q] = find_bp(cut, w, cut->rp_vid[c->first]);
+		w->second[q] = cut->rp_vid[chain_rp(cut, c, 1)];
 		w->ebp[q] = find_bp(cut, w,
 		                    cut->rp_vid[chain_rp(cut, c, c->nseg)]);
 		if (w->sbp[q] < 0 || w->ebp[q] < 0)
@@ -687,9 +700,10 @@ setup_chains(const struct trim_cut *cut, int cell, struct cell_work *w)
 static void
 work_init(const struct trim_cut *cut, struct cell_work *w)
 {
-	memset(w, 0, sizeof *w);
+	/* The rest is set by build_boundary() and setup_chains(). */
 	w->sc = cut->scratch;
 	w->poly = w->sc->poly;
+	w->npoly = 0;
 }
 
 void
