@@ -171,6 +171,68 @@ fan_ties_go_to_the_first(void)
 	}
 }
 
+/* A cut cell: the unit square cut by a nearly straight trim arc of n
+ * points from its left side to its right one (bulge: its sagitta),
+ * keeping the part above (the arc, then the top corners) or below (the
+ * bottom corners, then the arc backwards). */
+static int
+cut_cell(point_r2 *P, int n, double bulge, int above)
+{
+	double a = 0.2 + 0.6 * ts_rand(), b = 0.2 + 0.6 * ts_rand();
+	int i, m = 0;
+	if (!above) {
+		P[m].x = 0, P[m++].y = 0;
+		P[m].x = 1, P[m++].y = 0;
+	}
+	for (i = 0; i < n; i++) {
+		int k = above ? i : n - 1 - i;
+		double t = (double)k / (n - 1);
+		P[m].x = t;
+		P[m++].y = a + (b - a) * t + 4 * bulge * t * (1 - t);
+	}
+	if (above) {
+		P[m].x = 1, P[m++].y = 1;
+		P[m].x = 0, P[m++].y = 1;
+	}
+	return m;
+}
+
+/* Cut cells with nearly collinear trim points, where a fan and the fan
+ * with the same triangles from other corners differ by rounding alone
+ * (the bounds that skip fans work within such margins), and quads that
+ * are nearly squares, whose two diagonals are nearly as good. */
+static void
+fan_near_ties(void)
+{
+	point_r2 P[MAXN];
+	int k, wrong = 0, invalid = 0, fans = 0;
+	for (k = 0; k < 4000; k++) {
+		int m, ok, got, want, i;
+		if (k % 4 == 3) {
+			static const point_r2 sq[4] = {
+				{ 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
+			for (i = 0, m = 4; i < 4; i++) {
+				P[i].x = sq[(i + k) % 4].x + 1e-9 * ts_rand();
+				P[i].y = sq[(i + k) % 4].y + 1e-9 * ts_rand();
+			}
+		} else {
+			double bulge = (k % 3 ? 1e-3 : 1e-9) *
+			               (ts_rand() - 0.5);
+			m = cut_cell(P, 2 + k % 11, bulge, k % 2);
+		}
+		got = clip_and_check(P, m, &ok);
+		invalid += !ok;
+		want = ref_fan(P, m);
+		if (want >= 0) {
+			wrong += got != want;
+			fans++;
+		}
+	}
+	CHECK_INT(invalid, 0);
+	CHECK_INT(wrong, 0);
+	CHECK(fans > 2000);
+}
+
 /* Polygons too big for every candidate (fans from extreme vertices) or
  * without any fan (ear clipping): still valid. */
 static void
@@ -211,6 +273,7 @@ main(void)
 {
 	TL_RUN(fan_is_the_best_one);
 	TL_RUN(fan_ties_go_to_the_first);
+	TL_RUN(fan_near_ties);
 	TL_RUN(big_and_fanless_polygons_valid);
 	return tl_done();
 }
