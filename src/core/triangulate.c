@@ -278,7 +278,7 @@ first_line(const struct trim_rpt *P, const struct trim_rpt *Q, REAL ux,
 
 /* Emit the crossings of segment P->Q with the grid, in order. */
 static int
-cut_segment(struct tri_ctx *c, const struct trim_rpt *P,
+cut_segment_lines(struct tri_ctx *c, const struct trim_rpt *P,
             const struct trim_rpt *Q, const int below[2])
 {
 	const REAL *U = c->U, *V = c->V;
@@ -348,6 +348,22 @@ cut_segment(struct tri_ctx *c, const struct trim_rpt *P,
 	}
 }
 
+/* cut_segment_lines(), or nothing for a segment between two points
+ * inside one cell (most segments of finely sampled trims), where it
+ * would find no line ahead before Q either way.  (Below the first line
+ * line_below() says 0 too, and there the search would not agree.) */
+static inline int
+cut_segment(struct tri_ctx *c, const struct trim_rpt *P,
+            const struct trim_rpt *Q, const int below[2], const int qbelow[2])
+{
+	if (P->ku < 0 && P->kv < 0 && Q->ku < 0 && Q->kv < 0 &&
+	    below[0] == qbelow[0] && below[1] == qbelow[1] &&
+	    (below[0] > 0 || (P->x >= c->U[0] && Q->x >= c->U[0])) &&
+	    (below[1] > 0 || (P->y >= c->V[0] && Q->y >= c->V[0])))
+		return 0;
+	return cut_segment_lines(c, P, Q, below);
+}
+
 /* The grid line within SNAP of x, or -1; *below gets line_below(x). */
 static int
 snap_line(const struct axis *a, REAL x, int *below)
@@ -401,7 +417,7 @@ cut_loops(struct tri_ctx *c)
 				Q = first;
 				bq[0] = bfirst[0], bq[1] = bfirst[1];
 			}
-			if (cut_segment(c, &P, &Q, bp))
+			if (cut_segment(c, &P, &Q, bp, bq))
 				return _TRIM_ERR_GENERIC;
 			P = Q;
 			bp[0] = bq[0], bp[1] = bq[1];
@@ -536,7 +552,7 @@ recut_piece(struct tri_ctx *c, const struct recut *r, const point_r2 *p,
 	e->q = q;
 	if (push_rp(c, P.x, P.y, P.ku, P.kv))
 		return _TRIM_ERR_GENERIC;
-	return cut_segment(c, &P, &e->Q, bp);
+	return cut_segment(c, &P, &e->Q, bp, e->bq);
 }
 
 static int
