@@ -1116,10 +1116,13 @@ number_vertices(struct tri_ctx *c, struct mesh_state *m)
 	}
 	for (e = 0; e < nedges; e++)
 		estart[e + 1] += estart[e];
-	m->pos = malloc((size_t)(m->ng + nep + nin + 1) * sizeof *m->pos);
-	m->gv_trim = calloc((size_t)m->ng, 1);
-	if (!m->pos || !m->gv_trim)
+	/* gv_trim lives in pos's block, after the points. */
+	m->pos = malloc((size_t)(m->ng + nep + nin + 1) * sizeof *m->pos +
+	                (size_t)m->ng);
+	if (!m->pos)
 		return -1;
+	m->gv_trim = (unsigned char *)(m->pos + m->ng + nep + nin + 1);
+	memset(m->gv_trim, 0, (size_t)m->ng);
 	for (i = 0; i < c->nrp; i++) {
 		e = c->rp_edge[i];
 		if (e >= 0) {
@@ -1403,7 +1406,7 @@ compact(struct mesh_state *m, struct trim_tri_out *out,
 	return 0;
 }
 
-/* Everything but the vertices (pos, gv_trim); NULLs left behind. */
+/* Everything but the vertices (pos, with gv_trim); NULLs left behind. */
 static void
 mesh_free_cells(struct mesh_state *m)
 {
@@ -1423,7 +1426,6 @@ mesh_free(struct mesh_state *m)
 {
 	mesh_free_cells(m);
 	free(m->pos);
-	free(m->gv_trim);
 	m->pos = NULL;
 	m->gv_trim = NULL;
 }
@@ -1569,8 +1571,9 @@ trim_triangulate(const struct trim_loops *loops, Grid_par_t *g,
 	if (g->nu > _TRIM_MAXISO || g->nv > _TRIM_MAXISO)
 		c.maxiso = (g->nu > g->nv ? g->nu : g->nv) + _TRIM_MAXISO;
 	ctx_grid(&c);
-	c.loop_first = malloc((size_t)(loops->nloops + 1) * sizeof(int));
-	c.loop_n = malloc((size_t)(loops->nloops + 1) * sizeof(int));
+	/* loop_n lives in loop_first's block. */
+	c.loop_first = malloc(2 * ((size_t)loops->nloops + 1) * sizeof(int));
+	c.loop_n = c.loop_first ? c.loop_first + loops->nloops + 1 : NULL;
 	c.pt_rp = malloc((size_t)(loops->npts + 1) * sizeof(int));
 	if (!c.loop_first || !c.loop_n || !c.pt_rp) {
 		rc = trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
@@ -1631,7 +1634,6 @@ done:
 	free(c.rbuf);
 	free(c.rp);
 	free(c.loop_first);
-	free(c.loop_n);
 	free(c.rp_edge);
 	free(c.au.lut);
 	free(c.av.lut);
