@@ -279,7 +279,7 @@ first_line(const struct trim_rpt *P, const struct trim_rpt *Q, REAL ux,
 /* Emit the crossings of segment P->Q with the grid, in order. */
 static int
 cut_segment_lines(struct tri_ctx *c, const struct trim_rpt *P,
-            const struct trim_rpt *Q, const int below[2])
+                  const struct trim_rpt *Q, const int below[2])
 {
 	const REAL *U = c->U, *V = c->V;
 	int sx = (Q->x > P->x) - (Q->x < P->x), sy = (Q->y > P->y) - (Q->y < P->y);
