@@ -715,6 +715,53 @@ trim_cell_scratch_free(struct trim_cell_scratch *s)
 	memset(s, 0, sizeof *s);
 }
 
+/* The usual cut cell: one chain, from one boundary point to another.
+ * Its polygon is the one trace() gives (the chain, then the boundary
+ * from the chain's end on to its start, where the chain is taken: the
+ * same two angle tests decide that), without the chain tables.  Returns
+ * 1 when the cell is not of this kind or the angles refuse the chain
+ * (trace() then decides), else what trim_cut_cell() returns. */
+static int
+single_chain(const struct trim_cut *cut, int cell, struct cell_work *w,
+             struct trim_tri_out *out, int side_status[4])
+{
+	const struct trim_chain *c =
+	    &cut->chain[cut->chain_order[cut->cell_chain_start[cell]]];
+	int sbp = find_bp(cut, w, cut->rp_vid[c->first]);
+	int ebp = find_bp(cut, w, cut->rp_vid[chain_rp(cut, c, c->nseg)]);
+	int m = w->m, k, s, r, end, walk;
+	const point_r2 *X, *A, *ref, *best;
+	if (sbp < 0 || ebp < 0 || sbp == ebp)
+		return 1;
+	X = &cut->pos[w->bp[sbp].vid];
+	A = &cut->pos[cut->rp_vid[chain_rp(cut, c, 1)]];
+	ref = &cut->pos[w->bp[sbp > 0 ? sbp - 1 : m - 1].vid];
+	best = &cut->pos[w->bp[sbp + 1 < m ? sbp + 1 : 0].vid];
+	if (!(angle_cmp(X, w->bp[sbp].dir, A, ref) < 0 &&
+	      angle_cmp(X, w->bp[sbp].dir, A, best) >= 0))
+		return 1;
+	walk = sbp > ebp ? sbp - ebp : sbp - ebp + m; /* ebp .. sbp - 1 */
+	if (c->nseg + walk > w->sc->cappoly && poly_grow(w, c->nseg + walk))
+		return -1;
+	r = c->first;
+	end = cut->loop_first[c->loop] + cut->loop_n[c->loop];
+	for (s = 0; s < c->nseg; s++) {
+		w->poly[w->npoly++] = cut->rp_vid[r];
+		r = r + 1 < end ? r + 1 : cut->loop_first[c->loop];
+	}
+	for (k = ebp, s = 0; s < walk; s++) {
+		w->poly[w->npoly++] = w->bp[k].vid;
+		k = k + 1 < m ? k + 1 : 0;
+	}
+	if (trim_ear_clip(cut->pos, w->poly, w->npoly, out))
+		return -1;
+	for (s = 0; s < 4; s++) {
+		int d = w->side_first[s] - ebp;
+		side_status[s] = (d < 0 ? d + m : d) < walk ? 1 : 2;
+	}
+	return 0;
+}
+
 int
 trim_cut_cell(const struct trim_cut *cut, int cell, struct trim_tri_out *out,
               int side_status[4])
@@ -722,7 +769,17 @@ trim_cut_cell(const struct trim_cut *cut, int cell, struct trim_tri_out *out,
 	struct cell_work w;
 	int i = cell % cut->ncol, j = cell / cut->ncol, q, s;
 	work_init(cut, &w);
-	if (build_boundary(cut, i, j, &w) || setup_chains(cut, cell, &w)) {
+	if (build_boundary(cut, i, j, &w)) {
+		out->failed = 1;
+		return -1;
+	}
+	if (cut->cell_chain_start[cell + 1] - cut->cell_chain_start[cell] == 1 &&
+	    (q = single_chain(cut, cell, &w, out, side_status)) != 1) {
+		if (q)
+			out->failed = 1;
+		return q;
+	}
+	if (setup_chains(cut, cell, &w)) {
 		out->failed = 1;
 		return -1;
 	}
