@@ -478,15 +478,15 @@ put_side(const struct trim_cut *cut, struct bpoint *bp, int k, int corner,
 	return k;
 }
 
-/* The boundary of cell (i, j), counter-clockwise from its lower-left
- * corner; grid vertex (i, j) has id i * nv + j.  Its size is known from
- * the edges' point counts, so it is filled in place. */
-static int
-build_boundary(const struct trim_cut *cut, int i, int j, struct cell_work *w)
+/* The frame of cell (i, j): its corners (grid vertex (i, j) has id
+ * i * nv + j), its sides' grid edges, where each side starts in the
+ * boundary (counter-clockwise from the lower-left corner) and its size
+ * w->m, known from the edges' point counts. */
+static void
+build_frame(const struct trim_cut *cut, int i, int j, struct cell_work *w)
 {
-	struct trim_cell_scratch *sc = cut->scratch;
 	const int *vs = cut->edge_vstart;
-	int nv = cut->nv, nu = cut->nu, s, m = 4;
+	int nv = cut->nv, nu = cut->nu, s, m = 0;
 	w->corner[0] = i * nv + j;
 	w->corner[1] = (i + 1) * nv + j;
 	w->corner[2] = (i + 1) * nv + j + 1;
@@ -495,17 +495,41 @@ build_boundary(const struct trim_cut *cut, int i, int j, struct cell_work *w)
 	w->edge[1] = (i + 1) * (nv - 1) + j;           /* right */
 	w->edge[2] = cut->nve + (j + 1) * (nu - 1) + i; /* top */
 	w->edge[3] = i * (nv - 1) + j;                 /* left */
-	for (s = 0; s < 4; s++)
-		m += vs[w->edge[s] + 1] - vs[w->edge[s]];
-	if (grow(&sc->bp, &sc->capbp, m, sizeof *w->bp))
+	for (s = 0; s < 4; s++) {
+		w->side_first[s] = m;
+		m += 1 + vs[w->edge[s] + 1] - vs[w->edge[s]];
+	}
+	w->m = m;
+}
+
+/* Vertex and side of boundary point k of the frame, without the
+ * boundary (the inverse of find_bp()). */
+static inline int
+frame_vid(const struct trim_cut *cut, const struct cell_work *w, int k,
+          int *side)
+{
+	int s = k >= w->side_first[2] ? (k >= w->side_first[3] ? 3 : 2)
+	                              : (k >= w->side_first[1] ? 1 : 0);
+	int o = k - w->side_first[s];
+	*side = s;
+	if (o == 0)
+		return w->corner[s];
+	return s < 2 ? cut->edge_vstart[w->edge[s]] + o - 1
+	             : cut->edge_vstart[w->edge[s] + 1] - o;
+}
+
+/* The boundary of a frame, filled in place. */
+static int
+build_boundary(const struct trim_cut *cut, struct cell_work *w)
+{
+	struct trim_cell_scratch *sc = cut->scratch;
+	int s, k = 0;
+	if (grow(&sc->bp, &sc->capbp, w->m, sizeof *w->bp))
 		return -1;
 	w->bp = sc->bp;
-	w->m = 0;
-	for (s = 0; s < 4; s++) {
-		w->side_first[s] = w->m;
-		w->m = put_side(cut, w->bp, w->m, w->corner[s], w->edge[s], s,
-		                s >= 2);
-	}
+	for (s = 0; s < 4; s++)
+		k = put_side(cut, w->bp, k, w->corner[s], w->edge[s], s,
+		             s >= 2);
 	return 0;
 }
 
@@ -729,16 +753,15 @@ single_chain(const struct trim_cut *cut, int cell, struct cell_work *w,
 	    &cut->chain[cut->chain_order[cut->cell_chain_start[cell]]];
 	int sbp = find_bp(cut, w, cut->rp_vid[c->first]);
 	int ebp = find_bp(cut, w, cut->rp_vid[chain_rp(cut, c, c->nseg)]);
-	int m = w->m, k, s, r, end, walk;
+	int m = w->m, k, s, r, end, walk, dir, side;
 	const point_r2 *X, *A, *ref, *best;
 	if (sbp < 0 || ebp < 0 || sbp == ebp)
 		return 1;
-	X = &cut->pos[w->bp[sbp].vid];
+	X = &cut->pos[frame_vid(cut, w, sbp, &dir)];
 	A = &cut->pos[cut->rp_vid[chain_rp(cut, c, 1)]];
-	ref = &cut->pos[w->bp[sbp > 0 ? sbp - 1 : m - 1].vid];
-	best = &cut->pos[w->bp[sbp + 1 < m ? sbp + 1 : 0].vid];
-	if (!(angle_cmp(X, w->bp[sbp].dir, A, ref) < 0 &&
-	      angle_cmp(X, w->bp[sbp].dir, A, best) >= 0))
+	ref = &cut->pos[frame_vid(cut, w, sbp > 0 ? sbp - 1 : m - 1, &side)];
+	best = &cut->pos[frame_vid(cut, w, sbp + 1 < m ? sbp + 1 : 0, &side)];
+	if (!(angle_cmp(X, dir, A, ref) < 0 && angle_cmp(X, dir, A, best) >= 0))
 		return 1;
 	walk = sbp > ebp ? sbp - ebp : sbp - ebp + m; /* ebp .. sbp - 1 */
 	if (c->nseg + walk > w->sc->cappoly && poly_grow(w, c->nseg + walk))
@@ -750,7 +773,7 @@ single_chain(const struct trim_cut *cut, int cell, struct cell_work *w,
 		r = r + 1 < end ? r + 1 : cut->loop_first[c->loop];
 	}
 	for (k = ebp, s = 0; s < walk; s++) {
-		w->poly[w->npoly++] = w->bp[k].vid;
+		w->poly[w->npoly++] = frame_vid(cut, w, k, &side);
 		k = k + 1 < m ? k + 1 : 0;
 	}
 	if (trim_ear_clip(cut->pos, w->poly, w->npoly, out))
@@ -769,17 +792,14 @@ trim_cut_cell(const struct trim_cut *cut, int cell, struct trim_tri_out *out,
 	struct cell_work w;
 	int i = cell % cut->ncol, j = cell / cut->ncol, q, s;
 	work_init(cut, &w);
-	if (build_boundary(cut, i, j, &w)) {
-		out->failed = 1;
-		return -1;
-	}
+	build_frame(cut, i, j, &w);
 	if (cut->cell_chain_start[cell + 1] - cut->cell_chain_start[cell] == 1 &&
 	    (q = single_chain(cut, cell, &w, out, side_status)) != 1) {
 		if (q)
 			out->failed = 1;
 		return q;
 	}
-	if (setup_chains(cut, cell, &w)) {
+	if (build_boundary(cut, &w) || setup_chains(cut, cell, &w)) {
 		out->failed = 1;
 		return -1;
 	}
@@ -804,7 +824,8 @@ trim_cut_full_cell(const struct trim_cut *cut, int cell,
 	struct cell_work w;
 	int i = cell % cut->ncol, j = cell / cut->ncol, k, rc;
 	work_init(cut, &w);
-	if (build_boundary(cut, i, j, &w) || poly_grow(&w, w.m)) {
+	build_frame(cut, i, j, &w);
+	if (build_boundary(cut, &w) || poly_grow(&w, w.m)) {
 		out->failed = 1;
 		return -1;
 	}
