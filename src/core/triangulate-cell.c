@@ -64,6 +64,7 @@ struct cell_work {
 	int nch;
 	int *ch;                  /* chain indices */
 	int *sbp, *ebp, *nxt, *used; /* [nch] */
+	int *second;              /* [nch]: vertex of each chain's point 1 */
 	int *poly;                /* the scratch's, while it does not move */
 	int npoly;
 	struct trim_cell_scratch *sc;
@@ -294,22 +295,50 @@ fan_candidates(const point_r2 *P, int m, int cand[8])
 	return n;
 }
 
+/* A bound on what fan_quality() gives a triangle from one corner, from
+ * q, what it gave the triangle from another, when that is no
+ * orientation failure and the triangle is not tiny (its side a b at
+ * least 1e-100 long, so no product underflows to matter): the areas are
+ * within orient2d's error bound (at most 0.51 errbound len) of the true
+ * one, the lengths within 8.1 eps of each other, so the two values lie
+ * within 3.4e-16 + 2.2e-15 |q| of each other; the margin is four times
+ * that.  HUGE_VAL when there is no bound, -1 when the triangle is not
+ * counter-clockwise (from any corner: the predicate is exact). */
+static double
+other_corner_bound(double q, const point_r2 *a, const point_r2 *b)
+{
+	if (q == -1.0)
+		return -1.0;
+	if (!(fabs(b->x - a->x) >= 1e-100 || fabs(b->y - a->y) >= 1e-100))
+		return HUGE_VAL;
+	return q + 1e-14 * (1.0 + fabs(q));
+}
+
 /* The fan whose worst triangle is best, the first candidate on ties,
- * if any fan's worst triangle has a quality above FAN_LEAST_Q.  Each candidate's
- * first triangle bounds its fan; the candidate of the best bound is
- * evaluated first, and the others only as far as their bound and their
- * triangles can still beat it (which picks the fan a plain scan of the
- * candidates in order would, at a fraction of the triangles). */
+ * if any fan's worst triangle has a quality above FAN_LEAST_Q.  Each
+ * candidate's first triangle bounds its fan, and when every vertex is a
+ * candidate so does its last one, which is the first triangle of the
+ * fan two vertices back seen from another corner (other_corner_bound).
+ * The candidate of the best bound is evaluated first, and the others
+ * only as far as their bound and their triangles can still beat it
+ * (which picks the fan a plain scan of the candidates in order would,
+ * at a fraction of the triangles). */
 static int
 pick_fan(const point_r2 *P, int m, const int *cand, int ncand)
 {
-	double f[FAN_MAX > 8 ? FAN_MAX : 8], bq = FAN_LEAST_Q;
+	double f[FAN_MAX > 8 ? FAN_MAX : 8], ub[FAN_MAX > 8 ? FAN_MAX : 8];
+	double bq = FAN_LEAST_Q;
 	int i, k, top = 0, best = -1;
-	for (i = 0; i < ncand; i++) {
-		f[i] = fan_quality(P, m, cand[i], 1, 2, 1.0, -1.0, 0);
-		if (f[i] > f[top])
-			top = i;
+	for (i = 0; i < ncand; i++)
+		f[i] = ub[i] = fan_quality(P, m, cand[i], 1, 2, 1.0, -1.0, 0);
+	for (i = 0; ncand == m && i < m; i++) {
+		int p = i >= 2 ? i - 2 : i + m - 2; /* cand[i] == i */
+		double b = other_corner_bound(f[p], &P[p], &P[i]);
+		ub[i] = b < ub[i] ? b : ub[i];
 	}
+	for (i = 1; i < ncand; i++)
+		if (ub[i] > ub[top])
+			top = i;
 	for (k = -1; k < ncand; k++) {
 		int j = k < 0 ? top : k, tie;
 		double q;
@@ -317,7 +346,7 @@ pick_fan(const point_r2 *P, int m, const int *cand, int ncand)
 			continue;
 		/* An earlier candidate wins a tie. */
 		tie = best >= 0 && j < best;
-		if (tie ? !(f[j] >= bq) : !(f[j] > bq))
+		if (tie ? !(ub[j] >= bq) : !(ub[j] > bq))
 			continue;
 		q = fan_quality(P, m, cand[j], 2, m - 1, f[j], bq, tie);
 		if (tie ? q >= bq : q > bq) {
@@ -334,9 +363,20 @@ try_fan(const point_r2 *P, const int *poly, int m, struct trim_tri_out *out)
 	int v, best = -1, k, cand[FAN_MAX > 8 ? FAN_MAX : 8], ncand = m;
 	double bq = FAN_LEAST_Q;
 	if (m < FAN_BOUND) {
-		/* Few triangles a fan: the plain scan is cheaper. */
+		/* Few triangles a fan: the plain scan is cheaper, each fan
+		 * v >= 2 first bounded by its last triangle, the first of
+		 * fan v - 2 seen from another corner (HUGE_VAL: not
+		 * computed). */
+		double first[FAN_BOUND];
 		for (v = 0; v < m; v++) {
-			double q = fan_quality(P, m, v, 1, m - 1, 1.0, bq, 0);
+			double q;
+			first[v] = HUGE_VAL;
+			if (v >= 2 && !(other_corner_bound(first[v - 2], &P[v - 2],
+			                                   &P[v]) > bq))
+				continue;
+			q = first[v] = fan_quality(P, m, v, 1, 2, 1.0, -1.0, 0);
+			if (q > bq)
+				q = fan_quality(P, m, v, 2, m - 1, q, bq, 0);
 			if (q > bq) {
 				bq = q;
 				best = v;
@@ -643,15 +683,15 @@ put_side(const struct trim_cut *cut, struct bpoint *bp, int k, int corner,
 	return k;
 }
 
-/* The boundary of cell (i, j), counter-clockwise from its lower-left
- * corner; grid vertex (i, j) has id i * nv + j.  Its size is known from
- * the edges' point counts, so it is filled in place. */
-static int
-build_boundary(const struct trim_cut *cut, int i, int j, struct cell_work *w)
+/* The frame of cell (i, j): its corners (grid vertex (i, j) has id
+ * i * nv + j), its sides' grid edges, where each side starts in the
+ * boundary (counter-clockwise from the lower-left corner) and its size
+ * w->m, known from the edges' point counts. */
+static void
+build_frame(const struct trim_cut *cut, int i, int j, struct cell_work *w)
 {
-	struct trim_cell_scratch *sc = cut->scratch;
 	const int *vs = cut->edge_vstart;
-	int nv = cut->nv, nu = cut->nu, s, m = 4;
+	int nv = cut->nv, nu = cut->nu, s, m = 0;
 	w->corner[0] = i * nv + j;
 	w->corner[1] = (i + 1) * nv + j;
 	w->corner[2] = (i + 1) * nv + j + 1;
@@ -660,17 +700,41 @@ build_boundary(const struct trim_cut *cut, int i, int j, struct cell_work *w)
 	w->edge[1] = (i + 1) * (nv - 1) + j;           /* right */
 	w->edge[2] = cut->nve + (j + 1) * (nu - 1) + i; /* top */
 	w->edge[3] = i * (nv - 1) + j;                 /* left */
-	for (s = 0; s < 4; s++)
-		m += vs[w->edge[s] + 1] - vs[w->edge[s]];
-	if (grow(&sc->bp, &sc->capbp, m, sizeof *w->bp))
+	for (s = 0; s < 4; s++) {
+		w->side_first[s] = m;
+		m += 1 + vs[w->edge[s] + 1] - vs[w->edge[s]];
+	}
+	w->m = m;
+}
+
+/* Vertex and side of boundary point k of the frame, without the
+ * boundary (the inverse of find_bp()). */
+static inline int
+frame_vid(const struct trim_cut *cut, const struct cell_work *w, int k,
+          int *side)
+{
+	int s = k >= w->side_first[2] ? (k >= w->side_first[3] ? 3 : 2)
+	                              : (k >= w->side_first[1] ? 1 : 0);
+	int o = k - w->side_first[s];
+	*side = s;
+	if (o == 0)
+		return w->corner[s];
+	return s < 2 ? cut->edge_vstart[w->edge[s]] + o - 1
+	             : cut->edge_vstart[w->edge[s] + 1] - o;
+}
+
+/* The boundary of a frame, filled in place. */
+static int
+build_boundary(const struct trim_cut *cut, struct cell_work *w)
+{
+	struct trim_cell_scratch *sc = cut->scratch;
+	int s, k = 0;
+	if (grow(&sc->bp, &sc->capbp, w->m, sizeof *w->bp))
 		return -1;
 	w->bp = sc->bp;
-	w->m = 0;
-	for (s = 0; s < 4; s++) {
-		w->side_first[s] = w->m;
-		w->m = put_side(cut, w->bp, w->m, w->corner[s], w->edge[s], s,
-		                s >= 2);
-	}
+	for (s = 0; s < 4; s++)
+		k = put_side(cut, w->bp, k, w->corner[s], w->edge[s], s,
+		             s >= 2);
 	return 0;
 }
 
@@ -768,11 +832,10 @@ choose_next(const struct trim_cut *cut, const struct cell_work *w, int k,
 	best = &cut->pos[w->bp[k + 1 < w->m ? k + 1 : 0].vid];
 	dir = w->bp[k].dir;
 	for (e = w->head[k]; e >= 0; e = w->nxt[e]) {
-		const struct trim_chain *c = &cut->chain[w->ch[e]];
 		const point_r2 *A;
 		if (w->used[e] && e != q0)
 			continue;
-		A = &cut->pos[cut->rp_vid[chain_rp(cut, c, 1)]];
+		A = &cut->pos[w->second[e]];
 		/* Largest angle below the one we came from; on a tie a
 		 * chain wins over the cell boundary it runs along. */
 		if (angle_cmp(X, dir, A, ref) < 0 &&
@@ -798,7 +861,7 @@ trace(const struct trim_cut *cut, struct cell_work *w, int q0)
 		    poly_grow(w, c->nseg))
 			return -1;
 		/* Points first .. first + nseg - 1, cyclic in the loop. */
-		r = chain_rp(cut, c, 0);
+		r = c->first; /* chain_rp(cut, c, 0) */
 		end = cut->loop_first[c->loop] + cut->loop_n[c->loop];
 		for (s = 0; s < c->nseg; s++) {
 			w->poly[w->npoly++] = cut->rp_vid[r];
@@ -833,7 +896,7 @@ setup_chains(const struct trim_cut *cut, int cell, struct cell_work *w)
 	int q;
 	w->nch = b - a;
 	if (grow((void **)&w->sc->ints, &w->sc->capints,
-	         2 * w->m + 5 * w->nch + 1, sizeof *w->sc->ints))
+	         2 * w->m + 6 * w->nch + 1, sizeof *w->sc->ints))
 		return -1;
 	w->head = w->sc->ints;
 	w->sbp = w->head + 2 * w->m;
@@ -842,13 +905,15 @@ setup_chains(const struct trim_cut *cut, int cell, struct cell_work *w)
 	w->nxt = w->sbp + 2 * w->nch;
 	w->used = w->sbp + 3 * w->nch;
 	w->ch = w->sbp + 4 * w->nch;
+	w->second = w->sbp + 5 * w->nch;
 	for (q = 0; q < w->m; q++)
 		w->head[q] = -1, w->traversed[q] = 0;
 	for (q = 0; q < w->nch; q++) {
 		const struct trim_chain *c;
 		w->ch[q] = cut->chain_order[a + q];
 		c = &cut->chain[w->ch[q]];
-		w->sbp[q] = find_bp(cut, w, cut->rp_vid[chain_rp(cut, c, 0)]);
+		w->sbp[q] = find_bp(cut, w, cut->rp_vid[c->first]);
+		w->second[q] = cut->rp_vid[chain_rp(cut, c, 1)];
 		w->ebp[q] = find_bp(cut, w,
 		                    cut->rp_vid[chain_rp(cut, c, c->nseg)]);
 		if (w->sbp[q] < 0 || w->ebp[q] < 0)
@@ -864,9 +929,10 @@ setup_chains(const struct trim_cut *cut, int cell, struct cell_work *w)
 static void
 work_init(const struct trim_cut *cut, struct cell_work *w)
 {
-	memset(w, 0, sizeof *w);
+	/* The rest is set by build_boundary() and setup_chains(). */
 	w->sc = cut->scratch;
 	w->poly = w->sc->poly;
+	w->npoly = 0;
 }
 
 void
@@ -878,6 +944,52 @@ trim_cell_scratch_free(struct trim_cell_scratch *s)
 	memset(s, 0, sizeof *s);
 }
 
+/* The usual cut cell: one chain, from one boundary point to another.
+ * Its polygon is the one trace() gives (the chain, then the boundary
+ * from the chain's end on to its start, where the chain is taken: the
+ * same two angle tests decide that), without the chain tables.  Returns
+ * 1 when the cell is not of this kind or the angles refuse the chain
+ * (trace() then decides), else what trim_cut_cell() returns. */
+static int
+single_chain(const struct trim_cut *cut, int cell, struct cell_work *w,
+             struct trim_tri_out *out, int side_status[4])
+{
+	const struct trim_chain *c =
+	    &cut->chain[cut->chain_order[cut->cell_chain_start[cell]]];
+	int sbp = find_bp(cut, w, cut->rp_vid[c->first]);
+	int ebp = find_bp(cut, w, cut->rp_vid[chain_rp(cut, c, c->nseg)]);
+	int m = w->m, k, s, r, end, walk, dir, side;
+	const point_r2 *X, *A, *ref, *best;
+	if (sbp < 0 || ebp < 0 || sbp == ebp)
+		return 1;
+	X = &cut->pos[frame_vid(cut, w, sbp, &dir)];
+	A = &cut->pos[cut->rp_vid[chain_rp(cut, c, 1)]];
+	ref = &cut->pos[frame_vid(cut, w, sbp > 0 ? sbp - 1 : m - 1, &side)];
+	best = &cut->pos[frame_vid(cut, w, sbp + 1 < m ? sbp + 1 : 0, &side)];
+	if (!(angle_cmp(X, dir, A, ref) < 0 && angle_cmp(X, dir, A, best) >= 0))
+		return 1;
+	walk = sbp > ebp ? sbp - ebp : sbp - ebp + m; /* ebp .. sbp - 1 */
+	if (c->nseg + walk > w->sc->cappoly && poly_grow(w, c->nseg + walk))
+		return -1;
+	r = c->first;
+	end = cut->loop_first[c->loop] + cut->loop_n[c->loop];
+	for (s = 0; s < c->nseg; s++) {
+		w->poly[w->npoly++] = cut->rp_vid[r];
+		r = r + 1 < end ? r + 1 : cut->loop_first[c->loop];
+	}
+	for (k = ebp, s = 0; s < walk; s++) {
+		w->poly[w->npoly++] = frame_vid(cut, w, k, &side);
+		k = k + 1 < m ? k + 1 : 0;
+	}
+	if (trim_ear_clip(cut->pos, w->poly, w->npoly, out))
+		return -1;
+	for (s = 0; s < 4; s++) {
+		int d = w->side_first[s] - ebp;
+		side_status[s] = (d < 0 ? d + m : d) < walk ? 1 : 2;
+	}
+	return 0;
+}
+
 int
 trim_cut_cell(const struct trim_cut *cut, int cell, struct trim_tri_out *out,
               int side_status[4])
@@ -885,7 +997,14 @@ trim_cut_cell(const struct trim_cut *cut, int cell, struct trim_tri_out *out,
 	struct cell_work w;
 	int i = cell % cut->ncol, j = cell / cut->ncol, q, s;
 	work_init(cut, &w);
-	if (build_boundary(cut, i, j, &w) || setup_chains(cut, cell, &w)) {
+	build_frame(cut, i, j, &w);
+	if (cut->cell_chain_start[cell + 1] - cut->cell_chain_start[cell] == 1 &&
+	    (q = single_chain(cut, cell, &w, out, side_status)) != 1) {
+		if (q)
+			out->failed = 1;
+		return q;
+	}
+	if (build_boundary(cut, &w) || setup_chains(cut, cell, &w)) {
 		out->failed = 1;
 		return -1;
 	}
@@ -910,7 +1029,8 @@ trim_cut_full_cell(const struct trim_cut *cut, int cell,
 	struct cell_work w;
 	int i = cell % cut->ncol, j = cell / cut->ncol, k, rc;
 	work_init(cut, &w);
-	if (build_boundary(cut, i, j, &w) || poly_grow(&w, w.m)) {
+	build_frame(cut, i, j, &w);
+	if (build_boundary(cut, &w) || poly_grow(&w, w.m)) {
 		out->failed = 1;
 		return -1;
 	}
