@@ -1,5 +1,6 @@
-/* triangulate-cut.h - shared state of the triangulation's two halves
- * (internal to triangulate.c and triangulate-cell.c).
+/* triangulate-cut.h - shared state of the triangulation's parts
+ * (internal to triangulate.c: cutting and refinement, triangulate-mesh.c:
+ * the mesh, and triangulate-cell.c: one cut cell).
  *
  * Part of libtrim; see COPYING for the licence.
  */
@@ -27,6 +28,70 @@ struct trim_chain {
 	int loop;  /* the loop it belongs to */
 	int next;  /* next chain starting at the same boundary point, -1 */
 };
+
+/* One direction of the grid for fast lookups: lut[b] is a line index
+ * near the largest one at or below b / nb, so trim_index_below takes a step
+ * or two instead of a binary search. */
+struct trim_axis {
+	const REAL *X; /* 0-based iso-values */
+	int n;
+	int nb;   /* buckets; 0 when lut is missing */
+	int *lut; /* [nb + 1] */
+	int cap;  /* room of lut */
+};
+
+/* Largest k with X[k] <= x (0 when x < X[0]). */
+static inline int
+trim_index_below(const REAL *X, int n, REAL x)
+{
+	int lo = 0, hi = n - 1;
+	if (x >= X[n - 1])
+		return n - 1;
+	while (hi - lo > 1) {
+		int mid = (lo + hi) / 2;
+		if (X[mid] <= x)
+			lo = mid;
+		else
+			hi = mid;
+	}
+	return lo;
+}
+
+/* trim_index_below through the bucket table: the same answer (the search
+ * corrects whatever the table says), in O(1) for grids whose lines are
+ * not crowded into few buckets. */
+static inline __attribute__((always_inline)) int
+trim_line_below(const struct trim_axis *a, REAL x)
+{
+	const REAL *X = a->X;
+	int k, n = a->n;
+	if (!a->nb || !(x >= 0.0) || !(x < 1.0))
+		return trim_index_below(X, n, x);
+	k = a->lut[(int)(x * a->nb)];
+	while (k > 0 && X[k] > x)
+		k--;
+	while (k + 1 < n && X[k + 1] <= x)
+		k++;
+	return k;
+}
+
+/* The trims cut at the final grid, from which the mesh is built. */
+struct trim_refined {
+	const struct trim_loops *loops;
+	const REAL *U, *V; /* iso-values, 0-based */
+	int nu, nv;
+	const struct trim_rpt *rp; /* the cut loops' points */
+	int nrp;
+	const int *loop_first, *loop_n; /* each loop's points in rp */
+	const int *rp_edge;        /* grid edge of each point, or -1 */
+	const struct trim_axis *au, *av; /* lookups on U and V */
+};
+
+/* Stage 3: the domain mesh of r into res (points, triangles, edges,
+ * cells used).  Returns 0, _TRIM_ERR_GRID (a cut cell could not be
+ * triangulated) or _TRIM_ERR_GENERIC (out of memory), error set. */
+int trim_tri_build_mesh(const struct trim_refined *r,
+                        struct trim_tri_result *res);
 
 /* Growable triangle output, 1-based as the guide's arrays: triangle k
  * (1 <= k <= ntri) is tri[k] = { a, b, c, 0 }; cap counts element 0. */

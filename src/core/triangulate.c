@@ -1,5 +1,5 @@
-/* triangulate.c - cutting the trims at the grid, refining the grid, and
- * assembling the domain mesh.
+/* triangulate.c - cutting the trims at the grid and refining the grid;
+ * the domain mesh is assembled in triangulate-mesh.c.
  *
  * Part of libtrim; see COPYING for the licence.
  *
@@ -16,9 +16,10 @@
  *     contacts (the guide's _TRIM_ERR_GRID rule, fixed locally instead of
  *     failing); repeat from 1, cutting again only the pieces of trim
  *     near the inserted lines.
- *  3. mesh: points on grid edges are shared by the two cells of the edge;
- *     cells with chains are clipped (triangulate-cell.c), cells without
- *     inherit active/removed from a neighbour, by flood fill.
+ *  3. mesh (triangulate-mesh.c): points on grid edges are shared by the
+ *     two cells of the edge; cells with chains are clipped
+ *     (triangulate-cell.c), cells without inherit active/removed from a
+ *     neighbour, by flood fill.
  * Every stage is linear in grid cells plus trim points (sorting is by
  * buckets), so the whole is.
  */
@@ -45,17 +46,6 @@
  * any tolerance. */
 #define SNAP 1e-12
 
-/* One direction of the grid for fast lookups: lut[b] is a line index
- * near the largest one at or below b / nb, so index_below takes a step
- * or two instead of a binary search. */
-struct axis {
-	const REAL *X; /* 0-based iso-values */
-	int n;
-	int nb;   /* buckets; 0 when lut is missing */
-	int *lut; /* [nb + 1] */
-	int cap;  /* room of lut */
-};
-
 struct tri_ctx {
 	const struct trim_loops *loops;
 	Grid_par_t *g;
@@ -68,7 +58,7 @@ struct tri_ctx {
 	int *loop_first, *loop_n; /* refined loops */
 	int *rp_edge;             /* edge of each refined point, or -1 */
 	int caprp_edge;
-	struct axis au, av;       /* lookups on U and V */
+	struct trim_axis au, av;       /* lookups on U and V */
 	/* For cutting again after a refinement round: where each trim
 	 * point's piece starts in rp, a second buffer, and the grid the
 	 * pieces were cut against. */
@@ -85,43 +75,8 @@ struct tri_ctx {
  * Grid lookups.
  * ---------------------------------------------------------------- */
 
-/* Largest k with X[k] <= x (0 when x < X[0]). */
-static int
-index_below(const REAL *X, int n, REAL x)
-{
-	int lo = 0, hi = n - 1;
-	if (x >= X[n - 1])
-		return n - 1;
-	while (hi - lo > 1) {
-		int mid = (lo + hi) / 2;
-		if (X[mid] <= x)
-			lo = mid;
-		else
-			hi = mid;
-	}
-	return lo;
-}
-
-/* index_below through the bucket table: the same answer (the search
- * corrects whatever the table says), in O(1) for grids whose lines are
- * not crowded into few buckets. */
-static inline __attribute__((always_inline)) int
-line_below(const struct axis *a, REAL x)
-{
-	const REAL *X = a->X;
-	int k, n = a->n;
-	if (!a->nb || !(x >= 0.0) || !(x < 1.0))
-		return index_below(X, n, x);
-	k = a->lut[(int)(x * a->nb)];
-	while (k > 0 && X[k] > x)
-		k--;
-	while (k + 1 < n && X[k + 1] <= x)
-		k++;
-	return k;
-}
-
 static void
-axis_set(struct axis *a, const REAL *X, int n)
+axis_set(struct trim_axis *a, const REAL *X, int n)
 {
 	int b, k = 0, nb = 4 * n;
 	int *lut = a->lut;
@@ -181,7 +136,7 @@ grid_insert(struct tri_ctx *c, int dir, REAL x)
 	REAL **a = dir ? &c->g->v : &c->g->u, *p;
 	int *n = dir ? &c->g->nv : &c->g->nu, k, j;
 	int *cap = dir ? &c->capv : &c->capu;
-	k = index_below(*a + 1, *n, x);
+	k = trim_index_below(*a + 1, *n, x);
 	if (x - (*a)[k + 1] <= SNAP || (k + 1 < *n && (*a)[k + 2] - x <= SNAP))
 		return 0;
 	if (*n >= c->maxiso || !(x > 0.0 && x < 1.0))
@@ -250,7 +205,7 @@ clamp_open(REAL x, REAL lo, REAL hi)
 
 /* The next iso-line index from coordinate x moving in direction s. */
 /* The next iso-line index moving in direction s from a point on line
- * on (or -1) whose coordinate has line_below() = below. */
+ * on (or -1) whose coordinate has trim_line_below() = below. */
 static int
 next_line(int below, int on, int s)
 {
@@ -351,7 +306,7 @@ cut_segment_lines(struct tri_ctx *c, const struct trim_rpt *P,
 /* cut_segment_lines(), or nothing for a segment between two points
  * inside one cell (most segments of finely sampled trims), where it
  * would find no line ahead before Q either way.  (Below the first line
- * line_below() says 0 too, and there the search would not agree.) */
+ * trim_line_below() says 0 too, and there the search would not agree.) */
 static inline int
 cut_segment(struct tri_ctx *c, const struct trim_rpt *P,
             const struct trim_rpt *Q, const int below[2], const int qbelow[2])
@@ -364,12 +319,12 @@ cut_segment(struct tri_ctx *c, const struct trim_rpt *P,
 	return cut_segment_lines(c, P, Q, below);
 }
 
-/* The grid line within SNAP of x, or -1; *below gets line_below(x). */
+/* The grid line within SNAP of x, or -1; *below gets trim_line_below(x). */
 static int
-snap_line(const struct axis *a, REAL x, int *below)
+snap_line(const struct trim_axis *a, REAL x, int *below)
 {
 	const REAL *X = a->X;
-	int n = a->n, k = line_below(a, x);
+	int n = a->n, k = trim_line_below(a, x);
 	*below = k;
 	if (x - X[k] <= SNAP)
 		return k;
@@ -633,10 +588,10 @@ static int
 point_edge(const struct tri_ctx *c, const struct trim_rpt *r)
 {
 	if (r->ku >= 0 && r->kv < 0)
-		return r->ku * (c->nv - 1) + line_below(&c->av, r->y);
+		return r->ku * (c->nv - 1) + trim_line_below(&c->av, r->y);
 	if (r->kv >= 0 && r->ku < 0)
 		return c->nu * (c->nv - 1) + r->kv * (c->nu - 1) +
-		       line_below(&c->au, r->x);
+		       trim_line_below(&c->au, r->x);
 	return -1;
 }
 
@@ -897,8 +852,8 @@ refine_dense(struct tri_ctx *c, struct check_state *s)
 	for (i = 0; i < c->nrp; i++) {
 		const struct trim_rpt *r = &c->rp[i];
 		if (r->ku < 0 && r->kv < 0)
-			count[line_below(&c->av, r->y) * ncol +
-			      line_below(&c->au, r->x)]++;
+			count[trim_line_below(&c->av, r->y) * ncol +
+			      trim_line_below(&c->au, r->x)]++;
 	}
 	s->nins = 0;
 	for (i = 0; i < ncells; i++) {
@@ -980,574 +935,6 @@ fail_grid(struct check_state *s, struct trim_tri_result *res, int rounds)
 }
 
 /* ------------------------------------------------------------------
- * Stage 3: the mesh.
- * ---------------------------------------------------------------- */
-
-struct mesh_state {
-	struct trim_cut cut;
-	int ng, nedges, nvert;
-	point_r2 *pos;
-	int *edge_vstart;
-	int *rp_vid;
-	unsigned char *gv_trim; /* grid vertices that are trim points */
-	struct trim_chain *chain;
-	int nchain;
-	int *cell_chain_start, *chain_order;
-	/* 0 unknown, 1 active, 2 removed, 3 cut, BORDER; padded */
-	unsigned char *pstatus;
-	int pw;
-	unsigned char *edge_pts; /* cells with points on their sides */
-	int *queue;
-	/* One block for the cell tables above (edge_vstart .. queue) and
-	 * number_vertices()'s buckets (estart, ep): all are sized from
-	 * counts known before the mesh is built and go together. */
-	void *arena;
-	int *estart;
-	struct coord_rp *ep;
-};
-
-/* Cell of the refined segment A->B (both in one closed cell), or -1 when
- * it runs along the domain border with the active side outside.  A
- * segment along a grid line belongs to the cell on its left, the active
- * side. */
-static int
-seg_cell(const struct tri_ctx *c, const struct trim_rpt *A,
-         const struct trim_rpt *B)
-{
-	int col, row;
-	if (A->ku >= 0 && A->ku == B->ku)
-		col = B->y > A->y ? A->ku - 1 : A->ku;
-	else if (A->ku >= 0 && B->ku >= 0)
-		col = A->ku < B->ku ? A->ku : B->ku;
-	else if (A->ku >= 0)
-		col = B->x > A->x ? A->ku : A->ku - 1;
-	else if (B->ku >= 0)
-		col = A->x > B->x ? B->ku : B->ku - 1;
-	else
-		col = line_below(&c->au, A->x);
-	if (A->kv >= 0 && A->kv == B->kv)
-		row = B->x > A->x ? A->kv : A->kv - 1;
-	else if (A->kv >= 0 && B->kv >= 0)
-		row = A->kv < B->kv ? A->kv : B->kv;
-	else if (A->kv >= 0)
-		row = B->y > A->y ? A->kv : A->kv - 1;
-	else if (B->kv >= 0)
-		row = A->y > B->y ? B->kv : B->kv - 1;
-	else
-		row = line_below(&c->av, A->y);
-	if (col < 0 || col >= c->nu - 1 || row < 0 || row >= c->nv - 1)
-		return -1;
-	return row * (c->nu - 1) + col;
-}
-
-struct coord_rp {
-	REAL coord;
-	int rp;
-};
-
-static int
-coord_cmp(const void *a, const void *b)
-{
-	const struct coord_rp *p = a, *q = b;
-	return p->coord < q->coord ? -1 : (p->coord > q->coord ? 1 : 0);
-}
-
-/* Sort the points of one grid edge by coord.  A trim running along the
- * edge puts them there in loop order, already sorted one way or the
- * other, which is checked first.  Points of equal coord on one edge
- * are the same point, so their order does not matter. */
-static void
-sort_edge(struct coord_rp *e, int n)
-{
-	int i, up = 1, down = 1;
-	for (i = 1; i < n && (up || down); i++) {
-		up = up && e[i - 1].coord <= e[i].coord;
-		down = down && e[i - 1].coord >= e[i].coord;
-	}
-	if (up)
-		return;
-	if (!down) {
-		qsort(e, (size_t)n, sizeof *e, coord_cmp);
-		return;
-	}
-	for (i = 0; i < n / 2; i++) {
-		struct coord_rp t = e[i];
-		e[i] = e[n - 1 - i];
-		e[n - 1 - i] = t;
-	}
-}
-
-/* Mark the cells on both sides of grid edge e (which holds points):
- * whole active cells among them need their sides' points. */
-static void
-mark_edge_cells(const struct tri_ctx *c, struct mesh_state *m, int e)
-{
-	int nve = c->nu * (c->nv - 1), ncol = c->nu - 1;
-	if (e < nve) {
-		int ku = e / (c->nv - 1), row = e % (c->nv - 1);
-		if (ku > 0)
-			m->edge_pts[row * ncol + ku - 1] = 1;
-		if (ku < ncol)
-			m->edge_pts[row * ncol + ku] = 1;
-	} else {
-		int kv = (e - nve) / ncol, col = (e - nve) % ncol;
-		if (kv > 0)
-			m->edge_pts[(kv - 1) * ncol + col] = 1;
-		if (kv < c->nv - 1)
-			m->edge_pts[kv * ncol + col] = 1;
-	}
-}
-
-/* Vertex ids: grid vertices, then the points on grid edges (shared by
- * both cells of the edge, deduplicated, in increasing coordinate per
- * edge), then the trim points inside cells. */
-static int
-number_vertices(struct tri_ctx *c, struct mesh_state *m)
-{
-	int nedges = m->nedges, i, e, nep = 0, nin = 0, id, a;
-	int *estart = m->estart;
-	struct coord_rp *ep = m->ep;
-	/* rp_edge is the last round's: that round changed no line. */
-	for (i = 0; i < c->nrp; i++) {
-		if (c->rp_edge[i] >= 0)
-			estart[c->rp_edge[i] + 1]++, nep++;
-		else if (c->rp[i].ku < 0 && c->rp[i].kv < 0)
-			nin++;
-	}
-	for (e = 0; e < nedges; e++)
-		estart[e + 1] += estart[e];
-	/* gv_trim lives in pos's block, after the points. */
-	m->pos = malloc((size_t)(m->ng + nep + nin + 1) * sizeof *m->pos +
-	                (size_t)m->ng);
-	if (!m->pos)
-		return -1;
-	m->gv_trim = (unsigned char *)(m->pos + m->ng + nep + nin + 1);
-	memset(m->gv_trim, 0, (size_t)m->ng);
-	for (i = 0; i < c->nrp; i++) {
-		e = c->rp_edge[i];
-		if (e >= 0) {
-			struct coord_rp *q = &ep[estart[e]++];
-			q->coord = c->rp[i].ku >= 0 ? c->rp[i].y : c->rp[i].x;
-			q->rp = i;
-		}
-	}
-	/* estart[e] now ends bucket e; it starts where e - 1's ends.  Most
-	 * edges hold no point. */
-	id = m->ng;
-	for (e = 0, a = 0; e < nedges; e++) {
-		int b = estart[e], k;
-		m->edge_vstart[e] = id;
-		if (b == a)
-			continue;
-		if (b - a > 1)
-			sort_edge(ep + a, b - a);
-		mark_edge_cells(c, m, e);
-		for (k = a; k < b; k++) {
-			if (k == a || ep[k].coord != ep[k - 1].coord) {
-				m->pos[id].x = c->rp[ep[k].rp].x;
-				m->pos[id].y = c->rp[ep[k].rp].y;
-				id++;
-			}
-			m->rp_vid[ep[k].rp] = id - 1;
-		}
-		a = b;
-	}
-	m->edge_vstart[nedges] = id;
-	for (i = 0; i < c->nu; i++) {
-		point_r2 *p = m->pos + i * c->nv;
-		REAL x = c->U[i];
-		int j;
-		for (j = 0; j < c->nv; j++) {
-			p[j].x = x;
-			p[j].y = c->V[j];
-		}
-	}
-	for (i = 0; i < c->nrp; i++) {
-		const struct trim_rpt *r = &c->rp[i];
-		if (r->ku >= 0 && r->kv >= 0) {
-			m->rp_vid[i] = r->ku * c->nv + r->kv;
-			m->gv_trim[m->rp_vid[i]] = 1;
-		} else if (r->ku < 0 && r->kv < 0) {
-			m->pos[id].x = r->x;
-			m->pos[id].y = r->y;
-			m->rp_vid[i] = id++;
-		}
-	}
-	m->nvert = id;
-	return 0;
-}
-
-/* Split the refined loops at their points on grid lines into chains and
- * bucket the chains by cell. */
-static int
-build_chains(struct tri_ctx *c, struct mesh_state *m)
-{
-	int ncells = (c->nu - 1) * (c->nv - 1), k, i, q;
-	/* chain, chain_order: room for c->nrp chains (a chain starts at a
-	 * point on a grid line); cell_chain_start zeroed, in the arena. */
-	m->nchain = 0;
-	for (k = 0; k < c->loops->nloops; k++) {
-		int f = c->loop_first[k], len = c->loop_n[k], s0 = -1, a;
-		for (i = 0; i < len && s0 < 0; i++)
-			if (c->rp[f + i].ku >= 0 || c->rp[f + i].kv >= 0)
-				s0 = i;
-		if (s0 < 0)
-			continue; /* cannot happen after stage 2 */
-		a = s0;
-		do {
-			int b = a, cell;
-			do
-				b = (b + 1) % len;
-			while (c->rp[f + b].ku < 0 && c->rp[f + b].kv < 0);
-			cell = seg_cell(c, &c->rp[f + a],
-			                &c->rp[f + (a + 1) % len]);
-			if (cell >= 0) {
-				struct trim_chain *ch = &m->chain[m->nchain++];
-				ch->cell = cell;
-				ch->first = f + a;
-				ch->nseg = (b - a + len) % len;
-				if (ch->nseg == 0)
-					ch->nseg = len;
-				ch->loop = k;
-				ch->next = -1;
-				m->cell_chain_start[cell]++;
-			}
-			a = b;
-		} while (a != s0);
-	}
-	/* Counts to bucket ends, then filled from the back: each bucket
-	 * holds its chains in increasing order and its start is left. */
-	for (i = 1; i <= ncells; i++)
-		m->cell_chain_start[i] += m->cell_chain_start[i - 1];
-	for (q = m->nchain - 1; q >= 0; q--)
-		m->chain_order[--m->cell_chain_start[m->chain[q].cell]] = q;
-	return 0;
-}
-
-/* Cell statuses live in a grid with a border of one cell on each side
- * (pstatus, row length pw = ncol + 2), set to BORDER, so a neighbour is
- * an index step with no range test. */
-#define BORDER 4
-
-static void
-status_init(struct mesh_state *m, int ncol, int nrow)
-{
-	int pw = ncol + 2, i, j;
-	m->pw = pw;
-	for (i = 0; i < pw; i++) {
-		m->pstatus[i] = BORDER;
-		m->pstatus[(nrow + 1) * pw + i] = BORDER;
-	}
-	for (j = 1; j <= nrow; j++) {
-		m->pstatus[j * pw] = BORDER;
-		m->pstatus[j * pw + ncol + 1] = BORDER;
-	}
-}
-
-/* Give status st to padded cell p when it is still unknown, and queue
- * it. */
-static inline void
-spread(struct mesh_state *m, int p, unsigned char st, int *qtail)
-{
-	if (m->pstatus[p] == 0) {
-		m->pstatus[p] = st;
-		m->queue[(*qtail)++] = p;
-	}
-}
-
-/* Spread statuses from the queued cells to their trim-free neighbours
- * (bottom, right, top, left): no trim lies between two such cells, so
- * they agree. */
-static void
-flood(struct mesh_state *m, int qhead, int qtail)
-{
-	int pw = m->pw;
-	while (qhead < qtail) {
-		int p = m->queue[qhead++];
-		unsigned char st = m->pstatus[p];
-		spread(m, p - pw, st, &qtail);
-		spread(m, p + 1, st, &qtail);
-		spread(m, p + pw, st, &qtail);
-		spread(m, p - 1, st, &qtail);
-	}
-}
-
-/* The cells without chains, in cell order: the tree decides those no
- * neighbour did, whole active cells give two triangles (or their
- * polygon when their sides carry points). */
-static int
-emit_whole_cells(struct tri_ctx *c, struct mesh_state *m,
-                 struct trim_tri_out *out, unsigned char *cell_used)
-{
-	int ncol = c->nu - 1, nrow = c->nv - 1, nv = c->nv, i, j;
-	for (j = 0; j < nrow; j++) {
-		unsigned char *st = m->pstatus + (j + 1) * m->pw + 1;
-		for (i = 0; i < ncol; i++) {
-			int cell = j * ncol + i, before = out->ntri, v00, v10;
-			if (st[i] == 0) {
-				/* No trim anywhere near: ask the tree. */
-				point_r2 p;
-				p.x = 0.5 * (c->U[i] + c->U[i + 1]);
-				p.y = 0.5 * (c->V[j] + c->V[j + 1]);
-				st[i] = trim_tree_point_active(c->loops, &p) ==
-				                1 ? 1 : 2;
-				m->queue[0] = (int)(st + i - m->pstatus);
-				flood(m, 0, 1);
-			}
-			if (st[i] != 1)
-				continue;
-			if (m->edge_pts[cell]) {
-				if (trim_cut_full_cell(&m->cut, cell, out))
-					return -1;
-				cell_used[cell] = out->ntri > before;
-				continue;
-			}
-			if (out->ntri + 2 >= out->cap && trim_tri_grow(out))
-				return -1;
-			v00 = i * nv + j;
-			v10 = v00 + nv;
-			trim_tri_push(out, v00, v10, v10 + 1);
-			trim_tri_push(out, v00, v10 + 1, v00 + 1);
-			cell_used[cell] = 1;
-		}
-	}
-	return 0;
-}
-
-/* Cut cells first (in cell order: chain_order is sorted by cell), their
- * sides seeding the statuses of the cells around them, then the rest. */
-static int
-emit_cells(struct tri_ctx *c, struct mesh_state *m, struct trim_tri_out *out,
-           unsigned char *cell_used)
-{
-	int ncol = c->nu - 1, pw = m->pw, q, qtail = 0, prev = -1;
-	for (q = 0; q < m->nchain; q++) {
-		int cell = m->chain[m->chain_order[q]].cell;
-		m->pstatus[(cell / ncol + 1) * pw + cell % ncol + 1] = 3;
-	}
-	for (q = 0; q < m->nchain; q++) {
-		int cell = m->chain[m->chain_order[q]].cell, side[4], before, p;
-		if (cell == prev)
-			continue;
-		prev = cell;
-		before = out->ntri;
-		if (trim_cut_cell(&m->cut, cell, out, side))
-			return -1;
-		cell_used[cell] = out->ntri > before;
-		p = (cell / ncol + 1) * pw + cell % ncol + 1;
-		spread(m, p - pw, (unsigned char)side[0], &qtail);
-		spread(m, p + 1, (unsigned char)side[1], &qtail);
-		spread(m, p + pw, (unsigned char)side[2], &qtail);
-		spread(m, p - 1, (unsigned char)side[3], &qtail);
-	}
-	flood(m, 0, qtail);
-	return emit_whole_cells(c, m, out, cell_used);
-}
-
-/* Keep only the vertices the triangles use, renumbered from 1 in id
- * order.  blk: 2 (nvert + 2) zeroed ints, the renumbering map and then
- * start, which gets the side counts for trim_tri_unique_edges(). */
-static int
-compact(struct mesh_state *m, struct trim_tri_out *out,
-        struct trim_tri_result *res, int *blk)
-{
-	int *map = blk, *start = blk + m->nvert + 2, v, t;
-	Polvert_t *tri = out->tri;
-	for (t = 1; t <= out->ntri; t++) {
-		map[tri[t][0]] = 1;
-		map[tri[t][1]] = 1;
-		map[tri[t][2]] = 1;
-	}
-	/* The points in one pass, into room for all vertices that is
-	 * given back after (the used ones are most of them). */
-	res->pt = malloc((size_t)(m->nvert + 1) * sizeof *res->pt);
-	if (!res->pt)
-		return -1;
-	res->pt[0].x = res->pt[0].y = 0.0;
-	res->npt = 0;
-	res->ntrim_points = 0;
-	for (v = 0; v < m->nvert; v++)
-		if (map[v]) {
-			map[v] = ++res->npt;
-			res->pt[res->npt] = m->pos[v];
-			if (v >= m->ng || m->gv_trim[v])
-				res->ntrim_points++;
-		}
-	if (res->npt < m->nvert) {
-		point_r2 *p = realloc(res->pt, (size_t)(res->npt + 1) *
-		                               sizeof *p);
-		if (p)
-			res->pt = p;
-	}
-	/* Renumbered, the triangles' sides are counted by their smaller
-	 * end, for trim_tri_unique_edges(). */
-	for (t = 1; t <= out->ntri; t++) {
-		int a = map[tri[t][0]], b = map[tri[t][1]], c = map[tri[t][2]];
-		tri[t][0] = a;
-		tri[t][1] = b;
-		tri[t][2] = c;
-		start[trim_min_int(a, b)]++;
-		start[trim_min_int(b, c)]++;
-		start[trim_min_int(c, a)]++;
-	}
-	if (!out->tri && !(out->tri = calloc(1, sizeof *out->tri)))
-		return -1;
-	memset(out->tri[0], 0, sizeof out->tri[0]);
-	/* The room made for the estimate goes back. */
-	if (out->cap > out->ntri + 1) {
-		Polvert_t *p = realloc(out->tri, (size_t)(out->ntri + 1) *
-		                                 sizeof *p);
-		if (p)
-			out->tri = p;
-	}
-	res->tri = out->tri;
-	res->ntri = out->ntri;
-	out->tri = NULL;
-	return 0;
-}
-
-/* Everything but the vertices (pos, with gv_trim); NULLs left behind. */
-static void
-mesh_free_cells(struct mesh_state *m)
-{
-	free(m->arena);
-	m->arena = NULL;
-	m->estart = NULL;
-	m->ep = NULL;
-	m->edge_vstart = m->rp_vid = NULL;
-	m->chain = NULL;
-	m->cell_chain_start = m->chain_order = NULL;
-	m->pstatus = m->edge_pts = NULL;
-	m->queue = NULL;
-}
-
-static void
-mesh_free(struct mesh_state *m)
-{
-	mesh_free_cells(m);
-	free(m->pos);
-	m->pos = NULL;
-	m->gv_trim = NULL;
-}
-
-/* Bytes for n items of size sz, rounded up to keep 8-byte alignment. */
-static size_t
-room(size_t n, size_t sz)
-{
-	return (n * sz + 7) & ~(size_t)7;
-}
-
-/* The cell tables and the vertex buckets in one block (m->arena),
- * the counted and status parts zeroed. */
-static int
-mesh_arena(const struct tri_ctx *c, struct mesh_state *m, int ncells)
-{
-	size_t nrp = (size_t)c->nrp + 1, ne = (size_t)m->nedges;
-	size_t nc = (size_t)ncells, ns = (size_t)(c->nu + 1) *
-	                                 (size_t)(c->nv + 1) + nc + 1;
-	size_t o_ep = room(nrp, sizeof *m->chain);
-	size_t o_ev = o_ep + room(nrp, sizeof *m->ep);
-	size_t o_rv = o_ev + room(ne + 1, sizeof(int));
-	size_t o_co = o_rv + room(nrp, sizeof(int));
-	size_t o_q = o_co + room(nrp, sizeof(int));
-	size_t o_es = o_q + room(nc + 1, sizeof(int));
-	size_t o_cs = o_es + room(ne + 2, sizeof(int));
-	size_t o_ps = o_cs + room(nc + 2, sizeof(int));
-	char *b = malloc(o_ps + ns);
-	if (!b)
-		return -1;
-	m->arena = b;
-	m->chain = (struct trim_chain *)b;
-	m->ep = (struct coord_rp *)(b + o_ep);
-	m->edge_vstart = (int *)(b + o_ev);
-	m->rp_vid = (int *)(b + o_rv);
-	m->chain_order = (int *)(b + o_co);
-	m->queue = (int *)(b + o_q);
-	m->estart = (int *)(b + o_es);
-	m->cell_chain_start = (int *)(b + o_cs);
-	m->pstatus = (unsigned char *)(b + o_ps);
-	/* estart, cell_chain_start and pstatus are counted into. */
-	memset(b + o_es, 0, o_ps + ns - o_es);
-	m->edge_pts = m->pstatus + (c->nu + 1) * (c->nv + 1);
-	return 0;
-}
-
-static int
-build_mesh(struct tri_ctx *c, struct trim_tri_result *res)
-{
-	struct mesh_state m;
-	struct trim_tri_out out;
-	struct trim_cell_scratch scratch;
-	int *blk = NULL;
-	int ncells = (c->nu - 1) * (c->nv - 1), rc = -1;
-	memset(&m, 0, sizeof m);
-	memset(&out, 0, sizeof out);
-	memset(&scratch, 0, sizeof scratch);
-	m.ng = c->nu * c->nv;
-	m.nedges = c->nu * (c->nv - 1) + c->nv * (c->nu - 1);
-	if (mesh_arena(c, &m, ncells) == 0)
-		status_init(&m, c->nu - 1, c->nv - 1);
-	res->cell_used = calloc((size_t)ncells + 1, 1);
-	if (!m.arena || !res->cell_used ||
-	    number_vertices(c, &m) || build_chains(c, &m))
-		goto done;
-	m.cut.U = c->U;
-	m.cut.V = c->V;
-	m.cut.nu = c->nu;
-	m.cut.nv = c->nv;
-	m.cut.ncol = c->nu - 1;
-	m.cut.nrow = c->nv - 1;
-	m.cut.pos = m.pos;
-	m.cut.edge_vstart = m.edge_vstart;
-	m.cut.nve = c->nu * (c->nv - 1);
-	m.cut.rp = c->rp;
-	m.cut.rp_vid = m.rp_vid;
-	m.cut.loop_first = c->loop_first;
-	m.cut.loop_n = c->loop_n;
-	m.cut.chain = m.chain;
-	m.cut.cell_chain_start = m.cell_chain_start;
-	m.cut.chain_order = m.chain_order;
-	m.cut.scratch = &scratch;
-	/* Room for the usual count: two triangles a cell, about one a
-	 * trim point (a cut cell's polygon of n points gives n - 2); the
-	 * rare excess grows the array, and compact() gives back the
-	 * rest. */
-	out.cap = 2 * ncells + c->nrp + c->nrp / 8 + 64;
-	out.tri = malloc((size_t)out.cap * sizeof *out.tri);
-	if (!out.tri)
-		goto done;
-	rc = emit_cells(c, &m, &out, res->cell_used) || out.failed;
-	trim_cell_scratch_free(&scratch);
-	if (rc) {
-		rc = 1;
-		goto done;
-	}
-	/* Only the vertices are left to number: the cut pieces and the
-	 * cell tables go first, so that they never sit beside the edge
-	 * lists (the peak of the whole tessellation). */
-	mesh_free_cells(&m);
-	blk = calloc(2 * ((size_t)m.nvert + 2), sizeof *blk);
-	rc = blk && compact(&m, &out, res, blk) == 0 ? 0 : -1;
-	/* The map is done with: its room is the edges' stamp. */
-	if (rc == 0)
-		rc = trim_tri_unique_edges(res, blk + m.nvert + 2, blk);
-	free(blk);
-done:
-	trim_cell_scratch_free(&scratch);
-	free(out.tri);
-	mesh_free(&m);
-	if (rc == 1)
-		return trim_error_set(_TRIM_ERR_GRID,
-		                      "no valid grid: a cut grid cell could not "
-		                      "be triangulated (self-intersecting or "
-		                      "overlapping trims?)");
-	if (rc)
-		return trim_error_set(_TRIM_ERR_GENERIC,
-		                      "out of memory triangulating the domain");
-	return 0;
-}
-
-/* ------------------------------------------------------------------
  * Entry point.
  * ---------------------------------------------------------------- */
 
@@ -1626,7 +1013,12 @@ trim_triangulate(const struct trim_loops *loops, Grid_par_t *g,
 	c.pt_rp = NULL;
 	c.old = NULL;
 	c.rbuf = NULL;
-	rc = build_mesh(&c, res);
+	{
+		struct trim_refined r = { c.loops, c.U, c.V, c.nu, c.nv,
+			                  c.rp, c.nrp, c.loop_first, c.loop_n,
+			                  c.rp_edge, &c.au, &c.av };
+		rc = trim_tri_build_mesh(&r, res);
+	}
 done:
 	free(c.rp2);
 	free(c.pt_rp);
