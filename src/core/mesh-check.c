@@ -263,20 +263,48 @@ corner(const Trimmed_surface_t *ts, int t, int j)
 	return &ts->domain.pt[ts->domain.pol[t][j % 3]];
 }
 
-/* Twice the area of triangle a b c over its longest side squared: its
- * height over its longest side.  The orientation test is exact, so
- * three points of one straight segment, collinear but for the rounding
- * of their coordinates, pass it; this catches them. */
+/* Distance from p to the line through a and b (a != b). */
 static REAL
-flatness(const point_r2 *a, const point_r2 *b, const point_r2 *c)
+line_dist(const point_r2 *a, const point_r2 *b, const point_r2 *p)
 {
-	REAL ab = (b->x - a->x) * (b->x - a->x) + (b->y - a->y) * (b->y - a->y);
-	REAL bc = (c->x - b->x) * (c->x - b->x) + (c->y - b->y) * (c->y - b->y);
-	REAL ca = (a->x - c->x) * (a->x - c->x) + (a->y - c->y) * (a->y - c->y);
-	REAL l = ab > bc ? (ab > ca ? ab : ca) : (bc > ca ? bc : ca);
-	REAL area2 = (b->x - a->x) * (c->y - a->y) -
-	             (c->x - a->x) * (b->y - a->y);
-	return area2 / l;
+	REAL dx = b->x - a->x, dy = b->y - a->y;
+	return fabs((p->x - a->x) * dy - (p->y - a->y) * dx) / hypot(dx, dy);
+}
+
+/* Whether triangle t[0..2] is flat: its corners all on the line of one
+ * trim segment near corner `near`, within TRIM_CHECK_FLAT_TOL.  The
+ * orientation test is exact, so three points of one straight trim
+ * segment, collinear but for the rounding of their coordinates, pass
+ * it; this catches them.  A height threshold could not: the needles of
+ * a real sliver 1e-12 wide are as low.  Only nearly collinear triangles
+ * are looked up (height below 1e-9 of the longest side). */
+static int
+is_flat(const struct trims *T, const struct buckets *B,
+        const point_r2 *const t[3], int near)
+{
+	REAL l = 0.0, area2;
+	int g = B->g, b, k, j;
+	for (j = 0; j < 3; j++) {
+		const point_r2 *p = t[j], *q = t[(j + 1) % 3];
+		REAL d = (q->x - p->x) * (q->x - p->x) +
+		         (q->y - p->y) * (q->y - p->y);
+		l = d > l ? d : l;
+	}
+	area2 = (t[1]->x - t[0]->x) * (t[2]->y - t[0]->y) -
+	        (t[2]->x - t[0]->x) * (t[1]->y - t[0]->y);
+	if (!(area2 < 1e-9 * l))
+		return 0;
+	b = bucket_of(g, t[near]->y) * g + bucket_of(g, t[near]->x);
+	for (k = B->start[b]; k < B->start[b + 1]; k++) {
+		const int *s = T->seg[B->item[k]];
+		const point_r2 *p = &T->loops->pt[s[0]], *q = &T->loops->pt[s[1]];
+		if ((p->x != q->x || p->y != q->y) &&
+		    line_dist(p, q, t[0]) <= TRIM_CHECK_FLAT_TOL &&
+		    line_dist(p, q, t[1]) <= TRIM_CHECK_FLAT_TOL &&
+		    line_dist(p, q, t[2]) <= TRIM_CHECK_FLAT_TOL)
+			return 1;
+	}
+	return 0;
 }
 
 static int
@@ -288,6 +316,7 @@ check_triangles(struct check *C)
 	for (t = 1; t <= ts->npol; t++) {
 		const point_r2 *a = corner(ts, t, 0), *b = corner(ts, t, 1),
 		               *c = corner(ts, t, 2);
+		const point_r2 *const abc[3] = { a, b, c };
 		point_r2 m;
 		int o = trim_orient2d_pt(a, b, c);
 		if (o <= 0)
@@ -296,13 +325,14 @@ check_triangles(struct check *C)
 			                      "is %s", t, a->x, a->y, b->x, b->y,
 			                      c->x, c->y,
 			                      o ? "clockwise" : "degenerate");
-		if (!(flatness(a, b, c) >= TRIM_CHECK_FLAT_TOL))
+		if (is_flat(&C->T, &C->near, abc, 0) ||
+		    is_flat(&C->T, &C->near, abc, 1))
 			return trim_error_set(_TRIM_ERR_GENERIC,
 			                      "triangle %d (%.17g %.17g, %.17g "
-			                      "%.17g, %.17g %.17g) is flat: height "
-			                      "%g of its longest side", t, a->x,
-			                      a->y, b->x, b->y, c->x, c->y,
-			                      flatness(a, b, c));
+			                      "%.17g, %.17g %.17g) is flat: its "
+			                      "corners lie on one trim segment",
+			                      t, a->x, a->y, b->x, b->y, c->x,
+			                      c->y);
 		area += 0.5 * ((b->x - a->x) * (c->y - a->y) -
 		               (c->x - a->x) * (b->y - a->y));
 		m.x = (a->x + b->x + c->x) / 3.0;

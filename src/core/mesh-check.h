@@ -16,15 +16,17 @@
 #define TRIM_CHECK_ON_TRIM_TOL 1e-11 /* boundary edge end to a trim:
                                         the triangulation snaps points
                                         within 1e-12 onto grid lines */
-#define TRIM_CHECK_FLAT_TOL 1e-12  /* least height of a triangle over
-                                      its longest side */
+#define TRIM_CHECK_FLAT_TOL 1e-14  /* a triangle whose corners are all
+                                      this close to the line of one
+                                      trim segment is flat: a hundred
+                                      ulps of a unit-square coordinate */
 
 /* Check that the domain triangulation of ts covers exactly the active
  * region of the sampled loops: indices valid, every triangle
- * counter-clockwise with positive area (exact test) and not flat (its
- * height at least TRIM_CHECK_FLAT_TOL times its longest side: three
+ * counter-clockwise with positive area (exact test) and not flat (three
  * points of one straight trim segment, collinear but for rounding, make
- * no triangle), every directed edge
+ * no triangle; a thin trimmed sliver of width 1e-12 may still make
+ * needles), every directed edge
  * used once and every edge shared by at most two triangles with opposite
  * orientation, edges without a twin lying on the trims or the border of
  * the square, no vertex inside another edge (T-junction), no triangle

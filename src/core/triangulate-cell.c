@@ -43,9 +43,12 @@ struct bpoint {
 
 /* Height over longest side, and absolute height, below which a vertex
  * counts as on the line of its neighbours: well above the rounding of
- * coordinates in the unit square (1e-16) and below the checker's least
- * height ratio (TRIM_CHECK_FLAT_TOL, 1e-12), so that what is kept makes
- * triangles the checker accepts. */
+ * coordinates in the unit square (1e-16), so that no such point is
+ * missed, and the absolute one above the checker's least height
+ * (TRIM_CHECK_FLAT_TOL, 1e-14), so that an ear at a kept vertex passes
+ * it.  A turn that small is no feature the triangulation resolves
+ * (it snaps at 1e-12): the polygon without those vertices is taken to
+ * be as simple as with them. */
 #define FLAT_REL 1e-11
 #define FLAT_ABS 1e-13
 
@@ -425,8 +428,10 @@ is_flat(const point_r2 *a, const point_r2 *b, const point_r2 *c)
 	double area2 = fabs(ux * vy - vx * uy);
 	double lu = ux * ux + uy * uy, lv = vx * vx + vy * vy;
 	double wx = c->x - a->x, wy = c->y - a->y, l = wx * wx + wy * wy;
-	/* Cheap exit: the longest side squared is at most 2 (lu + lv). */
-	if (area2 > 2.0 * FLAT_REL * (lu + lv))
+	/* Cheap exit, on both tests: the longest side squared is at most
+	 * 2 (lu + lv). */
+	if (area2 > 2.0 * FLAT_REL * (lu + lv) &&
+	    area2 * area2 > FLAT_ABS * FLAT_ABS * 2.0 * (lu + lv))
 		return 0;
 	l = l > lu ? l : lu;
 	l = l > lv ? l : lv;

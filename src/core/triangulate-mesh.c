@@ -352,8 +352,8 @@ emit_whole_cells(const struct trim_refined *c, struct mesh_state *m,
 /* Cut cells first (in cell order: chain_order is sorted by cell), their
  * sides seeding the statuses of the cells around them, then the rest. */
 static int
-emit_cells(const struct trim_refined *c, struct mesh_state *m, struct trim_tri_out *out,
-           unsigned char *cell_used)
+emit_cells(const struct trim_refined *c, struct mesh_state *m,
+           struct trim_tri_out *out, unsigned char *cell_used)
 {
 	int ncol = c->nu - 1, pw = m->pw, q, qtail = 0, prev = -1;
 	for (q = 0; q < m->nchain; q++) {

@@ -63,10 +63,10 @@ TRIM_API REAL Trim_surface_bound(const Trimmed_surface_t *tsurf);
 
 /* Check that a domain tessellation covers exactly the active region of
  * tnurbs (NULL: the whole unit square): counter-clockwise triangles,
- * none flat (height at least 1e-12 of the longest side), every interior
- * edge shared by two triangles with opposite orientation, boundary edges
- * on the trims or the square, no T-junction, total area equal to the
- * polygonal active area, no triangle outside.
+ * none flat (corners on the line of one trim segment but for rounding),
+ * every interior edge shared by two triangles with opposite orientation,
+ * boundary edges on the trims or the square, no T-junction, total area
+ * equal to the polygonal active area, no triangle outside.
  * Returns 0, or _TRIM_ERR_GENERIC with the first problem in the error
  * message. */
 TRIM_API int Trim_tess_check(const Trimmed_surface_t *tsurf,

@@ -274,35 +274,44 @@ point_at(const Trimmed_surface_t *ts, REAL x, REAL y)
 	return 0;
 }
 
-/* The checker itself: a triangle turned clockwise, and one made of the
- * three points of the middle row, the middle one an ulp below it
- * (counter-clockwise by the exact test, but flat). */
+/* The checker itself, on the active rectangle [0.1, 0.9] x [0.5, 0.9]
+ * over a 3 x 3 grid: a triangle turned clockwise, and one made of the
+ * three points of the rectangle's bottom side, the middle one an ulp
+ * below it (counter-clockwise by the exact test, but flat). */
 static void
 tess_checker_finds_bad_triangles(void)
 {
 	nurbs_surface *s = ts_bilinear();
+	Trimming_tree_t t = { FALSE, 0, NULL };
+	Trimmed_nurbs_t tn;
 	Trim_par_t par;
 	Trimmed_surface_t *ts = NULL;
 	int a, m, b, k;
-	Trim_set_params(_TRIM_UNIFORM, 3, 3, 0.0, 0.1, &par);
-	CHECK_INT(Trim_nurbs_triangulation(s, &par, &ts), 0);
-	a = point_at(ts, 0.0, 0.5);
-	m = point_at(ts, 0.5, 0.5);
-	b = point_at(ts, 1.0, 0.5);
+	tt_rect(&t, 0.1, 0.5, 0.9, 0.9);
+	tn.nurbs = s;
+	tn.tree = t;
+	Trim_set_params(_TRIM_UNIFORM, 3, 3, 0.0, 1.0, &par);
+	CHECK_INT(Trim_triangulation(&tn, &par, &ts), 0);
+	a = ts ? point_at(ts, 0.1, 0.5) : 0;
+	m = ts ? point_at(ts, 0.5, 0.5) : 0;
+	b = ts ? point_at(ts, 0.9, 0.5) : 0;
 	CHECK(a && m && b);
-	CHECK_INT(Trim_tess_check(ts, NULL), 0);
-	k = ts->domain.pol[1][1];
-	ts->domain.pol[1][1] = ts->domain.pol[1][2];
-	ts->domain.pol[1][2] = k;
-	CHECK_INT(Trim_tess_check(ts, NULL), _TRIM_ERR_GENERIC);
-	CHECK_CONTAINS(Trim_error_msg(), "clockwise");
-	ts->domain.pol[1][0] = a;
-	ts->domain.pol[1][1] = m;
-	ts->domain.pol[1][2] = b;
-	ts->domain.pt[m].y = nextafter(0.5, 0.0);
-	CHECK_INT(Trim_tess_check(ts, NULL), _TRIM_ERR_GENERIC);
-	CHECK_CONTAINS(Trim_error_msg(), "is flat");
+	if (a && m && b) {
+		CHECK_INT(Trim_tess_check(ts, &tn), 0);
+		k = ts->domain.pol[1][1];
+		ts->domain.pol[1][1] = ts->domain.pol[1][2];
+		ts->domain.pol[1][2] = k;
+		CHECK_INT(Trim_tess_check(ts, &tn), _TRIM_ERR_GENERIC);
+		CHECK_CONTAINS(Trim_error_msg(), "clockwise");
+		ts->domain.pol[1][0] = a;
+		ts->domain.pol[1][1] = m;
+		ts->domain.pol[1][2] = b;
+		ts->domain.pt[m].y = nextafter(0.5, 0.0);
+		CHECK_INT(Trim_tess_check(ts, &tn), _TRIM_ERR_GENERIC);
+		CHECK_CONTAINS(Trim_error_msg(), "is flat");
+	}
 	Trim_delete_surface(ts);
+	tt_free_level(&t);
 	ts_free(s);
 }
 
@@ -489,6 +498,28 @@ tess_touching_loops(void)
 	ts_free(s);
 }
 
+/* Active rectangles 0.8 long and 2e-12 to 4e-11 high: points along the
+ * bottom, none along the top but its ends, so the triangles are needles
+ * of height down to 3e-13, thin but no rounding artefact: valid (the
+ * checker's flat rule once refused them). */
+static void
+thinnest_slivers(void)
+{
+	static const REAL h[4] = { 2e-12, 4e-12, 1e-11, 4e-11 };
+	nurbs_surface *s = ts_bilinear();
+	Trim_par_t par;
+	int k, n;
+	for (k = 0; k < 8; k++) {
+		Trimming_tree_t t = { FALSE, 0, NULL };
+		tt_rect(&t, 0.1, 0.3, 0.9, 0.3 + h[k % 4]);
+		n = k < 4 ? 3 : 9;
+		Trim_set_params(_TRIM_UNIFORM, n, n, 0.0, 0.05, &par);
+		CHECK(check_case(s, &t, &par, -1.0, "thinnest sliver") > 0);
+		tt_free_level(&t);
+	}
+	ts_free(s);
+}
+
 static void
 tess_thin_slivers(void)
 {
@@ -506,6 +537,7 @@ tess_thin_slivers(void)
 	check_all_levels(s, &t, "needle hole");
 	tt_free_level(&t);
 	ts_free(s);
+	thinnest_slivers();
 }
 
 static void
