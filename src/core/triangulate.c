@@ -203,7 +203,6 @@ clamp_open(REAL x, REAL lo, REAL hi)
 	return x < l ? l : (x > h ? h : x);
 }
 
-/* The next iso-line index from coordinate x moving in direction s. */
 /* The next iso-line index moving in direction s from a point on line
  * on (or -1) whose coordinate has trim_line_below() = below. */
 static int
@@ -812,7 +811,6 @@ record_bad(struct tri_ctx *c, struct check_state *s, int nedges, int n)
  * cut cells small and their triangulation linear overall. */
 #define DENSE_CELL 200
 
-/* Optional refinement of dense cells: returns 1 when lines went in. */
 /* Room in the grid arrays for all of a round's insertions at once, so
  * that grid_insert() moves each array once a round, not once a line.
  * Failing is harmless: grid_insert() then grows them itself. */
@@ -836,6 +834,7 @@ grid_reserve(struct tri_ctx *c, const struct check_state *s)
 	}
 }
 
+/* Optional refinement of dense cells: returns 1 when lines went in. */
 static int
 refine_dense(struct tri_ctx *c, struct check_state *s)
 {

@@ -39,7 +39,7 @@ struct trim_tri_result {
 };
 
 /* Triangulate the active region of loops over grid g.  g is refined in
- * place (iso-lines inserted with trim_grid_insert) where a grid edge
+ * place (iso-lines inserted between the contacts) where a grid edge
  * meets the trims more than once.  Returns 0, _TRIM_ERR_GRID (res->bad
  * lists the edges that could not be fixed within _TRIM_MAXISO) or
  * _TRIM_ERR_GENERIC; the error is set.  Free res with
