@@ -20,7 +20,7 @@ src_core_libtrim_core_la_SOURCES += \
 # Trim sampling, the trimmed-domain triangulation and its checker
 # (owner: tessellation).
 src_core_libtrim_core_la_SOURCES += \
-	src/core/predicates.c src/core/predicates.h \
+	src/core/predicates.c src/core/predicates.h src/core/search.h \
 	src/core/tree.c src/core/tree.h \
 	src/core/trim-sample.c src/core/trim-sample.h \
 	src/core/triangulate.c src/core/triangulate.h \

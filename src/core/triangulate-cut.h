@@ -9,6 +9,7 @@
 
 #include <trim/trim-types.h>
 
+#include "core/search.h"
 #include "core/triangulate.h"
 
 /* A point of a loop after cutting it at the grid lines. */
@@ -39,23 +40,6 @@ struct trim_axis {
 	int *lut; /* [nb + 1] */
 	int cap;  /* room of lut */
 };
-
-/* Largest k with X[k] <= x (0 when x < X[0]). */
-static inline int
-trim_index_below(const REAL *X, int n, REAL x)
-{
-	int lo = 0, hi = n - 1;
-	if (x >= X[n - 1])
-		return n - 1;
-	while (hi - lo > 1) {
-		int mid = (lo + hi) / 2;
-		if (X[mid] <= x)
-			lo = mid;
-		else
-			hi = mid;
-	}
-	return lo;
-}
 
 /* trim_index_below through the bucket table: the same answer (the search
  * corrects whatever the table says), in O(1) for grids whose lines are

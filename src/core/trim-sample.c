@@ -24,6 +24,7 @@
 #include "core/bounds.h"
 #include "core/error.h"
 #include "core/nurbs-eval.h"
+#include "core/search.h"
 #include "core/trim-sample.h"
 
 #define LENGTH_PROBES 8   /* chords used to estimate a piece's length */
@@ -539,16 +540,10 @@ curvature(struct sampler *s)
 static int
 break_between(const REAL *b, int n, REAL lo, REAL hi)
 {
-	int a = 0, c = n; /* b[a] <= lo < b[c] */
+	int c; /* the first break above lo */
 	if (!(lo < hi))
 		return 0;
-	while (c - a > 1) {
-		int m = (a + c) / 2;
-		if (b[m] <= lo)
-			a = m;
-		else
-			c = m;
-	}
+	c = trim_index_below(b, n, lo) + 1;
 	return c < n && b[c] < hi;
 }
 
