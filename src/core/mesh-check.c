@@ -271,30 +271,13 @@ line_dist(const point_r2 *a, const point_r2 *b, const point_r2 *p)
 	return fabs((p->x - a->x) * dy - (p->y - a->y) * dx) / hypot(dx, dy);
 }
 
-/* Whether triangle t[0..2] is flat: its corners all on the line of one
- * trim segment near corner `near`, within TRIM_CHECK_FLAT_TOL.  The
- * orientation test is exact, so three points of one straight trim
- * segment, collinear but for the rounding of their coordinates, pass
- * it; this catches them.  A height threshold could not: the needles of
- * a real sliver 1e-12 wide are as low.  Only nearly collinear triangles
- * are looked up (height below 1e-9 of the longest side). */
+/* Whether the corners t[0..2] all lie within TRIM_CHECK_FLAT_TOL of the
+ * line of one trim segment in bucket b. */
 static int
-is_flat(const struct trims *T, const struct buckets *B,
-        const point_r2 *const t[3], int near)
+on_one_trim_line(const struct trims *T, const struct buckets *B, int b,
+                 const point_r2 *const t[3])
 {
-	REAL l = 0.0, area2;
-	int g = B->g, b, k, j;
-	for (j = 0; j < 3; j++) {
-		const point_r2 *p = t[j], *q = t[(j + 1) % 3];
-		REAL d = (q->x - p->x) * (q->x - p->x) +
-		         (q->y - p->y) * (q->y - p->y);
-		l = d > l ? d : l;
-	}
-	area2 = (t[1]->x - t[0]->x) * (t[2]->y - t[0]->y) -
-	        (t[2]->x - t[0]->x) * (t[1]->y - t[0]->y);
-	if (!(area2 < 1e-9 * l))
-		return 0;
-	b = bucket_of(g, t[near]->y) * g + bucket_of(g, t[near]->x);
+	int k;
 	for (k = B->start[b]; k < B->start[b + 1]; k++) {
 		const int *s = T->seg[B->item[k]];
 		const point_r2 *p = &T->loops->pt[s[0]], *q = &T->loops->pt[s[1]];
@@ -305,6 +288,36 @@ is_flat(const struct trims *T, const struct buckets *B,
 			return 1;
 	}
 	return 0;
+}
+
+/* Whether triangle t[0..2] is flat: its corners all on the line of one
+ * trim segment, within TRIM_CHECK_FLAT_TOL.  The orientation test is
+ * exact, so three points of one straight trim segment, collinear but for
+ * the rounding of their coordinates, pass it; this catches them.  A
+ * height threshold could not: the needles of a real sliver 1e-12 wide
+ * are as low.  Only nearly collinear triangles (height below 1e-9 of
+ * the longest side) are looked up, in the buckets of corners 0 and 1
+ * (a segment lying along a bucket border may be in only one of them). */
+static int
+is_flat(const struct trims *T, const struct buckets *B,
+        const point_r2 *const t[3])
+{
+	REAL l = 0.0, area2;
+	int g = B->g, j, b0, b1;
+	for (j = 0; j < 3; j++) {
+		const point_r2 *p = t[j], *q = t[(j + 1) % 3];
+		REAL d = (q->x - p->x) * (q->x - p->x) +
+		         (q->y - p->y) * (q->y - p->y);
+		l = d > l ? d : l;
+	}
+	area2 = (t[1]->x - t[0]->x) * (t[2]->y - t[0]->y) -
+	        (t[2]->x - t[0]->x) * (t[1]->y - t[0]->y);
+	if (!(area2 < 1e-9 * l))
+		return 0;
+	b0 = bucket_of(g, t[0]->y) * g + bucket_of(g, t[0]->x);
+	b1 = bucket_of(g, t[1]->y) * g + bucket_of(g, t[1]->x);
+	return on_one_trim_line(T, B, b0, t) ||
+	       (b1 != b0 && on_one_trim_line(T, B, b1, t));
 }
 
 static int
@@ -325,8 +338,7 @@ check_triangles(struct check *C)
 			                      "is %s", t, a->x, a->y, b->x, b->y,
 			                      c->x, c->y,
 			                      o ? "clockwise" : "degenerate");
-		if (is_flat(&C->T, &C->near, abc, 0) ||
-		    is_flat(&C->T, &C->near, abc, 1))
+		if (is_flat(&C->T, &C->near, abc))
 			return trim_error_set(_TRIM_ERR_GENERIC,
 			                      "triangle %d (%.17g %.17g, %.17g "
 			                      "%.17g, %.17g %.17g) is flat: its "
