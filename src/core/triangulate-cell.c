@@ -44,9 +44,9 @@ struct bpoint {
 /* Height over longest side, and absolute height, below which a vertex
  * counts as on the line of its neighbours: well above the rounding of
  * coordinates in the unit square (1e-16), so that no such point is
- * missed, and the absolute one above the checker's least height
- * (TRIM_CHECK_FLAT_TOL, 1e-14), so that an ear at a kept vertex passes
- * it.  A turn that small is no feature the triangulation resolves
+ * missed, and the absolute one above the checker's distance to a trim
+ * line (TRIM_CHECK_FLAT_TOL, 1e-14), so that an ear at a kept vertex
+ * passes it.  A turn that small is no feature the triangulation resolves
  * (it snaps at 1e-12): the polygon without those vertices is taken to
  * be as simple as with them. */
 #define FLAT_REL 1e-11

@@ -84,9 +84,10 @@ flatness(const point_r2 *a, const point_r2 *b, const point_r2 *c)
 }
 
 /* Triangulate P[0..m-1]; check the triangles are counter-clockwise and
- * not flat (height at least 1e-12 of the longest side, as the mesh
- * checker asks), m - 2 of them, covering the polygon's area.  Returns the fan centre
- * when the triangles form a fan in the fan order, else -1. */
+ * not flat (height at least 1e-12 of the longest side: stricter than the
+ * mesh checker, which needs the trims, and met by these polygons), m - 2
+ * of them, covering the polygon's area.  Returns the fan centre when the
+ * triangles form a fan in the fan order, else -1. */
 static int
 clip_and_check(const point_r2 *P, int m, int *ok)
 {
@@ -134,28 +135,43 @@ star(point_r2 *P, int m, double rmin)
 	}
 }
 
+struct fan_tally {
+	int invalid; /* triangulations clip_and_check() refused */
+	int wrong;   /* fans other than the plain scan's */
+	int fans;    /* polygons the plain scan found a fan for */
+};
+
+/* Clip P[0..m-1], check it and compare its fan with the plain scan's.
+ * Returns whether the scan found a fan: without one the polygon is
+ * ear-clipped (the clipper's centre is then -1, or a fan by chance),
+ * and only validity counts. */
+static int
+tally_fan(const point_r2 *P, int m, struct fan_tally *t)
+{
+	int ok, got = clip_and_check(P, m, &ok), want = ref_fan(P, m);
+	t->invalid += !ok;
+	if (want < 0)
+		return 0;
+	t->wrong += got != want;
+	t->fans++;
+	return 1;
+}
+
 static void
 fan_is_the_best_one(void)
 {
 	point_r2 P[MAXN];
-	int k, wrong = 0, invalid = 0, fans = 0, big = 0;
+	struct fan_tally t = { 0, 0, 0 };
+	int k, big = 0;
 	for (k = 0; k < 3000; k++) {
-		int m = 3 + k % 30, ok, got, want;
+		int m = 3 + k % 30;
 		star(P, m, k % 2 ? 0.2 : 0.8);
-		got = clip_and_check(P, m, &ok);
-		invalid += !ok;
-		want = ref_fan(P, m);
-		/* With no fan the polygon is ear-clipped (got is then -1
-		 * or a fan by chance: only validity counts). */
-		if (want >= 0) {
-			wrong += got != want;
-			fans++;
+		if (tally_fan(P, m, &t))
 			big += m >= 8;
-		}
 	}
-	CHECK_INT(invalid, 0);
-	CHECK_INT(wrong, 0);
-	CHECK(fans > 1000 && big > 500);
+	CHECK_INT(t.invalid, 0);
+	CHECK_INT(t.wrong, 0);
+	CHECK(t.fans > 1000 && big > 500);
 }
 
 /* Exact ties: symmetric dyadic octagons and a square whose fans have
@@ -222,9 +238,10 @@ static void
 fan_near_ties(void)
 {
 	point_r2 P[MAXN];
-	int k, wrong = 0, invalid = 0, fans = 0;
+	struct fan_tally t = { 0, 0, 0 };
+	int k;
 	for (k = 0; k < 4000; k++) {
-		int m, ok, got, want, i;
+		int m, i;
 		if (k % 4 == 3) {
 			static const point_r2 sq[4] = {
 				{ 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
@@ -237,17 +254,11 @@ fan_near_ties(void)
 			               (ts_rand() - 0.5);
 			m = cut_cell(P, 2 + k % 11, bulge, k % 2);
 		}
-		got = clip_and_check(P, m, &ok);
-		invalid += !ok;
-		want = ref_fan(P, m);
-		if (want >= 0) {
-			wrong += got != want;
-			fans++;
-		}
+		tally_fan(P, m, &t);
 	}
-	CHECK_INT(invalid, 0);
-	CHECK_INT(wrong, 0);
-	CHECK(fans > 2000);
+	CHECK_INT(t.invalid, 0);
+	CHECK_INT(t.wrong, 0);
+	CHECK(t.fans > 2000);
 }
 
 /* Polygons too big for every candidate (fans from extreme vertices) or
