@@ -822,11 +822,11 @@ static int
 sample_span(struct sampler *s, const nurbs_curve *c, const point_r3 *q,
             REAL x0, REAL x1, struct sample *x)
 {
-	REAL cl16[2 * LENGTH_PROBES + 1], *cl = cl16;
+	REAL cl8[LENGTH_PROBES + 1], *cl = cl8;
 	REAL least = c->deg > 1 ? 4.0 : 1.0;
 	struct length_probe lp = { span_lengths, NULL, NULL, c, x0, x1,
 	                           x, { { 0.0, 0.0 }, { 0.0, 0.0, 0.0 }, 0 } };
-	int np = 2 * LENGTH_PROBES, rc;
+	int np = LENGTH_PROBES, rc;
 	double pieces;
 	if (span_bound(s, q, c->deg) + np * chord_slack(s) <=
 	    0.99 * least * PIECE_AIM * s->crt)
