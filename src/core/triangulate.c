@@ -654,6 +654,12 @@ struct insertion {
 	REAL x;
 };
 
+/* Where a new iso-line must go: strictly between two contacts. */
+struct gap {
+	int dir;
+	REAL lo, hi;
+};
+
 struct check_state {
 	int *count;             /* contacts per edge */
 	int capcount;           /* room of count */
@@ -662,6 +668,8 @@ struct check_state {
 	int capbad;             /* bad_seg and ins */
 	struct insertion *ins;
 	int nins, capins;
+	struct gap *gap;
+	int ngap, capgap;
 	int nbad;
 	point_r2 (*bad_seg)[2]; /* the bad edges, as domain segments */
 };
@@ -746,19 +754,80 @@ collect_bad(struct tri_ctx *c, struct check_state *s, int nbad)
 	return 0;
 }
 
-/* New iso-lines between consecutive contacts of each bad edge. */
+/* The gaps between consecutive contacts of each bad edge, each of which
+ * needs a new iso-line (a vertical edge a v-line, and vice versa). */
 static int
-plan_insertions(struct tri_ctx *c, struct check_state *s)
+collect_gaps(struct tri_ctx *c, struct check_state *s)
 {
 	int nve = c->nu * (c->nv - 1), i;
+	s->ngap = 0;
 	for (i = 0; i + 1 < s->nct; i++) {
 		const struct contact *a = &s->ct[i], *b = &s->ct[i + 1];
 		if (a->edge != b->edge || a->id == b->id || !(a->coord < b->coord))
 			continue;
-		/* A vertical edge is split by a v-line and vice versa. */
-		if (add_insertion(s, a->edge < nve ? 1 : 0,
-		                  0.5 * (a->coord + b->coord)))
+		if (s->ngap == s->capgap) {
+			int cap = s->capgap ? 2 * s->capgap : 64;
+			struct gap *p = realloc(s->gap, (size_t)cap * sizeof *p);
+			if (!p)
+				return -1;
+			s->gap = p;
+			s->capgap = cap;
+		}
+		s->gap[s->ngap].dir = a->edge < nve ? 1 : 0;
+		s->gap[s->ngap].lo = a->coord;
+		s->gap[s->ngap].hi = b->coord;
+		s->ngap++;
+	}
+	return 0;
+}
+
+/* By direction, then upper end. */
+static int
+gap_cmp(const void *a, const void *b)
+{
+	const struct gap *p = a, *q = b;
+	if (p->dir != q->dir)
+		return p->dir - q->dir;
+	return (p->hi > q->hi) - (p->hi < q->hi);
+}
+
+/* Whether the gaps' common part (lo, hi) keeps at least half of gap g:
+ * a line shared by gaps then stays as far from their contacts as half
+ * the midpoint rule would put it, so sharing makes no thin cells. */
+static int
+keeps_half(REAL lo, REAL hi, const struct gap *g)
+{
+	return hi - lo >= 0.5 * (g->hi - g->lo);
+}
+
+/* One iso-line for as many gaps as it can split: the gaps sorted by
+ * upper end, each line goes through the common part of the run of gaps
+ * that the first of them overlaps (the greedy cover of intervals by
+ * points, which needs the fewest lines), at its middle; a gap that would
+ * shrink the common part below half its own or the first gap's width
+ * starts a run of its own.  Lines the rounds do not need are cells and
+ * triangles the mesh does not need. */
+static int
+plan_insertions(struct tri_ctx *c, struct check_state *s)
+{
+	int i = 0, j;
+	if (collect_gaps(c, s))
+		return -1;
+	qsort(s->gap, (size_t)s->ngap, sizeof *s->gap, gap_cmp);
+	while (i < s->ngap) {
+		const struct gap *first = &s->gap[i];
+		REAL lo = first->lo, hi = first->hi;
+		for (j = i + 1; j < s->ngap && s->gap[j].dir == first->dir &&
+		                s->gap[j].lo < hi; j++) {
+			REAL l = s->gap[j].lo > lo ? s->gap[j].lo : lo;
+			if (!keeps_half(l, hi, &s->gap[j]) ||
+			    !keeps_half(l, hi, first))
+				break;
+			lo = l;
+		}
+		if (add_insertion(s, first->dir, 0.5 * (lo + hi)))
 			return -1;
+		i = j;
 	}
 	return 0;
 }
@@ -1029,6 +1098,7 @@ done:
 	free(c.au.lut);
 	free(c.av.lut);
 	free(s.ins);
+	free(s.gap);
 	free(s.count);
 	free(s.ct);
 	free(s.bad_seg);

@@ -727,6 +727,38 @@ tess_grid_refinement_and_error(void)
 	ts_free(s);
 }
 
+/* Two rectangles crossing different v-lines where one u-line between
+ * the crossings of each would do (x in (0.3, 0.6)): the refinement puts
+ * one there, not one per rectangle, then one v-line between the two
+ * rectangles' sides it made meet.  The midpoint rule took three. */
+static void
+tess_refinement_shares_lines(void)
+{
+	nurbs_surface *s = height(3, 4, 0.1);
+	Trimming_tree_t t = { FALSE, 0, NULL };
+	Trim_tess_report rep;
+	Trim_par_t par;
+	Trimmed_nurbs_t tn;
+	Trimmed_surface_t *ts = NULL;
+	tt_rect(&t, 0.2, 0.2, 0.6, 0.45);  /* crosses v = 1/3 */
+	tt_rect(&t, 0.3, 0.55, 0.7, 0.8);  /* crosses v = 2/3 */
+	Trim_set_params(_TRIM_UNIFORM, 2, 4, 0.0, 0.5, &par);
+	tn.nurbs = s;
+	tn.tree = t;
+	CHECK_INT(Trim_triangulation_ex(&tn, &par, &ts, &rep), 0);
+	CHECK_INT(rep.iso_added, 2);
+	if (ts) {
+		CHECK_INT(ts->grid->nu, 3);
+		CHECK(ts->grid->u[2] > 0.3 && ts->grid->u[2] < 0.6);
+		CHECK_INT(ts->grid->nv, 5);
+		CHECK_INT(Trim_tess_check(ts, &tn), 0);
+	}
+	Trim_delete_surface(ts);
+	Trim_tess_report_free(&rep);
+	tt_free_level(&t);
+	ts_free(s);
+}
+
 /* Linear growth, by counts: as the grid is refined the triangles stay
  * within 2 per cell plus 3 per trim point, the trim points within the
  * samples plus the crossings with the grid lines, and the memory of the
@@ -988,6 +1020,7 @@ main(void)
 	TL_RUN(tess_example_files);
 	TL_RUN(tess_crt_and_srt_errors);
 	TL_RUN(tess_grid_refinement_and_error);
+	TL_RUN(tess_refinement_shares_lines);
 	TL_RUN(tess_linear_growth);
 	TL_RUN(tess_lipschitz_bound);
 	TL_RUN(tess_arc_bound);
