@@ -781,14 +781,34 @@ collect_gaps(struct tri_ctx *c, struct check_state *s)
 	return 0;
 }
 
-/* By direction, then upper end. */
+/* By direction, then upper end, then lower end (a total order, so the
+ * lines do not depend on the sort). */
 static int
 gap_cmp(const void *a, const void *b)
 {
 	const struct gap *p = a, *q = b;
 	if (p->dir != q->dir)
 		return p->dir - q->dir;
-	return (p->hi > q->hi) - (p->hi < q->hi);
+	if (p->hi != q->hi)
+		return p->hi < q->hi ? -1 : 1;
+	return (p->lo > q->lo) - (p->lo < q->lo);
+}
+
+/* Few gaps (the usual case) are sorted in place; many by qsort. */
+static void
+sort_gaps(struct gap *g, int n)
+{
+	int i, j;
+	if (n > 32) {
+		qsort(g, (size_t)n, sizeof *g, gap_cmp);
+		return;
+	}
+	for (i = 1; i < n; i++) {
+		struct gap t = g[i];
+		for (j = i; j > 0 && gap_cmp(&g[j - 1], &t) > 0; j--)
+			g[j] = g[j - 1];
+		g[j] = t;
+	}
 }
 
 /* Whether the gaps' common part (lo, hi) keeps at least half of gap g:
@@ -813,7 +833,7 @@ plan_insertions(struct tri_ctx *c, struct check_state *s)
 	int i = 0, j;
 	if (collect_gaps(c, s))
 		return -1;
-	qsort(s->gap, (size_t)s->ngap, sizeof *s->gap, gap_cmp);
+	sort_gaps(s->gap, s->ngap);
 	while (i < s->ngap) {
 		const struct gap *first = &s->gap[i];
 		REAL lo = first->lo, hi = first->hi;
