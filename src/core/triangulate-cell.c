@@ -33,10 +33,17 @@ struct bpoint {
 /* Scratch arrays of one cell, on the stack when small. */
 #define SMALL 64
 
-/* Polygons up to this size get the best fan or the best-shaped ears;
- * bigger ones the fan from an extreme vertex or the first ears, so that
- * no step is worse than linear per clipped ear. */
+/* Polygons up to this size get the best-shaped ears, bigger ones the
+ * first ears, so that no step is worse than linear per clipped ear. */
 #define FAN_MAX 32
+
+/* Polygons up to this size get the best fan from any vertex, bigger
+ * ones the best from their extreme vertices (fan_candidates), the
+ * search then linear.  On the examples' cut cells the extreme vertices'
+ * best fan is as good as the best one (the same least and mean angles),
+ * and on nurbs-trim's cells of 13 to 25 vertices (at CRT 1/120 of the
+ * diagonal) the fan search costs half what it did. */
+#define FAN_ALL 12
 
 /* Polygons from this size pick their fan by bounds (pick_fan). */
 #define FAN_BOUND 8
@@ -329,7 +336,7 @@ other_corner_bound(double q, const point_r2 *a, const point_r2 *b)
 static int
 pick_fan(const point_r2 *P, int m, const int *cand, int ncand)
 {
-	double f[FAN_MAX > 8 ? FAN_MAX : 8], ub[FAN_MAX > 8 ? FAN_MAX : 8];
+	double f[FAN_ALL > 8 ? FAN_ALL : 8], ub[FAN_ALL > 8 ? FAN_ALL : 8];
 	double bq = FAN_LEAST_Q;
 	int i, k, top = 0, best = -1;
 	for (i = 0; i < ncand; i++)
@@ -363,7 +370,7 @@ pick_fan(const point_r2 *P, int m, const int *cand, int ncand)
 static int
 try_fan(const point_r2 *P, const int *poly, int m, struct trim_tri_out *out)
 {
-	int v, best = -1, k, cand[FAN_MAX > 8 ? FAN_MAX : 8], ncand = m;
+	int v, best = -1, k, cand[FAN_ALL > 8 ? FAN_ALL : 8], ncand = m;
 	double bq = FAN_LEAST_Q;
 	if (m < FAN_BOUND) {
 		/* Few triangles a fan: the plain scan is cheaper, each fan
@@ -386,7 +393,7 @@ try_fan(const point_r2 *P, const int *poly, int m, struct trim_tri_out *out)
 			}
 		}
 	} else {
-		if (m > FAN_MAX)
+		if (m > FAN_ALL)
 			ncand = fan_candidates(P, m, cand);
 		else
 			for (k = 0; k < m; k++)

@@ -15,7 +15,8 @@
 #define MAXN 64
 
 /* The fan choice as first written: every candidate centre in order, each
- * fan evaluated whole, quality = area / sum of squared sides. */
+ * fan evaluated whole, quality = area / sum of squared sides; the fan
+ * whose worst triangle is best wins, the first of equals. */
 static double
 ref_quality(const point_r2 *a, const point_r2 *b, const point_r2 *c)
 {
@@ -34,12 +35,47 @@ ref_quality(const point_r2 *a, const point_r2 *b, const point_r2 *c)
  * FAN_LEAST_Q). */
 #define LEAST_Q 1e-11
 
+/* Polygons up to this size try every vertex (the library's FAN_ALL);
+ * bigger ones the vertices extreme in x, y, x + y and x - y, in that
+ * order, the first of equals. */
+#define ALL_CENTRES 12
+
 static int
-ref_fan(const point_r2 *P, int m)
+ref_centres(const point_r2 *P, int m, int *cand)
+{
+	int k, j, n = 0;
+	if (m <= ALL_CENTRES) {
+		for (k = 0; k < m; k++)
+			cand[k] = k;
+		return m;
+	}
+	for (j = 0; j < 8; j++) {
+		int best = 0;
+		for (k = 1; k < m; k++) {
+			double a = j < 2 ? P[k].x : j < 4 ? P[k].y :
+			           j < 6 ? P[k].x + P[k].y : P[k].x - P[k].y;
+			double b = j < 2 ? P[best].x : j < 4 ? P[best].y :
+			           j < 6 ? P[best].x + P[best].y :
+			                   P[best].x - P[best].y;
+			if (j % 2 ? a > b : a < b)
+				best = k;
+		}
+		for (k = 0; k < n && cand[k] != best; k++)
+			;
+		if (k == n)
+			cand[n++] = best;
+	}
+	return n;
+}
+
+/* The best fan from the centres cand[0..ncand-1], or -1. */
+static int
+best_fan_of(const point_r2 *P, int m, const int *cand, int ncand)
 {
 	double bq = LEAST_Q;
-	int v, k, best = -1;
-	for (v = 0; v < m; v++) {
+	int i, k, best = -1;
+	for (i = 0; i < ncand; i++) {
+		int v = cand[i];
 		double worst = 1.0;
 		for (k = 1; k + 1 < m; k++) {
 			const point_r2 *a = &P[(v + k) % m];
@@ -58,6 +94,24 @@ ref_fan(const point_r2 *P, int m)
 		}
 	}
 	return best;
+}
+
+/* The fan the library should pick. */
+static int
+ref_fan(const point_r2 *P, int m)
+{
+	int cand[MAXN], n = ref_centres(P, m, cand);
+	return best_fan_of(P, m, cand, n);
+}
+
+/* Whether P has a fan from any vertex. */
+static int
+has_fan(const point_r2 *P, int m)
+{
+	int cand[MAXN], k;
+	for (k = 0; k < m; k++)
+		cand[k] = k;
+	return best_fan_of(P, m, cand, m) >= 0;
 }
 
 static double
@@ -290,7 +344,7 @@ big_and_fanless_polygons_valid(void)
 			P[n].x = x0 - 0.25, P[n++].y = 1;
 	}
 	CHECK_INT(n, 18);
-	CHECK_INT(ref_fan(P, n), -1);
+	CHECK(!has_fan(P, n));
 	clip_and_check(P, n, &i);
 	invalid += !i;
 	CHECK_INT(invalid, 0);
@@ -344,7 +398,7 @@ flat_runs_make_no_flat_triangles(void)
 		{ 0.80000000000000004, 0.40000000000000002 } };
 	point_r2 P[MAXN], c[3];
 	int ok, k, n, i, invalid = 0, cases = 0;
-	CHECK_INT(ref_fan(cell, 16), -1);
+	CHECK(!has_fan(cell, 16));
 	clip_and_check(cell, 16, &ok);
 	CHECK(ok);
 	for (k = 0; k < 400; k++) {
