@@ -83,7 +83,7 @@ struct trim_bounds {
 	/* The sampler's Lipschitz bound of the surface and its rounding
 	 * allowance (trim_sample_lipschitz_noise), made once with the
 	 * table instead of once a tessellation. */
-	REAL lip[2], lip_noise;
+	REAL lip[3], lip_noise;
 	int refs; /* references, for trim_bounds_shared() tables */
 	/* The last adaptive grid planned on this table, for the next
 	 * tessellation at the same SRT (planning costs as much as a small

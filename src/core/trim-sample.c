@@ -35,7 +35,8 @@ struct sampler {
 	int span[2]; /* knot spans of the last surface point */
 	int cspan; /* knot span of the last NURBS trim point, or -1 */
 	REAL crt;
-	REAL lip[2]; /* bounds of |S_s|, |S_t| over the square (or inf) */
+	/* bounds of |S_s|, |S_t| and |S_s . S_t| over the square (or inf) */
+	REAL lip[3];
 	REAL noise; /* bound of the rounding of a computed chord */
 	/* Bounds of |S_ss|, |S_st|, |S_tt| over the square, from the
 	 * shared bounds table, taken when a segment first needs them
@@ -65,8 +66,18 @@ struct sampler {
  * B-splines, S_s = (A_s - w_s (S - c)) / w, so |S_s| <= (|A_s| + |w_s|
  * R) / w_min, R = max |P - c| (S lies in the hull of the P); A_s and
  * w_s are B-splines whose control points are the scaled differences of
- * those of A and w, and bound them (convex hull again).  Only used to
- * skip evaluations whose test it decides, never to accept a chord.
+ * those of A and w, and bound them (convex hull again).
+ *
+ * Tighter, the metric: along ab, |S_s ds + S_t dt|^2 = |S_s|^2 ds^2 +
+ * 2 S_s . S_t ds dt + |S_t|^2 dt^2, so with lip[2] >= |S_s . S_t| the
+ * distance is at most sqrt(lip[0]^2 ds^2 + 2 lip[2] |ds dt| + lip[1]^2
+ * dt^2).  On a polynomial surface S_s and S_t lie in the boxes of their
+ * control points, so S_s . S_t lies in the sum of the coordinates'
+ * interval products: 0 for a plane, however it is parametrized along
+ * two orthogonal directions, and small on most patches; lip[2] is
+ * lip[0] lip[1] (the linear bound) when nothing better follows.  Only
+ * used to skip evaluations whose test it decides, never to accept a
+ * chord.
  * ---------------------------------------------------------------- */
 
 static const point_r4 *
@@ -137,13 +148,95 @@ lip_dir(const nurbs_surface *nb, int dir, const point_r3 *c, REAL R,
 	return (amax + wmax * R) / wmin;
 }
 
+/* Whether all weights are equal (the surface is polynomial). */
+static int
+polynomial(const nurbs_surface *nb)
+{
+	int i, n = nb->ncpu * nb->ncpv;
+	for (i = 2; i <= n; i++)
+		if (nb->cp[i].w != nb->cp[1].w)
+			return 0;
+	return 1;
+}
+
+/* Work (pairs of control points) beyond which the cross bound is not
+ * worked out: a million pairs, a few milliseconds once a surface; and
+ * the degree beyond which it is not (its scratch is on the stack). */
+#define CROSS_WORK 1e6
+#define CROSS_MAXD 7
+
+/* Control point (i, j) of the derivative S_s (dir 0) or S_t (dir 1), in
+ * domain units: the difference of two control points scaled by p over
+ * the knot interval, times the knot range (the domain is the unit
+ * square). */
+static point_r3
+derivative_cp(const nurbs_surface *nb, int dir, int i, int j)
+{
+	int p = dir ? nb->degv : nb->degu, n = dir ? nb->ncpv : nb->ncpu;
+	const REAL *U = (dir ? nb->kv : nb->ku) + 1; /* 0-based */
+	const point_r4 *a = cp_at(nb, i, j);
+	const point_r4 *b = dir ? cp_at(nb, i, j + 1) : cp_at(nb, i + 1, j);
+	int k = dir ? j : i;
+	REAL f = p * (U[n] - U[p]) / (U[k + p + 1] - U[k + 1]);
+	point_r3 d = { f * (b->x - a->x), f * (b->y - a->y),
+		       f * (b->z - a->z) };
+	return d;
+}
+
+/* The largest |q . r| over the derivatives' control points of knot span
+ * (I, J): there S_s is a convex combination of the q (p x (q + 1) of
+ * them) and S_t of the r ((p + 1) x q), so S_s . S_t is one of the
+ * products q . r. */
+static REAL
+span_cross(const nurbs_surface *nb, int I, int J)
+{
+	point_r3 qs[CROSS_MAXD * (CROSS_MAXD + 1)];
+	point_r3 qt[CROSS_MAXD * (CROSS_MAXD + 1)];
+	int p = nb->degu, q = nb->degv, i, j, ns = 0, nt = 0;
+	REAL x = 0.0;
+	for (i = I - p; i <= I; i++)
+		for (j = J - q; j <= J; j++) {
+			if (i < I)
+				qs[ns++] = derivative_cp(nb, 0, i, j);
+			if (j < J)
+				qt[nt++] = derivative_cp(nb, 1, i, j);
+		}
+	for (i = 0; i < ns; i++)
+		for (j = 0; j < nt; j++)
+			x = fmax(x, fabs(qs[i].x * qt[j].x + qs[i].y * qt[j].y +
+			                 qs[i].z * qt[j].z));
+	return x;
+}
+
+/* A bound of |S_s . S_t| over the square: the largest over the knot
+ * spans on a polynomial surface (a relative 1e-12 over, for the
+ * rounding), else lip[0] lip[1]; never more than that. */
+static REAL
+cross_bound(const nurbs_surface *nb, const REAL lip[2])
+{
+	int p = nb->degu, q = nb->degv, I, J;
+	const REAL *U = nb->ku + 1, *V = nb->kv + 1;
+	REAL lin = lip[0] * lip[1], x = 0.0;
+	double work = (double)(nb->ncpu - p) * (nb->ncpv - q) * p * (q + 1) *
+	              (p + 1) * q;
+	if (p > CROSS_MAXD || q > CROSS_MAXD || !polynomial(nb) ||
+	    !(work <= CROSS_WORK))
+		return lin;
+	for (I = p; I < nb->ncpu && x < lin; I++)
+		for (J = q; U[I] < U[I + 1] && J < nb->ncpv && x < lin; J++)
+			if (V[J] < V[J + 1])
+				x = fmax(x, span_cross(nb, I, J));
+	x *= 1.0 + 1e-12;
+	return isfinite(x) && x < lin ? x : lin;
+}
+
 /* The bound, and *noise: how far the rounding of two evaluated points
  * can move their distance (a generous multiple of the unit roundoff
  * times the size of the control points, which bounds the terms of the
  * sums), so that a test decided by the bound is decided as the
  * evaluation would decide it. */
 static void
-lipschitz(const nurbs_surface *nb, REAL lip[2], REAL *noise)
+lipschitz(const nurbs_surface *nb, REAL lip[3], REAL *noise)
 {
 	point_r3 c;
 	REAL R, wmin;
@@ -154,17 +247,18 @@ lipschitz(const nurbs_surface *nb, REAL lip[2], REAL *noise)
 	if (!isfinite(lip[0]) || !isfinite(lip[1]) || !(wmin > 0.0) ||
 	    !isfinite(*noise))
 		lip[0] = lip[1] = HUGE_VAL;
+	lip[2] = isfinite(lip[0]) ? cross_bound(nb, lip) : HUGE_VAL;
 }
 
 void
-trim_sample_lipschitz(const nurbs_surface *nb, REAL lip[2])
+trim_sample_lipschitz(const nurbs_surface *nb, REAL lip[3])
 {
 	REAL noise;
 	lipschitz(nb, lip, &noise);
 }
 
 void
-trim_sample_lipschitz_noise(const nurbs_surface *nb, REAL lip[2],
+trim_sample_lipschitz_noise(const nurbs_surface *nb, REAL lip[3],
                             REAL *noise)
 {
 	lipschitz(nb, lip, noise);
@@ -179,6 +273,16 @@ chord_slack(const struct sampler *s)
 	return 2.0 * (s->noise + 1e-15 * (s->lip[0] + s->lip[1]));
 }
 
+/* The square of the bound of the surface distance over a domain step
+ * (dx, dy), both at least 0 (infinite without a bound). */
+static REAL
+metric2(const struct sampler *s, REAL dx, REAL dy)
+{
+	const REAL *l = s->lip;
+	return l[0] * l[0] * dx * dx + 2.0 * l[2] * dx * dy +
+	       l[1] * l[1] * dy * dy;
+}
+
 /* Whether the bound proves that chords computed along ab (`chords` of
  * them, summed) stay within limit (margins far above the rounding of
  * the bound). */
@@ -186,8 +290,9 @@ static int
 bound_within(const struct sampler *s, const point_r2 *a, const point_r2 *b,
              int chords, REAL limit)
 {
-	REAL d = s->lip[0] * fabs(a->x - b->x) + s->lip[1] * fabs(a->y - b->y);
-	return d + chords * chord_slack(s) <= 0.99 * limit;
+	REAL r = 0.99 * limit - chords * chord_slack(s);
+	return r >= 0.0 && metric2(s, fabs(a->x - b->x), fabs(a->y - b->y)) <=
+	                       r * r;
 }
 
 /* Whether |S(a) - S(b)| <= crt follows from the bound alone. */
@@ -768,9 +873,10 @@ curve_pieces(struct sampler *s, const struct length_probe *lp,
 /* A bound of the surface length of the span whose control points are
  * q[0..deg] (HUGE_VAL when a weight is not positive or there is no
  * bound): with positive weights, knot insertion and the rational de
- * Casteljau steps cut corners of the projected control polygon, so the
- * variations of the span's s and t are at most the polygon's, and the
- * Lipschitz bound turns them into surface length. */
+ * Casteljau steps cut corners of the projected control polygon, which
+ * shortens it in any norm, the metric's too (the larger of two norms,
+ * one for each sign of ds dt), and the curve's surface length is at
+ * most its length in the metric. */
 static REAL
 span_bound(const struct sampler *s, const point_r3 *q, int deg)
 {
@@ -782,8 +888,8 @@ span_bound(const struct sampler *s, const point_r3 *q, int deg)
 		if (!(q[i].z > 0.0) || !isfinite(q[i].x + q[i].y + q[i].z))
 			return HUGE_VAL;
 	for (i = 1; i <= deg; i++)
-		b += s->lip[0] * fabs(q[i].x - q[i - 1].x) +
-		     s->lip[1] * fabs(q[i].y - q[i - 1].y);
+		b += sqrt(metric2(s, fabs(q[i].x - q[i - 1].x),
+		                  fabs(q[i].y - q[i - 1].y)));
 	return b;
 }
 
@@ -971,6 +1077,7 @@ trim_sample_tree_table(const nurbs_surface *nurbs, struct trim_bounds *bt,
 	if ((s.bt = bt)) {
 		s.lip[0] = bt->lip[0];
 		s.lip[1] = bt->lip[1];
+		s.lip[2] = bt->lip[2];
 		s.noise = bt->lip_noise;
 	} else
 		lipschitz(nurbs, s.lip, &s.noise);

@@ -41,16 +41,18 @@ int trim_sample_tree_table(const nurbs_surface *nurbs,
                            const Trimming_tree_t *tree, REAL crt,
                            struct trim_loops *out);
 
-/* Bounds lip[0] >= |S_s|, lip[1] >= |S_t| over the unit square, from
- * the control net (so |S(a) - S(b)| <= lip[0] |a.x - b.x| + lip[1]
- * |a.y - b.y|); HUGE_VAL for surfaces where no such bound follows (a
- * knot of full multiplicity inside).  The sampler uses it to skip
- * surface evaluations whose test it already decides. */
-void trim_sample_lipschitz(const nurbs_surface *nurbs, REAL lip[2]);
+/* Bounds lip[0] >= |S_s|, lip[1] >= |S_t| and lip[2] >= |S_s . S_t|
+ * over the unit square, from the control net, so that with dx = |a.x -
+ * b.x|, dy = |a.y - b.y|, |S(a) - S(b)| <= lip[0] dx + lip[1] dy and
+ * |S(a) - S(b)|^2 <= lip[0]^2 dx^2 + 2 lip[2] dx dy + lip[1]^2 dy^2;
+ * HUGE_VAL for surfaces where no such bound follows (a knot of full
+ * multiplicity inside).  The sampler uses them to skip surface
+ * evaluations whose test it already decides. */
+void trim_sample_lipschitz(const nurbs_surface *nurbs, REAL lip[3]);
 
 /* The same and *noise, the rounding allowance of an evaluated chord that
  * goes with it (what the sampler and the bounds table keep). */
-void trim_sample_lipschitz_noise(const nurbs_surface *nurbs, REAL lip[2],
+void trim_sample_lipschitz_noise(const nurbs_surface *nurbs, REAL lip[3],
                                  REAL *noise);
 
 /* A bound of the length of the surface curve S(a + t (b - a)), t in

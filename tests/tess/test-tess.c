@@ -803,13 +803,38 @@ tess_linear_growth(void)
 	ts_free(s);
 }
 
-/* The sampler's Lipschitz bound, which lets it skip evaluations, must
- * hold: |S(a) - S(b)| <= lip_s |ds| + lip_t |dt| for random pairs, near
- * and far, on polynomial, rational, unclamped and C0 surfaces. */
+/* A plane through the origin spanned by two orthogonal directions
+ * (rotated, tilted), as a degree 2 x 1 patch with the middle row off
+ * its thirds: unevenly parametrized along s, but S_s . S_t = 0. */
+static nurbs_surface *
+oblique_plane(void)
+{
+	static const REAL row[3] = { 0.0, 0.2, 1.0 }; /* s along e1 */
+	const REAL e1[3] = { 0.6, 0.8, 0.0 }, e2[3] = { -0.48, 0.36, 0.8 };
+	nurbs_surface *s = ts_new(2, 1, 3, 2);
+	int i, j;
+	ts_clamped(s->ku, 2, 3, 0.0, 1.0);
+	ts_clamped(s->kv, 1, 2, 0.0, 1.0);
+	for (i = 0; i < 3; i++)
+		for (j = 0; j < 2; j++) {
+			point_r4 *c = &s->cp[i * 2 + j + 1];
+			c->x = 2.0 * row[i] * e1[0] + 1.5 * j * e2[0];
+			c->y = 2.0 * row[i] * e1[1] + 1.5 * j * e2[1];
+			c->z = 2.0 * row[i] * e1[2] + 1.5 * j * e2[2];
+		}
+	return s;
+}
+
+/* The sampler's bounds, which let it skip evaluations, must hold:
+ * |S(a) - S(b)| <= lip_s |ds| + lip_t |dt| and <= the metric
+ * sqrt(lip_s^2 ds^2 + 2 lip_st |ds dt| + lip_t^2 dt^2) for random
+ * pairs, near and far, on polynomial, rational, unclamped and C0
+ * surfaces; lip_st is at most lip_s lip_t, and 0 on a plane, where the
+ * metric is exact along the directions of constant speed. */
 static void
 tess_lipschitz_bound(void)
 {
-	nurbs_surface *s[6];
+	nurbs_surface *s[7];
 	int k, i, ok = 1, tight = 0;
 	s[0] = ts_wave(6, 0.3);
 	s[1] = ts_sphere(2.0, 1.0, 0.0, -1.0);
@@ -817,13 +842,15 @@ tess_lipschitz_bound(void)
 	s[3] = ts_random(3, 2, 7, 6, 1, 1);
 	s[4] = ts_random(2, 3, 6, 7, 0, 1);
 	s[5] = ts_random(3, 3, 8, 8, 1, 3);
-	for (k = 0; k < 6; k++) {
-		REAL lip[2], worst = 0.0;
+	s[6] = oblique_plane();
+	for (k = 0; k < 7; k++) {
+		REAL lip[3], worst = 0.0;
 		trim_sample_lipschitz(s[k], lip);
 		CHECK(lip[0] > 0.0 && lip[1] > 0.0);
+		CHECK(lip[2] >= 0.0 && lip[2] <= lip[0] * lip[1]);
 		for (i = 0; i < 4000; i++) {
 			REAL r = i % 2 ? 1e-3 : 1.0; /* near, or anywhere */
-			REAL ax = ts_rand(), ay = ts_rand(), bound, d;
+			REAL ax = ts_rand(), ay = ts_rand(), bound, d, dx, dy;
 			REAL bx = ax + r * (ts_rand() - 0.5);
 			REAL by = ay + r * (ts_rand() - 0.5);
 			point_r3 pa, pb;
@@ -831,8 +858,14 @@ tess_lipschitz_bound(void)
 			by = by < 0.0 ? 0.0 : (by > 1.0 ? 1.0 : by);
 			trim_nurbs_point(s[k], ax, ay, &pa);
 			trim_nurbs_point(s[k], bx, by, &pb);
-			bound = lip[0] * fabs(ax - bx) + lip[1] * fabs(ay - by);
+			dx = fabs(ax - bx);
+			dy = fabs(ay - by);
+			bound = lip[0] * dx + lip[1] * dy;
 			d = dist3(&pa, &pb);
+			ok &= d <= bound * (1.0 + 1e-9) + 1e-15;
+			bound = sqrt(lip[0] * lip[0] * dx * dx +
+			             2.0 * lip[2] * dx * dy +
+			             lip[1] * lip[1] * dy * dy);
 			ok &= d <= bound * (1.0 + 1e-9) + 1e-15;
 			if (bound > 0.0 && d / bound > worst)
 				worst = d / bound;
@@ -841,8 +874,19 @@ tess_lipschitz_bound(void)
 		tight += worst > 0.1;
 	}
 	CHECK(ok);
-	CHECK_INT(tight, 6);
-	for (k = 0; k < 6; k++)
+	CHECK_INT(tight, 7);
+	{
+		/* The plane: no cross term, and along t (speed 1.5
+		 * everywhere) the metric is the distance. */
+		REAL lip[3];
+		point_r3 pa, pb;
+		trim_sample_lipschitz(s[6], lip);
+		CHECK_NEAR(lip[2], 0.0, 1e-12);
+		trim_nurbs_point(s[6], 0.3, 0.1, &pa);
+		trim_nurbs_point(s[6], 0.3, 0.9, &pb);
+		CHECK_NEAR(lip[1] * 0.8, dist3(&pa, &pb), 1e-12);
+	}
+	for (k = 0; k < 7; k++)
 		ts_free(s[k]);
 }
 
