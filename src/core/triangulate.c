@@ -14,8 +14,11 @@
  *  2. check: a grid edge met by the trims at more than one place, or a
  *     loop that meets no grid line, gets iso-lines inserted between the
  *     contacts (the guide's _TRIM_ERR_GRID rule, fixed locally instead of
- *     failing); repeat from 1, cutting again only the pieces of trim
- *     near the inserted lines.
+ *     failing), one line for as many such gaps as it can split; repeat
+ *     from 1, cutting again only the pieces of trim near the inserted
+ *     lines.  The rounds are planned ahead from the trims' crossings
+ *     with the new lines (before the first cut on a grid of few lines),
+ *     so that the cut usually meets the final grid at once.
  *  3. mesh (triangulate-mesh.c): points on grid edges are shared by the
  *     two cells of the edge; cells with chains are clipped
  *     (triangulate-cell.c), cells without inherit active/removed from a
@@ -25,6 +28,7 @@
  */
 #include "config.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -757,28 +761,45 @@ collect_bad(struct tri_ctx *c, struct check_state *s, int nbad)
 /* The gaps between consecutive contacts of each bad edge, each of which
  * needs a new iso-line (a vertical edge a v-line, and vice versa). */
 static int
-collect_gaps(struct tri_ctx *c, struct check_state *s)
+add_gap(struct check_state *s, int dir, REAL lo, REAL hi)
 {
-	int nve = c->nu * (c->nv - 1), i;
-	s->ngap = 0;
-	for (i = 0; i + 1 < s->nct; i++) {
+	if (s->ngap == s->capgap) {
+		int cap = s->capgap ? 2 * s->capgap : 64;
+		struct gap *p = realloc(s->gap, (size_t)cap * sizeof *p);
+		if (!p)
+			return -1;
+		s->gap = p;
+		s->capgap = cap;
+	}
+	s->gap[s->ngap].dir = dir;
+	s->gap[s->ngap].lo = lo;
+	s->gap[s->ngap].hi = hi;
+	s->ngap++;
+	return 0;
+}
+
+/* The gaps of the sorted contacts s->ct[from..]: between consecutive
+ * ones on one edge (and not of one run along it); an edge of a u-line
+ * (below nve) needs a v-line and vice versa. */
+static int
+gaps_of_contacts(struct check_state *s, int from, int nve)
+{
+	int i;
+	for (i = from; i + 1 < s->nct; i++) {
 		const struct contact *a = &s->ct[i], *b = &s->ct[i + 1];
 		if (a->edge != b->edge || a->id == b->id || !(a->coord < b->coord))
 			continue;
-		if (s->ngap == s->capgap) {
-			int cap = s->capgap ? 2 * s->capgap : 64;
-			struct gap *p = realloc(s->gap, (size_t)cap * sizeof *p);
-			if (!p)
-				return -1;
-			s->gap = p;
-			s->capgap = cap;
-		}
-		s->gap[s->ngap].dir = a->edge < nve ? 1 : 0;
-		s->gap[s->ngap].lo = a->coord;
-		s->gap[s->ngap].hi = b->coord;
-		s->ngap++;
+		if (add_gap(s, a->edge < nve ? 1 : 0, a->coord, b->coord))
+			return -1;
 	}
 	return 0;
+}
+
+static int
+collect_gaps(struct tri_ctx *c, struct check_state *s)
+{
+	s->ngap = 0;
+	return gaps_of_contacts(s, 0, c->nu * (c->nv - 1));
 }
 
 /* By direction, then upper end, then lower end (a total order, so the
@@ -828,11 +849,9 @@ keeps_half(REAL lo, REAL hi, const struct gap *g)
  * starts a run of its own.  Lines the rounds do not need are cells and
  * triangles the mesh does not need. */
 static int
-plan_insertions(struct tri_ctx *c, struct check_state *s)
+stab_gaps(struct check_state *s)
 {
 	int i = 0, j;
-	if (collect_gaps(c, s))
-		return -1;
 	sort_gaps(s->gap, s->ngap);
 	while (i < s->ngap) {
 		const struct gap *first = &s->gap[i];
@@ -850,6 +869,13 @@ plan_insertions(struct tri_ctx *c, struct check_state *s)
 		i = j;
 	}
 	return 0;
+}
+
+/* The new iso-lines of a round, from the bad edges' contacts. */
+static int
+plan_insertions(struct tri_ctx *c, struct check_state *s)
+{
+	return collect_gaps(c, s) || stab_gaps(s) ? -1 : 0;
 }
 
 /* Loops that meet no grid line lie inside one cell: cut them by a
@@ -1004,6 +1030,166 @@ check_round(struct tri_ctx *c, struct check_state *s, int dense)
 	return 1;
 }
 
+/* ------------------------------------------------------------------
+ * Planning before the cut.  Which edges of a line the trims meet twice
+ * follows from the crossings of that line alone, and the lines a round
+ * inserts can only make bad edges of their own (the contacts on the
+ * other lines stay, their edges only split).  So the rounds' lines are
+ * found first, by scans of the sampled trims along each line, and the
+ * loops are cut once, against the planned grid; the check after the
+ * cut confirms the plan, and goes on by rounds where the plan stopped
+ * (a crossing near a grid vertex, which the cut's snapping decides; a
+ * loop inside one cell; the budget).
+ * ---------------------------------------------------------------- */
+
+#define PLAN_ROUNDS 8          /* planned rounds */
+#define PLAN_BUDGET (1L << 20) /* point tests a triangulation */
+
+static int
+push_contact(struct check_state *s, int edge, int id, REAL coord)
+{
+	if (s->nct == s->capct) {
+		int cap = s->capct ? 2 * s->capct : 64;
+		struct contact *p = realloc(s->ct, (size_t)cap * sizeof *p);
+		if (!p)
+			return -1;
+		s->ct = p;
+		s->capct = cap;
+	}
+	s->ct[s->nct].edge = edge;
+	s->ct[s->nct].id = id;
+	s->ct[s->nct].coord = coord;
+	s->nct++;
+	return 0;
+}
+
+/* A contact at coord along a line whose perpendicular lines are a, on
+ * the edge e0 + the line below coord; run: it continues the last one (a
+ * trim along the line).  -1 within 2 SNAP of a grid vertex (no plan
+ * then) or out of memory. */
+static int
+plan_contact(struct check_state *s, const struct trim_axis *a, int e0,
+             REAL coord, int run)
+{
+	int k = trim_line_below(a, coord);
+	if (coord - a->X[k] <= 2 * SNAP ||
+	    (k + 1 < a->n && a->X[k + 1] - coord <= 2 * SNAP))
+		return -1;
+	return push_contact(s, e0 + k,
+	                    run && s->nct > 0 ? s->ct[s->nct - 1].id : s->nct,
+	                    coord);
+}
+
+/* Which side of x coordinate a is: -1, 1, or 0 within 2 SNAP (where the
+ * cut puts the point on the line). */
+static inline int
+plan_side(REAL a, REAL x)
+{
+	return a < x - 2 * SNAP ? -1 : (a > x + 2 * SNAP ? 1 : 0);
+}
+
+/* The contacts of one loop with line x of direction dir (0: u = x),
+ * edges numbered from e0: its points on the line, and the crossings of
+ * its segments. */
+static int
+loop_contacts(struct tri_ctx *c, struct check_state *s, int dir, REAL x,
+              int e0, const point_r2 *pt, int n)
+{
+	const struct trim_axis *a = dir ? &c->au : &c->av;
+	int i, sp = plan_side(dir ? pt[0].y : pt[0].x, x), on = 0;
+	for (i = 0; i < n; i++) {
+		const point_r2 *p = &pt[i], *q = &pt[i + 1 < n ? i + 1 : 0];
+		REAL qa = dir ? q->y : q->x;
+		int sq = plan_side(qa, x);
+		if (sp == 0 &&
+		    plan_contact(s, a, e0, dir ? p->x : p->y, on))
+			return -1;
+		on = sp == 0;
+		if (sp * sq < 0) {
+			REAL pa = dir ? p->y : p->x;
+			REAL pb = dir ? p->x : p->y, qb = dir ? q->x : q->y;
+			if (plan_contact(s, a, e0,
+			                 pb + (x - pa) * ((qb - pb) / (qa - pa)),
+			                 0))
+				return -1;
+		}
+		sp = sq;
+	}
+	return 0;
+}
+
+/* The gaps of line x of direction dir with the trims (added to s->gap);
+ * -1 when there is no plan to be had. */
+static int
+line_gaps(struct tri_ctx *c, struct check_state *s, int dir, REAL x)
+{
+	const struct trim_loops *L = c->loops;
+	int k, first = s->nct;
+	for (k = 0; k < L->nloops; k++)
+		if (L->loop[k].n >= 3 &&
+		    loop_contacts(c, s, dir, x, 0, L->pt + L->loop[k].first,
+		                  L->loop[k].n))
+			return -1;
+	sort_contacts(s->ct + first, s->nct - first);
+	/* edges are numbered per line: a u-line's need v-lines */
+	return gaps_of_contacts(s, first, dir ? 0 : INT_MAX);
+}
+
+/* The lines planned in s->ins into the grid; 0 when all went in. */
+static int
+insert_planned(struct tri_ctx *c, struct check_state *s)
+{
+	int i, rc = 0;
+	grid_reserve(c, s);
+	for (i = 0; i < s->nins && rc == 0; i++)
+		rc = grid_insert(c, s->ins[i].dir, s->ins[i].x);
+	ctx_grid(c);
+	return rc;
+}
+
+/* The rounds after the lines s->ins went in: their gaps, the lines for
+ * those, and so on, while the plan holds and the budget allows. */
+static void
+plan_rounds(struct tri_ctx *c, struct check_state *s)
+{
+	long budget = PLAN_BUDGET;
+	int round, i;
+	for (round = 0; round < PLAN_ROUNDS && s->nins > 0; round++) {
+		budget -= (long)s->nins * c->loops->npts;
+		if (budget < 0)
+			return;
+		s->ngap = 0;
+		for (i = 0; i < s->nins; i++) {
+			s->nct = 0;
+			if (line_gaps(c, s, s->ins[i].dir, s->ins[i].x))
+				return;
+		}
+		s->nins = 0;
+		if (stab_gaps(s) || insert_planned(c, s))
+			return;
+	}
+}
+
+/* A grid of few lines is planned whole before the first cut: scanning
+ * the trims along each line costs less than a round.  On bigger grids
+ * the first round's cut and check find the bad edges (at a cost that
+ * does not grow with the lines), and the rounds after it are planned. */
+#define PLAN_FIRST_LINES 8
+
+static void
+plan_grid(struct tri_ctx *c, struct check_state *s)
+{
+	int i;
+	if (c->nu + c->nv > PLAN_FIRST_LINES)
+		return;
+	s->nins = 0;
+	for (i = 0; i < c->nu + c->nv; i++)
+		if (add_insertion(s, i >= c->nu,
+		                  i < c->nu ? c->U[i] : c->V[i - c->nu]))
+			return;
+	plan_rounds(c, s);
+}
+
 /* Hand the bad edges (recorded in the coordinates of the grid they were
  * found in) to the caller. */
 static int
@@ -1054,6 +1240,7 @@ trim_triangulate(const struct trim_loops *loops, Grid_par_t *g,
 		rc = trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
 		goto done;
 	}
+	plan_grid(&c, &s);
 	for (round = 0;; round++) {
 		if (round == 0 ? cut_loops(&c) : recut_loops(&c)) {
 			rc = _TRIM_ERR_GENERIC;
@@ -1084,6 +1271,8 @@ trim_triangulate(const struct trim_loops *loops, Grid_par_t *g,
 		rc = check_round(&c, &s, round < 4);
 		if (rc == 0)
 			break;
+		if (rc == 1)
+			plan_rounds(&c, &s);
 		if (rc == _TRIM_ERR_GRID) {
 			rc = fail_grid(&s, res, round + 1);
 			goto done;

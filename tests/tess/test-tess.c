@@ -12,7 +12,9 @@
 #include <trim/trim-ext.h>
 
 #include "core/nurbs-eval.h"
+#include "core/grid.h"
 #include "core/surface.h"
+#include "core/triangulate.h"
 #include "core/trim-sample.h"
 #include "eval/surfaces.h"
 #include "testlib.h"
@@ -759,6 +761,66 @@ tess_refinement_shares_lines(void)
 	ts_free(s);
 }
 
+/* Triangulate circles of radii r[0..n-1] about the centre, alternately
+ * active and holes, over the uniform grid of nu x nv lines; the
+ * refinement rounds it took, or -1 on failure.  The mesh is checked
+ * through the public path with the same grid. */
+static int
+rings_rounds(const REAL *r, int n, int nu, int nv, int *iso)
+{
+	nurbs_surface *s = height(3, 4, 0.1);
+	Trimming_tree_t t = { FALSE, 0, NULL }, *level = &t;
+	struct trim_loops L;
+	struct trim_tri_result res;
+	Grid_par_t g;
+	Trim_tess_report rep;
+	Trim_par_t par;
+	Trimmed_nurbs_t tn;
+	Trimmed_surface_t *ts = NULL;
+	int k, rounds = -1;
+	for (k = 0; k < n; k++)
+		level = tt_circle(level, 0.5, 0.5, r[k]);
+	if (trim_sample_tree(s, &t, 0.05, &L) == 0 &&
+	    trim_grid_uniform(s, nu, nv, &g) == 0) {
+		if (trim_triangulate(&L, &g, &res) == 0)
+			rounds = res.rounds;
+		*iso = g.nu + g.nv;
+		trim_tri_result_clear(&res);
+		trim_grid_clear(&g);
+		trim_loops_clear(&L);
+	}
+	Trim_set_params(_TRIM_UNIFORM, nu, nv, 0.0, 0.05, &par);
+	tn.nurbs = s;
+	tn.tree = t;
+	CHECK_INT(Trim_triangulation_ex(&tn, &par, &ts, &rep), 0);
+	CHECK_INT(rep.iso_u + rep.iso_v, *iso);
+	if (ts)
+		CHECK_INT(Trim_tess_check(ts, &tn), 0);
+	Trim_delete_surface(ts);
+	Trim_tess_report_free(&rep);
+	tt_free_level(&t);
+	ts_free(s);
+	return rounds;
+}
+
+/* The refinement's later rounds are planned from the trims' crossings
+ * with the new lines, and a grid of few lines is planned whole before
+ * the first cut.  Concentric rings need lines inserted in rounds: on a
+ * 2 x 3 grid the cut meets them all at once (no round; two without the
+ * plan), on a 4 x 5 grid, whose lines are too many to plan before the
+ * first cut, the first round's (one round; two without).  The public
+ * path gets the same grid, and a valid mesh. */
+static void
+tess_refinement_planned(void)
+{
+	static const REAL r[3] = { 0.45, 0.2, 0.1 };
+	int iso = 0;
+	CHECK_INT(rings_rounds(r, 3, 2, 3, &iso), 0);
+	CHECK(iso > 2 + 3 + 4);
+	CHECK_INT(rings_rounds(r, 3, 4, 5, &iso), 1);
+	CHECK(iso > 4 + 5);
+}
+
 /* Linear growth, by counts: as the grid is refined the triangles stay
  * within 2 per cell plus 3 per trim point, the trim points within the
  * samples plus the crossings with the grid lines, and the memory of the
@@ -1065,6 +1127,7 @@ main(void)
 	TL_RUN(tess_crt_and_srt_errors);
 	TL_RUN(tess_grid_refinement_and_error);
 	TL_RUN(tess_refinement_shares_lines);
+	TL_RUN(tess_refinement_planned);
 	TL_RUN(tess_linear_growth);
 	TL_RUN(tess_lipschitz_bound);
 	TL_RUN(tess_arc_bound);
