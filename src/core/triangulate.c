@@ -674,6 +674,7 @@ struct check_state {
 	int nins, capins;
 	struct gap *gap;
 	int ngap, capgap;
+	REAL (*box)[4]; /* the loops' extents, for planning */
 	int nbad;
 	point_r2 (*bad_seg)[2]; /* the bad edges, as domain segments */
 };
@@ -1090,8 +1091,9 @@ plan_side(REAL a, REAL x)
 
 /* The contacts of one loop with line x of direction dir (0: u = x),
  * edges numbered from e0: its points on the line, and the crossings of
- * its segments. */
-static int
+ * its segments.  Inlined for each direction: the inner loop of the
+ * planning. */
+static inline __attribute__((always_inline)) int
 loop_contacts(struct tri_ctx *c, struct check_state *s, int dir, REAL x,
               int e0, const point_r2 *pt, int n)
 {
@@ -1118,21 +1120,60 @@ loop_contacts(struct tri_ctx *c, struct check_state *s, int dir, REAL x,
 	return 0;
 }
 
+/* Each loop's extent in x and y, once a triangulation (s->box[k]: x
+ * min, x max, y min, y max): a line meets only the loops it passes
+ * through.  -1 out of memory. */
+static int
+loop_boxes(struct tri_ctx *c, struct check_state *s)
+{
+	const struct trim_loops *L = c->loops;
+	int k, i;
+	if (s->box)
+		return 0;
+	s->box = malloc(((size_t)L->nloops + 1) * sizeof *s->box);
+	if (!s->box)
+		return -1;
+	for (k = 0; k < L->nloops; k++) {
+		const point_r2 *pt = L->pt + L->loop[k].first;
+		REAL *b = s->box[k];
+		b[0] = b[2] = HUGE_VAL;
+		b[1] = b[3] = -HUGE_VAL;
+		for (i = 0; i < L->loop[k].n; i++) {
+			b[0] = fmin(b[0], pt[i].x), b[1] = fmax(b[1], pt[i].x);
+			b[2] = fmin(b[2], pt[i].y), b[3] = fmax(b[3], pt[i].y);
+		}
+	}
+	return 0;
+}
+
+/* The contacts of line x of direction dir with the loops it passes
+ * through (within 4 SNAP of their extent). */
+static inline __attribute__((always_inline)) int
+line_contacts(struct tri_ctx *c, struct check_state *s, int dir, REAL x)
+{
+	const struct trim_loops *L = c->loops;
+	int k;
+	for (k = 0; k < L->nloops; k++) {
+		const REAL *b = s->box[k] + 2 * dir;
+		if (L->loop[k].n >= 3 && x >= b[0] - 4 * SNAP &&
+		    x <= b[1] + 4 * SNAP &&
+		    loop_contacts(c, s, dir, x, 0, L->pt + L->loop[k].first,
+		                  L->loop[k].n))
+			return -1;
+	}
+	return 0;
+}
+
 /* The gaps of line x of direction dir with the trims (added to s->gap);
  * -1 when there is no plan to be had. */
 static int
 line_gaps(struct tri_ctx *c, struct check_state *s, int dir, REAL x)
 {
-	const struct trim_loops *L = c->loops;
-	int k, first = s->nct;
-	for (k = 0; k < L->nloops; k++)
-		if (L->loop[k].n >= 3 &&
-		    loop_contacts(c, s, dir, x, 0, L->pt + L->loop[k].first,
-		                  L->loop[k].n))
-			return -1;
-	sort_contacts(s->ct + first, s->nct - first);
+	if (dir ? line_contacts(c, s, 1, x) : line_contacts(c, s, 0, x))
+		return -1;
+	sort_contacts(s->ct, s->nct);
 	/* edges are numbered per line: a u-line's need v-lines */
-	return gaps_of_contacts(s, first, dir ? 0 : INT_MAX);
+	return gaps_of_contacts(s, 0, dir ? 0 : INT_MAX);
 }
 
 /* The lines planned in s->ins into the grid; 0 when all went in. */
@@ -1154,6 +1195,8 @@ plan_rounds(struct tri_ctx *c, struct check_state *s)
 {
 	long budget = PLAN_BUDGET;
 	int round, i;
+	if (loop_boxes(c, s))
+		return;
 	for (round = 0; round < PLAN_ROUNDS && s->nins > 0; round++) {
 		budget -= (long)s->nins * c->loops->npts;
 		if (budget < 0)
@@ -1308,6 +1351,7 @@ done:
 	free(c.av.lut);
 	free(s.ins);
 	free(s.gap);
+	free(s.box);
 	free(s.count);
 	free(s.ct);
 	free(s.bad_seg);
