@@ -950,6 +950,29 @@ grid_reserve(struct tri_ctx *c, const struct check_state *s)
 	}
 }
 
+/* The trim points inside each cell (count[row * (nu - 1) + col]): a run
+ * of consecutive points off the lines lies in one cell (the cut makes
+ * it so), whose lookup the run's first point does for all. */
+static void
+count_cell_points(const struct tri_ctx *c, int *count)
+{
+	int ncol = c->nu - 1, k, i;
+	for (k = 0; k < c->loops->nloops; k++) {
+		const struct trim_rpt *r = c->rp + c->loop_first[k];
+		int cell = -1;
+		for (i = 0; i < c->loop_n[k]; i++) {
+			if (r[i].ku >= 0 || r[i].kv >= 0) {
+				cell = -1;
+				continue;
+			}
+			if (cell < 0)
+				cell = trim_line_below(&c->av, r[i].y) * ncol +
+				       trim_line_below(&c->au, r[i].x);
+			count[cell]++;
+		}
+	}
+}
+
 /* Optional refinement of dense cells: returns 1 when lines went in. */
 static int
 refine_dense(struct tri_ctx *c, struct check_state *s)
@@ -964,12 +987,7 @@ refine_dense(struct tri_ctx *c, struct check_state *s)
 	count = calloc((size_t)ncells + 1, sizeof *count);
 	if (!count)
 		return 0;
-	for (i = 0; i < c->nrp; i++) {
-		const struct trim_rpt *r = &c->rp[i];
-		if (r->ku < 0 && r->kv < 0)
-			count[trim_line_below(&c->av, r->y) * ncol +
-			      trim_line_below(&c->au, r->x)]++;
-	}
+	count_cell_points(c, count);
 	s->nins = 0;
 	for (i = 0; i < ncells; i++) {
 		int cu = i % ncol, cv = i / ncol;
@@ -1139,8 +1157,10 @@ loop_boxes(struct tri_ctx *c, struct check_state *s)
 		b[0] = b[2] = HUGE_VAL;
 		b[1] = b[3] = -HUGE_VAL;
 		for (i = 0; i < L->loop[k].n; i++) {
-			b[0] = fmin(b[0], pt[i].x), b[1] = fmax(b[1], pt[i].x);
-			b[2] = fmin(b[2], pt[i].y), b[3] = fmax(b[3], pt[i].y);
+			b[0] = pt[i].x < b[0] ? pt[i].x : b[0];
+			b[1] = pt[i].x > b[1] ? pt[i].x : b[1];
+			b[2] = pt[i].y < b[2] ? pt[i].y : b[2];
+			b[3] = pt[i].y > b[3] ? pt[i].y : b[3];
 		}
 	}
 	return 0;
