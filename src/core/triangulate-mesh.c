@@ -133,15 +133,14 @@ mark_edge_cells(const struct trim_refined *c, struct mesh_state *m, int e)
 	}
 }
 
-/* Vertex ids: grid vertices, then the points on grid edges (shared by
- * both cells of the edge, deduplicated, in increasing coordinate per
- * edge), then the trim points inside cells. */
+/* The points on grid edges bucketed by edge (m->ep, bounds in
+ * m->estart), and room for all vertices (m->pos, with gv_trim after
+ * them).  -1 out of memory. */
 static int
-number_vertices(const struct trim_refined *c, struct mesh_state *m)
+bucket_edge_points(const struct trim_refined *c, struct mesh_state *m)
 {
-	int nedges = m->nedges, i, e, nep = 0, nin = 0, id, a;
+	int i, e, nep = 0, nin = 0;
 	int *estart = m->estart;
-	struct coord_rp *ep = m->ep;
 	/* rp_edge is the last round's: that round changed no line. */
 	for (i = 0; i < c->nrp; i++) {
 		if (c->rp_edge[i] >= 0)
@@ -149,7 +148,7 @@ number_vertices(const struct trim_refined *c, struct mesh_state *m)
 		else if (c->rp[i].ku < 0 && c->rp[i].kv < 0)
 			nin++;
 	}
-	for (e = 0; e < nedges; e++)
+	for (e = 0; e < m->nedges; e++)
 		estart[e + 1] += estart[e];
 	/* gv_trim lives in pos's block, after the points. */
 	m->pos = malloc((size_t)(m->ng + nep + nin + 1) * sizeof *m->pos +
@@ -161,16 +160,26 @@ number_vertices(const struct trim_refined *c, struct mesh_state *m)
 	for (i = 0; i < c->nrp; i++) {
 		e = c->rp_edge[i];
 		if (e >= 0) {
-			struct coord_rp *q = &ep[estart[e]++];
+			struct coord_rp *q = &m->ep[estart[e]++];
 			q->coord = c->rp[i].ku >= 0 ? c->rp[i].y : c->rp[i].x;
 			q->rp = i;
 		}
 	}
+	return 0;
+}
+
+/* The edges' points numbered from id along each edge (equal ones once),
+ * edge by edge; returns the next id. */
+static int
+number_edge_points(const struct trim_refined *c, struct mesh_state *m,
+                   int id)
+{
+	struct coord_rp *ep = m->ep;
+	int e, a;
 	/* estart[e] now ends bucket e; it starts where e - 1's ends.  Most
 	 * edges hold no point. */
-	id = m->ng;
-	for (e = 0, a = 0; e < nedges; e++) {
-		int b = estart[e], k;
+	for (e = 0, a = 0; e < m->nedges; e++) {
+		int b = m->estart[e], k;
 		m->edge_vstart[e] = id;
 		if (b == a)
 			continue;
@@ -187,13 +196,21 @@ number_vertices(const struct trim_refined *c, struct mesh_state *m)
 		}
 		a = b;
 	}
-	m->edge_vstart[nedges] = id;
+	m->edge_vstart[m->nedges] = id;
+	return id;
+}
+
+/* The grid vertices (ids 0 .. ng - 1, u-line by u-line), and the trim
+ * points on them; then the points inside cells from id. */
+static int
+number_grid_and_inner(const struct trim_refined *c, struct mesh_state *m,
+                      int id)
+{
+	int i, j;
 	for (i = 0; i < c->nu; i++) {
 		point_r2 *p = m->pos + i * c->nv;
-		REAL x = c->U[i];
-		int j;
 		for (j = 0; j < c->nv; j++) {
-			p[j].x = x;
+			p[j].x = c->U[i];
 			p[j].y = c->V[j];
 		}
 	}
@@ -208,7 +225,18 @@ number_vertices(const struct trim_refined *c, struct mesh_state *m)
 			m->rp_vid[i] = id++;
 		}
 	}
-	m->nvert = id;
+	return id;
+}
+
+/* Vertex ids: grid vertices, then the points on grid edges (shared by
+ * both cells of the edge, deduplicated, in increasing coordinate per
+ * edge), then the trim points inside cells. */
+static int
+number_vertices(const struct trim_refined *c, struct mesh_state *m)
+{
+	if (bucket_edge_points(c, m))
+		return -1;
+	m->nvert = number_grid_and_inner(c, m, number_edge_points(c, m, m->ng));
 	return 0;
 }
 
@@ -379,15 +407,14 @@ emit_cells(const struct trim_refined *c, struct mesh_state *m,
 	return emit_whole_cells(c, m, out, cell_used);
 }
 
-/* Keep only the vertices the triangles use, renumbered from 1 in id
- * order.  blk: 2 (nvert + 2) zeroed ints, the renumbering map and then
- * start, which gets the side counts for trim_tri_unique_edges(). */
+/* The vertices the triangles use, renumbered from 1 in id order
+ * (map[old] = new; map zeroed), into res. */
 static int
-compact(struct mesh_state *m, struct trim_tri_out *out,
-        struct trim_tri_result *res, int *blk)
+compact_points(struct mesh_state *m, const struct trim_tri_out *out,
+               struct trim_tri_result *res, int *map)
 {
-	int *map = blk, *start = blk + m->nvert + 2, v, t;
-	Polvert_t *tri = out->tri;
+	const Polvert_t *tri = out->tri;
+	int v, t;
 	for (t = 1; t <= out->ntri; t++) {
 		map[tri[t][0]] = 1;
 		map[tri[t][1]] = 1;
@@ -414,8 +441,17 @@ compact(struct mesh_state *m, struct trim_tri_out *out,
 		if (p)
 			res->pt = p;
 	}
-	/* Renumbered, the triangles' sides are counted by their smaller
-	 * end, for trim_tri_unique_edges(). */
+	return 0;
+}
+
+/* The triangles renumbered by map, their sides counted by their smaller
+ * end (start[], for trim_tri_unique_edges()), moved into res. */
+static int
+compact_triangles(struct trim_tri_out *out, struct trim_tri_result *res,
+                  const int *map, int *start)
+{
+	Polvert_t *tri = out->tri;
+	int t;
 	for (t = 1; t <= out->ntri; t++) {
 		int a = map[tri[t][0]], b = map[tri[t][1]], c = map[tri[t][2]];
 		tri[t][0] = a;
@@ -439,6 +475,42 @@ compact(struct mesh_state *m, struct trim_tri_out *out,
 	res->ntri = out->ntri;
 	out->tri = NULL;
 	return 0;
+}
+
+/* What the cell clipper sees of the refined trims and the mesh so far. */
+static void
+cut_view(const struct trim_refined *c, struct mesh_state *m,
+         struct trim_cell_scratch *scratch)
+{
+	m->cut.U = c->U;
+	m->cut.V = c->V;
+	m->cut.nu = c->nu;
+	m->cut.nv = c->nv;
+	m->cut.ncol = c->nu - 1;
+	m->cut.nrow = c->nv - 1;
+	m->cut.pos = m->pos;
+	m->cut.edge_vstart = m->edge_vstart;
+	m->cut.nve = c->nu * (c->nv - 1);
+	m->cut.rp = c->rp;
+	m->cut.rp_vid = m->rp_vid;
+	m->cut.loop_first = c->loop_first;
+	m->cut.loop_n = c->loop_n;
+	m->cut.chain = m->chain;
+	m->cut.cell_chain_start = m->cell_chain_start;
+	m->cut.chain_order = m->chain_order;
+	m->cut.scratch = scratch;
+}
+
+/* Keep only the vertices the triangles use, renumbered from 1 in id
+ * order.  blk: 2 (nvert + 2) zeroed ints, the renumbering map and then
+ * start, which gets the side counts for trim_tri_unique_edges(). */
+static int
+compact(struct mesh_state *m, struct trim_tri_out *out,
+        struct trim_tri_result *res, int *blk)
+{
+	int *map = blk, *start = blk + m->nvert + 2;
+	return compact_points(m, out, res, map) ||
+	       compact_triangles(out, res, map, start) ? -1 : 0;
 }
 
 /* Everything but the vertices (pos, with gv_trim); NULLs left behind. */
@@ -507,6 +579,22 @@ mesh_arena(const struct trim_refined *c, struct mesh_state *m, int ncells)
 	return 0;
 }
 
+/* The error of a build that ended with rc: 1 a cell that could not be
+ * triangulated, else out of memory. */
+static int
+mesh_error(int rc)
+{
+	if (rc == 1)
+		return trim_error_set(_TRIM_ERR_GRID,
+		                      "no valid grid: a cut grid cell could not "
+		                      "be triangulated (self-intersecting or "
+		                      "overlapping trims?)");
+	if (rc)
+		return trim_error_set(_TRIM_ERR_GENERIC,
+		                      "out of memory triangulating the domain");
+	return 0;
+}
+
 int
 trim_tri_build_mesh(const struct trim_refined *c, struct trim_tri_result *res)
 {
@@ -526,23 +614,7 @@ trim_tri_build_mesh(const struct trim_refined *c, struct trim_tri_result *res)
 	if (!m.arena || !res->cell_used ||
 	    number_vertices(c, &m) || build_chains(c, &m))
 		goto done;
-	m.cut.U = c->U;
-	m.cut.V = c->V;
-	m.cut.nu = c->nu;
-	m.cut.nv = c->nv;
-	m.cut.ncol = c->nu - 1;
-	m.cut.nrow = c->nv - 1;
-	m.cut.pos = m.pos;
-	m.cut.edge_vstart = m.edge_vstart;
-	m.cut.nve = c->nu * (c->nv - 1);
-	m.cut.rp = c->rp;
-	m.cut.rp_vid = m.rp_vid;
-	m.cut.loop_first = c->loop_first;
-	m.cut.loop_n = c->loop_n;
-	m.cut.chain = m.chain;
-	m.cut.cell_chain_start = m.cell_chain_start;
-	m.cut.chain_order = m.chain_order;
-	m.cut.scratch = &scratch;
+	cut_view(c, &m, &scratch);
 	/* Room for the usual count: two triangles a cell, about one a
 	 * trim point (a cut cell's polygon of n points gives n - 2); the
 	 * rare excess grows the array, and compact() gives back the
@@ -571,13 +643,5 @@ done:
 	trim_cell_scratch_free(&scratch);
 	free(out.tri);
 	mesh_free(&m);
-	if (rc == 1)
-		return trim_error_set(_TRIM_ERR_GRID,
-		                      "no valid grid: a cut grid cell could not "
-		                      "be triangulated (self-intersecting or "
-		                      "overlapping trims?)");
-	if (rc)
-		return trim_error_set(_TRIM_ERR_GENERIC,
-		                      "out of memory triangulating the domain");
-	return 0;
+	return mesh_error(rc);
 }

@@ -1275,106 +1275,126 @@ fail_grid(struct check_state *s, struct trim_tri_result *res, int rounds)
  * Entry point.
  * ---------------------------------------------------------------- */
 
+/* The context over grid g, with the loop tables; -1 out of memory. */
+static int
+ctx_init(struct tri_ctx *c, const struct trim_loops *loops, Grid_par_t *g)
+{
+	memset(c, 0, sizeof *c);
+	c->loops = loops;
+	c->g = g;
+	c->capu = g->nu + 1;
+	c->capv = g->nv + 1;
+	c->maxiso = _TRIM_MAXISO;
+	if (g->nu > _TRIM_MAXISO || g->nv > _TRIM_MAXISO)
+		c->maxiso = (g->nu > g->nv ? g->nu : g->nv) + _TRIM_MAXISO;
+	ctx_grid(c);
+	/* loop_n lives in loop_first's block. */
+	c->loop_first = malloc(2 * ((size_t)loops->nloops + 1) * sizeof(int));
+	c->loop_n = c->loop_first ? c->loop_first + loops->nloops + 1 : NULL;
+	c->pt_rp = malloc((size_t)(loops->npts + 1) * sizeof(int));
+	return c->loop_first && c->pt_rp ? 0 : -1;
+}
+
+/* Room for the edge of every cut point (every entry is set again each
+ * round, so the old array serves while it is big enough). */
+static int
+edge_room(struct tri_ctx *c)
+{
+	if (c->nrp + 1 <= c->caprp_edge)
+		return 0;
+	free(c->rp_edge);
+	c->caprp_edge = c->nrp + 1 + c->nrp / 4;
+	c->rp_edge = malloc((size_t)c->caprp_edge * sizeof *c->rp_edge);
+	if (c->rp_edge)
+		return 0;
+	c->caprp_edge = 0;
+	return trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
+}
+
+/* Stages 1 and 2: cut, check, refine until the grid is valid (planned
+ * ahead where it can be).  0, or the error (set). */
+static int
+refine(struct tri_ctx *c, struct check_state *s, struct trim_tri_result *res)
+{
+	int round, rc;
+	plan_grid(c, s);
+	for (round = 0;; round++) {
+		if (round == 0 ? cut_loops(c) : recut_loops(c))
+			return _TRIM_ERR_GENERIC;
+		if (edge_room(c))
+			return _TRIM_ERR_GENERIC;
+		if (round == MAX_ROUNDS)
+			return fail_grid(s, res, round);
+		if (save_grid(c))
+			return _TRIM_ERR_GENERIC;
+		rc = check_round(c, s, round < 4);
+		if (rc == 0)
+			break;
+		if (rc == _TRIM_ERR_GRID)
+			return fail_grid(s, res, round + 1);
+		if (rc != 1)
+			return rc;
+		plan_rounds(c, s);
+	}
+	res->rounds = round;
+	return 0;
+}
+
+/* Free the refinement's scratch (before the mesh's arrives, or at the
+ * end). */
+static void
+drop_scratch(struct tri_ctx *c)
+{
+	free(c->rp2);
+	free(c->pt_rp);
+	free(c->old);
+	free(c->rbuf);
+	c->rp2 = NULL;
+	c->pt_rp = NULL;
+	c->old = NULL;
+	c->rbuf = NULL;
+}
+
+static void
+ctx_free(struct tri_ctx *c, struct check_state *s)
+{
+	drop_scratch(c);
+	free(c->rp);
+	free(c->loop_first);
+	free(c->rp_edge);
+	free(c->au.lut);
+	free(c->av.lut);
+	free(s->ins);
+	free(s->gap);
+	free(s->box);
+	free(s->count);
+	free(s->ct);
+	free(s->bad_seg);
+}
+
 int
 trim_triangulate(const struct trim_loops *loops, Grid_par_t *g,
                  struct trim_tri_result *res)
 {
 	struct tri_ctx c;
 	struct check_state s;
-	int round, rc = 0;
+	int rc;
 	memset(res, 0, sizeof *res);
-	memset(&c, 0, sizeof c);
 	memset(&s, 0, sizeof s);
 	if (!g || g->nu < 2 || g->nv < 2 || !g->u || !g->v)
 		return trim_error_set(_TRIM_ERR_GENERIC, "invalid grid");
-	c.loops = loops;
-	c.g = g;
-	c.capu = g->nu + 1;
-	c.capv = g->nv + 1;
-	c.maxiso = _TRIM_MAXISO;
-	if (g->nu > _TRIM_MAXISO || g->nv > _TRIM_MAXISO)
-		c.maxiso = (g->nu > g->nv ? g->nu : g->nv) + _TRIM_MAXISO;
-	ctx_grid(&c);
-	/* loop_n lives in loop_first's block. */
-	c.loop_first = malloc(2 * ((size_t)loops->nloops + 1) * sizeof(int));
-	c.loop_n = c.loop_first ? c.loop_first + loops->nloops + 1 : NULL;
-	c.pt_rp = malloc((size_t)(loops->npts + 1) * sizeof(int));
-	if (!c.loop_first || !c.loop_n || !c.pt_rp) {
+	if (ctx_init(&c, loops, g))
 		rc = trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
-		goto done;
-	}
-	plan_grid(&c, &s);
-	for (round = 0;; round++) {
-		if (round == 0 ? cut_loops(&c) : recut_loops(&c)) {
-			rc = _TRIM_ERR_GENERIC;
-			goto done;
-		}
-		if (c.nrp + 1 > c.caprp_edge) {
-			/* Every entry is set again each round, so the old
-			 * array serves while it is big enough. */
-			free(c.rp_edge);
-			c.caprp_edge = c.nrp + 1 + c.nrp / 4;
-			c.rp_edge = malloc((size_t)c.caprp_edge *
-			                   sizeof *c.rp_edge);
-			if (!c.rp_edge) {
-				c.caprp_edge = 0;
-				rc = trim_error_set(_TRIM_ERR_GENERIC,
-				                    "out of memory");
-				goto done;
-			}
-		}
-		if (round == MAX_ROUNDS) {
-			rc = fail_grid(&s, res, round);
-			goto done;
-		}
-		if (save_grid(&c)) {
-			rc = _TRIM_ERR_GENERIC;
-			goto done;
-		}
-		rc = check_round(&c, &s, round < 4);
-		if (rc == 0)
-			break;
-		if (rc == 1)
-			plan_rounds(&c, &s);
-		if (rc == _TRIM_ERR_GRID) {
-			rc = fail_grid(&s, res, round + 1);
-			goto done;
-		}
-		if (rc != 1)
-			goto done;
-	}
-	res->rounds = round;
-	/* The refinement's scratch goes before the mesh's arrives. */
-	free(c.rp2);
-	free(c.pt_rp);
-	free(c.old);
-	free(c.rbuf);
-	c.rp2 = NULL;
-	c.pt_rp = NULL;
-	c.old = NULL;
-	c.rbuf = NULL;
-	{
+	else
+		rc = refine(&c, &s, res);
+	if (rc == 0) {
 		struct trim_refined r = { c.loops, c.U, c.V, c.nu, c.nv,
 			                  c.rp, c.nrp, c.loop_first, c.loop_n,
 			                  c.rp_edge, &c.au, &c.av };
+		drop_scratch(&c);
 		rc = trim_tri_build_mesh(&r, res);
 	}
-done:
-	free(c.rp2);
-	free(c.pt_rp);
-	free(c.old);
-	free(c.rbuf);
-	free(c.rp);
-	free(c.loop_first);
-	free(c.rp_edge);
-	free(c.au.lut);
-	free(c.av.lut);
-	free(s.ins);
-	free(s.gap);
-	free(s.box);
-	free(s.count);
-	free(s.ct);
-	free(s.bad_seg);
+	ctx_free(&c, &s);
 	return rc;
 }
 
