@@ -618,21 +618,31 @@ contact_cmp(const void *a, const void *b)
 	return (p->id > q->id) - (p->id < q->id);
 }
 
-/* Few contacts (the usual case) are sorted in place; many by qsort. */
-static void
-sort_contacts(struct contact *ct, int n)
+/* Sort n elements of sz bytes (at most 32) by cmp: few (the usual
+ * case) in place by insertion, many by qsort.  Inlined, so that cmp is
+ * too. */
+static inline __attribute__((always_inline)) void
+sort_few(void *base, int n, size_t sz,
+         int (*cmp)(const void *, const void *))
 {
+	unsigned char t[32], *b = base;
 	int i, j;
-	if (n > 32) {
-		qsort(ct, (size_t)n, sizeof *ct, contact_cmp);
+	if (n > 32 || sz > sizeof t) {
+		qsort(base, (size_t)n, sz, cmp);
 		return;
 	}
 	for (i = 1; i < n; i++) {
-		struct contact t = ct[i];
-		for (j = i; j > 0 && contact_cmp(&ct[j - 1], &t) > 0; j--)
-			ct[j] = ct[j - 1];
-		ct[j] = t;
+		memcpy(t, b + (size_t)i * sz, sz);
+		for (j = i; j > 0 && cmp(b + (size_t)(j - 1) * sz, t) > 0; j--)
+			memcpy(b + (size_t)j * sz, b + (size_t)(j - 1) * sz, sz);
+		memcpy(b + (size_t)j * sz, t, sz);
 	}
+}
+
+static void
+sort_contacts(struct contact *ct, int n)
+{
+	sort_few(ct, n, sizeof *ct, contact_cmp);
 }
 
 /* Domain segment of grid edge e. */
@@ -816,21 +826,10 @@ gap_cmp(const void *a, const void *b)
 	return (p->lo > q->lo) - (p->lo < q->lo);
 }
 
-/* Few gaps (the usual case) are sorted in place; many by qsort. */
 static void
 sort_gaps(struct gap *g, int n)
 {
-	int i, j;
-	if (n > 32) {
-		qsort(g, (size_t)n, sizeof *g, gap_cmp);
-		return;
-	}
-	for (i = 1; i < n; i++) {
-		struct gap t = g[i];
-		for (j = i; j > 0 && gap_cmp(&g[j - 1], &t) > 0; j--)
-			g[j] = g[j - 1];
-		g[j] = t;
-	}
+	sort_few(g, n, sizeof *g, gap_cmp);
 }
 
 /* Whether the gaps' common part (lo, hi) keeps at least half of gap g:
