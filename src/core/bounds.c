@@ -896,6 +896,7 @@ trim_bounds_new(const nurbs_surface *nb, int sub)
 	if (!(t->aid = trim_grid_aid_new(t)))
 		goto fail;
 	trim_sample_lipschitz_noise(nb, t->lip, &t->lip_noise);
+	t->exact = trim_sample_exact_metric(nb, t->metric);
 	return t;
 oom:
 	trim_error_set(_TRIM_ERR_GENERIC,

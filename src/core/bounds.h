@@ -84,6 +84,9 @@ struct trim_bounds {
 	 * allowance (trim_sample_lipschitz_noise), made once with the
 	 * table instead of once a tessellation. */
 	REAL lip[3], lip_noise;
+	/* trim_sample_exact_metric()'s answer, made with the table too */
+	int exact;
+	REAL metric[3];
 	int refs; /* references, for trim_bounds_shared() tables */
 	/* The last adaptive grid planned on this table, for the next
 	 * tessellation at the same SRT (planning costs as much as a small

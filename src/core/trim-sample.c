@@ -38,6 +38,10 @@ struct sampler {
 	/* bounds of |S_s|, |S_t| and |S_s . S_t| over the square (or inf) */
 	REAL lip[3];
 	REAL noise; /* bound of the rounding of a computed chord */
+	/* The surface's metric when it is exact (exact_metric): the
+	 * probes then measure lengths without evaluating. */
+	int exact;
+	REAL metric[3];
 	/* Bounds of |S_ss|, |S_st|, |S_tt| over the square, from the
 	 * shared bounds table, taken when a segment first needs them
 	 * (curv: 0 not yet, 1 there, -1 none to be had). */
@@ -228,6 +232,78 @@ cross_bound(const nurbs_surface *nb, const REAL lip[2])
 				x = fmax(x, span_cross(nb, I, J));
 	x *= 1.0 + 1e-12;
 	return isfinite(x) && x < lin ? x : lin;
+}
+
+/* Whether the derivative control points (dir 0: of S_s) of knot span
+ * (I, J) are all *d, but for rounding: then the derivative is *d over
+ * the span. */
+static int
+span_constant(const nurbs_surface *nb, int dir, int I, int J, point_r3 *d)
+{
+	int i, j, p = nb->degu, q = nb->degv;
+	REAL tol;
+	*d = derivative_cp(nb, dir, I - p, J - q);
+	tol = 1e-13 * (fabs(d->x) + fabs(d->y) + fabs(d->z));
+	for (i = I - p; i <= I - (dir == 0); i++)
+		for (j = J - q; j <= J - (dir == 1); j++) {
+			point_r3 e = derivative_cp(nb, dir, i, j);
+			if (fabs(e.x - d->x) + fabs(e.y - d->y) +
+			        fabs(e.z - d->z) > tol)
+				return 0;
+		}
+	return 1;
+}
+
+/* Whether the surface is affine on every knot span, with one metric
+ * m = (|S_s|^2, S_s . S_t, |S_t|^2) for all of them (a plane at
+ * constant speeds, or planes folded at knot lines as in nurbs-trim):
+ * then a straight domain step (ds, dt) has the surface length
+ * sqrt(m0 ds^2 + 2 m1 ds dt + m2 dt^2) exactly, and the length probes
+ * need no evaluation.  Polynomial surfaces within CROSS_WORK only. */
+static int
+exact_metric(const nurbs_surface *nb, REAL m[3])
+{
+	int p = nb->degu, q = nb->degv, I, J, spans = 0;
+	const REAL *U = nb->ku + 1, *V = nb->kv + 1;
+	double work = (double)(nb->ncpu - p) * (nb->ncpv - q) * (p + 1) *
+	              (q + 1);
+	if (!polynomial(nb) || !(work <= CROSS_WORK))
+		return 0;
+	for (I = p; I < nb->ncpu; I++)
+		for (J = q; U[I] < U[I + 1] && J < nb->ncpv; J++) {
+			point_r3 a, b;
+			REAL e[3];
+			if (!(V[J] < V[J + 1]))
+				continue;
+			if (!span_constant(nb, 0, I, J, &a) ||
+			    !span_constant(nb, 1, I, J, &b))
+				return 0;
+			e[0] = a.x * a.x + a.y * a.y + a.z * a.z;
+			e[1] = a.x * b.x + a.y * b.y + a.z * b.z;
+			e[2] = b.x * b.x + b.y * b.y + b.z * b.z;
+			if (spans++ == 0)
+				memcpy(m, e, sizeof e);
+			else if (fabs(e[0] - m[0]) + fabs(e[1] - m[1]) +
+			             fabs(e[2] - m[2]) > 1e-12 * (m[0] + m[2]))
+				return 0;
+		}
+	return spans > 0;
+}
+
+int
+trim_sample_exact_metric(const nurbs_surface *nb, REAL m[3])
+{
+	return exact_metric(nb, m);
+}
+
+/* The surface length of the domain step a -> b on a surface of exact
+ * metric m. */
+static REAL
+metric_length(const REAL m[3], const point_r2 *a, const point_r2 *b)
+{
+	REAL dx = b->x - a->x, dy = b->y - a->y;
+	REAL l2 = m[0] * dx * dx + 2.0 * m[1] * dx * dy + m[2] * dy * dy;
+	return l2 > 0.0 ? sqrt(l2) : 0.0;
 }
 
 /* The bound, and *noise: how far the rounding of two evaluated points
@@ -825,12 +901,15 @@ span_lengths(struct sampler *s, struct length_probe *lp, int np, REAL *cl)
 	struct sample prev, cur;
 	REAL x0 = lp->x0, x1 = lp->x1;
 	int i;
-	sample_at(s, lp->first);
+	if (!s->exact)
+		sample_at(s, lp->first);
 	prev = *lp->first;
 	cl[0] = 0.0;
 	for (i = 1; i <= np; i++) {
 		curve_sample(s, lp->c, x0 + (x1 - x0) * i / np, &cur);
-		cl[i] = cl[i - 1] + dist3(&prev.p, sample_at(s, &cur));
+		cl[i] = cl[i - 1] +
+		        (s->exact ? metric_length(s->metric, &prev.q, &cur.q)
+		                  : dist3(&prev.p, sample_at(s, &cur)));
 		prev = cur;
 	}
 	lp->last = prev;
@@ -1079,8 +1158,12 @@ trim_sample_tree_table(const nurbs_surface *nurbs, struct trim_bounds *bt,
 		s.lip[1] = bt->lip[1];
 		s.lip[2] = bt->lip[2];
 		s.noise = bt->lip_noise;
-	} else
+		s.exact = bt->exact;
+		memcpy(s.metric, bt->metric, sizeof s.metric);
+	} else {
 		lipschitz(nurbs, s.lip, &s.noise);
+		s.exact = exact_metric(nurbs, s.metric);
+	}
 	s.nrec = n > 0 ? n : 1;
 	if (place_block(&s, 1024))
 		return trim_error_set(_TRIM_ERR_GENERIC,

@@ -55,6 +55,13 @@ void trim_sample_lipschitz(const nurbs_surface *nurbs, REAL lip[3]);
 void trim_sample_lipschitz_noise(const nurbs_surface *nurbs, REAL lip[3],
                                  REAL *noise);
 
+/* Whether the surface is affine on every knot span with one metric for
+ * all, m = (|S_s|^2, S_s . S_t, |S_t|^2) in domain units (a plane at
+ * constant speeds, or planes folded at knot lines): then the surface
+ * length of a domain segment is sqrt(m0 ds^2 + 2 m1 ds dt + m2 dt^2),
+ * which the sampler's length probes use instead of evaluating. */
+int trim_sample_exact_metric(const nurbs_surface *nurbs, REAL m[3]);
+
 /* A bound of the length of the surface curve S(a + t (b - a)), t in
  * [0, 1], from its chord and the second-derivative bounds of bounds.h:
  * what lets the sampler skip the length probes of a segment shorter

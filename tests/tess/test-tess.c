@@ -952,6 +952,56 @@ tess_lipschitz_bound(void)
 		ts_free(s[k]);
 }
 
+/* A folded plane: degree 1 x 1, the v direction broken at v = 0.5 into
+ * two planes of slope +-0.4 (as nurbs-trim.tree), constant speeds. */
+static nurbs_surface *
+folded_plane(void)
+{
+	static const REAL z[3] = { 0.0, 0.2, 0.0 };
+	nurbs_surface *s = ts_new(1, 1, 2, 3);
+	int i, j;
+	ts_clamped(s->ku, 1, 2, 0.0, 1.0);
+	ts_clamped(s->kv, 1, 3, 0.0, 1.0);
+	for (i = 0; i < 2; i++)
+		for (j = 0; j < 3; j++) {
+			point_r4 *c = &s->cp[i * 3 + j + 1];
+			c->x = i;
+			c->y = 0.5 * j;
+			c->z = z[j];
+		}
+	return s;
+}
+
+/* The exact metric the length probes use instead of evaluating: found
+ * on planes at constant speeds, folded or not, with the metric of the
+ * surface (distances along straight domain steps within a span match
+ * it); not on a plane at uneven speed, a curved patch or a rational
+ * one. */
+static void
+tess_exact_metric(void)
+{
+	nurbs_surface *fold = folded_plane(), *obl = oblique_plane();
+	nurbs_surface *wave = ts_wave(6, 0.3);
+	nurbs_surface *sph = ts_sphere(2.0, 1.0, 0.0, -1.0);
+	REAL m[3];
+	point_r3 pa, pb;
+	CHECK(trim_sample_exact_metric(fold, m));
+	CHECK_NEAR(m[0], 1.0, 1e-12);
+	CHECK_NEAR(m[1], 0.0, 1e-12);
+	CHECK_NEAR(m[2], 1.16, 1e-12);
+	trim_nurbs_point(fold, 0.1, 0.6, &pa);
+	trim_nurbs_point(fold, 0.7, 0.9, &pb);
+	CHECK_NEAR(sqrt(m[0] * 0.36 + 2.0 * m[1] * 0.18 + m[2] * 0.09),
+	           dist3(&pa, &pb), 1e-12);
+	CHECK(!trim_sample_exact_metric(obl, m));
+	CHECK(!trim_sample_exact_metric(wave, m));
+	CHECK(!trim_sample_exact_metric(sph, m));
+	ts_free(fold);
+	ts_free(obl);
+	ts_free(wave);
+	ts_free(sph);
+}
+
 /* The arc-length bound that lets the sampler skip a segment's length
  * probes must hold: a fine polyline along random segments (short and
  * long) is never longer, on smooth, rational, C1 and C0 surfaces; it is
@@ -1130,6 +1180,7 @@ main(void)
 	TL_RUN(tess_refinement_planned);
 	TL_RUN(tess_linear_growth);
 	TL_RUN(tess_lipschitz_bound);
+	TL_RUN(tess_exact_metric);
 	TL_RUN(tess_arc_bound);
 	TL_RUN(tess_mapping_of_trim_points);
 	TL_RUN(tess_grid_memo);
