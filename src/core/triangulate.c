@@ -689,17 +689,29 @@ struct check_state {
 	point_r2 (*bad_seg)[2]; /* the bad edges, as domain segments */
 };
 
+/* Array p of n entries of sz bytes and room for *cap, with room for one
+ * more: p itself, or p moved to twice the room (64 at first); NULL out
+ * of memory (p and *cap unchanged). */
+static void *
+room_for_one(void *p, int n, int *cap, size_t sz)
+{
+	int c = *cap ? 2 * *cap : 64;
+	if (n < *cap)
+		return p;
+	if (!(p = realloc(p, (size_t)c * sz)))
+		return NULL;
+	*cap = c;
+	return p;
+}
+
 static int
 add_insertion(struct check_state *s, int dir, REAL x)
 {
-	if (s->nins == s->capins) {
-		int cap = s->capins ? 2 * s->capins : 64;
-		struct insertion *p = realloc(s->ins, (size_t)cap * sizeof *p);
-		if (!p)
-			return -1;
-		s->ins = p;
-		s->capins = cap;
-	}
+	struct insertion *p = room_for_one(s->ins, s->nins, &s->capins,
+	                                   sizeof *p);
+	if (!p)
+		return -1;
+	s->ins = p;
 	s->ins[s->nins].dir = dir;
 	s->ins[s->nins].x = x;
 	s->nins++;
@@ -769,19 +781,13 @@ collect_bad(struct tri_ctx *c, struct check_state *s, int nbad)
 	return 0;
 }
 
-/* The gaps between consecutive contacts of each bad edge, each of which
- * needs a new iso-line (a vertical edge a v-line, and vice versa). */
 static int
 add_gap(struct check_state *s, int dir, REAL lo, REAL hi)
 {
-	if (s->ngap == s->capgap) {
-		int cap = s->capgap ? 2 * s->capgap : 64;
-		struct gap *p = realloc(s->gap, (size_t)cap * sizeof *p);
-		if (!p)
-			return -1;
-		s->gap = p;
-		s->capgap = cap;
-	}
+	struct gap *p = room_for_one(s->gap, s->ngap, &s->capgap, sizeof *p);
+	if (!p)
+		return -1;
+	s->gap = p;
 	s->gap[s->ngap].dir = dir;
 	s->gap[s->ngap].lo = lo;
 	s->gap[s->ngap].hi = hi;
@@ -806,6 +812,8 @@ gaps_of_contacts(struct check_state *s, int from, int nve)
 	return 0;
 }
 
+/* The gaps between consecutive contacts of each bad edge, each of which
+ * needs a new iso-line (a vertical edge a v-line, and vice versa). */
 static int
 collect_gaps(struct tri_ctx *c, struct check_state *s)
 {
@@ -1066,14 +1074,10 @@ check_round(struct tri_ctx *c, struct check_state *s, int dense)
 static int
 push_contact(struct check_state *s, int edge, int id, REAL coord)
 {
-	if (s->nct == s->capct) {
-		int cap = s->capct ? 2 * s->capct : 64;
-		struct contact *p = realloc(s->ct, (size_t)cap * sizeof *p);
-		if (!p)
-			return -1;
-		s->ct = p;
-		s->capct = cap;
-	}
+	struct contact *p = room_for_one(s->ct, s->nct, &s->capct, sizeof *p);
+	if (!p)
+		return -1;
+	s->ct = p;
 	s->ct[s->nct].edge = edge;
 	s->ct[s->nct].id = id;
 	s->ct[s->nct].coord = coord;
