@@ -24,6 +24,7 @@ src_core_libtrim_core_la_SOURCES += \
 	src/core/tree.c src/core/tree.h \
 	src/core/trim-sample.c src/core/trim-sample.h \
 	src/core/triangulate.c src/core/triangulate.h \
+	src/core/triangulate-ctx.h src/core/triangulate-refine.c \
 	src/core/triangulate-cell.c src/core/triangulate-cut.h \
 	src/core/triangulate-edges.c src/core/triangulate-mesh.c \
 	src/core/tess.c \
