@@ -60,17 +60,18 @@ static inline __attribute__((always_inline)) void
 sort_few(void *base, int n, size_t sz,
          int (*cmp)(const void *, const void *))
 {
-	unsigned char t[32], *b = base;
+	unsigned char t[32], *b = base, *e;
 	int i, j;
 	if (n > 32 || sz > sizeof t) {
 		qsort(base, (size_t)n, sz, cmp);
 		return;
 	}
 	for (i = 1; i < n; i++) {
-		memcpy(t, b + (size_t)i * sz, sz);
-		for (j = i; j > 0 && cmp(b + (size_t)(j - 1) * sz, t) > 0; j--)
-			memcpy(b + (size_t)j * sz, b + (size_t)(j - 1) * sz, sz);
-		memcpy(b + (size_t)j * sz, t, sz);
+		e = b + (size_t)i * sz;
+		memcpy(t, e, sz);
+		for (j = i; j > 0 && cmp(e - sz, t) > 0; j--, e -= sz)
+			memcpy(e, e - sz, sz);
+		memcpy(e, t, sz);
 	}
 }
 
@@ -108,7 +109,6 @@ struct gap {
 	int dir;
 	REAL lo, hi;
 };
-
 
 /* Array p of n entries of sz bytes and room for *cap, with room for one
  * more: p itself, or p moved to twice the room (64 at first); NULL out
@@ -216,16 +216,17 @@ add_gap(struct check_state *s, int dir, REAL lo, REAL hi)
 	return 0;
 }
 
-/* The gaps of the sorted contacts s->ct[from..]: between consecutive
- * ones on one edge (and not of one run along it); an edge of a u-line
- * (below nve) needs a v-line and vice versa. */
+/* The gaps of the sorted contacts s->ct: between consecutive ones on
+ * one edge (and not of one run along it); an edge of a u-line (below
+ * nve) needs a v-line and vice versa. */
 static int
-gaps_of_contacts(struct check_state *s, int from, int nve)
+gaps_of_contacts(struct check_state *s, int nve)
 {
 	int i;
-	for (i = from; i + 1 < s->nct; i++) {
+	for (i = 0; i + 1 < s->nct; i++) {
 		const struct contact *a = &s->ct[i], *b = &s->ct[i + 1];
-		if (a->edge != b->edge || a->id == b->id || !(a->coord < b->coord))
+		if (a->edge != b->edge || a->id == b->id ||
+		    !(a->coord < b->coord))
 			continue;
 		if (add_gap(s, a->edge < nve ? 1 : 0, a->coord, b->coord))
 			return -1;
@@ -239,7 +240,7 @@ static int
 collect_gaps(struct tri_ctx *c, struct check_state *s)
 {
 	s->ngap = 0;
-	return gaps_of_contacts(s, 0, c->nu * (c->nv - 1));
+	return gaps_of_contacts(s, c->nu * (c->nv - 1));
 }
 
 /* By direction, then upper end, then lower end (a total order, so the
@@ -405,7 +406,8 @@ count_cell_points(const struct tri_ctx *c, int *count)
 static int
 refine_dense(struct tri_ctx *c, struct check_state *s)
 {
-	int ncol = c->nu - 1, ncells = ncol * (c->nv - 1), i, added = 0, nin = 0;
+	int ncol = c->nu - 1, ncells = ncol * (c->nv - 1), i, added = 0;
+	int nin = 0;
 	int *count;
 	/* No cell can be dense with few points in all (the usual case). */
 	for (i = 0; i < c->nrp; i++)
@@ -438,12 +440,26 @@ refine_dense(struct tri_ctx *c, struct check_state *s)
 	return added;
 }
 
+/* The lines planned in s->ins into the grid, in one move of its arrays;
+ * 0 when all went in, else trim_tri_grid_insert()'s error (the lines
+ * before the one refused are in). */
+static int
+insert_lines(struct tri_ctx *c, struct check_state *s)
+{
+	int i, rc = 0;
+	grid_reserve(c, s);
+	for (i = 0; i < s->nins && rc == 0; i++)
+		rc = trim_tri_grid_insert(c, s->ins[i].dir, s->ins[i].x);
+	trim_tri_ctx_grid(c);
+	return rc;
+}
+
 /* One round of stage 2: returns 0 when the grid is valid, 1 when
  * iso-lines were inserted, or an error code. */
 int
 trim_tri_check_round(struct tri_ctx *c, struct check_state *s, int dense)
 {
-	int nedges = c->nu * (c->nv - 1) + c->nv * (c->nu - 1), i, rc = 0;
+	int nedges = c->nu * (c->nv - 1) + c->nv * (c->nu - 1), rc = 0;
 	int nbad;
 	if (nedges + 1 > s->capcount) {
 		/* Kept from round to round: the rounds add few lines. */
@@ -469,12 +485,7 @@ trim_tri_check_round(struct tri_ctx *c, struct check_state *s, int dense)
 			rc = 1;
 		return rc;
 	}
-	grid_reserve(c, s);
-	for (i = 0; i < s->nins; i++)
-		if (trim_tri_grid_insert(c, s->ins[i].dir, s->ins[i].x))
-			return _TRIM_ERR_GRID;
-	trim_tri_ctx_grid(c);
-	return 1;
+	return insert_lines(c, s) ? _TRIM_ERR_GRID : 1;
 }
 
 /* ------------------------------------------------------------------
@@ -507,18 +518,19 @@ push_contact(struct check_state *s, int edge, int id, REAL coord)
 }
 
 /* A contact at coord along a line whose perpendicular lines are a, on
- * the edge e0 + the line below coord; run: it continues the last one (a
- * trim along the line).  -1 within 2 SNAP of a grid vertex (no plan
- * then) or out of memory. */
+ * the edge between the line below coord and the next (edges numbered
+ * along the one line); run: it continues the last one (a trim along the
+ * line).  -1 within 2 SNAP of a grid vertex (no plan then) or out of
+ * memory. */
 static int
-plan_contact(struct check_state *s, const struct trim_axis *a, int e0,
-             REAL coord, int run)
+plan_contact(struct check_state *s, const struct trim_axis *a, REAL coord,
+             int run)
 {
 	int k = trim_line_below(a, coord);
 	if (coord - a->X[k] <= 2 * SNAP ||
 	    (k + 1 < a->n && a->X[k + 1] - coord <= 2 * SNAP))
 		return -1;
-	return push_contact(s, e0 + k,
+	return push_contact(s, k,
 	                    run && s->nct > 0 ? s->ct[s->nct - 1].id : s->nct,
 	                    coord);
 }
@@ -531,13 +543,12 @@ plan_side(REAL a, REAL x)
 	return a < x - 2 * SNAP ? -1 : (a > x + 2 * SNAP ? 1 : 0);
 }
 
-/* The contacts of one loop with line x of direction dir (0: u = x),
- * edges numbered from e0: its points on the line, and the crossings of
- * its segments.  Inlined for each direction: the inner loop of the
- * planning. */
+/* The contacts of one loop with line x of direction dir (0: u = x):
+ * its points on the line, and the crossings of its segments.  Inlined
+ * for each direction: the inner loop of the planning. */
 static inline __attribute__((always_inline)) int
 loop_contacts(struct tri_ctx *c, struct check_state *s, int dir, REAL x,
-              int e0, const point_r2 *pt, int n)
+              const point_r2 *pt, int n)
 {
 	const struct trim_axis *a = dir ? &c->au : &c->av;
 	int i, sp = plan_side(dir ? pt[0].y : pt[0].x, x), on = 0;
@@ -545,16 +556,14 @@ loop_contacts(struct tri_ctx *c, struct check_state *s, int dir, REAL x,
 		const point_r2 *p = &pt[i], *q = &pt[i + 1 < n ? i + 1 : 0];
 		REAL qa = dir ? q->y : q->x;
 		int sq = plan_side(qa, x);
-		if (sp == 0 &&
-		    plan_contact(s, a, e0, dir ? p->x : p->y, on))
+		if (sp == 0 && plan_contact(s, a, dir ? p->x : p->y, on))
 			return -1;
 		on = sp == 0;
 		if (sp * sq < 0) {
 			REAL pa = dir ? p->y : p->x;
 			REAL pb = dir ? p->x : p->y, qb = dir ? q->x : q->y;
-			if (plan_contact(s, a, e0,
-			                 pb + (x - pa) * ((qb - pb) / (qa - pa)),
-			                 0))
+			REAL y = pb + (x - pa) * ((qb - pb) / (qa - pa));
+			if (plan_contact(s, a, y, 0))
 				return -1;
 		}
 		sp = sq;
@@ -601,7 +610,7 @@ line_contacts(struct tri_ctx *c, struct check_state *s, int dir, REAL x)
 		const REAL *b = s->box[k] + 2 * dir;
 		if (L->loop[k].n >= 3 && x >= b[0] - 4 * SNAP &&
 		    x <= b[1] + 4 * SNAP &&
-		    loop_contacts(c, s, dir, x, 0, L->pt + L->loop[k].first,
+		    loop_contacts(c, s, dir, x, L->pt + L->loop[k].first,
 		                  L->loop[k].n))
 			return -1;
 	}
@@ -617,19 +626,7 @@ line_gaps(struct tri_ctx *c, struct check_state *s, int dir, REAL x)
 		return -1;
 	sort_contacts(s->ct, s->nct);
 	/* edges are numbered per line: a u-line's need v-lines */
-	return gaps_of_contacts(s, 0, dir ? 0 : INT_MAX);
-}
-
-/* The lines planned in s->ins into the grid; 0 when all went in. */
-static int
-insert_planned(struct tri_ctx *c, struct check_state *s)
-{
-	int i, rc = 0;
-	grid_reserve(c, s);
-	for (i = 0; i < s->nins && rc == 0; i++)
-		rc = trim_tri_grid_insert(c, s->ins[i].dir, s->ins[i].x);
-	trim_tri_ctx_grid(c);
-	return rc;
+	return gaps_of_contacts(s, dir ? 0 : INT_MAX);
 }
 
 /* The rounds after the lines s->ins went in: their gaps, the lines for
@@ -652,7 +649,7 @@ trim_tri_plan_rounds(struct tri_ctx *c, struct check_state *s)
 				return;
 		}
 		s->nins = 0;
-		if (stab_gaps(s) || insert_planned(c, s))
+		if (stab_gaps(s) || insert_lines(c, s))
 			return;
 	}
 }
@@ -680,7 +677,8 @@ trim_tri_plan_grid(struct tri_ctx *c, struct check_state *s)
 /* Hand the bad edges (recorded in the coordinates of the grid they were
  * found in) to the caller. */
 int
-trim_tri_fail_grid(struct check_state *s, struct trim_tri_result *res, int rounds)
+trim_tri_fail_grid(struct check_state *s, struct trim_tri_result *res,
+                   int rounds)
 {
 	res->bad = s->bad_seg ? s->bad_seg : malloc(sizeof *res->bad);
 	res->nbad = s->nbad;
