@@ -810,6 +810,23 @@ poly_push(struct cell_work *w, int vid)
 	return 0;
 }
 
+/* Append chain c's points first .. first + nseg - 1 (cyclic in its
+ * loop) to the polygon. */
+static inline int
+push_chain(const struct trim_cut *cut, struct cell_work *w,
+           const struct trim_chain *c)
+{
+	int r = c->first, s;
+	int end = cut->loop_first[c->loop] + cut->loop_n[c->loop];
+	if (w->npoly + c->nseg > w->sc->cappoly && poly_grow(w, c->nseg))
+		return -1;
+	for (s = 0; s < c->nseg; s++) {
+		w->poly[w->npoly++] = cut->rp_vid[r];
+		r = r + 1 < end ? r + 1 : cut->loop_first[c->loop];
+	}
+	return 0;
+}
+
 /* The boundary point of vertex vid, or -1.  Each side holds its corner
  * and then its edge's vertices (ids contiguous per edge, increasing on
  * the bottom and right sides, decreasing on the others), and no id
@@ -863,22 +880,14 @@ choose_next(const struct trim_cut *cut, const struct cell_work *w, int k,
 static int
 trace(const struct trim_cut *cut, struct cell_work *w, int q0)
 {
-	int q = q0, steps = 0, limit = 4 * (w->m + w->nch) + 16, k, s, r, end;
+	int q = q0, steps = 0, limit = 4 * (w->m + w->nch) + 16, k;
 	w->npoly = 0;
 	for (;;) {
 		const struct trim_chain *c = &cut->chain[w->ch[q]];
 		const point_r2 *ref;
 		w->used[q] = 1;
-		if (w->npoly + c->nseg > w->sc->cappoly &&
-		    poly_grow(w, c->nseg))
+		if (push_chain(cut, w, c))
 			return -1;
-		/* Points first .. first + nseg - 1, cyclic in the loop. */
-		r = c->first; /* chain_rp(cut, c, 0) */
-		end = cut->loop_first[c->loop] + cut->loop_n[c->loop];
-		for (s = 0; s < c->nseg; s++) {
-			w->poly[w->npoly++] = cut->rp_vid[r];
-			r = r + 1 < end ? r + 1 : cut->loop_first[c->loop];
-		}
 		k = w->ebp[q];
 		ref = &cut->pos[cut->rp_vid[chain_rp(cut, c, c->nseg - 1)]];
 		for (;;) {
@@ -970,7 +979,7 @@ single_chain(const struct trim_cut *cut, int cell, struct cell_work *w,
 	    &cut->chain[cut->chain_order[cut->cell_chain_start[cell]]];
 	int sbp = find_bp(cut, w, cut->rp_vid[c->first]);
 	int ebp = find_bp(cut, w, cut->rp_vid[chain_rp(cut, c, c->nseg)]);
-	int m = w->m, k, s, r, end, walk, dir, side;
+	int m = w->m, k, s, walk, dir, side;
 	const point_r2 *X, *A, *ref, *best;
 	if (sbp < 0 || ebp < 0 || sbp == ebp)
 		return 1;
@@ -981,14 +990,9 @@ single_chain(const struct trim_cut *cut, int cell, struct cell_work *w,
 	if (!(angle_cmp(X, dir, A, ref) < 0 && angle_cmp(X, dir, A, best) >= 0))
 		return 1;
 	walk = sbp > ebp ? sbp - ebp : sbp - ebp + m; /* ebp .. sbp - 1 */
-	if (c->nseg + walk > w->sc->cappoly && poly_grow(w, c->nseg + walk))
+	if (push_chain(cut, w, c) ||
+	    (w->npoly + walk > w->sc->cappoly && poly_grow(w, walk)))
 		return -1;
-	r = c->first;
-	end = cut->loop_first[c->loop] + cut->loop_n[c->loop];
-	for (s = 0; s < c->nseg; s++) {
-		w->poly[w->npoly++] = cut->rp_vid[r];
-		r = r + 1 < end ? r + 1 : cut->loop_first[c->loop];
-	}
 	for (k = ebp, s = 0; s < walk; s++) {
 		w->poly[w->npoly++] = frame_vid(cut, w, k, &side);
 		k = k + 1 < m ? k + 1 : 0;

@@ -75,10 +75,11 @@ struct sampler {
  * Tighter, the metric: along ab, |S_s ds + S_t dt|^2 = |S_s|^2 ds^2 +
  * 2 S_s . S_t ds dt + |S_t|^2 dt^2, so with lip[2] >= |S_s . S_t| the
  * distance is at most sqrt(lip[0]^2 ds^2 + 2 lip[2] |ds dt| + lip[1]^2
- * dt^2).  On a polynomial surface S_s and S_t lie in the boxes of their
- * control points, so S_s . S_t lies in the sum of the coordinates'
- * interval products: 0 for a plane, however it is parametrized along
- * two orthogonal directions, and small on most patches; lip[2] is
+ * dt^2).  On a polynomial surface, over a knot span, S_s is a convex
+ * combination of its derivative control points and S_t of theirs, so
+ * S_s . S_t is at most the largest |q . r| over their pairs: 0 for a
+ * plane spanned by two orthogonal directions, however unevenly
+ * parametrized along each, and small on most patches; lip[2] is
  * lip[0] lip[1] (the linear bound) when nothing better follows.  Only
  * used to skip evaluations whose test it decides, never to accept a
  * chord.
