@@ -762,6 +762,219 @@ trim_curve_point_hint(const nurbs_curve *c, REAL x, int *hint, point_r2 *p,
 	}
 }
 
+/* ---------------------------------------------------------------------
+ * Prepared trimming curves
+ * ------------------------------------------------------------------- */
+
+#define CPD TRIM_CURVE_PREP_DEGREE
+
+/* P <- P (a + b t), P of degree below deg (coefficients 0..deg). */
+static void
+poly_times_linear(REAL *P, int deg, REAL a, REAL b)
+{
+	int i;
+	for (i = deg; i > 0; i--)
+		P[i] = a * P[i] + b * P[i - 1];
+	P[0] *= a;
+}
+
+/* The basis functions of span k of U (degree p) as polynomials N[r] in
+ * t, u = U[k] + (U[k+1] - U[k]) t: the Cox-de Boor triangle of
+ * trim_nurbs_basis() run on polynomials, left[j] = u - U[k+1-j] and
+ * right[j] = U[k+j] - u being linear in t. */
+static void
+span_basis_poly(const REAL *U, int p, int k, REAL N[CPD + 1][CPD + 1])
+{
+	REAL h = U[k + 1] - U[k], saved[CPD + 1], temp[CPD + 1];
+	int j, r, i;
+	memset(N, 0, sizeof(REAL) * (CPD + 1) * (CPD + 1));
+	N[0][0] = 1.0;
+	for (j = 1; j <= p; j++) {
+		memset(saved, 0, sizeof saved);
+		for (r = 0; r < j; r++) {
+			REAL d = U[k + r + 1] - U[k + 1 - j + r];
+			for (i = 0; i <= CPD; i++)
+				temp[i] = N[r][i] / d;
+			/* N[r] = saved + right[r + 1] temp */
+			memcpy(N[r], temp, sizeof temp);
+			poly_times_linear(N[r], j, U[k + r + 1] - U[k], -h);
+			for (i = 0; i <= CPD; i++)
+				N[r][i] += saved[i];
+			/* saved = left[j - r] temp */
+			memcpy(saved, temp, sizeof temp);
+			poly_times_linear(saved, j, U[k] - U[k + 1 - j + r], h);
+		}
+		memcpy(N[j], saved, sizeof saved);
+	}
+}
+
+/* Whether c's knots can be prepared: finite and non-decreasing over
+ * the spans used, the range not empty. */
+static int
+preparable(const nurbs_curve *c)
+{
+	const REAL *U = c->knot + 1;
+	int k;
+	if (c->deg < 1 || c->deg > CPD || c->ncp <= c->deg ||
+	    c->nk != c->ncp + c->deg + 1 || !c->cp || !c->knot)
+		return 0;
+	for (k = 0; k < c->nk; k++)
+		if (!isfinite(U[k]) || (k > 0 && U[k] < U[k - 1]))
+			return 0;
+	return U[c->deg] < U[c->ncp];
+}
+
+/* Room for n spans of degree p in pc's block; -1 when out of memory. */
+static int
+curve_room(struct trim_curve_prepared *pc, int n, int p)
+{
+	size_t per = 2 + 3 * (size_t)(p + 1), need = (size_t)n * per + 1;
+	REAL *b;
+	if (!pc->block) {
+		pc->block = pc->small;
+		pc->cap = (int)(sizeof pc->small / sizeof *pc->small);
+	}
+	if (need <= (size_t)pc->cap)
+		return 0;
+	b = realloc(pc->block == pc->small ? NULL : pc->block,
+	            need * sizeof *b);
+	if (!b)
+		return -1;
+	pc->block = b;
+	pc->cap = (int)need;
+	return 0;
+}
+
+/* Span k's polynomials into co[3][p + 1]. */
+static void
+span_coefficients(const nurbs_curve *c, int k, REAL *co)
+{
+	REAL N[CPD + 1][CPD + 1];
+	const point_r3 *q = &c->cp[k - c->deg + 1];
+	int p = c->deg, r, i;
+	span_basis_poly(c->knot + 1, p, k, N);
+	memset(co, 0, 3 * (size_t)(p + 1) * sizeof *co);
+	for (r = 0; r <= p; r++) {
+		REAL h[3] = { q[r].x * q[r].z, q[r].y * q[r].z, q[r].z };
+		int d;
+		for (d = 0; d < 3; d++)
+			for (i = 0; i <= p; i++)
+				co[d * (p + 1) + i] += N[r][i] * h[d];
+	}
+}
+
+void
+trim_curve_prepare(struct trim_curve_prepared *pc, const nurbs_curve *c)
+{
+	const REAL *U;
+	REAL u0, w;
+	int k, n = 0, p;
+	pc->c = c;
+	pc->deg = 0;
+	pc->last = -1;
+	if (!c || !preparable(c))
+		return;
+	U = c->knot + 1;
+	p = c->deg;
+	for (k = p; k < c->ncp; k++)
+		n += U[k] < U[k + 1];
+	if (curve_room(pc, n, p))
+		return;
+	pc->xs = pc->block;
+	pc->ih = pc->xs + n + 1;
+	pc->coef = pc->ih + n;
+	u0 = U[p];
+	w = U[c->ncp] - u0;
+	for (k = p, n = 0; k < c->ncp; k++) {
+		if (!(U[k] < U[k + 1]))
+			continue;
+		/* the same mapping as trim_curve_point's, inverted */
+		pc->xs[n] = (U[k] - u0) / w;
+		pc->ih[n] = w / (U[k + 1] - U[k]);
+		span_coefficients(c, k, pc->coef + 3 * (size_t)(p + 1) * n);
+		n++;
+	}
+	pc->xs[0] = 0.0;
+	pc->xs[n] = 1.0;
+	pc->nspan = n;
+	pc->deg = p;
+	pc->last = 0;
+}
+
+/* The span of x (in [0, 1]): the last one first, then a bisection. */
+static int
+prepared_curve_span(struct trim_curve_prepared *pc, REAL x)
+{
+	int lo = pc->last, hi;
+	const REAL *xs = pc->xs;
+	if (xs[lo] <= x && (x < xs[lo + 1] || lo == pc->nspan - 1))
+		return lo;
+	lo = 0;
+	hi = pc->nspan;
+	while (hi - lo > 1) { /* xs[lo] <= x < xs[hi] */
+		int mid = (lo + hi) / 2;
+		if (x < xs[mid])
+			hi = mid;
+		else
+			lo = mid;
+	}
+	return pc->last = lo;
+}
+
+/* Horner on co[0..p] at t (inlined so that constant degrees unroll). */
+static inline __attribute__((always_inline)) REAL
+horner(const REAL *co, int p, REAL t)
+{
+	REAL v = co[p];
+	int i;
+#pragma GCC unroll 4
+	for (i = p - 1; i >= 0; i--)
+		v = v * t + co[i];
+	return v;
+}
+
+static inline __attribute__((always_inline)) void
+prepared_curve_sum(const REAL *co, int p, REAL t, point_r2 *o)
+{
+	REAL X = horner(co, p, t), Y = horner(co + p + 1, p, t);
+	REAL W = horner(co + 2 * (p + 1), p, t);
+	o->x = X / W;
+	o->y = Y / W;
+}
+
+void
+trim_curve_prepared_point(struct trim_curve_prepared *pc, REAL x,
+                          point_r2 *p)
+{
+	const REAL *co;
+	REAL t;
+	int k;
+	if (!pc->deg) {
+		trim_curve_point_hint(pc->c, x, &pc->last, p, NULL);
+		return;
+	}
+	x = trim_clamp_unit(x);
+	k = prepared_curve_span(pc, x);
+	t = (x - pc->xs[k]) * pc->ih[k];
+	co = pc->coef + 3 * (size_t)(pc->deg + 1) * k;
+	if (pc->deg == 2)
+		prepared_curve_sum(co, 2, t, p);
+	else if (pc->deg == 3)
+		prepared_curve_sum(co, 3, t, p);
+	else
+		prepared_curve_sum(co, 1, t, p);
+}
+
+void
+trim_curve_prepared_free(struct trim_curve_prepared *pc)
+{
+	if (pc->block != pc->small)
+		free(pc->block);
+	pc->block = NULL;
+	pc->cap = 0;
+	pc->deg = 0;
+}
+
 /* =====================================================================
  * Prepared evaluator
  * =================================================================== */

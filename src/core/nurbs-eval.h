@@ -67,6 +67,43 @@ void trim_curve_point(const nurbs_curve *c, REAL x, point_r2 *p, point_r2 *dp);
 void trim_curve_point_hint(const nurbs_curve *c, REAL x, int *hint,
     point_r2 *p, point_r2 *dp);
 
+/* ---------------------------------------------------------------------
+ * Prepared trimming curve, for many points of one NURBS trim.
+ *
+ * Each non-empty knot span of a curve of degree 1 to
+ * TRIM_CURVE_PREP_DEGREE is kept as three polynomials (x w, y w and w in
+ * the power basis of the span's local parameter), so a point costs a
+ * few multiply-adds and one division where the Cox-de Boor triangle
+ * takes deg (deg + 1) / 2 more.  The values agree with
+ * trim_curve_point() to rounding.  Other degrees, bad knots and a
+ * failed allocation leave it unprepared: it then calls
+ * trim_curve_point_hint() itself.  The curve must stay unchanged while
+ * it is in use.
+ * ------------------------------------------------------------------- */
+#define TRIM_CURVE_PREP_DEGREE 3
+
+struct trim_curve_prepared {
+	const nurbs_curve *c;
+	int deg; /* 0: unprepared */
+	int nspan, cap; /* spans, and the room of the block */
+	int last; /* span of the last point, tried first */
+	REAL *xs; /* [nspan + 1]: span ends in the curve's [0, 1] */
+	REAL *ih; /* [nspan]: 1 / span widths there */
+	REAL *coef; /* [nspan][3][deg + 1]: x w, y w, w, lowest power first */
+	REAL *block; /* small, or one allocation kept across curves */
+	/* Room for 8 cubic spans in place: a trim's usual size, without
+	 * an allocation. */
+	REAL small[8 * (2 + 3 * (TRIM_CURVE_PREP_DEGREE + 1)) + 1];
+};
+
+/* Prepare pc for c (pc zeroed before its first use; it may then be
+ * prepared again for other curves, reusing its memory). */
+void trim_curve_prepare(struct trim_curve_prepared *pc, const nurbs_curve *c);
+/* The point of the curve at its parameter x in [0, 1]. */
+void trim_curve_prepared_point(
+    struct trim_curve_prepared *pc, REAL x, point_r2 *p);
+void trim_curve_prepared_free(struct trim_curve_prepared *pc);
+
 /* Knot span of parameter u for 1-based knots knot[1..ncp+deg+1]: the
  * 1-based index k, deg+1 <= k <= ncp, with knot[k] <= u < knot[k+1]
  * (the last non-empty span for u at or past the end). */

@@ -33,7 +33,7 @@
 struct sampler {
 	const nurbs_surface *nurbs;
 	int span[2]; /* knot spans of the last surface point */
-	int cspan; /* knot span of the last NURBS trim point, or -1 */
+	struct trim_curve_prepared pc; /* the NURBS trim being sampled */
 	REAL crt;
 	/* bounds of |S_s|, |S_t| and |S_s . S_t| over the square (or inf) */
 	REAL lip[3];
@@ -549,8 +549,7 @@ struct length_probe {
 	void (*lengths)(struct sampler *s, struct length_probe *lp, int np,
 	                REAL *cl);
 	const point_r2 *a, *b;  /* a segment */
-	const nurbs_curve *c;   /* or a curve's span [x0, x1] */
-	REAL x0, x1;
+	REAL x0, x1;            /* or the span of the curve (s->pc) */
 	struct sample *first, last;
 };
 
@@ -794,7 +793,7 @@ sample_segment(struct sampler *s, struct sample *x, const point_r2 *b)
 {
 	REAL cl8[LENGTH_PROBES + 1], *cl = cl8;
 	point_r2 a = x->q;
-	struct length_probe lp = { segment_lengths, &a, b, NULL, 0.0, 0.0,
+	struct length_probe lp = { segment_lengths, &a, b, 0.0, 0.0,
 	                           x, { { 0.0, 0.0 }, { 0.0, 0.0, 0.0 }, 0 } };
 	struct sample xb;
 	int np = LENGTH_PROBES, rc;
@@ -856,25 +855,24 @@ sample_polyline(struct sampler *s, const Trimming_curve_t *c)
  * NURBS trims: curves in the domain.
  * ---------------------------------------------------------------- */
 
-/* The sample at parameter x of curve c (the last span tried first). */
+/* The sample at parameter x of the curve being sampled (s->pc). */
 static void
-curve_sample(struct sampler *s, const nurbs_curve *c, REAL x,
-             struct sample *o)
+curve_sample(struct sampler *s, REAL x, struct sample *o)
 {
-	trim_curve_point_hint(c, x, &s->cspan, &o->q, NULL);
+	trim_curve_prepared_point(&s->pc, x, &o->q);
 	o->have = 0;
 }
 
 static int
-bisect_curve(struct sampler *s, const nurbs_curve *c, REAL x0,
-             struct sample *a, REAL x1, struct sample *b, int depth)
+bisect_curve(struct sampler *s, REAL x0, struct sample *a, REAL x1,
+             struct sample *b, int depth)
 {
 	REAL xm = 0.5 * (x0 + x1);
 	struct sample m;
 	point_r2 qc;
 	point_r3 pchord;
 	int split;
-	curve_sample(s, c, xm, &m);
+	curve_sample(s, xm, &m);
 	/* Chord length, and how far the polyline's midpoint maps from
 	 * the curve's on the surface: the Lipschitz bound settles the
 	 * tests without evaluating when the points are near in the
@@ -889,9 +887,9 @@ bisect_curve(struct sampler *s, const nurbs_curve *c, REAL x0,
 	}
 	if (depth >= MAX_BISECT || !split)
 		return push_point(s, b->q.x, b->q.y);
-	if (bisect_curve(s, c, x0, a, xm, &m, depth + 1))
+	if (bisect_curve(s, x0, a, xm, &m, depth + 1))
 		return -1;
-	return bisect_curve(s, c, xm, &m, x1, b, depth + 1);
+	return bisect_curve(s, xm, &m, x1, b, depth + 1);
 }
 
 /* Cumulative surface length cl[0..np] at np + 1 equally spaced
@@ -907,7 +905,7 @@ span_lengths(struct sampler *s, struct length_probe *lp, int np, REAL *cl)
 	prev = *lp->first;
 	cl[0] = 0.0;
 	for (i = 1; i <= np; i++) {
-		curve_sample(s, lp->c, x0 + (x1 - x0) * i / np, &cur);
+		curve_sample(s, x0 + (x1 - x0) * i / np, &cur);
 		cl[i] = cl[i - 1] +
 		        (s->exact ? metric_length(s->metric, &prev.q, &cur.q)
 		                  : dist3(&prev.p, sample_at(s, &cur)));
@@ -937,11 +935,11 @@ curve_pieces(struct sampler *s, const struct length_probe *lp,
 		if (i == n && x0 + (x1 - x0) * np / np == x1)
 			cur = lp->last;
 		else {
-			curve_sample(s, lp->c, xb, &cur);
+			curve_sample(s, xb, &cur);
 			if (i == n)
 				reuse_point(&cur, &lp->last);
 		}
-		if (bisect_curve(s, lp->c, xa, &prev, xb, &cur, 0))
+		if (bisect_curve(s, xa, &prev, xb, &cur, 0))
 			return -1;
 		prev = cur;
 		xa = xb;
@@ -978,8 +976,7 @@ span_bound(const struct sampler *s, const point_r3 *q, int deg)
  * probes, which would only place them by length, are skipped; the
  * bisection still checks every chord and midpoint). */
 static int
-even_pieces(struct sampler *s, const nurbs_curve *c, REAL x0, REAL x1,
-            int n, struct sample *x)
+even_pieces(struct sampler *s, REAL x0, REAL x1, int n, struct sample *x)
 {
 	struct sample prev = *x, cur;
 	REAL xa = x0;
@@ -988,8 +985,8 @@ even_pieces(struct sampler *s, const nurbs_curve *c, REAL x0, REAL x1,
 		return -1;
 	for (i = 1; i <= n; i++) {
 		REAL xb = i == n ? x1 : x0 + (x1 - x0) * i / n;
-		curve_sample(s, c, xb, &cur);
-		if (bisect_curve(s, c, xa, &prev, xb, &cur, 0))
+		curve_sample(s, xb, &cur);
+		if (bisect_curve(s, xa, &prev, xb, &cur, 0))
 			return -1;
 		prev = cur;
 		xa = xb;
@@ -1010,13 +1007,13 @@ sample_span(struct sampler *s, const nurbs_curve *c, const point_r3 *q,
 {
 	REAL cl8[LENGTH_PROBES + 1], *cl = cl8;
 	REAL least = c->deg > 1 ? 4.0 : 1.0;
-	struct length_probe lp = { span_lengths, NULL, NULL, c, x0, x1,
+	struct length_probe lp = { span_lengths, NULL, NULL, x0, x1,
 	                           x, { { 0.0, 0.0 }, { 0.0, 0.0, 0.0 }, 0 } };
 	int np = LENGTH_PROBES, rc;
 	double pieces;
 	if (span_bound(s, q, c->deg) + np * chord_slack(s) <=
 	    0.99 * least * PIECE_AIM * s->crt)
-		return even_pieces(s, c, x0, x1, (int)least, x);
+		return even_pieces(s, x0, x1, (int)least, x);
 	pieces = piece_table(s, &lp, &np, &cl);
 	if (pieces < 0.0)
 		rc = -1;
@@ -1049,8 +1046,8 @@ sample_nurbs(struct sampler *s, const nurbs_curve *c)
 		return s->failed = trim_error_set(_TRIM_ERR_GENERIC,
 		                                  "NURBS trim with an empty "
 		                                  "knot range");
-	s->cspan = -1; /* a new curve */
-	curve_sample(s, c, 0.0, &x);
+	trim_curve_prepare(&s->pc, c);
+	curve_sample(s, 0.0, &x);
 	if (push_point(s, x.q.x, x.q.y))
 		return -1;
 	prev = 0.0;
@@ -1171,6 +1168,7 @@ trim_sample_tree_table(const nurbs_surface *nurbs, struct trim_bounds *bt,
 		                      "out of memory for %d trims", n);
 	memset(s.loop, 0, (size_t)s.nrec * sizeof *s.loop);
 	rc = trim_tree_walk(tree, visit_curve, &s);
+	trim_curve_prepared_free(&s.pc);
 	if (s.own_bt)
 		trim_bounds_release(s.bt);
 	free(s.cl);

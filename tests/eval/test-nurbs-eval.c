@@ -489,6 +489,77 @@ eval_trimming_curve_circle(void)
 	CHECK_INT(trim_curve_check(&cv), _TRIM_ERR_GENERIC);
 }
 
+/* The largest distance between the prepared curve's points and
+ * trim_curve_point()'s over [0, 1] (knots included: 1/200 steps hit
+ * them), and at parameters outside it. */
+static double
+prepared_curve_error(struct trim_curve_prepared *pc, const nurbs_curve *cv)
+{
+	static const double outside[] = { -0.5, 1.5, NAN };
+	double worst = 0.0;
+	int i;
+	trim_curve_prepare(pc, cv);
+	for (i = 0; i <= 203; i++) {
+		double x = i <= 200 ? i / 200.0 : outside[i - 201];
+		point_r2 a, b;
+		trim_curve_point(cv, x, &a, NULL);
+		trim_curve_prepared_point(pc, x, &b);
+		worst = fmax(worst, hypot(a.x - b.x, a.y - b.y));
+		if (!(worst < 1.0))
+			return HUGE_VAL; /* NaN too */
+	}
+	return worst;
+}
+
+/* Curves of degree 1 to 3 (rational, uneven and repeated knots, many
+ * spans) are prepared as polynomials and give trim_curve_point()'s
+ * points to rounding; degree 4 and bad knots are left to the plain
+ * evaluator (the same points exactly).  One prepared curve serves
+ * curves of any size in turn. */
+static void
+eval_prepared_curve_matches_plain(void)
+{
+	struct trim_curve_prepared pc;
+	REAL knot[40];
+	point_r3 cp[30];
+	nurbs_curve cv;
+	int deg, i, ncp;
+	memset(&pc, 0, sizeof pc);
+	cv.cp = cp, cv.knot = knot;
+	for (deg = 1; deg <= 4; deg++) {
+		for (ncp = deg + 1; ncp <= 20; ncp += 19 - deg) {
+			cv.deg = deg, cv.ncp = ncp, cv.nk = ncp + deg + 1;
+			for (i = 1; i <= cv.nk; i++) {
+				int j = i - deg - 1; /* interior knots 1.. */
+				knot[i] = j <= 0 ? 0.0
+				        : i > ncp ? 1.0
+				                  : (j + (j % 3 == 0 ? 0.0 : 0.3 * (j % 2)))
+				                        / (ncp - deg + 1.0);
+			}
+			if (ncp > 10) /* a repeated interior knot */
+				knot[deg + 5] = knot[deg + 4];
+			for (i = 1; i <= ncp; i++)
+				cp[i] = (point_r3) { 0.5 + 0.4 * cos(i * 1.3),
+					0.5 + 0.4 * sin(i * 0.7), 0.5 + 0.25 * (i % 3) };
+			CHECK_INT(trim_curve_check(&cv), 0);
+			CHECK_MSG(prepared_curve_error(&pc, &cv) <= 1e-14,
+			    "degree %d, %d points: %g", deg, ncp,
+			    prepared_curve_error(&pc, &cv));
+			CHECK_INT(pc.deg, deg <= TRIM_CURVE_PREP_DEGREE ? deg : 0);
+			if (deg > TRIM_CURVE_PREP_DEGREE)
+				CHECK(prepared_curve_error(&pc, &cv) == 0.0);
+		}
+	}
+	/* decreasing knots: not prepared, the plain evaluator's points */
+	cv.deg = 2, cv.ncp = 5, cv.nk = 8;
+	for (i = 1; i <= 8; i++)
+		knot[i] = i <= 3 ? 0.0 : i >= 6 ? 1.0 : (i == 4 ? 0.6 : 0.4);
+	trim_curve_prepare(&pc, &cv);
+	CHECK_INT(pc.deg, 0);
+	CHECK(prepared_curve_error(&pc, &cv) == 0.0);
+	trim_curve_prepared_free(&pc);
+}
+
 int
 main(void)
 {
@@ -505,5 +576,6 @@ main(void)
 	TL_RUN(eval_normals_at_poles_and_seams);
 	TL_RUN(eval_normal_at_collapsed_edge);
 	TL_RUN(eval_trimming_curve_circle);
+	TL_RUN(eval_prepared_curve_matches_plain);
 	return tl_done();
 }
