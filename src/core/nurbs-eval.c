@@ -792,9 +792,9 @@ span_basis_poly(const REAL *U, int p, int k, REAL N[CPD + 1][CPD + 1])
 	for (j = 1; j <= p; j++) {
 		memset(saved, 0, sizeof saved);
 		for (r = 0; r < j; r++) {
-			REAL d = U[k + r + 1] - U[k + 1 - j + r];
+			REAL id = 1.0 / (U[k + r + 1] - U[k + 1 - j + r]);
 			for (i = 0; i <= CPD; i++)
-				temp[i] = N[r][i] / d;
+				temp[i] = N[r][i] * id;
 			/* N[r] = saved + right[r + 1] temp */
 			memcpy(N[r], temp, sizeof temp);
 			poly_times_linear(N[r], j, U[k + r + 1] - U[k], -h);

@@ -259,11 +259,12 @@ build_chains(const struct trim_refined *c, struct mesh_state *m)
 		a = s0;
 		do {
 			int b = a, cell;
+			/* no % in the walk: a division a point showed */
 			do
-				b = (b + 1) % len;
+				b = b + 1 < len ? b + 1 : 0;
 			while (c->rp[f + b].ku < 0 && c->rp[f + b].kv < 0);
 			cell = seg_cell(c, &c->rp[f + a],
-			                &c->rp[f + (a + 1) % len]);
+			                &c->rp[f + (a + 1 < len ? a + 1 : 0)]);
 			if (cell >= 0) {
 				struct trim_chain *ch = &m->chain[m->nchain++];
 				ch->cell = cell;

@@ -184,9 +184,9 @@ collect_bad(struct tri_ctx *c, struct check_state *s, int nbad)
 	}
 	for (k = 0; k < c->loops->nloops; k++) {
 		int f = c->loop_first[k], n = c->loop_n[k];
-		for (i = 0; i < n; i++) {
+		int pe = n > 0 ? c->rp_edge[f + n - 1] : -1; /* the last's */
+		for (i = 0; i < n; pe = c->rp_edge[f + i], i++) {
 			int e = c->rp_edge[f + i];
-			int pe = c->rp_edge[f + (i + n - 1) % n];
 			const struct trim_rpt *r = &c->rp[f + i];
 			if (e < 0 || s->count[e] <= 1)
 				continue;
