@@ -768,41 +768,31 @@ trim_curve_point_hint(const nurbs_curve *c, REAL x, int *hint, point_r2 *p,
 
 #define CPD TRIM_CURVE_PREP_DEGREE
 
-/* P <- P (a + b t), P of degree below deg (coefficients 0..deg). */
-static void
-poly_times_linear(REAL *P, int deg, REAL a, REAL b)
-{
-	int i;
-	for (i = deg; i > 0; i--)
-		P[i] = a * P[i] + b * P[i - 1];
-	P[0] *= a;
-}
-
 /* The basis functions of span k of U (degree p) as polynomials N[r] in
  * t, u = U[k] + (U[k+1] - U[k]) t: the Cox-de Boor triangle of
  * trim_nurbs_basis() run on polynomials, left[j] = u - U[k+1-j] and
- * right[j] = U[k+j] - u being linear in t. */
+ * right[j] = U[k+j] - u being linear in t (B + h t and A - h t below).
+ * At step j the N[r] have degree j - 1. */
 static void
 span_basis_poly(const REAL *U, int p, int k, REAL N[CPD + 1][CPD + 1])
 {
-	REAL h = U[k + 1] - U[k], saved[CPD + 1], temp[CPD + 1];
+	REAL h = U[k + 1] - U[k];
 	int j, r, i;
 	memset(N, 0, sizeof(REAL) * (CPD + 1) * (CPD + 1));
 	N[0][0] = 1.0;
 	for (j = 1; j <= p; j++) {
-		memset(saved, 0, sizeof saved);
+		REAL saved[CPD + 1] = { 0.0 };
 		for (r = 0; r < j; r++) {
 			REAL id = 1.0 / (U[k + r + 1] - U[k + 1 - j + r]);
-			for (i = 0; i <= CPD; i++)
-				temp[i] = N[r][i] * id;
-			/* N[r] = saved + right[r + 1] temp */
-			memcpy(N[r], temp, sizeof temp);
-			poly_times_linear(N[r], j, U[k + r + 1] - U[k], -h);
-			for (i = 0; i <= CPD; i++)
-				N[r][i] += saved[i];
-			/* saved = left[j - r] temp */
-			memcpy(saved, temp, sizeof temp);
-			poly_times_linear(saved, j, U[k] - U[k + 1 - j + r], h);
+			REAL A = U[k + r + 1] - U[k], B = U[k] - U[k + 1 - j + r];
+			REAL prev = 0.0; /* temp's coefficient i - 1 */
+			for (i = 0; i <= j; i++) {
+				REAL t = N[r][i] * id; /* N[r][j] is 0 */
+				/* N[r] = saved + right temp, saved = left temp */
+				N[r][i] = saved[i] + A * t - h * prev;
+				saved[i] = B * t + h * prev;
+				prev = t;
+			}
 		}
 		memcpy(N[j], saved, sizeof saved);
 	}
