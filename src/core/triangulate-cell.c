@@ -45,9 +45,6 @@ struct bpoint {
  * diagonal) the fan search costs half what it did. */
 #define FAN_ALL 12
 
-/* Polygons from this size pick their fan by bounds (pick_fan). */
-#define FAN_BOUND 8
-
 /* Height over longest side, and absolute height, below which a vertex
  * counts as on the line of its neighbours: well above the rounding of
  * coordinates in the unit square (1e-16), so that no such point is
@@ -324,28 +321,21 @@ other_corner_bound(double q, const point_r2 *a, const point_r2 *b)
 	return q + 1e-14 * (1.0 + fabs(q));
 }
 
-/* The fan whose worst triangle is best, the first candidate on ties,
- * if any fan's worst triangle has a quality above FAN_LEAST_Q.  Each
- * candidate's first triangle bounds its fan, and when every vertex is a
- * candidate so does its last one, which is the first triangle of the
- * fan two vertices back seen from another corner (other_corner_bound).
- * The candidate of the best bound is evaluated first, and the others
- * only as far as their bound and their triangles can still beat it
- * (which picks the fan a plain scan of the candidates in order would,
- * at a fraction of the triangles). */
+/* The fan from the candidates cand[0..ncand-1] whose worst triangle is
+ * best, the first candidate on ties, if any fan's worst triangle has a
+ * quality above FAN_LEAST_Q.  Each candidate's first triangle bounds its
+ * fan.  The candidate of the best bound is evaluated first, and the
+ * others only as far as their bound and their triangles can still beat
+ * it (which picks the fan a plain scan of the candidates in order
+ * would, at a fraction of the triangles). */
 static int
 pick_fan(const point_r2 *P, int m, const int *cand, int ncand)
 {
-	double f[FAN_ALL > 8 ? FAN_ALL : 8], ub[FAN_ALL > 8 ? FAN_ALL : 8];
+	double f[8], ub[8];
 	double bq = FAN_LEAST_Q;
 	int i, k, top = 0, best = -1;
 	for (i = 0; i < ncand; i++)
 		f[i] = ub[i] = fan_quality(P, m, cand[i], 1, 2, 1.0, -1.0, 0);
-	for (i = 0; ncand == m && i < m; i++) {
-		int p = i >= 2 ? i - 2 : i + m - 2; /* cand[i] == i */
-		double b = other_corner_bound(f[p], &P[p], &P[i]);
-		ub[i] = b < ub[i] ? b : ub[i];
-	}
 	for (i = 1; i < ncand; i++)
 		if (ub[i] > ub[top])
 			top = i;
@@ -370,14 +360,14 @@ pick_fan(const point_r2 *P, int m, const int *cand, int ncand)
 static int
 try_fan(const point_r2 *P, const int *poly, int m, struct trim_tri_out *out)
 {
-	int v, best = -1, k, cand[FAN_ALL > 8 ? FAN_ALL : 8], ncand = m;
+	int v, best = -1, k, cand[8];
 	double bq = FAN_LEAST_Q;
-	if (m < FAN_BOUND) {
-		/* Few triangles a fan: the plain scan is cheaper, each fan
-		 * v >= 2 first bounded by its last triangle, the first of
-		 * fan v - 2 seen from another corner (HUGE_VAL: not
-		 * computed). */
-		double first[FAN_BOUND];
+	if (m <= FAN_ALL) {
+		/* Every vertex a candidate, in order (measured cheaper than
+		 * pick_fan's order up to FAN_ALL), each fan v >= 2 first
+		 * bounded by its last triangle, the first of fan v - 2 seen
+		 * from another corner (HUGE_VAL: not computed). */
+		double first[FAN_ALL];
 		for (v = 0; v < m; v++) {
 			double q;
 			first[v] = HUGE_VAL;
@@ -393,12 +383,7 @@ try_fan(const point_r2 *P, const int *poly, int m, struct trim_tri_out *out)
 			}
 		}
 	} else {
-		if (m > FAN_ALL)
-			ncand = fan_candidates(P, m, cand);
-		else
-			for (k = 0; k < m; k++)
-				cand[k] = k;
-		best = pick_fan(P, m, cand, ncand);
+		best = pick_fan(P, m, cand, fan_candidates(P, m, cand));
 	}
 	if (best < 0)
 		return 1;
