@@ -543,57 +543,104 @@ plan_side(REAL a, REAL x)
 	return a < x - 2 * SNAP ? -1 : (a > x + 2 * SNAP ? 1 : 0);
 }
 
+/* Planning scans the loops in chunks of this many points, each with its
+ * extent (and its last segment's end): a line skips every chunk it does
+ * not pass through, which is most of a loop. */
+#define PLAN_CHUNK 8
+
+static int
+chunks_of(int n)
+{
+	return (n + PLAN_CHUNK - 1) / PLAN_CHUNK;
+}
+
 /* The contacts of one loop with line x of direction dir (0: u = x):
- * its points on the line, and the crossings of its segments.  Inlined
- * for each direction: the inner loop of the planning. */
+ * its points on the line, and the crossings of its segments, in the
+ * loop's order; cbox: the extents of its chunks.  A chunk the line
+ * misses by 4 SNAP has its points, and the next chunk's first, on one
+ * side beyond 2 SNAP: no contact, no crossing, and the scan goes on
+ * from that side.  Inlined for each direction: the inner loop of the
+ * planning. */
 static inline __attribute__((always_inline)) int
 loop_contacts(struct tri_ctx *c, struct check_state *s, int dir, REAL x,
-              const point_r2 *pt, int n)
+              const point_r2 *pt, int n, const REAL (*cbox)[4])
 {
 	const struct trim_axis *a = dir ? &c->au : &c->av;
-	int i, sp = plan_side(dir ? pt[0].y : pt[0].x, x), on = 0;
-	for (i = 0; i < n; i++) {
-		const point_r2 *p = &pt[i], *q = &pt[i + 1 < n ? i + 1 : 0];
-		REAL qa = dir ? q->y : q->x;
-		int sq = plan_side(qa, x);
-		if (sp == 0 && plan_contact(s, a, dir ? p->x : p->y, on))
-			return -1;
-		on = sp == 0;
-		if (sp * sq < 0) {
-			REAL pa = dir ? p->y : p->x;
-			REAL pb = dir ? p->x : p->y, qb = dir ? q->x : q->y;
-			REAL y = pb + (x - pa) * ((qb - pb) / (qa - pa));
-			if (plan_contact(s, a, y, 0))
-				return -1;
+	int i, i0, sp = plan_side(dir ? pt[0].y : pt[0].x, x), on = 0;
+	for (i0 = 0; i0 < n; i0 += PLAN_CHUNK, cbox++) {
+		const REAL *b = *cbox + 2 * dir;
+		int end = i0 + PLAN_CHUNK < n ? i0 + PLAN_CHUNK : n;
+		if (x < b[0] - 4 * SNAP || x > b[1] + 4 * SNAP) {
+			sp = x < b[0] ? 1 : -1;
+			on = 0;
+			continue;
 		}
-		sp = sq;
+		for (i = i0; i < end; i++) {
+			const point_r2 *p = &pt[i];
+			const point_r2 *q = &pt[i + 1 < n ? i + 1 : 0];
+			REAL qa = dir ? q->y : q->x;
+			int sq = plan_side(qa, x);
+			if (sp == 0 && plan_contact(s, a, dir ? p->x : p->y, on))
+				return -1;
+			on = sp == 0;
+			if (sp * sq < 0) {
+				REAL pa = dir ? p->y : p->x;
+				REAL pb = dir ? p->x : p->y, qb = dir ? q->x : q->y;
+				REAL y = pb + (x - pa) * ((qb - pb) / (qa - pa));
+				if (plan_contact(s, a, y, 0))
+					return -1;
+			}
+			sp = sq;
+		}
 	}
 	return 0;
 }
 
-/* Each loop's extent in x and y, once a triangulation (s->box[k]: x
- * min, x max, y min, y max): a line meets only the loops it passes
- * through.  -1 out of memory. */
+/* Grow box b (x min, x max, y min, y max) by p. */
+static void
+box_add(REAL b[4], const point_r2 *p)
+{
+	b[0] = p->x < b[0] ? p->x : b[0];
+	b[1] = p->x > b[1] ? p->x : b[1];
+	b[2] = p->y < b[2] ? p->y : b[2];
+	b[3] = p->y > b[3] ? p->y : b[3];
+}
+
+static void
+box_empty(REAL b[4])
+{
+	b[0] = b[2] = HUGE_VAL;
+	b[1] = b[3] = -HUGE_VAL;
+}
+
+/* The extents, once a triangulation: s->box[k] of loop k, then the
+ * loops' chunks in order (each with the point after it).  -1 out of
+ * memory. */
 static int
 loop_boxes(struct tri_ctx *c, struct check_state *s)
 {
 	const struct trim_loops *L = c->loops;
+	size_t nbox = (size_t)L->nloops + 1;
+	REAL (*cb)[4];
 	int k, i;
 	if (s->box)
 		return 0;
-	s->box = malloc(((size_t)L->nloops + 1) * sizeof *s->box);
-	if (!s->box)
+	for (k = 0; k < L->nloops; k++)
+		nbox += (size_t)chunks_of(L->loop[k].n);
+	if (!(s->box = malloc(nbox * sizeof *s->box)))
 		return -1;
+	cb = s->box + L->nloops;
 	for (k = 0; k < L->nloops; k++) {
 		const point_r2 *pt = L->pt + L->loop[k].first;
-		REAL *b = s->box[k];
-		b[0] = b[2] = HUGE_VAL;
-		b[1] = b[3] = -HUGE_VAL;
-		for (i = 0; i < L->loop[k].n; i++) {
-			b[0] = pt[i].x < b[0] ? pt[i].x : b[0];
-			b[1] = pt[i].x > b[1] ? pt[i].x : b[1];
-			b[2] = pt[i].y < b[2] ? pt[i].y : b[2];
-			b[3] = pt[i].y > b[3] ? pt[i].y : b[3];
+		int n = L->loop[k].n;
+		box_empty(s->box[k]);
+		for (i = 0; i < n; i++) {
+			if (i % PLAN_CHUNK == 0)
+				box_empty(*cb);
+			box_add(s->box[k], &pt[i]);
+			box_add(*cb, &pt[i]);
+			if (i % PLAN_CHUNK == PLAN_CHUNK - 1 || i == n - 1)
+				box_add(*cb++, &pt[i + 1 < n ? i + 1 : 0]);
 		}
 	}
 	return 0;
@@ -605,13 +652,14 @@ static inline __attribute__((always_inline)) int
 line_contacts(struct tri_ctx *c, struct check_state *s, int dir, REAL x)
 {
 	const struct trim_loops *L = c->loops;
+	const REAL (*cb)[4] = (const REAL (*)[4])s->box + L->nloops;
 	int k;
-	for (k = 0; k < L->nloops; k++) {
+	for (k = 0; k < L->nloops; cb += chunks_of(L->loop[k].n), k++) {
 		const REAL *b = s->box[k] + 2 * dir;
 		if (L->loop[k].n >= 3 && x >= b[0] - 4 * SNAP &&
 		    x <= b[1] + 4 * SNAP &&
 		    loop_contacts(c, s, dir, x, L->pt + L->loop[k].first,
-		                  L->loop[k].n))
+		                  L->loop[k].n, cb))
 			return -1;
 	}
 	return 0;

@@ -761,15 +761,14 @@ tess_refinement_shares_lines(void)
 	ts_free(s);
 }
 
-/* Triangulate circles of radii r[0..n-1] about the centre, alternately
- * active and holes, over the uniform grid of nu x nv lines; the
- * refinement rounds it took, or -1 on failure.  The mesh is checked
- * through the public path with the same grid. */
+/* Triangulate tree t on surface s over the uniform grid of nu x nv
+ * lines with trims sampled at crt; the refinement rounds it took, or -1
+ * on failure, and the lines of the final grid in *iso.  The mesh is
+ * checked through the public path with the same grid. */
 static int
-rings_rounds(const REAL *r, int n, int nu, int nv, int *iso)
+tree_rounds(nurbs_surface *s, Trimming_tree_t *t, REAL crt, int nu, int nv,
+            int *iso)
 {
-	nurbs_surface *s = height(3, 4, 0.1);
-	Trimming_tree_t t = { FALSE, 0, NULL }, *level = &t;
 	struct trim_loops L;
 	struct trim_tri_result res;
 	Grid_par_t g;
@@ -777,10 +776,8 @@ rings_rounds(const REAL *r, int n, int nu, int nv, int *iso)
 	Trim_par_t par;
 	Trimmed_nurbs_t tn;
 	Trimmed_surface_t *ts = NULL;
-	int k, rounds = -1;
-	for (k = 0; k < n; k++)
-		level = tt_circle(level, 0.5, 0.5, r[k]);
-	if (trim_sample_tree(s, &t, 0.05, &L) == 0 &&
+	int rounds = -1;
+	if (trim_sample_tree(s, t, crt, &L) == 0 &&
 	    trim_grid_uniform(s, nu, nv, &g) == 0) {
 		if (trim_triangulate(&L, &g, &res) == 0)
 			rounds = res.rounds;
@@ -789,15 +786,29 @@ rings_rounds(const REAL *r, int n, int nu, int nv, int *iso)
 		trim_grid_clear(&g);
 		trim_loops_clear(&L);
 	}
-	Trim_set_params(_TRIM_UNIFORM, nu, nv, 0.0, 0.05, &par);
+	Trim_set_params(_TRIM_UNIFORM, nu, nv, 0.0, crt, &par);
 	tn.nurbs = s;
-	tn.tree = t;
+	tn.tree = *t;
 	CHECK_INT(Trim_triangulation_ex(&tn, &par, &ts, &rep), 0);
 	CHECK_INT(rep.iso_u + rep.iso_v, *iso);
 	if (ts)
 		CHECK_INT(Trim_tess_check(ts, &tn), 0);
 	Trim_delete_surface(ts);
 	Trim_tess_report_free(&rep);
+	return rounds;
+}
+
+/* tree_rounds on circles of radii r[0..n-1] about the centre,
+ * alternately active and holes. */
+static int
+rings_rounds(const REAL *r, int n, int nu, int nv, int *iso)
+{
+	nurbs_surface *s = height(3, 4, 0.1);
+	Trimming_tree_t t = { FALSE, 0, NULL }, *level = &t;
+	int k, rounds;
+	for (k = 0; k < n; k++)
+		level = tt_circle(level, 0.5, 0.5, r[k]);
+	rounds = tree_rounds(s, &t, 0.05, nu, nv, iso);
 	tt_free_level(&t);
 	ts_free(s);
 	return rounds;
@@ -819,6 +830,32 @@ tess_refinement_planned(void)
 	CHECK(iso > 2 + 3 + 4);
 	CHECK_INT(rings_rounds(r, 3, 4, 5, &iso), 1);
 	CHECK(iso > 4 + 5);
+}
+
+/* The planning scans a loop in chunks of points, each with its extent
+ * and its last segment: a line that meets a loop only on the segments
+ * from one chunk to the next is planned all the same.  Here 16 points,
+ * 8 on each side of the middle u-line of a 3 x 2 grid, cross it on the
+ * segments 7-8 and 15-0 (chunk ends for chunks of 4, 8 or 16): the
+ * v-line between the crossings is planned, and no round is needed (one
+ * if those segments were missed). */
+static void
+tess_refinement_planned_between_chunks(void)
+{
+	nurbs_surface *s = height(3, 4, 0.1);
+	Trimming_tree_t t = { FALSE, 0, NULL };
+	REAL xy[32];
+	int i, iso = 0;
+	for (i = 0; i < 8; i++) { /* down the left, up the right */
+		xy[2 * i] = 0.3, xy[2 * i + 1] = 0.8 - 0.6 * i / 7.0;
+		xy[2 * i + 16] = 0.7, xy[2 * i + 17] = 0.2 + 0.6 * i / 7.0;
+	}
+	tt_poly(&t, xy, 16);
+	/* CRT beyond the patch: the polyline's points are the samples */
+	CHECK_INT(tree_rounds(s, &t, 10.0, 3, 2, &iso), 0);
+	CHECK_INT(iso, 3 + 3);
+	tt_free_level(&t);
+	ts_free(s);
 }
 
 /* Linear growth, by counts: as the grid is refined the triangles stay
@@ -1178,6 +1215,7 @@ main(void)
 	TL_RUN(tess_grid_refinement_and_error);
 	TL_RUN(tess_refinement_shares_lines);
 	TL_RUN(tess_refinement_planned);
+	TL_RUN(tess_refinement_planned_between_chunks);
 	TL_RUN(tess_linear_growth);
 	TL_RUN(tess_lipschitz_bound);
 	TL_RUN(tess_exact_metric);
