@@ -156,7 +156,7 @@ trim_nurbs_find_span(const REAL *knot, int deg, int ncp, REAL u)
 }
 
 /* The same with the denominators' reciprocals inv[j(j-1)/2 + r] of
- * span k (see inv_table), which saves the divisions. */
+ * span k (see inv_fill), which saves the divisions. */
 static inline __attribute__((always_inline)) void
 basis_inv(
     const REAL *U, int p, int k, REAL u, const REAL *inv, REAL *N, REAL *dN)
@@ -196,17 +196,24 @@ basis_inv(
 	}
 }
 
+/* REALs of the reciprocal denominators' table of a direction of degree
+ * p and n + 1 control points. */
+static size_t
+inv_size(int p, int n)
+{
+	return (size_t)(n + 1) * ((size_t)p * (size_t)(p + 1) / 2);
+}
+
 /* Reciprocal denominators of every non-empty span k of U (n = ncp - 1):
  * 1 / (U[k+r+1] - U[k+1-j+r]), j = 1..p, r < j, at
- * [k * p(p+1)/2 + j(j-1)/2 + r].  NULL when out of memory. */
-static REAL *
-inv_table(const REAL *U, int p, int n)
+ * [k * p(p+1)/2 + j(j-1)/2 + r], into t (inv_size(p, n) REALs; empty
+ * spans get zeros). */
+static void
+inv_fill(const REAL *U, int p, int n, REAL *t)
 {
 	size_t tri = (size_t)p * (size_t)(p + 1) / 2;
-	REAL *t = calloc((size_t)(n + 1) * tri, sizeof *t);
 	int k, j, r;
-	if (!t)
-		return NULL;
+	memset(t, 0, inv_size(p, n) * sizeof *t);
 	for (k = p; k <= n; k++) {
 		if (!(U[k] < U[k + 1]))
 			continue;
@@ -216,7 +223,6 @@ inv_table(const REAL *U, int p, int n)
 				    + (size_t)(j * (j - 1) / 2 + r)]
 				    = 1.0 / (U[k + r + 1] - U[k + 1 - j + r]);
 	}
-	return t;
 }
 
 /* Basis functions and derivatives up to order 2, ders[d][r] ("The NURBS
@@ -978,19 +984,19 @@ col_stride(int p)
 
 /* The column cache for degree p in u (none above TRIM_NURBS_COL_DEGREE),
  * every entry empty.  -1 when out of memory. */
-static int
-col_alloc(struct trim_nurbs_prepared *pr, int p)
+/* The column cache in place at col (when degree p has one): every slot
+ * empty.  Returns the REALs it took. */
+static size_t
+col_place(struct trim_nurbs_prepared *pr, int p, REAL *col)
 {
 	size_t e = (size_t)col_stride(p);
 	int i;
 	if (p > TRIM_NURBS_COL_DEGREE)
 		return 0;
-	pr->col = malloc(TRIM_NURBS_COL_ENTRIES * e * sizeof *pr->col);
-	if (!pr->col)
-		return -1;
+	pr->col = col;
 	for (i = 0; i < TRIM_NURBS_COL_ENTRIES; i++)
 		pr->col[(size_t)i * e] = NAN; /* the bits of no s */
-	return 0;
+	return TRIM_NURBS_COL_ENTRIES * e;
 }
 
 static int
@@ -1001,10 +1007,31 @@ prepare_oom(struct trim_nurbs_prepared *pr, const nurbs_surface *nb)
 	    "out of memory preparing a %dx%d surface", nb->ncpu, nb->ncpv);
 }
 
+/* REALs of the prepared evaluator's block for nb: knots, homogeneous
+ * points, row cache, column cache, reciprocal tables, and the row
+ * generations (unsigned, rounded up to REALs) last. */
+static size_t
+prepare_size(const nurbs_surface *nb)
+{
+	size_t ncp = (size_t)nb->ncpu * (size_t)nb->ncpv;
+	size_t gen = ((size_t)nb->ncpu * sizeof(unsigned) + sizeof(REAL) - 1) /
+	             sizeof(REAL);
+	size_t col = nb->degu <= TRIM_NURBS_COL_DEGREE
+	                 ? TRIM_NURBS_COL_ENTRIES * (size_t)col_stride(nb->degu)
+	                 : 0;
+	return (size_t)nb->nku + (size_t)nb->nkv + 4 * ncp +
+	       8 * (size_t)nb->ncpu + col + inv_size(nb->degu, nb->ncpu - 1) +
+	       inv_size(nb->degv, nb->ncpv - 1) + gen;
+}
+
+/* One allocation for all of it: a prepared evaluator serves one mesh,
+ * often a small one, where a few allocations cost as much as mapping
+ * it. */
 int
 trim_nurbs_prepare(struct trim_nurbs_prepared *pr, const nurbs_surface *nb)
 {
 	size_t ncp;
+	REAL *b;
 	int i, st;
 	memset(pr, 0, sizeof *pr);
 	pr->row_span = -1;
@@ -1012,20 +1039,18 @@ trim_nurbs_prepare(struct trim_nurbs_prepared *pr, const nurbs_surface *nb)
 	if ((st = trim_nurbs_check(nb)) != 0)
 		return st;
 	ncp = (size_t)nb->ncpu * (size_t)nb->ncpv;
-	pr->ku = malloc((size_t)nb->nku * sizeof *pr->ku);
-	pr->kv = malloc((size_t)nb->nkv * sizeof *pr->kv);
-	pr->hw = malloc(ncp * 4 * sizeof *pr->hw);
-	pr->rowq = malloc((size_t)nb->ncpu * 8 * sizeof *pr->rowq);
-	pr->rowgen = calloc((size_t)nb->ncpu, sizeof *pr->rowgen);
-	if (!pr->ku || !pr->kv || !pr->hw || !pr->rowq || !pr->rowgen)
-		return prepare_oom(pr, nb);
-	if (col_alloc(pr, nb->degu) != 0)
+	if (!(b = pr->block = malloc(prepare_size(nb) * sizeof *b)))
 		return prepare_oom(pr, nb);
 	pr->nurbs = nb;
 	pr->p = nb->degu;
 	pr->q = nb->degv;
 	pr->ncpu = nb->ncpu;
 	pr->ncpv = nb->ncpv;
+	pr->ku = b, b += nb->nku;
+	pr->kv = b, b += nb->nkv;
+	pr->hw = b, b += 4 * ncp;
+	pr->rowq = b, b += 8 * (size_t)nb->ncpu;
+	b += col_place(pr, pr->p, b);
 	/* Knots in domain units, so derivatives come out per unit of s. */
 	for (i = 0; i < nb->nku; i++)
 		pr->ku[i] = (nb->ku[i + 1] - nb->ku[pr->p + 1])
@@ -1033,11 +1058,13 @@ trim_nurbs_prepare(struct trim_nurbs_prepared *pr, const nurbs_surface *nb)
 	for (i = 0; i < nb->nkv; i++)
 		pr->kv[i] = (nb->kv[i + 1] - nb->kv[pr->q + 1])
 		    / (nb->kv[nb->ncpv + 1] - nb->kv[pr->q + 1]);
-	pr->uinv = inv_table(pr->ku, pr->p, pr->ncpu - 1);
-	pr->vinv = inv_table(pr->kv, pr->q, pr->ncpv - 1);
+	pr->uinv = b, b += inv_size(pr->p, pr->ncpu - 1);
+	pr->vinv = b, b += inv_size(pr->q, pr->ncpv - 1);
+	inv_fill(pr->ku, pr->p, pr->ncpu - 1, pr->uinv);
+	inv_fill(pr->kv, pr->q, pr->ncpv - 1, pr->vinv);
+	pr->rowgen = (unsigned *)(void *)b;
+	memset(pr->rowgen, 0, (size_t)nb->ncpu * sizeof *pr->rowgen);
 	pr->last_span = pr->p;
-	if (!pr->uinv || !pr->vinv)
-		return prepare_oom(pr, nb);
 	for (i = 0; i < (int)ncp; i++) {
 		const point_r4 *c = &nb->cp[i + 1];
 		pr->hw[4 * i + 0] = c->x * c->w;
@@ -1053,14 +1080,7 @@ trim_nurbs_prepared_free(struct trim_nurbs_prepared *pr)
 {
 	if (!pr)
 		return;
-	free(pr->ku);
-	free(pr->kv);
-	free(pr->hw);
-	free(pr->rowq);
-	free(pr->rowgen);
-	free(pr->col);
-	free(pr->uinv);
-	free(pr->vinv);
+	free(pr->block);
 	memset(pr, 0, sizeof *pr);
 	pr->row_span = -1;
 }

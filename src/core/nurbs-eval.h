@@ -152,6 +152,7 @@ int trim_nurbs_regular_normal(const point_r3 *p, const point_r3 *ds,
  * ------------------------------------------------------------------- */
 struct trim_nurbs_prepared {
 	const nurbs_surface *nurbs;
+	REAL *block; /* the one allocation the arrays below live in */
 	int p, q; /* degrees in u and v */
 	int ncpu, ncpv; /* control points */
 	REAL *ku, *kv; /* 0-based knots in domain units */
