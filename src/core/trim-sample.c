@@ -562,13 +562,15 @@ segment_lengths(struct sampler *s, struct length_probe *lp, int np,
 	struct sample prev, cur;
 	int i;
 	cl[0] = 0.0;
-	sample_at(s, lp->first);
+	if (!s->exact)
+		sample_at(s, lp->first);
 	prev = *lp->first;
 	for (i = 1; i <= np; i++) {
 		lerp2(lp->a, lp->b, (REAL)i / np, &cur.q.x, &cur.q.y);
 		cur.have = 0;
-		cl[i] = cl[i - 1] + dist3(sample_at(s, &prev),
-		                          sample_at(s, &cur));
+		cl[i] = cl[i - 1] +
+		        (s->exact ? metric_length(s->metric, &prev.q, &cur.q)
+		                  : dist3(sample_at(s, &prev), sample_at(s, &cur)));
 		prev = cur;
 	}
 	lp->last = prev;

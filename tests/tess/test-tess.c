@@ -1009,6 +1009,34 @@ folded_plane(void)
 	return s;
 }
 
+/* The largest relative spread of the domain steps along each side of
+ * loop pt[0..n-1] (the sides run between the corners c[0..nc-1], which
+ * the loop passes in some order); 1 when a corner is missing. */
+static double
+side_step_spread(const point_r2 *pt, int n, const REAL *c, int nc)
+{
+	double worst = 0.0, lo = HUGE_VAL, hi = 0.0;
+	int i, corners = 0;
+	for (i = 0; i <= n; i++) {
+		const point_r2 *p = &pt[i % n];
+		int k, corner = 0;
+		for (k = 0; k < nc; k++)
+			corner |= p->x == c[2 * k] && p->y == c[2 * k + 1];
+		if (corner || i == n) {
+			if (hi > 0.0)
+				worst = fmax(worst, (hi - lo) / hi);
+			lo = HUGE_VAL, hi = 0.0;
+			corners += corner && i < n;
+		}
+		if (i < n) {
+			const point_r2 *q = &pt[(i + 1) % n];
+			double d = hypot(q->x - p->x, q->y - p->y);
+			lo = fmin(lo, d), hi = fmax(hi, d);
+		}
+	}
+	return corners == nc ? worst : 1.0;
+}
+
 /* The exact metric the length probes use instead of evaluating: found
  * on planes at constant speeds, folded or not, with the metric of the
  * surface (distances along straight domain steps within a span match
@@ -1033,6 +1061,22 @@ tess_exact_metric(void)
 	CHECK(!trim_sample_exact_metric(obl, m));
 	CHECK(!trim_sample_exact_metric(wave, m));
 	CHECK(!trim_sample_exact_metric(sph, m));
+	{ /* a polyline's sides in equal domain steps, across the fold
+	   * too: measured in the metric, not by surface chords */
+		static const REAL xy[6] = { 0.2, 0.3, 0.8, 0.3, 0.5, 0.8 };
+		Trimming_tree_t t = { FALSE, 0, NULL };
+		struct trim_loops L;
+		tt_poly(&t, xy, 3);
+		CHECK_INT(trim_sample_tree(fold, &t, 0.1, &L), 0);
+		CHECK_INT(L.nloops, 1);
+		CHECK(L.npts > 12);
+		CHECK_MSG(side_step_spread(L.pt + L.loop[0].first, L.loop[0].n,
+		                           xy, 3) < 1e-9,
+		          "%g", side_step_spread(L.pt + L.loop[0].first,
+		                                 L.loop[0].n, xy, 3));
+		trim_loops_clear(&L);
+		tt_free_level(&t);
+	}
 	ts_free(fold);
 	ts_free(obl);
 	ts_free(wave);
