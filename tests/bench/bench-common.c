@@ -92,6 +92,7 @@ bench_ladder(bench_run_fn run, void *ctx, const Trimmed_nurbs_t *tn, REAL p0,
 	int k, stale = 0;
 	r->found = 0;
 	r->srt = 0.0;
+	r->paired = 0;
 	for (k = 0; k < steps; k++, p /= 2.0) {
 		r->cold = r->ms = run(ctx, p, m, &r->ntri);
 		if (r->ms < 0.0)
@@ -185,6 +186,7 @@ bench_trim_match(Trimmed_nurbs_t *tn, REAL target, enum bench_match how,
 {
 	REAL mult, crt0 = BENCH_CRT_START * bench_diagonal(tn->nurbs);
 	r->found = 0;
+	r->paired = 0;
 	for (mult = BENCH_SRT_START; mult >= 1.0; mult /= 2.0) {
 		struct trim_ctx c = { tn, mult * target, 0 };
 		struct bench_run t;
@@ -194,6 +196,51 @@ bench_trim_match(Trimmed_nurbs_t *tn, REAL target, enum bench_match how,
 		if (t.found && (!r->found || t.ms < r->ms))
 			*r = t;
 	}
+}
+
+/* The best of n runs in a row of run(ctx, p): the first one warms the
+ * caches for the others, as a tool's runs in a row would; the total
+ * time is added to *spent.  Negative when the tool refuses p. */
+static double
+best_in_a_row(bench_run_fn run, void *ctx, REAL p, int n, double *spent)
+{
+	double best = HUGE_VAL;
+	int k;
+	for (k = 0; k < n; k++) {
+		double t = run(ctx, p, NULL, NULL);
+		if (t < 0.0)
+			return -1.0;
+		best = t < best ? t : best;
+		*spent += t;
+	}
+	return best;
+}
+
+void
+bench_trim_pair(Trimmed_nurbs_t *tn, struct bench_run *lib, bench_run_fn run,
+                void *ctx, struct bench_run *other)
+{
+	struct trim_ctx c = { tn, lib->srt, 0 };
+	double best_lib = HUGE_VAL, best_other = HUGE_VAL, spent = 0.0;
+	int rounds;
+	if (!lib->found || !other->found)
+		return;
+	for (rounds = 0; rounds < BENCH_PAIR_ROUNDS ||
+	                 (spent < BENCH_PAIR_MS &&
+	                  rounds < BENCH_PAIR_MAX_ROUNDS);
+	     rounds++) {
+		double a = best_in_a_row(trim_run, &c, lib->param,
+		                         BENCH_PAIR_BATCH, &spent);
+		double b = best_in_a_row(run, ctx, other->param,
+		                         BENCH_PAIR_BATCH, &spent);
+		if (a < 0.0 || b < 0.0)
+			return; /* refused now: the ladders' times stay */
+		best_lib = a < best_lib ? a : best_lib;
+		best_other = b < best_other ? b : best_other;
+	}
+	lib->ms = best_lib;
+	other->ms = best_other;
+	lib->paired = other->paired = rounds;
 }
 
 int
@@ -291,7 +338,14 @@ bench_print_legend(const char *other, const char *ladder)
 	       "  error (<= interior); the second table matches on it, as "
 	       "a tool may follow the geometry and not the\n"
 	       "  parametrization.\n"
-	       "ms: best of %d runs; 1st ms: the first run with that "
+	       "ms: the best of the paired rounds: once both searches are "
+	       "done, the two runs found are timed again in\n"
+	       "  turn, %d in a row each (libtrim, %s, libtrim, ...; the "
+	       "first of a row warms the caches), %d rounds\n"
+	       "  and more while under %.1f s in all, so that a machine "
+	       "slowing down for a while slows both (a tool\n"
+	       "  alone: best of %d runs);\n"
+	       "1st ms: the first run with that "
 	       "parameter (libtrim's bounds table is cached by surface\n"
 	       "  contents, so only the first parameter tried on a surface "
 	       "pays for it; its memo of the last grid\n"
@@ -300,5 +354,6 @@ bench_print_legend(const char *other, const char *ladder)
 	       "Each run's output is new memory for both tools (libtrim: "
 	       "a new mesh with points and normals; GLU: a soup\n"
 	       "  of positions and normals).\n",
-	       other, ladder, BENCH_RUNS, other);
+	       other, ladder, BENCH_PAIR_BATCH, other, BENCH_PAIR_ROUNDS,
+	       BENCH_PAIR_MS / 1000.0, BENCH_RUNS, other);
 }

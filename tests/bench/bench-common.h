@@ -26,6 +26,13 @@ extern "C" {
 #endif
 
 #define BENCH_RUNS 5      /* timed runs; the best one counts */
+/* The paired timing of the two runs found (bench_trim_pair): rounds of
+ * this many runs in a row of each tool, at least this many rounds, and
+ * more while under this many ms in all. */
+#define BENCH_PAIR_BATCH 3
+#define BENCH_PAIR_ROUNDS 5
+#define BENCH_PAIR_MS 1500.0
+#define BENCH_PAIR_MAX_ROUNDS 200
 #define BENCH_SRT_START 16.0 /* SRT ladder: 16, 8, 4, 2, 1 x target */
 #define BENCH_CRT_START (16.0 / 30.0) /* x diagonal, then halved */
 #define BENCH_CRT_STEPS 18
@@ -38,6 +45,7 @@ struct bench_run {
 	double cold;     /* the first run of this parameter */
 	struct bench_dev dev;
 	REAL srt;        /* libtrim's SRT (0 for the other tools) */
+	int paired;      /* ms is from this many paired rounds (or 0) */
 };
 
 double bench_now_ms(void);
@@ -73,6 +81,18 @@ void bench_ladder(bench_run_fn run, void *ctx, const Trimmed_nurbs_t *tn,
 /* libtrim's search (see the top of this file). */
 void bench_trim_match(Trimmed_nurbs_t *tn, REAL target, enum bench_match how,
     struct bench_mesh *m, struct bench_run *r);
+/* Time libtrim's run lib (as bench_trim_match found it) and another
+ * tool's run other (run and ctx, as its ladder found it) again, in
+ * rounds of BENCH_PAIR_BATCH runs in a row of each (libtrim's, the
+ * other's, libtrim's, ...), and keep each one's best of these rounds
+ * only: a machine that slows down for a while then slows both, and
+ * their ratio holds where two separate best-of-5 drift apart (by 25%
+ * on the small cases).  Runs come in rows, as in the ladders, because
+ * the first run after the other tool's finds cold caches: on the small
+ * cases that costs as much as a libtrim run.  Nothing is done unless
+ * both were found. */
+void bench_trim_pair(Trimmed_nurbs_t *tn, struct bench_run *lib,
+    bench_run_fn run, void *ctx, struct bench_run *other);
 /* libtrim once with par, timed runs times (r->ntri, r->ms, r->cold). */
 int bench_trim_time(Trimmed_nurbs_t *tn, const Trim_par_t *par, int runs,
     struct bench_run *r);

@@ -361,6 +361,7 @@ bench_file(const char *name, REAL rel, bench_match how, bench_mesh *m)
 	 * triangles and 30 s a run. */
 	bench_ladder(occt_run, &c, tn, 16.0 * target, 14, target, how,
 	             2000000, 30000.0, BENCH_RUNS, m, &occt);
+	bench_trim_pair(tn, &lib, occt_run, &c, &occt);
 	bench_print_row(name, rel, diag, "libtrim", "crt", &lib, NULL);
 	bench_print_row(NULL, rel, diag, "occt", "defl", &occt, &lib);
 	if (!ok)

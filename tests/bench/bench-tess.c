@@ -394,6 +394,7 @@ bench_file(const char *name, REAL rel, enum bench_match how,
 	c.tree = &tn->tree;
 	bench_ladder(glu_once, &c, tn, 16.0 * target, 14, target, how,
 	             4000000, 1e5, BENCH_RUNS, m, &glu);
+	bench_trim_pair(tn, &lib, glu_once, &c, &glu);
 	glu_input_free(&c.in);
 	bench_print_row(name, rel, diag, "libtrim", "crt", &lib, NULL);
 	bench_print_row(NULL, rel, diag, "glu", "tol", &glu, &lib);
