@@ -4,26 +4,22 @@
  * Part of libtrim; see COPYING for the licence.
  *
  * Numbers are printed with %.17g by default, which reads back (strtod)
- * to the very same doubles.  Files are written atomically: to a
- * temporary file in the same directory, flushed to disk, then renamed
- * over the target, so a failed save leaves the old file as it was.
+ * to the very same doubles.  Files are written atomically (save.h): a
+ * failed save leaves the old file as it was.
  */
 #include "config.h"
 
-#include <errno.h>
-#include <fcntl.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <trim/trim-core.h>
 #include <trim/trim-eval.h>
 
 #include "core/c-locale.h"
 #include "core/error.h"
+#include "core/save.h"
 #include "core/surface.h"
 
 /* What one save writes. */
@@ -174,60 +170,11 @@ write_obj(FILE *f, const struct obj_job *j)
 	trim_c_locale_pop(old);
 }
 
-/* A temporary file next to path; *tmp receives its (malloc'd) name. */
-static FILE *
-open_temp(const char *path, char **tmp)
-{
-	size_t n = strlen(path) + 16;
-	FILE *f;
-	int fd;
-	*tmp = malloc(n);
-	if (!*tmp)
-		return NULL;
-	snprintf(*tmp, n, "%s.tmpXXXXXX", path);
-	fd = mkstemp(*tmp);
-	if (fd < 0) {
-		free(*tmp);
-		*tmp = NULL;
-		return NULL;
-	}
-	/* mkstemp makes the file 0600; an OBJ file is for everyone to read. */
-	(void)fchmod(fd, 0644);
-	f = fdopen(fd, "w");
-	if (!f)
-		close(fd);
-	return f;
-}
-
 static int
-save_atomic(const char *path, const struct obj_job *j)
+write_job(FILE *f, const void *job)
 {
-	char *tmp = NULL;
-	FILE *f = open_temp(path, &tmp);
-	int err = 0;
-	if (!f) {
-		err = errno ? errno : ENOMEM;
-		if (tmp)
-			unlink(tmp);
-		free(tmp);
-		return trim_error_set_file(_TRIM_ERR_FWRITE, path, 0, 0,
-		    "cannot create a file next to it: %s", strerror(err));
-	}
-	write_obj(f, j);
-	if (fflush(f) != 0 || ferror(f) || fsync(fileno(f)) != 0)
-		err = errno ? errno : EIO;
-	if (fclose(f) != 0 && !err)
-		err = errno ? errno : EIO;
-	if (!err && rename(tmp, path) != 0)
-		err = errno;
-	if (err) {
-		unlink(tmp);
-		free(tmp);
-		return trim_error_set_file(_TRIM_ERR_FWRITE, path, 0, 0,
-		    "cannot write: %s", strerror(err));
-	}
-	free(tmp);
-	return 0;
+	write_obj(f, job);
+	return 0; /* a failed write shows in the stream's error flag */
 }
 
 int
@@ -249,8 +196,7 @@ Trim_save_obj_ex(const Trimmed_surface_t *tsurf, const char *path,
 	    && !j.normal)
 		j.normal = own = mesh_normals(tsurf);
 	if ((st = check_job(&j)) == 0) {
-		errno = 0;
-		st = save_atomic(path, &j);
+		st = trim_save_atomic(path, write_job, &j);
 	}
 	free(own);
 	return st;

@@ -1,4 +1,4 @@
-/* write.c - the .db and .tree writers, and atomic saves.
+/* write.c - the .db and .tree writers (saved atomically: save.h).
  *
  * Part of libtrim; see COPYING for the licence.
  *
@@ -11,14 +11,9 @@
 #include "config.h"
 
 #include <errno.h>
-#include <fcntl.h>
-#include <limits.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <time.h>
-#include <unistd.h>
 
 #include <trim/trim-core.h>
 #include <trim/trim-io.h>
@@ -27,6 +22,7 @@
 #include "core/error.h"
 #include "core/lexer.h"
 #include "core/nurbs-alloc.h"
+#include "core/save.h"
 #include "core/validate.h"
 
 static int
@@ -196,112 +192,6 @@ Trim_write_trimmed_nurbs(FILE *f, const Trimmed_nurbs_t *tnurbs)
 	                 || write_level(f, &tnurbs->tree, 0));
 }
 
-/* ---------------------------------------------------------------------
- * Atomic saves
- * ------------------------------------------------------------------- */
-
-static int
-save_error(const char *path, const char *what)
-{
-	int e = errno;
-	return trim_error_set_file(_TRIM_ERR_FWRITE, path, 0, 0, "%s: %s",
-	                           what, e ? strerror(e) : "failed");
-}
-
-/* Create a new temporary file next to path, with open(O_EXCL) and mode
- * 0666 so that the umask applies as to any new file (mkstemp would make
- * it 0600).  Returns the fd, or -1 with the error set. */
-static int
-create_temp(const char *path, char *tmp, size_t n)
-{
-	static _Thread_local unsigned counter;
-	const char *slash = strrchr(path, '/');
-	int dirlen = slash ? (int)(slash - path + 1) : 0, tries, fd;
-
-	for (tries = 0; tries < 100; tries++) {
-		unsigned r = (unsigned)getpid() * 2654435761u
-		             ^ (unsigned)time(NULL) ^ (++counter * 40503u);
-		if ((size_t)snprintf(tmp, n, "%.*s.%s.%08x.tmp", dirlen, path,
-		                     slash ? slash + 1 : path, r) >= n) {
-			errno = ENAMETOOLONG;
-			return save_error(path, "cannot make a temporary name"),
-			       -1;
-		}
-		fd = open(tmp, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-		if (fd >= 0 || errno != EEXIST)
-			break;
-	}
-	if (fd < 0)
-		save_error(path, "cannot create a temporary file beside it");
-	return fd;
-}
-
-/* Make the data durable: fsync the file, then (after the rename) the
- * directory, so a crash leaves either the old or the new file. */
-static void
-sync_dir(const char *path)
-{
-	char dir[4096];
-	const char *slash = strrchr(path, '/');
-	int fd;
-	if (slash)
-		snprintf(dir, sizeof dir, "%.*s", (int)(slash - path + 1),
-		         path);
-	else
-		snprintf(dir, sizeof dir, ".");
-	fd = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-	if (fd >= 0) {
-		fsync(fd);
-		close(fd);
-	}
-}
-
-typedef int (*write_fn)(FILE *f, const void *obj);
-
-static int
-save_atomic(const char *path, write_fn fn, const void *obj)
-{
-	char tmp[PATH_MAX + 32], real[PATH_MAX];
-	struct stat st;
-	FILE *f;
-	int fd, r;
-
-	if (!path || !*path)
-		return trim_error_set(_TRIM_ERR_FWRITE, "no file name to save "
-		                      "to");
-	/* Saving through a symbolic link replaces the file it points to,
-	 * not the link (as editors do); a dangling link is replaced. */
-	if (lstat(path, &st) == 0 && S_ISLNK(st.st_mode)
-	    && realpath(path, real))
-		path = real;
-	fd = create_temp(path, tmp, sizeof tmp);
-	if (fd < 0)
-		return _TRIM_ERR_FWRITE;
-	/* An existing file keeps its permissions. */
-	if (stat(path, &st) == 0)
-		(void)fchmod(fd, st.st_mode & 07777);
-	f = fdopen(fd, "w");
-	if (!f) {
-		save_error(path, "cannot write");
-		close(fd);
-		unlink(tmp);
-		return _TRIM_ERR_FWRITE;
-	}
-	r = fn(f, obj);
-	if (r == 0 && (fflush(f) != 0 || fsync(fd) != 0))
-		r = save_error(path, "cannot write the data to disk");
-	if (fclose(f) != 0 && r == 0)
-		r = save_error(path, "cannot close the temporary file");
-	if (r == 0 && rename(tmp, path) != 0)
-		r = save_error(path, "cannot replace the file");
-	if (r) {
-		unlink(tmp);
-		return r;
-	}
-	sync_dir(path);
-	return 0;
-}
-
 static int
 write_nurbs_obj(FILE *f, const void *obj)
 {
@@ -320,7 +210,7 @@ Trim_save_nurbs_file(const char *path, const nurbs_surface *nurbs)
 	/* Check before creating anything, so a bad object leaves no trace. */
 	if (trim_nurbs_validate(nurbs, _TRIM_ERR_GENERIC) || check_name(nurbs))
 		return _TRIM_ERR_GENERIC;
-	return save_atomic(path, write_nurbs_obj, nurbs);
+	return trim_save_atomic(path, write_nurbs_obj, nurbs);
 }
 
 int
@@ -328,5 +218,5 @@ Trim_save_trimmed_nurbs_file(const char *path, const Trimmed_nurbs_t *tnurbs)
 {
 	if (Trim_check_trimmed_nurbs(tnurbs) || check_name(tnurbs->nurbs))
 		return _TRIM_ERR_GENERIC;
-	return save_atomic(path, write_tnurbs_obj, tnurbs);
+	return trim_save_atomic(path, write_tnurbs_obj, tnurbs);
 }

@@ -27,6 +27,10 @@
 #include <trim/trim-core.h>
 #include <trim/trim-ext.h>
 
+/* The one internal header of the tools: the library's atomic save, which
+ * the PNG goes through like the library's own files. */
+#include "core/save.h"
+
 static const char *mode_names[] = { "wireframe", "depthcueing", "hiddenline",
 	                            "flat", "gouraud", "phong" };
 
@@ -258,24 +262,17 @@ default_output(const char *in)
 	return out;
 }
 
-/* Write rgba (opaque) as an RGB PNG, atomically: a temporary file in the
- * same directory, flushed to disk, renamed over path. */
+/* Write rgba (opaque) as an RGB PNG, atomically (the library's save:
+ * a regular file is replaced only once the new one is on disk; a device
+ * or a pipe, such as /dev/stdout, is written in place). */
 static int
 write_png(const char *path, const unsigned char *rgba, int w, int h)
 {
 	png_image img;
-	char tmp[PATH_MAX];
-	FILE *f;
-	int fd, ok;
-	if (snprintf(tmp, sizeof tmp, "%s.XXXXXX", path) >= (int)sizeof tmp) {
-		fprintf(stderr, "trim-render: %s: name too long\n", path);
-		return -1;
-	}
-	fd = mkstemp(tmp);
-	if (fd < 0 || !(f = fdopen(fd, "wb"))) {
-		fprintf(stderr, "trim-render: %s: %s\n", path, strerror(errno));
-		if (fd >= 0)
-			close(fd);
+	struct trim_save s;
+	int ok;
+	if (trim_save_begin(&s, path, "wb")) {
+		fprintf(stderr, "trim-render: %s\n", Trim_error_msg());
 		return -1;
 	}
 	memset(&img, 0, sizeof img);
@@ -283,26 +280,16 @@ write_png(const char *path, const unsigned char *rgba, int w, int h)
 	img.width = (png_uint_32)w;
 	img.height = (png_uint_32)h;
 	img.format = PNG_FORMAT_RGBA;
-	ok = png_image_write_to_stdio(&img, f, 0, rgba, 0, NULL) &&
-	     fflush(f) == 0 && fsync(fileno(f)) == 0;
+	ok = png_image_write_to_stdio(&img, s.f, 0, rgba, 0, NULL);
 	if (!ok)
 		fprintf(stderr, "trim-render: %s: cannot write: %s\n", path,
 		        img.message[0] ? img.message : strerror(errno));
-	if (fclose(f) != 0)
-		ok = 0;
-	if (ok) {
-		/* mkstemp makes the file 0600; give it the usual mode. */
-		mode_t mask = umask(0);
-		umask(mask);
-		(void)chmod(tmp, 0666 & ~mask);
+	if (trim_save_end(&s, ok)) {
+		if (ok)
+			fprintf(stderr, "trim-render: %s\n", Trim_error_msg());
+		return -1;
 	}
-	if (ok && rename(tmp, path) != 0) {
-		fprintf(stderr, "trim-render: %s: %s\n", path, strerror(errno));
-		ok = 0;
-	}
-	if (!ok)
-		unlink(tmp);
-	return ok ? 0 : -1;
+	return 0;
 }
 
 /* ---------------------------------------------------------------------

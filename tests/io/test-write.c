@@ -241,8 +241,8 @@ save_into_missing_directory_fails_cleanly(void)
 	Trim_free_nurbs(a);
 }
 
-/* rename() cannot put a file over a directory: the save fails after
- * writing, and the directory and its content stay. */
+/* A directory is no file to save to: the save fails before writing,
+ * saying so, and the directory and its content stay. */
 static void
 save_over_a_directory_keeps_it(void)
 {
@@ -256,7 +256,7 @@ save_over_a_directory_keeps_it(void)
 	if (!a)
 		return;
 	CHECK_INT(Trim_save_nurbs_file(dir, a), _TRIM_ERR_FWRITE);
-	CHECK_CONTAINS(Trim_error_msg(), "cannot replace the file");
+	CHECK_CONTAINS(Trim_error_msg(), "is a directory");
 	CHECK(access(inner, F_OK) == 0);
 	CHECK_INT(scratch_count(), 1); /* no temporary file left */
 	unlink(inner);

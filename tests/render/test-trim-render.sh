@@ -89,5 +89,18 @@ check "bad mesh fails" run 1 -o "$dir/x.png" "$dir/bad.m"
 check "  with file:line" grep -q "bad.m:2" "$dir/err"
 check "unwritable output fails" run 1 -o "$dir/no/such/dir/x.png" "$src/data/cube.m"
 
+# A FIFO (like a device) is written in place, not renamed over.
+fifo_png() {
+	mkfifo "$dir/out.fifo" || return 1
+	timeout 20 cat "$dir/out.fifo" >"$dir/fifo.png" &
+	reader=$!
+	timeout 20 "$bin" -o "$dir/out.fifo" "$src/data/cube.m" 2>"$dir/err"
+	st=$?
+	wait $reader
+	test $st -eq 0 && test -p "$dir/out.fifo" &&
+		png_size "$dir/fifo.png" >/dev/null
+}
+check "-o to a FIFO writes a PNG through it, leaves it a FIFO" fifo_png
+
 echo "1..$n"
 test "$failed" -eq 0

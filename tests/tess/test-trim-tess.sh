@@ -72,5 +72,19 @@ ok $? "SRT too small: exit 1, says SRT"
 [ $? -eq 1 ]
 ok $? "unwritable output: exit 1"
 
+# A FIFO (like a device, /dev/stdout say) is written in place: the
+# atomic save's rename would put a plain file where the node was (and
+# the reader would wait forever; timeout ends it).
+"$bin" -o "$tmp/plain.obj" "$top/data/islands.tree"
+mkfifo "$tmp/out.fifo"
+timeout 20 cat "$tmp/out.fifo" >"$tmp/fifo.obj" &
+reader=$!
+timeout 20 "$bin" -o "$tmp/out.fifo" "$top/data/islands.tree"
+st=$?
+wait $reader
+[ $st -eq 0 ] && [ -p "$tmp/out.fifo" ] &&
+	cmp -s "$tmp/fifo.obj" "$tmp/plain.obj"
+ok $? "-o to a FIFO writes through it and leaves it a FIFO"
+
 echo "1..$n"
 exit $failed

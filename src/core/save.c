@@ -1,0 +1,165 @@
+/* save.c - atomic saves (see save.h).
+ *
+ * Part of libtrim; see COPYING for the licence.
+ */
+#include "config.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <trim/trim-core.h>
+
+#include "core/error.h"
+#include "core/save.h"
+
+static int
+save_error(const char *path, const char *what)
+{
+	int e = errno;
+	return trim_error_set_file(_TRIM_ERR_FWRITE, path, 0, 0, "%s: %s",
+	                           what, e ? strerror(e) : "failed");
+}
+
+/* Create a new temporary file next to path, with open(O_EXCL) and mode
+ * 0666 so that the umask applies as to any new file (mkstemp would make
+ * it 0600).  Returns the fd, or -1 with the error set. */
+static int
+create_temp(const char *path, char *tmp, size_t n)
+{
+	static _Thread_local unsigned counter;
+	const char *slash = strrchr(path, '/');
+	int dirlen = slash ? (int)(slash - path + 1) : 0, tries, fd = -1;
+
+	for (tries = 0; tries < 100; tries++) {
+		unsigned r = (unsigned)getpid() * 2654435761u
+		             ^ (unsigned)time(NULL) ^ (++counter * 40503u);
+		if ((size_t)snprintf(tmp, n, "%.*s.%s.%08x.tmp", dirlen, path,
+		                     slash ? slash + 1 : path, r) >= n) {
+			errno = ENAMETOOLONG;
+			return save_error(path, "cannot make a temporary name"),
+			       -1;
+		}
+		fd = open(tmp, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+		if (fd >= 0 || errno != EEXIST)
+			break;
+	}
+	if (fd < 0)
+		save_error(path, "cannot create a temporary file beside it");
+	return fd;
+}
+
+/* Make the rename durable: fsync the directory of path. */
+static void
+sync_dir(const char *path)
+{
+	char dir[PATH_MAX];
+	const char *slash = strrchr(path, '/');
+	int fd;
+	if (slash)
+		snprintf(dir, sizeof dir, "%.*s", (int)(slash - path + 1),
+		         path);
+	else
+		snprintf(dir, sizeof dir, ".");
+	fd = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+	if (fd >= 0) {
+		fsync(fd);
+		close(fd);
+	}
+}
+
+/* Writing in place: the name exists and is no regular file. */
+static int
+begin_in_place(struct trim_save *s, const char *mode)
+{
+	s->tmp[0] = '\0';
+	if (!(s->f = fopen(s->target, mode)))
+		return save_error(s->path, "cannot write");
+	return 0;
+}
+
+int
+trim_save_begin(struct trim_save *s, const char *path, const char *mode)
+{
+	struct stat st;
+	int fd;
+	memset(s, 0, sizeof *s);
+	s->path = path;
+	if (!path || !*path)
+		return trim_error_set(_TRIM_ERR_FWRITE, "no file name to save "
+		                      "to");
+	if (strlen(path) >= sizeof s->target) {
+		errno = ENAMETOOLONG;
+		return save_error(path, "cannot write");
+	}
+	strcpy(s->target, path);
+	/* Saving through a symbolic link replaces the file it points to,
+	 * not the link (as editors do); a dangling link is replaced. */
+	if (lstat(path, &st) == 0 && S_ISLNK(st.st_mode)) {
+		char real[PATH_MAX];
+		if (realpath(path, real))
+			strcpy(s->target, real);
+	}
+	if (stat(s->target, &st) == 0 && S_ISDIR(st.st_mode))
+		return trim_error_set_file(_TRIM_ERR_FWRITE, path, 0, 0,
+		                           "is a directory, not a file");
+	if (stat(s->target, &st) == 0 && !S_ISREG(st.st_mode))
+		return begin_in_place(s, mode);
+	fd = create_temp(s->target, s->tmp, sizeof s->tmp);
+	if (fd < 0)
+		return _TRIM_ERR_FWRITE;
+	/* An existing file keeps its permissions. */
+	if (stat(s->target, &st) == 0)
+		(void)fchmod(fd, st.st_mode & 07777);
+	if (!(s->f = fdopen(fd, mode))) {
+		save_error(path, "cannot write");
+		close(fd);
+		unlink(s->tmp);
+		return _TRIM_ERR_FWRITE;
+	}
+	return 0;
+}
+
+int
+trim_save_end(struct trim_save *s, int ok)
+{
+	int r = ok ? 0 : _TRIM_ERR_FWRITE, in_place = !s->tmp[0];
+	if (!s->f)
+		return _TRIM_ERR_FWRITE;
+	if (r == 0 && (fflush(s->f) != 0 || ferror(s->f)))
+		r = save_error(s->path, "cannot write the data");
+	/* A device need not sync (a pipe cannot). */
+	if (r == 0 && !in_place && fsync(fileno(s->f)) != 0)
+		r = save_error(s->path, "cannot write the data to disk");
+	if (fclose(s->f) != 0 && r == 0)
+		r = save_error(s->path, in_place ? "cannot close the file"
+		                                 : "cannot close the temporary "
+		                                   "file");
+	s->f = NULL;
+	if (in_place)
+		return r;
+	if (r == 0 && rename(s->tmp, s->target) != 0)
+		r = save_error(s->path, "cannot replace the file");
+	if (r) {
+		unlink(s->tmp);
+		return r;
+	}
+	sync_dir(s->target);
+	return 0;
+}
+
+int
+trim_save_atomic(const char *path, trim_save_fn fn, const void *obj)
+{
+	struct trim_save s;
+	int r = trim_save_begin(&s, path, "w"), e;
+	if (r)
+		return r;
+	r = fn(s.f, obj);
+	e = trim_save_end(&s, r == 0);
+	return r ? r : e;
+}
