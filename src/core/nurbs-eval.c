@@ -809,11 +809,12 @@ span_basis_poly(const REAL *U, int p, int k, REAL N[CPD + 1][CPD + 1])
 static int
 preparable(const nurbs_curve *c)
 {
-	const REAL *U = c->knot + 1;
+	const REAL *U;
 	int k;
 	if (c->deg < 1 || c->deg > CPD || c->ncp <= c->deg ||
 	    c->nk != c->ncp + c->deg + 1 || !c->cp || !c->knot)
 		return 0;
+	U = c->knot + 1;
 	for (k = 0; k < c->nk; k++)
 		if (!isfinite(U[k]) || (k > 0 && U[k] < U[k - 1]))
 			return 0;
@@ -907,7 +908,7 @@ prepared_curve_span(struct trim_curve_prepared *pc, REAL x)
 		return lo;
 	lo = 0;
 	hi = pc->nspan;
-	while (hi - lo > 1) { /* xs[lo] <= x < xs[hi] */
+	while (hi - lo > 1) { /* xs[lo] <= x < xs[hi] (x <= at the end) */
 		int mid = (lo + hi) / 2;
 		if (x < xs[mid])
 			hi = mid;
@@ -982,10 +983,8 @@ col_stride(int p)
 	return 2 * (p + 1) + 2;
 }
 
-/* The column cache for degree p in u (none above TRIM_NURBS_COL_DEGREE),
- * every entry empty.  -1 when out of memory. */
-/* The column cache in place at col (when degree p has one): every slot
- * empty.  Returns the REALs it took. */
+/* The column cache for degree p in u (none above TRIM_NURBS_COL_DEGREE)
+ * in place at col, every slot empty.  Returns the REALs it took. */
 static size_t
 col_place(struct trim_nurbs_prepared *pr, int p, REAL *col)
 {

@@ -72,14 +72,32 @@ sync_dir(const char *path)
 	}
 }
 
-/* Writing in place: the name exists and is no regular file. */
+/* Writing in place: the name exists and is no regular file, or names
+ * a descriptor (/dev/stdout).  Appending, which for a device or a FIFO
+ * is writing: stdout redirected to a file must not lose what is in it
+ * (">>", or what the program printed before). */
 static int
-begin_in_place(struct trim_save *s, const char *mode)
+begin_in_place(struct trim_save *s, const char *path, const char *mode)
 {
 	s->tmp[0] = '\0';
-	if (!(s->f = fopen(s->target, mode)))
+	if (!(s->f = fopen(path, mode[1] == 'b' ? "abe" : "ae")))
 		return save_error(s->path, "cannot write");
 	return 0;
+}
+
+/* Links and nodes under /dev and /proc are devices and descriptors
+ * (/dev/stdout, /dev/fd/3, /proc/self/fd/1), never documents, whatever
+ * they lead to: /dev/stdout redirected to a file leads to that file,
+ * which a rename would replace.  (A regular file there, in /dev/shm say,
+ * is saved as any other.) */
+static int
+descriptor_name(const char *path)
+{
+	struct stat st;
+	return (strncmp(path, "/dev/", 5) == 0 ||
+	        strncmp(path, "/proc/", 6) == 0) &&
+	       lstat(path, &st) == 0 && !S_ISREG(st.st_mode) &&
+	       !S_ISDIR(st.st_mode);
 }
 
 int
@@ -97,6 +115,8 @@ trim_save_begin(struct trim_save *s, const char *path, const char *mode)
 		return save_error(path, "cannot write");
 	}
 	strcpy(s->target, path);
+	if (descriptor_name(path))
+		return begin_in_place(s, path, mode);
 	/* Saving through a symbolic link replaces the file it points to,
 	 * not the link (as editors do); a dangling link is replaced. */
 	if (lstat(path, &st) == 0 && S_ISLNK(st.st_mode)) {
@@ -108,7 +128,7 @@ trim_save_begin(struct trim_save *s, const char *path, const char *mode)
 		return trim_error_set_file(_TRIM_ERR_FWRITE, path, 0, 0,
 		                           "is a directory, not a file");
 	if (stat(s->target, &st) == 0 && !S_ISREG(st.st_mode))
-		return begin_in_place(s, mode);
+		return begin_in_place(s, s->target, mode);
 	fd = create_temp(s->target, s->tmp, sizeof s->tmp);
 	if (fd < 0)
 		return _TRIM_ERR_FWRITE;

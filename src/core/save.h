@@ -7,10 +7,11 @@
  * temporary name beside it, flushed to disk and renamed over it (then
  * the directory is flushed too): a crash leaves the old file or the new
  * one.  Through a symbolic link the file it points to is replaced, not
- * the link.  Anything else that exists under the name, a device such
- * as /dev/null or /dev/stdout, a FIFO or a socket, is written in place:
- * a rename would replace the device node itself (and rename over
- * /dev/null breaks the whole system).
+ * the link.  Anything else that exists under the name (a device such
+ * as /dev/null, a FIFO), and any link under /dev or /proc (/dev/stdout,
+ * whatever it leads to), is appended to in place: a rename would
+ * replace the device node itself (a rename over /dev/null breaks the
+ * whole system), or the file stdout was redirected to.
  */
 #ifndef TRIM_CORE_SAVE_H
 #define TRIM_CORE_SAVE_H

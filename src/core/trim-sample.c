@@ -543,8 +543,8 @@ bisect_segment(struct sampler *s, const point_r2 *a, const point_r2 *b,
 
 /* What a path's length probes need: the path (a segment, or a span of a
  * NURBS curve) and the function that probes it; first is the sample at
- * the path's start (evaluated by the probes), last the one at the last
- * probe (the path's end, up to rounding). */
+ * the path's start (evaluated by the probes unless the metric is exact),
+ * last the one at the last probe (the path's end, up to rounding). */
 struct length_probe {
 	void (*lengths)(struct sampler *s, struct length_probe *lp, int np,
 	                REAL *cl);
@@ -895,7 +895,7 @@ bisect_curve(struct sampler *s, REAL x0, struct sample *a, REAL x1,
 }
 
 /* Cumulative surface length cl[0..np] at np + 1 equally spaced
- * parameters of [x0, x1] of curve c (cl[0] = 0). */
+ * parameters of [x0, x1] of the curve being sampled (cl[0] = 0). */
 static void
 span_lengths(struct sampler *s, struct length_probe *lp, int np, REAL *cl)
 {

@@ -92,7 +92,6 @@ bench_ladder(bench_run_fn run, void *ctx, const Trimmed_nurbs_t *tn, REAL p0,
 	int k, stale = 0;
 	r->found = 0;
 	r->srt = 0.0;
-	r->paired = 0;
 	for (k = 0; k < steps; k++, p /= 2.0) {
 		r->cold = r->ms = run(ctx, p, m, &r->ntri);
 		if (r->ms < 0.0)
@@ -186,7 +185,6 @@ bench_trim_match(Trimmed_nurbs_t *tn, REAL target, enum bench_match how,
 {
 	REAL mult, crt0 = BENCH_CRT_START * bench_diagonal(tn->nurbs);
 	r->found = 0;
-	r->paired = 0;
 	for (mult = BENCH_SRT_START; mult >= 1.0; mult /= 2.0) {
 		struct trim_ctx c = { tn, mult * target, 0 };
 		struct bench_run t;
@@ -240,7 +238,6 @@ bench_trim_pair(Trimmed_nurbs_t *tn, struct bench_run *lib, bench_run_fn run,
 	}
 	lib->ms = best_lib;
 	other->ms = best_other;
-	lib->paired = other->paired = rounds;
 }
 
 int

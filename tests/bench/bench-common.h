@@ -45,7 +45,6 @@ struct bench_run {
 	double cold;     /* the first run of this parameter */
 	struct bench_dev dev;
 	REAL srt;        /* libtrim's SRT (0 for the other tools) */
-	int paired;      /* ms is from this many paired rounds (or 0) */
 };
 
 double bench_now_ms(void);

@@ -489,33 +489,52 @@ eval_trimming_curve_circle(void)
 	CHECK_INT(trim_curve_check(&cv), _TRIM_ERR_GENERIC);
 }
 
-/* The largest distance between the prepared curve's points and
- * trim_curve_point()'s over [0, 1] (knots included: 1/200 steps hit
- * them), and at parameters outside it. */
+/* The distance between the prepared curve's point at x and
+ * trim_curve_point()'s: 0 when they are the same bits, HUGE_VAL when
+ * they differ and one is not finite. */
+static double
+prepared_curve_gap(struct trim_curve_prepared *pc, const nurbs_curve *cv,
+                   double x)
+{
+	point_r2 a, b;
+	double d;
+	trim_curve_point(cv, x, &a, NULL);
+	trim_curve_prepared_point(pc, x, &b);
+	if (memcmp(&a, &b, sizeof a) == 0)
+		return 0.0;
+	d = hypot(a.x - b.x, a.y - b.y);
+	return d < 1.0 ? d : HUGE_VAL; /* NaN too */
+}
+
+/* The largest such distance over [0, 1] in steps of 1/200, at each
+ * interior knot (mapped as the sampler maps it) and next to it, and at
+ * parameters outside [0, 1]. */
 static double
 prepared_curve_error(struct trim_curve_prepared *pc, const nurbs_curve *cv)
 {
 	static const double outside[] = { -0.5, 1.5, NAN };
-	double worst = 0.0;
+	const REAL *k = cv->knot;
+	double worst = 0.0, k0 = k[cv->deg + 1], k1 = k[cv->ncp + 1];
 	int i;
 	trim_curve_prepare(pc, cv);
-	for (i = 0; i <= 203; i++) {
-		double x = i <= 200 ? i / 200.0 : outside[i - 201];
-		point_r2 a, b;
-		trim_curve_point(cv, x, &a, NULL);
-		trim_curve_prepared_point(pc, x, &b);
-		worst = fmax(worst, hypot(a.x - b.x, a.y - b.y));
-		if (!(worst < 1.0))
-			return HUGE_VAL; /* NaN too */
+	for (i = 0; i <= 200; i++)
+		worst = fmax(worst, prepared_curve_gap(pc, cv, i / 200.0));
+	for (i = cv->deg + 2; i <= cv->ncp; i++) {
+		double x = (k[i] - k0) / (k1 - k0);
+		worst = fmax(worst, prepared_curve_gap(pc, cv, x));
+		worst = fmax(worst, prepared_curve_gap(pc, cv, nextafter(x, 0)));
+		worst = fmax(worst, prepared_curve_gap(pc, cv, nextafter(x, 1)));
 	}
+	for (i = 0; i < 3; i++)
+		worst = fmax(worst, prepared_curve_gap(pc, cv, outside[i]));
 	return worst;
 }
 
 /* Curves of degree 1 to 3 (rational, uneven and repeated knots, many
  * spans) are prepared as polynomials and give trim_curve_point()'s
- * points to rounding; degree 4 and bad knots are left to the plain
- * evaluator (the same points exactly).  One prepared curve serves
- * curves of any size in turn. */
+ * points to rounding, at their knots too; degree 4 is left to the plain
+ * evaluator (the same points exactly), and so are bad knots.  One
+ * prepared curve serves curves of any size in turn. */
 static void
 eval_prepared_curve_matches_plain(void)
 {
@@ -550,13 +569,13 @@ eval_prepared_curve_matches_plain(void)
 				CHECK(prepared_curve_error(&pc, &cv) == 0.0);
 		}
 	}
-	/* decreasing knots: not prepared, the plain evaluator's points */
+	/* decreasing knots: not prepared, left to the plain evaluator
+	 * (whose span search then depends on its hint) */
 	cv.deg = 2, cv.ncp = 5, cv.nk = 8;
 	for (i = 1; i <= 8; i++)
 		knot[i] = i <= 3 ? 0.0 : i >= 6 ? 1.0 : (i == 4 ? 0.6 : 0.4);
 	trim_curve_prepare(&pc, &cv);
 	CHECK_INT(pc.deg, 0);
-	CHECK(prepared_curve_error(&pc, &cv) == 0.0);
 	trim_curve_prepared_free(&pc);
 }
 

@@ -833,24 +833,26 @@ tess_refinement_planned(void)
 }
 
 /* The planning scans a loop in chunks of points, each with its extent
- * and its last segment: a line that meets a loop only on the segments
- * from one chunk to the next is planned all the same.  Here 16 points,
- * 8 on each side of the middle u-line of a 3 x 2 grid, cross it on the
- * segments 7-8 and 15-0 (chunk ends for chunks of 4, 8 or 16): the
- * v-line between the crossings is planned, and no round is needed (one
- * if those segments were missed). */
+ * and its last segment, and skips the chunks a line does not pass
+ * through: the contacts must be those of a plain scan.  Here 32 points,
+ * 16 on each side of the middle u-line of a 3 x 2 grid, cross it on the
+ * segments 15-16 and 31-0, each the last segment of a chunk (of 4, 8 or
+ * 16 points); with chunks of 4 or 8 the chunks in between are skipped,
+ * and the scan must go on from the side they lie on.  The v-line
+ * between the two crossings is planned: no round is needed, and the
+ * grid gets that one line. */
 static void
 tess_refinement_planned_between_chunks(void)
 {
 	nurbs_surface *s = height(3, 4, 0.1);
 	Trimming_tree_t t = { FALSE, 0, NULL };
-	REAL xy[32];
+	REAL xy[64];
 	int i, iso = 0;
-	for (i = 0; i < 8; i++) { /* down the left, up the right */
-		xy[2 * i] = 0.3, xy[2 * i + 1] = 0.8 - 0.6 * i / 7.0;
-		xy[2 * i + 16] = 0.7, xy[2 * i + 17] = 0.2 + 0.6 * i / 7.0;
+	for (i = 0; i < 16; i++) { /* down the left, up the right */
+		xy[2 * i] = 0.3, xy[2 * i + 1] = 0.8 - 0.6 * i / 15.0;
+		xy[2 * i + 32] = 0.7, xy[2 * i + 33] = 0.2 + 0.6 * i / 15.0;
 	}
-	tt_poly(&t, xy, 16);
+	tt_poly(&t, xy, 32);
 	/* CRT beyond the patch: the polyline's points are the samples */
 	CHECK_INT(tree_rounds(s, &t, 10.0, 3, 2, &iso), 0);
 	CHECK_INT(iso, 3 + 3);

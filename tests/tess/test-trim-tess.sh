@@ -86,5 +86,14 @@ wait $reader
 	cmp -s "$tmp/fifo.obj" "$tmp/plain.obj"
 ok $? "-o to a FIFO writes through it and leaves it a FIFO"
 
+# A descriptor's name (/dev/fd/3, like /dev/stdout) is appended to, even
+# when it leads to a regular file: what is there stays.
+echo first >"$tmp/log"
+"$bin" -o /dev/fd/3 "$top/data/islands.tree" 3>>"$tmp/log"
+st=$?
+[ $st -eq 0 ] && [ "$(head -1 "$tmp/log")" = first ] &&
+	tail -n +2 "$tmp/log" | cmp -s - "$tmp/plain.obj"
+ok $? "-o /dev/fd/3 appends to the file behind it"
+
 echo "1..$n"
 exit $failed
