@@ -22,6 +22,7 @@
 #include "core/error.h"
 #include "core/nurbs-eval.h"
 #include "core/nurbs-basis.h"
+#include "core/search.h"
 
 #define MAXD TRIM_NURBS_MAX_DEGREE
 
@@ -898,24 +899,16 @@ trim_curve_prepare(struct trim_curve_prepared *pc, const nurbs_curve *c)
 	pc->last = 0;
 }
 
-/* The span of x (in [0, 1]): the last one first, then a bisection. */
+/* The span of x (in [0, 1]): the last one first, else the last span
+ * starting at or below x. */
 static int
 prepared_curve_span(struct trim_curve_prepared *pc, REAL x)
 {
-	int lo = pc->last, hi;
+	int lo = pc->last;
 	const REAL *xs = pc->xs;
 	if (xs[lo] <= x && (x < xs[lo + 1] || lo == pc->nspan - 1))
 		return lo;
-	lo = 0;
-	hi = pc->nspan;
-	while (hi - lo > 1) { /* xs[lo] <= x < xs[hi] (x <= at the end) */
-		int mid = (lo + hi) / 2;
-		if (x < xs[mid])
-			hi = mid;
-		else
-			lo = mid;
-	}
-	return pc->last = lo;
+	return pc->last = trim_index_below(xs, pc->nspan, x);
 }
 
 /* Horner on co[0..p] at t (inlined so that constant degrees unroll). */
