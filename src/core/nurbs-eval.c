@@ -34,20 +34,30 @@
  * Checks
  * =================================================================== */
 
+/* The first of the 1-based knots k[1..nk] that is not finite or is less
+ * than the one before it; 0 when there is none. */
+static int
+bad_knot(const REAL *k, int nk)
+{
+	int i;
+	for (i = 1; i <= nk; i++)
+		if (!isfinite(k[i]) || (i > 1 && k[i] < k[i - 1]))
+			return i;
+	return 0;
+}
+
 static int
 check_knots(const REAL *k, int nk, int deg, int ncp, const char *what)
 {
-	int i;
-	for (i = 1; i <= nk; i++) {
-		if (!isfinite(k[i]))
-			return trim_error_set(_TRIM_ERR_GENERIC,
-			    "%s knot %d is not finite", what, i);
-		if (i > 1 && k[i] < k[i - 1])
-			return trim_error_set(_TRIM_ERR_GENERIC,
-			    "%s knot %d (%.17g) is less than "
-			    "knot %d (%.17g)",
-			    what, i, k[i], i - 1, k[i - 1]);
-	}
+	int i = bad_knot(k, nk);
+	if (i && !isfinite(k[i]))
+		return trim_error_set(_TRIM_ERR_GENERIC,
+		    "%s knot %d is not finite", what, i);
+	if (i)
+		return trim_error_set(_TRIM_ERR_GENERIC,
+		    "%s knot %d (%.17g) is less than "
+		    "knot %d (%.17g)",
+		    what, i, k[i], i - 1, k[i - 1]);
 	if (!(k[deg + 1] < k[ncp + 1]))
 		return trim_error_set(_TRIM_ERR_GENERIC,
 		    "%s parameter range [%.17g, %.17g] is "
@@ -805,21 +815,17 @@ span_basis_poly(const REAL *U, int p, int k, REAL N[CPD + 1][CPD + 1])
 	}
 }
 
-/* Whether c's knots can be prepared: finite and non-decreasing over
- * the spans used, the range not empty. */
+/* Whether c can be prepared: degree 1 to CPD, consistent counts, and
+ * knots as check_knots wants them (finite, non-decreasing, a range that
+ * is not empty), tested without setting an error. */
 static int
 preparable(const nurbs_curve *c)
 {
-	const REAL *U;
-	int k;
 	if (c->deg < 1 || c->deg > CPD || c->ncp <= c->deg ||
 	    c->nk != c->ncp + c->deg + 1 || !c->cp || !c->knot)
 		return 0;
-	U = c->knot + 1;
-	for (k = 0; k < c->nk; k++)
-		if (!isfinite(U[k]) || (k > 0 && U[k] < U[k - 1]))
-			return 0;
-	return U[c->deg] < U[c->ncp];
+	return !bad_knot(c->knot, c->nk) &&
+	       c->knot[c->deg + 1] < c->knot[c->ncp + 1];
 }
 
 /* Room for n spans of degree p in pc's block; -1 when out of memory. */
