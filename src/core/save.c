@@ -89,22 +89,20 @@ begin_in_place(struct trim_save *s, const char *path, const char *mode)
  * (/dev/stdout, /dev/fd/3, /proc/self/fd/1), never documents, whatever
  * they lead to: /dev/stdout redirected to a file leads to that file,
  * which a rename would replace.  (A regular file there, in /dev/shm say,
- * is saved as any other.) */
+ * is saved as any other.)  lst: the name's own lstat. */
 static int
-descriptor_name(const char *path)
+descriptor_name(const char *path, const struct stat *lst)
 {
-	struct stat st;
 	return (strncmp(path, "/dev/", 5) == 0 ||
 	        strncmp(path, "/proc/", 6) == 0) &&
-	       lstat(path, &st) == 0 && !S_ISREG(st.st_mode) &&
-	       !S_ISDIR(st.st_mode);
+	       !S_ISREG(lst->st_mode) && !S_ISDIR(lst->st_mode);
 }
 
 int
 trim_save_begin(struct trim_save *s, const char *path, const char *mode)
 {
 	struct stat st;
-	int fd;
+	int fd, named, exists;
 	memset(s, 0, sizeof *s);
 	s->path = path;
 	if (!path || !*path)
@@ -115,25 +113,28 @@ trim_save_begin(struct trim_save *s, const char *path, const char *mode)
 		return save_error(path, "cannot write");
 	}
 	strcpy(s->target, path);
-	if (descriptor_name(path))
+	named = lstat(path, &st) == 0;
+	if (named && descriptor_name(path, &st))
 		return begin_in_place(s, path, mode);
 	/* Saving through a symbolic link replaces the file it points to,
 	 * not the link (as editors do); a dangling link is replaced. */
-	if (lstat(path, &st) == 0 && S_ISLNK(st.st_mode)) {
+	if (named && S_ISLNK(st.st_mode)) {
 		char real[PATH_MAX];
 		if (realpath(path, real))
 			strcpy(s->target, real);
 	}
-	if (stat(s->target, &st) == 0 && S_ISDIR(st.st_mode))
+	/* From here st is what the save would replace. */
+	exists = stat(s->target, &st) == 0;
+	if (exists && S_ISDIR(st.st_mode))
 		return trim_error_set_file(_TRIM_ERR_FWRITE, path, 0, 0,
 		                           "is a directory, not a file");
-	if (stat(s->target, &st) == 0 && !S_ISREG(st.st_mode))
+	if (exists && !S_ISREG(st.st_mode))
 		return begin_in_place(s, s->target, mode);
 	fd = create_temp(s->target, s->tmp, sizeof s->tmp);
 	if (fd < 0)
 		return _TRIM_ERR_FWRITE;
 	/* An existing file keeps its permissions. */
-	if (stat(s->target, &st) == 0)
+	if (exists)
 		(void)fchmod(fd, st.st_mode & 07777);
 	if (!(s->f = fdopen(fd, mode))) {
 		save_error(path, "cannot write");
