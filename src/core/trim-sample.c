@@ -542,22 +542,41 @@ bisect_segment(struct sampler *s, const point_r2 *a, const point_r2 *b,
 #define PIECE_AIM 0.97
 
 /* What a path's length probes need: the path (a segment, or a span of a
- * NURBS curve) and the function that probes it; first is the sample at
+ * NURBS curve); first is the sample at
  * the path's start (evaluated by the probes unless the metric is exact),
  * last the one at the last probe (the path's end, up to rounding). */
 struct length_probe {
-	void (*lengths)(struct sampler *s, struct length_probe *lp, int np,
-	                REAL *cl);
 	const point_r2 *a, *b;  /* a segment */
 	REAL x0, x1;            /* or the span of the curve (s->pc) */
 	struct sample *first, last;
 };
 
-/* Cumulative surface length cl[0..np] at np + 1 equally spaced
- * parameters of segment ab (cl[0] = 0). */
+/* The sample at parameter x of the curve being sampled (s->pc). */
 static void
-segment_lengths(struct sampler *s, struct length_probe *lp, int np,
-                REAL *cl)
+curve_sample(struct sampler *s, REAL x, struct sample *o)
+{
+	trim_curve_prepared_point(&s->pc, x, &o->q);
+	o->have = 0;
+}
+
+/* The sample at probe i of np along lp's path. */
+static void
+probe_at(struct sampler *s, const struct length_probe *lp, int i, int np,
+         struct sample *o)
+{
+	if (lp->a) {
+		lerp2(lp->a, lp->b, (REAL)i / np, &o->q.x, &o->q.y);
+		o->have = 0;
+	} else {
+		curve_sample(s, lp->x0 + (lp->x1 - lp->x0) * i / np, o);
+	}
+}
+
+/* Cumulative surface length cl[0..np] at np + 1 equally spaced
+ * parameters of lp's path (cl[0] = 0): in the exact metric when the
+ * surface has one, else by surface chords. */
+static void
+probe_lengths(struct sampler *s, struct length_probe *lp, int np, REAL *cl)
 {
 	struct sample prev, cur;
 	int i;
@@ -566,8 +585,7 @@ segment_lengths(struct sampler *s, struct length_probe *lp, int np,
 		sample_at(s, lp->first);
 	prev = *lp->first;
 	for (i = 1; i <= np; i++) {
-		lerp2(lp->a, lp->b, (REAL)i / np, &cur.q.x, &cur.q.y);
-		cur.have = 0;
+		probe_at(s, lp, i, np, &cur);
 		cl[i] = cl[i - 1] +
 		        (s->exact ? metric_length(s->metric, &prev.q, &cur.q)
 		                  : dist3(sample_at(s, &prev), sample_at(s, &cur)));
@@ -622,7 +640,7 @@ static double
 piece_table(struct sampler *s, struct length_probe *lp, int *np, REAL **cl)
 {
 	double pieces;
-	lp->lengths(s, lp, *np, *cl);
+	probe_lengths(s, lp, *np, *cl);
 	pieces = ceil((*cl)[*np] / (PIECE_AIM * s->crt));
 	if (over_budget(s, pieces))
 		return -1.0;
@@ -632,7 +650,7 @@ piece_table(struct sampler *s, struct length_probe *lp, int *np, REAL **cl)
 		if (length_room(s, *np + 1))
 			return -1.0;
 		*cl = s->cl;
-		lp->lengths(s, lp, *np, *cl);
+		probe_lengths(s, lp, *np, *cl);
 		pieces = ceil((*cl)[*np] / (PIECE_AIM * s->crt));
 	}
 	return pieces;
@@ -795,7 +813,7 @@ sample_segment(struct sampler *s, struct sample *x, const point_r2 *b)
 {
 	REAL cl8[LENGTH_PROBES + 1], *cl = cl8;
 	point_r2 a = x->q;
-	struct length_probe lp = { segment_lengths, &a, b, 0.0, 0.0,
+	struct length_probe lp = { &a, b, 0.0, 0.0,
 	                           x, { { 0.0, 0.0 }, { 0.0, 0.0, 0.0 }, 0 } };
 	struct sample xb;
 	int np = LENGTH_PROBES, rc;
@@ -857,14 +875,6 @@ sample_polyline(struct sampler *s, const Trimming_curve_t *c)
  * NURBS trims: curves in the domain.
  * ---------------------------------------------------------------- */
 
-/* The sample at parameter x of the curve being sampled (s->pc). */
-static void
-curve_sample(struct sampler *s, REAL x, struct sample *o)
-{
-	trim_curve_prepared_point(&s->pc, x, &o->q);
-	o->have = 0;
-}
-
 static int
 bisect_curve(struct sampler *s, REAL x0, struct sample *a, REAL x1,
              struct sample *b, int depth)
@@ -892,28 +902,6 @@ bisect_curve(struct sampler *s, REAL x0, struct sample *a, REAL x1,
 	if (bisect_curve(s, x0, a, xm, &m, depth + 1))
 		return -1;
 	return bisect_curve(s, xm, &m, x1, b, depth + 1);
-}
-
-/* Cumulative surface length cl[0..np] at np + 1 equally spaced
- * parameters of [x0, x1] of the curve being sampled (cl[0] = 0). */
-static void
-span_lengths(struct sampler *s, struct length_probe *lp, int np, REAL *cl)
-{
-	struct sample prev, cur;
-	REAL x0 = lp->x0, x1 = lp->x1;
-	int i;
-	if (!s->exact)
-		sample_at(s, lp->first);
-	prev = *lp->first;
-	cl[0] = 0.0;
-	for (i = 1; i <= np; i++) {
-		curve_sample(s, x0 + (x1 - x0) * i / np, &cur);
-		cl[i] = cl[i - 1] +
-		        (s->exact ? metric_length(s->metric, &prev.q, &cur.q)
-		                  : dist3(&prev.p, sample_at(s, &cur)));
-		prev = cur;
-	}
-	lp->last = prev;
 }
 
 /* The n pieces of the span after its first sample *x (left at the
@@ -1009,7 +997,7 @@ sample_span(struct sampler *s, const nurbs_curve *c, const point_r3 *q,
 {
 	REAL cl8[LENGTH_PROBES + 1], *cl = cl8;
 	REAL least = c->deg > 1 ? 4.0 : 1.0;
-	struct length_probe lp = { span_lengths, NULL, NULL, x0, x1,
+	struct length_probe lp = { NULL, NULL, x0, x1,
 	                           x, { { 0.0, 0.0 }, { 0.0, 0.0, 0.0 }, 0 } };
 	int np = LENGTH_PROBES, rc;
 	double pieces;
