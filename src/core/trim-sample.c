@@ -473,6 +473,33 @@ place_block(struct sampler *s, int cap)
 	return 0;
 }
 
+/* Points of a loop closer than this in both coordinates are one point:
+ * the triangulation resolves nothing that small (it snaps to grid lines
+ * at 1e-12), and such a pair would make a spike of width zero, which
+ * it cannot cut.  A closed NURBS loop's end point comes out a rounding
+ * away from its start, and a polyline may repeat a point with other
+ * last digits. */
+#define SAME_POINT_TOL 1e-12
+
+static int
+same_point(const point_r2 *p, REAL x, REAL y)
+{
+	return fabs(p->x - x) <= SAME_POINT_TOL &&
+	       fabs(p->y - y) <= SAME_POINT_TOL;
+}
+
+/* Drop the loop's last points while they are its first one's (a loop
+ * is closed whether or not it repeats its start), keeping at least
+ * one. */
+static void
+drop_closing_points(struct sampler *s, int first)
+{
+	while (s->npts - first > 1 &&
+	       same_point(&s->pt[first], s->pt[s->npts - 1].x,
+	                  s->pt[s->npts - 1].y))
+		s->npts--;
+}
+
 static int
 push_point(struct sampler *s, REAL x, REAL y)
 {
@@ -492,8 +519,7 @@ push_point(struct sampler *s, REAL x, REAL y)
 	/* Trims live in the unit square; clamp stray rounding. */
 	x = x < 0.0 ? 0.0 : (x > 1.0 ? 1.0 : x);
 	y = y < 0.0 ? 0.0 : (y > 1.0 ? 1.0 : y);
-	if (s->npts > 0 && s->pt[s->npts - 1].x == x &&
-	    s->pt[s->npts - 1].y == y)
+	if (s->npts > 0 && same_point(&s->pt[s->npts - 1], x, y))
 		return 0; /* consecutive duplicates carry nothing */
 	s->pt[s->npts].x = x;
 	s->pt[s->npts].y = y;
@@ -864,10 +890,7 @@ sample_polyline(struct sampler *s, const Trimming_curve_t *c)
 		if (sample_segment(s, &x, b))
 			return -1;
 	}
-	/* The last point repeats the first. */
-	if (s->npts - first > 1 && s->pt[s->npts - 1].x == s->pt[first].x &&
-	    s->pt[s->npts - 1].y == s->pt[first].y)
-		s->npts--;
+	drop_closing_points(s, first);
 	return 0;
 }
 
@@ -1053,9 +1076,7 @@ sample_nurbs(struct sampler *s, const nurbs_curve *c)
 			return -1;
 		prev = xk;
 	}
-	if (s->npts - first > 1 && s->pt[s->npts - 1].x == s->pt[first].x &&
-	    s->pt[s->npts - 1].y == s->pt[first].y)
-		s->npts--;
+	drop_closing_points(s, first);
 	return 0;
 }
 
@@ -1074,6 +1095,58 @@ reverse_points(point_r2 *p, int n)
 	}
 }
 
+/* Whether the loop turns back at b along the line it came on: the turn
+ * from a b to b c is within 1e-12 radians of a half turn.  Such a spike
+ * (a polyline's point beyond its neighbour on one line, or a point
+ * and back) has width zero, so it encloses nothing, and the cell cut
+ * cannot trace it. */
+static inline int
+is_spike(const point_r2 *a, const point_r2 *b, const point_r2 *c)
+{
+	REAL ux = b->x - a->x, uy = b->y - a->y;
+	REAL vx = c->x - b->x, vy = c->y - b->y;
+	REAL cross = ux * vy - uy * vx, dot = ux * vx + uy * vy;
+	return dot < 0.0 &&
+	       cross * cross <= 1e-24 * (ux * ux + uy * uy) * (vx * vx + vy * vy);
+}
+
+/* Drop the spikes of the loop pt[0..*n-1]: each tip, then again where
+ * the point before it turns back in its turn; a spike out and back to
+ * one point leaves that point once.  The seam (the last points and the
+ * first) comes last, the start moving on as its points go, so that the
+ * pass stays linear. */
+static void
+drop_spikes(point_r2 *pt, int *n)
+{
+	int m, b = 0, i, changed = 1;
+	if (*n < 3)
+		return;
+	/* Most loops have none: the points before the first tip stay. */
+	for (m = 2; m < *n && !is_spike(&pt[m - 2], &pt[m - 1], &pt[m]); m++)
+		;
+	for (i = m; i < *n; i++) {
+		pt[m++] = pt[i];
+		while (m >= 3 && is_spike(&pt[m - 3], &pt[m - 2], &pt[m - 1])) {
+			pt[m - 2] = pt[m - 1];
+			m--;
+			if (same_point(&pt[m - 2], pt[m - 1].x, pt[m - 1].y))
+				m--;
+		}
+	}
+	while (changed && m - b >= 3) {
+		if (is_spike(&pt[m - 2], &pt[m - 1], &pt[b]) ||
+		    same_point(&pt[b], pt[m - 1].x, pt[m - 1].y))
+			m--;
+		else if (is_spike(&pt[m - 1], &pt[b], &pt[b + 1]))
+			b++;
+		else
+			changed = 0;
+	}
+	if (b > 0)
+		memmove(pt, pt + b, (size_t)(m - b) * sizeof *pt);
+	*n = m - b;
+}
+
 static int
 visit_curve(const Trimming_curve_t *c, int index, int depth, int parent,
             int active_inside, void *data)
@@ -1090,6 +1163,8 @@ visit_curve(const Trimming_curve_t *c, int index, int depth, int parent,
 		return s->failed ? s->failed : _TRIM_ERR_GENERIC;
 	l = &s->loop[index]; /* the block may have moved */
 	l->n = s->npts - l->first;
+	drop_spikes(s->pt + l->first, &l->n);
+	s->npts = l->first + l->n;
 	area = l->n >= 3 ? trim_polygon_area(s->pt + l->first, l->n) : 0.0;
 	if (area == 0.0) {
 		/* Encloses nothing: drop its points. */

@@ -120,6 +120,23 @@ lines_apart(const REAL *x, int n)
 	return 1;
 }
 
+/* The area the domain triangles cover (signed: counter-clockwise
+ * positive). */
+static REAL
+domain_area(const Trimmed_surface_t *ts)
+{
+	REAL a = 0.0;
+	int i;
+	for (i = 1; i <= ts->npol; i++) {
+		const point_r2 *p = &ts->domain.pt[ts->domain.pol[i][0]];
+		const point_r2 *q = &ts->domain.pt[ts->domain.pol[i][1]];
+		const point_r2 *r = &ts->domain.pt[ts->domain.pol[i][2]];
+		a += 0.5 * ((q->x - p->x) * (r->y - p->y) -
+		            (r->x - p->x) * (q->y - p->y));
+	}
+	return a;
+}
+
 /* Tessellate at one parameter set, check validity and accuracy.  Returns
  * the triangle count, -1 on failure (reported). */
 static int
@@ -566,6 +583,56 @@ tess_collapsed_edges(void)
 	tt_rect(&t, 0.2, 0.0, 0.4, 0.3); /* touches the pole v = 0 */
 	check_all_levels(s, &t, "sphere with poles");
 	tt_free_level(&t);
+	ts_free(s);
+}
+
+/* Loops whose points meet again a rounding away, or run back along
+ * their own line.  Each used to give a mesh whose border skipped trim
+ * points (the cell cut cannot trace a spike of width zero): now the
+ * sampled loop keeps such a pair as one point and drops the spike, and
+ * the mesh covers the square the loop bounds. */
+static void
+tess_loops_meeting_a_rounding_away(void)
+{
+	static const REAL square1[] = { 0.1, 0.1, 1, 0.9, 0.1, 1, 0.9, 0.9, 1,
+		                        0.1, 0.9, 1, 0.1, 0.1, 1 };
+	static const REAL knots1[] = { 0, 0, 0.25, 0.5, 0.75, 1, 1 };
+	/* the last point is the first, 2.2e-17 lower */
+	static const REAL repeat[] = { 0.1, 0.1, 0.9, 0.1, 0.9, 0.9,
+		                       0.1, 0.9, 0.1, 0.099999999999999978 };
+	/* down the left side past the start, and back up to it */
+	static const REAL past[] = { 0.1, 0.1, 0.9, 0.1, 0.9, 0.9,
+		                     0.1, 0.9, 0.1, 0.05 };
+	/* out of the top side and back, in the middle of the loop */
+	static const REAL out_and_back[] = { 0.1, 0.1, 0.9, 0.1, 0.9, 0.9,
+		                             0.5, 0.9, 0.5, 0.97, 0.5, 0.9,
+		                             0.1, 0.9 };
+	nurbs_surface *s = height(3, 6, 0.1);
+	Trimming_tree_t t[4] = { { FALSE, 0, NULL }, { FALSE, 0, NULL },
+		                 { FALSE, 0, NULL }, { FALSE, 0, NULL } };
+	static const char *what[4] = {
+		"degree 1 NURBS square (ends a rounding apart)",
+		"polyline repeating its start a rounding away",
+		"polyline running past its start and back",
+		"polyline with a spike out and back"
+	};
+	Trim_par_t par;
+	int k;
+	tt_nurbs(&t[0], 1, square1, 5, knots1);
+	tt_poly(&t[1], repeat, 5);
+	tt_poly(&t[2], past, 5);
+	tt_poly(&t[3], out_and_back, 7);
+	for (k = 0; k < 4; k++) {
+		Trimmed_nurbs_t tn = { s, t[k] };
+		Trimmed_surface_t *ts = NULL;
+		check_all_levels(s, &t[k], what[k]);
+		Trim_set_params(_TRIM_ADAPTIVE, 0, 0, 0.01, 0.2, &par);
+		CHECK_INT(Trim_triangulation(&tn, &par, &ts), 0);
+		if (ts) /* the 0.8 x 0.8 square, no more, no less */
+			CHECK_NEAR(domain_area(ts), 0.64, 1e-12);
+		Trim_delete_surface(ts);
+		tt_free_level(&t[k]);
+	}
 	ts_free(s);
 }
 
@@ -1255,6 +1322,7 @@ main(void)
 	TL_RUN(tess_thin_slivers);
 	TL_RUN(tess_nested_islands);
 	TL_RUN(tess_collapsed_edges);
+	TL_RUN(tess_loops_meeting_a_rounding_away);
 	TL_RUN(tess_degree_5_and_1);
 	TL_RUN(tess_example_files);
 	TL_RUN(tess_crt_and_srt_errors);

@@ -100,6 +100,32 @@ tt_circle(Trimming_tree_t *t, REAL cx, REAL cy, REAL r)
 	return &c->sub;
 }
 
+/* A NURBS loop of degree deg through n control points xyw[0..3n-1]
+ * (x, y, weight), with knots k[0..n+deg] (ncp + deg + 1 of them). */
+__attribute__((unused)) static Trimming_tree_t *
+tt_nurbs(Trimming_tree_t *t, int deg, const REAL *xyw, int n, const REAL *k)
+{
+	Trimming_curve_t *c = tt_add(t);
+	nurbs_curve *nc = calloc(1, sizeof *nc);
+	int i;
+	nc->deg = deg;
+	nc->ncp = n;
+	nc->nk = n + deg + 1;
+	nc->cp = calloc((size_t)n + 1, sizeof *nc->cp);
+	nc->knot = calloc((size_t)nc->nk + 1, sizeof *nc->knot);
+	c->vertices = calloc((size_t)n + 1, sizeof *c->vertices);
+	c->num_vertices = n;
+	for (i = 0; i < n; i++) {
+		nc->cp[i + 1].x = c->vertices[i + 1].x = xyw[3 * i];
+		nc->cp[i + 1].y = c->vertices[i + 1].y = xyw[3 * i + 1];
+		nc->cp[i + 1].z = xyw[3 * i + 2];
+	}
+	for (i = 0; i < nc->nk; i++)
+		nc->knot[i + 1] = k[i];
+	c->nurbs = nc;
+	return &c->sub;
+}
+
 __attribute__((unused)) static void
 tt_free_level(Trimming_tree_t *t)
 {
