@@ -28,6 +28,7 @@
 #include "core/surface.h"
 #include "core/trim-sample.h"
 #include "core/triangulate.h"
+#include "core/validate.h"
 
 static double
 now_ms(void)
@@ -353,6 +354,10 @@ tessellate(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
 		return trim_error_set(_TRIM_ERR_GENERIC,
 		                      "no surface or no parameters");
 	if ((rc = trim_nurbs_check(nurbs)) != 0)
+		return rc;
+	/* A tree a program built gets the reader's rules too, so that a
+	 * bad knot or point is named, not met later as a grid failure. */
+	if (tree && (rc = trim_tree_validate(tree, _TRIM_ERR_GENERIC)) != 0)
 		return rc;
 	if (!(bt = trim_bounds_shared(nurbs))) {
 		rc = _TRIM_ERR_GENERIC;

@@ -9,6 +9,7 @@
 #include "config.h"
 
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -214,8 +215,44 @@ trim_nurbs_validate(const nurbs_surface *s, int code)
  * Trees
  * ------------------------------------------------------------------- */
 
+/* Where a curve sits in the tree: its 1-based index on its level, and
+ * the curve whose subtree that level is (NULL at the root).  Spelled
+ * "1.2.3" only for a message, so that a valid tree (checked before
+ * every tessellation) costs no formatting. */
+struct tree_path {
+	const struct tree_path *up;
+	int index;
+};
+
+static const char *
+path_text(const struct tree_path *p, char *buf, size_t n)
+{
+	int idx[TRIM_MAX_TREE_DEPTH + 1], depth = 0;
+	size_t len = 0;
+	for (; p && depth <= TRIM_MAX_TREE_DEPTH; p = p->up)
+		idx[depth++] = p->index;
+	buf[0] = '\0';
+	while (depth-- > 0 && len < n)
+		len += (size_t)snprintf(buf + len, n - len, "%s%d",
+		                        len ? "." : "", idx[depth]);
+	return buf;
+}
+
+/* The error "trimming curve PATH" followed by the formatted rest. */
+static int __attribute__((format(printf, 3, 4)))
+curve_error(int code, const struct tree_path *at, const char *fmt, ...)
+{
+	char path[TRIM_ERROR_MSG_MAX / 2], rest[TRIM_ERROR_MSG_MAX];
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(rest, sizeof rest, fmt, ap);
+	va_end(ap);
+	return trim_error_set(code, "trimming curve %s%s",
+	                      path_text(at, path, sizeof path), rest);
+}
+
 static int
-check_nurbs_trim(const nurbs_curve *c, const char *path, int code)
+check_nurbs_trim(const nurbs_curve *c, const struct tree_path *at, int code)
 {
 	char why[256];
 	REAL gap;
@@ -223,81 +260,78 @@ check_nurbs_trim(const nurbs_curve *c, const char *path, int code)
 	if (c->deg < 1 || c->deg > TRIM_MAX_DEGREE || c->ncp <= c->deg
 	    || c->ncp > TRIM_MAX_POINTS || c->nk != c->ncp + c->deg + 1
 	    || !c->cp || !c->knot)
-		return trim_error_set(code, "trimming curve %s: degree %d with "
-		                      "%d control points and %d knots is not "
-		                      "a valid NURBS curve", path, c->deg,
-		                      c->ncp, c->nk);
+		return curve_error(code, at, ": degree %d with %d control "
+		                   "points and %d knots is not a valid NURBS "
+		                   "curve", c->deg, c->ncp, c->nk);
 	if (trim_knots_check(c->knot, c->deg, c->ncp, why, sizeof why))
-		return trim_error_set(code, "trimming curve %s: %s", path, why);
+		return curve_error(code, at, ": %s", why);
 	for (i = 1; i <= c->ncp; i++) {
 		if (!trim_in_unit_square(c->cp[i].x, c->cp[i].y))
-			return trim_error_set(code, "trimming curve %s: "
-			                      "control point %d (%g, %g) is "
-			                      "outside the unit square", path,
-			                      i, c->cp[i].x, c->cp[i].y);
+			return curve_error(code, at, ": control point %d "
+			                   "(%g, %g) is outside the unit square",
+			                   i, c->cp[i].x, c->cp[i].y);
 		if (!isfinite(c->cp[i].z) || !(c->cp[i].z > 0.0))
-			return trim_error_set(code, "trimming curve %s: "
-			                      "control point %d has weight %g; "
-			                      "weights must be > 0", path, i,
-			                      c->cp[i].z);
+			return curve_error(code, at, ": control point %d has "
+			                   "weight %g; weights must be > 0", i,
+			                   c->cp[i].z);
 	}
 	if (!trim_curve_closed(c, &gap))
-		return trim_error_set(code, "trimming curve %s is not closed: "
-		                      "its ends are %g apart", path, gap);
+		return curve_error(code, at, " is not closed: its ends are "
+		                   "%g apart", gap);
 	return 0;
 }
 
 static int
-check_polyline(const Trimming_curve_t *c, const char *path, int code)
+check_polyline(const Trimming_curve_t *c, const struct tree_path *at,
+               int code)
 {
 	int i;
 	if (c->num_vertices < 3 || c->num_vertices > TRIM_MAX_POINTS
 	    || !c->vertices)
-		return trim_error_set(code, "trimming curve %s has %d points; "
-		                      "a loop needs at least 3", path,
-		                      c->num_vertices);
+		return curve_error(code, at, " has %d points; a loop needs at "
+		                   "least 3", c->num_vertices);
 	for (i = 1; i <= c->num_vertices; i++)
 		if (!trim_in_unit_square(c->vertices[i].x, c->vertices[i].y))
-			return trim_error_set(code, "trimming curve %s: point "
-			                      "%d (%g, %g) is outside the unit "
-			                      "square", path, i,
-			                      c->vertices[i].x,
-			                      c->vertices[i].y);
+			return curve_error(code, at, ": point %d (%g, %g) is "
+			                   "outside the unit square", i,
+			                   c->vertices[i].x, c->vertices[i].y);
 	if (!trim_polyline_distinct(c->vertices, c->num_vertices))
-		return trim_error_set(code, "trimming curve %s has fewer than "
-		                      "3 distinct points", path);
+		return curve_error(code, at, " has fewer than 3 distinct "
+		                   "points");
 	return 0;
 }
 
 static int
-check_level(const Trimming_tree_t *t, const char *path, int depth, int code)
+check_level(const Trimming_tree_t *t, const struct tree_path *up, int depth,
+            int code)
 {
-	char sub[TRIM_ERROR_MSG_MAX / 2];
+	char path[TRIM_ERROR_MSG_MAX / 2];
 	int i;
 	if (depth > TRIM_MAX_TREE_DEPTH)
 		return trim_error_set(code, "the trimming tree is deeper than "
 		                      "%d levels", TRIM_MAX_TREE_DEPTH);
 	if (t->holes != TRUE && t->holes != FALSE)
 		return trim_error_set(code, "holes flag %d%s%s is not 0 or 1",
-		                      t->holes, *path ? " under curve " : "",
-		                      path);
+		                      t->holes, up ? " under curve " : "",
+		                      path_text(up, path, sizeof path));
 	if (t->ncurves < 0 || t->ncurves > TRIM_MAX_CURVES
 	    || (t->ncurves > 0 && !t->curves))
 		return trim_error_set(code, "%d curves on one level",
 		                      t->ncurves);
 	for (i = 1; i <= t->ncurves; i++) {
 		const Trimming_curve_t *c = &t->curves[i];
-		snprintf(sub, sizeof sub, "%s%s%d", path, *path ? "." : "", i);
-		if (c->nurbs ? check_nurbs_trim(c->nurbs, sub, code)
-		             : check_polyline(c, sub, code))
+		struct tree_path at = { up, i };
+		if (c->nurbs ? check_nurbs_trim(c->nurbs, &at, code)
+		             : check_polyline(c, &at, code))
 			return code;
 		if (c->sub.holes != !t->holes)
 			return trim_error_set(code, "the subtree of trimming "
 			                      "curve %s has holes = %d; inside "
 			                      "a level with holes = %d it must "
-			                      "be %d", sub, c->sub.holes,
-			                      t->holes, !t->holes);
-		if (check_level(&c->sub, sub, depth + 1, code))
+			                      "be %d",
+			                      path_text(&at, path, sizeof path),
+			                      c->sub.holes, t->holes, !t->holes);
+		if (check_level(&c->sub, &at, depth + 1, code))
 			return code;
 	}
 	return 0;
@@ -308,7 +342,7 @@ trim_tree_validate(const Trimming_tree_t *tree, int code)
 {
 	if (!tree)
 		return trim_error_set(code, "no trimming tree");
-	return check_level(tree, "", 1, code);
+	return check_level(tree, NULL, 1, code);
 }
 
 /* ---------------------------------------------------------------------

@@ -1306,6 +1306,69 @@ tess_bad_arguments(void)
 	ts_free(s);
 }
 
+/* A tree a program built is held to the reader's rules: a bad knot,
+ * point or weight, or an open loop, is named with its curve's place in
+ * the tree, where it used to pass (decreasing knots) or end as a grid
+ * failure that blamed the trims' topology. */
+static void
+tess_bad_tree_values(void)
+{
+	static const REAL circle_knots_decreasing[] = {
+		0, 0, 0, .25, .6, .5, .5, .75, .75, 1, 1, 1
+	};
+	static const struct {
+		const char *what, *msg;
+	} cases[] = {
+		{ "decreasing knot",
+		  "trimming curve 1.1: knot 6 (0.5) is less than knot 5 (0.6)" },
+		{ "NaN knot", "trimming curve 1.1: knot 7 is not finite" },
+		{ "NaN point", "trimming curve 1.1: control point 3 (nan" },
+		{ "point outside", "control point 3 (5, " },
+		{ "negative weight", "control point 2 has weight -1" },
+		{ "open loop", "trimming curve 1.1 is not closed" },
+		{ "polyline point outside", "trimming curve 2: point 2 (1.5, " },
+		{ "knot of full multiplicity inside",
+		  "knot 7 (0.5) is repeated 3 times inside" },
+	};
+	nurbs_surface *s = height(3, 4, 0.1);
+	Trim_par_t par;
+	size_t k;
+	Trim_set_params(_TRIM_ADAPTIVE, 0, 0, 0.01, 0.05, &par);
+	for (k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+		Trimming_tree_t t = { FALSE, 0, NULL };
+		Trimmed_nurbs_t tn;
+		Trimmed_surface_t *ts = NULL;
+		nurbs_curve *c;
+		Trimming_curve_t *poly;
+		tt_circle(tt_rect(&t, 0.1, 0.1, 0.9, 0.9), 0.5, 0.5, 0.2);
+		tt_rect(&t, 0.92, 0.1, 0.98, 0.9);
+		c = t.curves[1].sub.curves[1].nurbs;
+		poly = &t.curves[2];
+		switch (k) {
+		case 0:
+			memcpy(c->knot + 1, circle_knots_decreasing,
+			       sizeof circle_knots_decreasing);
+			break;
+		case 1: c->knot[7] = NAN; break;
+		case 2: c->cp[3].x = NAN; break;
+		case 3: c->cp[3].x = 5.0; break;
+		case 4: c->cp[2].z = -1.0; break;
+		case 5: c->cp[9].y += 0.01; break;
+		case 6: poly->vertices[2].x = 1.5; break;
+		default: c->knot[5] = 0.5; break; /* 0.5 three times */
+		}
+		tn.nurbs = s;
+		tn.tree = t;
+		CHECK_INT(Trim_triangulation(&tn, &par, &ts), _TRIM_ERR_GENERIC);
+		CHECK_MSG(ts == NULL, "%s: a tessellation", cases[k].what);
+		CHECK_MSG(strstr(Trim_error_msg(), cases[k].msg) != NULL,
+		          "%s: \"%s\" does not say \"%s\"", cases[k].what,
+		          Trim_error_msg(), cases[k].msg);
+		tt_free_level(&t);
+	}
+	ts_free(s);
+}
+
 int
 main(void)
 {
@@ -1337,5 +1400,6 @@ main(void)
 	TL_RUN(tess_mapping_of_trim_points);
 	TL_RUN(tess_grid_memo);
 	TL_RUN(tess_bad_arguments);
+	TL_RUN(tess_bad_tree_values);
 	return tl_done();
 }
