@@ -217,6 +217,61 @@ map_direct(struct trim_nurbs_prepared *pr, REAL s, REAL t, int hint[2],
 		trim_nurbs_prepared_normal(pr, s, t, p, n);
 }
 
+/* ------------------------------------------------------------------
+ * Degree 1 x 1 (planes, folded and ruled faces): each direction's basis
+ * is a pair of lerp weights and its derivative the span's 1 / width, so
+ * a point is a blend of its patch's four corners and costs less than a
+ * row's contraction would save.  Every point goes this way, in index
+ * order (no row order needed).
+ * ---------------------------------------------------------------- */
+
+/* The homogeneous point and partials at (s, t) in [0, 1]^2 of a degree
+ * 1 x 1 surface, as direct_sum gives them (pairs (x, y), (z, w)). */
+static inline void
+bilinear_sum(const struct trim_nurbs_prepared *pr, REAL s, REAL t,
+             int hint[2], pair h[2], pair hs[2], pair ht[2])
+{
+	int ku = trim_nurbs_span_hint(pr->ku, 1, pr->ncpu - 1, s, &hint[0]);
+	int kv = trim_nurbs_span_hint(pr->kv, 1, pr->ncpv - 1, t, &hint[1]);
+	/* inv_fill's one reciprocal a span at degree 1: 1 / (U[k+1] - U[k]) */
+	REAL iu = pr->uinv[ku], iv = pr->vinv[kv];
+	REAL a1 = (s - pr->ku[ku]) * iu, a0 = (pr->ku[ku + 1] - s) * iu;
+	REAL b1 = (t - pr->kv[kv]) * iv, b0 = (pr->kv[kv + 1] - t) * iv;
+	const REAL *c00 = pr->hw + 4 * ((size_t)(ku - 1) * (size_t)pr->ncpv +
+	                                (size_t)(kv - 1));
+	const REAL *c10 = c00 + 4 * (size_t)pr->ncpv;
+	pair A0 = { a0, a0 }, A1 = { a1, a1 }, B0 = { b0, b0 },
+	     B1 = { b1, b1 }, IU = { iu, iu }, IV = { iv, iv };
+	int d;
+	for (d = 0; d < 2; d++) {
+		pair p00 = *(const pair *)(c00 + 2 * d);
+		pair p01 = *(const pair *)(c00 + 4 + 2 * d);
+		pair p10 = *(const pair *)(c10 + 2 * d);
+		pair p11 = *(const pair *)(c10 + 4 + 2 * d);
+		pair r0 = B0 * p00 + B1 * p01, r1 = B0 * p10 + B1 * p11;
+		h[d] = A0 * r0 + A1 * r1;
+		hs[d] = (r1 - r0) * IU;
+		ht[d] = (A0 * (p01 - p00) + A1 * (p11 - p10)) * IV;
+	}
+}
+
+static void
+map_bilinear(struct trim_nurbs_prepared *pr, Trimmed_surface_t *ts,
+             point_r3 *normal)
+{
+	const point_r2 *d = ts->domain.pt;
+	int k, hint[2] = { 1, 1 };
+	for (k = 1; k <= ts->npt; k++) {
+		REAL s = trim_clamp_unit(d[k].x), t = trim_clamp_unit(d[k].y);
+		point_r3 *n = normal ? &normal[k] : NULL;
+		pair h[2], hs[2], ht[2];
+		bilinear_sum(pr, s, t, hint, h, hs, ht);
+		if (!direct_normal(h, hs, ht, &ts->surface.pt[k], n))
+			trim_nurbs_prepared_normal(pr, s, t,
+			                           &ts->surface.pt[k], n);
+	}
+}
+
 /* Points in row order: a run of points with the same t (a row of the
  * grid, with the trim points on it) goes to the prepared evaluator in
  * one call, a point alone on its row to the direct path.  Without the
@@ -279,6 +334,9 @@ Trim_new_surface(nurbs_surface *nurbs, Trimmed_surface_t *tsurf)
 		    "out of memory mapping %d points", tsurf->npt);
 		return;
 	}
-	map_points(&pr, tsurf, ext ? ext->normal : NULL);
+	if (pr.p == 1 && pr.q == 1)
+		map_bilinear(&pr, tsurf, ext ? ext->normal : NULL);
+	else
+		map_points(&pr, tsurf, ext ? ext->normal : NULL);
 	trim_nurbs_prepared_free(&pr);
 }

@@ -138,6 +138,64 @@ mapping_evaluates_points_and_normals(void)
 	ts_free(ns);
 }
 
+/* The largest distance between Trim_new_surface's points and normals
+ * on ts and the evaluator's, normals weighted 1e-3. */
+static double
+mapping_error(const nurbs_surface *ns, Trimmed_surface_t *ts)
+{
+	trim_surface_ext *ext = trim_surface_ext_of(ts);
+	double worst = 0.0;
+	int i;
+	Trim_new_surface((nurbs_surface *)ns, ts);
+	if (Trim_error_number() != 0 || !ext || !ext->normal)
+		return HUGE_VAL;
+	for (i = 1; i <= ts->npt; i++) {
+		const point_r2 *d = &ts->domain.pt[i];
+		point_r3 p, n;
+		trim_nurbs_point(ns, d->x, d->y, &p);
+		trim_nurbs_normal(ns, d->x, d->y, &n);
+		worst = fmax(worst, ts_dist(&p, &ts->surface.pt[i]));
+		worst = fmax(worst, ts_dist(&n, &ext->normal[i]) * 1e-3);
+	}
+	return worst;
+}
+
+/* Degree 1 x 1 surfaces have a mapping of their own (the patch's four
+ * corners blended): the same points and normals as the evaluator's, on
+ * a grid and on points each alone on its row, over several spans of
+ * uneven knots, with weights, at the domain's border and beyond it
+ * (clamped), and where an edge collapses (the normal's fallback). */
+static void
+mapping_degree_1_matches_evaluator(void)
+{
+	nurbs_surface *surf[3];
+	int k, i;
+	srand(7);
+	surf[0] = ts_bilinear();
+	surf[1] = ts_random(1, 1, 5, 4, 1, 1);
+	surf[2] = ts_random(1, 1, 3, 3, 1, 1);
+	for (i = 1; i <= 3; i++) /* s = 0 collapses to one point */
+		surf[2]->cp[i] = surf[2]->cp[1];
+	Trim_error_clear();
+	for (k = 0; k < 3; k++) {
+		Trimmed_surface_t *grid = grid_tessellation(17, 1);
+		Trimmed_surface_t *alone = grid_tessellation(9, 1);
+		double eg, ea;
+		for (i = 1; i <= alone->npt; i++) {
+			alone->domain.pt[i].x = 1.3 * ts_rand() - 0.15;
+			alone->domain.pt[i].y = 1.3 * ts_rand() - 0.15;
+		}
+		eg = mapping_error(surf[k], grid);
+		ea = mapping_error(surf[k], alone);
+		CHECK_MSG(eg < 1e-12 && ea < 1e-12,
+		          "surface %d: mapping differs by %g (grid), %g "
+		          "(points alone)", k, eg, ea);
+		Trim_delete_surface(grid);
+		Trim_delete_surface(alone);
+		ts_free(surf[k]);
+	}
+}
+
 /* A Trimmed_surface_t the program made itself gets points but no
  * normals (the library keeps those only for its own). */
 static void
@@ -436,6 +494,7 @@ main(void)
 	}
 	TL_RUN(params_round_trip_and_clamp);
 	TL_RUN(mapping_evaluates_points_and_normals);
+	TL_RUN(mapping_degree_1_matches_evaluator);
 	TL_RUN(mapping_program_made_surface);
 	TL_RUN(obj_reads_back_exactly);
 	TL_RUN(obj_save_is_atomic);
