@@ -101,10 +101,29 @@ same_pos(const point_r2 *a, const point_r2 *b)
 	return a->x == b->x && a->y == b->y;
 }
 
+/* Whether p lies on the diagonal c a but for rounding: strictly between
+ * its ends, at a height over it below the flat tolerances.  The exact
+ * tests put such a p on one side, so the ear passes them; but the
+ * diagonal grazes p, and a triangle of width 1e-17 is left between them
+ * (three points of one trim line and a grid corner on it). */
+static int
+grazes(const point_r2 *c, const point_r2 *a, const point_r2 *p)
+{
+	double dx = a->x - c->x, dy = a->y - c->y;
+	double px = p->x - c->x, py = p->y - c->y;
+	double len2 = dx * dx + dy * dy, t = px * dx + py * dy;
+	double h = dx * py - dy * px, rel = FLAT_REL * FLAT_REL * len2;
+	if (!(t > 0.0 && t < len2))
+		return 0;
+	/* (h / |c a|)^2 against the larger tolerance squared */
+	return h * h <= len2 * (rel > FLAT_ABS * FLAT_ABS ? rel
+	                                                  : FLAT_ABS * FLAT_ABS);
+}
+
 /* Whether vertex i of the linked polygon is an ear.  Other vertices at
  * the apex's position (the polygon touching itself there) are checked by
  * their edges: one pointing into the ear's angle means the diagonal
- * would cross it. */
+ * would cross it.  A diagonal that grazes a vertex makes no ear. */
 static int
 is_ear(const point_r2 *P, const int *prv, const int *nxt, int i)
 {
@@ -125,6 +144,8 @@ is_ear(const point_r2 *P, const int *prv, const int *nxt, int i)
 		}
 		if (same_pos(p, &P[a]) || same_pos(p, &P[c]))
 			continue;
+		if (grazes(&P[c], &P[a], p))
+			return 0;
 		if (trim_orient2d_pt(&P[a], &P[i], p) >= 0 &&
 		    trim_orient2d_pt(&P[i], &P[c], p) >= 0 &&
 		    trim_orient2d_pt(&P[c], &P[a], p) >= 0)

@@ -735,7 +735,8 @@ trim_tri_fail_grid(struct check_state *s, struct trim_tri_result *res,
 	return trim_error_set(_TRIM_ERR_GRID,
 	                      "no valid grid: %d grid edge%s still meet%s the "
 	                      "trimming curves more than once after %d "
-	                      "refinement round%s (at most %d iso-lines)",
+	                      "refinement round%s (which insert at most %d "
+	                      "iso-lines a direction)",
 	                      s->nbad, s->nbad == 1 ? "" : "s",
 	                      s->nbad == 1 ? "s" : "", rounds,
 	                      rounds == 1 ? "" : "s", _TRIM_MAXISO);

@@ -99,8 +99,9 @@ trim_tri_ctx_grid(struct tri_ctx *c)
  * two edges can differ by an ulp, and two lines that close would make a
  * row of cells 1e-17 wide; the one line splits both edges' contacts,
  * which lie much further apart).  _TRIM_ERR_GRID beyond c->maxiso
- * lines: the guide's _TRIM_MAXISO, or for a grid already cut into
- * sub-cells beyond that, its own count plus _TRIM_MAXISO. */
+ * lines: the grid's own count plus _TRIM_MAXISO, so that a grid which
+ * already has _TRIM_MAXISO lines (or more, in sub-cells) has the same
+ * room as a coarse one. */
 int
 trim_tri_grid_insert(struct tri_ctx *c, int dir, REAL x)
 {
@@ -561,9 +562,7 @@ ctx_init(struct tri_ctx *c, const struct trim_loops *loops, Grid_par_t *g)
 	c->g = g;
 	c->capu = g->nu + 1;
 	c->capv = g->nv + 1;
-	c->maxiso = _TRIM_MAXISO;
-	if (g->nu > _TRIM_MAXISO || g->nv > _TRIM_MAXISO)
-		c->maxiso = (g->nu > g->nv ? g->nu : g->nv) + _TRIM_MAXISO;
+	c->maxiso = (g->nu > g->nv ? g->nu : g->nv) + _TRIM_MAXISO;
 	trim_tri_ctx_grid(c);
 	/* loop_n lives in loop_first's block. */
 	c->loop_first = malloc(2 * ((size_t)loops->nloops + 1) * sizeof(int));

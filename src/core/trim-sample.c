@@ -1095,19 +1095,23 @@ reverse_points(point_r2 *p, int n)
 	}
 }
 
-/* Whether the loop turns back at b along the line it came on: the turn
- * from a b to b c is within 1e-12 radians of a half turn.  Such a spike
- * (a polyline's point beyond its neighbour on one line, or a point
- * and back) has width zero, so it encloses nothing, and the cell cut
- * cannot trace it. */
+/* Whether the loop turns back at b along the line it came on: a b and
+ * b c point apart, and the end of the shorter lies within
+ * SAME_POINT_TOL of the longer one's line.  Such a spike (a polyline
+ * running on past a point and back, or out and back to one point) has
+ * width zero, so it encloses nothing, and the cell cut cannot trace
+ * it.  The test is on a distance, not an angle: the legs' directions
+ * carry the rounding of their ends, which for legs 1e-5 long is more
+ * than 1e-12 of a radian. */
 static inline int
 is_spike(const point_r2 *a, const point_r2 *b, const point_r2 *c)
 {
 	REAL ux = b->x - a->x, uy = b->y - a->y;
 	REAL vx = c->x - b->x, vy = c->y - b->y;
 	REAL cross = ux * vy - uy * vx, dot = ux * vx + uy * vy;
-	return dot < 0.0 &&
-	       cross * cross <= 1e-24 * (ux * ux + uy * uy) * (vx * vx + vy * vy);
+	REAL lu = ux * ux + uy * uy, lv = vx * vx + vy * vy;
+	return dot < 0.0 && cross * cross <= SAME_POINT_TOL * SAME_POINT_TOL *
+	                                         (lu > lv ? lu : lv);
 }
 
 /* Drop the spikes of the loop pt[0..*n-1]: each tip, then again where

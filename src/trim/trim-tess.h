@@ -23,8 +23,10 @@ typedef struct Trim_tess_report {
 	                     triangle: the largest bound of the grid cells
 	                     that hold triangles; -1 on failure */
 	int iso_u, iso_v; /* iso-lines of the grid used (after refinement;
-	                     above _TRIM_MAXISO only when an adaptive SRT
-	                     needs grid cells cut into sub-cells) */
+	                     above _TRIM_MAXISO when an adaptive SRT
+	                     needs grid cells cut into sub-cells, or when
+	                     the refinement of a grid near that many needs
+	                     room: it inserts up to _TRIM_MAXISO lines) */
 	int iso_added;    /* iso-lines the local refinement inserted */
 	int trim_samples; /* points the CRT sampling produced */
 	int ntrim_points; /* mesh points that lie on the trims */

@@ -607,14 +607,22 @@ tess_loops_meeting_a_rounding_away(void)
 	static const REAL out_and_back[] = { 0.1, 0.1, 0.9, 0.1, 0.9, 0.9,
 		                             0.5, 0.9, 0.5, 0.97, 0.5, 0.9,
 		                             0.1, 0.9 };
+	/* a slanted side run on to (0.2, 0.2) and back to (0.4, 0.3): the
+	 * legs' samples do not meet, and their directions differ by more
+	 * than 1e-12 rad near the tip (found by a fuzzer) */
+	static const REAL slanted[] = { 0.8, 0.5, 0.2, 0.2, 0.4, 0.3,
+		                        0.3, 0.1, 0.7, 0.1, 0.7, 0.3 };
+	static const REAL area[5] = { 0.64, 0.64, 0.64, 0.64, 0.1 };
 	nurbs_surface *s = height(3, 6, 0.1);
-	Trimming_tree_t t[4] = { { FALSE, 0, NULL }, { FALSE, 0, NULL },
-		                 { FALSE, 0, NULL }, { FALSE, 0, NULL } };
-	static const char *what[4] = {
+	Trimming_tree_t t[5] = { { FALSE, 0, NULL }, { FALSE, 0, NULL },
+		                 { FALSE, 0, NULL }, { FALSE, 0, NULL },
+		                 { FALSE, 0, NULL } };
+	static const char *what[5] = {
 		"degree 1 NURBS square (ends a rounding apart)",
 		"polyline repeating its start a rounding away",
 		"polyline running past its start and back",
-		"polyline with a spike out and back"
+		"polyline with a spike out and back",
+		"polyline running back along a slanted side"
 	};
 	Trim_par_t par;
 	int k;
@@ -622,17 +630,43 @@ tess_loops_meeting_a_rounding_away(void)
 	tt_poly(&t[1], repeat, 5);
 	tt_poly(&t[2], past, 5);
 	tt_poly(&t[3], out_and_back, 7);
-	for (k = 0; k < 4; k++) {
+	tt_poly(&t[4], slanted, 6);
+	for (k = 0; k < 5; k++) {
 		Trimmed_nurbs_t tn = { s, t[k] };
 		Trimmed_surface_t *ts = NULL;
 		check_all_levels(s, &t[k], what[k]);
-		Trim_set_params(_TRIM_ADAPTIVE, 0, 0, 0.01, 0.2, &par);
+		Trim_set_params(_TRIM_ADAPTIVE, 0, 0, 0.01, 0.01, &par);
 		CHECK_INT(Trim_triangulation(&tn, &par, &ts), 0);
-		if (ts) /* the 0.8 x 0.8 square, no more, no less */
-			CHECK_NEAR(domain_area(ts), 0.64, 1e-12);
+		if (ts) /* the loop without its spike, no more, no less */
+			CHECK_NEAR(domain_area(ts), area[k], 1e-12);
 		Trim_delete_surface(ts);
 		tt_free_level(&t[k]);
 	}
+	ts_free(s);
+}
+
+/* A trim segment on a cell's diagonal, whose line runs on through the
+ * cell's corner (2/3, 1/3) a rounding off it: the cell's polygon has no
+ * fan, and ear clipping took the diagonal from the segment's end to that
+ * corner, which grazes the other end, leaving a triangle of width 1e-17
+ * (found by a fuzzer). */
+static void
+tess_trim_on_a_cell_diagonal(void)
+{
+	static const REAL xy[] = { 1, 0.5, 0.875, 0.625, 0.75, 0.625,
+		                   0.75, 0.75, 0.625, 0.75, 0.625, 0.625,
+		                   0.5, 0.625, 0.5, 0.5, 0.375, 0.625,
+		                   0.375, 0.5, 0.375, 0.25, 0.625, 0.125,
+		                   1, 0.25 };
+	nurbs_surface *s = ts_bilinear();
+	Trimming_tree_t t = { FALSE, 0, NULL };
+	Trim_par_t par;
+	tt_poly(&t, xy, 13);
+	/* lines at thirds: the corner (2/3, 1/3) is on x + y = 1 */
+	Trim_set_params(_TRIM_UNIFORM, 4, 4, 0.0, 0.5, &par);
+	check_case(s, &t, &par, -1.0, "trim on a cell diagonal");
+	check_all_levels(s, &t, "trim on a cell diagonal");
+	tt_free_level(&t);
 	ts_free(s);
 }
 
@@ -745,24 +779,34 @@ tess_crt_and_srt_errors(void)
 	ts_free(s);
 }
 
-/* A comb: n teeth crossing the line v = 0.5 twice each. */
+/* A comb over [xa, xb]: a back from ybase to ylo and n teeth from
+ * there up to yhi. */
 static void
-comb(Trimming_tree_t *t, int n)
+comb_in(Trimming_tree_t *t, int n, REAL xa, REAL xb, REAL ybase, REAL ylo,
+        REAL yhi)
 {
 	REAL *xy = malloc((size_t)(4 * n + 3) * 2 * sizeof *xy);
 	int i, k = 0;
 	for (i = 0; i < n; i++) {
-		REAL x0 = 0.1 + 0.8 * i / n, x1 = 0.1 + 0.8 * (i + 0.5) / n;
-		xy[k++] = x0, xy[k++] = 0.3;
-		xy[k++] = x0, xy[k++] = 0.7;
-		xy[k++] = x1, xy[k++] = 0.7;
-		xy[k++] = x1, xy[k++] = 0.3;
+		REAL x0 = xa + (xb - xa) * i / n;
+		REAL x1 = xa + (xb - xa) * (i + 0.5) / n;
+		xy[k++] = x0, xy[k++] = ylo;
+		xy[k++] = x0, xy[k++] = yhi;
+		xy[k++] = x1, xy[k++] = yhi;
+		xy[k++] = x1, xy[k++] = ylo;
 	}
-	xy[k++] = 0.9, xy[k++] = 0.3;
-	xy[k++] = 0.9, xy[k++] = 0.2;
-	xy[k++] = 0.1, xy[k++] = 0.2;
+	xy[k++] = xb, xy[k++] = ylo;
+	xy[k++] = xb, xy[k++] = ybase;
+	xy[k++] = xa, xy[k++] = ybase;
 	tt_poly(t, xy, k / 2);
 	free(xy);
+}
+
+/* A comb: n teeth crossing the line v = 0.5 twice each. */
+static void
+comb(Trimming_tree_t *t, int n)
+{
+	comb_in(t, n, 0.1, 0.9, 0.2, 0.3, 0.7);
 }
 
 static void
@@ -793,6 +837,37 @@ tess_grid_refinement_and_error(void)
 	CHECK_CONTAINS(Trim_error_msg(), "more than once");
 	Trim_tess_report_free(&rep);
 	tt_free_level(&t);
+	ts_free(s);
+}
+
+/* A grid that already has _TRIM_MAXISO lines (the guide's largest
+ * uniform grid, or an adaptive grid near it) still gets the lines its
+ * crossings need: the refinement may insert up to _TRIM_MAXISO lines a
+ * direction, whatever the grid had.  It was capped at _TRIM_MAXISO in
+ * all, so a comb inside one cell of a 300 x 300 grid failed, where a
+ * finer grid (beyond 300 lines, in sub-cells) would have had room. */
+static void
+tess_refinement_beyond_a_full_grid(void)
+{
+	nurbs_surface *s = height(3, 4, 0.1);
+	Grid_par_t *g = uniform_grid(s, _TRIM_MAXISO, _TRIM_MAXISO);
+	Trimming_tree_t t = { FALSE, 0, NULL };
+	Trim_tess_report rep;
+	Trim_par_t par;
+	REAL u0 = g->u[150], u1 = g->u[151], hu = u1 - u0;
+	REAL v0 = g->v[149], v1 = g->v[150], v2 = g->v[151];
+	CHECK_INT(g->nu, _TRIM_MAXISO);
+	/* 4 teeth inside one column, crossing the line v1 twice each. */
+	comb_in(&t, 4, u0 + 0.2 * hu, u0 + 0.8 * hu, 0.5 * (v0 + v1),
+	        v1 - 0.2 * (v1 - v0), v1 + 0.5 * (v2 - v1));
+	Trim_set_params(_TRIM_UNIFORM, _TRIM_MAXISO, _TRIM_MAXISO, 0.0, 0.5,
+	                &par);
+	CHECK_INT(tess_rc(s, &t, &par, &rep), 0);
+	CHECK_MSG(rep.iso_added >= 7, "%d lines inserted", rep.iso_added);
+	Trim_tess_report_free(&rep);
+	check_case(s, &t, &par, -1.0, "comb in one cell of a full grid");
+	tt_free_level(&t);
+	grid_free(g);
 	ts_free(s);
 }
 
@@ -1386,11 +1461,13 @@ main(void)
 	TL_RUN(tess_nested_islands);
 	TL_RUN(tess_collapsed_edges);
 	TL_RUN(tess_loops_meeting_a_rounding_away);
+	TL_RUN(tess_trim_on_a_cell_diagonal);
 	TL_RUN(tess_degree_5_and_1);
 	TL_RUN(tess_example_files);
 	TL_RUN(tess_crt_and_srt_errors);
 	TL_RUN(tess_grid_refinement_and_error);
 	TL_RUN(tess_refinement_shares_lines);
+	TL_RUN(tess_refinement_beyond_a_full_grid);
 	TL_RUN(tess_refinement_planned);
 	TL_RUN(tess_refinement_planned_between_chunks);
 	TL_RUN(tess_linear_growth);
