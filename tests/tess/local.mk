@@ -30,3 +30,9 @@ tests_tess_test_triangulate_SOURCES = tests/tess/test-triangulate.c
 tests_tess_test_triangulate_CPPFLAGS = $(TESTS_CPPFLAGS)
 tests_tess_test_triangulate_LDADD = $(TESTS_CORE_LIBS)
 TESTS += tests/tess/test-triangulate
+
+check_PROGRAMS += tests/tess/test-random-trims
+tests_tess_test_random_trims_SOURCES = tests/tess/test-random-trims.c
+tests_tess_test_random_trims_CPPFLAGS = $(TESTS_CPPFLAGS)
+tests_tess_test_random_trims_LDADD = $(TESTS_CORE_LIBS)
+TESTS += tests/tess/test-random-trims
