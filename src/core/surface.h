@@ -21,6 +21,8 @@ typedef struct trim_surface_ext {
 	point_r3 *normal;  /* exact unit normals [1..npt], or NULL */
 	REAL bound;        /* certified deviation bound, < 0 if unknown */
 	int ntrim_points;  /* points that came from the trimming curves */
+	REAL sample_crt;   /* the CRT the trims were sampled at: par.crt,
+	                      or finer (tess.c, retry_finer); 0 unknown */
 	void *tess_data;   /* owned by the tessellator, freed by the hook */
 	void (*tess_free)(void *tess_data);
 } trim_surface_ext;

@@ -265,8 +265,8 @@ report_failure(Trim_tess_report *rep, struct trim_tri_result *res)
 }
 
 static int
-finish(const struct trim_bounds *bt, const Trim_par_t *par, Grid_par_t *g,
-       struct trim_tri_result *res, Trimmed_surface_t **tsurf,
+finish(const struct trim_bounds *bt, const Trim_par_t *par, REAL sample_crt,
+       Grid_par_t *g, struct trim_tri_result *res, Trimmed_surface_t **tsurf,
        Trim_tess_report *rep)
 {
 	Trimmed_surface_t *ts = trim_surface_new();
@@ -288,6 +288,7 @@ finish(const struct trim_bounds *bt, const Trim_par_t *par, Grid_par_t *g,
 	}
 	ext->bound = used_bound(bt, ts->grid, res->cell_used);
 	ext->ntrim_points = res->ntrim_points;
+	ext->sample_crt = sample_crt;
 	if (rep) {
 		rep->bound = ext->bound;
 		rep->iso_u = ts->grid->nu;
@@ -331,6 +332,29 @@ check_area(const struct trim_loops *loops, const struct trim_tri_result *res)
 	                      "cross each other?)", a, want);
 }
 
+/* A NURBS trim is sampled to a polygon up to CRT from the curve, so two
+ * loops that pass closer than that may cross as polygons while the
+ * curves do not; the triangulation then fails a cell or the area check
+ * (not the refinement: no bad grid edges).  CRT bounds the spacing from
+ * above, so sampling finer still keeps the guide's promise: such a
+ * failure is tried again at CRT / 4, up to FINER_TRIES times (chord
+ * errors 16, 256, 4096 times smaller).  Polylines are exact: crossing
+ * ones are an error at any CRT. */
+#define FINER_TRIES 3
+
+static int
+retry_finer(int rc, const struct trim_tri_result *res,
+            const struct trim_loops *loops, int attempt)
+{
+	int i;
+	if (rc != _TRIM_ERR_GRID || res->nbad > 0 || attempt >= FINER_TRIES)
+		return 0;
+	for (i = 0; i < loops->nloops; i++)
+		if (loops->loop[i].curve && loops->loop[i].curve->nurbs)
+			return 1;
+	return 0;
+}
+
 static int
 tessellate(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
            const Trim_par_t *par, Trimmed_surface_t **tsurf,
@@ -341,7 +365,8 @@ tessellate(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
 	struct trim_loops loops;
 	struct trim_tri_result res;
 	struct trim_bounds *bt = NULL;
-	int rc, nu0 = 0, nv0 = 0;
+	REAL crt = par ? par->crt : 0.0;
+	int rc, nu0 = 0, nv0 = 0, attempt;
 	memset(&g, 0, sizeof g);
 	memset(&loops, 0, sizeof loops);
 	memset(&res, 0, sizeof res);
@@ -363,30 +388,38 @@ tessellate(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
 		rc = _TRIM_ERR_GENERIC;
 		goto done;
 	}
-	if ((rc = make_grid(bt, par, &g)) != 0)
-		goto done;
-	nu0 = g.nu;
-	nv0 = g.nv;
-	if (tree)
-		rc = trim_sample_tree_table(nurbs, bt, tree, par->crt, &loops);
-	else
-		loops.root_holes = TRUE; /* untrimmed: the whole square */
-	if (rc)
-		goto done;
-	rc = trim_triangulate(&loops, &g, &res);
+	for (attempt = 0;; attempt++, crt /= 4.0) {
+		if ((rc = make_grid(bt, par, &g)) != 0)
+			goto done;
+		nu0 = g.nu;
+		nv0 = g.nv;
+		if (tree)
+			rc = trim_sample_tree_table(nurbs, bt, tree, crt, &loops);
+		else
+			loops.root_holes = TRUE; /* untrimmed: the square */
+		if (rc)
+			goto done;
+		rc = trim_triangulate(&loops, &g, &res);
+		if (rc == 0)
+			rc = check_area(&loops, &res);
+		if (!retry_finer(rc, &res, &loops, attempt))
+			break;
+		trim_tri_result_clear(&res);
+		trim_loops_clear(&loops);
+		trim_grid_clear(&g);
+	}
 	if (rep) {
 		rep->trim_samples = loops.npts;
+		rep->sample_crt = crt;
 		rep->iso_u = g.nu;
 		rep->iso_v = g.nv;
 		rep->iso_added = g.nu - nu0 + g.nv - nv0;
 	}
-	if (rc == 0)
-		rc = check_area(&loops, &res);
 	if (rc) {
 		report_failure(rep, &res);
 		goto done;
 	}
-	rc = finish(bt, par, &g, &res, tsurf, rep);
+	rc = finish(bt, par, crt, &g, &res, tsurf, rep);
 #ifdef TRIM_ENABLE_CHECKS
 	/* Debug builds verify every tessellation they hand out. */
 	if (rc == 0 && trim_tess_check(*tsurf, &loops) != 0) {
@@ -468,8 +501,12 @@ Trim_tess_check(const Trimmed_surface_t *tsurf, const Trimmed_nurbs_t *tnurbs)
 	if (!tsurf)
 		return trim_error_set(_TRIM_ERR_GENERIC, "tsurf is NULL");
 	if (tnurbs) {
-		rc = trim_sample_tree(tnurbs->nurbs, &tnurbs->tree,
-		                      tsurf->par.crt, &loops);
+		/* the loops the tessellation was made from */
+		const trim_surface_ext *ext = trim_surface_ext_of(tsurf);
+		REAL crt = ext && ext->sample_crt > 0.0 ? ext->sample_crt
+		                                        : tsurf->par.crt;
+		rc = trim_sample_tree(tnurbs->nurbs, &tnurbs->tree, crt,
+		                      &loops);
 		if (rc)
 			return rc;
 	} else

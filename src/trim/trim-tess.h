@@ -29,6 +29,10 @@ typedef struct Trim_tess_report {
 	                     room: it inserts up to _TRIM_MAXISO lines) */
 	int iso_added;    /* iso-lines the local refinement inserted */
 	int trim_samples; /* points the CRT sampling produced */
+	REAL sample_crt;  /* the CRT the trims were sampled at: the one
+	                     asked, or a quarter of it (up to three times)
+	                     when NURBS trims passing closer than their
+	                     chord error crossed as polygons */
 	int ntrim_points; /* mesh points that lie on the trims */
 	int npt, nseg, npol; /* the tessellation's counts */
 	double ms;        /* wall time of the tessellation, milliseconds */

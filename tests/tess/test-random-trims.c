@@ -13,10 +13,9 @@
  * kept is valid input, and each must tessellate into a mesh that
  * Trim_tess_check finds valid, with a certified bound within SRT.
  *
- * One allowance: a NURBS loop sampled at a coarse CRT is a polygon up
- * to its chord error away, which may cross a loop that the curve
- * itself misses; the area check then refuses the grid ("touch or
- * cross").  Such a case must succeed at a CRT 10 or 100 times finer.
+ * A NURBS loop sampled at a coarse CRT is a polygon up to its chord
+ * error away, which may cross a loop that the curve itself misses; the
+ * library then samples the trims finer (the count is printed).
  *
  * The cases come from a fixed seed, so a failure names a case that can
  * be run again (TRIM_RANDOM_CASE=k runs case k alone, and
@@ -387,23 +386,20 @@ random_params(nurbs_surface **s, nurbs_surface *const *surf, REAL diag,
 		*srt = -1.0;
 }
 
-/* Tessellate; a sampled-loops crossing is tried again at finer CRTs.
- * Returns the error code, the mesh in *ts. */
-static int finer_crt; /* cases that needed it */
+/* Cases whose trims the library sampled finer than asked (tess.c:
+ * NURBS loops closer than their chord error). */
+static int finer_crt;
 
 static int
 tessellate(Trimmed_nurbs_t *tn, const Trim_par_t *par, Trimmed_surface_t **ts)
 {
+	Trim_tess_report rep;
 	Trim_par_t p = *par;
-	int tries, rc = 0;
-	for (tries = 0; tries < 3; tries++, p.crt /= 10.0) {
-		*ts = NULL;
-		rc = Trim_triangulation(tn, &p, ts);
-		if (rc != _TRIM_ERR_GRID ||
-		    !strstr(Trim_error_msg(), "touch or cross"))
-			break;
-	}
-	finer_crt += tries > 0;
+	int rc;
+	*ts = NULL;
+	rc = Trim_triangulation_ex(tn, &p, ts, &rep);
+	finer_crt += rc == 0 && rep.sample_crt < par->crt;
+	Trim_tess_report_free(&rep);
 	return rc;
 }
 
@@ -455,7 +451,7 @@ random_trees_tessellate_into_valid_meshes(void)
 		Trim_delete_surface(ts);
 		tt_free_level(&t);
 	}
-	printf("# %d of %d trees kept, %d needed a finer CRT\n", kept,
+	printf("# %d of %d trees kept, %d sampled at a finer CRT\n", kept,
 	       last - first + 1, finer_crt);
 	/* The generator must not have drifted into throwing most away. */
 	CHECK_MSG(only || kept >= NCASES / 2, "only %d of %d trees kept", kept,

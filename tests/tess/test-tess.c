@@ -670,6 +670,42 @@ tess_trim_on_a_cell_diagonal(void)
 	ts_free(s);
 }
 
+/* A circle and a hole polygon inside it whose corners come within
+ * 0.004 of it: at a coarse CRT the circle's polygon cuts a corner off
+ * (its chord error is larger), the two loops cross as polygons, and
+ * the area check failed.  The trims are now sampled again at CRT / 4
+ * (and finer), which the guide allows: CRT bounds the spacing. */
+static void
+tess_loops_closer_than_chord_error(void)
+{
+	nurbs_surface *s = ts_bilinear();
+	int k, finer = 0;
+	for (k = 0; k < 16; k++) {
+		Trimming_tree_t t = { FALSE, 0, NULL };
+		Trim_tess_report rep;
+		Trim_par_t par;
+		REAL xy[8], a0 = M_PI / 2 * k / 16;
+		int i;
+		for (i = 0; i < 4; i++) {
+			xy[2 * i] = 0.5 + 0.396 * cos(a0 + M_PI / 2 * i);
+			xy[2 * i + 1] = 0.5 + 0.396 * sin(a0 + M_PI / 2 * i);
+		}
+		tt_poly(tt_circle(&t, 0.5, 0.5, 0.4), xy, 4);
+		Trim_set_params(_TRIM_ADAPTIVE, 0, 0, 0.05, 0.5, &par);
+		CHECK_MSG(tess_rc(s, &t, &par, &rep) == 0, "rotation %d: %s",
+		          k, Trim_error_msg());
+		CHECK(rep.sample_crt == par.crt || rep.sample_crt == par.crt / 4 ||
+		      rep.sample_crt == par.crt / 16 ||
+		      rep.sample_crt == par.crt / 64);
+		finer += rep.sample_crt < par.crt;
+		Trim_tess_report_free(&rep);
+		tt_free_level(&t);
+	}
+	/* the corners that fall between samples needed it */
+	CHECK_MSG(finer > 0, "no rotation needed a finer CRT");
+	ts_free(s);
+}
+
 static void
 tess_degree_5_and_1(void)
 {
@@ -1462,6 +1498,7 @@ main(void)
 	TL_RUN(tess_collapsed_edges);
 	TL_RUN(tess_loops_meeting_a_rounding_away);
 	TL_RUN(tess_trim_on_a_cell_diagonal);
+	TL_RUN(tess_loops_closer_than_chord_error);
 	TL_RUN(tess_degree_5_and_1);
 	TL_RUN(tess_example_files);
 	TL_RUN(tess_crt_and_srt_errors);
