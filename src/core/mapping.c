@@ -12,6 +12,7 @@
  */
 #include "config.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -222,23 +223,34 @@ map_direct(struct trim_nurbs_prepared *pr, REAL s, REAL t, int hint[2],
  * is a pair of lerp weights and its derivative the span's 1 / width, so
  * a point is a blend of its patch's four corners and costs less than a
  * row's contraction would save.  Every point goes this way, in index
- * order (no row order needed).
+ * order (no row order needed), and flat patches share one normal.
  * ---------------------------------------------------------------- */
 
-/* The homogeneous point and partials at (s, t) in [0, 1]^2 of a degree
- * 1 x 1 surface, as direct_sum gives them (pairs (x, y), (z, w)). */
-static inline void
-bilinear_sum(const struct trim_nurbs_prepared *pr, REAL s, REAL t,
-             int hint[2], pair h[2], pair hs[2], pair ht[2])
+/* The spans of (s, t) in [0, 1]^2 on a degree 1 x 1 surface, and the
+ * patch's corner c00 (c01 = c00 + 4, c10 = c00 + 4 ncpv, c11 after it). */
+static inline const REAL *
+bilinear_span(const struct trim_nurbs_prepared *pr, REAL s, REAL t,
+              int hint[2])
 {
 	int ku = trim_nurbs_span_hint(pr->ku, 1, pr->ncpu - 1, s, &hint[0]);
 	int kv = trim_nurbs_span_hint(pr->kv, 1, pr->ncpv - 1, t, &hint[1]);
+	return pr->hw + 4 * ((size_t)(ku - 1) * (size_t)pr->ncpv +
+	                     (size_t)(kv - 1));
+}
+
+/* The homogeneous point and partials at (s, t) of the patch of spans
+ * hint[0], hint[1], as direct_sum gives them (pairs (x, y), (z, w)); the
+ * partials only when hs. */
+static inline void
+bilinear_sum(const struct trim_nurbs_prepared *pr, REAL s, REAL t,
+             const int hint[2], const REAL *c00, pair h[2], pair hs[2],
+             pair ht[2])
+{
+	int ku = hint[0], kv = hint[1];
 	/* inv_fill's one reciprocal a span at degree 1: 1 / (U[k+1] - U[k]) */
 	REAL iu = pr->uinv[ku], iv = pr->vinv[kv];
 	REAL a1 = (s - pr->ku[ku]) * iu, a0 = (pr->ku[ku + 1] - s) * iu;
 	REAL b1 = (t - pr->kv[kv]) * iv, b0 = (pr->kv[kv + 1] - t) * iv;
-	const REAL *c00 = pr->hw + 4 * ((size_t)(ku - 1) * (size_t)pr->ncpv +
-	                                (size_t)(kv - 1));
 	const REAL *c10 = c00 + 4 * (size_t)pr->ncpv;
 	pair A0 = { a0, a0 }, A1 = { a1, a1 }, B0 = { b0, b0 },
 	     B1 = { b1, b1 }, IU = { iu, iu }, IV = { iv, iv };
@@ -250,25 +262,138 @@ bilinear_sum(const struct trim_nurbs_prepared *pr, REAL s, REAL t,
 		pair p11 = *(const pair *)(c10 + 4 + 2 * d);
 		pair r0 = B0 * p00 + B1 * p01, r1 = B0 * p10 + B1 * p11;
 		h[d] = A0 * r0 + A1 * r1;
-		hs[d] = (r1 - r0) * IU;
-		ht[d] = (A0 * (p01 - p00) + A1 * (p11 - p10)) * IV;
+		if (hs) {
+			hs[d] = (r1 - r0) * IU;
+			ht[d] = (A0 * (p01 - p00) + A1 * (p11 - p10)) * IV;
+		}
 	}
+}
+
+/* ------------------------------------------------------------------
+ * Flat patches.  On a patch of equal weights, S_s x S_t is linear in
+ * (s, t) (the s t term is d x d = 0 for d = P11 - P10 - P01 + P00), so
+ * when it points one way at the four corners it points that way all
+ * over: the normal of a planar patch (a plane, a folded plane's faces)
+ * is one vector, and its points cost no square root and no division
+ * for it.  Corners whose directions differ by more than FLAT_SINE (a
+ * sine), or a collapsed corner, leave the patch to the point-wise
+ * normal.
+ * ---------------------------------------------------------------- */
+
+#define FLAT_SINE 1e-14
+#define FLAT_SLOTS 8
+
+struct flat_patch {
+	const REAL *c00; /* the patch's corner, NULL: slot empty */
+	int flat;
+	point_r3 n;      /* the unit normal, when flat */
+};
+
+static void
+corner(const REAL *c, REAL w, point_r3 *p)
+{
+	p->x = c[0] / w, p->y = c[1] / w, p->z = c[2] / w;
+}
+
+static void
+sub3(const point_r3 *a, const point_r3 *b, point_r3 *o)
+{
+	o->x = a->x - b->x, o->y = a->y - b->y, o->z = a->z - b->z;
+}
+
+static void
+cross(const point_r3 *a, const point_r3 *b, point_r3 *o)
+{
+	o->x = a->y * b->z - a->z * b->y;
+	o->y = a->z * b->x - a->x * b->z;
+	o->z = a->x * b->y - a->y * b->x;
+}
+
+static REAL
+dot(const point_r3 *a, const point_r3 *b)
+{
+	return a->x * b->x + a->y * b->y + a->z * b->z;
+}
+
+/* Whether m points the way of n (|m x n| <= FLAT_SINE |m| |n|, m . n >
+ * 0), n not tiny. */
+static int
+same_way(const point_r3 *m, const point_r3 *n)
+{
+	point_r3 c;
+	REAL mm = dot(m, m), nn = dot(n, n);
+	cross(m, n, &c);
+	return dot(m, n) > 0.0 && nn > 1e-280 &&
+	       dot(&c, &c) <= FLAT_SINE * FLAT_SINE * mm * nn;
+}
+
+static void
+classify_patch(const struct trim_nurbs_prepared *pr, struct flat_patch *f)
+{
+	const REAL *c00 = f->c00, *c01 = c00 + 4;
+	const REAL *c10 = c00 + 4 * (size_t)pr->ncpv, *c11 = c10 + 4;
+	point_r3 p00, p01, p10, p11, b, c, b1, c1, n[4];
+	int k;
+	f->flat = 0;
+	if (!(c00[3] == c01[3] && c00[3] == c10[3] && c00[3] == c11[3]))
+		return; /* rational: the normal turns */
+	corner(c00, c00[3], &p00), corner(c01, c01[3], &p01);
+	corner(c10, c10[3], &p10), corner(c11, c11[3], &p11);
+	sub3(&p10, &p00, &b);  /* S_s along t = 0, up to the span's scale */
+	sub3(&p11, &p01, &b1); /* along t = 1 */
+	sub3(&p01, &p00, &c);  /* S_t along s = 0 */
+	sub3(&p11, &p10, &c1); /* along s = 1 */
+	cross(&b, &c, &n[0]), cross(&b, &c1, &n[1]);
+	cross(&b1, &c, &n[2]), cross(&b1, &c1, &n[3]);
+	for (k = 1; k < 4; k++)
+		if (!same_way(&n[k], &n[0]))
+			return;
+	{
+		REAL f0 = 1.0 / sqrt(dot(&n[0], &n[0]));
+		f->n.x = n[0].x * f0, f->n.y = n[0].y * f0, f->n.z = n[0].z * f0;
+	}
+	f->flat = 1;
+}
+
+/* The patch record of c00 from the slots (classified when new). */
+static const struct flat_patch *
+patch_of(const struct trim_nurbs_prepared *pr, struct flat_patch *slot,
+         const REAL *c00)
+{
+	size_t i = (size_t)(c00 - pr->hw) / 4;
+	struct flat_patch *f = &slot[(i ^ (i >> 3)) % FLAT_SLOTS];
+	if (f->c00 != c00) {
+		f->c00 = c00;
+		classify_patch(pr, f);
+	}
+	return f;
 }
 
 static void
 map_bilinear(struct trim_nurbs_prepared *pr, Trimmed_surface_t *ts,
              point_r3 *normal)
 {
+	struct flat_patch slot[FLAT_SLOTS];
 	const point_r2 *d = ts->domain.pt;
 	int k, hint[2] = { 1, 1 };
+	memset(slot, 0, sizeof slot);
 	for (k = 1; k <= ts->npt; k++) {
 		REAL s = trim_clamp_unit(d[k].x), t = trim_clamp_unit(d[k].y);
-		point_r3 *n = normal ? &normal[k] : NULL;
+		const REAL *c00 = bilinear_span(pr, s, t, hint);
+		const struct flat_patch *f =
+		        normal ? patch_of(pr, slot, c00) : NULL;
+		point_r3 *p = &ts->surface.pt[k];
 		pair h[2], hs[2], ht[2];
-		bilinear_sum(pr, s, t, hint, h, hs, ht);
-		if (!direct_normal(h, hs, ht, &ts->surface.pt[k], n))
-			trim_nurbs_prepared_normal(pr, s, t,
-			                           &ts->surface.pt[k], n);
+		if (!normal || f->flat) {
+			bilinear_sum(pr, s, t, hint, c00, h, NULL, NULL);
+			direct_normal(h, NULL, NULL, p, NULL);
+			if (normal)
+				normal[k] = f->n;
+			continue;
+		}
+		bilinear_sum(pr, s, t, hint, c00, h, hs, ht);
+		if (!direct_normal(h, hs, ht, p, &normal[k]))
+			trim_nurbs_prepared_normal(pr, s, t, p, &normal[k]);
 	}
 }
 

@@ -164,11 +164,36 @@ mapping_error(const nurbs_surface *ns, Trimmed_surface_t *ts)
  * corners blended): the same points and normals as the evaluator's, on
  * a grid and on points each alone on its row, over several spans of
  * uneven knots, with weights, at the domain's border and beyond it
- * (clamped), and where an edge collapses (the normal's fallback). */
+ * (clamped), where an edge collapses (the normal's fallback), on flat
+ * patches (one normal each) and on a planar one that folds over. */
+/* A degree 1 x 1 surface in the plane z = 0.3 x + 0.2 y + 1 over a
+ * ncpu x ncpv net with corners xy[0..2 ncpu ncpv - 1], weights 1. */
+static nurbs_surface *
+planar_net(int ncpu, int ncpv, const REAL *xy)
+{
+	nurbs_surface *s = ts_new(1, 1, ncpu, ncpv);
+	int i;
+	ts_clamped(s->ku, 1, ncpu, 0.0, 1.0);
+	ts_clamped(s->kv, 1, ncpv, 0.0, 1.0);
+	for (i = 0; i < ncpu * ncpv; i++) {
+		s->cp[i + 1].x = xy[2 * i];
+		s->cp[i + 1].y = xy[2 * i + 1];
+		s->cp[i + 1].z = 0.3 * xy[2 * i] + 0.2 * xy[2 * i + 1] + 1.0;
+		s->cp[i + 1].w = 1.0;
+	}
+	return s;
+}
+
 static void
 mapping_degree_1_matches_evaluator(void)
 {
-	nurbs_surface *surf[3];
+	/* a planar quadrilateral, not a parallelogram: one normal */
+	static const REAL quad[] = { 0, 0, 0.2, 1.1, 1.3, -0.1, 0.9, 0.8 };
+	/* a dart (the corner (0.3, 0.3) inside the triangle of the three
+	 * others): planar, but the map folds over, so S_s x S_t turns
+	 * round inside and no one normal will do */
+	static const REAL dart[] = { 0, 0, 0, 1, 1, 0, 0.3, 0.3 };
+	nurbs_surface *surf[6];
 	int k, i;
 	srand(7);
 	surf[0] = ts_bilinear();
@@ -176,8 +201,17 @@ mapping_degree_1_matches_evaluator(void)
 	surf[2] = ts_random(1, 1, 3, 3, 1, 1);
 	for (i = 1; i <= 3; i++) /* s = 0 collapses to one point */
 		surf[2]->cp[i] = surf[2]->cp[1];
+	surf[3] = planar_net(2, 2, quad);
+	surf[4] = planar_net(2, 2, dart);
+	surf[5] = ts_random(1, 1, 2, 3, 1, 1); /* folded: two flat patches */
+	for (i = 1; i <= 6; i++) {
+		surf[5]->cp[i].w = 1.0;
+		surf[5]->cp[i].z = (i % 3 == 2) ? 0.7 : 0.0;
+		surf[5]->cp[i].x = (i - 1) / 3;
+		surf[5]->cp[i].y = 0.5 * ((i - 1) % 3);
+	}
 	Trim_error_clear();
-	for (k = 0; k < 3; k++) {
+	for (k = 0; k < 6; k++) {
 		Trimmed_surface_t *grid = grid_tessellation(17, 1);
 		Trimmed_surface_t *alone = grid_tessellation(9, 1);
 		double eg, ea;
