@@ -6,7 +6,8 @@ src_core_libtrim_core_la_CFLAGS = $(AM_CFLAGS) -fvisibility=hidden -pthread
 src_core_libtrim_core_la_SOURCES = \
 	src/core/error.c src/core/error.h \
 	src/core/surface.c src/core/surface.h \
-	src/core/nurbs-eval.h src/core/nurbs-basis.h src/core/grid.h
+	src/core/nurbs-eval.h src/core/nurbs-basis.h src/core/grid.h \
+	src/core/vec3.h
 
 # File formats, validation, allocation, bbox (owner: io).
 src_core_libtrim_core_la_SOURCES += \

@@ -22,6 +22,7 @@
 #include "core/nurbs-eval.h"
 #include "core/nurbs-basis.h"
 #include "core/surface.h"
+#include "core/vec3.h"
 
 /* Free the surface side of tsurf (and the normals), leaving NULLs. */
 static void
@@ -295,36 +296,16 @@ corner(const REAL *c, REAL w, point_r3 *p)
 	p->x = c[0] / w, p->y = c[1] / w, p->z = c[2] / w;
 }
 
-static void
-sub3(const point_r3 *a, const point_r3 *b, point_r3 *o)
-{
-	o->x = a->x - b->x, o->y = a->y - b->y, o->z = a->z - b->z;
-}
-
-static void
-cross(const point_r3 *a, const point_r3 *b, point_r3 *o)
-{
-	o->x = a->y * b->z - a->z * b->y;
-	o->y = a->z * b->x - a->x * b->z;
-	o->z = a->x * b->y - a->y * b->x;
-}
-
-static REAL
-dot(const point_r3 *a, const point_r3 *b)
-{
-	return a->x * b->x + a->y * b->y + a->z * b->z;
-}
-
 /* Whether m points the way of n (|m x n| <= FLAT_SINE |m| |n|, m . n >
  * 0), n not tiny. */
 static int
 same_way(const point_r3 *m, const point_r3 *n)
 {
 	point_r3 c;
-	REAL mm = dot(m, m), nn = dot(n, n);
-	cross(m, n, &c);
-	return dot(m, n) > 0.0 && nn > 1e-280 &&
-	       dot(&c, &c) <= FLAT_SINE * FLAT_SINE * mm * nn;
+	REAL mm = trim_dot3(m, m), nn = trim_dot3(n, n);
+	trim_cross3(m, n, &c);
+	return trim_dot3(m, n) > 0.0 && nn > 1e-280 &&
+	       trim_dot3(&c, &c) <= FLAT_SINE * FLAT_SINE * mm * nn;
 }
 
 static void
@@ -333,25 +314,27 @@ classify_patch(const struct trim_nurbs_prepared *pr, struct flat_patch *f)
 	const REAL *c00 = f->c00, *c01 = c00 + 4;
 	const REAL *c10 = c00 + 4 * (size_t)pr->ncpv, *c11 = c10 + 4;
 	point_r3 p00, p01, p10, p11, b, c, b1, c1, n[4];
+	REAL f0;
 	int k;
 	f->flat = 0;
 	if (!(c00[3] == c01[3] && c00[3] == c10[3] && c00[3] == c11[3]))
 		return; /* rational: the normal turns */
 	corner(c00, c00[3], &p00), corner(c01, c01[3], &p01);
 	corner(c10, c10[3], &p10), corner(c11, c11[3], &p11);
-	sub3(&p10, &p00, &b);  /* S_s along t = 0, up to the span's scale */
-	sub3(&p11, &p01, &b1); /* along t = 1 */
-	sub3(&p01, &p00, &c);  /* S_t along s = 0 */
-	sub3(&p11, &p10, &c1); /* along s = 1 */
-	cross(&b, &c, &n[0]), cross(&b, &c1, &n[1]);
-	cross(&b1, &c, &n[2]), cross(&b1, &c1, &n[3]);
+	/* S_s along t = 0 and t = 1, S_t along s = 0 and s = 1, each up
+	 * to the span's (positive) scale; n[k]: corners (0,0), (1,0),
+	 * (0,1), (1,1) */
+	trim_sub3(&p10, &p00, &b);
+	trim_sub3(&p11, &p01, &b1);
+	trim_sub3(&p01, &p00, &c);
+	trim_sub3(&p11, &p10, &c1);
+	trim_cross3(&b, &c, &n[0]), trim_cross3(&b, &c1, &n[1]);
+	trim_cross3(&b1, &c, &n[2]), trim_cross3(&b1, &c1, &n[3]);
 	for (k = 1; k < 4; k++)
 		if (!same_way(&n[k], &n[0]))
 			return;
-	{
-		REAL f0 = 1.0 / sqrt(dot(&n[0], &n[0]));
-		f->n.x = n[0].x * f0, f->n.y = n[0].y * f0, f->n.z = n[0].z * f0;
-	}
+	f0 = 1.0 / trim_norm3(&n[0]);
+	f->n.x = n[0].x * f0, f->n.y = n[0].y * f0, f->n.z = n[0].z * f0;
 	f->flat = 1;
 }
 

@@ -21,6 +21,7 @@
 
 #include "core/error.h"
 #include "core/nurbs-eval.h"
+#include "core/vec3.h"
 #include "core/nurbs-basis.h"
 #include "core/search.h"
 
@@ -567,26 +568,6 @@ trim_nurbs_deriv2(const nurbs_surface *nb, REAL s, REAL t, point_r3 d[3][3])
  * Normals
  * =================================================================== */
 
-static REAL
-norm3(const point_r3 *a)
-{
-	return sqrt(a->x * a->x + a->y * a->y + a->z * a->z);
-}
-
-static REAL
-dot3(const point_r3 *a, const point_r3 *b)
-{
-	return a->x * b->x + a->y * b->y + a->z * b->z;
-}
-
-static void
-cross3(const point_r3 *a, const point_r3 *b, point_r3 *o)
-{
-	o->x = a->y * b->z - a->z * b->y;
-	o->y = a->z * b->x - a->x * b->z;
-	o->z = a->x * b->y - a->y * b->x;
-}
-
 static void
 axpy3(point_r3 *o, REAL a, const point_r3 *x, REAL b, const point_r3 *y)
 {
@@ -600,14 +581,14 @@ regular_normal(
     const point_r3 *p, const point_r3 *ds, const point_r3 *dt, point_r3 *n)
 {
 	const REAL tol2 = DEGENERATE_TOL * DEGENERATE_TOL;
-	REAL ls = dot3(ds, ds), lt = dot3(dt, dt), mag, ln, f;
+	REAL ls = trim_dot3(ds, ds), lt = trim_dot3(dt, dt), mag, ln, f;
 	point_r3 c;
 	/* Squared lengths: one square root for the whole test. */
-	mag = dot3(p, p) + ls + lt;
+	mag = trim_dot3(p, p) + ls + lt;
 	if (!(ls > tol2 * mag) || !(lt > tol2 * mag))
 		return 0;
-	cross3(ds, dt, &c);
-	ln = dot3(&c, &c);
+	trim_cross3(ds, dt, &c);
+	ln = trim_dot3(&c, &c);
 	if (!(ln > tol2 * ls * lt) || !isfinite(ln))
 		return 0;
 	f = 1.0 / sqrt(ln);
@@ -627,7 +608,7 @@ trim_nurbs_regular_normal(
 static int
 unit_if_large(const point_r3 *c, REAL scale, point_r3 *n)
 {
-	REAL ln = norm3(c);
+	REAL ln = trim_norm3(c);
 	if (!(ln > DEGENERATE_TOL * scale) || !isfinite(ln))
 		return 0;
 	n->x = c->x / ln;
@@ -651,14 +632,14 @@ limit_normal(const nurbs_surface *nb, REAL s, REAL t, point_r3 *n)
 	trim_nurbs_deriv2(nb, s, t, d);
 	axpy3(&es, a, &d[2][0], b, &d[1][1]);
 	axpy3(&et, a, &d[1][1], b, &d[0][2]);
-	mag = norm3(&d[1][0]) + norm3(&d[0][1]) + norm3(&es) + norm3(&et);
+	mag = trim_norm3(&d[1][0]) + trim_norm3(&d[0][1]) + trim_norm3(&es) + trim_norm3(&et);
 	mag *= mag;
-	cross3(&d[1][0], &et, &c1);
-	cross3(&es, &d[0][1], &c2);
+	trim_cross3(&d[1][0], &et, &c1);
+	trim_cross3(&es, &d[0][1], &c2);
 	c1.x += c2.x, c1.y += c2.y, c1.z += c2.z;
 	if (unit_if_large(&c1, mag, n))
 		return 1;
-	cross3(&es, &et, &c2);
+	trim_cross3(&es, &et, &c2);
 	return unit_if_large(&c2, mag, n);
 }
 
