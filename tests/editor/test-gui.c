@@ -7,8 +7,13 @@
  */
 #include "config.h"
 
+#include <errno.h>
+#include <fcntl.h>
 #include <locale.h>
+#include <poll.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <glib/gstdio.h>
 
@@ -275,6 +280,71 @@ test_exports(void)
 	}
 }
 
+/* Drains a FIFO into a string, on a thread of its own, until its writer
+ * closes it; never waits more than 20 s for data (an export that does
+ * not open the FIFO fails the test, it does not hang it).  Linux: a
+ * FIFO no writer has opened yet reports no hang-up to poll. */
+static gpointer
+drain_fifo(gpointer path)
+{
+	GString *got = g_string_new(NULL);
+	char buf[4096];
+	int fd = g_open(path, O_RDONLY | O_NONBLOCK, 0);
+	struct pollfd p = { fd, POLLIN, 0 };
+	while (fd >= 0 && poll(&p, 1, 20000) > 0) {
+		ssize_t n = read(fd, buf, sizeof buf);
+		if (n > 0)
+			g_string_append_len(got, buf, n);
+		else if (n == 0 || errno != EAGAIN)
+			break; /* the writer closed it */
+	}
+	if (fd >= 0)
+		close(fd);
+	return got;
+}
+
+/* A figure exported through a symbolic link replaces the link's target
+ * and leaves the link; one exported into a FIFO goes through it, and
+ * the FIFO stays one (the rename of the temporary file replaced it). */
+static void
+test_export_link_and_fifo(void)
+{
+	char *target = g_build_filename(tmpdir, "target.png", NULL);
+	char *link = g_build_filename(tmpdir, "link.png", NULL);
+	char *fifo = g_build_filename(tmpdir, "fifo.png", NULL);
+	GError *e = NULL;
+	GStatBuf st;
+	GThread *reader;
+	GString *got;
+
+	g_assert_true(g_file_set_contents(target, "old", -1, NULL));
+	g_assert_cmpint(symlink(target, link), ==, 0);
+	g_assert_true(
+	    dedit_window_export(win, DEDIT_EXPORT_DOMAIN_PNG, link, &e));
+	g_assert_no_error(e);
+	g_assert_cmpint(g_lstat(link, &st), ==, 0);
+	g_assert_true(S_ISLNK(st.st_mode));
+	check_png(target, 600);
+
+	g_assert_cmpint(mkfifo(fifo, 0600), ==, 0);
+	reader = g_thread_new("fifo", drain_fifo, fifo);
+	g_assert_true(
+	    dedit_window_export(win, DEDIT_EXPORT_DOMAIN_SVG, fifo, &e));
+	g_assert_no_error(e);
+	/* the writer closed it: the reader has it all */
+	got = g_thread_join(reader);
+	g_assert_true(g_str_has_prefix(got->str, "<?xml"));
+	g_assert_cmpuint(got->len, >, 1000);
+	g_assert_cmpint(g_lstat(fifo, &st), ==, 0);
+	g_assert_true(S_ISFIFO(st.st_mode));
+	g_string_free(got, TRUE);
+	for (char *p, **l = (char *[]) { target, link, fifo, NULL };
+	     (p = *l); l++) {
+		g_unlink(p);
+		g_free(p);
+	}
+}
+
 static void
 test_malformed(void)
 {
@@ -519,6 +589,7 @@ main(int argc, char **argv)
 	g_test_add_func("/gui/hover", test_hover);
 	g_test_add_func("/gui/modes", test_modes);
 	g_test_add_func("/gui/exports", test_exports);
+	g_test_add_func("/gui/export-link-and-fifo", test_export_link_and_fifo);
 	g_test_add_func("/gui/malformed", test_malformed);
 	g_test_add_func("/gui/fallback", test_fallback);
 	g_test_add_func("/gui/fallback-visual", test_fallback_visual);
