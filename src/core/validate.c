@@ -143,12 +143,33 @@ trim_curve_eval_at(const nurbs_curve *c, REAL u, REAL *x, REAL *y)
 	*y = hw != 0.0 ? hy / hw : 0.0;
 }
 
+/* Whether the knots k[1..deg+1] are one value, and k[ncp+1..nk] too:
+ * the curve then starts at its first control point and ends at its
+ * last. */
+static int
+clamped(const nurbs_curve *c)
+{
+	int i;
+	for (i = 2; i <= c->deg + 1; i++)
+		if (c->knot[i] != c->knot[1])
+			return 0;
+	for (i = c->ncp + 2; i <= c->nk; i++)
+		if (c->knot[i] != c->knot[c->ncp + 1])
+			return 0;
+	return 1;
+}
+
 int
 trim_curve_closed(const nurbs_curve *c, REAL *gap)
 {
 	REAL x0, y0, x1, y1, g;
-	trim_curve_eval_at(c, c->knot[c->deg + 1], &x0, &y0);
-	trim_curve_eval_at(c, c->knot[c->ncp + 1], &x1, &y1);
+	if (clamped(c)) { /* no evaluation: checked before every call */
+		x0 = c->cp[1].x, y0 = c->cp[1].y;
+		x1 = c->cp[c->ncp].x, y1 = c->cp[c->ncp].y;
+	} else {
+		trim_curve_eval_at(c, c->knot[c->deg + 1], &x0, &y0);
+		trim_curve_eval_at(c, c->knot[c->ncp + 1], &x1, &y1);
+	}
 	g = hypot(x1 - x0, y1 - y0);
 	if (gap)
 		*gap = g;
