@@ -196,21 +196,25 @@ bench_trim_match(Trimmed_nurbs_t *tn, REAL target, enum bench_match how,
 	}
 }
 
-/* The best of n runs in a row of run(ctx, p): the first one warms the
- * caches for the others, as a tool's runs in a row would; the total
- * time is added to *spent.  Negative when the tool refuses p. */
+/* The best of a row of runs of run(ctx, p): at least n runs, and more
+ * until they took BENCH_ROW_MS (at most BENCH_ROW_MAX runs).  The first
+ * runs warm the caches and predictors that the other tool's row
+ * cooled; a row of three 25 us runs is not warm yet (its best was 25%
+ * above the steady state), one of 2 ms is.  The total time is added to
+ * *spent.  Negative when the tool refuses p. */
 static double
 best_in_a_row(bench_run_fn run, void *ctx, REAL p, int n, double *spent)
 {
-	double best = HUGE_VAL;
+	double best = HUGE_VAL, row = 0.0;
 	int k;
-	for (k = 0; k < n; k++) {
+	for (k = 0; k < n || (row < BENCH_ROW_MS && k < BENCH_ROW_MAX); k++) {
 		double t = run(ctx, p, NULL, NULL);
 		if (t < 0.0)
 			return -1.0;
 		best = t < best ? t : best;
-		*spent += t;
+		row += t;
 	}
+	*spent += row;
 	return best;
 }
 
@@ -337,8 +341,9 @@ bench_print_legend(const char *other, const char *ladder)
 	       "  parametrization.\n"
 	       "ms: the best of the paired rounds: once both searches are "
 	       "done, the two runs found are timed again in\n"
-	       "  turn, %d in a row each (libtrim, %s, libtrim, ...; the "
-	       "first of a row warms the caches), %d rounds\n"
+	       "  turn, rows of %d runs and %.0f ms at least each (libtrim, "
+	       "%s, libtrim, ...; the first runs of a row\n"
+	       "  warm the caches), %d rounds\n"
 	       "  and more while under %.1f s in all, so that a machine "
 	       "slowing down for a while slows both (a tool\n"
 	       "  alone: best of %d runs);\n"
@@ -351,6 +356,7 @@ bench_print_legend(const char *other, const char *ladder)
 	       "Each run's output is new memory for both tools (libtrim: "
 	       "a new mesh with points and normals; GLU: a soup\n"
 	       "  of positions and normals).\n",
-	       other, ladder, BENCH_PAIR_BATCH, other, BENCH_PAIR_ROUNDS,
+	       other, ladder, BENCH_PAIR_BATCH, BENCH_ROW_MS, other,
+	       BENCH_PAIR_ROUNDS,
 	       BENCH_PAIR_MS / 1000.0, BENCH_RUNS, other);
 }

@@ -27,9 +27,12 @@ extern "C" {
 
 #define BENCH_RUNS 5      /* timed runs; the best one counts */
 /* The paired timing of the two runs found (bench_trim_pair): rounds of
- * this many runs in a row of each tool, at least this many rounds, and
- * more while under this many ms in all. */
+ * a row of each tool's runs (at least BENCH_PAIR_BATCH runs and
+ * BENCH_ROW_MS ms, at most BENCH_ROW_MAX runs), at least
+ * BENCH_PAIR_ROUNDS rounds, and more while under BENCH_PAIR_MS in all. */
 #define BENCH_PAIR_BATCH 3
+#define BENCH_ROW_MS 2.0
+#define BENCH_ROW_MAX 100
 #define BENCH_PAIR_ROUNDS 5
 #define BENCH_PAIR_MS 1500.0
 #define BENCH_PAIR_MAX_ROUNDS 200
@@ -82,7 +85,7 @@ void bench_trim_match(Trimmed_nurbs_t *tn, REAL target, enum bench_match how,
     struct bench_mesh *m, struct bench_run *r);
 /* Time libtrim's run lib (as bench_trim_match found it) and another
  * tool's run other (run and ctx, as its ladder found it) again, in
- * rounds of BENCH_PAIR_BATCH runs in a row of each (libtrim's, the
+ * rounds of a row of runs of each (libtrim's, the
  * other's, libtrim's, ...), and keep each one's best of these rounds
  * only: a machine that slows down for a while then slows both, and
  * their ratio holds where two separate best-of-5 drift apart (by 25%
