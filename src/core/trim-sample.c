@@ -488,18 +488,6 @@ same_point(const point_r2 *p, REAL x, REAL y)
 	       fabs(p->y - y) <= SAME_POINT_TOL;
 }
 
-/* Drop the loop's last points while they are its first one's (a loop
- * is closed whether or not it repeats its start), keeping at least
- * one. */
-static void
-drop_closing_points(struct sampler *s, int first)
-{
-	while (s->npts - first > 1 &&
-	       same_point(&s->pt[first], s->pt[s->npts - 1].x,
-	                  s->pt[s->npts - 1].y))
-		s->npts--;
-}
-
 static int
 push_point(struct sampler *s, REAL x, REAL y)
 {
@@ -871,7 +859,7 @@ sample_segment(struct sampler *s, struct sample *x, const point_r2 *b)
 static int
 sample_polyline(struct sampler *s, const Trimming_curve_t *c)
 {
-	int n = c->num_vertices, i, first = s->npts;
+	int n = c->num_vertices, i;
 	const point_r2 *v = c->vertices;
 	struct sample x;
 	if (n < 1 || !v)
@@ -890,7 +878,6 @@ sample_polyline(struct sampler *s, const Trimming_curve_t *c)
 		if (sample_segment(s, &x, b))
 			return -1;
 	}
-	drop_closing_points(s, first);
 	return 0;
 }
 
@@ -1044,7 +1031,7 @@ static int
 sample_nurbs(struct sampler *s, const nurbs_curve *c)
 {
 	REAL k0, k1, prev;
-	int i, first = s->npts;
+	int i;
 	struct sample x;
 	if (c->deg < 1 || c->ncp <= c->deg || c->nk != c->ncp + c->deg + 1 ||
 	    !c->cp || !c->knot)
@@ -1076,7 +1063,6 @@ sample_nurbs(struct sampler *s, const nurbs_curve *c)
 			return -1;
 		prev = xk;
 	}
-	drop_closing_points(s, first);
 	return 0;
 }
 
@@ -1118,7 +1104,8 @@ is_spike(const point_r2 *a, const point_r2 *b, const point_r2 *c)
  * the point before it turns back in its turn; a spike out and back to
  * one point leaves that point once.  The seam (the last points and the
  * first) comes last, the start moving on as its points go, so that the
- * pass stays linear. */
+ * pass stays linear; there the last points that are the first one go
+ * too (a loop is closed whether or not it repeats its start). */
 static void
 drop_spikes(point_r2 *pt, int *n)
 {
