@@ -632,7 +632,8 @@ limit_normal(const nurbs_surface *nb, REAL s, REAL t, point_r3 *n)
 	trim_nurbs_deriv2(nb, s, t, d);
 	axpy3(&es, a, &d[2][0], b, &d[1][1]);
 	axpy3(&et, a, &d[1][1], b, &d[0][2]);
-	mag = trim_norm3(&d[1][0]) + trim_norm3(&d[0][1]) + trim_norm3(&es) + trim_norm3(&et);
+	mag = trim_norm3(&d[1][0]) + trim_norm3(&d[0][1]) + trim_norm3(&es) +
+	      trim_norm3(&et);
 	mag *= mag;
 	trim_cross3(&d[1][0], &et, &c1);
 	trim_cross3(&es, &d[0][1], &c2);
