@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include <trim/trim-core.h>
+#include <trim/trim-io.h>
 
 #include "core/error.h"
 #include "core/save.h"
@@ -183,4 +184,59 @@ trim_save_atomic(const char *path, trim_save_fn fn, const void *obj)
 	r = fn(s.f, obj);
 	e = trim_save_end(&s, r == 0);
 	return r ? r : e;
+}
+
+/* ------------------------------------------------------------------
+ * The public stream save (trim-io.h): the same begin and end, behind a
+ * handle, so that a caller's own writer (cairo's, libpng's) gets the
+ * rules without knowing struct trim_save.
+ * ---------------------------------------------------------------- */
+
+struct Trim_save_s {
+	struct trim_save s;
+	char *path; /* s.path points here: the caller's string may go */
+};
+
+Trim_save_t *
+Trim_save_open(const char *path, const char *mode)
+{
+	Trim_save_t *h;
+	if (!mode || (strcmp(mode, "w") != 0 && strcmp(mode, "wb") != 0)) {
+		trim_error_set(_TRIM_ERR_GENERIC, "save mode \"%s\": "
+		               "\"w\" or \"wb\" was expected",
+		               mode ? mode : "(null)");
+		return NULL;
+	}
+	if (!(h = calloc(1, sizeof *h)) ||
+	    !(h->path = malloc(strlen(path ? path : "") + 1))) {
+		free(h);
+		trim_error_set(_TRIM_ERR_GENERIC, "out of memory opening "
+		               "\"%s\"", path ? path : "");
+		return NULL;
+	}
+	strcpy(h->path, path ? path : "");
+	if (trim_save_begin(&h->s, path ? h->path : NULL, mode)) {
+		free(h->path);
+		free(h);
+		return NULL;
+	}
+	return h;
+}
+
+FILE *
+Trim_save_stream(const Trim_save_t *save)
+{
+	return save ? save->s.f : NULL;
+}
+
+int
+Trim_save_close(Trim_save_t *save, int ok)
+{
+	int r;
+	if (!save)
+		return trim_error_set(_TRIM_ERR_FWRITE, "no file being saved");
+	r = trim_save_end(&save->s, ok);
+	free(save->path);
+	free(save);
+	return r;
 }

@@ -27,10 +27,6 @@
 #include <trim/trim-core.h>
 #include <trim/trim-ext.h>
 
-/* The one internal header of the tools: the library's atomic save, which
- * the PNG goes through like the library's own files. */
-#include "core/save.h"
-
 static const char *mode_names[] = { "wireframe", "depthcueing", "hiddenline",
 	                            "flat", "gouraud", "phong" };
 
@@ -269,9 +265,9 @@ static int
 write_png(const char *path, const unsigned char *rgba, int w, int h)
 {
 	png_image img;
-	struct trim_save s;
+	Trim_save_t *s = Trim_save_open(path, "wb");
 	int ok;
-	if (trim_save_begin(&s, path, "wb")) {
+	if (!s) {
 		fprintf(stderr, "trim-render: %s\n", Trim_error_msg());
 		return -1;
 	}
@@ -280,11 +276,12 @@ write_png(const char *path, const unsigned char *rgba, int w, int h)
 	img.width = (png_uint_32)w;
 	img.height = (png_uint_32)h;
 	img.format = PNG_FORMAT_RGBA;
-	ok = png_image_write_to_stdio(&img, s.f, 0, rgba, 0, NULL);
+	ok = png_image_write_to_stdio(&img, Trim_save_stream(s), 0, rgba, 0,
+	                              NULL);
 	if (!ok)
 		fprintf(stderr, "trim-render: %s: cannot write: %s\n", path,
 		        img.message[0] ? img.message : strerror(errno));
-	if (trim_save_end(&s, ok)) {
+	if (Trim_save_close(s, ok)) {
 		if (ok)
 			fprintf(stderr, "trim-render: %s\n", Trim_error_msg());
 		return -1;

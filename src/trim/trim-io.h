@@ -101,6 +101,29 @@ TRIM_API int Trim_save_nurbs_file(const char *path,
 TRIM_API int Trim_save_trimmed_nurbs_file(const char *path,
                                           const Trimmed_nurbs_t *tnurbs);
 
+/* Any other file saved by the same rules (an application's figures, a
+ * tool's image): Trim_save_open() gives a stream to write the data into,
+ * Trim_save_stream() that stream, and Trim_save_close() puts the file in
+ * place when ok is nonzero (0, or _TRIM_ERR_FWRITE with the error set)
+ * and drops the temporary file when ok is zero (returning
+ * _TRIM_ERR_FWRITE and leaving the caller's error as it was; a file
+ * written in place keeps what was written).  Trim_save_close() closes
+ * the stream (never fclose() it) and frees the handle, whatever happens.
+ *
+ * The rules, as for the saves above: a regular file, or a name that does
+ * not exist yet, is written under a temporary name beside it, fsync()ed
+ * and renamed over it; through a symbolic link the file it points to is
+ * replaced.  What exists and is neither a regular file nor a directory
+ * (a FIFO, a device such as /dev/null), and any link under /dev or
+ * /proc (/dev/stdout, whatever it was redirected to), is appended to in
+ * place, since a rename would replace the node or the file behind the
+ * descriptor.  mode is "w" or "wb".  Trim_save_open() returns NULL with
+ * the error set (naming the file) when the file cannot be written. */
+typedef struct Trim_save_s Trim_save_t;
+TRIM_API Trim_save_t *Trim_save_open(const char *path, const char *mode);
+TRIM_API FILE *Trim_save_stream(const Trim_save_t *save);
+TRIM_API int Trim_save_close(Trim_save_t *save, int ok);
+
 /* ---------------------------------------------------------------------
  * Checks, copies, construction
  * ------------------------------------------------------------------- */

@@ -11,6 +11,7 @@
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <trim/trim-core.h>
@@ -329,6 +330,92 @@ failed_save_keeps_the_old_file(void)
 	Trim_free_trimmed_nurbs(t);
 }
 
+/* The public stream save: what a caller writes lands atomically
+ * through a symbolic link (the link stays); a save closed with ok = 0
+ * leaves the previous file and no temporary one; a bad mode is named. */
+static void
+stream_save_follows_the_rules(void)
+{
+	char target[4300], link[4300];
+	Trim_save_t *s;
+	struct stat st;
+	char *got;
+	/* scratch() reuses its buffers: keep copies */
+	snprintf(target, sizeof target, "%s", scratch("figure-target.svg"));
+	snprintf(link, sizeof link, "%s", scratch("figure.svg"));
+	fclose(fopen(target, "w"));
+	CHECK(symlink("figure-target.svg", link) == 0);
+	s = Trim_save_open(link, "wb");
+	CHECK(s != NULL && Trim_save_stream(s) != NULL);
+	if (!s)
+		return;
+	fputs("<svg/>\n", Trim_save_stream(s));
+	CHECK_INT(scratch_count(), 3); /* the temporary file beside it */
+	CHECK_INT(Trim_save_close(s, 1), 0);
+	CHECK(lstat(link, &st) == 0 && S_ISLNK(st.st_mode));
+	got = io_slurp(target);
+	CHECK_STR(got ? got : "", "<svg/>\n");
+	free(got);
+	/* A failed writer: the old content stays, nothing lingers. */
+	s = Trim_save_open(link, "w");
+	CHECK(s != NULL);
+	if (s) {
+		fputs("half a fig", Trim_save_stream(s));
+		CHECK_INT(Trim_save_close(s, 0), _TRIM_ERR_FWRITE);
+	}
+	got = io_slurp(target);
+	CHECK_STR(got ? got : "", "<svg/>\n");
+	free(got);
+	CHECK_INT(scratch_count(), 2);
+	CHECK(Trim_save_open(link, "a") == NULL);
+	CHECK_CONTAINS(Trim_error_msg(), "save mode \"a\"");
+	CHECK(Trim_save_open(scratch("no/dir/x.png"), "wb") == NULL);
+	CHECK_CONTAINS(Trim_error_msg(), "no/dir/x.png: cannot create");
+	CHECK_INT(Trim_save_close(NULL, 1), _TRIM_ERR_FWRITE);
+	unlink(link);
+	unlink(target);
+}
+
+/* A FIFO is written in place (a rename would replace the node): the
+ * reader gets the data, and the FIFO is still one. */
+static void
+stream_save_writes_into_a_fifo(void)
+{
+	const char *fifo = scratch("pipe");
+	Trim_save_t *s;
+	struct stat st;
+	char buf[64] = "";
+	FILE *r;
+	pid_t child;
+	CHECK(mkfifo(fifo, 0600) == 0);
+	child = fork();
+	if (child == 0) { /* the writer; the parent reads */
+		s = Trim_save_open(fifo, "wb");
+		if (!s)
+			_exit(2);
+		fputs("through the pipe\n", Trim_save_stream(s));
+		_exit(Trim_save_close(s, 1) == 0 ? 0 : 1);
+	}
+	CHECK(child > 0);
+	if (child <= 0)
+		return;
+	r = fopen(fifo, "r");
+	CHECK(r != NULL);
+	if (r) {
+		CHECK(fgets(buf, sizeof buf, r) != NULL);
+		fclose(r);
+	}
+	CHECK_STR(buf, "through the pipe\n");
+	{
+		int status = -1;
+		CHECK(waitpid(child, &status, 0) == child);
+		CHECK(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+	}
+	CHECK(lstat(fifo, &st) == 0 && S_ISFIFO(st.st_mode));
+	CHECK_INT(scratch_count(), 1);
+	unlink(fifo);
+}
+
 /* Copies are deep and equal; a new trimmed surface has the whole
  * square active. */
 static void
@@ -375,6 +462,8 @@ main(void)
 	TL_RUN(save_over_a_directory_keeps_it);
 	TL_RUN(save_through_a_symlink);
 	TL_RUN(failed_save_keeps_the_old_file);
+	TL_RUN(stream_save_follows_the_rules);
+	TL_RUN(stream_save_writes_into_a_fifo);
 	TL_RUN(copy_and_new_from);
 	rmdir(scratch_dir());
 	return tl_done();
