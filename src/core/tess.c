@@ -378,10 +378,15 @@ tessellate(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
 	if (!nurbs || !par)
 		return trim_error_set(_TRIM_ERR_GENERIC,
 		                      "no surface or no parameters");
-	if ((rc = trim_nurbs_check(nurbs)) != 0)
+	/* The surface and the tree a program built get the reader's rules
+	 * (validate.c), so that a bad knot or point is named, not met later
+	 * as a grid failure.  They are stricter than the evaluator's
+	 * (trim_nurbs_check): a knot of full multiplicity inside the range
+	 * evaluates, but makes a surface of pieces that need not meet, and
+	 * the deviation bound would not see the gap between them. */
+	if ((rc = trim_nurbs_validate(nurbs, _TRIM_ERR_GENERIC)) != 0 ||
+	    (rc = trim_nurbs_check(nurbs)) != 0)
 		return rc;
-	/* A tree a program built gets the reader's rules too, so that a
-	 * bad knot or point is named, not met later as a grid failure. */
 	if (tree && (rc = trim_tree_validate(tree, _TRIM_ERR_GENERIC)) != 0)
 		return rc;
 	if (!(bt = trim_bounds_shared(nurbs))) {

@@ -66,7 +66,9 @@ TRIM_API void Trim_get_params(Trim_par_t *par, Sub_type_t *sub, int *nu,
  * (Trim_delete_surface()), and holds the domain points, segments and
  * polygons, the grid used and the parameters; its surface.* arrays are
  * NULL until Trim_new_surface().  Errors: _TRIM_ERR_SRT, _TRIM_ERR_CRT,
- * _TRIM_ERR_GRID, _TRIM_ERR_GENERIC (bad argument, out of memory). */
+ * _TRIM_ERR_GRID, _TRIM_ERR_GENERIC (bad argument, out of memory, or a
+ * surface or tree the readers would refuse: the message names the knot,
+ * point or curve, as Trim_check_trimmed_nurbs() does). */
 TRIM_API int Trim_nurbs_triangulation(nurbs_surface *nurbs, Trim_par_t *par,
                                       Trimmed_surface_t **tsurf);
 TRIM_API int Trim_triangulation(Trimmed_nurbs_t *tnurbs, Trim_par_t *par,

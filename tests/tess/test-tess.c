@@ -1480,6 +1480,37 @@ tess_bad_tree_values(void)
 	ts_free(s);
 }
 
+/* A surface a program built is held to the reader's rules too: a knot
+ * of full multiplicity inside its range (a surface of two pieces that
+ * need not meet, whose gap no deviation bound sees) is refused by both
+ * tessellations, naming the knot, though the evaluator still takes it. */
+static void
+tess_surface_of_two_pieces_refused(void)
+{
+	nurbs_surface *s = height(3, 8, 0.1);
+	Trimmed_surface_t *ts = NULL;
+	Trimmed_nurbs_t tn;
+	Trim_par_t par;
+	point_r3 p;
+	int i;
+	for (i = 5; i <= 8; i++)
+		s->ku[i] = 0.5; /* 0.5 four times, degree 3 */
+	Trim_set_params(_TRIM_ADAPTIVE, 0, 0, 0.01, 0.05, &par);
+	CHECK_INT(Trim_nurbs_triangulation(s, &par, &ts), _TRIM_ERR_GENERIC);
+	CHECK(ts == NULL);
+	CHECK_CONTAINS(Trim_error_msg(), "knots in u: knot 8 (0.5) is "
+	                                 "repeated 4 times inside");
+	tn.nurbs = s;
+	tn.tree.holes = TRUE;
+	tn.tree.ncurves = 0;
+	tn.tree.curves = NULL;
+	CHECK_INT(Trim_triangulation(&tn, &par, &ts), _TRIM_ERR_GENERIC);
+	CHECK(ts == NULL);
+	Trim_nurbs_eval(s, 0.25, 0.5, &p, NULL, NULL);
+	CHECK(isfinite(p.x) && isfinite(p.y) && isfinite(p.z));
+	ts_free(s);
+}
+
 int
 main(void)
 {
@@ -1515,5 +1546,6 @@ main(void)
 	TL_RUN(tess_grid_memo);
 	TL_RUN(tess_bad_arguments);
 	TL_RUN(tess_bad_tree_values);
+	TL_RUN(tess_surface_of_two_pieces_refused);
 	return tl_done();
 }
