@@ -964,14 +964,20 @@ col_stride(int p)
 	return 2 * (p + 1) + 2;
 }
 
-/* The column cache for degree p in u (none above TRIM_NURBS_COL_DEGREE)
+static int
+col_served(int p)
+{
+	return p >= TRIM_NURBS_COL_MIN_DEGREE && p <= TRIM_NURBS_COL_DEGREE;
+}
+
+/* The column cache for degree p in u (none unless col_served(p))
  * in place at col, every slot empty.  Returns the REALs it took. */
 static size_t
 col_place(struct trim_nurbs_prepared *pr, int p, REAL *col)
 {
 	size_t e = (size_t)col_stride(p);
 	int i;
-	if (p > TRIM_NURBS_COL_DEGREE)
+	if (!col_served(p))
 		return 0;
 	pr->col = col;
 	for (i = 0; i < TRIM_NURBS_COL_ENTRIES; i++)
@@ -996,7 +1002,7 @@ prepare_size(const nurbs_surface *nb)
 	size_t ncp = (size_t)nb->ncpu * (size_t)nb->ncpv;
 	size_t gen = ((size_t)nb->ncpu * sizeof(unsigned) + sizeof(REAL) - 1) /
 	             sizeof(REAL);
-	size_t col = nb->degu <= TRIM_NURBS_COL_DEGREE
+	size_t col = col_served(nb->degu)
 	                 ? TRIM_NURBS_COL_ENTRIES * (size_t)col_stride(nb->degu)
 	                 : 0;
 	return (size_t)nb->nku + (size_t)nb->nkv + 4 * ncp +

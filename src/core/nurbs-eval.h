@@ -174,15 +174,21 @@ struct trim_nurbs_prepared {
 	REAL nv[TRIM_NURBS_MAX_DEGREE + 1]; /* v basis at row_t */
 	REAL dnv[TRIM_NURBS_MAX_DEGREE + 1]; /* and its derivative */
 	/* Column cache: the u basis (and its derivative) of the last s
-	 * values seen, direct-mapped by the bits of s, for degrees up to
-	 * TRIM_NURBS_COL_DEGREE (else NULL): the points of a grid share
-	 * their s with the points of the other rows.  Entry e holds s,
-	 * then the span as a REAL, then p + 1 values N and p + 1 dN. */
+	 * values seen, direct-mapped by the bits of s, for degrees from
+	 * TRIM_NURBS_COL_MIN_DEGREE to TRIM_NURBS_COL_DEGREE (else NULL):
+	 * the points of a grid share their s with the points of the other
+	 * rows.  Entry e holds s, then the span as a REAL, then p + 1
+	 * values N and p + 1 dN. */
 	REAL *col;
 };
 
-/* Entries of the column cache, and the highest degree it serves. */
+/* Entries of the column cache, and the degrees it serves: not 1, whose
+ * basis (two weights) costs less than a look-up, and whose surfaces are
+ * mostly mapped without the prepared evaluator's rows (mapping.c's
+ * bilinear path), so that a cache of 12 kB would be set up for nothing
+ * on every call. */
 #define TRIM_NURBS_COL_ENTRIES 256
+#define TRIM_NURBS_COL_MIN_DEGREE 2
 #define TRIM_NURBS_COL_DEGREE 8
 
 /* Prepare pr for nurbs.  Returns 0, or an error code (error set) when the
