@@ -315,6 +315,40 @@ bench_print_row(const char *name, REAL rel, REAL diag, const char *tool,
 }
 
 void
+bench_tally_add(struct bench_tally *t, const char *name, REAL rel,
+                const struct bench_run *ref, const struct bench_run *r)
+{
+	double ratio;
+	t->cases++;
+	if (!ref->found || !r->found || r->ms <= 0.0)
+		return;
+	ratio = ref->ms / r->ms;
+	t->compared++;
+	t->met += ratio <= t->goal;
+	if (t->compared == 1 || ratio > t->worst) {
+		t->worst = ratio;
+		snprintf(t->worst_case, sizeof t->worst_case, "%s %.0e", name,
+		         rel);
+	}
+}
+
+void
+bench_tally_print(struct bench_tally *t, const char *other)
+{
+	printf("goal (ratio <= %g) met in %d of the %d cases both tools "
+	       "could run", t->goal, t->met, t->compared);
+	if (t->compared)
+		printf("; worst ratio %.3f (%s)", t->worst, t->worst_case);
+	if (t->cases > t->compared)
+		printf("; %d cases where %s or libtrim found no run",
+		       t->cases - t->compared, other);
+	printf("\n");
+	t->cases = t->compared = t->met = 0;
+	t->worst = 0.0;
+	t->worst_case[0] = '\0';
+}
+
+void
 bench_print_legend(const char *other, const char *ladder)
 {
 	printf("target: the deviation both tools must meet; it, the "

@@ -110,6 +110,19 @@ void bench_print_row(const char *name, REAL rel, REAL diag, const char *tool,
 /* other: the tool's name; ladder: how its parameter is searched. */
 void bench_print_legend(const char *other, const char *ladder);
 
+/* The goal of a table: libtrim's time over the other tool's at most
+ * goal.  bench_tally_add() counts a case (ref: libtrim's run, r: the
+ * other's); bench_tally_print() prints the count and the worst case,
+ * and starts a new table. */
+struct bench_tally {
+	double goal, worst;
+	int cases, compared, met;
+	char worst_case[48];
+};
+void bench_tally_add(struct bench_tally *t, const char *name, REAL rel,
+    const struct bench_run *ref, const struct bench_run *r);
+void bench_tally_print(struct bench_tally *t, const char *other);
+
 #ifdef __cplusplus
 }
 #endif

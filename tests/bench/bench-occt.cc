@@ -338,7 +338,8 @@ occt_run(void *ctx, REAL defl, bench_mesh *m, int *ntri)
 }
 
 void
-bench_file(const char *name, REAL rel, bench_match how, bench_mesh *m)
+bench_file(const char *name, REAL rel, bench_match how, bench_mesh *m,
+           bench_tally *tally)
 {
 	Trimmed_nurbs_t *tn = NULL;
 	if (bench_read(name, &tn))
@@ -364,6 +365,7 @@ bench_file(const char *name, REAL rel, bench_match how, bench_mesh *m)
 	bench_trim_pair(tn, &lib, occt_run, &c, &occt);
 	bench_print_row(name, rel, diag, "libtrim", "crt", &lib, NULL);
 	bench_print_row(NULL, rel, diag, "occt", "defl", &occt, &lib);
+	bench_tally_add(tally, name, rel, &lib, &occt);
 	if (!ok)
 		std::printf("  (%s: BRepCheck_Analyzer finds the faces "
 		            "invalid)\n", name);
@@ -385,13 +387,16 @@ main()
 		                        "islands.tree", "nurbs-trim.tree" };
 	static const REAL rels[] = { 1e-2, 1e-3, 1e-4 };
 	bench_mesh m;
+	/* the goal: 50x faster than BRepMesh */
+	bench_tally tally = { 0.02, 0.0, 0, 0, 0, "" };
 	bench_mesh_init(&m);
 	for (bench_match h : { BENCH_MATCH_UV, BENCH_MATCH_GEOM }) {
 		bench_print_header("OpenCASCADE BRepMesh_IncrementalMesh "
 		                   "(angular deflection 0.5, one thread)", h);
 		for (const char *f : files)
 			for (REAL rel : rels)
-				bench_file(f, rel, h, &m);
+				bench_file(f, rel, h, &m, &tally);
+		bench_tally_print(&tally, "OCCT");
 	}
 	bench_print_legend("OCCT", "deflection = target x 16, 8, 4, ...");
 	std::printf("the issue's goal is libtrim 50x faster than BRepMesh: "

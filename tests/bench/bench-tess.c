@@ -377,7 +377,7 @@ glu_once(void *ctx, REAL tol, struct bench_mesh *m, int *ntri)
 
 static void
 bench_file(const char *name, REAL rel, enum bench_match how,
-           struct bench_mesh *m)
+           struct bench_mesh *m, struct bench_tally *tally)
 {
 	Trimmed_nurbs_t *tn = NULL;
 	struct bench_run lib, glu;
@@ -398,6 +398,7 @@ bench_file(const char *name, REAL rel, enum bench_match how,
 	glu_input_free(&c.in);
 	bench_print_row(name, rel, diag, "libtrim", "crt", &lib, NULL);
 	bench_print_row(NULL, rel, diag, "glu", "tol", &glu, &lib);
+	bench_tally_add(tally, name, rel, &lib, &glu);
 	fflush(stdout);
 	Trim_free_trimmed_nurbs(tn);
 }
@@ -433,6 +434,8 @@ main(void)
 		                       "islands.tree", "nurbs-trim.tree" };
 	static const REAL rels[] = { 1e-2, 1e-3, 1e-4 };
 	struct bench_mesh m;
+	/* the goal: at least as fast as GLU */
+	struct bench_tally tally = { 1.0, 0.0, 0, 0, 0, "" };
 	size_t f, k;
 	int h;
 	bench_mesh_init(&m);
@@ -443,7 +446,8 @@ main(void)
 		for (f = 0; f < sizeof files / sizeof files[0]; f++)
 			for (k = 0; k < sizeof rels / sizeof rels[0]; k++)
 				bench_file(files[f], rels[k],
-				           (enum bench_match)h, &m);
+				           (enum bench_match)h, &m, &tally);
+		bench_tally_print(&tally, "GLU");
 	}
 	bench_print_legend("GLU", "tolerance = target x 16, 8, 4, ...");
 	bench_50k("baseline.tree");
