@@ -192,7 +192,7 @@ trim_save_atomic(const char *path, trim_save_fn fn, const void *obj)
  * rules without knowing struct trim_save.
  * ---------------------------------------------------------------- */
 
-struct Trim_save_s {
+struct Trim_save {
 	struct trim_save s;
 	char *path; /* s.path points here: the caller's string may go */
 };
@@ -211,7 +211,7 @@ Trim_save_open(const char *path, const char *mode)
 	    !(h->path = malloc(strlen(path ? path : "") + 1))) {
 		free(h);
 		trim_error_set(_TRIM_ERR_GENERIC, "out of memory opening "
-		               "\"%s\"", path ? path : "");
+		               "%s", path ? path : "(no file name)");
 		return NULL;
 	}
 	strcpy(h->path, path ? path : "");
@@ -233,8 +233,10 @@ int
 Trim_save_close(Trim_save_t *save, int ok)
 {
 	int r;
-	if (!save)
-		return trim_error_set(_TRIM_ERR_FWRITE, "no file being saved");
+	if (!save) /* a failed open: its error stays, as ok = 0 wants */
+		return ok ? trim_error_set(_TRIM_ERR_FWRITE, "no file being "
+		                           "saved (Trim_save_open failed)")
+		          : _TRIM_ERR_FWRITE;
 	r = trim_save_end(&save->s, ok);
 	free(save->path);
 	free(save);

@@ -68,14 +68,23 @@ cairo_ok(cairo_status_t st, const char *path, GError **error)
 }
 
 /* Figures are saved by the library's rules (Trim_save_open): a failed
- * export never leaves half a file where a good one was, a symbolic link
- * keeps being one, and a FIFO or a device is written in place.  cairo
- * writes into the save's stream. */
+ * export never leaves half a file where a good one was, and a symbolic
+ * link keeps being one.  A FIFO or a device is written in place, as
+ * cairo draws: a failure there leaves what was already sent (a pipe
+ * cannot take it back).  cairo writes into the save's stream. */
 static cairo_status_t
 write_stream(void *closure, const unsigned char *data, unsigned int len)
 {
 	return fwrite(data, 1, len, closure) == len ? CAIRO_STATUS_SUCCESS
 	                                             : CAIRO_STATUS_WRITE_ERROR;
+}
+
+/* The library's error (which names the file) as the export's. */
+static void
+save_failed(GError **error)
+{
+	g_set_error(error, DEDIT_ERROR, Trim_error_number(),
+	    _("Cannot save the figure: %s"), Trim_error_msg());
 }
 
 static Trim_save_t *
@@ -84,8 +93,7 @@ export_open(const char *path, GError **error)
 	Trim_save_t *save = Trim_save_open(path, "wb");
 
 	if (!save)
-		g_set_error(error, DEDIT_ERROR, _TRIM_ERR_FWRITE, "%s",
-		    Trim_error_msg());
+		save_failed(error);
 	return save;
 }
 
@@ -97,8 +105,7 @@ export_close(Trim_save_t *save, gboolean ok, GError **error)
 	if (Trim_save_close(save, ok) == 0)
 		return TRUE;
 	if (ok)
-		g_set_error(error, DEDIT_ERROR, _TRIM_ERR_FWRITE, "%s",
-		    Trim_error_msg());
+		save_failed(error);
 	return FALSE;
 }
 

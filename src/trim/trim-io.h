@@ -118,8 +118,12 @@ TRIM_API int Trim_save_trimmed_nurbs_file(const char *path,
  * /proc (/dev/stdout, whatever it was redirected to), is appended to in
  * place, since a rename would replace the node or the file behind the
  * descriptor.  mode is "w" or "wb".  Trim_save_open() returns NULL with
- * the error set (naming the file) when the file cannot be written. */
-typedef struct Trim_save_s Trim_save_t;
+ * the error set: _TRIM_ERR_FWRITE naming the file when it cannot be
+ * written, _TRIM_ERR_GENERIC for another mode or when out of memory.
+ * Trim_save_close(NULL, ok) returns _TRIM_ERR_FWRITE (and sets the error
+ * only when ok is nonzero), so that a failed open needs no test before
+ * the close. */
+typedef struct Trim_save Trim_save_t;
 TRIM_API Trim_save_t *Trim_save_open(const char *path, const char *mode);
 TRIM_API FILE *Trim_save_stream(const Trim_save_t *save);
 TRIM_API int Trim_save_close(Trim_save_t *save, int ok);

@@ -342,8 +342,10 @@ bench_file(const char *name, REAL rel, bench_match how, bench_mesh *m,
            bench_tally *tally)
 {
 	Trimmed_nurbs_t *tn = NULL;
-	if (bench_read(name, &tn))
+	if (bench_read(name, &tn)) {
+		tally->cases++; /* a case with no run */
 		return;
+	}
 	builder b;
 	bool ok;
 	try {
@@ -352,6 +354,7 @@ bench_file(const char *name, REAL rel, bench_match how, bench_mesh *m,
 		std::printf("%-16s OCCT cannot build the faces: %s\n", name,
 		            e.GetMessageString());
 		Trim_free_trimmed_nurbs(tn);
+		tally->cases++;
 		return;
 	}
 	REAL diag = bench_diagonal(tn->nurbs), target = rel * diag;
@@ -388,7 +391,8 @@ main()
 	static const REAL rels[] = { 1e-2, 1e-3, 1e-4 };
 	bench_mesh m;
 	/* the goal: 50x faster than BRepMesh */
-	bench_tally tally = { 0.02, 0.0, 0, 0, 0, "" };
+	bench_tally tally{};
+	tally.goal = 0.02;
 	bench_mesh_init(&m);
 	for (bench_match h : { BENCH_MATCH_UV, BENCH_MATCH_GEOM }) {
 		bench_print_header("OpenCASCADE BRepMesh_IncrementalMesh "

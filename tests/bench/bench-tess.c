@@ -383,8 +383,10 @@ bench_file(const char *name, REAL rel, enum bench_match how,
 	struct bench_run lib, glu;
 	struct glu_ctx c;
 	REAL target, diag;
-	if (bench_read(name, &tn))
+	if (bench_read(name, &tn)) {
+		tally->cases++; /* a case with no run */
 		return;
+	}
 	diag = bench_diagonal(tn->nurbs);
 	target = rel * diag;
 	bench_trim_match(tn, target, how, m, &lib);
@@ -435,7 +437,7 @@ main(void)
 	static const REAL rels[] = { 1e-2, 1e-3, 1e-4 };
 	struct bench_mesh m;
 	/* the goal: at least as fast as GLU */
-	struct bench_tally tally = { 1.0, 0.0, 0, 0, 0, "" };
+	struct bench_tally tally = { .goal = 1.0 };
 	size_t f, k;
 	int h;
 	bench_mesh_init(&m);

@@ -7,7 +7,9 @@
 
 #include <dirent.h>
 #include <errno.h>
+#include <fcntl.h>
 #include <math.h>
+#include <poll.h>
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
@@ -376,6 +378,25 @@ stream_save_follows_the_rules(void)
 	unlink(target);
 }
 
+/* Read the FIFO open at fd until its writer closes it; never waits
+ * more than 20 s for data, so that a save that renamed a file over
+ * the FIFO fails the test instead of hanging it. */
+static size_t
+drain(int fd, char *buf, size_t cap)
+{
+	struct pollfd p = { fd, POLLIN, 0 };
+	size_t got = 0;
+	while (got + 1 < cap && poll(&p, 1, 20000) > 0) {
+		ssize_t n = read(fd, buf + got, cap - 1 - got);
+		if (n > 0)
+			got += (size_t)n;
+		else if (n == 0 || errno != EAGAIN)
+			break; /* the writer closed it */
+	}
+	buf[got] = '\0';
+	return got;
+}
+
 /* A FIFO is written in place (a rename would replace the node): the
  * reader gets the data, and the FIFO is still one. */
 static void
@@ -384,12 +405,18 @@ stream_save_writes_into_a_fifo(void)
 	const char *fifo = scratch("pipe");
 	Trim_save_t *s;
 	struct stat st;
-	char buf[64] = "";
-	FILE *r;
+	char buf[64];
+	int fd, status = -1;
 	pid_t child;
 	CHECK(mkfifo(fifo, 0600) == 0);
+	/* The read end first, so that the writer's open does not wait. */
+	fd = open(fifo, O_RDONLY | O_NONBLOCK);
+	CHECK(fd >= 0);
+	if (fd < 0)
+		return;
 	child = fork();
-	if (child == 0) { /* the writer; the parent reads */
+	if (child == 0) { /* the writer */
+		alarm(30);
 		s = Trim_save_open(fifo, "wb");
 		if (!s)
 			_exit(2);
@@ -397,20 +424,13 @@ stream_save_writes_into_a_fifo(void)
 		_exit(Trim_save_close(s, 1) == 0 ? 0 : 1);
 	}
 	CHECK(child > 0);
-	if (child <= 0)
-		return;
-	r = fopen(fifo, "r");
-	CHECK(r != NULL);
-	if (r) {
-		CHECK(fgets(buf, sizeof buf, r) != NULL);
-		fclose(r);
-	}
-	CHECK_STR(buf, "through the pipe\n");
-	{
-		int status = -1;
+	if (child > 0) {
+		drain(fd, buf, sizeof buf);
+		CHECK_STR(buf, "through the pipe\n");
 		CHECK(waitpid(child, &status, 0) == child);
 		CHECK(WIFEXITED(status) && WEXITSTATUS(status) == 0);
 	}
+	close(fd);
 	CHECK(lstat(fifo, &st) == 0 && S_ISFIFO(st.st_mode));
 	CHECK_INT(scratch_count(), 1);
 	unlink(fifo);
