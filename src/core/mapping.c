@@ -123,29 +123,24 @@ row_order(const Trimmed_surface_t *ts)
  * own) gain nothing from the prepared evaluator's row cache, which
  * would contract the row for them alone; they are evaluated directly
  * from the prepared knots and homogeneous points, two coordinates per
- * operation (GCC vector extensions: SSE2 on x86-64, plain pairs
- * elsewhere), with knot-span hints (trim points come along their
- * loops).  Rows keep the prepared evaluator.
+ * operation (trim_pair, vec3.h), with knot-span hints (trim points come
+ * along their loops).  Rows keep the prepared evaluator.
  * ---------------------------------------------------------------- */
 
 #define MAPD TRIM_NURBS_MAX_DEGREE
-
-/* Two doubles; may_alias and aligned(8) so that it can load pairs of
- * the homogeneous points in place. */
-typedef double pair
-    __attribute__((vector_size(16), aligned(8), may_alias));
 
 /* Homogeneous point and partials at (s, t) for degrees p, q (inlined so
  * that constant degrees unroll): h[0] = (x, y), h[1] = (z, w) of the
  * point, hs and ht of its partials. */
 static inline __attribute__((always_inline)) void
 direct_sum(const struct trim_nurbs_prepared *pr, int p, int q, REAL s,
-           REAL t, int hint[2], pair h[2], pair hs[2], pair ht[2])
+           REAL t, int hint[2], trim_pair h[2], trim_pair hs[2],
+           trim_pair ht[2])
 {
 	REAL nu[MAPD + 1], dnu[MAPD + 1], nv[MAPD + 1], dnv[MAPD + 1];
 	int ku = trim_nurbs_span_hint(pr->ku, p, pr->ncpu - 1, s, &hint[0]);
 	int kv = trim_nurbs_span_hint(pr->kv, q, pr->ncpv - 1, t, &hint[1]);
-	const pair zero = { 0.0, 0.0 };
+	const trim_pair zero = { 0.0, 0.0 };
 	int i, j;
 	if (p == q) { /* both bases at once, in pairs */
 		trim_basis_pair B[MAPD + 1], dB[MAPD + 1];
@@ -164,16 +159,16 @@ direct_sum(const struct trim_nurbs_prepared *pr, int p, int q, REAL s,
 		const REAL *c = pr->hw + 4 * ((size_t)(ku - p + i) *
 		                              (size_t)pr->ncpv +
 		                              (size_t)(kv - q));
-		pair a0 = zero, a1 = zero, d0 = zero, d1 = zero, n, dn;
+		trim_pair a0 = zero, a1 = zero, d0 = zero, d1 = zero, n, dn;
 #pragma GCC unroll 8
 		for (j = 0; j <= q; j++, c += 4) {
-			pair c0 = *(const pair *)c, c1 = *(const pair *)(c + 2);
-			pair vn = { nv[j], nv[j] }, vd = { dnv[j], dnv[j] };
+			trim_pair c0 = *(const trim_pair *)c, c1 = *(const trim_pair *)(c + 2);
+			trim_pair vn = { nv[j], nv[j] }, vd = { dnv[j], dnv[j] };
 			a0 += vn * c0, a1 += vn * c1;
 			d0 += vd * c0, d1 += vd * c1;
 		}
-		n = (pair){ nu[i], nu[i] };
-		dn = (pair){ dnu[i], dnu[i] };
+		n = (trim_pair){ nu[i], nu[i] };
+		dn = (trim_pair){ dnu[i], dnu[i] };
 		h[0] += n * a0, h[1] += n * a1;
 		hs[0] += dn * a0, hs[1] += dn * a1;
 		ht[0] += n * d0, ht[1] += n * d1;
@@ -184,8 +179,8 @@ direct_sum(const struct trim_nurbs_prepared *pr, int p, int q, REAL s,
  * degenerate there (the caller then asks the library's normal, with
  * its fallbacks). */
 static int
-direct_normal(const pair h[2], const pair hs[2], const pair ht[2],
-              point_r3 *p, point_r3 *n)
+direct_normal(const trim_pair h[2], const trim_pair hs[2],
+              const trim_pair ht[2], point_r3 *p, point_r3 *n)
 {
 	REAL iw = 1.0 / h[1][1];
 	point_r3 ds, dt;
@@ -206,7 +201,7 @@ static void
 map_direct(struct trim_nurbs_prepared *pr, REAL s, REAL t, int hint[2],
            point_r3 *p, point_r3 *n)
 {
-	pair h[2], hs[2], ht[2];
+	trim_pair h[2], hs[2], ht[2];
 	s = trim_clamp_unit(s);
 	t = trim_clamp_unit(t);
 	if (pr->p == 3 && pr->q == 3)
@@ -244,8 +239,8 @@ bilinear_span(const struct trim_nurbs_prepared *pr, REAL s, REAL t,
  * partials only when hs. */
 static inline void
 bilinear_sum(const struct trim_nurbs_prepared *pr, REAL s, REAL t,
-             const int hint[2], const REAL *c00, pair h[2], pair hs[2],
-             pair ht[2])
+             const int hint[2], const REAL *c00, trim_pair h[2],
+             trim_pair hs[2], trim_pair ht[2])
 {
 	int ku = hint[0], kv = hint[1];
 	/* inv_fill's one reciprocal a span at degree 1: 1 / (U[k+1] - U[k]) */
@@ -253,15 +248,15 @@ bilinear_sum(const struct trim_nurbs_prepared *pr, REAL s, REAL t,
 	REAL a1 = (s - pr->ku[ku]) * iu, a0 = (pr->ku[ku + 1] - s) * iu;
 	REAL b1 = (t - pr->kv[kv]) * iv, b0 = (pr->kv[kv + 1] - t) * iv;
 	const REAL *c10 = c00 + 4 * (size_t)pr->ncpv;
-	pair A0 = { a0, a0 }, A1 = { a1, a1 }, B0 = { b0, b0 },
+	trim_pair A0 = { a0, a0 }, A1 = { a1, a1 }, B0 = { b0, b0 },
 	     B1 = { b1, b1 }, IU = { iu, iu }, IV = { iv, iv };
 	int d;
 	for (d = 0; d < 2; d++) {
-		pair p00 = *(const pair *)(c00 + 2 * d);
-		pair p01 = *(const pair *)(c00 + 4 + 2 * d);
-		pair p10 = *(const pair *)(c10 + 2 * d);
-		pair p11 = *(const pair *)(c10 + 4 + 2 * d);
-		pair r0 = B0 * p00 + B1 * p01, r1 = B0 * p10 + B1 * p11;
+		trim_pair p00 = *(const trim_pair *)(c00 + 2 * d);
+		trim_pair p01 = *(const trim_pair *)(c00 + 4 + 2 * d);
+		trim_pair p10 = *(const trim_pair *)(c10 + 2 * d);
+		trim_pair p11 = *(const trim_pair *)(c10 + 4 + 2 * d);
+		trim_pair r0 = B0 * p00 + B1 * p01, r1 = B0 * p10 + B1 * p11;
 		h[d] = A0 * r0 + A1 * r1;
 		if (hs) {
 			hs[d] = (r1 - r0) * IU;
@@ -366,7 +361,7 @@ map_bilinear(struct trim_nurbs_prepared *pr, Trimmed_surface_t *ts,
 		const struct flat_patch *f =
 		        normal ? patch_of(pr, slot, c00) : NULL;
 		point_r3 *p = &ts->surface.pt[k];
-		pair h[2], hs[2], ht[2];
+		trim_pair h[2], hs[2], ht[2];
 		if (!normal || f->flat) {
 			bilinear_sum(pr, s, t, hint, c00, h, NULL, NULL);
 			direct_normal(h, NULL, NULL, p, NULL);

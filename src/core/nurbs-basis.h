@@ -58,7 +58,9 @@ trim_nurbs_basis(const REAL *U, int p, int k, REAL u, REAL *N, REAL *dN)
 /* trim_nurbs_basis for two directions of the same degree p at once:
  * lane 0 the basis of u in span ku of knots U, lane 1 that of v in span
  * kv of V, each lane with the scalar function's operations (so the same
- * values) and half its instructions.  N[r][0], N[r][1] (and dN). */
+ * values) and half its instructions.  N[r][0], N[r][1] (and dN).  Its
+ * own type, not vec3.h's trim_pair: these live in registers and local
+ * arrays, which keep their natural alignment of 16. */
 typedef double trim_basis_pair __attribute__((vector_size(16)));
 
 /* right[1..p] and left[1..p] are all set before they are read (steps

@@ -391,22 +391,16 @@ trim_nurbs_deriv1(const nurbs_surface *nb, REAL s, REAL t, point_r3 *p,
 		*p = pt;
 }
 
-/* Two doubles, for sums done two coordinates at a time (GCC vector
- * extensions: SSE2 on x86-64, plain pairs elsewhere); may_alias and
- * aligned(8) so that it loads pairs of control point coordinates in
- * place.  Each lane does the operations of the scalar code. */
-typedef double pair2 __attribute__((vector_size(16), aligned(8), may_alias));
-
 /* The point at the located l, for degrees p, q: always inlined, so the
  * common degrees get loops the compiler unrolls (the same operations in
- * the same order as for any degree).  Sums in pairs (x, y) and (z, w):
- * w's term is b times 1, which is b. */
+ * the same order as for any degree).  Sums in pairs (trim_pair of
+ * vec3.h) (x, y) and (z, w): w's term is b times 1, which is b. */
 static inline __attribute__((always_inline)) void
 point_at(const nurbs_surface *nb, int p, int q, const struct locus *l,
     point_r3 *o)
 {
 	REAL nu[MAXD + 1], nv[MAXD + 1];
-	pair2 a01 = { 0.0, 0.0 }, a23 = { 0.0, 0.0 };
+	trim_pair a01 = { 0.0, 0.0 }, a23 = { 0.0, 0.0 };
 	int i, j;
 	if (p == q) { /* both bases at once, in pairs */
 		trim_basis_pair B[MAXD + 1];
@@ -422,15 +416,15 @@ point_at(const nurbs_surface *nb, int p, int q, const struct locus *l,
 	for (i = 0; i <= p; i++) {
 		const point_r4 *row
 		    = nb->cp + (l->ku - p + i) * nb->ncpv + (l->kv - q) + 1;
-		pair2 r01 = { 0.0, 0.0 }, r23 = { 0.0, 0.0 }, n;
+		trim_pair r01 = { 0.0, 0.0 }, r23 = { 0.0, 0.0 }, n;
 #pragma GCC unroll 8
 		for (j = 0; j <= q; j++) {
 			REAL b = nv[j] * row[j].w;
-			pair2 bb = { b, b }, z1 = { row[j].z, 1.0 };
-			r01 += bb * *(const pair2 *)&row[j].x;
+			trim_pair bb = { b, b }, z1 = { row[j].z, 1.0 };
+			r01 += bb * *(const trim_pair *)&row[j].x;
 			r23 += bb * z1;
 		}
-		n = (pair2){ nu[i], nu[i] };
+		n = (trim_pair){ nu[i], nu[i] };
 		a01 += n * r01;
 		a23 += n * r23;
 	}
@@ -1179,10 +1173,10 @@ prepared_ubasis(struct trim_nurbs_prepared *pr, int p, REAL s, int *k,
  * operations of a scalar sum, in the same order). */
 static inline __attribute__((always_inline)) void
 prepared_sum(struct trim_nurbs_prepared *pr, int p, int q, REAL s,
-    pair2 a[2], pair2 as[2], pair2 at[2])
+    trim_pair a[2], trim_pair as[2], trim_pair at[2])
 {
 	REAL buf[2 * (MAXD + 1)];
-	const pair2 zero = { 0.0, 0.0 };
+	const trim_pair zero = { 0.0, 0.0 };
 	int i, k;
 	const REAL *nu = prepared_ubasis(pr, p, s, &k, buf), *dnu = nu + p + 1;
 	a[0] = a[1] = as[0] = as[1] = at[0] = at[1] = zero;
@@ -1195,12 +1189,12 @@ prepared_sum(struct trim_nurbs_prepared *pr, int p, int q, REAL s,
 #pragma GCC unroll 8
 	for (i = 0; i <= p; i++) {
 		const REAL *o = pr->rowq + 8 * (k - p + i);
-		pair2 n = { nu[i], nu[i] }, d = { dnu[i], dnu[i] };
-		pair2 o0 = *(const pair2 *)o, o1 = *(const pair2 *)(o + 2);
+		trim_pair n = { nu[i], nu[i] }, d = { dnu[i], dnu[i] };
+		trim_pair o0 = *(const trim_pair *)o, o1 = *(const trim_pair *)(o + 2);
 		a[0] += n * o0, a[1] += n * o1;
 		as[0] += d * o0, as[1] += d * o1;
-		at[0] += n * *(const pair2 *)(o + 4);
-		at[1] += n * *(const pair2 *)(o + 6);
+		at[0] += n * *(const trim_pair *)(o + 4);
+		at[1] += n * *(const trim_pair *)(o + 6);
 	}
 }
 
@@ -1209,7 +1203,7 @@ static inline __attribute__((always_inline)) void
 prepared_eval(struct trim_nurbs_prepared *pr, REAL s, REAL t, point_r3 *p,
     point_r3 *ds, point_r3 *dt)
 {
-	pair2 a[2], as[2], at[2];
+	trim_pair a[2], as[2], at[2];
 	REAL iw;
 	point_r3 pt;
 	s = trim_clamp_unit(s);
@@ -1224,20 +1218,20 @@ prepared_eval(struct trim_nurbs_prepared *pr, REAL s, REAL t, point_r3 *p,
 		prepared_sum(pr, pr->p, pr->q, s, a, as, at);
 	iw = 1.0 / a[1][1];
 	{ /* (x, y) in pairs, z alone: the same operations */
-		pair2 iw2 = { iw, iw }, xy = a[0] * iw2;
+		trim_pair iw2 = { iw, iw }, xy = a[0] * iw2;
 		pt.x = xy[0];
 		pt.y = xy[1];
 		pt.z = a[1][0] * iw;
 		if (ds) {
-			pair2 w = { as[1][1], as[1][1] };
-			pair2 d = (as[0] - w * xy) * iw2;
+			trim_pair w = { as[1][1], as[1][1] };
+			trim_pair d = (as[0] - w * xy) * iw2;
 			ds->x = d[0];
 			ds->y = d[1];
 			ds->z = (as[1][0] - as[1][1] * pt.z) * iw;
 		}
 		if (dt) {
-			pair2 w = { at[1][1], at[1][1] };
-			pair2 d = (at[0] - w * xy) * iw2;
+			trim_pair w = { at[1][1], at[1][1] };
+			trim_pair d = (at[0] - w * xy) * iw2;
 			dt->x = d[0];
 			dt->y = d[1];
 			dt->z = (at[1][0] - at[1][1] * pt.z) * iw;

@@ -1,5 +1,6 @@
-/* vec3.h - the few operations on point_r3 that the evaluator and the
- * mapping share (internal; owner: core eval).
+/* vec3.h - the few operations on point_r3, and the pair of doubles,
+ * that the evaluator and the mapping share (internal; owner: core
+ * eval).
  *
  * Part of libtrim; see COPYING for the licence.
  */
@@ -9,6 +10,14 @@
 #include <math.h>
 
 #include <trim/trim-types.h>
+
+/* Two doubles worked on together, for sums done two coordinates at a
+ * time (GCC vector extensions: SSE2 on x86-64, plain pairs elsewhere);
+ * each lane does the scalar code's operations, so the values are the
+ * scalar ones.  may_alias and aligned(8), so that a pair loads two
+ * coordinates of a point or a homogeneous control point in place. */
+typedef double trim_pair
+    __attribute__((vector_size(16), aligned(8), may_alias));
 
 static inline REAL
 trim_dot3(const point_r3 *a, const point_r3 *b)
