@@ -221,9 +221,10 @@ static void
 print_stats(const Trim_tess_report *r)
 {
 	printf("points=%d segments=%d polygons=%d iso_u=%d iso_v=%d "
-	       "ms=%.3f bound=%.17g trim_points=%d iso_added=%d\n",
+	       "ms=%.3f bound=%.17g trim_points=%d iso_added=%d "
+	       "sample_crt=%.17g\n",
 	       r->npt, r->nseg, r->npol, r->iso_u, r->iso_v, r->ms, r->bound,
-	       r->ntrim_points, r->iso_added);
+	       r->ntrim_points, r->iso_added, r->sample_crt);
 }
 
 static int

@@ -28,6 +28,54 @@ done
 [ "$(wc -l <"$tmp/stats")" -eq 1 ]
 ok $? "--stats prints one line"
 
+# sample_crt: the CRT asked for, or a quarter of it where a NURBS
+# circle sampled at it crossed a square hole 0.004 inside it.
+"$bin" --crt=0.01 --stats "$top/data/baseline.tree" >"$tmp/stats"
+grep -q " sample_crt=0.01$" "$tmp/stats"
+ok $? "--stats sample_crt is --crt ($(cat "$tmp/stats"))"
+cat >"$tmp/close.tree" <<'TREE'
+FILENAME : close.tree
+DEGREE_U_V
+1 1
+N.C.P._U_V
+2 2
+KNOTS_U_V
+4 4
+COORD.C.P.(X,Y,Z,W)
+0 0 0 1
+0 1 0 1
+1 0 0 1
+1 1 0 1
+KNOTS_U
+0 0 1 1
+KNOTS_V
+0 0 1 1
+TRIMMING_TREE
+HOLES 0 CURVES 1
+  NURBS 2 9 12
+    0.9 0.5 1
+    0.9 0.9 0.7071067811865476
+    0.5 0.9 1
+    0.1 0.9 0.7071067811865476
+    0.1 0.5 1
+    0.1 0.1 0.7071067811865476
+    0.5 0.1 1
+    0.9 0.1 0.7071067811865476
+    0.9 0.5 1
+    0 0 0 0.25 0.25 0.5 0.5 0.75 0.75 1 1 1
+  HOLES 1 CURVES 1
+    POLYLINE 4
+      0.89409315176218995 0.53881478757050605
+      0.46118521242949395 0.89409315176218995
+      0.10590684823780999 0.46118521242949401
+      0.53881478757050583 0.10590684823780999
+    HOLES 0 CURVES 0
+TREE
+"$bin" --srt=0.05 --crt=0.5 --stats "$tmp/close.tree" >"$tmp/stats"
+ok $? "a hole close to a NURBS circle tessellates"
+grep -q " sample_crt=0.125$" "$tmp/stats"
+ok $? "  at a quarter of the CRT ($(cat "$tmp/stats"))"
+
 "$bin" --srt=0.001 --crt=0.01 -o "$tmp/s.obj" --domain="$tmp/d.obj" \
 	"$top/data/islands.tree"
 ok $? "-o and --domain succeed"
