@@ -247,6 +247,7 @@ tess_fill_report(DeditTess *t, const Trim_tess_report *r)
 	const Trimmed_surface_t *ts = t->tsurf;
 
 	t->bound = r->bound;
+	t->sample_crt = r->sample_crt;
 	t->iso_u = r->iso_u;
 	t->iso_v = r->iso_v;
 	if (ts) {
@@ -391,6 +392,7 @@ tess_run(const TessJob *job)
 	t->raster = job->raster;
 	Trim_error_clear();
 	Trim_set_params(p->sub, p->nu, p->nv, p->srt, p->crt, &par);
+	t->crt = par.crt;
 	t->error = Trim_triangulation_ex(tn, &par, &t->tsurf, &report);
 	if (t->error == 0 && t->tsurf && t->tsurf->domain.pt)
 		map_and_prepare(t, tn);

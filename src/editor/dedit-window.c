@@ -212,6 +212,11 @@ update_status(DeditWindow *win)
 		if (t->bound >= 0)
 			g_string_append_printf(
 			    s, _("   Bound: %.3g"), t->bound);
+		/* the library sampled finer than asked: say so, or the CRT
+		 * slider would seem not to act */
+		if (t->sample_crt > 0 && t->sample_crt < t->crt)
+			g_string_append_printf(s,
+			    _("   Trims sampled at CRT %.3g"), t->sample_crt);
 		if (g_settings_get_boolean(win->settings, DEDIT_KEY_SHOW_TIMING)
 		    && win->latency_ms >= 0) {
 			g_string_append_printf(s,

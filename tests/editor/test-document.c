@@ -162,6 +162,37 @@ test_supersede(void)
 }
 
 /* A smaller SRT gives a finer mesh. */
+/* Trims the library sampled finer than asked (a NURBS circle that
+ * crosses a square hole 0.004 inside it at CRT 0.5) are reported with
+ * the CRT used, which the status line shows. */
+static void
+test_finer_sampling_reported(void)
+{
+	const char *src = g_getenv("TRIM_SRCDIR");
+	char *path = g_build_filename(src ? src : TRIM_SRCDIR, "tests", "data",
+	    "hole-near-circle.tree", NULL);
+	DeditDocument *doc = dedit_document_new();
+	DeditParams p;
+	const DeditTess *t;
+	GError *error = NULL;
+
+	g_assert_true(dedit_document_load(doc, path, &error));
+	g_assert_no_error(error);
+	dedit_document_wait(doc);
+	p = *dedit_document_get_params(doc);
+	p.sub = _TRIM_ADAPTIVE;
+	p.srt = 0.05;
+	p.crt = 0.5;
+	dedit_document_set_params(doc, &p);
+	dedit_document_wait(doc);
+	t = dedit_document_get_tess(doc);
+	g_assert_cmpint(t->error, ==, 0);
+	g_assert_cmpfloat(t->crt, ==, 0.5);
+	g_assert_cmpfloat(t->sample_crt, ==, 0.125);
+	g_object_unref(doc);
+	g_free(path);
+}
+
 static void
 test_params_change_mesh(void)
 {
@@ -249,6 +280,7 @@ main(int argc, char **argv)
 	g_test_add_func("/document/bad-file", test_bad_file_keeps_document);
 	g_test_add_func("/document/supersede", test_supersede);
 	g_test_add_func("/document/params", test_params_change_mesh);
+	g_test_add_func("/document/finer-sampling", test_finer_sampling_reported);
 	g_test_add_func("/document/set-geometry", test_set_geometry);
 	g_test_add_func("/document/region", test_region_classify);
 	return g_test_run();

@@ -574,6 +574,33 @@ test_drop(void)
 	g_free(dir);
 }
 
+/* Trims the library sampled finer than asked are named in the status
+ * line with the CRT used; at the CRT asked for, nothing is said. */
+static void
+test_finer_sampling_status(void)
+{
+	const char *src = g_getenv("TRIM_SRCDIR");
+	char *path = g_build_filename(src ? src : TRIM_SRCDIR, "tests", "data",
+	    "hole-near-circle.tree", NULL);
+	GFile *f = g_file_new_for_path(path);
+	DeditDocument *doc = dedit_window_get_document(win);
+	DeditParams p;
+
+	g_assert_true(dedit_window_open(win, f));
+	settle();
+	g_assert_null(strstr(dedit_window_get_status_text(win), "sampled"));
+	p = *dedit_document_get_params(doc);
+	p.sub = _TRIM_ADAPTIVE;
+	p.srt = 0.05;
+	p.crt = 0.5;
+	dedit_document_set_params(doc, &p);
+	settle();
+	g_assert_nonnull(strstr(dedit_window_get_status_text(win),
+	    "Trims sampled at CRT 0.125"));
+	g_object_unref(f);
+	g_free(path);
+}
+
 int
 main(int argc, char **argv)
 {
@@ -594,6 +621,7 @@ main(int argc, char **argv)
 	g_test_add_func("/gui/fallback", test_fallback);
 	g_test_add_func("/gui/fallback-visual", test_fallback_visual);
 	g_test_add_func("/gui/drop", test_drop);
+	g_test_add_func("/gui/finer-sampling", test_finer_sampling_status);
 	rc = g_test_run();
 	gtk_widget_destroy(GTK_WIDGET(win));
 	g_object_unref(harness_app());

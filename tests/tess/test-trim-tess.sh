@@ -29,28 +29,11 @@ done
 ok $? "--stats prints one line"
 
 # sample_crt: the CRT asked for, or a quarter of it where a NURBS
-# circle sampled at it crossed a square hole 0.004 inside it.
+# circle sampled at it crosses a square hole 0.004 inside it
+# (tests/data/hole-near-circle.tree).
 "$bin" --crt=0.01 --stats "$top/data/baseline.tree" >"$tmp/stats"
 grep -q " sample_crt=0.01$" "$tmp/stats"
 ok $? "--stats sample_crt is --crt ($(cat "$tmp/stats"))"
-cat >"$tmp/close.tree" <<'TREE'
-FILENAME : close.tree
-DEGREE_U_V
-1 1
-N.C.P._U_V
-2 2
-KNOTS_U_V
-4 4
-COORD.C.P.(X,Y,Z,W)
-0 0 0 1
-0 1 0 1
-1 0 0 1
-1 1 0 1
-KNOTS_U
-0 0 1 1
-KNOTS_V
-0 0 1 1
-TRIMMING_TREE
 HOLES 0 CURVES 1
   NURBS 2 9 12
     0.9 0.5 1
@@ -71,7 +54,8 @@ HOLES 0 CURVES 1
       0.53881478757050583 0.10590684823780999
     HOLES 0 CURVES 0
 TREE
-"$bin" --srt=0.05 --crt=0.5 --stats "$tmp/close.tree" >"$tmp/stats"
+"$bin" --srt=0.05 --crt=0.5 --stats "$top/tests/data/hole-near-circle.tree" \
+	>"$tmp/stats"
 ok $? "a hole close to a NURBS circle tessellates"
 grep -q " sample_crt=0.125$" "$tmp/stats"
 ok $? "  at a quarter of the CRT ($(cat "$tmp/stats"))"
