@@ -506,10 +506,18 @@ Trim_tess_check(const Trimmed_surface_t *tsurf, const Trimmed_nurbs_t *tnurbs)
 	if (!tsurf)
 		return trim_error_set(_TRIM_ERR_GENERIC, "tsurf is NULL");
 	if (tnurbs) {
-		/* the loops the tessellation was made from */
+		/* the loops the tessellation was made from, of a surface and
+		 * a tree held to the rules tessellate() holds them to (the
+		 * sampler counts on them) */
 		const trim_surface_ext *ext = trim_surface_ext_of(tsurf);
 		REAL crt = ext && ext->sample_crt > 0.0 ? ext->sample_crt
 		                                        : tsurf->par.crt;
+		if ((rc = trim_nurbs_validate(tnurbs->nurbs,
+		                              _TRIM_ERR_GENERIC)) != 0 ||
+		    (rc = trim_nurbs_check(tnurbs->nurbs)) != 0 ||
+		    (rc = trim_tree_validate(&tnurbs->tree,
+		                             _TRIM_ERR_GENERIC)) != 0)
+			return rc;
 		rc = trim_sample_tree(tnurbs->nurbs, &tnurbs->tree, crt,
 		                      &loops);
 		if (rc)

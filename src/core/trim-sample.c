@@ -1030,22 +1030,10 @@ sample_span(struct sampler *s, const nurbs_curve *c, const point_r3 *q,
 static int
 sample_nurbs(struct sampler *s, const nurbs_curve *c)
 {
-	REAL k0, k1, prev;
+	/* c is valid (trim-sample.h): counts, knots and range checked */
+	REAL k0 = c->knot[c->deg + 1], k1 = c->knot[c->ncp + 1], prev;
 	int i;
 	struct sample x;
-	if (c->deg < 1 || c->ncp <= c->deg || c->nk != c->ncp + c->deg + 1 ||
-	    !c->cp || !c->knot)
-		return s->failed = trim_error_set(_TRIM_ERR_GENERIC,
-		                                  "malformed NURBS trim "
-		                                  "(degree %d, %d points, "
-		                                  "%d knots)",
-		                                  c->deg, c->ncp, c->nk);
-	k0 = c->knot[c->deg + 1];
-	k1 = c->knot[c->ncp + 1];
-	if (!(k1 > k0))
-		return s->failed = trim_error_set(_TRIM_ERR_GENERIC,
-		                                  "NURBS trim with an empty "
-		                                  "knot range");
 	trim_curve_prepare(&s->pc, c);
 	curve_sample(s, 0.0, &x);
 	if (push_point(s, x.q.x, x.q.y))

@@ -24,10 +24,14 @@
 #define TRIM_SAMPLE_MAX_POINTS 2000000
 
 /* Sample every loop of tree on surface nurbs with tolerance crt > 0 and
- * orient the loops (active region on the left).  Loops with fewer than
- * three distinct points or zero area are kept with n = 0.  Returns 0, or
- * _TRIM_ERR_CRT (crt <= 0 or over the budget), _TRIM_ERR_GENERIC (bad
- * tree, out of memory), error set; out is then empty. */
+ * orient the loops (active region on the left).  The surface and the
+ * tree must have passed validate.h's checks (trim_nurbs_validate,
+ * trim_tree_validate), as the tessellation and Trim_tess_check make
+ * sure: the sampler reads a curve's knots and points without checking
+ * their counts again.  Loops with fewer than three distinct points or
+ * zero area are kept with n = 0.  Returns 0, or _TRIM_ERR_CRT (crt <= 0
+ * or over the budget), _TRIM_ERR_GENERIC (out of memory), error set; out
+ * is then empty. */
 int trim_sample_tree(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
                      REAL crt, struct trim_loops *out);
 

@@ -74,7 +74,8 @@ TRIM_API REAL Trim_surface_bound(const Trimmed_surface_t *tsurf);
  * boundary edges on the trims or the square, no T-junction, total area
  * equal to the polygonal active area, no triangle outside.
  * Returns 0, or _TRIM_ERR_GENERIC with the first problem in the error
- * message. */
+ * message (also for a surface or tree the readers would refuse, named as
+ * Trim_check_trimmed_nurbs() names it). */
 TRIM_API int Trim_tess_check(const Trimmed_surface_t *tsurf,
                              const Trimmed_nurbs_t *tnurbs);
 

@@ -1480,6 +1480,37 @@ tess_bad_tree_values(void)
 	ts_free(s);
 }
 
+/* Trim_tess_check holds the tree it samples to the reader's rules, as
+ * the tessellation does: a NURBS trim whose knot count does not match
+ * is named by its place, not read past its knots. */
+static void
+tess_check_validates_the_tree(void)
+{
+	nurbs_surface *s = ts_bilinear();
+	Trimming_tree_t t = { FALSE, 0, NULL };
+	Trimmed_nurbs_t tn;
+	Trim_par_t par;
+	Trimmed_surface_t *ts = NULL;
+	nurbs_curve *c;
+	tt_circle(tt_rect(&t, 0.1, 0.1, 0.9, 0.9), 0.5, 0.5, 0.2);
+	tn.nurbs = s;
+	tn.tree = t;
+	Trim_set_params(_TRIM_ADAPTIVE, 0, 0, 0.05, 0.05, &par);
+	CHECK_INT(Trim_triangulation(&tn, &par, &ts), 0);
+	CHECK_INT(Trim_tess_check(ts, &tn), 0);
+	c = t.curves[1].sub.curves[1].nurbs;
+	c->nk++;
+	CHECK_INT(Trim_tess_check(ts, &tn), _TRIM_ERR_GENERIC);
+	CHECK_CONTAINS(Trim_error_msg(), "trimming curve 1.1");
+	c->nk--;
+	c->knot[6] = NAN;
+	CHECK_INT(Trim_tess_check(ts, &tn), _TRIM_ERR_GENERIC);
+	CHECK_CONTAINS(Trim_error_msg(), "knot 6 is not finite");
+	Trim_delete_surface(ts);
+	tt_free_level(&t);
+	ts_free(s);
+}
+
 /* A surface a program built is held to the reader's rules too: a knot
  * of full multiplicity inside its range (a surface of two pieces that
  * need not meet, whose gap no deviation bound sees) is refused by both
@@ -1547,5 +1578,6 @@ main(void)
 	TL_RUN(tess_bad_arguments);
 	TL_RUN(tess_bad_tree_values);
 	TL_RUN(tess_surface_of_two_pieces_refused);
+	TL_RUN(tess_check_validates_the_tree);
 	return tl_done();
 }
