@@ -293,6 +293,15 @@ point_at(const Trimmed_surface_t *ts, REAL x, REAL y)
 	return 0;
 }
 
+/* Trim_tess_check refuses ts against tn, saying msg. */
+static void
+check_refused(const Trimmed_surface_t *ts, const Trimmed_nurbs_t *tn,
+              const char *msg)
+{
+	CHECK_INT(Trim_tess_check(ts, tn), _TRIM_ERR_GENERIC);
+	CHECK_CONTAINS(Trim_error_msg(), msg);
+}
+
 /* The checker itself, on the active rectangle [0.1, 0.9] x [0.5, 0.9]
  * over a 3 x 3 grid: a triangle turned clockwise, and one made of the
  * three points of the rectangle's bottom side, the middle one an ulp
@@ -320,14 +329,12 @@ tess_checker_finds_bad_triangles(void)
 		k = ts->domain.pol[1][1];
 		ts->domain.pol[1][1] = ts->domain.pol[1][2];
 		ts->domain.pol[1][2] = k;
-		CHECK_INT(Trim_tess_check(ts, &tn), _TRIM_ERR_GENERIC);
-		CHECK_CONTAINS(Trim_error_msg(), "clockwise");
+		check_refused(ts, &tn, "clockwise");
 		ts->domain.pol[1][0] = a;
 		ts->domain.pol[1][1] = m;
 		ts->domain.pol[1][2] = b;
 		ts->domain.pt[m].y = nextafter(0.5, 0.0);
-		CHECK_INT(Trim_tess_check(ts, &tn), _TRIM_ERR_GENERIC);
-		CHECK_CONTAINS(Trim_error_msg(), "is flat");
+		check_refused(ts, &tn, "is flat");
 	}
 	Trim_delete_surface(ts);
 	tt_free_level(&t);
@@ -1500,12 +1507,10 @@ tess_check_validates_the_tree(void)
 	CHECK_INT(Trim_tess_check(ts, &tn), 0);
 	c = t.curves[1].sub.curves[1].nurbs;
 	c->nk++;
-	CHECK_INT(Trim_tess_check(ts, &tn), _TRIM_ERR_GENERIC);
-	CHECK_CONTAINS(Trim_error_msg(), "trimming curve 1.1");
+	check_refused(ts, &tn, "trimming curve 1.1");
 	c->nk--;
 	c->knot[6] = NAN;
-	CHECK_INT(Trim_tess_check(ts, &tn), _TRIM_ERR_GENERIC);
-	CHECK_CONTAINS(Trim_error_msg(), "knot 6 is not finite");
+	check_refused(ts, &tn, "knot 6 is not finite");
 	Trim_delete_surface(ts);
 	tt_free_level(&t);
 	ts_free(s);
