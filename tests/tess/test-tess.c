@@ -302,6 +302,18 @@ check_refused(const Trimmed_surface_t *ts, const Trimmed_nurbs_t *tn,
 	CHECK_CONTAINS(Trim_error_msg(), msg);
 }
 
+/* The mesh of tree t on the unit plane with par (which must succeed);
+ * tn holds the plane (freed by the caller) and t. */
+static Trimmed_surface_t *
+plane_mesh(Trimmed_nurbs_t *tn, const Trimming_tree_t *t, Trim_par_t *par)
+{
+	Trimmed_surface_t *ts = NULL;
+	tn->nurbs = ts_bilinear();
+	tn->tree = *t;
+	CHECK_INT(Trim_triangulation(tn, par, &ts), 0);
+	return ts;
+}
+
 /* The checker itself, on the active rectangle [0.1, 0.9] x [0.5, 0.9]
  * over a 3 x 3 grid: a triangle turned clockwise, and one made of the
  * three points of the rectangle's bottom side, the middle one an ulp
@@ -309,17 +321,14 @@ check_refused(const Trimmed_surface_t *ts, const Trimmed_nurbs_t *tn,
 static void
 tess_checker_finds_bad_triangles(void)
 {
-	nurbs_surface *s = ts_bilinear();
 	Trimming_tree_t t = { FALSE, 0, NULL };
 	Trimmed_nurbs_t tn;
 	Trim_par_t par;
-	Trimmed_surface_t *ts = NULL;
+	Trimmed_surface_t *ts;
 	int a, m, b, k;
 	tt_rect(&t, 0.1, 0.5, 0.9, 0.9);
-	tn.nurbs = s;
-	tn.tree = t;
 	Trim_set_params(_TRIM_UNIFORM, 3, 3, 0.0, 1.0, &par);
-	CHECK_INT(Trim_triangulation(&tn, &par, &ts), 0);
+	ts = plane_mesh(&tn, &t, &par);
 	a = ts ? point_at(ts, 0.1, 0.5) : 0;
 	m = ts ? point_at(ts, 0.5, 0.5) : 0;
 	b = ts ? point_at(ts, 0.9, 0.5) : 0;
@@ -338,7 +347,7 @@ tess_checker_finds_bad_triangles(void)
 	}
 	Trim_delete_surface(ts);
 	tt_free_level(&t);
-	ts_free(s);
+	ts_free(tn.nurbs);
 }
 
 static void
@@ -1493,17 +1502,14 @@ tess_bad_tree_values(void)
 static void
 tess_check_validates_the_tree(void)
 {
-	nurbs_surface *s = ts_bilinear();
 	Trimming_tree_t t = { FALSE, 0, NULL };
 	Trimmed_nurbs_t tn;
 	Trim_par_t par;
-	Trimmed_surface_t *ts = NULL;
+	Trimmed_surface_t *ts;
 	nurbs_curve *c;
 	tt_circle(tt_rect(&t, 0.1, 0.1, 0.9, 0.9), 0.5, 0.5, 0.2);
-	tn.nurbs = s;
-	tn.tree = t;
 	Trim_set_params(_TRIM_ADAPTIVE, 0, 0, 0.05, 0.05, &par);
-	CHECK_INT(Trim_triangulation(&tn, &par, &ts), 0);
+	ts = plane_mesh(&tn, &t, &par);
 	CHECK_INT(Trim_tess_check(ts, &tn), 0);
 	c = t.curves[1].sub.curves[1].nurbs;
 	c->nk++;
@@ -1513,7 +1519,7 @@ tess_check_validates_the_tree(void)
 	check_refused(ts, &tn, "knot 6 is not finite");
 	Trim_delete_surface(ts);
 	tt_free_level(&t);
-	ts_free(s);
+	ts_free(tn.nurbs);
 }
 
 /* A surface a program built is held to the reader's rules too: a knot
