@@ -355,6 +355,24 @@ retry_finer(int rc, const struct trim_tri_result *res,
 	return 0;
 }
 
+/* The surface and the tree (NULL: none) a program built get the
+ * reader's rules (validate.c), so that a bad knot or point is named, not
+ * met later as a grid failure, and the sampler can count on them.  They
+ * are stricter than the evaluator's (trim_nurbs_check, also asked for
+ * its degree limit): a knot of full multiplicity inside the range
+ * evaluates, but makes a surface of pieces that need not meet, and the
+ * deviation bound would not see the gap between them.  0, or the error
+ * code with the error set. */
+static int
+check_input(const nurbs_surface *nurbs, const Trimming_tree_t *tree)
+{
+	int rc;
+	if ((rc = trim_nurbs_validate(nurbs, _TRIM_ERR_GENERIC)) != 0 ||
+	    (rc = trim_nurbs_check(nurbs)) != 0)
+		return rc;
+	return tree ? trim_tree_validate(tree, _TRIM_ERR_GENERIC) : 0;
+}
+
 static int
 tessellate(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
            const Trim_par_t *par, Trimmed_surface_t **tsurf,
@@ -378,16 +396,7 @@ tessellate(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
 	if (!nurbs || !par)
 		return trim_error_set(_TRIM_ERR_GENERIC,
 		                      "no surface or no parameters");
-	/* The surface and the tree a program built get the reader's rules
-	 * (validate.c), so that a bad knot or point is named, not met later
-	 * as a grid failure.  They are stricter than the evaluator's
-	 * (trim_nurbs_check): a knot of full multiplicity inside the range
-	 * evaluates, but makes a surface of pieces that need not meet, and
-	 * the deviation bound would not see the gap between them. */
-	if ((rc = trim_nurbs_validate(nurbs, _TRIM_ERR_GENERIC)) != 0 ||
-	    (rc = trim_nurbs_check(nurbs)) != 0)
-		return rc;
-	if (tree && (rc = trim_tree_validate(tree, _TRIM_ERR_GENERIC)) != 0)
+	if ((rc = check_input(nurbs, tree)) != 0)
 		return rc;
 	if (!(bt = trim_bounds_shared(nurbs))) {
 		rc = _TRIM_ERR_GENERIC;
@@ -399,7 +408,8 @@ tessellate(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
 		nu0 = g.nu;
 		nv0 = g.nv;
 		if (tree)
-			rc = trim_sample_tree_table(nurbs, bt, tree, crt, &loops);
+			rc = trim_sample_tree_table(nurbs, bt, tree, crt,
+			                            &loops);
 		else
 			loops.root_holes = TRUE; /* untrimmed: the square */
 		if (rc)
@@ -507,16 +517,11 @@ Trim_tess_check(const Trimmed_surface_t *tsurf, const Trimmed_nurbs_t *tnurbs)
 		return trim_error_set(_TRIM_ERR_GENERIC, "tsurf is NULL");
 	if (tnurbs) {
 		/* the loops the tessellation was made from, of a surface and
-		 * a tree held to the rules tessellate() holds them to (the
-		 * sampler counts on them) */
+		 * a tree held to the rules tessellate() holds them to */
 		const trim_surface_ext *ext = trim_surface_ext_of(tsurf);
 		REAL crt = ext && ext->sample_crt > 0.0 ? ext->sample_crt
 		                                        : tsurf->par.crt;
-		if ((rc = trim_nurbs_validate(tnurbs->nurbs,
-		                              _TRIM_ERR_GENERIC)) != 0 ||
-		    (rc = trim_nurbs_check(tnurbs->nurbs)) != 0 ||
-		    (rc = trim_tree_validate(&tnurbs->tree,
-		                             _TRIM_ERR_GENERIC)) != 0)
+		if ((rc = check_input(tnurbs->nurbs, &tnurbs->tree)) != 0)
 			return rc;
 		rc = trim_sample_tree(tnurbs->nurbs, &tnurbs->tree, crt,
 		                      &loops);
