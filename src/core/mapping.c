@@ -162,8 +162,10 @@ direct_sum(const struct trim_nurbs_prepared *pr, int p, int q, REAL s,
 		trim_pair a0 = zero, a1 = zero, d0 = zero, d1 = zero, n, dn;
 #pragma GCC unroll 8
 		for (j = 0; j <= q; j++, c += 4) {
-			trim_pair c0 = *(const trim_pair *)c, c1 = *(const trim_pair *)(c + 2);
-			trim_pair vn = { nv[j], nv[j] }, vd = { dnv[j], dnv[j] };
+			trim_pair c0 = *(const trim_pair *)c;
+			trim_pair c1 = *(const trim_pair *)(c + 2);
+			trim_pair vn = { nv[j], nv[j] };
+			trim_pair vd = { dnv[j], dnv[j] };
 			a0 += vn * c0, a1 += vn * c1;
 			d0 += vd * c0, d1 += vd * c1;
 		}

@@ -1190,7 +1190,8 @@ prepared_sum(struct trim_nurbs_prepared *pr, int p, int q, REAL s,
 	for (i = 0; i <= p; i++) {
 		const REAL *o = pr->rowq + 8 * (k - p + i);
 		trim_pair n = { nu[i], nu[i] }, d = { dnu[i], dnu[i] };
-		trim_pair o0 = *(const trim_pair *)o, o1 = *(const trim_pair *)(o + 2);
+		trim_pair o0 = *(const trim_pair *)o;
+		trim_pair o1 = *(const trim_pair *)(o + 2);
 		a[0] += n * o0, a[1] += n * o1;
 		as[0] += d * o0, as[1] += d * o1;
 		at[0] += n * *(const trim_pair *)(o + 4);

@@ -113,11 +113,11 @@ grazes(const point_r2 *c, const point_r2 *a, const point_r2 *p)
 	double px = p->x - c->x, py = p->y - c->y;
 	double len2 = dx * dx + dy * dy, t = px * dx + py * dy;
 	double h = dx * py - dy * px, rel = FLAT_REL * FLAT_REL * len2;
+	double abs2 = FLAT_ABS * FLAT_ABS;
 	if (!(t > 0.0 && t < len2))
 		return 0;
 	/* (h / |c a|)^2 against the larger tolerance squared */
-	return h * h <= len2 * (rel > FLAT_ABS * FLAT_ABS ? rel
-	                                                  : FLAT_ABS * FLAT_ABS);
+	return h * h <= len2 * (rel > abs2 ? rel : abs2);
 }
 
 /* Whether vertex i of the linked polygon is an ear.  Other vertices at

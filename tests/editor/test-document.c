@@ -280,7 +280,8 @@ main(int argc, char **argv)
 	g_test_add_func("/document/bad-file", test_bad_file_keeps_document);
 	g_test_add_func("/document/supersede", test_supersede);
 	g_test_add_func("/document/params", test_params_change_mesh);
-	g_test_add_func("/document/finer-sampling", test_finer_sampling_reported);
+	g_test_add_func(
+	    "/document/finer-sampling", test_finer_sampling_reported);
 	g_test_add_func("/document/set-geometry", test_set_geometry);
 	g_test_add_func("/document/region", test_region_classify);
 	return g_test_run();

@@ -305,7 +305,8 @@ drain_fifo(gpointer path)
 
 /* A figure exported through a symbolic link replaces the link's target
  * and leaves the link; one exported into a FIFO goes through it, and
- * the FIFO stays one (the rename of the temporary file replaced it). */
+ * the FIFO stays one (a rename of a temporary file over it would have
+ * replaced it). */
 static void
 test_export_link_and_fifo(void)
 {

@@ -340,10 +340,11 @@ random_tree(Trimming_tree_t *t)
 		                    0, rng_int(2));
 		if (rng_int(2)) {
 			double h2 = h1 * 0.3 * rng_unit() + 1e-3;
-			sub = rng_int(2) ? tt_circle(sub, cx, cy, h2)
-			                 : star_polyline(sub, cx, cy, 0.5 * h2, h2,
-			                                 3 + rng_int(10), 0,
-			                                 rng_int(2));
+			sub = rng_int(2)
+			          ? tt_circle(sub, cx, cy, h2)
+			          : star_polyline(sub, cx, cy, 0.5 * h2, h2,
+			                          3 + rng_int(10), 0,
+			                          rng_int(2));
 			if (rng_int(2))
 				star_polyline(sub, cx, cy, 0.1 * h2, 0.3 * h2,
 				              3 + rng_int(6), 0, rng_int(2));

@@ -710,7 +710,8 @@ tess_loops_closer_than_chord_error(void)
 		Trim_set_params(_TRIM_ADAPTIVE, 0, 0, 0.05, 0.5, &par);
 		CHECK_MSG(tess_rc(s, &t, &par, &rep) == 0, "rotation %d: %s",
 		          k, Trim_error_msg());
-		CHECK(rep.sample_crt == par.crt || rep.sample_crt == par.crt / 4 ||
+		CHECK(rep.sample_crt == par.crt ||
+		      rep.sample_crt == par.crt / 4 ||
 		      rep.sample_crt == par.crt / 16 ||
 		      rep.sample_crt == par.crt / 64);
 		finer += rep.sample_crt < par.crt;
