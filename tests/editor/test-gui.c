@@ -598,6 +598,7 @@ test_finer_sampling_status(void)
 	settle();
 	g_assert_nonnull(strstr(dedit_window_get_status_text(win),
 	    "Trims sampled at CRT 0.125"));
+	harness_shot(GTK_WIDGET(win), "finer-sampling.png");
 	g_object_unref(f);
 	g_free(path);
 }
