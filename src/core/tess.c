@@ -189,6 +189,24 @@ split_lines(REAL **x, int *n, int f)
 	return 0;
 }
 
+/* Whether g cut into fu x fv sub-cells stays within the cell budget;
+ * else _TRIM_ERR_SRT with the error set.  Checked before anything that
+ * size is allocated: a heavy weight can ask for 10^4 lines a
+ * direction. */
+static int
+within_cell_budget(const Grid_par_t *g, int fu, int fv, REAL srt)
+{
+	double nu = (double)(g->nu - 1) * fu + 1.0;
+	double nv = (double)(g->nv - 1) * fv + 1.0;
+	double cells = (nu - 1.0) * (nv - 1.0);
+	if (cells <= TRIM_MAX_GRID_CELLS)
+		return 0;
+	return trim_error_set(_TRIM_ERR_SRT,
+	                      "SRT %g too small: it needs a grid of %.0f x "
+	                      "%.0f iso-lines, %.3g cells (at most %d)",
+	                      srt, nu, nv, cells, TRIM_MAX_GRID_CELLS);
+}
+
 static int
 subdivide_grid(Grid_par_t *g, int fu, int fv)
 {
@@ -229,6 +247,8 @@ make_grid(struct trim_bounds *t, const Trim_par_t *par, Grid_par_t *g)
 			                      "not %g",
 			                      par->sub_par.srt);
 		rc = adaptive_grid(t, par->sub_par.srt, g, &fu, &fv);
+		if (rc == 0)
+			rc = within_cell_budget(g, fu, fv, par->sub_par.srt);
 		if (rc == 0 && (fu > 1 || fv > 1))
 			rc = subdivide_grid(g, fu, fv);
 		return rc;
@@ -412,6 +432,8 @@ tessellate(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
 			                            &loops);
 		else
 			loops.root_holes = TRUE; /* untrimmed: the square */
+		if (rc == 0 && tree)
+			rc = trim_loops_check_siblings(&loops);
 		if (rc)
 			goto done;
 		rc = trim_triangulate(&loops, &g, &res);

@@ -172,3 +172,143 @@ trim_tree_active_area(const struct trim_loops *loops)
 	}
 	return a;
 }
+
+/* ------------------------------------------------------------------
+ * Siblings inside siblings.
+ *
+ * Loops of one level of the tree must lie side by side: a loop inside
+ * a sibling is the sibling's hole (or island) and belongs a level
+ * deeper.  Two nested siblings both count as active (or both as
+ * holes), so they would be triangulated on top of each other with the
+ * area check none the wiser (the tree's area counts both, as the
+ * overlapping triangles do).  Crossing loops are the area check's; here
+ * a loop is inside a sibling when its bounding box is and a point of
+ * it off the sibling is (exact winding).  Siblings are swept by the left side of
+ * their boxes, so a level of many side by side loops costs little more
+ * than sorting them.
+ * ---------------------------------------------------------------- */
+
+struct loop_box {
+	REAL x0, y0, x1, y1;
+	int loop, parent;
+};
+
+static int
+box_cmp(const void *a, const void *b)
+{
+	const struct loop_box *p = a, *q = b;
+	if (p->parent != q->parent)
+		return p->parent < q->parent ? -1 : 1;
+	if (p->x0 != q->x0)
+		return p->x0 < q->x0 ? -1 : 1;
+	return (p->loop > q->loop) - (p->loop < q->loop);
+}
+
+static void
+loop_bbox(const struct trim_loops *loops, int k, struct loop_box *b)
+{
+	const struct trim_loop *l = &loops->loop[k];
+	const point_r2 *p = loops->pt + l->first;
+	int i;
+	b->x0 = b->x1 = p[0].x;
+	b->y0 = b->y1 = p[0].y;
+	for (i = 1; i < l->n; i++) {
+		b->x0 = p[i].x < b->x0 ? p[i].x : b->x0;
+		b->x1 = p[i].x > b->x1 ? p[i].x : b->x1;
+		b->y0 = p[i].y < b->y0 ? p[i].y : b->y0;
+		b->y1 = p[i].y > b->y1 ? p[i].y : b->y1;
+	}
+	b->loop = k;
+	b->parent = l->parent;
+}
+
+static int
+box_inside(const struct loop_box *in, const struct loop_box *out)
+{
+	return in->x0 >= out->x0 && in->x1 <= out->x1 && in->y0 >= out->y0 &&
+	       in->y1 <= out->y1;
+}
+
+/* Whether loop `in` lies inside loop `out`, judged by the first of a
+ * few of its points (spread along it) that is not on `out`: loops
+ * that do not cross are on one side of each other, touching aside. */
+static int
+loop_inside(const struct trim_loops *loops, int in, int out)
+{
+	const struct trim_loop *o = &loops->loop[out], *l = &loops->loop[in];
+	int k;
+	for (k = 0; k < 4; k++) {
+		int on = 0, w = trim_tree_winding(loops->pt + o->first, o->n,
+		                                  loops->pt + l->first +
+		                                          k * (l->n / 4),
+		                                  &on);
+		if (!on)
+			return w != 0;
+	}
+	return 0;
+}
+
+static int
+nested_error(int inner, int outer)
+{
+	return trim_error_set(_TRIM_ERR_GENERIC,
+	                      "trimming curve %d lies inside curve %d, which "
+	                      "is on the same level of the tree (curves "
+	                      "counted from 1 in file order): a curve inside "
+	                      "another belongs to the level below it",
+	                      inner + 1, outer + 1);
+}
+
+/* Sibling pairs of boxes b[0..n-1] (sorted by box_cmp) where one box
+ * holds the other: tested exactly.  live[] holds the earlier siblings
+ * whose box still reaches the current left side. */
+static int
+check_sorted_siblings(const struct trim_loops *loops,
+                      const struct loop_box *b, int n, int *live)
+{
+	int i, k, nlive = 0;
+	for (i = 0; i < n; i++) {
+		int keep = 0;
+		if (i > 0 && b[i].parent != b[i - 1].parent)
+			nlive = 0;
+		for (k = 0; k < nlive; k++) {
+			const struct loop_box *a = &b[live[k]];
+			if (a->x1 < b[i].x0)
+				continue; /* left behind for good */
+			live[keep++] = live[k];
+			if (box_inside(&b[i], a) &&
+			    loop_inside(loops, b[i].loop, a->loop))
+				return nested_error(b[i].loop, a->loop);
+			if (box_inside(a, &b[i]) &&
+			    loop_inside(loops, a->loop, b[i].loop))
+				return nested_error(a->loop, b[i].loop);
+		}
+		nlive = keep;
+		live[nlive++] = i;
+	}
+	return 0;
+}
+
+int
+trim_loops_check_siblings(const struct trim_loops *loops)
+{
+	struct loop_box *b;
+	int *live, k, n = 0, rc;
+	if (loops->nloops < 2)
+		return 0;
+	b = malloc((size_t)loops->nloops * sizeof *b);
+	live = malloc((size_t)loops->nloops * sizeof *live);
+	if (!b || !live) {
+		free(b);
+		free(live);
+		return trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
+	}
+	for (k = 0; k < loops->nloops; k++)
+		if (loops->loop[k].n >= 3)
+			loop_bbox(loops, k, &b[n++]);
+	qsort(b, (size_t)n, sizeof *b, box_cmp);
+	rc = check_sorted_siblings(loops, b, n, live);
+	free(b);
+	free(live);
+	return rc;
+}

@@ -73,6 +73,10 @@ int trim_tree_point_active(const struct trim_loops *loops,
  * negative for holes. */
 REAL trim_tree_active_area(const struct trim_loops *loops);
 
+/* 0 when no loop lies inside a sibling (a loop of the same level), else
+ * _TRIM_ERR_GENERIC with the error naming both curves. */
+int trim_loops_check_siblings(const struct trim_loops *loops);
+
 /* Signed area of the polygon pt[0..n-1] (positive: counter-clockwise). */
 REAL trim_polygon_area(const point_r2 *pt, int n);
 

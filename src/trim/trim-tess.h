@@ -17,6 +17,11 @@ extern "C" {
  * a surface; a CRT that would need more fails with _TRIM_ERR_CRT. */
 #define TRIM_MAX_TRIM_POINTS 2000000
 
+/* Most cells an adaptive grid may have (2^24: some 33 million triangles
+ * and 2 GB of mesh); an SRT that would need more fails with
+ * _TRIM_ERR_SRT rather than exhaust the machine's memory. */
+#define TRIM_MAX_GRID_CELLS 16777216
+
 /* What a tessellation did, for tools and the editor. */
 typedef struct Trim_tess_report {
 	REAL bound;       /* certified bound of |S(uv) - mesh(uv)| over every

@@ -1554,6 +1554,81 @@ tess_surface_of_two_pieces_refused(void)
 	ts_free(s);
 }
 
+/* Loops of one level lie side by side: one inside a sibling would be
+ * triangulated on top of it, so it is refused by name (either order,
+ * touching or not); a loop in the mouth of a C-shaped sibling is
+ * inside its box, not inside it, and tessellates. */
+static void
+tess_nested_siblings_refused(void)
+{
+	static const REAL c_shape[16] = { 0.1, 0.1, 0.6, 0.1, 0.6, 0.2,
+		                          0.2, 0.2, 0.2, 0.8, 0.6, 0.8,
+		                          0.6, 0.9, 0.1, 0.9 };
+	static const REAL boxes[3][2][4] = {
+		{ { 0.1, 0.1, 0.9, 0.9 }, { 0.3, 0.3, 0.6, 0.6 } },
+		{ { 0.3, 0.3, 0.6, 0.6 }, { 0.1, 0.1, 0.9, 0.9 } },
+		{ { 0.1, 0.1, 0.9, 0.9 }, { 0.1, 0.1, 0.4, 0.4 } },
+	};
+	static const char *const said[3] = { "curve 2 lies inside curve 1",
+		                             "curve 1 lies inside curve 2",
+		                             "curve 2 lies inside curve 1" };
+	nurbs_surface *s = height(3, 6, 0.1);
+	Trim_tess_report rep;
+	Trim_par_t par;
+	int k, holes;
+	Trim_set_params(_TRIM_ADAPTIVE, 0, 0, 0.01, 0.05, &par);
+	for (holes = 0; holes < 2; holes++)
+		for (k = 0; k < 3; k++) {
+			Trimming_tree_t t = { holes, 0, NULL };
+			const REAL(*b)[4] = boxes[k];
+			tt_rect(&t, b[0][0], b[0][1], b[0][2], b[0][3]);
+			tt_rect(&t, b[1][0], b[1][1], b[1][2], b[1][3]);
+			CHECK_INT(tess_rc(s, &t, &par, &rep), _TRIM_ERR_GENERIC);
+			CHECK_CONTAINS(Trim_error_msg(), said[k]);
+			Trim_tess_report_free(&rep);
+			tt_free_level(&t);
+		}
+	{
+		Trimming_tree_t t = { FALSE, 0, NULL };
+		tt_poly(&t, c_shape, 8);
+		tt_rect(&t, 0.3, 0.3, 0.55, 0.7);
+		CHECK_INT(tess_rc(s, &t, &par, &rep), 0);
+		Trim_tess_report_free(&rep);
+		tt_free_level(&t);
+	}
+	ts_free(s);
+}
+
+/* A heavy weight asks an adaptive grid of some 10^4 lines a direction
+ * at the guide's default SRT: refused at once by the cell budget,
+ * naming the grid it would take, not tried in gigabytes. */
+static void
+tess_grid_cell_budget(void)
+{
+	nurbs_surface *s = ts_new(2, 2, 3, 3);
+	Trimmed_surface_t *ts = NULL;
+	Trim_par_t par;
+	int i, j;
+	ts_clamped(s->ku, 2, 3, 0.0, 1.0);
+	ts_clamped(s->kv, 2, 3, 0.0, 1.0);
+	for (i = 1; i <= 3; i++)
+		for (j = 1; j <= 3; j++) {
+			TS_CP(s, i, j).x = 0.5 * (i - 1);
+			TS_CP(s, i, j).y = 0.5 * (j - 1);
+		}
+	TS_CP(s, 2, 2).w = 1000.0;
+	Trim_set_params(_TRIM_ADAPTIVE, 0, 0, 0.00375, 0.05, &par);
+	CHECK_INT(Trim_nurbs_triangulation(s, &par, &ts), _TRIM_ERR_SRT);
+	CHECK(ts == NULL);
+	CHECK_CONTAINS(Trim_error_msg(), "cells (at most 16777216)");
+	/* A coarser SRT fits, and its mesh is within the budget. */
+	Trim_set_params(_TRIM_ADAPTIVE, 0, 0, 0.2, 0.05, &par);
+	CHECK_INT(Trim_nurbs_triangulation(s, &par, &ts), 0);
+	CHECK(ts && ts->npol > 0 && ts->npol <= 2 * TRIM_MAX_GRID_CELLS);
+	Trim_delete_surface(ts);
+	ts_free(s);
+}
+
 int
 main(void)
 {
@@ -1591,5 +1666,7 @@ main(void)
 	TL_RUN(tess_bad_tree_values);
 	TL_RUN(tess_surface_of_two_pieces_refused);
 	TL_RUN(tess_check_validates_the_tree);
+	TL_RUN(tess_nested_siblings_refused);
+	TL_RUN(tess_grid_cell_budget);
 	return tl_done();
 }
