@@ -246,22 +246,45 @@ write_outputs(const struct options *o, nurbs_surface *nurbs,
 	return 0;
 }
 
+/* The guide's estimates where no tolerance was given: SRT = bbox radius
+ * / 200, CRT = bbox diagonal / 30.  Returns 1 (said why) when one is
+ * needed and the bounding box gives none: a surface collapsed to a
+ * point, or coordinates so large that the diagonal overflows. */
 static int
-tessellate(const struct options *o, Trimmed_nurbs_t *tn, nurbs_surface *nurbs)
+default_tolerances(const struct options *o, nurbs_surface *nurbs,
+                   int trimmed, REAL *srt, REAL *crt)
 {
 	Bbox_t bb;
-	Trim_par_t par;
-	Trim_tess_report rep;
-	Trimmed_surface_t *ts = NULL;
-	REAL dx, dy, dz, diag, srt, crt;
-	int rc;
+	REAL dx, dy, dz, diag;
+	int need = (!o->uniform && !(o->srt > 0.0)) ||
+	           (trimmed && !(o->crt > 0.0));
 	Trim_nurbs_bbox(nurbs, &bb);
 	dx = bb.xmax - bb.xmin;
 	dy = bb.ymax - bb.ymin;
 	dz = bb.zmax - bb.zmin;
 	diag = sqrt(dx * dx + dy * dy + dz * dz);
-	srt = o->srt > 0.0 ? o->srt : diag / 2.0 / 200.0;
-	crt = o->crt > 0.0 ? o->crt : diag / 30.0;
+	if (need && !(diag > 0.0 && isfinite(diag))) {
+		fprintf(stderr, "trim-tess: %s: the bounding box of the control "
+		        "points has diagonal %g, which gives no default "
+		        "tolerance; give --srt%s\n", o->input, diag,
+		        trimmed ? " and --crt" : "");
+		return 1;
+	}
+	*srt = o->srt > 0.0 ? o->srt : diag / 2.0 / 200.0;
+	*crt = o->crt > 0.0 ? o->crt : diag / 30.0;
+	return 0;
+}
+
+static int
+tessellate(const struct options *o, Trimmed_nurbs_t *tn, nurbs_surface *nurbs)
+{
+	Trim_par_t par;
+	Trim_tess_report rep;
+	Trimmed_surface_t *ts = NULL;
+	REAL srt, crt;
+	int rc;
+	if (default_tolerances(o, nurbs, tn != NULL, &srt, &crt))
+		return 1;
 	Trim_set_params(o->uniform ? _TRIM_UNIFORM : _TRIM_ADAPTIVE, o->nu,
 	                o->nv, srt, crt, &par);
 	Trim_error_clear();

@@ -100,6 +100,39 @@ ok $? "CRT too small: exit 1, says CRT"
 "$bin" --srt=1e-14 "$top/data/baseline.tree" 2>"$tmp/err"
 [ $? -eq 1 ] && grep -q "SRT" "$tmp/err"
 ok $? "SRT too small: exit 1, says SRT"
+
+# A surface collapsed to one point has no bounding box to take the
+# default tolerances from: the tool says so (not "SRT 0"), and runs
+# when they are given.
+cat >"$tmp/point.db" <<'DB'
+FILENAME : point
+DEGREE_U_V
+1 1
+N.C.P._U_V
+2 2
+KNOTS_U_V
+4 4
+COORD.C.P.(X,Y,Z,W)
+1 1 1 1
+1 1 1 1
+1 1 1 1
+1 1 1 1
+KNOTS_U
+0
+0
+1
+1
+KNOTS_V
+0
+0
+1
+1
+DB
+"$bin" "$tmp/point.db" 2>"$tmp/err"
+[ $? -eq 1 ] && grep -q "point.db: the bounding box .* diagonal 0, which gives no default tolerance; give --srt$" "$tmp/err"
+ok $? "no default SRT from a point: exit 1, says why ($(cat "$tmp/err"))"
+"$bin" --srt=0.1 -o "$tmp/point.obj" "$tmp/point.db"
+ok $? "  and --srt makes it run"
 "$bin" -o /nonexistent-dir/x.obj "$top/data/wave.db" 2>/dev/null
 [ $? -eq 1 ]
 ok $? "unwritable output: exit 1"
