@@ -85,9 +85,9 @@ check_counts(const char *dir, int deg, int ncp)
 		                      "outside [1, %d]", dir, deg,
 		                      TRIM_MAX_DEGREE);
 	if (ncp <= deg || ncp > TRIM_MAX_CP)
-		return trim_error_set(_TRIM_ERR_GENERIC, "%d control points%s "
-		                      "need more than degree %d (and at most "
-		                      "%d)", ncp, dir, deg, TRIM_MAX_CP);
+		return trim_error_set(_TRIM_ERR_GENERIC, "degree %d%s needs "
+		                      "from %d to %d control points, not %d",
+		                      deg, dir, deg + 1, TRIM_MAX_CP, ncp);
 	return 0;
 }
 

@@ -103,8 +103,9 @@ read_ncp(struct trim_lexer *lx, const char *dir, int deg, int *ncp)
 	if (trim_lex_int(lx, 1, TRIM_MAX_CP, what, ncp))
 		return _TRIM_ERR_FREAD;
 	if (*ncp <= deg)
-		return trim_lex_error(lx, "%d control points in %s need more "
-		                      "than degree %d", *ncp, dir, deg);
+		return trim_lex_error(lx, "degree %d in %s needs at least %d "
+		                      "control points, not %d", deg, dir,
+		                      deg + 1, *ncp);
 	return 0;
 }
 

@@ -87,8 +87,9 @@ read_nurbs_header(struct trim_lexer *lx, int *deg, int *ncp)
 	                    "points of a NURBS trimming curve", ncp))
 		return _TRIM_ERR_FREAD;
 	if (*ncp <= *deg)
-		return trim_lex_error(lx, "%d control points need more than "
-		                      "degree %d", *ncp, *deg);
+		return trim_lex_error(lx, "a NURBS trimming curve of degree %d "
+		                      "needs at least %d control points, not "
+		                      "%d", *deg, *deg + 1, *ncp);
 	if (trim_lex_int(lx, 1, TRIM_MAX_POINTS + TRIM_MAX_DEGREE + 1,
 	                 "the number of knots of a NURBS trimming curve", &nk))
 		return _TRIM_ERR_FREAD;

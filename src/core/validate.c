@@ -189,8 +189,9 @@ check_direction(const char *dir, int deg, int ncp, int nk, const REAL *k,
 		return trim_error_set(code, "degree in %s is %d, outside [1, "
 		                      "%d]", dir, deg, TRIM_MAX_DEGREE);
 	if (ncp <= deg || ncp > TRIM_MAX_CP)
-		return trim_error_set(code, "%d control points in %s need "
-		                      "more than degree %d", ncp, dir, deg);
+		return trim_error_set(code, "degree %d in %s needs from %d "
+		                      "to %d control points, not %d", deg,
+		                      dir, deg + 1, TRIM_MAX_CP, ncp);
 	if (nk != ncp + deg + 1)
 		return trim_error_set(code, "%d knots in %s: %d control "
 		                      "points of degree %d need %d", nk, dir,

@@ -33,8 +33,8 @@ static const struct bad corpus[] = {
 	{ "unsorted-knots.db", 24, 1, "knot 4 (0.5) is less than knot 3" },
 	{ "zero-weight.db", 14, 7, "weight 0; weights must be > 0" },
 	{ "wrong-knot-count.db", 7, 20, "6 knots in v: 3 control points" },
-	{ "degree-too-high.db", 5, 10, "2 control points in u need more "
-	                               "than degree 3" },
+	{ "degree-too-high.db", 5, 10, "degree 3 in u needs at least 4 "
+	                               "control points, not 2" },
 	{ "binary.db", 1, 1, "binary data (byte 0x7f)" },
 	{ "extra-values.db", 20, 1, "expected the remark line KNOTS_V" },
 	{ "bad-number.db", 9, 3, "expected control point (1, 1) (a number), "

@@ -142,7 +142,7 @@ db_errors_have_positions(void)
 	expect_error("         1         1", "  1 99", 3, 5,
 	             "the degree in v is 99");
 	expect_error("         2         3", "1 3", 5, 1,
-	             "1 control points in u need more than degree 1");
+	             "degree 1 in u needs at least 2 control points, not 1");
 	expect_error("         4         5", "4 x", 7, 3,
 	             "expected the number of knots in v (an integer), "
 	             "found 'x'");
@@ -376,7 +376,7 @@ tree_errors_have_positions(void)
 	expect_tree_error("TRIMMING_TREE\nHOLES 1 CURVES 1\nNURBS 0 4 6\n",
 	                  28, 7, "degree of a NURBS trimming curve is 0");
 	expect_tree_error("TRIMMING_TREE\nHOLES 1 CURVES 1\nNURBS 3 3 7\n",
-	                  28, 9, "3 control points need more than degree 3");
+	                  28, 9, "of degree 3 needs at least 4 control points, not 3");
 }
 
 static void

@@ -107,8 +107,7 @@ constructors_check_counts_before_allocating(void)
 	CHECK(trim_nurbs_new(1, 1, 1 << 20, 1 << 20) == NULL);
 	CHECK_CONTAINS(Trim_error_msg(), "more than the limit");
 	CHECK(trim_nurbs_new(3, 3, 3, 9) == NULL);
-	CHECK_CONTAINS(Trim_error_msg(), "3 control points in u need more "
-	                                 "than degree 3");
+	CHECK_CONTAINS(Trim_error_msg(), "degree 3 in u needs from 4 to ");
 	CHECK(trim_curve_new(2, -5) == NULL);
 	before = trim_mem_fail_at(0);
 	CHECK_INT(before, 0); /* refused without a single allocation */
