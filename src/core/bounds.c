@@ -62,70 +62,59 @@ work_new(const nurbs_surface *nb)
  * Blossoms
  * =================================================================== */
 
-/* The blossom of the B-spline curve piece on span k (0-based knots U,
- * control points d[0..p], 4 reals each, overwritten) at x[0..p-1]. */
+/* One level (1 .. p) of the triangle that evaluates a blossom of a
+ * degree-p curve at argument x, on control points d[0..p] (4 reals
+ * each, overwritten): of the B-spline curve piece on span k (0-based
+ * knots U; rows lev..p stay valid), or of a Bezier curve (U NULL; rows
+ * 0..p-lev). */
 static void
-blossom_bspline(const REAL *U, int p, int k, REAL *d, const REAL *x, REAL *out)
+blossom_level(const REAL *U, int p, int k, REAL *d, int lev, REAL x)
 {
-	int lev, r, c;
-	for (lev = 1; lev <= p; lev++)
+	int r, c;
+	if (U) {
 		for (r = p; r >= lev; r--) {
 			int i = k - p + r;
-			REAL a
-			    = (x[lev - 1] - U[i]) / (U[i + p + 1 - lev] - U[i]);
+			REAL a = (x - U[i]) / (U[i + p + 1 - lev] - U[i]);
 			for (c = 0; c < 4; c++)
 				d[4 * r + c] = (1.0 - a) * d[4 * (r - 1) + c]
 				    + a * d[4 * r + c];
 		}
-	memcpy(out, d + 4 * p, 4 * sizeof *out);
-}
-
-/* The blossom of a Bezier curve (control points d[0..p], overwritten). */
-static void
-blossom_bezier(int p, REAL *d, const REAL *x, REAL *out)
-{
-	int lev, r, c;
-	for (lev = 1; lev <= p; lev++) {
-		REAL a = x[lev - 1];
+	} else {
 		for (r = 0; r <= p - lev; r++)
 			for (c = 0; c < 4; c++)
-				d[4 * r + c] = (1.0 - a) * d[4 * r + c]
-				    + a * d[4 * (r + 1) + c];
+				d[4 * r + c] = (1.0 - x) * d[4 * r + c]
+				    + x * d[4 * (r + 1) + c];
 	}
-	memcpy(out, d, 4 * sizeof *out);
-}
-
-/* Arguments a^(p-m) b^m. */
-static void
-blossom_args(REAL *x, int p, int m, REAL a, REAL b)
-{
-	int l;
-	for (l = 0; l < p; l++)
-		x[l] = l < p - m ? a : b;
 }
 
 /* Convert along one direction: `lines` curves of degree p whose control
  * point r of line j is in[(r * rs + j * ls) * 4], written the same way
- * to out.  bspline: knots U and span k, else Bezier sub-range [a, b]. */
+ * to out.  bspline: knots U and span k, else Bezier sub-range [a, b].
+ * Point m is the blossom at a^(p-m) b^m: the levels at a are shared by
+ * every m below, so the triangle is run once at a, branching off at
+ * each level to finish at b (O(p^3) a line, where a triangle per point
+ * took O(p^4); the arithmetic of each point is the same). */
 static void
 convert(int p, int lines, const REAL *in, REAL *out, int rs, int ls,
     const REAL *U, int k, REAL a, REAL b)
 {
-	REAL d[(MAXD + 1) * 4], x[MAXD + 1];
-	int j, m, r;
-	for (j = 0; j < lines; j++)
-		for (m = 0; m <= p; m++) {
-			for (r = 0; r <= p; r++)
-				memcpy(d + 4 * r, in + 4 * (r * rs + j * ls),
-				    4 * sizeof *d);
-			blossom_args(x, p, m, a, b);
-			if (U)
-				blossom_bspline(
-				    U, p, k, d, x, out + 4 * (m * rs + j * ls));
-			else
-				blossom_bezier(
-				    p, d, x, out + 4 * (m * rs + j * ls));
+	REAL d[(MAXD + 1) * 4], e[(MAXD + 1) * 4];
+	size_t row = 4 * sizeof *d;
+	int j, r, L, lev;
+	for (j = 0; j < lines; j++) {
+		for (r = 0; r <= p; r++)
+			memcpy(d + 4 * r, in + 4 * (r * rs + j * ls), row);
+		for (L = 0; L <= p; L++) { /* d: L levels done at a */
+			int m = p - L;
+			memcpy(e, d, (size_t)(p + 1) * row);
+			for (lev = L + 1; lev <= p; lev++)
+				blossom_level(U, p, k, e, lev, b);
+			memcpy(out + 4 * (m * rs + j * ls), U ? e + 4 * p : e,
+			    row);
+			if (L < p)
+				blossom_level(U, p, k, d, L + 1, a);
 		}
+	}
 }
 
 /* The rational Bezier patch of span (ku, kv) (0-based span indices),
