@@ -11,6 +11,7 @@
 
 #include <ctype.h>
 #include <errno.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
@@ -159,6 +160,7 @@ read_points(struct trim_lexer *lx, nurbs_surface *s)
 {
 	char what[96];
 	int i, j, k = 0;
+	REAL lo = HUGE_VAL, hi = 0.0;
 	for (i = 1; i <= s->ncpu; i++)
 		for (j = 1; j <= s->ncpv; j++) {
 			point_r4 *p = &s->cp[++k];
@@ -174,6 +176,13 @@ read_points(struct trim_lexer *lx, nurbs_surface *s)
 				                      "%d) has weight %s; "
 				                      "weights must be > 0",
 				                      i, j, lx->tok);
+			if (!trim_weight_in_range(p->w, &lo, &hi))
+				return trim_lex_error(lx, "control point (%d, "
+				                      "%d) has weight %s: the "
+				                      "weights span %g to %g, "
+				                      "more than a factor of %g",
+				                      i, j, lx->tok, lo, hi,
+				                      TRIM_MAX_WEIGHT_RATIO);
 		}
 	return 0;
 }

@@ -9,6 +9,7 @@
  */
 #include "config.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
@@ -109,7 +110,7 @@ read_nurbs_trim(struct trim_lexer *lx, Trimming_curve_t *c, int kw_line,
                 int kw_col)
 {
 	int deg, ncp, i;
-	REAL gap;
+	REAL gap, lo = HUGE_VAL, hi = 0.0;
 	nurbs_curve *nc;
 
 	if (read_nurbs_header(lx, &deg, &ncp))
@@ -126,6 +127,12 @@ read_nurbs_trim(struct trim_lexer *lx, Trimming_curve_t *c, int kw_line,
 			return trim_lex_error(lx, "control point %d has weight "
 			                      "%s; weights must be > 0", i,
 			                      lx->tok);
+		if (!trim_weight_in_range(nc->cp[i].z, &lo, &hi))
+			return trim_lex_error(lx, "control point %d has weight "
+			                      "%s: the weights span %g to %g, "
+			                      "more than a factor of %g", i,
+			                      lx->tok, lo, hi,
+			                      TRIM_MAX_WEIGHT_RATIO);
 	}
 	if (trim_read_knots(lx, "NURBS trimming curve", deg, ncp,
 	                    nc->knot))

@@ -82,6 +82,14 @@ trim_knots_check(const REAL *k, int deg, int ncp, char *why, size_t n)
 }
 
 int
+trim_weight_in_range(REAL w, REAL *lo, REAL *hi)
+{
+	*lo = w < *lo ? w : *lo;
+	*hi = w > *hi ? w : *hi;
+	return *hi <= TRIM_MAX_WEIGHT_RATIO * *lo;
+}
+
+int
 trim_in_unit_square(REAL x, REAL y)
 {
 	return x >= 0.0 && x <= 1.0 && y >= 0.0 && y <= 1.0;
@@ -206,6 +214,7 @@ check_direction(const char *dir, int deg, int ncp, int nk, const REAL *k,
 int
 trim_nurbs_validate(const nurbs_surface *s, int code)
 {
+	REAL lo, hi;
 	int i, n;
 	if (!s)
 		return trim_error_set(code, "no surface");
@@ -219,6 +228,7 @@ trim_nurbs_validate(const nurbs_surface *s, int code)
 	if (!s->cp)
 		return trim_error_set(code, "no control points");
 	n = s->ncpu * s->ncpv;
+	lo = hi = s->cp[1].w;
 	for (i = 1; i <= n; i++) {
 		const point_r4 *p = &s->cp[i];
 		if (!isfinite(p->x) || !isfinite(p->y) || !isfinite(p->z))
@@ -229,6 +239,12 @@ trim_nurbs_validate(const nurbs_surface *s, int code)
 			return trim_error_set(code, "control point %d has "
 			                      "weight %.17g; weights must be "
 			                      "finite and > 0", i, p->w);
+		if (!trim_weight_in_range(p->w, &lo, &hi))
+			return trim_error_set(code, "control point %d has "
+			                      "weight %g: the weights span %g "
+			                      "to %g, more than a factor of "
+			                      "%g", i, p->w, lo, hi,
+			                      TRIM_MAX_WEIGHT_RATIO);
 	}
 	return 0;
 }
@@ -277,7 +293,7 @@ static int
 check_nurbs_trim(const nurbs_curve *c, const struct tree_path *at, int code)
 {
 	char why[256];
-	REAL gap;
+	REAL gap, lo = HUGE_VAL, hi = 0.0;
 	int i;
 	if (c->deg < 1 || c->deg > TRIM_MAX_DEGREE || c->ncp <= c->deg
 	    || c->ncp > TRIM_MAX_POINTS || c->nk != c->ncp + c->deg + 1
@@ -296,6 +312,12 @@ check_nurbs_trim(const nurbs_curve *c, const struct tree_path *at, int code)
 			return curve_error(code, at, ": control point %d has "
 			                   "weight %g; weights must be > 0", i,
 			                   c->cp[i].z);
+		if (!trim_weight_in_range(c->cp[i].z, &lo, &hi))
+			return curve_error(code, at, ": control point %d has "
+			                   "weight %g: the weights span %g to "
+			                   "%g, more than a factor of %g", i,
+			                   c->cp[i].z, lo, hi,
+			                   TRIM_MAX_WEIGHT_RATIO);
 	}
 	if (!trim_curve_closed(c, &gap))
 		return curve_error(code, at, " is not closed: its ends are "

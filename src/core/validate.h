@@ -36,6 +36,16 @@
  * valid, else the index of the first offending knot, with why filled. */
 int trim_knots_check(const REAL *k, int deg, int ncp, char *why, size_t n);
 
+/* Most the weights of one surface or one trimming curve may differ by:
+ * where one is 1e16 times another, double precision loses the lighter
+ * control points altogether (the curve jumps between the heavy ones),
+ * and a trim sampled at any CRT had points off the curve. */
+#define TRIM_MAX_WEIGHT_RATIO 1e12
+
+/* Fold weight w into [*lo, *hi], the weights seen so far (start them at
+ * w): whether the range stays within TRIM_MAX_WEIGHT_RATIO. */
+int trim_weight_in_range(REAL w, REAL *lo, REAL *hi);
+
 /* Whether (x, y) lies in the closed unit square. */
 int trim_in_unit_square(REAL x, REAL y);
 

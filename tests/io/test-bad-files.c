@@ -32,6 +32,8 @@ static const struct bad corpus[] = {
 	{ "inf-weight.db", 13, 11, "'inf': numbers must be finite" },
 	{ "unsorted-knots.db", 24, 1, "knot 4 (0.5) is less than knot 3" },
 	{ "zero-weight.db", 14, 7, "weight 0; weights must be > 0" },
+	{ "weight-ratio.db", 14, 7, "weight 1e13: the weights span 1 to "
+	                            "1e+13, more than a factor of 1e+12" },
 	{ "wrong-knot-count.db", 7, 20, "6 knots in v: 3 control points" },
 	{ "degree-too-high.db", 5, 10, "degree 3 in u needs at least 4 "
 	                               "control points, not 2" },
@@ -53,6 +55,8 @@ static const struct bad corpus[] = {
 	{ "no-tree.tree", 26, 1, "expected TRIMMING_TREE, found the end" },
 	{ "nurbs-open.tree", 28, 3, "not closed: its ends are 0.05 apart" },
 	{ "nurbs-zero-weight.tree", 31, 13, "control point 3 has weight 0" },
+	{ "nurbs-weight-ratio.tree", 31, 13, "control point 3 has weight "
+	                                     "1e-13: the weights span" },
 	{ "nurbs-unsorted-knots.tree", 38, 20, "knot 6 (0.25) is less than "
 	                                       "knot 5 (0.5)" },
 	{ "nurbs-wrong-knot-count.tree", 28, 13, "11 knots: 9 control "

@@ -69,6 +69,11 @@ circle_is_closed_and_on_its_radius(void)
 		trim_curve_eval_at(c, i / 40.0, &x, &y);
 		CHECK_NEAR(hypot(x - 0.5, y - 0.5), 0.45, 1e-14);
 	}
+	/* A program's curve gets the reader's weight rule. */
+	CHECK_INT(Trim_check_trimmed_nurbs(t), 0);
+	t->tree.curves[1].nurbs->cp[2].z = 1e-13;
+	CHECK_INT(Trim_check_trimmed_nurbs(t), _TRIM_ERR_GENERIC);
+	CHECK_CONTAINS(Trim_error_msg(), "control point 2 has weight 1e-13");
 	Trim_free_trimmed_nurbs(t);
 }
 
@@ -135,6 +140,12 @@ check_functions_name_the_problem(void)
 	CHECK_INT(Trim_check_nurbs(s), _TRIM_ERR_GENERIC);
 	CHECK_CONTAINS(Trim_error_msg(), "7 knots in u");
 	s->nku = 6;
+	/* Weights 1e13 apart: the light points would be lost to rounding. */
+	s->cp[5].w *= 1e13;
+	CHECK_INT(Trim_check_nurbs(s), _TRIM_ERR_GENERIC);
+	CHECK_CONTAINS(Trim_error_msg(), "more than a factor of 1e+12");
+	s->cp[5].w /= 1e13;
+	CHECK_INT(Trim_check_nurbs(s), 0);
 	CHECK_INT(Trim_check_nurbs(NULL), _TRIM_ERR_GENERIC);
 	CHECK_INT(Trim_check_trimmed_nurbs(NULL), _TRIM_ERR_GENERIC);
 	Trim_free_nurbs(s);

@@ -147,9 +147,11 @@ round_trip_awkward_numbers(void)
 	CHECK_INT(Trim_read_nurbs_file(tl_srcpath("data/wave.db"), &a), 0);
 	if (!a || !f)
 		return;
+	/* The weights too, as far as they may differ (a factor of 1e12). */
 	for (i = 0; i < IO_N(v); i++) {
+		REAL w = fabs(v[i]);
 		a->cp[i + 1].x = v[i];
-		a->cp[i + 1].w = fabs(v[i]) > 0 ? fabs(v[i]) : 1.0;
+		a->cp[i + 1].w = w >= 1e-5 && w <= 1e5 ? w : 1.0 / 3;
 	}
 	CHECK_INT(Trim_write_nurbs(f, a), 0);
 	rewind(f);
