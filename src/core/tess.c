@@ -322,19 +322,25 @@ finish(const struct trim_bounds *bt, const Trim_par_t *par, REAL sample_crt,
 	return 0;
 }
 
-/* Area of the domain triangles. */
+/* Area of the domain triangles, summed with compensation (Neumaier):
+ * a plain sum of 3e7 tiny areas drifts by some 1e-9, the check's
+ * tolerance. */
 static REAL
 mesh_area(const struct trim_tri_result *res)
 {
-	REAL a = 0.0;
+	REAL a = 0.0, lost = 0.0;
 	int t;
 	for (t = 1; t <= res->ntri; t++) {
 		const point_r2 *p = &res->pt[res->tri[t][0]];
 		const point_r2 *q = &res->pt[res->tri[t][1]];
 		const point_r2 *r = &res->pt[res->tri[t][2]];
-		a += (q->x - p->x) * (r->y - p->y) - (r->x - p->x) * (q->y - p->y);
+		REAL x = (q->x - p->x) * (r->y - p->y) -
+		         (r->x - p->x) * (q->y - p->y);
+		REAL s = a + x;
+		lost += fabs(a) >= fabs(x) ? (a - s) + x : (x - s) + a;
+		a = s;
 	}
-	return a / 2.0;
+	return (a + lost) / 2.0;
 }
 
 /* Every build checks the cheapest invariant: the triangles' area is the
