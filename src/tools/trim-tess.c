@@ -300,6 +300,10 @@ tessellate(const struct options *o, Trimmed_nurbs_t *tn, nurbs_surface *nurbs)
 		Trim_tess_report_free(&rep);
 		return 1;
 	}
+	if (ts->npol == 0)
+		fprintf(stderr, "trim-tess: %s: warning: the trimming tree "
+		        "leaves no active region: the mesh is empty\n",
+		        o->input);
 	rc = write_outputs(o, nurbs, ts);
 	if (rc == 0 && o->stats)
 		print_stats(&rep);

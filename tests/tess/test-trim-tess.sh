@@ -133,6 +133,15 @@ DB
 ok $? "no default SRT from a point: exit 1, says why ($(cat "$tmp/err"))"
 "$bin" --srt=0.1 -o "$tmp/point.obj" "$tmp/point.db"
 ok $? "  and --srt makes it run"
+
+# A tree with no active region is no error, but an empty mesh is worth
+# a word.
+sed '/^TRIMMING_TREE/,$d' "$top/data/islands.tree" >"$tmp/none.tree"
+printf 'TRIMMING_TREE\nHOLES 0 CURVES 0\n' >>"$tmp/none.tree"
+"$bin" --stats "$tmp/none.tree" >"$tmp/stats" 2>"$tmp/err"
+[ $? -eq 0 ] && grep -q "polygons=0 " "$tmp/stats" &&
+	grep -q "none.tree: warning: .* no active region" "$tmp/err"
+ok $? "no active region: exit 0, an empty mesh and a warning"
 "$bin" -o /nonexistent-dir/x.obj "$top/data/wave.db" 2>/dev/null
 [ $? -eq 1 ]
 ok $? "unwritable output: exit 1"
