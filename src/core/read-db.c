@@ -180,7 +180,8 @@ read_points(struct trim_lexer *lx, nurbs_surface *s)
 				return trim_lex_error(lx, "control point (%d, "
 				                      "%d) has weight %s: the "
 				                      "weights span %g to %g, "
-				                      "more than a factor of %g",
+				                      "more than a factor of "
+				                      "%g",
 				                      i, j, lx->tok, lo, hi,
 				                      TRIM_MAX_WEIGHT_RATIO);
 		}

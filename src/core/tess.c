@@ -322,25 +322,31 @@ finish(const struct trim_bounds *bt, const Trim_par_t *par, REAL sample_crt,
 	return 0;
 }
 
-/* Area of the domain triangles, summed with compensation (Neumaier):
- * a plain sum of 3e7 tiny areas drifts by some 1e-9, the check's
- * tolerance. */
+/* Area of the domain triangles, summed by blocks: a plain sum of 3e7
+ * tiny areas drifts by some 1e-9, the check's tolerance; block sums
+ * (256 triangles each) added up keep it near 1e-11 for the price of a
+ * plain sum. */
+#define AREA_BLOCK 256
+
 static REAL
 mesh_area(const struct trim_tri_result *res)
 {
-	REAL a = 0.0, lost = 0.0;
-	int t;
-	for (t = 1; t <= res->ntri; t++) {
-		const point_r2 *p = &res->pt[res->tri[t][0]];
-		const point_r2 *q = &res->pt[res->tri[t][1]];
-		const point_r2 *r = &res->pt[res->tri[t][2]];
-		REAL x = (q->x - p->x) * (r->y - p->y) -
-		         (r->x - p->x) * (q->y - p->y);
-		REAL s = a + x;
-		lost += fabs(a) >= fabs(x) ? (a - s) + x : (x - s) + a;
-		a = s;
+	REAL a = 0.0;
+	int t = 1;
+	while (t <= res->ntri) {
+		int end = res->ntri - t < AREA_BLOCK ? res->ntri
+		                                     : t + AREA_BLOCK - 1;
+		REAL b = 0.0;
+		for (; t <= end; t++) {
+			const point_r2 *p = &res->pt[res->tri[t][0]];
+			const point_r2 *q = &res->pt[res->tri[t][1]];
+			const point_r2 *r = &res->pt[res->tri[t][2]];
+			b += (q->x - p->x) * (r->y - p->y) -
+			     (r->x - p->x) * (q->y - p->y);
+		}
+		a += b;
 	}
-	return (a + lost) / 2.0;
+	return a / 2.0;
 }
 
 /* Every build checks the cheapest invariant: the triangles' area is the

@@ -183,9 +183,9 @@ trim_tree_active_area(const struct trim_loops *loops)
  * area check none the wiser (the tree's area counts both, as the
  * overlapping triangles do).  Crossing loops are the area check's; here
  * a loop is inside a sibling when its bounding box is and a point of
- * it off the sibling is (exact winding).  Siblings are swept by the left side of
- * their boxes, so a level of many side by side loops costs little more
- * than sorting them.
+ * it off the sibling is (exact winding).  Siblings are swept by the
+ * left sides of their boxes, so a level of many side by side loops
+ * costs little more than sorting them.
  * ---------------------------------------------------------------- */
 
 struct loop_box {
@@ -294,7 +294,11 @@ trim_loops_check_siblings(const struct trim_loops *loops)
 {
 	struct loop_box *b;
 	int *live, k, n = 0, rc;
-	if (loops->nloops < 2)
+	/* In pre-order a loop without an earlier sibling comes right
+	 * after its parent: when every loop does, there is no pair. */
+	for (k = 1; k < loops->nloops && loops->loop[k].parent == k - 1; k++)
+		;
+	if (k >= loops->nloops)
 		return 0;
 	b = malloc((size_t)loops->nloops * sizeof *b);
 	live = malloc((size_t)loops->nloops * sizeof *live);
