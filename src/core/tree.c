@@ -183,9 +183,9 @@ trim_tree_active_area(const struct trim_loops *loops)
  * area check none the wiser (the tree's area counts both, as the
  * overlapping triangles do).  Crossing loops are the area check's; here
  * a loop is inside a sibling when its bounding box is and a point of
- * it off the sibling is (exact winding).  Siblings are swept by the
- * left sides of their boxes, so a level of many side by side loops
- * costs little more than sorting them.
+ * it lies in the sibling's region (exact winding).  Siblings are swept
+ * by the left sides of their boxes, so a level of many side by side
+ * loops costs little more than sorting them.
  * ---------------------------------------------------------------- */
 
 struct loop_box {
@@ -229,21 +229,47 @@ box_inside(const struct loop_box *in, const struct loop_box *out)
 	       in->y1 <= out->y1;
 }
 
-/* Whether loop `in` lies inside loop `out`, judged by the first of a
- * few of its points (spread along it) that is not on `out`: loops
- * that do not cross are on one side of each other, touching aside. */
+/* How many of the active regions of loop `out` and its subtree cover
+ * p: +1 for each loop around p that bounds an active region, -1 for
+ * each hole; 1 when p lies in out's active part (or -1 in a hole's
+ * removed part), 0 when a hole of out (or an island of a hole of out)
+ * takes it back.  *on: p lies on one of the loops (then no answer). */
+static int
+subtree_cover(const struct trim_loops *loops, int out, const point_r2 *p,
+              int *on)
+{
+	int k = out, c = 0;
+	do {
+		const struct trim_loop *l = &loops->loop[k];
+		if (l->n >= 3 &&
+		    trim_tree_winding(loops->pt + l->first, l->n, p, on) != 0)
+			c += l->active_inside ? 1 : -1;
+		if (*on)
+			return 0;
+		k++;
+	} while (k < loops->nloops &&
+	         loops->loop[k].depth > loops->loop[out].depth);
+	return c;
+}
+
+/* Whether loop `in` lies in the region of its sibling `out` (inside
+ * out, and not in one of its holes, nor in an island of one of them,
+ * which takes the region over again), judged by the first of a few of
+ * its points (spread along it) that lies on no loop of out's subtree:
+ * loops that do not cross are on one side of each other, touching
+ * aside.  A sibling in a sibling's hole belongs elsewhere in the tree,
+ * but overlaps nothing, so it is left to tessellate as it always did. */
 static int
 loop_inside(const struct trim_loops *loops, int in, int out)
 {
-	const struct trim_loop *o = &loops->loop[out], *l = &loops->loop[in];
+	const struct trim_loop *l = &loops->loop[in];
 	int k;
 	for (k = 0; k < 4; k++) {
-		int on = 0, w = trim_tree_winding(loops->pt + o->first, o->n,
-		                                  loops->pt + l->first +
-		                                          k * (l->n / 4),
-		                                  &on);
+		int on = 0,
+		    c = subtree_cover(loops, out,
+		                      loops->pt + l->first + k * (l->n / 4), &on);
 		if (!on)
-			return w != 0;
+			return c != 0;
 	}
 	return 0;
 }

@@ -1557,7 +1557,9 @@ tess_surface_of_two_pieces_refused(void)
 /* Loops of one level lie side by side: one inside a sibling would be
  * triangulated on top of it, so it is refused by name (either order,
  * touching or not); a loop in the mouth of a C-shaped sibling is
- * inside its box, not inside it, and tessellates. */
+ * inside its box, not inside it, and tessellates.  So does a loop in a
+ * hole of a sibling (misfiled, but overlapping nothing), while one in
+ * an island of that hole overlaps the island and is refused. */
 static void
 tess_nested_siblings_refused(void)
 {
@@ -1593,6 +1595,20 @@ tess_nested_siblings_refused(void)
 		tt_poly(&t, c_shape, 8);
 		tt_rect(&t, 0.3, 0.3, 0.55, 0.7);
 		CHECK_INT(tess_rc(s, &t, &par, &rep), 0);
+		Trim_tess_report_free(&rep);
+		tt_free_level(&t);
+	}
+	for (k = 0; k < 2; k++) {
+		Trimming_tree_t t = { FALSE, 0, NULL }, *hole;
+		hole = tt_rect(tt_rect(&t, 0.05, 0.05, 0.95, 0.95), 0.2, 0.2,
+		               0.8, 0.8);
+		if (k)
+			tt_rect(hole, 0.3, 0.3, 0.7, 0.7); /* an island */
+		tt_rect(&t, 0.4, 0.4, 0.6, 0.6);
+		CHECK_INT(tess_rc(s, &t, &par, &rep), k ? _TRIM_ERR_GENERIC : 0);
+		if (k)
+			CHECK_CONTAINS(Trim_error_msg(),
+			               "curve 4 lies inside curve 1");
 		Trim_tess_report_free(&rep);
 		tt_free_level(&t);
 	}
