@@ -356,8 +356,15 @@ static int
 check_area(const struct trim_loops *loops, const struct trim_tri_result *res)
 {
 	REAL a = mesh_area(res), want = trim_tree_active_area(loops);
+	int stray;
 	if (fabs(a - want) <= TRIM_CHECK_AREA_TOL)
 		return 0;
+	if (trim_loops_find_stray(loops, &stray))
+		return trim_error_set(_TRIM_ERR_GRID,
+		                      "trimming curve %d lies outside curve %d, "
+		                      "the one it is filed under in the tree "
+		                      "(curves counted from 1 in file order)",
+		                      stray + 1, loops->loop[stray].parent + 1);
 	return trim_error_set(_TRIM_ERR_GRID,
 	                      "no valid grid: the triangles cover %.12g, the "
 	                      "trims bound %.12g (do trimming loops touch or "

@@ -342,3 +342,34 @@ trim_loops_check_siblings(const struct trim_loops *loops)
 	free(live);
 	return rc;
 }
+
+/* A loop with a point (of a few spread along it, the first that lies on
+ * neither loop) outside its parent: its index into *child, 1; else 0.
+ * Only asked once the area check has failed (a child's test costs its
+ * parent's size). */
+int
+trim_loops_find_stray(const struct trim_loops *loops, int *child)
+{
+	int k, i;
+	for (k = 0; k < loops->nloops; k++) {
+		const struct trim_loop *l = &loops->loop[k], *par;
+		if (l->parent < 0 || l->n < 3)
+			continue;
+		par = &loops->loop[l->parent];
+		if (par->n < 3)
+			continue;
+		for (i = 0; i < 4; i++) {
+			int on = 0, w = trim_tree_winding(
+			                loops->pt + par->first, par->n,
+			                loops->pt + l->first + i * (l->n / 4), &on);
+			if (on)
+				continue;
+			if (w == 0) {
+				*child = k;
+				return 1;
+			}
+			break;
+		}
+	}
+	return 0;
+}

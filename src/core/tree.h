@@ -77,6 +77,11 @@ REAL trim_tree_active_area(const struct trim_loops *loops);
  * _TRIM_ERR_GENERIC with the error naming both curves. */
 int trim_loops_check_siblings(const struct trim_loops *loops);
 
+/* 1 with *child the index of a loop that lies outside its parent (the
+ * loop it is filed under), else 0.  Linear in the children times their
+ * parents' sizes: a diagnosis for a tessellation that failed. */
+int trim_loops_find_stray(const struct trim_loops *loops, int *child);
+
 /* Signed area of the polygon pt[0..n-1] (positive: counter-clockwise). */
 REAL trim_polygon_area(const point_r2 *pt, int n);
 

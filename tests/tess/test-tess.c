@@ -1615,6 +1615,25 @@ tess_nested_siblings_refused(void)
 	ts_free(s);
 }
 
+/* A hole filed under an active loop it lies outside of fails the area
+ * check, which then names it. */
+static void
+tess_stray_child_named(void)
+{
+	nurbs_surface *s = height(3, 6, 0.1);
+	Trimming_tree_t t = { FALSE, 0, NULL };
+	Trim_tess_report rep;
+	Trim_par_t par;
+	Trim_set_params(_TRIM_ADAPTIVE, 0, 0, 0.01, 0.05, &par);
+	tt_rect(tt_rect(&t, 0.1, 0.1, 0.4, 0.4), 0.6, 0.6, 0.7, 0.7);
+	CHECK_INT(tess_rc(s, &t, &par, &rep), _TRIM_ERR_GRID);
+	CHECK_CONTAINS(Trim_error_msg(), "trimming curve 2 lies outside "
+	                                 "curve 1, the one it is filed under");
+	Trim_tess_report_free(&rep);
+	tt_free_level(&t);
+	ts_free(s);
+}
+
 /* A heavy weight asks an adaptive grid of some 10^4 lines a direction
  * at the guide's default SRT: refused at once by the cell budget,
  * naming the grid it would take, not tried in gigabytes. */
@@ -1684,5 +1703,6 @@ main(void)
 	TL_RUN(tess_check_validates_the_tree);
 	TL_RUN(tess_nested_siblings_refused);
 	TL_RUN(tess_grid_cell_budget);
+	TL_RUN(tess_stray_child_named);
 	return tl_done();
 }
