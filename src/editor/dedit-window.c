@@ -130,18 +130,24 @@ tolerance_activate_cb(GtkEntry *entry, DeditWindow *win)
  * Status bar
  * ---------------------------------------------------------------- */
 
+/* Plain-words advice for a failed tessellation, or NULL: then the
+ * library's own message says it best (a grid error without offending
+ * edges is about the trims themselves: loops that cross, or a loop
+ * filed in the wrong place in the tree). */
 static const char *
-advice_for(int error)
+advice_for(const DeditTess *t)
 {
-	switch (error) {
+	switch (t->error) {
 	case _TRIM_ERR_SRT:
-		return _("SRT is too small: the adaptive grid would need more "
-		         "than 300 iso-lines. Raise SRT or switch to the "
-		         "uniform grid.");
+		return _("SRT is too small: the adaptive grid would need too "
+		         "many iso-lines. Raise SRT or switch to the uniform "
+		         "grid.");
 	case _TRIM_ERR_CRT:
 		return _("CRT is too small: the trimming curves would need "
 		         "too many points. Raise CRT.");
 	case _TRIM_ERR_GRID:
+		if (t->nbad == 0)
+			return NULL;
 		return _("The grid is not valid: a grid edge (in magenta) "
 		         "crosses the trimming curves more than once. Use more "
 		         "iso-lines: lower SRT, or raise nu and nv.");
@@ -179,7 +185,7 @@ update_message(DeditWindow *win, const DeditTess *t)
 	if (edit && win->problem_text) {
 		set_message(win, edit, "dedit-error");
 	} else if (t && t->error) {
-		const char *advice = advice_for(t->error);
+		const char *advice = advice_for(t);
 		char *s = advice ? g_strdup(advice)
 		                 : g_strdup_printf(_("Tessellation failed: %s"),
 		                     t->message ? t->message : "");

@@ -603,6 +603,27 @@ test_finer_sampling_status(void)
 	g_free(path);
 }
 
+/* A grid error without offending grid edges is about the trims (here a
+ * hole filed under an active loop it lies outside of): the status line
+ * gives the library's words, not the advice about magenta edges. */
+static void
+test_trim_error_status(void)
+{
+	const char *src = g_getenv("TRIM_SRCDIR");
+	char *path = g_build_filename(src ? src : TRIM_SRCDIR, "tests", "data",
+	    "stray-hole.tree", NULL);
+	GFile *f = g_file_new_for_path(path);
+	const char *msg;
+
+	g_assert_true(dedit_window_open(win, f));
+	settle();
+	msg = dedit_window_get_message_text(win);
+	g_assert_nonnull(strstr(msg, "trimming curve 2 lies outside curve 1"));
+	g_assert_null(strstr(msg, "magenta"));
+	g_object_unref(f);
+	g_free(path);
+}
+
 int
 main(int argc, char **argv)
 {
@@ -624,6 +645,7 @@ main(int argc, char **argv)
 	g_test_add_func("/gui/fallback-visual", test_fallback_visual);
 	g_test_add_func("/gui/drop", test_drop);
 	g_test_add_func("/gui/finer-sampling", test_finer_sampling_status);
+	g_test_add_func("/gui/trim-error", test_trim_error_status);
 	rc = g_test_run();
 	gtk_widget_destroy(GTK_WIDGET(win));
 	g_object_unref(harness_app());

@@ -33,5 +33,6 @@ tests_io_test_locale_CPPFLAGS = $(TESTS_CPPFLAGS)
 tests_io_test_locale_LDADD = $(TESTS_CORE_LIBS) -lpthread
 
 # The malformed corpus (each file's expected error is in test-bad-files.c).
-EXTRA_DIST += tests/data/bad tests/data/hole-near-circle.tree
+EXTRA_DIST += tests/data/bad tests/data/hole-near-circle.tree \
+	tests/data/stray-hole.tree
 
