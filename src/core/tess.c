@@ -451,11 +451,13 @@ tessellate(const nurbs_surface *nurbs, const Trimming_tree_t *tree,
 			                            &loops);
 		else
 			loops.root_holes = TRUE; /* untrimmed: the square */
-		if (rc == 0 && tree)
-			rc = trim_loops_check_siblings(&loops);
 		if (rc)
 			goto done;
-		rc = trim_triangulate(&loops, &g, &res);
+		/* Siblings' polygons that overlap may be NURBS trims
+		 * passing closer than their chord error: retried finer. */
+		rc = tree ? trim_loops_check_siblings(&loops) : 0;
+		if (rc == 0)
+			rc = trim_triangulate(&loops, &g, &res);
 		if (rc == 0)
 			rc = check_area(&loops, &res);
 		if (!retry_finer(rc, &res, &loops, attempt))

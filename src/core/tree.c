@@ -277,7 +277,7 @@ loop_inside(const struct trim_loops *loops, int in, int out)
 static int
 nested_error(int inner, int outer)
 {
-	return trim_error_set(_TRIM_ERR_GENERIC,
+	return trim_error_set(_TRIM_ERR_GRID,
 	                      "trimming curve %d lies inside curve %d, which "
 	                      "is on the same level of the tree (curves "
 	                      "counted from 1 in file order): a curve inside "

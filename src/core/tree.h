@@ -74,7 +74,8 @@ int trim_tree_point_active(const struct trim_loops *loops,
 REAL trim_tree_active_area(const struct trim_loops *loops);
 
 /* 0 when no loop lies inside a sibling (a loop of the same level), else
- * _TRIM_ERR_GENERIC with the error naming both curves. */
+ * _TRIM_ERR_GRID (the tessellation's error for trims it cannot mesh:
+ * no valid grid exists for them) with the error naming both curves. */
 int trim_loops_check_siblings(const struct trim_loops *loops);
 
 /* 1 with *child the index of a loop that lies outside its parent (the

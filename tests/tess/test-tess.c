@@ -1585,8 +1585,9 @@ tess_nested_siblings_refused(void)
 			const REAL(*b)[4] = boxes[k];
 			tt_rect(&t, b[0][0], b[0][1], b[0][2], b[0][3]);
 			tt_rect(&t, b[1][0], b[1][1], b[1][2], b[1][3]);
-			CHECK_INT(tess_rc(s, &t, &par, &rep), _TRIM_ERR_GENERIC);
+			CHECK_INT(tess_rc(s, &t, &par, &rep), _TRIM_ERR_GRID);
 			CHECK_CONTAINS(Trim_error_msg(), said[k]);
+			CHECK_INT(rep.nbad, 0);
 			Trim_tess_report_free(&rep);
 			tt_free_level(&t);
 		}
@@ -1605,7 +1606,7 @@ tess_nested_siblings_refused(void)
 		if (k)
 			tt_rect(hole, 0.3, 0.3, 0.7, 0.7); /* an island */
 		tt_rect(&t, 0.4, 0.4, 0.6, 0.6);
-		CHECK_INT(tess_rc(s, &t, &par, &rep), k ? _TRIM_ERR_GENERIC : 0);
+		CHECK_INT(tess_rc(s, &t, &par, &rep), k ? _TRIM_ERR_GRID : 0);
 		if (k)
 			CHECK_CONTAINS(Trim_error_msg(),
 			               "curve 4 lies inside curve 1");
