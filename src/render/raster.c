@@ -52,6 +52,12 @@ setup_edges(const struct trim_raster *rs, const struct trim_rvert *const v[3],
 {
 	int64_t area, xlo, xhi, ylo, yhi, lo, hi;
 	int i;
+	/* The guard band holds every vertex the stages above pass on; a
+	 * NaN or a far one (a caller's view of 1e300) is no triangle. */
+	for (i = 0; i < 3; i++)
+		if (!(fabsf(v[i]->x) < TRIM_RASTER_GUARD) ||
+		    !(fabsf(v[i]->y) < TRIM_RASTER_GUARD))
+			return 0;
 	for (i = 0; i < 3; i++) {
 		X[i] = llrintf(v[i]->x * SUB);
 		Y[i] = llrintf(v[i]->y * SUB);
@@ -224,8 +230,11 @@ shade_span(const struct trim_raster *rs, const struct tri *t,
 				pix[px] = t->color;
 			} else if (kind == TRIM_RK_GOURAUD) {
 				float i = t->persp ? a / q : a;
-				int ii = (int)i;
-				ii = ii < 0 ? 0 : ii >= TRIM_RASTER_LUT ? TRIM_RASTER_LUT - 1 : ii;
+				/* Clamped as a float: a / q may overflow. */
+				int ii = !(i > 0.0f) ? 0
+				         : i >= (float)(TRIM_RASTER_LUT - 1)
+				             ? TRIM_RASTER_LUT - 1
+				             : (int)i;
 				pix[px] = sh->lut[ii];
 			} else {
 				pix[px] = phong_pixel(sh, n[0], n[1], n[2], sign);
@@ -393,8 +402,10 @@ line_pixel(const struct trim_raster *rs, enum trim_line_kind kind, int px,
 			rs->pix[i] = sh->line_color;
 		}
 	} else if (q > rs->depth[i]) {
-		int ii = (int)(sh->dc_a - sh->dc_b / q);
-		ii = ii < 0 ? 0 : ii >= TRIM_RASTER_LUT ? TRIM_RASTER_LUT - 1 : ii;
+		float f = sh->dc_a - sh->dc_b / q;
+		int ii = !(f > 0.0f) ? 0
+		         : f >= (float)(TRIM_RASTER_LUT - 1) ? TRIM_RASTER_LUT - 1
+		                                             : (int)f;
 		rs->depth[i] = q;
 		rs->pix[i] = sh->lut[ii];
 	}
@@ -407,6 +418,11 @@ trim_raster_line(const struct trim_raster *rs, enum trim_line_kind kind,
 	float dx = b->x - a->x, dy = b->y - a->y, dq = b->q - a->q;
 	float t0 = 0.0f, t1 = 1.0f, ax, ay, aq, len, inv;
 	int i, lo, hi;
+	if (!(fabsf(a->x) < TRIM_RASTER_GUARD) ||
+	    !(fabsf(a->y) < TRIM_RASTER_GUARD) ||
+	    !(fabsf(b->x) < TRIM_RASTER_GUARD) ||
+	    !(fabsf(b->y) < TRIM_RASTER_GUARD))
+		return; /* NaN or far: see setup_edges() */
 	/* Most lines lie inside: clip only those that do not. */
 	if (!(a->x >= rs->x0 && a->x <= rs->x1 && b->x >= rs->x0 &&
 	      b->x <= rs->x1 && a->y >= rs->y0 && a->y <= rs->y1 &&

@@ -321,12 +321,15 @@ vertex_part(struct frame *fr, int part, int nparts)
 	const struct trim_frame *f = &st->f;
 	long n = fr->sc->npt, lo = n * part / nparts, hi = n * (part + 1) / nparts;
 	long i;
+	double u = fr->sc->unit, c0 = f->cop[0] - fr->sc->origin[0],
+	       c1 = f->cop[1] - fr->sc->origin[1],
+	       c2 = f->cop[2] - fr->sc->origin[2];
 	for (i = lo; i < hi; i++) {
 		const float *p = fr->sc->pos + 3 * i;
 		struct trim_pvert *v = fr->sc->verts + i;
-		double d0 = (double)p[0] - f->cop[0];
-		double d1 = (double)p[1] - f->cop[1];
-		double d2 = (double)p[2] - f->cop[2];
+		double d0 = u * (double)p[0] - c0;
+		double d1 = u * (double)p[1] - c1;
+		double d2 = u * (double)p[2] - c2;
 		double xe = d0 * f->right[0] + d1 * f->right[1] + d2 * f->right[2];
 		double ye = d0 * f->up[0] + d1 * f->up[1] + d2 * f->up[2];
 		double ze = d0 * f->fwd[0] + d1 * f->fwd[1] + d2 * f->fwd[2];
@@ -345,7 +348,7 @@ vertex_part(struct frame *fr, int part, int nparts)
 			double y = st->cy - k * ye + st->scale * st->oy;
 			v->r.x = (float)x;
 			v->r.y = (float)y;
-			v->r.q = (float)(1.0 / ze);
+			v->r.q = (float)(u / ze);
 			if (!(fabs(x) < (double)TRIM_RASTER_GUARD) ||
 			    !(fabs(y) < (double)TRIM_RASTER_GUARD))
 				v->flags = TRIM_PV_GUARD;
@@ -366,7 +369,9 @@ vertex_custom(struct frame *fr, double *zmin, double *zmax)
 	for (i = 0; i < fr->sc->npt; i++) {
 		const float *p = fr->sc->pos + 3 * i;
 		struct trim_pvert *v = fr->sc->verts + i;
-		point_r3 pt = { p[0], p[1], p[2] };
+		point_r3 pt = { fr->sc->origin[0] + fr->sc->unit * (double)p[0],
+			        fr->sc->origin[1] + fr->sc->unit * (double)p[1],
+			        fr->sc->origin[2] + fr->sc->unit * (double)p[2] };
 		int vx = 0, vy = 0;
 		REAL pz = 0.0;
 		fr->sc->vis.persp_pro(&pt, &vx, &vy, &pz);
@@ -377,7 +382,7 @@ vertex_custom(struct frame *fr, double *zmin, double *zmax)
 		} else {
 			v->r.x = (float)vx + 0.5f;
 			v->r.y = (float)vy + 0.5f;
-			v->r.q = (float)(1.0 / pz);
+			v->r.q = (float)(fr->sc->unit / pz);
 			if (!(fabsf(v->r.x) < TRIM_RASTER_GUARD) ||
 			    !(fabsf(v->r.y) < TRIM_RASTER_GUARD))
 				v->flags = TRIM_PV_GUARD;
@@ -425,13 +430,16 @@ clip_near(const struct cvert *in, int n, struct cvert *out, double znear)
 	return m;
 }
 
+/* q, the depth's reciprocal, is in units of the scene (unit / ze), so
+ * that the 1/ze-weighted attributes of a mesh 1e20 across do not
+ * underflow a float. */
 static void
-project(const struct trim_persp *st, struct cvert *c)
+project(const struct trim_persp *st, double unit, struct cvert *c)
 {
 	double k = st->scale * st->di / c->ze;
 	c->r.x = (float)(st->cx + k * c->xe - st->scale * st->ox);
 	c->r.y = (float)(st->cy - k * c->ye + st->scale * st->oy);
-	c->r.q = (float)(1.0 / c->ze);
+	c->r.q = (float)(unit / c->ze);
 }
 
 /* Keep the part of in[0..n-1] with s * coord(axis) <= lim, where x, y and
@@ -510,7 +518,7 @@ triangle_clipped(const struct frame *fr, const struct trim_raster *rs,
 		}
 		n = clip_near(c, 3, cn, fr->st->znear);
 		for (i = 0; i < n; i++) {
-			project(fr->st, &cn[i]);
+			project(fr->st, fr->sc->unit, &cn[i]);
 			p[i] = cn[i].r;
 		}
 	}
@@ -588,8 +596,8 @@ line_clipped(const struct frame *fr, const struct trim_raster *rs,
 		in->ye = o->ye + t * (in->ye - o->ye);
 		in->ze = zn;
 	}
-	project(fr->st, &c[0]);
-	project(fr->st, &c[1]);
+	project(fr->st, fr->sc->unit, &c[0]);
+	project(fr->st, fr->sc->unit, &c[1]);
 	trim_raster_line(rs, kind, &c[0].r, &c[1].r);
 }
 
@@ -876,7 +884,8 @@ project_vertices(struct frame *fr, const View_par_t *view, int nthreads)
 		if (!(zmin <= zmax))
 			zmin = zmax = 1.0;
 	}
-	setup_depthcue(&fr->sh, zmin, zmax);
+	/* Depths in the units of q (project()). */
+	setup_depthcue(&fr->sh, zmin / fr->sc->unit, zmax / fr->sc->unit);
 	return 0;
 }
 

@@ -159,6 +159,35 @@ unit(float *v)
 	return 1;
 }
 
+/* The frame of pos: the centre of the finite points' box, and its
+ * largest half side (1 when there is none, or it is 0). */
+static void
+scene_frame(struct trim_scene *sc, Trimmed_surface_t *const *vt, int nsurf)
+{
+	double lo[3] = { INFINITY, INFINITY, INFINITY }, hi[3], half = 0.0;
+	int s, i, k;
+	hi[0] = hi[1] = hi[2] = -INFINITY;
+	for (s = 0; s < nsurf; s++)
+		for (i = 1; i <= vt[s]->npt; i++) {
+			const point_r3 *p = &vt[s]->surface.pt[i];
+			double c[3] = { p->x, p->y, p->z };
+			if (!isfinite(c[0]) || !isfinite(c[1]) || !isfinite(c[2]))
+				continue;
+			for (k = 0; k < 3; k++) {
+				lo[k] = c[k] < lo[k] ? c[k] : lo[k];
+				hi[k] = c[k] > hi[k] ? c[k] : hi[k];
+			}
+		}
+	for (k = 0; k < 3; k++) {
+		int any = lo[k] <= hi[k];
+		/* Halves first: hi - lo may overflow, hi / 2 - lo / 2 not. */
+		sc->origin[k] = any ? hi[k] / 2 + lo[k] / 2 : 0.0;
+		if (any && hi[k] / 2 - lo[k] / 2 > half)
+			half = hi[k] / 2 - lo[k] / 2;
+	}
+	sc->unit = half > 0.0 && isfinite(half) ? half : 1.0;
+}
+
 /* Copy surface s: points, exact normals where the library has them (the
  * others stay zero), triangles. */
 static void
@@ -171,9 +200,9 @@ copy_surface(struct trim_scene *sc, const Trimmed_surface_t *ts, long *pt0,
 	for (i = 1; i <= ts->npt; i++) {
 		float *p = sc->pos + 3 * (base + i - 1);
 		float *n = sc->nrm + 3 * (base + i - 1);
-		p[0] = (float)ts->surface.pt[i].x;
-		p[1] = (float)ts->surface.pt[i].y;
-		p[2] = (float)ts->surface.pt[i].z;
+		p[0] = (float)((ts->surface.pt[i].x - sc->origin[0]) / sc->unit);
+		p[1] = (float)((ts->surface.pt[i].y - sc->origin[1]) / sc->unit);
+		p[2] = (float)((ts->surface.pt[i].z - sc->origin[2]) / sc->unit);
 		if (ext && ext->normal) {
 			n[0] = (float)ext->normal[i].x;
 			n[1] = (float)ext->normal[i].y;
@@ -334,6 +363,7 @@ build(struct trim_scene *sc, Trimmed_surface_t *const *vt, int nsurf)
 	have = calloc((size_t)(npt > 0 ? npt : 1), 1);
 	if (!have)
 		return trim_error_set(_TRIM_ERR_GENERIC, "out of memory");
+	scene_frame(sc, vt, nsurf);
 	for (s = 0; s < nsurf; s++)
 		copy_surface(sc, vt[s], &p0, &t0, have);
 	finish_normals(sc, have);

@@ -50,7 +50,12 @@ struct trim_scene {
 	Visual_par_t vis;
 	Obj_attrib_t attr;
 	int npt, ntri, nedge;
-	float *pos;     /* [3 npt] world coordinates */
+	/* [3 npt] (world - origin) / unit: the scene's box centred on 0
+	 * and about 1 across, so that single precision keeps a model far
+	 * from the world's origin (or very large or small) as exact as one
+	 * near it; the vertex stage maps back in double. */
+	float *pos;
+	double origin[3], unit;
 	float *nrm;     /* [3 npt] unit normals */
 	uint32_t *tri;  /* [3 ntri] 0-based vertex indices */
 	float *fnrm;    /* [3 ntri] unit face normals */

@@ -566,6 +566,62 @@ threads_draw_the_same_image(void)
 	trim_pixbuf_free(b);
 }
 
+/* The mesh and its view moved far from the origin (3e7: a float keeps
+ * 2 units there), or scaled by 1e20 or 1e-16 (a face's normal then
+ * underflowed or overflowed in float), draw as at home: the scene keeps
+ * its points relative to its own box. */
+static void
+moved(Trimmed_surface_t *s, View_par_t *v, double k, double d)
+{
+	int i;
+	for (i = 1; i <= s->npt; i++) {
+		s->surface.pt[i].x = k * s->surface.pt[i].x + d;
+		s->surface.pt[i].y = k * s->surface.pt[i].y - d;
+		s->surface.pt[i].z = k * s->surface.pt[i].z + d;
+	}
+	v->cop.x = k * v->cop.x + d, v->cs.x = k * v->cs.x + d;
+	v->cop.y = k * v->cop.y - d, v->cs.y = k * v->cs.y - d;
+	v->cop.z = k * v->cop.z + d, v->cs.z = k * v->cs.z + d;
+	v->r *= k, v->di *= k, v->da *= k, v->ox *= k, v->oy *= k;
+}
+
+static void
+far_and_scaled_meshes_draw_alike(void)
+{
+	static const double how[3][2] = { { 1.0, 3e7 }, { 1e20, 0.0 },
+		                          { 1e-16, 0.0 } };
+	Trimmed_surface_t *s = mesh_wave(60, 0.2, 1.5, 0), *t;
+	trim_pixbuf *a = trim_pixbuf_new(W, H), *b = trim_pixbuf_new(W, H);
+	Visual_par_t vis;
+	Obj_attrib_t attr;
+	View_par_t view, v, w;
+	int mode, k;
+	long i, diff;
+	mesh_guide_view(&s, 1, &view);
+	for (k = 0; k < 3; k++) {
+		t = mesh_wave(60, 0.2, 1.5, 0);
+		w = view;
+		moved(t, &w, how[k][0], how[k][1]);
+		for (mode = _TRIM_WIREFRAME; mode <= _TRIM_PHONG; mode++) {
+			defaults(&vis, &attr, mode);
+			v = view;
+			CHECK_INT(render(&s, 1, &vis, &attr, &v, a), 0);
+			v = w;
+			CHECK_INT(render(&t, 1, &vis, &attr, &v, b), 0);
+			for (i = 0, diff = 0; i < (long)W * H; i++)
+				diff += a->pixels[i] != b->pixels[i];
+			CHECK(covered(a) > W * H / 10);
+			CHECK_MSG(diff <= W * H / 200, "x %g + %g, mode %d: %ld "
+			          "pixels differ", how[k][0], how[k][1], mode,
+			          diff);
+		}
+		mesh_free(t);
+	}
+	mesh_free(s);
+	trim_pixbuf_free(a);
+	trim_pixbuf_free(b);
+}
+
 /* A viewport draws inside itself only. */
 static void
 viewport_is_respected(void)
@@ -747,6 +803,7 @@ main(void)
 	TL_RUN(guide_view_is_the_examples_view);
 	TL_RUN(bad_points_are_dropped);
 	TL_RUN(threads_draw_the_same_image);
+	TL_RUN(far_and_scaled_meshes_draw_alike);
 	TL_RUN(viewport_is_respected);
 	TL_RUN(bad_views_are_refused);
 	TL_RUN(bad_visuals_and_attributes_are_refused);
