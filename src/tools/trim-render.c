@@ -80,13 +80,14 @@ parse_mode(const char *s, int *mode)
 }
 
 static int
-parse_size(const char *s, int *w, int *h)
+parse_size(const char *arg, int *w, int *h)
 {
+	const char *s;
 	char *end;
 	long a, b;
 	errno = 0;
-	a = strtol(s, &end, 10);
-	if (end == s || (*end != 'x' && *end != 'X'))
+	a = strtol(arg, &end, 10);
+	if (end == arg || (*end != 'x' && *end != 'X'))
 		goto bad;
 	s = end + 1;
 	b = strtol(s, &end, 10);
@@ -98,7 +99,7 @@ parse_size(const char *s, int *w, int *h)
 	return 0;
 bad:
 	fprintf(stderr, "trim-render: bad size '%s' (WxH, 1 to 16384 each)\n",
-	        s);
+	        arg);
 	return -1;
 }
 

@@ -77,6 +77,7 @@ check "  and writes nothing" test ! -e "$dir/x.png"
 check "unknown mode is a usage error" run 2 --mode=shiny "$src/data/cube.m"
 check "  named in the message" grep -q "shiny" "$dir/err"
 check "bad size is a usage error" run 2 --size=0x10 "$src/data/cube.m"
+check "  quoted whole in the message" grep -q "bad size '0x10'" "$dir/err"
 check "bad tolerance is a usage error" run 2 --srt=-1 "$src/data/cube.m"
 check "unknown option is a usage error" run 2 --frobnicate "$src/data/cube.m"
 check "no input is a usage error" run 2
