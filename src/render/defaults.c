@@ -38,20 +38,57 @@ Trim_default_attrib(Obj_attrib_t *attr)
 	attr->Gloss = _TRIM_DEF_GLOSS;
 }
 
+/* Half the box's diagonal the guide's way, or, where its squares
+ * overflow or underflow (a box of 1e160 or 1e-160), by halves scaled to
+ * the largest. */
+static double
+half_diagonal(const Bbox_t *bb)
+{
+	double dx = bb->xmax - bb->xmin, dy = bb->ymax - bb->ymin;
+	double dz = bb->zmax - bb->zmin, h[3], m;
+	double r = 0.5 * sqrt(dx * dx + dy * dy + dz * dz);
+	int k;
+	if (isfinite(r) && r > 1e-150)
+		return r;
+	h[0] = bb->xmax / 2 - bb->xmin / 2;
+	h[1] = bb->ymax / 2 - bb->ymin / 2;
+	h[2] = bb->zmax / 2 - bb->zmin / 2;
+	m = fmax(h[0], fmax(h[1], h[2]));
+	if (!(m > 0.0) || !isfinite(m))
+		return 0.0;
+	for (k = 0, r = 0.0; k < 3; k++)
+		r += (h[k] / m) * (h[k] / m);
+	return m * sqrt(r);
+}
+
+/* The middle of lo and hi, also where lo + hi overflows. */
+static double
+middle(double lo, double hi)
+{
+	double c = (hi + lo) / 2.0;
+	return isfinite(c) ? c : hi / 2 + lo / 2;
+}
+
 void
 Trim_guide_view(const Bbox_t *bb, View_par_t *view)
 {
-	double dx, dy, dz, r;
+	double r;
 	if (!bb || !view)
 		return;
-	dx = bb->xmax - bb->xmin;
-	dy = bb->ymax - bb->ymin;
-	dz = bb->zmax - bb->zmin;
-	r = 0.5 * sqrt(dx * dx + dy * dy + dz * dz);
+	r = half_diagonal(bb);
 	memset(view, 0, sizeof *view);
-	view->cs.x = (bb->xmax + bb->xmin) / 2.0;
-	view->cs.y = (bb->ymax + bb->ymin) / 2.0;
-	view->cs.z = (bb->zmax + bb->zmin) / 2.0;
+	view->cs.x = middle(bb->xmin, bb->xmax);
+	view->cs.y = middle(bb->ymin, bb->ymax);
+	view->cs.z = middle(bb->zmin, bb->zmax);
+	/* A box that is one point (a mesh of coincident vertices) gets a
+	 * view around it all the same, of a size it keeps apart from the
+	 * centre. */
+	if (r == 0.0) {
+		r = 1e-6 * fmax(fabs(view->cs.x),
+		                fmax(fabs(view->cs.y), fabs(view->cs.z)));
+		if (!(r > 1e-300))
+			r = 1.0;
+	}
 	view->cop.x = view->cs.x + 2.0 * r;
 	view->cop.y = view->cs.y;
 	view->cop.z = view->cs.z + r;

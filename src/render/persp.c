@@ -68,10 +68,27 @@ cross(const double a[3], const double b[3], double out[3])
 	out[2] = a[0] * b[1] - a[1] * b[0];
 }
 
+/* |v|, also where its squares overflow or underflow (a view of a mesh
+ * 1e160 or 1e-160 across). */
+static double
+length3(const double v[3])
+{
+	double n = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]), m, s = 0.0;
+	int k;
+	if (isfinite(n) && n > 1e-150)
+		return n;
+	m = fmax(fabs(v[0]), fmax(fabs(v[1]), fabs(v[2])));
+	if (!(m > 0.0) || !isfinite(m))
+		return m;
+	for (k = 0; k < 3; k++)
+		s += (v[k] / m) * (v[k] / m);
+	return m * sqrt(s);
+}
+
 static void
 normalize(double v[3])
 {
-	double n = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+	double n = length3(v);
 	if (n > 0.0) {
 		v[0] /= n;
 		v[1] /= n;
@@ -89,8 +106,7 @@ trim_persp_frame(const View_par_t *view, struct trim_frame *f)
 	f->fwd[0] = view->cs.x - view->cop.x;
 	f->fwd[1] = view->cs.y - view->cop.y;
 	f->fwd[2] = view->cs.z - view->cop.z;
-	f->dist = sqrt(f->fwd[0] * f->fwd[0] + f->fwd[1] * f->fwd[1] +
-	               f->fwd[2] * f->fwd[2]);
+	f->dist = length3(f->fwd);
 	normalize(f->fwd);
 	/* Looking straight up or down, world z cannot be "up". */
 	if (fabs(f->fwd[2]) > 0.999999) {
@@ -108,8 +124,9 @@ trim_persp_frame(const View_par_t *view, struct trim_frame *f)
 static double
 auto_da(double di, double dist, double r)
 {
+	double s = r / dist; /* as a ratio: dist^2 may overflow */
 	if (dist > r * 1.000001)
-		return di * r / sqrt(dist * dist - r * r);
+		return di * s / sqrt(1.0 - s * s);
 	return di;
 }
 

@@ -333,9 +333,11 @@ vertex_part(struct frame *fr, int part, int nparts)
 		double xe = d0 * f->right[0] + d1 * f->right[1] + d2 * f->right[2];
 		double ye = d0 * f->up[0] + d1 * f->up[1] + d2 * f->up[2];
 		double ze = d0 * f->fwd[0] + d1 * f->fwd[1] + d2 * f->fwd[2];
-		v->xe = (float)xe;
-		v->ye = (float)ye;
-		v->ze = (float)ze;
+		/* In units of the scene, like q: a mesh 1e154 across
+		 * stays in float range. */
+		v->xe = (float)(xe / u);
+		v->ye = (float)(ye / u);
+		v->ze = (float)(ze / u);
 		v->flags = 0;
 		v->r.x = v->r.y = v->r.q = 0.0f;
 		if (!isfinite(xe) || !isfinite(ye) || !isfinite(ze)) {
@@ -430,16 +432,17 @@ clip_near(const struct cvert *in, int n, struct cvert *out, double znear)
 	return m;
 }
 
-/* q, the depth's reciprocal, is in units of the scene (unit / ze), so
- * that the 1/ze-weighted attributes of a mesh 1e20 across do not
- * underflow a float. */
+/* Eye coordinates, and so q, the depth's reciprocal, are in units of
+ * the scene (vertex_part()): the 1/ze-weighted attributes of a mesh
+ * 1e20 across do not underflow a float; the projection, a ratio, is
+ * the same in any unit. */
 static void
-project(const struct trim_persp *st, double unit, struct cvert *c)
+project(const struct trim_persp *st, struct cvert *c)
 {
 	double k = st->scale * st->di / c->ze;
 	c->r.x = (float)(st->cx + k * c->xe - st->scale * st->ox);
 	c->r.y = (float)(st->cy - k * c->ye + st->scale * st->oy);
-	c->r.q = (float)(unit / c->ze);
+	c->r.q = (float)(1.0 / c->ze);
 }
 
 /* Keep the part of in[0..n-1] with s * coord(axis) <= lim, where x, y and
@@ -516,9 +519,9 @@ triangle_clipped(const struct frame *fr, const struct trim_raster *rs,
 			c[i].ze = v[i]->ze;
 			c[i].r = v[i]->r;
 		}
-		n = clip_near(c, 3, cn, fr->st->znear);
+		n = clip_near(c, 3, cn, fr->st->znear / fr->sc->unit);
 		for (i = 0; i < n; i++) {
-			project(fr->st, fr->sc->unit, &cn[i]);
+			project(fr->st, &cn[i]);
 			p[i] = cn[i].r;
 		}
 	}
@@ -583,7 +586,7 @@ line_clipped(const struct frame *fr, const struct trim_raster *rs,
 		trim_raster_line(rs, kind, &a->r, &b->r);
 		return;
 	}
-	zn = fr->st->znear;
+	zn = fr->st->znear / fr->sc->unit;
 	if ((double)a->ze < zn && (double)b->ze < zn)
 		return;
 	c[0] = (struct cvert){ a->xe, a->ye, a->ze, a->r };
@@ -596,8 +599,8 @@ line_clipped(const struct frame *fr, const struct trim_raster *rs,
 		in->ye = o->ye + t * (in->ye - o->ye);
 		in->ze = zn;
 	}
-	project(fr->st, fr->sc->unit, &c[0]);
-	project(fr->st, fr->sc->unit, &c[1]);
+	project(fr->st, &c[0]);
+	project(fr->st, &c[1]);
 	trim_raster_line(rs, kind, &c[0].r, &c[1].r);
 }
 

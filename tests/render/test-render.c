@@ -512,6 +512,26 @@ guide_view_is_the_examples_view(void)
 	CHECK_NEAR(v.cop.z, 10.0, 1e-12);
 	CHECK_NEAR(v.da, 3.5, 1e-12);
 	CHECK(v.di == 0.0 && v.ox == 0.0 && v.oy == 0.0);
+	{
+		/* The same box at 1e160 and 1e-160 (squares out of range),
+		 * one reaching 1e300, and a single point: views all. */
+		static const double k[3] = { 1e160, 1e-160, 1.0 };
+		int i;
+		for (i = 0; i < 3; i++) {
+			Bbox_t b = { -k[i], 5 * k[i], 2 * k[i], 6 * k[i],
+				     -3 * k[i], 9 * k[i] };
+			if (i == 2)
+				b.xmax = 1e300;
+			Trim_guide_view(&b, &v);
+			CHECK_INT(trim_persp_check_view(&v), 0);
+			if (i < 2)
+				CHECK_NEAR(v.r / k[i], 7.0, 1e-12);
+		}
+		bb.xmin = bb.xmax = bb.ymin = bb.ymax = bb.zmin = bb.zmax = 2.0;
+		Trim_guide_view(&bb, &v);
+		CHECK_INT(trim_persp_check_view(&v), 0);
+		CHECK(v.r > 0.0 && v.r < 1e-3);
+	}
 }
 
 /* A user-made surface with a NaN or infinite point: the primitives on
@@ -568,8 +588,9 @@ threads_draw_the_same_image(void)
 
 /* The mesh and its view moved far from the origin (3e7: a float keeps
  * 2 units there), or scaled by 1e20 or 1e-16 (a face's normal then
- * underflowed or overflowed in float), draw as at home: the scene keeps
- * its points relative to its own box. */
+ * underflowed or overflowed in float), or by 1e154 or 1e-165 (squared
+ * distances overflow or underflow a double), draw as at home: the
+ * scene keeps its points relative to its own box. */
 static void
 moved(Trimmed_surface_t *s, View_par_t *v, double k, double d)
 {
@@ -588,8 +609,9 @@ moved(Trimmed_surface_t *s, View_par_t *v, double k, double d)
 static void
 far_and_scaled_meshes_draw_alike(void)
 {
-	static const double how[3][2] = { { 1.0, 3e7 }, { 1e20, 0.0 },
-		                          { 1e-16, 0.0 } };
+	static const double how[5][2] = { { 1.0, 3e7 }, { 1e20, 0.0 },
+		                          { 1e-16, 0.0 }, { 1e154, 0.0 },
+		                          { 1e-165, 0.0 } };
 	Trimmed_surface_t *s = mesh_wave(60, 0.2, 1.5, 0), *t;
 	trim_pixbuf *a = trim_pixbuf_new(W, H), *b = trim_pixbuf_new(W, H);
 	Visual_par_t vis;
@@ -598,7 +620,7 @@ far_and_scaled_meshes_draw_alike(void)
 	int mode, k;
 	long i, diff;
 	mesh_guide_view(&s, 1, &view);
-	for (k = 0; k < 3; k++) {
+	for (k = 0; k < 5; k++) {
 		t = mesh_wave(60, 0.2, 1.5, 0);
 		w = view;
 		moved(t, &w, how[k][0], how[k][1]);
