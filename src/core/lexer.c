@@ -191,6 +191,11 @@ trim_lex_next(struct trim_lexer *lx, int same_line)
 			                      "characters", TRIM_LEX_TOKEN_MAX),
 			       -1;
 		lx->tok[n++] = (char)trim_lex_getc(lx);
+		/* A line-mode record that starts with '#' is a comment line
+		 * (.m): a token of its own, the rest left for skipping,
+		 * however long its first word. */
+		if (n == 1 && lx->line_mode && lx->tok[0] == '#')
+			break;
 	}
 	lx->tok[n] = '\0';
 	return 1;

@@ -197,7 +197,7 @@ read_value(struct trim_lexer *lx, int close, char *buf, size_t n)
 		trim_lex_getc(lx);
 	for (;;) {
 		c = trim_lex_peek(lx);
-		if (c == EOF || c == '\n')
+		if (c == EOF || c == '\n' || c == '\r')
 			return close ? trim_lex_error_here(lx, "expected '%c' "
 			               "to close the attribute value", close)
 			             : 0;

@@ -178,6 +178,9 @@ mesh_variants_from_the_wild(void)
 	/* Faces may come before unrelated vertices; comments, blank lines,
 	 * CRLF, Corner and Edge records, quoted attributes. */
 	Trimmed_surface_t *m = read_text(
+		"#a-comment-whose-first-word-is-longer-than-any-token-the-lexer-"
+		"takes-which-is-128-characters-so-it-goes-on-and-on-for-a-while-"
+		"yet\n"
 		"# header\r\nVertex 5 0 0 0\r\nVertex 9 1 0 0\r\n"
 		"Vertex 2 0 1 0\r\nFace 3 5 9 2\r\n\r\nVertex 4 1 1 0\r\n"
 		"Face 1 9 4 2 {name=\"a b\" flag}\r\nCorner 5 3 "
@@ -219,6 +222,9 @@ mesh_errors_have_positions(void)
 	                  "expected a second vertex id");
 	expect_mesh_error("Vertex 1 0 0 0 {=3}\n", 1, 17,
 	                  "expected an attribute name");
+	/* An unclosed value is one with CRLF too, not "binary data". */
+	expect_mesh_error("Vertex 1 0 0 0 {normal=(0 0 1}\r\n", 1, 31,
+	                  "expected ')' to close the attribute value");
 }
 
 /* The third-party meshes (README of ../shared/data): counts as listed. */
