@@ -575,20 +575,30 @@ test_drop(void)
 	g_free(dir);
 }
 
+/* Open tests/data/name in the window and let it settle. */
+static void
+open_test_data(const char *name)
+{
+	const char *src = g_getenv("TRIM_SRCDIR");
+	char *path = g_build_filename(src ? src : TRIM_SRCDIR, "tests", "data",
+	    name, NULL);
+	GFile *f = g_file_new_for_path(path);
+
+	g_assert_true(dedit_window_open(win, f));
+	settle();
+	g_object_unref(f);
+	g_free(path);
+}
+
 /* Trims the library sampled finer than asked are named in the status
  * line with the CRT used; at the CRT asked for, nothing is said. */
 static void
 test_finer_sampling_status(void)
 {
-	const char *src = g_getenv("TRIM_SRCDIR");
-	char *path = g_build_filename(src ? src : TRIM_SRCDIR, "tests", "data",
-	    "hole-near-circle.tree", NULL);
-	GFile *f = g_file_new_for_path(path);
 	DeditDocument *doc = dedit_window_get_document(win);
 	DeditParams p;
 
-	g_assert_true(dedit_window_open(win, f));
-	settle();
+	open_test_data("hole-near-circle.tree");
 	g_assert_null(strstr(dedit_window_get_status_text(win), "sampled"));
 	p = *dedit_document_get_params(doc);
 	p.sub = _TRIM_ADAPTIVE;
@@ -599,8 +609,6 @@ test_finer_sampling_status(void)
 	g_assert_nonnull(strstr(dedit_window_get_status_text(win),
 	    "Trims sampled at CRT 0.125"));
 	harness_shot(GTK_WIDGET(win), "finer-sampling.png");
-	g_object_unref(f);
-	g_free(path);
 }
 
 /* A grid error without offending grid edges is about the trims (here a
@@ -609,19 +617,12 @@ test_finer_sampling_status(void)
 static void
 test_trim_error_status(void)
 {
-	const char *src = g_getenv("TRIM_SRCDIR");
-	char *path = g_build_filename(src ? src : TRIM_SRCDIR, "tests", "data",
-	    "stray-hole.tree", NULL);
-	GFile *f = g_file_new_for_path(path);
 	const char *msg;
 
-	g_assert_true(dedit_window_open(win, f));
-	settle();
+	open_test_data("stray-hole.tree");
 	msg = dedit_window_get_message_text(win);
 	g_assert_nonnull(strstr(msg, "trimming curve 2 lies outside curve 1"));
 	g_assert_null(strstr(msg, "magenta"));
-	g_object_unref(f);
-	g_free(path);
 }
 
 int

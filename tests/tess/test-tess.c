@@ -1554,6 +1554,19 @@ tess_surface_of_two_pieces_refused(void)
 	ts_free(s);
 }
 
+/* Tessellating t must fail with code and a message holding msg, and
+ * no offending grid edges (the trims are at fault, not the grid). */
+static void
+expect_refused(nurbs_surface *s, Trimming_tree_t *t, Trim_par_t *par,
+               int code, const char *msg)
+{
+	Trim_tess_report rep;
+	CHECK_INT(tess_rc(s, t, par, &rep), code);
+	CHECK_CONTAINS(Trim_error_msg(), msg);
+	CHECK_INT(rep.nbad, 0);
+	Trim_tess_report_free(&rep);
+}
+
 /* Loops of one level lie side by side: one inside a sibling would be
  * triangulated on top of it, so it is refused by name (either order,
  * touching or not); a loop in the mouth of a C-shaped sibling is
@@ -1585,10 +1598,7 @@ tess_nested_siblings_refused(void)
 			const REAL(*b)[4] = boxes[k];
 			tt_rect(&t, b[0][0], b[0][1], b[0][2], b[0][3]);
 			tt_rect(&t, b[1][0], b[1][1], b[1][2], b[1][3]);
-			CHECK_INT(tess_rc(s, &t, &par, &rep), _TRIM_ERR_GRID);
-			CHECK_CONTAINS(Trim_error_msg(), said[k]);
-			CHECK_INT(rep.nbad, 0);
-			Trim_tess_report_free(&rep);
+			expect_refused(s, &t, &par, _TRIM_ERR_GRID, said[k]);
 			tt_free_level(&t);
 		}
 	{
@@ -1606,11 +1616,13 @@ tess_nested_siblings_refused(void)
 		if (k)
 			tt_rect(hole, 0.3, 0.3, 0.7, 0.7); /* an island */
 		tt_rect(&t, 0.4, 0.4, 0.6, 0.6);
-		CHECK_INT(tess_rc(s, &t, &par, &rep), k ? _TRIM_ERR_GRID : 0);
-		if (k)
-			CHECK_CONTAINS(Trim_error_msg(),
+		if (k) {
+			expect_refused(s, &t, &par, _TRIM_ERR_GRID,
 			               "curve 4 lies inside curve 1");
-		Trim_tess_report_free(&rep);
+		} else {
+			CHECK_INT(tess_rc(s, &t, &par, &rep), 0);
+			Trim_tess_report_free(&rep);
+		}
 		tt_free_level(&t);
 	}
 	ts_free(s);
@@ -1623,14 +1635,12 @@ tess_stray_child_named(void)
 {
 	nurbs_surface *s = height(3, 6, 0.1);
 	Trimming_tree_t t = { FALSE, 0, NULL };
-	Trim_tess_report rep;
 	Trim_par_t par;
 	Trim_set_params(_TRIM_ADAPTIVE, 0, 0, 0.01, 0.05, &par);
 	tt_rect(tt_rect(&t, 0.1, 0.1, 0.4, 0.4), 0.6, 0.6, 0.7, 0.7);
-	CHECK_INT(tess_rc(s, &t, &par, &rep), _TRIM_ERR_GRID);
-	CHECK_CONTAINS(Trim_error_msg(), "trimming curve 2 lies outside "
-	                                 "curve 1, the one it is filed under");
-	Trim_tess_report_free(&rep);
+	expect_refused(s, &t, &par, _TRIM_ERR_GRID,
+	               "trimming curve 2 lies outside curve 1, the one it "
+	               "is filed under");
 	tt_free_level(&t);
 	ts_free(s);
 }
