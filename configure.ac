@@ -140,10 +140,10 @@ AC_SUBST([TRIM_WARN_CFLAGS])
 
 AC_ARG_ENABLE([sanitizers],
   [AS_HELP_STRING([--enable-sanitizers],
-                  [build with -fsanitize=address,undefined])],
+                  [build with -fsanitize=address,undefined,float-cast-overflow])],
   [], [enable_sanitizers=no])
 AS_IF([test "x$enable_sanitizers" = xyes],
-  [SANITIZER_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"],
+  [SANITIZER_FLAGS="-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer"],
   [SANITIZER_FLAGS=""])
 AC_SUBST([SANITIZER_FLAGS])
 AM_CONDITIONAL([SANITIZERS], [test "x$enable_sanitizers" = xyes])

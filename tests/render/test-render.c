@@ -719,6 +719,42 @@ bad_views_are_refused(void)
 	trim_pixbuf_free(pb);
 }
 
+/* Views that are valid but absurd (a plane at 1e300, a window of
+ * 1e-300, a centre or a sphere of 1e300) send vertices to NaN or far
+ * beyond the guard band: every mode draws what it can, with no
+ * undefined conversion (the sanitizer build checks) and no error. */
+static void
+absurd_views_draw_safely(void)
+{
+	Trimmed_surface_t *s = mesh_sphere(4, 6, 1.0);
+	trim_pixbuf *pb = trim_pixbuf_new(W, H);
+	Visual_par_t vis;
+	Obj_attrib_t attr;
+	View_par_t good, v;
+	int mode, k;
+	memset(&good, 0, sizeof good);
+	good.cop.x = 3.0;
+	good.r = 1.0;
+	for (mode = _TRIM_WIREFRAME; mode <= _TRIM_PHONG; mode++)
+		for (k = 0; k < 4; k++) {
+			defaults(&vis, &attr, mode);
+			v = good;
+			if (k == 0)
+				v.di = 1e300;
+			else if (k == 1)
+				v.da = 1e-300;
+			else if (k == 2)
+				v.ox = 1e300;
+			else
+				v.r = 1e300;
+			CHECK_MSG(render(&s, 1, &vis, &attr, &v, pb) == 0,
+			          "mode %d, view %d: %s", mode, k,
+			          Trim_error_msg());
+		}
+	mesh_free(s);
+	trim_pixbuf_free(pb);
+}
+
 static void
 bad_visuals_and_attributes_are_refused(void)
 {
@@ -826,6 +862,7 @@ main(void)
 	TL_RUN(bad_points_are_dropped);
 	TL_RUN(threads_draw_the_same_image);
 	TL_RUN(far_and_scaled_meshes_draw_alike);
+	TL_RUN(absurd_views_draw_safely);
 	TL_RUN(viewport_is_respected);
 	TL_RUN(bad_views_are_refused);
 	TL_RUN(bad_visuals_and_attributes_are_refused);
