@@ -3,11 +3,12 @@
  *
  * Part of libtrim; see COPYING for the licence.
  *
- * Usage: trim-render [--mode=M] [--size=WxH] [--srt=S] [--crt=C]
- * [-o OUT.png] INPUT.  The view is the one of the guide's example
- * programs: scene centre at the centre of the bounding box, centre of
- * projection at +2r in x and +r in z from it, half window r/2 (r: half
- * the bounding box diagonal), light at teta 0.  Exit status 0 when the
+ * Usage: trim-render [--mode=M] [--size=WxH] [--view=AZ,EL] [--srt=S]
+ * [--crt=C] [-o OUT.png] INPUT.  The view is the one of the guide's
+ * example programs: scene centre at the centre of the bounding box,
+ * centre of projection at +2r in x and +r in z from it, half window r/2
+ * (r: half the bounding box diagonal), light at teta 0; --view moves
+ * the centre of projection round the scene centre at that distance.  Exit status 0 when the
  * picture was written, 1 when something failed, 2 for a usage error.
  */
 #include "config.h"
@@ -33,6 +34,8 @@ static const char *mode_names[] = { "wireframe", "depthcueing", "hiddenline",
 struct options {
 	int mode;
 	int width, height;
+	int view;          /* --view given: az, el (degrees) */
+	double az, el;
 	double srt, crt; /* 0: from the size of the surface */
 	const char *out;
 	const char *in;
@@ -49,6 +52,9 @@ usage(FILE *out)
 	        "  --mode=MODE   wireframe, depthcueing (the default),\n"
 	        "                hiddenline, flat, gouraud or phong\n"
 	        "  --size=WxH    picture size in pixels (default 800x600)\n"
+	        "  --view=AZ,EL  look from azimuth AZ (round z, from +x) and\n"
+	        "                elevation EL (-90 to 90) degrees (default:\n"
+	        "                the guide's view, 0,26.57)\n"
 	        "  --srt=S       surface tolerance of the adaptive grid\n"
 	        "                (default: 1/500 of the bounding box diagonal)\n"
 	        "  --crt=C       trimming curve tolerance (default as --srt)\n"
@@ -103,6 +109,26 @@ bad:
 	return -1;
 }
 
+/* "AZ,EL" in degrees, EL within [-90, 90]. */
+static int
+parse_view(const char *arg, double *az, double *el)
+{
+	char *end;
+	errno = 0;
+	*az = strtod(arg, &end);
+	if (end == arg || *end != ',' || !isfinite(*az))
+		goto bad;
+	*el = strtod(end + 1, &end);
+	if (*end != '\0' || errno || !isfinite(*el) || !(*el >= -90.0) ||
+	    !(*el <= 90.0))
+		goto bad;
+	return 0;
+bad:
+	fprintf(stderr, "trim-render: bad view '%s' (AZ,EL in degrees, EL "
+	        "from -90 to 90)\n", arg);
+	return -1;
+}
+
 static int
 parse_tolerance(const char *name, const char *s, double *v)
 {
@@ -139,6 +165,9 @@ parse_options(int argc, char **argv, struct options *o)
 			err = parse_tolerance("--srt", a + 6, &o->srt);
 		} else if (!strncmp(a, "--crt=", 6)) {
 			err = parse_tolerance("--crt", a + 6, &o->crt);
+		} else if (!strncmp(a, "--view=", 7)) {
+			err = parse_view(a + 7, &o->az, &o->el);
+			o->view = 1;
 		} else if (!strcmp(a, "-o")) {
 			if (++i == argc) {
 				fprintf(stderr, "trim-render: -o needs a file\n");
@@ -294,6 +323,18 @@ write_png(const char *path, const unsigned char *rgba, int w, int h)
  * Rendering
  * ------------------------------------------------------------------- */
 
+/* The guide's view moved round its centre to azimuth az, elevation el
+ * (degrees), at its distance, sqrt(5) r. */
+static void
+turn_view(View_par_t *v, double az, double el)
+{
+	double d = sqrt(5.0) * v->r, a = az * M_PI / 180.0;
+	double e = el * M_PI / 180.0;
+	v->cop.x = v->cs.x + d * cos(e) * cos(a);
+	v->cop.y = v->cs.y + d * cos(e) * sin(a);
+	v->cop.z = v->cs.z + d * sin(e);
+}
+
 static int
 render(const struct options *o, Trimmed_surface_t *ts)
 {
@@ -310,6 +351,8 @@ render(const struct options *o, Trimmed_surface_t *ts)
 	}
 	Trim_surface_bbox(ts, &bb);
 	Trim_guide_view(&bb, &view);
+	if (o->view)
+		turn_view(&view, o->az, o->el);
 	Trim_default_visual(&vis);
 	vis.mode = (Drawing_mode_t)o->mode;
 	vis.pos.teta = 0.0;
@@ -334,8 +377,8 @@ render(const struct options *o, Trimmed_surface_t *ts)
 int
 main(int argc, char **argv)
 {
-	struct options o = { _TRIM_DEPTHCUEING, 800, 600, 0.0, 0.0, NULL,
-		             NULL };
+	struct options o = { _TRIM_DEPTHCUEING, 800, 600, 0, 0.0, 0.0, 0.0,
+		             0.0, NULL, NULL };
 	Trimmed_surface_t *ts = NULL;
 	int r = parse_options(argc, argv, &o);
 	if (r)

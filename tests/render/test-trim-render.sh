@@ -79,6 +79,18 @@ check "  named in the message" grep -q "shiny" "$dir/err"
 check "bad size is a usage error" run 2 --size=0x10 "$src/data/cube.m"
 check "  quoted whole in the message" grep -q "bad size '0x10'" "$dir/err"
 check "bad tolerance is a usage error" run 2 --srt=-1 "$src/data/cube.m"
+check "elevation over 90 is a usage error" run 2 --view=0,91 "$src/data/cube.m"
+check "  quoted in the message" grep -q "bad view '0,91'" "$dir/err"
+check "a view without EL is a usage error" run 2 --view=30 "$src/data/cube.m"
+
+# --view turns the centre of projection round the scene: from above,
+# the picture is another one than the guide's, and of the asked size.
+check "--view=0,90 renders" run 0 --mode=flat --size=64x48 --view=0,90 \
+	-o "$dir/top.png" "$src/data/wave-holes.tree"
+check "  a 64x48 PNG" test "$(png_size "$dir/top.png")" = "64 48"
+check "the guide's view renders" run 0 --mode=flat --size=64x48 \
+	-o "$dir/guide.png" "$src/data/wave-holes.tree"
+check "  and the two differ" sh -c "! cmp -s '$dir/top.png' '$dir/guide.png'"
 check "unknown option is a usage error" run 2 --frobnicate "$src/data/cube.m"
 check "no input is a usage error" run 2
 check "two inputs are a usage error" run 2 a.m b.m
