@@ -11,6 +11,8 @@
 #include <trim/trim-core.h>
 #include <trim/trim-render.h>
 
+#include "render/persp.h"
+
 void
 Trim_default_visual(Visual_par_t *vis)
 {
@@ -38,27 +40,16 @@ Trim_default_attrib(Obj_attrib_t *attr)
 	attr->Gloss = _TRIM_DEF_GLOSS;
 }
 
-/* Half the box's diagonal the guide's way, or, where its squares
- * overflow or underflow (a box of 1e160 or 1e-160), by halves scaled to
- * the largest. */
+/* Half the box's diagonal: the length of its half sides, each halved
+ * before the subtraction (which then cannot overflow) and so exactly
+ * the guide's 0.5 sqrt(dx^2 + dy^2 + dz^2) wherever that is finite. */
 static double
 half_diagonal(const Bbox_t *bb)
 {
-	double dx = bb->xmax - bb->xmin, dy = bb->ymax - bb->ymin;
-	double dz = bb->zmax - bb->zmin, h[3], m;
-	double r = 0.5 * sqrt(dx * dx + dy * dy + dz * dz);
-	int k;
-	if (isfinite(r) && r > 1e-150)
-		return r;
-	h[0] = bb->xmax / 2 - bb->xmin / 2;
-	h[1] = bb->ymax / 2 - bb->ymin / 2;
-	h[2] = bb->zmax / 2 - bb->zmin / 2;
-	m = fmax(h[0], fmax(h[1], h[2]));
-	if (!(m > 0.0) || !isfinite(m))
-		return 0.0;
-	for (k = 0, r = 0.0; k < 3; k++)
-		r += (h[k] / m) * (h[k] / m);
-	return m * sqrt(r);
+	double h[3] = { bb->xmax / 2 - bb->xmin / 2,
+		        bb->ymax / 2 - bb->ymin / 2,
+		        bb->zmax / 2 - bb->zmin / 2 };
+	return trim_length3(h);
 }
 
 /* The middle of lo and hi, also where lo + hi overflows. */

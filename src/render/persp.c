@@ -68,10 +68,8 @@ cross(const double a[3], const double b[3], double out[3])
 	out[2] = a[0] * b[1] - a[1] * b[0];
 }
 
-/* |v|, also where its squares overflow or underflow (a view of a mesh
- * 1e160 or 1e-160 across). */
-static double
-length3(const double v[3])
+double
+trim_length3(const double v[3])
 {
 	double n = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]), m, s = 0.0;
 	int k;
@@ -88,7 +86,7 @@ length3(const double v[3])
 static void
 normalize(double v[3])
 {
-	double n = length3(v);
+	double n = trim_length3(v);
 	if (n > 0.0) {
 		v[0] /= n;
 		v[1] /= n;
@@ -106,7 +104,7 @@ trim_persp_frame(const View_par_t *view, struct trim_frame *f)
 	f->fwd[0] = view->cs.x - view->cop.x;
 	f->fwd[1] = view->cs.y - view->cop.y;
 	f->fwd[2] = view->cs.z - view->cop.z;
-	f->dist = length3(f->fwd);
+	f->dist = trim_length3(f->fwd);
 	normalize(f->fwd);
 	/* Looking straight up or down, world z cannot be "up". */
 	if (fabs(f->fwd[2]) > 0.999999) {

@@ -33,6 +33,11 @@ struct trim_persp {
 	double znear;  /* nearest ze drawn: closer geometry is clipped */
 };
 
+/* |v|, also where its squares overflow or underflow (a view of a mesh
+ * 1e160 or 1e-160 across): the plain formula where it is exact enough,
+ * components scaled to the largest where not. */
+double trim_length3(const double v[3]);
+
 /* 0, or _TRIM_ERR_VIEW with the error set for a view no perspective can
  * use: a NaN or infinite field, r <= 0, di or da < 0, cop == cs. */
 int trim_persp_check_view(const View_par_t *view);

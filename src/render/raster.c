@@ -55,8 +55,7 @@ setup_edges(const struct trim_raster *rs, const struct trim_rvert *const v[3],
 	/* The guard band holds every vertex the stages above pass on; a
 	 * NaN or a far one (a caller's view of 1e300) is no triangle. */
 	for (i = 0; i < 3; i++)
-		if (!(fabsf(v[i]->x) < TRIM_RASTER_GUARD) ||
-		    !(fabsf(v[i]->y) < TRIM_RASTER_GUARD))
+		if (!trim_rvert_in_guard(v[i]))
 			return 0;
 	for (i = 0; i < 3; i++) {
 		X[i] = llrintf(v[i]->x * SUB);
@@ -418,10 +417,7 @@ trim_raster_line(const struct trim_raster *rs, enum trim_line_kind kind,
 	float dx = b->x - a->x, dy = b->y - a->y, dq = b->q - a->q;
 	float t0 = 0.0f, t1 = 1.0f, ax, ay, aq, len, inv;
 	int i, lo, hi;
-	if (!(fabsf(a->x) < TRIM_RASTER_GUARD) ||
-	    !(fabsf(a->y) < TRIM_RASTER_GUARD) ||
-	    !(fabsf(b->x) < TRIM_RASTER_GUARD) ||
-	    !(fabsf(b->y) < TRIM_RASTER_GUARD))
+	if (!trim_rvert_in_guard(a) || !trim_rvert_in_guard(b))
 		return; /* NaN or far: see setup_edges() */
 	/* Most lines lie inside: clip only those that do not. */
 	if (!(a->x >= rs->x0 && a->x <= rs->x1 && b->x >= rs->x0 &&

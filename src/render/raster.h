@@ -19,6 +19,7 @@
 #ifndef TRIM_RENDER_RASTER_H
 #define TRIM_RENDER_RASTER_H
 
+#include <math.h>
 #include <stdint.h>
 
 #include "render/render.h"
@@ -35,6 +36,14 @@ struct trim_rvert {
 	float q;    /* 1/depth */
 	float a[3]; /* attributes (intensities or a normal) */
 };
+
+/* Whether v lies within the guard band (false for a NaN too). */
+static inline int
+trim_rvert_in_guard(const struct trim_rvert *v)
+{
+	return fabsf(v->x) < TRIM_RASTER_GUARD &&
+	       fabsf(v->y) < TRIM_RASTER_GUARD;
+}
 
 enum trim_raster_kind {
 	TRIM_RK_DEPTH,   /* hidden-line fill: depth pushed back, background */
