@@ -51,6 +51,8 @@ struct frame {
 	struct trim_scene *sc;
 	const struct trim_persp *st; /* NULL: custom projection */
 	struct trim_persp persp;     /* copy of the caller's thread state */
+	double cop[3], znear;        /* its viewer and near plane in the
+	                                scene's units (trim_scene.pos) */
 	struct trim_shade sh;
 	struct trim_raster rs;       /* template; thread fields per thread */
 	float light[3];              /* world, towards the light */
@@ -314,6 +316,20 @@ light_vertex(const struct frame *fr, const float *n, struct trim_pvert *v)
 	}
 }
 
+/* The viewer and the near plane in the scene's units, so that the eye
+ * coordinates come out in them: a mesh 1e154 across stays in float
+ * range, and q = 1 / ze does not underflow for a mesh 1e20 across; the
+ * projection, a ratio, is the same in any unit. */
+static void
+scene_viewer(struct frame *fr)
+{
+	int k;
+	for (k = 0; k < 3; k++)
+		fr->cop[k] = (fr->st->f.cop[k] - fr->sc->origin[k]) /
+		             fr->sc->unit;
+	fr->znear = fr->st->znear / fr->sc->unit;
+}
+
 static void
 vertex_part(struct frame *fr, int part, int nparts)
 {
@@ -321,28 +337,23 @@ vertex_part(struct frame *fr, int part, int nparts)
 	const struct trim_frame *f = &st->f;
 	long n = fr->sc->npt, lo = n * part / nparts, hi = n * (part + 1) / nparts;
 	long i;
-	double u = fr->sc->unit, c0 = f->cop[0] - fr->sc->origin[0],
-	       c1 = f->cop[1] - fr->sc->origin[1],
-	       c2 = f->cop[2] - fr->sc->origin[2];
 	for (i = lo; i < hi; i++) {
 		const float *p = fr->sc->pos + 3 * i;
 		struct trim_pvert *v = fr->sc->verts + i;
-		double d0 = u * (double)p[0] - c0;
-		double d1 = u * (double)p[1] - c1;
-		double d2 = u * (double)p[2] - c2;
+		double d0 = (double)p[0] - fr->cop[0];
+		double d1 = (double)p[1] - fr->cop[1];
+		double d2 = (double)p[2] - fr->cop[2];
 		double xe = d0 * f->right[0] + d1 * f->right[1] + d2 * f->right[2];
 		double ye = d0 * f->up[0] + d1 * f->up[1] + d2 * f->up[2];
 		double ze = d0 * f->fwd[0] + d1 * f->fwd[1] + d2 * f->fwd[2];
-		/* In units of the scene, like q: a mesh 1e154 across
-		 * stays in float range. */
-		v->xe = (float)(xe / u);
-		v->ye = (float)(ye / u);
-		v->ze = (float)(ze / u);
+		v->xe = (float)xe;
+		v->ye = (float)ye;
+		v->ze = (float)ze;
 		v->flags = 0;
 		v->r.x = v->r.y = v->r.q = 0.0f;
 		if (!isfinite(xe) || !isfinite(ye) || !isfinite(ze)) {
 			v->flags = TRIM_PV_INVALID; /* NaN or infinite input */
-		} else if (ze < st->znear) {
+		} else if (ze < fr->znear) {
 			v->flags = TRIM_PV_NEAR;
 		} else {
 			double k = st->scale * st->di / ze;
@@ -350,7 +361,7 @@ vertex_part(struct frame *fr, int part, int nparts)
 			double y = st->cy - k * ye + st->scale * st->oy;
 			v->r.x = (float)x;
 			v->r.y = (float)y;
-			v->r.q = (float)(u / ze);
+			v->r.q = (float)(1.0 / ze);
 			if (!(fabs(x) < (double)TRIM_RASTER_GUARD) ||
 			    !(fabs(y) < (double)TRIM_RASTER_GUARD))
 				v->flags = TRIM_PV_GUARD;
@@ -385,8 +396,7 @@ vertex_custom(struct frame *fr, double *zmin, double *zmax)
 			v->r.x = (float)vx + 0.5f;
 			v->r.y = (float)vy + 0.5f;
 			v->r.q = (float)(fr->sc->unit / pz);
-			if (!(fabsf(v->r.x) < TRIM_RASTER_GUARD) ||
-			    !(fabsf(v->r.y) < TRIM_RASTER_GUARD))
+			if (!trim_rvert_in_guard(&v->r))
 				v->flags = TRIM_PV_GUARD;
 			*zmin = pz < *zmin ? pz : *zmin;
 			*zmax = pz > *zmax ? pz : *zmax;
@@ -432,10 +442,8 @@ clip_near(const struct cvert *in, int n, struct cvert *out, double znear)
 	return m;
 }
 
-/* Eye coordinates, and so q, the depth's reciprocal, are in units of
- * the scene (vertex_part()): the 1/ze-weighted attributes of a mesh
- * 1e20 across do not underflow a float; the projection, a ratio, is
- * the same in any unit. */
+/* Eye coordinates, and so q, are in the scene's units
+ * (scene_viewer()). */
 static void
 project(const struct trim_persp *st, struct cvert *c)
 {
@@ -519,7 +527,7 @@ triangle_clipped(const struct frame *fr, const struct trim_raster *rs,
 			c[i].ze = v[i]->ze;
 			c[i].r = v[i]->r;
 		}
-		n = clip_near(c, 3, cn, fr->st->znear / fr->sc->unit);
+		n = clip_near(c, 3, cn, fr->znear);
 		for (i = 0; i < n; i++) {
 			project(fr->st, &cn[i]);
 			p[i] = cn[i].r;
@@ -586,7 +594,7 @@ line_clipped(const struct frame *fr, const struct trim_raster *rs,
 		trim_raster_line(rs, kind, &a->r, &b->r);
 		return;
 	}
-	zn = fr->st->znear / fr->sc->unit;
+	zn = fr->znear;
 	if ((double)a->ze < zn && (double)b->ze < zn)
 		return;
 	c[0] = (struct cvert){ a->xe, a->ye, a->ze, a->r };
@@ -915,6 +923,7 @@ trim_scene_render(trim_scene *sc, View_par_t *view, trim_pixbuf *pb,
 		/* The worker threads have their own (empty) state. */
 		fr.persp = *trim_persp_current();
 		fr.st = &fr.persp;
+		scene_viewer(&fr);
 	}
 	if (!setup_target(&fr, pb, vxmin, vymin, width, height))
 		return 0;
