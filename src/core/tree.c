@@ -229,6 +229,17 @@ box_inside(const struct loop_box *in, const struct loop_box *out)
 	       in->y1 <= out->y1;
 }
 
+/* Point k (0 to 3) of a few spread along loop l, to test its side of
+ * another loop by: the next is tried when one lies on that loop. */
+#define SPREAD_POINTS 4
+
+static const point_r2 *
+spread_point(const struct trim_loops *loops, const struct trim_loop *l,
+             int k)
+{
+	return loops->pt + l->first + k * (l->n / SPREAD_POINTS);
+}
+
 /* How many of the active regions of loop `out` and its subtree cover
  * p: +1 for each loop around p that bounds an active region, -1 for
  * each hole; 1 when p lies in out's active part (or -1 in a hole's
@@ -264,10 +275,10 @@ loop_inside(const struct trim_loops *loops, int in, int out)
 {
 	const struct trim_loop *l = &loops->loop[in];
 	int k;
-	for (k = 0; k < 4; k++) {
-		int on = 0,
-		    c = subtree_cover(loops, out,
-		                      loops->pt + l->first + k * (l->n / 4), &on);
+	for (k = 0; k < SPREAD_POINTS; k++) {
+		int on = 0;
+		int c = subtree_cover(loops, out, spread_point(loops, l, k),
+		                      &on);
 		if (!on)
 			return c != 0;
 	}
@@ -358,10 +369,10 @@ trim_loops_find_stray(const struct trim_loops *loops, int *child)
 		par = &loops->loop[l->parent];
 		if (par->n < 3)
 			continue;
-		for (i = 0; i < 4; i++) {
+		for (i = 0; i < SPREAD_POINTS; i++) {
 			int on = 0, w = trim_tree_winding(
 			                loops->pt + par->first, par->n,
-			                loops->pt + l->first + i * (l->n / 4), &on);
+			                spread_point(loops, l, i), &on);
 			if (on)
 				continue;
 			if (w == 0) {
