@@ -214,7 +214,7 @@ check_direction(const char *dir, int deg, int ncp, int nk, const REAL *k,
 int
 trim_nurbs_validate(const nurbs_surface *s, int code)
 {
-	REAL lo, hi;
+	REAL lo = HUGE_VAL, hi = 0.0;
 	int i, n;
 	if (!s)
 		return trim_error_set(code, "no surface");
@@ -228,7 +228,6 @@ trim_nurbs_validate(const nurbs_surface *s, int code)
 	if (!s->cp)
 		return trim_error_set(code, "no control points");
 	n = s->ncpu * s->ncpv;
-	lo = hi = s->cp[1].w;
 	for (i = 1; i <= n; i++) {
 		const point_r4 *p = &s->cp[i];
 		if (!isfinite(p->x) || !isfinite(p->y) || !isfinite(p->z))

@@ -43,7 +43,7 @@ int trim_knots_check(const REAL *k, int deg, int ncp, char *why, size_t n);
 #define TRIM_MAX_WEIGHT_RATIO 1e12
 
 /* Fold weight w into [*lo, *hi], the weights seen so far (start them at
- * w): whether the range stays within TRIM_MAX_WEIGHT_RATIO. */
+ * HUGE_VAL and 0): whether the range stays within TRIM_MAX_WEIGHT_RATIO. */
 int trim_weight_in_range(REAL w, REAL *lo, REAL *hi);
 
 /* Whether (x, y) lies in the closed unit square. */
