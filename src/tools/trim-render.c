@@ -8,8 +8,9 @@
  * example programs: scene centre at the centre of the bounding box,
  * centre of projection at +2r in x and +r in z from it, half window r/2
  * (r: half the bounding box diagonal), light at teta 0; --view moves
- * the centre of projection round the scene centre at that distance.  Exit status 0 when the
- * picture was written, 1 when something failed, 2 for a usage error.
+ * the centre of projection round the scene centre at that distance.
+ * Exit status 0 when the picture was written, 1 when something failed,
+ * 2 for a usage error.
  */
 #include "config.h"
 
@@ -323,12 +324,15 @@ write_png(const char *path, const unsigned char *rgba, int w, int h)
  * Rendering
  * ------------------------------------------------------------------- */
 
-/* The guide's view moved round its centre to azimuth az, elevation el
- * (degrees), at its distance, sqrt(5) r. */
+/* The view v moved round its centre to azimuth az, elevation el
+ * (degrees), at the distance it has. */
 static void
 turn_view(View_par_t *v, double az, double el)
 {
-	double d = sqrt(5.0) * v->r, a = az * M_PI / 180.0;
+	double d = sqrt((v->cop.x - v->cs.x) * (v->cop.x - v->cs.x) +
+	                (v->cop.y - v->cs.y) * (v->cop.y - v->cs.y) +
+	                (v->cop.z - v->cs.z) * (v->cop.z - v->cs.z));
+	double a = az * M_PI / 180.0;
 	double e = el * M_PI / 180.0;
 	v->cop.x = v->cs.x + d * cos(e) * cos(a);
 	v->cop.y = v->cs.y + d * cos(e) * sin(a);
