@@ -63,6 +63,15 @@ top_view(View_par_t *view, double r)
 	view->r = r;
 }
 
+/* A view of the unit sphere at the origin from +x, 3 away. */
+static void
+side_view(View_par_t *view)
+{
+	memset(view, 0, sizeof *view);
+	view->cop.x = 3.0;
+	view->r = 1.0;
+}
+
 /* ------------------------------------------------------------------ */
 
 /* Rasterise a jittered grid of triangles that tiles more than the whole
@@ -689,9 +698,7 @@ bad_views_are_refused(void)
 	Obj_attrib_t attr;
 	View_par_t good, v;
 	defaults(&vis, &attr, _TRIM_GOURAUD);
-	memset(&good, 0, sizeof good);
-	good.cop.x = 3.0;
-	good.r = 1.0;
+	side_view(&good);
 	v = good;
 	CHECK_INT(render(&s, 1, &vis, &attr, &v, pb), 0);
 	v = good;
@@ -732,9 +739,7 @@ absurd_views_draw_safely(void)
 	Obj_attrib_t attr;
 	View_par_t good, v;
 	int mode, k;
-	memset(&good, 0, sizeof good);
-	good.cop.x = 3.0;
-	good.r = 1.0;
+	side_view(&good);
 	for (mode = _TRIM_WIREFRAME; mode <= _TRIM_PHONG; mode++)
 		for (k = 0; k < 4; k++) {
 			defaults(&vis, &attr, mode);
