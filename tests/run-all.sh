@@ -14,6 +14,16 @@ jobs=$(nproc 2>/dev/null || echo 2)
 [ -x configure ] || NOCONFIGURE=1 ./autogen.sh >/dev/null 2>&1 ||
 	{ echo "autogen.sh failed" >&2; echo "0 passed, 1 failed"; exit 1; }
 
+# The README's first command configures and builds in the source tree,
+# and the out-of-tree builds below refuse a tree configured in place:
+# that build is cleaned away first (`make` there builds it again).
+if [ -f config.status ]; then
+	echo "=== the source tree is configured in place: make distclean"
+	make -s distclean >/dev/null 2>&1 ||
+		{ echo "make distclean failed" >&2
+		  echo "0 passed, 1 failed"; exit 1; }
+fi
+
 passed=0
 failed=0
 skipped=0
