@@ -40,4 +40,14 @@ trim_surface_ext *trim_surface_ext_of(const Trimmed_surface_t *tsurf);
  * public Trim_delete_surface() is this. */
 void trim_surface_free(Trimmed_surface_t *tsurf);
 
+/* Which points of tsurf's surface side count for its extent: those its
+ * polygons and segments use, so that a mesh file's stray vertex (an OBJ
+ * export's leftover, say) does not widen the box, and with it the view,
+ * until the mesh is a dot.  Returns a mask, 1 at the points that count
+ * ([1..npt], malloc()ed, the caller frees it), or NULL when every point
+ * counts (no polygons or segments, none of them naming a point, or out
+ * of memory); *n is how many count (0 for no points at all). */
+unsigned char *trim_surface_used_points(const Trimmed_surface_t *tsurf,
+                                        int *n);
+
 #endif /* TRIM_CORE_SURFACE_H */

@@ -159,25 +159,31 @@ unit(float *v)
 	return 1;
 }
 
-/* The frame of pos: the centre of the finite points' box, and its
- * largest half side (1 when there is none, or it is 0). */
+/* The frame of pos: the centre of the box of the finite points that
+ * count (trim_surface_used_points), and its largest half side (1 when
+ * there is none, or it is 0). */
 static void
 scene_frame(struct trim_scene *sc, Trimmed_surface_t *const *vt, int nsurf)
 {
 	double lo[3] = { INFINITY, INFINITY, INFINITY }, hi[3], half = 0.0;
 	int s, i, k;
 	hi[0] = hi[1] = hi[2] = -INFINITY;
-	for (s = 0; s < nsurf; s++)
-		for (i = 1; i <= vt[s]->npt; i++) {
+	for (s = 0; s < nsurf; s++) {
+		int n;
+		unsigned char *used = trim_surface_used_points(vt[s], &n);
+		for (i = 1; n > 0 && i <= vt[s]->npt; i++) {
 			const point_r3 *p = &vt[s]->surface.pt[i];
 			double c[3] = { p->x, p->y, p->z };
-			if (!isfinite(c[0]) || !isfinite(c[1]) || !isfinite(c[2]))
+			if ((used && !used[i]) || !isfinite(c[0]) ||
+			    !isfinite(c[1]) || !isfinite(c[2]))
 				continue;
 			for (k = 0; k < 3; k++) {
 				lo[k] = c[k] < lo[k] ? c[k] : lo[k];
 				hi[k] = c[k] > hi[k] ? c[k] : hi[k];
 			}
 		}
+		free(used);
+	}
 	for (k = 0; k < 3; k++) {
 		int any = lo[k] <= hi[k];
 		/* Halves first: hi - lo may overflow, hi / 2 - lo / 2 not. */

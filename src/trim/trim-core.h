@@ -94,8 +94,10 @@ TRIM_API void Trim_delete_surface(Trimmed_surface_t *tsurf);
 /* Bounding box of a surface (it encloses every point of the surface). */
 TRIM_API void Trim_nurbs_bbox(nurbs_surface *nurbs, Bbox_t *bb);
 
-/* Bounding box of the points surface.pt[1..npt] of one tessellation, or
- * of nsurf of them (vtsurf[0..nsurf-1], a plain C array). */
+/* Bounding box of one tessellated surface, or of nsurf of them
+ * (vtsurf[0..nsurf-1], a plain C array): of the points surface.pt[] its
+ * polygons and segments use (a mesh file's unused vertices do not
+ * count), or of all surface.pt[1..npt] when it has neither. */
 TRIM_API void Trim_surface_bbox(Trimmed_surface_t *tsurf, Bbox_t *bb);
 TRIM_API void Trim_surface_list_bbox(Trimmed_surface_t **vtsurf, int nsurf,
                                      Bbox_t *bb);

@@ -516,6 +516,39 @@ bbox_of_tessellations(void)
 	ts_free(b);
 }
 
+/* A mesh file's vertex that no face uses is not part of the surface:
+ * the box (and so the view of the mesh) leaves it out.  With no faces
+ * and no segments, every point counts. */
+static void
+bbox_leaves_out_unused_vertices(void)
+{
+	static const char text[] = "Vertex 1  0 0 0\n"
+	                           "Vertex 2  1 0 0\n"
+	                           "Vertex 3  1e6 -1e6 1e6\n"
+	                           "Vertex 4  0 2 0\n"
+	                           "Face 1  1 2 4\n";
+	Trimmed_surface_t *m = NULL;
+	FILE *f = fopen(tmp_path("stray.m"), "w");
+	Bbox_t bb;
+	CHECK(f != NULL);
+	if (!f)
+		return;
+	fputs(text, f);
+	fclose(f);
+	CHECK_INT(Trim_read_mesh_file(tmp_path("stray.m"), &m), 0);
+	if (!m)
+		return;
+	Trim_surface_bbox(m, &bb);
+	CHECK(bb.xmin == 0.0 && bb.xmax == 1.0);
+	CHECK(bb.ymin == 0.0 && bb.ymax == 2.0);
+	CHECK(bb.zmin == 0.0 && bb.zmax == 0.0);
+	m->npol = 0;
+	m->nseg = 0;
+	Trim_surface_bbox(m, &bb);
+	CHECK(bb.xmax == 1e6 && bb.ymin == -1e6 && bb.zmax == 1e6);
+	Trim_delete_surface(m);
+}
+
 int
 main(void)
 {
@@ -534,9 +567,10 @@ main(void)
 	TL_RUN(obj_save_is_atomic);
 	TL_RUN(obj_of_a_read_mesh);
 	TL_RUN(bbox_of_tessellations);
+	TL_RUN(bbox_leaves_out_unused_vertices);
 	{
 		const char *names[] = { "out.obj", "out.mbj", "dom.obj",
-			"keep.mbj", "prog.obj", "mesh.obj" };
+			"keep.mbj", "prog.obj", "mesh.obj", "stray.m" };
 		size_t i;
 		for (i = 0; i < sizeof names / sizeof names[0]; i++)
 			unlink(tmp_path(names[i]));

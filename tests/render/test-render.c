@@ -653,6 +653,53 @@ far_and_scaled_meshes_draw_alike(void)
 	trim_pixbuf_free(b);
 }
 
+/* A vertex no polygon uses, far away (a mesh file's leftover), changes
+ * neither the guide's view of the mesh nor its picture: the box and the
+ * scene's frame count the points the surface uses. */
+static void
+stray_vertices_change_nothing(void)
+{
+	static const double far[3] = { 1e6, 1e300, -1e300 };
+	Trimmed_surface_t *s = mesh_wave(30, 0.2, 1.5, 0);
+	trim_pixbuf *a = trim_pixbuf_new(W, H), *b = trim_pixbuf_new(W, H);
+	Visual_par_t vis;
+	Obj_attrib_t attr;
+	View_par_t view, v;
+	int mode, k;
+	mesh_guide_view(&s, 1, &view);
+	for (k = 0; k < 3; k++) {
+		Trimmed_surface_t *t = mesh_wave(30, 0.2, 1.5, 0);
+		point_r3 *pt = realloc(t->surface.pt,
+		                       ((size_t)t->npt + 2) * sizeof *pt);
+		CHECK(pt != NULL);
+		if (!pt) {
+			mesh_free(t);
+			break;
+		}
+		t->surface.pt = pt;
+		t->npt++;
+		pt[t->npt].x = far[k], pt[t->npt].y = -far[k];
+		pt[t->npt].z = far[k];
+		mesh_guide_view(&t, 1, &v);
+		CHECK(memcmp(&v, &view, sizeof v) == 0);
+		for (mode = _TRIM_WIREFRAME; mode <= _TRIM_PHONG; mode++) {
+			defaults(&vis, &attr, mode);
+			v = view;
+			CHECK_INT(render(&s, 1, &vis, &attr, &v, a), 0);
+			v = view;
+			CHECK_INT(render(&t, 1, &vis, &attr, &v, b), 0);
+			CHECK(covered(a) > W * H / 10);
+			CHECK_MSG(memcmp(a->pixels, b->pixels,
+			                 sizeof(uint32_t) * W * H) == 0,
+			          "stray vertex at %g, mode %d", far[k], mode);
+		}
+		mesh_free(t);
+	}
+	mesh_free(s);
+	trim_pixbuf_free(a);
+	trim_pixbuf_free(b);
+}
+
 /* A viewport draws inside itself only. */
 static void
 viewport_is_respected(void)
@@ -867,6 +914,7 @@ main(void)
 	TL_RUN(bad_points_are_dropped);
 	TL_RUN(threads_draw_the_same_image);
 	TL_RUN(far_and_scaled_meshes_draw_alike);
+	TL_RUN(stray_vertices_change_nothing);
 	TL_RUN(absurd_views_draw_safely);
 	TL_RUN(viewport_is_respected);
 	TL_RUN(bad_views_are_refused);
