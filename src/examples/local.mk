@@ -6,8 +6,11 @@
 ## set are turned off for them alone: their static globals (disp, win,
 ## gc, map, data) share names with function parameters (-Wshadow), and
 ## visual_do() computes cop_o without using it.
+##
+## The guide's code is ANSI C, and it is built as such (-std=c89): so
+## are the helper headers, which a program of the guide's kind includes.
 
-EXAMPLES_CFLAGS = $(AM_CFLAGS) $(X11_CFLAGS) \
+EXAMPLES_CFLAGS = $(AM_CFLAGS) $(X11_CFLAGS) -std=c89 \
 	-Wno-shadow -Wno-unused-but-set-variable
 EXAMPLES_LIBS = src/libtrim.la $(X11_LIBS) $(LIBM)
 

@@ -118,6 +118,16 @@ run_example "$builddir/src/examples/xmview" xmview \
 grep -q "Verteces: 10; Edges: 12; Faces: 8" "$tmp/xmview-gaps.out"
 check "xmview reads a .m file with gaps, comments and attributes" \
 	test $? -eq 0
+# A face that names a vertex the file does not have ends xmview with a
+# message (the guide's program would read pt[] out of its bounds).
+printf 'Vertex 1 0 0 0\nVertex 2 1 0 0\nVertex 3 0 1 0\nFace 1 1 2 9\n' \
+	>"$tmp/bad-face.m"
+"$builddir/src/examples/xmview" "$tmp/bad-face.m" >"$tmp/bad-face.out" 2>&1
+rc=$?
+check "xmview refuses a face naming a missing vertex (status $rc)" \
+	test "$rc" -eq 1
+check "xmview says which record is wrong" \
+	grep -q "names a vertex the file does not have" "$tmp/bad-face.out"
 run_example "$builddir/src/examples/xtreeview" xtview \
 	"$srcdir/data/islands.tree" xtreeview
 

@@ -24,7 +24,9 @@
  * pt[1..npt] (and in the bounding box).  A gap takes a copy of the
  * vertex that follows it; no face names it, so nothing else changes.
  * To do so the macro uses the names of read_surface_data()'s locals
- * (pt, npt, n).
+ * (pt, npt, n).  GET_FACE uses npt in its turn, to refuse a face that
+ * names a vertex the file does not have (0, or past the last one): the
+ * guide's program would read pt[] out of its bounds.
  */
 #ifndef TRIM_TEST_XMVIEW_H
 #define TRIM_TEST_XMVIEW_H
@@ -46,6 +48,12 @@
 
 /* An arrow key rotates the centre of projection by M_PI / ROTSTEP. */
 #define ROTSTEP 36
+
+/* The guide's programs take M_PI from <math.h> through __USE_BSD, which
+ * a strict ANSI or C99 compiler does not honour: pi is here then. */
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
 
 /* Sizes of the arrays read_surface_data() allocates ([1..MAX*]).  Pages
  * never written are never touched, so large limits cost address space
@@ -72,8 +80,16 @@
 		}                                                              \
 	} while (0)
 
+/* Plain static functions (ANSI C has no inline), which a program that
+ * takes the header but not the readers does not use. */
+#if defined(__GNUC__)
+#define XMVIEW_MAYBE_UNUSED __attribute__((unused))
+#else
+#define XMVIEW_MAYBE_UNUSED
+#endif
+
 /* Skip the rest of the current line. */
-static inline void
+static XMVIEW_MAYBE_UNUSED void
 xmview_skip_line(FILE *f)
 {
 	int c;
@@ -83,7 +99,7 @@ xmview_skip_line(FILE *f)
 }
 
 /* Skip lines up to the next Vertex or Face record (or the end). */
-static inline void
+static XMVIEW_MAYBE_UNUSED void
 xmview_remark(FILE *f)
 {
 	int c;
@@ -120,10 +136,15 @@ xmview_remark(FILE *f)
 		REMARK(f);                                                     \
 	} while (0)
 
+#define XMVIEW_NO_VERTEX(k) ((k) < 1 || (k) > npt)
+
 #define GET_FACE(f, a, b, c)                                                   \
 	do {                                                                   \
 		GENERIC_FAULT(fscanf((f), "%d %d %d", &(a), &(b), &(c)) != 3,  \
 		    "xmview: bad face");                                       \
+		GENERIC_FAULT(XMVIEW_NO_VERTEX(a) || XMVIEW_NO_VERTEX(b) ||    \
+		        XMVIEW_NO_VERTEX(c),                                   \
+		    "xmview: a face names a vertex the file does not have");   \
 		xmview_skip_line(f);                                           \
 		REMARK(f);                                                     \
 	} while (0)

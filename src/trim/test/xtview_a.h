@@ -27,6 +27,12 @@
 /* An arrow key rotates the centre of projection by M_PI / ROTSTEP. */
 #define ROTSTEP 36
 
+/* The guide's programs take M_PI from <math.h> through __USE_BSD, which
+ * a strict ANSI or C99 compiler does not honour: pi is here then. */
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
 static void init_X(Display **disp, Colormap *map);
 static void new_window(Display *disp, TWin_t *win, GC *gc, Colormap cmap);
 static BOOL new_cop(point_r3 *cop, point_r3 *cs, int dir);
