@@ -89,10 +89,18 @@ dedit_application_find_example(void)
 	return NULL;
 }
 
+/* Quit closes every window as its close button would, so that each one
+ * with unsaved changes asks Save / Discard / Cancel first; the
+ * application ends when the last window has gone.  (A plain
+ * g_application_quit() would drop the changes without a word.) */
 static void
 dedit_application_cmd_quit(GSimpleAction *a, GVariant *p, gpointer app)
 {
-	g_application_quit(G_APPLICATION(app));
+	GList *wins = g_list_copy(gtk_application_get_windows(app)), *l;
+
+	for (l = wins; l; l = l->next)
+		gtk_window_close(GTK_WINDOW(l->data));
+	g_list_free(wins);
 }
 
 static void

@@ -426,6 +426,31 @@ test_confirm(void)
 	g_free(keep);
 }
 
+/* Quit (Ctrl+Q, the menu's Quit) asks about unsaved changes as the
+ * close button does; Cancel keeps the window and the changes. */
+static void
+test_quit_confirms(void)
+{
+	const DeditLoop *l = dedit_model_loop_nth(model(), 0);
+	point_r2 p = l->pts[0];
+	GtkWidget *d;
+
+	p.x += 0.002;
+	dedit_model_move_point(model(), l->id, 0, p, NULL);
+	g_action_group_activate_action(
+	    G_ACTION_GROUP(harness_app()), "quit", NULL);
+	settle(); /* gtk_window_close() asks from an idle */
+	d = dedit_window_get_confirm_dialog(win);
+	g_assert_nonnull(d);
+	gtk_dialog_response(GTK_DIALOG(d), GTK_RESPONSE_CANCEL);
+	settle();
+	g_assert_null(dedit_window_get_confirm_dialog(win));
+	g_assert_true(gtk_widget_get_visible(GTK_WIDGET(win)));
+	g_assert_true(dedit_model_is_modified(model()));
+	activate("undo");
+	g_assert_false(dedit_model_is_modified(model()));
+}
+
 /* Autosave writes the recovery file; a window opening the document
  * offers it; restoring gives the edited loops; saving removes it. */
 static void
@@ -851,6 +876,7 @@ main(int argc, char **argv)
 	g_test_add_func("/edit/loop-keys", test_loop_keys);
 	g_test_add_func("/edit/invalid", test_invalid);
 	g_test_add_func("/edit/confirm", test_confirm);
+	g_test_add_func("/edit/quit-confirms", test_quit_confirms);
 	g_test_add_func("/edit/recovery", test_recovery);
 	g_test_add_func("/edit/new-and-clear", test_new_and_clear);
 	g_test_add_func("/edit/untitled-recovery", test_untitled_recovery);
