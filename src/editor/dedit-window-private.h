@@ -48,6 +48,9 @@ struct _DeditWindow {
 	gboolean continue_after_save; /* a save answers the question */
 	gboolean closing; /* the window may go */
 	char *problem_text; /* first problem of the geometry, or NULL */
+	/* Why the text typed in a tolerance entry was refused, shown until
+	 * the next tolerance is applied; or NULL. */
+	char *tolerance_error;
 };
 
 /* dedit-window.c: add parameterless actions names[0..n-1] to win; each

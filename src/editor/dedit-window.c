@@ -31,6 +31,8 @@ diag_of(DeditWindow *win)
 	return g ? g->diag : 1.0;
 }
 
+static void update_status(DeditWindow *win);
+
 static void
 show_tolerances(DeditWindow *win, const DeditParams *p)
 {
@@ -58,6 +60,7 @@ apply_params(DeditWindow *win)
 	    * pow(10, g_settings_get_double(win->settings, DEDIT_KEY_SRT_LOG));
 	p.crt = d
 	    * pow(10, g_settings_get_double(win->settings, DEDIT_KEY_CRT_LOG));
+	g_clear_pointer(&win->tolerance_error, g_free);
 	gtk_widget_set_sensitive(GTK_WIDGET(win->nu_spin), uniform);
 	gtk_widget_set_sensitive(GTK_WIDGET(win->nv_spin), uniform);
 	show_tolerances(win, &p);
@@ -106,24 +109,60 @@ mode_notify_cb(GObject *view, GParamSpec *pspec, DeditWindow *win)
 	    dedit_surface_view_get_mode(win->surface_view));
 }
 
-/* A tolerance typed in surface units becomes a slider position. */
+/* What the entry of the SRT (srt) or CRT shows for the slider's value. */
+static void
+format_tolerance(DeditWindow *win, gboolean srt, char *buf, size_t n)
+{
+	GtkAdjustment *adj = srt ? win->srt_adj : win->crt_adj;
+
+	g_ascii_formatd(buf, n, "%.4g",
+	    diag_of(win) * pow(10, gtk_adjustment_get_value(adj)));
+}
+
+/* A tolerance typed in surface units becomes a slider position; text
+ * that is no positive number is refused with a word in the status bar. */
 static void
 tolerance_activate_cb(GtkEntry *entry, DeditWindow *win)
 {
 	gboolean srt = entry == win->srt_entry;
 	GtkAdjustment *adj = srt ? win->srt_adj : win->crt_adj;
-	char *end = NULL;
-	double v = g_ascii_strtod(gtk_entry_get_text(entry), &end);
+	const char *name = srt ? "SRT" : "CRT";
+	const char *text = gtk_entry_get_text(entry);
+	char *end = NULL, *msg;
+	double v = g_ascii_strtod(text, &end);
 
-	if (!end || *end || !(v > 0) || !isfinite(v)) {
+	if (!end || *end || end == text || !(v > 0) || !isfinite(v)) {
 		gtk_widget_error_bell(GTK_WIDGET(entry));
-		apply_params(win);
+		msg = g_strdup_printf(_("%s must be a positive number in the "
+		                        "units of the surface, not “%s”."),
+		    name, text);
+		apply_params(win); /* the entry shows the value in use */
+		g_free(win->tolerance_error);
+		win->tolerance_error = msg;
+		update_status(win);
 		return;
 	}
+	/* Out of the slider's range, the nearest end: the entry then
+	 * shows what is used. */
 	gtk_adjustment_set_value(adj,
 	    CLAMP(log10(v / diag_of(win)), gtk_adjustment_get_lower(adj),
 	        gtk_adjustment_get_upper(adj)));
 	apply_params(win);
+}
+
+/* Leaving an entry with a new value in it applies it, as Enter does
+ * (what it shows is what is used); leaving it unchanged changes
+ * nothing (applying would round the slider to the 4 digits shown). */
+static gboolean
+tolerance_focus_out_cb(GtkWidget *entry, GdkEvent *ev, DeditWindow *win)
+{
+	char shown[G_ASCII_DTOSTR_BUF_SIZE];
+
+	format_tolerance(win, entry == GTK_WIDGET(win->srt_entry), shown,
+	    sizeof shown);
+	if (strcmp(gtk_entry_get_text(GTK_ENTRY(entry)), shown) != 0)
+		tolerance_activate_cb(GTK_ENTRY(entry), win);
+	return GDK_EVENT_PROPAGATE;
 }
 
 /* ------------------------------------------------------------------
@@ -182,7 +221,9 @@ update_message(DeditWindow *win, const DeditTess *t)
 	    = dedit_surface_view_get_fallback_reason(win->surface_view);
 	const char *edit = dedit_window_edit_message(win);
 
-	if (edit && win->problem_text) {
+	if (win->tolerance_error) {
+		set_message(win, win->tolerance_error, "dedit-error");
+	} else if (edit && win->problem_text) {
 		set_message(win, edit, "dedit-error");
 	} else if (t && t->error) {
 		const char *advice = advice_for(t);
@@ -706,6 +747,12 @@ dedit_window_get_srt_adjustment(DeditWindow *win)
 	return win->srt_adj;
 }
 
+GtkEntry *
+dedit_window_get_tolerance_entry(DeditWindow *win, gboolean srt)
+{
+	return srt ? win->srt_entry : win->crt_entry;
+}
+
 GtkWidget *
 dedit_window_get_error_dialog(DeditWindow *win)
 {
@@ -748,6 +795,7 @@ dedit_window_dispose(GObject *object)
 		g_signal_handlers_disconnect_by_data(win->settings, win);
 	g_clear_object(&win->settings);
 	g_clear_object(&win->doc);
+	g_clear_pointer(&win->tolerance_error, g_free);
 	G_OBJECT_CLASS(dedit_window_parent_class)->dispose(object);
 }
 
@@ -809,6 +857,10 @@ connect_signals(DeditWindow *win)
 	    win->srt_entry, "activate", G_CALLBACK(tolerance_activate_cb), win);
 	g_signal_connect(
 	    win->crt_entry, "activate", G_CALLBACK(tolerance_activate_cb), win);
+	g_signal_connect(win->srt_entry, "focus-out-event",
+	    G_CALLBACK(tolerance_focus_out_cb), win);
+	g_signal_connect(win->crt_entry, "focus-out-event",
+	    G_CALLBACK(tolerance_focus_out_cb), win);
 	g_signal_connect(win->domain_view, "hover", G_CALLBACK(hover_cb), win);
 	g_signal_connect(
 	    win->domain_view, "drawn", G_CALLBACK(domain_drawn_cb), win);

@@ -30,6 +30,8 @@ DeditDocument *dedit_window_get_document(DeditWindow *win);
 DeditDomainView *dedit_window_get_domain_view(DeditWindow *win);
 DeditSurfaceView *dedit_window_get_surface_view(DeditWindow *win);
 GtkAdjustment *dedit_window_get_srt_adjustment(DeditWindow *win);
+/* The entry where SRT (srt) or CRT is typed in surface units. */
+GtkEntry *dedit_window_get_tolerance_entry(DeditWindow *win, gboolean srt);
 GtkWidget *dedit_window_get_error_dialog(DeditWindow *win);
 const char *dedit_window_get_status_text(DeditWindow *win);
 const char *dedit_window_get_message_text(DeditWindow *win);

@@ -10,6 +10,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <locale.h>
+#include <math.h>
 #include <poll.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -72,6 +73,55 @@ test_srt_slider(void)
 	gtk_adjustment_set_value(adj, gtk_adjustment_get_value(adj) + 0.8);
 	settle();
 	g_assert_cmpint(status_triangles(), ==, before);
+}
+
+/* Leave the SRT entry as Tab or a click elsewhere would. */
+static void
+leave_entry(GtkEntry *entry)
+{
+	GdkEvent *ev = gdk_event_new(GDK_FOCUS_CHANGE);
+	gboolean handled;
+
+	ev->focus_change.window = g_object_ref(
+	    gtk_widget_get_window(GTK_WIDGET(win)));
+	ev->focus_change.in = FALSE;
+	g_signal_emit_by_name(entry, "focus-out-event", ev, &handled);
+	gdk_event_free(ev);
+	settle();
+}
+
+/* A tolerance typed in the entry is used once the entry is left (not
+ * only on Enter); leaving it untouched changes nothing; text that is no
+ * number is refused with a word in the status bar. */
+static void
+test_tolerance_entry(void)
+{
+	GtkAdjustment *adj = dedit_window_get_srt_adjustment(win);
+	GtkEntry *e = dedit_window_get_tolerance_entry(win, TRUE);
+	DeditDocument *doc = dedit_window_get_document(win);
+	double diag = dedit_document_get_geometry(doc)->diag;
+	double before = gtk_adjustment_get_value(adj), want;
+	char text[G_ASCII_DTOSTR_BUF_SIZE];
+
+	leave_entry(e);
+	g_assert_cmpfloat(gtk_adjustment_get_value(adj), ==, before);
+	want = before - 0.5;
+	g_ascii_formatd(text, sizeof text, "%.6g", diag * pow(10, want));
+	gtk_entry_set_text(e, text);
+	leave_entry(e);
+	g_assert_cmpfloat_with_epsilon(
+	    gtk_adjustment_get_value(adj), want, 1e-5);
+	g_assert_cmpfloat_with_epsilon(
+	    dedit_document_get_params(doc)->srt, diag * pow(10, want),
+	    1e-5 * diag * pow(10, want));
+	gtk_entry_set_text(e, "abc");
+	leave_entry(e);
+	g_assert_cmpfloat_with_epsilon(
+	    gtk_adjustment_get_value(adj), want, 1e-5);
+	g_assert_nonnull(strstr(dedit_window_get_message_text(win),
+	    "positive number"));
+	gtk_adjustment_set_value(adj, before);
+	settle();
 }
 
 /* The built-in timing, shown on demand: a change is measured until both
@@ -636,6 +686,7 @@ main(int argc, char **argv)
 	win = harness_window(1100, 650);
 	g_test_add_func("/gui/open-example", test_open_example);
 	g_test_add_func("/gui/srt-slider", test_srt_slider);
+	g_test_add_func("/gui/tolerance-entry", test_tolerance_entry);
 	g_test_add_func("/gui/timing", test_timing);
 	g_test_add_func("/gui/hover", test_hover);
 	g_test_add_func("/gui/modes", test_modes);
