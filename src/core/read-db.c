@@ -15,6 +15,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+#include <sys/stat.h>
 
 #include <trim/trim-core.h>
 #include <trim/trim-io.h>
@@ -250,6 +251,13 @@ trim_read_db_block(struct trim_lexer *lx, nurbs_surface **out)
 	return 0;
 }
 
+static int
+is_directory(FILE *f)
+{
+	struct stat st;
+	return fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
 FILE *
 trim_open_read(const char *path)
 {
@@ -262,6 +270,14 @@ trim_open_read(const char *path)
 	if (!f)
 		trim_error_set_file(_TRIM_ERR_FREAD, path, 0, 0, "cannot open "
 		                    "for reading: %s", strerror(errno));
+	else if (is_directory(f)) {
+		/* fopen() takes a directory, and reading it then fails as if
+		 * it were an empty file: say what it is. */
+		fclose(f);
+		f = NULL;
+		trim_error_set_file(_TRIM_ERR_FREAD, path, 0, 0, "cannot read "
+		                    "it: %s", strerror(EISDIR));
+	}
 	return f;
 }
 

@@ -198,6 +198,27 @@ null_arguments_are_errors(void)
 	Trim_free_trimmed_nurbs(NULL);
 }
 
+/* A directory given as the file: fopen() takes it, and reading it would
+ * look like an empty file; every path reader says what it is. */
+static void
+directory_is_named_as_such(void)
+{
+	nurbs_surface *s = (nurbs_surface *)1;
+	Trimmed_nurbs_t *t = (Trimmed_nurbs_t *)1;
+	Trimmed_surface_t *m = (Trimmed_surface_t *)1;
+	const char *dir = TRIM_SRCDIR "/data";
+	CHECK_INT(Trim_read_nurbs_file(dir, &s), _TRIM_ERR_FREAD);
+	CHECK(s == NULL);
+	CHECK_CONTAINS(Trim_error_msg(), "Is a directory");
+	CHECK_INT(Trim_read_trimmed_nurbs_file(dir, &t), _TRIM_ERR_FREAD);
+	CHECK(t == NULL);
+	CHECK_CONTAINS(Trim_error_msg(), "Is a directory");
+	CHECK_INT(Trim_read_mesh_file(dir, &m), _TRIM_ERR_FREAD);
+	CHECK(m == NULL);
+	CHECK_CONTAINS(Trim_error_msg(), "Is a directory");
+	CHECK_CONTAINS(Trim_error_msg(), "/data");
+}
+
 /* ---------------------------------------------------------------------
  * .tree
  * ------------------------------------------------------------------- */
@@ -402,6 +423,7 @@ main(void)
 	TL_RUN(db_knot_multiplicity_is_checked);
 	TL_RUN(read_huge_counts_fail_before_allocating);
 	TL_RUN(null_arguments_are_errors);
+	TL_RUN(directory_is_named_as_such);
 	TL_RUN(tree_example_of_formats_md);
 	TL_RUN(tree_keywords_are_case_insensitive_with_comments);
 	TL_RUN(tree_nurbs_trims_keep_their_control_polygon);
