@@ -388,9 +388,13 @@ show_open_error(DeditWindow *win, const char *path, const GError *error)
 	if (win->error_dialog)
 		gtk_widget_destroy(win->error_dialog);
 	primary = g_strdup_printf(_("Could not open “%s”"), base);
-	secondary
-	    = g_strdup_printf(_("%s\n\n%s\n\nThe current document stays open."),
-	        pos, error->message);
+	/* At start-up there is no document to stay open. */
+	if (dedit_document_get_geometry(win->doc))
+		secondary = g_strdup_printf(
+		    _("%s\n\n%s\n\nThe current document stays open."), pos,
+		    error->message);
+	else
+		secondary = g_strdup_printf("%s\n\n%s", pos, error->message);
 	win->error_dialog = dedit_message_dialog_show(GTK_WINDOW(win),
 	    GTK_MESSAGE_ERROR, primary, secondary, GTK_RESPONSE_CLOSE,
 	    G_CALLBACK(error_response_cb), win, _("_Close"), GTK_RESPONSE_CLOSE,
