@@ -18,8 +18,10 @@
 #include "dedit-application.h"
 #include "dedit-headless.h"
 
+/* Render file (or the bundled example) to out; no_display: say that
+ * this is what happens for want of a display. */
 static int
-run_headless(const char *file, const char *out)
+run_headless(const char *file, const char *out, gboolean no_display)
 {
 	DeditDocument *doc = dedit_document_new();
 	char *example = file ? NULL : dedit_application_find_example();
@@ -41,30 +43,103 @@ run_headless(const char *file, const char *out)
 		const DeditTess *t = dedit_document_get_tess(doc);
 		if (t && t->error)
 			g_printerr("trim-editor: %s\n", t->message);
-		g_print(_("trim-editor: no display; rendered %s to %s\n"), file,
-		    out);
+		if (no_display)
+			g_print(_("trim-editor: no display; rendered %s to "
+			          "%s\n"),
+			    file, out);
+		else
+			g_print(_("trim-editor: rendered %s to %s\n"), file,
+			    out);
 	}
 	g_object_unref(doc);
 	g_free(example);
 	return rc;
 }
 
-/* Take --render-png=OUT out of argv; NULL if absent. */
-static char *
-take_render_option(int *argc, char **argv)
+static void
+print_usage(void)
 {
-	char *out = NULL;
+	g_print(_("Usage: trim-editor [GTK-OPTION...] [--render-png=OUT] "
+	          "[FILE...]\n"
+	          "Inspect and tune the tessellation of trimmed NURBS "
+	          "surfaces.\n"
+	          "\n"
+	          "Each FILE (.tree, .db or .m) opens in a window of its own; "
+	          "without one,\n"
+	          "a bundled example opens.\n"
+	          "\n"
+	          "  --render-png=OUT  render what the window would show to "
+	          "the PNG OUT\n"
+	          "                    (one FILE), without opening a window; "
+	          "with no display\n"
+	          "                    this happens anyway, to "
+	          "trim-editor-demo.png\n"
+	          "  -h, --help        show this help and exit\n"
+	          "  -V, --version     show the version and exit\n"
+	          "  --help-gtk        show the GTK options\n"));
+}
+
+/* The editor's own options, taken out of argv: --render-png=OUT (or
+ * --render-png OUT) into *out, --help and --version answered here (so
+ * that they work with no display).  Returns -1 to go on, else the exit
+ * status. */
+static int
+take_options(int *argc, char **argv, char **out)
+{
 	int j = 1;
 
+	*out = NULL;
 	for (int i = 1; i < *argc; i++) {
-		if (g_str_has_prefix(argv[i], "--render-png="))
-			out = g_strdup(argv[i] + strlen("--render-png="));
-		else
+		const char *a = argv[i];
+
+		if (g_str_equal(a, "--help") || g_str_equal(a, "-h")) {
+			print_usage();
+			return 0;
+		} else if (g_str_equal(a, "--version") || g_str_equal(a, "-V")) {
+			g_print("trim-editor %s\n", PACKAGE_VERSION);
+			return 0;
+		} else if (g_str_has_prefix(a, "--render-png=")) {
+			g_free(*out);
+			*out = g_strdup(a + strlen("--render-png="));
+		} else if (g_str_equal(a, "--render-png")) {
+			if (i + 1 >= *argc) {
+				g_printerr(_("trim-editor: --render-png needs "
+				             "a file name (--render-png=OUT)\n"));
+				return 2;
+			}
+			g_free(*out);
+			*out = g_strdup(argv[++i]);
+		} else
 			argv[j++] = argv[i];
 	}
 	*argc = j;
 	argv[j] = NULL;
-	return out;
+	if (*out && !**out) {
+		g_printerr(_("trim-editor: --render-png needs a file name\n"));
+		return 2;
+	}
+	return -1;
+}
+
+/* The one FILE of a headless run (argv[1], or NULL for the example):
+ * the exit status 2 when argv holds an option or more than one file. */
+static int
+headless_input(int argc, char **argv, const char **file)
+{
+	*file = argc > 1 ? argv[1] : NULL;
+	if (argc > 1 && argv[1][0] == '-' && argv[1][1]) {
+		g_printerr(_("trim-editor: unknown option '%s' (GTK options "
+		             "need a display; see --help)\n"),
+		    argv[1]);
+		return 2;
+	}
+	if (argc > 2) {
+		g_printerr(_("trim-editor: renders one FILE to a PNG, "
+		             "not %d\n"),
+		    argc - 1);
+		return 2;
+	}
+	return -1;
 }
 
 int
@@ -79,10 +154,15 @@ main(int argc, char **argv)
 	bind_textdomain_codeset(GETTEXT_PACKAGE, "UTF-8");
 	textdomain(GETTEXT_PACKAGE);
 	dedit_application_setup_uninstalled();
-	out = take_render_option(&argc, argv);
+	if ((status = take_options(&argc, argv, &out)) >= 0)
+		return status;
 	if (out || (!g_getenv("DISPLAY") && !g_getenv("WAYLAND_DISPLAY"))) {
-		status = run_headless(argc > 1 ? argv[1] : NULL,
-		    out ? out : "trim-editor-demo.png");
+		const char *file;
+
+		status = headless_input(argc, argv, &file);
+		if (status < 0)
+			status = run_headless(file,
+			    out ? out : "trim-editor-demo.png", out == NULL);
 		g_free(out);
 		return status;
 	}
@@ -104,7 +184,7 @@ main(int argc, char **argv)
 		    g_getenv("WAYLAND_DISPLAY") ? g_getenv("WAYLAND_DISPLAY")
 		                                : "");
 		return run_headless(
-		    argc > 1 ? argv[1] : NULL, "trim-editor-demo.png");
+		    argc > 1 ? argv[1] : NULL, "trim-editor-demo.png", TRUE);
 	}
 	app = dedit_application_new();
 	status = g_application_run(G_APPLICATION(app), argc, argv);
