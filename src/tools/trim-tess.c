@@ -42,8 +42,10 @@ usage(FILE *out)
 	        "Tessellate the NURBS surface (.db) or trimmed NURBS surface\n"
 	        "(.tree) INPUT with a certified deviation bound.\n"
 	        "\n"
-	        "  --uniform=NU,NV   uniform grid of at most NU x NV iso-lines\n"
-	        "                    (always through the knots)\n"
+	        "  --uniform=NU,NV   uniform grid of NU x NV iso-lines (at most\n"
+	        "                    300 each), through every knot; lines are\n"
+	        "                    added where a grid edge would cross the\n"
+	        "                    trims twice\n"
 	        "  --srt=SRT         adaptive grid within surface tolerance SRT\n"
 	        "                    (default: bounding-box radius / 200)\n"
 	        "  --crt=CRT         trimming-curve tolerance (default:\n"
@@ -55,6 +57,7 @@ usage(FILE *out)
 	        "  --precision=N     significant digits in the OBJ files\n"
 	        "                    (1-17, default 17: reads back exactly)\n"
 	        "  -h, --help        show this help and exit\n"
+	        "  -V, --version     show the version and exit\n"
 	        "\n"
 	        "Exit status: 0 on success, 1 on failure, 2 for a usage "
 	        "error.\n");
@@ -128,13 +131,14 @@ parse_args(int argc, char **argv, struct options *o)
 		{ "precision", required_argument, NULL, OPT_PRECISION },
 		{ "output", required_argument, NULL, 'o' },
 		{ "help", no_argument, NULL, 'h' },
+		{ "version", no_argument, NULL, 'V' },
 		{ NULL, 0, NULL, 0 }
 	};
 	int c, have_srt = 0;
 	memset(o, 0, sizeof *o);
 	o->precision = 17;
 	opterr = 0;
-	while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
+	while ((c = getopt_long(argc, argv, ":o:hV", longopts, NULL)) != -1) {
 		switch (c) {
 		case OPT_UNIFORM:
 			if (!parse_uniform(optarg, o))
@@ -163,6 +167,10 @@ parse_args(int argc, char **argv, struct options *o)
 		case OPT_DOMAIN: o->domain = optarg; break;
 		case OPT_STATS: o->stats = 1; break;
 		case 'h': usage(stdout); return 0;
+		case 'V':
+			printf("trim-tess (%s) %s\n", PACKAGE_NAME,
+			       PACKAGE_VERSION);
+			return 0;
 		case ':':
 			return usage_error("option '%s' needs an argument",
 			                   argv[optind - 1]);
@@ -171,6 +179,13 @@ parse_args(int argc, char **argv, struct options *o)
 			                   argv[optind - 1]);
 		}
 	}
+	if ((o->out && !*o->out) || (o->domain && !*o->domain))
+		return usage_error("%s needs a file name",
+		                   o->out && !*o->out ? "-o" : "--domain");
+	if (o->uniform && (o->nu > _TRIM_MAXISO || o->nv > _TRIM_MAXISO))
+		fprintf(stderr, "trim-tess: warning: a grid has at most %d "
+		        "iso-lines in each direction; --uniform=%d,%d "
+		        "asks for more\n", _TRIM_MAXISO, o->nu, o->nv);
 	if (o->uniform && have_srt)
 		return usage_error("%s", "--uniform and --srt exclude each "
 		                         "other");

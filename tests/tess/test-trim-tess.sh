@@ -18,6 +18,18 @@ ok() {
 ok $? "--help exits 0"
 grep -q -- "--uniform=NU,NV" "$tmp/help"
 ok $? "--help shows the options"
+"$bin" --version >"$tmp/version" 2>&1
+ok $? "--version exits 0"
+grep -q "^trim-tess (trim) [0-9]" "$tmp/version"
+ok $? "--version names the tool and the version"
+"$bin" -o "" "$top/data/baseline.tree" >/dev/null 2>"$tmp/err"
+[ $? -eq 2 ] && grep -q -- "-o needs a file name" "$tmp/err"
+ok $? "-o with an empty name is a usage error"
+"$bin" --uniform=1000,5 --stats "$top/data/baseline.db" >"$tmp/stats" \
+	2>"$tmp/err"
+[ $? -eq 0 ] && grep -q "at most 300 iso-lines" "$tmp/err" &&
+	grep -q " iso_u=300 " "$tmp/stats"
+ok $? "--uniform above 300 lines warns and uses 300"
 
 "$bin" --stats "$top/data/baseline.tree" >"$tmp/stats"
 ok $? "default run succeeds"
