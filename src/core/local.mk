@@ -16,7 +16,8 @@ src_core_libtrim_core_la_SOURCES += \
 	src/core/nurbs-alloc.c src/core/nurbs-alloc.h \
 	src/core/validate.c src/core/validate.h \
 	src/core/read.h src/core/read-db.c src/core/read-tree.c \
-	src/core/read-mesh.c src/core/write.c src/core/save.c src/core/save.h \
+	src/core/read-mesh.c src/core/file-kind.c \
+	src/core/write.c src/core/save.c src/core/save.h \
 	src/core/bbox.c
 
 # Trim sampling, the trimmed-domain triangulation and its checker

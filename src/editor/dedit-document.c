@@ -571,14 +571,6 @@ dedit_document_save(DeditDocument *doc, const char *path, GError **error)
  * Loading
  * ---------------------------------------------------------------- */
 
-static gboolean
-has_suffix_ci(const char *path, const char *suffix)
-{
-	size_t n = strlen(path), m = strlen(suffix);
-
-	return n >= m && g_ascii_strcasecmp(path + n - m, suffix) == 0;
-}
-
 static void
 remember_error(DeditDocument *doc, const char *path)
 {
@@ -590,10 +582,17 @@ remember_error(DeditDocument *doc, const char *path)
 	doc->err_column = e->column;
 }
 
+/* The file as what its content says it is (Trim_file_kind), whatever
+ * its name. */
 static DeditGeometry *
 read_geometry(const char *path, int *rc)
 {
-	if (has_suffix_ci(path, ".db")) {
+	Trim_file_kind_t kind = Trim_file_kind(path);
+
+	if (kind == TRIM_FILE_UNREADABLE) {
+		*rc = Trim_error_number();
+		return NULL;
+	} else if (kind == TRIM_FILE_DB) {
 		nurbs_surface *n = NULL;
 		Trimmed_nurbs_t *tn;
 
@@ -604,7 +603,7 @@ read_geometry(const char *path, int *rc)
 		tn = Trim_new_trimmed_nurbs_from(n);
 		Trim_free_nurbs(n);
 		return tn ? dedit_geometry_new_tnurbs(tn) : NULL;
-	} else if (has_suffix_ci(path, ".m")) {
+	} else if (kind == TRIM_FILE_MESH) {
 		Trimmed_surface_t *m = NULL;
 
 		*rc = Trim_read_mesh_file(path, &m);

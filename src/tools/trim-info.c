@@ -3,17 +3,15 @@
  * Part of libtrim; see COPYING for the licence.
  *
  * Usage: trim-info [-v] [-q] FILE...  The kind of each file comes from
- * its extension, else from its content.  Exit status 0 when every file
+ * its content (Trim_file_kind), whatever its name.  Exit status 0 when every file
  * was read and is valid, 1 otherwise, 2 for a usage error.  It uses the
  * public API only, like any program built on libtrim.
  */
 #include "config.h"
 
-#include <ctype.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <strings.h>
 
 #include <trim/trim-core.h>
 #include <trim/trim-ext.h>
@@ -38,8 +36,8 @@ usage(FILE *out)
 	        "  -h, --help     show this help and exit\n"
 	        "  -V, --version  show the version and exit\n"
 	        "\n"
-	        "The kind of file comes from its extension, else from its\n"
-	        "content.  Exit status: 0 if every file is valid, 1 if not,\n"
+	        "The kind of file comes from its content, whatever its name.\n"
+	        "Exit status: 0 if every file is valid, 1 if not,\n"
 	        "2 for a usage error.\n");
 }
 
@@ -47,62 +45,16 @@ usage(FILE *out)
  * What kind of file
  * ------------------------------------------------------------------- */
 
-static int
-has_ext(const char *path, const char *ext)
-{
-	size_t n = strlen(path), e = strlen(ext);
-	return n > e && strcasecmp(path + n - e, ext) == 0;
-}
-
-/* Whether f holds the word TRIMMING_TREE (case-insensitive). */
-static int
-contains_tree_keyword(FILE *f)
-{
-	static const char kw[] = "TRIMMING_TREE";
-	size_t matched = 0;
-	int c;
-	while ((c = getc(f)) != EOF) {
-		if (toupper(c) == kw[matched]) {
-			if (++matched == sizeof kw - 1)
-				return 1;
-		} else
-			matched = toupper(c) == kw[0] ? 1 : 0;
-	}
-	return 0;
-}
-
+/* The kind of file path, from its content (Trim_file_kind); an
+ * unreadable one is given to the .db reader, which says why. */
 static enum kind
 sniff(const char *path)
 {
-	char word[16];
-	FILE *f;
-	size_t n = 0;
-	int c;
-	enum kind k = KIND_DB;
-
-	if (has_ext(path, ".db"))
-		return KIND_DB;
-	if (has_ext(path, ".tree"))
-		return KIND_TREE;
-	if (has_ext(path, ".m"))
-		return KIND_MESH;
-	f = fopen(path, "r");
-	if (!f)
-		return KIND_DB; /* the reader reports the problem */
-	while ((c = getc(f)) != EOF && isspace(c))
-		;
-	while (c != EOF && !isspace(c) && n + 1 < sizeof word) {
-		word[n++] = (char)c;
-		c = getc(f);
+	switch (Trim_file_kind(path)) {
+	case TRIM_FILE_TREE: return KIND_TREE;
+	case TRIM_FILE_MESH: return KIND_MESH;
+	default: return KIND_DB;
 	}
-	word[n] = '\0';
-	if (word[0] == '#' || strcasecmp(word, "Vertex") == 0
-	    || strcasecmp(word, "Face") == 0)
-		k = KIND_MESH;
-	else if (contains_tree_keyword(f))
-		k = KIND_TREE;
-	fclose(f);
-	return k;
 }
 
 /* ---------------------------------------------------------------------

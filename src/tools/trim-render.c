@@ -226,9 +226,9 @@ tessellate(nurbs_surface *nurbs, Trimmed_nurbs_t *tnurbs,
 	double diag, srt, crt;
 	int err;
 	Trim_nurbs_bbox(nurbs, &bb);
-	diag = sqrt((bb.xmax - bb.xmin) * (bb.xmax - bb.xmin) +
-	            (bb.ymax - bb.ymin) * (bb.ymax - bb.ymin) +
-	            (bb.zmax - bb.zmin) * (bb.zmax - bb.zmin));
+	/* hypot: the squares of sides of 1e160 overflow */
+	diag = hypot(hypot(bb.xmax - bb.xmin, bb.ymax - bb.ymin),
+	             bb.zmax - bb.zmin);
 	srt = o->srt > 0 ? o->srt : (diag > 0 ? diag / 500.0 : 1e-3);
 	crt = o->crt > 0 ? o->crt : srt;
 	Trim_set_params(_TRIM_ADAPTIVE, 0, 0, srt, crt, &par);
@@ -245,15 +245,23 @@ tessellate(nurbs_surface *nurbs, Trimmed_nurbs_t *tnurbs,
 	return 0;
 }
 
+/* Read INPUT as what its content says it is (Trim_file_kind), whatever
+ * its name: a mesh, or a surface to tessellate. */
 static int
 read_input(const struct options *o, Trimmed_surface_t **ts)
 {
 	nurbs_surface *nurbs = NULL;
 	Trimmed_nurbs_t *tnurbs = NULL;
+	Trim_file_kind_t k = Trim_file_kind(o->in);
 	int err;
-	if (has_ext(o->in, ".m"))
+	if (k == TRIM_FILE_UNREADABLE)
+		return Trim_error_number();
+	if (k == TRIM_FILE_MESH)
 		return Trim_read_mesh_file(o->in, ts);
-	if (has_ext(o->in, ".tree")) {
+	if (k == TRIM_FILE_TREE) {
+		if (has_ext(o->in, ".db"))
+			fprintf(stderr, "trim-render: note: %s holds a trimming "
+			        "tree; read as a .tree\n", o->in);
 		if ((err = Trim_read_trimmed_nurbs_file(o->in, &tnurbs)) != 0)
 			return err;
 		err = tessellate(tnurbs->nurbs, tnurbs, o, ts);

@@ -210,26 +210,45 @@ fail(const char *what)
 	return 1;
 }
 
-/* Read INPUT into *tn (a .tree) or *nurbs (a .db). */
+/* A note when path's extension names another kind than its content:
+ * the file is read as what it holds. */
+static void
+note_kind(const char *path, Trim_file_kind_t k)
+{
+	if (k == TRIM_FILE_TREE && has_ext(path, ".db"))
+		fprintf(stderr, "trim-tess: note: %s holds a trimming tree; "
+		        "read as a .tree\n", path);
+	else if (k == TRIM_FILE_DB && has_ext(path, ".tree"))
+		fprintf(stderr, "trim-tess: note: %s has no trimming tree; "
+		        "read as a .db\n", path);
+}
+
+/* Read INPUT into *tn (a .tree) or *nurbs (a .db), as its content says
+ * (Trim_file_kind), whatever its name. */
 static int
 read_input(const char *path, Trimmed_nurbs_t **tn, nurbs_surface **nurbs)
 {
+	Trim_file_kind_t k = Trim_file_kind(path);
 	*tn = NULL;
 	*nurbs = NULL;
-	if (has_ext(path, ".tree")) {
+	if (k == TRIM_FILE_UNREADABLE)
+		return fail("cannot read INPUT");
+	if (k == TRIM_FILE_MESH) {
+		fprintf(stderr, "trim-tess: %s: a mesh (.m) has no surface to "
+		        "tessellate: INPUT must be a .db or .tree file\n",
+		        path);
+		return 1;
+	}
+	note_kind(path, k);
+	if (k == TRIM_FILE_TREE) {
 		if (Trim_read_trimmed_nurbs_file(path, tn))
 			return fail("cannot read the trimmed surface");
 		*nurbs = (*tn)->nurbs;
 		return 0;
 	}
-	if (has_ext(path, ".db")) {
-		if (Trim_read_nurbs_file(path, nurbs))
-			return fail("cannot read the surface");
-		return 0;
-	}
-	fprintf(stderr, "trim-tess: %s: INPUT must be a .db or .tree file\n",
-	        path);
-	return 1;
+	if (Trim_read_nurbs_file(path, nurbs))
+		return fail("cannot read the surface");
+	return 0;
 }
 
 static void

@@ -166,6 +166,25 @@ Trim_new_trimmed_nurbs_from(const nurbs_surface *nurbs);
 TRIM_API int Trim_read_mesh(FILE *f, Trimmed_surface_t **tsurf);
 TRIM_API int Trim_read_mesh_file(const char *path, Trimmed_surface_t **tsurf);
 
+/* ---------------------------------------------------------------------
+ * What a file holds
+ * ------------------------------------------------------------------- */
+
+/* The format of the file path, from its content, whatever its name: a
+ * mesh when its first line that is not a '#' comment starts with Vertex,
+ * Face, Corner or Edge; a trimmed surface when the word TRIMMING_TREE
+ * follows its first line; else a surface (.db).  Only the kind is
+ * decided: the reader of that kind then checks the file.
+ * TRIM_FILE_UNREADABLE, with the error set as the readers set it, when
+ * the file cannot be opened (or is a directory). */
+typedef enum {
+	TRIM_FILE_UNREADABLE = -1,
+	TRIM_FILE_DB,
+	TRIM_FILE_TREE,
+	TRIM_FILE_MESH
+} Trim_file_kind_t;
+TRIM_API Trim_file_kind_t Trim_file_kind(const char *path);
+
 #ifdef __cplusplus
 }
 #endif

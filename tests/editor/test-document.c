@@ -6,6 +6,8 @@
  */
 #include "config.h"
 
+#include <glib/gstdio.h>
+
 #include <string.h>
 
 #include "dedit-document.h"
@@ -100,6 +102,47 @@ test_load_mesh(void)
 	g_assert_cmpint(t->ntriangles, >=, 12);
 	g_object_unref(doc);
 	g_free(path);
+}
+
+/* What a file holds decides how it opens, not its name: a .tree saved
+ * as .db keeps its trims, a mesh named .tree is a mesh. */
+static void
+test_kind_from_content(void)
+{
+	char *tree = fixture("wave-islands.tree"), *text = NULL;
+	const char *src = g_getenv("TRIM_SRCDIR");
+	char *cube = g_build_filename(src ? src : TRIM_SRCDIR, "data", "cube.m",
+	    NULL);
+	char *dir = g_dir_make_tmp("dedit-kind-XXXXXX", NULL);
+	char *as_db = g_build_filename(dir, "islands.db", NULL);
+	char *as_tree = g_build_filename(dir, "cube.tree", NULL);
+	DeditDocument *doc = dedit_document_new();
+	GError *error = NULL;
+	gsize n;
+
+	g_assert_true(g_file_get_contents(tree, &text, &n, NULL));
+	g_assert_true(g_file_set_contents(as_db, text, (gssize)n, NULL));
+	g_free(text);
+	g_assert_true(g_file_get_contents(cube, &text, &n, NULL));
+	g_assert_true(g_file_set_contents(as_tree, text, (gssize)n, NULL));
+	g_free(text);
+	g_assert_true(dedit_document_load(doc, as_db, &error));
+	g_assert_no_error(error);
+	g_assert_cmpint(
+	    dedit_document_get_geometry(doc)->tnurbs->tree.ncurves, ==, 1);
+	g_assert_true(dedit_document_load(doc, as_tree, &error));
+	g_assert_no_error(error);
+	g_assert_nonnull(dedit_document_get_geometry(doc)->mesh);
+	dedit_document_wait(doc);
+	g_object_unref(doc);
+	g_unlink(as_db);
+	g_unlink(as_tree);
+	g_rmdir(dir);
+	g_free(as_db);
+	g_free(as_tree);
+	g_free(dir);
+	g_free(cube);
+	g_free(tree);
 }
 
 /* A bad file names its line and column and leaves the document alone. */
@@ -277,6 +320,7 @@ main(int argc, char **argv)
 	g_test_add_func("/document/load-tree", test_load_tree);
 	g_test_add_func("/document/load-db", test_load_db_untrimmed);
 	g_test_add_func("/document/load-mesh", test_load_mesh);
+	g_test_add_func("/document/kind-from-content", test_kind_from_content);
 	g_test_add_func("/document/bad-file", test_bad_file_keeps_document);
 	g_test_add_func("/document/supersede", test_supersede);
 	g_test_add_func("/document/params", test_params_change_mesh);

@@ -6,6 +6,8 @@
 #include "config.h"
 
 #include <math.h>
+#include <stdlib.h>
+#include <unistd.h>
 
 #include <trim/trim-core.h>
 #include <trim/trim-io.h>
@@ -219,6 +221,71 @@ directory_is_named_as_such(void)
 	CHECK_CONTAINS(Trim_error_msg(), "/data");
 }
 
+/* Write text to a new temporary file named ...NAME (the extension is
+ * what Trim_file_kind must not trust); its path in path[n]. */
+static int
+temp_file(const char *name, const char *text, char *path, size_t n)
+{
+	const char *dir = getenv("TMPDIR");
+	FILE *f;
+	snprintf(path, n, "%s/trim-kind-%ld-%s", dir && *dir ? dir : "/tmp",
+	         (long)getpid(), name);
+	f = fopen(path, "w");
+	if (!f)
+		return -1;
+	fputs(text, f);
+	return fclose(f);
+}
+
+/* The kind of what text holds, written to a file called name. */
+static Trim_file_kind_t
+kind_of_text(const char *name, const char *text)
+{
+	char path[512];
+	Trim_file_kind_t k = TRIM_FILE_UNREADABLE;
+	if (temp_file(name, text, path, sizeof path) == 0)
+		k = Trim_file_kind(path);
+	unlink(path);
+	return k;
+}
+
+/* The kind of a file comes from what it holds, not from its name. */
+static void
+file_kind_comes_from_content(void)
+{
+	static const char db_head[] = "FILENAME : a.db\nDEGREE_U_V\n1 1\n";
+	char *tree = io_slurp(TRIM_SRCDIR "/data/islands.tree");
+	char *mesh = io_slurp(TRIM_SRCDIR "/data/cube.m");
+	CHECK(tree && mesh);
+	if (!tree || !mesh)
+		goto out;
+	CHECK_INT(Trim_file_kind(TRIM_SRCDIR "/data/baseline.db"),
+	          TRIM_FILE_DB);
+	CHECK_INT(Trim_file_kind(TRIM_SRCDIR "/data/islands.tree"),
+	          TRIM_FILE_TREE);
+	CHECK_INT(Trim_file_kind(TRIM_SRCDIR "/data/cube.m"), TRIM_FILE_MESH);
+	CHECK_INT(kind_of_text("tree-as.db", tree), TRIM_FILE_TREE);
+	CHECK_INT(kind_of_text("tree-as.txt", tree), TRIM_FILE_TREE);
+	CHECK_INT(kind_of_text("mesh-as.tree", mesh), TRIM_FILE_MESH);
+	CHECK_INT(kind_of_text("comments.x", "# a mesh\n#\n\nFace 1 1 2 3\n"),
+	          TRIM_FILE_MESH);
+	/* A .db may open with a remark that starts with '#'. */
+	CHECK_INT(kind_of_text("remark.m", "# made by hand\nDEGREE_U_V\n"),
+	          TRIM_FILE_DB);
+	/* The FILENAME line may name anything. */
+	CHECK_INT(kind_of_text("name.tree", "FILENAME : TRIMMING_TREE\n1 1\n"),
+	          TRIM_FILE_DB);
+	CHECK_INT(kind_of_text("db.tree", db_head), TRIM_FILE_DB);
+	CHECK_INT(kind_of_text("empty.m", ""), TRIM_FILE_DB);
+	CHECK_INT(Trim_file_kind("/nonexistent/x.tree"), TRIM_FILE_UNREADABLE);
+	CHECK_CONTAINS(Trim_error_msg(), "/nonexistent/x.tree: cannot open");
+	CHECK_INT(Trim_file_kind(TRIM_SRCDIR "/data"), TRIM_FILE_UNREADABLE);
+	CHECK_CONTAINS(Trim_error_msg(), "Is a directory");
+out:
+	free(tree);
+	free(mesh);
+}
+
 /* ---------------------------------------------------------------------
  * .tree
  * ------------------------------------------------------------------- */
@@ -424,6 +491,7 @@ main(void)
 	TL_RUN(read_huge_counts_fail_before_allocating);
 	TL_RUN(null_arguments_are_errors);
 	TL_RUN(directory_is_named_as_such);
+	TL_RUN(file_kind_comes_from_content);
 	TL_RUN(tree_example_of_formats_md);
 	TL_RUN(tree_keywords_are_case_insensitive_with_comments);
 	TL_RUN(tree_nurbs_trims_keep_their_control_polygon);

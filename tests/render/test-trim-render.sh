@@ -65,6 +65,23 @@ for f in wave.db sphere.db wave-holes.tree islands.tree nurbs-trim.tree; do
 	check "  is a 160x120 PNG" size_is "$dir/$f.png" "160 120"
 	check "  with a picture in it" not_blank "$dir/$f.png"
 done
+# What a file holds decides how it is read, not its name: a .tree
+# renamed keeps its holes (the same picture, byte for byte).
+cp "$src/data/wave-holes.tree" "$dir/wh.txt"
+cp "$src/data/wave-holes.tree" "$dir/wh.db"
+cp "$src/data/cube.m" "$dir/cube.mesh"
+check "a .tree named .txt" run 0 --mode=phong --size=160x120 \
+	-o "$dir/wh-txt.png" "$dir/wh.txt"
+check "  draws the trimmed surface" cmp -s "$dir/wh-txt.png" \
+	"$dir/wave-holes.tree.png"
+check "a .tree named .db" run 0 --mode=phong --size=160x120 \
+	-o "$dir/wh-db.png" "$dir/wh.db"
+check "  draws the trimmed surface" cmp -s "$dir/wh-db.png" \
+	"$dir/wave-holes.tree.png"
+check "  and says how it read it" grep -q "read as a .tree" "$dir/err"
+check "a mesh named .mesh" run 0 --size=160x120 -o "$dir/cm.png" \
+	"$dir/cube.mesh"
+check "  is drawn" not_blank "$dir/cm.png"
 check "hidden line of a trimmed surface" run 0 --mode=hiddenline \
 	--size=160x120 --srt=0.01 --crt=0.01 -o "$dir/h.png" \
 	"$src/data/wave-holes.tree"

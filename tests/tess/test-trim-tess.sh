@@ -18,6 +18,24 @@ ok() {
 ok $? "--help exits 0"
 grep -q -- "--uniform=NU,NV" "$tmp/help"
 ok $? "--help shows the options"
+# The kind of INPUT comes from its content: a .tree under another name
+# keeps its trims (and a misleading .db says so).
+"$bin" --stats "$top/data/wave-holes.tree" >"$tmp/stats-tree"
+cp "$top/data/wave-holes.tree" "$tmp/wave-holes.txt"
+"$bin" --stats "$tmp/wave-holes.txt" >"$tmp/stats-txt"
+[ $? -eq 0 ] && [ "$(sed 's/ ms=[^ ]*//' "$tmp/stats-txt")" = \
+	"$(sed 's/ ms=[^ ]*//' "$tmp/stats-tree")" ]
+ok $? "a .tree named .txt is read as a .tree"
+cp "$top/data/wave-holes.tree" "$tmp/wave-holes.db"
+"$bin" --stats "$tmp/wave-holes.db" >"$tmp/stats-db" 2>"$tmp/err"
+[ $? -eq 0 ] && grep -q "holds a trimming tree; read as a .tree" "$tmp/err" &&
+	[ "$(sed 's/ ms=[^ ]*//' "$tmp/stats-db")" = \
+	"$(sed 's/ ms=[^ ]*//' "$tmp/stats-tree")" ]
+ok $? "a .tree named .db is read as a .tree, with a note"
+"$bin" "$top/data/cube.m" >/dev/null 2>"$tmp/err"
+[ $? -eq 1 ] && grep -q "a mesh (.m) has no surface" "$tmp/err"
+ok $? "a mesh is refused as INPUT, saying why"
+
 "$bin" --version >"$tmp/version" 2>&1
 ok $? "--version exits 0"
 grep -q "^trim-tess (trim) [0-9]" "$tmp/version"
