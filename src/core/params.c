@@ -8,7 +8,8 @@
  * matters is reported through the error state (_TRIM_ERR_SRT for an
  * adaptive SRT that is not > 0, _TRIM_ERR_CRT for a CRT that is not > 0,
  * _TRIM_ERR_GENERIC for an unknown grid type or a NULL par), and the
- * tessellation functions check again before they use it.  nu and nv are
+ * tessellation functions check again before they use it (an unknown
+ * type is kept in par for that).  nu and nv are
  * clamped to [_TRIM_MINISO, _TRIM_MAXISO] without an error, as the guide
  * describes them as adjusted.
  */
@@ -37,13 +38,14 @@ Trim_set_params(
 		    _TRIM_ERR_GENERIC, "Trim_set_params: par is NULL");
 		return;
 	}
-	if (sub != _TRIM_UNIFORM && sub != _TRIM_ADAPTIVE) {
+	if (sub != _TRIM_UNIFORM && sub != _TRIM_ADAPTIVE)
 		trim_error_set(_TRIM_ERR_GENERIC,
 		    "Trim_set_params: unknown grid type %d", (int)sub);
-		sub = _TRIM_UNIFORM;
-	}
+	/* An unknown type stays in par, so that a tessellation with it
+	 * fails too (a program that checks return codes only would
+	 * otherwise get a grid it never asked for). */
 	par->sub_type = sub;
-	if (sub == _TRIM_UNIFORM) {
+	if (sub != _TRIM_ADAPTIVE) {
 		par->sub_par.niso.nu = clamp_iso(nu);
 		par->sub_par.niso.nv = clamp_iso(nv);
 	} else {

@@ -11,13 +11,17 @@
 #include <trim/trim-core.h>
 #include <trim/trim-render.h>
 
+#include "core/error.h"
 #include "render/persp.h"
 
 void
 Trim_default_visual(Visual_par_t *vis)
 {
-	if (!vis)
+	if (!vis) {
+		trim_error_set(_TRIM_ERR_GENERIC,
+		    "Trim_default_visual: vis is NULL");
 		return;
+	}
 	vis->mode = _TRIM_DEF_MODE;
 	vis->sys = _TRIM_DEF_SYS;
 	vis->pos.teta = _TRIM_DEF_TETA;
@@ -29,8 +33,11 @@ Trim_default_visual(Visual_par_t *vis)
 void
 Trim_default_attrib(Obj_attrib_t *attr)
 {
-	if (!attr)
+	if (!attr) {
+		trim_error_set(_TRIM_ERR_GENERIC,
+		    "Trim_default_attrib: attr is NULL");
 		return;
+	}
 	attr->color.c[0] = _TRIM_DEF_COLOR;
 	attr->color.c[1] = _TRIM_DEF_COLOR;
 	attr->color.c[2] = _TRIM_DEF_COLOR;

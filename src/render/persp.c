@@ -188,6 +188,9 @@ Trim_persp3(point_r3 *pt, int *vx, int *vy, REAL *pz)
 			*vy = 0;
 		if (pz)
 			*pz = -1.0;
+		trim_error_set(_TRIM_ERR_VIS, !pt ? "Trim_persp3: pt is NULL"
+		               : "Trim_persp3: no view (Trim_persp3_par "
+		                 "was not called, or refused its view)");
 		return;
 	}
 	d[0] = pt->x - f->cop[0];

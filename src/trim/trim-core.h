@@ -13,6 +13,9 @@
  * - A function returning int returns 0 on success and one of the
  *   _TRIM_ERR_* codes on failure; a void function reports failure through
  *   Trim_error_number().  On failure an out-pointer is set to NULL.
+ * - The error state (2.5) is set by a failure and kept until the next
+ *   failure or Trim_error_clear(): a success does not reset it.  To see
+ *   whether a void function failed, call Trim_error_clear() before it.
  * - Every object a function allocates has a paired free function; free
  *   functions accept NULL.
  */
@@ -52,7 +55,11 @@ TRIM_API void Trim_free_trimmed_nurbs(Trimmed_nurbs_t *tnurbs);
 /* Fill par.  sub is _TRIM_UNIFORM (nu x nv iso-lines, each clamped to
  * [_TRIM_MINISO, _TRIM_MAXISO]) or _TRIM_ADAPTIVE (iso-lines from srt);
  * crt is the trimming-curve tolerance.  Tolerances are in the units of
- * the surface's coordinates. */
+ * the surface's coordinates.  A uniform grid goes through every distinct
+ * knot (so a surface with more knots than nu gets more lines), and any
+ * grid gains lines between the crossings of a grid edge that meets the
+ * trims more than once (up to _TRIM_MAXISO; _TRIM_ERR_GRID past it):
+ * tsurf->grid and tsurf->par hold what was used. */
 TRIM_API void Trim_set_params(Sub_type_t sub, int nu, int nv, REAL srt,
                               REAL crt, Trim_par_t *par);
 

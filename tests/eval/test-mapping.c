@@ -61,6 +61,24 @@ params_round_trip_and_clamp(void)
 	Trim_error_clear();
 	Trim_set_params(_TRIM_UNIFORM, 5, 5, 0.0, 1.0, NULL);
 	CHECK_INT(Trim_error_number(), _TRIM_ERR_GENERIC);
+	/* An unknown grid type is an error now and in the tessellation
+	 * that is given it: no grid the caller never asked for. */
+	Trim_error_clear();
+	Trim_set_params((Sub_type_t)7, 5, 5, 0.01, 0.05, &par);
+	CHECK_INT(Trim_error_number(), _TRIM_ERR_GENERIC);
+	CHECK_CONTAINS(Trim_error_msg(), "grid type 7");
+	{
+		nurbs_surface *nb = NULL;
+		Trimmed_surface_t *ts = NULL;
+		CHECK_INT(Trim_read_nurbs_file(TRIM_SRCDIR "/data/wave.db", &nb),
+		          0);
+		Trim_error_clear();
+		CHECK_INT(Trim_nurbs_triangulation(nb, &par, &ts),
+		          _TRIM_ERR_GENERIC);
+		CHECK(ts == NULL);
+		CHECK_CONTAINS(Trim_error_msg(), "grid type 7");
+		Trim_free_nurbs(nb);
+	}
 }
 
 /* A library-made tessellation of the whole square: an n x n grid of

@@ -348,6 +348,26 @@ persp3_projects(void)
 	Trim_persp3_par(&view, 0, 0, 100, 100);
 	CHECK_NEAR(trim_persp_current()->scale * view.di * 0.5 / 1.0, 50.0,
 	           1e-9);
+	/* No point to project: an error, and the pixel 0, 0 behind. */
+	Trim_error_clear();
+	Trim_persp3(NULL, &vx, &vy, &z1);
+	CHECK_INT(Trim_error_number(), _TRIM_ERR_VIS);
+	CHECK(vx == 0 && vy == 0 && z1 < 0.0);
+}
+
+/* The void set-up functions report a NULL argument. */
+static void
+defaults_report_null(void)
+{
+	Trim_error_clear();
+	Trim_default_visual(NULL);
+	CHECK_INT(Trim_error_number(), _TRIM_ERR_GENERIC);
+	CHECK_CONTAINS(Trim_error_msg(), "vis is NULL");
+	Trim_error_clear();
+	Trim_default_attrib(NULL);
+	CHECK_INT(Trim_error_number(), _TRIM_ERR_GENERIC);
+	CHECK_CONTAINS(Trim_error_msg(), "attr is NULL");
+	Trim_error_clear();
 }
 
 /* ------------------------------------------------------------------ */
@@ -907,6 +927,7 @@ main(void)
 	TL_RUN(near_plane_clips);
 	TL_RUN(custom_projection_is_called);
 	TL_RUN(persp3_projects);
+	TL_RUN(defaults_report_null);
 	TL_RUN(back_faces_are_lit);
 	TL_RUN(library_normals_are_used);
 	TL_RUN(gouraud_is_perspective_correct);
