@@ -63,11 +63,11 @@ dedit_tnurbs_copy(const Trimmed_nurbs_t *src)
 static double
 bbox_diag(const Bbox_t *b)
 {
-	double dx = b->xmax - b->xmin, dy = b->ymax - b->ymin;
-	double dz = b->zmax - b->zmin;
-	double d = sqrt(dx * dx + dy * dy + dz * dz);
+	/* hypot: squares of sides of 1e160 would overflow */
+	double d = hypot(hypot(b->xmax - b->xmin, b->ymax - b->ymin),
+	    b->zmax - b->zmin);
 
-	return d > 0.0 ? d : 1.0;
+	return d > 0.0 && isfinite(d) ? d : 1.0;
 }
 
 DeditGeometry *
