@@ -20,6 +20,7 @@ struct _DeditWindow {
 	GtkSpinButton *nu_spin, *nv_spin;
 	GtkAdjustment *nu_adj, *nv_adj, *srt_adj, *crt_adj, *teta_adj, *fi_adj;
 	GtkEntry *srt_entry, *crt_entry;
+	GtkScale *srt_scale, *crt_scale;
 	GtkColorButton *colour_button;
 	GtkCheckButton *viewer_check;
 	GtkLabel *hover_label, *stats_label, *message_label;

@@ -44,6 +44,26 @@ show_tolerances(DeditWindow *win, const DeditParams *p)
 	    win->crt_entry, g_ascii_formatd(buf, sizeof(buf), "%.4g", p->crt));
 }
 
+/* The tessellation controls work on surfaces only: a mesh (.m) comes
+ * tessellated, so they are greyed out; nu and nv need a uniform grid. */
+static void
+update_controls(DeditWindow *win)
+{
+	const DeditGeometry *g = dedit_document_get_geometry(win->doc);
+	gboolean surface = !g || !g->mesh;
+	gboolean uniform = g_settings_get_enum(win->settings,
+	                       DEDIT_KEY_SUBDIVISION) == _TRIM_UNIFORM;
+	GtkWidget *tess[] = { GTK_WIDGET(win->adaptive_radio),
+		GTK_WIDGET(win->uniform_radio), GTK_WIDGET(win->srt_scale),
+		GTK_WIDGET(win->srt_entry), GTK_WIDGET(win->crt_scale),
+		GTK_WIDGET(win->crt_entry) };
+
+	for (size_t i = 0; i < G_N_ELEMENTS(tess); i++)
+		gtk_widget_set_sensitive(tess[i], surface);
+	gtk_widget_set_sensitive(GTK_WIDGET(win->nu_spin), surface && uniform);
+	gtk_widget_set_sensitive(GTK_WIDGET(win->nv_spin), surface && uniform);
+}
+
 static void
 apply_params(DeditWindow *win)
 {
@@ -61,8 +81,7 @@ apply_params(DeditWindow *win)
 	p.crt = d
 	    * pow(10, g_settings_get_double(win->settings, DEDIT_KEY_CRT_LOG));
 	g_clear_pointer(&win->tolerance_error, g_free);
-	gtk_widget_set_sensitive(GTK_WIDGET(win->nu_spin), uniform);
-	gtk_widget_set_sensitive(GTK_WIDGET(win->nv_spin), uniform);
+	update_controls(win);
 	show_tolerances(win, &p);
 	if (dedit_document_get_geometry(win->doc))
 		dedit_document_set_params(win->doc, &p);
@@ -248,7 +267,14 @@ update_status(DeditWindow *win)
 	const DeditTess *t = dedit_document_get_tess(win->doc);
 	GString *s = g_string_new(NULL);
 
-	if (t && t->tsurf) {
+	if (t && t->tsurf && t->geom && t->geom->mesh) {
+		/* a mesh comes tessellated: no grid, no tolerances */
+		g_string_append_printf(s,
+		    _("Points: %d   Triangles: %d   Mesh: nothing to "
+		      "tessellate   Render: %.1f ms"),
+		    t->tsurf->npt, t->ntriangles,
+		    dedit_surface_view_get_render_ms(win->surface_view));
+	} else if (t && t->tsurf) {
 		g_string_append_printf(s,
 		    _("Points: %d   Triangles: %d   "
 		      "Iso-lines: u %d, v %d   "),
@@ -294,6 +320,7 @@ dedit_window_refresh_status(DeditWindow *win)
 static void
 doc_changed_cb(DeditDocument *doc, DeditWindow *win)
 {
+	update_controls(win);
 	update_status(win);
 }
 
@@ -832,6 +859,8 @@ dedit_window_class_init(DeditWindowClass *klass)
 	BIND(fi_adj);
 	BIND(srt_entry);
 	BIND(crt_entry);
+	BIND(srt_scale);
+	BIND(crt_scale);
 	BIND(colour_button);
 	BIND(viewer_check);
 	BIND(hover_label);

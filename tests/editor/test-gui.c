@@ -75,6 +75,36 @@ test_srt_slider(void)
 	g_assert_cmpint(status_triangles(), ==, before);
 }
 
+/* A mesh comes tessellated: the grid and tolerance controls are greyed
+ * out and the status line says why; a surface brings them back. */
+static void
+test_mesh_controls(void)
+{
+	const char *src = g_getenv("TRIM_SRCDIR");
+	char *mesh = g_build_filename(src ? src : TRIM_SRCDIR, "data", "cube.m",
+	    NULL);
+	char *tree = fixture("wave-islands.tree");
+	GFile *f = g_file_new_for_path(mesh);
+	GtkWidget *srt = GTK_WIDGET(dedit_window_get_tolerance_entry(win, TRUE));
+
+	g_assert_true(dedit_window_open(win, f));
+	settle();
+	g_assert_false(gtk_widget_get_sensitive(srt));
+	g_assert_nonnull(strstr(dedit_window_get_status_text(win),
+	    "nothing to tessellate"));
+	g_assert_cmpint(status_triangles(), ==, 12);
+	g_object_unref(f);
+	f = g_file_new_for_path(tree);
+	g_assert_true(dedit_window_open(win, f));
+	settle();
+	g_assert_true(gtk_widget_get_sensitive(srt));
+	g_assert_nonnull(
+	    strstr(dedit_window_get_status_text(win), "Iso-lines"));
+	g_object_unref(f);
+	g_free(tree);
+	g_free(mesh);
+}
+
 /* Leave the SRT entry as Tab or a click elsewhere would. */
 static void
 leave_entry(GtkEntry *entry)
@@ -687,6 +717,7 @@ main(int argc, char **argv)
 	g_test_add_func("/gui/open-example", test_open_example);
 	g_test_add_func("/gui/srt-slider", test_srt_slider);
 	g_test_add_func("/gui/tolerance-entry", test_tolerance_entry);
+	g_test_add_func("/gui/mesh-controls", test_mesh_controls);
 	g_test_add_func("/gui/timing", test_timing);
 	g_test_add_func("/gui/hover", test_hover);
 	g_test_add_func("/gui/modes", test_modes);
