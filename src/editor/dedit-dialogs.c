@@ -131,6 +131,20 @@ dedit_message_dialog_show(GtkWindow *parent, GtkMessageType type,
 	return d;
 }
 
+void
+dedit_chooser_start_in(GtkFileChooser *fc, const char *doc_path)
+{
+	char *dir, *abs;
+
+	if (!doc_path)
+		return;
+	dir = g_path_get_dirname(doc_path);
+	abs = g_canonicalize_filename(dir, NULL);
+	gtk_file_chooser_set_current_folder(fc, abs);
+	g_free(abs);
+	g_free(dir);
+}
+
 GtkFileChooserNative *
 dedit_save_chooser_show(GtkWindow *parent, const char *title,
     const char *doc_path, const char *fallback, const char *suffix,
@@ -146,6 +160,7 @@ dedit_save_chooser_show(GtkWindow *parent, const char *title,
 	name = g_strconcat(base, suffix, NULL);
 	if (filter)
 		gtk_file_chooser_add_filter(GTK_FILE_CHOOSER(fc), filter);
+	dedit_chooser_start_in(GTK_FILE_CHOOSER(fc), doc_path);
 	gtk_file_chooser_set_current_name(GTK_FILE_CHOOSER(fc), name);
 	gtk_file_chooser_set_do_overwrite_confirmation(
 	    GTK_FILE_CHOOSER(fc), TRUE);

@@ -31,6 +31,12 @@ GtkWidget *dedit_message_dialog_show(GtkWindow *parent, GtkMessageType type,
     GCallback response_cb, gpointer data, const char *first_label,
     ...) G_GNUC_NULL_TERMINATED;
 
+/* Start the chooser fc in the folder of the document doc_path (nothing
+ * for NULL, an untitled document): a user who opens or exports next to
+ * the file at hand should not have to walk there from the working
+ * directory. */
+void dedit_chooser_start_in(GtkFileChooser *fc, const char *doc_path);
+
 /* A "save" file chooser on parent proposing the name of doc_path (or
  * fallback when NULL) with its extension replaced by suffix, asking
  * before overwriting, with filter (taken; may be NULL); shown at once.

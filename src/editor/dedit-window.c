@@ -497,6 +497,8 @@ dedit_window_cmd_open(GSimpleAction *a, GVariant *p, gpointer data)
 	add_filter(GTK_FILE_CHOOSER(fc), _("Trimmed NURBS (.tree)"), tree);
 	add_filter(GTK_FILE_CHOOSER(fc), _("NURBS surfaces (.db)"), db);
 	add_filter(GTK_FILE_CHOOSER(fc), _("Meshes (.m)"), mesh);
+	dedit_chooser_start_in(
+	    GTK_FILE_CHOOSER(fc), dedit_document_get_path(win->doc));
 	g_signal_connect(fc, "response", G_CALLBACK(open_response_cb), win);
 	gtk_native_dialog_show(GTK_NATIVE_DIALOG(fc));
 }

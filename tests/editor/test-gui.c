@@ -18,6 +18,7 @@
 
 #include <glib/gstdio.h>
 
+#include "dedit-dialogs.h"
 #include "dedit-settings.h"
 #include "gui-harness.h"
 
@@ -103,6 +104,31 @@ test_mesh_controls(void)
 	g_object_unref(f);
 	g_free(tree);
 	g_free(mesh);
+}
+
+static void
+chooser_response_cb(GtkNativeDialog *fc, int response, gpointer data)
+{
+}
+
+/* A save chooser starts in the folder of the document at hand. */
+static void
+test_chooser_folder(void)
+{
+	const char *path = dedit_document_get_path(dedit_window_get_document(win));
+	char *dir = g_path_get_dirname(path), *cur;
+	GtkFileChooserNative *fc = dedit_save_chooser_show(GTK_WINDOW(win),
+	    "test", path, "x", ".obj", NULL, G_CALLBACK(chooser_response_cb),
+	    NULL);
+
+	settle();
+	cur = gtk_file_chooser_get_current_folder(GTK_FILE_CHOOSER(fc));
+	g_assert_cmpstr(cur, ==, dir);
+	gtk_native_dialog_hide(GTK_NATIVE_DIALOG(fc));
+	g_object_unref(fc);
+	settle();
+	g_free(cur);
+	g_free(dir);
 }
 
 /* Leave the SRT entry as Tab or a click elsewhere would. */
@@ -718,6 +744,7 @@ main(int argc, char **argv)
 	g_test_add_func("/gui/srt-slider", test_srt_slider);
 	g_test_add_func("/gui/tolerance-entry", test_tolerance_entry);
 	g_test_add_func("/gui/mesh-controls", test_mesh_controls);
+	g_test_add_func("/gui/chooser-folder", test_chooser_folder);
 	g_test_add_func("/gui/timing", test_timing);
 	g_test_add_func("/gui/hover", test_hover);
 	g_test_add_func("/gui/modes", test_modes);
