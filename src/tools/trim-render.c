@@ -16,6 +16,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <getopt.h>
 #include <limits.h>
 #include <math.h>
 #include <png.h>
@@ -123,6 +124,9 @@ parse_view(const char *arg, double *az, double *el)
 	if (*end != '\0' || errno || !isfinite(*el) || !(*el >= -90.0) ||
 	    !(*el <= 90.0))
 		goto bad;
+	/* Any azimuth is a direction: fmod is exact, and the view's
+	 * sines and cosines then see no huge angle. */
+	*az = fmod(*az, 360.0);
 	return 0;
 bad:
 	fprintf(stderr, "trim-render: bad view '%s' (AZ,EL in degrees, EL "
@@ -144,63 +148,76 @@ parse_tolerance(const char *name, const char *s, double *v)
 	return 0;
 }
 
-/* 0 to go on, 1 to exit with success (--help), 2 on a usage error. */
+enum { OPT_MODE = 256, OPT_SIZE, OPT_SRT, OPT_CRT, OPT_VIEW };
+
+/* 0 to go on, 1 to exit with success (--help), 2 on a usage error.
+ * getopt_long: "--size=WxH" and "--size WxH", "-oFILE" and "-o FILE",
+ * unambiguous abbreviations, as trim-tess takes them. */
 static int
 parse_options(int argc, char **argv, struct options *o)
 {
-	int i;
-	for (i = 1; i < argc; i++) {
-		const char *a = argv[i];
-		int err = 0;
-		if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
-			usage(stdout);
-			return 1;
-		} else if (!strcmp(a, "-V") || !strcmp(a, "--version")) {
+	static const struct option longopts[] = {
+		{ "mode", required_argument, NULL, OPT_MODE },
+		{ "size", required_argument, NULL, OPT_SIZE },
+		{ "srt", required_argument, NULL, OPT_SRT },
+		{ "crt", required_argument, NULL, OPT_CRT },
+		{ "view", required_argument, NULL, OPT_VIEW },
+		{ "output", required_argument, NULL, 'o' },
+		{ "help", no_argument, NULL, 'h' },
+		{ "version", no_argument, NULL, 'V' },
+		{ NULL, 0, NULL, 0 }
+	};
+	int c, err = 0;
+	opterr = 0;
+	while (!err &&
+	       (c = getopt_long(argc, argv, ":o:hV", longopts, NULL)) != -1) {
+		switch (c) {
+		case OPT_MODE: err = parse_mode(optarg, &o->mode); break;
+		case OPT_SIZE:
+			err = parse_size(optarg, &o->width, &o->height);
+			break;
+		case OPT_SRT: err = parse_tolerance("--srt", optarg, &o->srt); break;
+		case OPT_CRT: err = parse_tolerance("--crt", optarg, &o->crt); break;
+		case OPT_VIEW:
+			err = parse_view(optarg, &o->az, &o->el);
+			o->view = 1;
+			break;
+		case 'o':
+			if (!*optarg) {
+				fprintf(stderr, "trim-render: -o needs a file "
+				        "name\n");
+				return 2;
+			}
+			o->out = optarg;
+			break;
+		case 'h': usage(stdout); return 1;
+		case 'V':
 			printf("trim-render (trim) %s\n", PACKAGE_VERSION);
 			return 1;
-		} else if (!strncmp(a, "--mode=", 7)) {
-			err = parse_mode(a + 7, &o->mode);
-		} else if (!strncmp(a, "--size=", 7)) {
-			err = parse_size(a + 7, &o->width, &o->height);
-		} else if (!strncmp(a, "--srt=", 6)) {
-			err = parse_tolerance("--srt", a + 6, &o->srt);
-		} else if (!strncmp(a, "--crt=", 6)) {
-			err = parse_tolerance("--crt", a + 6, &o->crt);
-		} else if (!strncmp(a, "--view=", 7)) {
-			err = parse_view(a + 7, &o->az, &o->el);
-			o->view = 1;
-		} else if (!strcmp(a, "-o")) {
-			if (++i == argc) {
-				fprintf(stderr, "trim-render: -o needs a file\n");
-				return 2;
-			}
-			o->out = argv[i];
-		} else if (!strcmp(a, "--")) {
-			if (i + 1 < argc && !o->in)
-				o->in = argv[++i];
-			if (i + 1 < argc) {
-				fprintf(stderr, "trim-render: one input only\n");
-				return 2;
-			}
-		} else if (a[0] == '-' && a[1] != '\0') {
-			fprintf(stderr, "trim-render: unknown option '%s'\n", a);
+		case ':':
+			fprintf(stderr, "trim-render: option '%s' needs a "
+			        "value\n", argv[optind - 1]);
+			return 2;
+		default:
+			fprintf(stderr, "trim-render: unknown option '%s'\n",
+			        argv[optind - 1]);
 			usage(stderr);
 			return 2;
-		} else if (o->in) {
-			fprintf(stderr, "trim-render: one input only ('%s' and "
-			                "'%s')\n", o->in, a);
-			return 2;
-		} else {
-			o->in = a;
 		}
-		if (err)
-			return 2;
 	}
-	if (!o->in) {
+	if (err)
+		return 2;
+	if (optind >= argc) {
 		fprintf(stderr, "trim-render: no input file given\n");
 		usage(stderr);
 		return 2;
 	}
+	if (optind + 1 < argc) {
+		fprintf(stderr, "trim-render: one input only ('%s' and "
+		        "'%s')\n", argv[optind], argv[optind + 1]);
+		return 2;
+	}
+	o->in = argv[optind];
 	return 0;
 }
 
@@ -315,11 +332,17 @@ write_png(const char *path, const unsigned char *rgba, int w, int h)
 	img.width = (png_uint_32)w;
 	img.height = (png_uint_32)h;
 	img.format = PNG_FORMAT_RGBA;
+	errno = 0;
 	ok = png_image_write_to_stdio(&img, Trim_save_stream(s), 0, rgba, 0,
 	                              NULL);
-	if (!ok)
+	/* libpng says "Write Error" where the stream failed: the stream's
+	 * errno (a full disk, say) tells the user more. */
+	if (!ok && ferror(Trim_save_stream(s)) && errno)
 		fprintf(stderr, "trim-render: %s: cannot write: %s\n", path,
-		        img.message[0] ? img.message : strerror(errno));
+		        strerror(errno));
+	else if (!ok)
+		fprintf(stderr, "trim-render: %s: cannot write: %s\n", path,
+		        img.message[0] ? img.message : "libpng failed");
 	if (Trim_save_close(s, ok)) {
 		if (ok)
 			fprintf(stderr, "trim-render: %s\n", Trim_error_msg());

@@ -91,6 +91,15 @@ check "bad .db fails" run 1 -o "$dir/x.png" "$src/tests/data/bad/bad-number.db"
 check "  with file:line:column" grep -q "bad-number.db:[0-9]*:[0-9]*:" "$dir/err"
 check "bad .tree fails" run 1 -o "$dir/x.png" "$src/tests/data/bad/bad-flag.tree"
 check "  and writes nothing" test ! -e "$dir/x.png"
+check "options take their value as the next word too" run 0 --size 40x30 \
+	-o"$dir/two.png" "$src/data/cube.m"
+check "  and the picture has that size" size_is "$dir/two.png" "40 30"
+check "an empty -o is a usage error" run 2 -o "" "$src/data/cube.m"
+check "any azimuth is a direction (1e308)" run 0 --view=1e308,10 \
+	--size=40x30 -o "$dir/az.png" "$src/data/cube.m"
+# /dev/full: every write fails with ENOSPC, as on a full disk.
+check "a full disk says so" run 1 --size=40x30 -o /dev/full "$src/data/cube.m"
+check "  in plain words" grep -q "No space left on device" "$dir/err"
 check "unknown mode is a usage error" run 2 --mode=shiny "$src/data/cube.m"
 check "  named in the message" grep -q "shiny" "$dir/err"
 check "bad size is a usage error" run 2 --size=0x10 "$src/data/cube.m"
