@@ -338,11 +338,33 @@ invalid_response_cb(GtkDialog *d, int response, DeditWindow *win)
 	g_free(path);
 }
 
-/* Invalid geometry is saved only when the user says so. */
+/* Geometry the file format cannot hold is not offered a save at all:
+ * the dialog says why and has one button. */
+static void
+refuse_save(DeditWindow *win, const char *path, char *blocker)
+{
+	char *why = g_strdup_printf(
+	    _("%s\n\nA .tree file keeps every point inside the unit square "
+	      "and every NURBS loop closed. Mend the curve, or undo, and save "
+	      "again."),
+	    blocker);
+
+	win->invalid_dialog = dedit_message_dialog_show(GTK_WINDOW(win),
+	    GTK_MESSAGE_ERROR, _("These trimming curves cannot be saved"),
+	    why, GTK_RESPONSE_CLOSE, G_CALLBACK(invalid_response_cb), win,
+	    _("_Close"), GTK_RESPONSE_CLOSE, NULL);
+	g_object_set_data_full(G_OBJECT(win->invalid_dialog), "dedit-path",
+	    g_strdup(path), g_free);
+	g_free(why);
+	g_free(blocker);
+}
+
+/* Invalid geometry is saved only when the user says so, and only when
+ * the file can hold it. */
 static void
 save_checked(DeditWindow *win, const char *path)
 {
-	char *why;
+	char *why, *blocker;
 
 	if (dedit_model_is_valid(model_of(win))) {
 		save_now(win, path);
@@ -350,9 +372,14 @@ save_checked(DeditWindow *win, const char *path)
 	}
 	if (win->invalid_dialog)
 		gtk_widget_destroy(win->invalid_dialog);
+	win->invalid_dialog = NULL;
+	if ((blocker = dedit_model_save_blocker(model_of(win)))) {
+		refuse_save(win, path, blocker);
+		return;
+	}
 	why = g_strdup_printf(
-	    _("%s\n\nThe file may not be usable by other programs, or the "
-	      "library may refuse to write it. Save anyway?"),
+	    _("%s\n\nOther programs, and the library's tessellation, "
+	      "refuse loops that cross or touch. Save anyway?"),
 	    win->problem_text ? win->problem_text : "");
 	win->invalid_dialog = dedit_message_dialog_show(GTK_WINDOW(win),
 	    GTK_MESSAGE_WARNING, _("The trimming curves have problems"), why,

@@ -789,6 +789,29 @@ save_answering(int response)
 	g_free(text);
 }
 
+/* Save: the window refuses it with a one-button dialog saying why. */
+static void
+save_refused(void)
+{
+	GtkWidget *d;
+	char *text = NULL, *primary = NULL;
+
+	activate("save");
+	d = dedit_window_get_invalid_dialog(win);
+	g_assert_nonnull(d);
+	g_object_get(d, "text", &primary, "secondary-text", &text, NULL);
+	g_test_message("refused: %s / %s", primary, text);
+	g_assert_nonnull(strstr(primary, "cannot be saved"));
+	g_assert_nonnull(strstr(text, "unit square"));
+	g_assert_null(strstr(text, "Save anyway?"));
+	g_assert_null(gtk_dialog_get_widget_for_response(
+	    GTK_DIALOG(d), GTK_RESPONSE_ACCEPT));
+	gtk_dialog_response(GTK_DIALOG(d), GTK_RESPONSE_CLOSE);
+	g_assert_null(dedit_window_get_invalid_dialog(win));
+	g_free(primary);
+	g_free(text);
+}
+
 static void
 check_file_is(const char *path, const char *want)
 {
@@ -812,20 +835,16 @@ test_invalid_save(void)
 	point_r2 out = { 1.3, l->pts[1].y }, in = { 0.45, 0.45 };
 	DeditModel *back;
 
+	/* A point outside the square: the file cannot hold it, so no
+	 * Save Anyway is offered, only why. */
 	g_assert_true(dedit_model_move_point(model(), id, 1, out, NULL));
 	settle();
 	g_assert_false(dedit_model_is_valid(model()));
-	save_answering(GTK_RESPONSE_CANCEL);
-	check_file_is(keep, old);
-	g_assert_true(title_marked());
-	save_answering(GTK_RESPONSE_ACCEPT);
-	g_test_message(
-	    "after Save Anyway: %s", dedit_window_get_message_text(win));
-	g_assert_nonnull(
-	    strstr(dedit_window_get_message_text(win), "Could not save"));
+	save_refused();
 	check_file_is(keep, old);
 	g_assert_true(title_marked());
 	activate("undo");
+	/* Crossing loops: the file can hold them; the user decides. */
 	/* The outer loop dented into the inner one: they cross. */
 	g_assert_true(dedit_model_move_point(model(), id, 1, in, NULL));
 	settle();

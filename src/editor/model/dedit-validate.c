@@ -400,3 +400,27 @@ dedit_model_is_valid(const DeditModel *model)
 	g_ptr_array_unref(problems);
 	return ok;
 }
+
+gboolean
+dedit_problem_blocks_save(const DeditProblem *p)
+{
+	return p->kind == DEDIT_PROBLEM_TOO_FEW_POINTS
+	    || p->kind == DEDIT_PROBLEM_NOT_CLOSED
+	    || p->kind == DEDIT_PROBLEM_OUTSIDE_SQUARE;
+}
+
+char *
+dedit_model_save_blocker(const DeditModel *model)
+{
+	GPtrArray *problems = dedit_model_validate(model);
+	char *why = NULL;
+
+	for (guint i = 0; i < problems->len && !why; i++) {
+		const DeditProblem *p = g_ptr_array_index(problems, i);
+
+		if (dedit_problem_blocks_save(p))
+			why = g_strdup(p->message);
+	}
+	g_ptr_array_unref(problems);
+	return why;
+}

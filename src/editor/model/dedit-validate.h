@@ -51,6 +51,15 @@ GPtrArray *dedit_model_validate(const DeditModel *model);
 /* Does the document have problems? (The GUI's "warn before saving".) */
 gboolean dedit_model_is_valid(const DeditModel *model);
 
+/* Whether a problem keeps the document out of a .tree file: the format
+ * (and so the library's writer) takes loops that cross, but no point
+ * outside the unit square, no loop of fewer than 3 points and no open
+ * NURBS curve. */
+gboolean dedit_problem_blocks_save(const DeditProblem *p);
+/* The message of the first problem that blocks saving (newly
+ * allocated), or NULL when the document can be written. */
+char *dedit_model_save_blocker(const DeditModel *model);
+
 G_END_DECLS
 
 #endif /* DEDIT_MODEL_VALIDATE_H */
