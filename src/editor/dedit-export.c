@@ -8,6 +8,8 @@
  */
 #include "config.h"
 
+#include <errno.h>
+
 #include <stdio.h>
 
 #include <cairo-pdf.h>
@@ -57,13 +59,23 @@ dedit_export_obj(DeditDocument *doc, const char *path, GError **error)
 	return TRUE;
 }
 
+/* Where cairo writes: the save's stream, and the errno of its first
+ * failed write (cairo itself only knows "error while writing"). */
+struct sink {
+	FILE *f;
+	int err;
+};
+
 static gboolean
-cairo_ok(cairo_status_t st, const char *path, GError **error)
+cairo_ok(cairo_status_t st, const struct sink *k, const char *path,
+    GError **error)
 {
 	if (st == CAIRO_STATUS_SUCCESS)
 		return TRUE;
 	g_set_error(error, DEDIT_ERROR, _TRIM_ERR_FWRITE,
-	    _("Cannot write “%s”: %s"), path, cairo_status_to_string(st));
+	    _("Cannot write “%s”: %s"), path,
+	    st == CAIRO_STATUS_WRITE_ERROR && k->err ? g_strerror(k->err)
+	                                             : cairo_status_to_string(st));
 	return FALSE;
 }
 
@@ -75,8 +87,14 @@ cairo_ok(cairo_status_t st, const char *path, GError **error)
 static cairo_status_t
 write_stream(void *closure, const unsigned char *data, unsigned int len)
 {
-	return fwrite(data, 1, len, closure) == len ? CAIRO_STATUS_SUCCESS
-	                                             : CAIRO_STATUS_WRITE_ERROR;
+	struct sink *k = closure;
+
+	errno = 0;
+	if (fwrite(data, 1, len, k->f) == len)
+		return CAIRO_STATUS_SUCCESS;
+	if (!k->err)
+		k->err = errno ? errno : EIO;
+	return CAIRO_STATUS_WRITE_ERROR;
 }
 
 /* The library's error (which names the file) as the export's. */
@@ -114,7 +132,7 @@ dedit_export_domain(DeditDomainView *view, DeditExportKind kind,
     const char *path, GError **error)
 {
 	Trim_save_t *save = export_open(path, error);
-	FILE *f = Trim_save_stream(save);
+	struct sink k = { Trim_save_stream(save), 0 };
 	cairo_surface_t *s;
 	cairo_t *cr;
 	cairo_status_t st;
@@ -123,10 +141,10 @@ dedit_export_domain(DeditDomainView *view, DeditExportKind kind,
 	if (!save)
 		return FALSE;
 	if (kind == DEDIT_EXPORT_DOMAIN_SVG)
-		s = cairo_svg_surface_create_for_stream(write_stream, f, size,
+		s = cairo_svg_surface_create_for_stream(write_stream, &k, size,
 		    size);
 	else if (kind == DEDIT_EXPORT_DOMAIN_PDF)
-		s = cairo_pdf_surface_create_for_stream(write_stream, f, size,
+		s = cairo_pdf_surface_create_for_stream(write_stream, &k, size,
 		    size);
 	else
 		s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, size, size);
@@ -134,19 +152,20 @@ dedit_export_domain(DeditDomainView *view, DeditExportKind kind,
 	dedit_domain_view_paint_export(view, cr, size, size);
 	cairo_destroy(cr);
 	if (kind == DEDIT_EXPORT_DOMAIN_PNG)
-		st = cairo_surface_write_to_png_stream(s, write_stream, f);
+		st = cairo_surface_write_to_png_stream(s, write_stream, &k);
 	else {
 		cairo_surface_finish(s);
 		st = cairo_surface_status(s);
 	}
 	cairo_surface_destroy(s);
-	return export_close(save, cairo_ok(st, path, error), error);
+	return export_close(save, cairo_ok(st, &k, path, error), error);
 }
 
 gboolean
 dedit_export_view_png(DeditSurfaceView *view, const char *path, GError **error)
 {
 	cairo_surface_t *s = dedit_surface_view_snapshot(view);
+	struct sink k = { NULL, 0 };
 	Trim_save_t *save;
 	gboolean ok;
 
@@ -159,9 +178,9 @@ dedit_export_view_png(DeditSurfaceView *view, const char *path, GError **error)
 		cairo_surface_destroy(s);
 		return FALSE;
 	}
-	ok = cairo_ok(cairo_surface_write_to_png_stream(s, write_stream,
-	                  Trim_save_stream(save)),
-	    path, error);
+	k.f = Trim_save_stream(save);
+	ok = cairo_ok(cairo_surface_write_to_png_stream(s, write_stream, &k),
+	    &k, path, error);
 	cairo_surface_destroy(s);
 	return export_close(save, ok, error);
 }

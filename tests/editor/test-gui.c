@@ -131,6 +131,27 @@ test_chooser_folder(void)
 	g_free(dir);
 }
 
+/* A figure that cannot be written says why in plain words (cairo alone
+ * says "error while writing to output stream"): /dev/full fails every
+ * write with ENOSPC, as a full disk does. */
+static void
+test_export_full_disk(void)
+{
+	static const DeditExportKind kinds[] = { DEDIT_EXPORT_DOMAIN_PDF,
+		DEDIT_EXPORT_DOMAIN_SVG, DEDIT_EXPORT_DOMAIN_PNG };
+
+	for (size_t i = 0; i < G_N_ELEMENTS(kinds); i++) {
+		GError *e = NULL;
+
+		g_assert_false(dedit_window_export(win, kinds[i], "/dev/full",
+		    &e));
+		g_assert_nonnull(e);
+		g_test_message("export %d: %s", (int)kinds[i], e->message);
+		g_assert_nonnull(strstr(e->message, g_strerror(ENOSPC)));
+		g_error_free(e);
+	}
+}
+
 /* Leave the SRT entry as Tab or a click elsewhere would. */
 static void
 leave_entry(GtkEntry *entry)
@@ -750,6 +771,7 @@ main(int argc, char **argv)
 	g_test_add_func("/gui/modes", test_modes);
 	g_test_add_func("/gui/exports", test_exports);
 	g_test_add_func("/gui/export-link-and-fifo", test_export_link_and_fifo);
+	g_test_add_func("/gui/export-full-disk", test_export_full_disk);
 	g_test_add_func("/gui/malformed", test_malformed);
 	g_test_add_func("/gui/fallback", test_fallback);
 	g_test_add_func("/gui/fallback-visual", test_fallback_visual);
