@@ -171,6 +171,11 @@ dedit_application_startup(GApplication *gapp)
 	gtk_style_context_add_provider_for_screen(gdk_screen_get_default(),
 	    GTK_STYLE_PROVIDER(css), GTK_STYLE_PROVIDER_PRIORITY_APPLICATION);
 	g_object_unref(css);
+	/* Uninstalled, the icon is in the source tree's icon theme only
+	 * (the About dialog's logo was a broken image). */
+	if (running_uninstalled())
+		gtk_icon_theme_append_search_path(
+		    gtk_icon_theme_get_default(), TRIM_SRCDIR "/icons");
 	gtk_window_set_default_icon_name(DEDIT_APP_ID);
 }
 
