@@ -63,7 +63,7 @@ bench: $(bench_programs)
 pkgconfigdir = $(libdir)/pkgconfig
 pkgconfig_DATA = trim.pc
 
-EXTRA_DIST += autogen.sh README.md COPYING .ci/run .ci/setup .clang-format \
+EXTRA_DIST += autogen.sh COPYING .ci/run .ci/setup .clang-format \
 	tests/run-all.sh
 DISTCHECK_CONFIGURE_FLAGS = --enable-werror
 

@@ -16,8 +16,9 @@ regen-examples: src/tools/trim-mkexamples$(EXEEXT)
 	src/tools/trim-mkexamples$(EXEEXT) $(srcdir)/data
 .PHONY: regen-examples
 
-# The formats as the readers implement them (limits, decisions).
-EXTRA_DIST += doc/formats.md
+# The formats as the readers implement them (limits, decisions),
+# installed beside the README (trim-info(1) points there).
+dist_doc_DATA = doc/formats.md README.md
 
 # Screenshots of xtreeview and xmview (tests/x11/screenshots.sh makes them).
 EXTRA_DIST += data/screenshots/xmview.png data/screenshots/xtreeview.png

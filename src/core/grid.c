@@ -971,9 +971,10 @@ refine_plan(
 	if (ch.cells < 0 || reduce_counts(ch.bm, t->nsu, fu) != 0
 	    || reduce_counts(ch.bn, t->nsv, fv) != 0)
 		st = trim_error_set(_TRIM_ERR_SRT,
-		    "SRT %g needs more than %d x %d sub-cells "
-		    "a direction",
-		    srt, _TRIM_MAXISO, TRIM_GRID_MAX_REFINE);
+		    "SRT %g would need more than %d cells in a direction "
+		    "(%d iso-lines, each cell cut into at most %d)",
+		    srt, _TRIM_MAXISO * TRIM_GRID_MAX_REFINE, _TRIM_MAXISO,
+		    TRIM_GRID_MAX_REFINE);
 	else if ((st = trim_grid_alloc(g, (int)total(ch.bm, t->nsu) + 1,
 	              (int)total(ch.bn, t->nsv) + 1))
 	    == 0) {
