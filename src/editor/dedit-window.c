@@ -261,6 +261,18 @@ update_message(DeditWindow *win, const DeditTess *t)
 	}
 }
 
+/* Whether the uniform grid of t has more lines than nu x nv asked: it
+ * goes through every knot, and lines are inserted between the crossings
+ * of grid edges that meet the trims twice. */
+static gboolean
+more_lines_than_asked(DeditWindow *win, const DeditTess *t)
+{
+	return g_settings_get_enum(win->settings, DEDIT_KEY_SUBDIVISION)
+	        == _TRIM_UNIFORM
+	    && (t->iso_u > g_settings_get_int(win->settings, DEDIT_KEY_NU)
+	        || t->iso_v > g_settings_get_int(win->settings, DEDIT_KEY_NV));
+}
+
 static void
 update_status(DeditWindow *win)
 {
@@ -285,6 +297,11 @@ update_status(DeditWindow *win)
 		if (t->bound >= 0)
 			g_string_append_printf(
 			    s, _("   Bound: %.3g"), t->bound);
+		/* a uniform grid of 3 x 3 that shows 52 lines needs a word */
+		if (more_lines_than_asked(win, t))
+			g_string_append(s, _("   More iso-lines than asked: "
+			                     "every knot is one, and crossings "
+			                     "add some"));
 		/* the library sampled finer than asked: say so, or the CRT
 		 * slider would seem not to act */
 		if (t->sample_crt > 0 && t->sample_crt < t->crt)

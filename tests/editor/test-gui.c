@@ -152,6 +152,33 @@ test_export_full_disk(void)
 	}
 }
 
+/* A uniform grid of 3 x 3 gets a line at every knot, and more between
+ * crossings: the status line says so rather than show 3 x 3 as 20. */
+static void
+test_uniform_more_lines(void)
+{
+	GSettings *s = g_settings_new(DEDIT_SCHEMA_ID);
+	const DeditTess *t;
+
+	g_settings_set_int(s, DEDIT_KEY_NU, 3);
+	g_settings_set_int(s, DEDIT_KEY_NV, 3);
+	g_settings_set_enum(s, DEDIT_KEY_SUBDIVISION, _TRIM_UNIFORM);
+	settle();
+	t = dedit_document_get_tess(dedit_window_get_document(win));
+	g_assert_nonnull(t);
+	g_assert_cmpint(t->iso_u, >, 3);
+	g_assert_nonnull(strstr(dedit_window_get_status_text(win),
+	    "More iso-lines than asked"));
+	g_settings_set_enum(s, DEDIT_KEY_SUBDIVISION, _TRIM_ADAPTIVE);
+	settle();
+	g_assert_null(strstr(dedit_window_get_status_text(win),
+	    "More iso-lines than asked"));
+	g_settings_reset(s, DEDIT_KEY_NU);
+	g_settings_reset(s, DEDIT_KEY_NV);
+	g_object_unref(s);
+	settle();
+}
+
 /* Leave the SRT entry as Tab or a click elsewhere would. */
 static void
 leave_entry(GtkEntry *entry)
@@ -766,6 +793,7 @@ main(int argc, char **argv)
 	g_test_add_func("/gui/tolerance-entry", test_tolerance_entry);
 	g_test_add_func("/gui/mesh-controls", test_mesh_controls);
 	g_test_add_func("/gui/chooser-folder", test_chooser_folder);
+	g_test_add_func("/gui/uniform-more-lines", test_uniform_more_lines);
 	g_test_add_func("/gui/timing", test_timing);
 	g_test_add_func("/gui/hover", test_hover);
 	g_test_add_func("/gui/modes", test_modes);
