@@ -615,6 +615,28 @@ threads_draw_the_same_image(void)
 	trim_pixbuf_free(b);
 }
 
+/* Render s seen from vs into a and t seen from vt into b, in mode: how
+ * many pixels differ (-1 when a render fails). */
+static long
+pictures_differ(Trimmed_surface_t *s, const View_par_t *vs,
+                Trimmed_surface_t *t, const View_par_t *vt, int mode,
+                trim_pixbuf *a, trim_pixbuf *b)
+{
+	Visual_par_t vis;
+	Obj_attrib_t attr;
+	View_par_t v = *vs;
+	long i, diff = 0;
+	defaults(&vis, &attr, mode);
+	if (render(&s, 1, &vis, &attr, &v, a))
+		return -1;
+	v = *vt;
+	if (render(&t, 1, &vis, &attr, &v, b))
+		return -1;
+	for (i = 0; i < (long)W * H; i++)
+		diff += a->pixels[i] != b->pixels[i];
+	return diff;
+}
+
 /* The mesh and its view moved far from the origin (3e7: a float keeps
  * 2 units there), or scaled by 1e20 or 1e-16 (a face's normal then
  * underflowed or overflowed in float), or by 1e154 or 1e-165 (squared
@@ -643,28 +665,19 @@ far_and_scaled_meshes_draw_alike(void)
 		                          { 1e-165, 0.0 } };
 	Trimmed_surface_t *s = mesh_wave(60, 0.2, 1.5, 0), *t;
 	trim_pixbuf *a = trim_pixbuf_new(W, H), *b = trim_pixbuf_new(W, H);
-	Visual_par_t vis;
-	Obj_attrib_t attr;
-	View_par_t view, v, w;
+	View_par_t view, w;
 	int mode, k;
-	long i, diff;
 	mesh_guide_view(&s, 1, &view);
 	for (k = 0; k < 5; k++) {
 		t = mesh_wave(60, 0.2, 1.5, 0);
 		w = view;
 		moved(t, &w, how[k][0], how[k][1]);
 		for (mode = _TRIM_WIREFRAME; mode <= _TRIM_PHONG; mode++) {
-			defaults(&vis, &attr, mode);
-			v = view;
-			CHECK_INT(render(&s, 1, &vis, &attr, &v, a), 0);
-			v = w;
-			CHECK_INT(render(&t, 1, &vis, &attr, &v, b), 0);
-			for (i = 0, diff = 0; i < (long)W * H; i++)
-				diff += a->pixels[i] != b->pixels[i];
+			long diff = pictures_differ(s, &view, t, &w, mode, a, b);
 			CHECK(covered(a) > W * H / 10);
-			CHECK_MSG(diff <= W * H / 200, "x %g + %g, mode %d: %ld "
-			          "pixels differ", how[k][0], how[k][1], mode,
-			          diff);
+			CHECK_MSG(diff >= 0 && diff <= W * H / 200,
+			          "x %g + %g, mode %d: %ld pixels differ",
+			          how[k][0], how[k][1], mode, diff);
 		}
 		mesh_free(t);
 	}
@@ -682,8 +695,6 @@ stray_vertices_change_nothing(void)
 	static const double far[3] = { 1e6, 1e300, -1e300 };
 	Trimmed_surface_t *s = mesh_wave(30, 0.2, 1.5, 0);
 	trim_pixbuf *a = trim_pixbuf_new(W, H), *b = trim_pixbuf_new(W, H);
-	Visual_par_t vis;
-	Obj_attrib_t attr;
 	View_par_t view, v;
 	int mode, k;
 	mesh_guide_view(&s, 1, &view);
@@ -703,15 +714,11 @@ stray_vertices_change_nothing(void)
 		mesh_guide_view(&t, 1, &v);
 		CHECK(memcmp(&v, &view, sizeof v) == 0);
 		for (mode = _TRIM_WIREFRAME; mode <= _TRIM_PHONG; mode++) {
-			defaults(&vis, &attr, mode);
-			v = view;
-			CHECK_INT(render(&s, 1, &vis, &attr, &v, a), 0);
-			v = view;
-			CHECK_INT(render(&t, 1, &vis, &attr, &v, b), 0);
+			long diff = pictures_differ(s, &view, t, &view, mode, a,
+			                            b);
 			CHECK(covered(a) > W * H / 10);
-			CHECK_MSG(memcmp(a->pixels, b->pixels,
-			                 sizeof(uint32_t) * W * H) == 0,
-			          "stray vertex at %g, mode %d", far[k], mode);
+			CHECK_MSG(diff == 0, "stray vertex at %g, mode %d: %ld "
+			          "pixels differ", far[k], mode, diff);
 		}
 		mesh_free(t);
 	}
