@@ -837,6 +837,12 @@ dedit_window_dispose(GObject *object)
 	DeditWindow *win = DEDIT_WINDOW(object);
 
 	dedit_window_edit_dispose(win);
+	/* GtkWindow's dispose, below, takes the focus away: an entry that
+	 * had it would then apply its text to a document already gone. */
+	if (win->srt_entry)
+		g_signal_handlers_disconnect_by_data(win->srt_entry, win);
+	if (win->crt_entry)
+		g_signal_handlers_disconnect_by_data(win->crt_entry, win);
 	if (win->surface_view)
 		g_signal_handlers_disconnect_by_data(win->surface_view, win);
 	if (win->doc)

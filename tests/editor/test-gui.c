@@ -76,6 +76,35 @@ test_srt_slider(void)
 	g_assert_cmpint(status_triangles(), ==, before);
 }
 
+/* A window closed while a tolerance entry has the focus: the entry
+ * loses it during the window's dispose, and must not apply its text to
+ * the document then gone (this crashed). */
+static void
+test_close_with_entry_focused(void)
+{
+	DeditWindow *w2 = harness_window(900, 600);
+	char *path = fixture("wave-islands.tree");
+	GFile *f = g_file_new_for_path(path);
+	GtkWidget *e = GTK_WIDGET(dedit_window_get_tolerance_entry(w2, TRUE));
+
+	g_assert_true(dedit_window_open(w2, f));
+	harness_settle(w2);
+	/* No window manager: X's input focus is set directly, so that GTK
+	 * sees the window active and the entry focused, as a user would. */
+	gdk_window_focus(gtk_widget_get_window(GTK_WIDGET(w2)),
+	    GDK_CURRENT_TIME);
+	harness_settle(w2);
+	gtk_widget_grab_focus(e);
+	gtk_entry_set_text(GTK_ENTRY(e), "0.5");
+	harness_settle(w2);
+	g_assert_true(gtk_window_has_toplevel_focus(GTK_WINDOW(w2)));
+	g_assert_true(gtk_widget_has_focus(e));
+	gtk_widget_destroy(GTK_WIDGET(w2));
+	settle();
+	g_object_unref(f);
+	g_free(path);
+}
+
 /* A mesh comes tessellated: the grid and tolerance controls are greyed
  * out and the status line says why; a surface brings them back. */
 static void
@@ -792,6 +821,8 @@ main(int argc, char **argv)
 	g_test_add_func("/gui/srt-slider", test_srt_slider);
 	g_test_add_func("/gui/tolerance-entry", test_tolerance_entry);
 	g_test_add_func("/gui/mesh-controls", test_mesh_controls);
+	g_test_add_func("/gui/close-with-entry-focused",
+	    test_close_with_entry_focused);
 	g_test_add_func("/gui/chooser-folder", test_chooser_folder);
 	g_test_add_func("/gui/uniform-more-lines", test_uniform_more_lines);
 	g_test_add_func("/gui/timing", test_timing);
