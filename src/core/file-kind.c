@@ -4,24 +4,29 @@
  *
  * The tools and the editor used to go by the extension: a .tree named
  * .txt (or .db) was read as a plain surface and lost its trims without a
- * word.  The three formats tell themselves apart by their words:
+ * word.  Two of the formats name themselves:
  *
  *   .m     the first line that is not a '#' comment starts with a record
  *          keyword (Vertex, Face, Corner, Edge);
- *   .tree  a .db block, then the word TRIMMING_TREE;
- *   .db    anything else (its first line is the FILENAME line, or a
- *          remark, which may start with '#' too).
+ *   .tree  a .db block, then the word TRIMMING_TREE (looked for as a
+ *          whole word after the first line, the FILENAME line, which may
+ *          name anything).
  *
- * TRIMMING_TREE is looked for as a whole word after the first line (the
- * FILENAME line may name anything).  Reading stops at the first mesh
- * keyword or at TRIMMING_TREE; a .db is read to its end, which is what
- * its reader does anyway.
+ * A .db has no word of its own (its first lines are remarks).  So a file
+ * that names neither kind is taken for what its extension says, and its
+ * reader then reports what is wrong (a .tree whose keyword is misspelt
+ * must not open as an untrimmed surface, to be saved so); with another
+ * extension it is a .db.  A file that is not a regular one (a pipe,
+ * /dev/stdin) is not read here at all, since its reader could not read
+ * it again: its extension decides.
  */
 #include "config.h"
 
 #include <ctype.h>
 #include <stdio.h>
+#include <string.h>
 #include <strings.h>
+#include <sys/stat.h>
 
 #include <trim/trim-io.h>
 
@@ -67,6 +72,8 @@ skip_line(FILE *f, int *newline)
 	*newline = 1;
 }
 
+#define TRIM_FILE_NONE ((Trim_file_kind_t)-2) /* no kind named itself */
+
 static Trim_file_kind_t
 kind_of(FILE *f)
 {
@@ -87,17 +94,41 @@ kind_of(FILE *f)
 		if (line > 1 && strcasecmp(w, "TRIMMING_TREE") == 0)
 			return TRIM_FILE_TREE;
 	}
-	return TRIM_FILE_DB;
+	return TRIM_FILE_NONE;
+}
+
+static int
+has_ext(const char *path, const char *ext)
+{
+	size_t n = strlen(path), e = strlen(ext);
+	return n > e && strcasecmp(path + n - e, ext) == 0;
+}
+
+/* What the name says: .tree, .m, else a .db. */
+static Trim_file_kind_t
+kind_of_name(const char *path)
+{
+	if (has_ext(path, ".tree"))
+		return TRIM_FILE_TREE;
+	return has_ext(path, ".m") ? TRIM_FILE_MESH : TRIM_FILE_DB;
+}
+
+static int
+is_regular(FILE *f)
+{
+	struct stat st;
+	return fstat(fileno(f), &st) == 0 && S_ISREG(st.st_mode);
 }
 
 Trim_file_kind_t
 Trim_file_kind(const char *path)
 {
 	FILE *f = trim_open_read(path);
-	Trim_file_kind_t k;
+	Trim_file_kind_t k = TRIM_FILE_NONE;
 	if (!f)
 		return TRIM_FILE_UNREADABLE;
-	k = kind_of(f);
+	if (is_regular(f))
+		k = kind_of(f);
 	fclose(f);
-	return k;
+	return k == TRIM_FILE_NONE ? kind_of_name(path) : k;
 }

@@ -275,8 +275,8 @@ trim_open_read(const char *path)
 		 * it were an empty file: say what it is. */
 		fclose(f);
 		f = NULL;
-		trim_error_set_file(_TRIM_ERR_FREAD, path, 0, 0, "cannot read "
-		                    "it: %s", strerror(EISDIR));
+		trim_error_set_file(_TRIM_ERR_FREAD, path, 0, 0,
+		                    "is a directory, not a file");
 	}
 	return f;
 }

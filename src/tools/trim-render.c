@@ -30,6 +30,8 @@
 #include <trim/trim-core.h>
 #include <trim/trim-ext.h>
 
+#include "tools/tool-input.h"
+
 static const char *mode_names[] = { "wireframe", "depthcueing", "hiddenline",
 	                            "flat", "gouraud", "phong" };
 
@@ -225,13 +227,6 @@ parse_options(int argc, char **argv, struct options *o)
  * Input
  * ------------------------------------------------------------------- */
 
-static int
-has_ext(const char *path, const char *ext)
-{
-	size_t n = strlen(path), e = strlen(ext);
-	return n > e && strcasecmp(path + n - e, ext) == 0;
-}
-
 /* Tessellate a NURBS surface (tnurbs NULL) or a trimmed one with an
  * adaptive grid; tolerances default to a fraction of its size. */
 static int
@@ -239,13 +234,9 @@ tessellate(nurbs_surface *nurbs, Trimmed_nurbs_t *tnurbs,
            const struct options *o, Trimmed_surface_t **ts)
 {
 	Trim_par_t par;
-	Bbox_t bb;
 	double diag, srt, crt;
 	int err;
-	Trim_nurbs_bbox(nurbs, &bb);
-	/* hypot: the squares of sides of 1e160 overflow */
-	diag = hypot(hypot(bb.xmax - bb.xmin, bb.ymax - bb.ymin),
-	             bb.zmax - bb.zmin);
+	diag = tool_nurbs_diagonal(nurbs);
 	srt = o->srt > 0 ? o->srt : (diag > 0 ? diag / 500.0 : 1e-3);
 	crt = o->crt > 0 ? o->crt : srt;
 	Trim_set_params(_TRIM_ADAPTIVE, 0, 0, srt, crt, &par);
@@ -273,12 +264,10 @@ read_input(const struct options *o, Trimmed_surface_t **ts)
 	int err;
 	if (k == TRIM_FILE_UNREADABLE)
 		return Trim_error_number();
+	tool_note_kind("trim-render", o->in, k);
 	if (k == TRIM_FILE_MESH)
 		return Trim_read_mesh_file(o->in, ts);
 	if (k == TRIM_FILE_TREE) {
-		if (has_ext(o->in, ".db"))
-			fprintf(stderr, "trim-render: note: %s holds a trimming "
-			        "tree; read as a .tree\n", o->in);
 		if ((err = Trim_read_trimmed_nurbs_file(o->in, &tnurbs)) != 0)
 			return err;
 		err = tessellate(tnurbs->nurbs, tnurbs, o, ts);

@@ -23,6 +23,8 @@
 #include <trim/trim-core.h>
 #include <trim/trim-ext.h>
 
+#include "tools/tool-input.h"
+
 struct options {
 	int uniform;   /* 1 when --uniform was given */
 	int nu, nv;
@@ -197,30 +199,10 @@ parse_args(int argc, char **argv, struct options *o)
 }
 
 static int
-has_ext(const char *path, const char *ext)
-{
-	size_t n = strlen(path), e = strlen(ext);
-	return n > e && strcasecmp(path + n - e, ext) == 0;
-}
-
-static int
 fail(const char *what)
 {
 	fprintf(stderr, "trim-tess: %s: %s\n", what, Trim_error_msg());
 	return 1;
-}
-
-/* A note when path's extension names another kind than its content:
- * the file is read as what it holds. */
-static void
-note_kind(const char *path, Trim_file_kind_t k)
-{
-	if (k == TRIM_FILE_TREE && has_ext(path, ".db"))
-		fprintf(stderr, "trim-tess: note: %s holds a trimming tree; "
-		        "read as a .tree\n", path);
-	else if (k == TRIM_FILE_DB && has_ext(path, ".tree"))
-		fprintf(stderr, "trim-tess: note: %s has no trimming tree; "
-		        "read as a .db\n", path);
 }
 
 /* Read INPUT into *tn (a .tree) or *nurbs (a .db), as its content says
@@ -231,15 +213,17 @@ read_input(const char *path, Trimmed_nurbs_t **tn, nurbs_surface **nurbs)
 	Trim_file_kind_t k = Trim_file_kind(path);
 	*tn = NULL;
 	*nurbs = NULL;
-	if (k == TRIM_FILE_UNREADABLE)
-		return fail("cannot read INPUT");
+	if (k == TRIM_FILE_UNREADABLE) {
+		fprintf(stderr, "trim-tess: %s\n", Trim_error_msg());
+		return 1;
+	}
 	if (k == TRIM_FILE_MESH) {
 		fprintf(stderr, "trim-tess: %s: a mesh (.m) has no surface to "
 		        "tessellate: INPUT must be a .db or .tree file\n",
 		        path);
 		return 1;
 	}
-	note_kind(path, k);
+	tool_note_kind("trim-tess", path, k);
 	if (k == TRIM_FILE_TREE) {
 		if (Trim_read_trimmed_nurbs_file(path, tn))
 			return fail("cannot read the trimmed surface");
@@ -288,15 +272,9 @@ static int
 default_tolerances(const struct options *o, nurbs_surface *nurbs,
                    int trimmed, REAL *srt, REAL *crt)
 {
-	Bbox_t bb;
-	REAL dx, dy, dz, diag;
+	REAL diag = tool_nurbs_diagonal(nurbs);
 	int need = (!o->uniform && !(o->srt > 0.0)) ||
 	           (trimmed && !(o->crt > 0.0));
-	Trim_nurbs_bbox(nurbs, &bb);
-	dx = bb.xmax - bb.xmin;
-	dy = bb.ymax - bb.ymin;
-	dz = bb.zmax - bb.zmin;
-	diag = sqrt(dx * dx + dy * dy + dz * dz);
 	if (need && !(diag > 0.0 && isfinite(diag))) {
 		fprintf(stderr, "trim-tess: %s: the bounding box of the control "
 		        "points has diagonal %g, which gives no default "

@@ -170,13 +170,17 @@ TRIM_API int Trim_read_mesh_file(const char *path, Trimmed_surface_t **tsurf);
  * What a file holds
  * ------------------------------------------------------------------- */
 
-/* The format of the file path, from its content, whatever its name: a
- * mesh when its first line that is not a '#' comment starts with Vertex,
- * Face, Corner or Edge; a trimmed surface when the word TRIMMING_TREE
- * follows its first line; else a surface (.db).  Only the kind is
- * decided: the reader of that kind then checks the file.
- * TRIM_FILE_UNREADABLE, with the error set as the readers set it, when
- * the file cannot be opened (or is a directory). */
+/* The format of the file path, from its content where the content
+ * names it, whatever the file's name: a mesh when its first line that is
+ * not a '#' comment starts with Vertex, Face, Corner or Edge; a trimmed
+ * surface when the word TRIMMING_TREE follows its first line.  Else (a
+ * .db names no kind, and neither does a .tree whose keyword is
+ * misspelt) the extension decides: .tree, .m, or a .db for any other;
+ * the extension alone, too, for what is not a regular file (a pipe,
+ * /dev/stdin), which is not read here, so that its reader still can.
+ * Only the kind is decided: the reader of that kind then checks the
+ * file.  TRIM_FILE_UNREADABLE, with the error set as the readers set it,
+ * when the file cannot be opened (or is a directory). */
 typedef enum {
 	TRIM_FILE_UNREADABLE = -1,
 	TRIM_FILE_DB,

@@ -211,13 +211,13 @@ directory_is_named_as_such(void)
 	const char *dir = TRIM_SRCDIR "/data";
 	CHECK_INT(Trim_read_nurbs_file(dir, &s), _TRIM_ERR_FREAD);
 	CHECK(s == NULL);
-	CHECK_CONTAINS(Trim_error_msg(), "Is a directory");
+	CHECK_CONTAINS(Trim_error_msg(), "is a directory");
 	CHECK_INT(Trim_read_trimmed_nurbs_file(dir, &t), _TRIM_ERR_FREAD);
 	CHECK(t == NULL);
-	CHECK_CONTAINS(Trim_error_msg(), "Is a directory");
+	CHECK_CONTAINS(Trim_error_msg(), "is a directory");
 	CHECK_INT(Trim_read_mesh_file(dir, &m), _TRIM_ERR_FREAD);
 	CHECK(m == NULL);
-	CHECK_CONTAINS(Trim_error_msg(), "Is a directory");
+	CHECK_CONTAINS(Trim_error_msg(), "is a directory");
 	CHECK_CONTAINS(Trim_error_msg(), "/data");
 }
 
@@ -270,17 +270,40 @@ file_kind_comes_from_content(void)
 	CHECK_INT(kind_of_text("comments.x", "# a mesh\n#\n\nFace 1 1 2 3\n"),
 	          TRIM_FILE_MESH);
 	/* A .db may open with a remark that starts with '#'. */
-	CHECK_INT(kind_of_text("remark.m", "# made by hand\nDEGREE_U_V\n"),
+	CHECK_INT(kind_of_text("remark.x", "# made by hand\nDEGREE_U_V\n"),
 	          TRIM_FILE_DB);
 	/* The FILENAME line may name anything. */
-	CHECK_INT(kind_of_text("name.tree", "FILENAME : TRIMMING_TREE\n1 1\n"),
+	CHECK_INT(kind_of_text("name.x", "FILENAME : TRIMMING_TREE\n1 1\n"),
 	          TRIM_FILE_DB);
-	CHECK_INT(kind_of_text("db.tree", db_head), TRIM_FILE_DB);
-	CHECK_INT(kind_of_text("empty.m", ""), TRIM_FILE_DB);
+	CHECK_INT(kind_of_text("empty.x", ""), TRIM_FILE_DB);
+	/* Content that names no kind: the extension decides, so that a
+	 * .tree whose keyword is misspelt meets the .tree reader (and its
+	 * error), not the .db reader, which would drop the trims. */
+	CHECK_INT(kind_of_text("db.tree", db_head), TRIM_FILE_TREE);
+	CHECK_INT(kind_of_text("empty.m", ""), TRIM_FILE_MESH);
+	CHECK_INT(kind_of_text("Vetrex.m", "Vetrex 1 0 0 0\n"), TRIM_FILE_MESH);
 	CHECK_INT(Trim_file_kind("/nonexistent/x.tree"), TRIM_FILE_UNREADABLE);
 	CHECK_CONTAINS(Trim_error_msg(), "/nonexistent/x.tree: cannot open");
 	CHECK_INT(Trim_file_kind(TRIM_SRCDIR "/data"), TRIM_FILE_UNREADABLE);
-	CHECK_CONTAINS(Trim_error_msg(), "Is a directory");
+	CHECK_CONTAINS(Trim_error_msg(), "is a directory");
+	{
+		/* A pipe is not read (its reader could not read it again):
+		 * its name decides, and the reader then gets it all. */
+		char *db = io_slurp(TRIM_SRCDIR "/data/wave.db"), name[64];
+		int fd[2];
+		nurbs_surface *nb = NULL;
+		CHECK(db != NULL && pipe(fd) == 0);
+		if (db && write(fd[1], db, strlen(db)) == (ssize_t)strlen(db)) {
+			close(fd[1]);
+			snprintf(name, sizeof name, "/dev/fd/%d", fd[0]);
+			CHECK_INT(Trim_file_kind(name), TRIM_FILE_DB);
+			CHECK_INT(Trim_read_nurbs_file(name, &nb), 0);
+			CHECK(nb != NULL && nb->ncpu > 1);
+			Trim_free_nurbs(nb);
+			close(fd[0]);
+		}
+		free(db);
+	}
 out:
 	free(tree);
 	free(mesh);

@@ -97,8 +97,11 @@ check "  and the picture has that size" size_is "$dir/two.png" "40 30"
 check "an empty -o is a usage error" run 2 -o "" "$src/data/cube.m"
 check "any azimuth is a direction (1e308)" run 0 --view=1e308,10 \
 	--size=40x30 -o "$dir/az.png" "$src/data/cube.m"
-# /dev/full: every write fails with ENOSPC, as on a full disk.
-check "a full disk says so" run 1 --size=40x30 -o /dev/full "$src/data/cube.m"
+# /dev/full: every write fails with ENOSPC, as on a full disk.  The
+# picture must be larger than the stream's buffer, so that libpng sees
+# the failed write (and not only the close).
+check "a full disk says so" run 1 --size=400x300 -o /dev/full \
+	"$src/data/cube.m"
 check "  in plain words" grep -q "No space left on device" "$dir/err"
 check "unknown mode is a usage error" run 2 --mode=shiny "$src/data/cube.m"
 check "  named in the message" grep -q "shiny" "$dir/err"
