@@ -134,13 +134,18 @@ dedit_message_dialog_show(GtkWindow *parent, GtkMessageType type,
 void
 dedit_chooser_start_in(GtkFileChooser *fc, const char *doc_path)
 {
-	char *dir, *abs;
+	char *dir, *abs, *cwd;
 
 	if (!doc_path)
 		return;
 	dir = g_path_get_dirname(doc_path);
-	abs = g_canonicalize_filename(dir, NULL);
+	/* the chooser wants an absolute folder (GLib 2.56 has no
+	 * g_canonicalize_filename) */
+	cwd = g_get_current_dir();
+	abs = g_path_is_absolute(dir) ? g_strdup(dir)
+	                              : g_build_filename(cwd, dir, NULL);
 	gtk_file_chooser_set_current_folder(fc, abs);
+	g_free(cwd);
 	g_free(abs);
 	g_free(dir);
 }

@@ -28,7 +28,8 @@ DEDIT_CPPFLAGS = $(AM_CPPFLAGS) $(GTK_CFLAGS) $(X11_CFLAGS) \
 	-DLOCALEDIR=\"$(localedir)\" \
 	-DPKGDATADIR=\"$(pkgdatadir)\" \
 	-DDEDIT_APP_ID=\"$(APP_ID)\" \
-	-DGLIB_VERSION_MIN_REQUIRED=GLIB_VERSION_2_56
+	-DGLIB_VERSION_MIN_REQUIRED=GLIB_VERSION_2_56 \
+	-DGLIB_VERSION_MAX_ALLOWED=GLIB_VERSION_2_56
 src_editor_libdedit_la_CPPFLAGS = $(DEDIT_CPPFLAGS)
 src_editor_libdedit_la_LIBADD = src/editor/model/libdedit-model.la \
 	src/libtrim.la $(GTK_LIBS) $(X11_LIBS) $(LIBM)
