@@ -142,6 +142,20 @@ headless_input(int argc, char **argv, const char **file)
 	return -1;
 }
 
+/* No window: render the one FILE of argv (or the example) to out, or to
+ * trim-editor-demo.png for want of a display (out NULL). */
+static int
+render_instead(int argc, char **argv, const char *out)
+{
+	const char *file;
+	int status = headless_input(argc, argv, &file);
+
+	if (status >= 0)
+		return status;
+	return run_headless(
+	    file, out ? out : "trim-editor-demo.png", out == NULL);
+}
+
 int
 main(int argc, char **argv)
 {
@@ -154,15 +168,12 @@ main(int argc, char **argv)
 	bind_textdomain_codeset(GETTEXT_PACKAGE, "UTF-8");
 	textdomain(GETTEXT_PACKAGE);
 	dedit_application_setup_uninstalled();
-	if ((status = take_options(&argc, argv, &out)) >= 0)
+	if ((status = take_options(&argc, argv, &out)) >= 0) {
+		g_free(out);
 		return status;
+	}
 	if (out || (!g_getenv("DISPLAY") && !g_getenv("WAYLAND_DISPLAY"))) {
-		const char *file;
-
-		status = headless_input(argc, argv, &file);
-		if (status < 0)
-			status = run_headless(file,
-			    out ? out : "trim-editor-demo.png", out == NULL);
+		status = render_instead(argc, argv, out);
 		g_free(out);
 		return status;
 	}
@@ -183,8 +194,7 @@ main(int argc, char **argv)
 		    g_getenv("DISPLAY") ? g_getenv("DISPLAY") : "",
 		    g_getenv("WAYLAND_DISPLAY") ? g_getenv("WAYLAND_DISPLAY")
 		                                : "");
-		return run_headless(
-		    argc > 1 ? argv[1] : NULL, "trim-editor-demo.png", TRUE);
+		return render_instead(argc, argv, NULL);
 	}
 	app = dedit_application_new();
 	status = g_application_run(G_APPLICATION(app), argc, argv);
