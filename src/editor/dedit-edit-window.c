@@ -339,14 +339,14 @@ invalid_response_cb(GtkDialog *d, int response, DeditWindow *win)
 }
 
 /* Geometry the file format cannot hold is not offered a save at all:
- * the dialog says why and has one button. */
+ * the dialog says why (blocker, taken) and has one button. */
 static void
 refuse_save(DeditWindow *win, const char *path, char *blocker)
 {
 	char *why = g_strdup_printf(
-	    _("%s\n\nA .tree file keeps every point inside the unit square "
-	      "and every NURBS loop closed. Mend the curve, or undo, and save "
-	      "again."),
+	    _("%s\n\nA .tree file keeps every point inside the unit square, "
+	      "at least 3 distinct points a loop, and every NURBS loop "
+	      "closed. Mend the curve, or undo, and save again."),
 	    blocker);
 
 	win->invalid_dialog = dedit_message_dialog_show(GTK_WINDOW(win),
@@ -365,15 +365,16 @@ static void
 save_checked(DeditWindow *win, const char *path)
 {
 	char *why, *blocker;
+	DeditSaveVerdict v = dedit_model_save_verdict(model_of(win), &blocker);
 
-	if (dedit_model_is_valid(model_of(win))) {
+	if (v == DEDIT_SAVE_OK) {
 		save_now(win, path);
 		return;
 	}
 	if (win->invalid_dialog)
 		gtk_widget_destroy(win->invalid_dialog);
 	win->invalid_dialog = NULL;
-	if ((blocker = dedit_model_save_blocker(model_of(win)))) {
+	if (v == DEDIT_SAVE_REFUSED) {
 		refuse_save(win, path, blocker);
 		return;
 	}

@@ -312,6 +312,49 @@ crossings_capped(void)
 	dedit_model_free(m);
 }
 
+/* Save verdicts: no problem saves; crossing loops (the format holds
+ * them) warn; each problem the format cannot hold refuses, with its
+ * message, and the library's check agrees it would not write them. */
+static void
+save_verdicts(void)
+{
+	static const point_r2 two[2] = { { 0.5, 0.5 }, { 0.6, 0.6 } };
+	static const point_r2 open[3]
+	    = { { 0.2, 0.2 }, { 0.4, 0.2 }, { 0.3, 0.4 } };
+	static const double w[3] = { 1, 1, 1 }, kn[6] = { 0, 0, 0, 1, 1, 1 };
+	DeditModel *m = fx_model();
+	char *why = (char *)1;
+	fx_add_square(m, 0.1, 0.1, 0.5, 0.5);
+	CHECK_INT(dedit_model_save_verdict(m, &why), DEDIT_SAVE_OK);
+	CHECK(why == NULL);
+	fx_add_square(m, 0.3, 0.3, 0.7, 0.7); /* crosses the first */
+	CHECK_INT(dedit_model_save_verdict(m, &why), DEDIT_SAVE_WARN);
+	CHECK(why == NULL);
+	Trimmed_nurbs_t *t = dedit_model_to_trimmed_nurbs(m);
+	CHECK_INT(Trim_check_trimmed_nurbs(t), 0);
+	dedit_model_free_trimmed_nurbs(t);
+	dedit_model_free(m);
+	for (int k = 0; k < 3; k++) {
+		m = fx_model();
+		fx_add_square(m, 0.3, 0.3, 0.7, 0.7);
+		if (k == 0)
+			fx_add_square(m, -0.1, 0.2, 0.2, 0.4);
+		else if (k == 1)
+			CHECK(dedit_model_add_polyline(m, two, 2, NULL, NULL));
+		else
+			CHECK(dedit_model_add_nurbs(m, 2, 3, open, w, 6, kn,
+			    NULL, NULL));
+		CHECK_INT(dedit_model_save_verdict(m, &why),
+		    DEDIT_SAVE_REFUSED);
+		CHECK(why != NULL && *why);
+		g_free(why);
+		t = dedit_model_to_trimmed_nurbs(m);
+		CHECK(Trim_check_trimmed_nurbs(t) != 0);
+		dedit_model_free_trimmed_nurbs(t);
+		dedit_model_free(m);
+	}
+}
+
 int
 main(void)
 {
@@ -322,5 +365,6 @@ main(void)
 	TL_RUN(outside_and_too_few);
 	TL_RUN(matches_all_pairs);
 	TL_RUN(crossings_capped);
+	TL_RUN(save_verdicts);
 	return tl_done();
 }

@@ -401,26 +401,32 @@ dedit_model_is_valid(const DeditModel *model)
 	return ok;
 }
 
-gboolean
-dedit_problem_blocks_save(const DeditProblem *p)
+/* Whether a problem keeps the document out of a .tree file (see
+ * dedit_model_save_verdict). */
+static gboolean
+blocks_save(const DeditProblem *p)
 {
 	return p->kind == DEDIT_PROBLEM_TOO_FEW_POINTS
 	    || p->kind == DEDIT_PROBLEM_NOT_CLOSED
 	    || p->kind == DEDIT_PROBLEM_OUTSIDE_SQUARE;
 }
 
-char *
-dedit_model_save_blocker(const DeditModel *model)
+DeditSaveVerdict
+dedit_model_save_verdict(const DeditModel *model, char **why)
 {
 	GPtrArray *problems = dedit_model_validate(model);
-	char *why = NULL;
+	DeditSaveVerdict v = problems->len ? DEDIT_SAVE_WARN : DEDIT_SAVE_OK;
 
-	for (guint i = 0; i < problems->len && !why; i++) {
+	*why = NULL;
+	for (guint i = 0; i < problems->len; i++) {
 		const DeditProblem *p = g_ptr_array_index(problems, i);
 
-		if (dedit_problem_blocks_save(p))
-			why = g_strdup(p->message);
+		if (blocks_save(p)) {
+			*why = g_strdup(p->message);
+			v = DEDIT_SAVE_REFUSED;
+			break;
+		}
 	}
 	g_ptr_array_unref(problems);
-	return why;
+	return v;
 }

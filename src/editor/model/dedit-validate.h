@@ -51,14 +51,19 @@ GPtrArray *dedit_model_validate(const DeditModel *model);
 /* Does the document have problems? (The GUI's "warn before saving".) */
 gboolean dedit_model_is_valid(const DeditModel *model);
 
-/* Whether a problem keeps the document out of a .tree file: the format
- * (and so the library's writer) takes loops that cross, but no point
- * outside the unit square, no loop of fewer than 3 points and no open
- * NURBS curve. */
-gboolean dedit_problem_blocks_save(const DeditProblem *p);
-/* The message of the first problem that blocks saving (newly
- * allocated), or NULL when the document can be written. */
-char *dedit_model_save_blocker(const DeditModel *model);
+/* What saving the document may do: OK (no problem), WARN (loops that
+ * cross or touch, which the .tree format holds but tessellations refuse:
+ * the user decides) or REFUSED (a point outside the unit square, a loop
+ * of fewer than 3 points, an open NURBS curve: the format, and so the
+ * library's writer, cannot hold them).  *why is the message of the first
+ * refusing problem (newly allocated), else NULL.  One validation. */
+typedef enum {
+	DEDIT_SAVE_OK,
+	DEDIT_SAVE_WARN,
+	DEDIT_SAVE_REFUSED
+} DeditSaveVerdict;
+DeditSaveVerdict dedit_model_save_verdict(const DeditModel *model,
+    char **why);
 
 G_END_DECLS
 
