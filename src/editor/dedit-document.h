@@ -70,6 +70,7 @@ typedef struct {
 	gint64 requested_at; /* g_get_monotonic_time() of the request */
 	gint64 delivered_at; /* ... of its arrival on the main loop */
 	int ntriangles; /* quads count as two */
+	DeditParams params; /* what was asked for */
 	int iso_u, iso_v; /* grid lines actually used, 0 for a mesh */
 	double bound; /* certified deviation bound, < 0: unknown */
 	/* The CRT asked for, and the one the trims were sampled at: a

@@ -261,16 +261,14 @@ update_message(DeditWindow *win, const DeditTess *t)
 	}
 }
 
-/* Whether the uniform grid of t has more lines than nu x nv asked: it
- * goes through every knot, and lines are inserted between the crossings
- * of grid edges that meet the trims twice. */
+/* Whether the uniform grid of t has more lines than the nu x nv it was
+ * asked for: it goes through every knot, and lines are inserted between
+ * the crossings of grid edges that meet the trims twice. */
 static gboolean
-more_lines_than_asked(DeditWindow *win, const DeditTess *t)
+more_lines_than_asked(const DeditTess *t)
 {
-	return g_settings_get_enum(win->settings, DEDIT_KEY_SUBDIVISION)
-	        == _TRIM_UNIFORM
-	    && (t->iso_u > g_settings_get_int(win->settings, DEDIT_KEY_NU)
-	        || t->iso_v > g_settings_get_int(win->settings, DEDIT_KEY_NV));
+	return t->params.sub == _TRIM_UNIFORM
+	    && (t->iso_u > t->params.nu || t->iso_v > t->params.nv);
 }
 
 static void
@@ -298,7 +296,7 @@ update_status(DeditWindow *win)
 			g_string_append_printf(
 			    s, _("   Bound: %.3g"), t->bound);
 		/* a uniform grid of 3 x 3 that shows 52 lines needs a word */
-		if (more_lines_than_asked(win, t))
+		if (more_lines_than_asked(t))
 			g_string_append(s, _("   More iso-lines than asked: "
 			                     "every knot is one, and crossings "
 			                     "add some"));
