@@ -302,21 +302,26 @@ dedit_window_save(DeditWindow *win, const char *path, GError **error)
 }
 
 static void
-save_now(DeditWindow *win, const char *path)
+save_now(DeditWindow *win, const char *path_in)
 {
+	/* path_in may be the document's own path, which the save replaces
+	 * (and frees): the message below needs a copy. */
+	char *path = g_strdup(path_in), *s;
 	GError *e = NULL;
 
 	if (!dedit_window_save(win, path, &e)) {
-		char *s = g_strdup_printf(_("Could not save: %s"), e->message);
+		s = g_strdup_printf(_("Could not save: %s"), e->message);
 		dedit_window_set_message(win, s, "dedit-error");
 		g_free(s);
 		g_error_free(e);
+		g_free(path);
 		win->continue_after_save = FALSE;
 		return;
 	}
-	char *s = g_strdup_printf(_("Saved %s"), path);
+	s = g_strdup_printf(_("Saved %s"), path);
 	dedit_window_set_message(win, s, "dedit-note");
 	g_free(s);
+	g_free(path);
 	if (win->continue_after_save) {
 		win->continue_after_save = FALSE;
 		after_question(win);

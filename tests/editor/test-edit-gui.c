@@ -426,6 +426,29 @@ test_confirm(void)
 	g_free(keep);
 }
 
+/* Ctrl+S on a .tree saves in place and says where: the message was
+ * printed from the document's old path, which the save had freed (the
+ * sanitizer build sees it; the plain one saw garbage in the bar). */
+static void
+test_save_in_place_message(void)
+{
+	char *path = g_strdup(dedit_document_get_path(doc()));
+	char *want = g_strdup_printf("Saved %s", path);
+	const DeditLoop *l = dedit_model_loop_nth(model(), 0);
+	point_r2 p = l->pts[0];
+
+	g_assert_true(g_str_has_suffix(path, ".tree"));
+	p.x += 0.001;
+	g_assert_true(dedit_model_move_point(model(), l->id, 0, p, NULL));
+	g_assert_true(dedit_model_is_valid(model()));
+	activate("save"); /* synchronous: the message is there at once */
+	g_assert_false(dedit_model_is_modified(model()));
+	g_assert_cmpstr(dedit_window_get_message_text(win), ==, want);
+	settle();
+	g_free(want);
+	g_free(path);
+}
+
 /* Quit (Ctrl+Q, the menu's Quit) asks about unsaved changes as the
  * close button does; Cancel keeps the window and the changes. */
 static void
@@ -890,6 +913,7 @@ main(int argc, char **argv)
 	g_test_add_func("/edit/open", test_open);
 	g_test_add_func("/edit/drag-and-undo", test_drag_and_undo);
 	g_test_add_func("/edit/save", test_save);
+	g_test_add_func("/edit/save-in-place", test_save_in_place_message);
 	g_test_add_func("/edit/title", test_title);
 	g_test_add_func("/edit/draw-loop", test_draw_loop);
 	g_test_add_func("/edit/loop-keys", test_loop_keys);
