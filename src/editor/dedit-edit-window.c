@@ -108,14 +108,31 @@ dedit_window_edit_message(DeditWindow *win)
 	return NULL;
 }
 
+/* v in the fewest digits (6 at least) that read back to v itself: an
+ * entry shows the exact value, so that Enter on it changes nothing (a
+ * rational circle's weight 0.7071067811865476 stays that). */
+static const char *
+format_exact(char buf[G_ASCII_DTOSTR_BUF_SIZE], double v)
+{
+	static const char *const fmt[] = { "%.6g", "%.7g", "%.8g", "%.9g",
+		"%.10g", "%.11g", "%.12g", "%.13g", "%.14g", "%.15g", "%.16g",
+		"%.17g" };
+
+	for (size_t i = 0; i < G_N_ELEMENTS(fmt); i++) {
+		g_ascii_formatd(buf, G_ASCII_DTOSTR_BUF_SIZE, fmt[i], v);
+		if (g_ascii_strtod(buf, NULL) == v)
+			break;
+	}
+	return buf;
+}
+
 static void
 set_entry(GtkEntry *e, gboolean on, double v)
 {
 	char buf[G_ASCII_DTOSTR_BUF_SIZE];
 
 	gtk_widget_set_sensitive(GTK_WIDGET(e), on);
-	gtk_entry_set_text(
-	    e, on ? g_ascii_formatd(buf, sizeof(buf), "%.6g", v) : "");
+	gtk_entry_set_text(e, on ? format_exact(buf, v) : "");
 }
 
 static void
@@ -245,6 +262,10 @@ sel_entry_activate_cb(GtkEntry *entry, DeditWindow *win)
 		update_selection(win);
 		return;
 	}
+	if (v == (entry == win->sel_w_entry ? (l->w ? l->w[idx] : 1.0)
+	              : entry == win->sel_u_entry ? l->pts[idx].x
+	                                          : l->pts[idx].y))
+		return; /* Enter on the value as it is: no edit, no undo step */
 	if (entry == win->sel_w_entry) {
 		dedit_model_set_weight(m, id, idx, v, &e);
 	} else {

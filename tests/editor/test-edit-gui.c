@@ -637,12 +637,25 @@ test_selection_entries(void)
 	g_assert_cmpint(l->kind, ==, DEDIT_LOOP_NURBS);
 	id = l->id;
 	dedit_domain_view_select(dedit_window_get_domain_view(win), id, 1);
-	g_assert_cmpstr(entry_text("sel_u_entry"), ==,
-	    g_ascii_formatd(buf, sizeof(buf), "%.6g", l->pts[1].x));
-	g_assert_cmpstr(entry_text("sel_v_entry"), ==,
-	    g_ascii_formatd(buf, sizeof(buf), "%.6g", l->pts[1].y));
+	/* The entries show the exact values (the weight is 1/sqrt(2), the
+	 * point 0.95, 0.95 as the file spells it) ... */
+	g_assert_cmpfloat(g_ascii_strtod(entry_text("sel_u_entry"), NULL), ==,
+	    l->pts[1].x);
+	g_assert_cmpfloat(g_ascii_strtod(entry_text("sel_v_entry"), NULL), ==,
+	    l->pts[1].y);
+	g_assert_cmpfloat(g_ascii_strtod(entry_text("sel_w_entry"), NULL), ==,
+	    l->w[1]);
 	g_assert_cmpstr(entry_text("sel_w_entry"), ==,
-	    g_ascii_formatd(buf, sizeof(buf), "%.6g", l->w[1]));
+	    g_ascii_formatd(buf, sizeof(buf), "%.16g", l->w[1]));
+	/* ... so Enter on them as they are edits nothing. */
+	for (int k = 0; k < 2; k++) {
+		const char *id_k = k ? "sel_u_entry" : "sel_w_entry";
+		char *same = g_strdup(entry_text(id_k));
+		type_into(id_k, same);
+		g_free(same);
+	}
+	g_assert_false(title_marked());
+	g_assert_false(dedit_model_can_undo(model()));
 	type_into("sel_u_entry", "0.9");
 	type_into("sel_v_entry", "0.85");
 	type_into("sel_w_entry", "0.5");
