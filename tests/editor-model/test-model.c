@@ -610,6 +610,34 @@ transform_about_centre(void)
 	dedit_model_free(m);
 }
 
+/* A rotation, then its inverse, gives the loop back (but for rounding),
+ * and so does a scale: the centre they are about stays put.  (About the
+ * middle of the bounding box, an uneven triangle crept at each step.) */
+static void
+rotate_back_and_forth(void)
+{
+	static const point_r2 tri[3]
+	    = { { 0.45, 0.12 }, { 0.55, 0.12 }, { 0.5, 0.2 } };
+	DeditModel *m = fx_model();
+	guint id;
+	CHECK(dedit_model_add_polyline(m, tri, 3, &id, NULL));
+	for (int k = 0; k < 10; k++) {
+		CHECK(dedit_model_transform_loop(m, id, 0, 0, 1.0, -G_PI / 36,
+		    NULL));
+		CHECK(dedit_model_transform_loop(m, id, 0, 0, 1.0, G_PI / 36,
+		    NULL));
+		CHECK(dedit_model_transform_loop(m, id, 0, 0, 1.05, 0.0, NULL));
+		CHECK(dedit_model_transform_loop(m, id, 0, 0, 1 / 1.05, 0.0,
+		    NULL));
+	}
+	const DeditLoop *l = dedit_model_loop_by_id(m, id);
+	for (int i = 0; i < 3; i++) {
+		CHECK_NEAR(l->pts[i].x, tri[i].x, 1e-14);
+		CHECK_NEAR(l->pts[i].y, tri[i].y, 1e-14);
+	}
+	dedit_model_free(m);
+}
+
 /* ==== Drags ========================================================= */
 
 static int notified;
@@ -803,6 +831,7 @@ main(void)
 	TL_RUN(delete_points_and_loops);
 	TL_RUN(nurbs_ends_tied);
 	TL_RUN(transform_about_centre);
+	TL_RUN(rotate_back_and_forth);
 	TL_RUN(drag_is_one_step);
 	TL_RUN(drag_transform_from_start);
 	TL_RUN(undo_during_drag);

@@ -308,18 +308,15 @@ dedit_loop_update(DeditLoop *loop)
 point_r2
 dedit_loop_centre(const DeditLoop *loop)
 {
-	point_r2 lo = { INFINITY, INFINITY }, hi = { -INFINITY, -INFINITY };
 	point_r2 c = { 0.0, 0.0 };
 
 	for (int i = 0; i < loop->npts; i++) {
-		lo.x = fmin(lo.x, loop->pts[i].x);
-		lo.y = fmin(lo.y, loop->pts[i].y);
-		hi.x = fmax(hi.x, loop->pts[i].x);
-		hi.y = fmax(hi.y, loop->pts[i].y);
+		c.x += loop->pts[i].x;
+		c.y += loop->pts[i].y;
 	}
 	if (loop->npts > 0) {
-		c.x = (lo.x + hi.x) / 2.0;
-		c.y = (lo.y + hi.y) / 2.0;
+		c.x /= loop->npts;
+		c.y /= loop->npts;
 	}
 	return c;
 }

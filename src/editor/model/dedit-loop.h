@@ -74,8 +74,9 @@ gboolean dedit_loop_equal(const DeditLoop *a, const DeditLoop *b);
 /* Point of a NURBS loop at parameter t (clamped to its range). */
 point_r2 dedit_loop_nurbs_point(const DeditLoop *loop, double t);
 
-/* The centre that moves, scales and rotates are about: the middle of the
- * bounding box of pts. */
+/* The centre that scales and rotates are about: the mean of pts.  A
+ * rotation or a scale about it leaves it where it is (the box's middle
+ * would move), so that [ then ] gives the loop back but for rounding. */
 point_r2 dedit_loop_centre(const DeditLoop *loop);
 
 /* TRUE when the first and last control points (and weights) of a NURBS
