@@ -216,6 +216,8 @@ dedit_domain_edit_model_changed(DeditDomainView *view)
 void
 dedit_domain_view_set_drawing(DeditDomainView *view, gboolean on)
 {
+	gboolean was = view->drawing;
+
 	if (on && !model_of(view))
 		on = FALSE;
 	view->drawing = on;
@@ -225,7 +227,10 @@ dedit_domain_view_set_drawing(DeditDomainView *view, gboolean on)
 	if (on)
 		g_signal_emit(view, edit_signals[SIGNAL_EDIT_MESSAGE], 0,
 		    _("Click to add points; click the first point or press "
-		      "Enter to close the loop, Esc to cancel."));
+		      "Enter to close the loop. Esc drops the points, Esc "
+		      "again stops drawing."));
+	else if (was) /* the hint no longer holds */
+		g_signal_emit(view, edit_signals[SIGNAL_EDIT_MESSAGE], 0, "");
 	gtk_widget_queue_draw(GTK_WIDGET(view));
 }
 
@@ -242,8 +247,13 @@ dedit_domain_view_finish_drawing(DeditDomainView *view)
 	GError *e = NULL;
 	guint id = 0;
 
-	if (!m || !view->drawing || view->draw_pts->len < 3)
+	if (!m || !view->drawing)
 		return FALSE;
+	if (view->draw_pts->len < 3) {
+		g_signal_emit(view, edit_signals[SIGNAL_EDIT_MESSAGE], 0,
+		    _("A loop needs at least 3 points."));
+		return TRUE;
+	}
 	if (dedit_model_add_polyline(m, (const point_r2 *)view->draw_pts->data,
 	        (int)view->draw_pts->len, &id, &e)) {
 		view->sel_loop = id;

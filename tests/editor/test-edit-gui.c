@@ -310,6 +310,21 @@ test_draw_loop(void)
 	activate("draw-loop");
 	g_assert_true(
 	    dedit_domain_view_get_drawing(dedit_window_get_domain_view(win)));
+	g_assert_nonnull(
+	    strstr(dedit_window_get_message_text(win), "Click to add points"));
+	/* Enter on two points says why nothing closes. */
+	for (int i = 0; i < 2; i++) {
+		button(GDK_BUTTON_PRESS, pts[i].x, pts[i].y, 0);
+		button(
+		    GDK_BUTTON_RELEASE, pts[i].x, pts[i].y, GDK_BUTTON1_MASK);
+	}
+	key(GDK_KEY_Return);
+	g_assert_nonnull(
+	    strstr(dedit_window_get_message_text(win), "at least 3 points"));
+	g_assert_cmpint(dedit_model_n_loops(model()), ==, n);
+	key(GDK_KEY_Escape); /* drops the two points, still drawing */
+	g_assert_true(
+	    dedit_domain_view_get_drawing(dedit_window_get_domain_view(win)));
 	for (int i = 0; i < 4; i++) {
 		button(GDK_BUTTON_PRESS, pts[i].x, pts[i].y, 0);
 		button(
@@ -325,6 +340,9 @@ test_draw_loop(void)
 	key(GDK_KEY_Escape);
 	g_assert_false(
 	    dedit_domain_view_get_drawing(dedit_window_get_domain_view(win)));
+	/* The drawing hint went with the tool. */
+	g_assert_null(
+	    strstr(dedit_window_get_message_text(win), "Click to add points"));
 	/* Delete a vertex of it, then the loop itself. */
 	button(GDK_BUTTON_PRESS, 0.08, 0.08, 0);
 	button(GDK_BUTTON_RELEASE, 0.08, 0.08, GDK_BUTTON1_MASK);
