@@ -90,8 +90,8 @@ update_problems(DeditWindow *win)
 		win->problem_text = g_strdup(p->message);
 	else
 		win->problem_text = g_strdup_printf(
-		    ngettext("%s (and %u more problem)",
-		        "%s (and %u more problems)", pr->len - 1),
+		    ngettext("%s And %u more problem.",
+		        "%s And %u more problems.", pr->len - 1),
 		    p->message, pr->len - 1);
 }
 

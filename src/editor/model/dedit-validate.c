@@ -93,8 +93,11 @@ check_points(GPtrArray *out, const Poly *poly)
 		DeditProblem *p = add_problem(out, DEDIT_PROBLEM_TOO_FEW_POINTS,
 		    l->id, l->npts > 0 ? 0 : -1, at);
 		p->message = g_strdup_printf(
-		    _("Curve %u has %d distinct points; a trimming curve "
-		      "needs at least 3."),
+		    ngettext("Curve %u has only %d distinct point; a trimming "
+		             "curve needs at least 3.",
+		        "Curve %u has only %d distinct points; a trimming "
+		        "curve needs at least 3.",
+		        (unsigned long)poly->m),
 		    l->id, poly->m);
 	}
 	if (l->kind == DEDIT_LOOP_NURBS) {
