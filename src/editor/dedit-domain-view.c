@@ -765,7 +765,10 @@ frame_make(DeditDomainLayers *l, const Xform *x, const DeditGeometry *g,
 		paint_grid(cr, x, t->tsurf->grid, l->scratch,
 		    premade ? t->grid_mask : NULL);
 	paint_layer(cr, l->knots);
-	if (t && t->tsurf && tn)
+	/* The tessellation may still be that of the last document (a mesh,
+	 * with no domain) while g is already the new one: what is painted
+	 * goes by the tessellation's own geometry. */
+	if (t && t->tsurf && t->tsurf->domain.pt && t->geom && t->geom->tnurbs)
 		paint_triangulation(
 		    cr, x, t, l->scratch, premade ? t->mesh_mask : NULL);
 	if (t && t->ntrim)
