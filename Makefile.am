@@ -78,6 +78,7 @@ demo: all
 		echo "demo: starting the editor (trim-editor $(DEMO_EXAMPLE))"; \
 		src/editor/trim-editor$(EXEEXT) $(DEMO_EXAMPLE); \
 	else \
+		echo "demo: no display: rendering what the editor shows"; \
 		src/editor/trim-editor$(EXEEXT) \
 			--render-png=$(abs_top_builddir)/trim-editor-demo.png \
 			$(DEMO_EXAMPLE); \
