@@ -392,7 +392,6 @@ tess_run(const TessJob *job)
 	t->raster = job->raster;
 	Trim_error_clear();
 	Trim_set_params(p->sub, p->nu, p->nv, p->srt, p->crt, &par);
-	t->crt = par.crt;
 	t->params = *p;
 	t->error = Trim_triangulation_ex(tn, &par, &t->tsurf, &report);
 	if (t->error == 0 && t->tsurf && t->tsurf->domain.pt)

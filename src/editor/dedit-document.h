@@ -73,10 +73,10 @@ typedef struct {
 	DeditParams params; /* what was asked for */
 	int iso_u, iso_v; /* grid lines actually used, 0 for a mesh */
 	double bound; /* certified deviation bound, < 0: unknown */
-	/* The CRT asked for, and the one the trims were sampled at: a
-	 * quarter of it or less when NURBS trims came closer to another
-	 * loop than their chord error (Trim_tess_report.sample_crt). */
-	double crt, sample_crt;
+	/* The CRT the trims were sampled at: params.crt, or a quarter of
+	 * it or less when NURBS trims came closer to another loop than
+	 * their chord error (Trim_tess_report.sample_crt). */
+	double sample_crt;
 	int nbad; /* offending grid edges (_TRIM_ERR_GRID) */
 	double *bad; /* [4 * nbad]: u0 v0 u1 v1 per edge */
 	int ntrim; /* mesh points on the trimming loops */

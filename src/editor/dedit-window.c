@@ -33,15 +33,29 @@ diag_of(DeditWindow *win)
 
 static void update_status(DeditWindow *win);
 
+/* The SRT (srt) or the CRT the sliders ask for, in surface units. */
+static double
+tolerance_in_use(DeditWindow *win, gboolean srt)
+{
+	return diag_of(win)
+	    * pow(10, g_settings_get_double(win->settings,
+	                  srt ? DEDIT_KEY_SRT_LOG : DEDIT_KEY_CRT_LOG));
+}
+
+/* A tolerance as its entry shows it. */
+static const char *
+format_tolerance(char buf[G_ASCII_DTOSTR_BUF_SIZE], double v)
+{
+	return g_ascii_formatd(buf, G_ASCII_DTOSTR_BUF_SIZE, "%.4g", v);
+}
+
 static void
 show_tolerances(DeditWindow *win, const DeditParams *p)
 {
 	char buf[G_ASCII_DTOSTR_BUF_SIZE];
 
-	gtk_entry_set_text(
-	    win->srt_entry, g_ascii_formatd(buf, sizeof(buf), "%.4g", p->srt));
-	gtk_entry_set_text(
-	    win->crt_entry, g_ascii_formatd(buf, sizeof(buf), "%.4g", p->crt));
+	gtk_entry_set_text(win->srt_entry, format_tolerance(buf, p->srt));
+	gtk_entry_set_text(win->crt_entry, format_tolerance(buf, p->crt));
 }
 
 /* The tessellation controls work on surfaces only: a mesh (.m) comes
@@ -68,7 +82,6 @@ static void
 apply_params(DeditWindow *win)
 {
 	DeditParams p;
-	double d = diag_of(win);
 	gboolean uniform;
 
 	uniform = g_settings_get_enum(win->settings, DEDIT_KEY_SUBDIVISION)
@@ -76,10 +89,8 @@ apply_params(DeditWindow *win)
 	p.sub = uniform ? _TRIM_UNIFORM : _TRIM_ADAPTIVE;
 	p.nu = g_settings_get_int(win->settings, DEDIT_KEY_NU);
 	p.nv = g_settings_get_int(win->settings, DEDIT_KEY_NV);
-	p.srt = d
-	    * pow(10, g_settings_get_double(win->settings, DEDIT_KEY_SRT_LOG));
-	p.crt = d
-	    * pow(10, g_settings_get_double(win->settings, DEDIT_KEY_CRT_LOG));
+	p.srt = tolerance_in_use(win, TRUE);
+	p.crt = tolerance_in_use(win, FALSE);
 	g_clear_pointer(&win->tolerance_error, g_free);
 	update_controls(win);
 	show_tolerances(win, &p);
@@ -128,16 +139,6 @@ mode_notify_cb(GObject *view, GParamSpec *pspec, DeditWindow *win)
 	    dedit_surface_view_get_mode(win->surface_view));
 }
 
-/* What the entry of the SRT (srt) or CRT shows for the slider's value. */
-static void
-format_tolerance(DeditWindow *win, gboolean srt, char *buf, size_t n)
-{
-	GtkAdjustment *adj = srt ? win->srt_adj : win->crt_adj;
-
-	g_ascii_formatd(buf, n, "%.4g",
-	    diag_of(win) * pow(10, gtk_adjustment_get_value(adj)));
-}
-
 /* A tolerance typed in surface units becomes a slider position; text
  * that is no positive number is refused with a word in the status bar. */
 static void
@@ -177,8 +178,8 @@ tolerance_focus_out_cb(GtkWidget *entry, GdkEvent *ev, DeditWindow *win)
 {
 	char shown[G_ASCII_DTOSTR_BUF_SIZE];
 
-	format_tolerance(win, entry == GTK_WIDGET(win->srt_entry), shown,
-	    sizeof shown);
+	format_tolerance(shown,
+	    tolerance_in_use(win, entry == GTK_WIDGET(win->srt_entry)));
 	if (strcmp(gtk_entry_get_text(GTK_ENTRY(entry)), shown) != 0)
 		tolerance_activate_cb(GTK_ENTRY(entry), win);
 	return GDK_EVENT_PROPAGATE;
@@ -302,7 +303,7 @@ update_status(DeditWindow *win)
 			                     "add some"));
 		/* the library sampled finer than asked: say so, or the CRT
 		 * slider would seem not to act */
-		if (t->sample_crt > 0 && t->sample_crt < t->crt)
+		if (t->sample_crt > 0 && t->sample_crt < t->params.crt)
 			g_string_append_printf(s,
 			    _("   Trims sampled at CRT %.3g"), t->sample_crt);
 		if (g_settings_get_boolean(win->settings, DEDIT_KEY_SHOW_TIMING)

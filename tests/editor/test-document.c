@@ -230,7 +230,7 @@ test_finer_sampling_reported(void)
 	dedit_document_wait(doc);
 	t = dedit_document_get_tess(doc);
 	g_assert_cmpint(t->error, ==, 0);
-	g_assert_cmpfloat(t->crt, ==, 0.5);
+	g_assert_cmpfloat(t->params.crt, ==, 0.5);
 	g_assert_cmpfloat(t->sample_crt, ==, 0.125);
 	g_object_unref(doc);
 	g_free(path);
